@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(roadcast VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+option(ROADCAST_BUILD_TESTS "Build the unit tests" ON)
+option(ROADCAST_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Every dependency comes from Debian's packages (tools/setup-deps.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spectra REQUIRED CONFIG)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(idl)
+add_subdirectory(lib)
+add_subdirectory(services)
+add_subdirectory(tools)
+
+if(ROADCAST_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

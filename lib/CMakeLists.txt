@@ -1,0 +1,14 @@
+# One static library per module; a module's sources are the .cc files of its folder.
+function(roadcast_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
+  add_library(roadcast_${name} STATIC ${sources})
+  target_include_directories(roadcast_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(roadcast_${name} PUBLIC ${ARGN})
+endfunction()
+
+roadcast_module(core roadcast_proto)
+roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
+roadcast_module(behavior)
+roadcast_module(cluster Eigen3::Eigen)
+roadcast_module(data roadcast_core Eigen3::Eigen)
+roadcast_module(inspect roadcast_data roadcast_graph roadcast_behavior)

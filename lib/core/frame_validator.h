@@ -1,0 +1,52 @@
+// Checks frames of one source before any stage uses them: a bad agent is dropped, a bad frame is
+// refused, each with a counted reason and a message; valid data around them is kept.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/frame.h"
+#include "core/rejection.h"
+
+namespace roadcast::core {
+
+struct ValidationLimits {
+  // Larger than any map frame in use (ECEF is ~6.4e6 m); beyond it a coordinate is garbage.
+  double max_abs_coordinate_m = 1e7;
+  double max_size_m = 50.0;   // length or width
+  double max_speed_mps = 100.0;
+  std::size_t max_agents = 5000;
+  bool reject_empty_frames = false;  // an empty road is valid in a recording; a service may refuse it
+};
+
+struct Rejection {
+  RejectReason reason;
+  std::optional<AgentId> agent;  // unset for a frame-level rejection
+  std::string detail;
+};
+
+struct ValidationResult {
+  bool frame_accepted = true;
+  std::vector<Rejection> rejections;
+};
+
+class FrameValidator {
+ public:
+  explicit FrameValidator(ValidationLimits limits = {}) : limits_(limits) {}
+
+  // Removes bad agents from `frame` in place; returns what was refused and why. When the frame as a
+  // whole is refused it is left untouched and the validator's state (last stamp) does not move.
+  ValidationResult validate(Frame& frame);
+  const RejectionCounts& counts() const { return counts_; }
+
+ private:
+  std::optional<RejectReason> check_agent(const Agent& a, std::string& detail) const;
+
+  ValidationLimits limits_;
+  std::optional<std::int64_t> last_stamp_ns_;
+  RejectionCounts counts_;
+};
+
+}  // namespace roadcast::core

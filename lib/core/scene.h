@@ -1,0 +1,28 @@
+// A recording of one source: frames at a fixed step, in time order, with gaps left as gaps.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/frame.h"
+
+namespace roadcast::core {
+
+struct Scene {
+  std::string name;  // the file or generator it came from; splits are made on it
+  std::int64_t step_ns = 0;
+  // Frames in increasing index (and stamp) order; an index missing here is a gap.
+  std::vector<Frame> frames;
+  // The source's own id for each agent (Argoverse's UUIDs, say), for reports.
+  std::map<AgentId, std::string> source_ids;
+  // Frames whose stamp lies more than a quarter step off the grid (irregularly sampled sources).
+  std::int64_t off_grid_frames = 0;
+
+  double step_s() const { return static_cast<double>(step_ns) * 1e-9; }
+  // The frame at a grid index, or nullptr for a gap or an index out of range.
+  const Frame* frame_at(std::int64_t index) const;
+};
+
+}  // namespace roadcast::core

@@ -1,0 +1,30 @@
+#include "data/synthetic_scene.h"
+
+#include <cmath>
+
+#include "data/traffic_simulator.h"
+
+namespace roadcast::data {
+
+SyntheticScene generate_synthetic_scene(const config::SyntheticConfig& config) {
+  TrafficSimulator sim(config);
+  SyntheticScene out;
+  const auto step_ns = static_cast<std::int64_t>(std::llround(config.step_s() * 1e9));
+  out.scene.name = "synthetic-" + std::string(config.road() == config::SyntheticConfig::RING ? "ring" : "straight") +
+                   "-seed" + std::to_string(config.seed());
+  out.scene.step_ns = step_ns;
+  const auto frames = static_cast<std::int64_t>(std::llround(config.duration_s() / config.step_s()));
+  for (std::int64_t k = 0; k < frames; ++k) {
+    core::Frame f = sim.frame(k * step_ns, static_cast<std::uint64_t>(k));
+    f.index = k;
+    out.scene.frames.push_back(std::move(f));
+    sim.step();
+  }
+  for (const auto& [id, style] : sim.styles()) {
+    out.styles[id] = style;
+    out.scene.source_ids[id] = std::to_string(id);
+  }
+  return out;
+}
+
+}  // namespace roadcast::data

@@ -1,0 +1,32 @@
+// Training and evaluation samples: per agent, `observed` consecutive positions followed by
+// `predicted` future ones, on consecutive grid frames (a gap ends a window).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/scene.h"
+
+namespace roadcast::data {
+
+struct TrajectoryWindow {
+  std::string scene;
+  core::AgentId agent = 0;
+  core::AgentClass cls = core::AgentClass::kCar;
+  std::int64_t first_index = 0;  // grid index of the first observed frame
+  Eigen::Matrix2Xd observed_m;   // 2 x observed, world frame, as recorded
+  Eigen::Matrix2Xd future_m;     // 2 x predicted: ground truth, never modified
+};
+
+struct WindowOptions {
+  int observed = 20;
+  int predicted = 30;
+  int stride = 1;  // frames between the starts of an agent's successive windows
+};
+
+std::vector<TrajectoryWindow> make_windows(const core::Scene& scene, const WindowOptions& options);
+
+}  // namespace roadcast::data

@@ -1,0 +1,71 @@
+#include "graph/accumulated_degree.h"
+
+#include <cmath>
+#include <iterator>
+#include <stdexcept>
+
+namespace roadcast::graph {
+
+AccumulatedDegreeTracker::AccumulatedDegreeTracker(const config::DegreeConfig& config)
+    : config_(config),
+      window_ns_(static_cast<std::int64_t>(std::llround(config.window_s() * 1e9))),
+      forget_ns_(static_cast<std::int64_t>(std::llround(config.forget_after_s() * 1e9))) {
+  if (window_ns_ <= 0) throw std::invalid_argument("degree window_s must be positive");
+}
+
+void AccumulatedDegreeTracker::update(const core::Frame& frame, const TrafficGraph& graph) {
+  const auto n = frame.agents.size();
+  if (static_cast<int>(n) != graph.size()) throw std::invalid_argument("degree tracker: graph does not match frame");
+  std::vector<AgentState*> states(n);
+  std::vector<std::optional<double>> speed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::Agent& a = frame.agents[i];
+    AgentState& s = agents_[a.id];
+    if (!s.history.empty() && frame.stamp_ns - s.last_stamp_ns > forget_ns_) s = AgentState{};
+    if (a.has_velocity) {
+      speed[i] = std::hypot(a.vx_mps, a.vy_mps);
+    } else if (!s.history.empty() && frame.stamp_ns > s.last_stamp_ns) {
+      speed[i] = std::hypot(a.x_m - s.last_x_m, a.y_m - s.last_y_m) / ((frame.stamp_ns - s.last_stamp_ns) * 1e-9);
+    }
+    states[i] = &s;
+  }
+  for (const Edge& e : graph.edges) {
+    for (const auto& [me, other] : {std::pair{e.i, e.j}, std::pair{e.j, e.i}}) {
+      if (config_.count_only_slower() && !(speed[me] && speed[other] && *speed[other] < *speed[me])) continue;
+      states[me]->met.insert(graph.ids[other]);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    AgentState& s = *states[i];
+    s.history.push_back({frame.stamp_ns, static_cast<double>(s.met.size()), graph.degree[static_cast<Eigen::Index>(i)]});
+    while (s.history.size() >= 2 && frame.stamp_ns - s.history[1].stamp_ns >= window_ns_) s.history.pop_front();
+    s.last_stamp_ns = frame.stamp_ns;
+    s.last_x_m = frame.agents[i].x_m;
+    s.last_y_m = frame.agents[i].y_m;
+    s.speed_mps = speed[i];
+  }
+  for (auto it = agents_.begin(); it != agents_.end();) {
+    it = (frame.stamp_ns - it->second.last_stamp_ns > forget_ns_) ? agents_.erase(it) : std::next(it);
+  }
+}
+
+std::optional<double> AccumulatedDegreeTracker::theta(core::AgentId id) const {
+  const auto it = agents_.find(id);
+  if (it == agents_.end() || it->second.history.empty()) return std::nullopt;
+  return it->second.history.back().theta;
+}
+
+std::optional<double> AccumulatedDegreeTracker::theta_rate(core::AgentId id, ThetaVariant variant) const {
+  const auto it = agents_.find(id);
+  if (it == agents_.end() || it->second.history.size() < 2) return std::nullopt;
+  const Sample& first = it->second.history.front();
+  const Sample& last = it->second.history.back();
+  const std::int64_t span_ns = last.stamp_ns - first.stamp_ns;
+  // Allow a tenth of a window of slack for stamps that jitter around the grid.
+  if (span_ns < window_ns_ - window_ns_ / 10) return std::nullopt;
+  const double change = variant == config::BehaviorConfig::WEIGHTED_DEGREE ? last.weighted_degree - first.weighted_degree
+                                                                         : last.theta - first.theta;
+  return change / (static_cast<double>(span_ns) * 1e-9);
+}
+
+}  // namespace roadcast::graph

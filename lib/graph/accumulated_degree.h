@@ -1,0 +1,61 @@
+// Accumulated degrees of the paper's behavior rule, per source.
+//
+// theta_i: how many distinct neighbours agent i has had within mu since it appeared. With
+// count_only_slower (the paper's option) a neighbour j is counted only at a frame where it is
+// within mu and slower than i; a neighbour whose speed is not yet known is counted later, once it
+// is. Speeds come from the agents' velocities when the source has them, else from the agent's
+// previous sighting.
+//
+// Two readings of theta' (per second, over a window of window_s):
+//  - DISTINCT_NEIGHBOURS (the paper's text): change of theta_i over the window.
+//  - WEIGHTED_DEGREE (the paper's public code): change of the weighted degree D(i,i) over the window.
+// theta' is undefined until an agent has been seen for a whole window.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "behavior_config.pb.h"
+#include "core/frame.h"
+#include "graph/traffic_graph.h"
+#include "graph_config.pb.h"
+
+namespace roadcast::graph {
+
+using ThetaVariant = config::BehaviorConfig::ThetaVariant;
+
+class AccumulatedDegreeTracker {
+ public:
+  explicit AccumulatedDegreeTracker(const config::DegreeConfig& config);
+
+  // `graph` must be built from `frame` (same rows). Frames must come in increasing stamp order.
+  void update(const core::Frame& frame, const TrafficGraph& graph);
+
+  std::optional<double> theta(core::AgentId id) const;
+  std::optional<double> theta_rate(core::AgentId id, ThetaVariant variant) const;
+  std::size_t tracked_agents() const { return agents_.size(); }
+
+ private:
+  struct Sample {
+    std::int64_t stamp_ns;
+    double theta;
+    double weighted_degree;
+  };
+  struct AgentState {
+    std::unordered_set<core::AgentId> met;
+    std::deque<Sample> history;  // oldest first; trimmed to the window plus one sample
+    std::int64_t last_stamp_ns = 0;
+    double last_x_m = 0, last_y_m = 0;
+    std::optional<double> speed_mps;
+  };
+
+  config::DegreeConfig config_;
+  std::int64_t window_ns_;
+  std::int64_t forget_ns_;
+  std::unordered_map<core::AgentId, AgentState> agents_;
+};
+
+}  // namespace roadcast::graph

@@ -1,0 +1,17 @@
+#include "graph/graph_processor.h"
+
+namespace roadcast::graph {
+
+GraphProcessor::GraphProcessor(config::GraphConfig graph, config::SpectrumConfig spectrum,
+                               config::DegreeConfig degree)
+    : graph_config_(std::move(graph)), spectrum_config_(std::move(spectrum)), degrees_(degree) {}
+
+GraphFrame GraphProcessor::process(const core::Frame& frame) {
+  GraphFrame out{build_traffic_graph(frame, graph_config_), {}};
+  out.spectrum = compute_spectrum(out.graph, spectrum_config_);
+  if (spectrum_config_.align_to_previous()) aligner_.align(out.graph, out.spectrum);
+  degrees_.update(frame, out.graph);
+  return out;
+}
+
+}  // namespace roadcast::graph

@@ -1,0 +1,21 @@
+#include "graph/neighbor_grid.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace roadcast::graph {
+
+NeighborGrid::NeighborGrid(const std::vector<Eigen::Vector2d>& points, double cell_m)
+    : points_(points), cell_m_(cell_m) {
+  if (!(cell_m > 0)) throw std::invalid_argument("NeighborGrid: cell size must be positive");
+  cells_.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    cells_[key(cell_of(points[i].x()), cell_of(points[i].y()))].push_back(static_cast<int>(i));
+  }
+}
+
+std::int64_t NeighborGrid::cell_of(double v) const {
+  return static_cast<std::int64_t>(std::floor(v / cell_m_));
+}
+
+}  // namespace roadcast::graph

@@ -1,0 +1,56 @@
+// Uniform grid over 2-D points for fixed-radius neighbour search: building and querying cost
+// O(N) at road densities (a bounded number of agents per cell), instead of O(N^2) pair tests.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace roadcast::graph {
+
+class NeighborGrid {
+ public:
+  NeighborGrid(const std::vector<Eigen::Vector2d>& points, double cell_m);
+
+  // Calls f(i, j, distance_m) once for every unordered pair i < j closer than radius_m
+  // (radius_m must not exceed the cell size).
+  template <typename F>
+  void for_each_pair_within(double radius_m, F&& f) const;
+
+ private:
+  static std::int64_t key(std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); }
+  std::int64_t cell_of(double v) const;
+
+  const std::vector<Eigen::Vector2d>& points_;
+  double cell_m_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+};
+
+template <typename F>
+void NeighborGrid::for_each_pair_within(double radius_m, F&& f) const {
+  const double r2 = radius_m * radius_m;
+  for (const auto& [k, members] : cells_) {
+    const std::int64_t cx = cell_of(points_[members.front()].x());
+    const std::int64_t cy = cell_of(points_[members.front()].y());
+    // Visit this cell and 4 of its 8 neighbours, so each pair of cells is seen once.
+    static constexpr int kOffsets[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    for (const auto& off : kOffsets) {
+      const auto it = cells_.find(key(cx + off[0], cy + off[1]));
+      if (it == cells_.end()) continue;
+      const bool same = off[0] == 0 && off[1] == 0;
+      for (std::size_t a = 0; a < members.size(); ++a) {
+        const int i = members[a];
+        for (std::size_t b = same ? a + 1 : 0; b < it->second.size(); ++b) {
+          const int j = it->second[b];
+          const double d2 = (points_[i] - points_[j]).squaredNorm();
+          if (d2 < r2) f(i < j ? i : j, i < j ? j : i, std::sqrt(d2));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace roadcast::graph

@@ -1,0 +1,106 @@
+#include "inspect/dataset_inspector.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+#include "behavior/behavior_rule.h"
+#include "data/synthetic_scene.h"
+#include "inspect/distribution.h"
+#include "inspect/graph_stage_run.h"
+#include "inspect/style_accuracy.h"
+
+namespace roadcast::inspect {
+namespace {
+
+void append(std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); }
+
+report::DatasetReport summarize_scenes(const std::string& path, const std::string& format,
+                                       const std::vector<core::Scene>& scenes, const std::vector<GraphStageRun>& runs,
+                                       const data::ReadReport& read, const config::InspectConfig& config) {
+  report::DatasetReport r;
+  r.set_path(path);
+  r.set_format(format);
+  r.set_scenes(static_cast<std::int64_t>(scenes.size()));
+  std::vector<double> steps, per_frame, edges, components, largest, us, rates;
+  std::int64_t frames = 0, agents = 0;
+  for (const core::Scene& s : scenes) {
+    frames += static_cast<std::int64_t>(s.frames.size());
+    steps.push_back(s.step_s());
+    // Stamps jitter by a few ms everywhere; a scene is irregular when a tenth of its frames are off.
+    if (10 * s.off_grid_frames > static_cast<std::int64_t>(s.frames.size())) r.set_irregular_scenes(r.irregular_scenes() + 1);
+    std::map<core::AgentId, core::AgentClass> classes;
+    for (const core::Frame& f : s.frames) {
+      per_frame.push_back(static_cast<double>(f.agents.size()));
+      for (const core::Agent& a : f.agents) classes.emplace(a.id, a.cls);
+    }
+    agents += static_cast<std::int64_t>(classes.size());
+    for (const auto& [id, cls] : classes) (*r.mutable_agents_by_class())[std::string(core::agent_class_name(cls))] += 1;
+  }
+  const behavior::Thresholds thresholds{config.behavior().lambda1(), config.behavior().lambda2()};
+  for (const GraphStageRun& run : runs) {
+    append(edges, run.edges);
+    append(components, run.components);
+    append(largest, run.largest_component);
+    append(us, run.process_us);
+    for (const ThetaRateSample& s : run.rates) {
+      const double rate = config.behavior().variant() == config::BehaviorConfig::WEIGHTED_DEGREE ? s.weighted_degree
+                                                                                                 : s.distinct_neighbours;
+      rates.push_back(rate);
+      (*r.mutable_behavior_labels())[std::string(behavior::behavior_label_name(behavior::classify(rate, thresholds)))] += 1;
+    }
+  }
+  r.set_frames(frames);
+  r.set_agents(agents);
+  r.set_step_s(summarize(steps).median());
+  *r.mutable_agents_per_frame() = summarize(per_frame);
+  *r.mutable_edges_per_frame() = summarize(edges);
+  *r.mutable_components_per_frame() = summarize(components);
+  *r.mutable_largest_component() = summarize(largest);
+  *r.mutable_graph_and_spectrum_us_per_frame() = summarize(us);
+  *r.mutable_theta_rate() = summarize(rates);
+  r.set_read_errors(read.error_count);
+  for (const auto& e : read.errors) {
+    if (r.first_read_errors_size() < 10) r.add_first_read_errors(e);
+  }
+  for (int i = 0; i < core::kRejectReasonCount; ++i) {
+    const auto reason = static_cast<core::RejectReason>(i);
+    if (read.rejected.count(reason) > 0) {
+      (*r.mutable_rejected_by_reason())[std::string(core::reject_reason_name(reason))] = read.rejected.count(reason);
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+report::DatasetReport inspect_scenes(const std::string& path, const std::string& format,
+                                     const std::vector<core::Scene>& scenes, const data::ReadReport& read,
+                                     const config::InspectConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<GraphStageRun> runs;
+  runs.reserve(scenes.size());
+  for (const core::Scene& s : scenes) runs.push_back(run_graph_stage(s, config));
+  report::DatasetReport r = summarize_scenes(path, format, scenes, runs, read, config);
+  r.set_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return r;
+}
+
+report::DatasetReport inspect_synthetic(const config::InspectConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  const data::SyntheticScene scene = data::generate_synthetic_scene(config.synthetic());
+  config::SyntheticConfig calibration_config = config.synthetic();
+  calibration_config.set_seed(config.synthetic().seed() + config.calibration_seed_offset());
+  const data::SyntheticScene calibration = data::generate_synthetic_scene(calibration_config);
+
+  const GraphStageRun run = run_graph_stage(scene.scene, config);
+  const GraphStageRun calibration_run = run_graph_stage(calibration.scene, config);
+  report::DatasetReport r = summarize_scenes(scene.scene.name, "synthetic", {scene.scene}, {run}, {}, config);
+  for (const auto variant : {config::BehaviorConfig::DISTINCT_NEIGHBOURS, config::BehaviorConfig::WEIGHTED_DEGREE}) {
+    *r.add_synthetic_accuracy() = style_accuracy(calibration_run, calibration.styles, run, scene.styles, variant);
+  }
+  r.set_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return r;
+}
+
+}  // namespace roadcast::inspect

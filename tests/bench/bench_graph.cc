@@ -1,0 +1,93 @@
+// Graph stage cost per frame: DGG + canonical spectrum + alignment + accumulated degrees, as the
+// roadcast-graph service runs it. Run: build/tests/bench/bench_graph [--benchmark_filter=...]
+#include <filesystem>
+#include <map>
+
+#include <benchmark/benchmark.h>
+
+#include "data/dataset_reader.h"
+#include "data/synthetic_scene.h"
+#include "graph/component_eigensolver.h"
+#include "graph/graph_processor.h"
+
+namespace {
+
+using namespace roadcast;
+
+const core::Scene& synthetic_scene(int agents, int density) {
+  static std::map<std::pair<int, int>, core::Scene> cache;
+  auto it = cache.find({agents, density});
+  if (it == cache.end()) {
+    config::SyntheticConfig c;
+    c.set_agents(agents);
+    c.set_density_per_km_lane(density);
+    c.set_duration_s(20);
+    c.set_warmup_s(20);
+    it = cache.emplace(std::make_pair(agents, density), data::generate_synthetic_scene(c).scene).first;
+  }
+  return it->second;
+}
+
+void run_scene(benchmark::State& state, const core::Scene& scene) {
+  graph::GraphProcessor processor({}, {}, {});
+  std::size_t frame = 0, edges = 0, agents = 0;
+  for (auto _ : state) {
+    const graph::GraphFrame g = processor.process(scene.frames[frame]);
+    edges += g.graph.edges.size();
+    agents += g.graph.ids.size();
+    benchmark::DoNotOptimize(g.spectrum.components.data());
+    if (++frame == scene.frames.size()) frame = 0;
+  }
+  state.counters["agents"] = benchmark::Counter(static_cast<double>(agents), benchmark::Counter::kAvgIterations);
+  state.counters["edges"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kAvgIterations);
+}
+
+// args: agents, vehicles per km and lane (15 = free flow, the synthetic default; 60 = dense)
+void BM_GraphStageSynthetic(benchmark::State& state) {
+  run_scene(state, synthetic_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+}
+BENCHMARK(BM_GraphStageSynthetic)
+    ->ArgsProduct({{50, 145, 270, 1000}, {15, 60}})
+    ->ArgNames({"agents", "density"})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_GraphStageLyft(benchmark::State& state) {
+  static const std::string path = std::string(ROADCAST_SHARED_DATA) + "/lyft_single_scene/lyft_single_scene_agents.csv";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError("no ../shared/data/lyft_single_scene on this machine");
+    return;
+  }
+  static const core::Scene scene = [] {
+    data::ReadReport r;
+    return data::read_scene_file(path, std::nullopt, r);
+  }();
+  run_scene(state, scene);
+}
+BENCHMARK(BM_GraphStageLyft)->Unit(benchmark::kMicrosecond);
+
+// One connected component (a platoon 4 m apart, three lanes) of n agents, 4 smallest eigenpairs:
+// where Spectra's shift-invert overtakes the dense solve (SpectrumConfig.dense_max_agents).
+Eigen::SparseMatrix<double> platoon_laplacian(int n) {
+  std::vector<core::AgentId> ids;
+  std::vector<Eigen::Vector2d> p;
+  for (int i = 0; i < n; ++i) {
+    ids.push_back(i + 1);
+    p.emplace_back(4.0 * (i / 3), 3.5 * (i % 3));
+  }
+  return graph::build_traffic_graph(ids, p, {}).component_laplacians().at(0);
+}
+
+void BM_ComponentDense(benchmark::State& state) {
+  const auto l = platoon_laplacian(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(graph::smallest_eigenpairs_dense(l, 4).values.data());
+}
+void BM_ComponentSparse(benchmark::State& state) {
+  const auto l = platoon_laplacian(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(graph::smallest_eigenpairs_sparse(l, 4).values.data());
+}
+BENCHMARK(BM_ComponentDense)->Arg(16)->Arg(32)->Arg(64)->Arg(96)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ComponentSparse)->Arg(16)->Arg(32)->Arg(64)->Arg(96)->Arg(128)->Arg(256)->Arg(512)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,131 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "graph/accumulated_degree.h"
+#include "graph/traffic_graph.h"
+
+namespace roadcast::graph {
+namespace {
+
+constexpr std::int64_t kStepNs = 100'000'000;
+
+core::Agent agent(core::AgentId id, double x, double y, double vx) {
+  core::Agent a;
+  a.id = id;
+  a.x_m = x;
+  a.y_m = y;
+  a.has_velocity = true;
+  a.vx_mps = vx;
+  return a;
+}
+
+// Agent 1 drives at 10 m/s past three parked cars (ids 2..4) 30 m apart, one lane over.
+core::Frame overtaking_frame(int k) {
+  core::Frame f;
+  f.stamp_ns = k * kStepNs;
+  f.index = k;
+  f.agents.push_back(agent(1, 1.0 * k, 0, 10.0));
+  for (int j = 0; j < 3; ++j) f.agents.push_back(agent(2 + j, 20.0 + 30.0 * j, 3.5, 0.0));
+  return f;
+}
+
+TEST(AccumulatedDegree, CountsDistinctNeighboursOnceAndTheirRate) {
+  config::DegreeConfig c;
+  c.set_window_s(5.0);
+  AccumulatedDegreeTracker t(c);
+  config::GraphConfig gc;
+  for (int k = 0; k <= 100; ++k) {  // 10 s: x from 0 to 100 m
+    const core::Frame f = overtaking_frame(k);
+    t.update(f, build_traffic_graph(f, gc));
+    if (k == 50) {
+      // At x = 50 m it has passed within 10 m of the cars at 20 and 50 m.
+      EXPECT_DOUBLE_EQ(*t.theta(1), 2.0);
+    }
+  }
+  EXPECT_DOUBLE_EQ(*t.theta(1), 3.0) << "three distinct neighbours, each counted once";
+  // The parked cars are slower than agent 1, never the other way round.
+  EXPECT_DOUBLE_EQ(*t.theta(2), 0.0);
+  // Over the last 5 s (x 50 -> 100 m) agent 1 met one new car: the one at 80 m.
+  const auto rate = t.theta_rate(1, config::BehaviorConfig::DISTINCT_NEIGHBOURS);
+  ASSERT_TRUE(rate);
+  EXPECT_NEAR(*rate, 1.0 / 5.0, 1e-9);
+}
+
+TEST(AccumulatedDegree, WithoutTheSlowerRuleEveryoneCountsEachOther) {
+  config::DegreeConfig c;
+  c.set_count_only_slower(false);
+  AccumulatedDegreeTracker t(c);
+  config::GraphConfig gc;
+  for (int k = 0; k <= 100; ++k) {
+    const core::Frame f = overtaking_frame(k);
+    t.update(f, build_traffic_graph(f, gc));
+  }
+  EXPECT_DOUBLE_EQ(*t.theta(1), 3.0);
+  EXPECT_DOUBLE_EQ(*t.theta(2), 1.0);
+}
+
+TEST(AccumulatedDegree, SpeedsFromTheTrackWhenTheSourceHasNoVelocity) {
+  config::DegreeConfig c;
+  AccumulatedDegreeTracker t(c);
+  config::GraphConfig gc;
+  for (int k = 0; k <= 100; ++k) {
+    core::Frame f = overtaking_frame(k);
+    for (auto& a : f.agents) a.has_velocity = false;
+    t.update(f, build_traffic_graph(f, gc));
+  }
+  EXPECT_DOUBLE_EQ(*t.theta(1), 3.0);
+  EXPECT_DOUBLE_EQ(*t.theta(2), 0.0);
+}
+
+TEST(AccumulatedDegree, RateUndefinedUntilAWholeWindowWasSeen) {
+  config::DegreeConfig c;
+  c.set_window_s(3.0);
+  AccumulatedDegreeTracker t(c);
+  config::GraphConfig gc;
+  for (int k = 0; k < 27; ++k) {  // 2.6 s seen
+    const core::Frame f = overtaking_frame(k);
+    t.update(f, build_traffic_graph(f, gc));
+  }
+  EXPECT_FALSE(t.theta_rate(1, config::BehaviorConfig::DISTINCT_NEIGHBOURS));
+  const core::Frame f = overtaking_frame(30);
+  t.update(f, build_traffic_graph(f, gc));
+  EXPECT_TRUE(t.theta_rate(1, config::BehaviorConfig::DISTINCT_NEIGHBOURS));
+  EXPECT_FALSE(t.theta(99));
+}
+
+TEST(AccumulatedDegree, WeightedDegreeVariantIsTheChangeOfD) {
+  config::DegreeConfig c;
+  c.set_window_s(1.0);
+  AccumulatedDegreeTracker t(c);
+  config::GraphConfig gc;
+  // Two agents closing from 9 m to 4 m in 1 s.
+  for (int k = 0; k <= 10; ++k) {
+    core::Frame f;
+    f.stamp_ns = k * kStepNs;
+    f.agents = {agent(1, 0.5 * k, 0, 5.0), agent(2, 9.0, 0, 0.0)};
+    t.update(f, build_traffic_graph(f, gc));
+  }
+  const auto rate = t.theta_rate(1, config::BehaviorConfig::WEIGHTED_DEGREE);
+  ASSERT_TRUE(rate);
+  EXPECT_NEAR(*rate, std::exp(-4.0) - std::exp(-9.0), 1e-12);
+}
+
+TEST(AccumulatedDegree, ForgetsAgentsGoneForLong) {
+  config::DegreeConfig c;
+  c.set_forget_after_s(1.0);
+  AccumulatedDegreeTracker t(c);
+  config::GraphConfig gc;
+  core::Frame f = overtaking_frame(0);
+  t.update(f, build_traffic_graph(f, gc));
+  EXPECT_EQ(t.tracked_agents(), 4u);
+  core::Frame later;
+  later.stamp_ns = 50 * kStepNs;
+  later.agents = {agent(9, 0, 0, 1.0)};
+  t.update(later, build_traffic_graph(later, gc));
+  EXPECT_EQ(t.tracked_agents(), 1u);
+  EXPECT_THROW(t.update(f, build_traffic_graph(later, gc)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace roadcast::graph

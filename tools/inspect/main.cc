@@ -1,0 +1,97 @@
+// roadcast-inspect: what a dataset (or the synthetic default) holds, what its traffic graphs look
+// like, and how the behavior rule labels it.
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <google/protobuf/util/json_util.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "core/text_proto.h"
+#include "data/dataset_reader.h"
+#include "inspect/dataset_inspector.h"
+#include "inspect/report_table.h"
+#include "inspect_config.pb.h"
+
+int main(int argc, char** argv) {
+  using namespace roadcast;
+  CLI::App app{
+      "Inspects trajectory datasets (any supported format, a file or a folder) or the built-in synthetic "
+      "traffic: frames, agents, classes, traffic-graph statistics and compute time, and behavior labels. "
+      "For synthetic traffic it also reports the behavior rule's weighted accuracy against the true "
+      "driver styles, for both theta' variants, with thresholds calibrated on a second scene."};
+  std::vector<std::string> paths;
+  bool synthetic = false;
+  bool json = false;
+  std::string format_name;
+  std::string config_path;
+  std::string log_level = "info";
+  std::optional<int> agents;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;
+  app.add_option("paths", paths, "Dataset files or folders (each folder is read recursively)");
+  app.add_flag("--synthetic", synthetic, "Inspect the synthetic default scene (the default without paths)");
+  app.add_option("--format", format_name, "Dataset format instead of detection")
+      ->check(CLI::IsMember(data::dataset_format_names()));
+  app.add_option("--config", config_path, "InspectConfig in protobuf text format (idl/inspect_config.proto)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--agents", agents, "Synthetic: number of agents (overrides the config)")->check(CLI::Range(1, 100000));
+  app.add_option("--seed", seed, "Synthetic: seed (overrides the config)");
+  app.add_option("--duration", duration_s, "Synthetic: recorded seconds (overrides the config)")->check(CLI::PositiveNumber);
+  app.add_flag("--json", json, "Print the report as JSON instead of a table");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("inspect"));
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  try {
+    config::InspectConfig config;
+    if (!config_path.empty()) core::load_text_proto(config_path, config);
+    if (agents) config.mutable_synthetic()->set_agents(*agents);
+    if (seed) config.mutable_synthetic()->set_seed(*seed);
+    if (duration_s) config.mutable_synthetic()->set_duration_s(*duration_s);
+    const std::optional<data::DatasetFormat> format =
+        format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
+
+    report::InspectReport report;
+    if (synthetic || paths.empty()) {
+      spdlog::info("generating the synthetic scene ({} agents, {} s) and its calibration twin",
+                   config.synthetic().agents(), config.synthetic().duration_s());
+      *report.add_datasets() = inspect::inspect_synthetic(config);
+    }
+    for (const std::string& path : paths) {
+      spdlog::info("reading {}", path);
+      data::ReadReport read;
+      const std::vector<core::Scene> scenes = data::read_dataset(path, format, read);
+      if (read.error_count > 0) spdlog::warn("{}: {} malformed or refused lines skipped", path, read.error_count);
+      for (const auto& e : read.errors) spdlog::debug("{}", e);
+      std::string detected = format ? std::string(data::dataset_format_name(*format)) : "";
+      if (!format && !scenes.empty()) {
+        const auto f = data::detect_format(scenes.front().name);
+        detected = f ? std::string(data::dataset_format_name(*f)) : "unknown";
+      }
+      spdlog::info("{}: {} scenes; running the graph stage", path, scenes.size());
+      *report.add_datasets() = inspect::inspect_scenes(path, detected, scenes, read, config);
+    }
+    if (json) {
+      std::string out;
+      google::protobuf::util::JsonPrintOptions options;
+      options.add_whitespace = true;
+      options.always_print_primitive_fields = true;
+      if (!google::protobuf::util::MessageToJsonString(report, &out, options).ok()) {
+        throw std::runtime_error("could not render the report as JSON");
+      }
+      std::cout << out << "\n";
+    } else {
+      std::cout << inspect::format_report_table(report);
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
