@@ -3,7 +3,7 @@
 # dataset paths given) with roadcast-inspect. Extra arguments go to roadcast-inspect.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/tools/build.sh"
+"$root/tools/build.sh" roadcast-inspect
 build="${ROADCAST_BUILD_DIR:-$root/build}"
 if [ $# -eq 0 ]; then
   set -- --synthetic

@@ -19,8 +19,15 @@ struct Scene {
   std::map<AgentId, std::string> source_ids;
   // Frames whose stamp lies more than a quarter step off the grid (irregularly sampled sources).
   std::int64_t off_grid_frames = 0;
+  // Frames of the source dropped because their stamp fell on the grid slot of the frame before.
+  std::int64_t skipped_frames = 0;
 
   double step_s() const { return static_cast<double>(step_ns) * 1e-9; }
+  // Sampled off its step: stamps jitter by a few ms everywhere, so irregular means a tenth of the
+  // frames off the grid, or any frame lost to a shared slot. Evaluations report such scenes apart.
+  bool irregular() const {
+    return skipped_frames > 0 || 10 * off_grid_frames > static_cast<std::int64_t>(frames.size());
+  }
   // The frame at a grid index, or nullptr for a gap or an index out of range.
   const Frame* frame_at(std::int64_t index) const;
 };

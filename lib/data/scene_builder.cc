@@ -59,6 +59,7 @@ core::Scene SceneBuilder::build(ReadReport& report) {
       report.error(name_, rows_[first].line,
                    "frame at stamp " + std::to_string(frame.stamp_ns) +
                        " ns falls on the grid slot of the previous frame; frame skipped");
+      ++scene.skipped_frames;
       continue;
     }
     if (std::abs(grid - static_cast<double>(frame.index)) > 0.25) ++scene.off_grid_frames;

@@ -27,8 +27,7 @@ report::DatasetReport summarize_scenes(const std::string& path, const std::strin
   for (const core::Scene& s : scenes) {
     frames += static_cast<std::int64_t>(s.frames.size());
     steps.push_back(s.step_s());
-    // Stamps jitter by a few ms everywhere; a scene is irregular when a tenth of its frames are off.
-    if (10 * s.off_grid_frames > static_cast<std::int64_t>(s.frames.size())) r.set_irregular_scenes(r.irregular_scenes() + 1);
+    if (s.irregular()) r.set_irregular_scenes(r.irregular_scenes() + 1);
     std::map<core::AgentId, core::AgentClass> classes;
     for (const core::Frame& f : s.frames) {
       per_frame.push_back(static_cast<double>(f.agents.size()));

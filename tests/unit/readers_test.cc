@@ -100,6 +100,7 @@ TEST(Readers, Lyft) {
   EXPECT_EQ(s.frames[0].stamp_ns, 1571846881502692276);
   EXPECT_EQ(s.frames[1].index, 1) << "99.96 ms lands on the next 100 ms slot";
   EXPECT_EQ(s.off_grid_frames, 0);
+  EXPECT_FALSE(s.irregular());
   EXPECT_EQ(find_agent(s.frames[0], s, "2")->cls, core::AgentClass::kPedestrian);
   EXPECT_DOUBLE_EQ(find_agent(s.frames[1], s, "1")->vx_mps, -0.5);
 }
@@ -199,6 +200,21 @@ TEST(Readers, MalformedLinesAreSkippedWithFileLineAndReason) {
   EXPECT_TRUE(s.frames[0].agents.empty());
   ASSERT_EQ(s.frames[1].agents.size(), 1u);
   EXPECT_DOUBLE_EQ(s.frames[1].agents[0].x_m, 15.0);
+}
+
+TEST(Readers, IrregularStampsAreFlaggedAndCollidingFramesReported) {
+  // 10 Hz nominal, recorded at about 7 Hz, with one frame 40 ms after the one before.
+  const std::string path = write_fixture("irregular.csv",
+                                         "TIMESTAMP,TRACK_ID,OBJECT_TYPE,X,Y,CITY_NAME\n"
+                                         "0.00,a,AV,0,0,PIT\n0.14,a,AV,1,0,PIT\n0.28,a,AV,2,0,PIT\n"
+                                         "0.32,a,AV,2.3,0,PIT\n0.42,a,AV,3,0,PIT\n");
+  ReadReport r;
+  const core::Scene s = read_scene_file(path, std::nullopt, r);
+  EXPECT_TRUE(s.irregular());
+  EXPECT_EQ(s.skipped_frames, 1);
+  EXPECT_EQ(s.frames.size(), 4u);
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find(path + ":5: frame at stamp"), std::string::npos) << r.errors[0];
 }
 
 TEST(Readers, MissingHeaderColumnIsAnErrorNamingIt) {
