@@ -1,6 +1,7 @@
 #include "data/dataset_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -58,8 +59,9 @@ std::vector<core::Scene> read_dataset(const std::string& path, std::optional<Dat
     const fs::path pa(a), pb(b);
     if (pa.parent_path() != pb.parent_path()) return a < b;
     const std::string sa = pa.stem().string(), sb = pb.stem().string();
-    const bool na = !sa.empty() && std::all_of(sa.begin(), sa.end(), ::isdigit);
-    const bool nb = !sb.empty() && std::all_of(sb.begin(), sb.end(), ::isdigit);
+    const auto digit = [](unsigned char c) { return std::isdigit(c) != 0; };
+    const bool na = !sa.empty() && std::all_of(sa.begin(), sa.end(), digit);
+    const bool nb = !sb.empty() && std::all_of(sb.begin(), sb.end(), digit);
     if (na && nb && sa.size() != sb.size()) return sa.size() < sb.size();
     return a < b;
   });

@@ -20,9 +20,12 @@ SyntheticScene generate_synthetic_scene(const config::SyntheticConfig& config) {
     out.scene.frames.push_back(std::move(f));
     sim.step();
   }
-  for (const auto& [id, style] : sim.styles()) {
-    out.styles[id] = style;
-    out.scene.source_ids[id] = std::to_string(id);
+  // Only the agents the recording shows (on a straight road others came and went in warm-up).
+  std::map<core::AgentId, DriverStyle> all(sim.styles().begin(), sim.styles().end());
+  for (const core::Frame& f : out.scene.frames) {
+    for (const core::Agent& a : f.agents) {
+      if (out.styles.emplace(a.id, all.at(a.id)).second) out.scene.source_ids[a.id] = std::to_string(a.id);
+    }
   }
   return out;
 }

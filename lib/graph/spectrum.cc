@@ -47,8 +47,17 @@ ComponentSpectrum solve_component(const Eigen::SparseMatrix<double>& laplacian, 
     c.group_starts = {0, 1};
     return c;
   }
-  EigenPairs pairs = (n <= config.dense_max_agents() || m >= n) ? smallest_eigenpairs_dense(laplacian, m)
-                                                                 : smallest_eigenpairs_sparse(laplacian, m);
+  EigenPairs pairs;
+  if (n <= config.dense_max_agents() || m >= n) {
+    pairs = smallest_eigenpairs_dense(laplacian, m);
+  } else {
+    try {
+      pairs = smallest_eigenpairs_sparse(laplacian, m);
+    } catch (const std::runtime_error&) {
+      // Lanczos did not converge (near-degenerate spectrum): the dense solve always does, slower.
+      pairs = smallest_eigenpairs_dense(laplacian, m);
+    }
+  }
   c.eigenvalues = std::move(pairs.values);
   c.eigenvectors = std::move(pairs.vectors);
   c.eigenvalues[0] = 0.0;
