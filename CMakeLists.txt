@@ -19,6 +19,12 @@ find_package(spectra REQUIRED CONFIG)
 find_package(Protobuf REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+# The loopback-only DDS profile every program loads unless told otherwise (deploy/dds/).
+set(ROADCAST_DEFAULT_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-loopback.xml")
 
 add_subdirectory(idl)
 add_subdirectory(lib)

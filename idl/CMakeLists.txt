@@ -4,7 +4,9 @@ add_library(roadcast_proto
   behavior_config.proto
   synthetic_config.proto
   inspect_config.proto
-  inspect_report.proto)
+  inspect_report.proto
+  validation_config.proto
+  graph_service_config.proto)
 protobuf_generate(TARGET roadcast_proto LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
@@ -13,3 +15,19 @@ target_link_libraries(roadcast_proto PUBLIC protobuf::libprotobuf)
 # Generated code is not ours to lint.
 target_compile_options(roadcast_proto PRIVATE -w)
 set_target_properties(roadcast_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# DDS topic types: fastddsgen writes the C++ at build time. Without -typeobject, on purpose: type
+# information breaks matching with other vendors (../shared/DDS-NOTES.md).
+set(dds_out ${CMAKE_CURRENT_BINARY_DIR}/roadcast_dds)
+set(dds_generated ${dds_out}/roadcast.cxx ${dds_out}/roadcast.h ${dds_out}/roadcastPubSubTypes.cxx
+                  ${dds_out}/roadcastPubSubTypes.h)
+add_custom_command(
+  OUTPUT ${dds_generated}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${dds_out}
+  COMMAND ${FASTDDSGEN} -replace -d ${dds_out} ${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl > ${dds_out}/fastddsgen.log
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl
+  COMMENT "fastddsgen roadcast.idl")
+add_library(roadcast_idl STATIC ${dds_out}/roadcast.cxx ${dds_out}/roadcastPubSubTypes.cxx)
+target_include_directories(roadcast_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(roadcast_idl PUBLIC fastrtps fastcdr)
+target_compile_options(roadcast_idl PRIVATE -w)

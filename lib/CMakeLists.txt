@@ -12,3 +12,7 @@ roadcast_module(behavior)
 roadcast_module(cluster Eigen3::Eigen)
 roadcast_module(data roadcast_core Eigen3::Eigen)
 roadcast_module(inspect roadcast_data roadcast_graph roadcast_behavior)
+
+# The DDS glue: the only module that includes Fast DDS.
+roadcast_module(dds roadcast_core roadcast_graph roadcast_idl CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}")

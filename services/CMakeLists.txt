@@ -1,2 +1,2 @@
-# The DDS services (graph, trajectory, spectral, behavior) land with issue 3; each will be a thin
-# shell around a processor from lib/.
+# The DDS services: each a thin shell (flags, config, endpoints) around a processor from lib/.
+add_subdirectory(graph)

@@ -21,6 +21,23 @@ roadcast_test(readers_test roadcast_data)
 roadcast_test(synthetic_test roadcast_data)
 roadcast_test(windows_test roadcast_data)
 roadcast_test(inspect_test roadcast_inspect)
+roadcast_test(graph_stage_test roadcast_graph)
+
+# Multi-process tests: the built services and tools driven over DDS on loopback.
+add_executable(graph_service_test integration/graph_service_test.cc)
+target_link_libraries(graph_service_test PRIVATE roadcast_dds roadcast_data GTest::gtest_main)
+target_compile_definitions(graph_service_test PRIVATE
+  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
+  ROADCAST_GRAPH_SERVICE="$<TARGET_FILE:roadcast-graph>"
+  ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>"
+  ROADCAST_ECHO_TOOL="$<TARGET_FILE:roadcast-echo>")
+add_dependencies(graph_service_test roadcast-graph roadcast-replay roadcast-echo)
+gtest_discover_tests(graph_service_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/loopback_only.sh $<TARGET_FILE:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo>)
+set_tests_properties(LoopbackOnly.NoPacketLeavesLoopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 if(ROADCAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,1 +1,3 @@
 add_subdirectory(inspect)
+add_subdirectory(replay)
+add_subdirectory(echo)

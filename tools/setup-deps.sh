@@ -7,9 +7,10 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libspectra-dev
   libprotobuf-dev protobuf-compiler
-  libspdlog-dev libfmt-dev libcli11-dev
+  libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen
+  tcpdump iproute2 procps
 )
 
 missing=()

@@ -20,8 +20,11 @@ enum class RejectReason : std::uint8_t {
   kStampNotIncreasing,
   kEmptyFrame,
   kTooManyAgents,
+  kOversizedSourceId,  // a source name longer than the limit
+  kTooManySources,     // a new source beyond the number a service keeps state for
+  kMalformedSample,    // a sample that does not convert (e.g. an array of the wrong length)
 };
-inline constexpr int kRejectReasonCount = 9;
+inline constexpr int kRejectReasonCount = 12;
 
 std::string_view reject_reason_name(RejectReason r);
 

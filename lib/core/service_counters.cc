@@ -1,0 +1,53 @@
+#include "core/service_counters.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace roadcast::core {
+
+ServiceCounters::ServiceCounters(std::size_t latency_window) : latencies_us_(std::max<std::size_t>(latency_window, 1)) {}
+
+void ServiceCounters::frame_in() {
+  std::lock_guard lock(mutex_);
+  ++totals_.frames_in;
+}
+
+void ServiceCounters::frame_out(double processing_us) {
+  std::lock_guard lock(mutex_);
+  ++totals_.frames_out;
+  latencies_us_[next_] = processing_us;
+  next_ = (next_ + 1) % latencies_us_.size();
+  full_ = full_ || next_ == 0;
+}
+
+void ServiceCounters::dropped(std::uint64_t n) {
+  std::lock_guard lock(mutex_);
+  totals_.dropped += n;
+}
+
+void ServiceCounters::rejected(RejectReason reason, std::int64_t n) {
+  std::lock_guard lock(mutex_);
+  totals_.rejected.add(reason, n);
+}
+
+CounterSnapshot ServiceCounters::snapshot() const {
+  std::vector<double> recent;
+  CounterSnapshot out;
+  {
+    std::lock_guard lock(mutex_);
+    out = totals_;
+    recent.assign(latencies_us_.begin(), latencies_us_.begin() + static_cast<std::ptrdiff_t>(full_ ? latencies_us_.size() : next_));
+  }
+  if (!recent.empty()) {
+    const auto at = [&](double q) {
+      const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(recent.size()))) - 1;
+      std::nth_element(recent.begin(), recent.begin() + static_cast<std::ptrdiff_t>(std::min(i, recent.size() - 1)), recent.end());
+      return recent[std::min(i, recent.size() - 1)];
+    };
+    out.processing_p50_us = at(0.5);
+    out.processing_p99_us = at(0.99);
+  }
+  return out;
+}
+
+}  // namespace roadcast::core

@@ -1,0 +1,23 @@
+// A service's counters as an rc/status sample.
+#pragma once
+
+#include <string>
+
+#include "core/service_counters.h"
+#include "roadcast_dds/roadcast.h"
+
+namespace roadcast::dds {
+
+struct ServiceIdentity {
+  std::string service;   // e.g. roadcast-graph
+  std::string instance;  // host:pid unless configured
+  std::string method;    // processor or model id
+};
+
+// "host:pid" of this process.
+std::string default_instance_name();
+
+::roadcast::ServiceStatus to_status_message(const ServiceIdentity& who, ::roadcast::ServiceState state,
+                                            const core::CounterSnapshot& counters, std::int64_t stamp_ns);
+
+}  // namespace roadcast::dds

@@ -1,0 +1,28 @@
+#include "dds/status_publisher.h"
+
+#include "dds/topics.h"
+
+namespace roadcast::dds {
+
+std::int64_t wall_clock_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity,
+                                 const core::ServiceCounters& counters, std::chrono::milliseconds period)
+    : writer_(participant, kStatusTopic, status_writer_qos()),
+      identity_(std::move(identity)),
+      counters_(counters),
+      period_(period) {}
+
+void StatusPublisher::tick() {
+  if (std::chrono::steady_clock::now() - last_ >= period_) publish(::roadcast::RUNNING);
+}
+
+void StatusPublisher::publish(::roadcast::ServiceState state) {
+  ::roadcast::ServiceStatus s = to_status_message(identity_, state, counters_.snapshot(), wall_clock_ns());
+  writer_.write(s);
+  last_ = std::chrono::steady_clock::now();
+}
+
+}  // namespace roadcast::dds

@@ -1,0 +1,32 @@
+// Publishes a service's rc/status once a period, and a last STOPPING sample on the way out.
+#pragma once
+
+#include <chrono>
+
+#include "core/service_counters.h"
+#include "dds/participant.h"
+#include "dds/status_conversion.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast::dds {
+
+class StatusPublisher {
+ public:
+  StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
+                  std::chrono::milliseconds period);
+  // Publishes when a period has passed since the last sample.
+  void tick();
+  void publish(::roadcast::ServiceState state);
+
+ private:
+  Writer<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> writer_;
+  ServiceIdentity identity_;
+  const core::ServiceCounters& counters_;
+  std::chrono::milliseconds period_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+// Wall-clock now in ns since the epoch: the time base of stamps and sample ages.
+std::int64_t wall_clock_ns();
+
+}  // namespace roadcast::dds

@@ -1,0 +1,254 @@
+// roadcast-graph as a separate process, driven over DDS on loopback, each test on its own domain.
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "child_process.h"
+#include "data/synthetic_scene.h"
+#include "dds/agent_frame_conversion.h"
+#include "dds/participant.h"
+#include "dds/topics.h"
+#include "graph/graph_stage.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast {
+namespace {
+
+using testing::ChildProcess;
+using namespace std::chrono_literals;
+using AgentsWriter = dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>;
+using GraphReader = dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>;
+using StatusReader = dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType>;
+
+const std::string kProfile = ROADCAST_DEFAULT_DDS_PROFILE;
+
+std::unique_ptr<ChildProcess> start_graph_service(int domain) {
+  return std::make_unique<ChildProcess>(ROADCAST_GRAPH_SERVICE, std::vector<std::string>{"--domain", std::to_string(domain)});
+}
+
+core::Scene small_scene() {
+  config::SyntheticConfig c;
+  c.set_agents(40);
+  c.set_duration_s(3);
+  c.set_warmup_s(5);
+  c.set_density_per_km_lane(40);  // some edges to compare
+  return data::generate_synthetic_scene(c).scene;
+}
+
+// Collects rc/graph samples until `count` arrived or the timeout.
+std::vector<::roadcast::TrafficGraph> collect(GraphReader& reader, std::size_t count, std::chrono::milliseconds timeout) {
+  std::vector<::roadcast::TrafficGraph> out;
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  ::roadcast::TrafficGraph g;
+  while (out.size() < count && std::chrono::steady_clock::now() < end) {
+    reader.wait(50ms);
+    while (reader.take(g)) out.push_back(g);
+  }
+  return out;
+}
+
+// The latest status of the service whose counters satisfy `done`, or the last one seen.
+::roadcast::ServiceStatus await_status(StatusReader& reader, const std::function<bool(const ::roadcast::ServiceStatus&)>& done,
+                                       std::chrono::milliseconds timeout) {
+  ::roadcast::ServiceStatus s, last;
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    reader.wait(100ms);
+    while (reader.take(s)) {
+      last = s;
+      if (done(s)) return s;
+    }
+  }
+  return last;
+}
+
+std::uint64_t rejected(const ::roadcast::ServiceStatus& s, const std::string& reason) {
+  for (const auto& r : s.rejected()) {
+    if (r.reason() == reason) return r.count();
+  }
+  return 0;
+}
+
+TEST(GraphService, ForecastsEveryFrameAsTheLibraryDoes) {
+  const int domain = 61;
+  auto service = start_graph_service(domain);
+  dds::DdsParticipant p(domain, kProfile);
+  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
+  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
+  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+
+  const core::Scene scene = small_scene();
+  for (const core::Frame& f : scene.frames) {
+    ::roadcast::AgentFrame sample = dds::to_agent_frame("scene-a", f);
+    ASSERT_TRUE(writer.write(sample));
+    std::this_thread::sleep_for(2ms);
+  }
+  const auto got = collect(reader, scene.frames.size(), 30s);
+  ASSERT_EQ(got.size(), scene.frames.size());
+
+  graph::GraphStage expected{config::GraphServiceConfig()};
+  for (std::size_t i = 0; i < scene.frames.size(); ++i) {
+    core::Frame f = scene.frames[i];
+    const graph::GraphStageResult r = expected.process("scene-a", f);
+    ASSERT_TRUE(r.graph);
+    const ::roadcast::TrafficGraph& g = got[i];
+    EXPECT_EQ(g.source_id(), "scene-a");
+    EXPECT_EQ(g.stamp_ns(), f.stamp_ns);
+    EXPECT_EQ(g.sequence_number(), f.sequence);
+    ASSERT_EQ(g.agent_ids(), r.graph->graph.ids);
+    ASSERT_EQ(g.edges().size(), r.graph->graph.edges.size());
+    EXPECT_EQ(g.component_count(), r.graph->graph.components.size());
+    const Eigen::MatrixXd e = r.graph->spectrum.agent_embedding(r.graph->graph.size());
+    for (int a = 0; a < e.rows(); ++a) {
+      for (int k = 0; k < e.cols(); ++k) ASSERT_NEAR(g.embedding()[a * e.cols() + k], e(a, k), 1e-12);
+    }
+    for (std::size_t a = 0; a < g.agent_ids().size(); ++a) {
+      const auto theta = r.degrees->theta(g.agent_ids()[a]);
+      ASSERT_TRUE(theta);
+      EXPECT_EQ(g.theta()[a], *theta);
+    }
+  }
+  service->signal(SIGTERM);
+  EXPECT_EQ(service->wait(5s), 0);
+}
+
+TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
+  const int domain = 62;
+  auto service = start_graph_service(domain);
+  dds::DdsParticipant p(domain, kProfile);
+  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
+  StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
+  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
+  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+
+  const core::Scene scene = small_scene();
+  std::vector<::roadcast::AgentFrame> samples;
+  auto valid = [&](std::size_t i) { return dds::to_agent_frame("cam", scene.frames[i]); };
+  samples.push_back(valid(0));
+  ::roadcast::AgentFrame nan = valid(1);
+  nan.agents()[0].x_m(std::nan(""));
+  samples.push_back(nan);  // one agent refused, the frame kept
+  ::roadcast::AgentFrame dup = valid(2);
+  dup.agents()[1].id(dup.agents()[0].id());
+  samples.push_back(dup);  // both copies refused
+  ::roadcast::AgentFrame back = valid(0);
+  back.sequence_number(99);
+  samples.push_back(back);  // stamp going backwards: frame refused
+  ::roadcast::AgentFrame empty = valid(3);
+  empty.agents().clear();
+  samples.push_back(empty);  // refused
+  ::roadcast::AgentFrame huge = valid(4);
+  huge.agents().resize(10000, huge.agents()[0]);
+  for (std::size_t i = 0; i < huge.agents().size(); ++i) huge.agents()[i].id(100000 + i);
+  samples.push_back(huge);  // too many agents: refused
+  ::roadcast::AgentFrame long_name = valid(5);
+  long_name.source_id(std::string(5000, 'x'));
+  samples.push_back(long_name);  // oversized source id: refused
+  ::roadcast::AgentFrame bad_class = valid(6);
+  bad_class.agents()[0].agent_class(static_cast<::roadcast::AgentClass>(77));
+  samples.push_back(bad_class);  // one agent refused
+  samples.push_back(valid(7));
+  for (auto& s : samples) {
+    ASSERT_TRUE(writer.write(s));
+    std::this_thread::sleep_for(5ms);
+  }
+  // Frames 0, 1, 2, the bad-class frame 6 and frame 7 are forecast.
+  const auto got = collect(reader, 5, 20s);
+  ASSERT_EQ(got.size(), 5u);
+  std::vector<std::uint64_t> sequences;
+  for (const auto& g : got) sequences.push_back(g.sequence_number());
+  EXPECT_EQ(sequences, (std::vector<std::uint64_t>{0, 1, 2, 6, 7}));
+  EXPECT_EQ(got[1].agent_ids().size(), scene.frames[1].agents.size() - 1);
+  EXPECT_EQ(got[2].agent_ids().size(), scene.frames[2].agents.size() - 2);
+
+  const auto s = await_status(status, [](const auto& s) { return s.frames_in() >= 9; }, 10s);
+  EXPECT_EQ(s.frames_in(), 9u);
+  EXPECT_EQ(s.frames_out(), 5u);
+  EXPECT_EQ(rejected(s, "non_finite_value"), 1u);
+  EXPECT_EQ(rejected(s, "duplicate_id"), 2u);
+  EXPECT_EQ(rejected(s, "stamp_not_increasing"), 1u);
+  EXPECT_EQ(rejected(s, "empty_frame"), 1u);
+  EXPECT_EQ(rejected(s, "too_many_agents"), 1u);
+  EXPECT_EQ(rejected(s, "oversized_source_id"), 1u);
+  EXPECT_EQ(rejected(s, "unknown_class"), 1u);
+  EXPECT_EQ(s.dropped(), 3u) << "frames 3, 4, 5 of 'cam' never made it into a forecast";
+  service->signal(SIGTERM);
+  EXPECT_EQ(service->wait(5s), 0);
+}
+
+TEST(GraphService, StopsCleanlyOnSigtermAndSigint) {
+  for (const int sig : {SIGTERM, SIGINT}) {
+    auto service = start_graph_service(63);
+    dds::DdsParticipant p(63, kProfile);
+    StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
+    ASSERT_TRUE(dds::wait_for_matched(status, 1, 20s));
+    service->signal(sig);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(service->wait(2s), 0) << "signal " << sig;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
+  }
+}
+
+TEST(GraphService, StartedAfterItsPublisherCatchesUp) {
+  const int domain = 64;
+  dds::DdsParticipant p(domain, kProfile);
+  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
+  const core::Scene scene = small_scene();
+  // Frames published before the service exists are gone (volatile topic); the ones after are not.
+  for (int i = 0; i < 3; ++i) {
+    ::roadcast::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
+    writer.write(s);
+  }
+  auto service = start_graph_service(domain);
+  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
+  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+  for (std::size_t i = 3; i < 13; ++i) {
+    ::roadcast::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
+    writer.write(s);
+    std::this_thread::sleep_for(2ms);
+  }
+  const auto got = collect(reader, 10, 20s);
+  ASSERT_EQ(got.size(), 10u);
+  EXPECT_EQ(got.front().sequence_number(), 3u);
+  EXPECT_EQ(got.back().sequence_number(), 12u);
+}
+
+TEST(Tools, ReplayThroughTheServiceToEcho) {
+  const int domain = 65;
+  auto service = start_graph_service(domain);
+  const std::string out = ::testing::TempDir() + "/echo_graph.jsonl";
+  ChildProcess echo(ROADCAST_ECHO_TOOL, {"rc/graph", "--domain", std::to_string(domain), "--json", "--count", "10",
+                                         "--timeout", "60"},
+                    out);
+  ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--agents", "30",
+                                             "--duration", "2", "--rate", "4", "--wait-subscribers", "1",
+                                             "--log-level", "warn"});
+  EXPECT_EQ(replay.wait(60s), 0);
+  ASSERT_EQ(echo.wait(60s), 0);
+  std::ifstream in(out);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    EXPECT_NE(line.find("\"source_id\":\"synthetic-ring-seed1\""), std::string::npos) << line;
+    EXPECT_NE(line.find("\"age_ms\":"), std::string::npos);
+  }
+  EXPECT_EQ(lines, 10);
+}
+
+TEST(Tools, AnUnloadableProfileIsFatal) {
+  const std::string bad = ::testing::TempDir() + "/bad_profile.xml";
+  std::ofstream(bad) << "<dds><profiles><participant profile_name=\"x\"></profiles>";
+  ChildProcess a(ROADCAST_GRAPH_SERVICE, {"--dds-profile", bad, "--log-level", "off"});
+  EXPECT_EQ(a.wait(10s), 1);
+  ChildProcess b(ROADCAST_GRAPH_SERVICE, {"--dds-profile", bad + ".absent", "--log-level", "off"});
+  EXPECT_EQ(b.wait(10s), 1);
+}
+
+}  // namespace
+}  // namespace roadcast

@@ -1,0 +1,93 @@
+// roadcast-echo TOPIC: prints every sample of a RoadCast topic as a readable line or a JSON line,
+// with its age against its source frame's stamp.
+#include <chrono>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "core/stop_signal.h"
+#include "dds/participant.h"
+#include "dds/program_options.h"
+#include "dds/status_publisher.h"
+#include "dds/topics.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+#include "sample_json.h"
+
+namespace roadcast {
+namespace {
+
+struct EchoOptions {
+  bool json = false;
+  std::uint64_t count = 0;  // 0: until stopped
+  double timeout_s = 0;     // 0: none
+};
+
+// Returns the process exit code: 0, or 1 when --count samples did not arrive within --timeout.
+template <typename T, typename PubSubType>
+int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoOptions& o,
+         const eprosima::fastdds::dds::DataReaderQos& qos) {
+  dds::Reader<T, PubSubType> reader(participant, topic, qos);
+  const auto start = std::chrono::steady_clock::now();
+  std::uint64_t seen = 0;
+  T sample;
+  while (!core::stop_requested()) {
+    if (o.timeout_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) break;
+    reader.wait(std::chrono::milliseconds(100));
+    while (reader.take(sample)) {
+      const double age_ms = static_cast<double>(dds::wall_clock_ns() - sample.stamp_ns()) * 1e-6;
+      if (o.json) {
+        nlohmann::json j = echo::to_json(sample);
+        j["topic"] = topic;
+        j["age_ms"] = age_ms;
+        std::cout << j.dump() << "\n";
+      } else {
+        std::cout << fmt::format("{} {} age {:.2f} ms", topic, echo::summary(sample), age_ms) << "\n";
+      }
+      std::cout.flush();
+      if (o.count > 0 && ++seen >= o.count) return 0;
+    }
+  }
+  return o.count > 0 ? 1 : 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-echo: subscribes to a RoadCast topic and prints its samples, each with its age (now minus the "
+               "stamp of the source frame it came from)."};
+  dds::CommonOptions common;
+  common.log_level = "warn";
+  std::string topic;
+  EchoOptions o;
+  dds::add_common_options(app, common);
+  app.add_option("topic", topic, "Topic to print")
+      ->required()
+      ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic,
+                             dds::kTrajectoryForecastTopic, dds::kBehaviorTopic, dds::kStatusTopic}));
+  app.add_flag("--json", o.json, "One JSON object per line instead of a summary line");
+  app.add_option("--count", o.count, "Exit after this many samples (exit code 1 if --timeout passes first)");
+  app.add_option("--timeout", o.timeout_s, "Exit after this many seconds")->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  dds::setup_logging("roadcast-echo", common);
+  core::install_stop_signal_handlers();
+  return dds::exit_code_of([&] {
+    dds::DdsParticipant participant(common.domain, common.profile_path());
+    using namespace ::roadcast;
+    if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos());
+    if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, dds::data_reader_qos());
+    if (topic == dds::kSpectrumForecastTopic) {
+      return echo<SpectrumForecast, SpectrumForecastPubSubType>(participant, topic, o, dds::data_reader_qos());
+    }
+    if (topic == dds::kTrajectoryForecastTopic) {
+      return echo<TrajectoryForecast, TrajectoryForecastPubSubType>(participant, topic, o, dds::data_reader_qos());
+    }
+    if (topic == dds::kBehaviorTopic) {
+      return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, dds::data_reader_qos());
+    }
+    return echo<ServiceStatus, ServiceStatusPubSubType>(participant, topic, o, dds::status_reader_qos());
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }

@@ -1,0 +1,177 @@
+#include "sample_json.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace roadcast::echo {
+namespace {
+
+using nlohmann::json;
+
+// NaN (an undefined theta') has no JSON spelling: null.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (const double x : v) a.push_back(number(x));
+  return a;
+}
+
+const char* label_name(::roadcast::BehaviorLabel l) {
+  switch (l) {
+    case ::roadcast::OVERSPEEDING: return "OVERSPEEDING";
+    case ::roadcast::NEUTRAL: return "NEUTRAL";
+    case ::roadcast::UNDERSPEEDING: return "UNDERSPEEDING";
+    default: return "UNKNOWN";
+  }
+}
+
+const char* state_name(::roadcast::ServiceState s) {
+  switch (s) {
+    case ::roadcast::STARTING: return "STARTING";
+    case ::roadcast::RUNNING: return "RUNNING";
+    default: return "STOPPING";
+  }
+}
+
+template <typename T>
+json header(const T& s) {
+  return {{"source_id", s.source_id()}, {"stamp_ns", s.stamp_ns()}, {"sequence_number", s.sequence_number()}};
+}
+
+}  // namespace
+
+json to_json(const ::roadcast::AgentFrame& s) {
+  json j = header(s);
+  j["agents"] = json::array();
+  for (const auto& a : s.agents()) {
+    json ja = {{"id", a.id()},         {"class", static_cast<std::uint32_t>(a.agent_class())},
+               {"x_m", a.x_m()},       {"y_m", a.y_m()},
+               {"heading_rad", a.heading_rad()}, {"length_m", a.length_m()},
+               {"width_m", a.width_m()}};
+    if (a.has_velocity()) {
+      ja["vx_mps"] = a.vx_mps();
+      ja["vy_mps"] = a.vy_mps();
+    }
+    j["agents"].push_back(ja);
+  }
+  return j;
+}
+
+json to_json(const ::roadcast::TrafficGraph& s) {
+  json j = header(s);
+  j["mu_m"] = s.mu_m();
+  j["agent_ids"] = s.agent_ids();
+  j["edges"] = json::array();
+  for (const auto& e : s.edges()) j["edges"].push_back({e.row_i(), e.row_j(), e.weight()});
+  j["component_of_row"] = s.component_of_row();
+  j["component_count"] = s.component_count();
+  j["k"] = s.k();
+  j["embedding"] = numbers(s.embedding());
+  j["component_eigenvalues"] = numbers(s.component_eigenvalues());
+  j["theta"] = numbers(s.theta());
+  j["theta_rate_distinct"] = numbers(s.theta_rate_distinct());
+  j["theta_rate_weighted"] = numbers(s.theta_rate_weighted());
+  j["degree"] = numbers(s.degree());
+  return j;
+}
+
+json to_json(const ::roadcast::SpectrumForecast& s) {
+  json j = header(s);
+  j["method"] = s.method();
+  j["step_ns"] = s.step_ns();
+  j["steps"] = s.steps();
+  j["k"] = s.k();
+  j["agent_ids"] = s.agent_ids();
+  j["embedding"] = numbers(s.embedding());
+  j["theta_rate"] = numbers(s.theta_rate());
+  return j;
+}
+
+json to_json(const ::roadcast::TrajectoryForecast& s) {
+  json j = header(s);
+  j["method"] = s.method();
+  j["step_ns"] = s.step_ns();
+  j["agents"] = json::array();
+  for (const auto& a : s.agents()) {
+    json modes = json::array();
+    for (const auto& m : a.modes()) {
+      json steps = json::array();
+      for (const auto& g : m.steps()) {
+        steps.push_back({{"x_m", g.mean_x_m()}, {"y_m", g.mean_y_m()}, {"sigma_x_m", g.sigma_x_m()},
+                         {"sigma_y_m", g.sigma_y_m()}, {"rho", g.rho()}});
+      }
+      modes.push_back({{"probability", m.probability()}, {"steps", steps}});
+    }
+    j["agents"].push_back({{"agent_id", a.agent_id()}, {"modes", modes}});
+  }
+  return j;
+}
+
+json to_json(const ::roadcast::BehaviorForecast& s) {
+  json j = header(s);
+  j["method"] = s.method();
+  j["horizon_s"] = s.horizon_s();
+  j["agents"] = json::array();
+  for (const auto& a : s.agents()) {
+    j["agents"].push_back({{"agent_id", a.agent_id()}, {"label", label_name(a.label())}, {"theta_rate", number(a.theta_rate())}});
+  }
+  return j;
+}
+
+json to_json(const ::roadcast::ServiceStatus& s) {
+  json rejected = json::object();
+  for (const auto& r : s.rejected()) rejected[r.reason()] = r.count();
+  return {{"service", s.service()},         {"instance", s.instance()},
+          {"stamp_ns", s.stamp_ns()},       {"state", state_name(s.state())},
+          {"method", s.method()},           {"frames_in", s.frames_in()},
+          {"frames_out", s.frames_out()},   {"dropped", s.dropped()},
+          {"rejected", rejected},           {"processing_p50_us", s.processing_p50_us()},
+          {"processing_p99_us", s.processing_p99_us()}};
+}
+
+std::string summary(const ::roadcast::AgentFrame& s) {
+  return fmt::format("source {} seq {} agents {}", s.source_id(), s.sequence_number(), s.agents().size());
+}
+
+std::string summary(const ::roadcast::TrafficGraph& s) {
+  std::size_t defined = 0;
+  for (const double r : s.theta_rate_distinct()) defined += std::isfinite(r);
+  return fmt::format("source {} seq {} agents {} edges {} components {} theta' defined {}", s.source_id(),
+                     s.sequence_number(), s.agent_ids().size(), s.edges().size(), s.component_count(), defined);
+}
+
+std::string summary(const ::roadcast::SpectrumForecast& s) {
+  return fmt::format("source {} seq {} method {} agents {} steps {} k {}", s.source_id(), s.sequence_number(), s.method(),
+                     s.agent_ids().size(), s.steps(), s.k());
+}
+
+std::string summary(const ::roadcast::TrajectoryForecast& s) {
+  std::string first;
+  if (!s.agents().empty() && !s.agents()[0].modes().empty() && !s.agents()[0].modes()[0].steps().empty()) {
+    const auto& a = s.agents()[0];
+    const auto& last = a.modes()[0].steps().back();
+    first = fmt::format(", agent {} at the horizon ({:.1f}, {:.1f}) m +- ({:.1f}, {:.1f})", a.agent_id(), last.mean_x_m(),
+                        last.mean_y_m(), last.sigma_x_m(), last.sigma_y_m());
+  }
+  return fmt::format("source {} seq {} method {} agents {}{}", s.source_id(), s.sequence_number(), s.method(),
+                     s.agents().size(), first);
+}
+
+std::string summary(const ::roadcast::BehaviorForecast& s) {
+  std::size_t counts[4] = {0, 0, 0, 0};
+  for (const auto& a : s.agents()) ++counts[std::min<std::uint32_t>(static_cast<std::uint32_t>(a.label()), 3)];
+  return fmt::format("source {} seq {} method {} agents {}: over {} neutral {} under {} unknown {}", s.source_id(),
+                     s.sequence_number(), s.method(), s.agents().size(), counts[0], counts[1], counts[2], counts[3]);
+}
+
+std::string summary(const ::roadcast::ServiceStatus& s) {
+  std::string rejected;
+  for (const auto& r : s.rejected()) rejected += fmt::format(" {}={}", r.reason(), r.count());
+  return fmt::format("{} {} {} method {} in {} out {} dropped {} rejected{} p50 {:.0f} us p99 {:.0f} us", s.service(),
+                     s.instance(), state_name(s.state()), s.method(), s.frames_in(), s.frames_out(), s.dropped(),
+                     rejected.empty() ? " 0" : rejected, s.processing_p50_us(), s.processing_p99_us());
+}
+
+}  // namespace roadcast::echo

@@ -1,0 +1,169 @@
+// roadcast-replay: publishes rc/agents from recordings (any supported format) or the synthetic
+// generator, each scene as its own source, all scenes at once; at recorded pace times --rate or
+// as fast as possible. The load generator of the load test.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "core/stop_signal.h"
+#include "data/dataset_reader.h"
+#include "data/synthetic_scene.h"
+#include "dds/agent_frame_conversion.h"
+#include "dds/participant.h"
+#include "dds/program_options.h"
+#include "dds/status_publisher.h"
+#include "dds/topics.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast {
+namespace {
+
+struct Source {
+  std::string id;
+  const core::Scene* scene;
+  std::size_t next = 0;       // next frame to send
+  std::uint64_t sequence = 0;
+  std::int64_t loop_offset_ns = 0;  // added to recorded stamps on later loops, so they keep rising
+};
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-replay: publishes rc/agents from datasets or synthetic traffic. Each scene (file) is one "
+               "source, named after its file; all play at once."};
+  dds::CommonOptions common;
+  std::vector<std::string> paths;
+  bool synthetic = false, loop = false, recorded_stamps = false;
+  std::string format_name;
+  double rate = 1.0;
+  std::int64_t max_frames = 0;
+  int wait_subscribers = 0;
+  double wait_timeout_s = 30.0;
+  std::size_t max_scenes = 16;
+  int synthetic_sources = 1;
+  config::SyntheticConfig synthetic_config;
+  int agents = synthetic_config.agents();
+  std::uint64_t seed = synthetic_config.seed();
+  double duration_s = synthetic_config.duration_s();
+  dds::add_common_options(app, common);
+  app.add_option("paths", paths, "Dataset files or folders");
+  app.add_flag("--synthetic", synthetic, "Replay synthetic traffic (the default without paths)");
+  app.add_option("--synthetic-sources", synthetic_sources, "Synthetic: independent scenes (seeds seed, seed+1, ...)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--agents", agents, "Synthetic: agents per scene")->check(CLI::Range(1, 100000));
+  app.add_option("--seed", seed, "Synthetic: seed");
+  app.add_option("--duration", duration_s, "Synthetic: seconds per scene")->check(CLI::PositiveNumber);
+  app.add_option("--format", format_name, "Dataset format instead of detection")
+      ->check(CLI::IsMember(data::dataset_format_names()));
+  app.add_option("--rate", rate, "Pace as a multiple of the recorded one; 0 = as fast as possible")->check(CLI::NonNegativeNumber);
+  app.add_flag("--loop", loop, "Start over at the end");
+  app.add_option("--max-frames", max_frames, "Stop after this many frames in all (0 = no limit)")->check(CLI::NonNegativeNumber);
+  app.add_option("--max-scenes", max_scenes, "Scenes played at once, at most")->check(CLI::PositiveNumber);
+  app.add_flag("--recorded-stamps", recorded_stamps,
+               "Keep the recorded stamps (default: stamp each frame with the wall clock as it is sent)");
+  app.add_option("--wait-subscribers", wait_subscribers, "Wait for this many subscribers before sending")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--wait-timeout", wait_timeout_s, "Seconds to wait for them")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  dds::setup_logging("roadcast-replay", common);
+  core::install_stop_signal_handlers();
+
+  return dds::exit_code_of([&] {
+    std::vector<core::Scene> scenes;
+    if (synthetic || paths.empty()) {
+      synthetic_config.set_agents(agents);
+      synthetic_config.set_duration_s(duration_s);
+      for (int i = 0; i < synthetic_sources; ++i) {
+        synthetic_config.set_seed(seed + static_cast<std::uint64_t>(i));
+        scenes.push_back(data::generate_synthetic_scene(synthetic_config).scene);
+      }
+    }
+    const auto format = format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
+    for (const std::string& path : paths) {
+      data::ReadReport report;
+      for (core::Scene& s : data::read_dataset(path, format, report)) scenes.push_back(std::move(s));
+      if (report.error_count > 0) spdlog::warn("{}: {} malformed or refused lines skipped", path, report.error_count);
+    }
+    scenes.erase(std::remove_if(scenes.begin(), scenes.end(), [](const core::Scene& s) { return s.frames.empty(); }),
+                 scenes.end());
+    if (scenes.size() > max_scenes) {
+      spdlog::warn("{} scenes; playing the first {} (--max-scenes)", scenes.size(), max_scenes);
+      scenes.resize(max_scenes);
+    }
+    if (scenes.empty()) throw std::runtime_error("nothing to replay");
+
+    std::vector<Source> sources;
+    for (const core::Scene& s : scenes) sources.push_back({std::filesystem::path(s.name).filename().string(), &s});
+
+    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,
+                                                                                dds::data_writer_qos());
+    if (wait_subscribers > 0) {
+      spdlog::info("waiting for {} subscriber(s) on {}", wait_subscribers, dds::kAgentsTopic);
+      if (!dds::wait_for_matched(writer, wait_subscribers, std::chrono::milliseconds(static_cast<int>(wait_timeout_s * 1000)))) {
+        throw std::runtime_error("no subscriber matched within " + std::to_string(wait_timeout_s) + " s");
+      }
+    }
+    spdlog::info("replaying {} source(s) at {} on domain {}", sources.size(),
+                 rate > 0 ? fmt::format("{}x recorded pace", rate) : std::string("full speed"), common.domain);
+
+    // Every source starts at t = 0; a frame is due at (its stamp - its scene's first stamp) / rate.
+    const auto start = std::chrono::steady_clock::now();
+    auto last_report = start;
+    std::int64_t sent = 0, sent_at_report = 0;
+    std::int64_t elapsed_ns_base = 0;  // scene time already played in previous loops
+    while (!core::stop_requested() && (max_frames == 0 || sent < max_frames)) {
+      // The source whose next frame is due first.
+      Source* next = nullptr;
+      std::int64_t due_ns = 0;
+      for (Source& s : sources) {
+        if (s.next >= s.scene->frames.size()) continue;
+        const std::int64_t t = s.scene->frames[s.next].stamp_ns - s.scene->frames.front().stamp_ns;
+        if (next == nullptr || t < due_ns) {
+          next = &s;
+          due_ns = t;
+        }
+      }
+      if (next == nullptr) {
+        if (!loop) break;
+        std::int64_t longest = 0;
+        for (Source& s : sources) {
+          const std::int64_t span = s.scene->frames.back().stamp_ns - s.scene->frames.front().stamp_ns + s.scene->step_ns;
+          longest = std::max(longest, span);
+          s.loop_offset_ns += span;
+          s.next = 0;
+        }
+        elapsed_ns_base += longest;
+        continue;
+      }
+      if (rate > 0) {
+        const auto due = start + std::chrono::nanoseconds(static_cast<std::int64_t>((elapsed_ns_base + due_ns) / rate));
+        std::this_thread::sleep_until(due);
+      }
+      core::Frame frame = next->scene->frames[next->next++];
+      frame.stamp_ns = recorded_stamps ? frame.stamp_ns + next->loop_offset_ns : dds::wall_clock_ns();
+      frame.sequence = next->sequence++;
+      ::roadcast::AgentFrame sample = dds::to_agent_frame(next->id, frame);
+      writer.write(sample);
+      ++sent;
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report >= std::chrono::seconds(1)) {
+        const double dt = std::chrono::duration<double>(now - last_report).count();
+        spdlog::info("sent {} frames ({:.1f} frames/s), {} subscriber(s)", sent, (sent - sent_at_report) / dt, writer.matched());
+        last_report = now;
+        sent_at_report = sent;
+      }
+    }
+    const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    spdlog::info("done: {} frames in {:.2f} s ({:.1f} frames/s)", sent, total_s, total_s > 0 ? sent / total_s : 0.0);
+    // Let reliable delivery finish before the participant goes away.
+    if (!writer.wait_for_acknowledgments(std::chrono::seconds(5))) spdlog::warn("not every subscriber acknowledged the last frames");
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }
