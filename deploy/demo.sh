@@ -1,11 +1,67 @@
 #!/usr/bin/env bash
-# The README's main command: builds if needed, then inspects the built-in synthetic traffic (or the
-# dataset paths given) with roadcast-inspect. Extra arguments go to roadcast-inspect.
+# The README's main command: builds if needed, starts the four RoadCast services and a replay of
+# the synthetic default (or of the dataset paths given), shows live forecasts and every stage's
+# status, and after --duration seconds (default 20) or Ctrl-C stops everything it started.
+#
+#   ./deploy/demo.sh [--duration S] [--rate R] [DATASET_PATH ...]
+#
+# DDS stays on loopback (deploy/dds/roadcast-loopback.xml). ROADCAST_DEMO_DOMAIN picks the domain
+# (default 42); ROADCAST_SKIP_BUILD=1 uses an existing build.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/tools/build.sh" roadcast-inspect
 build="${ROADCAST_BUILD_DIR:-$root/build}"
-if [ $# -eq 0 ]; then
-  set -- --synthetic
+domain="${ROADCAST_DEMO_DOMAIN:-42}"
+duration=20
+rate=1
+paths=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --duration) duration=$2; shift 2 ;;
+    --rate) rate=$2; shift 2 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    *) paths+=("$1"); shift ;;
+  esac
+done
+
+if [ "${ROADCAST_SKIP_BUILD:-0}" != 1 ]; then
+  "$root/tools/build.sh" roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior \
+    roadcast-replay roadcast-echo
 fi
-exec "$build/tools/inspect/roadcast-inspect" "$@"
+
+logs=$(mktemp -d)
+pids=()
+stop_all() {
+  trap - INT TERM EXIT
+  [ ${#pids[@]} -eq 0 ] && return
+  kill -TERM "${pids[@]}" 2>/dev/null || true
+  for _ in $(seq 30); do
+    alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
+    sleep 0.1
+  done
+  kill -KILL "${pids[@]}" 2>/dev/null || true
+  wait 2>/dev/null || true
+  echo "demo: stopped every process it started (logs in $logs)"
+}
+trap stop_all EXIT
+trap 'exit 0' INT TERM
+
+echo "demo: domain $domain, four services, replay of ${paths[*]:-the synthetic default} for ${duration} s"
+for s in graph trajectory spectral behavior; do
+  "$build/services/roadcast-$s" --domain "$domain" >"$logs/$s.log" 2>&1 &
+  pids+=($!)
+done
+"$build/tools/echo/roadcast-echo" rc/trajectory_forecast --domain "$domain" --every 10 &
+pids+=($!)
+"$build/tools/echo/roadcast-echo" rc/behavior --domain "$domain" --every 10 &
+pids+=($!)
+replay_args=(--domain "$domain" --rate "$rate" --loop --wait-subscribers 2 --log-level warn)
+if [ ${#paths[@]} -eq 0 ]; then replay_args+=(--synthetic); else replay_args+=("${paths[@]}"); fi
+"$build/tools/replay/roadcast-replay" "${replay_args[@]}" >"$logs/replay.log" 2>&1 &
+pids+=($!)
+
+sleep "$duration" &
+wait $! || true
+echo "demo: status of every stage"
+"$build/tools/echo/roadcast-echo" rc/status --domain "$domain" --count 4 --timeout 5 || true

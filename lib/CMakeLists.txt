@@ -8,11 +8,12 @@ endfunction()
 
 roadcast_module(core roadcast_proto)
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
-roadcast_module(behavior)
+roadcast_module(behavior roadcast_proto)
 roadcast_module(cluster Eigen3::Eigen)
 roadcast_module(data roadcast_core Eigen3::Eigen)
 roadcast_module(inspect roadcast_data roadcast_graph roadcast_behavior)
+roadcast_module(forecast roadcast_core Eigen3::Eigen)
 
 # The DDS glue: the only module that includes Fast DDS.
-roadcast_module(dds roadcast_core roadcast_graph roadcast_idl CLI11::CLI11 spdlog::spdlog)
+roadcast_module(dds roadcast_core roadcast_graph roadcast_forecast roadcast_behavior roadcast_idl CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}")

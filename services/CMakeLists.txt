@@ -1,2 +1,5 @@
 # The DDS services: each a thin shell (flags, config, endpoints) around a processor from lib/.
-add_subdirectory(graph)
+foreach(service graph trajectory spectral behavior)
+  add_executable(roadcast-${service} ${service}/main.cc)
+  target_link_libraries(roadcast-${service} PRIVATE roadcast_dds)
+endforeach()

@@ -34,6 +34,14 @@ target_compile_definitions(graph_service_test PRIVATE
 add_dependencies(graph_service_test roadcast-graph roadcast-replay roadcast-echo)
 gtest_discover_tests(graph_service_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+add_executable(pipeline_test integration/pipeline_test.cc)
+target_link_libraries(pipeline_test PRIVATE roadcast_dds roadcast_data GTest::gtest_main)
+target_compile_definitions(pipeline_test PRIVATE
+  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
+  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>")
+add_dependencies(pipeline_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior)
+gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/loopback_only.sh $<TARGET_FILE:roadcast-graph>
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo>)
@@ -42,3 +50,7 @@ set_tests_properties(LoopbackOnly.NoPacketLeavesLoopback PROPERTIES SKIP_RETURN_
 if(ROADCAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+add_test(NAME Demo.LivePipelineAndCleanStop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(Demo.LivePipelineAndCleanStop PROPERTIES TIMEOUT 120)

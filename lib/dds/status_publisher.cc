@@ -2,6 +2,8 @@
 
 #include "dds/topics.h"
 
+#include <cmath>
+
 namespace roadcast::dds {
 
 std::int64_t wall_clock_ns() {
@@ -14,6 +16,11 @@ StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity id
       identity_(std::move(identity)),
       counters_(counters),
       period_(period) {}
+
+StatusPublisher::StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
+                                 const std::string& method, const core::ServiceCounters& counters, double period_s)
+    : StatusPublisher(participant, {service, instance.empty() ? default_instance_name() : instance, method}, counters,
+                      std::chrono::milliseconds(std::llround(period_s * 1000))) {}
 
 void StatusPublisher::tick() {
   if (std::chrono::steady_clock::now() - last_ >= period_) publish(::roadcast::RUNNING);

@@ -14,6 +14,9 @@ class StatusPublisher {
  public:
   StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
                   std::chrono::milliseconds period);
+  // `instance` empty: host:pid. `period_s` as the service configs give it.
+  StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
+                  const std::string& method, const core::ServiceCounters& counters, double period_s);
   // Publishes when a period has passed since the last sample.
   void tick();
   void publish(::roadcast::ServiceState state);

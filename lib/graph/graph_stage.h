@@ -1,14 +1,11 @@
-// The graph stage as a service runs it: frames from any number of sources, each validated and
-// processed with its own state (validator, GraphProcessor). A refused frame or agent is counted
-// and leaves every source's state as it was.
+// The graph stage as a service runs it: frames from any number of sources, each admitted
+// (core::SourceAdmission) and processed with its own GraphProcessor.
 #pragma once
 
-#include <map>
-#include <memory>
 #include <optional>
 #include <string>
 
-#include "core/frame_validator.h"
+#include "core/source_admission.h"
 #include "graph/graph_processor.h"
 #include "graph_service_config.pb.h"
 
@@ -24,21 +21,15 @@ struct GraphStageResult {
 
 class GraphStage {
  public:
-  explicit GraphStage(config::GraphServiceConfig config);
+  explicit GraphStage(const config::GraphServiceConfig& config);
 
   // `frame` is validated in place (bad agents removed) and then processed.
   GraphStageResult process(const std::string& source_id, core::Frame& frame);
-  std::size_t sources() const { return sources_.size(); }
+  std::size_t sources() const { return sources_.sources(); }
   static constexpr const char* kMethod = "dgg-spectrum";
 
  private:
-  struct Source {
-    core::FrameValidator validator;
-    GraphProcessor processor;
-    std::optional<std::uint64_t> last_sequence;
-  };
-  config::GraphServiceConfig config_;
-  std::map<std::string, std::unique_ptr<Source>> sources_;
+  core::SourceAdmission<GraphProcessor> sources_;
 };
 
 }  // namespace roadcast::graph

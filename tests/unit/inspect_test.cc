@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "core/text_proto.h"
+#include "forecast_service_config.pb.h"
+#include "graph_service_config.pb.h"
 
 #include "data/read_report.h"
 #include "data/synthetic_scene.h"
@@ -72,6 +74,21 @@ TEST(Inspect, ScenesReportCountsAndRejections) {
   EXPECT_EQ(r.rejected_by_reason().at("duplicate_id"), 2);
   EXPECT_EQ(r.first_read_errors(0), "f.txt:3: bad");
   EXPECT_GT(r.graph_and_spectrum_us_per_frame().median(), 0.0);
+}
+
+template <typename Config>
+void expect_shipped_defaults(const std::string& file) {
+  Config shipped;
+  core::load_text_proto(std::string(ROADCAST_SOURCE_DIR) + "/deploy/config/" + file, shipped);
+  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equivalent(shipped, Config()))
+      << "deploy/config/" << file << " must list the schema's defaults";
+}
+
+TEST(ShippedConfigs, ServiceConfigsStateTheDefaults) {
+  expect_shipped_defaults<config::GraphServiceConfig>("graph.pbtxt");
+  expect_shipped_defaults<config::TrajectoryServiceConfig>("trajectory.pbtxt");
+  expect_shipped_defaults<config::SpectralServiceConfig>("spectral.pbtxt");
+  expect_shipped_defaults<config::BehaviorServiceConfig>("behavior.pbtxt");
 }
 
 TEST(Inspect, ShippedConfigStatesTheDefaults) {

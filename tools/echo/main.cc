@@ -19,6 +19,7 @@ namespace {
 
 struct EchoOptions {
   bool json = false;
+  std::uint64_t every = 1;  // print one sample in this many
   std::uint64_t count = 0;  // 0: until stopped
   double timeout_s = 0;     // 0: none
 };
@@ -29,13 +30,15 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
          const eprosima::fastdds::dds::DataReaderQos& qos) {
   dds::Reader<T, PubSubType> reader(participant, topic, qos);
   const auto start = std::chrono::steady_clock::now();
-  std::uint64_t seen = 0;
+  std::uint64_t seen = 0, received = 0;
   T sample;
   while (!core::stop_requested()) {
     if (o.timeout_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) break;
     reader.wait(std::chrono::milliseconds(100));
     while (reader.take(sample)) {
       const double age_ms = static_cast<double>(dds::wall_clock_ns() - sample.stamp_ns()) * 1e-6;
+      ++received;
+      if ((received - 1) % o.every != 0) continue;
       if (o.json) {
         nlohmann::json j = echo::to_json(sample);
         j["topic"] = topic;
@@ -64,6 +67,8 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic,
                              dds::kTrajectoryForecastTopic, dds::kBehaviorTopic, dds::kStatusTopic}));
   app.add_flag("--json", o.json, "One JSON object per line instead of a summary line");
+  app.add_option("--every", o.every, "Print one sample in this many (the others are still received)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--count", o.count, "Exit after this many samples (exit code 1 if --timeout passes first)");
   app.add_option("--timeout", o.timeout_s, "Exit after this many seconds")->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);

@@ -1,0 +1,50 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- OPT-IN deployment profile for a real vehicle network: UDPv4 on the vehicle's interface plus
+     shared memory, discovery by unicast to the listed peers (no multicast). Never the default:
+     edit VEHICLE_INTERFACE_ADDRESS and the peers for your vehicle, then pass
+     --dds-profile deploy/dds/roadcast-vehicle-network.xml (or set ROADCAST_DDS_PROFILE). Left as
+     is, the placeholders do not parse as addresses and the program stops. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>roadcast_udp_vehicle</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>VEHICLE_INTERFACE_ADDRESS</address>
+        </interfaceWhiteList>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+        <maxInitialPeersRange>20</maxInitialPeersRange>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>roadcast_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>8388608</segment_size>
+        <port_queue_capacity>4096</port_queue_capacity>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="roadcast_participant">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>roadcast_shm</transport_id>
+          <transport_id>roadcast_udp_vehicle</transport_id>
+        </userTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator/>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <!-- one locator per host of the vehicle network that runs RoadCast or its consumers -->
+            <locator>
+              <udpv4>
+                <address>PEER_HOST_ADDRESS</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

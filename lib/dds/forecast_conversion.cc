@@ -1,0 +1,111 @@
+#include "dds/forecast_conversion.h"
+
+namespace roadcast::dds {
+
+std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast::TrafficGraph& m,
+                                                                     config::BehaviorConfig::ThetaVariant variant,
+                                                                     std::string& error) {
+  const std::size_t n = m.agent_ids().size(), k = m.k();
+  const auto& rates = variant == config::BehaviorConfig::WEIGHTED_DEGREE ? m.theta_rate_weighted() : m.theta_rate_distinct();
+  if (k == 0 || m.embedding().size() != n * k || rates.size() != n) {
+    error = "graph of " + std::to_string(n) + " agents, k " + std::to_string(k) + " with an embedding of " +
+            std::to_string(m.embedding().size()) + " and " + std::to_string(rates.size()) + " theta' values";
+    return std::nullopt;
+  }
+  forecast::SpectrumObservation o;
+  o.stamp_ns = m.stamp_ns();
+  o.sequence = m.sequence_number();
+  o.ids = m.agent_ids();
+  o.embedding.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(k));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < k; ++j) o.embedding(i, j) = m.embedding()[i * k + j];
+  }
+  o.theta_rate = rates;
+  return o;
+}
+
+::roadcast::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
+                                                          const forecast::SpectrumForecast& f) {
+  ::roadcast::SpectrumForecast m;
+  m.source_id(source_id);
+  m.stamp_ns(f.stamp_ns);
+  m.sequence_number(f.sequence);
+  m.method(method);
+  m.step_ns(f.step_ns);
+  m.steps(static_cast<std::uint32_t>(f.embedding.size()));
+  const std::size_t n = f.ids.size();
+  const std::size_t k = f.embedding.empty() ? 0 : static_cast<std::size_t>(f.embedding.front().cols());
+  m.k(static_cast<std::uint32_t>(k));
+  m.agent_ids(f.ids);
+  m.embedding().reserve(f.embedding.size() * n * k);
+  for (const Eigen::MatrixXd& e : f.embedding) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < k; ++j) m.embedding().push_back(e(i, j));
+    }
+  }
+  for (const auto& step : f.theta_rate) m.theta_rate().insert(m.theta_rate().end(), step.begin(), step.end());
+  return m;
+}
+
+std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast::SpectrumForecast& m, std::string& error) {
+  const std::size_t n = m.agent_ids().size(), steps = m.steps();
+  if (m.theta_rate().size() != n * steps) {
+    error = std::to_string(m.theta_rate().size()) + " theta' values for " + std::to_string(steps) + " steps of " +
+            std::to_string(n) + " agents";
+    return std::nullopt;
+  }
+  std::vector<std::vector<double>> out(steps);
+  for (std::size_t s = 0; s < steps; ++s) out[s].assign(m.theta_rate().begin() + s * n, m.theta_rate().begin() + (s + 1) * n);
+  return out;
+}
+
+::roadcast::TrajectoryForecast to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns,
+                                                     std::uint64_t sequence, const std::string& method, std::int64_t step_ns,
+                                                     const std::vector<forecast::AgentForecast>& forecasts) {
+  ::roadcast::TrajectoryForecast m;
+  m.source_id(source_id);
+  m.stamp_ns(stamp_ns);
+  m.sequence_number(sequence);
+  m.method(method);
+  m.step_ns(step_ns);
+  m.agents().reserve(forecasts.size());
+  for (const forecast::AgentForecast& f : forecasts) {
+    ::roadcast::TrajectoryMode mode;
+    mode.probability(1.0);
+    mode.steps().reserve(f.steps.size());
+    for (const forecast::GaussianStep& g : f.steps) {
+      ::roadcast::GaussianStep s;
+      s.mean_x_m(g.mean_x_m);
+      s.mean_y_m(g.mean_y_m);
+      s.sigma_x_m(g.sigma_x_m);
+      s.sigma_y_m(g.sigma_y_m);
+      s.rho(g.rho);
+      mode.steps().push_back(s);
+    }
+    ::roadcast::AgentTrajectory a;
+    a.agent_id(f.id);
+    a.modes().push_back(std::move(mode));
+    m.agents().push_back(std::move(a));
+  }
+  return m;
+}
+
+::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,
+                                                 const std::vector<behavior::AgentLabel>& labels) {
+  ::roadcast::BehaviorForecast m;
+  m.source_id(from.source_id());
+  m.stamp_ns(from.stamp_ns());
+  m.sequence_number(from.sequence_number());
+  m.method(method);
+  m.horizon_s(static_cast<double>(from.steps()) * static_cast<double>(from.step_ns()) * 1e-9);
+  for (const behavior::AgentLabel& l : labels) {
+    ::roadcast::AgentBehavior b;
+    b.agent_id(l.agent_id);
+    b.label(static_cast<::roadcast::BehaviorLabel>(l.label));
+    b.theta_rate(l.theta_rate);
+    m.agents().push_back(b);
+  }
+  return m;
+}
+
+}  // namespace roadcast::dds

@@ -1,0 +1,32 @@
+// The forecasting stages' inputs and outputs to and from their DDS samples.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "behavior/behavior_stage.h"
+#include "behavior_config.pb.h"
+#include "forecast/spectrum_forecast.h"
+#include "forecast/trajectory_stage.h"
+#include "roadcast_dds/roadcast.h"
+
+namespace roadcast::dds {
+
+// nullopt, with `error` set, when the arrays disagree in size with the agent count and k.
+std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast::TrafficGraph& m,
+                                                                     config::BehaviorConfig::ThetaVariant variant,
+                                                                     std::string& error);
+::roadcast::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
+                                                          const forecast::SpectrumForecast& f);
+// Per step, per agent theta' of an rc/spectrum_forecast sample; nullopt (and `error`) when malformed.
+std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast::SpectrumForecast& m, std::string& error);
+
+::roadcast::TrajectoryForecast to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns,
+                                                     std::uint64_t sequence, const std::string& method, std::int64_t step_ns,
+                                                     const std::vector<forecast::AgentForecast>& forecasts);
+
+::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,
+                                                 const std::vector<behavior::AgentLabel>& labels);
+
+}  // namespace roadcast::dds

@@ -1,0 +1,41 @@
+// The command line every service shares: the common flags plus --config FILE (protobuf text of
+// the service's config message), then logging, signal handling and the config itself.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/stop_signal.h"
+#include "core/text_proto.h"
+#include "dds/program_options.h"
+
+namespace roadcast::dds {
+
+template <typename Config>
+class ServiceCommandLine {
+ public:
+  ServiceCommandLine(CLI::App& app, std::string service, const std::string& config_help) : service_(std::move(service)) {
+    add_common_options(app, common_);
+    app.add_option("--config", config_path_, config_help + " in protobuf text format; absent fields keep their defaults")
+        ->check(CLI::ExistingFile);
+  }
+  // After parsing: logs as the service, turns SIGINT/SIGTERM into a stop request, loads the config
+  // (throws with file and line on a bad one).
+  Config start() {
+    setup_logging(service_, common_);
+    core::install_stop_signal_handlers();
+    Config config;
+    if (!config_path_.empty()) core::load_text_proto(config_path_, config);
+    return config;
+  }
+  const CommonOptions& common() const { return common_; }
+  const std::string& service() const { return service_; }
+
+ private:
+  std::string service_;
+  CommonOptions common_;
+  std::string config_path_;
+};
+
+}  // namespace roadcast::dds

@@ -1,0 +1,32 @@
+#include "forecast/constant_velocity_predictor.h"
+
+#include <stdexcept>
+
+namespace roadcast::forecast {
+
+ConstantVelocityPredictor::ConstantVelocityPredictor(ConstantVelocityParameters p) : p_(p) {
+  if (p_.velocity_steps < 1) throw std::invalid_argument("constant velocity: velocity_steps must be at least 1");
+}
+
+std::string ConstantVelocityPredictor::method() const {
+  return "constant-velocity-k" + std::to_string(p_.velocity_steps);
+}
+
+std::optional<std::vector<GaussianStep>> ConstantVelocityPredictor::predict(const std::deque<TrackSample>& track,
+                                                                            const TrajectoryRequest& r) const {
+  if (track.size() < min_observed()) return std::nullopt;
+  const TrackSample& last = track.back();
+  const TrackSample& first = track[track.size() - 1 - static_cast<std::size_t>(p_.velocity_steps)];
+  const double dt_s = static_cast<double>(last.stamp_ns - first.stamp_ns) * 1e-9;
+  if (!(dt_s > 0)) return std::nullopt;
+  const double vx = (last.x_m - first.x_m) / dt_s, vy = (last.y_m - first.y_m) / dt_s;
+  std::vector<GaussianStep> steps(static_cast<std::size_t>(std::max(r.steps, 0)));
+  for (int s = 0; s < r.steps; ++s) {
+    const double t = static_cast<double>(s + 1) * static_cast<double>(r.step_ns) * 1e-9;
+    const double sigma = p_.sigma0_m + p_.sigma_growth_mps * t;
+    steps[s] = {last.x_m + vx * t, last.y_m + vy * t, sigma, sigma, 0.0};
+  }
+  return steps;
+}
+
+}  // namespace roadcast::forecast

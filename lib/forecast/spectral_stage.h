@@ -1,0 +1,37 @@
+// The spectral stage as roadcast-spectral runs it: per source, the recent spectrum observations
+// and a forecast of the next steps from the configured predictor. Observations of a source whose
+// stamps do not increase are refused; so are sources beyond the limit.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/rejection.h"
+#include "forecast/spectrum_predictor.h"
+#include "forecast_service_config.pb.h"
+
+namespace roadcast::forecast {
+
+struct SpectralStageResult {
+  std::optional<core::RejectReason> refused;
+  std::uint64_t missed_frames = 0;
+  std::optional<SpectrumForecast> forecast;
+};
+
+class SpectralStage {
+ public:
+  SpectralStage(const config::SpectralServiceConfig& config, std::unique_ptr<SpectrumPredictor> predictor);
+  SpectralStageResult process(const std::string& source_id, SpectrumObservation observation);
+  const SpectrumPredictor& predictor() const { return *predictor_; }
+
+ private:
+  static constexpr std::size_t kHistory = 20;  // observations kept per source for the predictor
+  config::SpectralServiceConfig config_;
+  std::unique_ptr<SpectrumPredictor> predictor_;
+  std::map<std::string, std::deque<SpectrumObservation>> sources_;
+};
+
+}  // namespace roadcast::forecast

@@ -1,0 +1,72 @@
+// roadcast-behavior: rc/spectrum_forecast in, rc/behavior out: the paper's rule on each agent's
+// forecast theta' (behavior::label_agents).
+#include <map>
+
+#include <spdlog/spdlog.h>
+
+#include "behavior/behavior_stage.h"
+#include "dds/forecast_conversion.h"
+#include "dds/program_options.h"
+#include "dds/service_command_line.h"
+#include "dds/service_loop.h"
+#include "dds/topics.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast {
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-behavior: labels every agent OVERSPEEDING, NEUTRAL or UNDERSPEEDING from its forecast "
+               "theta' on rc/spectrum_forecast and publishes rc/behavior."};
+  dds::ServiceCommandLine<config::BehaviorServiceConfig> cli(app, "roadcast-behavior", "BehaviorServiceConfig (idl/forecast_service_config.proto)");
+  CLI11_PARSE(app, argc, argv);
+
+  return dds::exit_code_of([&] {
+    const config::BehaviorServiceConfig config = cli.start();
+    const dds::CommonOptions& common = cli.common();
+    const behavior::Thresholds thresholds{config.behavior().lambda1(), config.behavior().lambda2()};
+    const std::string method = behavior::behavior_method(config.behavior());
+    core::ServiceCounters counters;
+    dds::RefusalLog refusals(counters);
+    std::map<std::string, std::int64_t> last_stamp;  // per source
+
+    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::Reader<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> input(
+        participant, dds::kSpectrumForecastTopic, dds::data_reader_qos());
+    dds::Writer<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType> output(participant, dds::kBehaviorTopic,
+                                                                                            dds::data_writer_qos());
+    dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
+                                config.status_period_s());
+    spdlog::info("roadcast-behavior on domain {} ({}), lambda1 {}, lambda2 {}, method {}", common.domain,
+                 common.profile_path(), thresholds.lambda1, thresholds.lambda2, method);
+    dds::serve<::roadcast::SpectrumForecast>(input, status, counters, [&](::roadcast::SpectrumForecast& sample) {
+      std::string error;
+      const auto rates = dds::forecast_theta_rates(sample, error);
+      if (!rates) {
+        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+        return false;
+      }
+      auto it = last_stamp.find(sample.source_id());
+      if (it == last_stamp.end() && last_stamp.size() >= config.max_sources()) {
+        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kTooManySources, "the sample");
+        return false;
+      }
+      if (it != last_stamp.end() && sample.stamp_ns() <= it->second) {
+        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kStampNotIncreasing, "the sample");
+        return false;
+      }
+      last_stamp[sample.source_id()] = sample.stamp_ns();
+      ::roadcast::BehaviorForecast out =
+          dds::to_behavior_message(sample, method, behavior::label_agents(sample.agent_ids(), *rates, thresholds));
+      output.write(out);
+      return true;
+    });
+    spdlog::info("roadcast-behavior stopped");
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }

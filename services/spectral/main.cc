@@ -1,0 +1,65 @@
+// roadcast-spectral: rc/graph in, rc/spectrum_forecast out: stream 2, the spectra (and theta') of
+// the next steps per source (forecast::SpectralStage; until a learned model is configured, the
+// persistence baseline, named so on rc/status).
+#include <spdlog/spdlog.h>
+
+#include "dds/forecast_conversion.h"
+#include "dds/program_options.h"
+#include "dds/service_command_line.h"
+#include "dds/service_loop.h"
+#include "dds/topics.h"
+#include "forecast/spectral_stage.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast {
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-spectral: forecasts each source's graph spectra and theta' over the next steps from "
+               "rc/graph and publishes rc/spectrum_forecast."};
+  dds::ServiceCommandLine<config::SpectralServiceConfig> cli(app, "roadcast-spectral", "SpectralServiceConfig (idl/forecast_service_config.proto)");
+  CLI11_PARSE(app, argc, argv);
+
+  return dds::exit_code_of([&] {
+    const config::SpectralServiceConfig config = cli.start();
+    const dds::CommonOptions& common = cli.common();
+    forecast::SpectralStage stage(config, std::make_unique<forecast::PersistenceSpectrumPredictor>());
+    core::ServiceCounters counters;
+    dds::RefusalLog refusals(counters);
+
+    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
+                                                                                   dds::data_reader_qos());
+    dds::Writer<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> output(
+        participant, dds::kSpectrumForecastTopic, dds::data_writer_qos());
+    const std::string method = stage.predictor().method();
+    dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters,
+                                config.status_period_s());
+    spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(),
+                 config.horizon_steps(), method);
+    dds::serve<::roadcast::TrafficGraph>(input, status, counters, [&](::roadcast::TrafficGraph& sample) {
+      std::string error;
+      auto observation = dds::to_spectrum_observation(sample, config.variant(), error);
+      if (!observation) {
+        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+        return false;
+      }
+      const forecast::SpectralStageResult r = stage.process(sample.source_id(), std::move(*observation));
+      if (r.refused) {
+        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample");
+        return false;
+      }
+      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
+      ::roadcast::SpectrumForecast out = dds::to_spectrum_forecast_message(sample.source_id(), method, *r.forecast);
+      output.write(out);
+      return true;
+    });
+    spdlog::info("roadcast-spectral stopped");
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }

@@ -1,0 +1,60 @@
+// roadcast-trajectory: rc/agents in, rc/trajectory_forecast out: per source, every agent seen
+// long enough gets a forecast of its next positions with uncertainty (forecast::TrajectoryStage;
+// until a learned model is configured, the constant-velocity baseline, named so on rc/status).
+#include <spdlog/spdlog.h>
+
+#include "dds/agent_frame_conversion.h"
+#include "dds/forecast_conversion.h"
+#include "dds/program_options.h"
+#include "dds/service_command_line.h"
+#include "dds/service_loop.h"
+#include "dds/topics.h"
+#include "forecast/trajectory_stage.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast {
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-trajectory: forecasts every agent's trajectory (a bivariate Gaussian per future step) "
+               "from rc/agents and publishes rc/trajectory_forecast."};
+  dds::ServiceCommandLine<config::TrajectoryServiceConfig> cli(app, "roadcast-trajectory", "TrajectoryServiceConfig (idl/forecast_service_config.proto)");
+  CLI11_PARSE(app, argc, argv);
+
+  return dds::exit_code_of([&] {
+    const config::TrajectoryServiceConfig config = cli.start();
+    const dds::CommonOptions& common = cli.common();
+    forecast::TrajectoryStage stage(config, forecast::make_trajectory_predictor(config));
+    core::ServiceCounters counters;
+    dds::RefusalLog refusals(counters);
+
+    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
+                                                                               dds::data_reader_qos());
+    dds::Writer<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> output(
+        participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos());
+    const std::string method = stage.predictor().method();
+    dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
+                                config.status_period_s());
+    spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}", common.domain,
+                 common.profile_path(), config.horizon_steps(), config.step_s(), method);
+    dds::serve<::roadcast::AgentFrame>(input, status, counters, [&](::roadcast::AgentFrame& sample) {
+      core::Frame frame = dds::to_core_frame(sample);
+      const forecast::TrajectoryStageResult r = stage.process(sample.source_id(), frame);
+      refusals.record(sample.source_id(), sample.sequence_number(), r.validation);
+      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
+      if (!r.accepted) return false;
+      ::roadcast::TrajectoryForecast out = dds::to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence,
+                                                                      method, stage.step_ns(), r.forecasts);
+      output.write(out);
+      return true;
+    });
+    spdlog::info("roadcast-trajectory stopped");
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }
