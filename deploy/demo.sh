@@ -64,4 +64,5 @@ pids+=($!)
 sleep "$duration" &
 wait $! || true
 echo "demo: status of every stage"
-"$build/tools/echo/roadcast-echo" rc/status --domain "$domain" --count 4 --timeout 5 || true
+# Transient local: every stage's latest status arrives at once, then their periodic ones.
+"$build/tools/echo/roadcast-echo" rc/status --domain "$domain" --timeout 3 || true

@@ -42,9 +42,10 @@ target_compile_definitions(pipeline_test PRIVATE
 add_dependencies(pipeline_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior)
 gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+set(guard ${CMAKE_CURRENT_SOURCE_DIR}/integration/outside_loopback_guard.sh)
 add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/loopback_only.sh $<TARGET_FILE:roadcast-graph>
-                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo>)
+         COMMAND ${guard} 66 ${CMAKE_CURRENT_SOURCE_DIR}/integration/loopback_only.sh $<TARGET_FILE:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo> 66)
 set_tests_properties(LoopbackOnly.NoPacketLeavesLoopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 if(ROADCAST_BUILD_BENCHMARKS)
@@ -54,3 +55,18 @@ endif()
 add_test(NAME Demo.LivePipelineAndCleanStop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(Demo.LivePipelineAndCleanStop PROPERTIES TIMEOUT 120)
+
+# Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  idlc_generate(TARGET roadcast_cyclone_types FILES ${PROJECT_SOURCE_DIR}/idl/roadcast.idl WARNINGS no-implicit-extensibility)
+  add_executable(cyclone_subscriber interop/cyclone_subscriber.c)
+  target_link_libraries(cyclone_subscriber PRIVATE roadcast_cyclone_types CycloneDDS::ddsc)
+  # Under the packet guard: Cyclone's loopback config must keep it on loopback too.
+  add_test(NAME Interop.CycloneConsumerReadsRoadCastTopics
+           COMMAND ${guard} 72 ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_interop.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE_DIR:roadcast-graph> $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:cyclone_subscriber>)
+  set_tests_properties(Interop.CycloneConsumerReadsRoadCastTopics PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+else()
+  message(WARNING "Cyclone DDS not found: the interop test is not built (tools/setup-deps.sh installs it)")
+endif()
