@@ -225,11 +225,13 @@ TEST(Tools, ReplayThroughTheServiceToEcho) {
   ChildProcess echo(ROADCAST_ECHO_TOOL, {"rc/graph", "--domain", std::to_string(domain), "--json", "--count", "10",
                                          "--timeout", "60"},
                     out);
+  // In a loop until the echo has its samples: it may match the service later than the replay does.
   ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--agents", "30",
-                                             "--duration", "2", "--rate", "4", "--wait-subscribers", "1",
+                                             "--duration", "2", "--rate", "4", "--loop", "--wait-subscribers", "1",
                                              "--log-level", "warn"});
-  EXPECT_EQ(replay.wait(60s), 0);
   ASSERT_EQ(echo.wait(60s), 0);
+  replay.signal(SIGTERM);
+  EXPECT_EQ(replay.wait(10s), 0);
   std::ifstream in(out);
   std::string line;
   int lines = 0;

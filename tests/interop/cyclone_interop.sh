@@ -13,8 +13,10 @@ for s in graph spectral behavior; do
 done
 "$subscriber" rc/agents $domain 10 60 > "$work/agents.txt" & sa=$!
 "$subscriber" rc/behavior $domain 10 60 > "$work/behavior.txt" & sb=$!
-# Two subscribers on rc/agents: roadcast-graph and the Cyclone consumer.
-"$replay" --domain $domain --synthetic --agents 30 --duration 4 --rate 4 --wait-subscribers 2 --log-level warn
+# Discovery across vendors can take a while: replay in a loop until both consumers have their
+# samples. Two subscribers on rc/agents: roadcast-graph and the Cyclone consumer.
+"$replay" --domain $domain --synthetic --agents 30 --duration 4 --rate 4 --loop --wait-subscribers 2 --log-level warn &
+pids+=($!)
 wait $sa; ra=$?
 wait $sb; rb=$?
 head -3 "$work/agents.txt" "$work/behavior.txt"
