@@ -226,21 +226,26 @@ TEST(Tools, ReplayThroughTheServiceToEcho) {
                                          "--timeout", "60"},
                     out);
   // In a loop until the echo has its samples: it may match the service later than the replay does.
-  ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--agents", "30",
-                                             "--duration", "2", "--rate", "4", "--loop", "--wait-subscribers", "1",
-                                             "--log-level", "warn"});
+  // Two sources at once: two synthetic scenes of different seeds, played side by side.
+  ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--synthetic-sources", "2",
+                                             "--agents", "30", "--duration", "2", "--rate", "4", "--loop",
+                                             "--wait-subscribers", "1", "--log-level", "warn"});
   ASSERT_EQ(echo.wait(60s), 0);
   replay.signal(SIGTERM);
   EXPECT_EQ(replay.wait(10s), 0);
   std::ifstream in(out);
   std::string line;
-  int lines = 0;
+  int lines = 0, first = 0, second = 0;
   while (std::getline(in, line)) {
     ++lines;
-    EXPECT_NE(line.find("\"source_id\":\"synthetic-ring-seed1\""), std::string::npos) << line;
+    first += line.find("\"source_id\":\"synthetic-ring-seed1\"") != std::string::npos;
+    second += line.find("\"source_id\":\"synthetic-ring-seed2\"") != std::string::npos;
     EXPECT_NE(line.find("\"age_ms\":"), std::string::npos);
   }
   EXPECT_EQ(lines, 10);
+  EXPECT_EQ(first + second, 10);
+  EXPECT_GT(first, 0);
+  EXPECT_GT(second, 0) << "both sources reach the service";
 }
 
 TEST(Tools, AnUnloadableProfileIsFatal) {
