@@ -22,6 +22,7 @@ roadcast_test(synthetic_test roadcast_data)
 roadcast_test(windows_test roadcast_data)
 roadcast_test(inspect_test roadcast_inspect)
 roadcast_test(graph_stage_test roadcast_graph)
+roadcast_test(nn_test roadcast_nn)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback.
 add_executable(graph_service_test integration/graph_service_test.cc)

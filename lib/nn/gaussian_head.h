@@ -1,0 +1,27 @@
+// The bivariate Gaussian output of stream 1: five raw network outputs per sample mapped to
+// (mu_x, mu_y, sigma_x = exp(.), sigma_y = exp(.), rho = tanh(.)), and its negative
+// log-likelihood with the gradient with respect to the raw outputs.
+//
+// NLL = log(2 pi) + log sx + log sy + 0.5 log(1 - rho^2) + (zx^2 + zy^2 - 2 rho zx zy) / (2 (1 - rho^2)),
+// z = (target - mu) / sigma. Computed from the raw log-sigmas (no exp then log), with rho kept
+// within 1 - 1e-6 of +-1, so it stays finite for any input.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace roadcast::nn {
+
+struct Gaussian2 {
+  double mu_x, mu_y, sigma_x, sigma_y, rho;
+};
+
+Gaussian2 gaussian_from_raw(const Eigen::Ref<const Eigen::VectorXd>& raw);
+
+// raw, target: 5 x batch and 2 x batch. Returns the mean NLL over the batch; draw (5 x batch) gets
+// dMeanNLL/draw.
+double gaussian_nll(const Eigen::MatrixXd& raw, const Eigen::MatrixXd& target, Eigen::MatrixXd& draw);
+
+// Mean over all entries of (prediction - target)^2; dprediction gets its gradient.
+double mse(const Eigen::MatrixXd& prediction, const Eigen::MatrixXd& target, Eigen::MatrixXd& dprediction);
+
+}  // namespace roadcast::nn

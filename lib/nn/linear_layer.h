@@ -1,0 +1,25 @@
+// y = A x + b over a batch (columns), with its backward pass.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "nn/parameter.h"
+
+namespace roadcast::nn {
+
+class LinearLayer {
+ public:
+  LinearLayer(int input_size, int output_size, std::mt19937_64& rng);
+  Eigen::MatrixXd forward(const Eigen::MatrixXd& x) const;
+  // Accumulates parameter gradients for input x and upstream dy; returns dLoss/dx.
+  Eigen::MatrixXd backward(const Eigen::MatrixXd& x, const Eigen::MatrixXd& dy);
+  std::vector<Parameter*> parameters() { return {&a_, &b_}; }
+  int input_size() const { return static_cast<int>(a_.value.cols()); }
+  int output_size() const { return static_cast<int>(a_.value.rows()); }
+
+ private:
+  Parameter a_, b_;
+};
+
+}  // namespace roadcast::nn
