@@ -1,0 +1,32 @@
+// The agent-centric frame stream 1 works in: origin at the agent's last observed position, x axis
+// along its heading. Positions go in; means and covariances come back out to the world frame (a
+// covariance rotates with the frame, so sigma_x, sigma_y and rho all change).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "forecast/trajectory_predictor.h"
+
+namespace roadcast::forecast {
+
+class AgentFrameTransform {
+ public:
+  // origin: last observed position; heading_rad: direction of the agent's x axis in the world.
+  AgentFrameTransform(Eigen::Vector2d origin_m, double heading_rad);
+  // From the agent's track: origin at its last sample, heading along its displacement over the
+  // last `steps` samples; when it barely moved (under min_displacement_m), along world x.
+  static AgentFrameTransform from_track(const std::deque<TrackSample>& track, int steps, double min_displacement_m = 0.1);
+
+  Eigen::Vector2d to_agent(const Eigen::Vector2d& world_m) const;
+  Eigen::Vector2d to_world(const Eigen::Vector2d& agent_m) const;
+  // A Gaussian in the agent frame to the world frame: mean moved and rotated, covariance R S R^T.
+  GaussianStep to_world(const GaussianStep& agent) const;
+  double heading_rad() const { return heading_rad_; }
+
+ private:
+  Eigen::Vector2d origin_m_;
+  double heading_rad_;
+  Eigen::Matrix2d rotation_;  // agent -> world
+};
+
+}  // namespace roadcast::forecast

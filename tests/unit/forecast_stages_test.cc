@@ -1,0 +1,86 @@
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "behavior/behavior_stage.h"
+#include "forecast/spectral_stage.h"
+#include "forecast/trajectory_stage.h"
+
+namespace roadcast::forecast {
+namespace {
+
+SpectrumObservation observation(std::int64_t stamp_ns, std::uint64_t sequence, double value) {
+  SpectrumObservation o;
+  o.stamp_ns = stamp_ns;
+  o.sequence = sequence;
+  o.ids = {7, 9};
+  o.embedding = Eigen::MatrixXd::Constant(2, 3, value);
+  o.theta_rate = {value, std::numeric_limits<double>::quiet_NaN()};
+  return o;
+}
+
+TEST(SpectralStage, PersistenceHoldsTheLastSpectrumAndRefusesBadOrder) {
+  config::SpectralServiceConfig c;
+  c.set_horizon_steps(4);
+  c.set_max_sources(1);
+  SpectralStage stage(c, std::make_unique<PersistenceSpectrumPredictor>());
+  EXPECT_TRUE(stage.process("a", observation(100, 0, 0.5)).forecast);
+  const SpectralStageResult r = stage.process("a", observation(200, 3, 0.7));
+  ASSERT_TRUE(r.forecast);
+  EXPECT_EQ(r.missed_frames, 2u);
+  ASSERT_EQ(r.forecast->embedding.size(), 4u);
+  EXPECT_EQ(r.forecast->embedding[3](1, 2), 0.7);
+  EXPECT_EQ(r.forecast->theta_rate[2][0], 0.7);
+  EXPECT_EQ(r.forecast->step_ns, 100'000'000);
+  EXPECT_EQ(stage.process("a", observation(200, 4, 0.1)).refused, core::RejectReason::kStampNotIncreasing);
+  EXPECT_EQ(stage.process("b", observation(300, 0, 0.1)).refused, core::RejectReason::kTooManySources);
+  EXPECT_EQ(stage.predictor().method(), "persistence");
+}
+
+TEST(BehaviorStage, RuleOnTheMeanForecastRate) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto labels = behavior::label_agents({1, 2, 3, 4}, {{0.5, 0.0, nan, 0.03}, {0.3, nan, nan, 0.07}},
+                                             behavior::Thresholds{0.2, 0.05});
+  ASSERT_EQ(labels.size(), 4u);
+  EXPECT_EQ(labels[0].label, behavior::BehaviorLabel::kOverspeeding);
+  EXPECT_DOUBLE_EQ(labels[0].theta_rate, 0.4);
+  EXPECT_EQ(labels[1].label, behavior::BehaviorLabel::kUnderspeeding) << "undefined steps are skipped";
+  EXPECT_EQ(labels[2].label, behavior::BehaviorLabel::kUnknown);
+  EXPECT_TRUE(std::isnan(labels[2].theta_rate));
+  EXPECT_EQ(labels[3].label, behavior::BehaviorLabel::kNeutral);
+}
+
+TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
+  config::TrajectoryServiceConfig c;
+  c.set_horizon_steps(5);
+  TrajectoryStage stage(c, make_trajectory_predictor(c));
+  auto frame = [](std::int64_t k, bool with_second) {
+    core::Frame f;
+    f.stamp_ns = k * 100'000'000;
+    f.sequence = static_cast<std::uint64_t>(k);
+    core::Agent a;
+    a.id = 1;
+    a.x_m = 2.0 * k;
+    f.agents.push_back(a);
+    if (with_second) {
+      a.id = 2;
+      a.y_m = 1.0 * k;
+      f.agents.push_back(a);
+    }
+    return f;
+  };
+  core::Frame f0 = frame(0, true), f1 = frame(1, false), f2 = frame(2, true);
+  EXPECT_TRUE(stage.process("s", f0).forecasts.empty()) << "one sample is not enough";
+  const auto r1 = stage.process("s", f1);
+  ASSERT_EQ(r1.forecasts.size(), 1u);
+  EXPECT_NEAR(r1.forecasts[0].steps[4].mean_x_m, 2.0 + 20.0 * 0.5, 1e-9) << "20 m/s for 0.5 s";
+  const auto r2 = stage.process("s", f2);
+  ASSERT_EQ(r2.forecasts.size(), 2u);
+  EXPECT_EQ(r2.forecasts[1].id, 2u);
+  // Agent 2 missed a frame: its velocity comes from the stamps, 2 m over 0.2 s.
+  EXPECT_NEAR(r2.forecasts[1].steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace roadcast::forecast
