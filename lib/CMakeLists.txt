@@ -13,7 +13,7 @@ roadcast_module(cluster Eigen3::Eigen)
 roadcast_module(data roadcast_core Eigen3::Eigen)
 roadcast_module(inspect roadcast_data roadcast_graph roadcast_behavior)
 roadcast_module(forecast roadcast_core Eigen3::Eigen)
-roadcast_module(nn Eigen3::Eigen)
+roadcast_module(nn Eigen3::Eigen roadcast_proto)
 
 # The DDS glue: the only module that includes Fast DDS.
 roadcast_module(dds roadcast_core roadcast_graph roadcast_forecast roadcast_behavior roadcast_idl CLI11::CLI11 spdlog::spdlog)

@@ -5,8 +5,8 @@
 
 namespace roadcast::nn {
 
-LinearLayer::LinearLayer(int input_size, int output_size, std::mt19937_64& rng)
-    : a_("linear.A", output_size, input_size), b_("linear.b", output_size, 1) {
+LinearLayer::LinearLayer(int input_size, int output_size, std::mt19937_64& rng, const std::string& name)
+    : a_(name + ".A", output_size, input_size), b_(name + ".b", output_size, 1) {
   if (input_size < 1 || output_size < 1) throw std::invalid_argument("LinearLayer: sizes must be positive");
   init_uniform(a_, 1.0 / std::sqrt(static_cast<double>(input_size)), rng);
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "nn/parameter.h"
@@ -10,7 +11,8 @@ namespace roadcast::nn {
 
 class LinearLayer {
  public:
-  LinearLayer(int input_size, int output_size, std::mt19937_64& rng);
+  // Parameters are named name.A and name.b.
+  LinearLayer(int input_size, int output_size, std::mt19937_64& rng, const std::string& name = "linear");
   Eigen::MatrixXd forward(const Eigen::MatrixXd& x) const;
   // Accumulates parameter gradients for input x and upstream dy; returns dLoss/dx.
   Eigen::MatrixXd backward(const Eigen::MatrixXd& x, const Eigen::MatrixXd& dy);

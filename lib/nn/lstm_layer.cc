@@ -10,12 +10,12 @@ Eigen::MatrixXd sigmoid(const Eigen::MatrixXd& z) { return (1.0 + (-z.array()).e
 
 }  // namespace
 
-LstmLayer::LstmLayer(int input_size, int hidden_size, std::mt19937_64& rng)
+LstmLayer::LstmLayer(int input_size, int hidden_size, std::mt19937_64& rng, const std::string& name)
     : input_size_(input_size),
       hidden_size_(hidden_size),
-      w_("lstm.W", 4 * hidden_size, input_size),
-      u_("lstm.U", 4 * hidden_size, hidden_size),
-      b_("lstm.b", 4 * hidden_size, 1) {
+      w_(name + ".W", 4 * hidden_size, input_size),
+      u_(name + ".U", 4 * hidden_size, hidden_size),
+      b_(name + ".b", 4 * hidden_size, 1) {
   if (input_size < 1 || hidden_size < 1) throw std::invalid_argument("LstmLayer: sizes must be positive");
   const double scale = 1.0 / std::sqrt(static_cast<double>(hidden_size));
   init_uniform(w_, scale, rng);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "nn/parameter.h"
@@ -16,7 +17,8 @@ namespace roadcast::nn {
 
 class LstmLayer {
  public:
-  LstmLayer(int input_size, int hidden_size, std::mt19937_64& rng);
+  // Parameters are named name.W, name.U, name.b (model files store them by name).
+  LstmLayer(int input_size, int hidden_size, std::mt19937_64& rng, const std::string& name = "lstm");
 
   int input_size() const { return input_size_; }
   int hidden_size() const { return hidden_size_; }
