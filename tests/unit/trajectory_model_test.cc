@@ -1,0 +1,109 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "data/synthetic_scene.h"
+#include "data/trajectory_window.h"
+#include "forecast/agent_frame.h"
+#include "nn/gaussian_head.h"
+#include "nn/optimizer.h"
+#include "nn/trajectory_encoder_decoder.h"
+
+namespace roadcast::nn {
+namespace {
+
+double mean_nll(const std::vector<Eigen::MatrixXd>& raw, const std::vector<Eigen::MatrixXd>& target,
+                std::vector<Eigen::MatrixXd>* draw) {
+  double total = 0;
+  for (std::size_t s = 0; s < raw.size(); ++s) {
+    Eigen::MatrixXd d;
+    total += gaussian_nll(raw[s], target[s], d) / static_cast<double>(raw.size());
+    if (draw) draw->push_back(d / static_cast<double>(raw.size()));
+  }
+  return total;
+}
+
+TEST(TrajectoryEncoderDecoder, GradientCheckThroughEncoderDecoderAndHead) {
+  std::mt19937_64 rng(5);
+  TrajectoryEncoderDecoder model(2, 3, 4, rng);
+  std::normal_distribution<double> n;
+  std::vector<Eigen::MatrixXd> obs(3, Eigen::MatrixXd(2, 2)), target(4, Eigen::MatrixXd(2, 2));
+  for (auto& m : obs) for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
+  for (auto& m : target) for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
+  const auto loss = [&] { return mean_nll(model.forward(obs), target, nullptr); };
+  std::vector<Eigen::MatrixXd> draw;
+  mean_nll(model.forward(obs), target, &draw);
+  model.backward(draw);
+  constexpr double eps = 1e-6;
+  for (Parameter* p : model.parameters()) {
+    const Eigen::MatrixXd analytic = p->grad;
+    double worst = 0;
+    for (Eigen::Index i = 0; i < p->value.size(); ++i) {
+      const double keep = p->value.data()[i];
+      p->value.data()[i] = keep + eps;
+      const double up = loss();
+      p->value.data()[i] = keep - eps;
+      const double down = loss();
+      p->value.data()[i] = keep;
+      const double numeric = (up - down) / (2 * eps);
+      worst = std::max(worst, std::abs(numeric - analytic.data()[i]) /
+                                  std::max(1e-6, std::abs(numeric) + std::abs(analytic.data()[i])));
+    }
+    // Central differences through exp and tanh of a deep composite: 1e-5 is noise, a wrong term is O(1).
+    EXPECT_LT(worst, 1e-5) << p->name;
+  }
+}
+
+// Agent-centric windows of the synthetic default: observed displacements in, future positions out.
+struct Batch {
+  std::vector<Eigen::MatrixXd> observed;  // per step, 2 x B
+  std::vector<Eigen::MatrixXd> future;    // per step, 2 x B
+};
+
+Batch synthetic_batch(std::uint64_t seed, int windows) {
+  config::SyntheticConfig c;
+  c.set_agents(40);
+  c.set_duration_s(6);
+  c.set_warmup_s(10);
+  c.set_seed(seed);
+  const auto scene = data::generate_synthetic_scene(c).scene;
+  const auto all = data::make_windows(scene, {10, 10, 10});
+  const int B = std::min<int>(windows, static_cast<int>(all.size()));
+  Batch b{std::vector<Eigen::MatrixXd>(9, Eigen::MatrixXd(2, B)), std::vector<Eigen::MatrixXd>(10, Eigen::MatrixXd(2, B))};
+  for (int k = 0; k < B; ++k) {
+    const auto& w = all[static_cast<std::size_t>(k)];
+    std::deque<forecast::TrackSample> track;
+    for (int t = 0; t < 10; ++t) track.push_back({t * 100'000'000LL, w.observed_m(0, t), w.observed_m(1, t)});
+    const auto frame = forecast::AgentFrameTransform::from_track(track, 1);
+    for (int t = 1; t < 10; ++t) {
+      b.observed[t - 1].col(k) = frame.to_agent(w.observed_m.col(t)) - frame.to_agent(w.observed_m.col(t - 1));
+    }
+    for (int s = 0; s < 10; ++s) b.future[s].col(k) = frame.to_agent(w.future_m.col(s));
+  }
+  return b;
+}
+
+TEST(TrajectoryEncoderDecoder, LearnsSyntheticTrafficReproducibly) {
+  const Batch train = synthetic_batch(1, 64);
+  auto run = [&](int steps) {
+    std::mt19937_64 rng(11);
+    TrajectoryEncoderDecoder model(2, 16, 10, rng);
+    Adam adam(model.parameters(), 1e-2);
+    std::vector<double> losses;
+    for (int s = 0; s < steps; ++s) {
+      std::vector<Eigen::MatrixXd> draw;
+      losses.push_back(mean_nll(model.forward(train.observed), train.future, &draw));
+      model.backward(draw);
+      clip_gradients(model.parameters(), 10.0);
+      adam.step();
+    }
+    return losses;
+  };
+  const auto losses = run(300);
+  EXPECT_LT(losses.back(), losses.front() - 3.0) << "NLL from " << losses.front() << " to " << losses.back();
+  EXPECT_EQ(losses, run(300)) << "the same seed trains the same";
+}
+
+}  // namespace
+}  // namespace roadcast::nn
