@@ -8,7 +8,7 @@ endfunction()
 
 roadcast_module(core roadcast_proto)
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
-roadcast_module(behavior roadcast_proto)
+roadcast_module(behavior roadcast_core roadcast_proto)
 roadcast_module(cluster Eigen3::Eigen)
 roadcast_module(data roadcast_core Eigen3::Eigen)
 roadcast_module(inspect roadcast_data roadcast_graph roadcast_behavior)

@@ -28,4 +28,18 @@ std::string behavior_method(const config::BehaviorConfig& config) {
   return "theta-rule-" + config::BehaviorConfig::ThetaVariant_Name(config.variant());
 }
 
+BehaviorStage::BehaviorStage(const config::BehaviorConfig& config, std::size_t max_sources)
+    : thresholds_{config.lambda1(), config.lambda2()}, method_(behavior_method(config)), order_(max_sources) {}
+
+BehaviorStage::Result BehaviorStage::process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
+                                             const std::vector<std::uint64_t>& agent_ids,
+                                             const std::vector<std::vector<double>>& theta_rate) {
+  Result r;
+  const auto admitted = order_.admit(source_id, stamp_ns, sequence);
+  r.refused = admitted.refused;
+  r.missed_frames = admitted.missed_frames;
+  if (!r.refused) r.labels = label_agents(agent_ids, theta_rate, thresholds_);
+  return r;
+}
+
 }  // namespace roadcast::behavior

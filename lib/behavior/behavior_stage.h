@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "behavior/behavior_rule.h"
 #include "behavior_config.pb.h"
+#include "core/source_order.h"
 
 namespace roadcast::behavior {
 
@@ -23,5 +25,26 @@ std::vector<AgentLabel> label_agents(const std::vector<std::uint64_t>& agent_ids
                                      const std::vector<std::vector<double>>& theta_rate, const Thresholds& thresholds);
 
 std::string behavior_method(const config::BehaviorConfig& config);
+
+// The stage as roadcast-behavior runs it: per-source ordering (core::SourceOrder), then the rule.
+class BehaviorStage {
+ public:
+  BehaviorStage(const config::BehaviorConfig& config, std::size_t max_sources);
+
+  struct Result {
+    std::optional<core::RejectReason> refused;
+    std::uint64_t missed_frames = 0;
+    std::vector<AgentLabel> labels;
+  };
+  Result process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
+                 const std::vector<std::uint64_t>& agent_ids, const std::vector<std::vector<double>>& theta_rate);
+  const std::string& method() const { return method_; }
+  const Thresholds& thresholds() const { return thresholds_; }
+
+ private:
+  Thresholds thresholds_;
+  std::string method_;
+  core::SourceOrder order_;
+};
 
 }  // namespace roadcast::behavior

@@ -1,6 +1,6 @@
 // The spectral stage as roadcast-spectral runs it: per source, the recent spectrum observations
-// and a forecast of the next steps from the configured predictor. Observations of a source whose
-// stamps do not increase are refused; so are sources beyond the limit.
+// and a forecast of the next steps from the configured predictor. Ordering per source and the
+// source limit: core::SourceOrder.
 #pragma once
 
 #include <deque>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/rejection.h"
+#include "core/source_order.h"
 #include "forecast/spectrum_predictor.h"
 #include "forecast_service_config.pb.h"
 
@@ -31,7 +32,8 @@ class SpectralStage {
   static constexpr std::size_t kHistory = 20;  // observations kept per source for the predictor
   config::SpectralServiceConfig config_;
   std::unique_ptr<SpectrumPredictor> predictor_;
-  std::map<std::string, std::deque<SpectrumObservation>> sources_;
+  core::SourceOrder order_;
+  std::map<std::string, std::deque<SpectrumObservation>> history_;
 };
 
 }  // namespace roadcast::forecast

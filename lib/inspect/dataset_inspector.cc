@@ -43,8 +43,7 @@ report::DatasetReport summarize_scenes(const std::string& path, const std::strin
     append(largest, run.largest_component);
     append(us, run.process_us);
     for (const ThetaRateSample& s : run.rates) {
-      const double rate = config.behavior().variant() == config::BehaviorConfig::WEIGHTED_DEGREE ? s.weighted_degree
-                                                                                                 : s.distinct_neighbours;
+      const double rate = s.rate(config.behavior().variant());
       rates.push_back(rate);
       (*r.mutable_behavior_labels())[std::string(behavior::behavior_label_name(behavior::classify(rate, thresholds)))] += 1;
     }

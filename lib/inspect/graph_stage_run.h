@@ -16,6 +16,10 @@ struct ThetaRateSample {
   std::int64_t frame_index = 0;
   double distinct_neighbours = 0.0;  // DISTINCT_NEIGHBOURS theta' (1/s)
   double weighted_degree = 0.0;      // WEIGHTED_DEGREE theta' (1/s)
+
+  double rate(config::BehaviorConfig::ThetaVariant variant) const {
+    return variant == config::BehaviorConfig::WEIGHTED_DEGREE ? weighted_degree : distinct_neighbours;
+  }
 };
 
 struct GraphStageRun {

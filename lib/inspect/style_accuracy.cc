@@ -7,14 +7,6 @@
 #include "behavior/threshold_calibration.h"
 
 namespace roadcast::inspect {
-namespace {
-
-double rate_of(const ThetaRateSample& s, config::BehaviorConfig::ThetaVariant v) {
-  return v == config::BehaviorConfig::WEIGHTED_DEGREE ? s.weighted_degree : s.distinct_neighbours;
-}
-
-}  // namespace
-
 behavior::BehaviorLabel label_of_style(data::DriverStyle style) {
   switch (style) {
     case data::DriverStyle::kAggressive: return behavior::BehaviorLabel::kOverspeeding;
@@ -31,12 +23,12 @@ report::ThresholdAccuracy style_accuracy(const GraphStageRun& calibration,
                                          config::BehaviorConfig::ThetaVariant variant) {
   std::vector<behavior::LabelledRate> train;
   for (const ThetaRateSample& s : calibration.rates) {
-    train.push_back({rate_of(s, variant), label_of_style(calibration_styles.at(s.agent))});
+    train.push_back({s.rate(variant), label_of_style(calibration_styles.at(s.agent))});
   }
   const behavior::Calibration cal = behavior::calibrate_thresholds(train);
   behavior::ConfusionMatrix confusion;
   for (const ThetaRateSample& s : evaluation.rates) {
-    confusion.add(label_of_style(evaluation_styles.at(s.agent)), behavior::classify(rate_of(s, variant), cal.thresholds));
+    confusion.add(label_of_style(evaluation_styles.at(s.agent)), behavior::classify(s.rate(variant), cal.thresholds));
   }
   report::ThresholdAccuracy out;
   out.set_variant(config::BehaviorConfig::ThetaVariant_Name(variant));

@@ -1,7 +1,5 @@
 // roadcast-behavior: rc/spectrum_forecast in, rc/behavior out: the paper's rule on each agent's
 // forecast theta' (behavior::label_agents).
-#include <map>
-
 #include <spdlog/spdlog.h>
 
 #include "behavior/behavior_stage.h"
@@ -24,11 +22,10 @@ int run(int argc, char** argv) {
   return dds::exit_code_of([&] {
     const config::BehaviorServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    const behavior::Thresholds thresholds{config.behavior().lambda1(), config.behavior().lambda2()};
-    const std::string method = behavior::behavior_method(config.behavior());
+    behavior::BehaviorStage stage(config.behavior(), config.max_sources());
+    const std::string& method = stage.method();
     core::ServiceCounters counters;
     dds::RefusalLog refusals(counters);
-    std::map<std::string, std::int64_t> last_stamp;  // per source
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> input(
@@ -38,7 +35,7 @@ int run(int argc, char** argv) {
     dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
                                 config.status_period_s());
     spdlog::info("roadcast-behavior on domain {} ({}), lambda1 {}, lambda2 {}, method {}", common.domain,
-                 common.profile_path(), thresholds.lambda1, thresholds.lambda2, method);
+                 common.profile_path(), stage.thresholds().lambda1, stage.thresholds().lambda2, method);
     dds::serve<::roadcast::SpectrumForecast>(input, status, counters, [&](::roadcast::SpectrumForecast& sample) {
       std::string error;
       const auto rates = dds::forecast_theta_rates(sample, error);
@@ -46,18 +43,13 @@ int run(int argc, char** argv) {
         refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
         return false;
       }
-      auto it = last_stamp.find(sample.source_id());
-      if (it == last_stamp.end() && last_stamp.size() >= config.max_sources()) {
-        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kTooManySources, "the sample");
+      const auto r = stage.process(sample.source_id(), sample.stamp_ns(), sample.sequence_number(), sample.agent_ids(), *rates);
+      if (r.refused) {
+        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample");
         return false;
       }
-      if (it != last_stamp.end() && sample.stamp_ns() <= it->second) {
-        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kStampNotIncreasing, "the sample");
-        return false;
-      }
-      last_stamp[sample.source_id()] = sample.stamp_ns();
-      ::roadcast::BehaviorForecast out =
-          dds::to_behavior_message(sample, method, behavior::label_agents(sample.agent_ids(), *rates, thresholds));
+      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
+      ::roadcast::BehaviorForecast out = dds::to_behavior_message(sample, method, r.labels);
       output.write(out);
       return true;
     });

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gradient_check.h"
 #include "nn/gaussian_head.h"
 #include "nn/linear_layer.h"
 #include "nn/lstm_layer.h"
@@ -17,24 +18,6 @@ Eigen::MatrixXd random_matrix(Eigen::Index r, Eigen::Index c, std::mt19937_64& r
   Eigen::MatrixXd m(r, c);
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
   return m;
-}
-
-// Central differences of `loss` over every entry of `m`, against `analytic`.
-double worst_relative_error(Eigen::MatrixXd& m, const Eigen::MatrixXd& analytic, const std::function<double()>& loss) {
-  constexpr double eps = 1e-6;
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < m.size(); ++i) {
-    const double keep = m.data()[i];
-    m.data()[i] = keep + eps;
-    const double up = loss();
-    m.data()[i] = keep - eps;
-    const double down = loss();
-    m.data()[i] = keep;
-    const double numeric = (up - down) / (2 * eps);
-    const double a = analytic.data()[i];
-    worst = std::max(worst, std::abs(numeric - a) / std::max(1e-6, std::abs(numeric) + std::abs(a)));
-  }
-  return worst;
 }
 
 TEST(GradientCheck, LinearLayer) {

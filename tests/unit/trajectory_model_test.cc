@@ -6,6 +6,7 @@
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
 #include "forecast/agent_frame.h"
+#include "gradient_check.h"
 #include "nn/gaussian_head.h"
 #include "nn/optimizer.h"
 #include "nn/trajectory_encoder_decoder.h"
@@ -35,21 +36,9 @@ TEST(TrajectoryEncoderDecoder, GradientCheckThroughEncoderDecoderAndHead) {
   std::vector<Eigen::MatrixXd> draw;
   mean_nll(model.forward(obs), target, &draw);
   model.backward(draw);
-  constexpr double eps = 1e-6;
   for (Parameter* p : model.parameters()) {
     const Eigen::MatrixXd analytic = p->grad;
-    double worst = 0;
-    for (Eigen::Index i = 0; i < p->value.size(); ++i) {
-      const double keep = p->value.data()[i];
-      p->value.data()[i] = keep + eps;
-      const double up = loss();
-      p->value.data()[i] = keep - eps;
-      const double down = loss();
-      p->value.data()[i] = keep;
-      const double numeric = (up - down) / (2 * eps);
-      worst = std::max(worst, std::abs(numeric - analytic.data()[i]) /
-                                  std::max(1e-6, std::abs(numeric) + std::abs(analytic.data()[i])));
-    }
+    const double worst = worst_relative_error(p->value, analytic, loss);
     // Central differences through exp and tanh of a deep composite: 1e-5 is noise, a wrong term is O(1).
     EXPECT_LT(worst, 1e-5) << p->name;
   }
