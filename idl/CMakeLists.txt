@@ -8,7 +8,11 @@ add_library(roadcast_proto
   validation_config.proto
   graph_service_config.proto
   forecast_service_config.proto
-  model.proto)
+  model.proto
+  dataset_selection.proto
+  train_config.proto
+  eval_config.proto
+  eval_report.proto)
 protobuf_generate(TARGET roadcast_proto LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})

@@ -27,6 +27,8 @@ roadcast_test(model_file_test roadcast_nn)
 roadcast_test(trajectory_model_test roadcast_nn roadcast_forecast roadcast_data)
 roadcast_test(agent_frame_test roadcast_forecast)
 roadcast_test(forecast_stages_test roadcast_forecast roadcast_behavior)
+roadcast_test(stream1_test roadcast_learned)
+roadcast_test(eval_test roadcast_eval)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback.
 add_executable(graph_service_test integration/graph_service_test.cc)
@@ -40,7 +42,7 @@ add_dependencies(graph_service_test roadcast-graph roadcast-replay roadcast-echo
 gtest_discover_tests(graph_service_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_executable(pipeline_test integration/pipeline_test.cc)
-target_link_libraries(pipeline_test PRIVATE roadcast_dds roadcast_data GTest::gtest_main)
+target_link_libraries(pipeline_test PRIVATE roadcast_dds roadcast_learned roadcast_data GTest::gtest_main)
 target_compile_definitions(pipeline_test PRIVATE
   ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
   ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>")
@@ -60,6 +62,10 @@ endif()
 add_test(NAME Demo.LivePipelineAndCleanStop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(Demo.LivePipelineAndCleanStop PROPERTIES TIMEOUT 120)
+
+add_test(NAME Tools.TrainResumeEvaluate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
+set_tests_properties(Tools.TrainResumeEvaluate PROPERTIES TIMEOUT 120)
 
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
 find_package(CycloneDDS QUIET)

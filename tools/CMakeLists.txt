@@ -1,3 +1,5 @@
 add_subdirectory(inspect)
 add_subdirectory(replay)
 add_subdirectory(echo)
+add_subdirectory(train)
+add_subdirectory(eval)

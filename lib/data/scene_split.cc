@@ -26,12 +26,4 @@ bool is_test_scene(const std::string& name, double test_fraction, std::uint64_t 
   return static_cast<double>(stable_hash(key, seed) >> 11) * 0x1.0p-53 < test_fraction;
 }
 
-SceneSplit split_scenes(std::vector<core::Scene> scenes, double test_fraction, std::uint64_t seed) {
-  SceneSplit split;
-  for (core::Scene& s : scenes) {
-    (is_test_scene(s.name, test_fraction, seed) ? split.test : split.train).push_back(std::move(s));
-  }
-  return split;
-}
-
 }  // namespace roadcast::data

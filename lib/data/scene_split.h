@@ -4,19 +4,9 @@
 
 #include <cstdint>
 #include <string>
-#include <vector>
-
-#include "core/scene.h"
 
 namespace roadcast::data {
 
 bool is_test_scene(const std::string& name, double test_fraction, std::uint64_t seed);
-
-struct SceneSplit {
-  std::vector<core::Scene> train;
-  std::vector<core::Scene> test;
-};
-
-SceneSplit split_scenes(std::vector<core::Scene> scenes, double test_fraction, std::uint64_t seed);
 
 }  // namespace roadcast::data

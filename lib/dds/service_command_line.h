@@ -2,6 +2,7 @@
 // the service's config message), then logging, signal handling and the config itself.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,11 @@ class ServiceCommandLine {
     return config;
   }
   const CommonOptions& common() const { return common_; }
+  // Where paths inside the config are taken from: the config file's folder, else the current one.
+  std::string config_dir() const {
+    const std::string dir = std::filesystem::path(config_path_).parent_path().string();
+    return dir.empty() ? "." : dir;
+  }
   const std::string& service() const { return service_; }
 
  private:

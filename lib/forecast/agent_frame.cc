@@ -12,15 +12,14 @@ AgentFrameTransform::AgentFrameTransform(Eigen::Vector2d origin_m, double headin
   rotation_ << c, -s, s, c;
 }
 
-AgentFrameTransform AgentFrameTransform::from_track(const std::deque<TrackSample>& track, int steps,
-                                                    double min_displacement_m) {
-  if (track.empty()) throw std::invalid_argument("AgentFrameTransform: empty track");
-  const TrackSample& last = track.back();
-  const std::size_t back = std::min<std::size_t>(static_cast<std::size_t>(std::max(steps, 1)), track.size() - 1);
-  const TrackSample& first = track[track.size() - 1 - back];
-  const Eigen::Vector2d d(last.x_m - first.x_m, last.y_m - first.y_m);
+AgentFrameTransform AgentFrameTransform::from_positions(const Eigen::Matrix2Xd& observed_m, int steps,
+                                                        double min_displacement_m) {
+  if (observed_m.cols() == 0) throw std::invalid_argument("AgentFrameTransform: no observed positions");
+  const Eigen::Index last = observed_m.cols() - 1;
+  const Eigen::Index back = std::min<Eigen::Index>(std::max(steps, 1), last);
+  const Eigen::Vector2d d = observed_m.col(last) - observed_m.col(last - back);
   const double heading = d.norm() >= min_displacement_m ? std::atan2(d.y(), d.x()) : 0.0;
-  return AgentFrameTransform({last.x_m, last.y_m}, heading);
+  return AgentFrameTransform(observed_m.col(last), heading);
 }
 
 Eigen::Vector2d AgentFrameTransform::to_agent(const Eigen::Vector2d& world_m) const {

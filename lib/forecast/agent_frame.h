@@ -13,9 +13,11 @@ class AgentFrameTransform {
  public:
   // origin: last observed position; heading_rad: direction of the agent's x axis in the world.
   AgentFrameTransform(Eigen::Vector2d origin_m, double heading_rad);
-  // From the agent's track: origin at its last sample, heading along its displacement over the
-  // last `steps` samples; when it barely moved (under min_displacement_m), along world x.
-  static AgentFrameTransform from_track(const std::deque<TrackSample>& track, int steps, double min_displacement_m = 0.1);
+  // From observed positions (2 x n, oldest first): origin at the last, heading along the
+  // displacement over the last `steps` steps; when it barely moved (under min_displacement_m),
+  // along world x.
+  static AgentFrameTransform from_positions(const Eigen::Matrix2Xd& observed_m, int steps,
+                                            double min_displacement_m = 0.1);
 
   Eigen::Vector2d to_agent(const Eigen::Vector2d& world_m) const;
   Eigen::Vector2d to_world(const Eigen::Vector2d& agent_m) const;

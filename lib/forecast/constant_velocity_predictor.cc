@@ -12,8 +12,16 @@ std::string ConstantVelocityPredictor::method() const {
   return "constant-velocity-k" + std::to_string(p_.velocity_steps);
 }
 
-std::optional<std::vector<GaussianStep>> ConstantVelocityPredictor::predict(const std::deque<TrackSample>& track,
-                                                                            const TrajectoryRequest& r) const {
+std::vector<std::optional<std::vector<GaussianStep>>> ConstantVelocityPredictor::predict(
+    const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request) {
+  std::vector<std::optional<std::vector<GaussianStep>>> out;
+  out.reserve(tracks.size());
+  for (const auto* track : tracks) out.push_back(predict_one(*track, request));
+  return out;
+}
+
+std::optional<std::vector<GaussianStep>> ConstantVelocityPredictor::predict_one(const std::deque<TrackSample>& track,
+                                                                                const TrajectoryRequest& r) const {
   if (track.size() < min_observed()) return std::nullopt;
   const TrackSample& last = track.back();
   const TrackSample& first = track[track.size() - 1 - static_cast<std::size_t>(p_.velocity_steps)];

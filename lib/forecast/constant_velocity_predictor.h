@@ -19,8 +19,10 @@ class ConstantVelocityPredictor : public TrajectoryPredictor {
   explicit ConstantVelocityPredictor(ConstantVelocityParameters p);
   std::string method() const override;
   std::size_t min_observed() const override { return static_cast<std::size_t>(p_.velocity_steps) + 1; }
-  std::optional<std::vector<GaussianStep>> predict(const std::deque<TrackSample>& track,
-                                                   const TrajectoryRequest& request) const override;
+  std::vector<std::optional<std::vector<GaussianStep>>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+                                                                const TrajectoryRequest& request) override;
+  std::optional<std::vector<GaussianStep>> predict_one(const std::deque<TrackSample>& track,
+                                                       const TrajectoryRequest& request) const;
 
  private:
   ConstantVelocityParameters p_;

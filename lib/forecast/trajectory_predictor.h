@@ -32,9 +32,10 @@ class TrajectoryPredictor {
   virtual std::string method() const = 0;
   // Observed samples an agent needs before it gets a forecast.
   virtual std::size_t min_observed() const = 0;
-  // nullopt when the track is too short.
-  virtual std::optional<std::vector<GaussianStep>> predict(const std::deque<TrackSample>& track,
-                                                           const TrajectoryRequest& request) const = 0;
+  // For each track its forecast, or nullopt when the track does not suffice. All agents of a frame
+  // come in one call, so a learned model runs them through its network in one batched pass.
+  virtual std::vector<std::optional<std::vector<GaussianStep>>> predict(
+      const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request) = 0;
 };
 
 }  // namespace roadcast::forecast

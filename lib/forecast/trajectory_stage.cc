@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "forecast/constant_velocity_predictor.h"
-
 namespace roadcast::forecast {
 
 TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, std::unique_ptr<TrajectoryPredictor> predictor)
@@ -24,18 +22,19 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
   r.accepted = true;
   AgentHistory& history = *admitted.state;
   history.update(frame);
+  std::vector<const std::deque<TrackSample>*> tracks;
+  std::vector<core::AgentId> ids;
   for (const core::Agent& a : frame.agents) {
-    const auto* track = history.track(a.id);
-    if (track == nullptr) continue;
-    if (auto steps = predictor_->predict(*track, request_)) r.forecasts.push_back({a.id, std::move(*steps)});
+    if (const auto* track = history.track(a.id)) {
+      tracks.push_back(track);
+      ids.push_back(a.id);
+    }
+  }
+  auto predicted = predictor_->predict(tracks, request_);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (predicted[k]) r.forecasts.push_back({ids[k], std::move(*predicted[k])});
   }
   return r;
-}
-
-std::unique_ptr<TrajectoryPredictor> make_trajectory_predictor(const config::TrajectoryServiceConfig& config) {
-  const auto& cv = config.constant_velocity();
-  return std::make_unique<ConstantVelocityPredictor>(
-      ConstantVelocityParameters{cv.velocity_steps(), cv.sigma0_m(), cv.sigma_growth_mps()});
 }
 
 }  // namespace roadcast::forecast

@@ -40,7 +40,4 @@ class TrajectoryStage {
   TrajectoryRequest request_;
 };
 
-// The predictor of a config: the constant-velocity baseline (learned models arrive with issue 4).
-std::unique_ptr<TrajectoryPredictor> make_trajectory_predictor(const config::TrajectoryServiceConfig& config);
-
 }  // namespace roadcast::forecast

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "model.pb.h"
 #include "nn/parameter.h"
 
 namespace roadcast::nn {
@@ -16,6 +17,19 @@ class Optimizer {
   virtual ~Optimizer() = default;
   // Applies the gradients, then zeroes them.
   virtual void step() = 0;
+  void set_learning_rate(double learning_rate) { lr_ = learning_rate; }
+  // The moments and step count, so a resumed training continues exactly (tensors named
+  // "<parameter>/<moment>"). load_state throws std::runtime_error when the state does not fit.
+  void save_state(model::TrainingState& state) const;
+  void load_state(const model::TrainingState& state);
+
+ protected:
+  Optimizer(std::vector<Parameter*> params, double learning_rate, int moments);
+  std::vector<Parameter*> params_;
+  double lr_;
+  long t_ = 0;
+  // moments_[m][k]: moment m of parameter k.
+  std::vector<std::vector<Eigen::MatrixXd>> moments_;
 };
 
 class Adam : public Optimizer {
@@ -25,10 +39,7 @@ class Adam : public Optimizer {
   void step() override;
 
  private:
-  std::vector<Parameter*> params_;
-  double lr_, beta1_, beta2_, eps_;
-  std::vector<Eigen::MatrixXd> m_, v_;
-  long t_ = 0;
+  double beta1_, beta2_, eps_;
 };
 
 class RmsProp : public Optimizer {
@@ -37,9 +48,7 @@ class RmsProp : public Optimizer {
   void step() override;
 
  private:
-  std::vector<Parameter*> params_;
-  double lr_, decay_, eps_;
-  std::vector<Eigen::MatrixXd> mean_square_;
+  double decay_, eps_;
 };
 
 }  // namespace roadcast::nn

@@ -1,6 +1,7 @@
 // roadcast-trajectory: rc/agents in, rc/trajectory_forecast out: per source, every agent seen
-// long enough gets a forecast of its next positions with uncertainty (forecast::TrajectoryStage;
-// until a learned model is configured, the constant-velocity baseline, named so on rc/status).
+// long enough gets a forecast of its next positions with uncertainty (forecast::TrajectoryStage
+// with the predictor of the config: the stream 1 model, or the constant-velocity baseline, named
+// on every forecast and on rc/status).
 #include <spdlog/spdlog.h>
 
 #include "dds/agent_frame_conversion.h"
@@ -10,6 +11,7 @@
 #include "dds/service_loop.h"
 #include "dds/topics.h"
 #include "forecast/trajectory_stage.h"
+#include "learned/trajectory_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -24,7 +26,7 @@ int run(int argc, char** argv) {
   return dds::exit_code_of([&] {
     const config::TrajectoryServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    forecast::TrajectoryStage stage(config, forecast::make_trajectory_predictor(config));
+    forecast::TrajectoryStage stage(config, learned::make_trajectory_predictor(config, cli.config_dir()));
     core::ServiceCounters counters;
     dds::RefusalLog refusals(counters);
 

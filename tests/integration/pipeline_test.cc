@@ -16,6 +16,7 @@
 #include "dds/topics.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
+#include "learned/trajectory_predictor_factory.h"
 #include "graph/graph_stage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -102,7 +103,10 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   // The same frames through the lib/ stages, in process.
   graph::GraphStage graph_stage(graph_config);
   config::TrajectoryServiceConfig tc;
-  forecast::TrajectoryStage trajectory_stage(tc, forecast::make_trajectory_predictor(tc));
+  forecast::TrajectoryStage trajectory_stage(tc, learned::make_trajectory_predictor(tc));
+  ASSERT_EQ(trajectory_stage.predictor().method().rfind("stream1-synthetic", 0), 0u);
+  ASSERT_LT(static_cast<int>(tc.history_samples()) + 2, static_cast<int>(scene.frames.size()))
+      << "long enough for the model to forecast, not only the baseline";
   config::SpectralServiceConfig spc;
   forecast::SpectralStage spectral_stage(spc, std::make_unique<forecast::PersistenceSpectrumPredictor>());
   config::BehaviorServiceConfig bc;
@@ -114,7 +118,7 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
     for (const auto& a : f.agents) ++seen[a.id];
     const auto& t = traj.at(f.sequence);
     EXPECT_EQ(t.stamp_ns(), f.stamp_ns);
-    EXPECT_EQ(t.method(), "constant-velocity-k1");
+    EXPECT_EQ(t.method(), trajectory_stage.predictor().method()) << "the shipped stream 1 model, baseline for short tracks";
     const auto expected_t = trajectory_stage.process("pipe", f);
     ASSERT_EQ(t.agents().size(), expected_t.forecasts.size());
     std::size_t old_enough = 0;

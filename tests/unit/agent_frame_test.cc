@@ -4,6 +4,7 @@
 
 #include "forecast/agent_frame.h"
 #include "forecast/constant_velocity_predictor.h"
+#include "forecast/track_sampling.h"
 
 namespace roadcast::forecast {
 namespace {
@@ -37,26 +38,42 @@ TEST(AgentFrame, CovarianceRotatesWithTheFrame) {
   EXPECT_NEAR(same.rho, 0.3, 1e-12);
 }
 
-TEST(AgentFrame, FromTrackUsesTheRecentDisplacement) {
-  std::deque<TrackSample> track = {{0, 0, 0}, {100, 1, 1}, {200, 2, 2}};
-  const AgentFrameTransform t = AgentFrameTransform::from_track(track, 2);
+TEST(AgentFrame, FromPositionsUsesTheRecentDisplacement) {
+  Eigen::Matrix2Xd track(2, 3);
+  track << 5, 1, 2, 0, 1, 2;
+  const AgentFrameTransform t = AgentFrameTransform::from_positions(track, 1);
   EXPECT_NEAR(t.heading_rad(), M_PI / 4, 1e-12);
   EXPECT_LT(t.to_agent({2, 2}).norm(), 1e-12);
-  std::deque<TrackSample> parked = {{0, 5, 5}, {100, 5.01, 5}};
-  EXPECT_EQ(AgentFrameTransform::from_track(parked, 1).heading_rad(), 0.0) << "no motion: world x";
-  EXPECT_THROW(AgentFrameTransform::from_track({}, 1), std::invalid_argument);
+  EXPECT_NEAR(AgentFrameTransform::from_positions(track, 5).heading_rad(), std::atan2(2.0, -3.0), 1e-12)
+      << "more steps than observed: from the first position";
+  Eigen::Matrix2Xd parked(2, 2);
+  parked << 5, 5.01, 5, 5;
+  EXPECT_EQ(AgentFrameTransform::from_positions(parked, 1).heading_rad(), 0.0) << "no motion: world x";
+  EXPECT_THROW(AgentFrameTransform::from_positions(Eigen::Matrix2Xd(2, 0), 1), std::invalid_argument);
+}
+
+TEST(TrackSampling, PositionsOnTheModelStepFromAnyRate) {
+  std::deque<TrackSample> track;
+  for (int k = 0; k <= 20; ++k) track.push_back({k * 50'000'000LL + (k % 2) * 3'000'000LL, 1.0 * k, 0.0});  // 20 Hz, jittered
+  const auto p = positions_on_step(track, 5, 100'000'000);
+  ASSERT_TRUE(p);
+  for (int j = 0; j < 5; ++j) EXPECT_DOUBLE_EQ((*p)(0, j), 12.0 + 2.0 * j) << "every second sample, newest last";
+  EXPECT_FALSE(positions_on_step(track, 12, 100'000'000)) << "reaches back before the track";
+  std::deque<TrackSample> gap = {{0, 0, 0}, {100'000'000, 1, 0}, {400'000'000, 4, 0}, {500'000'000, 5, 0}};
+  EXPECT_FALSE(positions_on_step(gap, 4, 100'000'000)) << "no sample within a quarter step of 0.2 s";
+  EXPECT_TRUE(positions_on_step(gap, 2, 100'000'000));
 }
 
 TEST(ConstantVelocity, ExtrapolatesWithGrowingUncertainty) {
   const ConstantVelocityPredictor cv({2, 0.3, 0.5});
   std::deque<TrackSample> track = {{0, 0, 0}, {100'000'000, 1, 0}, {200'000'000, 2, 0}};
-  const auto steps = cv.predict(track, {100'000'000, 3});
+  const auto steps = cv.predict_one(track, {100'000'000, 3});
   ASSERT_TRUE(steps);
   ASSERT_EQ(steps->size(), 3u);
   EXPECT_NEAR((*steps)[2].mean_x_m, 5.0, 1e-9) << "10 m/s for 0.3 s from x = 2";
   EXPECT_NEAR((*steps)[0].sigma_x_m, 0.35, 1e-12);
   EXPECT_NEAR((*steps)[2].sigma_y_m, 0.45, 1e-12);
-  EXPECT_FALSE(cv.predict({{0, 0, 0}, {1, 1, 1}}, {100, 3})) << "two samples are too few for k = 2";
+  EXPECT_FALSE(cv.predict_one({{0, 0, 0}, {1, 1, 1}}, {100, 3})) << "two samples are too few for k = 2";
   EXPECT_EQ(cv.method(), "constant-velocity-k2");
 }
 

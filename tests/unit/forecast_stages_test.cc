@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "behavior/behavior_stage.h"
+#include "forecast/constant_velocity_predictor.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
 
@@ -54,7 +55,7 @@ TEST(BehaviorStage, RuleOnTheMeanForecastRate) {
 TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
   config::TrajectoryServiceConfig c;
   c.set_horizon_steps(5);
-  TrajectoryStage stage(c, make_trajectory_predictor(c));
+  TrajectoryStage stage(c, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{}));
   auto frame = [](std::int64_t k, bool with_second) {
     core::Frame f;
     f.stamp_ns = k * 100'000'000;

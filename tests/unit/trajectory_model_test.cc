@@ -62,9 +62,7 @@ Batch synthetic_batch(std::uint64_t seed, int windows) {
   Batch b{std::vector<Eigen::MatrixXd>(9, Eigen::MatrixXd(2, B)), std::vector<Eigen::MatrixXd>(10, Eigen::MatrixXd(2, B))};
   for (int k = 0; k < B; ++k) {
     const auto& w = all[static_cast<std::size_t>(k)];
-    std::deque<forecast::TrackSample> track;
-    for (int t = 0; t < 10; ++t) track.push_back({t * 100'000'000LL, w.observed_m(0, t), w.observed_m(1, t)});
-    const auto frame = forecast::AgentFrameTransform::from_track(track, 1);
+    const auto frame = forecast::AgentFrameTransform::from_positions(w.observed_m, 1);
     for (int t = 1; t < 10; ++t) {
       b.observed[t - 1].col(k) = frame.to_agent(w.observed_m.col(t)) - frame.to_agent(w.observed_m.col(t - 1));
     }

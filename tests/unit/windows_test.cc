@@ -48,28 +48,20 @@ TEST(Windows, NeverStraddleAGapAndKeepGroundTruthAsRecorded) {
   EXPECT_THROW(make_windows(track_with_gap(), o), std::invalid_argument);
 }
 
-TEST(SceneSplit, ByWholeSceneStableAndNearTheFraction) {
-  std::vector<core::Scene> scenes;
-  for (int i = 0; i < 1000; ++i) {
-    core::Scene s;
-    s.name = "/data/argoverse/" + std::to_string(i) + ".csv";
-    scenes.push_back(s);
-  }
-  const SceneSplit a = split_scenes(scenes, 0.2, 7);
-  EXPECT_EQ(a.train.size() + a.test.size(), 1000u);
-  EXPECT_NEAR(static_cast<double>(a.test.size()), 200.0, 40.0);
-  // The side depends on the file name only, not on the folder or the order.
-  std::vector<core::Scene> moved(scenes.rbegin(), scenes.rend());
-  for (auto& s : moved) s.name = "/elsewhere/" + s.name.substr(s.name.rfind('/') + 1);
-  const SceneSplit b = split_scenes(moved, 0.2, 7);
-  std::set<std::string> ta, tb;
-  for (const auto& s : a.test) ta.insert(s.name.substr(s.name.rfind('/') + 1));
-  for (const auto& s : b.test) tb.insert(s.name.substr(s.name.rfind('/') + 1));
-  EXPECT_EQ(ta, tb);
-  const SceneSplit c = split_scenes(scenes, 0.2, 8);
-  std::set<std::string> tc;
-  for (const auto& s : c.test) tc.insert(s.name.substr(s.name.rfind('/') + 1));
-  EXPECT_NE(ta, tc) << "another seed, another split";
+TEST(SceneSplit, ByFileNameStableAndNearTheFraction) {
+  auto test_side = [](const std::string& folder, double fraction, std::uint64_t seed) {
+    std::set<std::string> test;
+    for (int i = 0; i < 1000; ++i) {
+      const std::string file = std::to_string(i) + ".csv";
+      if (is_test_scene(folder + file, fraction, seed)) test.insert(file);
+    }
+    return test;
+  };
+  const auto a = test_side("/data/argoverse/", 0.2, 7);
+  EXPECT_NEAR(static_cast<double>(a.size()), 200.0, 40.0);
+  EXPECT_EQ(a, test_side("/elsewhere/", 0.2, 7)) << "the side depends on the file name only, not the folder";
+  EXPECT_NE(a, test_side("/data/argoverse/", 0.2, 8)) << "another seed, another split";
+  EXPECT_TRUE(test_side("/d/", 0.0, 7).empty());
 }
 
 }  // namespace

@@ -1,0 +1,83 @@
+#include "data/dataset_selection.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "data/dataset_reader.h"
+#include "data/scene_split.h"
+#include "data/synthetic_scene.h"
+
+namespace roadcast::data {
+
+double SelectedScenes::step_s() const {
+  std::int64_t step_ns = 0;
+  for (const auto* side : {&train, &validation, &test, &irregular_test}) {
+    for (const core::Scene& s : *side) {
+      if (step_ns != 0 && s.step_ns != step_ns) {
+        throw std::runtime_error("scenes of different steps (" + std::to_string(step_ns) + " and " +
+                                 std::to_string(s.step_ns) + " ns, " + s.name + "): select one dataset at a time");
+      }
+      step_ns = s.step_ns;
+    }
+  }
+  return static_cast<double>(step_ns) * 1e-9;
+}
+
+SelectedScenes select_scenes(const config::DatasetSelection& selection) {
+  SelectedScenes out;
+  if (selection.path().empty()) {
+    const auto& synthetic = selection.synthetic();
+    auto generate = [&](std::uint64_t seed, std::vector<core::Scene>& side) {
+      config::SyntheticConfig c = synthetic;
+      c.set_seed(seed);
+      side.push_back(generate_synthetic_scene(c).scene);
+    };
+    for (int k = 0; k < selection.synthetic_train_scenes(); ++k) generate(synthetic.seed() + k, out.train);
+    for (int k = 0; k < selection.synthetic_validation_scenes(); ++k) {
+      generate(synthetic.seed() + selection.validation_seed_offset() + k, out.validation);
+    }
+    for (int k = 0; k < selection.synthetic_test_scenes(); ++k) {
+      generate(synthetic.seed() + selection.test_seed_offset() + k, out.test);
+    }
+    out.dataset = "synthetic default";
+    std::ostringstream rule;
+    rule << "synthetic seeds from " << synthetic.seed() << " train (" << selection.synthetic_train_scenes() << "), from "
+         << synthetic.seed() + selection.validation_seed_offset() << " validation (" << selection.synthetic_validation_scenes()
+         << "), from " << synthetic.seed() + selection.test_seed_offset() << " test (" << selection.synthetic_test_scenes() << ")";
+    out.split_rule = rule.str();
+  } else {
+    std::optional<DatasetFormat> format;
+    if (!selection.format().empty()) {
+      format = dataset_format_from_name(selection.format());
+      if (!format) throw std::runtime_error("unknown dataset format '" + selection.format() + "'");
+    }
+    for (const std::string& path : selection.path()) {
+      out.dataset += (out.dataset.empty() ? "" : " ") + path;
+      for (core::Scene& s : read_dataset(path, format, out.read)) {
+        const bool test = is_test_scene(s.name, selection.test_fraction(), selection.split_seed());
+        if (selection.exclude_irregular() && s.irregular()) {
+          if (test) {
+            out.irregular_test.push_back(std::move(s));
+          } else {
+            ++out.irregular_train;
+          }
+        } else if (test) {
+          out.test.push_back(std::move(s));
+        } else {
+          const bool validation = is_test_scene(s.name, selection.validation_fraction(), selection.split_seed() + 1);
+          (validation ? out.validation : out.train).push_back(std::move(s));
+        }
+      }
+    }
+    std::ostringstream rule;
+    rule << "files by name hash: test fraction " << selection.test_fraction() << " (seed " << selection.split_seed()
+         << "), validation " << selection.validation_fraction() << " of the rest"
+         << (selection.exclude_irregular() ? ", irregularly sampled files apart" : "");
+    out.split_rule = rule.str();
+  }
+  if (out.train.empty()) throw std::runtime_error(out.dataset + ": no training scenes in this selection");
+  if (out.test.empty()) throw std::runtime_error(out.dataset + ": no test scenes in this selection");
+  return out;
+}
+
+}  // namespace roadcast::data

@@ -1,0 +1,34 @@
+#include "learned/fallback_predictor.h"
+
+#include <algorithm>
+
+namespace roadcast::learned {
+
+FallbackPredictor::FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredictor> primary,
+                                     std::unique_ptr<forecast::TrajectoryPredictor> fallback)
+    : primary_(std::move(primary)), fallback_(std::move(fallback)) {}
+
+std::string FallbackPredictor::method() const {
+  return primary_->method() + " (" + fallback_->method() + " under " + std::to_string(primary_->min_observed()) + " samples)";
+}
+
+std::size_t FallbackPredictor::min_observed() const { return std::min(primary_->min_observed(), fallback_->min_observed()); }
+
+std::vector<std::optional<std::vector<forecast::GaussianStep>>> FallbackPredictor::predict(
+    const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) {
+  auto out = primary_->predict(tracks, request);
+  std::vector<const std::deque<forecast::TrackSample>*> rest;
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (!out[k]) {
+      rest.push_back(tracks[k]);
+      rows.push_back(k);
+    }
+  }
+  if (rest.empty()) return out;
+  auto filled = fallback_->predict(rest, request);
+  for (std::size_t j = 0; j < rows.size(); ++j) out[rows[j]] = std::move(filled[j]);
+  return out;
+}
+
+}  // namespace roadcast::learned

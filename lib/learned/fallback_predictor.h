@@ -1,0 +1,25 @@
+// A predictor that hands the tracks its primary cannot forecast (too short for a learned model's
+// observation window, say) to a fallback, so every agent seen twice still gets a forecast. Its
+// method names both.
+#pragma once
+
+#include <memory>
+
+#include "forecast/trajectory_predictor.h"
+
+namespace roadcast::learned {
+
+class FallbackPredictor : public forecast::TrajectoryPredictor {
+ public:
+  FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredictor> primary,
+                    std::unique_ptr<forecast::TrajectoryPredictor> fallback);
+  std::string method() const override;
+  std::size_t min_observed() const override;
+  std::vector<std::optional<std::vector<forecast::GaussianStep>>> predict(
+      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) override;
+
+ private:
+  std::unique_ptr<forecast::TrajectoryPredictor> primary_, fallback_;
+};
+
+}  // namespace roadcast::learned

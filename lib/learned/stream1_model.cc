@@ -1,0 +1,119 @@
+#include "learned/stream1_model.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "nn/model_file.h"
+
+namespace roadcast::learned {
+
+Stream1Model::Stream1Model(const Stream1Geometry& geometry, int hidden_size, std::uint64_t seed)
+    : geometry_(geometry),
+      hidden_size_(hidden_size),
+      input_mean_(Eigen::VectorXd::Zero(kStream1InputSize)),
+      input_std_(Eigen::VectorXd::Ones(kStream1InputSize)),
+      rng_(seed),
+      network_(std::make_unique<nn::TrajectoryEncoderDecoder>(kStream1InputSize, hidden_size, geometry.predicted_steps, rng_)) {
+  if (geometry.observed_steps < 2) throw std::invalid_argument("stream 1 needs at least 2 observed steps");
+  if (!(geometry.step_s > 0)) throw std::invalid_argument("stream 1 needs a positive step");
+}
+
+Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
+  const model::Architecture& a = file.architecture();
+  if (a.kind() != kStream1Kind) {
+    throw std::runtime_error("model '" + file.model_id() + "' is a '" + a.kind() + "', not a " + kStream1Kind);
+  }
+  if (a.input_size() != kStream1InputSize) {
+    throw std::runtime_error("model '" + file.model_id() + "' takes " + std::to_string(a.input_size()) +
+                             " inputs per step; stream 1 makes " + std::to_string(kStream1InputSize));
+  }
+  const model::Normalization& n = file.normalization();
+  if (n.input_mean_size() != kStream1InputSize || n.input_std_size() != kStream1InputSize || !(n.output_scale_m() > 0)) {
+    throw std::runtime_error("model '" + file.model_id() + "': its normalization is incomplete");
+  }
+  Stream1Geometry g{static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()), a.step_s(),
+                    static_cast<int>(a.heading_steps()),  static_cast<int>(a.velocity_steps()),
+                    a.residual_over_constant_velocity()};
+  if (g.predicted_steps < 1) throw std::runtime_error("model '" + file.model_id() + "' predicts no steps");
+  Stream1Model m(g, static_cast<int>(a.hidden_size()), 0);
+  for (int i = 0; i < kStream1InputSize; ++i) {
+    m.input_mean_(i) = n.input_mean(i);
+    m.input_std_(i) = n.input_std(i);
+    if (!(m.input_std_(i) > 0)) throw std::runtime_error("model '" + file.model_id() + "': input std not positive");
+  }
+  m.output_scale_m_ = n.output_scale_m();
+  nn::restore_parameters(file, m.parameters());
+  return m;
+}
+
+model::ModelFile Stream1Model::to_file() {
+  model::ModelFile f;
+  model::Architecture& a = *f.mutable_architecture();
+  a.set_kind(kStream1Kind);
+  a.set_input_size(kStream1InputSize);
+  a.set_hidden_size(static_cast<std::uint32_t>(hidden_size_));
+  a.set_observed_steps(static_cast<std::uint32_t>(geometry_.observed_steps));
+  a.set_predicted_steps(static_cast<std::uint32_t>(geometry_.predicted_steps));
+  a.set_step_s(geometry_.step_s);
+  a.set_residual_over_constant_velocity(geometry_.residual);
+  a.set_velocity_steps(static_cast<std::uint32_t>(geometry_.velocity_steps));
+  a.set_heading_steps(static_cast<std::uint32_t>(geometry_.heading_steps));
+  model::Normalization& n = *f.mutable_normalization();
+  for (int i = 0; i < kStream1InputSize; ++i) {
+    n.add_input_mean(input_mean_(i));
+    n.add_input_std(input_std_(i));
+  }
+  n.set_output_scale_m(output_scale_m_);
+  nn::store_parameters(parameters(), f);
+  return f;
+}
+
+void Stream1Model::fit_normalization(const std::vector<Stream1Sample>& samples) {
+  if (samples.empty()) throw std::invalid_argument("fit_normalization: no samples");
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kStream1InputSize), sq = sum;
+  double count = 0, out_sq = 0, out_count = 0;
+  for (const Stream1Sample& sample : samples) {
+    const Stream1Observation& o = sample.observation;
+    sum += o.inputs.rowwise().sum();
+    sq += o.inputs.cwiseAbs2().rowwise().sum();
+    count += static_cast<double>(o.inputs.cols());
+    for (int s = 0; s < geometry_.predicted_steps; ++s) {
+      out_sq += (sample.target_m.col(s) - reference_m(o, geometry_, s)).squaredNorm();
+      out_count += 2;
+    }
+  }
+  input_mean_ = sum / count;
+  // A constant feature (the last position is always the origin) keeps std 1 rather than 0.
+  input_std_ = (sq / count - input_mean_.cwiseAbs2()).cwiseMax(0).cwiseSqrt().unaryExpr([](double v) { return v > 1e-9 ? v : 1.0; });
+  output_scale_m_ = std::max(std::sqrt(out_sq / out_count), 1e-3);
+}
+
+std::vector<Eigen::MatrixXd> Stream1Model::forward(const std::vector<const Stream1Observation*>& batch) {
+  const Eigen::Index b = static_cast<Eigen::Index>(batch.size());
+  const int steps_in = geometry_.observed_steps - 1;
+  std::vector<Eigen::MatrixXd> inputs(static_cast<std::size_t>(steps_in), Eigen::MatrixXd(kStream1InputSize, b));
+  for (Eigen::Index j = 0; j < b; ++j) {
+    const Stream1Observation& o = *batch[static_cast<std::size_t>(j)];
+    for (int t = 0; t < steps_in; ++t) {
+      inputs[static_cast<std::size_t>(t)].col(j) = (o.inputs.col(t) - input_mean_).cwiseQuotient(input_std_);
+    }
+  }
+  std::vector<Eigen::MatrixXd> out = network_->forward(inputs);
+  const double log_scale = std::log(output_scale_m_);
+  for (int s = 0; s < geometry_.predicted_steps; ++s) {
+    Eigen::MatrixXd& r = out[static_cast<std::size_t>(s)];
+    r.topRows(2) *= output_scale_m_;
+    r.middleRows(2, 2).array() += log_scale;
+    for (Eigen::Index j = 0; j < b; ++j) r.col(j).head(2) += reference_m(*batch[static_cast<std::size_t>(j)], geometry_, s);
+  }
+  return out;
+}
+
+void Stream1Model::backward(const std::vector<Eigen::MatrixXd>& d_output) {
+  std::vector<Eigen::MatrixXd> d_raw = d_output;
+  for (Eigen::MatrixXd& d : d_raw) d.topRows(2) *= output_scale_m_;
+  network_->backward(d_raw);
+}
+
+}  // namespace roadcast::learned

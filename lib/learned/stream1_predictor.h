@@ -1,0 +1,29 @@
+// Stream 1 behind the TrajectoryPredictor interface: each track sampled on the model's step,
+// observed in its agent frame, all agents of a call in one batched pass, and the Gaussians mapped
+// back to the world frame (means moved, covariances rotated).
+#pragma once
+
+#include <string>
+
+#include "forecast/trajectory_predictor.h"
+#include "learned/stream1_model.h"
+
+namespace roadcast::learned {
+
+class Stream1Predictor : public forecast::TrajectoryPredictor {
+ public:
+  Stream1Predictor(Stream1Model model, std::string model_id);
+  std::string method() const override { return model_id_; }
+  // Samples spanning observed_steps - 1 model steps.
+  std::size_t min_observed() const override { return static_cast<std::size_t>(model_.geometry().observed_steps); }
+  // Forecasts min(request.steps, the model's horizon) steps; request.step_ns must be the model's
+  // step (the factory checks the service config against the model at start).
+  std::vector<std::optional<std::vector<forecast::GaussianStep>>> predict(
+      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) override;
+
+ private:
+  Stream1Model model_;
+  std::string model_id_;
+};
+
+}  // namespace roadcast::learned

@@ -1,0 +1,20 @@
+#include "learned/stream1_sample.h"
+
+#include <stdexcept>
+
+namespace roadcast::learned {
+
+std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows,
+                                                const Stream1Geometry& g) {
+  std::vector<Stream1Sample> out;
+  out.reserve(windows.size());
+  for (const data::TrajectoryWindow& w : windows) {
+    if (w.future_m.cols() != g.predicted_steps) throw std::invalid_argument("stream 1 sample: window of another horizon");
+    Stream1Sample s{observe(w.observed_m, g), Eigen::Matrix2Xd(2, g.predicted_steps)};
+    for (int t = 0; t < g.predicted_steps; ++t) s.target_m.col(t) = s.observation.frame.to_agent(w.future_m.col(t));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace roadcast::learned

@@ -1,0 +1,22 @@
+// A training or validation sample of stream 1: a window observed in its agent frame, and the
+// window's future positions in the same frame (for the loss only; scoring is done in the world
+// frame against the windows as recorded, by lib/eval).
+#pragma once
+
+#include <vector>
+
+#include "data/trajectory_window.h"
+#include "learned/stream1_features.h"
+
+namespace roadcast::learned {
+
+struct Stream1Sample {
+  Stream1Observation observation;
+  Eigen::Matrix2Xd target_m;  // 2 x predicted_steps, agent frame
+};
+
+// Windows must have the geometry's observed and predicted widths (std::invalid_argument if not).
+std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows,
+                                                const Stream1Geometry& geometry);
+
+}  // namespace roadcast::learned

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# roadcast-train and roadcast-eval as a user runs them: a short synthetic training with
+# checkpoints, a resumed continuation, an evaluation writing Markdown, JSON and SVG with the model
+# beside the baselines, and a corrupt model refused with a message.
+set -u
+train=$1 eval=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail=0
+cat > "$dir/train.pbtxt" <<'CFG'
+data { synthetic { agents: 30 duration_s: 12 warmup_s: 10 } synthetic_train_scenes: 2 observed_steps: 10 predicted_steps: 10 }
+stream1 { hidden_size: 8 steps: 40 mse_steps: 10 batch_size: 16 checkpoint_every_steps: 20 validate_every_steps: 20 }
+CFG
+"$train" --config "$dir/train.pbtxt" --out "$dir/m.rcmodel" --model-id tiny 2>"$dir/train.log" || { echo "train failed"; cat "$dir/train.log"; fail=1; }
+grep -q "training stream 1 100%" "$dir/train.log" || { echo "no progress shown"; fail=1; }
+[ -s "$dir/m.rcmodel.checkpoint" ] || { echo "no checkpoint"; fail=1; }
+"$train" --config "$dir/train.pbtxt" --out "$dir/m.rcmodel" --model-id tiny --steps 60 --resume 2>"$dir/resume.log" || { echo "resume failed"; cat "$dir/resume.log"; fail=1; }
+grep -q "resumed from .* at step 40" "$dir/resume.log" || { echo "did not resume at step 40"; cat "$dir/resume.log"; fail=1; }
+grep -q "60 steps" "$dir/resume.log" || { echo "did not continue to 60 steps"; fail=1; }
+
+cat > "$dir/eval.pbtxt" <<'CFG'
+data { synthetic { agents: 30 duration_s: 12 warmup_s: 10 } synthetic_train_scenes: 2 observed_steps: 10 predicted_steps: 10 }
+CFG
+"$eval" --config "$dir/eval.pbtxt" --model "$dir/m.rcmodel" --markdown "$dir/r.md" --json "$dir/r.json" --svg "$dir/r.svg" \
+  >"$dir/out.md" 2>"$dir/eval.log" || { echo "eval failed"; cat "$dir/eval.log"; fail=1; }
+grep -q "^| constant-velocity-k1 | baseline |" "$dir/out.md" || { echo "no baseline row"; cat "$dir/out.md"; fail=1; }
+grep -q "^| tiny | learned |" "$dir/out.md" || { echo "no model row"; cat "$dir/out.md"; fail=1; }
+cmp -s "$dir/out.md" "$dir/r.md" || { echo "--markdown differs from stdout"; fail=1; }
+grep -q '"method": "tiny"' "$dir/r.json" || { echo "model missing from JSON"; fail=1; }
+grep -q "<polyline" "$dir/r.svg" || { echo "no SVG lines"; fail=1; }
+
+head -c 1000 "$dir/m.rcmodel" > "$dir/cut.rcmodel"
+if "$eval" --config "$dir/eval.pbtxt" --model "$dir/cut.rcmodel" >/dev/null 2>"$dir/cut.log"; then
+  echo "a truncated model was accepted"; fail=1
+fi
+grep -q "cut.rcmodel" "$dir/cut.log" || { echo "the refusal does not name the file"; cat "$dir/cut.log"; fail=1; }
+exit $fail

@@ -1,0 +1,160 @@
+#include <cmath>
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "data/dataset_selection.h"
+#include "eval/constant_velocity_fit.h"
+#include "eval/eval_markdown.h"
+#include "eval/svg_line_plot.h"
+#include "eval/trajectory_evaluation.h"
+#include "eval/trajectory_scorer.h"
+#include "forecast/constant_velocity_predictor.h"
+
+namespace roadcast::eval {
+namespace {
+
+constexpr std::int64_t kStep = 100'000'000;
+
+// One agent per scene moving at constant velocity, with optional position noise.
+core::Scene moving_agent(int frames, double vx, double noise_m, std::uint64_t seed) {
+  core::Scene s;
+  s.name = "line-" + std::to_string(seed);
+  s.step_ns = kStep;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, noise_m > 0 ? noise_m : 1.0);
+  for (int k = 0; k < frames; ++k) {
+    core::Frame f;
+    f.stamp_ns = k * kStep;
+    f.index = k;
+    core::Agent a;
+    a.id = 1;
+    a.x_m = vx * 0.1 * k + (noise_m > 0 ? n(rng) : 0.0);
+    a.y_m = noise_m > 0 ? n(rng) : 0.0;
+    f.agents.push_back(a);
+    s.frames.push_back(f);
+  }
+  return s;
+}
+
+TEST(TrajectoryScorer, MetresAgainstTheTruthAsRecorded) {
+  TrajectoryScorer scorer(2, 2.0);
+  Eigen::Matrix2Xd truth(2, 2);
+  truth << 0, 0, 0, 0;
+  // Step 1 off by 1.9 sigma (inside 2 sigma), step 2 off by 3 m with sigma 1 (outside, a miss).
+  scorer.add({{1.9, 0, 1, 1, 0}, {3, 0, 1, 1, 0}}, truth);
+  scorer.add({{0, 0, 1, 1, 0}, {0, 1, 1, 1, 0}}, truth);
+  const report::MethodScore m = scorer.score("x", "baseline");
+  EXPECT_EQ(m.windows(), 2u);
+  EXPECT_NEAR(m.ade_m(), (1.9 + 3 + 0 + 1) / 4, 1e-12);
+  EXPECT_NEAR(m.fde_m(), (3 + 1) / 2.0, 1e-12);
+  ASSERT_EQ(m.rmse_m_size(), 2);
+  EXPECT_NEAR(m.rmse_m(0), std::sqrt(1.9 * 1.9 / 2), 1e-12);
+  EXPECT_NEAR(m.rmse_m(1), std::sqrt((9 + 1) / 2.0), 1e-12);
+  EXPECT_NEAR(m.coverage_2sigma(), 3.0 / 4.0, 1e-12);
+  EXPECT_NEAR(m.miss_rate(), 0.5, 1e-12);
+  // Standard normal at its mean: log(2 pi).
+  EXPECT_NEAR(gaussian_nll({0, 0, 1, 1, 0}, 0, 0), std::log(2 * M_PI), 1e-12);
+  double m2 = 0;
+  gaussian_nll({0, 0, 2, 1, 0.5}, 2, 1, &m2);
+  EXPECT_NEAR(m2, (1 + 1 - 2 * 0.5) / 0.75, 1e-12);
+  EXPECT_THROW(scorer.add({{0, 0, 1, 1, 0}}, truth), std::invalid_argument);
+}
+
+// A predictor that records what it was shown.
+class Spy : public forecast::TrajectoryPredictor {
+ public:
+  std::string method() const override { return "spy"; }
+  std::size_t min_observed() const override { return 1; }
+  std::vector<std::optional<std::vector<forecast::GaussianStep>>> predict(
+      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& r) override {
+    std::vector<std::optional<std::vector<forecast::GaussianStep>>> out;
+    for (const auto* t : tracks) {
+      sizes.insert(t->size());
+      latest_ns = std::max(latest_ns, t->back().stamp_ns);
+      out.emplace_back(std::vector<forecast::GaussianStep>(static_cast<std::size_t>(r.steps), {0, 0, 1, 1, 0}));
+    }
+    return out;
+  }
+  std::set<std::size_t> sizes;
+  std::int64_t latest_ns = 0;
+};
+
+TEST(Evaluation, NoFutureReachesThePredictorAndTheTruthStaysUntouched) {
+  const auto windows = windows_of({moving_agent(40, 10, 0.0, 1)}, {10, 5, 3});
+  ASSERT_FALSE(windows.empty());
+  const auto copy = windows;
+  Spy spy;
+  evaluate_predictor(spy, windows, kStep, 2.0, "learned");
+  EXPECT_EQ(spy.sizes, std::set<std::size_t>{10}) << "exactly the observed steps";
+  EXPECT_EQ(spy.latest_ns, (windows.back().first_index + 9) * kStep) << "nothing after the last observed frame";
+  for (std::size_t k = 0; k < windows.size(); ++k) EXPECT_EQ(windows[k].future_m, copy[k].future_m);
+
+  forecast::ConstantVelocityPredictor cv({1, 0.3, 0.5});
+  const report::MethodScore exact = evaluate_predictor(cv, windows, kStep, 2.0, "baseline");
+  EXPECT_NEAR(exact.ade_m(), 0.0, 1e-9) << "constant velocity is exact on a constant-velocity track";
+  EXPECT_EQ(exact.method(), "constant-velocity-k1");
+}
+
+TEST(ConstantVelocityFit, NoisyTracksChooseALongerAverage) {
+  std::vector<core::Scene> scenes;
+  for (std::uint64_t s = 1; s <= 5; ++s) scenes.push_back(moving_agent(200, 8, 0.3, s));
+  const auto windows = windows_of(scenes, {20, 30, 2});
+  const ConstantVelocityFit fit = fit_constant_velocity(windows, kStep, 10);
+  ASSERT_EQ(fit.train_ade_m.size(), 10u);
+  EXPECT_GT(fit.best.velocity_steps, 5) << "0.3 m noise per position: averaging wins";
+  EXPECT_LT(fit.train_ade_m.back(), 0.5 * fit.train_ade_m.front());
+  EXPECT_GT(fit.best.sigma_growth_mps, 0.0) << "errors grow with lead time";
+  EXPECT_EQ(fit_constant_velocity(windows_of(scenes, {4, 3, 2}), kStep, 10).train_ade_m.size(), 3u)
+      << "k capped at observed - 1";
+  EXPECT_EQ(spread_sample(windows, 7).size(), 7u);
+  EXPECT_EQ(spread_sample(windows, 7).front().first_index, windows.front().first_index);
+}
+
+TEST(EvalReport, MarkdownAndSvgCarryEveryMethod) {
+  report::EvalReport r;
+  r.set_dataset("d");
+  r.set_step_s(0.5);
+  r.set_predicted_steps(4);
+  auto* split = r.add_splits();
+  split->set_split("test");
+  for (const char* name : {"constant-velocity-k1", "s1"}) {
+    auto* m = split->add_methods();
+    m->set_method(name);
+    for (int k = 0; k < 4; ++k) m->add_rmse_m(0.5 * (k + 1));
+  }
+  const std::string md = format_eval_markdown(r);
+  EXPECT_NE(md.find("| s1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("RMSE 1 s"), std::string::npos) << "columns at whole seconds";
+  EXPECT_NE(md.find("RMSE 2 s"), std::string::npos);
+  EXPECT_EQ(md.find("RMSE 1.5 s"), std::string::npos);
+  const std::string svg = svg_line_plot("t <&>", "x", "y", {{"a", {1, 2}, {1, 2}}, {"b", {1, 2}, {2, NAN}}});
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("t &lt;&amp;&gt;"), std::string::npos) << "text escaped";
+  std::size_t lines = 0;
+  for (std::size_t p = svg.find("<polyline"); p != std::string::npos; p = svg.find("<polyline", p + 1)) ++lines;
+  EXPECT_EQ(lines, 2u);
+}
+
+TEST(DatasetSelection, SyntheticSidesNeverShareAScene) {
+  config::DatasetSelection s;
+  s.mutable_synthetic()->set_agents(10);
+  s.mutable_synthetic()->set_duration_s(2);
+  s.mutable_synthetic()->set_warmup_s(1);
+  const data::SelectedScenes scenes = data::select_scenes(s);
+  EXPECT_EQ(scenes.train.size(), 4u);
+  EXPECT_EQ(scenes.validation.size(), 1u);
+  EXPECT_EQ(scenes.test.size(), 2u);
+  std::set<std::string> names;
+  for (const auto* side : {&scenes.train, &scenes.validation, &scenes.test}) {
+    for (const auto& scene : *side) EXPECT_TRUE(names.insert(scene.name).second) << scene.name << " twice";
+  }
+  EXPECT_DOUBLE_EQ(scenes.step_s(), 0.1);
+  s.add_path("/no/such/dataset");
+  EXPECT_THROW(data::select_scenes(s), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace roadcast::eval

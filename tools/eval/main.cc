@@ -1,0 +1,153 @@
+// roadcast-eval: scores trajectory forecasts on the test split, in metres against the recorded
+// future: constant velocity from the last two positions, constant velocity averaged over k steps
+// (k and both baselines' sigmas fitted on the training split), and each stream 1 model given, all
+// on the same windows in the same run. Markdown on stdout; JSON, Markdown and SVG files on request.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <google/protobuf/util/json_util.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "core/progress_bar.h"
+#include "core/text_proto.h"
+#include "common/dataset_options.h"
+#include "data/dataset_selection.h"
+#include "eval/constant_velocity_fit.h"
+#include "eval/eval_markdown.h"
+#include "eval/svg_line_plot.h"
+#include "eval/trajectory_evaluation.h"
+#include "eval_config.pb.h"
+#include "learned/stream1_predictor.h"
+#include "nn/model_file.h"
+
+namespace roadcast {
+namespace {
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!(out << text)) throw std::runtime_error(path + ": cannot write");
+  spdlog::info("wrote {}", path);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{
+      "Evaluates trajectory forecasts on the test split of a dataset (the synthetic generator by default): ADE, FDE, "
+      "RMSE per horizon step, NLL, 2-sigma coverage and miss rate, in metres against the recorded future, for the "
+      "constant-velocity baselines and every --model, on the same windows."};
+  std::string config_path, json_path, markdown_path, svg_path, log_level = "info";
+  std::vector<std::string> model_paths;
+  tools::DatasetOptions dataset_options;
+  app.add_option("--config", config_path, "EvalConfig in protobuf text format (idl/eval_config.proto)")->check(CLI::ExistingFile);
+  dataset_options.add_to(app);
+  app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")->check(CLI::ExistingFile);
+  app.add_option("--json", json_path, "Write the report as JSON here");
+  app.add_option("--markdown", markdown_path, "Write the report as Markdown here");
+  app.add_option("--svg", svg_path, "Write RMSE against horizon per method (test split) as SVG here");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("eval"));
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  try {
+    config::EvalConfig config;
+    if (!config_path.empty()) core::load_text_proto(config_path, config);
+    config::DatasetSelection& data_config = *config.mutable_data();
+    dataset_options.apply(data_config);
+
+    const data::SelectedScenes scenes = data::select_scenes(data_config);
+    if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
+    const double step_s = scenes.step_s();
+    const std::int64_t step_ns = std::llround(step_s * 1e9);
+    const data::WindowOptions options{data_config.observed_steps(), data_config.predicted_steps(), data_config.window_stride()};
+    const auto calibration = eval::spread_sample(eval::windows_of(scenes.train, options),
+                                                 static_cast<std::size_t>(config.max_calibration_windows()));
+    if (calibration.empty()) throw std::runtime_error("no training windows to fit the baselines on");
+    const eval::ConstantVelocityFit fit = eval::fit_constant_velocity(calibration, step_ns, config.max_velocity_steps());
+    const auto last_two = eval::fit_constant_velocity_sigma(calibration, step_ns, 1);
+
+    report::EvalReport report;
+    report.set_dataset(scenes.dataset);
+    report.set_step_s(step_s);
+    report.set_observed_steps(static_cast<std::uint32_t>(options.observed));
+    report.set_predicted_steps(static_cast<std::uint32_t>(options.predicted));
+    report.set_split_rule(scenes.split_rule);
+    report.set_miss_threshold_m(config.miss_threshold_m());
+    std::string ades;
+    for (double a : fit.train_ade_m) ades += fmt::format("{}{:.3f}", ades.empty() ? "" : " ", a);
+    report.set_baseline_choice(fmt::format(
+        "Averaged-velocity baseline: k = {} of 1..{} by training ADE ({} m); sigma(t) = s0 + g t fitted on {} training "
+        "windows (k = {}: {:.2f} + {:.2f} t m; k = 1: {:.2f} + {:.2f} t m).",
+        fit.best.velocity_steps, fit.train_ade_m.size(), ades, calibration.size(), fit.best.velocity_steps, fit.best.sigma0_m,
+        fit.best.sigma_growth_mps, last_two.sigma0_m, last_two.sigma_growth_mps));
+
+    std::vector<std::pair<std::unique_ptr<forecast::TrajectoryPredictor>, std::string>> methods;
+    methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(last_two), "baseline");
+    if (fit.best.velocity_steps != 1) methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(fit.best), "baseline");
+    for (const std::string& path : model_paths) {
+      const model::ModelFile file = nn::read_model_file(path);
+      learned::Stream1Model model = learned::Stream1Model::from_file(file);
+      if (std::llround(model.geometry().step_s * 1e9) != step_ns) {
+        throw std::runtime_error(fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
+      }
+      methods.emplace_back(std::make_unique<learned::Stream1Predictor>(std::move(model), file.model_id()), "learned");
+    }
+
+    const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {
+        {"test", &scenes.test}, {"test-irregular", &scenes.irregular_test}};
+    core::ProgressBar bar("evaluating");
+    std::size_t done = 0;
+    const std::size_t total = methods.size() * splits.size();
+    for (const auto& [name, split_scenes] : splits) {
+      if (split_scenes->empty()) continue;
+      const auto windows = eval::windows_of(*split_scenes, options);
+      report::SplitScore& split = *report.add_splits();
+      split.set_split(name);
+      split.set_scenes(split_scenes->size());
+      split.set_windows(windows.size());
+      for (auto& [predictor, kind] : methods) {
+        *split.add_methods() = eval::evaluate_predictor(*predictor, windows, step_ns, config.miss_threshold_m(), kind);
+        bar.update(static_cast<double>(++done), static_cast<double>(total), fmt::format("{} on {}", predictor->method(), name), NAN);
+      }
+    }
+    bar.finish();
+
+    const std::string markdown = eval::format_eval_markdown(report);
+    std::cout << markdown;
+    if (!markdown_path.empty()) write_file(markdown_path, markdown);
+    if (!json_path.empty()) {
+      std::string json;
+      google::protobuf::util::JsonPrintOptions o;
+      o.add_whitespace = true;
+      o.always_print_primitive_fields = true;
+      if (!google::protobuf::util::MessageToJsonString(report, &json, o).ok()) throw std::runtime_error("cannot render JSON");
+      write_file(json_path, json);
+    }
+    if (!svg_path.empty()) {
+      std::vector<eval::LineSeries> series;
+      for (const report::MethodScore& m : report.splits(0).methods()) {
+        eval::LineSeries s{m.method(), {}, {}};
+        for (int k = 0; k < m.rmse_m_size(); ++k) {
+          s.x.push_back((k + 1) * step_s);
+          s.y.push_back(m.rmse_m(k));
+        }
+        series.push_back(std::move(s));
+      }
+      write_file(svg_path, eval::svg_line_plot(report.dataset() + ": RMSE against horizon (test split)", "horizon (s)",
+                                               "RMSE (m)", series));
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }
