@@ -14,10 +14,12 @@ roadcast_module(data roadcast_core Eigen3::Eigen)
 roadcast_module(inspect roadcast_data roadcast_graph roadcast_behavior)
 roadcast_module(forecast roadcast_core Eigen3::Eigen)
 roadcast_module(nn Eigen3::Eigen roadcast_proto)
-roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data)
+roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph)
 target_compile_definitions(roadcast_learned PRIVATE
-  ROADCAST_DEFAULT_STREAM1_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream1-synthetic.rcmodel")
+  ROADCAST_DEFAULT_STREAM1_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream1-synthetic.rcmodel"
+  ROADCAST_DEFAULT_STREAM2_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream2-synthetic.rcmodel")
 roadcast_module(eval roadcast_learned roadcast_data fmt::fmt)
+roadcast_module(train roadcast_eval roadcast_learned fmt::fmt)
 
 # The DDS glue: the only module that includes Fast DDS.
 roadcast_module(dds roadcast_core roadcast_graph roadcast_forecast roadcast_behavior roadcast_idl CLI11::CLI11 spdlog::spdlog)

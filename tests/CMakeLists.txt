@@ -24,10 +24,11 @@ roadcast_test(inspect_test roadcast_inspect)
 roadcast_test(graph_stage_test roadcast_graph)
 roadcast_test(nn_test roadcast_nn)
 roadcast_test(model_file_test roadcast_nn)
-roadcast_test(trajectory_model_test roadcast_nn roadcast_forecast roadcast_data)
+roadcast_test(encoder_decoder_test roadcast_nn roadcast_forecast roadcast_data)
 roadcast_test(agent_frame_test roadcast_forecast)
 roadcast_test(forecast_stages_test roadcast_forecast roadcast_behavior)
 roadcast_test(stream1_test roadcast_learned)
+roadcast_test(stream2_test roadcast_learned)
 roadcast_test(eval_test roadcast_eval)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback.

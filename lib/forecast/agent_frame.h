@@ -24,6 +24,7 @@ class AgentFrameTransform {
   // A Gaussian in the agent frame to the world frame: mean moved and rotated, covariance R S R^T.
   GaussianStep to_world(const GaussianStep& agent) const;
   double heading_rad() const { return heading_rad_; }
+  const Eigen::Matrix2d& rotation() const { return rotation_; }  // agent -> world
 
  private:
   Eigen::Vector2d origin_m_;

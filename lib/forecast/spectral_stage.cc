@@ -1,5 +1,6 @@
 #include "forecast/spectral_stage.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace roadcast::forecast {
@@ -15,7 +16,7 @@ SpectralStageResult SpectralStage::process(const std::string& source_id, Spectru
   if (r.refused) return r;
   std::deque<SpectrumObservation>& history = history_[source_id];
   history.push_back(std::move(observation));
-  if (history.size() > kHistory) history.pop_front();
+  if (history.size() > static_cast<std::size_t>(std::max(config_.history_steps(), 1))) history.pop_front();
   r.forecast = predictor_->predict(history, config_.horizon_steps(), std::llround(config_.step_s() * 1e9));
   return r;
 }

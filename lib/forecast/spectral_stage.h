@@ -29,7 +29,6 @@ class SpectralStage {
   const SpectrumPredictor& predictor() const { return *predictor_; }
 
  private:
-  static constexpr std::size_t kHistory = 20;  // observations kept per source for the predictor
   config::SpectralServiceConfig config_;
   std::unique_ptr<SpectrumPredictor> predictor_;
   core::SourceOrder order_;

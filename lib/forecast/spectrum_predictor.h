@@ -1,5 +1,6 @@
 // Stream 2 behind an interface: from a source's recent spectra, the spectra (and theta') of the
-// next steps. The persistence forecast below is the baseline until a learned model replaces it.
+// next steps. The persistence forecast below is the baseline; learned::Stream2SpectrumPredictor
+// is stream 2's model.
 #pragma once
 
 #include <deque>
@@ -14,7 +15,7 @@ class SpectrumPredictor {
   virtual ~SpectrumPredictor() = default;
   virtual std::string method() const = 0;
   // history: the source's observations, oldest first, the newest last (never empty).
-  virtual SpectrumForecast predict(const std::deque<SpectrumObservation>& history, int steps, std::int64_t step_ns) const = 0;
+  virtual SpectrumForecast predict(const std::deque<SpectrumObservation>& history, int steps, std::int64_t step_ns) = 0;
 };
 
 // Persistence: every future step holds the last aligned spectrum and theta'. A real baseline,
@@ -22,7 +23,7 @@ class SpectrumPredictor {
 class PersistenceSpectrumPredictor : public SpectrumPredictor {
  public:
   std::string method() const override { return "persistence"; }
-  SpectrumForecast predict(const std::deque<SpectrumObservation>& history, int steps, std::int64_t step_ns) const override;
+  SpectrumForecast predict(const std::deque<SpectrumObservation>& history, int steps, std::int64_t step_ns) override;
 };
 
 }  // namespace roadcast::forecast

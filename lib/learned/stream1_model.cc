@@ -14,7 +14,7 @@ Stream1Model::Stream1Model(const Stream1Geometry& geometry, int hidden_size, std
       input_mean_(Eigen::VectorXd::Zero(kStream1InputSize)),
       input_std_(Eigen::VectorXd::Ones(kStream1InputSize)),
       rng_(seed),
-      network_(std::make_unique<nn::TrajectoryEncoderDecoder>(kStream1InputSize, hidden_size, geometry.predicted_steps, rng_)) {
+      network_(std::make_unique<nn::LstmEncoderDecoder>(kStream1InputSize, hidden_size, geometry.predicted_steps, rng_)) {
   if (geometry.observed_steps < 2) throw std::invalid_argument("stream 1 needs at least 2 observed steps");
   if (!(geometry.step_s > 0)) throw std::invalid_argument("stream 1 needs a positive step");
 }
@@ -87,6 +87,12 @@ void Stream1Model::fit_normalization(const std::vector<Stream1Sample>& samples) 
   // A constant feature (the last position is always the origin) keeps std 1 rather than 0.
   input_std_ = (sq / count - input_mean_.cwiseAbs2()).cwiseMax(0).cwiseSqrt().unaryExpr([](double v) { return v > 1e-9 ? v : 1.0; });
   output_scale_m_ = std::max(std::sqrt(out_sq / out_count), 1e-3);
+}
+
+void Stream1Model::set_normalization_from(const Stream1Model& other) {
+  input_mean_ = other.input_mean_;
+  input_std_ = other.input_std_;
+  output_scale_m_ = other.output_scale_m_;
 }
 
 std::vector<Eigen::MatrixXd> Stream1Model::forward(const std::vector<const Stream1Observation*>& batch) {

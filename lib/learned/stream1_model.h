@@ -11,7 +11,7 @@
 #include "learned/stream1_features.h"
 #include "learned/stream1_sample.h"
 #include "model.pb.h"
-#include "nn/trajectory_encoder_decoder.h"
+#include "nn/lstm_encoder_decoder.h"
 
 namespace roadcast::learned {
 
@@ -28,6 +28,7 @@ class Stream1Model {
 
   // Input mean and std per feature, and the output scale, from the training samples.
   void fit_normalization(const std::vector<Stream1Sample>& samples);
+  void set_normalization_from(const Stream1Model& other);
 
   // Per future step, 5 x batch: mean (m, agent frame), log sigma (log m), raw rho (nn::Gaussian2
   // via gaussian_from_raw, and nn::gaussian_nll against agent-frame targets, apply directly).
@@ -45,7 +46,7 @@ class Stream1Model {
   Eigen::VectorXd input_mean_, input_std_;
   double output_scale_m_ = 1.0;
   std::mt19937_64 rng_;
-  std::unique_ptr<nn::TrajectoryEncoderDecoder> network_;
+  std::unique_ptr<nn::LstmEncoderDecoder> network_;
 };
 
 }  // namespace roadcast::learned

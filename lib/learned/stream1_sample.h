@@ -13,6 +13,10 @@ namespace roadcast::learned {
 struct Stream1Sample {
   Stream1Observation observation;
   Eigen::Matrix2Xd target_m;  // 2 x predicted_steps, agent frame
+  // Spectral-cluster regularization targets (cluster_targets.h), agent frame; empty without.
+  Eigen::Matrix2Xd cluster_centre_m{};
+  Eigen::Matrix2Xd cluster_spread_m{};
+  std::vector<bool> cluster_valid{};  // per step: the agent's cluster has two agents or more
 };
 
 // Windows must have the geometry's observed and predicted widths (std::invalid_argument if not).

@@ -1,12 +1,12 @@
 #include "learned/trajectory_predictor_factory.h"
 
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
 #include "forecast/constant_velocity_predictor.h"
 #include "learned/fallback_predictor.h"
 #include "learned/stream1_predictor.h"
+#include "learned/model_path.h"
 #include "nn/model_file.h"
 
 namespace roadcast::learned {
@@ -20,12 +20,11 @@ std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const c
       forecast::ConstantVelocityParameters{cv.velocity_steps(), cv.sigma0_m(), cv.sigma_growth_mps()});
   if (config.predictor() == config::TrajectoryServiceConfig::CONSTANT_VELOCITY) return baseline;
 
-  std::filesystem::path path = config.model_path().empty() ? default_stream1_model_path() : config.model_path();
-  if (path.is_relative()) path = std::filesystem::path(config_dir) / path;
-  const model::ModelFile file = nn::read_model_file(path.string());
+  const std::string path = resolve_model_path(config.model_path(), default_stream1_model_path(), config_dir);
+  const model::ModelFile file = nn::read_model_file(path);
   Stream1Model model = Stream1Model::from_file(file);
   const Stream1Geometry& g = model.geometry();
-  const std::string name = path.string() + " (" + file.model_id() + ")";
+  const std::string name = path + " (" + file.model_id() + ")";
   if (std::llround(g.step_s * 1e9) != std::llround(config.step_s() * 1e9)) {
     throw std::runtime_error(name + " forecasts steps of " + std::to_string(g.step_s) + " s; the config asks for " +
                              std::to_string(config.step_s()) + " s");

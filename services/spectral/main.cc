@@ -1,6 +1,6 @@
 // roadcast-spectral: rc/graph in, rc/spectrum_forecast out: stream 2, the spectra (and theta') of
-// the next steps per source (forecast::SpectralStage; until a learned model is configured, the
-// persistence baseline, named so on rc/status).
+// the next steps per source (forecast::SpectralStage with the config's predictor: the stream 2
+// model, or the persistence baseline, named on rc/status).
 #include <spdlog/spdlog.h>
 
 #include "dds/forecast_conversion.h"
@@ -9,6 +9,7 @@
 #include "dds/service_loop.h"
 #include "dds/topics.h"
 #include "forecast/spectral_stage.h"
+#include "learned/spectrum_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -23,7 +24,7 @@ int run(int argc, char** argv) {
   return dds::exit_code_of([&] {
     const config::SpectralServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    forecast::SpectralStage stage(config, std::make_unique<forecast::PersistenceSpectrumPredictor>());
+    forecast::SpectralStage stage(config, learned::make_spectrum_predictor(config, cli.config_dir()));
     core::ServiceCounters counters;
     dds::RefusalLog refusals(counters);
 

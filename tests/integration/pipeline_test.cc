@@ -16,6 +16,7 @@
 #include "dds/topics.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
+#include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "graph/graph_stage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
@@ -108,7 +109,7 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   ASSERT_LT(static_cast<int>(tc.history_samples()) + 2, static_cast<int>(scene.frames.size()))
       << "long enough for the model to forecast, not only the baseline";
   config::SpectralServiceConfig spc;
-  forecast::SpectralStage spectral_stage(spc, std::make_unique<forecast::PersistenceSpectrumPredictor>());
+  forecast::SpectralStage spectral_stage(spc, learned::make_spectrum_predictor(spc));
   config::BehaviorServiceConfig bc;
   const behavior::Thresholds thresholds{bc.behavior().lambda1(), bc.behavior().lambda2()};
   std::map<core::AgentId, int> seen;

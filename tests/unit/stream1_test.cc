@@ -8,9 +8,11 @@
 #include "data/trajectory_window.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "gradient_check.h"
+#include "learned/cluster_targets.h"
 #include "learned/fallback_predictor.h"
 #include "learned/stream1_predictor.h"
-#include "learned/stream1_trainer.h"
+#include "learned/stream1_task.h"
+#include "learned/trainer.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "nn/gaussian_head.h"
 #include "nn/model_file.h"
@@ -159,11 +161,10 @@ TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   }
 }
 
-config::Stream1TrainConfig small_training(int steps) {
-  config::Stream1TrainConfig c;
-  c.set_hidden_size(8);
+config::TrainingSchedule small_schedule(int steps) {
+  config::TrainingSchedule c;
   c.set_steps(steps);
-  c.set_mse_steps(20);
+  c.set_warm_up_steps(20);
   c.set_batch_size(16);
   c.set_time_budget_s(0);
   c.set_checkpoint_every_steps(30);
@@ -171,26 +172,28 @@ config::Stream1TrainConfig small_training(int steps) {
   return c;
 }
 
-TEST(Stream1Trainer, LearnsAndResumesExactlyFromACheckpoint) {
+TEST(Trainer, Stream1LearnsAndResumesExactlyFromACheckpoint) {
   const Stream1Geometry g{8, 6, 0.1, 3, 2, true};
   const auto train = make_stream1_samples(synthetic_windows(1, 8, 6), g);
   const auto validation = make_stream1_samples(synthetic_windows(2, 8, 6), g);
-  auto make = [&](int steps) {
+  auto make_task = [&] {
     Stream1Model m(g, 8, 4);
     m.fit_normalization(train);
-    return Stream1Trainer(small_training(steps), std::move(m), train, validation);
+    return Stream1Task(std::move(m), train, validation);
   };
-  Stream1Trainer whole = make(90);
-  const double before = whole.mean_nll(validation);
+  Stream1Task whole_task = make_task();
+  const double before = whole_task.validation_loss();
+  Trainer whole(small_schedule(90), whole_task);
   std::vector<model::ModelFile> checkpoints;
   const TrainingResult r = whole.train(nullptr, [&](const model::ModelFile& f) { checkpoints.push_back(f); });
   EXPECT_EQ(r.steps_done, 90);
-  EXPECT_LT(r.best_validation_nll, before - 1.0) << "validation NLL from " << before;
+  EXPECT_LT(r.best_validation_loss, before - 1.0) << "validation NLL from " << before;
   ASSERT_GE(checkpoints.size(), 3u);
   const model::ModelFile& final_state = checkpoints.back();
 
   // Stop at step 30 (the first checkpoint), resume, and end exactly where the whole run ended.
-  Stream1Trainer resumed = make(90);
+  Stream1Task resumed_task = make_task();
+  Trainer resumed(small_schedule(90), resumed_task);
   resumed.resume(checkpoints.front());
   std::vector<model::ModelFile> later;
   resumed.train(nullptr, [&](const model::ModelFile& f) { later.push_back(f); });
@@ -198,7 +201,81 @@ TEST(Stream1Trainer, LearnsAndResumesExactlyFromACheckpoint) {
   EXPECT_EQ(nn::weights_checksum(later.back()), nn::weights_checksum(final_state)) << "the same weights, bit for bit";
   model::ModelFile not_a_checkpoint = r.best;
   not_a_checkpoint.clear_training_state();
-  EXPECT_THROW(make(90).resume(not_a_checkpoint), std::runtime_error);
+  Stream1Task other = make_task();
+  EXPECT_THROW(Trainer(small_schedule(90), other).resume(not_a_checkpoint), std::runtime_error);
+}
+
+// Four cars in a chain 6 m apart (one component, whose Fiedler vector splits it in two pairs) and
+// a fifth far away (alone), all driving along x at 10 m/s.
+core::Scene chain_scene() {
+  core::Scene scene;
+  scene.name = "chain";
+  scene.step_ns = 100'000'000;
+  for (int k = 0; k < 12; ++k) {
+    core::Frame f;
+    f.index = k;
+    f.stamp_ns = k * scene.step_ns;
+    for (int a = 0; a < 5; ++a) {
+      core::Agent agent;
+      agent.id = static_cast<core::AgentId>(a + 1);
+      agent.x_m = (a < 4 ? 6.0 * a : 500.0) + 1.0 * k;
+      agent.y_m = a == 1 ? 1.0 : 0.0;
+      f.agents.push_back(agent);
+    }
+    scene.frames.push_back(f);
+  }
+  return scene;
+}
+
+TEST(ClusterTargets, SpectralBisectionOfTheLastObservedGraph) {
+  const core::Scene scene = chain_scene();
+  const auto windows = data::make_windows(scene, {6, 4, 100});
+  ASSERT_EQ(windows.size(), 5u);
+  const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  auto samples = make_stream1_samples(windows, g);
+  const auto stats = attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(),
+                                            persistence_fiedler_forecast());
+  EXPECT_EQ(stats.steps_with_target, 4u * 4u) << "the chain's four cars at each of 4 steps";
+  EXPECT_DOUBLE_EQ(stats.mean_cluster_size, 2.0);
+  for (std::size_t k = 0; k < windows.size(); ++k) {
+    if (windows[k].agent == 5) {
+      EXPECT_TRUE(samples[k].cluster_valid.empty()) << "a lone agent has no cluster";
+      continue;
+    }
+    ASSERT_EQ(samples[k].cluster_valid.size(), 4u);
+    // Agents 1, 2 pair up, and 3, 4: the centre at the last step is their mean, in this agent's frame.
+    const bool first_pair = windows[k].agent <= 2;
+    const Eigen::Vector2d truth_mean = first_pair ? Eigen::Vector2d(3.0 + 9, 0.5) : Eigen::Vector2d(15.0 + 9, 0.0);
+    EXPECT_LT((samples[k].cluster_centre_m.col(3) - samples[k].observation.frame.to_agent(truth_mean)).norm(), 1e-9)
+        << "agent " << windows[k].agent;
+    EXPECT_NEAR(samples[k].cluster_spread_m(0, 3), 3.0, 1e-9) << "half the 6 m gap";
+    EXPECT_NEAR(samples[k].cluster_spread_m(1, 3), first_pair ? 0.5 : 0.0, 1e-9);
+  }
+}
+
+TEST(Stream1Task, RegularizedLossGradientChecks) {
+  const core::Scene scene = chain_scene();
+  const auto windows = data::make_windows(scene, {6, 4, 100});
+  const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  auto samples = make_stream1_samples(windows, g);
+  attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(), persistence_fiedler_forecast());
+  config::SpectralRegularizationConfig r;
+  r.set_enabled(true);
+  r.set_b1(0.7);
+  r.set_b2(1.3);
+  Stream1Model m(g, 3, 9);
+  m.fit_normalization(samples);
+  Stream1Task plain(Stream1Model::from_file(m.to_file()), samples, {});
+  Stream1Task task(std::move(m), samples, {}, r);
+  std::vector<const Stream1Sample*> batch;
+  for (const auto& s : samples) batch.push_back(&s);
+  EXPECT_GT(task.loss(batch, false, true, false), plain.loss(batch, false, true, false) + 0.1) << "the term adds to the loss";
+  EXPECT_EQ(task.loss(batch, false, false, false), plain.loss(batch, false, false, false)) << "and only the term";
+  task.loss(batch, false, true, true);
+  for (nn::Parameter* p : task.model().parameters()) {
+    const Eigen::MatrixXd analytic = p->grad;
+    EXPECT_LT(nn::worst_relative_error(p->value, analytic, [&] { return task.loss(batch, false, true, false); }), 1e-3) << p->name;
+  }
 }
 
 TEST(FallbackPredictor, ShortTracksGetTheBaseline) {

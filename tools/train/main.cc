@@ -1,6 +1,7 @@
-// roadcast-train: trains stream 1 (the LSTM trajectory encoder-decoder) on a dataset's training
-// split or on the synthetic generator, with a progress bar, resumable checkpoints and the model of
-// lowest validation loss written as a model file for roadcast-eval and roadcast-trajectory.
+// roadcast-train: trains stream 1 (the LSTM trajectory encoder-decoder, optionally regularized by
+// stream 2's spectral clusters) or stream 2 (the per-agent spectral encoder-decoder) on a
+// dataset's training split or on the synthetic generator, with a progress bar, resumable
+// checkpoints and the model of lowest validation loss written as a model file.
 #include <filesystem>
 #include <iostream>
 
@@ -14,10 +15,9 @@
 #include "core/text_proto.h"
 #include "common/dataset_options.h"
 #include "data/dataset_selection.h"
-#include "eval/constant_velocity_fit.h"
-#include "eval/trajectory_evaluation.h"
-#include "learned/stream1_trainer.h"
+#include "learned/trainer.h"
 #include "nn/model_file.h"
+#include "train/training_setup.h"
 #include "train_config.pb.h"
 
 namespace roadcast {
@@ -25,16 +25,19 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{
-      "Trains stream 1 (LSTM encoder-decoder over agent-centric positions, bivariate Gaussian per future step) "
-      "on the training split of a dataset, or on the synthetic generator by default. Writes the model of lowest "
-      "validation NLL; checkpoints periodically; --resume continues from the checkpoint."};
+      "Trains stream 1 (LSTM encoder-decoder over agent-centric positions, bivariate Gaussian per future step, "
+      "optionally with the spectral-cluster regularizer) or stream 2 (LSTM encoder-decoder over each agent's spectral "
+      "coordinates) on the training split of a dataset, or on the synthetic generator by default. Writes the model of "
+      "lowest validation loss; checkpoints periodically; --resume continues from the checkpoint."};
   std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, log_level = "info";
   tools::DatasetOptions dataset_options;
-  std::optional<int> steps;
+  std::optional<int> steps, stream;
   std::optional<double> time_budget_s;
   bool resume = false;
   app.add_option("--config", config_path, "TrainConfig in protobuf text format (idl/train_config.proto)")->check(CLI::ExistingFile);
   dataset_options.add_to(app);
+  app.add_option("--stream", stream, "1: stream 1 (trajectories), 2: stream 2 (spectra); overrides the config")
+      ->check(CLI::IsMember({1, 2}));
   app.add_option("--steps", steps, "Optimizer steps (overrides the config)")->check(CLI::PositiveNumber);
   app.add_option("--time-budget", time_budget_s, "Stop after this many seconds of training; 0 = no budget")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out_path, "Model file to write");
@@ -54,38 +57,17 @@ int run(int argc, char** argv) {
     if (!config_path.empty()) core::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
     dataset_options.apply(data_config);
-    config::Stream1TrainConfig& s1 = *config.mutable_stream1();
-    if (steps) s1.set_steps(*steps);
-    if (time_budget_s) s1.set_time_budget_s(*time_budget_s);
+    config::TrainingSchedule& schedule = *config.mutable_schedule();
+    if (steps) schedule.set_steps(*steps);
+    if (time_budget_s) schedule.set_time_budget_s(*time_budget_s);
+    if (stream) config.set_stream(*stream == 2 ? config::TrainConfig::STREAM2 : config::TrainConfig::STREAM1);
 
     spdlog::info("reading {}", data_config.path().empty() ? "the synthetic generator" : data_config.path(0));
     const data::SelectedScenes scenes = data::select_scenes(data_config);
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
-    const double step_s = scenes.step_s();
-    const std::int64_t step_ns = std::llround(step_s * 1e9);
-    const data::WindowOptions windows{data_config.observed_steps(), data_config.predicted_steps(), data_config.window_stride()};
-    const auto train_windows = eval::windows_of(scenes.train, windows);
-    const auto validation_windows = eval::spread_sample(eval::windows_of(scenes.validation, windows),
-                                                        static_cast<std::size_t>(s1.validation_windows()));
-    spdlog::info("{}: {} training scenes ({} windows), {} validation scenes ({} windows used), {} irregular left out; step {} s",
-                 scenes.dataset, scenes.train.size(), train_windows.size(), scenes.validation.size(), validation_windows.size(),
-                 scenes.irregular_train, step_s);
-    if (train_windows.empty()) throw std::runtime_error("no training windows: the tracks are shorter than observed + predicted steps");
-
-    learned::Stream1Geometry geometry{data_config.observed_steps(), data_config.predicted_steps(), step_s,
-                                      s1.heading_steps(),            s1.velocity_steps(),
-                                      s1.residual_over_constant_velocity()};
-    if (geometry.velocity_steps == 0) {
-      const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
-      geometry.velocity_steps = fit.best.velocity_steps;
-      spdlog::info("constant-velocity reference: k = {} (lowest training ADE, {:.3f} m)", geometry.velocity_steps,
-                   fit.train_ade_m[static_cast<std::size_t>(geometry.velocity_steps - 1)]);
-    }
-    auto train_samples = learned::make_stream1_samples(train_windows, geometry);
-    learned::Stream1Model model(geometry, s1.hidden_size(), s1.seed());
-    model.fit_normalization(train_samples);
-    learned::Stream1Trainer trainer(s1, std::move(model), std::move(train_samples),
-                                    learned::make_stream1_samples(validation_windows, geometry));
+    train::PreparedTraining prepared = train::prepare_training(config, scenes);
+    for (const std::string& note : prepared.notes) spdlog::info("{}", note);
+    learned::Trainer trainer(schedule, *prepared.task);
     if (resume) {
       if (!std::filesystem::exists(checkpoint_path)) throw std::runtime_error(checkpoint_path + ": no checkpoint to resume");
       const model::ModelFile checkpoint = nn::read_model_file(checkpoint_path);
@@ -93,17 +75,18 @@ int run(int argc, char** argv) {
       spdlog::info("resumed from {} at step {}", checkpoint_path, checkpoint.training_state().step());
     }
 
-    core::ProgressBar bar("training stream 1");
+    core::ProgressBar bar("training " + prepared.label);
+    const std::string loss_name = prepared.validation_loss_name;
     const auto result = trainer.train(
         [&](const learned::TrainingProgress& p) {
           bar.update(p.step, p.steps,
-                     fmt::format("step {}/{} {} {:.3f} val nll {:.3f} {}", p.step, p.steps, p.nll ? "nll" : "mse", p.loss,
-                                 p.validation_nll, core::ProgressBar::format_duration(p.elapsed_s)),
+                     fmt::format("step {}/{} {} {:.4f} val {} {:.4f} {}", p.step, p.steps, p.warm_up ? "warm-up" : loss_name, p.loss,
+                                 loss_name, p.validation_loss, core::ProgressBar::format_duration(p.elapsed_s)),
                      p.eta_s);
         },
         [&](const model::ModelFile& checkpoint) { nn::write_model_file(checkpoint_path, checkpoint); });
     bar.finish();
-    if (result.stopped_by_time_budget) spdlog::warn("time budget reached after {} steps of {}", result.steps_done, s1.steps());
+    if (result.stopped_by_time_budget) spdlog::warn("time budget reached after {} steps of {}", result.steps_done, schedule.steps());
 
     model::ModelFile file = result.best;
     file.set_model_id(model_id);
@@ -116,13 +99,14 @@ int run(int argc, char** argv) {
       m->set_split(split);
       m->set_value(value);
     };
-    add_metric("nll", "validation", result.best_validation_nll);
+    add_metric(loss_name, "validation", result.best_validation_loss);
+    for (const auto& [name, value] : prepared.validation_metrics) add_metric(name, "validation", value);
     add_metric("training_steps", "train", result.steps_done);
     add_metric("training_sequences_per_s", "train", result.samples_per_s);
     nn::write_model_file(out_path, file);
-    spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, best validation NLL {:.3f}", out_path, model_id,
-                 result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s,
-                 result.best_validation_nll);
+    spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, best validation {} {:.4f}", out_path, model_id,
+                 result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s, loss_name,
+                 result.best_validation_loss);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -1,7 +1,7 @@
-// Stream 1's network: an LSTM encoder over the observed steps, an LSTM decoder over the future
-// steps (fed the encoder's final hidden state at every step, as in CS-LSTM), and a linear head to
-// the five raw outputs of a bivariate Gaussian per future step. Inputs and outputs are in the
-// agent-centric frame; the caller transforms (forecast::AgentFrameTransform).
+// Both streams' network: an LSTM encoder over the observed steps, an LSTM decoder over the future
+// steps (fed the encoder's final hidden state at every step, as in CS-LSTM), and a linear head per
+// future step: stream 1's five raw outputs of a bivariate Gaussian, stream 2's k spectral
+// coordinates. What the inputs and outputs mean is the caller's (learned::Stream1Model, ...).
 #pragma once
 
 #include <random>
@@ -12,11 +12,11 @@
 
 namespace roadcast::nn {
 
-class TrajectoryEncoderDecoder {
+class LstmEncoderDecoder {
  public:
-  TrajectoryEncoderDecoder(int input_size, int hidden_size, int predicted_steps, std::mt19937_64& rng);
+  LstmEncoderDecoder(int input_size, int hidden_size, int predicted_steps, std::mt19937_64& rng, int output_size = 5);
 
-  // observed[t]: input_size x batch. Returns raw[s]: 5 x batch for each future step s.
+  // observed[t]: input_size x batch. Returns raw[s]: output_size x batch for each future step s.
   std::vector<Eigen::MatrixXd> forward(const std::vector<Eigen::MatrixXd>& observed);
   // draw[s]: dLoss/draw[s]. Accumulates every parameter's gradient.
   void backward(const std::vector<Eigen::MatrixXd>& draw);

@@ -1,20 +1,20 @@
-#include "nn/trajectory_encoder_decoder.h"
+#include "nn/lstm_encoder_decoder.h"
 
 #include <stdexcept>
 
 namespace roadcast::nn {
 
-TrajectoryEncoderDecoder::TrajectoryEncoderDecoder(int input_size, int hidden_size, int predicted_steps,
-                                                   std::mt19937_64& rng)
+LstmEncoderDecoder::LstmEncoderDecoder(int input_size, int hidden_size, int predicted_steps, std::mt19937_64& rng,
+                                       int output_size)
     : predicted_steps_(predicted_steps),
       encoder_(input_size, hidden_size, rng, "encoder"),
       decoder_(hidden_size, hidden_size, rng, "decoder"),
-      head_(hidden_size, 5, rng, "head") {
-  if (predicted_steps < 1) throw std::invalid_argument("TrajectoryEncoderDecoder: predicted_steps must be positive");
+      head_(hidden_size, output_size, rng, "head") {
+  if (predicted_steps < 1) throw std::invalid_argument("LstmEncoderDecoder: predicted_steps must be positive");
 }
 
-std::vector<Eigen::MatrixXd> TrajectoryEncoderDecoder::forward(const std::vector<Eigen::MatrixXd>& observed) {
-  if (observed.empty()) throw std::invalid_argument("TrajectoryEncoderDecoder: no observed steps");
+std::vector<Eigen::MatrixXd> LstmEncoderDecoder::forward(const std::vector<Eigen::MatrixXd>& observed) {
+  if (observed.empty()) throw std::invalid_argument("LstmEncoderDecoder: no observed steps");
   batch_ = observed.front().cols();
   encoder_.forward(observed, encoder_.zero_state(batch_));
   const std::vector<Eigen::MatrixXd> context(static_cast<std::size_t>(predicted_steps_), encoder_.final_state().h);
@@ -25,7 +25,7 @@ std::vector<Eigen::MatrixXd> TrajectoryEncoderDecoder::forward(const std::vector
   return raw;
 }
 
-void TrajectoryEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw) {
+void LstmEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw) {
   std::vector<Eigen::MatrixXd> dh(decoded_.size());
   for (std::size_t s = 0; s < decoded_.size(); ++s) dh[s] = head_.backward(decoded_[s], draw[s]);
   LstmLayer::State ddecoder_init;
@@ -37,7 +37,7 @@ void TrajectoryEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw
   encoder_.backward({}, dfinal, dencoder_init);
 }
 
-std::vector<Parameter*> TrajectoryEncoderDecoder::parameters() {
+std::vector<Parameter*> LstmEncoderDecoder::parameters() {
   std::vector<Parameter*> p = encoder_.parameters();
   for (Parameter* q : decoder_.parameters()) p.push_back(q);
   for (Parameter* q : head_.parameters()) p.push_back(q);

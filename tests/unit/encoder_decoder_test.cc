@@ -9,7 +9,7 @@
 #include "gradient_check.h"
 #include "nn/gaussian_head.h"
 #include "nn/optimizer.h"
-#include "nn/trajectory_encoder_decoder.h"
+#include "nn/lstm_encoder_decoder.h"
 
 namespace roadcast::nn {
 namespace {
@@ -25,9 +25,9 @@ double mean_nll(const std::vector<Eigen::MatrixXd>& raw, const std::vector<Eigen
   return total;
 }
 
-TEST(TrajectoryEncoderDecoder, GradientCheckThroughEncoderDecoderAndHead) {
+TEST(LstmEncoderDecoder, GradientCheckThroughEncoderDecoderAndHead) {
   std::mt19937_64 rng(5);
-  TrajectoryEncoderDecoder model(2, 3, 4, rng);
+  LstmEncoderDecoder model(2, 3, 4, rng);
   std::normal_distribution<double> n;
   std::vector<Eigen::MatrixXd> obs(3, Eigen::MatrixXd(2, 2)), target(4, Eigen::MatrixXd(2, 2));
   for (auto& m : obs) for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
@@ -71,11 +71,11 @@ Batch synthetic_batch(std::uint64_t seed, int windows) {
   return b;
 }
 
-TEST(TrajectoryEncoderDecoder, LearnsSyntheticTrafficReproducibly) {
+TEST(LstmEncoderDecoder, LearnsSyntheticTrafficReproducibly) {
   const Batch train = synthetic_batch(1, 64);
   auto run = [&](int steps) {
     std::mt19937_64 rng(11);
-    TrajectoryEncoderDecoder model(2, 16, 10, rng);
+    LstmEncoderDecoder model(2, 16, 10, rng);
     Adam adam(model.parameters(), 1e-2);
     std::vector<double> losses;
     for (int s = 0; s < steps; ++s) {

@@ -1,0 +1,45 @@
+// What the training loop (trainer.h) trains: a model, a loss over batches of its training
+// samples, a validation loss to choose the best model by, and its model file.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "model.pb.h"
+#include "nn/parameter.h"
+
+namespace roadcast::learned {
+
+class TrainingTask {
+ public:
+  virtual ~TrainingTask() = default;
+  virtual std::size_t train_size() const = 0;
+  virtual std::vector<nn::Parameter*> parameters() = 0;
+  // The mean loss of the training samples `batch` (indices); warm_up selects the warm-up loss
+  // where the task has one. With backward, the gradient accumulates in the parameters.
+  virtual double train_loss(const std::vector<std::size_t>& batch, bool warm_up, bool backward) = 0;
+  // The loss the best model is chosen by; NaN without validation samples.
+  virtual double validation_loss() = 0;
+  virtual model::ModelFile to_file() = 0;
+  // Loads the weights of a file of this task's architecture (std::runtime_error otherwise).
+  virtual void restore(const model::ModelFile& file) = 0;
+};
+
+// The mean of a per-sample loss over `samples` evaluated in batches (no gradients): loss_of(batch)
+// returns the mean over the batch of pointers it is given. NaN without samples.
+template <typename Sample, typename LossOf>
+double batched_mean(const std::vector<Sample>& samples, LossOf loss_of, std::size_t batch_size = 512) {
+  if (samples.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double total = 0;
+  std::vector<const Sample*> batch;
+  for (std::size_t start = 0; start < samples.size(); start += batch_size) {
+    batch.clear();
+    for (std::size_t k = start; k < std::min(samples.size(), start + batch_size); ++k) batch.push_back(&samples[k]);
+    total += loss_of(batch) * static_cast<double>(batch.size());
+  }
+  return total / static_cast<double>(samples.size());
+}
+
+}  // namespace roadcast::learned

@@ -1,0 +1,120 @@
+#include "train/training_setup.h"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "eval/constant_velocity_fit.h"
+#include "eval/trajectory_evaluation.h"
+#include "learned/cluster_targets.h"
+#include "learned/scene_embeddings.h"
+#include "learned/stream1_task.h"
+#include "learned/stream2_task.h"
+#include "nn/model_file.h"
+
+namespace roadcast::train {
+namespace {
+
+std::map<std::string, learned::SceneEmbeddings> embeddings_of(const std::vector<core::Scene>& scenes,
+                                                              const config::GraphConfig& graph,
+                                                              const config::SpectrumConfig& spectrum) {
+  std::map<std::string, learned::SceneEmbeddings> out;
+  for (const core::Scene& s : scenes) out[s.name] = learned::scene_embeddings(s, graph, spectrum);
+  return out;
+}
+
+// Stream 2's forecast Fiedler coordinates (column 1 of the embedding) for every window.
+learned::FiedlerForecast learned_fiedler_forecast(const std::string& path, const std::vector<data::TrajectoryWindow>& windows,
+                                                  const std::vector<core::Scene>& scenes,
+                                                  const config::SpectralRegularizationConfig& r) {
+  const model::ModelFile file = nn::read_model_file(path);
+  auto model = std::make_shared<learned::Stream2Model>(learned::Stream2Model::from_file(file));
+  if (model->k() != static_cast<int>(r.spectrum().k()) || model->k() < 2) {
+    throw std::runtime_error(fmt::format("{}: stream 2 of k = {} does not fit the regularization's spectrum k = {} (needs 2 or more)",
+                                         path, model->k(), r.spectrum().k()));
+  }
+  if (model->predicted_steps() < windows.front().future_m.cols() || model->observed_steps() > windows.front().observed_m.cols()) {
+    throw std::runtime_error(path + ": stream 2's window does not fit these windows");
+  }
+  const auto samples = learned::make_stream2_samples(windows, embeddings_of(scenes, r.graph(), r.spectrum()));
+  auto forecasts = std::make_shared<std::vector<Eigen::VectorXd>>(samples.size());
+  std::vector<Eigen::MatrixXd> observed(samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) observed[k] = samples[k].observed.rightCols(model->observed_steps());
+  constexpr std::size_t kBatch = 512;
+  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
+    std::vector<const Eigen::MatrixXd*> batch;
+    for (std::size_t k = start; k < std::min(samples.size(), start + kBatch); ++k) batch.push_back(&observed[k]);
+    const auto out = model->forward(batch);
+    for (std::size_t j = 0; j < batch.size(); ++j) {
+      Eigen::VectorXd f(static_cast<Eigen::Index>(out.size()));
+      for (std::size_t s = 0; s < out.size(); ++s) f[static_cast<Eigen::Index>(s)] = out[s](1, static_cast<Eigen::Index>(j));
+      (*forecasts)[start + j] = std::move(f);
+    }
+  }
+  return [forecasts](std::size_t window, double, int steps) { return Eigen::VectorXd((*forecasts)[window].head(steps)); };
+}
+
+}  // namespace
+
+PreparedTraining prepare_training(const config::TrainConfig& config, const data::SelectedScenes& scenes) {
+  const config::DatasetSelection& data = config.data();
+  const double step_s = scenes.step_s();
+  const std::int64_t step_ns = std::llround(step_s * 1e9);
+  const data::WindowOptions options{data.observed_steps(), data.predicted_steps(), data.window_stride()};
+  const auto train_windows = eval::windows_of(scenes.train, options);
+  const auto validation_windows = eval::spread_sample(eval::windows_of(scenes.validation, options),
+                                                      static_cast<std::size_t>(config.schedule().validation_windows()));
+  if (train_windows.empty()) throw std::runtime_error("no training windows: the tracks are shorter than observed + predicted steps");
+  PreparedTraining out;
+  out.notes.push_back(fmt::format("{}: {} training scenes ({} windows), {} validation scenes ({} windows used), {} irregular left out; step {} s",
+                                  scenes.dataset, scenes.train.size(), train_windows.size(), scenes.validation.size(),
+                                  validation_windows.size(), scenes.irregular_train, step_s));
+
+  if (config.stream() == config::TrainConfig::STREAM2) {
+    const auto& s2 = config.stream2();
+    auto train = learned::make_stream2_samples(train_windows, embeddings_of(scenes.train, s2.graph(), s2.spectrum()));
+    auto validation = learned::make_stream2_samples(validation_windows, embeddings_of(scenes.validation, s2.graph(), s2.spectrum()));
+    const double persistence = learned::Stream2Task::persistence_squared_error(validation);
+    out.notes.push_back(fmt::format("stream 2 on k = {} spectral coordinates; persistence's validation MSE {:.5f}", s2.spectrum().k(), persistence));
+    out.validation_metrics.emplace_back("persistence_mse", persistence);
+    learned::Stream2Model model(static_cast<int>(s2.spectrum().k()), data.observed_steps(), data.predicted_steps(), step_s,
+                                s2.hidden_size(), config.schedule().seed());
+    out.task = std::make_unique<learned::Stream2Task>(std::move(model), std::move(train), std::move(validation));
+    out.label = "stream 2";
+    out.validation_loss_name = "mse";
+    return out;
+  }
+
+  const auto& s1 = config.stream1();
+  learned::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s, s1.heading_steps(),
+                                    s1.velocity_steps(),   s1.residual_over_constant_velocity()};
+  if (geometry.velocity_steps == 0) {
+    const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
+    geometry.velocity_steps = fit.best.velocity_steps;
+    out.notes.push_back(fmt::format("constant-velocity reference: k = {} (lowest training ADE, {:.3f} m)", geometry.velocity_steps,
+                                    fit.train_ade_m[static_cast<std::size_t>(geometry.velocity_steps - 1)]));
+  }
+  auto train = learned::make_stream1_samples(train_windows, geometry);
+  const auto& r = s1.regularization();
+  if (r.enabled()) {
+    const bool learned_s2 = r.stream2() == config::SpectralRegularizationConfig::LEARNED;
+    const learned::FiedlerForecast forecast = learned_s2 ? learned_fiedler_forecast(r.stream2_model(), train_windows, scenes.train, r)
+                                                         : learned::persistence_fiedler_forecast();
+    const auto stats = learned::attach_cluster_targets(train, train_windows, scenes.train, r.graph(), r.spectrum(), forecast);
+    out.notes.push_back(fmt::format("spectral-cluster regularization (b1 {}, b2 {}, stream 2: {}): {} of {} sample-steps in a "
+                                    "cluster of two or more (mean size {:.1f})",
+                                    r.b1(), r.b2(), learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
+                                    stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
+  }
+  learned::Stream1Model model(geometry, s1.hidden_size(), config.schedule().seed());
+  model.fit_normalization(train);
+  out.task = std::make_unique<learned::Stream1Task>(std::move(model), std::move(train),
+                                                    learned::make_stream1_samples(validation_windows, geometry), r);
+  out.label = "stream 1";
+  out.validation_loss_name = "nll";
+  return out;
+}
+
+}  // namespace roadcast::train

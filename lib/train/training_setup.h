@@ -1,0 +1,29 @@
+// From a TrainConfig and the selected scenes to a ready training task: windows, features, the
+// constant-velocity reference (k chosen on the training windows when the config leaves it 0),
+// normalization, stream 2's spectral sequences, and the spectral-cluster targets when stream 1 is
+// regularized. What it found is returned as lines to log and metrics to store in the model file.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "data/dataset_selection.h"
+#include "learned/training_task.h"
+#include "train_config.pb.h"
+
+namespace roadcast::train {
+
+struct PreparedTraining {
+  std::unique_ptr<learned::TrainingTask> task;
+  std::string label;                   // "stream 1", "stream 2"
+  std::string validation_loss_name;    // "nll", "mse"
+  std::vector<std::string> notes;      // for the log
+  std::vector<std::pair<std::string, double>> validation_metrics;  // e.g. the persistence baseline's MSE
+};
+
+// Throws std::runtime_error when there are no training windows or a stream 2 model does not fit.
+PreparedTraining prepare_training(const config::TrainConfig& config, const data::SelectedScenes& scenes);
+
+}  // namespace roadcast::train
