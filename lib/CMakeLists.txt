@@ -18,7 +18,7 @@ roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_gra
 target_compile_definitions(roadcast_learned PRIVATE
   ROADCAST_DEFAULT_STREAM1_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream1-synthetic.rcmodel"
   ROADCAST_DEFAULT_STREAM2_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream2-synthetic.rcmodel")
-roadcast_module(eval roadcast_learned roadcast_data fmt::fmt)
+roadcast_module(eval roadcast_learned roadcast_data roadcast_inspect fmt::fmt)
 roadcast_module(train roadcast_eval roadcast_learned fmt::fmt)
 
 # The DDS glue: the only module that includes Fast DDS.

@@ -30,7 +30,9 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
     auto generate = [&](std::uint64_t seed, std::vector<core::Scene>& side) {
       config::SyntheticConfig c = synthetic;
       c.set_seed(seed);
-      side.push_back(generate_synthetic_scene(c).scene);
+      SyntheticScene generated = generate_synthetic_scene(c);
+      out.styles[generated.scene.name] = std::move(generated.styles);
+      side.push_back(std::move(generated.scene));
     };
     for (int k = 0; k < selection.synthetic_train_scenes(); ++k) generate(synthetic.seed() + k, out.train);
     for (int k = 0; k < selection.synthetic_validation_scenes(); ++k) {

@@ -3,10 +3,12 @@
 // recordings are set apart (never resampled), not mixed into either side.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "core/scene.h"
+#include "data/driver_style.h"
 #include "data/read_report.h"
 #include "dataset_selection.pb.h"
 
@@ -20,6 +22,8 @@ struct SelectedScenes {
   std::vector<core::Scene> test;
   std::vector<core::Scene> irregular_test;  // test-side irregular recordings, evaluated apart
   std::size_t irregular_train = 0;          // train-side irregular recordings, left out
+  // Synthetic scenes only: each agent's true driver style, by scene name.
+  std::map<std::string, std::map<core::AgentId, DriverStyle>> styles;
   ReadReport read;
   double step_s() const;  // the scenes' common step; throws when they differ
 };

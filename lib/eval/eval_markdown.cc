@@ -29,6 +29,21 @@ std::string format_eval_markdown(const report::EvalReport& r) {
       out += fmt::format(" {:.2f} | {:.3f} | {:.3f} |\n", m.nll(), m.coverage_2sigma(), m.miss_rate());
     }
   }
+  if (r.has_behavior() && r.behavior().methods_size() > 0) {
+    const report::BehaviorReport& b = r.behavior();
+    out += fmt::format("\n### behavior (test split; truth: {}; {} windows)\n\n| method | windows | weighted accuracy | "
+                       "confusion (rows true over / neutral / under; columns predicted, then unknown) | thresholds |\n"
+                       "|---|---|---|---|---|\n",
+                       b.truth(), b.windows());
+    for (const report::BehaviorScore& m : b.methods()) {
+      std::string confusion;
+      for (int row = 0; row * 4 < m.confusion_size(); ++row) {
+        confusion += row == 0 ? "" : " / ";
+        for (int c = 0; c < 4; ++c) confusion += fmt::format("{}{}", c == 0 ? "" : " ", m.confusion(row * 4 + c));
+      }
+      out += fmt::format("| {} | {} | {:.3f} | {} | {} |\n", m.method(), m.windows(), m.weighted_accuracy(), confusion, m.thresholds());
+    }
+  }
   return out;
 }
 

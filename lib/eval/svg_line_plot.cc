@@ -6,22 +6,13 @@
 
 #include <fmt/format.h>
 
+#include "eval/svg_text.h"
+
 namespace roadcast::eval {
 namespace {
 
 constexpr double kWidth = 720, kHeight = 440, kLeft = 70, kRight = 200, kTop = 40, kBottom = 60;
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 
 // A tick step of 1, 2 or 5 times a power of ten giving about five ticks.
 double tick_step(double span) {
@@ -49,7 +40,7 @@ std::string svg_line_plot(const std::string& title, const std::string& x_label, 
   std::string out = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" font-family=\"sans-serif\" font-size=\"12\">\n"
       "<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n<text x=\"{2}\" y=\"24\" font-size=\"15\">{3}</text>\n",
-      kWidth, kHeight, kLeft, escape(title));
+      kWidth, kHeight, kLeft, svg_escape(title));
   out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"black\"/>\n<line x1=\"{0}\" y1=\"{3}\" x2=\"{0}\" y2=\"{1}\" stroke=\"black\"/>\n",
                      kLeft, kTop + ph, kLeft + pw, kTop);
   for (double y = 0; y <= y1 + 1e-9; y += ystep) {
@@ -59,19 +50,20 @@ std::string svg_line_plot(const std::string& title, const std::string& x_label, 
   for (double x = std::ceil(x0 / xstep) * xstep; x <= x1 + 1e-9; x += xstep) {
     out += fmt::format("<text x=\"{0:.1f}\" y=\"{1}\" text-anchor=\"middle\">{2:g}</text>\n", px(x), kTop + ph + 18, x);
   }
-  out += fmt::format("<text x=\"{0}\" y=\"{1}\" text-anchor=\"middle\">{2}</text>\n", kLeft + pw / 2, kHeight - 18, escape(x_label));
-  out += fmt::format("<text transform=\"translate(18,{0}) rotate(-90)\" text-anchor=\"middle\">{1}</text>\n", kTop + ph / 2, escape(y_label));
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const LineSeries& s = series[k];
-    const char* colour = kColours[k % std::size(kColours)];
+  out += fmt::format("<text x=\"{0}\" y=\"{1}\" text-anchor=\"middle\">{2}</text>\n", kLeft + pw / 2, kHeight - 18, svg_escape(x_label));
+  out += fmt::format("<text transform=\"translate(18,{0}) rotate(-90)\" text-anchor=\"middle\">{1}</text>\n", kTop + ph / 2, svg_escape(y_label));
+  std::size_t legend_row = 0, palette = 0;
+  for (const LineSeries& s : series) {
+    const std::string colour = s.colour.empty() ? kColours[palette++ % std::size(kColours)] : s.colour;
     std::string points;
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (std::isfinite(s.y[i])) points += fmt::format("{:.1f},{:.1f} ", px(s.x[i]), py(s.y[i]));
     }
-    out += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\" points=\"{}\"/>\n", colour, points);
-    const double ly = kTop + 10 + 20.0 * static_cast<double>(k);
+    if (!points.empty()) out += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\" points=\"{}\"/>\n", colour, points);
+    if (!s.in_legend) continue;
+    const double ly = kTop + 10 + 20.0 * static_cast<double>(legend_row++);
     out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"3\"/><text x=\"{4}\" y=\"{5}\">{6}</text>\n",
-                       kLeft + pw + 12, ly, kLeft + pw + 32, colour, kLeft + pw + 38, ly + 4, escape(s.name));
+                       kLeft + pw + 12, ly, kLeft + pw + 32, colour, kLeft + pw + 38, ly + 4, svg_escape(s.name));
   }
   return out + "</svg>\n";
 }

@@ -31,14 +31,16 @@ grep -q "spectral-cluster regularization .*s2.rcmodel" "$dir/reg.log" || { echo 
 cat > "$dir/eval.pbtxt" <<'CFG'
 data { synthetic { agents: 30 duration_s: 12 warmup_s: 10 } synthetic_train_scenes: 2 observed_steps: 10 predicted_steps: 10 }
 CFG
-"$eval" --config "$dir/eval.pbtxt" --model "$dir/m.rcmodel" --model "$dir/reg.rcmodel" --markdown "$dir/r.md" --json "$dir/r.json" --svg "$dir/r.svg" \
+"$eval" --config "$dir/eval.pbtxt" --model "$dir/m.rcmodel" --model "$dir/reg.rcmodel" --markdown "$dir/r.md" --json "$dir/r.json" --plots "$dir/plots" \
   >"$dir/out.md" 2>"$dir/eval.log" || { echo "eval failed"; cat "$dir/eval.log"; fail=1; }
 grep -q "^| constant-velocity-k1 | baseline |" "$dir/out.md" || { echo "no baseline row"; cat "$dir/out.md"; fail=1; }
 grep -q "^| tiny | learned |" "$dir/out.md" || { echo "no model row"; cat "$dir/out.md"; fail=1; }
 grep -q "^| tiny-reg | learned |" "$dir/out.md" || { echo "no regularized model row"; fail=1; }
 cmp -s "$dir/out.md" "$dir/r.md" || { echo "--markdown differs from stdout"; fail=1; }
 grep -q '"method": "tiny"' "$dir/r.json" || { echo "model missing from JSON"; fail=1; }
-grep -q "<polyline" "$dir/r.svg" || { echo "no SVG lines"; fail=1; }
+grep -q "<polyline" "$dir/plots/rmse.svg" || { echo "no RMSE lines"; fail=1; }
+grep -q "<polyline" "$dir/plots/theta.svg" || { echo "no theta' lines"; fail=1; }
+grep -q "<ellipse" "$dir/plots/forecasts.svg" || { echo "no forecast ellipses"; fail=1; }
 
 head -c 1000 "$dir/m.rcmodel" > "$dir/cut.rcmodel"
 if "$eval" --config "$dir/eval.pbtxt" --model "$dir/cut.rcmodel" >/dev/null 2>"$dir/cut.log"; then

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "data/dataset_selection.h"
+#include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
 #include "eval/svg_line_plot.h"
@@ -154,6 +155,51 @@ TEST(DatasetSelection, SyntheticSidesNeverShareAScene) {
   EXPECT_DOUBLE_EQ(scenes.step_s(), 0.1);
   s.add_path("/no/such/dataset");
   EXPECT_THROW(data::select_scenes(s), std::runtime_error);
+}
+
+TEST(BehaviorEvaluation, RelativeSpeedThetaAndStylesPerWindow) {
+  // A at 12 m/s two metres beside B at 10 m/s (neighbours within 10 m), 40 frames.
+  core::Scene scene;
+  scene.name = "pair";
+  scene.step_ns = kStep;
+  for (int k = 0; k < 40; ++k) {
+    core::Frame f;
+    f.index = k;
+    f.stamp_ns = k * kStep;
+    core::Agent a, b;
+    a.id = 1;
+    a.x_m = 1.2 * k;
+    b.id = 2;
+    b.x_m = 1.0 * k;
+    b.y_m = 2.0;
+    f.agents = {a, b};
+    scene.frames.push_back(f);
+  }
+  data::SelectedScenes selected;
+  selected.styles["pair"] = {{1, data::DriverStyle::kAggressive}, {2, data::DriverStyle::kNormal}};
+  const auto windows = windows_of({scene}, {10, 10, 5});
+  config::InspectConfig c;
+  c.mutable_degree()->set_window_s(0.5);
+  const auto b = behavior_windows({scene}, windows, selected, c);
+  ASSERT_EQ(b.size(), windows.size());
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    ASSERT_TRUE(b[k].relative_speed);
+    EXPECT_NEAR(*b[k].relative_speed, windows[k].agent == 1 ? 0.2 : 1.0 / 1.2 - 1.0, 1e-9);
+    ASSERT_TRUE(b[k].style);
+    EXPECT_TRUE(b[k].theta_rate_observed) << "seen for longer than the 0.5 s window";
+  }
+  // Calibrated on these very windows, the speed baseline separates the two styles perfectly; the
+  // rule cannot (neither meets new neighbours), and both are scored on the same windows.
+  const report::BehaviorReport r = evaluate_behavior(b, b);
+  ASSERT_EQ(r.methods_size(), 2);
+  EXPECT_EQ(r.methods(0).windows(), r.methods(1).windows());
+  EXPECT_EQ(r.methods(0).windows(), b.size());
+  EXPECT_DOUBLE_EQ(r.methods(1).weighted_accuracy(), 1.0);
+  EXPECT_LT(r.methods(0).weighted_accuracy(), 1.0);
+  std::uint64_t sum = 0;
+  for (auto v : r.methods(1).confusion()) sum += v;
+  EXPECT_EQ(sum, r.methods(1).windows());
+  EXPECT_NE(r.truth().find("styles"), std::string::npos);
 }
 
 }  // namespace

@@ -16,9 +16,10 @@
 #include "core/text_proto.h"
 #include "common/dataset_options.h"
 #include "data/dataset_selection.h"
+#include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
-#include "eval/svg_line_plot.h"
+#include "eval/eval_plots.h"
 #include "eval/trajectory_evaluation.h"
 #include "eval_config.pb.h"
 #include "learned/stream1_predictor.h"
@@ -38,7 +39,7 @@ int run(int argc, char** argv) {
       "Evaluates trajectory forecasts on the test split of a dataset (the synthetic generator by default): ADE, FDE, "
       "RMSE per horizon step, NLL, 2-sigma coverage and miss rate, in metres against the recorded future, for the "
       "constant-velocity baselines and every --model, on the same windows."};
-  std::string config_path, json_path, markdown_path, svg_path, log_level = "info";
+  std::string config_path, json_path, markdown_path, plots_dir, log_level = "info";
   std::vector<std::string> model_paths;
   tools::DatasetOptions dataset_options;
   app.add_option("--config", config_path, "EvalConfig in protobuf text format (idl/eval_config.proto)")->check(CLI::ExistingFile);
@@ -46,7 +47,9 @@ int run(int argc, char** argv) {
   app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")->check(CLI::ExistingFile);
   app.add_option("--json", json_path, "Write the report as JSON here");
   app.add_option("--markdown", markdown_path, "Write the report as Markdown here");
-  app.add_option("--svg", svg_path, "Write RMSE against horizon per method (test split) as SVG here");
+  app.add_option("--plots", plots_dir,
+                 "Write SVG plots into this folder: rmse.svg (RMSE against horizon per method), theta.svg (theta' per agent "
+                 "coloured by label) and forecasts.svg (forecasts with 2-sigma ellipses over a test scene)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
   CLI11_PARSE(app, argc, argv);
@@ -116,6 +119,14 @@ int run(int argc, char** argv) {
     }
     bar.finish();
 
+    spdlog::info("behavior: running the graph stage over the training and test scenes");
+    const auto test_windows = eval::windows_of(scenes.test, options);
+    *report.mutable_behavior() = eval::evaluate_behavior(
+        eval::behavior_windows(scenes.train, eval::spread_sample(eval::windows_of(scenes.train, options),
+                                                                 static_cast<std::size_t>(config.max_calibration_windows())),
+                               scenes, config.graph_stage()),
+        eval::behavior_windows(scenes.test, test_windows, scenes, config.graph_stage()));
+
     const std::string markdown = eval::format_eval_markdown(report);
     std::cout << markdown;
     if (!markdown_path.empty()) write_file(markdown_path, markdown);
@@ -127,18 +138,16 @@ int run(int argc, char** argv) {
       if (!google::protobuf::util::MessageToJsonString(report, &json, o).ok()) throw std::runtime_error("cannot render JSON");
       write_file(json_path, json);
     }
-    if (!svg_path.empty()) {
-      std::vector<eval::LineSeries> series;
-      for (const report::MethodScore& m : report.splits(0).methods()) {
-        eval::LineSeries s{m.method(), {}, {}};
-        for (int k = 0; k < m.rmse_m_size(); ++k) {
-          s.x.push_back((k + 1) * step_s);
-          s.y.push_back(m.rmse_m(k));
-        }
-        series.push_back(std::move(s));
+    if (!plots_dir.empty()) {
+      std::filesystem::create_directories(plots_dir);
+      write_file(plots_dir + "/rmse.svg", eval::rmse_plot(report));
+      write_file(plots_dir + "/theta.svg", eval::theta_plot(scenes.test.front(), scenes, config.graph_stage(), report.behavior()));
+      // The baseline to beat (the averaged-velocity one when k > 1) and every model.
+      std::vector<forecast::TrajectoryPredictor*> drawn = {methods[fit.best.velocity_steps != 1 ? 1 : 0].first.get()};
+      for (auto& [predictor, kind] : methods) {
+        if (kind == "learned") drawn.push_back(predictor.get());
       }
-      write_file(svg_path, eval::svg_line_plot(report.dataset() + ": RMSE against horizon (test split)", "horizon (s)",
-                                               "RMSE (m)", series));
+      write_file(plots_dir + "/forecasts.svg", eval::forecast_plot(scenes.test.front(), options, drawn));
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -1,0 +1,162 @@
+#include "eval/behavior_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "behavior/confusion_matrix.h"
+#include "behavior/threshold_calibration.h"
+#include "graph/traffic_graph.h"
+#include "inspect/graph_stage_run.h"
+#include "inspect/style_accuracy.h"
+
+namespace roadcast::eval {
+namespace {
+
+using behavior::BehaviorLabel;
+
+// Speed of every agent at every frame over the `span` frames before (fewer where it appeared later).
+std::map<std::int64_t, std::unordered_map<core::AgentId, double>> speeds(const core::Scene& scene, int span) {
+  std::map<std::int64_t, std::unordered_map<core::AgentId, Eigen::Vector2d>> at;
+  for (const core::Frame& f : scene.frames) {
+    for (const core::Agent& a : f.agents) at[f.index][a.id] = {a.x_m, a.y_m};
+  }
+  std::map<std::int64_t, std::unordered_map<core::AgentId, double>> out;
+  for (const auto& [index, agents] : at) {
+    for (const auto& [id, p] : agents) {
+      for (int back = span; back >= 1; --back) {
+        const auto earlier = at.find(index - back);
+        if (earlier == at.end()) continue;
+        const auto q = earlier->second.find(id);
+        if (q == earlier->second.end()) continue;
+        out[index][id] = (p - q->second).norm() / (back * scene.step_s());
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+BehaviorLabel truth_of(const BehaviorWindow& w, const behavior::Thresholds& future_rule) {
+  if (w.style) return inspect::label_of_style(*w.style);
+  return w.theta_rate_future ? behavior::classify(w.theta_rate_future, future_rule) : BehaviorLabel::kUnknown;
+}
+
+// Both methods are scored on the same windows: a defined truth, theta' and relative speed.
+bool comparable(const BehaviorWindow& w, const behavior::Thresholds& future_rule) {
+  return truth_of(w, future_rule) != BehaviorLabel::kUnknown && w.theta_rate_observed && w.relative_speed;
+}
+
+report::BehaviorScore score(const std::string& method, const std::vector<BehaviorWindow>& train,
+                            const std::vector<BehaviorWindow>& test, const behavior::Thresholds& future_rule,
+                            std::optional<double> BehaviorWindow::*input) {
+  std::vector<behavior::LabelledRate> calibration;
+  for (const BehaviorWindow& w : train) {
+    const BehaviorLabel t = truth_of(w, future_rule);
+    if (t != BehaviorLabel::kUnknown && w.*input) calibration.push_back({*(w.*input), t});
+  }
+  report::BehaviorScore s;
+  s.set_method(method);
+  if (calibration.empty()) return s;
+  const behavior::Thresholds th = behavior::calibrate_thresholds(calibration).thresholds;
+  s.set_thresholds(fmt::format("lambda1 {:.4g}, lambda2 {:.4g}", th.lambda1, th.lambda2));
+  behavior::ConfusionMatrix m;
+  for (const BehaviorWindow& w : test) {
+    if (comparable(w, future_rule)) m.add(truth_of(w, future_rule), behavior::classify(w.*input, th));
+  }
+  s.set_windows(static_cast<std::uint64_t>(m.total()));
+  s.set_weighted_accuracy(m.weighted_accuracy());
+  for (BehaviorLabel t : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding}) {
+    for (BehaviorLabel p : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding, BehaviorLabel::kUnknown}) {
+      s.add_confusion(static_cast<std::uint64_t>(m.count(t, p)));
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& scenes,
+                                             const std::vector<data::TrajectoryWindow>& windows,
+                                             const data::SelectedScenes& selected, const config::InspectConfig& config) {
+  const auto variant = config.behavior().variant();
+  std::map<std::string, const core::Scene*> scene_of;
+  for (const core::Scene& s : scenes) scene_of[s.name] = &s;
+  // Per scene: theta' and speed per (frame, agent); computed once per scene.
+  std::map<std::string, std::map<std::pair<std::int64_t, core::AgentId>, double>> theta;
+  std::map<std::string, std::map<std::int64_t, std::unordered_map<core::AgentId, double>>> speed;
+  std::vector<BehaviorWindow> out;
+  out.reserve(windows.size());
+  for (const data::TrajectoryWindow& w : windows) {
+    const core::Scene& scene = *scene_of.at(w.scene);
+    const int observed = static_cast<int>(w.observed_m.cols()), predicted = static_cast<int>(w.future_m.cols());
+    if (!theta.count(w.scene)) {
+      auto& t = theta[w.scene];
+      for (const auto& r : inspect::run_graph_stage(scene, config).rates) t[{r.frame_index, r.agent}] = r.rate(variant);
+      speed[w.scene] = speeds(scene, observed - 1);
+    }
+    const auto& t = theta.at(w.scene);
+    BehaviorWindow b;
+    const std::int64_t last = w.first_index + observed - 1;
+    if (auto it = t.find({last, w.agent}); it != t.end()) b.theta_rate_observed = it->second;
+    if (auto it = t.find({last + predicted, w.agent}); it != t.end()) b.theta_rate_future = it->second;
+    if (auto st = selected.styles.find(w.scene); st != selected.styles.end()) {
+      if (auto s = st->second.find(w.agent); s != st->second.end()) b.style = s->second;
+    }
+    // Own speed over the observed window against the mean of the DGG neighbours' at its last frame.
+    const auto& v = speed.at(w.scene);
+    const core::Frame* frame = scene.frame_at(last);
+    const auto speeds_now = v.find(last);
+    if (frame != nullptr && speeds_now != v.end()) {
+      const double own = (w.observed_m.col(observed - 1) - w.observed_m.col(0)).norm() / ((observed - 1) * scene.step_s());
+      const graph::TrafficGraph g = graph::build_traffic_graph(*frame, config.graph());
+      int row = -1;
+      for (int r = 0; r < g.size(); ++r) if (g.ids[static_cast<std::size_t>(r)] == w.agent) row = r;
+      double sum = 0;
+      int n = 0;
+      for (const graph::Edge& e : g.edges) {
+        if (e.i != row && e.j != row) continue;
+        const auto other = speeds_now->second.find(g.ids[static_cast<std::size_t>(e.i == row ? e.j : e.i)]);
+        if (other != speeds_now->second.end()) sum += other->second, ++n;
+      }
+      if (n > 0 && sum > 0) b.relative_speed = own / (sum / n) - 1.0;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& train, const std::vector<BehaviorWindow>& test) {
+  report::BehaviorReport r;
+  const bool styles = std::any_of(test.begin(), test.end(), [](const BehaviorWindow& w) { return w.style.has_value(); });
+  // Tertiles of the training windows' future theta': the truth's thresholds on recordings.
+  std::vector<double> rates;
+  for (const BehaviorWindow& w : train) if (w.theta_rate_future) rates.push_back(*w.theta_rate_future);
+  behavior::Thresholds future_rule;
+  if (!rates.empty()) {
+    std::sort(rates.begin(), rates.end());
+    // Midway between a tertile's value and the next larger one, so ties (many agents meet no new
+    // neighbour: theta' = 0) fall on one side instead of leaving a class empty.
+    const auto between = [&](std::size_t q) {
+      const auto next = std::upper_bound(rates.begin(), rates.end(), rates[q]);
+      return next == rates.end() ? rates[q] : 0.5 * (rates[q] + *next);
+    };
+    future_rule = {between(rates.size() * 2 / 3), between(rates.size() / 3)};
+  }
+  r.set_truth(styles ? std::string("the synthetic drivers' true styles")
+                     : fmt::format("the rule on the true future graphs (theta' at the last future frame; thresholds from the "
+                                   "training tertiles: under below {:.4g}, over above {:.4g})",
+                                   future_rule.lambda2, future_rule.lambda1));
+  r.set_truth_lambda1(future_rule.lambda1);
+  r.set_truth_lambda2(future_rule.lambda2);
+  std::uint64_t defined = 0;
+  for (const BehaviorWindow& w : test) defined += truth_of(w, future_rule) != BehaviorLabel::kUnknown;
+  r.set_windows(defined);  // the methods' own counts say how many of these had theta' and neighbours
+  *r.add_methods() = score("rule on theta' (held by stream 2)", train, test, future_rule, &BehaviorWindow::theta_rate_observed);
+  *r.add_methods() = score("baseline: speed against the neighbours'", train, test, future_rule, &BehaviorWindow::relative_speed);
+  return r;
+}
+
+}  // namespace roadcast::eval
