@@ -17,8 +17,7 @@ std::vector<Eigen::MatrixXd> LstmEncoderDecoder::forward(const std::vector<Eigen
   if (observed.empty()) throw std::invalid_argument("LstmEncoderDecoder: no observed steps");
   batch_ = observed.front().cols();
   encoder_.forward(observed, encoder_.zero_state(batch_));
-  const std::vector<Eigen::MatrixXd> context(static_cast<std::size_t>(predicted_steps_), encoder_.final_state().h);
-  decoded_ = decoder_.forward(context, decoder_.zero_state(batch_));
+  decoded_ = decoder_.forward_repeated(encoder_.final_state().h, predicted_steps_, decoder_.zero_state(batch_));
   std::vector<Eigen::MatrixXd> raw;
   raw.reserve(decoded_.size());
   for (const Eigen::MatrixXd& h : decoded_) raw.push_back(head_.forward(h));

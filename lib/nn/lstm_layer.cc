@@ -1,5 +1,6 @@
 #include "nn/lstm_layer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,32 +30,41 @@ LstmLayer::State LstmLayer::zero_state(Eigen::Index batch) const {
 }
 
 std::vector<Eigen::MatrixXd> LstmLayer::forward(const std::vector<Eigen::MatrixXd>& inputs, const State& initial) {
-  const int H = hidden_size_;
-  const std::size_t T = inputs.size();
   x_ = inputs;
+  if (inputs.empty()) return recur(0, nullptr, initial);
+  const Eigen::Index B = inputs.front().cols();
+  // W x_t for every step in one product: [x_0 x_1 ...] is input x (T * B).
+  Eigen::MatrixXd all_x(input_size_, static_cast<Eigen::Index>(inputs.size()) * B);
+  for (std::size_t t = 0; t < inputs.size(); ++t) all_x.middleCols(static_cast<Eigen::Index>(t) * B, B) = inputs[t];
+  const Eigen::MatrixXd wx = w_.value * all_x;
+  return recur(inputs.size(), [&](std::size_t t) { return Eigen::Ref<const Eigen::MatrixXd>(wx.middleCols(static_cast<Eigen::Index>(t) * B, B)); },
+               initial);
+}
+
+std::vector<Eigen::MatrixXd> LstmLayer::forward_repeated(const Eigen::MatrixXd& input, int steps, const State& initial) {
+  x_.assign(static_cast<std::size_t>(std::max(steps, 0)), input);
+  const Eigen::MatrixXd wx = w_.value * input;
+  return recur(x_.size(), [&](std::size_t) { return Eigen::Ref<const Eigen::MatrixXd>(wx); }, initial);
+}
+
+std::vector<Eigen::MatrixXd> LstmLayer::recur(std::size_t T, const std::function<Eigen::Ref<const Eigen::MatrixXd>(std::size_t)>& wx,
+                                              const State& initial) {
+  const int H = hidden_size_;
   gates_.assign(T, {});
   c_.assign(T, {});
   tanh_c_.assign(T, {});
   h_prev_.assign(T, {});
   c_prev_.assign(T, {});
   std::vector<Eigen::MatrixXd> h(T);
-  if (T == 0) {
-    final_ = initial;
-    return h;
-  }
-  const Eigen::Index B = inputs.front().cols();
-  // W x_t for every step in one product: [x_0 x_1 ...] is input x (T * B).
-  Eigen::MatrixXd all_x(input_size_, static_cast<Eigen::Index>(T) * B);
-  for (std::size_t t = 0; t < T; ++t) all_x.middleCols(static_cast<Eigen::Index>(t) * B, B) = inputs[t];
-  const Eigen::MatrixXd wx = w_.value * all_x;
   Eigen::MatrixXd hp = initial.h, cp = initial.c;
   for (std::size_t t = 0; t < T; ++t) {
-    Eigen::MatrixXd z = wx.middleCols(static_cast<Eigen::Index>(t) * B, B) + u_.value * hp;
+    Eigen::MatrixXd z = wx(t) + u_.value * hp;
     z.colwise() += b_.value.col(0);
+    const Eigen::Index B = z.cols();
     Eigen::MatrixXd g(4 * H, B);
-    g.topRows(2 * H) = sigmoid(z.topRows(2 * H));             // i, f
+    g.topRows(2 * H) = sigmoid(z.topRows(2 * H));                             // i, f
     g.middleRows(2 * H, H) = z.middleRows(2 * H, H).array().tanh().matrix();  // g
-    g.bottomRows(H) = sigmoid(z.bottomRows(H));                // o
+    g.bottomRows(H) = sigmoid(z.bottomRows(H));                               // o
     const Eigen::MatrixXd c = g.middleRows(H, H).cwiseProduct(cp) + g.topRows(H).cwiseProduct(g.middleRows(2 * H, H));
     const Eigen::MatrixXd tc = c.array().tanh().matrix();
     h[t] = g.bottomRows(H).cwiseProduct(tc);

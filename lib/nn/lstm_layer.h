@@ -7,6 +7,7 @@
 // W x_t is computed for all steps in one product before the recurrence.
 #pragma once
 
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ class LstmLayer {
 
   // inputs[t]: input x batch. Returns h_t for every step; keeps what backward needs.
   std::vector<Eigen::MatrixXd> forward(const std::vector<Eigen::MatrixXd>& inputs, const State& initial);
+  // The same input at each of `steps` steps (a decoder fed one context): W x is computed once.
+  // backward then returns dLoss/dx per step, as for forward.
+  std::vector<Eigen::MatrixXd> forward_repeated(const Eigen::MatrixXd& input, int steps, const State& initial);
   const State& final_state() const { return final_; }
 
   // dh[t]: dLoss/dh_t from above for every step; dfinal: dLoss/d(final h, c) (e.g. from a decoder
@@ -41,6 +45,10 @@ class LstmLayer {
   std::vector<Parameter*> parameters() { return {&w_, &u_, &b_}; }
 
  private:
+  // The recurrence over `steps` steps, wx(t) being W x_t for the whole batch.
+  std::vector<Eigen::MatrixXd> recur(std::size_t steps, const std::function<Eigen::Ref<const Eigen::MatrixXd>(std::size_t)>& wx,
+                                     const State& initial);
+
   int input_size_;
   int hidden_size_;
   Parameter w_, u_, b_;

@@ -62,6 +62,30 @@ TEST(GradientCheck, LstmLayerThroughTimeAndStates) {
   EXPECT_LT(worst_relative_error(init.c, dinit.c, loss), 1e-6);
 }
 
+TEST(LstmLayer, RepeatedInputEqualsTheInputCopiedPerStep) {
+  std::mt19937_64 rng(8);
+  LstmLayer lstm(3, 4, rng);
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Random(3, 5);
+  const auto start = lstm.zero_state(5);
+  const auto copied = lstm.forward(std::vector<Eigen::MatrixXd>(6, x), start);
+  const std::vector<Eigen::MatrixXd> dh(6, Eigen::MatrixXd::Ones(4, 5));
+  LstmLayer::State d0;
+  const auto dx_copied = lstm.backward(dh, lstm.zero_state(5), d0);
+  std::vector<Eigen::MatrixXd> grads_copied;
+  for (Parameter* p : lstm.parameters()) {
+    grads_copied.push_back(p->grad);
+    p->zero_grad();
+  }
+  const auto repeated = lstm.forward_repeated(x, 6, start);
+  const auto dx_repeated = lstm.backward(dh, lstm.zero_state(5), d0);
+  ASSERT_EQ(repeated.size(), 6u);
+  for (std::size_t t = 0; t < 6; ++t) {
+    EXPECT_LT((repeated[t] - copied[t]).norm(), 1e-12);
+    EXPECT_LT((dx_repeated[t] - dx_copied[t]).norm(), 1e-12);
+  }
+  for (std::size_t k = 0; k < grads_copied.size(); ++k) EXPECT_LT((lstm.parameters()[k]->grad - grads_copied[k]).norm(), 1e-12);
+}
+
 TEST(GradientCheck, GaussianNllAndMse) {
   std::mt19937_64 rng(3);
   Eigen::MatrixXd raw = random_matrix(5, 6, rng, 0.7);
