@@ -87,6 +87,7 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
   // Per scene: theta' and speed per (frame, agent); computed once per scene.
   std::map<std::string, std::map<std::pair<std::int64_t, core::AgentId>, double>> theta;
   std::map<std::string, std::map<std::int64_t, std::unordered_map<core::AgentId, double>>> speed;
+  std::map<std::pair<std::string, std::int64_t>, graph::TrafficGraph> graphs;
   std::vector<BehaviorWindow> out;
   out.reserve(windows.size());
   for (const data::TrajectoryWindow& w : windows) {
@@ -111,7 +112,10 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
     const auto speeds_now = v.find(last);
     if (frame != nullptr && speeds_now != v.end()) {
       const double own = (w.observed_m.col(observed - 1) - w.observed_m.col(0)).norm() / ((observed - 1) * scene.step_s());
-      const graph::TrafficGraph g = graph::build_traffic_graph(*frame, config.graph());
+      // Windows of many agents end on the same frame: its graph is built once.
+      auto cached = graphs.find({w.scene, last});
+      if (cached == graphs.end()) cached = graphs.emplace(std::make_pair(w.scene, last), graph::build_traffic_graph(*frame, config.graph())).first;
+      const graph::TrafficGraph& g = cached->second;
       int row = -1;
       for (int r = 0; r < g.size(); ++r) if (g.ids[static_cast<std::size_t>(r)] == w.agent) row = r;
       double sum = 0;

@@ -1,6 +1,8 @@
 #include "learned/model_path.h"
 
+#include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 namespace roadcast::learned {
 
@@ -8,6 +10,21 @@ std::string resolve_model_path(const std::string& configured, const std::string&
   if (configured.empty()) return shipped;
   const std::filesystem::path path(configured);
   return path.is_relative() ? (std::filesystem::path(config_dir) / path).string() : configured;
+}
+
+void check_model_fits(const std::string& name, const ModelShape& model, const ServiceShape& service) {
+  if (std::llround(model.step_s * 1e9) != std::llround(service.step_s * 1e9)) {
+    throw std::runtime_error(name + " forecasts steps of " + std::to_string(model.step_s) + " s; the config asks for " +
+                             std::to_string(service.step_s) + " s");
+  }
+  if (service.horizon_steps > model.predicted_steps) {
+    throw std::runtime_error(name + " forecasts " + std::to_string(model.predicted_steps) + " steps; the config asks for " +
+                             std::to_string(service.horizon_steps));
+  }
+  if (service.history < model.observed_steps) {
+    throw std::runtime_error(name + " observes " + std::to_string(model.observed_steps) + " steps; the config keeps " +
+                             service.history_field + " " + std::to_string(service.history));
+  }
 }
 
 }  // namespace roadcast::learned

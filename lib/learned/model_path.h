@@ -1,5 +1,6 @@
-// Where a service finds its model: the configured path (relative paths from the config file's
-// folder) or, when none is configured, the model shipped in deploy/models.
+// How a service gets its model: where the file is (the configured path, relative paths from the
+// config file's folder, or the model shipped in deploy/models) and whether the model fits the
+// service's config (step, horizon, history), checked at start.
 #pragma once
 
 #include <string>
@@ -7,5 +8,21 @@
 namespace roadcast::learned {
 
 std::string resolve_model_path(const std::string& configured, const std::string& shipped, const std::string& config_dir);
+
+struct ModelShape {
+  double step_s = 0.0;
+  int predicted_steps = 0;
+  int observed_steps = 0;
+};
+
+struct ServiceShape {
+  double step_s = 0.0;
+  int horizon_steps = 0;
+  int history = 0;           // what the service keeps per agent or source
+  std::string history_field;  // its config field, for the message
+};
+
+// Throws std::runtime_error naming the model (`name`) and what does not fit.
+void check_model_fits(const std::string& name, const ModelShape& model, const ServiceShape& service);
 
 }  // namespace roadcast::learned

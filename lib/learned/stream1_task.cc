@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "nn/gaussian_head.h"
+#include "nn/model_file.h"
 
 namespace roadcast::learned {
 
@@ -18,15 +19,14 @@ double Stream1Task::train_loss(const std::vector<std::size_t>& batch, bool warm_
 }
 
 void Stream1Task::restore(const model::ModelFile& file) {
-  Stream1Model restored = Stream1Model::from_file(file);
+  const Stream1Model restored = Stream1Model::from_file(file);
   const Stream1Geometry& a = restored.geometry();
   const Stream1Geometry& b = model_.geometry();
   if (restored.hidden_size() != model_.hidden_size() || a.predicted_steps != b.predicted_steps || a.observed_steps != b.observed_steps) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
   }
-  // Copy values only: the optimizer holds the parameters' addresses.
-  std::vector<nn::Parameter*> to = model_.parameters(), from = restored.parameters();
-  for (std::size_t k = 0; k < to.size(); ++k) to[k]->value = from[k]->value;
+  // Into the parameters in place: the optimizer holds their addresses.
+  nn::restore_parameters(file, model_.parameters());
   model_.set_normalization_from(restored);
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "nn/gaussian_head.h"
+#include "nn/model_file.h"
 
 namespace roadcast::learned {
 
@@ -39,13 +40,13 @@ double Stream2Task::train_loss(const std::vector<std::size_t>& batch, bool, bool
 }
 
 void Stream2Task::restore(const model::ModelFile& file) {
-  Stream2Model restored = Stream2Model::from_file(file);
+  const Stream2Model restored = Stream2Model::from_file(file);
   if (restored.k() != model_.k() || restored.hidden_size() != model_.hidden_size() ||
       restored.predicted_steps() != model_.predicted_steps() || restored.observed_steps() != model_.observed_steps()) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
   }
-  std::vector<nn::Parameter*> to = model_.parameters(), from = restored.parameters();
-  for (std::size_t k = 0; k < to.size(); ++k) to[k]->value = from[k]->value;
+  // Into the parameters in place: the optimizer holds their addresses.
+  nn::restore_parameters(file, model_.parameters());
 }
 
 double Stream2Task::loss(const std::vector<const Stream2Sample*>& batch, bool backward) {

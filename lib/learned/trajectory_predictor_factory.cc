@@ -1,12 +1,9 @@
 #include "learned/trajectory_predictor_factory.h"
 
-#include <cmath>
-#include <stdexcept>
-
 #include "forecast/constant_velocity_predictor.h"
 #include "learned/fallback_predictor.h"
-#include "learned/stream1_predictor.h"
 #include "learned/model_path.h"
+#include "learned/stream1_predictor.h"
 #include "nn/model_file.h"
 
 namespace roadcast::learned {
@@ -24,19 +21,8 @@ std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const c
   const model::ModelFile file = nn::read_model_file(path);
   Stream1Model model = Stream1Model::from_file(file);
   const Stream1Geometry& g = model.geometry();
-  const std::string name = path + " (" + file.model_id() + ")";
-  if (std::llround(g.step_s * 1e9) != std::llround(config.step_s() * 1e9)) {
-    throw std::runtime_error(name + " forecasts steps of " + std::to_string(g.step_s) + " s; the config asks for " +
-                             std::to_string(config.step_s()) + " s");
-  }
-  if (config.horizon_steps() > g.predicted_steps) {
-    throw std::runtime_error(name + " forecasts " + std::to_string(g.predicted_steps) + " steps; the config asks for " +
-                             std::to_string(config.horizon_steps()));
-  }
-  if (config.history_samples() < g.observed_steps) {
-    throw std::runtime_error(name + " observes " + std::to_string(g.observed_steps) +
-                             " samples; the config keeps history_samples " + std::to_string(config.history_samples()));
-  }
+  check_model_fits(path + " (" + file.model_id() + ")", {g.step_s, g.predicted_steps, g.observed_steps},
+                   {config.step_s(), config.horizon_steps(), config.history_samples(), "history_samples"});
   auto stream1 = std::make_unique<Stream1Predictor>(std::move(model), file.model_id());
   if (!config.short_track_fallback()) return stream1;
   return std::make_unique<FallbackPredictor>(std::move(stream1), std::move(baseline));

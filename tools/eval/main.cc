@@ -8,10 +8,10 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <google/protobuf/util/json_util.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "core/json_report.h"
 #include "core/progress_bar.h"
 #include "core/text_proto.h"
 #include "common/dataset_options.h"
@@ -91,6 +91,7 @@ int run(int argc, char** argv) {
     std::vector<std::pair<std::unique_ptr<forecast::TrajectoryPredictor>, std::string>> methods;
     methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(last_two), "baseline");
     if (fit.best.velocity_steps != 1) methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(fit.best), "baseline");
+    const std::size_t baseline_to_beat = methods.size() - 1;  // the averaged-velocity one when k > 1
     for (const std::string& path : model_paths) {
       const model::ModelFile file = nn::read_model_file(path);
       learned::Stream1Model model = learned::Stream1Model::from_file(file);
@@ -130,20 +131,12 @@ int run(int argc, char** argv) {
     const std::string markdown = eval::format_eval_markdown(report);
     std::cout << markdown;
     if (!markdown_path.empty()) write_file(markdown_path, markdown);
-    if (!json_path.empty()) {
-      std::string json;
-      google::protobuf::util::JsonPrintOptions o;
-      o.add_whitespace = true;
-      o.always_print_primitive_fields = true;
-      if (!google::protobuf::util::MessageToJsonString(report, &json, o).ok()) throw std::runtime_error("cannot render JSON");
-      write_file(json_path, json);
-    }
+    if (!json_path.empty()) write_file(json_path, core::to_json(report));
     if (!plots_dir.empty()) {
       std::filesystem::create_directories(plots_dir);
       write_file(plots_dir + "/rmse.svg", eval::rmse_plot(report));
       write_file(plots_dir + "/theta.svg", eval::theta_plot(scenes.test.front(), scenes, config.graph_stage(), report.behavior()));
-      // The baseline to beat (the averaged-velocity one when k > 1) and every model.
-      std::vector<forecast::TrajectoryPredictor*> drawn = {methods[fit.best.velocity_steps != 1 ? 1 : 0].first.get()};
+      std::vector<forecast::TrajectoryPredictor*> drawn = {methods[baseline_to_beat].first.get()};
       for (auto& [predictor, kind] : methods) {
         if (kind == "learned") drawn.push_back(predictor.get());
       }

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <google/protobuf/util/json_util.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "core/json_report.h"
 #include "core/text_proto.h"
 #include "data/dataset_reader.h"
 #include "inspect/dataset_inspector.h"
@@ -78,14 +78,7 @@ int main(int argc, char** argv) {
       *report.add_datasets() = inspect::inspect_scenes(path, detected, scenes, read, config);
     }
     if (json) {
-      std::string out;
-      google::protobuf::util::JsonPrintOptions options;
-      options.add_whitespace = true;
-      options.always_print_primitive_fields = true;
-      if (!google::protobuf::util::MessageToJsonString(report, &out, options).ok()) {
-        throw std::runtime_error("could not render the report as JSON");
-      }
-      std::cout << out << "\n";
+      std::cout << core::to_json(report) << "\n";
     } else {
       std::cout << inspect::format_report_table(report);
     }
