@@ -100,19 +100,10 @@ std::vector<Eigen::MatrixXd> Stream1Model::forward(const std::vector<const Strea
   const int steps_in = geometry_.observed_steps - 1;
   std::vector<Eigen::MatrixXd> inputs(static_cast<std::size_t>(steps_in), Eigen::MatrixXd(kStream1InputSize, b));
   for (Eigen::Index j = 0; j < b; ++j) {
-    const Stream1Observation& o = *batch[static_cast<std::size_t>(j)];
-    for (int t = 0; t < steps_in; ++t) {
-      inputs[static_cast<std::size_t>(t)].col(j) = (o.inputs.col(t) - input_mean_).cwiseQuotient(input_std_);
-    }
+    for (int t = 0; t < steps_in; ++t) inputs[static_cast<std::size_t>(t)].col(j) = normalized_input(*batch[static_cast<std::size_t>(j)], t);
   }
   std::vector<Eigen::MatrixXd> out = network_->forward(inputs);
-  const double log_scale = std::log(output_scale_m_);
-  for (int s = 0; s < geometry_.predicted_steps; ++s) {
-    Eigen::MatrixXd& r = out[static_cast<std::size_t>(s)];
-    r.topRows(2) *= output_scale_m_;
-    r.middleRows(2, 2).array() += log_scale;
-    for (Eigen::Index j = 0; j < b; ++j) r.col(j).head(2) += reference_m(*batch[static_cast<std::size_t>(j)], geometry_, s);
-  }
+  for (int s = 0; s < geometry_.predicted_steps; ++s) raw_to_metres(out[static_cast<std::size_t>(s)], batch, s);
   return out;
 }
 

@@ -3,9 +3,11 @@
 // files (kind "stream1-lstm-encoder-decoder"), and refuses a file of another kind or shape.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "learned/stream1_features.h"
@@ -39,6 +41,23 @@ class Stream1Model {
   std::vector<nn::Parameter*> parameters() { return network_->parameters(); }
   const Stream1Geometry& geometry() const { return geometry_; }
   int hidden_size() const { return hidden_size_; }
+  const nn::LstmEncoderDecoder& network() const { return *network_; }
+
+  // Observation j's network inputs for step t, normalized.
+  Eigen::VectorXd normalized_input(const Stream1Observation& observation, int t) const {
+    return (observation.inputs.col(t) - input_mean_).cwiseQuotient(input_std_);
+  }
+  // The network's raw outputs for future step s (5 x batch, columns in batch order) to what
+  // forward() returns: means in metres from reference_m, log sigma in log metres.
+  template <typename Raw>
+  void raw_to_metres(Raw&& raw, const std::vector<const Stream1Observation*>& batch, int s) const {
+    using Scalar = typename std::decay_t<Raw>::Scalar;
+    raw.topRows(2) *= static_cast<Scalar>(output_scale_m_);
+    raw.middleRows(2, 2).array() += static_cast<Scalar>(std::log(output_scale_m_));
+    for (std::size_t j = 0; j < batch.size(); ++j) {
+      raw.col(static_cast<Eigen::Index>(j)).head(2) += reference_m(*batch[j], geometry_, s).template cast<Scalar>();
+    }
+  }
 
  private:
   Stream1Geometry geometry_;

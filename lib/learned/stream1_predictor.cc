@@ -9,7 +9,7 @@
 namespace roadcast::learned {
 
 Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id)
-    : model_(std::move(model)), model_id_(std::move(model_id)) {}
+    : model_(std::move(model)), model_id_(std::move(model_id)), inference_(model_) {}
 
 std::vector<std::optional<std::vector<forecast::GaussianStep>>> Stream1Predictor::predict(
     const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) {
@@ -28,13 +28,14 @@ std::vector<std::optional<std::vector<forecast::GaussianStep>>> Stream1Predictor
   if (observations.empty()) return out;
   std::vector<const Stream1Observation*> batch;
   for (const Stream1Observation& o : observations) batch.push_back(&o);
-  const std::vector<Eigen::MatrixXd> raw = model_.forward(batch);
+  const Eigen::Ref<const Eigen::MatrixXf> raw = inference_.run(batch);
+  const Eigen::Index b = static_cast<Eigen::Index>(batch.size());
   const int steps = std::clamp(request.steps, 0, g.predicted_steps);
   for (std::size_t j = 0; j < rows.size(); ++j) {
     std::vector<forecast::GaussianStep>& f = out[rows[j]].emplace();
     f.reserve(static_cast<std::size_t>(steps));
     for (int s = 0; s < steps; ++s) {
-      const nn::Gaussian2 a = nn::gaussian_from_raw(raw[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)));
+      const nn::Gaussian2 a = nn::gaussian_from_raw(raw.col(s * b + static_cast<Eigen::Index>(j)).cast<double>());
       f.push_back(observations[j].frame.to_world(forecast::GaussianStep{a.mu_x, a.mu_y, a.sigma_x, a.sigma_y, a.rho}));
     }
   }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "forecast/trajectory_predictor.h"
+#include "learned/stream1_inference.h"
 #include "learned/stream1_model.h"
 
 namespace roadcast::learned {
@@ -13,6 +14,8 @@ namespace roadcast::learned {
 class Stream1Predictor : public forecast::TrajectoryPredictor {
  public:
   Stream1Predictor(Stream1Model model, std::string model_id);
+  Stream1Predictor(const Stream1Predictor&) = delete;
+  Stream1Predictor& operator=(const Stream1Predictor&) = delete;
   std::string method() const override { return model_id_; }
   // Samples spanning observed_steps - 1 model steps.
   std::size_t min_observed() const override { return static_cast<std::size_t>(model_.geometry().observed_steps); }
@@ -24,6 +27,7 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
  private:
   Stream1Model model_;
   std::string model_id_;
+  Stream1Inference inference_;  // of model_
 };
 
 }  // namespace roadcast::learned

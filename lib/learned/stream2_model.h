@@ -38,6 +38,7 @@ class Stream2Model {
   int predicted_steps() const { return predicted_steps_; }
   double step_s() const { return step_s_; }
   int hidden_size() const { return hidden_size_; }
+  const nn::LstmEncoderDecoder& network() const { return *network_; }
 
  private:
   int k_, observed_steps_, predicted_steps_;

@@ -8,7 +8,7 @@
 namespace roadcast::learned {
 
 Stream2SpectrumPredictor::Stream2SpectrumPredictor(Stream2Model model, std::string model_id)
-    : model_(std::move(model)), model_id_(std::move(model_id)) {}
+    : model_(std::move(model)), model_id_(std::move(model_id)), network_(model_.network()) {}
 
 forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<forecast::SpectrumObservation>& history,
                                                              int steps, std::int64_t step_ns) {
@@ -27,32 +27,34 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
     const auto& ids = history[first + static_cast<std::size_t>(t)].ids;
     for (std::size_t r = 0; r < ids.size(); ++r) rows[static_cast<std::size_t>(t)][ids[r]] = static_cast<Eigen::Index>(r);
   }
+  // Each agent of the newest observation seen at every observed step: its row at each step.
   const forecast::SpectrumObservation& last = history.back();
-  std::vector<Eigen::MatrixXd> inputs;
-  std::vector<Eigen::Index> forecast_rows;
+  std::vector<Eigen::Index> forecast_rows, step_rows;
   for (std::size_t r = 0; r < last.ids.size(); ++r) {
-    Eigen::MatrixXd x(model_.k(), observed);
-    bool seen = true;
-    for (int t = 0; t < observed && seen; ++t) {
+    std::vector<Eigen::Index> found;
+    for (int t = 0; t < observed; ++t) {
       const auto it = rows[static_cast<std::size_t>(t)].find(last.ids[r]);
-      if (it == rows[static_cast<std::size_t>(t)].end()) {
-        seen = false;
-      } else {
-        x.col(t) = history[first + static_cast<std::size_t>(t)].embedding.row(it->second).transpose();
-      }
+      if (it == rows[static_cast<std::size_t>(t)].end()) break;
+      found.push_back(it->second);
     }
-    if (!seen) continue;
-    inputs.push_back(std::move(x));
+    if (static_cast<int>(found.size()) < observed) continue;
     forecast_rows.push_back(static_cast<Eigen::Index>(r));
+    step_rows.insert(step_rows.end(), found.begin(), found.end());
   }
-  if (inputs.empty()) return f;
-  std::vector<const Eigen::MatrixXd*> batch;
-  for (const auto& x : inputs) batch.push_back(&x);
-  const std::vector<Eigen::MatrixXd> out = model_.forward(batch);
+  if (forecast_rows.empty()) return f;
+  const Eigen::Index b = static_cast<Eigen::Index>(forecast_rows.size());
+  Eigen::Ref<Eigen::MatrixXf> x = network_.inputs(observed, b);
+  for (Eigen::Index j = 0; j < b; ++j) {
+    for (int t = 0; t < observed; ++t) {
+      const Eigen::Index row = step_rows[static_cast<std::size_t>(j * observed + t)];
+      x.col(t * b + j) = history[first + static_cast<std::size_t>(t)].embedding.row(row).transpose().cast<float>();
+    }
+  }
+  const Eigen::Ref<const Eigen::MatrixXf> out = network_.run();
   const int horizon = std::min(steps, model_.predicted_steps());
   for (int s = 0; s < horizon; ++s) {
-    for (std::size_t j = 0; j < forecast_rows.size(); ++j) {
-      f.embedding[static_cast<std::size_t>(s)].row(forecast_rows[j]) = out[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).transpose();
+    for (Eigen::Index j = 0; j < b; ++j) {
+      f.embedding[static_cast<std::size_t>(s)].row(forecast_rows[static_cast<std::size_t>(j)]) = out.col(s * b + j).transpose().cast<double>();
     }
   }
   return f;

@@ -8,6 +8,7 @@
 
 #include "forecast/spectrum_predictor.h"
 #include "learned/stream2_model.h"
+#include "nn/encoder_decoder_inference.h"
 
 namespace roadcast::learned {
 
@@ -21,6 +22,7 @@ class Stream2SpectrumPredictor : public forecast::SpectrumPredictor {
  private:
   Stream2Model model_;
   std::string model_id_;
+  nn::EncoderDecoderInference<float> network_;  // model_'s network, in float for serving
   forecast::PersistenceSpectrumPredictor persistence_;
 };
 

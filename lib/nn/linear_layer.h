@@ -17,6 +17,8 @@ class LinearLayer {
   // Accumulates parameter gradients for input x and upstream dy; returns dLoss/dx.
   Eigen::MatrixXd backward(const Eigen::MatrixXd& x, const Eigen::MatrixXd& dy);
   std::vector<Parameter*> parameters() { return {&a_, &b_}; }
+  const Eigen::MatrixXd& a() const { return a_.value; }
+  const Eigen::MatrixXd& b() const { return b_.value; }
   int input_size() const { return static_cast<int>(a_.value.cols()); }
   int output_size() const { return static_cast<int>(a_.value.rows()); }
 

@@ -23,6 +23,9 @@ class LstmEncoderDecoder {
 
   std::vector<Parameter*> parameters();
   int predicted_steps() const { return predicted_steps_; }
+  const LstmLayer& encoder() const { return encoder_; }
+  const LstmLayer& decoder() const { return decoder_; }
+  const LinearLayer& head() const { return head_; }
 
  private:
   int predicted_steps_;

@@ -43,6 +43,9 @@ class LstmLayer {
   std::vector<Eigen::MatrixXd> backward(const std::vector<Eigen::MatrixXd>& dh, const State& dfinal, State& dinitial);
 
   std::vector<Parameter*> parameters() { return {&w_, &u_, &b_}; }
+  const Eigen::MatrixXd& w() const { return w_.value; }
+  const Eigen::MatrixXd& u() const { return u_.value; }
+  const Eigen::MatrixXd& b() const { return b_.value; }
 
  private:
   // The recurrence over `steps` steps, wx(t) being W x_t for the whole batch.

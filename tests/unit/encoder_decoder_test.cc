@@ -9,6 +9,7 @@
 #include "gradient_check.h"
 #include "nn/gaussian_head.h"
 #include "nn/optimizer.h"
+#include "nn/encoder_decoder_inference.h"
 #include "nn/lstm_encoder_decoder.h"
 
 namespace roadcast::nn {
@@ -41,6 +42,36 @@ TEST(LstmEncoderDecoder, GradientCheckThroughEncoderDecoderAndHead) {
     const double worst = worst_relative_error(p->value, analytic, loss);
     // Central differences through exp and tanh of a deep composite: 1e-5 is noise, a wrong term is O(1).
     EXPECT_LT(worst, 1e-5) << p->name;
+  }
+}
+
+// The serving path computes what the training forward does: to rounding in double, to float's
+// precision in float; buffers kept from a larger batch do not leak into a smaller one.
+TEST(EncoderDecoderInference, MatchesTheTrainingForwardInDoubleAndFloat) {
+  std::mt19937_64 rng(9);
+  LstmEncoderDecoder network(4, 7, 5, rng);
+  EncoderDecoderInference<double> in_double(network);
+  EncoderDecoderInference<float> in_float(network);
+  std::normal_distribution<double> n;
+  for (const Eigen::Index batch : {6, 3, 6}) {
+    std::vector<Eigen::MatrixXd> observed(8, Eigen::MatrixXd(4, batch));
+    for (auto& m : observed) for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = 2 * n(rng);
+    const std::vector<Eigen::MatrixXd> expected = network.forward(observed);
+    auto xd = in_double.inputs(8, batch);
+    auto xf = in_float.inputs(8, batch);
+    for (Eigen::Index t = 0; t < 8; ++t) {
+      xd.middleCols(t * batch, batch) = observed[static_cast<std::size_t>(t)];
+      xf.middleCols(t * batch, batch) = observed[static_cast<std::size_t>(t)].cast<float>();
+    }
+    const Eigen::MatrixXd got_double = in_double.run();
+    const Eigen::MatrixXd got_float = in_float.run().cast<double>();
+    ASSERT_EQ(got_double.cols(), 5 * batch);
+    ASSERT_EQ(got_double.rows(), 5);
+    for (Eigen::Index s = 0; s < 5; ++s) {
+      const Eigen::MatrixXd& e = expected[static_cast<std::size_t>(s)];
+      EXPECT_LT((got_double.middleCols(s * batch, batch) - e).cwiseAbs().maxCoeff(), 1e-12) << "batch " << batch << " step " << s;
+      EXPECT_LT((got_float.middleCols(s * batch, batch) - e).cwiseAbs().maxCoeff(), 1e-5) << "batch " << batch << " step " << s;
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include "gradient_check.h"
 #include "learned/cluster_targets.h"
 #include "learned/fallback_predictor.h"
+#include "learned/stream1_inference.h"
 #include "learned/stream1_predictor.h"
 #include "learned/stream1_task.h"
 #include "learned/trainer.h"
@@ -127,6 +128,26 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   }
 }
 
+TEST(Stream1Inference, GivesWhatTheModelsForwardGivesToFloatPrecision) {
+  const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  const auto samples = make_stream1_samples(synthetic_windows(1, 6, 4), g);
+  ASSERT_GE(samples.size(), 8u);
+  Stream1Model model(g, 5, 2);
+  model.fit_normalization(samples);
+  Stream1Inference inference(model);
+  for (const std::size_t n : {std::size_t{8}, std::size_t{3}}) {
+    std::vector<const Stream1Observation*> batch;
+    for (std::size_t j = 0; j < n; ++j) batch.push_back(&samples[j].observation);
+    const auto expected = model.forward(batch);
+    const Eigen::MatrixXd got = inference.run(batch).cast<double>();
+    ASSERT_EQ(got.cols(), 4 * static_cast<Eigen::Index>(n));
+    for (int s = 0; s < 4; ++s) {
+      const Eigen::MatrixXd diff = got.middleCols(s * static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n)) - expected[static_cast<std::size_t>(s)];
+      EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-4) << n << " agents, step " << s;
+    }
+  }
+}
+
 TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   Stream1Model model(g, 5, 2);
@@ -150,14 +171,15 @@ TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
     const auto& a = (*f[0])[s];
     const auto& b = (*f[1])[s];
     const Eigen::Vector2d expected = r * Eigen::Vector2d(a.mean_x_m, a.mean_y_m) + shift;
-    EXPECT_NEAR(b.mean_x_m, expected.x(), 1e-9);
-    EXPECT_NEAR(b.mean_y_m, expected.y(), 1e-9);
+    // The network runs in float: to its precision.
+    EXPECT_NEAR(b.mean_x_m, expected.x(), 1e-5);
+    EXPECT_NEAR(b.mean_y_m, expected.y(), 1e-5);
     // Covariance rotates: its trace and determinant stay.
     const double ta = a.sigma_x_m * a.sigma_x_m + a.sigma_y_m * a.sigma_y_m, tb = b.sigma_x_m * b.sigma_x_m + b.sigma_y_m * b.sigma_y_m;
-    EXPECT_NEAR(ta, tb, 1e-9 * ta);
+    EXPECT_NEAR(ta, tb, 1e-5 * ta);
     const double da = a.sigma_x_m * a.sigma_x_m * a.sigma_y_m * a.sigma_y_m * (1 - a.rho * a.rho);
     const double db = b.sigma_x_m * b.sigma_x_m * b.sigma_y_m * b.sigma_y_m * (1 - b.rho * b.rho);
-    EXPECT_NEAR(da, db, 1e-8 * da);
+    EXPECT_NEAR(da, db, 1e-4 * da);
   }
 }
 
