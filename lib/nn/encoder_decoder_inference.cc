@@ -38,8 +38,9 @@ void EncoderDecoderInference<Scalar>::step(const Matrix& u, const Eigen::Ref<con
   auto z = z_.leftCols(batch);
   auto h = h_.leftCols(batch);
   auto c = c_.leftCols(batch);
-  z.noalias() = u * h;
-  z += wx;
+  // Into a copy of W x: Eigen's product assignment would first zero z and then add the input.
+  z = wx;
+  z.noalias() += u * h;
   z.topRows(2 * H) = z.topRows(2 * H).array().logistic().matrix();                // i, f
   z.middleRows(2 * H, H) = z.middleRows(2 * H, H).array().tanh().matrix();        // g
   z.bottomRows(H) = z.bottomRows(H).array().logistic().matrix();                  // o
@@ -59,16 +60,16 @@ Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInfer
   reserve(out_, output_size(), S * B);
 
   // Encoder: W x + b for every step in one product, then the recurrence from zero state.
-  wx_.leftCols(T * B).noalias() = encoder_w_ * x_.leftCols(T * B);
-  wx_.leftCols(T * B).colwise() += encoder_b_;
+  wx_.leftCols(T * B).colwise() = encoder_b_;
+  wx_.leftCols(T * B).noalias() += encoder_w_ * x_.leftCols(T * B);
   h_.leftCols(B).setZero();
   c_.leftCols(B).setZero();
   const Matrix& wx_all = wx_;
   for (Eigen::Index t = 0; t < T; ++t) step(encoder_u_, wx_all.middleCols(t * B, B), B);
 
   // Decoder: its constant input (the encoder's final h) through W once; it starts from zero state.
-  wx_.leftCols(B).noalias() = decoder_w_ * h_.leftCols(B);
-  wx_.leftCols(B).colwise() += decoder_b_;
+  wx_.leftCols(B).colwise() = decoder_b_;
+  wx_.leftCols(B).noalias() += decoder_w_ * h_.leftCols(B);
   h_.leftCols(B).setZero();
   c_.leftCols(B).setZero();
   for (Eigen::Index s = 0; s < S; ++s) {
@@ -76,8 +77,8 @@ Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInfer
     decoded_.middleCols(s * B, B) = h_.leftCols(B);
   }
   // The head on every step's hidden state in one product.
-  out_.leftCols(S * B).noalias() = head_a_ * decoded_.leftCols(S * B);
-  out_.leftCols(S * B).colwise() += head_b_;
+  out_.leftCols(S * B).colwise() = head_b_;
+  out_.leftCols(S * B).noalias() += head_a_ * decoded_.leftCols(S * B);
   return out_.leftCols(S * B);
 }
 
