@@ -59,35 +59,36 @@ std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roa
   return out;
 }
 
-::roadcast::TrajectoryForecast to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns,
-                                                     std::uint64_t sequence, const std::string& method, std::int64_t step_ns,
-                                                     const std::vector<forecast::AgentForecast>& forecasts) {
-  ::roadcast::TrajectoryForecast m;
+void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, const std::string& method,
+                           std::int64_t step_ns, const core::AgentShard& shard, const std::vector<forecast::AgentForecast>& forecasts,
+                           ::roadcast::TrajectoryForecast& m) {
   m.source_id(source_id);
   m.stamp_ns(stamp_ns);
   m.sequence_number(sequence);
   m.method(method);
   m.step_ns(step_ns);
-  m.agents().reserve(forecasts.size());
-  for (const forecast::AgentForecast& f : forecasts) {
-    ::roadcast::TrajectoryMode mode;
-    mode.probability(1.0);
-    mode.steps().reserve(f.steps.size());
-    for (const forecast::GaussianStep& g : f.steps) {
-      ::roadcast::GaussianStep s;
-      s.mean_x_m(g.mean_x_m);
-      s.mean_y_m(g.mean_y_m);
-      s.sigma_x_m(g.sigma_x_m);
-      s.sigma_y_m(g.sigma_y_m);
-      s.rho(g.rho);
-      mode.steps().push_back(s);
-    }
-    ::roadcast::AgentTrajectory a;
+  m.shard_index(shard.index());
+  m.shard_count(shard.count());
+  // resize, not clear-and-push: every nested sequence keeps its capacity from the frames before.
+  m.agents().resize(forecasts.size());
+  for (std::size_t k = 0; k < forecasts.size(); ++k) {
+    const forecast::AgentForecast& f = forecasts[k];
+    ::roadcast::AgentTrajectory& a = m.agents()[k];
     a.agent_id(f.id);
-    a.modes().push_back(std::move(mode));
-    m.agents().push_back(std::move(a));
+    a.modes().resize(1);
+    ::roadcast::TrajectoryMode& mode = a.modes()[0];
+    mode.probability(1.0);
+    mode.steps().resize(f.steps.size());
+    for (std::size_t s = 0; s < f.steps.size(); ++s) {
+      const forecast::GaussianStep& g = f.steps[s];
+      ::roadcast::GaussianStep& out = mode.steps()[s];
+      out.mean_x_m(g.mean_x_m);
+      out.mean_y_m(g.mean_y_m);
+      out.sigma_x_m(g.sigma_x_m);
+      out.sigma_y_m(g.sigma_y_m);
+      out.rho(g.rho);
+    }
   }
-  return m;
 }
 
 ::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,

@@ -22,9 +22,11 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
 // Per step, per agent theta' of an rc/spectrum_forecast sample; nullopt (and `error`) when malformed.
 std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast::SpectrumForecast& m, std::string& error);
 
-::roadcast::TrajectoryForecast to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns,
-                                                     std::uint64_t sequence, const std::string& method, std::int64_t step_ns,
-                                                     const std::vector<forecast::AgentForecast>& forecasts);
+// Into `m`, reusing its storage: the service keeps one message for all frames, so that a frame's
+// forecasts (270 agents x 30 steps) allocate nothing once the largest frame was seen.
+void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, const std::string& method,
+                           std::int64_t step_ns, const core::AgentShard& shard, const std::vector<forecast::AgentForecast>& forecasts,
+                           ::roadcast::TrajectoryForecast& m);
 
 ::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,
                                                  const std::vector<behavior::AgentLabel>& labels);

@@ -11,7 +11,8 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
                                      std::llround(config.forget_after_s() * 1e9));
                }),
       predictor_(std::move(predictor)),
-      request_{std::llround(config.step_s() * 1e9), config.horizon_steps()} {}
+      request_{std::llround(config.step_s() * 1e9), config.horizon_steps()},
+      shard_(config.shard_index(), config.shard_count()) {}
 
 TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, core::Frame& frame) {
   auto admitted = sources_.admit(source_id, frame);
@@ -20,6 +21,7 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
   r.missed_frames = admitted.missed_frames;
   if (admitted.state == nullptr) return r;
   r.accepted = true;
+  if (shard_.count() > 1) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
   AgentHistory& history = *admitted.state;
   history.update(frame);
   std::vector<const std::deque<TrackSample>*> tracks;

@@ -38,17 +38,19 @@ int run(int argc, char** argv) {
     const std::string method = stage.predictor().method();
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
                                 config.status_period_s());
-    spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}", common.domain,
-                 common.profile_path(), config.horizon_steps(), config.step_s(), method);
+    spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain,
+                 common.profile_path(), config.horizon_steps(), config.step_s(), method, stage.shard().index(),
+                 stage.shard().count());
+    ::roadcast::TrajectoryForecast message;  // reused frame after frame
     dds::serve<::roadcast::AgentFrame>(input, status, counters, [&](::roadcast::AgentFrame& sample) {
       core::Frame frame = dds::to_core_frame(sample);
       const forecast::TrajectoryStageResult r = stage.process(sample.source_id(), frame);
       refusals.record(sample.source_id(), sample.sequence_number(), r.validation);
       if (r.missed_frames > 0) counters.dropped(r.missed_frames);
       if (!r.accepted) return false;
-      ::roadcast::TrajectoryForecast out = dds::to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence,
-                                                                      method, stage.step_ns(), r.forecasts);
-      output.write(out);
+      dds::to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence, method, stage.step_ns(), stage.shard(),
+                                 r.forecasts, message);
+      output.write(message);
       return true;
     });
     spdlog::info("roadcast-trajectory stopped");

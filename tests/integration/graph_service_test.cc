@@ -3,9 +3,11 @@
 #include <fstream>
 #include <map>
 
+#include <csignal>
+
 #include <gtest/gtest.h>
 
-#include "child_process.h"
+#include "core/child_process.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
@@ -16,7 +18,7 @@
 namespace roadcast {
 namespace {
 
-using testing::ChildProcess;
+using core::ChildProcess;
 using namespace std::chrono_literals;
 using AgentsWriter = dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>;
 using GraphReader = dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>;

@@ -2,11 +2,14 @@
 // lib/ stages compute in process on the same frames.
 #include <fstream>
 #include <map>
+#include <set>
+
+#include <csignal>
 
 #include <gtest/gtest.h>
 
 #include "behavior/behavior_stage.h"
-#include "child_process.h"
+#include "core/child_process.h"
 #include "core/text_proto.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
@@ -24,7 +27,7 @@
 namespace roadcast {
 namespace {
 
-using testing::ChildProcess;
+using core::ChildProcess;
 using namespace std::chrono_literals;
 
 // Samples of `source` by sequence number, until `count` arrived or the timeout.
@@ -160,6 +163,110 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   const auto start = std::chrono::steady_clock::now();
   for (auto& s : services) EXPECT_EQ(s->wait(2s), 0);
   EXPECT_LT(std::chrono::steady_clock::now() - start, 2s) << "all four stop within 2 s";
+}
+
+
+// Two trajectory workers sharded by agent id and one unsharded, all on rc/trajectory_forecast:
+// for every frame the two parts hold every agent the unsharded worker forecast, each exactly once.
+TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
+  const int domain = 71;
+  const std::string d = std::to_string(domain);
+  std::vector<std::unique_ptr<ChildProcess>> workers;
+  for (int k = 0; k < 2; ++k) {
+    const std::string config = ::testing::TempDir() + "/shard" + std::to_string(k) + ".pbtxt";
+    std::ofstream(config) << "shard_count: 2\nshard_index: " << k << "\n";
+    workers.push_back(std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-trajectory",
+                                                     std::vector<std::string>{"--domain", d, "--config", config}));
+  }
+  workers.push_back(std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-trajectory", std::vector<std::string>{"--domain", d}));
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
+                                                                                              dds::data_reader_qos());
+  ASSERT_TRUE(dds::wait_for_matched(writer, 3, 30s));
+  ASSERT_TRUE(dds::wait_for_matched(reader, 3, 30s));
+  // Each worker must also have matched this writer: probe frames until all three answer.
+  {
+    core::Frame probe;
+    probe.agents.resize(1);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> answered;  // (shard_count, shard_index)
+    ::roadcast::TrajectoryForecast f;
+    for (std::uint64_t k = 0; k < 600 && answered.size() < 3; ++k) {
+      probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
+      probe.sequence = k;
+      ::roadcast::AgentFrame s = dds::to_agent_frame("probe", probe);
+      writer.write(s);
+      reader.wait(50ms);
+      while (reader.take(f)) answered.insert({f.shard_count(), f.shard_index()});
+    }
+    ASSERT_EQ(answered.size(), 3u) << "not every worker connected";
+  }
+
+  config::SyntheticConfig sc;
+  sc.set_agents(60);
+  sc.set_duration_s(3);
+  sc.set_warmup_s(5);
+  const core::Scene scene = data::generate_synthetic_scene(sc).scene;
+  // Per frame: the unsharded forecast, and each shard's part; taken while sending too, since the
+  // three writers share this reader's history of 32.
+  std::map<std::uint64_t, ::roadcast::TrajectoryForecast> whole;
+  std::map<std::uint64_t, std::map<std::uint32_t, ::roadcast::TrajectoryForecast>> parts;
+  ::roadcast::TrajectoryForecast s;
+  std::size_t twice = 0;
+  auto take_all = [&] {
+    while (reader.take(s)) {
+      if (s.source_id() != "shards") continue;
+      if (s.shard_count() == 1) {
+        whole[s.sequence_number()] = s;
+      } else {
+        twice += !parts[s.sequence_number()].emplace(s.shard_index(), s).second;
+      }
+    }
+  };
+  for (const core::Frame& f : scene.frames) {
+    ::roadcast::AgentFrame a = dds::to_agent_frame("shards", f);
+    ASSERT_TRUE(writer.write(a));
+    reader.wait(10ms);
+    take_all();
+  }
+  const std::size_t n = scene.frames.size();
+  const auto end = std::chrono::steady_clock::now() + 30s;
+  auto complete = [&] {
+    if (whole.size() < n || parts.size() < n) return false;
+    for (const auto& [seq, by_shard] : parts) {
+      if (by_shard.size() < 2) return false;
+    }
+    return true;
+  };
+  while (!complete() && std::chrono::steady_clock::now() < end) {
+    reader.wait(50ms);
+    take_all();
+  }
+  EXPECT_EQ(twice, 0u) << "a shard's part arrived twice";
+  for (const auto& [seq, by_shard] : parts) {
+    for (const auto& [shard, part] : by_shard) EXPECT_EQ(part.shard_count(), 2u);
+  }
+  ASSERT_TRUE(complete()) << whole.size() << " whole and " << parts.size() << " sharded frames of " << n;
+  std::size_t forecasts = 0;
+  for (const auto& [seq, w] : whole) {
+    std::map<std::uint64_t, const ::roadcast::AgentTrajectory*> from_shards;
+    for (const auto& [shard, part] : parts.at(seq)) {
+      for (const auto& a : part.agents()) {
+        EXPECT_TRUE(from_shards.emplace(a.agent_id(), &a).second) << "agent " << a.agent_id() << " forecast twice in frame " << seq;
+      }
+    }
+    ASSERT_EQ(from_shards.size(), w.agents().size()) << "frame " << seq;
+    for (const auto& a : w.agents()) {
+      const auto it = from_shards.find(a.agent_id());
+      ASSERT_NE(it, from_shards.end()) << "agent " << a.agent_id() << " not forecast by either shard in frame " << seq;
+      // The same model on another batch: equal to float rounding.
+      EXPECT_NEAR(it->second->modes().at(0).steps().back().mean_x_m(), a.modes().at(0).steps().back().mean_x_m(), 1e-3);
+      ++forecasts;
+    }
+  }
+  EXPECT_GT(forecasts, 40u * n) << "most of the 60 agents in most frames";
+  for (auto& w : workers) w->signal(SIGTERM);
+  for (auto& w : workers) EXPECT_EQ(w->wait(3s), 0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,64 @@ TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
   EXPECT_EQ(r2.forecasts[1].id, 2u);
   // Agent 2 missed a frame: its velocity comes from the stamps, 2 m over 0.2 s.
   EXPECT_NEAR(r2.forecasts[1].steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
+}
+
+
+// Two workers, each keeping its shard: together they forecast every agent exactly once, with the
+// values one unsharded worker gives. Ids are all even, the pattern a plain id % 2 would split badly.
+TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
+  auto frame = [](std::int64_t k) {
+    core::Frame f;
+    f.stamp_ns = k * 100'000'000;
+    f.sequence = static_cast<std::uint64_t>(k);
+    for (core::AgentId id = 0; id < 400; id += 2) {
+      core::Agent a;
+      a.id = id;
+      a.x_m = 1.5 * static_cast<double>(k) * static_cast<double>(id % 7 + 1);
+      a.y_m = 4.0 * static_cast<double>(id);
+      f.agents.push_back(a);
+    }
+    return f;
+  };
+  config::TrajectoryServiceConfig whole_config;
+  TrajectoryStage whole(whole_config, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{}));
+  std::vector<std::unique_ptr<TrajectoryStage>> shards;
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    config::TrajectoryServiceConfig c;
+    c.set_shard_count(2);
+    c.set_shard_index(i);
+    shards.push_back(std::make_unique<TrajectoryStage>(c, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{})));
+  }
+  for (std::int64_t k = 0; k < 4; ++k) {
+    core::Frame f = frame(k);
+    const auto expected = whole.process("s", f);
+    std::map<core::AgentId, std::vector<GaussianStep>> got;
+    std::size_t parts = 0;
+    for (auto& stage : shards) {
+      core::Frame g = frame(k);
+      const auto r = stage->process("s", g);
+      ASSERT_TRUE(r.accepted);
+      parts += r.forecasts.size();
+      for (const auto& a : r.forecasts) {
+        EXPECT_TRUE(got.emplace(a.id, a.steps).second) << "agent " << a.id << " forecast by both shards";
+        EXPECT_TRUE(stage->shard().owns(a.id));
+      }
+      if (k > 0) {
+        EXPECT_GT(r.forecasts.size(), 70u) << "shard " << stage->shard().index() << " holds about half of 200";
+        EXPECT_LT(r.forecasts.size(), 130u) << "shard " << stage->shard().index() << " holds about half of 200";
+      }
+    }
+    ASSERT_EQ(parts, expected.forecasts.size()) << "frame " << k;
+    for (const auto& a : expected.forecasts) {
+      ASSERT_TRUE(got.count(a.id)) << "agent " << a.id << " forecast by neither shard";
+      EXPECT_EQ(got.at(a.id).back().mean_x_m, a.steps.back().mean_x_m);
+    }
+  }
+  config::TrajectoryServiceConfig bad;
+  bad.set_shard_count(2);
+  bad.set_shard_index(2);
+  EXPECT_THROW(TrajectoryStage(bad, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{})),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -93,6 +93,8 @@ json to_json(const ::roadcast::TrajectoryForecast& s) {
   json j = header(s);
   j["method"] = s.method();
   j["step_ns"] = s.step_ns();
+  j["shard_index"] = s.shard_index();
+  j["shard_count"] = s.shard_count();
   j["agents"] = json::array();
   for (const auto& a : s.agents()) {
     json modes = json::array();
