@@ -12,7 +12,9 @@ add_library(roadcast_proto
   dataset_selection.proto
   train_config.proto
   eval_config.proto
-  eval_report.proto)
+  eval_report.proto
+  loadtest_config.proto
+  loadtest_report.proto)
 protobuf_generate(TARGET roadcast_proto LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})

@@ -20,6 +20,8 @@ target_compile_definitions(roadcast_learned PRIVATE
   ROADCAST_DEFAULT_STREAM2_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream2-synthetic.rcmodel")
 roadcast_module(eval roadcast_learned roadcast_data roadcast_inspect fmt::fmt)
 roadcast_module(train roadcast_eval roadcast_learned fmt::fmt)
+find_package(nlohmann_json REQUIRED)
+roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)
 
 # The DDS glue: the only module that includes Fast DDS.
 roadcast_module(dds roadcast_core roadcast_graph roadcast_forecast roadcast_behavior roadcast_idl CLI11::CLI11 spdlog::spdlog)

@@ -30,6 +30,7 @@ roadcast_test(forecast_stages_test roadcast_forecast roadcast_behavior)
 roadcast_test(stream1_test roadcast_learned)
 roadcast_test(stream2_test roadcast_learned)
 roadcast_test(eval_test roadcast_eval)
+roadcast_test(loadtest_test roadcast_loadtest)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback.
 add_executable(graph_service_test integration/graph_service_test.cc)
@@ -67,6 +68,9 @@ set_tests_properties(Demo.LivePipelineAndCleanStop PROPERTIES TIMEOUT 120)
 add_test(NAME Tools.TrainResumeEvaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
 set_tests_properties(Tools.TrainResumeEvaluate PROPERTIES TIMEOUT 120)
+add_test(NAME Tools.LoadTestRunsOneCaseAndStopsEverything
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/loadtest_run_test.sh $<TARGET_FILE:roadcast-loadtest> 79)
+set_tests_properties(Tools.LoadTestRunsOneCaseAndStopsEverything PROPERTIES TIMEOUT 180)
 
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
 find_package(CycloneDDS QUIET)

@@ -12,6 +12,8 @@ inline constexpr const char* kSpectrumForecastTopic = "rc/spectrum_forecast";
 inline constexpr const char* kTrajectoryForecastTopic = "rc/trajectory_forecast";
 inline constexpr const char* kBehaviorTopic = "rc/behavior";
 inline constexpr const char* kStatusTopic = "rc/status";
+// roadcast-loadtest's bare floor (LoadProbe), on the data topics' QoS.
+inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
 
 // Data topics: reliable, volatile, keep last 32 per source (a reader slower than its input loses
 // the oldest frames, which counts as a drop, and never blocks the writer).

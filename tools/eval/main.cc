@@ -13,6 +13,7 @@
 
 #include "core/json_report.h"
 #include "core/progress_bar.h"
+#include "core/text_file.h"
 #include "core/text_proto.h"
 #include "common/dataset_options.h"
 #include "data/dataset_selection.h"
@@ -29,8 +30,7 @@ namespace roadcast {
 namespace {
 
 void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  if (!(out << text)) throw std::runtime_error(path + ": cannot write");
+  core::write_text_file(path, text);
   spdlog::info("wrote {}", path);
 }
 

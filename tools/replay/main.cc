@@ -35,7 +35,7 @@ int run(int argc, char** argv) {
   dds::CommonOptions common;
   std::vector<std::string> paths;
   bool synthetic = false, loop = false, recorded_stamps = false;
-  std::string format_name;
+  std::string format_name, source_prefix;
   double rate = 1.0;
   std::int64_t max_frames = 0;
   int wait_subscribers = 0;
@@ -60,6 +60,7 @@ int run(int argc, char** argv) {
   app.add_flag("--loop", loop, "Start over at the end");
   app.add_option("--max-frames", max_frames, "Stop after this many frames in all (0 = no limit)")->check(CLI::NonNegativeNumber);
   app.add_option("--max-scenes", max_scenes, "Scenes played at once, at most")->check(CLI::PositiveNumber);
+  app.add_option("--source-prefix", source_prefix, "Put this before every source id (tell runs apart)");
   app.add_flag("--recorded-stamps", recorded_stamps,
                "Keep the recorded stamps (default: stamp each frame with the wall clock as it is sent)");
   app.add_option("--wait-subscribers", wait_subscribers, "Wait for this many subscribers before sending")
@@ -94,7 +95,7 @@ int run(int argc, char** argv) {
     if (scenes.empty()) throw std::runtime_error("nothing to replay");
 
     std::vector<Source> sources;
-    for (const core::Scene& s : scenes) sources.push_back({std::filesystem::path(s.name).filename().string(), &s});
+    for (const core::Scene& s : scenes) sources.push_back({source_prefix + std::filesystem::path(s.name).filename().string(), &s});
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,

@@ -1,0 +1,65 @@
+#include "loadtest/load_matrix.h"
+
+#include <fmt/format.h>
+
+namespace roadcast::loadtest {
+namespace {
+
+template <typename T>
+std::vector<T> or_default(const google::protobuf::RepeatedField<T>& given, std::vector<T> fallback) {
+  return given.empty() ? fallback : std::vector<T>(given.begin(), given.end());
+}
+
+}  // namespace
+
+std::string rate_label(double rate_hz) { return rate_hz > 0 ? fmt::format("{:g} Hz", rate_hz) : "flat out"; }
+
+namespace {
+std::string workers_label(unsigned workers) {
+  return fmt::format("{} trajectory worker{}", workers, workers == 1 ? "" : "s");
+}
+}  // namespace
+
+std::string synthetic_case_name(unsigned agents, double rate_hz, unsigned trajectory_workers) {
+  return fmt::format("synthetic {} agents @ {}", agents, rate_label(rate_hz)) +
+         (trajectory_workers == 1 ? "" : ", " + workers_label(trajectory_workers));
+}
+
+std::string lyft_case_name(double rate_hz, unsigned trajectory_workers) {
+  return fmt::format("lyft @ {}, {}", rate_label(rate_hz), workers_label(trajectory_workers));
+}
+
+std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, const std::string& lyft_path) {
+  std::vector<LoadCaseSpec> cases;
+  for (const unsigned agents : or_default<std::uint32_t>(config.agent_counts(), {50, 145, 270, 1000})) {
+    for (const double rate : or_default<double>(config.rates_hz(), {10, 20, 0})) {
+      const std::vector<std::uint32_t> one = {1};
+      for (const unsigned workers :
+           rate == kSceneRateHz ? or_default<std::uint32_t>(config.synthetic_trajectory_workers(), {1, 2}) : one) {
+        LoadCaseSpec c;
+        c.trajectory_workers = workers < 1 ? 1 : workers;
+        c.name = synthetic_case_name(agents, rate, c.trajectory_workers);
+        c.scene_key = fmt::format("synthetic-{}", agents);
+        c.agents = agents;
+        c.rate_hz = rate;
+        cases.push_back(c);
+      }
+    }
+  }
+  if (lyft_path.empty()) return cases;
+  for (const unsigned workers : or_default<std::uint32_t>(config.lyft_trajectory_workers(), {1, 2})) {
+    for (const double rate : or_default<double>(config.lyft_rates_hz(), {10, 20, 200, 0})) {
+      LoadCaseSpec c;
+      c.name = lyft_case_name(rate, workers < 1 ? 1 : workers);
+      c.scene_key = "lyft";
+      c.synthetic = false;
+      c.path = lyft_path;
+      c.rate_hz = rate;
+      c.trajectory_workers = workers < 1 ? 1 : workers;
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+}  // namespace roadcast::loadtest

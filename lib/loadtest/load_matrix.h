@@ -1,0 +1,31 @@
+// The load cases of a LoadTestConfig, in the order they run: synthetic scenes of each agent count
+// at each rate (at 10 Hz with each number of trajectory workers), then the Lyft scene at each rate
+// with each number of trajectory workers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "loadtest_config.pb.h"
+
+namespace roadcast::loadtest {
+
+inline constexpr double kSceneRateHz = 10.0;  // the synthetic generator's and Lyft's recorded rate
+
+struct LoadCaseSpec {
+  std::string name;        // "synthetic 270 agents @ 10 Hz", "lyft @ flat out, 2 trajectory workers"
+  std::string scene_key;   // cases of one key share payload sizes, hence one floor measurement
+  bool synthetic = true;
+  unsigned agents = 0;     // synthetic only
+  std::string path;        // a recording otherwise
+  double rate_hz = 0;      // 0: flat out
+  unsigned trajectory_workers = 1;
+};
+
+// lyft_path is used as given (the caller resolves it); empty leaves the Lyft cases out.
+std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, const std::string& lyft_path);
+std::string rate_label(double rate_hz);  // "10 Hz", "flat out"
+std::string synthetic_case_name(unsigned agents, double rate_hz, unsigned trajectory_workers = 1);
+std::string lyft_case_name(double rate_hz, unsigned trajectory_workers);
+
+}  // namespace roadcast::loadtest

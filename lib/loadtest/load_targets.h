@@ -1,0 +1,21 @@
+// Issue 5's targets, checked against a load test report: latency and drops at 270 agents and
+// 10 Hz, the Lyft scene's sustained rate through all four stages, and the per-frame compute
+// budgets of the graph stage and trajectory inference (Google Benchmark medians).
+#pragma once
+
+#include <vector>
+
+#include "loadtest_report.pb.h"
+
+namespace roadcast::loadtest {
+
+std::vector<report::TargetCheck> check_targets(const report::LoadTestReport& report);
+
+// The output topics whose frames count for "through all four stages".
+inline const std::vector<const char*>& stage_topics() {
+  static const std::vector<const char*> topics = {"rc/graph", "rc/trajectory_forecast", "rc/spectrum_forecast",
+                                                  "rc/behavior"};
+  return topics;
+}
+
+}  // namespace roadcast::loadtest

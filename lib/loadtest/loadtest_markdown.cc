@@ -1,0 +1,230 @@
+#include "loadtest/loadtest_markdown.h"
+
+#include <map>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "eval/svg_line_plot.h"
+#include "loadtest/load_matrix.h"
+#include "loadtest/load_targets.h"
+
+namespace roadcast::loadtest {
+namespace {
+
+// What a topic's latency is made of: the hops its data crosses and the stages that compute it.
+struct Path {
+  std::vector<std::string> hops;    // topics whose payloads cross a process boundary
+  std::vector<std::string> stages;  // services on the way
+};
+
+const std::map<std::string, Path>& paths() {
+  static const std::map<std::string, Path> p = {
+      {"rc/graph", {{"rc/agents", "rc/graph"}, {"roadcast-graph"}}},
+      {"rc/trajectory_forecast", {{"rc/agents", "rc/trajectory_forecast"}, {"roadcast-trajectory"}}},
+      {"rc/spectrum_forecast", {{"rc/agents", "rc/graph", "rc/spectrum_forecast"}, {"roadcast-graph", "roadcast-spectral"}}},
+      {"rc/behavior",
+       {{"rc/agents", "rc/graph", "rc/spectrum_forecast", "rc/behavior"}, {"roadcast-graph", "roadcast-spectral", "roadcast-behavior"}}},
+  };
+  return p;
+}
+
+std::string ms(double v) { return v >= 100 ? fmt::format("{:.0f}", v) : fmt::format("{:.2f}", v); }
+
+const report::FloorHop* floor_of(const report::LoadCase& c, const std::string& topic) {
+  for (const auto& f : c.floor()) {
+    if (f.topic() == topic) return &f;
+  }
+  return nullptr;
+}
+
+const report::ServiceLoad* service_of(const report::LoadCase& c, const std::string& service) {
+  for (const auto& s : c.services()) {
+    if (s.service() == service) return &s;
+  }
+  return nullptr;
+}
+
+void targets_section(std::string& md, const report::LoadTestReport& r) {
+  md += "## Targets\n\n| target | measured | met |\n|---|---|---|\n";
+  for (const report::TargetCheck& t : r.targets()) {
+    md += fmt::format("| {} | {} | {} |\n", t.target(), t.measured(), !t.measured_in_run() ? "not run" : t.met() ? "yes" : "**no**");
+  }
+  md += "\n";
+}
+
+void benchmarks_section(std::string& md, const report::LoadTestReport& r) {
+  if (r.benchmarks_size() == 0) return;
+  md += "## Compute per frame (Google Benchmark, median of 3 repetitions, in this run)\n\n| benchmark | median (ms) |\n|---|---|\n";
+  for (const report::BenchmarkFigure& b : r.benchmarks()) md += fmt::format("| `{}` | {:.3f} |\n", b.name(), b.median_ms());
+  md += "\n";
+}
+
+void training_section(std::string& md, const report::LoadTestReport& r) {
+  if (r.training_size() == 0) return;
+  md += "## Training speed\n\nOne training step (forward, loss, backward through time, Adam) on a batch of 64 sequences of "
+        "each stream's network; RoadCast's `bench_training` beside PyTorch on the same networks, shapes, losses and "
+        "optimizer (`tools/train/pytorch_yardstick.py`, medians of 3).\n\n| trainer | sequences/s | PyTorch / RoadCast |\n|---|---|---|\n";
+  for (const report::TrainingSpeed& t : r.training()) {
+    md += fmt::format("| {} | {:.0f} | {:.2f} |\n", t.what(), t.sequences_per_s(), t.ratio_to_roadcast());
+  }
+  md += "\n";
+}
+
+void latency_section(std::string& md, const report::LoadTestReport& r) {
+  md += "## End-to-end latency per case\n\nTo receipt of the whole output frame (every shard's part) by the load test's "
+        "subscriber, from the source frame's stamp (cases at the scene's own 10 Hz: the replay stamps each frame as it sends "
+        "it) or, marked *from input arrival*, from the load test's own receipt of the rc/agents frame (other rates keep the "
+        "recorded stamps, so that the stages see tracks at their real spacing). Warm-up frames are not scored. Latency in ms.\n\n"
+        "| case | sent (frames/s) | topic | whole / sent | p50 | p90 | p99 | max | frames/s | p50 1st / 2nd half |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const report::LoadCase& c : r.cases()) {
+    if (c.topics_size() == 0) {
+      md += fmt::format("| {} | | not completed: {} | | | | | | | |\n", c.name(), c.note());
+      continue;
+    }
+    bool first = true;
+    for (const report::TopicLoad& t : c.topics()) {
+      const auto& l = t.latency();
+      const bool has = l.samples() > 0;
+      const std::string name = c.name() + (c.latency_from() == "input arrival" ? " *from input arrival*" : "");
+      md += fmt::format("| {} | {} | {} | {} / {} | {} | {} | {} | {} | {:.1f} | {} |\n", first ? name : "",
+                        first ? fmt::format("{:.1f}", c.send_rate_hz()) : "", t.topic(), t.received(), t.expected(),
+                        has ? ms(l.p50_ms()) : "–", has ? ms(l.p90_ms()) : "–", has ? ms(l.p99_ms()) : "–", has ? ms(l.max_ms()) : "–",
+                        t.throughput_hz(), has ? ms(t.first_half_p50_ms()) + " / " + ms(t.second_half_p50_ms()) : "–");
+      first = false;
+    }
+    if (!c.completed()) md += fmt::format("| | | not completed: {} | | | | | | | |\n", c.note());
+  }
+  md += "\n";
+}
+
+void floor_section(std::string& md, const report::LoadTestReport& r) {
+  md += "## The pipeline over the bare hop\n\nThe floor: a bare Fast DDS publisher and subscriber (separate processes, the same "
+        "profile and QoS) sending payloads of each topic's size. For each output, the sum of the bare hops on its path and of "
+        "the stages' own compute time (their rc/status p50) beside the pipeline's p50; the rest is scheduling and queueing "
+        "on 2 shared cores. Cases at 10 Hz, ms.\n\n"
+        "| case | topic | payload (KB) | bare hops on its path (p50) | stage compute (p50) | hops + compute | pipeline p50 | pipeline / (hops + compute) |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const report::LoadCase& c : r.cases()) {
+    if (c.rate_hz() != 10 || c.floor_size() == 0) continue;
+    bool first = true;
+    for (const report::TopicLoad& t : c.topics()) {
+      const auto path = paths().find(t.topic());
+      if (path == paths().end()) continue;
+      double hops = 0, compute = 0;
+      bool complete = true;
+      for (const std::string& h : path->second.hops) {
+        const report::FloorHop* f = floor_of(c, h);
+        complete &= f != nullptr;
+        if (f) hops += f->latency().p50_ms();
+      }
+      for (const std::string& s : path->second.stages) {
+        const report::ServiceLoad* sv = service_of(c, s);
+        complete &= sv != nullptr;
+        if (sv) compute += sv->processing_p50_ms();
+      }
+      if (!complete) continue;
+      const double total = hops + compute;
+      md += fmt::format("| {} | {} | {:.1f} | {} | {} | {} | {} | {:.1f}x |\n", first ? c.name() : "", t.topic(),
+                        static_cast<double>(t.payload_bytes_p50()) / 1024.0, ms(hops), ms(compute), ms(total),
+                        ms(t.latency().p50_ms()), total > 0 ? t.latency().p50_ms() / total : 0.0);
+      first = false;
+    }
+  }
+  md += "\nBare hop per payload size (p50 / p99 ms):\n\n| case | topic | payload (KB) | p50 | p99 |\n|---|---|---|---|---|\n";
+  for (const report::LoadCase& c : r.cases()) {
+    if (c.rate_hz() != 10 || c.floor_size() == 0) continue;
+    bool first = true;
+    for (const report::FloorHop& f : c.floor()) {
+      md += fmt::format("| {} | {} | {:.1f} | {} | {} |\n", first ? c.name() : "", f.topic(),
+                        static_cast<double>(f.payload_bytes()) / 1024.0, ms(f.latency().p50_ms()), ms(f.latency().p99_ms()));
+      first = false;
+    }
+  }
+  md += "\n";
+}
+
+void services_section(std::string& md, const report::LoadTestReport& r) {
+  md += "## Services per case\n\nCPU in % of one core over the scored window; memory from /proc (peak = VmHWM, growth = RSS at "
+        "the end minus after the warm-up); counters and compute time from each service's last rc/status.\n\n"
+        "| case | service | CPU % | peak RSS (MB) | RSS growth (MB) | in | out | dropped | rejected | compute p50 / p99 (ms) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const report::LoadCase& c : r.cases()) {
+    bool first = true;
+    for (const report::ServiceLoad& s : c.services()) {
+      md += fmt::format("| {} | {} | {:.0f} | {:.1f} | {:.1f} | {} | {} | {} | {} | {} / {} |\n", first ? c.name() : "", s.service(),
+                        s.cpu_percent(), s.peak_rss_mb(), s.rss_growth_mb(), s.frames_in(), s.frames_out(), s.dropped(), s.rejected(),
+                        ms(s.processing_p50_ms()), ms(s.processing_p99_ms()));
+      first = false;
+    }
+  }
+  md += "\n";
+}
+
+void sharding_section(std::string& md, const report::LoadTestReport& r) {
+  std::string rows;
+  for (const report::LoadCase& c : r.cases()) {
+    const bool synthetic = c.scene() == "synthetic";
+    if (synthetic && c.rate_hz() != kSceneRateHz) continue;  // one worker only
+    for (const report::TopicLoad& t : c.topics()) {
+      if (t.topic() != "rc/trajectory_forecast") continue;
+      rows += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {} / {} | {} | {} |\n",
+                          synthetic ? fmt::format("synthetic, {:.0f} agents", c.agents_mean()) : "Lyft", rate_label(c.rate_hz()),
+                          c.trajectory_workers(), c.send_rate_hz(), t.throughput_hz(), t.received(), t.expected(),
+                          ms(t.latency().p50_ms()), ms(t.latency().p99_ms()));
+    }
+  }
+  if (rows.empty()) return;
+  md += "## Sharding: one and two trajectory workers\n\nWorkers split each frame's agents by id and publish to the same "
+        "topic; a frame counts when both parts have arrived, its latency is the later part's.\n\n"
+        "| scene | rate asked | workers | sent (frames/s) | whole forecasts/s | whole / sent | p50 (ms) | p99 (ms) |\n"
+        "|---|---|---|---|---|---|---|---|\n" + rows + "\n";
+}
+
+}  // namespace
+
+std::string loadtest_markdown(const report::LoadTestReport& r) {
+  std::string md = "# RoadCast load test report\n\n";
+  md += fmt::format("Made by `{}`, started {} UTC, {:.0f} s in all.\n\n", r.command(), r.started_utc(), r.wall_s());
+  md += fmt::format("- Machine: {}\n- DDS profile: `{}`\n- Trajectory: `{}`; spectral: `{}`\n\n", r.machine(), r.dds_profile(),
+                    r.trajectory_method(), r.spectral_method());
+  md += "Each case starts the four services afresh (so CPU, memory and their compute windows are the case's own), replays "
+        "its scene with `roadcast-replay` and subscribes to every output like any consumer would; then it stops "
+        "everything it started. Flat out, the replay sends as fast as it can for the case's time: the stages keep the newest "
+        "frames (keep last 32) and count the rest as dropped, so their frames/s is what they sustain under overload.\n\n";
+  targets_section(md, r);
+  benchmarks_section(md, r);
+  training_section(md, r);
+  latency_section(md, r);
+  floor_section(md, r);
+  services_section(md, r);
+  sharding_section(md, r);
+  md += "![latency against agents](latency.svg)\n";
+  return md;
+}
+
+std::string latency_plot(const report::LoadTestReport& r, double rate_hz) {
+  std::vector<eval::LineSeries> series;
+  for (const char* topic : stage_topics()) {
+    eval::LineSeries p50{std::string(topic) + " p50", {}, {}}, p99{std::string(topic) + " p99", {}, {}};
+    for (const report::LoadCase& c : r.cases()) {
+      if (c.scene() != "synthetic" || c.rate_hz() != rate_hz) continue;
+      for (const report::TopicLoad& t : c.topics()) {
+        if (t.topic() != topic || t.latency().samples() == 0) continue;
+        p50.x.push_back(c.agents_mean());
+        p50.y.push_back(t.latency().p50_ms());
+        p99.x.push_back(c.agents_mean());
+        p99.y.push_back(t.latency().p99_ms());
+      }
+    }
+    if (!p50.x.empty()) {
+      series.push_back(std::move(p50));
+      series.push_back(std::move(p99));
+    }
+  }
+  return eval::svg_line_plot(fmt::format("End-to-end latency against agents, synthetic scenes @ {}", rate_label(rate_hz)), "agents",
+                             "latency (ms)", series);
+}
+
+}  // namespace roadcast::loadtest

@@ -1,0 +1,77 @@
+// Runs load cases: per case, starts the four services (one trajectory process per shard), replays
+// the case's scene with roadcast-replay, records every output topic as a consumer would, reads
+// CPU and memory of each process from /proc and each service's last rc/status, measures the bare
+// floor for the case's payload sizes, and stops everything it started. Or, with use_running,
+// drives services that are already up and reads what they report.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/child_process.h"
+#include "core/progress_bar.h"
+#include "dds/participant.h"
+#include "dds/program_options.h"
+#include "loadtest/frame_arrivals.h"
+#include "loadtest/load_matrix.h"
+#include "loadtest_config.pb.h"
+#include "loadtest_report.pb.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+#include "topic_recorder.h"
+
+namespace roadcast::loadtest {
+
+struct LoadTestEnvironment {
+  dds::CommonOptions common;     // domain and profile for every process
+  std::string service_dir;       // where roadcast-graph, ... are
+  std::string replay_path;
+  std::string self_path;         // this program, for the probe publisher
+  std::string log_dir;
+  bool use_running = false;
+  config::LoadTestConfig config;
+};
+
+class LoadCaseRunner {
+ public:
+  explicit LoadCaseRunner(const LoadTestEnvironment& env);
+  ~LoadCaseRunner();
+
+  report::LoadCase run(const LoadCaseSpec& spec, std::size_t index, std::size_t total, core::ProgressBar& progress);
+  // The methods the services named on rc/status (empty before any case ran).
+  std::string method_of(const std::string& service) const;
+
+ private:
+  struct Arrivals;
+  struct Process {
+    std::string name;  // service name, #k for the k-th worker of a kind
+    pid_t pid;
+    std::unique_ptr<core::ChildProcess> child;  // null when it was already running
+  };
+
+  std::vector<Process> start_services(const LoadCaseSpec& spec, std::size_t index, std::string& note);
+  bool wait_for_services(unsigned trajectory_workers, std::size_t processes, std::string& note);
+  std::vector<std::string> replay_args(const LoadCaseSpec& spec, unsigned trajectory_workers, const std::string& prefix) const;
+  std::vector<report::FloorHop> measure_floor(const report::LoadCase& c, std::size_t index);
+  std::map<pid_t, ::roadcast::ServiceStatus> statuses() const;
+
+  LoadTestEnvironment env_;
+  dds::DdsParticipant participant_;
+  mutable std::mutex mutex_;
+  std::shared_ptr<Arrivals> current_;                      // the running case's records
+  std::map<std::string, ::roadcast::ServiceStatus> status_; // latest per instance
+  std::map<std::size_t, std::vector<double>> probe_ms_;    // floor latencies by payload size
+  bool probing_ = false;
+  std::int64_t probe_start_ns_ = 0;
+  std::unique_ptr<TopicRecorder<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>> agents_;
+  std::unique_ptr<TopicRecorder<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>> graph_;
+  std::unique_ptr<TopicRecorder<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>> trajectory_;
+  std::unique_ptr<TopicRecorder<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>> spectrum_;
+  std::unique_ptr<TopicRecorder<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>> behavior_;
+  std::unique_ptr<TopicRecorder<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType>> status_reader_;
+  std::unique_ptr<TopicRecorder<::roadcast::LoadProbe, ::roadcast::LoadProbePubSubType>> probes_;
+};
+
+}  // namespace roadcast::loadtest

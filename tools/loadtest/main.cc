@@ -1,0 +1,186 @@
+// roadcast-loadtest: drives the four RoadCast services with roadcast-replay over a matrix of scenes
+// and rates and reports, per output topic, end-to-end latency, throughput and losses, per service
+// CPU, memory and compute time, the bare DDS hop beside them, the Google Benchmark compute figures
+// and the targets, met or not: REPORT.md, report.json and latency.svg in --out.
+#include <ctime>
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "core/child_process.h"
+#include "core/json_report.h"
+#include "core/progress_bar.h"
+#include "core/stop_signal.h"
+#include "core/text_file.h"
+#include "core/text_proto.h"
+#include "dds/program_options.h"
+#include "floor_probe.h"
+#include "load_case_runner.h"
+#include "loadtest/benchmark_results.h"
+#include "loadtest/load_targets.h"
+#include "loadtest/loadtest_markdown.h"
+#include "loadtest/process_usage.h"
+
+namespace roadcast {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M:%S", std::gmtime(&t));
+  return text;
+}
+
+// One Google Benchmark program's medians, or none (with a warning) when it cannot run.
+std::vector<report::BenchmarkFigure> run_benchmark(const std::string& program, const std::string& filter, const std::string& log_dir) {
+  if (!fs::exists(program)) {
+    spdlog::warn("{} is not built: its figures are left out", program);
+    return {};
+  }
+  const std::string out = log_dir + "/" + fs::path(program).filename().string() + ".json";
+  core::ChildProcess p(program, {"--benchmark_filter=" + filter, "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true",
+                                 "--benchmark_format=json"},
+                       out);
+  if (p.wait(std::chrono::minutes(5)).value_or(-1) != 0) {
+    spdlog::warn("{} failed or took over 5 minutes: its figures are left out", program);
+    return {};
+  }
+  return loadtest::benchmark_medians(core::read_text_file(out));
+}
+
+// PyTorch's training figures (tools/train/pytorch_yardstick.py with Debian's python3-torch), or
+// "" with a warning when it cannot run here.
+std::string pytorch_figures(const std::string& log_dir) {
+  const std::string script = std::string(ROADCAST_SOURCE_DIR) + "/tools/train/pytorch_yardstick.py";
+  const std::string out = log_dir + "/pytorch.json";
+  fs::remove(out);
+  spdlog::info("PyTorch's training speed on the same networks ({})", script);
+  core::ChildProcess p("/usr/bin/python3", {script, "--json", out}, log_dir + "/pytorch.log", true);
+  if (p.wait(std::chrono::minutes(10)).value_or(-1) != 0 || !fs::exists(out)) {
+    spdlog::warn("the PyTorch yardstick did not run (is python3-torch installed? see {}/pytorch.log)", log_dir);
+    return "";
+  }
+  return core::read_text_file(out);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-loadtest: starts the four RoadCast services (or uses running ones), replays synthetic scenes of "
+               "50 to 1000 agents and the Lyft scene at 10 Hz, 20 Hz and flat out, and reports end-to-end latency, throughput, "
+               "losses, CPU and memory per service, the bare DDS hop and the compute benchmarks against the targets."};
+  dds::CommonOptions common;
+  common.domain = 77;
+  std::string config_path, out_dir = "build/loadtest", lyft_path, bench_dir = ROADCAST_BENCH_DIR;
+  std::string service_dir = ROADCAST_SERVICE_DIR, replay_path = ROADCAST_REPLAY_TOOL;
+  bool use_running = false, no_benchmarks = false;
+  dds::add_common_options(app, common);
+  app.add_option("--config", config_path, "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "Folder for REPORT.md, report.json, latency.svg and the processes' logs (logs/)");
+  app.add_option("--lyft", lyft_path, "The Lyft scene folder or file (default: the config's lyft_path)");
+  app.add_flag("--use-running", use_running, "Drive services already running on --domain instead of starting them");
+  app.add_option("--service-dir", service_dir, "Where the roadcast-graph, -trajectory, -spectral and -behavior programs are");
+  app.add_option("--replay", replay_path, "The roadcast-replay program");
+  app.add_option("--bench-dir", bench_dir, "Where bench_graph and bench_forecast are");
+  app.add_flag("--no-benchmarks", no_benchmarks, "Leave out the Google Benchmark figures");
+
+  loadtest::ProbeOptions probe;
+  CLI::App* probe_app = app.add_subcommand("probe", "The floor's bare publisher (started by the load test itself): LoadProbe "
+                                                    "samples of each --size on rc/loadtest/probe");
+  dds::add_common_options(*probe_app, probe.common);
+  probe_app->add_option("--size", probe.sizes_bytes, "Serialized bytes per sample (repeat for several)")->required();
+  probe_app->add_option("--count", probe.count, "Samples per size")->check(CLI::PositiveNumber);
+  probe_app->add_option("--rate", probe.rate_hz, "Samples per second")->check(CLI::PositiveNumber);
+  probe_app->add_option("--wait-subscribers", probe.wait_subscribers, "Subscribers to wait for")->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  if (*probe_app) {
+    dds::setup_logging("roadcast-loadtest-probe", probe.common);
+    core::install_stop_signal_handlers();
+    return dds::exit_code_of([&] { return loadtest::publish_probes(probe); });
+  }
+  dds::setup_logging("roadcast-loadtest", common);
+  core::install_stop_signal_handlers();
+  return dds::exit_code_of([&] {
+    loadtest::LoadTestEnvironment env;
+    env.common = common;
+    env.service_dir = service_dir;
+    env.replay_path = replay_path;
+    env.self_path = fs::canonical("/proc/self/exe").string();
+    env.use_running = use_running;
+    if (!config_path.empty()) core::load_text_proto(config_path, env.config);
+    fs::create_directories(out_dir + "/logs");
+    env.log_dir = fs::canonical(out_dir + "/logs").string();
+    if (lyft_path.empty() && !env.config.lyft_path().empty()) {
+      const fs::path p(env.config.lyft_path());
+      lyft_path = p.is_absolute() ? p.string() : (fs::path(ROADCAST_SOURCE_DIR) / p).lexically_normal().string();
+    }
+    if (!lyft_path.empty() && !fs::exists(lyft_path)) {
+      spdlog::warn("{} is absent: the Lyft cases are left out", lyft_path);
+      lyft_path.clear();
+    }
+    auto cases = loadtest::load_matrix(env.config, lyft_path);
+    if (use_running) {  // the worker count is whatever runs: one case per scene and rate
+      std::erase_if(cases, [](const loadtest::LoadCaseSpec& c) { return c.trajectory_workers != 1; });
+    }
+
+    report::LoadTestReport r;
+    std::string command = "roadcast-loadtest";
+    for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+    r.set_command(command);
+    r.set_machine(loadtest::machine_description());
+    r.set_started_utc(utc_now());
+    r.set_dds_profile(fs::path(common.profile_path()).filename().string());
+    const auto start = std::chrono::steady_clock::now();
+    spdlog::info("{} cases on domain {}, up to {:g} s; logs in {}", cases.size(), common.domain, env.config.max_total_s(), env.log_dir);
+    {
+      loadtest::LoadCaseRunner runner(env);
+      core::ProgressBar progress("load test");
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (core::stop_requested() || elapsed > env.config.max_total_s()) {
+          report::LoadCase& skipped = *r.add_cases();
+          skipped.set_name(cases[i].name);
+          skipped.set_note(core::stop_requested() ? "not run: stopped" : "not run: the run's time bound (max_total_s) was reached");
+          continue;
+        }
+        *r.add_cases() = runner.run(cases[i], i, cases.size(), progress);
+        const report::LoadCase& c = r.cases(r.cases_size() - 1);
+        if (!c.completed()) spdlog::warn("{}: {}", c.name(), c.note());
+      }
+      progress.finish();
+      r.set_trajectory_method(runner.method_of("roadcast-trajectory"));
+      r.set_spectral_method(runner.method_of("roadcast-spectral"));
+    }
+    if (!no_benchmarks && !core::stop_requested()) {
+      spdlog::info("Google Benchmark figures (bench_graph, bench_forecast)");
+      for (const auto& b : run_benchmark(bench_dir + "/bench_graph",
+                                         "BM_GraphStageSynthetic/agents:(50|145|270|1000)/density:15$|BM_GraphStageLyft", env.log_dir)) {
+        *r.add_benchmarks() = b;
+      }
+      for (const auto& b : run_benchmark(bench_dir + "/bench_forecast", ".", env.log_dir)) *r.add_benchmarks() = b;
+      for (const auto& b : run_benchmark(bench_dir + "/bench_training", ".", env.log_dir)) *r.add_benchmarks() = b;
+      const std::vector<report::BenchmarkFigure> figures(r.benchmarks().begin(), r.benchmarks().end());
+      for (const auto& t : loadtest::training_speeds(figures, pytorch_figures(env.log_dir))) *r.add_training() = t;
+    }
+    r.set_wall_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    for (const auto& t : loadtest::check_targets(r)) *r.add_targets() = t;
+
+    core::write_text_file(out_dir + "/REPORT.md", loadtest::loadtest_markdown(r));
+    core::write_text_file(out_dir + "/report.json", core::to_json(r));
+    core::write_text_file(out_dir + "/latency.svg", loadtest::latency_plot(r, loadtest::kSceneRateHz));
+    spdlog::info("wrote {0}/REPORT.md, {0}/report.json, {0}/latency.svg", out_dir);
+    for (const auto& t : r.targets()) {
+      spdlog::info("{}: {} -> {}", t.target(), t.measured(), !t.measured_in_run() ? "not run" : t.met() ? "met" : "NOT met");
+    }
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }

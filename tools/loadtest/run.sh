@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The README's load test command: installs what is missing, builds the services, the replay, the
+# load test and the benchmarks, and runs the shipped matrix (tools/loadtest/loadtest.pbtxt),
+# writing REPORT.md, report.json and latency.svg beside this script (logs in logs/, not committed).
+# About 8 minutes on 2 cores; extra arguments go to roadcast-loadtest (--help lists them).
+#
+#   ./tools/loadtest/run.sh [--out DIR] [--no-benchmarks] ...
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+"$root/tools/build.sh" roadcast-loadtest bench_graph bench_forecast bench_training
+build="${ROADCAST_BUILD_DIR:-$root/build}"
+exec "$build/tools/loadtest/roadcast-loadtest" --config "$root/tools/loadtest/loadtest.pbtxt" --out "$root/tools/loadtest" "$@"
