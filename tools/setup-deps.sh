@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen
   cyclonedds-dev cyclonedds-tools
-  tcpdump iproute2 procps
+  tcpdump iproute2 procps python3
 )
 
 missing=()

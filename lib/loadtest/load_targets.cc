@@ -1,12 +1,26 @@
 #include "loadtest/load_targets.h"
 
 #include <algorithm>
+#include <map>
 
 #include <fmt/format.h>
 
 #include "loadtest/load_matrix.h"
 
 namespace roadcast::loadtest {
+
+const TopicPath* topic_path(const std::string& topic) {
+  static const std::map<std::string, TopicPath> paths = {
+      {"rc/graph", {{"rc/agents", "rc/graph"}, {"roadcast-graph"}}},
+      {"rc/trajectory_forecast", {{"rc/agents", "rc/trajectory_forecast"}, {"roadcast-trajectory"}}},
+      {"rc/spectrum_forecast", {{"rc/agents", "rc/graph", "rc/spectrum_forecast"}, {"roadcast-graph", "roadcast-spectral"}}},
+      {"rc/behavior",
+       {{"rc/agents", "rc/graph", "rc/spectrum_forecast", "rc/behavior"}, {"roadcast-graph", "roadcast-spectral", "roadcast-behavior"}}},
+  };
+  const auto it = paths.find(topic);
+  return it == paths.end() ? nullptr : &it->second;
+}
+
 namespace {
 
 const report::LoadCase* find_case(const report::LoadTestReport& r, const std::string& name) {
@@ -39,13 +53,43 @@ report::TargetCheck check(const std::string& target, bool measured, const std::s
   return t;
 }
 
+// Where a topic's latency goes in a case: the bare hops and the stages' compute on its path
+// (p50s; the slowest of several workers), against its end-to-end p50 and p99.
+std::string latency_why(const report::LoadCase& c, const report::TopicLoad& t) {
+  const TopicPath* path = topic_path(t.topic());
+  if (path == nullptr) return "";
+  double hops = 0, compute = 0, compute_p99 = 0;
+  for (const std::string& h : path->hops) {
+    for (const report::FloorHop& f : c.floor()) {
+      if (f.topic() == h) hops += f.latency().p50_ms();
+    }
+  }
+  for (const std::string& stage : path->stages) {
+    double p50 = 0, p99 = 0;
+    for (const report::ServiceLoad& s : c.services()) {
+      if (s.service().rfind(stage, 0) == 0) {
+        p50 = std::max(p50, s.processing_p50_ms());
+        p99 = std::max(p99, s.processing_p99_ms());
+      }
+    }
+    compute += p50;
+    compute_p99 += p99;
+  }
+  return fmt::format("on its path the bare hops take {:.2f} ms and the stages compute {:.2f} ms at their p50 (end to end p50 "
+                     "{:.1f} ms), but {:.1f} ms at their p99 (end to end {:.1f} ms): the stages share the machine's cores with "
+                     "the {} other processes of the case, which work on the same frame at the same moment",
+                     hops, compute, t.latency().p50_ms(), compute_p99, t.latency().p99_ms(), c.services_size() - 1);
+}
+
 report::TargetCheck latency_target(const report::LoadTestReport& r, const std::string& topic, double limit_ms,
                                    const std::string& target, unsigned workers) {
   const report::LoadCase* c = find_case(r, synthetic_case_name(270, 10, workers));
   const report::TopicLoad* t = c ? find_topic(*c, topic) : nullptr;
   if (t == nullptr || t->latency().samples() == 0) return check(target, false, "", false);
   const double p99 = t->latency().p99_ms();
-  return check(target, true, fmt::format("p99 {:.1f} ms ({:.2f}x the limit)", p99, p99 / limit_ms), p99 < limit_ms);
+  report::TargetCheck out = check(target, true, fmt::format("p99 {:.1f} ms ({:.2f}x the limit)", p99, p99 / limit_ms), p99 < limit_ms);
+  if (!out.met()) out.set_why(latency_why(*c, *t));
+  return out;
 }
 
 std::uint64_t drops(const report::LoadCase& c) {
@@ -106,6 +150,15 @@ std::vector<report::TargetCheck> check_targets(const report::LoadTestReport& r) 
   out.push_back(benchmark_target(r, "BM_GraphStageSynthetic/agents:270/density:15", 1.0,
                                  "graph + spectrum per frame at 270 agents < 1 ms (bench_graph)"));
   out.push_back(benchmark_target(r, "Stream1PerFrame/270", 2.0, "trajectory inference per frame at 270 agents < 2 ms (bench_forecast)"));
+  report::TargetCheck& inference = out.back();
+  if (inference.measured_in_run() && !inference.met() && r.stream1_mflop_per_agent() > 0) {
+    const double mflop = 270 * r.stream1_mflop_per_agent();
+    const double ms = find_benchmark(r, "Stream1PerFrame/270")->median_ms();
+    inference.set_why(fmt::format("the served stream 1 model is {:.0f} MFLOP per frame at 270 agents, done at {:.0f} GFLOP/s on one "
+                                  "core; under 2 ms needs {:.0f} GFLOP/s, or less arithmetic (a smaller or streaming encoder) "
+                                  "or the work split over cores (sharded workers)",
+                                  mflop, mflop / ms, mflop / 2.0));
+  }
   return out;
 }
 

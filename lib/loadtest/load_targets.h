@@ -3,6 +3,7 @@
 // budgets of the graph stage and trajectory inference (Google Benchmark medians).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "loadtest_report.pb.h"
@@ -10,6 +11,15 @@
 namespace roadcast::loadtest {
 
 std::vector<report::TargetCheck> check_targets(const report::LoadTestReport& report);
+
+// What an output's latency is made of: the topics whose payloads cross a process boundary on
+// its way, and the services that compute it.
+struct TopicPath {
+  std::vector<std::string> hops;
+  std::vector<std::string> stages;
+};
+// nullptr for a topic no stage computes (rc/agents).
+const TopicPath* topic_path(const std::string& topic);
 
 // The output topics whose frames count for "through all four stages".
 inline const std::vector<const char*>& stage_topics() {

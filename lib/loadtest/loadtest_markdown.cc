@@ -12,23 +12,6 @@
 namespace roadcast::loadtest {
 namespace {
 
-// What a topic's latency is made of: the hops its data crosses and the stages that compute it.
-struct Path {
-  std::vector<std::string> hops;    // topics whose payloads cross a process boundary
-  std::vector<std::string> stages;  // services on the way
-};
-
-const std::map<std::string, Path>& paths() {
-  static const std::map<std::string, Path> p = {
-      {"rc/graph", {{"rc/agents", "rc/graph"}, {"roadcast-graph"}}},
-      {"rc/trajectory_forecast", {{"rc/agents", "rc/trajectory_forecast"}, {"roadcast-trajectory"}}},
-      {"rc/spectrum_forecast", {{"rc/agents", "rc/graph", "rc/spectrum_forecast"}, {"roadcast-graph", "roadcast-spectral"}}},
-      {"rc/behavior",
-       {{"rc/agents", "rc/graph", "rc/spectrum_forecast", "rc/behavior"}, {"roadcast-graph", "roadcast-spectral", "roadcast-behavior"}}},
-  };
-  return p;
-}
-
 std::string ms(double v) { return v >= 100 ? fmt::format("{:.0f}", v) : fmt::format("{:.2f}", v); }
 
 const report::FloorHop* floor_of(const report::LoadCase& c, const std::string& topic) {
@@ -47,10 +30,13 @@ const report::ServiceLoad* service_of(const report::LoadCase& c, const std::stri
 
 void targets_section(std::string& md, const report::LoadTestReport& r) {
   md += "## Targets\n\n| target | measured | met |\n|---|---|---|\n";
+  std::string why;
   for (const report::TargetCheck& t : r.targets()) {
     md += fmt::format("| {} | {} | {} |\n", t.target(), t.measured(), !t.measured_in_run() ? "not run" : t.met() ? "yes" : "**no**");
+    if (!t.why().empty()) why += fmt::format("- *{}*: {}.\n", t.target(), t.why());
   }
   md += "\n";
+  if (!why.empty()) md += "Why the missed ones are missed, from this run's figures:\n\n" + why + "\n";
 }
 
 void benchmarks_section(std::string& md, const report::LoadTestReport& r) {
@@ -110,16 +96,16 @@ void floor_section(std::string& md, const report::LoadTestReport& r) {
     if (c.rate_hz() != 10 || c.floor_size() == 0) continue;
     bool first = true;
     for (const report::TopicLoad& t : c.topics()) {
-      const auto path = paths().find(t.topic());
-      if (path == paths().end()) continue;
+      const TopicPath* path = topic_path(t.topic());
+      if (path == nullptr) continue;
       double hops = 0, compute = 0;
       bool complete = true;
-      for (const std::string& h : path->second.hops) {
+      for (const std::string& h : path->hops) {
         const report::FloorHop* f = floor_of(c, h);
         complete &= f != nullptr;
         if (f) hops += f->latency().p50_ms();
       }
-      for (const std::string& s : path->second.stages) {
+      for (const std::string& s : path->stages) {
         const report::ServiceLoad* sv = service_of(c, s);
         complete &= sv != nullptr;
         if (sv) compute += sv->processing_p50_ms();
@@ -206,10 +192,11 @@ std::string loadtest_markdown(const report::LoadTestReport& r) {
 
 std::string latency_plot(const report::LoadTestReport& r, double rate_hz) {
   std::vector<eval::LineSeries> series;
-  for (const char* topic : stage_topics()) {
-    eval::LineSeries p50{std::string(topic) + " p50", {}, {}}, p99{std::string(topic) + " p99", {}, {}};
+  // One trajectory worker for every topic; two workers' trajectory forecasts beside them.
+  auto add = [&](const std::string& topic, unsigned workers, const std::string& suffix) {
+    eval::LineSeries p50{topic + " p50" + suffix, {}, {}}, p99{topic + " p99" + suffix, {}, {}};
     for (const report::LoadCase& c : r.cases()) {
-      if (c.scene() != "synthetic" || c.rate_hz() != rate_hz) continue;
+      if (c.scene() != "synthetic" || c.rate_hz() != rate_hz || c.trajectory_workers() != workers) continue;
       for (const report::TopicLoad& t : c.topics()) {
         if (t.topic() != topic || t.latency().samples() == 0) continue;
         p50.x.push_back(c.agents_mean());
@@ -218,11 +205,12 @@ std::string latency_plot(const report::LoadTestReport& r, double rate_hz) {
         p99.y.push_back(t.latency().p99_ms());
       }
     }
-    if (!p50.x.empty()) {
-      series.push_back(std::move(p50));
-      series.push_back(std::move(p99));
-    }
-  }
+    if (p50.x.empty()) return;
+    series.push_back(std::move(p50));
+    series.push_back(std::move(p99));
+  };
+  for (const char* topic : stage_topics()) add(topic, 1, "");
+  add("rc/trajectory_forecast", 2, ", 2 workers");
   return eval::svg_line_plot(fmt::format("End-to-end latency against agents, synthetic scenes @ {}", rate_label(rate_hz)), "agents",
                              "latency (ms)", series);
 }

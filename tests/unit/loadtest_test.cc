@@ -112,6 +112,7 @@ report::LoadCase passing_case(const std::string& name, double rate_hz, double p9
   c.set_name(name);
   c.set_scene(name.rfind("synthetic", 0) == 0 ? "synthetic" : "lyft.csv");
   c.set_rate_hz(rate_hz);
+  c.set_trajectory_workers(1);
   c.set_agents_mean(270);
   c.set_completed(true);
   for (const char* topic : {"rc/agents", "rc/graph", "rc/trajectory_forecast", "rc/spectrum_forecast", "rc/behavior"}) {
@@ -152,11 +153,17 @@ TEST(LoadTargets, MetMissedAndNotRun) {
   EXPECT_FALSE(targets[9].met());
   EXPECT_NE(targets[9].measured().find("2.00x"), std::string::npos) << targets[9].measured();
 
+  EXPECT_TRUE(targets[9].why().empty()) << "no model arithmetic given";
+  r.set_stream1_mflop_per_agent(1.0);
+  EXPECT_NE(check_targets(r)[9].why().find("270 MFLOP per frame at 270 agents, done at 68 GFLOP/s"), std::string::npos)
+      << check_targets(r)[9].why();
+
   r.mutable_cases(0)->mutable_topics(2)->mutable_latency()->set_p99_ms(12);
   r.mutable_cases(0)->mutable_topics(4)->set_missing(3);
   r.mutable_cases(1)->mutable_topics(3)->set_second_half_p50_ms(40);  // the spectral queue grows
   targets = check_targets(r);
   EXPECT_FALSE(targets[0].met());
+  EXPECT_NE(targets[0].why().find("bare hops"), std::string::npos) << "a miss says where the time goes";
   EXPECT_FALSE(targets[2].met()) << "3 behavior frames lost";
   EXPECT_FALSE(targets[6].met()) << targets[6].measured();
   EXPECT_NE(targets[6].measured().find("latency growing"), std::string::npos);

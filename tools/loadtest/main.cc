@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include <CLI/CLI.hpp>
+#include <google/protobuf/util/json_util.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -22,6 +23,7 @@
 #include "loadtest/load_targets.h"
 #include "loadtest/loadtest_markdown.h"
 #include "loadtest/process_usage.h"
+#include "nn/model_file.h"
 
 namespace roadcast {
 namespace {
@@ -67,6 +69,29 @@ std::string pytorch_figures(const std::string& log_dir) {
   return core::read_text_file(out);
 }
 
+// The served stream 1 model's floating-point operations per agent and frame: the encoder's W x
+// and U h over the observed steps, the decoder's W once and U h per future step, the head.
+double stream1_mflop_per_agent() {
+  const model::Architecture a = nn::read_model_file(std::string(ROADCAST_SOURCE_DIR) + "/deploy/models/stream1-synthetic.rcmodel").architecture();
+  const double gates = 4.0 * a.hidden_size(), steps_in = a.observed_steps() - 1.0;
+  const double encoder = steps_in * 2 * gates * (a.input_size() + a.hidden_size());
+  const double decoder = 2 * gates * a.hidden_size() * (1.0 + a.predicted_steps());
+  const double head = a.predicted_steps() * 2.0 * 5 * a.hidden_size();
+  return (encoder + decoder + head) * 1e-6;
+}
+
+void write_report(report::LoadTestReport& r, const std::string& out_dir) {
+  r.clear_targets();
+  for (const auto& t : loadtest::check_targets(r)) *r.add_targets() = t;
+  core::write_text_file(out_dir + "/REPORT.md", loadtest::loadtest_markdown(r));
+  core::write_text_file(out_dir + "/report.json", core::to_json(r));
+  core::write_text_file(out_dir + "/latency.svg", loadtest::latency_plot(r, loadtest::kSceneRateHz));
+  spdlog::info("wrote {0}/REPORT.md, {0}/report.json, {0}/latency.svg", out_dir);
+  for (const auto& t : r.targets()) {
+    spdlog::info("{}: {} -> {}", t.target(), t.measured(), !t.measured_in_run() ? "not run" : t.met() ? "met" : "NOT met");
+  }
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"roadcast-loadtest: starts the four RoadCast services (or uses running ones), replays synthetic scenes of "
                "50 to 1000 agents and the Lyft scene at 10 Hz, 20 Hz and flat out, and reports end-to-end latency, throughput, "
@@ -76,6 +101,7 @@ int run(int argc, char** argv) {
   std::string config_path, out_dir = "build/loadtest", lyft_path, bench_dir = ROADCAST_BENCH_DIR;
   std::string service_dir = ROADCAST_SERVICE_DIR, replay_path = ROADCAST_REPLAY_TOOL;
   bool use_running = false, no_benchmarks = false;
+  std::string from_json;
   dds::add_common_options(app, common);
   app.add_option("--config", config_path, "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
       ->check(CLI::ExistingFile);
@@ -86,6 +112,8 @@ int run(int argc, char** argv) {
   app.add_option("--replay", replay_path, "The roadcast-replay program");
   app.add_option("--bench-dir", bench_dir, "Where bench_graph and bench_forecast are");
   app.add_flag("--no-benchmarks", no_benchmarks, "Leave out the Google Benchmark figures");
+  app.add_option("--from-json", from_json, "Run nothing: check the targets of a report.json again and write the report files to --out")
+      ->check(CLI::ExistingFile);
 
   loadtest::ProbeOptions probe;
   CLI::App* probe_app = app.add_subcommand("probe", "The floor's bare publisher (started by the load test itself): LoadProbe "
@@ -105,6 +133,16 @@ int run(int argc, char** argv) {
   dds::setup_logging("roadcast-loadtest", common);
   core::install_stop_signal_handlers();
   return dds::exit_code_of([&] {
+    if (!from_json.empty()) {
+      report::LoadTestReport r;
+      if (!google::protobuf::util::JsonStringToMessage(core::read_text_file(from_json), &r).ok()) {
+        throw std::runtime_error(from_json + ": not a load test report (idl/loadtest_report.proto as JSON)");
+      }
+      if (r.stream1_mflop_per_agent() == 0) r.set_stream1_mflop_per_agent(stream1_mflop_per_agent());
+      fs::create_directories(out_dir);
+      write_report(r, out_dir);
+      return 0;
+    }
     loadtest::LoadTestEnvironment env;
     env.common = common;
     env.service_dir = service_dir;
@@ -167,15 +205,8 @@ int run(int argc, char** argv) {
       for (const auto& t : loadtest::training_speeds(figures, pytorch_figures(env.log_dir))) *r.add_training() = t;
     }
     r.set_wall_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    for (const auto& t : loadtest::check_targets(r)) *r.add_targets() = t;
-
-    core::write_text_file(out_dir + "/REPORT.md", loadtest::loadtest_markdown(r));
-    core::write_text_file(out_dir + "/report.json", core::to_json(r));
-    core::write_text_file(out_dir + "/latency.svg", loadtest::latency_plot(r, loadtest::kSceneRateHz));
-    spdlog::info("wrote {0}/REPORT.md, {0}/report.json, {0}/latency.svg", out_dir);
-    for (const auto& t : r.targets()) {
-      spdlog::info("{}: {} -> {}", t.target(), t.measured(), !t.measured_in_run() ? "not run" : t.met() ? "met" : "NOT met");
-    }
+    r.set_stream1_mflop_per_agent(stream1_mflop_per_agent());
+    write_report(r, out_dir);
     return 0;
   });
 }

@@ -9,4 +9,5 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 "$root/tools/build.sh" roadcast-loadtest bench_graph bench_forecast bench_training
 build="${ROADCAST_BUILD_DIR:-$root/build}"
-exec "$build/tools/loadtest/roadcast-loadtest" --config "$root/tools/loadtest/loadtest.pbtxt" --out "$root/tools/loadtest" "$@"
+cd "$root"
+exec "$build/tools/loadtest/roadcast-loadtest" --config tools/loadtest/loadtest.pbtxt --out tools/loadtest "$@"
