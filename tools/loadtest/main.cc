@@ -94,7 +94,7 @@ void write_report(report::LoadTestReport& r, const std::string& out_dir) {
 
 int run(int argc, char** argv) {
   CLI::App app{"roadcast-loadtest: starts the four RoadCast services (or uses running ones), replays synthetic scenes of "
-               "50 to 1000 agents and the Lyft scene at 10 Hz, 20 Hz and flat out, and reports end-to-end latency, throughput, "
+               "50 to 1000 agents and the Lyft scene at 10 Hz, 20 Hz, 200 Hz (Lyft) and flat out, with one and two trajectory workers, and reports end-to-end latency, throughput, "
                "losses, CPU and memory per service, the bare DDS hop and the compute benchmarks against the targets."};
   dds::CommonOptions common;
   common.domain = 77;
@@ -110,7 +110,7 @@ int run(int argc, char** argv) {
   app.add_flag("--use-running", use_running, "Drive services already running on --domain instead of starting them");
   app.add_option("--service-dir", service_dir, "Where the roadcast-graph, -trajectory, -spectral and -behavior programs are");
   app.add_option("--replay", replay_path, "The roadcast-replay program");
-  app.add_option("--bench-dir", bench_dir, "Where bench_graph and bench_forecast are");
+  app.add_option("--bench-dir", bench_dir, "Where bench_graph, bench_forecast and bench_training are");
   app.add_flag("--no-benchmarks", no_benchmarks, "Leave out the Google Benchmark figures");
   app.add_option("--from-json", from_json, "Run nothing: check the targets of a report.json again and write the report files to --out")
       ->check(CLI::ExistingFile);
