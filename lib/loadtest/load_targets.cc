@@ -21,6 +21,29 @@ const TopicPath* topic_path(const std::string& topic) {
   return it == paths.end() ? nullptr : &it->second;
 }
 
+std::optional<PathCost> path_cost(const report::LoadCase& c, const std::string& topic) {
+  const TopicPath* path = topic_path(topic);
+  if (path == nullptr) return std::nullopt;
+  PathCost cost;
+  for (const std::string& hop : path->hops) {
+    const auto f = std::find_if(c.floor().begin(), c.floor().end(), [&](const report::FloorHop& h) { return h.topic() == hop; });
+    if (f == c.floor().end()) return std::nullopt;
+    cost.hops_p50_ms += f->latency().p50_ms();
+  }
+  for (const std::string& stage : path->stages) {
+    double p50 = -1, p99 = 0;
+    for (const report::ServiceLoad& s : c.services()) {
+      if (s.service() != stage && s.service().rfind(stage + "#", 0) != 0) continue;  // roadcast-trajectory#2: a second worker
+      p50 = std::max(p50, s.processing_p50_ms());
+      p99 = std::max(p99, s.processing_p99_ms());
+    }
+    if (p50 < 0) return std::nullopt;
+    cost.compute_p50_ms += p50;
+    cost.compute_p99_ms += p99;
+  }
+  return cost;
+}
+
 namespace {
 
 const report::LoadCase* find_case(const report::LoadTestReport& r, const std::string& name) {
@@ -53,32 +76,14 @@ report::TargetCheck check(const std::string& target, bool measured, const std::s
   return t;
 }
 
-// Where a topic's latency goes in a case: the bare hops and the stages' compute on its path
-// (p50s; the slowest of several workers), against its end-to-end p50 and p99.
 std::string latency_why(const report::LoadCase& c, const report::TopicLoad& t) {
-  const TopicPath* path = topic_path(t.topic());
-  if (path == nullptr) return "";
-  double hops = 0, compute = 0, compute_p99 = 0;
-  for (const std::string& h : path->hops) {
-    for (const report::FloorHop& f : c.floor()) {
-      if (f.topic() == h) hops += f.latency().p50_ms();
-    }
-  }
-  for (const std::string& stage : path->stages) {
-    double p50 = 0, p99 = 0;
-    for (const report::ServiceLoad& s : c.services()) {
-      if (s.service().rfind(stage, 0) == 0) {
-        p50 = std::max(p50, s.processing_p50_ms());
-        p99 = std::max(p99, s.processing_p99_ms());
-      }
-    }
-    compute += p50;
-    compute_p99 += p99;
-  }
+  const auto cost = path_cost(c, t.topic());
+  if (!cost) return "";
   return fmt::format("on its path the bare hops take {:.2f} ms and the stages compute {:.2f} ms at their p50 (end to end p50 "
                      "{:.1f} ms), but {:.1f} ms at their p99 (end to end {:.1f} ms): the stages share the machine's cores with "
                      "the {} other processes of the case, which work on the same frame at the same moment",
-                     hops, compute, t.latency().p50_ms(), compute_p99, t.latency().p99_ms(), c.services_size() - 1);
+                     cost->hops_p50_ms, cost->compute_p50_ms, t.latency().p50_ms(), cost->compute_p99_ms, t.latency().p99_ms(),
+                     c.services_size() - 1);
 }
 
 report::TargetCheck latency_target(const report::LoadTestReport& r, const std::string& topic, double limit_ms,

@@ -3,6 +3,7 @@
 // budgets of the graph stage and trajectory inference (Google Benchmark medians).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,16 @@ struct TopicPath {
 };
 // nullptr for a topic no stage computes (rc/agents).
 const TopicPath* topic_path(const std::string& topic);
+
+// What a case spent on a topic's path: its bare hops (the floor's p50 at their payload sizes) and
+// its stages' compute (each stage's slowest worker, at p50 and p99); nullopt when the topic has no
+// path or the case lacks a hop's floor or a stage.
+struct PathCost {
+  double hops_p50_ms = 0;
+  double compute_p50_ms = 0;
+  double compute_p99_ms = 0;
+};
+std::optional<PathCost> path_cost(const report::LoadCase& c, const std::string& topic);
 
 // The output topics whose frames count for "through all four stages".
 inline const std::vector<const char*>& stage_topics() {

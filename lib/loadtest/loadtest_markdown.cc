@@ -14,20 +14,6 @@ namespace {
 
 std::string ms(double v) { return v >= 100 ? fmt::format("{:.0f}", v) : fmt::format("{:.2f}", v); }
 
-const report::FloorHop* floor_of(const report::LoadCase& c, const std::string& topic) {
-  for (const auto& f : c.floor()) {
-    if (f.topic() == topic) return &f;
-  }
-  return nullptr;
-}
-
-const report::ServiceLoad* service_of(const report::LoadCase& c, const std::string& service) {
-  for (const auto& s : c.services()) {
-    if (s.service() == service) return &s;
-  }
-  return nullptr;
-}
-
 void targets_section(std::string& md, const report::LoadTestReport& r) {
   md += "## Targets\n\n| target | measured | met |\n|---|---|---|\n";
   std::string why;
@@ -88,7 +74,7 @@ void latency_section(std::string& md, const report::LoadTestReport& r) {
 void floor_section(std::string& md, const report::LoadTestReport& r) {
   md += "## The pipeline over the bare hop\n\nThe floor: a bare Fast DDS publisher and subscriber (separate processes, the same "
         "profile and QoS) sending payloads of each topic's size. For each output, the sum of the bare hops on its path and of "
-        "the stages' own compute time (their rc/status p50) beside the pipeline's p50; the rest is scheduling and queueing "
+        "the stages' own compute time (their rc/status p50; of several workers, the slowest) beside the pipeline's p50; the rest is scheduling and queueing "
         "on 2 shared cores. Cases at 10 Hz, ms.\n\n"
         "| case | topic | payload (KB) | bare hops on its path (p50) | stage compute (p50) | hops + compute | pipeline p50 | pipeline / (hops + compute) |\n"
         "|---|---|---|---|---|---|---|---|\n";
@@ -96,21 +82,9 @@ void floor_section(std::string& md, const report::LoadTestReport& r) {
     if (c.rate_hz() != 10 || c.floor_size() == 0) continue;
     bool first = true;
     for (const report::TopicLoad& t : c.topics()) {
-      const TopicPath* path = topic_path(t.topic());
-      if (path == nullptr) continue;
-      double hops = 0, compute = 0;
-      bool complete = true;
-      for (const std::string& h : path->hops) {
-        const report::FloorHop* f = floor_of(c, h);
-        complete &= f != nullptr;
-        if (f) hops += f->latency().p50_ms();
-      }
-      for (const std::string& s : path->stages) {
-        const report::ServiceLoad* sv = service_of(c, s);
-        complete &= sv != nullptr;
-        if (sv) compute += sv->processing_p50_ms();
-      }
-      if (!complete) continue;
+      const auto cost = path_cost(c, t.topic());
+      if (!cost) continue;
+      const double hops = cost->hops_p50_ms, compute = cost->compute_p50_ms;
       const double total = hops + compute;
       md += fmt::format("| {} | {} | {:.1f} | {} | {} | {} | {} | {:.1f}x |\n", first ? c.name() : "", t.topic(),
                         static_cast<double>(t.payload_bytes_p50()) / 1024.0, ms(hops), ms(compute), ms(total),

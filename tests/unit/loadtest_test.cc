@@ -127,10 +127,17 @@ report::LoadCase passing_case(const std::string& name, double rate_hz, double p9
     t.mutable_latency()->set_p50_ms(p99_ms / 2);
     t.mutable_latency()->set_p99_ms(p99_ms);
   }
-  report::ServiceLoad& s = *c.add_services();
-  s.set_service("roadcast-trajectory");
-  s.set_peak_rss_mb(50);
-  s.set_rss_growth_mb(1);
+  for (const char* service : {"roadcast-graph", "roadcast-trajectory", "roadcast-trajectory#2", "roadcast-spectral", "roadcast-behavior"}) {
+    report::ServiceLoad& s = *c.add_services();
+    s.set_service(service);
+    s.set_peak_rss_mb(50);
+    s.set_rss_growth_mb(1);
+    s.set_processing_p50_ms(std::string(service) == "roadcast-trajectory#2" ? 3 : 2);
+    s.set_processing_p99_ms(4);
+    report::FloorHop& f = *c.add_floor();
+    f.set_topic(c.topics(static_cast<int>(c.floor_size()) - 1).topic());
+    f.mutable_latency()->set_p50_ms(0.5);
+  }
   return c;
 }
 
@@ -163,7 +170,9 @@ TEST(LoadTargets, MetMissedAndNotRun) {
   r.mutable_cases(1)->mutable_topics(3)->set_second_half_p50_ms(40);  // the spectral queue grows
   targets = check_targets(r);
   EXPECT_FALSE(targets[0].met());
-  EXPECT_NE(targets[0].why().find("bare hops"), std::string::npos) << "a miss says where the time goes";
+  // rc/agents + rc/trajectory_forecast hops, the slower of the two trajectory workers.
+  EXPECT_NE(targets[0].why().find("the bare hops take 1.00 ms and the stages compute 3.00 ms"), std::string::npos)
+      << targets[0].why();
   EXPECT_FALSE(targets[2].met()) << "3 behavior frames lost";
   EXPECT_FALSE(targets[6].met()) << targets[6].measured();
   EXPECT_NE(targets[6].measured().find("latency growing"), std::string::npos);
