@@ -6,7 +6,7 @@ function(roadcast_module name)
   target_link_libraries(roadcast_${name} PUBLIC ${ARGN})
 endfunction()
 
-roadcast_module(core roadcast_proto)
+roadcast_module(core roadcast_proto CLI11::CLI11 spdlog::spdlog)
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
 roadcast_module(behavior roadcast_core roadcast_proto)
 roadcast_module(cluster Eigen3::Eigen)

@@ -1,5 +1,7 @@
 #include "core/service_counters.h"
 
+#include "core/percentile.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,13 +41,8 @@ CounterSnapshot ServiceCounters::snapshot() const {
     recent.assign(latencies_us_.begin(), latencies_us_.begin() + static_cast<std::ptrdiff_t>(full_ ? latencies_us_.size() : next_));
   }
   if (!recent.empty()) {
-    const auto at = [&](double q) {
-      const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(recent.size()))) - 1;
-      std::nth_element(recent.begin(), recent.begin() + static_cast<std::ptrdiff_t>(std::min(i, recent.size() - 1)), recent.end());
-      return recent[std::min(i, recent.size() - 1)];
-    };
-    out.processing_p50_us = at(0.5);
-    out.processing_p99_us = at(0.99);
+    out.processing_p50_us = nearest_rank(recent, 0.5);
+    out.processing_p99_us = nearest_rank(recent, 0.99);
   }
   return out;
 }

@@ -20,7 +20,4 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 // Logs to stderr under `name` at the chosen level.
 void setup_logging(const std::string& name, const CommonOptions& options);
 
-// Runs a program's body: an exception is logged as critical and becomes exit code 1.
-int exit_code_of(const std::function<int()>& body);
-
 }  // namespace roadcast::dds

@@ -100,7 +100,7 @@ std::vector<Eigen::MatrixXd> Stream1Model::forward(const std::vector<const Strea
   const int steps_in = geometry_.observed_steps - 1;
   std::vector<Eigen::MatrixXd> inputs(static_cast<std::size_t>(steps_in), Eigen::MatrixXd(kStream1InputSize, b));
   for (Eigen::Index j = 0; j < b; ++j) {
-    for (int t = 0; t < steps_in; ++t) inputs[static_cast<std::size_t>(t)].col(j) = normalized_input(*batch[static_cast<std::size_t>(j)], t);
+    for (int t = 0; t < steps_in; ++t) normalized_input(*batch[static_cast<std::size_t>(j)], t, inputs[static_cast<std::size_t>(t)].col(j));
   }
   std::vector<Eigen::MatrixXd> out = network_->forward(inputs);
   for (int s = 0; s < geometry_.predicted_steps; ++s) raw_to_metres(out[static_cast<std::size_t>(s)], batch, s);

@@ -43,9 +43,11 @@ class Stream1Model {
   int hidden_size() const { return hidden_size_; }
   const nn::LstmEncoderDecoder& network() const { return *network_; }
 
-  // Observation j's network inputs for step t, normalized.
-  Eigen::VectorXd normalized_input(const Stream1Observation& observation, int t) const {
-    return (observation.inputs.col(t) - input_mean_).cwiseQuotient(input_std_);
+  // The observation's network inputs for step t, normalized, written into `into` (a column of
+  // the batch, double or float) without a temporary: the serving path runs this per agent and step.
+  template <typename Column>
+  void normalized_input(const Stream1Observation& observation, int t, Column&& into) const {
+    into = (observation.inputs.col(t) - input_mean_).cwiseQuotient(input_std_).template cast<typename std::decay_t<Column>::Scalar>();
   }
   // The network's raw outputs for future step s (5 x batch, columns in batch order) to what
   // forward() returns: means in metres from reference_m, log sigma in log metres.

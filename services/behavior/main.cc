@@ -2,6 +2,7 @@
 // forecast theta' (behavior::label_agents).
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "behavior/behavior_stage.h"
 #include "dds/forecast_conversion.h"
 #include "dds/program_options.h"
@@ -19,7 +20,7 @@ int run(int argc, char** argv) {
   dds::ServiceCommandLine<config::BehaviorServiceConfig> cli(app, "roadcast-behavior", "BehaviorServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return dds::exit_code_of([&] {
+  return core::exit_code_of([&] {
     const config::BehaviorServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     behavior::BehaviorStage stage(config.behavior(), config.max_sources());

@@ -2,6 +2,7 @@
 // aligned spectrum, accumulated degrees (graph::GraphStage). rc/status once a period.
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/graph_conversion.h"
 #include "dds/program_options.h"
@@ -21,7 +22,7 @@ int run(int argc, char** argv) {
   dds::ServiceCommandLine<config::GraphServiceConfig> cli(app, "roadcast-graph", "GraphServiceConfig (idl/graph_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return dds::exit_code_of([&] {
+  return core::exit_code_of([&] {
     const config::GraphServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     graph::GraphStage stage(config);

@@ -3,6 +3,7 @@
 // model, or the persistence baseline, named on rc/status).
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "dds/forecast_conversion.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
@@ -21,7 +22,7 @@ int run(int argc, char** argv) {
   dds::ServiceCommandLine<config::SpectralServiceConfig> cli(app, "roadcast-spectral", "SpectralServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return dds::exit_code_of([&] {
+  return core::exit_code_of([&] {
     const config::SpectralServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     forecast::SpectralStage stage(config, learned::make_spectrum_predictor(config, cli.config_dir()));

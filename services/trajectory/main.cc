@@ -4,6 +4,7 @@
 // on every forecast and on rc/status).
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/forecast_conversion.h"
 #include "dds/program_options.h"
@@ -23,7 +24,7 @@ int run(int argc, char** argv) {
   dds::ServiceCommandLine<config::TrajectoryServiceConfig> cli(app, "roadcast-trajectory", "TrajectoryServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return dds::exit_code_of([&] {
+  return core::exit_code_of([&] {
     const config::TrajectoryServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     forecast::TrajectoryStage stage(config, learned::make_trajectory_predictor(config, cli.config_dir()));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/percentile.h"
 #include "loadtest/benchmark_results.h"
 #include "loadtest/frame_arrivals.h"
 #include "loadtest/latency_summary.h"
@@ -24,7 +25,7 @@ TEST(LatencySummary, NearestRankPercentiles) {
   EXPECT_EQ(s.max_ms(), 100);
   EXPECT_EQ(summarize_latency({}).p99_ms(), 0);
   std::vector<double> one = {7};
-  EXPECT_EQ(percentile(one, 1), 7);
+  EXPECT_EQ(core::nearest_rank(one, 0.01), 7);
 }
 
 TEST(FrameArrivals, AFrameIsWholeWhenEveryShardArrivedAndLatencyIsTheLastPart) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "core/stop_signal.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
@@ -74,7 +75,7 @@ int run(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-echo", common);
   core::install_stop_signal_handlers();
-  return dds::exit_code_of([&] {
+  return core::exit_code_of([&] {
     dds::DdsParticipant participant(common.domain, common.profile_path());
     using namespace ::roadcast;
     if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos());

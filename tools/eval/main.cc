@@ -8,9 +8,9 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "core/json_report.h"
 #include "core/progress_bar.h"
 #include "core/text_file.h"
@@ -50,13 +50,11 @@ int run(int argc, char** argv) {
   app.add_option("--plots", plots_dir,
                  "Write SVG plots into this folder: rmse.svg (RMSE against horizon per method), theta.svg (theta' per agent "
                  "coloured by label) and forecasts.svg (forecasts with 2-sigma ellipses over a test scene)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  core::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_default_logger(spdlog::stderr_color_mt("eval"));
-  spdlog::set_level(spdlog::level::from_str(log_level));
+  core::setup_logging("eval", log_level);
 
-  try {
+  return core::exit_code_of([&] {
     config::EvalConfig config;
     if (!config_path.empty()) core::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
@@ -142,11 +140,8 @@ int run(int argc, char** argv) {
       }
       write_file(plots_dir + "/forecasts.svg", eval::forecast_plot(scenes.test.front(), options, drawn));
     }
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 }  // namespace

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "core/json_report.h"
 #include "core/text_proto.h"
 #include "data/dataset_reader.h"
@@ -42,13 +42,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Synthetic: seed (overrides the config)");
   app.add_option("--duration", duration_s, "Synthetic: recorded seconds (overrides the config)")->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "Print the report as JSON instead of a table");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  core::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_default_logger(spdlog::stderr_color_mt("inspect"));
-  spdlog::set_level(spdlog::level::from_str(log_level));
+  core::setup_logging("inspect", log_level);
 
-  try {
+  return core::exit_code_of([&] {
     config::InspectConfig config;
     if (!config_path.empty()) core::load_text_proto(config_path, config);
     if (agents) config.mutable_synthetic()->set_agents(*agents);
@@ -82,9 +80,6 @@ int main(int argc, char** argv) {
     } else {
       std::cout << inspect::format_report_table(report);
     }
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

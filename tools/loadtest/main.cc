@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "core/child_process.h"
 #include "core/json_report.h"
 #include "core/progress_bar.h"
@@ -128,11 +129,11 @@ int run(int argc, char** argv) {
   if (*probe_app) {
     dds::setup_logging("roadcast-loadtest-probe", probe.common);
     core::install_stop_signal_handlers();
-    return dds::exit_code_of([&] { return loadtest::publish_probes(probe); });
+    return core::exit_code_of([&] { return loadtest::publish_probes(probe); });
   }
   dds::setup_logging("roadcast-loadtest", common);
   core::install_stop_signal_handlers();
-  return dds::exit_code_of([&] {
+  return core::exit_code_of([&] {
     if (!from_json.empty()) {
       report::LoadTestReport r;
       if (!google::protobuf::util::JsonStringToMessage(core::read_text_file(from_json), &r).ok()) {

@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "core/stop_signal.h"
 #include "data/dataset_reader.h"
 #include "data/synthetic_scene.h"
@@ -70,7 +71,7 @@ int run(int argc, char** argv) {
   dds::setup_logging("roadcast-replay", common);
   core::install_stop_signal_handlers();
 
-  return dds::exit_code_of([&] {
+  return core::exit_code_of([&] {
     std::vector<core::Scene> scenes;
     if (synthetic || paths.empty()) {
       synthetic_config.set_agents(agents);

@@ -8,9 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <google/protobuf/text_format.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "core/program_setup.h"
 #include "core/progress_bar.h"
 #include "core/text_proto.h"
 #include "common/dataset_options.h"
@@ -44,15 +44,13 @@ int run(int argc, char** argv) {
   app.add_option("--checkpoint", checkpoint_path, "Checkpoint file (default: the model file + .checkpoint)");
   app.add_flag("--resume", resume, "Continue from the checkpoint");
   app.add_option("--model-id", model_id, "Id stored in the model and named on every forecast (default: the file's stem)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  core::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_default_logger(spdlog::stderr_color_mt("train"));
-  spdlog::set_level(spdlog::level::from_str(log_level));
+  core::setup_logging("train", log_level);
   if (checkpoint_path.empty()) checkpoint_path = out_path + ".checkpoint";
   if (model_id.empty()) model_id = std::filesystem::path(out_path).stem().string();
 
-  try {
+  return core::exit_code_of([&] {
     config::TrainConfig config;
     if (!config_path.empty()) core::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
@@ -107,11 +105,8 @@ int run(int argc, char** argv) {
     spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, best validation {} {:.4f}", out_path, model_id,
                  result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s, loss_name,
                  result.best_validation_loss);
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 }  // namespace
