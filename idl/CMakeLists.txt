@@ -1,5 +1,7 @@
 # Protobuf schemas of the configs (text format) and reports. Generated code lives in the build tree.
 add_library(roadcast_proto
+  field_bounds.proto
+  source_limits.proto
   graph_config.proto
   behavior_config.proto
   synthetic_config.proto

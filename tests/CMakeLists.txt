@@ -12,6 +12,8 @@ function(roadcast_test name)
 endfunction()
 
 roadcast_test(core_test roadcast_core)
+roadcast_test(source_table_test roadcast_core)
+roadcast_test(config_check_test roadcast_core)
 roadcast_test(traffic_graph_test roadcast_graph)
 roadcast_test(spectrum_test roadcast_graph)
 roadcast_test(accumulated_degree_test roadcast_graph)

@@ -28,17 +28,30 @@ std::string behavior_method(const config::BehaviorConfig& config) {
   return "theta-rule-" + config::BehaviorConfig::ThetaVariant_Name(config.variant());
 }
 
-BehaviorStage::BehaviorStage(const config::BehaviorConfig& config, std::size_t max_sources)
-    : thresholds_{config.lambda1(), config.lambda2()}, method_(behavior_method(config)), order_(max_sources) {}
+BehaviorStage::BehaviorStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events,
+                             core::ReceiverClock clock)
+    : thresholds_{config.behavior().lambda1(), config.behavior().lambda2()},
+      method_(behavior_method(config.behavior())),
+      max_agents_(config.max_agents()),
+      sources_(config.sources(), [] { return std::monostate(); }, std::move(events), std::move(clock)) {}
 
 BehaviorStage::Result BehaviorStage::process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
                                              const std::vector<std::uint64_t>& agent_ids,
                                              const std::vector<std::vector<double>>& theta_rate) {
   Result r;
-  const auto admitted = order_.admit(source_id, stamp_ns, sequence);
-  r.refused = admitted.refused;
+  const auto admitted = sources_.admit(source_id, stamp_ns, sequence, [&] { return agent_ids.size() <= max_agents_; });
   r.missed_frames = admitted.missed_frames;
-  if (!r.refused) r.labels = label_agents(agent_ids, theta_rate, thresholds_);
+  if (admitted.refused) {
+    r.refused = admitted.refused;
+    r.detail = admitted.detail;
+  } else if (admitted.state == nullptr) {
+    r.refused = core::RejectReason::kTooManyAgents;
+    r.detail = std::to_string(agent_ids.size()) + " agents, limit " + std::to_string(max_agents_);
+  } else if (const auto error = sources_.run_guarded(source_id, [&] { r.labels = label_agents(agent_ids, theta_rate, thresholds_); })) {
+    r.labels.clear();
+    r.refused = core::RejectReason::kInternalError;
+    r.detail = *error;
+  }
   return r;
 }
 

@@ -10,7 +10,10 @@
 
 #include "behavior/behavior_rule.h"
 #include "behavior_config.pb.h"
-#include "core/source_order.h"
+#include <variant>
+
+#include "core/source_table.h"
+#include "forecast_service_config.pb.h"
 
 namespace roadcast::behavior {
 
@@ -26,25 +29,34 @@ std::vector<AgentLabel> label_agents(const std::vector<std::uint64_t>& agent_ids
 
 std::string behavior_method(const config::BehaviorConfig& config);
 
-// The stage as roadcast-behavior runs it: per-source ordering (core::SourceOrder), then the rule.
+// The stage as roadcast-behavior runs it: per-source order, resets and evictions
+// (core::SourceTable; it keeps no other state per source), a bound on the agents per sample
+// (too_many_agents), then the rule.
 class BehaviorStage {
  public:
-  BehaviorStage(const config::BehaviorConfig& config, std::size_t max_sources);
+  BehaviorStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events = {},
+                core::ReceiverClock clock = core::steady_now_ns);
 
   struct Result {
     std::optional<core::RejectReason> refused;
+    std::string detail;  // why, when refused
     std::uint64_t missed_frames = 0;
     std::vector<AgentLabel> labels;
   };
   Result process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
                  const std::vector<std::uint64_t>& agent_ids, const std::vector<std::vector<double>>& theta_rate);
+  // A sample that did not convert (malformed_sample): not counted again as missed.
+  void note_refused(const std::string& source_id, std::uint64_t sequence) { sources_.note_refused(source_id, sequence); }
+  void evict_idle() { sources_.evict_idle(); }
+  std::size_t sources() const { return sources_.size(); }
   const std::string& method() const { return method_; }
   const Thresholds& thresholds() const { return thresholds_; }
 
  private:
   Thresholds thresholds_;
   std::string method_;
-  core::SourceOrder order_;
+  std::size_t max_agents_;
+  core::SourceTable<std::monostate> sources_;
 };
 
 }  // namespace roadcast::behavior

@@ -41,11 +41,6 @@ ValidationResult FrameValidator::validate(Frame& frame) {
     counts_.add(r);
     return result;
   };
-  if (last_stamp_ns_ && frame.stamp_ns <= *last_stamp_ns_) {
-    return refuse_frame(RejectReason::kStampNotIncreasing,
-                        "stamp " + std::to_string(frame.stamp_ns) + " ns not after " +
-                            std::to_string(*last_stamp_ns_) + " ns");
-  }
   if (frame.agents.size() > limits_.max_agents) {
     return refuse_frame(RejectReason::kTooManyAgents, std::to_string(frame.agents.size()) +
                                                           " agents, limit " +
@@ -76,7 +71,6 @@ ValidationResult FrameValidator::validate(Frame& frame) {
     }
   }
   frame.agents = std::move(kept);
-  last_stamp_ns_ = frame.stamp_ns;
   return result;
 }
 

@@ -1,5 +1,6 @@
-// Checks frames of one source before any stage uses them: a bad agent is dropped, a bad frame is
-// refused, each with a counted reason and a message; valid data around them is kept.
+// Checks a frame's content before any stage uses it: a bad agent is dropped, a bad frame is
+// refused, each with a counted reason and a message; valid data around them is kept. The order of
+// a source's frames is core::SourceTable's to check.
 #pragma once
 
 #include <cstdint>
@@ -37,7 +38,7 @@ class FrameValidator {
   explicit FrameValidator(ValidationLimits limits = {}) : limits_(limits) {}
 
   // Removes bad agents from `frame` in place; returns what was refused and why. When the frame as a
-  // whole is refused it is left untouched and the validator's state (last stamp) does not move.
+  // whole is refused it is left untouched.
   ValidationResult validate(Frame& frame);
   const RejectionCounts& counts() const { return counts_; }
 
@@ -45,7 +46,6 @@ class FrameValidator {
   std::optional<RejectReason> check_agent(const Agent& a, std::string& detail) const;
 
   ValidationLimits limits_;
-  std::optional<std::int64_t> last_stamp_ns_;
   RejectionCounts counts_;
 };
 

@@ -1,5 +1,7 @@
 #include "core/program_setup.h"
 
+#include "core/config_check.h"
+
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -18,6 +20,9 @@ void setup_logging(const std::string& name, const std::string& level) {
 int exit_code_of(const std::function<int()>& body) {
   try {
     return body();
+  } catch (const ConfigError& e) {
+    spdlog::critical("{}", e.what());
+    return kConfigErrorExitCode;
   } catch (const std::exception& e) {
     spdlog::critical("{}", e.what());
     return 1;

@@ -1,6 +1,6 @@
 // What every RoadCast program does at start and at a failure it cannot go on from: a --log-level
 // flag, logging to stderr under the program's name, and an escaped exception turned into a
-// logged message and exit code 1 (never a crash).
+// logged message and exit code 1 (never a crash), or 78 (EX_CONFIG) for a config that cannot run.
 #pragma once
 
 #include <functional>

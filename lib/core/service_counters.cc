@@ -32,6 +32,17 @@ void ServiceCounters::rejected(RejectReason reason, std::int64_t n) {
   totals_.rejected.add(reason, n);
 }
 
+void ServiceCounters::event(ServiceEvent event, std::int64_t n) {
+  std::lock_guard lock(mutex_);
+  totals_.events.add(event, n);
+}
+
+void ServiceCounters::set_state_size(std::uint64_t sources, std::uint64_t tracked_agents) {
+  std::lock_guard lock(mutex_);
+  totals_.sources = sources;
+  totals_.tracked_agents = tracked_agents;
+}
+
 CounterSnapshot ServiceCounters::snapshot() const {
   std::vector<double> recent;
   CounterSnapshot out;

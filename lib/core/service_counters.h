@@ -1,5 +1,9 @@
 // What a service counts about its work, reported on rc/status: frames in and out, drops,
-// refusals by reason, and processing-time percentiles over the most recent frames.
+// refusals by reason, events by name (resets, evictions, failed writes), the state it holds, and
+// processing-time percentiles over the most recent frames.
+//
+// dropped: frames that never reached the stage: the gaps in each source's sequence numbers,
+// less the frames the stage saw and refused (those count once, under their reason).
 #pragma once
 
 #include <cstdint>
@@ -7,6 +11,7 @@
 #include <vector>
 
 #include "core/rejection.h"
+#include "core/service_event.h"
 
 namespace roadcast::core {
 
@@ -15,6 +20,9 @@ struct CounterSnapshot {
   std::uint64_t frames_out = 0;
   std::uint64_t dropped = 0;
   RejectionCounts rejected;
+  ServiceEventCounts events;
+  std::uint64_t sources = 0;         // sources in state now
+  std::uint64_t tracked_agents = 0;  // agents in state now, over all sources
   double processing_p50_us = 0.0;
   double processing_p99_us = 0.0;
 };
@@ -28,6 +36,8 @@ class ServiceCounters {
   void frame_out(double processing_us);
   void dropped(std::uint64_t n = 1);
   void rejected(RejectReason reason, std::int64_t n = 1);
+  void event(ServiceEvent event, std::int64_t n = 1);
+  void set_state_size(std::uint64_t sources, std::uint64_t tracked_agents);
   CounterSnapshot snapshot() const;
 
  private:

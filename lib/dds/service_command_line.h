@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/config_check.h"
 #include "core/stop_signal.h"
 #include "core/text_proto.h"
 #include "dds/program_options.h"
@@ -22,12 +23,14 @@ class ServiceCommandLine {
         ->check(CLI::ExistingFile);
   }
   // After parsing: logs as the service, turns SIGINT/SIGTERM into a stop request, loads the config
-  // (throws with file and line on a bad one).
+  // and checks it whole (throws with file and line on one that does not parse, core::ConfigError
+  // naming every field out of its bounds), all before the service joins the domain.
   Config start() {
     setup_logging(service_, common_);
     core::install_stop_signal_handlers();
     Config config;
     if (!config_path_.empty()) core::load_text_proto(config_path_, config);
+    core::check_config(config, config_path_.empty() ? "defaults" : config_path_);
     return config;
   }
   const CommonOptions& common() const { return common_; }

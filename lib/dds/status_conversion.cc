@@ -29,6 +29,16 @@ std::string default_instance_name() {
     r.count(static_cast<std::uint64_t>(c.rejected.count(reason)));
     s.rejected().push_back(r);
   }
+  for (int i = 0; i < core::kServiceEventCount; ++i) {
+    const auto event = static_cast<core::ServiceEvent>(i);
+    if (c.events.count(event) == 0) continue;
+    ::roadcast::EventCount e;
+    e.event(std::string(core::service_event_name(event)));
+    e.count(static_cast<std::uint64_t>(c.events.count(event)));
+    s.events().push_back(e);
+  }
+  s.sources(c.sources);
+  s.tracked_agents(c.tracked_agents);
   s.processing_p50_us(c.processing_p50_us);
   s.processing_p99_us(c.processing_p99_us);
   return s;

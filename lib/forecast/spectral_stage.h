@@ -1,16 +1,16 @@
-// The spectral stage as roadcast-spectral runs it: per source, the recent spectrum observations
-// and a forecast of the next steps from the configured predictor. Ordering per source and the
-// source limit: core::SourceOrder.
+// The spectral stage as roadcast-spectral runs it: per source (core::SourceTable: order, resets,
+// evictions), the recent spectrum observations and a forecast of the next steps from the
+// configured predictor. A sample of more than max_agents agents is refused (too_many_agents); one
+// whose forecast throws is refused (internal_error) and its source reset.
 #pragma once
 
 #include <deque>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "core/rejection.h"
-#include "core/source_order.h"
+#include "core/source_table.h"
 #include "forecast/spectrum_predictor.h"
 #include "forecast_service_config.pb.h"
 
@@ -18,21 +18,27 @@ namespace roadcast::forecast {
 
 struct SpectralStageResult {
   std::optional<core::RejectReason> refused;
+  std::string detail;  // why, when refused
   std::uint64_t missed_frames = 0;
   std::optional<SpectrumForecast> forecast;
 };
 
 class SpectralStage {
  public:
-  SpectralStage(const config::SpectralServiceConfig& config, std::unique_ptr<SpectrumPredictor> predictor);
+  SpectralStage(const config::SpectralServiceConfig& config, std::unique_ptr<SpectrumPredictor> predictor,
+                core::ServiceEventSink events = {}, core::ReceiverClock clock = core::steady_now_ns);
   SpectralStageResult process(const std::string& source_id, SpectrumObservation observation);
+  // A sample that did not convert (malformed_sample): not counted again as missed.
+  void note_refused(const std::string& source_id, std::uint64_t sequence) { sources_.note_refused(source_id, sequence); }
+  void evict_idle() { sources_.evict_idle(); }
+  std::size_t sources() const { return sources_.size(); }
+  std::size_t tracked_agents() const;
   const SpectrumPredictor& predictor() const { return *predictor_; }
 
  private:
   config::SpectralServiceConfig config_;
   std::unique_ptr<SpectrumPredictor> predictor_;
-  core::SourceOrder order_;
-  std::map<std::string, std::deque<SpectrumObservation>> history_;
+  core::SourceTable<std::deque<SpectrumObservation>> sources_;
 };
 
 }  // namespace roadcast::forecast

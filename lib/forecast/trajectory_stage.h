@@ -1,7 +1,9 @@
 // The trajectory stage as roadcast-trajectory runs it: frames of any number of sources admitted
-// (core::SourceAdmission), each source's agent tracks kept, and every agent with enough observed
-// samples forecast by the configured predictor. With sharding, only this worker's agents are kept
-// and forecast; every agent of the frame is validated, so all workers refuse the same frames.
+// (core::SourceAdmission: order, state, content), each source's agent tracks kept, and every agent
+// with enough observed samples forecast by the configured predictor. With sharding, only this
+// worker's agents are kept and forecast; every agent of the frame is validated, so all workers
+// refuse the same frames. A frame whose forecast throws is refused (internal_error) and its
+// source reset; the stage goes on.
 #pragma once
 
 #include <memory>
@@ -30,15 +32,21 @@ struct TrajectoryStageResult {
 
 class TrajectoryStage {
  public:
-  TrajectoryStage(const config::TrajectoryServiceConfig& config, std::unique_ptr<TrajectoryPredictor> predictor);
+  TrajectoryStage(const config::TrajectoryServiceConfig& config, std::unique_ptr<TrajectoryPredictor> predictor,
+                  core::ServiceEventSink events = {}, core::ReceiverClock clock = core::steady_now_ns);
 
   TrajectoryStageResult process(const std::string& source_id, core::Frame& frame);
+  // Evicts sources idle on the receiver's clock; the service calls it between samples too.
+  void evict_idle() { sources_.table().evict_idle(); }
+  std::size_t sources() const { return sources_.table().size(); }
+  std::size_t tracked_agents() const;
   const TrajectoryPredictor& predictor() const { return *predictor_; }
   std::int64_t step_ns() const { return request_.step_ns; }
   const core::AgentShard& shard() const { return shard_; }
 
  private:
   core::SourceAdmission<AgentHistory> sources_;
+  core::ServiceEventSink events_;
   std::unique_ptr<TrajectoryPredictor> predictor_;
   TrajectoryRequest request_;
   core::AgentShard shard_;

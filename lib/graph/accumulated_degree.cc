@@ -3,17 +3,22 @@
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
+#include <vector>
+
+#include "core/least_recent_eviction.h"
+#include "core/stamp.h"
 
 namespace roadcast::graph {
 
-AccumulatedDegreeTracker::AccumulatedDegreeTracker(const config::DegreeConfig& config)
+AccumulatedDegreeTracker::AccumulatedDegreeTracker(const config::DegreeConfig& config, std::size_t max_agents)
     : config_(config),
       window_ns_(static_cast<std::int64_t>(std::llround(config.window_s() * 1e9))),
-      forget_ns_(static_cast<std::int64_t>(std::llround(config.forget_after_s() * 1e9))) {
+      forget_ns_(static_cast<std::int64_t>(std::llround(config.forget_after_s() * 1e9))),
+      max_agents_(max_agents) {
   if (window_ns_ <= 0) throw std::invalid_argument("degree window_s must be positive");
 }
 
-void AccumulatedDegreeTracker::update(const core::Frame& frame, const TrafficGraph& graph) {
+std::size_t AccumulatedDegreeTracker::update(const core::Frame& frame, const TrafficGraph& graph) {
   const auto n = frame.agents.size();
   if (static_cast<int>(n) != graph.size()) throw std::invalid_argument("degree tracker: graph does not match frame");
   std::vector<AgentState*> states(n);
@@ -21,11 +26,12 @@ void AccumulatedDegreeTracker::update(const core::Frame& frame, const TrafficGra
   for (std::size_t i = 0; i < n; ++i) {
     const core::Agent& a = frame.agents[i];
     AgentState& s = agents_[a.id];
-    if (!s.history.empty() && frame.stamp_ns - s.last_stamp_ns > forget_ns_) s = AgentState{};
+    const std::int64_t since_ns = core::stamp_diff_ns(frame.stamp_ns, s.last_stamp_ns);
+    if (!s.history.empty() && since_ns > forget_ns_) s = AgentState{};
     if (a.has_velocity) {
       speed[i] = std::hypot(a.vx_mps, a.vy_mps);
-    } else if (!s.history.empty() && frame.stamp_ns > s.last_stamp_ns) {
-      speed[i] = std::hypot(a.x_m - s.last_x_m, a.y_m - s.last_y_m) / ((frame.stamp_ns - s.last_stamp_ns) * 1e-9);
+    } else if (!s.history.empty() && since_ns > 0) {
+      speed[i] = std::hypot(a.x_m - s.last_x_m, a.y_m - s.last_y_m) / (static_cast<double>(since_ns) * 1e-9);
     }
     states[i] = &s;
   }
@@ -38,15 +44,19 @@ void AccumulatedDegreeTracker::update(const core::Frame& frame, const TrafficGra
   for (std::size_t i = 0; i < n; ++i) {
     AgentState& s = *states[i];
     s.history.push_back({frame.stamp_ns, static_cast<double>(s.met.size()), graph.degree[static_cast<Eigen::Index>(i)]});
-    while (s.history.size() >= 2 && frame.stamp_ns - s.history[1].stamp_ns >= window_ns_) s.history.pop_front();
+    while (s.history.size() >= 2 && core::stamp_diff_ns(frame.stamp_ns, s.history[1].stamp_ns) >= window_ns_) {
+      s.history.pop_front();
+    }
     s.last_stamp_ns = frame.stamp_ns;
     s.last_x_m = frame.agents[i].x_m;
     s.last_y_m = frame.agents[i].y_m;
     s.speed_mps = speed[i];
   }
   for (auto it = agents_.begin(); it != agents_.end();) {
-    it = (frame.stamp_ns - it->second.last_stamp_ns > forget_ns_) ? agents_.erase(it) : std::next(it);
+    it = core::stamp_diff_ns(frame.stamp_ns, it->second.last_stamp_ns) > forget_ns_ ? agents_.erase(it) : std::next(it);
   }
+  return core::evict_least_recent(agents_, max_agents_, frame.stamp_ns,
+                                  [](const AgentState& state) { return state.last_stamp_ns; });
 }
 
 std::optional<double> AccumulatedDegreeTracker::theta(core::AgentId id) const {
@@ -60,7 +70,7 @@ std::optional<double> AccumulatedDegreeTracker::theta_rate(core::AgentId id, The
   if (it == agents_.end() || it->second.history.size() < 2) return std::nullopt;
   const Sample& first = it->second.history.front();
   const Sample& last = it->second.history.back();
-  const std::int64_t span_ns = last.stamp_ns - first.stamp_ns;
+  const std::int64_t span_ns = core::stamp_diff_ns(last.stamp_ns, first.stamp_ns);
   // Allow a tenth of a window of slack for stamps that jitter around the grid.
   if (span_ns < window_ns_ - window_ns_ / 10) return std::nullopt;
   const double change = variant == config::BehaviorConfig::WEIGHTED_DEGREE ? last.weighted_degree - first.weighted_degree

@@ -29,10 +29,13 @@ using ThetaVariant = config::BehaviorConfig::ThetaVariant;
 
 class AccumulatedDegreeTracker {
  public:
-  explicit AccumulatedDegreeTracker(const config::DegreeConfig& config);
+  // max_agents: agents tracked at most; beyond it the least recently seen are forgotten first
+  // (the agents of the frame in hand are always kept).
+  AccumulatedDegreeTracker(const config::DegreeConfig& config, std::size_t max_agents);
 
   // `graph` must be built from `frame` (same rows). Frames must come in increasing stamp order.
-  void update(const core::Frame& frame, const TrafficGraph& graph);
+  // Returns how many agents were forgotten at the max_agents cap.
+  std::size_t update(const core::Frame& frame, const TrafficGraph& graph);
 
   std::optional<double> theta(core::AgentId id) const;
   std::optional<double> theta_rate(core::AgentId id, ThetaVariant variant) const;
@@ -55,6 +58,7 @@ class AccumulatedDegreeTracker {
   config::DegreeConfig config_;
   std::int64_t window_ns_;
   std::int64_t forget_ns_;
+  std::size_t max_agents_;
   std::unordered_map<core::AgentId, AgentState> agents_;
 };
 

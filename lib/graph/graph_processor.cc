@@ -2,15 +2,15 @@
 
 namespace roadcast::graph {
 
-GraphProcessor::GraphProcessor(config::GraphConfig graph, config::SpectrumConfig spectrum,
-                               config::DegreeConfig degree)
-    : graph_config_(std::move(graph)), spectrum_config_(std::move(spectrum)), degrees_(degree) {}
+GraphProcessor::GraphProcessor(config::GraphConfig graph, config::SpectrumConfig spectrum, config::DegreeConfig degree,
+                               std::size_t max_tracked_agents)
+    : graph_config_(std::move(graph)), spectrum_config_(std::move(spectrum)), degrees_(degree, max_tracked_agents) {}
 
 GraphFrame GraphProcessor::process(const core::Frame& frame) {
   GraphFrame out{build_traffic_graph(frame, graph_config_), {}};
   out.spectrum = compute_spectrum(out.graph, spectrum_config_);
   if (spectrum_config_.align_to_previous()) aligner_.align(out.graph, out.spectrum);
-  degrees_.update(frame, out.graph);
+  out.agents_evicted = degrees_.update(frame, out.graph);
   return out;
 }
 

@@ -3,6 +3,9 @@
 // roadcast-graph service and roadcast-inspect both run this.
 #pragma once
 
+#include <cstddef>
+#include <limits>
+
 #include "graph/accumulated_degree.h"
 #include "graph/spectrum.h"
 #include "graph/spectrum_aligner.h"
@@ -14,12 +17,17 @@ namespace roadcast::graph {
 struct GraphFrame {
   TrafficGraph graph;
   Spectrum spectrum;
+  std::size_t agents_evicted = 0;  // forgotten by the degree tracker at its agent cap
 };
 
 class GraphProcessor {
  public:
-  GraphProcessor(config::GraphConfig graph, config::SpectrumConfig spectrum, config::DegreeConfig degree);
+  // max_tracked_agents: the degree tracker's agent cap (a live source's SourceLimits; a recorded
+  // scene read whole needs none).
+  GraphProcessor(config::GraphConfig graph, config::SpectrumConfig spectrum, config::DegreeConfig degree,
+                 std::size_t max_tracked_agents = std::numeric_limits<std::size_t>::max());
 
+  // Throws EdgeLimitExceeded, before any state changes, for a frame over the cost limit.
   GraphFrame process(const core::Frame& frame);
   const AccumulatedDegreeTracker& degrees() const { return degrees_; }
 

@@ -1,5 +1,7 @@
 // The graph stage as a service runs it: frames from any number of sources, each admitted
-// (core::SourceAdmission) and processed with its own GraphProcessor.
+// (core::SourceAdmission: order, state, content) and processed with its own GraphProcessor. A
+// frame over the cost limit is refused (too_many_edges); one whose processing throws is refused
+// (internal_error) and its source reset; the stage goes on either way.
 #pragma once
 
 #include <optional>
@@ -21,15 +23,20 @@ struct GraphStageResult {
 
 class GraphStage {
  public:
-  explicit GraphStage(const config::GraphServiceConfig& config);
+  GraphStage(const config::GraphServiceConfig& config, core::ServiceEventSink events = {},
+             core::ReceiverClock clock = core::steady_now_ns);
 
   // `frame` is validated in place (bad agents removed) and then processed.
   GraphStageResult process(const std::string& source_id, core::Frame& frame);
-  std::size_t sources() const { return sources_.sources(); }
+  // Evicts sources idle on the receiver's clock; the service calls it between samples too.
+  void evict_idle() { sources_.table().evict_idle(); }
+  std::size_t sources() const { return sources_.table().size(); }
+  std::size_t tracked_agents() const;
   static constexpr const char* kMethod = "dgg-spectrum";
 
  private:
   core::SourceAdmission<GraphProcessor> sources_;
+  core::ServiceEventSink events_;
 };
 
 }  // namespace roadcast::graph

@@ -14,6 +14,15 @@ NeighborGrid::NeighborGrid(const std::vector<Eigen::Vector2d>& points, double ce
   }
 }
 
+std::size_t NeighborGrid::min_pairs_within_cell() const {
+  std::size_t pairs = 0;
+  for (const auto& [k, members] : cells_) {
+    const std::size_t n = members.size();
+    if (n > 4) pairs += n * (n - 4) / 8;
+  }
+  return pairs;
+}
+
 std::int64_t NeighborGrid::cell_of(double v) const {
   return static_cast<std::int64_t>(std::floor(v / cell_m_));
 }

@@ -16,9 +16,17 @@ class NeighborGrid {
   NeighborGrid(const std::vector<Eigen::Vector2d>& points, double cell_m);
 
   // Calls f(i, j, distance_m) once for every unordered pair i < j closer than radius_m
-  // (radius_m must not exceed the cell size).
+  // (radius_m must not exceed the cell size), until f returns false; returns false then. It tests
+  // at most 5 * sum(n_c^2) pairs over the cells' counts n_c.
   template <typename F>
-  void for_each_pair_within(double radius_m, F&& f) const;
+  bool for_each_pair_within(double radius_m, F&& f) const;
+
+  // A lower bound on the pairs closer than the cell size, from the cells' counts alone, in O(cells):
+  // a cell's n points fall into its 4 quarters (diagonal 0.71 cell), each quarter's points all
+  // closer than a cell to each other, so there are at least n (n - 4) / 8 such pairs. Above a
+  // cost limit it refuses a frame before any pair is tested; below it, sum(n_c^2) stays within
+  // 8 x the limit + 4 N.
+  std::size_t min_pairs_within_cell() const;
 
  private:
   static std::int64_t key(std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); }
@@ -30,7 +38,7 @@ class NeighborGrid {
 };
 
 template <typename F>
-void NeighborGrid::for_each_pair_within(double radius_m, F&& f) const {
+bool NeighborGrid::for_each_pair_within(double radius_m, F&& f) const {
   const double r2 = radius_m * radius_m;
   for (const auto& [k, members] : cells_) {
     const std::int64_t cx = cell_of(points_[members.front()].x());
@@ -46,11 +54,12 @@ void NeighborGrid::for_each_pair_within(double radius_m, F&& f) const {
         for (std::size_t b = same ? a + 1 : 0; b < it->second.size(); ++b) {
           const int j = it->second[b];
           const double d2 = (points_[i] - points_[j]).squaredNorm();
-          if (d2 < r2) f(i < j ? i : j, i < j ? j : i, std::sqrt(d2));
+          if (d2 < r2 && !f(i < j ? i : j, i < j ? j : i, std::sqrt(d2))) return false;
         }
       }
     }
   }
+  return true;
 }
 
 }  // namespace roadcast::graph

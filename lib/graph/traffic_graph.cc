@@ -54,12 +54,23 @@ TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eig
   g.mu_m = config.mu_m();
   g.degree = Eigen::VectorXd::Zero(g.size());
   NeighborGrid grid(g.positions_m, g.mu_m);
-  grid.for_each_pair_within(g.mu_m, [&](int i, int j, double d) {
+  const std::size_t max_edges = config.max_edges();
+  auto too_many = [&](const std::string& found) {
+    return EdgeLimitExceeded(found + " edges among " + std::to_string(g.size()) + " agents within " +
+                             std::to_string(g.mu_m) + " m, limit " + std::to_string(max_edges) + " (GraphConfig.max_edges)");
+  };
+  if (const std::size_t at_least = grid.min_pairs_within_cell(); at_least > max_edges) {
+    throw too_many("at least " + std::to_string(at_least));
+  }
+  const bool within_limit = grid.for_each_pair_within(g.mu_m, [&](int i, int j, double d) {
+    if (g.edges.size() >= max_edges) return false;
     const double w = std::exp(-d);
     g.edges.push_back({i, j, d, w});
     g.degree[i] += w;
     g.degree[j] += w;
+    return true;
   });
+  if (!within_limit) throw too_many("more than " + std::to_string(max_edges));
   // Grid order is hash order; sort so the edge list is reproducible.
   std::sort(g.edges.begin(), g.edges.end(),
             [](const Edge& a, const Edge& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });

@@ -2,6 +2,7 @@
 // agents closer than mu share an edge of weight exp(-d / 1 m). L = D - A.
 #pragma once
 
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,6 +38,13 @@ struct TrafficGraph {
   std::vector<Eigen::SparseMatrix<double>> component_laplacians() const;
 };
 
+// The frame's DGG would have more edges than GraphConfig.max_edges: refused before it is built.
+class EdgeLimitExceeded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws EdgeLimitExceeded after at most max_edges + 1 edges were found.
 TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eigen::Vector2d> positions_m,
                                  const config::GraphConfig& config);
 TrafficGraph build_traffic_graph(const core::Frame& frame, const config::GraphConfig& config);

@@ -37,7 +37,9 @@ report::DatasetReport summarize_scenes(const std::string& path, const std::strin
     for (const auto& [id, cls] : classes) (*r.mutable_agents_by_class())[std::string(core::agent_class_name(cls))] += 1;
   }
   const behavior::Thresholds thresholds{config.behavior().lambda1(), config.behavior().lambda2()};
+  std::int64_t over_edge_limit = 0;
   for (const GraphStageRun& run : runs) {
+    over_edge_limit += run.frames_over_edge_limit;
     append(edges, run.edges);
     append(components, run.components);
     append(largest, run.largest_component);
@@ -61,10 +63,12 @@ report::DatasetReport summarize_scenes(const std::string& path, const std::strin
   for (const auto& e : read.errors) {
     if (r.first_read_errors_size() < 10) r.add_first_read_errors(e);
   }
+  core::RejectionCounts rejected = read.rejected;
+  rejected.add(core::RejectReason::kTooManyEdges, over_edge_limit);
   for (int i = 0; i < core::kRejectReasonCount; ++i) {
     const auto reason = static_cast<core::RejectReason>(i);
-    if (read.rejected.count(reason) > 0) {
-      (*r.mutable_rejected_by_reason())[std::string(core::reject_reason_name(reason))] = read.rejected.count(reason);
+    if (rejected.count(reason) > 0) {
+      (*r.mutable_rejected_by_reason())[std::string(core::reject_reason_name(reason))] = rejected.count(reason);
     }
   }
   return r;

@@ -28,6 +28,8 @@ struct GraphStageRun {
   std::vector<double> largest_component;
   std::vector<double> process_us;  // graph + spectrum + alignment + degrees, per frame
   std::vector<ThetaRateSample> rates;
+  // Frames over the cost limit (GraphConfig.max_edges), skipped as roadcast-graph refuses them.
+  std::int64_t frames_over_edge_limit = 0;
 };
 
 GraphStageRun run_graph_stage(const core::Scene& scene, const config::InspectConfig& config);

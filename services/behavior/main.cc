@@ -23,10 +23,11 @@ int run(int argc, char** argv) {
   return core::exit_code_of([&] {
     const config::BehaviorServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    behavior::BehaviorStage stage(config.behavior(), config.max_sources());
-    const std::string& method = stage.method();
     core::ServiceCounters counters;
     dds::RefusalLog refusals(counters);
+    dds::EventLog events(counters);
+    behavior::BehaviorStage stage(config, events.sink());
+    const std::string& method = stage.method();
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> input(
@@ -42,17 +43,21 @@ int run(int argc, char** argv) {
       const auto rates = dds::forecast_theta_rates(sample, error);
       if (!rates) {
         refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+        stage.note_refused(sample.source_id(), sample.sequence_number());
         return false;
       }
       const auto r = stage.process(sample.source_id(), sample.stamp_ns(), sample.sequence_number(), sample.agent_ids(), *rates);
+      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
       if (r.refused) {
-        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample");
+        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample: " + r.detail);
         return false;
       }
-      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
       ::roadcast::BehaviorForecast out = dds::to_behavior_message(sample, method, r.labels);
-      output.write(out);
+      if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
+    }, [&] {
+      stage.evict_idle();
+      counters.set_state_size(stage.sources(), 0);
     });
     spdlog::info("roadcast-behavior stopped");
     return 0;

@@ -25,9 +25,10 @@ int run(int argc, char** argv) {
   return core::exit_code_of([&] {
     const config::GraphServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    graph::GraphStage stage(config);
     core::ServiceCounters counters;
     dds::RefusalLog refusals(counters);
+    dds::EventLog events(counters);
+    graph::GraphStage stage(config, events.sink());
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
@@ -45,8 +46,11 @@ int run(int argc, char** argv) {
       if (r.missed_frames > 0) counters.dropped(r.missed_frames);
       if (!r.graph) return false;
       ::roadcast::TrafficGraph out = dds::to_graph_message(sample.source_id(), frame, *r.graph, *r.degrees);
-      output.write(out);
+      if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
+    }, [&] {
+      stage.evict_idle();
+      counters.set_state_size(stage.sources(), stage.tracked_agents());
     });
     spdlog::info("roadcast-graph stopped");
     return 0;

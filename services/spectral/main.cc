@@ -25,9 +25,10 @@ int run(int argc, char** argv) {
   return core::exit_code_of([&] {
     const config::SpectralServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    forecast::SpectralStage stage(config, learned::make_spectrum_predictor(config, cli.config_dir()));
     core::ServiceCounters counters;
     dds::RefusalLog refusals(counters);
+    dds::EventLog events(counters);
+    forecast::SpectralStage stage(config, learned::make_spectrum_predictor(config, cli.config_dir()), events.sink());
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
@@ -44,17 +45,21 @@ int run(int argc, char** argv) {
       auto observation = dds::to_spectrum_observation(sample, config.variant(), error);
       if (!observation) {
         refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+        stage.note_refused(sample.source_id(), sample.sequence_number());
         return false;
       }
       const forecast::SpectralStageResult r = stage.process(sample.source_id(), std::move(*observation));
+      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
       if (r.refused) {
-        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample");
+        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample: " + r.detail);
         return false;
       }
-      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
       ::roadcast::SpectrumForecast out = dds::to_spectrum_forecast_message(sample.source_id(), method, *r.forecast);
-      output.write(out);
+      if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
+    }, [&] {
+      stage.evict_idle();
+      counters.set_state_size(stage.sources(), stage.tracked_agents());
     });
     spdlog::info("roadcast-spectral stopped");
     return 0;

@@ -27,9 +27,10 @@ int run(int argc, char** argv) {
   return core::exit_code_of([&] {
     const config::TrajectoryServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    forecast::TrajectoryStage stage(config, learned::make_trajectory_predictor(config, cli.config_dir()));
     core::ServiceCounters counters;
     dds::RefusalLog refusals(counters);
+    dds::EventLog events(counters);
+    forecast::TrajectoryStage stage(config, learned::make_trajectory_predictor(config, cli.config_dir()), events.sink());
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
@@ -51,8 +52,11 @@ int run(int argc, char** argv) {
       if (!r.accepted) return false;
       dds::to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence, method, stage.step_ns(), stage.shard(),
                                  r.forecasts, message);
-      output.write(message);
+      if (!output.write(message)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
+    }, [&] {
+      stage.evict_idle();
+      counters.set_state_size(stage.sources(), stage.tracked_agents());
     });
     spdlog::info("roadcast-trajectory stopped");
     return 0;

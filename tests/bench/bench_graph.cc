@@ -1,5 +1,6 @@
 // Graph stage cost per frame: DGG + canonical spectrum + alignment + accumulated degrees, as the
 // roadcast-graph service runs it. Run: build/tests/bench/bench_graph [--benchmark_filter=...]
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -9,6 +10,7 @@
 #include "data/synthetic_scene.h"
 #include "graph/component_eigensolver.h"
 #include "graph/graph_processor.h"
+#include "graph/graph_stage.h"
 
 namespace {
 
@@ -64,6 +66,42 @@ void BM_GraphStageLyft(benchmark::State& state) {
   run_scene(state, scene);
 }
 BENCHMARK(BM_GraphStageLyft)->Unit(benchmark::kMicrosecond);
+
+// A crowd: `agents` on a square grid of side side_m, one frame (every iteration the next stamp).
+core::Frame crowd_frame(int agents, double side_m) {
+  core::Frame f;
+  const int per_row = static_cast<int>(std::ceil(std::sqrt(agents)));
+  for (int i = 0; i < agents; ++i) {
+    core::Agent a;
+    a.id = static_cast<core::AgentId>(i + 1);
+    a.x_m = side_m * (i % per_row) / per_row;
+    a.y_m = side_m * (i / per_row) / per_row;
+    f.agents.push_back(a);
+  }
+  return f;
+}
+
+// The cost limit (GraphConfig.max_edges) at work: args agents and the crowd's side in m. 3,000
+// within 8 m is the hostile frame (4.5 M edges), refused; 500 within 45 m has about
+// 17,800 edges, under the default limit of 20,000: about the most a legal frame costs.
+void BM_GraphStageCrowd(benchmark::State& state) {
+  graph::GraphStage stage{config::GraphServiceConfig()};
+  core::Frame f = crowd_frame(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)));
+  std::size_t refused = 0, edges = 0;
+  for (auto _ : state) {
+    core::Frame frame = f;
+    frame.stamp_ns += 1;
+    frame.sequence += 1;
+    f.stamp_ns = frame.stamp_ns;
+    f.sequence = frame.sequence;
+    const graph::GraphStageResult r = stage.process("crowd", frame);
+    refused += !r.graph;
+    if (r.graph) edges += r.graph->graph.edges.size();
+  }
+  state.counters["refused"] = benchmark::Counter(static_cast<double>(refused), benchmark::Counter::kAvgIterations);
+  state.counters["edges"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_GraphStageCrowd)->Args({3000, 8})->Args({500, 45})->ArgNames({"agents", "side_m"})->Unit(benchmark::kMillisecond);
 
 // One connected component (a platoon 4 m apart, three lanes) of n agents, 4 smallest eigenpairs:
 // where Spectra's shift-invert overtakes the dense solve (SpectrumConfig.dense_max_agents).

@@ -177,7 +177,8 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   EXPECT_EQ(rejected(s, "too_many_agents"), 1u);
   EXPECT_EQ(rejected(s, "oversized_source_id"), 1u);
   EXPECT_EQ(rejected(s, "unknown_class"), 1u);
-  EXPECT_EQ(s.dropped(), 3u) << "frames 3, 4, 5 of 'cam' never made it into a forecast";
+  EXPECT_EQ(s.dropped(), 1u) << "only frame 5 of 'cam' never arrived (it went out under another name); the refused "
+                                 "ones count once, as refusals";
   service->signal(SIGTERM);
   EXPECT_EQ(service->wait(5s), 0);
 }

@@ -269,5 +269,49 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
   for (auto& w : workers) EXPECT_EQ(w->wait(3s), 0);
 }
 
+// A value out of range in any service's config stops it at start, before it joins the domain,
+// with exit code 78 (EX_CONFIG: the systemd units do not restart on it) and a message naming the
+// file, the field, its value and the allowed range.
+TEST(Pipeline, EveryServiceRefusesAnInvalidConfigBeforeJoiningTheDomain) {
+  const int domain = 72;
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> status(p, dds::kStatusTopic,
+                                                                                   dds::status_reader_qos());
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"graph", "graph { mu_m: -1 }"},
+      {"graph", "spectrum { k: 0 }"},
+      {"graph", "degree { window_s: 0 }"},
+      {"trajectory", "horizon_steps: -3"},
+      {"trajectory", "shard_count: 2 shard_index: 2"},
+      {"spectral", "status_period_s: 0"},
+      {"behavior", "behavior { lambda1: 0.01 lambda2: 0.05 }"},
+      {"behavior", "sources { idle_timeout_s: nan }"},
+  };
+  const std::vector<std::string> expected = {"graph.mu_m = -1: allowed (0, 1000]",
+                                             "spectrum.k = 0: allowed [1, 64]",
+                                             "degree.window_s = 0: allowed (0, 3600]",
+                                             "horizon_steps = -3: allowed [1, 1000]",
+                                             "shard_index = 2: allowed < shard_count (2)",
+                                             "status_period_s = 0: allowed [0.01, 3600]",
+                                             "behavior.lambda2 = 0.05: allowed <= lambda1 (0.01)",
+                                             "sources.idle_timeout_s = nan: allowed finite"};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& [service, text] = cases[i];
+    const std::string config = ::testing::TempDir() + "/bad" + std::to_string(i) + ".pbtxt";
+    const std::string log = ::testing::TempDir() + "/bad" + std::to_string(i) + ".log";
+    std::ofstream(config) << text << "\n";
+    ChildProcess child(ROADCAST_SERVICE_DIR "/roadcast-" + service,
+                       {"--domain", std::to_string(domain), "--config", config}, log, true);
+    EXPECT_EQ(child.wait(10s), 78) << service << ": " << text;
+    std::ifstream in(log);
+    const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(out.find(config), std::string::npos) << out;
+    EXPECT_NE(out.find(expected[i]), std::string::npos) << out;
+  }
+  ::roadcast::ServiceStatus s;
+  EXPECT_FALSE(status.take(s)) << "no service published a status: none joined the domain";
+  EXPECT_EQ(status.matched(), 0);
+}
+
 }  // namespace
 }  // namespace roadcast

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@ namespace roadcast::graph {
 namespace {
 
 constexpr std::int64_t kStepNs = 100'000'000;
+constexpr std::size_t kNoCap = std::numeric_limits<std::size_t>::max();
 
 core::Agent agent(core::AgentId id, double x, double y, double vx) {
   core::Agent a;
@@ -33,7 +35,7 @@ core::Frame overtaking_frame(int k) {
 TEST(AccumulatedDegree, CountsDistinctNeighboursOnceAndTheirRate) {
   config::DegreeConfig c;
   c.set_window_s(5.0);
-  AccumulatedDegreeTracker t(c);
+  AccumulatedDegreeTracker t(c, kNoCap);
   config::GraphConfig gc;
   for (int k = 0; k <= 100; ++k) {  // 10 s: x from 0 to 100 m
     const core::Frame f = overtaking_frame(k);
@@ -55,7 +57,7 @@ TEST(AccumulatedDegree, CountsDistinctNeighboursOnceAndTheirRate) {
 TEST(AccumulatedDegree, WithoutTheSlowerRuleEveryoneCountsEachOther) {
   config::DegreeConfig c;
   c.set_count_only_slower(false);
-  AccumulatedDegreeTracker t(c);
+  AccumulatedDegreeTracker t(c, kNoCap);
   config::GraphConfig gc;
   for (int k = 0; k <= 100; ++k) {
     const core::Frame f = overtaking_frame(k);
@@ -67,7 +69,7 @@ TEST(AccumulatedDegree, WithoutTheSlowerRuleEveryoneCountsEachOther) {
 
 TEST(AccumulatedDegree, SpeedsFromTheTrackWhenTheSourceHasNoVelocity) {
   config::DegreeConfig c;
-  AccumulatedDegreeTracker t(c);
+  AccumulatedDegreeTracker t(c, kNoCap);
   config::GraphConfig gc;
   for (int k = 0; k <= 100; ++k) {
     core::Frame f = overtaking_frame(k);
@@ -81,7 +83,7 @@ TEST(AccumulatedDegree, SpeedsFromTheTrackWhenTheSourceHasNoVelocity) {
 TEST(AccumulatedDegree, RateUndefinedUntilAWholeWindowWasSeen) {
   config::DegreeConfig c;
   c.set_window_s(3.0);
-  AccumulatedDegreeTracker t(c);
+  AccumulatedDegreeTracker t(c, kNoCap);
   config::GraphConfig gc;
   for (int k = 0; k < 27; ++k) {  // 2.6 s seen
     const core::Frame f = overtaking_frame(k);
@@ -97,7 +99,7 @@ TEST(AccumulatedDegree, RateUndefinedUntilAWholeWindowWasSeen) {
 TEST(AccumulatedDegree, WeightedDegreeVariantIsTheChangeOfD) {
   config::DegreeConfig c;
   c.set_window_s(1.0);
-  AccumulatedDegreeTracker t(c);
+  AccumulatedDegreeTracker t(c, kNoCap);
   config::GraphConfig gc;
   // Two agents closing from 9 m to 4 m in 1 s.
   for (int k = 0; k <= 10; ++k) {
@@ -114,7 +116,7 @@ TEST(AccumulatedDegree, WeightedDegreeVariantIsTheChangeOfD) {
 TEST(AccumulatedDegree, ForgetsAgentsGoneForLong) {
   config::DegreeConfig c;
   c.set_forget_after_s(1.0);
-  AccumulatedDegreeTracker t(c);
+  AccumulatedDegreeTracker t(c, kNoCap);
   config::GraphConfig gc;
   core::Frame f = overtaking_frame(0);
   t.update(f, build_traffic_graph(f, gc));
@@ -125,6 +127,31 @@ TEST(AccumulatedDegree, ForgetsAgentsGoneForLong) {
   t.update(later, build_traffic_graph(later, gc));
   EXPECT_EQ(t.tracked_agents(), 1u);
   EXPECT_THROW(t.update(f, build_traffic_graph(later, gc)), std::invalid_argument);
+}
+
+// A source that sends new ids every frame, its stamps creeping so that nothing is old enough to be
+// forgotten by time: the cap holds, the least recently seen go first, this frame's agents stay.
+TEST(AccumulatedDegree, CapsTrackedAgentsForgettingTheLeastRecentlySeen) {
+  AccumulatedDegreeTracker t(config::DegreeConfig(), 50);
+  config::GraphConfig gc;
+  std::size_t evicted = 0;
+  for (int k = 0; k < 100; ++k) {
+    core::Frame f;
+    f.stamp_ns = k;  // 1 ns apart: nothing is forgotten by time
+    for (int j = 0; j < 20; ++j) f.agents.push_back(agent(static_cast<core::AgentId>(k * 20 + j), 100.0 * j, 0, 1.0));
+    evicted += t.update(f, build_traffic_graph(f, gc));
+    ASSERT_LE(t.tracked_agents(), 50u);
+    for (const core::Agent& a : f.agents) ASSERT_TRUE(t.theta(a.id)) << "an agent of the frame in hand is kept";
+  }
+  EXPECT_EQ(evicted, 100u * 20u - 50u);
+  EXPECT_TRUE(t.theta(99 * 20 + 5));
+  EXPECT_TRUE(t.theta(98 * 20 + 5)) << "the 30 most recent of the frame before stay";
+  EXPECT_FALSE(t.theta(0)) << "the oldest went first";
+  core::Frame big;
+  big.stamp_ns = 1000;
+  for (int j = 0; j < 80; ++j) big.agents.push_back(agent(static_cast<core::AgentId>(100000 + j), 100.0 * j, 0, 1.0));
+  t.update(big, build_traffic_graph(big, gc));
+  EXPECT_EQ(t.tracked_agents(), 80u) << "a frame larger than the cap is kept whole, its predecessors forgotten";
 }
 
 }  // namespace

@@ -78,20 +78,6 @@ TEST(FrameValidator, DuplicateIdsRejectAllCopiesOnly) {
   EXPECT_EQ(v.counts().count(RejectReason::kDuplicateId), 2);
 }
 
-TEST(FrameValidator, StampsGoingBackwardsRefuseTheFrameWithoutMovingState) {
-  FrameValidator v;
-  Frame a = frame_at(1000, {car(1, 0, 0)});
-  Frame back = frame_at(900, {car(1, 0, 0)});
-  Frame same = frame_at(1000, {car(1, 0, 0)});
-  Frame next = frame_at(1100, {car(1, 0, 0)});
-  EXPECT_TRUE(v.validate(a).frame_accepted);
-  EXPECT_FALSE(v.validate(back).frame_accepted);
-  EXPECT_FALSE(v.validate(same).frame_accepted);
-  EXPECT_EQ(back.agents.size(), 1u) << "a refused frame is left untouched";
-  EXPECT_TRUE(v.validate(next).frame_accepted) << "the valid frame after a bad one still passes";
-  EXPECT_EQ(v.counts().count(RejectReason::kStampNotIncreasing), 2);
-}
-
 TEST(FrameValidator, TooManyAgentsAndOptionalEmptyFrames) {
   ValidationLimits limits;
   limits.max_agents = 3;

@@ -25,8 +25,11 @@ SpectrumObservation observation(std::int64_t stamp_ns, std::uint64_t sequence, d
 TEST(SpectralStage, PersistenceHoldsTheLastSpectrumAndRefusesBadOrder) {
   config::SpectralServiceConfig c;
   c.set_horizon_steps(4);
-  c.set_max_sources(1);
-  SpectralStage stage(c, std::make_unique<PersistenceSpectrumPredictor>());
+  c.mutable_sources()->set_max_sources(1);
+  c.set_max_agents(2);
+  std::map<core::ServiceEvent, std::uint64_t> events;
+  SpectralStage stage(c, std::make_unique<PersistenceSpectrumPredictor>(),
+                      [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events[e] += n; });
   EXPECT_TRUE(stage.process("a", observation(100, 0, 0.5)).forecast);
   const SpectralStageResult r = stage.process("a", observation(200, 3, 0.7));
   ASSERT_TRUE(r.forecast);
@@ -36,8 +39,73 @@ TEST(SpectralStage, PersistenceHoldsTheLastSpectrumAndRefusesBadOrder) {
   EXPECT_EQ(r.forecast->theta_rate[2][0], 0.7);
   EXPECT_EQ(r.forecast->step_ns, 100'000'000);
   EXPECT_EQ(stage.process("a", observation(200, 4, 0.1)).refused, core::RejectReason::kStampNotIncreasing);
-  EXPECT_EQ(stage.process("b", observation(300, 0, 0.1)).refused, core::RejectReason::kTooManySources);
+  SpectrumObservation crowded = observation(300, 5, 0.1);
+  crowded.ids.push_back(11);
+  EXPECT_EQ(stage.process("a", crowded).refused, core::RejectReason::kTooManyAgents);
+  EXPECT_EQ(stage.process("a", observation(400, 6, 0.1)).missed_frames, 0u) << "refused samples are not missed ones";
+  EXPECT_TRUE(stage.process("b", observation(300, 0, 0.1)).forecast) << "a new source at the cap evicts the least recent";
+  EXPECT_EQ(events[core::ServiceEvent::kSourceEvictedLru], 1u);
+  EXPECT_EQ(stage.sources(), 1u);
   EXPECT_EQ(stage.predictor().method(), "persistence");
+}
+
+TEST(BehaviorStage, RefusesOversizedSamplesAndKeepsOrderPerSource) {
+  config::BehaviorServiceConfig c;
+  c.set_max_agents(1);
+  behavior::BehaviorStage stage(c);
+  EXPECT_EQ(stage.process("a", 100, 0, {1, 2}, {{0.1, 0.1}}).refused, core::RejectReason::kTooManyAgents);
+  EXPECT_EQ(stage.sources(), 0u) << "a refused first sample makes no source";
+  EXPECT_FALSE(stage.process("a", 100, 0, {1}, {{0.1}}).refused);
+  EXPECT_EQ(stage.process("a", 90, 1, {1}, {{0.1}}).refused, core::RejectReason::kStampNotIncreasing);
+  EXPECT_FALSE(stage.process("a", 200, 2, {1}, {{0.1}}).refused);
+}
+
+// A predictor that fails on one frame: the frame is refused as internal_error, its source reset,
+// and the stage goes on serving it and the others.
+class ThrowingPredictor : public TrajectoryPredictor {
+ public:
+  std::string method() const override { return "throws-on-frame-3"; }
+  std::size_t min_observed() const override { return 2; }
+  std::vector<std::optional<std::vector<GaussianStep>>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+                                                                const TrajectoryRequest& request) override {
+    if (++calls_ == 3) throw std::runtime_error("injected fault");
+    return cv_.predict(tracks, request);
+  }
+
+ private:
+  int calls_ = 0;
+  ConstantVelocityPredictor cv_{ConstantVelocityParameters{}};
+};
+
+TEST(TrajectoryStage, AFaultInOneFrameResetsItsSourceAndTheStageGoesOn) {
+  std::map<core::ServiceEvent, std::uint64_t> events;
+  TrajectoryStage stage(config::TrajectoryServiceConfig(), std::make_unique<ThrowingPredictor>(),
+                        [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events[e] += n; });
+  auto frame = [](std::int64_t k) {
+    core::Frame f;
+    f.stamp_ns = k * 100'000'000;
+    f.sequence = static_cast<std::uint64_t>(k);
+    core::Agent a;
+    a.id = 1;
+    a.x_m = 2.0 * static_cast<double>(k);
+    f.agents.push_back(a);
+    return f;
+  };
+  std::vector<TrajectoryStageResult> results;
+  for (std::int64_t k = 0; k < 5; ++k) {
+    core::Frame f = frame(k);
+    results.push_back(stage.process("s", f));
+  }
+  EXPECT_TRUE(results[1].accepted);
+  EXPECT_EQ(results[1].forecasts.size(), 1u);
+  EXPECT_FALSE(results[2].accepted);
+  ASSERT_EQ(results[2].validation.rejections.size(), 1u);
+  EXPECT_EQ(results[2].validation.rejections[0].reason, core::RejectReason::kInternalError);
+  EXPECT_EQ(results[2].validation.rejections[0].detail, "injected fault");
+  EXPECT_EQ(events[core::ServiceEvent::kSourceResetInternalError], 1u);
+  EXPECT_TRUE(results[3].accepted) << "the source starts afresh";
+  EXPECT_TRUE(results[3].forecasts.empty()) << "its track was dropped with it: one sample again";
+  EXPECT_EQ(results[4].forecasts.size(), 1u);
 }
 
 TEST(BehaviorStage, RuleOnTheMeanForecastRate) {
@@ -84,6 +152,32 @@ TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
   EXPECT_NEAR(r2.forecasts[1].steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
 }
 
+
+// A writer that creeps its stamps (1 us a frame: nothing is ever old enough to forget by time) and
+// sends 1,000 new agent ids each frame: the state stays at the cap, the oldest agents going first.
+TEST(TrajectoryStage, TrackedAgentsStayAtTheCapUnderAWriterOfEndlessNewIds) {
+  config::TrajectoryServiceConfig c;
+  c.mutable_sources()->set_max_tracked_agents(2000);
+  std::uint64_t evicted = 0;
+  TrajectoryStage stage(c, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{}),
+                        [&](core::ServiceEvent e, const std::string&, std::uint64_t n) {
+                          if (e == core::ServiceEvent::kAgentEvicted) evicted += n;
+                        });
+  for (std::int64_t k = 0; k < 50; ++k) {
+    core::Frame f;
+    f.stamp_ns = 1000 * k;
+    f.sequence = static_cast<std::uint64_t>(k);
+    for (int j = 0; j < 1000; ++j) {
+      core::Agent a;
+      a.id = static_cast<core::AgentId>(k * 1000 + j);
+      a.x_m = j;
+      f.agents.push_back(a);
+    }
+    ASSERT_TRUE(stage.process("creep", f).accepted);
+    ASSERT_LE(stage.tracked_agents(), 2000u);
+  }
+  EXPECT_EQ(evicted, 50u * 1000u - 2000u);
+}
 
 // Two workers, each keeping its shard: together they forecast every agent exactly once, with the
 // values one unsharded worker gives. Ids are all even, the pattern a plain id % 2 would split badly.

@@ -86,6 +86,7 @@ TEST(NeighborGrid, FindsExactlyThePairsOfABruteForceSearch) {
     EXPECT_LT(i, j);
     EXPECT_NEAR(d, (p[i] - p[j]).norm(), 1e-12);
     EXPECT_TRUE(grid_pairs.insert({i, j}).second) << "pair reported twice";
+    return true;
   });
   for (int i = 0; i < static_cast<int>(p.size()); ++i) {
     for (int j = i + 1; j < static_cast<int>(p.size()); ++j) {
@@ -99,7 +100,7 @@ TEST(NeighborGrid, FindsExactlyThePairsOfABruteForceSearch) {
 TEST(NeighborGrid, NegativeCoordinatesAndCellBorders) {
   const std::vector<Eigen::Vector2d> p = {{-0.5, -0.5}, {0.5, 0.5}, {-10.2, 0}, {-19.9, 0}};
   std::set<std::pair<int, int>> pairs;
-  NeighborGrid(p, 10.0).for_each_pair_within(10.0, [&](int i, int j, double) { pairs.insert({i, j}); });
+  NeighborGrid(p, 10.0).for_each_pair_within(10.0, [&](int i, int j, double) { return pairs.insert({i, j}).second; });
   EXPECT_EQ(pairs, (std::set<std::pair<int, int>>{{0, 1}, {0, 2}, {2, 3}}));
 }
 

@@ -125,12 +125,15 @@ json to_json(const ::roadcast::BehaviorForecast& s) {
 json to_json(const ::roadcast::ServiceStatus& s) {
   json rejected = json::object();
   for (const auto& r : s.rejected()) rejected[r.reason()] = r.count();
+  json events = json::object();
+  for (const auto& e : s.events()) events[e.event()] = e.count();
   return {{"service", s.service()},         {"instance", s.instance()},
           {"stamp_ns", s.stamp_ns()},       {"state", state_name(s.state())},
           {"method", s.method()},           {"frames_in", s.frames_in()},
           {"frames_out", s.frames_out()},   {"dropped", s.dropped()},
-          {"rejected", rejected},           {"processing_p50_us", s.processing_p50_us()},
-          {"processing_p99_us", s.processing_p99_us()}};
+          {"rejected", rejected},           {"events", events},
+          {"sources", s.sources()},         {"tracked_agents", s.tracked_agents()},
+          {"processing_p50_us", s.processing_p50_us()}, {"processing_p99_us", s.processing_p99_us()}};
 }
 
 std::string summary(const ::roadcast::AgentFrame& s) {
@@ -171,9 +174,13 @@ std::string summary(const ::roadcast::BehaviorForecast& s) {
 std::string summary(const ::roadcast::ServiceStatus& s) {
   std::string rejected;
   for (const auto& r : s.rejected()) rejected += fmt::format(" {}={}", r.reason(), r.count());
-  return fmt::format("{} {} {} method {} in {} out {} dropped {} rejected{} p50 {:.0f} us p99 {:.0f} us", s.service(),
-                     s.instance(), state_name(s.state()), s.method(), s.frames_in(), s.frames_out(), s.dropped(),
-                     rejected.empty() ? " 0" : rejected, s.processing_p50_us(), s.processing_p99_us());
+  std::string events;
+  for (const auto& e : s.events()) events += fmt::format(" {}={}", e.event(), e.count());
+  return fmt::format("{} {} {} method {} in {} out {} dropped {} rejected{} events{} sources {} agents {} p50 {:.0f} us "
+                     "p99 {:.0f} us",
+                     s.service(), s.instance(), state_name(s.state()), s.method(), s.frames_in(), s.frames_out(),
+                     s.dropped(), rejected.empty() ? " 0" : rejected, events.empty() ? " 0" : events, s.sources(),
+                     s.tracked_agents(), s.processing_p50_us(), s.processing_p99_us());
 }
 
 }  // namespace roadcast::echo

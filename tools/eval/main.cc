@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/json_report.h"
 #include "core/progress_bar.h"
@@ -59,6 +60,7 @@ int run(int argc, char** argv) {
     if (!config_path.empty()) core::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
     dataset_options.apply(data_config);
+    core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
     const data::SelectedScenes scenes = data::select_scenes(data_config);
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);

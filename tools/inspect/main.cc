@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/json_report.h"
 #include "core/text_proto.h"
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (agents) config.mutable_synthetic()->set_agents(*agents);
     if (seed) config.mutable_synthetic()->set_seed(*seed);
     if (duration_s) config.mutable_synthetic()->set_duration_s(*duration_s);
+    core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
     const std::optional<data::DatasetFormat> format =
         format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
 

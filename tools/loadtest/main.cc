@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/child_process.h"
 #include "core/json_report.h"
@@ -151,6 +152,7 @@ int run(int argc, char** argv) {
     env.self_path = fs::canonical("/proc/self/exe").string();
     env.use_running = use_running;
     if (!config_path.empty()) core::load_text_proto(config_path, env.config);
+    core::check_config(env.config, config_path.empty() ? "defaults" : config_path);
     fs::create_directories(out_dir + "/logs");
     env.log_dir = fs::canonical(out_dir + "/logs").string();
     if (lyft_path.empty() && !env.config.lyft_path().empty()) {

@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/stop_signal.h"
 #include "data/dataset_reader.h"
@@ -76,6 +77,7 @@ int run(int argc, char** argv) {
     if (synthetic || paths.empty()) {
       synthetic_config.set_agents(agents);
       synthetic_config.set_duration_s(duration_s);
+      core::check_config(synthetic_config, "the synthetic flags");
       for (int i = 0; i < synthetic_sources; ++i) {
         synthetic_config.set_seed(seed + static_cast<std::uint64_t>(i));
         scenes.push_back(data::generate_synthetic_scene(synthetic_config).scene);

@@ -10,6 +10,7 @@
 #include <google/protobuf/text_format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/progress_bar.h"
 #include "core/text_proto.h"
@@ -59,6 +60,7 @@ int run(int argc, char** argv) {
     if (steps) schedule.set_steps(*steps);
     if (time_budget_s) schedule.set_time_budget_s(*time_budget_s);
     if (stream) config.set_stream(*stream == 2 ? config::TrainConfig::STREAM2 : config::TrainConfig::STREAM1);
+    core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
     spdlog::info("reading {}", data_config.path().empty() ? "the synthetic generator" : data_config.path(0));
     const data::SelectedScenes scenes = data::select_scenes(data_config);
