@@ -37,6 +37,7 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
   const std::size_t k = f.embedding.empty() ? 0 : static_cast<std::size_t>(f.embedding.front().cols());
   m.k(static_cast<std::uint32_t>(k));
   m.agent_ids(f.ids);
+  m.agent_method(f.methods);
   m.embedding().reserve(f.embedding.size() * n * k);
   for (const Eigen::MatrixXd& e : f.embedding) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -75,6 +76,7 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
     const forecast::AgentForecast& f = forecasts[k];
     ::roadcast::AgentTrajectory& a = m.agents()[k];
     a.agent_id(f.id);
+    a.method(f.method);
     a.modes().resize(1);
     ::roadcast::TrajectoryMode& mode = a.modes()[0];
     mode.probability(1.0);

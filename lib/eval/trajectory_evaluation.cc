@@ -41,7 +41,7 @@ report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
         throw std::runtime_error(predictor.method() + " gave no forecast for " + windows[k].scene + " agent " +
                                  std::to_string(windows[k].agent) + " at frame " + std::to_string(windows[k].first_index));
       }
-      scorer.add(*f, windows[k].future_m);
+      scorer.add(f->steps, windows[k].future_m);
     }
   }
   return scorer.score(predictor.method(), kind);

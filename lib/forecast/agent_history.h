@@ -1,6 +1,9 @@
 // The recent positions of every agent of one source, newest last: what trajectory predictors
-// observe. Bounded in length per agent and in agents (the least recently seen forgotten first),
-// and forgets agents unseen for a while.
+// observe. Sized in time, not samples, so a source at any rate keeps the same span: each track
+// covers history_ns with samples at least min_spacing_ns apart (the newest always kept); a
+// sighting after a gap longer than max_gap_ns starts the track afresh, a shorter gap (a lost frame)
+// does not. Bounded in agents too (the least recently seen forgotten first), and agents unseen
+// for forget_after_ns are forgotten.
 #pragma once
 
 #include <cstdint>
@@ -17,22 +20,26 @@ struct TrackSample {
   double y_m = 0.0;
 };
 
+struct AgentHistoryLimits {
+  std::int64_t history_ns = 3'000'000'000;
+  std::int64_t min_spacing_ns = 50'000'000;
+  std::int64_t max_gap_ns = 500'000'000;
+  std::int64_t forget_after_ns = 5'000'000'000;
+  std::size_t max_agents = 20000;  // the agents of the frame in hand are always kept
+};
+
 class AgentHistory {
  public:
-  // max_agents: tracks kept at most; the agents of the frame in hand are always kept.
-  AgentHistory(std::size_t max_samples, std::int64_t forget_after_ns, std::size_t max_agents);
+  explicit AgentHistory(AgentHistoryLimits limits);
 
   // Returns how many agents were forgotten at the max_agents cap (not those forgotten by time).
   std::size_t update(const core::Frame& frame);
-  // The agent's samples, oldest first; only consecutive sightings (a gap over 1.5 steps of the
-  // recent spacing starts the track afresh). Null when unknown.
+  // The agent's samples, oldest first, no gap in them longer than max_gap_ns. Null when unknown.
   const std::deque<TrackSample>* track(core::AgentId id) const;
   std::size_t agents() const { return tracks_.size(); }
 
  private:
-  std::size_t max_samples_;
-  std::int64_t forget_after_ns_;
-  std::size_t max_agents_;
+  AgentHistoryLimits limits_;
   std::unordered_map<core::AgentId, std::deque<TrackSample>> tracks_;
 };
 

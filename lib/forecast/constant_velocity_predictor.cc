@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/stamp.h"
+
 namespace roadcast::forecast {
 
 ConstantVelocityPredictor::ConstantVelocityPredictor(ConstantVelocityParameters p) : p_(p) {
@@ -12,20 +14,24 @@ std::string ConstantVelocityPredictor::method() const {
   return "constant-velocity-k" + std::to_string(p_.velocity_steps);
 }
 
-std::vector<std::optional<std::vector<GaussianStep>>> ConstantVelocityPredictor::predict(
+std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::predict(
     const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request) {
-  std::vector<std::optional<std::vector<GaussianStep>>> out;
+  const std::string name = method();
+  std::vector<std::optional<TrajectoryPrediction>> out;
   out.reserve(tracks.size());
-  for (const auto* track : tracks) out.push_back(predict_one(*track, request));
+  for (const auto* track : tracks) {
+    auto steps = predict_one(*track, request);
+    out.push_back(steps ? std::optional<TrajectoryPrediction>({std::move(*steps), name}) : std::nullopt);
+  }
   return out;
 }
 
 std::optional<std::vector<GaussianStep>> ConstantVelocityPredictor::predict_one(const std::deque<TrackSample>& track,
                                                                                 const TrajectoryRequest& r) const {
-  if (track.size() < min_observed()) return std::nullopt;
+  if (track.size() < static_cast<std::size_t>(p_.velocity_steps) + 1) return std::nullopt;
   const TrackSample& last = track.back();
   const TrackSample& first = track[track.size() - 1 - static_cast<std::size_t>(p_.velocity_steps)];
-  const double dt_s = static_cast<double>(last.stamp_ns - first.stamp_ns) * 1e-9;
+  const double dt_s = static_cast<double>(core::stamp_diff_ns(last.stamp_ns, first.stamp_ns)) * 1e-9;
   if (!(dt_s > 0)) return std::nullopt;
   const double vx = (last.x_m - first.x_m) / dt_s, vy = (last.y_m - first.y_m) / dt_s;
   std::vector<GaussianStep> steps(static_cast<std::size_t>(std::max(r.steps, 0)));

@@ -18,9 +18,8 @@ class ConstantVelocityPredictor : public TrajectoryPredictor {
  public:
   explicit ConstantVelocityPredictor(ConstantVelocityParameters p);
   std::string method() const override;
-  std::size_t min_observed() const override { return static_cast<std::size_t>(p_.velocity_steps) + 1; }
-  std::vector<std::optional<std::vector<GaussianStep>>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                                const TrajectoryRequest& request) override;
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+                                                           const TrajectoryRequest& request) override;
   std::optional<std::vector<GaussianStep>> predict_one(const std::deque<TrackSample>& track,
                                                        const TrajectoryRequest& request) const;
 

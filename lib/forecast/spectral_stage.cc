@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/thinned_history.h"
+
 namespace roadcast::forecast {
 
 SpectralStage::SpectralStage(const config::SpectralServiceConfig& config, std::unique_ptr<SpectrumPredictor> predictor,
                              core::ServiceEventSink events, core::ReceiverClock clock)
     : config_(config),
+      step_ns_(std::llround(config.step_s() * 1e9)),
+      history_ns_(std::llround(config.history_s() * 1e9)),
+      max_gap_ns_(std::llround(config.max_gap_s() * 1e9)),
       predictor_(std::move(predictor)),
       sources_(config.sources(), [] { return std::deque<SpectrumObservation>(); }, std::move(events), std::move(clock)) {}
 
@@ -29,9 +34,10 @@ SpectralStageResult SpectralStage::process(const std::string& source_id, Spectru
   }
   std::deque<SpectrumObservation>& history = *admitted.state;
   const auto error = sources_.run_guarded(source_id, [&] {
-    history.push_back(std::move(observation));
-    if (history.size() > static_cast<std::size_t>(config_.history_steps())) history.pop_front();
-    r.forecast = predictor_->predict(history, config_.horizon_steps(), std::llround(config_.step_s() * 1e9));
+    if (!history.empty() && core::stamp_diff_ns(observation.stamp_ns, history.back().stamp_ns) > max_gap_ns_) history.clear();
+    core::append_thinned(history, std::move(observation), history_ns_, step_ns_ / 2,
+                         [](const SpectrumObservation& o) { return o.stamp_ns; });
+    r.forecast = predictor_->predict(history, config_.horizon_steps(), step_ns_);
   });
   if (error) {
     r.forecast.reset();

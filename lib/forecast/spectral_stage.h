@@ -1,6 +1,7 @@
 // The spectral stage as roadcast-spectral runs it: per source (core::SourceTable: order, resets,
-// evictions), the recent spectrum observations and a forecast of the next steps from the
-// configured predictor. A sample of more than max_agents agents is refused (too_many_agents); one
+// evictions), the observations of the last history_s (at least step_s / 2 apart, the newest always
+// kept; a gap over max_gap_s starts afresh) and a forecast of the next steps from the configured
+// predictor. A sample of more than max_agents agents is refused (too_many_agents); one
 // whose forecast throws is refused (internal_error) and its source reset.
 #pragma once
 
@@ -37,6 +38,7 @@ class SpectralStage {
 
  private:
   config::SpectralServiceConfig config_;
+  std::int64_t step_ns_, history_ns_, max_gap_ns_;
   std::unique_ptr<SpectrumPredictor> predictor_;
   core::SourceTable<std::deque<SpectrumObservation>> sources_;
 };

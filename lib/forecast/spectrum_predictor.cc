@@ -10,6 +10,7 @@ SpectrumForecast PersistenceSpectrumPredictor::predict(const std::deque<Spectrum
   f.sequence = last.sequence;
   f.step_ns = step_ns;
   f.ids = last.ids;
+  f.methods.assign(last.ids.size(), method());
   f.embedding.assign(static_cast<std::size_t>(steps), last.embedding);
   f.theta_rate.assign(static_cast<std::size_t>(steps), last.theta_rate);
   return f;

@@ -12,9 +12,10 @@
 
 namespace roadcast::forecast {
 
-// The positions at last stamp - j * step_ns for j = steps-1 .. 0 (oldest first, 2 x steps), each
-// the sample nearest to its time. nullopt when the track does not reach back that far or a time
-// has no sample within a quarter step (a gap, or a source slower than the step).
+// The positions at last stamp - j * step_ns for j = steps-1 .. 0 (oldest first, 2 x steps), read
+// as forecast::step_sources places them: the nearest sample within a quarter step, else linear
+// between the samples around the time (a source at another rate, or a lost frame). nullopt when
+// the track does not reach back that far.
 std::optional<Eigen::Matrix2Xd> positions_on_step(const std::deque<TrackSample>& track, int steps, std::int64_t step_ns);
 
 }  // namespace roadcast::forecast

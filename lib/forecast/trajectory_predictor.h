@@ -26,16 +26,22 @@ struct TrajectoryRequest {
   int steps = 30;                      // horizon in steps
 };
 
+// One agent's forecast, and the method that made it: the model's id, or the baseline that stood
+// in for it (a track too short for the model).
+struct TrajectoryPrediction {
+  std::vector<GaussianStep> steps;
+  std::string method;
+};
+
 class TrajectoryPredictor {
  public:
   virtual ~TrajectoryPredictor() = default;
+  // The configured method: every method its forecasts can name.
   virtual std::string method() const = 0;
-  // Observed samples an agent needs before it gets a forecast.
-  virtual std::size_t min_observed() const = 0;
   // For each track its forecast, or nullopt when the track does not suffice. All agents of a frame
   // come in one call, so a learned model runs them through its network in one batched pass.
-  virtual std::vector<std::optional<std::vector<GaussianStep>>> predict(
-      const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request) = 0;
+  virtual std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+                                                                   const TrajectoryRequest& request) = 0;
 };
 
 }  // namespace roadcast::forecast

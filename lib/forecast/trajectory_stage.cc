@@ -8,8 +8,9 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
                                  core::ServiceEventSink events, core::ReceiverClock clock)
     : sources_(config.validation(), config.sources(),
                [config] {
-                 return AgentHistory(static_cast<std::size_t>(config.history_samples()),
-                                     std::llround(config.forget_after_s() * 1e9), config.sources().max_tracked_agents());
+                 return AgentHistory({std::llround(config.history_s() * 1e9), std::llround(config.step_s() * 0.5e9),
+                                      std::llround(config.max_gap_s() * 1e9), std::llround(config.forget_after_s() * 1e9),
+                                      config.sources().max_tracked_agents()});
                },
                events, std::move(clock)),
       events_(std::move(events)),
@@ -39,7 +40,7 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
     }
     auto predicted = predictor_->predict(tracks, request_);
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      if (predicted[k]) r.forecasts.push_back({ids[k], std::move(*predicted[k])});
+      if (predicted[k]) r.forecasts.push_back({ids[k], std::move(predicted[k]->steps), std::move(predicted[k]->method)});
     }
   });
   if (error) {

@@ -21,6 +21,7 @@ namespace roadcast::forecast {
 struct AgentForecast {
   core::AgentId id = 0;
   std::vector<GaussianStep> steps;
+  std::string method;  // the model, or the baseline that stood in for it
 };
 
 struct TrajectoryStageResult {

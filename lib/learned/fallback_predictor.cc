@@ -1,7 +1,5 @@
 #include "learned/fallback_predictor.h"
 
-#include <algorithm>
-
 namespace roadcast::learned {
 
 FallbackPredictor::FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredictor> primary,
@@ -9,12 +7,10 @@ FallbackPredictor::FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredict
     : primary_(std::move(primary)), fallback_(std::move(fallback)) {}
 
 std::string FallbackPredictor::method() const {
-  return primary_->method() + " (" + fallback_->method() + " under " + std::to_string(primary_->min_observed()) + " samples)";
+  return primary_->method() + " (" + fallback_->method() + " for short tracks)";
 }
 
-std::size_t FallbackPredictor::min_observed() const { return std::min(primary_->min_observed(), fallback_->min_observed()); }
-
-std::vector<std::optional<std::vector<forecast::GaussianStep>>> FallbackPredictor::predict(
+std::vector<std::optional<forecast::TrajectoryPrediction>> FallbackPredictor::predict(
     const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) {
   auto out = primary_->predict(tracks, request);
   std::vector<const std::deque<forecast::TrackSample>*> rest;

@@ -14,8 +14,7 @@ class FallbackPredictor : public forecast::TrajectoryPredictor {
   FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredictor> primary,
                     std::unique_ptr<forecast::TrajectoryPredictor> fallback);
   std::string method() const override;
-  std::size_t min_observed() const override;
-  std::vector<std::optional<std::vector<forecast::GaussianStep>>> predict(
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
       const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) override;
 
  private:

@@ -18,7 +18,7 @@ struct ModelShape {
 struct ServiceShape {
   double step_s = 0.0;
   int horizon_steps = 0;
-  int history = 0;           // what the service keeps per agent or source
+  double history_s = 0.0;     // what the service keeps per agent or source
   std::string history_field;  // its config field, for the message
 };
 

@@ -17,7 +17,7 @@ std::unique_ptr<forecast::SpectrumPredictor> make_spectrum_predictor(const confi
   const model::ModelFile file = nn::read_model_file(path);
   Stream2Model model = Stream2Model::from_file(file);
   check_model_fits(path + " (" + file.model_id() + ")", {model.step_s(), model.predicted_steps(), model.observed_steps()},
-                   {config.step_s(), config.horizon_steps(), config.history_steps(), "history_steps"});
+                   {config.step_s(), config.horizon_steps(), config.history_s(), "history_s"});
   return std::make_unique<Stream2SpectrumPredictor>(std::move(model), file.model_id());
 }
 

@@ -11,11 +11,11 @@ namespace roadcast::learned {
 Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id)
     : model_(std::move(model)), model_id_(std::move(model_id)), inference_(model_) {}
 
-std::vector<std::optional<std::vector<forecast::GaussianStep>>> Stream1Predictor::predict(
+std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::predict(
     const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) {
   const Stream1Geometry& g = model_.geometry();
   const std::int64_t step_ns = std::llround(g.step_s * 1e9);
-  std::vector<std::optional<std::vector<forecast::GaussianStep>>> out(tracks.size());
+  std::vector<std::optional<forecast::TrajectoryPrediction>> out(tracks.size());
   std::vector<Stream1Observation> observations;
   std::vector<std::size_t> rows;
   observations.reserve(tracks.size());
@@ -32,7 +32,9 @@ std::vector<std::optional<std::vector<forecast::GaussianStep>>> Stream1Predictor
   const Eigen::Index b = static_cast<Eigen::Index>(batch.size());
   const int steps = std::clamp(request.steps, 0, g.predicted_steps);
   for (std::size_t j = 0; j < rows.size(); ++j) {
-    std::vector<forecast::GaussianStep>& f = out[rows[j]].emplace();
+    forecast::TrajectoryPrediction& prediction = out[rows[j]].emplace();
+    prediction.method = model_id_;
+    std::vector<forecast::GaussianStep>& f = prediction.steps;
     f.reserve(static_cast<std::size_t>(steps));
     for (int s = 0; s < steps; ++s) {
       const nn::Gaussian2 a = nn::gaussian_from_raw(raw.col(s * b + static_cast<Eigen::Index>(j)).cast<double>());

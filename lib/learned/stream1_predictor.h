@@ -17,11 +17,10 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   Stream1Predictor(const Stream1Predictor&) = delete;
   Stream1Predictor& operator=(const Stream1Predictor&) = delete;
   std::string method() const override { return model_id_; }
-  // Samples spanning observed_steps - 1 model steps.
-  std::size_t min_observed() const override { return static_cast<std::size_t>(model_.geometry().observed_steps); }
   // Forecasts min(request.steps, the model's horizon) steps; request.step_ns must be the model's
   // step (the factory checks the service config against the model at start).
-  std::vector<std::optional<std::vector<forecast::GaussianStep>>> predict(
+  // A track forecast must reach back observed_steps - 1 model steps (forecast::positions_on_step).
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
       const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) override;
 
  private:

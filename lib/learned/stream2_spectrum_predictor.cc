@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <map>
 #include <unordered_map>
+
+#include "forecast/step_sources.h"
 
 namespace roadcast::learned {
 
@@ -15,29 +17,36 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
   forecast::SpectrumForecast f = persistence_.predict(history, steps, step_ns);
   const int observed = model_.observed_steps();
   const std::int64_t model_step_ns = std::llround(model_.step_s() * 1e9);
-  if (static_cast<int>(history.size()) < observed) return f;
-  const std::size_t first = history.size() - static_cast<std::size_t>(observed);
-  for (std::size_t i = first; i < history.size(); ++i) {
-    if (history[i].embedding.cols() != model_.k()) return f;
-    if (i > first && 4 * std::llabs(history[i].stamp_ns - history[i - 1].stamp_ns - model_step_ns) > model_step_ns) return f;
+  const auto sources = forecast::step_sources(history.size(), [&](std::size_t i) { return history[i].stamp_ns; }, observed,
+                                              model_step_ns);
+  if (!sources) return f;
+  // Rows of each agent in every observation a step reads.
+  std::map<std::size_t, std::unordered_map<core::AgentId, Eigen::Index>> rows;
+  for (const forecast::StepSource& s : *sources) {
+    for (const std::size_t i : {s.before, s.after}) {
+      if (history[i].embedding.cols() != model_.k()) return f;
+      if (rows.count(i) != 0) continue;
+      auto& r = rows[i];
+      for (std::size_t row = 0; row < history[i].ids.size(); ++row) r[history[i].ids[row]] = static_cast<Eigen::Index>(row);
+    }
   }
-  // Row of each agent in each observed step.
-  std::vector<std::unordered_map<core::AgentId, Eigen::Index>> rows(static_cast<std::size_t>(observed));
-  for (int t = 0; t < observed; ++t) {
-    const auto& ids = history[first + static_cast<std::size_t>(t)].ids;
-    for (std::size_t r = 0; r < ids.size(); ++r) rows[static_cast<std::size_t>(t)][ids[r]] = static_cast<Eigen::Index>(r);
-  }
-  // Each agent of the newest observation seen at every observed step: its row at each step.
+  auto row_of = [&](std::size_t observation, core::AgentId id) {
+    const auto& r = rows.at(observation);
+    const auto it = r.find(id);
+    return it == r.end() ? Eigen::Index(-1) : it->second;
+  };
+  // Each agent of the newest observation seen at every observation its steps read.
   const forecast::SpectrumObservation& last = history.back();
-  std::vector<Eigen::Index> forecast_rows, step_rows;
+  std::vector<Eigen::Index> forecast_rows, step_rows;  // step_rows: (before, after) per agent per step
   for (std::size_t r = 0; r < last.ids.size(); ++r) {
     std::vector<Eigen::Index> found;
-    for (int t = 0; t < observed; ++t) {
-      const auto it = rows[static_cast<std::size_t>(t)].find(last.ids[r]);
-      if (it == rows[static_cast<std::size_t>(t)].end()) break;
-      found.push_back(it->second);
+    for (const forecast::StepSource& s : *sources) {
+      const Eigen::Index b = row_of(s.before, last.ids[r]), a = row_of(s.after, last.ids[r]);
+      if (b < 0 || a < 0) break;
+      found.push_back(b);
+      found.push_back(a);
     }
-    if (static_cast<int>(found.size()) < observed) continue;
+    if (found.size() < 2 * static_cast<std::size_t>(observed)) continue;
     forecast_rows.push_back(static_cast<Eigen::Index>(r));
     step_rows.insert(step_rows.end(), found.begin(), found.end());
   }
@@ -46,15 +55,21 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
   Eigen::Ref<Eigen::MatrixXf> x = network_.inputs(observed, b);
   for (Eigen::Index j = 0; j < b; ++j) {
     for (int t = 0; t < observed; ++t) {
-      const Eigen::Index row = step_rows[static_cast<std::size_t>(j * observed + t)];
-      x.col(t * b + j) = history[first + static_cast<std::size_t>(t)].embedding.row(row).transpose().cast<float>();
+      const forecast::StepSource& s = (*sources)[static_cast<std::size_t>(t)];
+      const std::size_t at = 2 * static_cast<std::size_t>(j * observed + t);
+      const Eigen::RowVectorXd before = history[s.before].embedding.row(step_rows[at]);
+      const Eigen::RowVectorXd after = history[s.after].embedding.row(step_rows[at + 1]);
+      x.col(t * b + j) = (before + s.weight * (after - before)).transpose().cast<float>();
     }
   }
   const Eigen::Ref<const Eigen::MatrixXf> out = network_.run();
   const int horizon = std::min(steps, model_.predicted_steps());
-  for (int s = 0; s < horizon; ++s) {
-    for (Eigen::Index j = 0; j < b; ++j) {
-      f.embedding[static_cast<std::size_t>(s)].row(forecast_rows[static_cast<std::size_t>(j)]) = out.col(s * b + j).transpose().cast<double>();
+  for (Eigen::Index j = 0; j < b; ++j) {
+    const auto row = static_cast<std::size_t>(forecast_rows[static_cast<std::size_t>(j)]);
+    f.methods[row] = model_id_;
+    for (int s = 0; s < horizon; ++s) {
+      f.embedding[static_cast<std::size_t>(s)].row(forecast_rows[static_cast<std::size_t>(j)]) =
+          out.col(s * b + j).transpose().cast<double>();
     }
   }
   return f;

@@ -1,7 +1,9 @@
-// Stream 2 behind the SpectrumPredictor interface: every agent of the newest observation that was
-// seen in each of the model's observed steps (consecutive observations on the model's step) gets
-// its spectral coordinates forecast, all in one batched pass; the others, and any observation of
-// another k, keep persistence. theta' is held: the rule reads it from the graph stage.
+// Stream 2 behind the SpectrumPredictor interface: the source's observations read on the model's
+// step at any rate (forecast::step_sources: the nearest within a quarter step, else linear
+// between the two around); every agent of the newest observation present in every observation
+// its steps read gets its spectral coordinates forecast, all in one batched pass; the others,
+// and any observation of another k, keep persistence. Each agent's forecast names its method.
+// theta' is held: the rule reads it from the graph stage.
 #pragma once
 
 #include <string>

@@ -22,7 +22,7 @@ std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const c
   Stream1Model model = Stream1Model::from_file(file);
   const Stream1Geometry& g = model.geometry();
   check_model_fits(path + " (" + file.model_id() + ")", {g.step_s, g.predicted_steps, g.observed_steps},
-                   {config.step_s(), config.horizon_steps(), config.history_samples(), "history_samples"});
+                   {config.step_s(), config.horizon_steps(), config.history_s(), "history_s"});
   auto stream1 = std::make_unique<Stream1Predictor>(std::move(model), file.model_id());
   if (!config.short_track_fallback()) return stream1;
   return std::make_unique<FallbackPredictor>(std::move(stream1), std::move(baseline));

@@ -46,6 +46,30 @@ std::map<std::uint64_t, T> collect(dds::Reader<T, PST>& reader, const std::strin
   return out;
 }
 
+// roadcast-<name> on `domain`, with a config file when one is given.
+std::unique_ptr<ChildProcess> start_service(const std::string& name, int domain, const std::string& config = "") {
+  std::vector<std::string> args = {"--domain", std::to_string(domain)};
+  if (!config.empty()) args.insert(args.end(), {"--config", config});
+  return std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-" + name, args);
+}
+
+// Sends one-agent frames of a "probe" source until an output of it arrives on `output`: the
+// services have matched each other all the way down.
+template <typename T, typename PST>
+bool probe_comes_through(dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>& writer,
+                         dds::Reader<T, PST>& output) {
+  core::Frame probe;
+  probe.agents.resize(1);
+  for (std::uint64_t k = 0; k < 600; ++k) {
+    probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
+    probe.sequence = k;
+    ::roadcast::AgentFrame s = dds::to_agent_frame("probe", probe);
+    writer.write(s);
+    if (!collect(output, "probe", 1, 50ms).empty()) return true;
+  }
+  return false;
+}
+
 TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   const int domain = 70;
   // A 1 s theta' window, so that behavior labels are defined within this short scene.
@@ -54,14 +78,9 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   config::GraphServiceConfig graph_config;
   core::load_text_proto(graph_config_path, graph_config);
 
-  const std::string d = std::to_string(domain);
   std::vector<std::unique_ptr<ChildProcess>> services;
-  services.push_back(std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-graph",
-                                                    std::vector<std::string>{"--domain", d, "--config", graph_config_path}));
-  for (const char* s : {"trajectory", "spectral", "behavior"}) {
-    services.push_back(std::make_unique<ChildProcess>(std::string(ROADCAST_SERVICE_DIR "/roadcast-") + s,
-                                                      std::vector<std::string>{"--domain", d}));
-  }
+  services.push_back(start_service("graph", domain, graph_config_path));
+  for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain));
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> trajectories(
@@ -73,19 +92,7 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   ASSERT_TRUE(dds::wait_for_matched(behaviors, 1, 30s));
   // The services must also have matched each other: a probe source must come all the way through
   // to rc/behavior before the scene is sent.
-  {
-    core::Frame probe;
-    probe.agents.resize(1);
-    bool through = false;
-    for (std::uint64_t k = 0; k < 600 && !through; ++k) {
-      probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
-      probe.sequence = k;
-      ::roadcast::AgentFrame s = dds::to_agent_frame("probe", probe);
-      writer.write(s);
-      through = !collect(behaviors, "probe", 1, 50ms).empty();
-    }
-    ASSERT_TRUE(through) << "the chain graph -> spectral -> behavior never connected";
-  }
+  ASSERT_TRUE(probe_comes_through(writer, behaviors)) << "the chain graph -> spectral -> behavior never connected";
 
   config::SyntheticConfig sc;
   sc.set_agents(40);
@@ -109,14 +116,12 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   config::TrajectoryServiceConfig tc;
   forecast::TrajectoryStage trajectory_stage(tc, learned::make_trajectory_predictor(tc));
   ASSERT_EQ(trajectory_stage.predictor().method().rfind("stream1-synthetic", 0), 0u);
-  ASSERT_LT(static_cast<int>(tc.history_samples()) + 2, static_cast<int>(scene.frames.size()))
-      << "long enough for the model to forecast, not only the baseline";
   config::SpectralServiceConfig spc;
   forecast::SpectralStage spectral_stage(spc, learned::make_spectrum_predictor(spc));
   config::BehaviorServiceConfig bc;
   const behavior::Thresholds thresholds{bc.behavior().lambda1(), bc.behavior().lambda2()};
   std::map<core::AgentId, int> seen;
-  std::size_t labelled = 0;
+  std::size_t labelled = 0, by_model = 0;
   for (std::size_t i = 0; i < n; ++i) {
     core::Frame f = scene.frames[i];
     for (const auto& a : f.agents) ++seen[a.id];
@@ -130,6 +135,8 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
     EXPECT_EQ(t.agents().size(), i == 0 ? 0u : old_enough) << "every agent seen twice is forecast";
     for (std::size_t a = 0; a < t.agents().size(); ++a) {
       EXPECT_EQ(t.agents()[a].agent_id(), expected_t.forecasts[a].id);
+      EXPECT_EQ(t.agents()[a].method(), expected_t.forecasts[a].method);
+      by_model += t.agents()[a].method().rfind("stream1-synthetic", 0) == 0;
       const auto& got = t.agents()[a].modes().at(0).steps();
       const auto& want = expected_t.forecasts[a].steps;
       ASSERT_EQ(got.size(), want.size());
@@ -158,6 +165,7 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
     }
   }
   EXPECT_GT(labelled, 0u) << "after the 1 s window, agents carry real labels";
+  EXPECT_GT(by_model, 0u) << "agents seen for 2 s are forecast by the model, not only the baseline";
 
   for (auto& s : services) s->signal(SIGTERM);
   const auto start = std::chrono::steady_clock::now();
@@ -267,6 +275,62 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
   EXPECT_GT(forecasts, 40u * n) << "most of the 60 agents in most frames";
   for (auto& w : workers) w->signal(SIGTERM);
   for (auto& w : workers) EXPECT_EQ(w->wait(3s), 0);
+}
+
+// Sources at 5, 10 and 20 Hz (the models' step is 0.1 s): every agent seen for the models' 2 s is
+// forecast by the models themselves, each agent's forecast naming its method; a service that fell
+// back to its baseline for a whole source (as it did at any rate but 10 Hz) fails this.
+TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
+  const int domain = 73;
+  std::vector<std::unique_ptr<ChildProcess>> services;
+  for (const char* s : {"graph", "trajectory", "spectral"}) services.push_back(start_service(s, domain));
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> trajectories(
+      p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
+  dds::Reader<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> spectra(p, dds::kSpectrumForecastTopic,
+                                                                                          dds::data_reader_qos());
+  ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
+  ASSERT_TRUE(dds::wait_for_matched(trajectories, 1, 30s));
+  ASSERT_TRUE(dds::wait_for_matched(spectra, 1, 30s));
+  ASSERT_TRUE(probe_comes_through(writer, spectra)) << "the chain graph -> spectral never connected";
+  for (const double rate_hz : {5.0, 10.0, 20.0}) {
+    config::SyntheticConfig sc;
+    sc.set_agents(30);
+    sc.set_duration_s(3.0);
+    sc.set_warmup_s(5);
+    sc.set_step_s(1.0 / rate_hz);
+    sc.set_density_per_km_lane(40);
+    const core::Scene scene = data::generate_synthetic_scene(sc).scene;
+    const std::string source = "rate-" + std::to_string(static_cast<int>(rate_hz));
+    std::map<std::uint64_t, ::roadcast::TrajectoryForecast> t;
+    std::map<std::uint64_t, ::roadcast::SpectrumForecast> g;
+    auto take = [&](std::chrono::milliseconds wait) {
+      for (auto& [seq, f] : collect(trajectories, source, 1000, wait)) t[seq] = f;
+      for (auto& [seq, f] : collect(spectra, source, 1000, wait)) g[seq] = f;
+    };
+    for (const core::Frame& f : scene.frames) {
+      ::roadcast::AgentFrame a = dds::to_agent_frame(source, f);
+      ASSERT_TRUE(writer.write(a));
+      take(5ms);  // while sending: the readers keep the last 32 only
+    }
+    const std::uint64_t last = scene.frames.back().sequence;
+    for (int i = 0; i < 100 && !(t.count(last) && g.count(last)); ++i) take(50ms);
+    // The last frame's forecasts: every agent has been seen for the whole 3 s.
+    ASSERT_TRUE(t.count(last) && g.count(last)) << source << ": " << t.size() << " and " << g.size() << " of "
+                                                << scene.frames.size() << " frames forecast";
+    std::size_t learned_trajectories = 0, learned_spectra = 0;
+    for (const auto& a : t.at(last).agents()) learned_trajectories += a.method().rfind("stream1", 0) == 0;
+    for (const auto& m : g.at(last).agent_method()) learned_spectra += m.rfind("stream2", 0) == 0;
+    EXPECT_EQ(learned_trajectories, t.at(last).agents().size()) << source << ": every agent forecast by the stream 1 model";
+    EXPECT_EQ(t.at(last).agents().size(), scene.frames.back().agents.size()) << source;
+    EXPECT_EQ(learned_spectra, g.at(last).agent_ids().size()) << source << ": every agent forecast by the stream 2 model";
+    // The first frames cannot be: too short a history. Their forecasts say so.
+    const auto& early = t.begin()->second;
+    for (const auto& a : early.agents()) EXPECT_EQ(a.method().rfind("constant-velocity", 0), 0u) << source;
+  }
+  for (auto& s : services) s->signal(SIGTERM);
+  for (auto& s : services) EXPECT_EQ(s->wait(3s), 0);
 }
 
 // A value out of range in any service's config stops it at start, before it joins the domain,

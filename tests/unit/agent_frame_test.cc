@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -59,9 +60,56 @@ TEST(TrackSampling, PositionsOnTheModelStepFromAnyRate) {
   ASSERT_TRUE(p);
   for (int j = 0; j < 5; ++j) EXPECT_DOUBLE_EQ((*p)(0, j), 12.0 + 2.0 * j) << "every second sample, newest last";
   EXPECT_FALSE(positions_on_step(track, 12, 100'000'000)) << "reaches back before the track";
+  // Two lost frames: the times without a sample within a quarter step are interpolated.
   std::deque<TrackSample> gap = {{0, 0, 0}, {100'000'000, 1, 0}, {400'000'000, 4, 0}, {500'000'000, 5, 0}};
-  EXPECT_FALSE(positions_on_step(gap, 4, 100'000'000)) << "no sample within a quarter step of 0.2 s";
-  EXPECT_TRUE(positions_on_step(gap, 2, 100'000'000));
+  const auto bridged = positions_on_step(gap, 4, 100'000'000);
+  ASSERT_TRUE(bridged);
+  EXPECT_DOUBLE_EQ((*bridged)(0, 0), 2.0);
+  EXPECT_DOUBLE_EQ((*bridged)(0, 1), 3.0);
+  EXPECT_DOUBLE_EQ((*bridged)(0, 3), 5.0);
+  // 5 Hz: every other time lies between two samples.
+  std::deque<TrackSample> slow;
+  for (int k = 0; k <= 10; ++k) slow.push_back({k * 200'000'000LL, 3.0 * k, -1.0 * k});
+  const auto p5 = positions_on_step(slow, 20, 100'000'000);
+  ASSERT_TRUE(p5);
+  for (int j = 0; j < 20; ++j) {
+    EXPECT_NEAR((*p5)(0, j), 1.5 * (j + 1), 1e-12);
+    EXPECT_NEAR((*p5)(1, j), -0.5 * (j + 1), 1e-12);
+  }
+  // Stamps at the int64 extremes: no overflow, and a track that cannot reach back says so.
+  std::deque<TrackSample> extreme = {{std::numeric_limits<std::int64_t>::min(), 0, 0}, {std::numeric_limits<std::int64_t>::min() + 1, 1, 0}};
+  EXPECT_FALSE(positions_on_step(extreme, 3, 100'000'000));
+}
+
+TEST(AgentHistory, SizedInTimeAtAnyRateAndALostFrameKeepsTheTrack) {
+  const AgentHistoryLimits limits{3'000'000'000, 50'000'000, 500'000'000, 5'000'000'000, 100};
+  for (const std::int64_t period_ns : {200'000'000LL, 100'000'000LL, 50'000'000LL, 5'000'000LL}) {  // 5, 10, 20, 200 Hz
+    AgentHistory h(limits);
+    for (std::int64_t t = 0; t <= 10'000'000'000; t += period_ns) {
+      core::Frame f;
+      f.stamp_ns = t;
+      f.agents.push_back(core::Agent{});
+      h.update(f);
+    }
+    const auto* track = h.track(0);
+    ASSERT_NE(track, nullptr);
+    EXPECT_EQ(track->back().stamp_ns, 10'000'000'000) << "the newest sample is always kept";
+    EXPECT_LE(track->front().stamp_ns, 7'000'000'000) << "the whole 3 s are covered";
+    EXPECT_GE(track->front().stamp_ns, 7'000'000'000 - std::max<std::int64_t>(period_ns, 100'000'000));
+    EXPECT_LE(track->size(), 3'000'000'000 / 50'000'000 + 3u) << "bounded at " << period_ns << " ns";
+  }
+  AgentHistory h(limits);
+  auto see = [&](std::int64_t t) {
+    core::Frame f;
+    f.stamp_ns = t;
+    f.agents.push_back(core::Agent{});
+    h.update(f);
+    return h.track(0)->size();
+  };
+  see(0);
+  see(100'000'000);
+  EXPECT_EQ(see(300'000'000), 3u) << "one lost frame: the track goes on";
+  EXPECT_EQ(see(900'000'000), 1u) << "0.6 s unseen, over max_gap: it starts afresh";
 }
 
 TEST(ConstantVelocity, ExtrapolatesWithGrowingUncertainty) {

@@ -67,14 +67,14 @@ TEST(TrajectoryScorer, MetresAgainstTheTruthAsRecorded) {
 class Spy : public forecast::TrajectoryPredictor {
  public:
   std::string method() const override { return "spy"; }
-  std::size_t min_observed() const override { return 1; }
-  std::vector<std::optional<std::vector<forecast::GaussianStep>>> predict(
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
       const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& r) override {
-    std::vector<std::optional<std::vector<forecast::GaussianStep>>> out;
+    std::vector<std::optional<forecast::TrajectoryPrediction>> out;
     for (const auto* t : tracks) {
       sizes.insert(t->size());
       latest_ns = std::max(latest_ns, t->back().stamp_ns);
-      out.emplace_back(std::vector<forecast::GaussianStep>(static_cast<std::size_t>(r.steps), {0, 0, 1, 1, 0}));
+      out.emplace_back(forecast::TrajectoryPrediction{
+          std::vector<forecast::GaussianStep>(static_cast<std::size_t>(r.steps), {0, 0, 1, 1, 0}), "spy"});
     }
     return out;
   }

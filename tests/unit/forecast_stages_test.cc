@@ -65,9 +65,8 @@ TEST(BehaviorStage, RefusesOversizedSamplesAndKeepsOrderPerSource) {
 class ThrowingPredictor : public TrajectoryPredictor {
  public:
   std::string method() const override { return "throws-on-frame-3"; }
-  std::size_t min_observed() const override { return 2; }
-  std::vector<std::optional<std::vector<GaussianStep>>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                                const TrajectoryRequest& request) override {
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+                                                           const TrajectoryRequest& request) override {
     if (++calls_ == 3) throw std::runtime_error("injected fault");
     return cv_.predict(tracks, request);
   }

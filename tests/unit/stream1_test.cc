@@ -166,10 +166,11 @@ TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   const auto f = predictor.predict({&t1, &t2, &short_track}, {100'000'000, 3});
   ASSERT_TRUE(f[0] && f[1]);
   EXPECT_FALSE(f[2]) << "3 samples are too few for 6 observed steps";
-  ASSERT_EQ(f[0]->size(), 3u) << "the request's horizon, under the model's";
+  ASSERT_EQ(f[0]->steps.size(), 3u) << "the request's horizon, under the model's";
+  EXPECT_EQ(f[0]->method, "m");
   for (int s = 0; s < 3; ++s) {
-    const auto& a = (*f[0])[s];
-    const auto& b = (*f[1])[s];
+    const auto& a = f[0]->steps[s];
+    const auto& b = f[1]->steps[s];
     const Eigen::Vector2d expected = r * Eigen::Vector2d(a.mean_x_m, a.mean_y_m) + shift;
     // The network runs in float: to its precision.
     EXPECT_NEAR(b.mean_x_m, expected.x(), 1e-5);
@@ -309,9 +310,10 @@ TEST(FallbackPredictor, ShortTracksGetTheBaseline) {
   const auto long_track = as_track(straight(8, 10, 0)), short_track = as_track(straight(2, 10, 0));
   const auto f = p.predict({&short_track, &long_track}, {100'000'000, 4});
   ASSERT_TRUE(f[0] && f[1]);
-  EXPECT_NEAR((*f[0])[3].mean_x_m, 1.0 + 4.0, 1e-9) << "constant velocity for the short track";
-  EXPECT_EQ(p.method(), "m (constant-velocity-k1 under 6 samples)");
-  EXPECT_EQ(p.min_observed(), 2u);
+  EXPECT_NEAR(f[0]->steps[3].mean_x_m, 1.0 + 4.0, 1e-9) << "constant velocity for the short track";
+  EXPECT_EQ(f[0]->method, "constant-velocity-k1") << "and it says so";
+  EXPECT_EQ(f[1]->method, "m");
+  EXPECT_EQ(p.method(), "m (constant-velocity-k1 for short tracks)");
 }
 
 TEST(TrajectoryPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRefused) {
@@ -322,8 +324,8 @@ TEST(TrajectoryPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRe
   const auto track = as_track(straight(25, 20, 0.5));
   const auto f = p->predict({&track}, {100'000'000, c.horizon_steps()});
   ASSERT_TRUE(f[0]);
-  EXPECT_EQ(f[0]->size(), static_cast<std::size_t>(c.horizon_steps()));
-  EXPECT_NEAR((*f[0])[29].mean_x_m, track.back().x_m + 60 * std::cos(0.5), 10.0) << "20 m/s for 3 s, give or take";
+  EXPECT_EQ(f[0]->steps.size(), static_cast<std::size_t>(c.horizon_steps()));
+  EXPECT_NEAR(f[0]->steps[29].mean_x_m, track.back().x_m + 60 * std::cos(0.5), 10.0) << "20 m/s for 3 s, give or take";
 
   c.set_step_s(0.05);
   EXPECT_THROW(make_trajectory_predictor(c), std::runtime_error) << "the model's step is 0.1 s";

@@ -84,6 +84,7 @@ json to_json(const ::roadcast::SpectrumForecast& s) {
   j["steps"] = s.steps();
   j["k"] = s.k();
   j["agent_ids"] = s.agent_ids();
+  j["agent_method"] = s.agent_method();
   j["embedding"] = numbers(s.embedding());
   j["theta_rate"] = numbers(s.theta_rate());
   return j;
@@ -106,7 +107,7 @@ json to_json(const ::roadcast::TrajectoryForecast& s) {
       }
       modes.push_back({{"probability", m.probability()}, {"steps", steps}});
     }
-    j["agents"].push_back({{"agent_id", a.agent_id()}, {"modes", modes}});
+    j["agents"].push_back({{"agent_id", a.agent_id()}, {"method", a.method()}, {"modes", modes}});
   }
   return j;
 }
