@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -76,12 +78,34 @@ class Writer {
   eprosima::fastdds::dds::DataWriter* writer_;
 };
 
+// Calls back from Fast DDS's receive thread when data arrives.
+class DataCallback : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit DataCallback(std::function<void()> on_data) : on_data_(std::move(on_data)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override { on_data_(); }
+
+ private:
+  std::function<void()> on_data_;
+};
+
 template <typename T, typename PubSubType>
 class Reader {
  public:
   Reader(DdsParticipant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
       : reader_(p.subscriber()->create_datareader(p.topic(topic, new PubSubType()), qos)) {
     if (reader_ == nullptr) throw std::runtime_error("cannot create a DDS reader on " + topic);
+  }
+  ~Reader() {
+    if (callback_) reader_->set_listener(nullptr);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+  // From now on `on_data` runs on Fast DDS's receive thread whenever samples arrive (and once now,
+  // for those already waiting); it is to take them. Whatever it uses must outlive this reader.
+  void on_data(std::function<void()> on_data) {
+    callback_ = std::make_unique<DataCallback>(std::move(on_data));
+    reader_->set_listener(callback_.get(), eprosima::fastdds::dds::StatusMask::data_available());
+    callback_->on_data_available(reader_);
   }
   // True when a sample is waiting; returns after `timeout` otherwise.
   bool wait(std::chrono::milliseconds timeout) {
@@ -103,6 +127,7 @@ class Reader {
 
  private:
   eprosima::fastdds::dds::DataReader* reader_;
+  std::unique_ptr<DataCallback> callback_;
 };
 
 }  // namespace roadcast::dds

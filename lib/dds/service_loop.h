@@ -5,16 +5,20 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <spdlog/spdlog.h>
 
 #include "core/frame_validator.h"
+#include "core/latest_per_source.h"
 #include "core/service_counters.h"
 #include "core/service_event.h"
 #include "core/stop_signal.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
+#include "source_limits.pb.h"
 
 namespace roadcast::dds {
 
@@ -27,37 +31,48 @@ class LogThrottle {
   std::uint64_t logged_ = 0;
 };
 
-// on_sample returns whether it published an output; its time counts as processing time then. An
-// exception out of it is counted (internal_error) and logged, and the loop goes on. After every
-// sample, and at least every 100 ms without one, `housekeeping` runs (idle sources evicted, state
-// sizes taken) and rc/status is published if its period has passed: one sample at a time, so the
-// status keeps its period under any input rate.
+// Samples are taken on arrival, on Fast DDS's receive thread, into core::LatestPerSource: the
+// newest max_pending_per_source samples of each source wait for the stage (a burst of one source
+// lets go of its own oldest and never pushes out another's; those let go show as dropped, by the
+// gap in that source's sequence numbers), so the reader's history never fills and a sample's
+// queueing is bounded. The loop takes one sample at a time,
+// round robin over the sources: on_sample returns whether it published an output (its time then
+// counts as processing time); an exception out of it is counted (internal_error) and logged, and
+// the loop goes on. After every sample, and at least every 100 ms without one, `housekeeping` runs
+// (idle sources evicted, state sizes taken) and rc/status is published if its period has passed:
+// the status keeps its period under any input rate.
 template <typename T, typename PubSubType>
 void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceCounters& counters,
-           const std::function<bool(T&)>& on_sample, const std::function<void()>& housekeeping) {
+           const config::SourceLimits& limits, const std::function<bool(T&)>& on_sample,
+           const std::function<void()>& housekeeping) {
+  // Shared with the receive thread, which may still be in a callback as the loop returns.
+  auto pending = std::make_shared<core::LatestPerSource<T>>(limits.max_sources(), limits.max_pending_per_source());
+  const std::size_t key_length = limits.max_source_id_length() + 1;  // longer ids share a slot: all are refused
+  input.on_data([pending, &input, &counters, key_length] {
+    T arrived;
+    while (input.take(arrived)) {
+      counters.frame_in();
+      const std::string key = arrived.source_id().substr(0, key_length);
+      pending->offer(key, std::move(arrived));
+      arrived = T();
+    }
+  });
   status.publish(::roadcast::STARTING);
   LogThrottle throttle;
-  T sample;
-  auto between_samples = [&] {
-    housekeeping();
-    status.tick();
-  };
   while (!core::stop_requested()) {
-    input.wait(std::chrono::milliseconds(100));
-    while (!core::stop_requested() && input.take(sample)) {
-      counters.frame_in();
+    if (std::optional<T> sample = pending->take(std::chrono::milliseconds(100))) {
       const auto start = std::chrono::steady_clock::now();
       try {
-        if (on_sample(sample)) {
+        if (on_sample(*sample)) {
           counters.frame_out(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
         }
       } catch (const std::exception& e) {
         counters.rejected(core::RejectReason::kInternalError);
         if (throttle.next()) spdlog::error("a sample could not be processed ({}): {}", "internal_error", e.what());
       }
-      between_samples();
     }
-    between_samples();
+    housekeeping();
+    status.tick();
   }
   status.publish(::roadcast::STOPPING);
 }

@@ -7,6 +7,7 @@
 
 #include "core/least_recent_eviction.h"
 #include "core/stamp.h"
+#include "core/thinned_history.h"
 
 namespace roadcast::graph {
 
@@ -43,10 +44,8 @@ std::size_t AccumulatedDegreeTracker::update(const core::Frame& frame, const Tra
   }
   for (std::size_t i = 0; i < n; ++i) {
     AgentState& s = *states[i];
-    s.history.push_back({frame.stamp_ns, static_cast<double>(s.met.size()), graph.degree[static_cast<Eigen::Index>(i)]});
-    while (s.history.size() >= 2 && core::stamp_diff_ns(frame.stamp_ns, s.history[1].stamp_ns) >= window_ns_) {
-      s.history.pop_front();
-    }
+    core::append_thinned(s.history, Sample{frame.stamp_ns, static_cast<double>(s.met.size()), graph.degree[static_cast<Eigen::Index>(i)]},
+                         window_ns_, window_ns_ / kSamplesPerWindow, [](const Sample& x) { return x.stamp_ns; });
     s.last_stamp_ns = frame.stamp_ns;
     s.last_x_m = frame.agents[i].x_m;
     s.last_y_m = frame.agents[i].y_m;

@@ -49,11 +49,16 @@ class AccumulatedDegreeTracker {
   };
   struct AgentState {
     std::unordered_set<core::AgentId> met;
-    std::deque<Sample> history;  // oldest first; trimmed to the window plus one sample
+    std::deque<Sample> history;  // oldest first; the window plus one sample, thinned
     std::int64_t last_stamp_ns = 0;
     double last_x_m = 0, last_y_m = 0;
     std::optional<double> speed_mps;
   };
+
+  // The window's samples are kept at least window / kSamplesPerWindow apart (50 ms for the default
+  // 10 s): at most about that many per agent whatever the source's rate, and θ' at 10 Hz exactly
+  // as without thinning.
+  static constexpr std::int64_t kSamplesPerWindow = 200;
 
   config::DegreeConfig config_;
   std::int64_t window_ns_;

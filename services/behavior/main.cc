@@ -38,7 +38,7 @@ int run(int argc, char** argv) {
                                 config.status_period_s());
     spdlog::info("roadcast-behavior on domain {} ({}), lambda1 {}, lambda2 {}, method {}", common.domain,
                  common.profile_path(), stage.thresholds().lambda1, stage.thresholds().lambda2, method);
-    dds::serve<::roadcast::SpectrumForecast>(input, status, counters, [&](::roadcast::SpectrumForecast& sample) {
+    dds::serve<::roadcast::SpectrumForecast>(input, status, counters, config.sources(), [&](::roadcast::SpectrumForecast& sample) {
       std::string error;
       const auto rates = dds::forecast_theta_rates(sample, error);
       if (!rates) {

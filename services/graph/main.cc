@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
                                 config.status_period_s());
     spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(),
                  config.graph().mu_m(), config.spectrum().k());
-    dds::serve<::roadcast::AgentFrame>(input, status, counters, [&](::roadcast::AgentFrame& sample) {
+    dds::serve<::roadcast::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast::AgentFrame& sample) {
       core::Frame frame = dds::to_core_frame(sample);
       const graph::GraphStageResult r = stage.process(sample.source_id(), frame);
       refusals.record(sample.source_id(), sample.sequence_number(), r.validation);

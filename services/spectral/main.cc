@@ -40,7 +40,7 @@ int run(int argc, char** argv) {
                                 config.status_period_s());
     spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(),
                  config.horizon_steps(), method);
-    dds::serve<::roadcast::TrafficGraph>(input, status, counters, [&](::roadcast::TrafficGraph& sample) {
+    dds::serve<::roadcast::TrafficGraph>(input, status, counters, config.sources(), [&](::roadcast::TrafficGraph& sample) {
       std::string error;
       auto observation = dds::to_spectrum_observation(sample, config.variant(), error);
       if (!observation) {

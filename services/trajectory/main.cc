@@ -44,7 +44,7 @@ int run(int argc, char** argv) {
                  common.profile_path(), config.horizon_steps(), config.step_s(), method, stage.shard().index(),
                  stage.shard().count());
     ::roadcast::TrajectoryForecast message;  // reused frame after frame
-    dds::serve<::roadcast::AgentFrame>(input, status, counters, [&](::roadcast::AgentFrame& sample) {
+    dds::serve<::roadcast::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast::AgentFrame& sample) {
       core::Frame frame = dds::to_core_frame(sample);
       const forecast::TrajectoryStageResult r = stage.process(sample.source_id(), frame);
       refusals.record(sample.source_id(), sample.sequence_number(), r.validation);

@@ -1,7 +1,10 @@
 // roadcast-graph as a separate process, driven over DDS on loopback, each test on its own domain.
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <map>
+#include <mutex>
 
 #include <csignal>
 
@@ -26,8 +29,13 @@ using StatusReader = dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceS
 
 const std::string kProfile = ROADCAST_DEFAULT_DDS_PROFILE;
 
+// The tests send frames faster than real time and check every one: a queue deeper than the
+// default (8 per source) keeps a stall of this shared 2-core machine from letting frames go.
 std::unique_ptr<ChildProcess> start_graph_service(int domain) {
-  return std::make_unique<ChildProcess>(ROADCAST_GRAPH_SERVICE, std::vector<std::string>{"--domain", std::to_string(domain)});
+  const std::string config = ::testing::TempDir() + "/deep_queue.pbtxt";
+  std::ofstream(config) << "sources { max_pending_per_source: 256 }\n";
+  return std::make_unique<ChildProcess>(ROADCAST_GRAPH_SERVICE,
+                                        std::vector<std::string>{"--domain", std::to_string(domain), "--config", config});
 }
 
 core::Scene small_scene() {
@@ -179,6 +187,120 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   EXPECT_EQ(rejected(s, "unknown_class"), 1u);
   EXPECT_EQ(s.dropped(), 1u) << "only frame 5 of 'cam' never arrived (it went out under another name); the refused "
                                  "ones count once, as refusals";
+  service->signal(SIGTERM);
+  EXPECT_EQ(service->wait(5s), 0);
+}
+
+// One source floods rc/agents as fast as this process can write while another sends at 10 Hz:
+// the calm source loses nothing and waits no longer than a few processings, the service keeps
+// publishing rc/status once a second, and the flooding source's surplus counts as dropped. This
+// process reads rc/graph as a prompt consumer does (on arrival), so what it measures is the
+// service.
+TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing) {
+  const int domain = 67;
+  auto service = std::make_unique<ChildProcess>(ROADCAST_GRAPH_SERVICE, std::vector<std::string>{"--domain", std::to_string(domain)});
+  dds::DdsParticipant p(domain, kProfile);
+  // Two writers, as two sources would be in a vehicle: each with its own history.
+  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  AgentsWriter flood_writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
+  StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
+  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
+  ASSERT_TRUE(dds::wait_for_matched(flood_writer, 1, 20s));
+  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+  std::mutex mutex;
+  std::map<std::uint64_t, std::chrono::steady_clock::time_point> calm_received;
+  std::vector<std::chrono::steady_clock::time_point> status_at;
+  reader.on_data([&] {
+    ::roadcast::TrafficGraph g;
+    while (reader.take(g)) {
+      std::lock_guard lock(mutex);
+      if (g.source_id() == "calm") calm_received.emplace(g.sequence_number(), std::chrono::steady_clock::now());
+    }
+  });
+  ::roadcast::ServiceStatus last;
+  status.on_data([&] {
+    ::roadcast::ServiceStatus st;
+    while (status.take(st)) {
+      std::lock_guard lock(mutex);
+      if (st.state() == ::roadcast::RUNNING) status_at.push_back(std::chrono::steady_clock::now());
+      last = st;
+    }
+  });
+  config::SyntheticConfig c;
+  c.set_agents(270);
+  c.set_duration_s(2);
+  c.set_warmup_s(5);
+  const core::Scene scene = data::generate_synthetic_scene(c).scene;
+  // The calm source: 10 Hz stamps; its first frames until one comes through (discovery is not
+  // what this measures).
+  ::roadcast::AgentFrame calm = dds::to_agent_frame("calm", scene.frames[0]);
+  std::uint64_t calm_sequence = 0;
+  auto send_calm = [&] {
+    calm.stamp_ns(static_cast<std::int64_t>(calm_sequence) * 100'000'000);
+    calm.sequence_number(calm_sequence++);
+    writer.write(calm);
+  };
+  for (int k = 0; k < 100; ++k) {
+    send_calm();
+    std::this_thread::sleep_for(50ms);
+    std::lock_guard lock(mutex);
+    if (!calm_received.empty()) break;
+  }
+  const std::uint64_t first_measured = calm_sequence;
+  std::map<std::uint64_t, std::chrono::steady_clock::time_point> calm_sent;
+  // The flood: 270 agents at 5 kHz, twice what the graph stage computes in a second (about 0.4 ms
+  // a frame), stamped 10 ms apart.
+  std::uint64_t flood_sequence = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto next_calm = start, next_flood = start;
+  while (std::chrono::steady_clock::now() - start < 6s) {
+    ::roadcast::AgentFrame f = dds::to_agent_frame("flood", scene.frames[flood_sequence % scene.frames.size()]);
+    f.stamp_ns(static_cast<std::int64_t>(flood_sequence) * 10'000'000);
+    f.sequence_number(flood_sequence++);
+    flood_writer.write(f);
+    if (const auto now = std::chrono::steady_clock::now(); now >= next_calm) {
+      calm_sent[calm_sequence] = now;
+      send_calm();
+      next_calm += 100ms;
+    }
+    next_flood += 200us;
+    std::this_thread::sleep_until(next_flood);
+  }
+  const auto status_end = std::chrono::steady_clock::now();
+  for (int i = 0; i < 100; ++i) {
+    std::this_thread::sleep_for(100ms);
+    std::lock_guard lock(mutex);
+    if (last.frames_in() >= flood_sequence + calm_sequence && std::chrono::steady_clock::now() - status_end > 1200ms) break;
+  }
+  std::lock_guard lock(mutex);
+  ASSERT_GT(flood_sequence, 20000u) << "a flood: more than the service can take";
+  std::vector<double> latencies_ms;
+  for (const auto& [seq, sent] : calm_sent) {
+    const auto got = calm_received.find(seq);
+    if (got != calm_received.end()) latencies_ms.push_back(std::chrono::duration<double, std::milli>(got->second - sent).count());
+  }
+  EXPECT_EQ(latencies_ms.size(), calm_sent.size()) << "every frame of the calm source came through (from " << first_measured << ")";
+  ASSERT_FALSE(latencies_ms.empty());
+  std::sort(latencies_ms.begin(), latencies_ms.end());
+  EXPECT_LT(latencies_ms[latencies_ms.size() / 2], 50.0) << "the calm source waits a few processings, not a queue";
+  std::vector<std::chrono::steady_clock::time_point> during;
+  for (const auto& t : status_at) {
+    if (t >= start && t <= status_end) during.push_back(t);
+  }
+  ASSERT_GE(during.size(), 4u) << "rc/status kept coming during the flood";
+  double longest_gap_s = std::chrono::duration<double>(during.front() - start).count();
+  for (std::size_t i = 1; i < during.size(); ++i) {
+    longest_gap_s = std::max(longest_gap_s, std::chrono::duration<double>(during[i] - during[i - 1]).count());
+  }
+  EXPECT_LT(longest_gap_s, 1.5) << "rc/status keeps its 1 s period under the flood";
+  std::cout << "[ measured ] flood " << flood_sequence << " frames in 6 s, " << last.dropped() << " dropped; calm "
+            << latencies_ms.size() << " of " << calm_sent.size() << " through, latency median "
+            << latencies_ms[latencies_ms.size() / 2] << " ms, max " << latencies_ms.back() << " ms; longest rc/status gap "
+            << longest_gap_s << " s\n";
+  EXPECT_GT(last.dropped(), 0u) << "the flood's surplus counts as dropped; in " << last.frames_in() << " out "
+                                 << last.frames_out() << " sent " << flood_sequence + calm_sequence;
+  EXPECT_EQ(last.events().size(), 0u) << "no source was reset or evicted";
   service->signal(SIGTERM);
   EXPECT_EQ(service->wait(5s), 0);
 }

@@ -46,6 +46,15 @@ std::map<std::uint64_t, T> collect(dds::Reader<T, PST>& reader, const std::strin
   return out;
 }
 
+// The tests below send frames faster than real time and check every one against the library: a
+// queue deeper than the default (8 per source) keeps a stall of this shared 2-core machine from
+// letting frames go. A config file of that, plus `extra`.
+std::string deep_queue_config(const std::string& name, const std::string& extra = "") {
+  const std::string path = ::testing::TempDir() + "/" + name + ".pbtxt";
+  std::ofstream(path) << "sources { max_pending_per_source: 256 }\n" << extra;
+  return path;
+}
+
 // roadcast-<name> on `domain`, with a config file when one is given.
 std::unique_ptr<ChildProcess> start_service(const std::string& name, int domain, const std::string& config = "") {
   std::vector<std::string> args = {"--domain", std::to_string(domain)};
@@ -74,13 +83,13 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   const int domain = 70;
   // A 1 s theta' window, so that behavior labels are defined within this short scene.
   const std::string graph_config_path = ::testing::TempDir() + "/pipeline_graph.pbtxt";
-  std::ofstream(graph_config_path) << "degree { window_s: 1.0 }\n";
+  std::ofstream(graph_config_path) << "degree { window_s: 1.0 }\nsources { max_pending_per_source: 256 }\n";
   config::GraphServiceConfig graph_config;
   core::load_text_proto(graph_config_path, graph_config);
 
   std::vector<std::unique_ptr<ChildProcess>> services;
   services.push_back(start_service("graph", domain, graph_config_path));
-  for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain));
+  for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain, deep_queue_config(s)));
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> trajectories(
@@ -177,16 +186,13 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
 // Two trajectory workers sharded by agent id and one unsharded, all on rc/trajectory_forecast:
 // for every frame the two parts hold every agent the unsharded worker forecast, each exactly once.
 TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
-  const int domain = 71;
-  const std::string d = std::to_string(domain);
+  const int domain = 75;
   std::vector<std::unique_ptr<ChildProcess>> workers;
   for (int k = 0; k < 2; ++k) {
-    const std::string config = ::testing::TempDir() + "/shard" + std::to_string(k) + ".pbtxt";
-    std::ofstream(config) << "shard_count: 2\nshard_index: " << k << "\n";
-    workers.push_back(std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-trajectory",
-                                                     std::vector<std::string>{"--domain", d, "--config", config}));
+    const std::string config = deep_queue_config("shard" + std::to_string(k), "shard_count: 2\nshard_index: " + std::to_string(k) + "\n");
+    workers.push_back(start_service("trajectory", domain, config));
   }
-  workers.push_back(std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-trajectory", std::vector<std::string>{"--domain", d}));
+  workers.push_back(start_service("trajectory", domain, deep_queue_config("whole")));
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
@@ -337,7 +343,7 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
 // with exit code 78 (EX_CONFIG: the systemd units do not restart on it) and a message naming the
 // file, the field, its value and the allowed range.
 TEST(Pipeline, EveryServiceRefusesAnInvalidConfigBeforeJoiningTheDomain) {
-  const int domain = 72;
+  const int domain = 74;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> status(p, dds::kStatusTopic,
                                                                                    dds::status_reader_qos());

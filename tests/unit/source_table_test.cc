@@ -1,11 +1,15 @@
 // core::SourceTable: state that follows its sources (restarts reset, idle sources evicted by the
-// receiver's clock, least recently used evicted at the cap) with overflow-free stamp arithmetic.
+// receiver's clock, least recently used evicted at the cap) with overflow-free stamp arithmetic;
+// core::LatestPerSource: what waits for a stage, isolated per source.
 #include <limits>
 #include <map>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "core/latest_per_source.h"
 #include "core/source_table.h"
 #include "core/stamp.h"
 
@@ -177,6 +181,37 @@ TEST(SourceTable, AFaultResetsItsSourceOnly) {
   EXPECT_EQ(h.admit("a", 2, 1), 1) << "a starts afresh";
   EXPECT_EQ(h.admit("b", 2, 1), 2) << "b never noticed";
   EXPECT_FALSE(h.table.run_guarded("b", [] {}));
+}
+
+TEST(LatestPerSource, ABurstOfOneSourceDropsItsOwnOldestAndNeverAnothers) {
+  LatestPerSource<int> pending(8, 3);
+  EXPECT_TRUE(pending.offer("calm", 1));
+  for (int i = 0; i < 100; ++i) pending.offer("burst", 1000 + i);
+  EXPECT_TRUE(pending.offer("calm", 2));
+  EXPECT_FALSE(pending.offer("burst", 2000)) << "beyond its depth: its own oldest goes";
+  // Round robin, in the order the sources first had samples waiting: calm, burst, calm, burst...
+  std::vector<int> order;
+  while (auto s = pending.take(std::chrono::milliseconds(0))) order.push_back(*s);
+  EXPECT_EQ(order, (std::vector<int>{1, 1098, 2, 1099, 2000}));
+  EXPECT_FALSE(pending.take(std::chrono::milliseconds(1))) << "empty: waits, then nothing";
+}
+
+TEST(LatestPerSource, BoundedInSourcesAndFedAcrossThreads) {
+  LatestPerSource<int> pending(2, 1);
+  pending.offer("a", 1);
+  pending.offer("b", 2);
+  pending.offer("c", 3);  // a waited longest: let go
+  EXPECT_EQ(pending.sources(), 2u);
+  EXPECT_EQ(*pending.take(std::chrono::milliseconds(0)), 2);
+  EXPECT_EQ(*pending.take(std::chrono::milliseconds(0)), 3);
+  std::thread producer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    pending.offer("late", 7);
+  });
+  const auto got = pending.take(std::chrono::seconds(10));
+  producer.join();
+  ASSERT_TRUE(got) << "a waiting take wakes when a sample arrives";
+  EXPECT_EQ(*got, 7);
 }
 
 }  // namespace
