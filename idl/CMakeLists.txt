@@ -2,6 +2,7 @@
 add_library(roadcast_proto
   field_bounds.proto
   source_limits.proto
+  health_config.proto
   graph_config.proto
   behavior_config.proto
   synthetic_config.proto

@@ -53,6 +53,14 @@ target_compile_definitions(pipeline_test PRIVATE
 add_dependencies(pipeline_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior)
 gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+add_executable(health_test integration/health_test.cc)
+target_link_libraries(health_test PRIVATE roadcast_dds roadcast_data GTest::gtest_main)
+target_compile_definitions(health_test PRIVATE
+  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
+  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>")
+add_dependencies(health_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior)
+gtest_discover_tests(health_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 set(guard ${CMAKE_CURRENT_SOURCE_DIR}/integration/outside_loopback_guard.sh)
 add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
          COMMAND ${guard} 66 ${CMAKE_CURRENT_SOURCE_DIR}/integration/loopback_only.sh $<TARGET_FILE:roadcast-graph>

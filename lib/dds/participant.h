@@ -78,35 +78,70 @@ class Writer {
   eprosima::fastdds::dds::DataWriter* writer_;
 };
 
-// Calls back from Fast DDS's receive thread when data arrives.
-class DataCallback : public eprosima::fastdds::dds::DataReaderListener {
+// What a reader can hear besides data, each on Fast DDS's receive thread: its writers' liveliness
+// (how many are alive and not, after a change) and its requested deadline missed (how many times
+// in all). Any of the three may be empty.
+struct ReaderEvents {
+  std::function<void()> data;
+  std::function<void(int alive, int not_alive)> liveliness;
+  std::function<void(std::uint64_t missed_total)> deadline_missed;
+  // A writer on the topic offers less than this reader requests (a longer lease or deadline, ...):
+  // they do not match. The id names the QoS policy (Fast DDS's QosPolicyId_t).
+  std::function<void(int policy_id)> incompatible_qos;
+};
+
+class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  explicit DataCallback(std::function<void()> on_data) : on_data_(std::move(on_data)) {}
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override { on_data_(); }
+  explicit ReaderListener(ReaderEvents events) : events_(std::move(events)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    if (events_.data) events_.data();
+  }
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
+    if (events_.liveliness) events_.liveliness(s.alive_count, s.not_alive_count);
+  }
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override {
+    if (events_.deadline_missed) events_.deadline_missed(static_cast<std::uint64_t>(s.total_count));
+  }
+  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
+                                     const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override {
+    if (events_.incompatible_qos) events_.incompatible_qos(static_cast<int>(s.last_policy_id));
+  }
 
  private:
-  std::function<void()> on_data_;
+  ReaderEvents events_;
 };
 
 template <typename T, typename PubSubType>
 class Reader {
  public:
   Reader(DdsParticipant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
-      : reader_(p.subscriber()->create_datareader(p.topic(topic, new PubSubType()), qos)) {
+      : subscriber_(p.subscriber()), reader_(subscriber_->create_datareader(p.topic(topic, new PubSubType()), qos)) {
     if (reader_ == nullptr) throw std::runtime_error("cannot create a DDS reader on " + topic);
   }
+  // Deletes the DataReader before its listener: Fast DDS may be inside a callback as the listener
+  // is unset, and deleting the reader waits for that callback to end.
   ~Reader() {
-    if (callback_) reader_->set_listener(nullptr);
+    reader_->set_listener(nullptr);
+    subscriber_->delete_datareader(reader_);
   }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
-  // From now on `on_data` runs on Fast DDS's receive thread whenever samples arrive (and once now,
-  // for those already waiting); it is to take them. Whatever it uses must outlive this reader.
-  void on_data(std::function<void()> on_data) {
-    callback_ = std::make_unique<DataCallback>(std::move(on_data));
-    reader_->set_listener(callback_.get(), eprosima::fastdds::dds::StatusMask::data_available());
-    callback_->on_data_available(reader_);
+  // From now on the events' callbacks run on Fast DDS's receive thread; `data` whenever samples
+  // arrive (and once now, for those already waiting), to take them. Whatever they use must outlive
+  // this reader.
+  // Once per reader: a listener Fast DDS may be calling cannot be replaced safely.
+  void listen(ReaderEvents events) {
+    using eprosima::fastdds::dds::StatusMask;
+    if (listener_) throw std::logic_error("a reader listens once");
+    listener_ = std::make_unique<ReaderListener>(std::move(events));
+    reader_->set_listener(listener_.get(),
+                          StatusMask::data_available() << StatusMask::liveliness_changed() << StatusMask::requested_deadline_missed()
+                                                        << StatusMask::requested_incompatible_qos());
+    listener_->on_data_available(reader_);
   }
+  void on_data(std::function<void()> data) { listen({std::move(data), {}, {}, {}}); }
   // True when a sample is waiting; returns after `timeout` otherwise.
   bool wait(std::chrono::milliseconds timeout) {
     return reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) * 1e-3));
@@ -126,8 +161,9 @@ class Reader {
   }
 
  private:
+  eprosima::fastdds::dds::Subscriber* subscriber_;
   eprosima::fastdds::dds::DataReader* reader_;
-  std::unique_ptr<DataCallback> callback_;
+  std::unique_ptr<ReaderListener> listener_;
 };
 
 }  // namespace roadcast::dds

@@ -16,6 +16,7 @@
 #include "core/service_counters.h"
 #include "core/service_event.h"
 #include "core/stop_signal.h"
+#include "core/systemd_notifier.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
 #include "source_limits.pb.h"
@@ -39,8 +40,9 @@ class LogThrottle {
 // round robin over the sources: on_sample returns whether it published an output (its time then
 // counts as processing time); an exception out of it is counted (internal_error) and logged, and
 // the loop goes on. After every sample, and at least every 100 ms without one, `housekeeping` runs
-// (idle sources evicted, state sizes taken) and rc/status is published if its period has passed:
-// the status keeps its period under any input rate.
+// (idle sources evicted, state sizes taken), rc/status is published if its period has passed (the
+// status keeps its period under any input rate) and the systemd watchdog is fed: from the loop
+// itself, so a loop stuck on one sample starves it.
 template <typename T, typename PubSubType>
 void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceCounters& counters,
            const config::SourceLimits& limits, const std::function<bool(T&)>& on_sample,
@@ -58,6 +60,8 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
     }
   });
   status.publish(::roadcast::STARTING);
+  core::SystemdNotifier systemd;
+  systemd.ready("serving");
   LogThrottle throttle;
   while (!core::stop_requested()) {
     if (std::optional<T> sample = pending->take(std::chrono::milliseconds(100))) {
@@ -73,7 +77,9 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
     }
     housekeeping();
     status.tick();
+    systemd.loop_alive();
   }
+  systemd.stopping();
   status.publish(::roadcast::STOPPING);
 }
 

@@ -11,16 +11,18 @@ std::int64_t wall_clock_ns() {
 }
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity,
-                                 const core::ServiceCounters& counters, std::chrono::milliseconds period)
-    : writer_(participant, kStatusTopic, status_writer_qos()),
+                                 const core::ServiceCounters& counters, std::chrono::milliseconds period,
+                                 const config::HealthConfig& health)
+    : writer_(participant, kStatusTopic, status_writer_qos(health)),
       identity_(std::move(identity)),
       counters_(counters),
       period_(period) {}
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
-                                 const std::string& method, const core::ServiceCounters& counters, double period_s)
+                                 const std::string& method, const core::ServiceCounters& counters, double period_s,
+                                 const config::HealthConfig& health)
     : StatusPublisher(participant, {service, instance.empty() ? default_instance_name() : instance, method}, counters,
-                      std::chrono::milliseconds(std::llround(period_s * 1000))) {}
+                      std::chrono::milliseconds(std::llround(period_s * 1000)), health) {}
 
 void StatusPublisher::tick() {
   if (std::chrono::steady_clock::now() - last_ >= period_) publish(::roadcast::RUNNING);

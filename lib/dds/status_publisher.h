@@ -6,6 +6,7 @@
 #include "core/service_counters.h"
 #include "dds/participant.h"
 #include "dds/status_conversion.h"
+#include "health_config.pb.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::dds {
@@ -13,10 +14,11 @@ namespace roadcast::dds {
 class StatusPublisher {
  public:
   StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
-                  std::chrono::milliseconds period);
-  // `instance` empty: host:pid. `period_s` as the service configs give it.
+                  std::chrono::milliseconds period, const config::HealthConfig& health);
+  // `instance` empty: host:pid. `period_s` and `health` as the service configs give them.
   StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
-                  const std::string& method, const core::ServiceCounters& counters, double period_s);
+                  const std::string& method, const core::ServiceCounters& counters, double period_s,
+                  const config::HealthConfig& health);
   // Publishes when a period has passed since the last sample.
   void tick();
   void publish(::roadcast::ServiceState state);

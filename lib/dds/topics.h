@@ -4,6 +4,8 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include "health_config.pb.h"
+
 namespace roadcast::dds {
 
 inline constexpr const char* kAgentsTopic = "rc/agents";
@@ -15,13 +17,19 @@ inline constexpr const char* kStatusTopic = "rc/status";
 // roadcast-loadtest's bare floor (LoadProbe), on the data topics' QoS.
 inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
 
-// Data topics: reliable, volatile, keep last 32 per source (a reader slower than its input loses
-// the oldest frames, which counts as a drop, and never blocks the writer).
+// Data topics: reliable, volatile, keep last 32 (a reader slower than its input loses the oldest
+// frames, which counts as a drop, and never blocks the writer).
 eprosima::fastdds::dds::DataWriterQos data_writer_qos();
-eprosima::fastdds::dds::DataReaderQos data_reader_qos();
+// A service's data writer: the same, with the liveliness and deadline of its HealthConfig.
+eprosima::fastdds::dds::DataWriterQos data_writer_qos(const config::HealthConfig& health);
+// Readers request no deadline and no liveliness unless asked (> 0), so they match every writer. A
+// reader that requests a liveliness lease hears within it that a matched writer died (Fast DDS
+// watches a writer only for a reader with a finite lease, and times it out by the reader's);
+// it matches writers that offer that lease or a shorter one.
+eprosima::fastdds::dds::DataReaderQos data_reader_qos(double deadline_s = 0.0, double liveliness_lease_s = 0.0);
 // rc/status: reliable, transient local, keep last 1 per service instance, so a monitor that
-// starts late sees every service's latest status at once.
-eprosima::fastdds::dds::DataWriterQos status_writer_qos();
-eprosima::fastdds::dds::DataReaderQos status_reader_qos();
+// starts late sees every service's latest status at once; a service's with its liveliness.
+eprosima::fastdds::dds::DataWriterQos status_writer_qos(const config::HealthConfig& health = {});
+eprosima::fastdds::dds::DataReaderQos status_reader_qos(double liveliness_lease_s = 0.0);
 
 }  // namespace roadcast::dds

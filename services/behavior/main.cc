@@ -33,9 +33,9 @@ int run(int argc, char** argv) {
     dds::Reader<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> input(
         participant, dds::kSpectrumForecastTopic, dds::data_reader_qos());
     dds::Writer<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType> output(participant, dds::kBehaviorTopic,
-                                                                                            dds::data_writer_qos());
+                                                                                            dds::data_writer_qos(config.health()));
     dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
-                                config.status_period_s());
+                                config.status_period_s(), config.health());
     spdlog::info("roadcast-behavior on domain {} ({}), lambda1 {}, lambda2 {}, method {}", common.domain,
                  common.profile_path(), stage.thresholds().lambda1, stage.thresholds().lambda2, method);
     dds::serve<::roadcast::SpectrumForecast>(input, status, counters, config.sources(), [&](::roadcast::SpectrumForecast& sample) {

@@ -34,9 +34,9 @@ int run(int argc, char** argv) {
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
     dds::Writer<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> output(participant, dds::kGraphTopic,
-                                                                                    dds::data_writer_qos());
+                                                                                    dds::data_writer_qos(config.health()));
     dds::StatusPublisher status(participant, "roadcast-graph", config.instance(), graph::GraphStage::kMethod, counters,
-                                config.status_period_s());
+                                config.status_period_s(), config.health());
     spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(),
                  config.graph().mu_m(), config.spectrum().k());
     dds::serve<::roadcast::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast::AgentFrame& sample) {

@@ -34,10 +34,10 @@ int run(int argc, char** argv) {
     dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
                                                                                    dds::data_reader_qos());
     dds::Writer<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> output(
-        participant, dds::kSpectrumForecastTopic, dds::data_writer_qos());
+        participant, dds::kSpectrumForecastTopic, dds::data_writer_qos(config.health()));
     const std::string method = stage.predictor().method();
     dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters,
-                                config.status_period_s());
+                                config.status_period_s(), config.health());
     spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(),
                  config.horizon_steps(), method);
     dds::serve<::roadcast::TrafficGraph>(input, status, counters, config.sources(), [&](::roadcast::TrafficGraph& sample) {

@@ -36,10 +36,10 @@ int run(int argc, char** argv) {
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
     dds::Writer<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> output(
-        participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos());
+        participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos(config.health()));
     const std::string method = stage.predictor().method();
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
-                                config.status_period_s());
+                                config.status_period_s(), config.health());
     spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain,
                  common.profile_path(), config.horizon_steps(), config.step_s(), method, stage.shard().index(),
                  stage.shard().count());

@@ -200,6 +200,11 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   const int domain = 67;
   auto service = std::make_unique<ChildProcess>(ROADCAST_GRAPH_SERVICE, std::vector<std::string>{"--domain", std::to_string(domain)});
   dds::DdsParticipant p(domain, kProfile);
+  // What the readers' callbacks fill: declared before the readers, so it outlives them.
+  std::mutex mutex;
+  std::map<std::uint64_t, std::chrono::steady_clock::time_point> calm_received;
+  std::vector<std::chrono::steady_clock::time_point> status_at;
+  ::roadcast::ServiceStatus last;
   // Two writers, as two sources would be in a vehicle: each with its own history.
   AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   AgentsWriter flood_writer(p, dds::kAgentsTopic, dds::data_writer_qos());
@@ -208,9 +213,6 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
   ASSERT_TRUE(dds::wait_for_matched(flood_writer, 1, 20s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
-  std::mutex mutex;
-  std::map<std::uint64_t, std::chrono::steady_clock::time_point> calm_received;
-  std::vector<std::chrono::steady_clock::time_point> status_at;
   reader.on_data([&] {
     ::roadcast::TrafficGraph g;
     while (reader.take(g)) {
@@ -218,7 +220,6 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
       if (g.source_id() == "calm") calm_received.emplace(g.sequence_number(), std::chrono::steady_clock::now());
     }
   });
-  ::roadcast::ServiceStatus last;
   status.on_data([&] {
     ::roadcast::ServiceStatus st;
     while (status.take(st)) {
@@ -362,6 +363,7 @@ TEST(Tools, ReplayThroughTheServiceToEcho) {
   std::string line;
   int lines = 0, first = 0, second = 0;
   while (std::getline(in, line)) {
+    if (line.find("\"event\":") != std::string::npos) continue;  // the writers' liveliness, not a sample
     ++lines;
     first += line.find("\"source_id\":\"synthetic-ring-seed1\"") != std::string::npos;
     second += line.find("\"source_id\":\"synthetic-ring-seed2\"") != std::string::npos;

@@ -2,6 +2,7 @@
 // lib/ stages compute in process on the same frames.
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include <csignal>
@@ -193,6 +194,12 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
     workers.push_back(start_service("trajectory", domain, config));
   }
   workers.push_back(start_service("trajectory", domain, deep_queue_config("whole")));
+  // Per frame: the unsharded forecast, and each shard's part, taken on arrival (the three writers
+  // share the reader's history of 32); declared before the reader, so they outlive its callbacks.
+  std::map<std::uint64_t, ::roadcast::TrajectoryForecast> whole;
+  std::map<std::uint64_t, std::map<std::uint32_t, ::roadcast::TrajectoryForecast>> parts;
+  std::size_t twice = 0;
+  std::mutex mutex;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
@@ -221,27 +228,22 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
   sc.set_duration_s(3);
   sc.set_warmup_s(5);
   const core::Scene scene = data::generate_synthetic_scene(sc).scene;
-  // Per frame: the unsharded forecast, and each shard's part; taken while sending too, since the
-  // three writers share this reader's history of 32.
-  std::map<std::uint64_t, ::roadcast::TrajectoryForecast> whole;
-  std::map<std::uint64_t, std::map<std::uint32_t, ::roadcast::TrajectoryForecast>> parts;
-  ::roadcast::TrajectoryForecast s;
-  std::size_t twice = 0;
-  auto take_all = [&] {
+  reader.on_data([&] {
+    ::roadcast::TrajectoryForecast s;
     while (reader.take(s)) {
       if (s.source_id() != "shards") continue;
+      std::lock_guard lock(mutex);
       if (s.shard_count() == 1) {
         whole[s.sequence_number()] = s;
       } else {
         twice += !parts[s.sequence_number()].emplace(s.shard_index(), s).second;
       }
     }
-  };
+  });
   for (const core::Frame& f : scene.frames) {
     ::roadcast::AgentFrame a = dds::to_agent_frame("shards", f);
     ASSERT_TRUE(writer.write(a));
-    reader.wait(10ms);
-    take_all();
+    std::this_thread::sleep_for(10ms);
   }
   const std::size_t n = scene.frames.size();
   const auto end = std::chrono::steady_clock::now() + 30s;
@@ -252,10 +254,12 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
     }
     return true;
   };
-  while (!complete() && std::chrono::steady_clock::now() < end) {
-    reader.wait(50ms);
-    take_all();
+  while (std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(50ms);
+    std::lock_guard lock(mutex);
+    if (complete()) break;
   }
+  std::lock_guard lock(mutex);
   EXPECT_EQ(twice, 0u) << "a shard's part arrived twice";
   for (const auto& [seq, by_shard] : parts) {
     for (const auto& [shard, part] : by_shard) EXPECT_EQ(part.shard_count(), 2u);

@@ -1,7 +1,9 @@
 // roadcast-echo TOPIC: prints every sample of a RoadCast topic as a readable line or a JSON line,
-// with its age against its source frame's stamp.
+// with its age against its source frame's stamp, and the health events of its writers
+// (liveliness changes; with --deadline, missed deadlines).
 #include <chrono>
 #include <iostream>
+#include <mutex>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -23,13 +25,43 @@ struct EchoOptions {
   std::uint64_t every = 1;  // print one sample in this many
   std::uint64_t count = 0;  // 0: until stopped
   double timeout_s = 0;     // 0: none
+  double deadline_s = 0;    // requested deadline; 0: none
+  double liveliness_s = 0.5;  // requested liveliness lease; 0: none
 };
+
+// Samples and events print from two threads (the events come on Fast DDS's): one line at a time.
+std::mutex output_mutex;
+
+void print(const std::string& line) {
+  std::lock_guard lock(output_mutex);
+  std::cout << line << "\n";
+  std::cout.flush();
+}
+
+// The writers' liveliness and the requested deadline, as lines or JSON lines of their own.
+dds::ReaderEvents event_printer(const std::string& topic, const EchoOptions& o) {
+  dds::ReaderEvents events;
+  events.liveliness = [topic, json = o.json](int alive, int not_alive) {
+    print(json ? nlohmann::json{{"topic", topic}, {"event", "liveliness_changed"}, {"alive", alive}, {"not_alive", not_alive}}.dump()
+               : fmt::format("{} liveliness: {} writer(s) alive, {} not alive", topic, alive, not_alive));
+  };
+  events.deadline_missed = [topic, json = o.json](std::uint64_t total) {
+    print(json ? nlohmann::json{{"topic", topic}, {"event", "deadline_missed"}, {"total", total}}.dump()
+               : fmt::format("{} deadline missed ({} in all)", topic, total));
+  };
+  events.incompatible_qos = [topic, json = o.json](int policy) {
+    print(json ? nlohmann::json{{"topic", topic}, {"event", "incompatible_qos"}, {"policy_id", policy}}.dump()
+               : fmt::format("{} a writer offers less than requested (QoS policy {}): not matched", topic, policy));
+  };
+  return events;
+}
 
 // Returns the process exit code: 0, or 1 when --count samples did not arrive within --timeout.
 template <typename T, typename PubSubType>
 int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoOptions& o,
          const eprosima::fastdds::dds::DataReaderQos& qos) {
   dds::Reader<T, PubSubType> reader(participant, topic, qos);
+  reader.listen(event_printer(topic, o));
   const auto start = std::chrono::steady_clock::now();
   std::uint64_t seen = 0, received = 0;
   T sample;
@@ -44,11 +76,10 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
         nlohmann::json j = echo::to_json(sample);
         j["topic"] = topic;
         j["age_ms"] = age_ms;
-        std::cout << j.dump() << "\n";
+        print(j.dump());
       } else {
-        std::cout << fmt::format("{} {} age {:.2f} ms", topic, echo::summary(sample), age_ms) << "\n";
+        print(fmt::format("{} {} age {:.2f} ms", topic, echo::summary(sample), age_ms));
       }
-      std::cout.flush();
       if (o.count > 0 && ++seen >= o.count) return 0;
     }
   }
@@ -72,24 +103,37 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--count", o.count, "Exit after this many samples (exit code 1 if --timeout passes first)");
   app.add_option("--timeout", o.timeout_s, "Exit after this many seconds")->check(CLI::NonNegativeNumber);
+  app.add_option("--deadline", o.deadline_s,
+                 "Request this deadline (s) on a data topic and print a line whenever a sample is later (the "
+                 "services offer 1 s: HealthConfig.deadline_s)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--liveliness", o.liveliness_s,
+                 "Request this liveliness lease (s) and print a line whenever a writer's liveliness changes: a writer "
+                 "that died is reported within it. The services offer 0.5 s (HealthConfig.liveliness_lease_s); a "
+                 "writer offering a longer lease does not match (a line says so). 0: none")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-echo", common);
   core::install_stop_signal_handlers();
+  if (o.deadline_s > 0 && topic == dds::kStatusTopic) {
+    std::cerr << "--deadline is for the data topics (rc/status comes once a period per service)\n";
+    return 2;
+  }
   return core::exit_code_of([&] {
     dds::DdsParticipant participant(common.domain, common.profile_path());
     using namespace ::roadcast;
-    if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos());
-    if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, dds::data_reader_qos());
+    if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
+    if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     if (topic == dds::kSpectrumForecastTopic) {
-      return echo<SpectrumForecast, SpectrumForecastPubSubType>(participant, topic, o, dds::data_reader_qos());
+      return echo<SpectrumForecast, SpectrumForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     }
     if (topic == dds::kTrajectoryForecastTopic) {
-      return echo<TrajectoryForecast, TrajectoryForecastPubSubType>(participant, topic, o, dds::data_reader_qos());
+      return echo<TrajectoryForecast, TrajectoryForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     }
     if (topic == dds::kBehaviorTopic) {
-      return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, dds::data_reader_qos());
+      return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     }
-    return echo<ServiceStatus, ServiceStatusPubSubType>(participant, topic, o, dds::status_reader_qos());
+    return echo<ServiceStatus, ServiceStatusPubSubType>(participant, topic, o, dds::status_reader_qos(o.liveliness_s));
   });
 }
 
