@@ -57,9 +57,21 @@ add_executable(health_test integration/health_test.cc)
 target_link_libraries(health_test PRIVATE roadcast_dds roadcast_data GTest::gtest_main)
 target_compile_definitions(health_test PRIVATE
   ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
-  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>")
-add_dependencies(health_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior)
+  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>"
+  ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>")
+add_dependencies(health_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay)
 gtest_discover_tests(health_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+add_executable(faults_test integration/faults_test.cc)
+target_link_libraries(faults_test PRIVATE roadcast_dds roadcast_data roadcast_loadtest GTest::gtest_main)
+target_compile_definitions(faults_test PRIVATE
+  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
+  ROADCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>"
+  ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>"
+  ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>")
+add_dependencies(faults_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-loadtest)
+gtest_discover_tests(faults_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
 
 set(guard ${CMAKE_CURRENT_SOURCE_DIR}/integration/outside_loopback_guard.sh)
 add_test(NAME LoopbackOnly.NoPacketLeavesLoopback

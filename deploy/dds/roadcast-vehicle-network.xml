@@ -22,6 +22,8 @@
         <type>SHM</type>
         <segment_size>8388608</segment_size>
         <port_queue_capacity>4096</port_queue_capacity>
+        <!-- A restarted participant is reached again sooner (roadcast-shm.xml says how much). -->
+        <healthy_check_timeout_ms>100</healthy_check_timeout_ms>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="roadcast_participant">
@@ -32,6 +34,15 @@
           <transport_id>roadcast_udp_vehicle</transport_id>
         </userTransports>
         <builtin>
+          <!-- As on loopback: announcements every 0.1 s let a restarted participant find the others
+               within half a second (Fast DDS's default, 3 s, cost restarts up to 3 s). Lengthen it
+               on a large network if the discovery traffic matters more. -->
+          <discovery_config>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>100000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
           <metatrafficUnicastLocatorList>
             <locator/>
           </metatrafficUnicastLocatorList>

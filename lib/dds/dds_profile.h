@@ -14,7 +14,8 @@ inline constexpr const char* kParticipantProfile = "roadcast_participant";
 // source tree (deploy/dds/roadcast-loopback.xml).
 std::string default_dds_profile_path();
 
-// Throws std::runtime_error when the file is absent, does not parse, or lacks kParticipantProfile.
+// Throws std::runtime_error when the file is absent, does not parse, or lacks kParticipantProfile,
+// and when the process already loaded another profile file (Fast DDS would keep the first).
 void load_dds_profile(const std::string& path);
 
 }  // namespace roadcast::dds

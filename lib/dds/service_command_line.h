@@ -6,11 +6,13 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "core/config_check.h"
 #include "core/stop_signal.h"
 #include "core/text_proto.h"
 #include "dds/program_options.h"
+#include "dds/shm_cleanup.h"
 
 namespace roadcast::dds {
 
@@ -24,13 +26,19 @@ class ServiceCommandLine {
   }
   // After parsing: logs as the service, turns SIGINT/SIGTERM into a stop request, loads the config
   // and checks it whole (throws with file and line on one that does not parse, core::ConfigError
-  // naming every field out of its bounds), all before the service joins the domain.
+  // naming every field out of its bounds), and removes the shared-memory files dead participants
+  // left: all before the service joins the domain.
   Config start() {
     setup_logging(service_, common_);
     core::install_stop_signal_handlers();
     Config config;
     if (!config_path_.empty()) core::load_text_proto(config_path_, config);
     core::check_config(config, config_path_.empty() ? "defaults" : config_path_);
+    const ShmCleanup shm = remove_dead_shm_files();
+    if (shm.segments_removed + shm.ports_removed > 0) {
+      spdlog::info("removed the shared-memory files of dead participants: {} segments, {} ports ({} in use)",
+                   shm.segments_removed, shm.ports_removed, shm.in_use);
+    }
     return config;
   }
   const CommonOptions& common() const { return common_; }

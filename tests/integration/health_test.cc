@@ -6,12 +6,15 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -155,6 +158,64 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
   EXPECT_GT(incompatible, 0) << "a 0.2 s deadline is more than the 1 s offered";
   EXPECT_EQ(too_demanding.matched(), 0);
   std::cout << "[ measured ] deadline missed " << after_s << " s after the last forecast's frame\n";
+}
+
+// Seconds from creating a participant with a reader on rc/agents until its first sample, against
+// a source already running at 10 Hz; 10 s when none came.
+double seconds_to_first_sample(int domain) {
+  const auto start = Clock::now();
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> reader(p, dds::kAgentsTopic, dds::data_reader_qos());
+  while (Clock::now() - start < 10s) {
+    ::roadcast::AgentFrame f;
+    if (reader.wait(5ms) && reader.take(f)) return std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  return 10;
+}
+
+// Keeps both cores busy while it lives: the loaded machine of the discovery cases.
+class BusyCores {
+ public:
+  BusyCores() {
+    for (int i = 0; i < 2; ++i) {
+      threads_.emplace_back([this] {
+        volatile std::uint64_t x = 0;
+        while (!stop_) ++x;
+      });
+    }
+  }
+  ~BusyCores() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+
+ private:
+  std::atomic<bool> stop_ = false;
+  std::vector<std::thread> threads_;
+};
+
+// A new participant receives its first sample within 0.5 s of starting in at least 19 of 20
+// starts, on an idle and on a loaded machine (before the loopback profile's 0.1 s announcement
+// period, one start in two took 1.5 to 2.9 s). The source is a roadcast-replay at 10 Hz, so a
+// sample is due every 0.1 s once matched.
+TEST(Discovery, ANewParticipantHasItsFirstSampleWithinHalfASecond) {
+  const int domain = 84;
+  auto replay = std::make_unique<ChildProcess>(ROADCAST_REPLAY_TOOL,
+                                               std::vector<std::string>{"--domain", std::to_string(domain), "--synthetic",
+                                                                        "--agents", "30", "--duration", "30", "--loop",
+                                                                        "--log-level", "warn"});
+  ASSERT_LT(seconds_to_first_sample(domain), 10) << "the replay never published";
+  for (const bool loaded : {false, true}) {
+    std::optional<BusyCores> busy;
+    if (loaded) busy.emplace();
+    std::vector<double> times;
+    for (int i = 0; i < 20; ++i) times.push_back(seconds_to_first_sample(domain));
+    const auto within = std::count_if(times.begin(), times.end(), [](double t) { return t <= 0.5; });
+    std::sort(times.begin(), times.end());
+    EXPECT_GE(within, 19) << (loaded ? "loaded" : "idle") << ": slowest " << times.back() << " s";
+    std::cout << "[ measured ] " << (loaded ? "loaded" : "idle") << " machine: first sample within 0.5 s in " << within
+              << " of 20 starts; median " << times[10] << " s, slowest " << times.back() << " s\n";
+  }
 }
 
 // A notify socket as systemd makes one: a Unix datagram socket whose path NOTIFY_SOCKET names.

@@ -1,4 +1,4 @@
-add_executable(roadcast-loadtest main.cc load_case_runner.cc floor_probe.cc)
+add_executable(roadcast-loadtest main.cc load_case_runner.cc floor_probe.cc stalled_consumer.cc)
 target_link_libraries(roadcast-loadtest PRIVATE roadcast_loadtest roadcast_dds roadcast_core CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(roadcast-loadtest PRIVATE
   ROADCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

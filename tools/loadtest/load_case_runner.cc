@@ -371,6 +371,7 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
       s.set_cpu_percent(100.0 * (e->second.usage.cpu_s - w->second.usage.cpu_s) / window_s);
       s.set_peak_rss_mb(e->second.usage.peak_rss_mb);
       s.set_rss_growth_mb(e->second.usage.rss_mb - w->second.usage.rss_mb);
+      s.set_rss_after_warmup_mb(w->second.usage.rss_mb);
     }
     const auto st = status.find(p.pid);
     if (st == status.end()) continue;

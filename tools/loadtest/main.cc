@@ -20,6 +20,8 @@
 #include "core/text_proto.h"
 #include "dds/program_options.h"
 #include "floor_probe.h"
+#include "stalled_consumer.h"
+#include "dds/topics.h"
 #include "load_case_runner.h"
 #include "loadtest/benchmark_results.h"
 #include "loadtest/load_targets.h"
@@ -125,8 +127,25 @@ int run(int argc, char** argv) {
   probe_app->add_option("--count", probe.count, "Samples per size")->check(CLI::PositiveNumber);
   probe_app->add_option("--rate", probe.rate_hz, "Samples per second")->check(CLI::PositiveNumber);
   probe_app->add_option("--wait-subscribers", probe.wait_subscribers, "Subscribers to wait for")->check(CLI::NonNegativeNumber);
+  loadtest::StallOptions stall;
+  CLI::App* stall_app = app.add_subcommand("stall", "A consumer that subscribes to a data topic and never reads, until "
+                                                    "stopped: what a hung subscriber does to RoadCast's writers");
+  dds::add_common_options(*stall_app, stall.common);
+  stall_app->add_option("topic", stall.topic, "The topic")
+      ->required()
+      ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,
+                             dds::kBehaviorTopic}));
+  stall_app->add_option("--keep-all", stall.keep_all,
+                        "Keep every sample up to this many, then refuse (never acknowledge) more: the worst reliable reader "
+                        "(default: keep the last 32, like any reader)")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
+  if (*stall_app) {
+    dds::setup_logging("roadcast-loadtest-stall", stall.common);
+    core::install_stop_signal_handlers();
+    return core::exit_code_of([&] { return loadtest::stall(stall); });
+  }
   if (*probe_app) {
     dds::setup_logging("roadcast-loadtest-probe", probe.common);
     core::install_stop_signal_handlers();

@@ -1,0 +1,372 @@
+// Faults a vehicle stack does to a pipeline, with the services as separate processes: a stage
+// killed with SIGKILL and restarted while a source keeps sending, a 30x overload, a consumer that
+// never reads, twenty kills in a row and what they leave in /dev/shm. Each test on its own domain.
+#include <sys/stat.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/child_process.h"
+#include "core/percentile.h"
+#include "data/synthetic_scene.h"
+#include "dds/agent_frame_conversion.h"
+#include "dds/participant.h"
+#include "dds/status_publisher.h"
+#include "dds/topics.h"
+#include "loadtest/process_usage.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast {
+namespace {
+
+using core::ChildProcess;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+std::unique_ptr<ChildProcess> start_service(const std::string& name, int domain,
+                                            const std::string& profile = ROADCAST_DEFAULT_DDS_PROFILE) {
+  return std::make_unique<ChildProcess>(
+      ROADCAST_SERVICE_DIR "/roadcast-" + name,
+      std::vector<std::string>{"--domain", std::to_string(domain), "--dds-profile", profile, "--log-level", "warn"});
+}
+
+// When each sample of a topic arrived, taken on arrival.
+class Arrivals {
+ public:
+  void add() {
+    std::lock_guard lock(mutex_);
+    times_.push_back(Clock::now());
+  }
+  // The longest time without a sample within [from, to].
+  double longest_gap_s(Clock::time_point from, Clock::time_point to) {
+    std::lock_guard lock(mutex_);
+    double longest = 0;
+    Clock::time_point previous = from;
+    for (const auto& t : times_) {
+      if (t < from) continue;
+      if (t > to) break;
+      longest = std::max(longest, std::chrono::duration<double>(t - previous).count());
+      previous = t;
+    }
+    return std::max(longest, std::chrono::duration<double>(to - previous).count());
+  }
+  std::optional<Clock::time_point> first_after(Clock::time_point t) {
+    std::lock_guard lock(mutex_);
+    for (const auto& a : times_) {
+      if (a > t) return a;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Clock::time_point> times_;
+};
+
+template <typename T, typename PST>
+std::unique_ptr<dds::Reader<T, PST>> arrivals_of(dds::DdsParticipant& p, const std::string& topic, Arrivals& arrivals) {
+  auto reader = std::make_unique<dds::Reader<T, PST>>(p, topic, dds::data_reader_qos());
+  auto* r = reader.get();
+  reader->on_data([r, &arrivals] {
+    T sample;
+    while (r->take(sample)) {
+      if (sample.source_id().rfind("replay-", 0) == 0) arrivals.add();
+    }
+  });
+  return reader;
+}
+
+// Each service killed in turn (SIGKILL) and started again at once, while a replay sends at 10 Hz:
+// the stages that do not depend on it keep their outputs with no gap longer than two frame
+// periods, and the restarted one forecasts again within 1 s of its start.
+TEST(Faults, AKilledStageRestartsWithin1sAndTheOthersNeverStop) {
+  const int domain = 85;
+  const std::vector<std::string> stages = {"graph", "trajectory", "spectral", "behavior"};
+  const std::map<std::string, std::string> topic_of = {{"graph", dds::kGraphTopic},
+                                                       {"trajectory", dds::kTrajectoryForecastTopic},
+                                                       {"spectral", dds::kSpectrumForecastTopic},
+                                                       {"behavior", dds::kBehaviorTopic}};
+  // Which outputs go on while a stage is down: those not downstream of it.
+  const std::map<std::string, std::vector<std::string>> unaffected = {{"graph", {"trajectory"}},
+                                                                      {"trajectory", {"graph", "spectral", "behavior"}},
+                                                                      {"spectral", {"graph", "trajectory"}},
+                                                                      {"behavior", {"graph", "trajectory", "spectral"}}};
+  std::map<std::string, Arrivals> arrivals;  // before the readers: it outlives their callbacks
+  for (const auto& s : stages) arrivals[s];
+  std::map<std::string, std::unique_ptr<ChildProcess>> services;
+  for (const auto& s : stages) services[s] = start_service(s, domain);
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  using namespace ::roadcast;
+  auto graph = arrivals_of<TrafficGraph, TrafficGraphPubSubType>(p, dds::kGraphTopic, arrivals["graph"]);
+  auto trajectory = arrivals_of<TrajectoryForecast, TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic,
+                                                                                 arrivals["trajectory"]);
+  auto spectral = arrivals_of<SpectrumForecast, SpectrumForecastPubSubType>(p, dds::kSpectrumForecastTopic, arrivals["spectral"]);
+  auto behavior = arrivals_of<BehaviorForecast, BehaviorForecastPubSubType>(p, dds::kBehaviorTopic, arrivals["behavior"]);
+  ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--agents", "60", "--duration",
+                                             "60", "--loop", "--source-prefix", "replay-", "--log-level", "warn"});
+  // Everything flowing first.
+  const auto flowing_by = Clock::now() + 30s;
+  bool flowing = false;
+  while (!flowing && Clock::now() < flowing_by) {
+    std::this_thread::sleep_for(200ms);
+    const auto now = Clock::now();
+    flowing = true;
+    for (const auto& s : stages) flowing = flowing && arrivals[s].longest_gap_s(now - 1s, now) < 0.3;
+  }
+  ASSERT_TRUE(flowing) << "the pipeline never ran";
+  std::this_thread::sleep_for(1s);
+  for (const auto& killed : stages) {
+    const auto kill_at = Clock::now();
+    services[killed]->signal(SIGKILL);
+    services[killed]->wait(5s);
+    const auto restart_at = Clock::now();
+    services[killed] = start_service(killed, domain);
+    std::this_thread::sleep_for(3s);
+    const auto back = arrivals[killed].first_after(restart_at);
+    ASSERT_TRUE(back) << "roadcast-" << killed << " never forecast again";
+    const double back_s = std::chrono::duration<double>(*back - restart_at).count();
+    EXPECT_LT(back_s, 1.0) << "roadcast-" << killed << " forecast again " << back_s << " s after its start";
+    std::cout << "[ measured ] kill -9 roadcast-" << killed << ": its first output " << back_s << " s after its restart;";
+    for (const auto& other : unaffected.at(killed)) {
+      const double gap = arrivals[other].longest_gap_s(kill_at - 500ms, restart_at + 3s);
+      EXPECT_LE(gap, 0.2) << "rc/" << other << " stopped for " << gap << " s while roadcast-" << killed << " was down";
+      std::cout << " longest gap on " << topic_of.at(other) << " " << gap << " s;";
+    }
+    std::cout << "\n";
+  }
+}
+
+// A source of synthetic frames with 270 agents, stamped with the wall clock as they are sent, and
+// the latency of each forecast of it from that stamp, measured by a prompt consumer (on arrival).
+class PacedSource {
+ public:
+  PacedSource(dds::DdsParticipant& p, int agents) : writer_(p, dds::kAgentsTopic, dds::data_writer_qos()) {
+    config::SyntheticConfig c;
+    c.set_agents(agents);
+    c.set_duration_s(20);
+    c.set_warmup_s(5);
+    scene_ = data::generate_synthetic_scene(c).scene;
+  }
+  bool matched(int n) { return dds::wait_for_matched(writer_, n, 30s); }
+  // Sends at rate_hz for `seconds`, its stamps 100 ms apart whatever the rate (the scene's time).
+  void send(double rate_hz, std::chrono::duration<double> seconds) {
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
+    const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(seconds);
+    auto next = Clock::now();
+    while (Clock::now() < end) {
+      ::roadcast::AgentFrame f = dds::to_agent_frame("replay-paced", scene_.frames[sequence_ % scene_.frames.size()]);
+      f.stamp_ns(dds::wall_clock_ns());
+      f.sequence_number(sequence_++);
+      writer_.write(f);
+      next += period;
+      std::this_thread::sleep_until(next);
+    }
+  }
+
+ private:
+  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer_;
+  core::Scene scene_;
+  std::uint64_t sequence_ = 0;
+};
+
+// (receipt time, latency ms) of every forecast of the paced source.
+class Latencies {
+ public:
+  void add(std::int64_t stamp_ns) {
+    std::lock_guard lock(mutex_);
+    samples_.emplace_back(Clock::now(), static_cast<double>(dds::wall_clock_ns() - stamp_ns) * 1e-6);
+  }
+  std::vector<std::pair<Clock::time_point, double>> between(Clock::time_point from, Clock::time_point to) {
+    std::lock_guard lock(mutex_);
+    std::vector<std::pair<Clock::time_point, double>> out;
+    for (const auto& s : samples_) {
+      if (s.first >= from && s.first <= to) out.push_back(s);
+    }
+    return out;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::pair<Clock::time_point, double>> samples_;
+};
+
+double p99_ms(std::vector<std::pair<Clock::time_point, double>> s) {
+  std::vector<double> v;
+  for (const auto& x : s) v.push_back(x.second);
+  return v.empty() ? 0.0 : core::nearest_rank(v, 0.99);
+}
+
+double rss_mb(const ChildProcess& c) { return loadtest::read_process_usage(c.pid()).value_or(loadtest::ProcessUsage{}).rss_mb; }
+
+// Thirty times the rate for 5 s (270 agents at 300 Hz: at 10x, 100 Hz, two cores still keep up),
+// then back to 10 Hz: each stage keeps only its newest few frames, so the forecasts' latency is back at its
+// normal p99 within 2 s of the overload's end, and no service's memory grew by it.
+TEST(Faults, AfterAnOverloadLatencyRecoversWithin2sAndMemoryStaysFlat) {
+  const int domain = 87;
+  std::map<std::string, std::unique_ptr<ChildProcess>> services;
+  for (const char* s : {"graph", "trajectory", "spectral", "behavior"}) services[s] = start_service(s, domain);
+  Latencies latencies;  // before the reader: it outlives its callbacks
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
+                                                                                              dds::data_reader_qos());
+  reader.on_data([&] {
+    ::roadcast::TrajectoryForecast f;
+    while (reader.take(f)) {
+      if (f.source_id() == "replay-paced") latencies.add(f.stamp_ns());
+    }
+  });
+  PacedSource source(p, 270);
+  ASSERT_TRUE(source.matched(2));
+  source.send(10, 4s);  // warm-up: discovery, the models' first frames
+  const auto normal_from = Clock::now();
+  source.send(10, 5s);
+  const auto normal_to = Clock::now();
+  std::map<std::string, double> rss_before;
+  for (const auto& [name, c] : services) rss_before[name] = rss_mb(*c);
+  source.send(300, 5s);
+  const auto overload_end = Clock::now();
+  source.send(10, 5s);
+  const auto end = Clock::now();
+  std::this_thread::sleep_for(300ms);
+  const double normal_p99 = p99_ms(latencies.between(normal_from, normal_to));
+  const double during_p99 = p99_ms(latencies.between(normal_to, overload_end));
+  // Recovered: the p99 of what comes from 2 s after the overload on is the normal one again (and
+  // a few ms of this shared machine's noise); and when the first 1 s window after it got there.
+  const double bound_ms = std::max(normal_p99 * 1.5, normal_p99 + 5.0);
+  const double after_p99 = p99_ms(latencies.between(overload_end + 2s, end));
+  EXPECT_LE(after_p99, bound_ms) << "latency p99 from 2 s after the overload";
+  double recovery_s = 99;
+  for (auto t = overload_end; t + 1s <= end; t += 100ms) {
+    const auto window = latencies.between(t, t + 1s);
+    if (!window.empty() && p99_ms(window) <= bound_ms) {
+      recovery_s = std::chrono::duration<double>(t - overload_end).count();
+      break;
+    }
+  }
+  EXPECT_LT(recovery_s, 2.0);
+  for (const auto& [name, c] : services) {
+    const double grown = rss_mb(*c) - rss_before[name];
+    EXPECT_LT(grown, std::max(10.0, 0.1 * rss_before[name])) << "roadcast-" << name << " grew by " << grown << " MB";
+  }
+  std::cout << "[ measured ] trajectory forecast latency p99: normal " << normal_p99 << " ms, under 30x overload "
+            << during_p99 << " ms; a 1 s window's p99 back within " << bound_ms << " ms " << recovery_s
+            << " s after it, p99 " << after_p99 << " ms from 2 s after it on; RSS";
+  for (const auto& [name, c] : services) std::cout << " " << name << " " << rss_before[name] << " -> " << rss_mb(*c) << " MB";
+  std::cout << "\n";
+}
+
+// A consumer that subscribes and never reads (reliable, keep all, a small history) beside a
+// prompt one: the service neither slows nor blocks, and the prompt consumer loses nothing.
+TEST(Faults, AConsumerThatNeverReadsSlowsNoService) {
+  const int domain = 88;
+  auto service = start_service("trajectory", domain);
+  Latencies latencies;  // before the readers: it outlives their callbacks
+  std::atomic<std::uint64_t> received = 0;
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
+                                                                                              dds::data_reader_qos());
+  reader.on_data([&] {
+    ::roadcast::TrajectoryForecast f;
+    while (reader.take(f)) {
+      if (f.source_id() == "replay-paced") {
+        latencies.add(f.stamp_ns());
+        ++received;
+      }
+    }
+  });
+  PacedSource source(p, 270);
+  ASSERT_TRUE(source.matched(1));
+  source.send(10, 4s);
+  const auto alone_from = Clock::now();
+  source.send(10, 5s);
+  const auto alone_to = Clock::now();
+  // In another process, as a real consumer would be: the worst kind, reliable and keeping all
+  // up to 8 samples, then refusing every further one.
+  ChildProcess never_reads(ROADCAST_LOADTEST_TOOL, {"stall", dds::kTrajectoryForecastTopic, "--domain", std::to_string(domain),
+                                                    "--keep-all", "8", "--log-level", "warn"});
+  std::this_thread::sleep_for(2s);
+  const std::uint64_t before = received;
+  const auto stalled_from = Clock::now();
+  source.send(10, 8s);
+  const auto stalled_to = Clock::now();
+  std::this_thread::sleep_for(500ms);
+  const double alone = p99_ms(latencies.between(alone_from, alone_to));
+  const double stalled = p99_ms(latencies.between(stalled_from + 1s, stalled_to));
+  EXPECT_LT(stalled, std::max(2 * alone, alone + 10.0)) << "p99 " << alone << " ms alone, " << stalled << " ms beside it";
+  EXPECT_GE(received - before, 78u) << "every forecast of the 8 s (80 frames) reached the prompt consumer";
+  std::cout << "[ measured ] trajectory forecast latency p99 " << alone << " ms alone, " << stalled
+            << " ms beside a consumer that never reads; " << received - before << " of 80 forecasts received\n";
+}
+
+// The shared-memory segments a participant holds: those whose lock file it holds with flock
+// (/proc/locks names the holder's pid and the file's inode).
+std::set<std::string> segments_held_by(pid_t pid) {
+  std::set<unsigned long> inodes;
+  std::ifstream locks("/proc/locks");
+  std::string line;
+  while (std::getline(locks, line)) {
+    std::istringstream in(line);
+    std::string id, type, advisory, mode, holder, device;
+    in >> id >> type >> advisory >> mode >> holder >> device;
+    if (type != "FLOCK" || holder != std::to_string(pid)) continue;
+    const auto colon = device.rfind(':');
+    inodes.insert(std::stoul(device.substr(colon + 1)));
+  }
+  std::set<std::string> held;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("fastrtps_", 0) != 0 || name.size() < 3 || name.substr(name.size() - 3) != "_el") continue;
+    struct stat st {};
+    if (stat(entry.path().c_str(), &st) == 0 && inodes.count(st.st_ino)) held.insert(name.substr(0, name.size() - 3));
+  }
+  return held;
+}
+
+// Twenty times, on the shared-memory profile: roadcast-graph killed with SIGKILL, then started
+// again. Each start removes what the killed one left in /dev/shm (its lock no longer held), and
+// only that: the files of live participants (this test's own) stay.
+TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
+  const int domain = 86;
+  const std::string shm = ROADCAST_SOURCE_DIR "/deploy/dds/roadcast-shm.xml";
+  dds::DdsParticipant p(domain, shm);
+  dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
+  const std::set<std::string> mine = segments_held_by(getpid());
+  ASSERT_FALSE(mine.empty()) << "this test's own participant holds a segment";
+  std::set<std::string> left_by_the_dead;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    auto service = start_service("graph", domain, shm);
+    // Up: its participant holds its segments (and it has cleaned what its predecessor left).
+    std::set<std::string> held;
+    for (int i = 0; i < 400 && held.empty(); ++i) {
+      std::this_thread::sleep_for(10ms);
+      held = segments_held_by(service->pid());
+    }
+    ASSERT_FALSE(held.empty()) << "cycle " << cycle << ": the service never opened its shared memory";
+    std::this_thread::sleep_for(200ms);
+    for (const auto& dead : left_by_the_dead) {
+      EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << "cycle " << cycle << ": " << dead << " is still there";
+    }
+    left_by_the_dead = held;
+    service->signal(SIGKILL);
+    service->wait(5s);
+    for (const auto& dead : held) EXPECT_TRUE(std::filesystem::exists("/dev/shm/" + dead)) << "a kill leaves its files";
+  }
+  auto last = start_service("graph", domain, shm);
+  std::this_thread::sleep_for(1s);
+  for (const auto& dead : left_by_the_dead) EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << dead;
+  for (const auto& live : mine) EXPECT_TRUE(std::filesystem::exists("/dev/shm/" + live)) << "a live participant's " << live;
+  last->signal(SIGTERM);
+  EXPECT_EQ(last->wait(5s), 0);
+}
+
+}  // namespace
+}  // namespace roadcast

@@ -1,0 +1,45 @@
+#include "stalled_consumer.h"
+
+#include <chrono>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "core/stop_signal.h"
+#include "dds/participant.h"
+#include "dds/topics.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast::loadtest {
+namespace {
+
+template <typename T, typename PubSubType>
+int subscribe_and_never_read(const StallOptions& o) {
+  dds::DdsParticipant participant(o.common.domain, o.common.profile_path());
+  auto qos = dds::data_reader_qos();
+  if (o.keep_all > 0) {
+    qos.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
+    qos.resource_limits().max_samples = o.keep_all;
+    qos.resource_limits().max_instances = 1;
+    qos.resource_limits().max_samples_per_instance = o.keep_all;
+  }
+  dds::Reader<T, PubSubType> reader(participant, o.topic, qos);
+  spdlog::info("subscribed to {} and reading nothing", o.topic);
+  while (!core::stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return 0;
+}
+
+}  // namespace
+
+int stall(const StallOptions& o) {
+  using namespace ::roadcast;
+  if (o.topic == dds::kAgentsTopic) return subscribe_and_never_read<AgentFrame, AgentFramePubSubType>(o);
+  if (o.topic == dds::kGraphTopic) return subscribe_and_never_read<TrafficGraph, TrafficGraphPubSubType>(o);
+  if (o.topic == dds::kSpectrumForecastTopic) return subscribe_and_never_read<SpectrumForecast, SpectrumForecastPubSubType>(o);
+  if (o.topic == dds::kTrajectoryForecastTopic) {
+    return subscribe_and_never_read<TrajectoryForecast, TrajectoryForecastPubSubType>(o);
+  }
+  return subscribe_and_never_read<BehaviorForecast, BehaviorForecastPubSubType>(o);
+}
+
+}  // namespace roadcast::loadtest
