@@ -21,6 +21,17 @@ endif()
 
 option(ROADCAST_BUILD_TESTS "Build the unit tests" ON)
 option(ROADCAST_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# tools/fuzz.sh configures a build of its own with this on: the libraries and the fuzz targets
+# only, instrumented for libFuzzer, with ASan and UBSan (every UB report fatal).
+option(ROADCAST_FUZZ "Build the fuzz targets as libFuzzer programs (clang)" OFF)
+if(ROADCAST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROADCAST_FUZZ needs clang (tools/fuzz.sh uses clang-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
 
 # Every dependency comes from Debian's packages (tools/setup-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -37,6 +48,10 @@ set(ROADCAST_DEFAULT_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-loop
 
 add_subdirectory(idl)
 add_subdirectory(lib)
+if(ROADCAST_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(services)
 add_subdirectory(tools)
 
@@ -45,3 +60,4 @@ if(ROADCAST_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)

@@ -16,6 +16,10 @@ roadcast_module(data roadcast_core Eigen3::Eigen)
 roadcast_module(inspect roadcast_data roadcast_graph roadcast_behavior)
 roadcast_module(forecast roadcast_core Eigen3::Eigen)
 roadcast_module(nn Eigen3::Eigen roadcast_proto)
+if(ROADCAST_FUZZ)
+  # The networks' arithmetic reads no input: comparisons traced in its loops only slow the fuzzers.
+  target_compile_options(roadcast_nn PRIVATE -fno-sanitize-coverage=trace-cmp)
+endif()
 roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph)
 target_compile_definitions(roadcast_learned PRIVATE
   ROADCAST_DEFAULT_STREAM1_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream1-synthetic.rcmodel"

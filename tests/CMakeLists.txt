@@ -33,6 +33,7 @@ roadcast_test(stream1_test roadcast_learned)
 roadcast_test(stream2_test roadcast_learned)
 roadcast_test(eval_test roadcast_eval)
 roadcast_test(loadtest_test roadcast_loadtest)
+roadcast_test(dds_conversion_test roadcast_dds)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback.
 add_executable(graph_service_test integration/graph_service_test.cc)
@@ -71,7 +72,8 @@ target_compile_definitions(faults_test PRIVATE
   ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>"
   ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>")
 add_dependencies(faults_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-loadtest)
-gtest_discover_tests(faults_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+# Alone: they compare latencies and gaps, which the other tests beside them on 2 cores would decide.
+gtest_discover_tests(faults_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 
 set(guard ${CMAKE_CURRENT_SOURCE_DIR}/integration/outside_loopback_guard.sh)
 add_test(NAME LoopbackOnly.NoPacketLeavesLoopback

@@ -12,6 +12,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen
   cyclonedds-dev cyclonedds-tools
   libsystemd-dev
+  clang-14 libclang-rt-14-dev
   tcpdump iproute2 procps python3
 )
 

@@ -32,11 +32,15 @@ void load_text_proto(const std::string& path, google::protobuf::Message& message
   if (!in) throw std::runtime_error(path + ": cannot open config file");
   std::stringstream text;
   text << in.rdbuf();
+  parse_text_proto(text.str(), path, message);
+}
+
+void parse_text_proto(const std::string& text, const std::string& origin, google::protobuf::Message& message) {
   google::protobuf::TextFormat::Parser parser;
-  CollectingErrors errors(path);
+  CollectingErrors errors(origin);
   parser.RecordErrorsTo(&errors);
-  if (!parser.ParseFromString(text.str(), &message)) {
-    throw std::runtime_error(errors.first().empty() ? path + ": invalid " + message.GetTypeName()
+  if (!parser.ParseFromString(text, &message)) {
+    throw std::runtime_error(errors.first().empty() ? origin + ": invalid " + message.GetTypeName()
                                                     : errors.first());
   }
 }

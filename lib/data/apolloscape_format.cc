@@ -15,7 +15,7 @@ class ApolloScapeFormat : public RowFormat {
   ParsedRow parse(const LineFields& f) const override {
     f.require_at_least(10);
     ParsedRow row;
-    row.stamp_ns = f.integer(0) * kStepNs;
+    row.stamp_ns = f.stamp_ns(0, kStepNs);
     row.source_id = std::string(f.text(1));
     row.agent.cls = class_from_vocabulary(f.text(2), {{"1", core::AgentClass::kCar},
                                                       {"2", core::AgentClass::kTruck},

@@ -18,7 +18,7 @@ class Argoverse1Format : public RowFormat {
   ParsedRow parse(const LineFields& f) const override {
     f.require_at_least(cols_.width());
     ParsedRow row;
-    row.stamp_ns = std::llround(f.number(cols_["TIMESTAMP"]) * 1e9);
+    row.stamp_ns = f.stamp_ns_of_decimal(cols_["TIMESTAMP"], 1e9);
     row.source_id = std::string(f.text(cols_["TRACK_ID"]));
     row.agent.cls = class_from_vocabulary(f.text(cols_["OBJECT_TYPE"]), {{"AV", core::AgentClass::kCar},
                                                                        {"AGENT", core::AgentClass::kCar},

@@ -18,7 +18,7 @@ class Argoverse2Format : public RowFormat {
   ParsedRow parse(const LineFields& f) const override {
     f.require_at_least(cols_.width());
     ParsedRow row;
-    row.stamp_ns = f.integer(cols_["timestep"]) * kStepNs;
+    row.stamp_ns = f.stamp_ns(cols_["timestep"], kStepNs);
     row.source_id = std::string(f.text(cols_["track_id"]));
     using C = core::AgentClass;
     row.agent.cls = class_from_vocabulary(f.text(cols_["object_type"]),

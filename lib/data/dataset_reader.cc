@@ -15,7 +15,11 @@ core::Scene read_scene_file(const std::string& path, std::optional<DatasetFormat
   if (!format) throw std::runtime_error(path + ": not a supported dataset format (see --format)");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
-  std::unique_ptr<RowFormat> rows = make_row_format(*format);
+  return read_scene_stream(in, path, *format, report);
+}
+
+core::Scene read_scene_stream(std::istream& in, const std::string& path, DatasetFormat format, ReadReport& report) {
+  std::unique_ptr<RowFormat> rows = make_row_format(format);
   SceneBuilder builder(path, rows->nominal_step_ns());
   std::string line;
   std::int64_t number = 0;

@@ -2,6 +2,7 @@
 // file in it (sorted by name, recursively) whose format is recognised.
 #pragma once
 
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@ namespace roadcast::data {
 // std::runtime_error when the file cannot be opened, its format cannot be detected, or its header
 // lacks a needed column.
 core::Scene read_scene_file(const std::string& path, std::optional<DatasetFormat> format, ReadReport& report);
+// The same from a stream; `path` names it in errors and in the scene.
+core::Scene read_scene_stream(std::istream& in, const std::string& path, DatasetFormat format, ReadReport& report);
 
 // A file or a folder. With `format` unset each file's format is detected; files that are not
 // recognised (READMEs, JSON, the Lyft ego file) are listed in report.skipped_files.

@@ -16,7 +16,7 @@ class EthUcyFormat : public RowFormat {
   ParsedRow parse(const LineFields& f) const override {
     f.require_at_least(4);
     ParsedRow row;
-    row.stamp_ns = std::llround(f.number(0) * kFrameNs);
+    row.stamp_ns = f.stamp_ns_of_decimal(0, kFrameNs);
     row.source_id = std::string(f.text(1));
     row.agent.cls = core::AgentClass::kPedestrian;
     row.agent.x_m = f.number(2);

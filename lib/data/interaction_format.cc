@@ -17,7 +17,7 @@ class InteractionFormat : public RowFormat {
   ParsedRow parse(const LineFields& f) const override {
     f.require_at_least(cols_.width());
     ParsedRow row;
-    row.stamp_ns = f.integer(cols_["timestamp_ms"]) * 1'000'000;
+    row.stamp_ns = f.stamp_ns(cols_["timestamp_ms"], 1'000'000);
     row.source_id = std::string(f.text(cols_["track_id"]));
     using C = core::AgentClass;
     // The dataset does not tell walking from riding VRUs apart ("pedestrian/bicycle"); they move at

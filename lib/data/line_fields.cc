@@ -1,5 +1,7 @@
 #include "data/line_fields.h"
 
+#include <cmath>
+
 #include <charconv>
 
 namespace roadcast::data {
@@ -64,6 +66,22 @@ std::int64_t LineFields::integer(std::size_t i) const {
     throw FieldError(column(i) + ": '" + std::string(t) + "' is not an integer");
   }
   return v;
+}
+
+std::int64_t LineFields::stamp_ns(std::size_t i, std::int64_t ns_per_unit) const {
+  const std::int64_t units = integer(i);
+  if (units > kMaxRecordingStamp_ns / ns_per_unit || units < -kMaxRecordingStamp_ns / ns_per_unit) {
+    throw FieldError(column(i) + ": " + std::to_string(units) + " is beyond the time a recording can span (146 years)");
+  }
+  return units * ns_per_unit;
+}
+
+std::int64_t LineFields::stamp_ns_of_decimal(std::size_t i, double ns_per_unit) const {
+  const double ns = number(i) * ns_per_unit;
+  if (!(std::abs(ns) < 0x1p62)) {  // rounds to at most kMaxRecordingStamp_ns
+    throw FieldError(column(i) + ": '" + std::string(text(i)) + "' is beyond the time a recording can span (146 years)");
+  }
+  return std::llround(ns);
 }
 
 void LineFields::require_at_least(std::size_t n) const {

@@ -25,6 +25,10 @@ class FieldError : public std::runtime_error {
   std::optional<core::RejectReason> reason_;
 };
 
+// Stamps a recording may carry: within ±(2^62 - 1) ns (146 years) of its epoch, so that the
+// difference of any two of them fits in int64. A field beyond is a malformed line.
+inline constexpr std::int64_t kMaxRecordingStamp_ns = (std::int64_t{1} << 62) - 1;
+
 class LineFields {
  public:
   // delimiter ' ' splits on runs of blanks and tabs; any other character splits on that character.
@@ -36,6 +40,10 @@ class LineFields {
   // An empty field reads as `fallback`; otherwise as number().
   double number_or(std::size_t i, double fallback) const;
   std::int64_t integer(std::size_t i) const;
+  // A time in ns from a field counting units of `ns_per_unit` ns: an integer count, or (the
+  // second) a decimal one, rounded to the ns. Beyond kMaxRecordingStamp_ns: FieldError.
+  std::int64_t stamp_ns(std::size_t i, std::int64_t ns_per_unit) const;
+  std::int64_t stamp_ns_of_decimal(std::size_t i, double ns_per_unit) const;
   void require_at_least(std::size_t n) const;
 
  private:

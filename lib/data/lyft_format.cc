@@ -17,7 +17,7 @@ class LyftFormat : public RowFormat {
   ParsedRow parse(const LineFields& f) const override {
     f.require_at_least(cols_.width());
     ParsedRow row;
-    row.stamp_ns = f.integer(cols_["timestamp_ns"]);
+    row.stamp_ns = f.stamp_ns(cols_["timestamp_ns"], 1);
     row.source_id = std::string(f.text(cols_["track_id"]));
     using C = core::AgentClass;
     row.agent.cls = class_from_vocabulary(

@@ -34,7 +34,7 @@ class NgsimFormat : public RowFormat {
   ParsedRow parse(const LineFields& f) const override {
     f.require_at_least(min_fields_);
     ParsedRow row;
-    row.stamp_ns = f.integer(frame_) * 100'000'000;
+    row.stamp_ns = f.stamp_ns(frame_, 100'000'000);
     row.source_id = std::string(f.text(vehicle_));
     // 1 motorcycle, 2 automobile, 3 truck
     row.agent.cls = class_from_vocabulary(

@@ -71,7 +71,8 @@ core::Scene SceneBuilder::build(ReadReport& report) {
       report.error(name_, line, who + rej.detail + " (" + std::string(core::reject_reason_name(rej.reason)) + ")");
       report.rejected.add(rej.reason);
     }
-    if (v.frame_accepted) scene.frames.push_back(std::move(frame));
+    // A frame every agent of which was refused (each reported above) is no frame to replay.
+    if (v.frame_accepted && !frame.agents.empty()) scene.frames.push_back(std::move(frame));
   }
   return scene;
 }

@@ -17,5 +17,8 @@ std::string default_dds_profile_path();
 // Throws std::runtime_error when the file is absent, does not parse, or lacks kParticipantProfile,
 // and when the process already loaded another profile file (Fast DDS would keep the first).
 void load_dds_profile(const std::string& path);
+// The same without the once-per-process guard: Fast DDS parses `path` and its participant profile
+// is looked up (the fuzz target runs this, forgetting the profiles between inputs).
+void load_dds_profile_file(const std::string& path);
 
 }  // namespace roadcast::dds

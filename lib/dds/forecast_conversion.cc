@@ -1,6 +1,14 @@
 #include "dds/forecast_conversion.h"
 
+#include <cmath>
+
 namespace roadcast::dds {
+namespace {
+constexpr std::size_t kMaxForecastSteps = 100'000;
+constexpr std::size_t kMaxSpectrumK = 64;  // GraphConfig.spectrum.k's bound
+// Embedding rows are entries of unit eigenvectors; a little above 1 is rounding.
+constexpr double kMaxEmbeddingEntry = 1.0 + 1e-9;
+}  // namespace
 
 std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast::TrafficGraph& m,
                                                                      config::BehaviorConfig::ThetaVariant variant,
@@ -11,6 +19,25 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
     error = "graph of " + std::to_string(n) + " agents, k " + std::to_string(k) + " with an embedding of " +
             std::to_string(m.embedding().size()) + " and " + std::to_string(rates.size()) + " theta' values";
     return std::nullopt;
+  }
+  if (k > kMaxSpectrumK) {
+    error = "k " + std::to_string(k) + ", limit " + std::to_string(kMaxSpectrumK);
+    return std::nullopt;
+  }
+  // Found by fuzz_traffic_graph: a huge or non-finite entry went through stream 2 into a forecast
+  // that was not finite.
+  for (std::size_t i = 0; i < m.embedding().size(); ++i) {
+    if (!(std::abs(m.embedding()[i]) <= kMaxEmbeddingEntry)) {
+      error = "embedding entry " + std::to_string(m.embedding()[i]) + " (agent row " + std::to_string(i / k) +
+              ") is not an entry of a unit eigenvector";
+      return std::nullopt;
+    }
+  }
+  for (double r : rates) {
+    if (std::isinf(r)) {  // NaN is theta' not yet defined
+      error = "an infinite theta'";
+      return std::nullopt;
+    }
   }
   forecast::SpectrumObservation o;
   o.stamp_ns = m.stamp_ns();
@@ -50,6 +77,11 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
 
 std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast::SpectrumForecast& m, std::string& error) {
   const std::size_t n = m.agent_ids().size(), steps = m.steps();
+  // More steps than any config allows (horizon_steps <= 1000): refused before anything is sized by it.
+  if (steps > kMaxForecastSteps) {
+    error = std::to_string(steps) + " forecast steps, limit " + std::to_string(kMaxForecastSteps);
+    return std::nullopt;
+  }
   if (m.theta_rate().size() != n * steps) {
     error = std::to_string(m.theta_rate().size()) + " theta' values for " + std::to_string(steps) + " steps of " +
             std::to_string(n) + " agents";

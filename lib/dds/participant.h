@@ -20,6 +20,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "dds/guarded_type_support.h"
+
 namespace roadcast::dds {
 
 class DdsParticipant {
@@ -59,7 +61,7 @@ template <typename T, typename PubSubType>
 class Writer {
  public:
   Writer(DdsParticipant& p, const std::string& topic, const eprosima::fastdds::dds::DataWriterQos& qos)
-      : writer_(p.publisher()->create_datawriter(p.topic(topic, new PubSubType()), qos)) {
+      : writer_(p.publisher()->create_datawriter(p.topic(topic, new GuardedTypeSupport<PubSubType>()), qos)) {
     if (writer_ == nullptr) throw std::runtime_error("cannot create a DDS writer on " + topic);
   }
   bool write(T& sample) { return writer_->write(&sample); }
@@ -117,7 +119,7 @@ template <typename T, typename PubSubType>
 class Reader {
  public:
   Reader(DdsParticipant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
-      : subscriber_(p.subscriber()), reader_(subscriber_->create_datareader(p.topic(topic, new PubSubType()), qos)) {
+      : subscriber_(p.subscriber()), reader_(subscriber_->create_datareader(p.topic(topic, new GuardedTypeSupport<PubSubType>()), qos)) {
     if (reader_ == nullptr) throw std::runtime_error("cannot create a DDS reader on " + topic);
   }
   // Deletes the DataReader before its listener: Fast DDS may be inside a callback as the listener

@@ -63,6 +63,7 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
   core::SystemdNotifier systemd;
   systemd.ready("serving");
   LogThrottle throttle;
+  std::uint64_t undecodable_seen = 0;
   while (!core::stop_requested()) {
     if (std::optional<T> sample = pending->take(std::chrono::milliseconds(100))) {
       const auto start = std::chrono::steady_clock::now();
@@ -74,6 +75,12 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
         counters.rejected(core::RejectReason::kInternalError);
         if (throttle.next()) spdlog::error("a sample could not be processed ({}): {}", "internal_error", e.what());
       }
+    }
+    // Samples the reader dropped as they did not deserialize (dds/guarded_type_support.h).
+    if (const std::uint64_t n = GuardedTypeSupport<PubSubType>::undecodable().load(); n > undecodable_seen) {
+      counters.rejected(core::RejectReason::kMalformedSample, static_cast<std::int64_t>(n - undecodable_seen));
+      if (throttle.next()) spdlog::warn("{} samples that do not deserialize dropped (malformed_sample)", n - undecodable_seen);
+      undecodable_seen = n;
     }
     housekeeping();
     status.tick();

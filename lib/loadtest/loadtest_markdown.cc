@@ -152,7 +152,7 @@ std::string loadtest_markdown(const report::LoadTestReport& r) {
   md += "Each case starts the four services afresh (so CPU, memory and their compute windows are the case's own), replays "
         "its scene with `roadcast-replay` and subscribes to every output like any consumer would; then it stops "
         "everything it started. Flat out, the replay sends as fast as it can for the case's time: the stages keep the newest "
-        "frames (keep last 32) and count the rest as dropped, so their frames/s is what they sustain under overload.\n\n";
+        "pending frames of each source (`max_pending_per_source`, 8 by default) and count the rest as dropped, so their frames/s is what they sustain under overload.\n\n";
   targets_section(md, r);
   benchmarks_section(md, r);
   training_section(md, r);

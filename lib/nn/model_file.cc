@@ -43,8 +43,12 @@ model::ModelFile read_model_file(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open the model file");
   std::stringstream bytes;
   bytes << in.rdbuf();
+  return parse_model_file(bytes.str(), path);
+}
+
+model::ModelFile parse_model_file(const std::string& bytes, const std::string& path) {
   model::ModelFile file;
-  if (!file.ParseFromString(bytes.str()) || file.magic() != kModelMagic) {
+  if (!file.ParseFromString(bytes) || file.magic() != kModelMagic) {
     throw std::runtime_error(path + ": not a RoadCast model file (or corrupt beyond reading)");
   }
   if (file.format_version() != kModelFormatVersion) {

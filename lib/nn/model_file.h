@@ -17,6 +17,8 @@ inline constexpr unsigned kModelFormatVersion = 1;
 // Sets magic, version and checksum, then writes. Throws std::runtime_error when it cannot.
 void write_model_file(const std::string& path, model::ModelFile file);
 model::ModelFile read_model_file(const std::string& path);
+// The same from the file's bytes; `path` names it in errors.
+model::ModelFile parse_model_file(const std::string& bytes, const std::string& path);
 
 // Replaces file.weights with the parameters' values.
 void store_parameters(const std::vector<Parameter*>& params, model::ModelFile& file);

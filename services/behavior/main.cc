@@ -3,11 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include "core/program_setup.h"
-#include "behavior/behavior_stage.h"
-#include "dds/forecast_conversion.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
+#include "dds/service_steps.h"
 #include "dds/topics.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -24,9 +23,8 @@ int run(int argc, char** argv) {
     const config::BehaviorServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     core::ServiceCounters counters;
-    dds::RefusalLog refusals(counters);
-    dds::EventLog events(counters);
-    behavior::BehaviorStage stage(config, events.sink());
+    dds::BehaviorStep step(config, counters);
+    const behavior::BehaviorStage& stage = step.stage();
     const std::string& method = stage.method();
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
@@ -38,27 +36,12 @@ int run(int argc, char** argv) {
                                 config.status_period_s(), config.health());
     spdlog::info("roadcast-behavior on domain {} ({}), lambda1 {}, lambda2 {}, method {}", common.domain,
                  common.profile_path(), stage.thresholds().lambda1, stage.thresholds().lambda2, method);
+    ::roadcast::BehaviorForecast out;
     dds::serve<::roadcast::SpectrumForecast>(input, status, counters, config.sources(), [&](::roadcast::SpectrumForecast& sample) {
-      std::string error;
-      const auto rates = dds::forecast_theta_rates(sample, error);
-      if (!rates) {
-        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
-        stage.note_refused(sample.source_id(), sample.sequence_number());
-        return false;
-      }
-      const auto r = stage.process(sample.source_id(), sample.stamp_ns(), sample.sequence_number(), sample.agent_ids(), *rates);
-      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
-      if (r.refused) {
-        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample: " + r.detail);
-        return false;
-      }
-      ::roadcast::BehaviorForecast out = dds::to_behavior_message(sample, method, r.labels);
+      if (!step.process(sample, out)) return false;
       if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
-    }, [&] {
-      stage.evict_idle();
-      counters.set_state_size(stage.sources(), 0);
-    });
+    }, [&] { step.housekeeping(); });
     spdlog::info("roadcast-behavior stopped");
     return 0;
   });

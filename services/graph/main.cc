@@ -3,13 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include "core/program_setup.h"
-#include "dds/agent_frame_conversion.h"
-#include "dds/graph_conversion.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
+#include "dds/service_steps.h"
 #include "dds/topics.h"
-#include "graph/graph_stage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -26,9 +24,7 @@ int run(int argc, char** argv) {
     const config::GraphServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     core::ServiceCounters counters;
-    dds::RefusalLog refusals(counters);
-    dds::EventLog events(counters);
-    graph::GraphStage stage(config, events.sink());
+    dds::GraphStep step(config, counters);
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
@@ -39,19 +35,12 @@ int run(int argc, char** argv) {
                                 config.status_period_s(), config.health());
     spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(),
                  config.graph().mu_m(), config.spectrum().k());
+    ::roadcast::TrafficGraph out;
     dds::serve<::roadcast::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast::AgentFrame& sample) {
-      core::Frame frame = dds::to_core_frame(sample);
-      const graph::GraphStageResult r = stage.process(sample.source_id(), frame);
-      refusals.record(sample.source_id(), sample.sequence_number(), r.validation);
-      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
-      if (!r.graph) return false;
-      ::roadcast::TrafficGraph out = dds::to_graph_message(sample.source_id(), frame, *r.graph, *r.degrees);
+      if (!step.process(sample, out)) return false;
       if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
-    }, [&] {
-      stage.evict_idle();
-      counters.set_state_size(stage.sources(), stage.tracked_agents());
-    });
+    }, [&] { step.housekeeping(); });
     spdlog::info("roadcast-graph stopped");
     return 0;
   });

@@ -4,12 +4,11 @@
 #include <spdlog/spdlog.h>
 
 #include "core/program_setup.h"
-#include "dds/forecast_conversion.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
+#include "dds/service_steps.h"
 #include "dds/topics.h"
-#include "forecast/spectral_stage.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -26,41 +25,24 @@ int run(int argc, char** argv) {
     const config::SpectralServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     core::ServiceCounters counters;
-    dds::RefusalLog refusals(counters);
-    dds::EventLog events(counters);
-    forecast::SpectralStage stage(config, learned::make_spectrum_predictor(config, cli.config_dir()), events.sink());
+    dds::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
                                                                                    dds::data_reader_qos());
     dds::Writer<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> output(
         participant, dds::kSpectrumForecastTopic, dds::data_writer_qos(config.health()));
-    const std::string method = stage.predictor().method();
+    const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters,
                                 config.status_period_s(), config.health());
     spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(),
                  config.horizon_steps(), method);
+    ::roadcast::SpectrumForecast out;
     dds::serve<::roadcast::TrafficGraph>(input, status, counters, config.sources(), [&](::roadcast::TrafficGraph& sample) {
-      std::string error;
-      auto observation = dds::to_spectrum_observation(sample, config.variant(), error);
-      if (!observation) {
-        refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
-        stage.note_refused(sample.source_id(), sample.sequence_number());
-        return false;
-      }
-      const forecast::SpectralStageResult r = stage.process(sample.source_id(), std::move(*observation));
-      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
-      if (r.refused) {
-        refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample: " + r.detail);
-        return false;
-      }
-      ::roadcast::SpectrumForecast out = dds::to_spectrum_forecast_message(sample.source_id(), method, *r.forecast);
+      if (!step.process(sample, out)) return false;
       if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
-    }, [&] {
-      stage.evict_idle();
-      counters.set_state_size(stage.sources(), stage.tracked_agents());
-    });
+    }, [&] { step.housekeeping(); });
     spdlog::info("roadcast-spectral stopped");
     return 0;
   });

@@ -5,13 +5,11 @@
 #include <spdlog/spdlog.h>
 
 #include "core/program_setup.h"
-#include "dds/agent_frame_conversion.h"
-#include "dds/forecast_conversion.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
+#include "dds/service_steps.h"
 #include "dds/topics.h"
-#include "forecast/trajectory_stage.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -28,16 +26,15 @@ int run(int argc, char** argv) {
     const config::TrajectoryServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     core::ServiceCounters counters;
-    dds::RefusalLog refusals(counters);
-    dds::EventLog events(counters);
-    forecast::TrajectoryStage stage(config, learned::make_trajectory_predictor(config, cli.config_dir()), events.sink());
+    dds::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
+    const forecast::TrajectoryStage& stage = step.stage();
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
     dds::Writer<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> output(
         participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos(config.health()));
-    const std::string method = stage.predictor().method();
+    const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
                                 config.status_period_s(), config.health());
     spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain,
@@ -45,19 +42,10 @@ int run(int argc, char** argv) {
                  stage.shard().count());
     ::roadcast::TrajectoryForecast message;  // reused frame after frame
     dds::serve<::roadcast::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast::AgentFrame& sample) {
-      core::Frame frame = dds::to_core_frame(sample);
-      const forecast::TrajectoryStageResult r = stage.process(sample.source_id(), frame);
-      refusals.record(sample.source_id(), sample.sequence_number(), r.validation);
-      if (r.missed_frames > 0) counters.dropped(r.missed_frames);
-      if (!r.accepted) return false;
-      dds::to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence, method, stage.step_ns(), stage.shard(),
-                                 r.forecasts, message);
+      if (!step.process(sample, message)) return false;
       if (!output.write(message)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;
-    }, [&] {
-      stage.evict_idle();
-      counters.set_state_size(stage.sources(), stage.tracked_agents());
-    });
+    }, [&] { step.housekeeping(); });
     spdlog::info("roadcast-trajectory stopped");
     return 0;
   });

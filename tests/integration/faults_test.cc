@@ -185,6 +185,10 @@ class Latencies {
     std::lock_guard lock(mutex_);
     samples_.emplace_back(Clock::now(), static_cast<double>(dds::wall_clock_ns() - stamp_ns) * 1e-6);
   }
+  std::size_t count() {
+    std::lock_guard lock(mutex_);
+    return samples_.size();
+  }
   std::vector<std::pair<Clock::time_point, double>> between(Clock::time_point from, Clock::time_point to) {
     std::lock_guard lock(mutex_);
     std::vector<std::pair<Clock::time_point, double>> out;
@@ -199,11 +203,25 @@ class Latencies {
   std::vector<std::pair<Clock::time_point, double>> samples_;
 };
 
-double p99_ms(std::vector<std::pair<Clock::time_point, double>> s) {
+using ForecastReader = dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>;
+
+// The paced source's trajectory forecasts into `latencies`, on arrival.
+void measure_paced_forecasts(ForecastReader& reader, Latencies& latencies) {
+  reader.on_data([&reader, &latencies] {
+    ::roadcast::TrajectoryForecast f;
+    while (reader.take(f)) {
+      if (f.source_id() == "replay-paced") latencies.add(f.stamp_ns());
+    }
+  });
+}
+
+double percentile_ms(const std::vector<std::pair<Clock::time_point, double>>& s, double fraction) {
   std::vector<double> v;
   for (const auto& x : s) v.push_back(x.second);
-  return v.empty() ? 0.0 : core::nearest_rank(v, 0.99);
+  return v.empty() ? 0.0 : core::nearest_rank(v, fraction);
 }
+double p50_ms(const std::vector<std::pair<Clock::time_point, double>>& s) { return percentile_ms(s, 0.5); }
+double p99_ms(const std::vector<std::pair<Clock::time_point, double>>& s) { return percentile_ms(s, 0.99); }
 
 double rss_mb(const ChildProcess& c) { return loadtest::read_process_usage(c.pid()).value_or(loadtest::ProcessUsage{}).rss_mb; }
 
@@ -216,14 +234,8 @@ TEST(Faults, AfterAnOverloadLatencyRecoversWithin2sAndMemoryStaysFlat) {
   for (const char* s : {"graph", "trajectory", "spectral", "behavior"}) services[s] = start_service(s, domain);
   Latencies latencies;  // before the reader: it outlives its callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
-                                                                                              dds::data_reader_qos());
-  reader.on_data([&] {
-    ::roadcast::TrajectoryForecast f;
-    while (reader.take(f)) {
-      if (f.source_id() == "replay-paced") latencies.add(f.stamp_ns());
-    }
-  });
+  ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
+  measure_paced_forecasts(reader, latencies);
   PacedSource source(p, 270);
   ASSERT_TRUE(source.matched(2));
   source.send(10, 4s);  // warm-up: discovery, the models' first frames
@@ -269,20 +281,10 @@ TEST(Faults, AfterAnOverloadLatencyRecoversWithin2sAndMemoryStaysFlat) {
 TEST(Faults, AConsumerThatNeverReadsSlowsNoService) {
   const int domain = 88;
   auto service = start_service("trajectory", domain);
-  Latencies latencies;  // before the readers: it outlives their callbacks
-  std::atomic<std::uint64_t> received = 0;
+  Latencies latencies;  // before the reader: it outlives its callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
-                                                                                              dds::data_reader_qos());
-  reader.on_data([&] {
-    ::roadcast::TrajectoryForecast f;
-    while (reader.take(f)) {
-      if (f.source_id() == "replay-paced") {
-        latencies.add(f.stamp_ns());
-        ++received;
-      }
-    }
-  });
+  ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
+  measure_paced_forecasts(reader, latencies);
   PacedSource source(p, 270);
   ASSERT_TRUE(source.matched(1));
   source.send(10, 4s);
@@ -294,17 +296,101 @@ TEST(Faults, AConsumerThatNeverReadsSlowsNoService) {
   ChildProcess never_reads(ROADCAST_LOADTEST_TOOL, {"stall", dds::kTrajectoryForecastTopic, "--domain", std::to_string(domain),
                                                     "--keep-all", "8", "--log-level", "warn"});
   std::this_thread::sleep_for(2s);
-  const std::uint64_t before = received;
+  const std::size_t before = latencies.count();
   const auto stalled_from = Clock::now();
   source.send(10, 8s);
   const auto stalled_to = Clock::now();
   std::this_thread::sleep_for(500ms);
-  const double alone = p99_ms(latencies.between(alone_from, alone_to));
-  const double stalled = p99_ms(latencies.between(stalled_from + 1s, stalled_to));
-  EXPECT_LT(stalled, std::max(2 * alone, alone + 10.0)) << "p99 " << alone << " ms alone, " << stalled << " ms beside it";
-  EXPECT_GE(received - before, 78u) << "every forecast of the 8 s (80 frames) reached the prompt consumer";
-  std::cout << "[ measured ] trajectory forecast latency p99 " << alone << " ms alone, " << stalled
-            << " ms beside a consumer that never reads; " << received - before << " of 80 forecasts received\n";
+  // The median: p99 of 80 frames is their slowest one, which the other tests running beside this
+  // one on the shared 2-core machine decide more than this consumer does.
+  const double alone = p50_ms(latencies.between(alone_from, alone_to));
+  const double stalled = p50_ms(latencies.between(stalled_from + 1s, stalled_to));
+  EXPECT_LT(stalled, std::max(1.5 * alone, alone + 3.0)) << "p50 " << alone << " ms alone, " << stalled << " ms beside it";
+  const std::size_t received = latencies.count() - before;
+  EXPECT_GE(received, 78u) << "every forecast of the 8 s (80 frames) reached the prompt consumer";
+  std::cout << "[ measured ] trajectory forecast latency p50 " << alone << " ms alone, " << stalled << " ms (p99 "
+            << p99_ms(latencies.between(alone_from, alone_to)) << " and " << p99_ms(latencies.between(stalled_from + 1s, stalled_to))
+            << " ms) beside a consumer that never reads; " << received << " of 80 forecasts received\n";
+}
+
+// A hostile writer, in two acts: 100,000 source ids in 20 s (5,000 frames/s, each a source of its
+// own with two new agents), then one source sending 10,000 new agent ids a second for 10 s with
+// its stamps creeping 1 us a frame (so that nothing is ever old enough to forget by time). The
+// services' state stays at its caps (64 sources, 20,000 agents a source) and their memory stops
+// growing once there.
+TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
+  const int domain = 89;
+  std::map<std::string, std::unique_ptr<ChildProcess>> services;
+  for (const char* s : {"graph", "trajectory"}) services[s] = start_service(s, domain);
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
+  ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
+  auto agent = [](std::uint64_t id) {
+    ::roadcast::Agent a;
+    a.id(id);
+    a.x_m(static_cast<double>(id % 1000) * 20.0);
+    a.y_m(static_cast<double>(id / 1000 % 1000) * 20.0);
+    a.length_m(4.5);
+    a.width_m(1.8);
+    return a;
+  };
+  auto rss = [&] {
+    std::map<std::string, double> out;
+    for (const auto& [name, c] : services) out[name] = rss_mb(*c);
+    return out;
+  };
+  const auto at_start = rss();
+  auto next = Clock::now();
+  for (std::uint64_t k = 0; k < 100'000; ++k) {
+    ::roadcast::AgentFrame f;
+    f.source_id("hostile-" + std::to_string(k));
+    f.stamp_ns(1);
+    f.sequence_number(0);
+    f.agents().push_back(agent(2 * k));
+    f.agents().push_back(agent(2 * k + 1));
+    writer.write(f);
+    next += 200us;
+    std::this_thread::sleep_until(next);
+  }
+  std::this_thread::sleep_for(1s);
+  const auto after_sources = rss();
+  std::map<std::string, double> at_cap, at_end;
+  std::uint64_t id = 10'000'000;
+  next = Clock::now();
+  for (std::uint64_t k = 0; k < 1000; ++k) {  // 100 frames/s for 10 s, 100 new agents each
+    ::roadcast::AgentFrame f;
+    f.source_id("creeping");
+    f.stamp_ns(static_cast<std::int64_t>(k) * 1000);
+    f.sequence_number(k);
+    for (int j = 0; j < 100; ++j) f.agents().push_back(agent(id++));
+    writer.write(f);
+    if (k == 400) at_cap = rss();  // 40,000 agents sent: past the 20,000 cap
+    next += 10ms;
+    std::this_thread::sleep_until(next);
+  }
+  std::this_thread::sleep_for(1s);
+  at_end = rss();
+  ::roadcast::ServiceStatus st, graph_status;
+  const auto until = Clock::now() + 5s;
+  while (Clock::now() < until) {
+    status.wait(100ms);
+    while (status.take(st)) {
+      if (st.service() == "roadcast-graph") graph_status = st;
+    }
+    if (graph_status.frames_in() >= 101'000) break;
+  }
+  EXPECT_LE(graph_status.sources(), 64u);
+  EXPECT_LE(graph_status.tracked_agents(), 20'000u + 64u * 2u);
+  for (const auto& [name, mb] : at_end) {
+    EXPECT_LT(after_sources.at(name) - at_start.at(name), 30.0) << "roadcast-" << name << " under 100,000 source ids";
+    EXPECT_LT(mb - at_cap.at(name), 5.0) << "roadcast-" << name << " grew past the agent cap";
+    std::cout << "[ measured ] roadcast-" << name << " RSS " << at_start.at(name) << " MB at start, "
+              << after_sources.at(name) << " MB after 100,000 source ids, " << at_cap.at(name)
+              << " MB at the agent cap, " << mb << " MB after 100,000 new agent ids\n";
+  }
+  std::cout << "[ measured ] roadcast-graph holds " << graph_status.sources() << " sources, "
+            << graph_status.tracked_agents() << " agents\n";
 }
 
 // The shared-memory segments a participant holds: those whose lock file it holds with flock

@@ -1,5 +1,6 @@
 // roadcast-graph as a separate process, driven over DDS on loopback, each test on its own domain.
 #include <cmath>
+#include <cstring>
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -196,6 +197,82 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
 // publishing rc/status once a second, and the flooding source's surplus counts as dropped. This
 // process reads rc/graph as a prompt consumer does (on arrival), so what it measures is the
 // service.
+// Whatever bytes it is given, under AgentFrame's type name: what a broken writer, or one of
+// another vendor with another idea of the type, can put on the wire.
+class RawAgentFrameType : public eprosima::fastdds::dds::TopicDataType {
+ public:
+  RawAgentFrameType() {
+    setName(::roadcast::AgentFramePubSubType().getName());
+    m_typeSize = 1 << 16;
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto* bytes = static_cast<std::string*>(data);
+    std::memcpy(payload->data, bytes->data(), bytes->size());
+    payload->length = static_cast<std::uint32_t>(bytes->size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    const auto n = static_cast<std::uint32_t>(static_cast<std::string*>(data)->size());
+    return [n] { return n; };
+  }
+  void* createData() override { return new std::string(); }
+  void deleteData(void* data) override { delete static_cast<std::string*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+// Found by fuzz_agent_frame: a sample whose CDR encapsulation header is wrong made fastddsgen's
+// deserialize throw inside the service's take, on Fast DDS's receive thread, and the service
+// ended. Now each such sample is dropped and counted, and the valid frames around them go on.
+TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
+  const int domain = 63;
+  auto service = start_graph_service(domain);
+  dds::DdsParticipant p(domain, kProfile);
+  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
+  StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
+  dds::DdsParticipant hostile_participant(domain, kProfile);
+  auto* raw_topic = hostile_participant.topic(dds::kAgentsTopic, new RawAgentFrameType());
+  auto* raw_writer = hostile_participant.publisher()->create_datawriter(raw_topic, dds::data_writer_qos());
+  ASSERT_NE(raw_writer, nullptr);
+  const auto until = std::chrono::steady_clock::now() + 20s;
+  eprosima::fastdds::dds::PublicationMatchedStatus raw_matched;
+  while (raw_writer->get_publication_matched_status(raw_matched), raw_matched.current_count < 1) {
+    ASSERT_LT(std::chrono::steady_clock::now(), until) << "the raw writer never matched the service";
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
+  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+
+  const core::Scene scene = small_scene();
+  constexpr std::size_t kFrames = 20;
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    ::roadcast::AgentFrame valid = dds::to_agent_frame("cam", scene.frames[i]);
+    ASSERT_TRUE(writer.write(valid));
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(1 << 16);
+    ASSERT_TRUE(::roadcast::AgentFramePubSubType().serialize(&valid, &payload));
+    std::string bad_header("\xff\x6e\xff\xff", 4);                                    // the fuzzer's find
+    std::string one_byte("?", 1);                                                        // no header at all
+    std::string truncated(reinterpret_cast<const char*>(payload.data), payload.length / 2);  // cut mid-agent
+    for (std::string* bytes : {&bad_header, &one_byte, &truncated}) ASSERT_EQ(raw_writer->write(bytes), true);
+    std::this_thread::sleep_for(20ms);
+  }
+  const auto got = collect(reader, kFrames, 20s);
+  EXPECT_EQ(got.size(), kFrames) << "every valid frame is forecast";
+  // Each is counted as the service takes it; on this shared machine the reader's history (keep
+  // last 32, both writers') may let a few go untaken in a stall, uncounted as any lost sample is.
+  const auto s = await_status(status, [](const auto& s) { return rejected(s, "malformed_sample") >= 3 * kFrames; }, 5s);
+  EXPECT_LE(rejected(s, "malformed_sample"), 3 * kFrames);
+  EXPECT_GE(rejected(s, "malformed_sample"), 3 * kFrames * 3 / 4);
+  std::cout << "[ measured ] " << rejected(s, "malformed_sample") << " of " << 3 * kFrames
+            << " samples that do not deserialize counted, " << got.size() << " of " << kFrames << " valid frames forecast\n";
+  EXPECT_EQ(s.frames_out(), kFrames);
+  hostile_participant.publisher()->delete_datawriter(raw_writer);
+  service->signal(SIGTERM);
+  EXPECT_EQ(service->wait(5s), 0) << "the service ran to a clean stop";
+}
+
 TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing) {
   const int domain = 67;
   auto service = std::make_unique<ChildProcess>(ROADCAST_GRAPH_SERVICE, std::vector<std::string>{"--domain", std::to_string(domain)});

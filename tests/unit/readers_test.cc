@@ -195,11 +195,32 @@ TEST(Readers, MalformedLinesAreSkippedWithFileLineAndReason) {
   }
   EXPECT_TRUE(duplicate_named);
   EXPECT_TRUE(nan_named);
-  // What was valid is kept: agent 6 in frame 1; frame 0 keeps nothing (1 duplicated, others bad).
-  ASSERT_EQ(s.frames.size(), 2u);
-  EXPECT_TRUE(s.frames[0].agents.empty());
-  ASSERT_EQ(s.frames[1].agents.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.frames[1].agents[0].x_m, 15.0);
+  // What was valid is kept: agent 6 in frame 1. Frame 0 keeps nothing (1 duplicated, others bad),
+  // so it is no frame of the scene (the replay would send an empty frame).
+  ASSERT_EQ(s.frames.size(), 1u);
+  EXPECT_EQ(s.frames[0].index, 1);
+  ASSERT_EQ(s.frames[0].agents.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.frames[0].agents[0].x_m, 15.0);
+}
+
+TEST(Readers, StampsBeyondWhatARecordingCanSpanAreMalformedLines) {
+  // Found by fuzz_dataset_reader: a frame number of 2^62 made the stamps' differences overflow.
+  const std::string path = write_fixture("far.txt",
+                                         "0 1 1 10.0 10.0 0 4 2 1.5 0\n"
+                                         "9223372036854775807 2 1 11.0 10.0 0 4 2 1.5 0\n"
+                                         "-9223372036854775807 3 1 12.0 10.0 0 4 2 1.5 0\n"
+                                         "1 1 1 10.5 10.0 0 4 2 1.5 0\n");
+  ReadReport r;
+  const core::Scene s = read_scene_file(path, DatasetFormat::kApolloScape, r);
+  ASSERT_EQ(r.errors.size(), 2u);
+  EXPECT_NE(r.errors[0].find(path + ":2: column 1: 9223372036854775807 is beyond the time a recording can span"),
+            std::string::npos) << r.errors[0];
+  EXPECT_EQ(s.frames.size(), 2u);
+  const std::string eth = write_fixture("far_eth.txt", "0 1 1.0 1.0\n1e300 1 2.0 2.0\n-1e17 2 1.0 1.0\n10 1 1.5 1.0\n");
+  ReadReport re;
+  const core::Scene se = read_scene_file(eth, DatasetFormat::kEthUcy, re);
+  EXPECT_EQ(re.errors.size(), 2u) << "1e300 and -1e17 frames (x 40 ms) are beyond 146 years";
+  EXPECT_EQ(se.frames.size(), 2u);
 }
 
 TEST(Readers, IrregularStampsAreFlaggedAndCollidingFramesReported) {

@@ -1,0 +1,145 @@
+#include "fuzz_pipeline.h"
+
+#include <cmath>
+
+#include "data/synthetic_scene.h"
+#include "dds/agent_frame_conversion.h"
+#include "fuzz_cdr.h"
+#include "fuzz_check.h"
+#include "learned/spectrum_predictor_factory.h"
+#include "learned/trajectory_predictor_factory.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast::fuzz {
+namespace {
+
+template <typename T, typename PubSubType>
+void check_reads_back(const T& message) {
+  const std::string bytes = to_cdr<T, PubSubType>(message);
+  ROADCAST_FUZZ_CHECK(!bytes.empty(), "a published message does not serialize");
+  const auto back = from_cdr<T, PubSubType>(bytes);
+  // Bytes, not operator==: NaN (theta' while undefined) is never equal to itself.
+  ROADCAST_FUZZ_CHECK((back && to_cdr<T, PubSubType>(*back) == bytes), "a published message does not read back as itself");
+}
+
+void check_finite(const ::roadcast::TrajectoryForecast& f) {
+  for (const auto& agent : f.agents()) {
+    ROADCAST_FUZZ_CHECK(!agent.modes().empty(), "an agent forecast without a mode");
+    for (const auto& mode : agent.modes()) {
+      ROADCAST_FUZZ_CHECK(std::isfinite(mode.probability()) && mode.probability() >= 0 && mode.probability() <= 1,
+                          "a mode probability outside [0, 1]");
+      for (const auto& s : mode.steps()) {
+        ROADCAST_FUZZ_CHECK(std::isfinite(s.mean_x_m()) && std::isfinite(s.mean_y_m()), "a forecast mean not finite");
+        ROADCAST_FUZZ_CHECK(std::isfinite(s.sigma_x_m()) && s.sigma_x_m() > 0 && std::isfinite(s.sigma_y_m()) && s.sigma_y_m() > 0,
+                            "a forecast sigma not finite and positive");
+        ROADCAST_FUZZ_CHECK(std::isfinite(s.rho()) && std::abs(s.rho()) < 1, "a forecast rho outside (-1, 1)");
+      }
+    }
+  }
+}
+
+void check_finite(const ::roadcast::SpectrumForecast& f) {
+  for (double v : f.embedding()) ROADCAST_FUZZ_CHECK(std::isfinite(v), "a spectrum forecast embedding not finite");
+  for (double v : f.theta_rate()) ROADCAST_FUZZ_CHECK(!std::isinf(v), "a spectrum forecast theta' infinite");
+}
+
+// A predictor made once, lent to many stages.
+class SharedTrajectoryPredictor : public forecast::TrajectoryPredictor {
+ public:
+  explicit SharedTrajectoryPredictor(std::shared_ptr<forecast::TrajectoryPredictor> p) : p_(std::move(p)) {}
+  std::string method() const override { return p_->method(); }
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
+                                                                     const forecast::TrajectoryRequest& request) override {
+    return p_->predict(tracks, request);
+  }
+
+ private:
+  std::shared_ptr<forecast::TrajectoryPredictor> p_;
+};
+
+class SharedSpectrumPredictor : public forecast::SpectrumPredictor {
+ public:
+  explicit SharedSpectrumPredictor(std::shared_ptr<forecast::SpectrumPredictor> p) : p_(std::move(p)) {}
+  std::string method() const override { return p_->method(); }
+  forecast::SpectrumForecast predict(const std::deque<forecast::SpectrumObservation>& history, int steps,
+                                     std::int64_t step_ns) override {
+    return p_->predict(history, steps, step_ns);
+  }
+
+ private:
+  std::shared_ptr<forecast::SpectrumPredictor> p_;
+};
+
+}  // namespace
+
+Pipeline::Pipeline(const PipelineConfigs& c)
+    : Pipeline(c, learned::make_trajectory_predictor(c.trajectory), learned::make_spectrum_predictor(c.spectral)) {}
+
+std::unique_ptr<Pipeline> Pipeline::with_shared_models() {
+  static const PipelineConfigs defaults;
+  static const std::shared_ptr<forecast::TrajectoryPredictor> trajectory = learned::make_trajectory_predictor(defaults.trajectory);
+  static const std::shared_ptr<forecast::SpectrumPredictor> spectral = learned::make_spectrum_predictor(defaults.spectral);
+  return std::unique_ptr<Pipeline>(new Pipeline(defaults, std::make_unique<SharedTrajectoryPredictor>(trajectory),
+                                                std::make_unique<SharedSpectrumPredictor>(spectral)));
+}
+
+Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
+                   std::unique_ptr<forecast::SpectrumPredictor> spectral)
+    : graph_(c.graph, counters_, [this] { return now_ns_; }),
+      trajectory_(c.trajectory, std::move(trajectory), counters_, [this] { return now_ns_; }),
+      spectral_(c.spectral, std::move(spectral), counters_, [this] { return now_ns_; }),
+      behavior_(c.behavior, counters_, [this] { return now_ns_; }) {}
+
+void Pipeline::agents(const ::roadcast::AgentFrame& sample) {
+  ::roadcast::TrajectoryForecast forecast;
+  if (trajectory_.process(sample, forecast)) {
+    check_reads_back<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>(forecast);
+    check_finite(forecast);
+  }
+  ::roadcast::TrafficGraph out;
+  if (!graph_.process(sample, out)) return;
+  check_reads_back<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>(out);
+  graph(out);
+}
+
+void Pipeline::graph(const ::roadcast::TrafficGraph& sample) {
+  ::roadcast::SpectrumForecast out;
+  if (!spectral_.process(sample, out)) return;
+  check_reads_back<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>(out);
+  check_finite(out);
+  spectrum(out);
+}
+
+void Pipeline::spectrum(const ::roadcast::SpectrumForecast& sample) {
+  ::roadcast::BehaviorForecast out;
+  if (!behavior_.process(sample, out)) return;
+  check_reads_back<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>(out);
+}
+
+const core::Scene& small_synthetic_scene() {
+  static const core::Scene scene = [] {
+    config::SyntheticConfig c;
+    c.set_agents(20);
+    c.set_duration_s(2.5);
+    c.set_warmup_s(2);
+    return data::generate_synthetic_scene(c).scene;
+  }();
+  return scene;
+}
+
+void Pipeline::replay(const core::Scene& scene) {
+  for (const core::Frame& f : scene.frames) {
+    advance(scene.step_ns);
+    agents(dds::to_agent_frame(scene.name, f));
+  }
+}
+
+void Pipeline::advance(std::int64_t ns) {
+  now_ns_ += ns;
+  graph_.housekeeping();
+  trajectory_.housekeeping();
+  spectral_.housekeeping();
+  behavior_.housekeeping();
+}
+
+}  // namespace roadcast::fuzz

@@ -1,0 +1,56 @@
+// The four services' sample steps (dds/service_steps.h), by default with their default configs and
+// shipped models, chained as the topics chain them, on a clock the input drives. Every message a step
+// publishes must serialize and read back, and every forecast must be finite with positive sigmas.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "core/scene.h"
+#include "core/service_counters.h"
+#include "dds/service_steps.h"
+#include "roadcast_dds/roadcast.h"
+
+namespace roadcast::fuzz {
+
+struct PipelineConfigs {
+  config::GraphServiceConfig graph;
+  config::TrajectoryServiceConfig trajectory;
+  config::SpectralServiceConfig spectral;
+  config::BehaviorServiceConfig behavior;
+};
+
+// 2.5 s of 20 synthetic agents at 10 Hz: the models' histories (2 s) fill, and they forecast.
+const core::Scene& small_synthetic_scene();
+
+class Pipeline {
+ public:
+  // The predictors made by the services' factories from `configs` (models read and checked).
+  explicit Pipeline(const PipelineConfigs& configs);
+  // Default configs, and predictors shared by every pipeline of this process: the shipped models
+  // read once (a predictor keeps no state between calls; the stages keep it all).
+  static std::unique_ptr<Pipeline> with_shared_models();
+  // One sample into roadcast-graph and roadcast-trajectory; the graph published goes on.
+  void agents(const ::roadcast::AgentFrame& sample);
+  // One sample into roadcast-spectral; the forecast published goes on.
+  void graph(const ::roadcast::TrafficGraph& sample);
+  // One sample into roadcast-behavior.
+  void spectrum(const ::roadcast::SpectrumForecast& sample);
+  // The receiver's clock moves on, and every step does its housekeeping.
+  void advance(std::int64_t ns);
+  // Every frame of `scene` into agents(), a step apart.
+  void replay(const core::Scene& scene);
+
+ private:
+  Pipeline(const PipelineConfigs& configs, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
+           std::unique_ptr<forecast::SpectrumPredictor> spectral);
+
+  std::int64_t now_ns_ = 1'000'000'000;
+  core::ServiceCounters counters_;
+  dds::GraphStep graph_;
+  dds::TrajectoryStep trajectory_;
+  dds::SpectralStep spectral_;
+  dds::BehaviorStep behavior_;
+};
+
+}  // namespace roadcast::fuzz

@@ -1,0 +1,161 @@
+// roadcast-fuzz-seeds: every fuzz target's seed corpus, one folder per target under OUT. From the
+// source tree (--source): the shipped configs, models and DDS profiles, and the hand-written
+// dataset lines of fuzz/seeds; from the synthetic generator: rc/agents, rc/graph and
+// rc/spectrum_forecast samples as the services publish them; and with --data, the head of the
+// first files of every recording format found there (real files, never committed), as dataset
+// text and as samples. Each seed starts with the selector byte its target reads.
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "core/service_counters.h"
+#include "data/dataset_format.h"
+#include "data/dataset_reader.h"
+#include "dds/agent_frame_conversion.h"
+#include "dds/service_steps.h"
+#include "fuzz_cdr.h"
+#include "fuzz_pipeline.h"
+#include "learned/spectrum_predictor_factory.h"
+#include "learned/trajectory_predictor_factory.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kSeedFrames = 25;  // 2.5 s: the models' 2 s histories fill
+constexpr std::size_t kSeedAgents = 30;
+constexpr std::size_t kDatasetLines = 300;
+constexpr int kRecordAdvance = 10;  // 100 ms of the receiver's clock before each sample
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void write_seed(const fs::path& dir, const std::string& name, const std::string& bytes) {
+  fs::create_directories(dir);
+  std::ofstream(dir / name, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+void add_record(std::string& records, const std::string& payload) {
+  if (payload.size() > 0xffff) return;  // the record length is 16 bits
+  records.push_back(static_cast<char>(kRecordAdvance));
+  records.push_back(static_cast<char>(payload.size() & 0xff));
+  records.push_back(static_cast<char>(payload.size() >> 8));
+  records += payload;
+}
+
+// rc/agents, and what roadcast-graph and roadcast-spectral publish from them.
+void write_sample_seeds(const fs::path& out, const std::string& name, const core::Scene& scene) {
+  core::ServiceCounters counters;
+  std::int64_t now_ns = 0;
+  auto clock = [&now_ns] { return now_ns; };
+  dds::GraphStep graph(config::GraphServiceConfig(), counters, clock);
+  dds::SpectralStep spectral(config::SpectralServiceConfig(), learned::make_spectrum_predictor(config::SpectralServiceConfig()),
+                             counters, clock);
+  std::string agents, graphs, spectra;
+  for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
+    now_ns += kRecordAdvance * 10'000'000LL;
+    core::Frame frame = scene.frames[i];
+    if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
+    const ::roadcast::AgentFrame a = dds::to_agent_frame(name, frame);
+    add_record(agents, to_cdr<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>(a));
+    ::roadcast::TrafficGraph g;
+    if (!graph.process(a, g)) continue;
+    add_record(graphs, to_cdr<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>(g));
+    ::roadcast::SpectrumForecast s;
+    if (!spectral.process(g, s)) continue;
+    add_record(spectra, to_cdr<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>(s));
+  }
+  write_seed(out / "agent_frame", name, agents);
+  write_seed(out / "traffic_graph", name, graphs);
+  write_seed(out / "spectrum_forecast", name, spectra);
+}
+
+void write_source_seeds(const fs::path& out, const fs::path& source) {
+  const char* services[] = {"graph", "trajectory", "spectral", "behavior"};
+  for (char i = 0; i < 4; ++i) {
+    write_seed(out / "text_config", services[i], std::string(1, static_cast<char>('0' + i)) + "\n" +
+                                                     read_bytes(source / "deploy/config" / (std::string(services[i]) + ".pbtxt")));
+  }
+  const std::string stream1 = read_bytes(source / "deploy/models/stream1-synthetic.rcmodel");
+  const std::string stream2 = read_bytes(source / "deploy/models/stream2-synthetic.rcmodel");
+  write_seed(out / "model_file", "stream1", "0" + stream1);
+  write_seed(out / "model_file", "stream1-repaired", "1" + stream1);
+  write_seed(out / "model_file", "stream2", "2" + stream2);
+  write_seed(out / "model_file", "stream2-repaired", "3" + stream2);
+  for (const auto& e : fs::directory_iterator(source / "deploy/dds")) {
+    write_seed(out / "dds_profile", e.path().filename().string(), read_bytes(e.path()));
+  }
+  for (const auto& e : fs::directory_iterator(source / "fuzz/seeds/dataset_reader")) {
+    write_seed(out / "dataset_reader", e.path().filename().string(), read_bytes(e.path()));
+  }
+}
+
+std::string head(const fs::path& file, std::size_t lines) {
+  std::ifstream in(file);
+  std::string text, line;
+  for (std::size_t i = 0; i < lines && std::getline(in, line); ++i) text += line + "\n";
+  return text;
+}
+
+// The first two files of each format under `data`, as dataset text (selector: the format, and
+// '8': detected) and as samples.
+int write_recording_seeds(const fs::path& out, const fs::path& data) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(data)) {
+    const std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".csv" || ext == ".txt")) files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::map<data::DatasetFormat, int> taken;
+  int written = 0;
+  for (const fs::path& f : files) {
+    const auto format = data::detect_format(f.string());
+    if (!format || taken[*format] == 2) continue;
+    ++taken[*format];
+    const std::string text = head(f, kDatasetLines);
+    const std::string name = std::string(data::dataset_format_name(*format)) + "-" + f.stem().string();
+    write_seed(out / "dataset_reader", name, std::string(1, static_cast<char>('0' + static_cast<int>(*format))) + text);
+    write_seed(out / "dataset_reader", name + "-detected", "8" + text);
+    std::istringstream in(text);
+    data::ReadReport report;
+    write_sample_seeds(out, name, data::read_scene_stream(in, f.string(), *format, report));
+    ++written;
+  }
+  return written;
+}
+
+}  // namespace
+}  // namespace roadcast::fuzz
+
+int main(int argc, char** argv) {
+  CLI::App app{"roadcast-fuzz-seeds: writes every fuzz target's seed corpus (one folder per target)."};
+  std::string out, source, data;
+  app.add_option("out", out, "the folder to write the corpora into")->required();
+  app.add_option("--source", source, "the RoadCast source tree (configs, models, profiles, fuzz/seeds)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--data", data, "recordings to seed from as well (../shared/data); skipped when absent");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::warn);
+  namespace fs = std::filesystem;
+  roadcast::fuzz::write_source_seeds(out, source);
+  roadcast::fuzz::write_sample_seeds(out, "synthetic", roadcast::fuzz::small_synthetic_scene());
+  if (!data.empty() && fs::is_directory(data)) {
+    const int n = roadcast::fuzz::write_recording_seeds(out, data);
+    spdlog::warn("roadcast-fuzz-seeds: {} recordings seeded from {}", n, data);
+  } else if (!data.empty()) {
+    spdlog::warn("roadcast-fuzz-seeds: {} absent: seeds from the source tree and the synthetic generator only", data);
+  }
+  return 0;
+}

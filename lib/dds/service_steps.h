@@ -1,0 +1,96 @@
+// What each service does with one sample of its input, between its DDS reader and writer: convert
+// it, admit it into the stage, process it and build the output message, counting refusals, drops
+// and the stage's events. The services and the fuzz targets (fuzz/) run exactly this.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "behavior/behavior_stage.h"
+#include "core/receiver_clock.h"
+#include "core/service_counters.h"
+#include "dds/service_loop.h"
+#include "forecast/spectral_stage.h"
+#include "forecast/trajectory_stage.h"
+#include "graph/graph_stage.h"
+#include "roadcast_dds/roadcast.h"
+
+namespace roadcast::dds {
+
+// The logs every step counts into. Not movable: the stage's event sink points at it.
+class StepLogs {
+ public:
+  explicit StepLogs(core::ServiceCounters& counters) : counters(counters), refusals(counters), events(counters) {}
+  StepLogs(const StepLogs&) = delete;
+  StepLogs& operator=(const StepLogs&) = delete;
+  // A frame's validation (refusals counted and logged) and the frames missed before it.
+  void record(const std::string& source_id, std::uint64_t sequence, const core::ValidationResult& validation,
+              std::uint64_t missed_frames) {
+    refusals.record(source_id, sequence, validation);
+    if (missed_frames > 0) counters.dropped(missed_frames);
+  }
+
+  core::ServiceCounters& counters;
+  RefusalLog refusals;
+  EventLog events;
+};
+
+// Each step's process() returns whether `out` holds a message to publish; housekeeping() evicts
+// idle sources and counts the state held (the loop runs it between samples).
+
+class GraphStep {
+ public:
+  GraphStep(const config::GraphServiceConfig& config, core::ServiceCounters& counters,
+            core::ReceiverClock clock = core::steady_now_ns);
+  bool process(const ::roadcast::AgentFrame& sample, ::roadcast::TrafficGraph& out);
+  void housekeeping();
+
+ private:
+  StepLogs logs_;
+  graph::GraphStage stage_;
+};
+
+class TrajectoryStep {
+ public:
+  TrajectoryStep(const config::TrajectoryServiceConfig& config, std::unique_ptr<forecast::TrajectoryPredictor> predictor,
+                 core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
+  bool process(const ::roadcast::AgentFrame& sample, ::roadcast::TrajectoryForecast& out);
+  void housekeeping();
+  const forecast::TrajectoryStage& stage() const { return stage_; }
+  const std::string& method() const { return method_; }
+
+ private:
+  StepLogs logs_;
+  forecast::TrajectoryStage stage_;
+  std::string method_;
+};
+
+class SpectralStep {
+ public:
+  SpectralStep(const config::SpectralServiceConfig& config, std::unique_ptr<forecast::SpectrumPredictor> predictor,
+               core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
+  bool process(const ::roadcast::TrafficGraph& sample, ::roadcast::SpectrumForecast& out);
+  void housekeeping();
+  const std::string& method() const { return method_; }
+
+ private:
+  StepLogs logs_;
+  config::BehaviorConfig::ThetaVariant variant_;
+  forecast::SpectralStage stage_;
+  std::string method_;
+};
+
+class BehaviorStep {
+ public:
+  BehaviorStep(const config::BehaviorServiceConfig& config, core::ServiceCounters& counters,
+               core::ReceiverClock clock = core::steady_now_ns);
+  bool process(const ::roadcast::SpectrumForecast& sample, ::roadcast::BehaviorForecast& out);
+  void housekeeping();
+  const behavior::BehaviorStage& stage() const { return stage_; }
+
+ private:
+  StepLogs logs_;
+  behavior::BehaviorStage stage_;
+};
+
+}  // namespace roadcast::dds

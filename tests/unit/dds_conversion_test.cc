@@ -1,0 +1,112 @@
+// The DDS glue as the first line of defence: a sample from a foreign writer whose arrays disagree
+// with its own sizes is refused with a reason (malformed_sample) instead of being read out of
+// bounds, a class code outside the enum reaches the validator to be refused there, and a second
+// DDS profile in one process is an error, not a silent no-op.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "dds/agent_frame_conversion.h"
+#include "dds/dds_profile.h"
+#include "dds/forecast_conversion.h"
+
+namespace roadcast::dds {
+namespace {
+
+::roadcast::TrafficGraph graph(std::size_t agents, std::uint32_t k) {
+  ::roadcast::TrafficGraph g;
+  g.source_id("s");
+  g.k(k);
+  for (std::size_t i = 0; i < agents; ++i) g.agent_ids().push_back(i + 1);
+  g.embedding().assign(agents * k, 0.5);
+  g.theta_rate_distinct().assign(agents, 0.1);
+  g.theta_rate_weighted().assign(agents, 0.2);
+  return g;
+}
+
+TEST(DdsConversion, AGraphWhoseArraysDisagreeIsRefusedWithAReason) {
+  std::string error;
+  EXPECT_TRUE(to_spectrum_observation(graph(3, 4), config::BehaviorConfig::DISTINCT_NEIGHBOURS, error));
+  auto short_embedding = graph(3, 4);
+  short_embedding.embedding().pop_back();
+  EXPECT_FALSE(to_spectrum_observation(short_embedding, config::BehaviorConfig::DISTINCT_NEIGHBOURS, error));
+  EXPECT_NE(error.find("embedding of 11"), std::string::npos) << error;
+  auto no_k = graph(3, 0);
+  EXPECT_FALSE(to_spectrum_observation(no_k, config::BehaviorConfig::DISTINCT_NEIGHBOURS, error));
+  auto few_rates = graph(3, 4);
+  few_rates.theta_rate_weighted().resize(1);
+  EXPECT_TRUE(to_spectrum_observation(few_rates, config::BehaviorConfig::DISTINCT_NEIGHBOURS, error)) << "the other reading";
+  EXPECT_FALSE(to_spectrum_observation(few_rates, config::BehaviorConfig::WEIGHTED_DEGREE, error));
+}
+
+// Found by fuzz_traffic_graph: entries no unit eigenvector has reached stream 2.
+TEST(DdsConversion, AGraphWhoseEmbeddingIsNoUnitEigenvectorIsRefused) {
+  std::string error;
+  const auto variant = config::BehaviorConfig::DISTINCT_NEIGHBOURS;
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), 1e300, -1.5}) {
+    auto g = graph(3, 4);
+    g.embedding()[5] = bad;
+    EXPECT_FALSE(to_spectrum_observation(g, variant, error)) << bad;
+    EXPECT_NE(error.find("agent row 1"), std::string::npos) << error;
+  }
+  auto edge = graph(3, 4);
+  edge.embedding()[0] = -1.0;
+  EXPECT_TRUE(to_spectrum_observation(edge, variant, error)) << "an eigenvector of one agent is all +-1";
+  auto infinite_rate = graph(3, 4);
+  infinite_rate.theta_rate_distinct()[2] = -std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(to_spectrum_observation(infinite_rate, variant, error));
+  auto undefined_rate = graph(3, 4);
+  undefined_rate.theta_rate_distinct()[2] = std::nan("");
+  EXPECT_TRUE(to_spectrum_observation(undefined_rate, variant, error)) << "NaN: theta' not yet defined";
+  EXPECT_FALSE(to_spectrum_observation(graph(0, 100000), variant, error)) << "k beyond 64, even with no agents";
+}
+
+TEST(DdsConversion, ASpectrumForecastWhoseRatesDisagreeIsRefused) {
+  ::roadcast::SpectrumForecast f;
+  f.agent_ids({1, 2});
+  f.steps(3);
+  f.theta_rate().assign(6, 0.1);
+  std::string error;
+  const auto ok = forecast_theta_rates(f, error);
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->size(), 3u);
+  f.theta_rate().resize(5);
+  EXPECT_FALSE(forecast_theta_rates(f, error));
+  EXPECT_NE(error.find("5 theta' values for 3 steps of 2 agents"), std::string::npos) << error;
+  f.agent_ids().clear();
+  f.theta_rate().clear();
+  f.steps(4'000'000'000u);  // no agents, so no rates are missing: refused for the step count alone
+  EXPECT_FALSE(forecast_theta_rates(f, error)) << "nothing is sized by a foreign writer's step count";
+  EXPECT_NE(error.find("limit"), std::string::npos) << error;
+}
+
+TEST(DdsConversion, AnUnknownClassCodeReachesTheValidator) {
+  ::roadcast::AgentFrame s;
+  ::roadcast::Agent a;
+  a.agent_class(static_cast<::roadcast::AgentClass>(77));
+  s.agents().push_back(a);
+  a.agent_class(static_cast<::roadcast::AgentClass>(0xFFFFFFFFu));
+  s.agents().push_back(a);
+  const core::Frame f = to_core_frame(s);
+  EXPECT_EQ(static_cast<int>(f.agents[0].cls), 77);
+  EXPECT_EQ(static_cast<int>(f.agents[1].cls), 255) << "beyond a byte: still past the last class";
+}
+
+// Fast DDS keeps the first profile of a name a process loads and would ignore a second file
+// silently: the second is refused, with both named.
+TEST(DdsProfile, ASecondProfileInOneProcessIsRefused) {
+  const std::string loopback = ROADCAST_SOURCE_DIR "/deploy/dds/roadcast-loopback.xml";
+  const std::string shm = ROADCAST_SOURCE_DIR "/deploy/dds/roadcast-shm.xml";
+  EXPECT_NO_THROW(load_dds_profile(loopback));
+  EXPECT_NO_THROW(load_dds_profile(loopback)) << "the same one again is fine";
+  try {
+    load_dds_profile(shm);
+    FAIL() << "a second profile was taken";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("roadcast-loopback.xml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace roadcast::dds
