@@ -1,5 +1,6 @@
 #include "graph/accumulated_degree.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -15,7 +16,8 @@ AccumulatedDegreeTracker::AccumulatedDegreeTracker(const config::DegreeConfig& c
     : config_(config),
       window_ns_(static_cast<std::int64_t>(std::llround(config.window_s() * 1e9))),
       forget_ns_(static_cast<std::int64_t>(std::llround(config.forget_after_s() * 1e9))),
-      max_agents_(max_agents) {
+      max_agents_(max_agents),
+      max_neighbours_(static_cast<std::size_t>(config.max_remembered_neighbours())) {
   if (window_ns_ <= 0) throw std::invalid_argument("degree window_s must be positive");
 }
 
@@ -39,12 +41,12 @@ std::size_t AccumulatedDegreeTracker::update(const core::Frame& frame, const Tra
   for (const Edge& e : graph.edges) {
     for (const auto& [me, other] : {std::pair{e.i, e.j}, std::pair{e.j, e.i}}) {
       if (config_.count_only_slower() && !(speed[me] && speed[other] && *speed[other] < *speed[me])) continue;
-      states[me]->met.insert(graph.ids[other]);
+      meet(*states[me], graph.ids[other], frame.stamp_ns);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
     AgentState& s = *states[i];
-    core::append_thinned(s.history, Sample{frame.stamp_ns, static_cast<double>(s.met.size()), graph.degree[static_cast<Eigen::Index>(i)]},
+    core::append_thinned(s.history, Sample{frame.stamp_ns, static_cast<double>(s.theta), graph.degree[static_cast<Eigen::Index>(i)]},
                          window_ns_, window_ns_ / kSamplesPerWindow, [](const Sample& x) { return x.stamp_ns; });
     s.last_stamp_ns = frame.stamp_ns;
     s.last_x_m = frame.agents[i].x_m;
@@ -56,6 +58,28 @@ std::size_t AccumulatedDegreeTracker::update(const core::Frame& frame, const Tra
   }
   return core::evict_least_recent(agents_, max_agents_, frame.stamp_ns,
                                   [](const AgentState& state) { return state.last_stamp_ns; });
+}
+
+void AccumulatedDegreeTracker::meet(AgentState& s, core::AgentId other, std::int64_t stamp_ns) const {
+  auto it = std::lower_bound(s.met.begin(), s.met.end(), other, [](const Met& m, core::AgentId id) { return m.id < id; });
+  if (it != s.met.end() && it->id == other) {
+    it->last_met_ns = stamp_ns;
+    return;
+  }
+  ++s.theta;
+  if (s.met.size() >= max_neighbours_) {
+    const auto oldest = std::min_element(s.met.begin(), s.met.end(),
+                                         [](const Met& a, const Met& b) { return a.last_met_ns < b.last_met_ns; });
+    const bool before = oldest < it;
+    s.met.erase(oldest);
+    if (before) --it;  // the insertion point moved down with the erase
+  }
+  s.met.insert(it, Met{other, stamp_ns});
+}
+
+std::size_t AccumulatedDegreeTracker::remembered_neighbours(core::AgentId id) const {
+  const auto it = agents_.find(id);
+  return it == agents_.end() ? 0 : it->second.met.size();
 }
 
 std::optional<double> AccumulatedDegreeTracker::theta(core::AgentId id) const {

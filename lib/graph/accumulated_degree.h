@@ -1,6 +1,7 @@
 // Accumulated degrees of the paper's behavior rule, per source.
 //
-// theta_i: how many distinct neighbours agent i has had within mu since it appeared. With
+// theta_i: how many distinct neighbours agent i has had within mu since it appeared (each agent
+// remembers at most max_remembered_neighbours of them, the most recently met). With
 // count_only_slower (the paper's option) a neighbour j is counted only at a frame where it is
 // within mu and slower than i; a neighbour whose speed is not yet known is counted later, once it
 // is. Speeds come from the agents' velocities when the source has them, else from the agent's
@@ -16,7 +17,7 @@
 #include <deque>
 #include <optional>
 #include <unordered_map>
-#include <unordered_set>
+#include <vector>
 
 #include "behavior_config.pb.h"
 #include "core/frame.h"
@@ -40,6 +41,8 @@ class AccumulatedDegreeTracker {
   std::optional<double> theta(core::AgentId id) const;
   std::optional<double> theta_rate(core::AgentId id, ThetaVariant variant) const;
   std::size_t tracked_agents() const { return agents_.size(); }
+  // The neighbours `id` remembers having met (at most max_remembered_neighbours).
+  std::size_t remembered_neighbours(core::AgentId id) const;
 
  private:
   struct Sample {
@@ -47,13 +50,21 @@ class AccumulatedDegreeTracker {
     double theta;
     double weighted_degree;
   };
+  struct Met {
+    core::AgentId id;
+    std::int64_t last_met_ns;
+  };
   struct AgentState {
-    std::unordered_set<core::AgentId> met;
+    std::vector<Met> met;  // sorted by id: 16 bytes a neighbour
+    std::uint64_t theta = 0;  // distinct neighbours counted; the remembered ones may be fewer
     std::deque<Sample> history;  // oldest first; the window plus one sample, thinned
     std::int64_t last_stamp_ns = 0;
     double last_x_m = 0, last_y_m = 0;
     std::optional<double> speed_mps;
   };
+
+  // Remembers `other` as met at `stamp_ns`, counting it in theta if it was not remembered.
+  void meet(AgentState& s, core::AgentId other, std::int64_t stamp_ns) const;
 
   // The window's samples are kept at least window / kSamplesPerWindow apart (50 ms for the default
   // 10 s): at most about that many per agent whatever the source's rate, and θ' at 10 Hz exactly
@@ -64,6 +75,7 @@ class AccumulatedDegreeTracker {
   std::int64_t window_ns_;
   std::int64_t forget_ns_;
   std::size_t max_agents_;
+  std::size_t max_neighbours_;
   std::unordered_map<core::AgentId, AgentState> agents_;
 };
 

@@ -154,5 +154,36 @@ TEST(AccumulatedDegree, CapsTrackedAgentsForgettingTheLeastRecentlySeen) {
   EXPECT_EQ(t.tracked_agents(), 80u) << "a frame larger than the cap is kept whole, its predecessors forgotten";
 }
 
+// A writer that surrounds one agent with 50 new ids a frame: theta counts each once, while the
+// agent remembers only its max_remembered_neighbours most recently met; one forgotten and met
+// again counts again (the documented price of the bound).
+TEST(AccumulatedDegree, RemembersAtMostItsCapOfNeighboursYetCountsEachNewOneOnce) {
+  config::DegreeConfig dc;
+  dc.set_count_only_slower(false);
+  dc.set_max_remembered_neighbours(256);
+  AccumulatedDegreeTracker t(dc, kNoCap);
+  config::GraphConfig gc;
+  auto ring = [](int k, core::AgentId first, int count) {
+    core::Frame f;
+    f.stamp_ns = k * kStepNs;
+    f.agents.push_back(agent(1, 0, 0, 1.0));
+    for (int j = 0; j < count; ++j) {
+      const double a = 2 * M_PI * j / count;
+      f.agents.push_back(agent(first + static_cast<core::AgentId>(j), 5 * std::cos(a), 5 * std::sin(a), 1.0));
+    }
+    return f;
+  };
+  for (int k = 0; k < 100; ++k) t.update(ring(k, 1000 + 50 * k, 50), build_traffic_graph(ring(k, 1000 + 50 * k, 50), gc));
+  EXPECT_EQ(*t.theta(1), 5000.0);
+  EXPECT_EQ(t.remembered_neighbours(1), 256u);
+  const core::Frame again = ring(100, 1000 + 50 * 99, 50);  // the last frame's neighbours: remembered
+  t.update(again, build_traffic_graph(again, gc));
+  EXPECT_EQ(*t.theta(1), 5000.0);
+  const core::Frame old = ring(101, 1000, 50);  // the first frame's: long forgotten by agent 1
+  t.update(old, build_traffic_graph(old, gc));
+  EXPECT_EQ(*t.theta(1), 5050.0);
+  EXPECT_EQ(t.remembered_neighbours(1), 256u);
+}
+
 }  // namespace
 }  // namespace roadcast::graph
