@@ -25,9 +25,13 @@ void check_reads_back(const T& message) {
 void check_finite(const ::roadcast::TrajectoryForecast& f) {
   for (const auto& agent : f.agents()) {
     ROADCAST_FUZZ_CHECK(!agent.modes().empty(), "an agent forecast without a mode");
+    double total = 0, previous = 1;
     for (const auto& mode : agent.modes()) {
       ROADCAST_FUZZ_CHECK(std::isfinite(mode.probability()) && mode.probability() >= 0 && mode.probability() <= 1,
                           "a mode probability outside [0, 1]");
+      ROADCAST_FUZZ_CHECK(mode.probability() <= previous, "modes not sorted most likely first");
+      previous = mode.probability();
+      total += mode.probability();
       for (const auto& s : mode.steps()) {
         ROADCAST_FUZZ_CHECK(std::isfinite(s.mean_x_m()) && std::isfinite(s.mean_y_m()), "a forecast mean not finite");
         ROADCAST_FUZZ_CHECK(std::isfinite(s.sigma_x_m()) && s.sigma_x_m() > 0 && std::isfinite(s.sigma_y_m()) && s.sigma_y_m() > 0,
@@ -35,6 +39,7 @@ void check_finite(const ::roadcast::TrajectoryForecast& f) {
         ROADCAST_FUZZ_CHECK(std::isfinite(s.rho()) && std::abs(s.rho()) < 1, "a forecast rho outside (-1, 1)");
       }
     }
+    ROADCAST_FUZZ_CHECK(std::abs(total - 1.0) < 1e-6, "mode probabilities that do not sum to 1");
   }
 }
 

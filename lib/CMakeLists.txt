@@ -20,7 +20,7 @@ if(ROADCAST_FUZZ)
   # The networks' arithmetic reads no input: comparisons traced in its loops only slow the fuzzers.
   target_compile_options(roadcast_nn PRIVATE -fno-sanitize-coverage=trace-cmp)
 endif()
-roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph)
+roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph fmt::fmt)
 target_compile_definitions(roadcast_learned PRIVATE
   ROADCAST_DEFAULT_STREAM1_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream1-synthetic.rcmodel"
   ROADCAST_DEFAULT_STREAM2_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream2-synthetic.rcmodel")

@@ -109,18 +109,21 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
     ::roadcast::AgentTrajectory& a = m.agents()[k];
     a.agent_id(f.id);
     a.method(f.method);
-    a.modes().resize(1);
-    ::roadcast::TrajectoryMode& mode = a.modes()[0];
-    mode.probability(1.0);
-    mode.steps().resize(f.steps.size());
-    for (std::size_t s = 0; s < f.steps.size(); ++s) {
-      const forecast::GaussianStep& g = f.steps[s];
-      ::roadcast::GaussianStep& out = mode.steps()[s];
-      out.mean_x_m(g.mean_x_m);
-      out.mean_y_m(g.mean_y_m);
-      out.sigma_x_m(g.sigma_x_m);
-      out.sigma_y_m(g.sigma_y_m);
-      out.rho(g.rho);
+    a.modes().resize(f.modes.size());
+    for (std::size_t k_mode = 0; k_mode < f.modes.size(); ++k_mode) {
+      const forecast::TrajectoryMode& from = f.modes[k_mode];
+      ::roadcast::TrajectoryMode& mode = a.modes()[k_mode];
+      mode.probability(from.probability);
+      mode.steps().resize(from.steps.size());
+      for (std::size_t s = 0; s < from.steps.size(); ++s) {
+        const forecast::GaussianStep& g = from.steps[s];
+        ::roadcast::GaussianStep& out = mode.steps()[s];
+        out.mean_x_m(g.mean_x_m);
+        out.mean_y_m(g.mean_y_m);
+        out.sigma_x_m(g.sigma_x_m);
+        out.sigma_y_m(g.sigma_y_m);
+        out.rho(g.rho);
+      }
     }
   }
 }

@@ -31,20 +31,18 @@ DataReaderQos with_requested_liveliness(DataReaderQos qos, double lease_s) {
   return qos;
 }
 
-constexpr int kDataDepth = 32;
-
 }  // namespace
 
-DataWriterQos data_writer_qos() { return with(DataWriterQos(), VOLATILE_DURABILITY_QOS, kDataDepth); }
+DataWriterQos data_writer_qos() { return with(DataWriterQos(), VOLATILE_DURABILITY_QOS, kDataHistoryDepth); }
 
-DataWriterQos data_writer_qos(const config::HealthConfig& health) {
-  DataWriterQos qos = with_liveliness(data_writer_qos(), health);
+DataWriterQos data_writer_qos(const config::HealthConfig& health, int history_depth) {
+  DataWriterQos qos = with_liveliness(with(DataWriterQos(), VOLATILE_DURABILITY_QOS, history_depth), health);
   if (health.deadline_s() > 0) qos.deadline().period = eprosima::fastrtps::Duration_t(health.deadline_s());
   return qos;
 }
 
 DataReaderQos data_reader_qos(double deadline_s, double liveliness_lease_s) {
-  DataReaderQos qos = with_requested_liveliness(with(DataReaderQos(), VOLATILE_DURABILITY_QOS, kDataDepth), liveliness_lease_s);
+  DataReaderQos qos = with_requested_liveliness(with(DataReaderQos(), VOLATILE_DURABILITY_QOS, kDataHistoryDepth), liveliness_lease_s);
   if (deadline_s > 0) qos.deadline().period = eprosima::fastrtps::Duration_t(deadline_s);
   return qos;
 }

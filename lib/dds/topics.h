@@ -19,9 +19,11 @@ inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
 
 // Data topics: reliable, volatile, keep last 32 (a reader slower than its input loses the oldest
 // frames, which counts as a drop, and never blocks the writer).
+inline constexpr int kDataHistoryDepth = 32;
 eprosima::fastdds::dds::DataWriterQos data_writer_qos();
-// A service's data writer: the same, with the liveliness and deadline of its HealthConfig.
-eprosima::fastdds::dds::DataWriterQos data_writer_qos(const config::HealthConfig& health);
+// A service's data writer: the same, with the liveliness and deadline of its HealthConfig, keeping
+// the last history_depth samples.
+eprosima::fastdds::dds::DataWriterQos data_writer_qos(const config::HealthConfig& health, int history_depth = kDataHistoryDepth);
 // Readers request no deadline and no liveliness unless asked (> 0), so they match every writer. A
 // reader that requests a liveliness lease hears within it that a matched writer died (Fast DDS
 // watches a writer only for a reader with a finite lease, and times it out by the reader's);

@@ -20,13 +20,31 @@ std::string format_eval_markdown(const report::EvalReport& r) {
     out += fmt::format("\n### {} ({} scenes, {} windows)\n\n| method | kind | ADE (m) | FDE (m) |", split.split(), split.scenes(),
                        split.windows());
     for (int s : columns) out += fmt::format(" RMSE {:g} s |", s * r.step_s());
-    out += " NLL | in 2σ | miss rate |\n|---|---|---|---|";
+    out += " NLL (mixture) | in 2σ | miss rate |\n|---|---|---|---|";
     for (std::size_t k = 0; k < columns.size(); ++k) out += "---|";
     out += "---|---|---|\n";
     for (const report::MethodScore& m : split.methods()) {
       out += fmt::format("| {} | {} | {:.3f} | {:.3f} |", m.method(), m.kind(), m.ade_m(), m.fde_m());
       for (int s : columns) out += fmt::format(" {:.3f} |", s <= m.rmse_m_size() ? m.rmse_m(s - 1) : NAN);
       out += fmt::format(" {:.2f} | {:.3f} | {:.3f} |\n", m.nll(), m.coverage_2sigma(), m.miss_rate());
+    }
+    if (split.methods_size() == 0) continue;
+    // The modes: top-K scores, and the most likely mode's 2-sigma coverage at each whole second.
+    out += "\n| method | modes |";
+    for (const report::TopKScore& k : split.methods(0).top_k()) {
+      out += fmt::format(" minADE_{0} | minFDE_{0} | miss_{0} | Brier-minFDE_{0} |", k.k());
+    }
+    for (int s : columns) out += fmt::format(" in 2σ {:g} s |", s * r.step_s());
+    out += "\n|---|---|";
+    for (int k = 0; k < split.methods(0).top_k_size() * 4 + static_cast<int>(columns.size()); ++k) out += "---|";
+    out += "\n";
+    for (const report::MethodScore& m : split.methods()) {
+      out += fmt::format("| {} | {} |", m.method(), m.modes());
+      for (const report::TopKScore& k : m.top_k()) {
+        out += fmt::format(" {:.3f} | {:.3f} | {:.3f} | {:.3f} |", k.min_ade_m(), k.min_fde_m(), k.miss_rate(), k.brier_min_fde_m());
+      }
+      for (int s : columns) out += fmt::format(" {:.3f} |", s <= m.coverage_2sigma_per_step_size() ? m.coverage_2sigma_per_step(s - 1) : NAN);
+      out += "\n";
     }
   }
   if (r.has_behavior() && r.behavior().methods_size() > 0) {

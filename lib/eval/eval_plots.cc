@@ -94,7 +94,7 @@ std::string forecast_plot(const core::Scene& scene, const data::WindowOptions& o
     std::vector<const std::deque<forecast::TrackSample>*> pointers;
     for (const auto& t : tracks) pointers.push_back(&t);
     const auto f = p->predict(pointers, {scene.step_ns, options.predicted});
-    for (std::size_t k = 0; k < chosen.size(); ++k) agents[k].forecasts.push_back(f[k] ? f[k]->steps : std::vector<forecast::GaussianStep>{});
+    for (std::size_t k = 0; k < chosen.size(); ++k) agents[k].forecasts.push_back(f[k] ? f[k]->most_likely().steps : std::vector<forecast::GaussianStep>{});
   }
   std::vector<int> ellipses;
   for (int s = 1; s <= options.predicted; ++s) {

@@ -22,10 +22,10 @@ std::deque<forecast::TrackSample> observed_track(const data::TrajectoryWindow& w
 
 report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
                                        const std::vector<data::TrajectoryWindow>& windows, std::int64_t step_ns,
-                                       double miss_threshold_m, const std::string& kind) {
+                                       double miss_threshold_m, const std::string& kind, const std::vector<int>& top_k) {
   if (windows.empty()) return report::MethodScore();
   const int steps = static_cast<int>(windows.front().future_m.cols());
-  TrajectoryScorer scorer(steps, miss_threshold_m);
+  TrajectoryScorer scorer(steps, miss_threshold_m, top_k);
   const forecast::TrajectoryRequest request{step_ns, steps};
   for (std::size_t start = 0; start < windows.size(); start += kBatch) {
     const std::size_t end = std::min(windows.size(), start + kBatch);
@@ -41,7 +41,7 @@ report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
         throw std::runtime_error(predictor.method() + " gave no forecast for " + windows[k].scene + " agent " +
                                  std::to_string(windows[k].agent) + " at frame " + std::to_string(windows[k].first_index));
       }
-      scorer.add(f->steps, windows[k].future_m);
+      scorer.add(f->modes, windows[k].future_m);
     }
   }
   return scorer.score(predictor.method(), kind);

@@ -1,6 +1,8 @@
 #include "eval/trajectory_scorer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace roadcast::eval {
@@ -13,27 +15,69 @@ double gaussian_nll(const forecast::GaussianStep& g, double x_m, double y_m, dou
   return std::log(2.0 * M_PI) + std::log(g.sigma_x_m) + std::log(g.sigma_y_m) + 0.5 * std::log(one_minus_rho2) + 0.5 * m2;
 }
 
-TrajectoryScorer::TrajectoryScorer(int predicted_steps, double miss_threshold_m)
-    : steps_(predicted_steps), miss_threshold_m_(miss_threshold_m), squared_error_sum_m2_(static_cast<std::size_t>(predicted_steps), 0.0) {}
+double mixture_nll(const std::vector<forecast::TrajectoryMode>& modes, std::size_t step, double x_m, double y_m) {
+  // log p_k - nll_k per mode, then -log sum exp from the largest term.
+  std::vector<double> terms;
+  terms.reserve(modes.size());
+  for (const forecast::TrajectoryMode& m : modes) {
+    if (m.probability > 0) terms.push_back(std::log(m.probability) - gaussian_nll(m.steps[step], x_m, y_m));
+  }
+  if (terms.empty()) return std::numeric_limits<double>::infinity();
+  const double top = *std::max_element(terms.begin(), terms.end());
+  double sum = 0;
+  for (double t : terms) sum += std::exp(t - top);
+  return -(top + std::log(sum));
+}
 
-void TrajectoryScorer::add(const std::vector<forecast::GaussianStep>& forecast, const Eigen::Matrix2Xd& future_m) {
-  if (static_cast<int>(forecast.size()) < steps_ || future_m.cols() != steps_) {
-    throw std::invalid_argument("TrajectoryScorer: forecast or ground truth shorter than the horizon");
+TrajectoryScorer::TrajectoryScorer(int predicted_steps, double miss_threshold_m, std::vector<int> top_k)
+    : steps_(predicted_steps),
+      miss_threshold_m_(miss_threshold_m),
+      squared_error_sum_m2_(static_cast<std::size_t>(predicted_steps), 0.0),
+      inside_2sigma_(static_cast<std::size_t>(predicted_steps), 0) {
+  for (int k : top_k) {
+    if (k < 1) throw std::invalid_argument("TrajectoryScorer: top-k must be positive");
+    top_k_.push_back({k});
+  }
+}
+
+void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m) {
+  if (modes.empty() || future_m.cols() != steps_) throw std::invalid_argument("TrajectoryScorer: no modes, or ground truth not of the horizon");
+  for (const forecast::TrajectoryMode& m : modes) {
+    if (static_cast<int>(m.steps.size()) < steps_) throw std::invalid_argument("TrajectoryScorer: a mode shorter than the horizon");
   }
   ++windows_;
-  for (int s = 0; s < steps_; ++s) {
-    const forecast::GaussianStep& g = forecast[static_cast<std::size_t>(s)];
-    const double ex = g.mean_x_m - future_m(0, s), ey = g.mean_y_m - future_m(1, s);
-    const double e2 = ex * ex + ey * ey;
-    squared_error_sum_m2_[static_cast<std::size_t>(s)] += e2;
-    displacement_sum_m_ += std::sqrt(e2);
-    double m2 = 0;
-    nll_sum_ += gaussian_nll(g, future_m(0, s), future_m(1, s), &m2);
-    if (m2 <= 4.0) ++inside_2sigma_;
-    if (s == steps_ - 1) {
-      final_displacement_sum_m_ += std::sqrt(e2);
-      if (std::sqrt(e2) > miss_threshold_m_) ++misses_;
+  modes_ = std::max(modes_, modes.size());
+  // Per mode: its ADE and FDE against the truth.
+  std::vector<double> ade_m(modes.size(), 0.0), fde_m(modes.size(), 0.0);
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    for (int s = 0; s < steps_; ++s) {
+      const forecast::GaussianStep& g = modes[k].steps[static_cast<std::size_t>(s)];
+      const double e = std::hypot(g.mean_x_m - future_m(0, s), g.mean_y_m - future_m(1, s));
+      ade_m[k] += e / steps_;
+      if (s == steps_ - 1) fde_m[k] = e;
     }
+  }
+  const forecast::TrajectoryMode& best = modes.front();
+  for (int s = 0; s < steps_; ++s) {
+    const auto u = static_cast<std::size_t>(s);
+    const forecast::GaussianStep& g = best.steps[u];
+    const double ex = g.mean_x_m - future_m(0, s), ey = g.mean_y_m - future_m(1, s);
+    squared_error_sum_m2_[u] += ex * ex + ey * ey;
+    double m2 = 0;
+    gaussian_nll(g, future_m(0, s), future_m(1, s), &m2);
+    if (m2 <= 4.0) ++inside_2sigma_[u];
+    nll_sum_ += mixture_nll(modes, u, future_m(0, s), future_m(1, s));
+  }
+  displacement_sum_m_ += ade_m.front() * steps_;
+  final_displacement_sum_m_ += fde_m.front();
+  if (fde_m.front() > miss_threshold_m_) ++misses_;
+  for (TopK& t : top_k_) {
+    const std::size_t n = std::min(modes.size(), static_cast<std::size_t>(t.k));
+    const std::size_t k = static_cast<std::size_t>(std::min_element(fde_m.begin(), fde_m.begin() + static_cast<std::ptrdiff_t>(n)) - fde_m.begin());
+    t.ade_sum_m += ade_m[k];
+    t.fde_sum_m += fde_m[k];
+    t.brier_fde_sum_m += fde_m[k] + (1.0 - modes[k].probability) * (1.0 - modes[k].probability);
+    if (fde_m[k] > miss_threshold_m_) ++t.misses;
   }
 }
 
@@ -48,8 +92,22 @@ report::MethodScore TrajectoryScorer::score(const std::string& method, const std
   m.set_fde_m(final_displacement_sum_m_ / n);
   for (double sq : squared_error_sum_m2_) m.add_rmse_m(std::sqrt(sq / n));
   m.set_nll(nll_sum_ / points);
-  m.set_coverage_2sigma(static_cast<double>(inside_2sigma_) / points);
+  std::size_t inside = 0;
+  for (std::size_t c : inside_2sigma_) {
+    inside += c;
+    m.add_coverage_2sigma_per_step(static_cast<double>(c) / n);
+  }
+  m.set_coverage_2sigma(static_cast<double>(inside) / points);
   m.set_miss_rate(static_cast<double>(misses_) / n);
+  m.set_modes(static_cast<std::uint32_t>(modes_));
+  for (const TopK& t : top_k_) {
+    report::TopKScore& s = *m.add_top_k();
+    s.set_k(static_cast<std::uint32_t>(t.k));
+    s.set_min_ade_m(t.ade_sum_m / n);
+    s.set_min_fde_m(t.fde_sum_m / n);
+    s.set_miss_rate(static_cast<double>(t.misses) / n);
+    s.set_brier_min_fde_m(t.brier_fde_sum_m / n);
+  }
   return m;
 }
 

@@ -1,5 +1,7 @@
 // Scores of one method over evaluation windows, in metres against the future positions exactly as
-// recorded: ADE, FDE, RMSE per horizon step, NLL, 2-sigma coverage and miss rate.
+// recorded. Of the most likely mode: ADE, FDE, RMSE and 2-sigma coverage per horizon step, miss
+// rate. Of the K most likely modes: minADE_K, minFDE_K, their miss rate and Brier-minFDE. Of the
+// whole mixture: NLL.
 #pragma once
 
 #include <string>
@@ -14,25 +16,37 @@ namespace roadcast::eval {
 
 class TrajectoryScorer {
  public:
-  TrajectoryScorer(int predicted_steps, double miss_threshold_m);
-  // One window's forecast (at least predicted_steps steps) against its ground truth (2 x steps).
-  void add(const std::vector<forecast::GaussianStep>& forecast, const Eigen::Matrix2Xd& future_m);
+  TrajectoryScorer(int predicted_steps, double miss_threshold_m, std::vector<int> top_k = {1, 6});
+  // One window's forecast (modes most likely first, each at least predicted_steps steps) against
+  // its ground truth (2 x steps).
+  void add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m);
   report::MethodScore score(const std::string& method, const std::string& kind) const;
   std::size_t windows() const { return windows_; }
 
  private:
+  struct TopK {
+    int k;
+    double ade_sum_m = 0, fde_sum_m = 0, brier_fde_sum_m = 0;
+    std::size_t misses = 0;
+  };
+
   int steps_;
   double miss_threshold_m_;
+  std::vector<TopK> top_k_;
   std::size_t windows_ = 0;
   std::size_t misses_ = 0;
-  std::size_t inside_2sigma_ = 0;
+  std::size_t modes_ = 0;
   double displacement_sum_m_ = 0.0;
   double final_displacement_sum_m_ = 0.0;
   double nll_sum_ = 0.0;
   std::vector<double> squared_error_sum_m2_;  // per step
+  std::vector<std::size_t> inside_2sigma_;    // per step
 };
 
 // -log of the bivariate normal density at (x, y), and its squared Mahalanobis distance.
 double gaussian_nll(const forecast::GaussianStep& g, double x_m, double y_m, double* mahalanobis2 = nullptr);
+
+// -log sum_k p_k N_k(x, y) over modes at one step, by log-sum-exp (finite however far the point).
+double mixture_nll(const std::vector<forecast::TrajectoryMode>& modes, std::size_t step, double x_m, double y_m);
 
 }  // namespace roadcast::eval

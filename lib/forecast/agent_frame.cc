@@ -30,12 +30,16 @@ Eigen::Vector2d AgentFrameTransform::to_world(const Eigen::Vector2d& agent_m) co
 
 GaussianStep AgentFrameTransform::to_world(const GaussianStep& g) const {
   const Eigen::Vector2d mean = to_world(Eigen::Vector2d(g.mean_x_m, g.mean_y_m));
-  Eigen::Matrix2d cov;
-  cov << g.sigma_x_m * g.sigma_x_m, g.rho * g.sigma_x_m * g.sigma_y_m, g.rho * g.sigma_x_m * g.sigma_y_m,
-      g.sigma_y_m * g.sigma_y_m;
-  const Eigen::Matrix2d w = rotation_ * cov * rotation_.transpose();
-  const double sx = std::sqrt(w(0, 0)), sy = std::sqrt(w(1, 1));
-  const double rho = (sx > 0 && sy > 0) ? std::clamp(w(0, 1) / (sx * sy), -1.0, 1.0) : 0.0;
+  // R S R^T written out for R = [c -s; s c] and S = [a d; d b]: the serving path maps every mode
+  // of every step of every agent through here.
+  const double c = rotation_(0, 0), s = rotation_(1, 0);
+  const double a = g.sigma_x_m * g.sigma_x_m, b = g.sigma_y_m * g.sigma_y_m, d = g.rho * g.sigma_x_m * g.sigma_y_m;
+  const double cc = c * c, ss = s * s, cs = c * s;
+  const double w00 = cc * a - 2.0 * cs * d + ss * b;
+  const double w11 = ss * a + 2.0 * cs * d + cc * b;
+  const double w01 = cs * (a - b) + (cc - ss) * d;
+  const double sx = std::sqrt(std::max(w00, 0.0)), sy = std::sqrt(std::max(w11, 0.0));
+  const double rho = (sx > 0 && sy > 0) ? std::clamp(w01 / (sx * sy), -1.0, 1.0) : 0.0;
   return {mean.x(), mean.y(), sx, sy, rho};
 }
 

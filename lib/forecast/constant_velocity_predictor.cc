@@ -21,7 +21,7 @@ std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::pred
   out.reserve(tracks.size());
   for (const auto* track : tracks) {
     auto steps = predict_one(*track, request);
-    out.push_back(steps ? std::optional<TrajectoryPrediction>({std::move(*steps), name}) : std::nullopt);
+    out.push_back(steps ? std::optional<TrajectoryPrediction>({{TrajectoryMode{1.0, std::move(*steps)}}, name}) : std::nullopt);
   }
   return out;
 }

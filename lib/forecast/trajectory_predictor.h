@@ -1,5 +1,6 @@
-// What a trajectory predictor is: from an agent's observed track, a bivariate Gaussian over its
-// position at each future step, in the world frame. The services hold one behind this interface,
+// What a trajectory predictor is: from an agent's observed track, one or more trajectory modes,
+// each with its probability and a bivariate Gaussian over the position at each future step, in
+// the world frame. The services hold one behind this interface,
 // so a learned model replaces the baseline without touching the DDS shell.
 #pragma once
 
@@ -26,11 +27,18 @@ struct TrajectoryRequest {
   int steps = 30;                      // horizon in steps
 };
 
-// One agent's forecast, and the method that made it: the model's id, or the baseline that stood
-// in for it (a track too short for the model).
-struct TrajectoryPrediction {
+struct TrajectoryMode {
+  double probability = 1.0;
   std::vector<GaussianStep> steps;
+};
+
+// One agent's forecast, and the method that made it: the model's id, or the baseline that stood
+// in for it (a track too short for the model). Modes are sorted by probability, most likely
+// first; their probabilities sum to 1.
+struct TrajectoryPrediction {
+  std::vector<TrajectoryMode> modes;
   std::string method;
+  const TrajectoryMode& most_likely() const { return modes.front(); }
 };
 
 class TrajectoryPredictor {

@@ -40,7 +40,7 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
     }
     auto predicted = predictor_->predict(tracks, request_);
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      if (predicted[k]) r.forecasts.push_back({ids[k], std::move(predicted[k]->steps), std::move(predicted[k]->method)});
+      if (predicted[k]) r.forecasts.push_back({ids[k], std::move(predicted[k]->modes), std::move(predicted[k]->method)});
     }
   });
   if (error) {

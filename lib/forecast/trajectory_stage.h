@@ -20,8 +20,8 @@ namespace roadcast::forecast {
 
 struct AgentForecast {
   core::AgentId id = 0;
-  std::vector<GaussianStep> steps;
-  std::string method;  // the model, or the baseline that stood in for it
+  std::vector<TrajectoryMode> modes;  // most likely first
+  std::string method;                 // the model, or the baseline that stood in for it
 };
 
 struct TrajectoryStageResult {

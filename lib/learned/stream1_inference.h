@@ -12,12 +12,17 @@ namespace roadcast::learned {
 
 class Stream1Inference {
  public:
+  using Block = nn::EncoderDecoderInference<float>::Block;
+
   explicit Stream1Inference(const Stream1Model& model);
   Stream1Inference(const Stream1Inference&) = delete;
   Stream1Inference& operator=(const Stream1Inference&) = delete;
-  // Column s * batch.size() + j: future step s of observation j, as Stream1Model::forward gives
-  // it (mean in metres, agent frame; log sigma; raw rho). Valid until the next call.
-  Eigen::Ref<Eigen::MatrixXf> run(const std::vector<const Stream1Observation*>& batch);
+  void run(const std::vector<const Stream1Observation*>& batch);
+  // After run(), as Stream1Model::forward gives them: future step s (5 K x batch: per mode mean in
+  // metres, agent frame; log sigma; raw rho) and the modes' logits (K x batch). Valid until the
+  // next call.
+  Block step_outputs(int s) { return network_.step_outputs(s); }
+  Block mode_logits() { return network_.summary(); }
   const Stream1Model& model() const { return model_; }
 
  private:

@@ -8,15 +8,28 @@
 
 namespace roadcast::learned {
 
-Stream1Model::Stream1Model(const Stream1Geometry& geometry, int hidden_size, std::uint64_t seed)
+namespace {
+
+constexpr int kMaxModes = 64;
+
+const char* decoder_name(nn::DecoderKind d) { return d == nn::DecoderKind::kDirect ? "direct" : "recurrent"; }
+
+}  // namespace
+
+Stream1Model::Stream1Model(const Stream1Geometry& geometry, const Stream1Network& network, std::uint64_t seed)
     : geometry_(geometry),
-      hidden_size_(hidden_size),
+      shape_(network),
       input_mean_(Eigen::VectorXd::Zero(kStream1InputSize)),
       input_std_(Eigen::VectorXd::Ones(kStream1InputSize)),
-      rng_(seed),
-      network_(std::make_unique<nn::LstmEncoderDecoder>(kStream1InputSize, hidden_size, geometry.predicted_steps, rng_)) {
+      log_sigma_scale_(Eigen::VectorXd::Zero(std::max(geometry.predicted_steps, 0))),
+      rng_(seed) {
   if (geometry.observed_steps < 2) throw std::invalid_argument("stream 1 needs at least 2 observed steps");
   if (!(geometry.step_s > 0)) throw std::invalid_argument("stream 1 needs a positive step");
+  if (network.modes < 1 || network.modes > kMaxModes) throw std::invalid_argument("stream 1 needs 1 to 64 modes");
+  network_ = std::make_unique<nn::LstmEncoderDecoder>(
+      nn::EncoderDecoderShape{kStream1InputSize, network.hidden_size, geometry.predicted_steps, kGaussianOutputs * network.modes,
+                              network.decoder, network.modes},
+      rng_);
 }
 
 Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
@@ -36,13 +49,41 @@ Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
                     static_cast<int>(a.heading_steps()),  static_cast<int>(a.velocity_steps()),
                     a.residual_over_constant_velocity()};
   if (g.predicted_steps < 1) throw std::runtime_error("model '" + file.model_id() + "' predicts no steps");
-  Stream1Model m(g, static_cast<int>(a.hidden_size()), 0);
+  if (a.modes() < 1 || a.modes() > kMaxModes) {
+    throw std::runtime_error("model '" + file.model_id() + "' names " + std::to_string(a.modes()) +
+                             " trajectory modes (1 to 64; a file of 0 predates multimodal stream 1: retrain it)");
+  }
+  if (a.decoder() != decoder_name(nn::DecoderKind::kDirect) && a.decoder() != decoder_name(nn::DecoderKind::kRecurrent)) {
+    throw std::runtime_error("model '" + file.model_id() + "' has decoder '" + a.decoder() + "', neither 'direct' nor 'recurrent'");
+  }
+  const Stream1Network network{static_cast<int>(a.hidden_size()), static_cast<int>(a.modes()),
+                               a.decoder() == decoder_name(nn::DecoderKind::kDirect) ? nn::DecoderKind::kDirect : nn::DecoderKind::kRecurrent};
+  // The architecture is read before any weight: it must not ask for more than the file holds.
+  std::size_t values = 0;
+  for (const model::Tensor& t : file.weights()) values += static_cast<std::size_t>(t.values_size());
+  const double direct_head = static_cast<double>(a.hidden_size()) * a.predicted_steps() * kGaussianOutputs * a.modes();
+  if (static_cast<double>(a.hidden_size()) * a.hidden_size() > static_cast<double>(values) ||
+      (network.decoder == nn::DecoderKind::kDirect && direct_head > static_cast<double>(values))) {
+    throw std::runtime_error("model '" + file.model_id() + "': its architecture needs more weights than the file holds");
+  }
+  Stream1Model m(g, network, 0);
   for (int i = 0; i < kStream1InputSize; ++i) {
     m.input_mean_(i) = n.input_mean(i);
     m.input_std_(i) = n.input_std(i);
     if (!(m.input_std_(i) > 0)) throw std::runtime_error("model '" + file.model_id() + "': input std not positive");
   }
   m.output_scale_m_ = n.output_scale_m();
+  if (n.sigma_scale_size() > 0) {
+    if (n.sigma_scale_size() != g.predicted_steps) {
+      throw std::runtime_error("model '" + file.model_id() + "': its sigma scale is not one per predicted step");
+    }
+    Eigen::VectorXd scale(g.predicted_steps);
+    for (int s = 0; s < g.predicted_steps; ++s) scale(s) = n.sigma_scale(s);
+    if (!(scale.array() > 0).all() || !scale.allFinite()) {
+      throw std::runtime_error("model '" + file.model_id() + "': its sigma scale is not finite and positive");
+    }
+    m.set_sigma_scale(scale);
+  }
   nn::restore_parameters(file, m.parameters());
   return m;
 }
@@ -52,7 +93,9 @@ model::ModelFile Stream1Model::to_file() {
   model::Architecture& a = *f.mutable_architecture();
   a.set_kind(kStream1Kind);
   a.set_input_size(kStream1InputSize);
-  a.set_hidden_size(static_cast<std::uint32_t>(hidden_size_));
+  a.set_hidden_size(static_cast<std::uint32_t>(shape_.hidden_size));
+  a.set_modes(static_cast<std::uint32_t>(shape_.modes));
+  a.set_decoder(decoder_name(shape_.decoder));
   a.set_observed_steps(static_cast<std::uint32_t>(geometry_.observed_steps));
   a.set_predicted_steps(static_cast<std::uint32_t>(geometry_.predicted_steps));
   a.set_step_s(geometry_.step_s);
@@ -65,6 +108,9 @@ model::ModelFile Stream1Model::to_file() {
     n.add_input_std(input_std_(i));
   }
   n.set_output_scale_m(output_scale_m_);
+  if (!log_sigma_scale_.isZero(0.0)) {
+    for (Eigen::Index s = 0; s < log_sigma_scale_.size(); ++s) n.add_sigma_scale(std::exp(log_sigma_scale_(s)));
+  }
   nn::store_parameters(parameters(), f);
   return f;
 }
@@ -93,6 +139,14 @@ void Stream1Model::set_normalization_from(const Stream1Model& other) {
   input_mean_ = other.input_mean_;
   input_std_ = other.input_std_;
   output_scale_m_ = other.output_scale_m_;
+  log_sigma_scale_ = other.log_sigma_scale_;
+}
+
+void Stream1Model::set_sigma_scale(const Eigen::VectorXd& scale) {
+  if (scale.size() != geometry_.predicted_steps || !(scale.array() > 0).all()) {
+    throw std::invalid_argument("stream 1: a sigma scale is one positive factor per predicted step");
+  }
+  log_sigma_scale_ = scale.array().log();
 }
 
 std::vector<Eigen::MatrixXd> Stream1Model::forward(const std::vector<const Stream1Observation*>& batch) {
@@ -107,10 +161,12 @@ std::vector<Eigen::MatrixXd> Stream1Model::forward(const std::vector<const Strea
   return out;
 }
 
-void Stream1Model::backward(const std::vector<Eigen::MatrixXd>& d_output) {
+void Stream1Model::backward(const std::vector<Eigen::MatrixXd>& d_output, const Eigen::MatrixXd& d_logits) {
   std::vector<Eigen::MatrixXd> d_raw = d_output;
-  for (Eigen::MatrixXd& d : d_raw) d.topRows(2) *= output_scale_m_;
-  network_->backward(d_raw);
+  for (Eigen::MatrixXd& d : d_raw) {
+    for (int m = 0; m < shape_.modes; ++m) d.middleRows(kGaussianOutputs * m, 2) *= output_scale_m_;
+  }
+  network_->backward(d_raw, d_logits);
 }
 
 }  // namespace roadcast::learned

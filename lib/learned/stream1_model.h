@@ -1,6 +1,8 @@
 // Stream 1 as a whole: the observation features, their normalization, the LSTM encoder-decoder
-// and the map from its raw outputs to Gaussians in metres (agent frame). It reads and writes model
-// files (kind "stream1-lstm-encoder-decoder"), and refuses a file of another kind or shape.
+// and the map from its raw outputs to K trajectory modes in metres (agent frame): per mode and
+// future step a bivariate Gaussian, and per mode a logit of its probability (softmax over the
+// modes, from the encoder's final state). It reads and writes model files (kind
+// "stream1-lstm-encoder-decoder"), and refuses a file of another kind or shape.
 #pragma once
 
 #include <cmath>
@@ -18,11 +20,18 @@
 namespace roadcast::learned {
 
 inline constexpr const char* kStream1Kind = "stream1-lstm-encoder-decoder";
+inline constexpr int kGaussianOutputs = 5;  // per mode and step: mu_x, mu_y, log sigma_x, log sigma_y, raw rho
+
+struct Stream1Network {
+  int hidden_size = 48;
+  int modes = 6;
+  nn::DecoderKind decoder = nn::DecoderKind::kDirect;
+};
 
 class Stream1Model {
  public:
   // An untrained model with identity normalization; weights drawn from `seed`.
-  Stream1Model(const Stream1Geometry& geometry, int hidden_size, std::uint64_t seed);
+  Stream1Model(const Stream1Geometry& geometry, const Stream1Network& network, std::uint64_t seed);
   // From a model file read by nn::read_model_file; throws std::runtime_error naming what does not fit.
   static Stream1Model from_file(const model::ModelFile& file);
   // Architecture, normalization and weights; the caller adds what it knows (id, dataset, metrics).
@@ -31,16 +40,23 @@ class Stream1Model {
   // Input mean and std per feature, and the output scale, from the training samples.
   void fit_normalization(const std::vector<Stream1Sample>& samples);
   void set_normalization_from(const Stream1Model& other);
+  // Per future step, the factor on every mode's sigmas (learned/sigma_calibration.h); 1 until set.
+  void set_sigma_scale(const Eigen::VectorXd& scale);
+  Eigen::VectorXd sigma_scale() const { return log_sigma_scale_.array().exp(); }
 
-  // Per future step, 5 x batch: mean (m, agent frame), log sigma (log m), raw rho (nn::Gaussian2
-  // via gaussian_from_raw, and nn::gaussian_nll against agent-frame targets, apply directly).
+  // Per future step, 5 K x batch, rows 5 m .. 5 m + 4 for mode m: mean (m, agent frame), log sigma
+  // (log m), raw rho (nn::Gaussian2 via gaussian_from_raw, and nn::gaussian_nll against agent-frame
+  // targets, apply directly). The modes' logits are in mode_logits() until the next call.
   std::vector<Eigen::MatrixXd> forward(const std::vector<const Stream1Observation*>& batch);
-  // d_output[s]: dLoss/d(forward()[s]). Accumulates parameter gradients.
-  void backward(const std::vector<Eigen::MatrixXd>& d_output);
+  const Eigen::MatrixXd& mode_logits() const { return network_->summary(); }
+  // d_output[s]: dLoss/d(forward()[s]); d_logits: dLoss/d(mode_logits()). Accumulates parameter gradients.
+  void backward(const std::vector<Eigen::MatrixXd>& d_output, const Eigen::MatrixXd& d_logits);
 
   std::vector<nn::Parameter*> parameters() { return network_->parameters(); }
   const Stream1Geometry& geometry() const { return geometry_; }
-  int hidden_size() const { return hidden_size_; }
+  const Stream1Network& network_shape() const { return shape_; }
+  int hidden_size() const { return shape_.hidden_size; }
+  int modes() const { return shape_.modes; }
   const nn::LstmEncoderDecoder& network() const { return *network_; }
 
   // The observation's network inputs for step t, normalized, written into `into` (a column of
@@ -49,23 +65,30 @@ class Stream1Model {
   void normalized_input(const Stream1Observation& observation, int t, Column&& into) const {
     into = (observation.inputs.col(t) - input_mean_).cwiseQuotient(input_std_).template cast<typename std::decay_t<Column>::Scalar>();
   }
-  // The network's raw outputs for future step s (5 x batch, columns in batch order) to what
-  // forward() returns: means in metres from reference_m, log sigma in log metres.
+  // The network's raw outputs for future step s (5 K x batch, columns in batch order) to what
+  // forward() returns: means in metres from reference_m, log sigma in log metres (with the step's
+  // sigma scale).
   template <typename Raw>
   void raw_to_metres(Raw&& raw, const std::vector<const Stream1Observation*>& batch, int s) const {
     using Scalar = typename std::decay_t<Raw>::Scalar;
-    raw.topRows(2) *= static_cast<Scalar>(output_scale_m_);
-    raw.middleRows(2, 2).array() += static_cast<Scalar>(std::log(output_scale_m_));
+    const auto scale = static_cast<Scalar>(output_scale_m_);
+    const auto log_scale = static_cast<Scalar>(std::log(output_scale_m_) + log_sigma_scale_(s));
     for (std::size_t j = 0; j < batch.size(); ++j) {
-      raw.col(static_cast<Eigen::Index>(j)).head(2) += reference_m(*batch[j], geometry_, s).template cast<Scalar>();
+      const Eigen::Matrix<Scalar, 2, 1> reference = reference_m(*batch[j], geometry_, s).template cast<Scalar>();
+      auto column = raw.col(static_cast<Eigen::Index>(j));
+      for (int m = 0; m < shape_.modes; ++m) {
+        column.template segment<2>(kGaussianOutputs * m) = column.template segment<2>(kGaussianOutputs * m) * scale + reference;
+        column.template segment<2>(kGaussianOutputs * m + 2).array() += log_scale;
+      }
     }
   }
 
  private:
   Stream1Geometry geometry_;
-  int hidden_size_;
+  Stream1Network shape_;
   Eigen::VectorXd input_mean_, input_std_;
   double output_scale_m_ = 1.0;
+  Eigen::VectorXd log_sigma_scale_;  // per future step
   std::mt19937_64 rng_;
   std::unique_ptr<nn::LstmEncoderDecoder> network_;
 };

@@ -1,6 +1,7 @@
 // Stream 1 behind the TrajectoryPredictor interface: each track sampled on the model's step,
-// observed in its agent frame, all agents of a call in one batched pass, and the Gaussians mapped
-// back to the world frame (means moved, covariances rotated).
+// observed in its agent frame, all agents of a call in one batched pass, the modes sorted by
+// their probability (the softmax of their logits), and the Gaussians mapped back to the world
+// frame (means moved, covariances rotated).
 #pragma once
 
 #include <string>
@@ -27,6 +28,11 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   Stream1Model model_;
   std::string model_id_;
   Stream1Inference inference_;  // of model_
+  // Work buffers of predict, kept between calls: the modes of each agent most likely first, and
+  // one step's raw outputs, their exp and tanh.
+  Eigen::MatrixXi mode_order_;
+  Eigen::MatrixXf raw_;
+  Eigen::ArrayXXf exp_, tanh_;
 };
 
 }  // namespace roadcast::learned

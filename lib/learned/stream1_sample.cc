@@ -17,4 +17,14 @@ std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::Trajecto
   return out;
 }
 
+Stream1Sample mirrored(const Stream1Sample& sample) {
+  Stream1Sample m = sample;
+  m.observation.inputs.row(1) *= -1.0;  // y
+  m.observation.inputs.row(3) *= -1.0;  // dy
+  m.observation.velocity_mps.y() *= -1.0;
+  m.target_m.row(1) *= -1.0;
+  if (m.cluster_centre_m.cols() > 0) m.cluster_centre_m.row(1) *= -1.0;
+  return m;
+}
+
 }  // namespace roadcast::learned

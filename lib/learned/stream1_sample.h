@@ -23,4 +23,9 @@ struct Stream1Sample {
 std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows,
                                                 const Stream1Geometry& geometry);
 
+// The sample of the window mirrored across the agent's heading (left and right swapped: every
+// agent-frame y negated), which is what observing the mirrored track gives. Training data only:
+// its frame stays the original's, so it maps nothing back to a world.
+Stream1Sample mirrored(const Stream1Sample& sample);
+
 }  // namespace roadcast::learned

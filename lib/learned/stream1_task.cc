@@ -1,15 +1,24 @@
 #include "learned/stream1_task.h"
 
+#include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "learned/sigma_calibration.h"
 #include "nn/gaussian_head.h"
 #include "nn/model_file.h"
+#include "nn/softmax.h"
 
 namespace roadcast::learned {
 
 Stream1Task::Stream1Task(Stream1Model model, std::vector<Stream1Sample> train, std::vector<Stream1Sample> validation,
-                         config::SpectralRegularizationConfig regularization)
-    : model_(std::move(model)), train_(std::move(train)), validation_(std::move(validation)), regularization_(std::move(regularization)) {}
+                         config::SpectralRegularizationConfig regularization, ModeTraining training)
+    : model_(std::move(model)),
+      train_(std::move(train)),
+      validation_(std::move(validation)),
+      regularization_(std::move(regularization)),
+      training_(training) {}
 
 double Stream1Task::train_loss(const std::vector<std::size_t>& batch, bool warm_up, bool backward) {
   std::vector<const Stream1Sample*> samples;
@@ -22,7 +31,8 @@ void Stream1Task::restore(const model::ModelFile& file) {
   const Stream1Model restored = Stream1Model::from_file(file);
   const Stream1Geometry& a = restored.geometry();
   const Stream1Geometry& b = model_.geometry();
-  if (restored.hidden_size() != model_.hidden_size() || a.predicted_steps != b.predicted_steps || a.observed_steps != b.observed_steps) {
+  if (restored.hidden_size() != model_.hidden_size() || restored.modes() != model_.modes() ||
+      restored.network_shape().decoder != model_.network_shape().decoder || a.predicted_steps != b.predicted_steps || a.observed_steps != b.observed_steps) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
   }
   // Into the parameters in place: the optimizer holds their addresses.
@@ -30,32 +40,101 @@ void Stream1Task::restore(const model::ModelFile& file) {
   model_.set_normalization_from(restored);
 }
 
+std::vector<int> Stream1Task::winners(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::MatrixXd>& out) const {
+  std::vector<int> winner(batch.size(), 0);
+  for (std::size_t j = 0; j < batch.size(); ++j) {
+    const Eigen::Index col = static_cast<Eigen::Index>(j);
+    double best = std::numeric_limits<double>::infinity();
+    for (int m = 0; m < model_.modes(); ++m) {
+      double displacement = 0;
+      for (std::size_t s = 0; s < out.size(); ++s) {
+        displacement += (out[s].col(col).segment<2>(kGaussianOutputs * m) - batch[j]->target_m.col(static_cast<Eigen::Index>(s))).norm();
+      }
+      // The anchor keeps a sample unless another mode is closer by the margin.
+      if (m == 0 && training_.anchored) displacement *= 1.0 - training_.anchor_margin;
+      if (displacement < best) {
+        best = displacement;
+        winner[j] = m;
+      }
+    }
+  }
+  return winner;
+}
+
+double Stream1Task::assigned_loss(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::Index>& columns,
+                                  const std::vector<int>& modes, const std::vector<Eigen::MatrixXd>& out, bool warm_up, bool regularize,
+                                  std::vector<Eigen::MatrixXd>& d_out) {
+  if (columns.empty()) return 0.0;
+  const int steps = model_.geometry().predicted_steps;
+  const Eigen::Index n = static_cast<Eigen::Index>(columns.size());
+  // nn's losses are means over what they are given: as a share of the whole batch here.
+  const double weight = static_cast<double>(n) / static_cast<double>(batch.size()) / steps;
+  std::vector<const Stream1Sample*> samples;
+  for (Eigen::Index c : columns) samples.push_back(batch[static_cast<std::size_t>(c)]);
+  double total = 0;
+  Eigen::MatrixXd target(2, n), raw(kGaussianOutputs, n), d;
+  for (int s = 0; s < steps; ++s) {
+    const Eigen::MatrixXd& o = out[static_cast<std::size_t>(s)];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      target.col(i) = samples[static_cast<std::size_t>(i)]->target_m.col(s);
+      raw.col(i) = o.col(columns[static_cast<std::size_t>(i)]).segment<kGaussianOutputs>(kGaussianOutputs * modes[static_cast<std::size_t>(i)]);
+    }
+    if (warm_up) {
+      Eigen::MatrixXd d_mean;
+      total += weight * nn::mse(raw.topRows(2), target, d_mean);
+      d = Eigen::MatrixXd::Zero(kGaussianOutputs, n);
+      d.topRows(2) = d_mean;
+    } else {
+      total += weight * nn::gaussian_nll(raw, target, d);
+      if (regularize) total += weight * cluster_term(samples, s, raw, d);
+    }
+    Eigen::MatrixXd& d_step = d_out[static_cast<std::size_t>(s)];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      d_step.col(columns[static_cast<std::size_t>(i)]).segment<kGaussianOutputs>(kGaussianOutputs * modes[static_cast<std::size_t>(i)]) +=
+          weight * d.col(i);
+    }
+  }
+  return total;
+}
+
+std::vector<std::string> Stream1Task::calibrate(model::ModelFile& best) {
+  if (!training_.calibrate_sigma || validation_.empty()) return {};
+  Stream1Model m = Stream1Model::from_file(best);
+  const Eigen::VectorXd scale = calibrated_sigma_scale(m, validation_);
+  m.set_sigma_scale(scale);
+  *best.mutable_normalization() = m.to_file().normalization();
+  return {fmt::format("sigma calibrated on {} validation windows: x{:.2f} at the first step, x{:.2f} at the last",
+                      validation_.size(), scale(0), scale(scale.size() - 1))};
+}
+
 double Stream1Task::loss(const std::vector<const Stream1Sample*>& batch, bool warm_up, bool regularize, bool backward) {
   std::vector<const Stream1Observation*> observations;
   observations.reserve(batch.size());
   for (const Stream1Sample* s : batch) observations.push_back(&s->observation);
   const std::vector<Eigen::MatrixXd> out = model_.forward(observations);
-  const int steps = model_.geometry().predicted_steps;
-  const double per_step = 1.0 / steps;
-  std::vector<Eigen::MatrixXd> d_out(out.size());
-  double total = 0;
-  Eigen::MatrixXd target(2, static_cast<Eigen::Index>(batch.size()));
-  for (int s = 0; s < steps; ++s) {
-    for (std::size_t j = 0; j < batch.size(); ++j) target.col(static_cast<Eigen::Index>(j)) = batch[j]->target_m.col(s);
-    Eigen::MatrixXd& d = d_out[static_cast<std::size_t>(s)];
-    const Eigen::MatrixXd& o = out[static_cast<std::size_t>(s)];
-    if (warm_up) {
-      Eigen::MatrixXd d_mean;
-      total += per_step * nn::mse(o.topRows(2), target, d_mean);
-      d = Eigen::MatrixXd::Zero(5, target.cols());
-      d.topRows(2) = d_mean;
-    } else {
-      total += per_step * nn::gaussian_nll(o, target, d);
-      if (regularize) total += per_step * cluster_term(batch, s, o, d);
+  const Eigen::Index B = static_cast<Eigen::Index>(batch.size());
+  const std::vector<int> winner = winners(batch, out);
+  std::vector<Eigen::MatrixXd> d_out(out.size(), Eigen::MatrixXd::Zero(kGaussianOutputs * model_.modes(), B));
+  std::vector<Eigen::Index> all(static_cast<std::size_t>(B)), won_elsewhere;
+  std::vector<int> anchor(static_cast<std::size_t>(B), 0), elsewhere;
+  for (Eigen::Index j = 0; j < B; ++j) {
+    all[static_cast<std::size_t>(j)] = j;
+    if (winner[static_cast<std::size_t>(j)] != 0) {
+      won_elsewhere.push_back(j);
+      elsewhere.push_back(winner[static_cast<std::size_t>(j)]);
     }
-    d *= per_step;
   }
-  if (backward) model_.backward(d_out);
+  double total = 0;
+  if (training_.anchored) {
+    total += assigned_loss(batch, all, anchor, out, warm_up, regularize, d_out);
+    total += assigned_loss(batch, won_elsewhere, elsewhere, out, warm_up, regularize, d_out);
+  } else {
+    total += assigned_loss(batch, all, winner, out, warm_up, regularize, d_out);
+  }
+  Eigen::MatrixXd d_logits;
+  total += training_.mode_loss_weight * nn::cross_entropy(model_.mode_logits(), winner, d_logits);
+  d_logits *= training_.mode_loss_weight;
+  if (backward) model_.backward(d_out, d_logits);
   return total;
 }
 
@@ -80,7 +159,7 @@ double Stream1Task::cluster_term(const std::vector<const Stream1Sample*>& batch,
   return term;
 }
 
-double Stream1Task::mean_nll(const std::vector<Stream1Sample>& samples) {
+double Stream1Task::mean_loss(const std::vector<Stream1Sample>& samples) {
   return batched_mean(samples, [this](const std::vector<const Stream1Sample*>& b) { return loss(b, false, false, false); });
 }
 

@@ -1,6 +1,12 @@
-// Training stream 1: the loss of a batch is the Gaussian NLL in metres (agent frame), after a
-// warm-up of the means' squared error, plus the spectral-cluster term on samples that carry
-// cluster targets when the regularization is enabled. Validation: the NLL alone.
+// Training stream 1, winner takes all: per sample, the mode whose means lie closest to the truth
+// (least summed displacement over the horizon) is the winner. The loss of a batch is the winner's
+// Gaussian NLL in metres (agent frame), after a warm-up of its means' squared error, plus the
+// spectral-cluster term on the winner where the sample carries cluster targets and the
+// regularization is enabled, plus mode_loss_weight times the cross-entropy of the mode logits
+// against the winner. Winner takes all rather than the mixture NLL: the mixture's gradient
+// reaches every mode by its responsibility, which lets the modes collapse onto one another; a
+// winner trained alone specializes, and the logits learn how often each mode wins, which is
+// what its probability is scored as. Validation: the same without the regularizer.
 #pragma once
 
 #include <vector>
@@ -12,21 +18,34 @@
 
 namespace roadcast::learned {
 
+struct ModeTraining {
+  double mode_loss_weight = 1.0;
+  // Mode 0 is the anchor: trained on every sample (a unimodal forecast), the others winner takes
+  // all; a sample won by another mode trains that one too. The logits learn the winner either way.
+  bool anchored = false;
+  // With the anchor: another mode wins a sample only when its summed displacement is below (1 -
+  // anchor_margin) times the anchor's.
+  double anchor_margin = 0.0;
+  bool calibrate_sigma = false;
+};
+
 class Stream1Task : public TrainingTask {
  public:
   Stream1Task(Stream1Model model, std::vector<Stream1Sample> train, std::vector<Stream1Sample> validation,
-              config::SpectralRegularizationConfig regularization = {});
+              config::SpectralRegularizationConfig regularization = {}, ModeTraining training = {});
 
   std::size_t train_size() const override { return train_.size(); }
   std::vector<nn::Parameter*> parameters() override { return model_.parameters(); }
   double train_loss(const std::vector<std::size_t>& batch, bool warm_up, bool backward) override;
-  double validation_loss() override { return mean_nll(validation_); }
+  double validation_loss() override { return mean_loss(validation_); }
   model::ModelFile to_file() override { return model_.to_file(); }
   void restore(const model::ModelFile& file) override;
+  // With calibrate_sigma: the sigma scale per step (learned/sigma_calibration.h) on the validation samples.
+  std::vector<std::string> calibrate(model::ModelFile& best) override;
 
-  // Mean NLL per step and sample, in batches, no gradients.
-  double mean_nll(const std::vector<Stream1Sample>& samples);
-  // The NLL of a batch, with the regularizer when enabled (what training minimises after the warm-up).
+  // The validation loss of samples, in batches, no gradients.
+  double mean_loss(const std::vector<Stream1Sample>& samples);
+  // The loss of a batch, with the regularizer when enabled (what training minimises after the warm-up).
   double loss(const std::vector<const Stream1Sample*>& batch, bool warm_up, bool regularize, bool backward);
   Stream1Model& model() { return model_; }
 
@@ -35,10 +54,20 @@ class Stream1Task : public TrainingTask {
   double cluster_term(const std::vector<const Stream1Sample*>& batch, int step, const Eigen::MatrixXd& out,
                       Eigen::MatrixXd& d) const;
 
+  // The loss of batch[columns[i]] assigned to mode modes[i] at every step (the means' squared error
+  // in the warm-up, else the NLL and the regularizer), as a share of the whole batch; its gradient
+  // is added into d_out.
+  double assigned_loss(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::Index>& columns,
+                       const std::vector<int>& modes, const std::vector<Eigen::MatrixXd>& out, bool warm_up, bool regularize,
+                       std::vector<Eigen::MatrixXd>& d_out);
+  // Per sample, the mode of least summed displacement from its truth.
+  std::vector<int> winners(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::MatrixXd>& out) const;
+
   Stream1Model model_;
   std::vector<Stream1Sample> train_;
   std::vector<Stream1Sample> validation_;
   config::SpectralRegularizationConfig regularization_;
+  ModeTraining training_;
 };
 
 }  // namespace roadcast::learned

@@ -14,7 +14,7 @@ Stream2Model::Stream2Model(int k, int observed_steps, int predicted_steps, doubl
       step_s_(step_s),
       hidden_size_(hidden_size),
       rng_(seed),
-      network_(std::make_unique<nn::LstmEncoderDecoder>(k, hidden_size, predicted_steps, rng_, k)) {
+      network_(std::make_unique<nn::LstmEncoderDecoder>(nn::EncoderDecoderShape{k, hidden_size, predicted_steps, k}, rng_)) {
   if (k < 1 || observed_steps < 1) throw std::invalid_argument("stream 2 needs k and observed steps of at least 1");
 }
 

@@ -62,14 +62,14 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
       x.col(t * b + j) = (before + s.weight * (after - before)).transpose().cast<float>();
     }
   }
-  const Eigen::Ref<const Eigen::MatrixXf> out = network_.run();
+  network_.run();
   const int horizon = std::min(steps, model_.predicted_steps());
   for (Eigen::Index j = 0; j < b; ++j) {
     const auto row = static_cast<std::size_t>(forecast_rows[static_cast<std::size_t>(j)]);
     f.methods[row] = model_id_;
     for (int s = 0; s < horizon; ++s) {
       f.embedding[static_cast<std::size_t>(s)].row(forecast_rows[static_cast<std::size_t>(j)]) =
-          out.col(s * b + j).transpose().cast<double>();
+          network_.step_outputs(s).col(j).transpose().cast<double>();
     }
   }
   return f;

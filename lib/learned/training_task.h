@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "model.pb.h"
@@ -25,6 +26,9 @@ class TrainingTask {
   virtual model::ModelFile to_file() = 0;
   // Loads the weights of a file of this task's architecture (std::runtime_error otherwise).
   virtual void restore(const model::ModelFile& file) = 0;
+  // What is fitted after training, on the validation samples, into the best model's file (stream 1:
+  // its sigma scale per step); returns notes for the log. Nothing by default.
+  virtual std::vector<std::string> calibrate(model::ModelFile& /*best*/) { return {}; }
 };
 
 // The mean of a per-sample loss over `samples` evaluated in batches (no gradients): loss_of(batch)

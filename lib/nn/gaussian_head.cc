@@ -6,7 +6,6 @@
 namespace roadcast::nn {
 namespace {
 
-constexpr double kRhoLimit = 1.0 - 1e-6;
 constexpr double kLog2Pi = 1.8378770664093453;
 
 }  // namespace

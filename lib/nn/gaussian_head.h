@@ -11,6 +11,8 @@
 
 namespace roadcast::nn {
 
+inline constexpr double kRhoLimit = 1.0 - 1e-6;  // |rho| at most this: the NLL stays finite
+
 struct Gaussian2 {
   double mu_x, mu_y, sigma_x, sigma_y, rho;
 };

@@ -3,43 +3,69 @@
 #include <stdexcept>
 
 namespace roadcast::nn {
+namespace {
 
-LstmEncoderDecoder::LstmEncoderDecoder(int input_size, int hidden_size, int predicted_steps, std::mt19937_64& rng,
-                                       int output_size)
-    : predicted_steps_(predicted_steps),
-      encoder_(input_size, hidden_size, rng, "encoder"),
-      decoder_(hidden_size, hidden_size, rng, "decoder"),
-      head_(hidden_size, output_size, rng, "head") {
-  if (predicted_steps < 1) throw std::invalid_argument("LstmEncoderDecoder: predicted_steps must be positive");
+int head_outputs(const EncoderDecoderShape& s) {
+  return s.decoder == DecoderKind::kDirect ? s.predicted_steps * s.output_size : s.output_size;
+}
+
+}  // namespace
+
+LstmEncoderDecoder::LstmEncoderDecoder(const EncoderDecoderShape& shape, std::mt19937_64& rng)
+    : shape_(shape),
+      encoder_(shape.input_size, shape.hidden_size, rng, "encoder"),
+      decoder_(shape.decoder == DecoderKind::kRecurrent
+                   ? std::optional<LstmLayer>(std::in_place, shape.hidden_size, shape.hidden_size, rng, "decoder")
+                   : std::nullopt),
+      head_(shape.hidden_size, head_outputs(shape), rng, shape.decoder == DecoderKind::kDirect ? "direct_head" : "head") {
+  if (shape.predicted_steps < 1 || shape.output_size < 1 || shape.summary_size < 0) {
+    throw std::invalid_argument("LstmEncoderDecoder: predicted_steps and output_size must be positive");
+  }
+  if (shape.summary_size > 0) summary_head_.emplace(shape.hidden_size, shape.summary_size, rng, "summary_head");
 }
 
 std::vector<Eigen::MatrixXd> LstmEncoderDecoder::forward(const std::vector<Eigen::MatrixXd>& observed) {
   if (observed.empty()) throw std::invalid_argument("LstmEncoderDecoder: no observed steps");
   batch_ = observed.front().cols();
   encoder_.forward(observed, encoder_.zero_state(batch_));
-  decoded_ = decoder_.forward_repeated(encoder_.final_state().h, predicted_steps_, decoder_.zero_state(batch_));
+  context_ = encoder_.final_state().h;
+  summary_ = summary_head_ ? summary_head_->forward(context_) : Eigen::MatrixXd();
+  const auto S = static_cast<std::size_t>(shape_.predicted_steps);
   std::vector<Eigen::MatrixXd> raw;
-  raw.reserve(decoded_.size());
-  for (const Eigen::MatrixXd& h : decoded_) raw.push_back(head_.forward(h));
+  raw.reserve(S);
+  if (decoder_) {
+    decoded_ = decoder_->forward_repeated(context_, shape_.predicted_steps, decoder_->zero_state(batch_));
+    for (const Eigen::MatrixXd& h : decoded_) raw.push_back(head_.forward(h));
+    return raw;
+  }
+  const Eigen::MatrixXd all = head_.forward(context_);
+  for (std::size_t s = 0; s < S; ++s) raw.push_back(all.middleRows(static_cast<Eigen::Index>(s) * shape_.output_size, shape_.output_size));
   return raw;
 }
 
-void LstmEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw) {
-  std::vector<Eigen::MatrixXd> dh(decoded_.size());
-  for (std::size_t s = 0; s < decoded_.size(); ++s) dh[s] = head_.backward(decoded_[s], draw[s]);
-  LstmLayer::State ddecoder_init;
-  const std::vector<Eigen::MatrixXd> dcontext = decoder_.backward(dh, decoder_.zero_state(batch_), ddecoder_init);
-  // The context is the encoder's final h at every decoder step: its gradient is their sum.
+void LstmEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw, const Eigen::MatrixXd& dsummary) {
   LstmLayer::State dfinal = encoder_.zero_state(batch_);
-  for (const Eigen::MatrixXd& d : dcontext) dfinal.h += d;
+  if (decoder_) {
+    std::vector<Eigen::MatrixXd> dh(decoded_.size());
+    for (std::size_t s = 0; s < decoded_.size(); ++s) dh[s] = head_.backward(decoded_[s], draw[s]);
+    LstmLayer::State ddecoder_init;
+    // The context is the decoder's input at every step: its gradient is their sum.
+    for (const Eigen::MatrixXd& d : decoder_->backward(dh, decoder_->zero_state(batch_), ddecoder_init)) dfinal.h += d;
+  } else {
+    Eigen::MatrixXd dall(head_.output_size(), batch_);
+    for (std::size_t s = 0; s < draw.size(); ++s) dall.middleRows(static_cast<Eigen::Index>(s) * shape_.output_size, shape_.output_size) = draw[s];
+    dfinal.h += head_.backward(context_, dall);
+  }
+  if (summary_head_ && dsummary.size() > 0) dfinal.h += summary_head_->backward(context_, dsummary);
   LstmLayer::State dencoder_init;
   encoder_.backward({}, dfinal, dencoder_init);
 }
 
 std::vector<Parameter*> LstmEncoderDecoder::parameters() {
   std::vector<Parameter*> p = encoder_.parameters();
-  for (Parameter* q : decoder_.parameters()) p.push_back(q);
+  if (decoder_) for (Parameter* q : decoder_->parameters()) p.push_back(q);
   for (Parameter* q : head_.parameters()) p.push_back(q);
+  if (summary_head_) for (Parameter* q : summary_head_->parameters()) p.push_back(q);
   return p;
 }
 

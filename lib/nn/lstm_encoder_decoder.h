@@ -1,9 +1,14 @@
-// Both streams' network: an LSTM encoder over the observed steps, an LSTM decoder over the future
-// steps (fed the encoder's final hidden state at every step, as in CS-LSTM), and a linear head per
-// future step: stream 1's five raw outputs of a bivariate Gaussian, stream 2's k spectral
-// coordinates. What the inputs and outputs mean is the caller's (learned::Stream1Model, ...).
+// Both streams' network: an LSTM encoder over the observed steps, then one of two decoders of its
+// final hidden state h:
+//   - recurrent: an LSTM over the future steps (fed h at every step, as in CS-LSTM) and a linear
+//     head per step (what stream 2 uses, and stream 1 before it was multimodal);
+//   - direct: one linear head from h to every future step's outputs at once (MTP-style), which costs
+//     one product instead of a recurrence over the horizon.
+// An optional summary head maps h to outputs that are not per step (stream 1's mode logits).
+// What the inputs and outputs mean is the caller's (learned::Stream1Model, ...).
 #pragma once
 
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -12,27 +17,49 @@
 
 namespace roadcast::nn {
 
+enum class DecoderKind { kRecurrent, kDirect };
+
+struct EncoderDecoderShape {
+  int input_size = 1;
+  int hidden_size = 1;
+  int predicted_steps = 1;
+  int output_size = 5;   // outputs per future step
+  DecoderKind decoder = DecoderKind::kRecurrent;
+  int summary_size = 0;  // outputs of the summary head; 0: none
+};
+
 class LstmEncoderDecoder {
  public:
-  LstmEncoderDecoder(int input_size, int hidden_size, int predicted_steps, std::mt19937_64& rng, int output_size = 5);
+  LstmEncoderDecoder(const EncoderDecoderShape& shape, std::mt19937_64& rng);
 
-  // observed[t]: input_size x batch. Returns raw[s]: output_size x batch for each future step s.
+  // observed[t]: input_size x batch. Returns raw[s]: output_size x batch for each future step s;
+  // the summary head's outputs are in summary() until the next call.
   std::vector<Eigen::MatrixXd> forward(const std::vector<Eigen::MatrixXd>& observed);
-  // draw[s]: dLoss/draw[s]. Accumulates every parameter's gradient.
-  void backward(const std::vector<Eigen::MatrixXd>& draw);
+  const Eigen::MatrixXd& summary() const { return summary_; }
+  // draw[s]: dLoss/draw[s]; dsummary: dLoss/dsummary() (summary_size x batch, or empty without a
+  // summary head). Accumulates every parameter's gradient.
+  void backward(const std::vector<Eigen::MatrixXd>& draw, const Eigen::MatrixXd& dsummary = {});
 
   std::vector<Parameter*> parameters();
-  int predicted_steps() const { return predicted_steps_; }
+  const EncoderDecoderShape& shape() const { return shape_; }
+  int predicted_steps() const { return shape_.predicted_steps; }
   const LstmLayer& encoder() const { return encoder_; }
-  const LstmLayer& decoder() const { return decoder_; }
+  // The recurrent decoder; nullptr for the direct one.
+  const LstmLayer* decoder() const { return decoder_ ? &*decoder_ : nullptr; }
+  // Recurrent: hidden -> output_size, applied per step. Direct: hidden -> predicted_steps *
+  // output_size, rows step-major.
   const LinearLayer& head() const { return head_; }
+  const LinearLayer* summary_head() const { return summary_head_ ? &*summary_head_ : nullptr; }
 
  private:
-  int predicted_steps_;
+  EncoderDecoderShape shape_;
   LstmLayer encoder_;
-  LstmLayer decoder_;
+  std::optional<LstmLayer> decoder_;
   LinearLayer head_;
-  std::vector<Eigen::MatrixXd> decoded_;  // decoder hidden states of the last forward
+  std::optional<LinearLayer> summary_head_;
+  Eigen::MatrixXd context_;               // the encoder's final h of the last forward
+  std::vector<Eigen::MatrixXd> decoded_;  // recurrent: decoder hidden states of the last forward
+  Eigen::MatrixXd summary_;
   Eigen::Index batch_ = 0;
 };
 

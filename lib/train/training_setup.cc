@@ -108,10 +108,19 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
                                     r.b1(), r.b2(), learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
                                     stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
   }
-  learned::Stream1Model model(geometry, s1.hidden_size(), config.schedule().seed());
+  const learned::Stream1Network network{s1.hidden_size(), s1.modes(),
+                                        s1.decoder() == config::Stream1TrainConfig::DIRECT ? nn::DecoderKind::kDirect : nn::DecoderKind::kRecurrent};
+  if (s1.mirror()) {
+    const std::size_t recorded = train.size();
+    train.reserve(2 * recorded);
+    for (std::size_t k = 0; k < recorded; ++k) train.push_back(learned::mirrored(train[k]));
+    out.notes.push_back(fmt::format("mirrored: {} training samples, half of them mirrored across the heading", train.size()));
+  }
+  learned::Stream1Model model(geometry, network, config.schedule().seed());
   model.fit_normalization(train);
   out.task = std::make_unique<learned::Stream1Task>(std::move(model), std::move(train),
-                                                    learned::make_stream1_samples(validation_windows, geometry), r);
+                                                    learned::make_stream1_samples(validation_windows, geometry), r,
+                                                    learned::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(), s1.calibrate_sigma()});
   out.label = "stream 1";
   out.validation_loss_name = "nll";
   return out;

@@ -17,8 +17,8 @@ namespace roadcast {
 namespace {
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-trajectory: forecasts every agent's trajectory (a bivariate Gaussian per future step) "
-               "from rc/agents and publishes rc/trajectory_forecast."};
+  CLI::App app{"roadcast-trajectory: forecasts every agent's trajectory (modes with probabilities, each a bivariate "
+               "Gaussian per future step) from rc/agents and publishes rc/trajectory_forecast."};
   dds::ServiceCommandLine<config::TrajectoryServiceConfig> cli(app, "roadcast-trajectory", "TrajectoryServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
@@ -33,7 +33,7 @@ int run(int argc, char** argv) {
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
     dds::Writer<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> output(
-        participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos(config.health()));
+        participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos(config.health(), config.writer_history_depth()));
     const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
                                 config.status_period_s(), config.health());

@@ -29,7 +29,7 @@ std::vector<Eigen::MatrixXd> random_steps(int steps, int rows, std::mt19937_64& 
 template <typename Loss>
 void train_steps(benchmark::State& state, int input, int hidden, int observed, int output, int target_rows, Loss loss) {
   std::mt19937_64 rng(1);
-  nn::LstmEncoderDecoder network(input, hidden, 30, rng, output);
+  nn::LstmEncoderDecoder network({input, hidden, 30, output}, rng);
   nn::Adam adam(network.parameters(), 1e-3);
   const auto x = random_steps(observed, input, rng);
   const auto y = random_steps(30, target_rows, rng);

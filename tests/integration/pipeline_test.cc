@@ -147,11 +147,15 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
       EXPECT_EQ(t.agents()[a].agent_id(), expected_t.forecasts[a].id);
       EXPECT_EQ(t.agents()[a].method(), expected_t.forecasts[a].method);
       by_model += t.agents()[a].method().rfind("stream1-synthetic", 0) == 0;
-      const auto& got = t.agents()[a].modes().at(0).steps();
-      const auto& want = expected_t.forecasts[a].steps;
-      ASSERT_EQ(got.size(), want.size());
-      EXPECT_EQ(got.back().mean_x_m(), want.back().mean_x_m);
-      EXPECT_EQ(got.back().sigma_y_m(), want.back().sigma_y_m);
+      ASSERT_EQ(t.agents()[a].modes().size(), expected_t.forecasts[a].modes.size());
+      for (std::size_t m = 0; m < expected_t.forecasts[a].modes.size(); ++m) {
+        const auto& got = t.agents()[a].modes()[m];
+        const auto& want = expected_t.forecasts[a].modes[m];
+        EXPECT_EQ(got.probability(), want.probability);
+        ASSERT_EQ(got.steps().size(), want.steps.size());
+        EXPECT_EQ(got.steps().back().mean_x_m(), want.steps.back().mean_x_m);
+        EXPECT_EQ(got.steps().back().sigma_y_m(), want.steps.back().sigma_y_m);
+      }
     }
 
     core::Frame g = scene.frames[i];

@@ -44,8 +44,9 @@ TEST(TrajectoryScorer, MetresAgainstTheTruthAsRecorded) {
   Eigen::Matrix2Xd truth(2, 2);
   truth << 0, 0, 0, 0;
   // Step 1 off by 1.9 sigma (inside 2 sigma), step 2 off by 3 m with sigma 1 (outside, a miss).
-  scorer.add({{1.9, 0, 1, 1, 0}, {3, 0, 1, 1, 0}}, truth);
-  scorer.add({{0, 0, 1, 1, 0}, {0, 1, 1, 1, 0}}, truth);
+  const auto one_mode = [](std::vector<forecast::GaussianStep> steps) { return std::vector<forecast::TrajectoryMode>{{1.0, steps}}; };
+  scorer.add(one_mode({{1.9, 0, 1, 1, 0}, {3, 0, 1, 1, 0}}), truth);
+  scorer.add(one_mode({{0, 0, 1, 1, 0}, {0, 1, 1, 1, 0}}), truth);
   const report::MethodScore m = scorer.score("x", "baseline");
   EXPECT_EQ(m.windows(), 2u);
   EXPECT_NEAR(m.ade_m(), (1.9 + 3 + 0 + 1) / 4, 1e-12);
@@ -60,7 +61,41 @@ TEST(TrajectoryScorer, MetresAgainstTheTruthAsRecorded) {
   double m2 = 0;
   gaussian_nll({0, 0, 2, 1, 0.5}, 2, 1, &m2);
   EXPECT_NEAR(m2, (1 + 1 - 2 * 0.5) / 0.75, 1e-12);
-  EXPECT_THROW(scorer.add({{0, 0, 1, 1, 0}}, truth), std::invalid_argument);
+  EXPECT_THROW(scorer.add(one_mode({{0, 0, 1, 1, 0}}), truth), std::invalid_argument);
+  EXPECT_THROW(scorer.add({}, truth), std::invalid_argument);
+  ASSERT_EQ(m.top_k_size(), 2);
+  EXPECT_NEAR(m.top_k(1).min_fde_m(), m.fde_m(), 1e-12) << "one mode: its top 6 is itself";
+  EXPECT_NEAR(m.top_k(1).brier_min_fde_m(), m.fde_m(), 1e-12) << "probability 1: no Brier penalty";
+}
+
+// Two modes: the most likely one is scored for ADE, FDE and coverage; the K best decide minADE_K,
+// minFDE_K and their miss rate, and the mixture the NLL.
+TEST(TrajectoryScorer, ModesScoredAsArgoverseDefinesThem) {
+  TrajectoryScorer scorer(2, 2.0, {1, 2});
+  Eigen::Matrix2Xd truth(2, 2);
+  truth << 1, 2, 0, 0;
+  const forecast::TrajectoryMode likely{0.7, {{1, 3, 1, 1, 0}, {2, 3, 1, 1, 0}}};     // 3 m off at both steps
+  const forecast::TrajectoryMode unlikely{0.3, {{1, 0.5, 1, 1, 0}, {2, 1, 1, 1, 0}}};  // 0.5 m, then 1 m
+  scorer.add({likely, unlikely}, truth);
+  const report::MethodScore m = scorer.score("two", "learned");
+  EXPECT_EQ(m.modes(), 2u);
+  EXPECT_NEAR(m.ade_m(), 3.0, 1e-12);
+  EXPECT_NEAR(m.fde_m(), 3.0, 1e-12);
+  EXPECT_NEAR(m.miss_rate(), 1.0, 1e-12);
+  EXPECT_NEAR(m.coverage_2sigma(), 0.0, 1e-12) << "3 sigma off";
+  ASSERT_EQ(m.top_k_size(), 2);
+  EXPECT_EQ(m.top_k(0).k(), 1u);
+  EXPECT_NEAR(m.top_k(0).min_fde_m(), 3.0, 1e-12);
+  EXPECT_NEAR(m.top_k(0).brier_min_fde_m(), 3.0 + 0.3 * 0.3, 1e-12);
+  EXPECT_EQ(m.top_k(1).k(), 2u);
+  EXPECT_NEAR(m.top_k(1).min_ade_m(), 0.75, 1e-12) << "the ADE of the mode of least FDE";
+  EXPECT_NEAR(m.top_k(1).min_fde_m(), 1.0, 1e-12);
+  EXPECT_NEAR(m.top_k(1).miss_rate(), 0.0, 1e-12);
+  EXPECT_NEAR(m.top_k(1).brier_min_fde_m(), 1.0 + 0.7 * 0.7, 1e-12);
+  const double step1 = -std::log(0.7 * std::exp(-gaussian_nll(likely.steps[0], 1, 0)) + 0.3 * std::exp(-gaussian_nll(unlikely.steps[0], 1, 0)));
+  const double step2 = -std::log(0.7 * std::exp(-gaussian_nll(likely.steps[1], 2, 0)) + 0.3 * std::exp(-gaussian_nll(unlikely.steps[1], 2, 0)));
+  EXPECT_NEAR(m.nll(), (step1 + step2) / 2, 1e-12) << "the mixture's NLL";
+  EXPECT_TRUE(std::isfinite(mixture_nll({likely, unlikely}, 0, 1e6, 0))) << "log-sum-exp: finite however far the truth";
 }
 
 // A predictor that records what it was shown.
@@ -74,7 +109,7 @@ class Spy : public forecast::TrajectoryPredictor {
       sizes.insert(t->size());
       latest_ns = std::max(latest_ns, t->back().stamp_ns);
       out.emplace_back(forecast::TrajectoryPrediction{
-          std::vector<forecast::GaussianStep>(static_cast<std::size_t>(r.steps), {0, 0, 1, 1, 0}), "spy"});
+          {{1.0, std::vector<forecast::GaussianStep>(static_cast<std::size_t>(r.steps), {0, 0, 1, 1, 0})}}, "spy"});
     }
     return out;
   }

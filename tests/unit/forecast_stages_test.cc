@@ -143,12 +143,12 @@ TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
   EXPECT_TRUE(stage.process("s", f0).forecasts.empty()) << "one sample is not enough";
   const auto r1 = stage.process("s", f1);
   ASSERT_EQ(r1.forecasts.size(), 1u);
-  EXPECT_NEAR(r1.forecasts[0].steps[4].mean_x_m, 2.0 + 20.0 * 0.5, 1e-9) << "20 m/s for 0.5 s";
+  EXPECT_NEAR(r1.forecasts[0].modes.at(0).steps[4].mean_x_m, 2.0 + 20.0 * 0.5, 1e-9) << "20 m/s for 0.5 s";
   const auto r2 = stage.process("s", f2);
   ASSERT_EQ(r2.forecasts.size(), 2u);
   EXPECT_EQ(r2.forecasts[1].id, 2u);
   // Agent 2 missed a frame: its velocity comes from the stamps, 2 m over 0.2 s.
-  EXPECT_NEAR(r2.forecasts[1].steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
+  EXPECT_NEAR(r2.forecasts[1].modes.at(0).steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
 }
 
 
@@ -214,7 +214,7 @@ TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
       ASSERT_TRUE(r.accepted);
       parts += r.forecasts.size();
       for (const auto& a : r.forecasts) {
-        EXPECT_TRUE(got.emplace(a.id, a.steps).second) << "agent " << a.id << " forecast by both shards";
+        EXPECT_TRUE(got.emplace(a.id, a.modes.at(0).steps).second) << "agent " << a.id << " forecast by both shards";
         EXPECT_TRUE(stage->shard().owns(a.id));
       }
       if (k > 0) {
@@ -225,7 +225,7 @@ TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
     ASSERT_EQ(parts, expected.forecasts.size()) << "frame " << k;
     for (const auto& a : expected.forecasts) {
       ASSERT_TRUE(got.count(a.id)) << "agent " << a.id << " forecast by neither shard";
-      EXPECT_EQ(got.at(a.id).back().mean_x_m, a.steps.back().mean_x_m);
+      EXPECT_EQ(got.at(a.id).back().mean_x_m, a.modes.at(0).steps.back().mean_x_m);
     }
   }
   config::TrajectoryServiceConfig bad;

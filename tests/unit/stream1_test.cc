@@ -10,6 +10,7 @@
 #include "gradient_check.h"
 #include "learned/cluster_targets.h"
 #include "learned/fallback_predictor.h"
+#include "learned/sigma_calibration.h"
 #include "learned/stream1_inference.h"
 #include "learned/stream1_predictor.h"
 #include "learned/stream1_task.h"
@@ -17,6 +18,8 @@
 #include "learned/trajectory_predictor_factory.h"
 #include "nn/gaussian_head.h"
 #include "nn/model_file.h"
+#include "nn/optimizer.h"
+#include "nn/softmax.h"
 
 namespace roadcast::learned {
 namespace {
@@ -43,6 +46,9 @@ std::vector<data::TrajectoryWindow> synthetic_windows(std::uint64_t seed, int ob
   return data::make_windows(data::generate_synthetic_scene(c).scene, {observed, predicted, 5});
 }
 
+// A small network of `modes` modes: the direct decoder unless told.
+Stream1Network net(int hidden, int modes = 3, nn::DecoderKind decoder = nn::DecoderKind::kDirect) { return {hidden, modes, decoder}; }
+
 TEST(Stream1Features, AgentCentricPositionsAndDisplacements) {
   const Stream1Geometry g{5, 3, 0.1, 2, 2, true};
   const Stream1Observation o = observe(straight(5, 10.0, 0.7, {100, -50}), g);
@@ -60,48 +66,92 @@ TEST(Stream1Features, AgentCentricPositionsAndDisplacements) {
   EXPECT_THROW(observe(straight(4, 1, 0), g), std::invalid_argument);
 }
 
-TEST(Stream1Model, GradientCheckThroughNormalizationScaleAndReference) {
+// The whole training loss, winner takes all (each sample's closest mode gets the NLL or, in the
+// warm-up, the squared error; the logits the cross-entropy) through the output scale, the
+// reference and the normalization, for both decoders.
+class Stream1Decoders : public ::testing::TestWithParam<nn::DecoderKind> {};
+
+TEST_P(Stream1Decoders, WinnerTakesAllLossGradientChecks) {
   const Stream1Geometry g{4, 3, 0.1, 2, 2, true};
   std::vector<Stream1Sample> samples;
   std::mt19937_64 rng(3);
   std::normal_distribution<double> n;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 5; ++k) {
     Eigen::Matrix2Xd obs = straight(4, 5.0 + k, 0.3 * k);
     for (Eigen::Index i = 0; i < obs.size(); ++i) obs.data()[i] += 0.05 * n(rng);
     Stream1Sample s{observe(obs, g), 3.0 * Eigen::Matrix2Xd::Random(2, 3)};
     samples.push_back(s);
   }
-  Stream1Model model(g, 3, 7);
+  Stream1Model model(g, net(3, 3, GetParam()), 7);
   model.fit_normalization(samples);
-  std::vector<const Stream1Observation*> batch;
-  for (const auto& s : samples) batch.push_back(&s.observation);
-  const auto loss = [&](std::vector<Eigen::MatrixXd>* d) {
-    const auto out = model.forward(batch);
-    double total = 0;
-    for (int s = 0; s < 3; ++s) {
-      Eigen::MatrixXd target(2, 3), ds;
-      for (int j = 0; j < 3; ++j) target.col(j) = samples[static_cast<std::size_t>(j)].target_m.col(s);
-      total += nn::gaussian_nll(out[static_cast<std::size_t>(s)], target, ds);
-      if (d) d->push_back(ds);
+  Stream1Task task(std::move(model), samples, {}, {}, {0.7, GetParam() == nn::DecoderKind::kDirect});
+  std::vector<const Stream1Sample*> batch;
+  for (const auto& s : samples) batch.push_back(&s);
+  for (const bool warm_up : {true, false}) {
+    for (nn::Parameter* p : task.parameters()) p->zero_grad();
+    task.loss(batch, warm_up, false, true);
+    for (nn::Parameter* p : task.parameters()) {
+      const Eigen::MatrixXd analytic = p->grad;
+      // The output scale (about 3 m here) enters every gradient: a missed factor is an O(1) error,
+      // central-difference noise on near-zero recurrent gradients stays under 1e-3.
+      EXPECT_LT(nn::worst_relative_error(p->value, analytic, [&] { return task.loss(batch, warm_up, false, false); }), 1e-3)
+          << p->name << (warm_up ? " (warm-up)" : "");
     }
-    return total;
-  };
-  std::vector<Eigen::MatrixXd> d;
-  loss(&d);
-  model.backward(d);
-  for (nn::Parameter* p : model.parameters()) {
-    const Eigen::MatrixXd analytic = p->grad;
-    // The output scale (about 3 m here) enters every gradient: a missed factor is an O(1) error,
-    // central-difference noise on near-zero recurrent gradients stays under 1e-3.
-    EXPECT_LT(nn::worst_relative_error(p->value, analytic, [&] { return loss(nullptr); }), 1e-3) << p->name;
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(Decoders, Stream1Decoders, ::testing::Values(nn::DecoderKind::kRecurrent, nn::DecoderKind::kDirect),
+                         [](const auto& info) { return info.param == nn::DecoderKind::kDirect ? "Direct" : "Recurrent"; });
+
+// Cars that come straight at 10 m/s and then turn left or right, half each, with nothing in the
+// observed window to tell which: one mode can only split the difference, two modes learn a turn
+// each, at about even odds.
+TEST(Stream1Task, TwoModesLearnAFork) {
+  const Stream1Geometry g{5, 10, 0.1, 2, 1, true};
+  std::vector<Stream1Sample> samples;
+  for (int k = 0; k < 64; ++k) {
+    const double side = k % 2 ? 1.0 : -1.0;
+    Stream1Sample s{observe(straight(5, 10.0, 0.0), g), Eigen::Matrix2Xd(2, 10)};
+    for (int t = 0; t < 10; ++t) s.target_m.col(t) = Eigen::Vector2d(1.0 * (t + 1), side * 0.04 * (t + 1) * (t + 1));
+    samples.push_back(s);
+  }
+  std::vector<const Stream1Sample*> batch;
+  for (const auto& s : samples) batch.push_back(&s);
+  const auto final_errors_m = [&](int modes) {
+    Stream1Model model(g, net(8, modes), 5);
+    model.fit_normalization(samples);
+    Stream1Task task(std::move(model), samples, {});
+    nn::Adam adam(task.parameters(), 1e-2);
+    for (int step = 0; step < 400; ++step) {
+      for (nn::Parameter* p : task.parameters()) p->zero_grad();
+      task.loss(batch, step < 100, false, true);
+      adam.step();
+    }
+    const auto out = task.model().forward({&samples[0].observation});
+    const Eigen::VectorXd p = nn::softmax(task.model().mode_logits());
+    // Per fork side, the error of the closest mode's final mean.
+    std::vector<double> best(2, 1e9);
+    for (int side = 0; side < 2; ++side) {
+      for (int m = 0; m < modes; ++m) {
+        best[side] = std::min(best[side], (out.back().col(0).segment<2>(5 * m) - samples[side].target_m.col(9)).norm());
+      }
+    }
+    return std::make_pair(best, p);
+  };
+  const auto [one, p1] = final_errors_m(1);
+  const auto [two, p2] = final_errors_m(2);
+  EXPECT_GT(one[0], 3.0) << "one mode: the middle, 4 m from either turn";
+  EXPECT_LT(two[0], 0.5) << "two modes: one per turn";
+  EXPECT_LT(two[1], 0.5);
+  EXPECT_NEAR(p1[0], 1.0, 1e-12);
+  EXPECT_NEAR(p2[0], 0.5, 0.15) << "each turn wins half the samples";
 }
 
 TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   const auto windows = synthetic_windows(1, 6, 4);
   const auto samples = make_stream1_samples(windows, g);
-  Stream1Model model(g, 5, 2);
+  Stream1Model model(g, net(5), 2);
   model.fit_normalization(samples);
   model::ModelFile file = model.to_file();
   file.set_model_id("round-trip");
@@ -111,6 +161,8 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   std::vector<const Stream1Observation*> batch = {&samples[0].observation, &samples[1].observation};
   const auto a = model.forward(batch), b = loaded.forward(batch);
   for (std::size_t s = 0; s < a.size(); ++s) EXPECT_EQ(a[s], b[s]) << "step " << s;
+  EXPECT_EQ(model.mode_logits(), loaded.mode_logits());
+  EXPECT_EQ(loaded.modes(), 3);
 
   model::ModelFile other = file;
   other.mutable_architecture()->set_kind("stream2-lstm-encoder-decoder");
@@ -118,6 +170,15 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   model::ModelFile bare = file;
   bare.mutable_normalization()->clear_input_std();
   EXPECT_THROW(Stream1Model::from_file(bare), std::runtime_error);
+  model::ModelFile unimodal_era = file;
+  unimodal_era.mutable_architecture()->clear_modes();
+  EXPECT_THROW(Stream1Model::from_file(unimodal_era), std::runtime_error) << "a file from before modes names none";
+  model::ModelFile recurrent = file;
+  recurrent.mutable_architecture()->set_decoder("recurrent");
+  EXPECT_THROW(Stream1Model::from_file(recurrent), std::runtime_error) << "its weights are of the direct decoder";
+  model::ModelFile huge = file;
+  huge.mutable_architecture()->set_predicted_steps(4'000'000'000u);
+  EXPECT_THROW(Stream1Model::from_file(huge), std::runtime_error) << "refused before allocating a head of 4e9 steps";
   model::ModelFile wider = file;
   wider.mutable_architecture()->set_hidden_size(6);
   try {
@@ -128,29 +189,80 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   }
 }
 
+// Windows of a synthetic scene (observe 6, forecast 4 steps) and an untrained three-mode model
+// normalized on them.
+struct SmallModel {
+  Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  std::vector<Stream1Sample> samples = make_stream1_samples(synthetic_windows(1, 6, 4), g);
+  Stream1Model model{g, net(5), 2};
+  SmallModel() { model.fit_normalization(samples); }
+};
+
+// After calibration 86.5 % of the windows' true positions lie inside the most likely mode's 2-sigma
+// ellipse at every step (an untrained model's sigmas are far off: about 1 m against errors of
+// metres or centimetres), and the scale travels in the model file.
+TEST(SigmaCalibration, TwoSigmaHoldsWhatAGaussianPromisesAtEveryStep) {
+  SmallModel small;
+  const auto& samples = small.samples;
+  Stream1Model& model = small.model;
+  ASSERT_GE(samples.size(), 200u);
+  const auto coverage = [&](Stream1Model& m) {
+    std::vector<const Stream1Observation*> batch;
+    for (const auto& s : samples) batch.push_back(&s.observation);
+    const auto out = m.forward(batch);
+    std::vector<double> inside(4, 0.0);
+    for (std::size_t j = 0; j < samples.size(); ++j) {
+      Eigen::Index best = 0;
+      m.mode_logits().col(static_cast<Eigen::Index>(j)).maxCoeff(&best);
+      for (int s = 0; s < 4; ++s) {
+        const nn::Gaussian2 a = nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).segment<5>(5 * best));
+        const Eigen::Vector2d t = samples[j].target_m.col(s);
+        const double zx = (t.x() - a.mu_x) / a.sigma_x, zy = (t.y() - a.mu_y) / a.sigma_y;
+        inside[static_cast<std::size_t>(s)] += (zx * zx + zy * zy - 2 * a.rho * zx * zy) / (1 - a.rho * a.rho) <= 4.0;
+      }
+    }
+    for (double& v : inside) v /= static_cast<double>(samples.size());
+    return inside;
+  };
+  const std::vector<double> before = coverage(model);
+  double off = 0;
+  for (double v : before) off = std::max(off, std::abs(v - kTwoSigmaCoverage));
+  EXPECT_GT(off, 0.05) << "uncalibrated, the ellipses are off";
+  const Eigen::VectorXd scale = calibrated_sigma_scale(model, samples);
+  model.set_sigma_scale(scale);
+  const std::vector<double> after = coverage(model);
+  for (int s = 0; s < 4; ++s) EXPECT_NEAR(after[static_cast<std::size_t>(s)], kTwoSigmaCoverage, 0.01) << "step " << s;
+  const Stream1Model loaded = Stream1Model::from_file(model.to_file());
+  EXPECT_LT((loaded.sigma_scale() - scale).cwiseAbs().maxCoeff(), 1e-12);
+  model::ModelFile short_scale = model.to_file();
+  short_scale.mutable_normalization()->mutable_sigma_scale()->RemoveLast();
+  EXPECT_THROW(Stream1Model::from_file(short_scale), std::runtime_error) << "one factor per step";
+}
+
 TEST(Stream1Inference, GivesWhatTheModelsForwardGivesToFloatPrecision) {
-  const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
-  const auto samples = make_stream1_samples(synthetic_windows(1, 6, 4), g);
+  SmallModel small;
+  const auto& samples = small.samples;
+  Stream1Model& model = small.model;
   ASSERT_GE(samples.size(), 8u);
-  Stream1Model model(g, 5, 2);
-  model.fit_normalization(samples);
   Stream1Inference inference(model);
   for (const std::size_t n : {std::size_t{8}, std::size_t{3}}) {
     std::vector<const Stream1Observation*> batch;
     for (std::size_t j = 0; j < n; ++j) batch.push_back(&samples[j].observation);
     const auto expected = model.forward(batch);
-    const Eigen::MatrixXd got = inference.run(batch).cast<double>();
-    ASSERT_EQ(got.cols(), 4 * static_cast<Eigen::Index>(n));
+    inference.run(batch);
     for (int s = 0; s < 4; ++s) {
-      const Eigen::MatrixXd diff = got.middleCols(s * static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n)) - expected[static_cast<std::size_t>(s)];
-      EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-4) << n << " agents, step " << s;
+      const Eigen::MatrixXd got = inference.step_outputs(s).cast<double>();
+      ASSERT_EQ(got.rows(), 15) << "5 outputs of each of 3 modes";
+      ASSERT_EQ(got.cols(), static_cast<Eigen::Index>(n));
+      EXPECT_LT((got - expected[static_cast<std::size_t>(s)]).cwiseAbs().maxCoeff(), 1e-4) << n << " agents, step " << s;
     }
+    EXPECT_LT((inference.mode_logits().cast<double>() - model.mode_logits()).cwiseAbs().maxCoeff(), 1e-5) << n << " agents";
   }
 }
 
 TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
-  Stream1Model model(g, 5, 2);
+  Stream1Model model(g, net(5), 2);
   const auto samples = make_stream1_samples(synthetic_windows(1, 6, 4), g);
   model.fit_normalization(samples);
   Stream1Predictor predictor(std::move(model), "m");
@@ -166,22 +278,30 @@ TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   const auto f = predictor.predict({&t1, &t2, &short_track}, {100'000'000, 3});
   ASSERT_TRUE(f[0] && f[1]);
   EXPECT_FALSE(f[2]) << "3 samples are too few for 6 observed steps";
-  ASSERT_EQ(f[0]->steps.size(), 3u) << "the request's horizon, under the model's";
+  ASSERT_EQ(f[0]->modes.size(), 3u);
   EXPECT_EQ(f[0]->method, "m");
-  for (int s = 0; s < 3; ++s) {
-    const auto& a = f[0]->steps[s];
-    const auto& b = f[1]->steps[s];
-    const Eigen::Vector2d expected = r * Eigen::Vector2d(a.mean_x_m, a.mean_y_m) + shift;
-    // The network runs in float: to its precision.
-    EXPECT_NEAR(b.mean_x_m, expected.x(), 1e-5);
-    EXPECT_NEAR(b.mean_y_m, expected.y(), 1e-5);
-    // Covariance rotates: its trace and determinant stay.
-    const double ta = a.sigma_x_m * a.sigma_x_m + a.sigma_y_m * a.sigma_y_m, tb = b.sigma_x_m * b.sigma_x_m + b.sigma_y_m * b.sigma_y_m;
-    EXPECT_NEAR(ta, tb, 1e-5 * ta);
-    const double da = a.sigma_x_m * a.sigma_x_m * a.sigma_y_m * a.sigma_y_m * (1 - a.rho * a.rho);
-    const double db = b.sigma_x_m * b.sigma_x_m * b.sigma_y_m * b.sigma_y_m * (1 - b.rho * b.rho);
-    EXPECT_NEAR(da, db, 1e-4 * da);
+  double total = 0;
+  for (std::size_t m = 0; m < 3; ++m) {
+    total += f[0]->modes[m].probability;
+    if (m > 0) EXPECT_GE(f[0]->modes[m - 1].probability, f[0]->modes[m].probability) << "most likely first";
+    EXPECT_NEAR(f[0]->modes[m].probability, f[1]->modes[m].probability, 1e-6) << "the same odds wherever the road lies";
+    ASSERT_EQ(f[0]->modes[m].steps.size(), 3u) << "the request's horizon, under the model's";
+    for (int s = 0; s < 3; ++s) {
+      const auto& a = f[0]->modes[m].steps[s];
+      const auto& b = f[1]->modes[m].steps[s];
+      const Eigen::Vector2d expected = r * Eigen::Vector2d(a.mean_x_m, a.mean_y_m) + shift;
+      // The network runs in float: to its precision.
+      EXPECT_NEAR(b.mean_x_m, expected.x(), 1e-5);
+      EXPECT_NEAR(b.mean_y_m, expected.y(), 1e-5);
+      // Covariance rotates: its trace and determinant stay.
+      const double ta = a.sigma_x_m * a.sigma_x_m + a.sigma_y_m * a.sigma_y_m, tb = b.sigma_x_m * b.sigma_x_m + b.sigma_y_m * b.sigma_y_m;
+      EXPECT_NEAR(ta, tb, 1e-5 * ta);
+      const double da = a.sigma_x_m * a.sigma_x_m * a.sigma_y_m * a.sigma_y_m * (1 - a.rho * a.rho);
+      const double db = b.sigma_x_m * b.sigma_x_m * b.sigma_y_m * b.sigma_y_m * (1 - b.rho * b.rho);
+      EXPECT_NEAR(da, db, 1e-4 * da);
+    }
   }
+  EXPECT_NEAR(total, 1.0, 1e-9);
 }
 
 config::TrainingSchedule small_schedule(int steps) {
@@ -200,7 +320,7 @@ TEST(Trainer, Stream1LearnsAndResumesExactlyFromACheckpoint) {
   const auto train = make_stream1_samples(synthetic_windows(1, 8, 6), g);
   const auto validation = make_stream1_samples(synthetic_windows(2, 8, 6), g);
   auto make_task = [&] {
-    Stream1Model m(g, 8, 4);
+    Stream1Model m(g, net(8), 4);
     m.fit_normalization(train);
     return Stream1Task(std::move(m), train, validation);
   };
@@ -286,7 +406,7 @@ TEST(Stream1Task, RegularizedLossGradientChecks) {
   r.set_enabled(true);
   r.set_b1(0.7);
   r.set_b2(1.3);
-  Stream1Model m(g, 3, 9);
+  Stream1Model m(g, net(3), 9);
   m.fit_normalization(samples);
   Stream1Task plain(Stream1Model::from_file(m.to_file()), samples, {});
   Stream1Task task(std::move(m), samples, {}, r);
@@ -303,14 +423,15 @@ TEST(Stream1Task, RegularizedLossGradientChecks) {
 
 TEST(FallbackPredictor, ShortTracksGetTheBaseline) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
-  Stream1Model model(g, 4, 2);
+  Stream1Model model(g, net(4), 2);
   model.fit_normalization(make_stream1_samples(synthetic_windows(1, 6, 4), g));
   FallbackPredictor p(std::make_unique<Stream1Predictor>(std::move(model), "m"),
                       std::make_unique<forecast::ConstantVelocityPredictor>(forecast::ConstantVelocityParameters{}));
   const auto long_track = as_track(straight(8, 10, 0)), short_track = as_track(straight(2, 10, 0));
   const auto f = p.predict({&short_track, &long_track}, {100'000'000, 4});
   ASSERT_TRUE(f[0] && f[1]);
-  EXPECT_NEAR(f[0]->steps[3].mean_x_m, 1.0 + 4.0, 1e-9) << "constant velocity for the short track";
+  ASSERT_EQ(f[0]->modes.size(), 1u) << "the baseline has one mode";
+  EXPECT_NEAR(f[0]->most_likely().steps[3].mean_x_m, 1.0 + 4.0, 1e-9) << "constant velocity for the short track";
   EXPECT_EQ(f[0]->method, "constant-velocity-k1") << "and it says so";
   EXPECT_EQ(f[1]->method, "m");
   EXPECT_EQ(p.method(), "m (constant-velocity-k1 for short tracks)");
@@ -324,8 +445,9 @@ TEST(TrajectoryPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRe
   const auto track = as_track(straight(25, 20, 0.5));
   const auto f = p->predict({&track}, {100'000'000, c.horizon_steps()});
   ASSERT_TRUE(f[0]);
-  EXPECT_EQ(f[0]->steps.size(), static_cast<std::size_t>(c.horizon_steps()));
-  EXPECT_NEAR(f[0]->steps[29].mean_x_m, track.back().x_m + 60 * std::cos(0.5), 10.0) << "20 m/s for 3 s, give or take";
+  EXPECT_EQ(f[0]->modes.size(), 6u) << "the shipped model has six modes";
+  EXPECT_EQ(f[0]->most_likely().steps.size(), static_cast<std::size_t>(c.horizon_steps()));
+  EXPECT_NEAR(f[0]->most_likely().steps[29].mean_x_m, track.back().x_m + 60 * std::cos(0.5), 10.0) << "20 m/s for 3 s, give or take";
 
   c.set_step_s(0.05);
   EXPECT_THROW(make_trajectory_predictor(c), std::runtime_error) << "the model's step is 0.1 s";

@@ -158,8 +158,9 @@ std::string summary(const ::roadcast::TrajectoryForecast& s) {
   if (!s.agents().empty() && !s.agents()[0].modes().empty() && !s.agents()[0].modes()[0].steps().empty()) {
     const auto& a = s.agents()[0];
     const auto& last = a.modes()[0].steps().back();
-    first = fmt::format(", agent {} at the horizon ({:.1f}, {:.1f}) m +- ({:.1f}, {:.1f})", a.agent_id(), last.mean_x_m(),
-                        last.mean_y_m(), last.sigma_x_m(), last.sigma_y_m());
+    first = fmt::format(", agent {}: {} modes, the most likely (p {:.2f}) at the horizon ({:.1f}, {:.1f}) m +- ({:.1f}, {:.1f})",
+                        a.agent_id(), a.modes().size(), a.modes()[0].probability(), last.mean_x_m(), last.mean_y_m(),
+                        last.sigma_x_m(), last.sigma_y_m());
   }
   return fmt::format("source {} seq {} method {} agents {}{}", s.source_id(), s.sequence_number(), s.method(),
                      s.agents().size(), first);

@@ -37,9 +37,10 @@ void write_file(const std::string& path, const std::string& text) {
 
 int run(int argc, char** argv) {
   CLI::App app{
-      "Evaluates trajectory forecasts on the test split of a dataset (the synthetic generator by default): ADE, FDE, "
-      "RMSE per horizon step, NLL, 2-sigma coverage and miss rate, in metres against the recorded future, for the "
-      "constant-velocity baselines and every --model, on the same windows."};
+      "Evaluates trajectory forecasts on the test split of a dataset (the synthetic generator by default): of the most "
+      "likely mode ADE, FDE, RMSE and 2-sigma coverage per horizon step and miss rate; minADE_K, minFDE_K, miss rate "
+      "and Brier-minFDE over the K most likely modes; the mixture's NLL; in metres against the recorded future, for "
+      "the constant-velocity baselines and every --model, on the same windows."};
   std::string config_path, json_path, markdown_path, plots_dir, log_level = "info";
   std::vector<std::string> model_paths;
   tools::DatasetOptions dataset_options;
@@ -80,6 +81,8 @@ int run(int argc, char** argv) {
     report.set_predicted_steps(static_cast<std::uint32_t>(options.predicted));
     report.set_split_rule(scenes.split_rule);
     report.set_miss_threshold_m(config.miss_threshold_m());
+    std::vector<int> top_k(config.top_k().begin(), config.top_k().end());
+    if (top_k.empty()) top_k = {1, 6};
     std::string ades;
     for (double a : fit.train_ade_m) ades += fmt::format("{}{:.3f}", ades.empty() ? "" : " ", a);
     report.set_baseline_choice(fmt::format(
@@ -114,7 +117,7 @@ int run(int argc, char** argv) {
       split.set_scenes(split_scenes->size());
       split.set_windows(windows.size());
       for (auto& [predictor, kind] : methods) {
-        *split.add_methods() = eval::evaluate_predictor(*predictor, windows, step_ns, config.miss_threshold_m(), kind);
+        *split.add_methods() = eval::evaluate_predictor(*predictor, windows, step_ns, config.miss_threshold_m(), kind, top_k);
         bar.update(static_cast<double>(++done), static_cast<double>(total), fmt::format("{} on {}", predictor->method(), name), NAN);
       }
     }

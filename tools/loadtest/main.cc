@@ -74,14 +74,16 @@ std::string pytorch_figures(const std::string& log_dir) {
 }
 
 // The served stream 1 model's floating-point operations per agent and frame: the encoder's W x
-// and U h over the observed steps, the decoder's W once and U h per future step, the head.
+// and U h over the observed steps; the recurrent decoder's W once and U h per future step with its
+// head per step, or the direct head's one product; the mode logits.
 double stream1_mflop_per_agent() {
   const model::Architecture a = nn::read_model_file(std::string(ROADCAST_SOURCE_DIR) + "/deploy/models/stream1-synthetic.rcmodel").architecture();
-  const double gates = 4.0 * a.hidden_size(), steps_in = a.observed_steps() - 1.0;
+  const double gates = 4.0 * a.hidden_size(), steps_in = a.observed_steps() - 1.0, outputs = 5.0 * a.modes();
   const double encoder = steps_in * 2 * gates * (a.input_size() + a.hidden_size());
-  const double decoder = 2 * gates * a.hidden_size() * (1.0 + a.predicted_steps());
-  const double head = a.predicted_steps() * 2.0 * 5 * a.hidden_size();
-  return (encoder + decoder + head) * 1e-6;
+  const double decoder = a.decoder() == "direct" ? 0.0 : 2 * gates * a.hidden_size() * (1.0 + a.predicted_steps());
+  const double head = a.predicted_steps() * 2.0 * outputs * a.hidden_size();
+  const double logits = 2.0 * a.modes() * a.hidden_size();
+  return (encoder + decoder + head + logits) * 1e-6;
 }
 
 void write_report(report::LoadTestReport& r, const std::string& out_dir) {

@@ -26,8 +26,8 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{
-      "Trains stream 1 (LSTM encoder-decoder over agent-centric positions, bivariate Gaussian per future step, "
-      "optionally with the spectral-cluster regularizer) or stream 2 (LSTM encoder-decoder over each agent's spectral "
+      "Trains stream 1 (LSTM encoder over agent-centric positions, K trajectory modes with probabilities, each a "
+      "bivariate Gaussian per future step, anchored winner takes all, optionally with the spectral-cluster regularizer) or stream 2 (LSTM encoder-decoder over each agent's spectral "
       "coordinates) on the training split of a dataset, or on the synthetic generator by default. Writes the model of "
       "lowest validation loss; checkpoints periodically; --resume continues from the checkpoint."};
   std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, log_level = "info";
@@ -89,6 +89,7 @@ int run(int argc, char** argv) {
     if (result.stopped_by_time_budget) spdlog::warn("time budget reached after {} steps of {}", result.steps_done, schedule.steps());
 
     model::ModelFile file = result.best;
+    for (const std::string& note : prepared.task->calibrate(file)) spdlog::info("{}", note);
     file.set_model_id(model_id);
     google::protobuf::TextFormat::PrintToString(config, file.mutable_training_config());
     file.set_dataset(scenes.dataset);

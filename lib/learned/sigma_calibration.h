@@ -1,0 +1,26 @@
+// Calibrating stream 1's uncertainty after training: per future step, one factor on every mode's
+// sigmas, chosen on held-out windows so that the share of true positions inside the most likely
+// mode's 2-sigma ellipse is what a Gaussian promises, 1 - exp(-2) = 86.5 %. A Gaussian's squared
+// Mahalanobis distance m2 scales as 1 / c^2 when its sigmas scale by c, so c = sqrt(q / 4) with q
+// the 86.5 % quantile of m2 over the windows. Trained by NLL on the winning mode, the most likely
+// mode's sigmas are those of a mode that was the closest: they run too narrow for the windows
+// where another mode was (Argoverse: 83 to 85 % inside at 1 to 3 s).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "learned/stream1_model.h"
+#include "learned/stream1_sample.h"
+
+namespace roadcast::learned {
+
+inline constexpr double kTwoSigmaCoverage = 0.8646647167633873;  // 1 - exp(-2)
+
+// The factor per predicted step (the model's current scale times the correction), from samples'
+// true positions against the model's most likely mode. Throws std::invalid_argument without samples.
+Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<Stream1Sample>& samples,
+                                       double coverage = kTwoSigmaCoverage);
+
+}  // namespace roadcast::learned
