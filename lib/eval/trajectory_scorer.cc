@@ -5,12 +5,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "nn/gaussian_head.h"
+
 namespace roadcast::eval {
 
 double gaussian_nll(const forecast::GaussianStep& g, double x_m, double y_m, double* mahalanobis2) {
-  const double zx = (x_m - g.mean_x_m) / g.sigma_x_m, zy = (y_m - g.mean_y_m) / g.sigma_y_m;
   const double one_minus_rho2 = 1.0 - g.rho * g.rho;
-  const double m2 = (zx * zx + zy * zy - 2.0 * g.rho * zx * zy) / one_minus_rho2;
+  const double m2 = nn::mahalanobis2({g.mean_x_m, g.mean_y_m, g.sigma_x_m, g.sigma_y_m, g.rho}, x_m, y_m);
   if (mahalanobis2) *mahalanobis2 = m2;
   return std::log(2.0 * M_PI) + std::log(g.sigma_x_m) + std::log(g.sigma_y_m) + 0.5 * std::log(one_minus_rho2) + 0.5 * m2;
 }
@@ -47,12 +48,13 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   }
   ++windows_;
   modes_ = std::max(modes_, modes.size());
-  // Per mode: its ADE and FDE against the truth.
+  // Per mode: its ADE and FDE against the truth; per step, the most likely mode's squared error.
   std::vector<double> ade_m(modes.size(), 0.0), fde_m(modes.size(), 0.0);
   for (std::size_t k = 0; k < modes.size(); ++k) {
     for (int s = 0; s < steps_; ++s) {
       const forecast::GaussianStep& g = modes[k].steps[static_cast<std::size_t>(s)];
       const double e = std::hypot(g.mean_x_m - future_m(0, s), g.mean_y_m - future_m(1, s));
+      if (k == 0) squared_error_sum_m2_[static_cast<std::size_t>(s)] += e * e;
       ade_m[k] += e / steps_;
       if (s == steps_ - 1) fde_m[k] = e;
     }
@@ -61,11 +63,7 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   for (int s = 0; s < steps_; ++s) {
     const auto u = static_cast<std::size_t>(s);
     const forecast::GaussianStep& g = best.steps[u];
-    const double ex = g.mean_x_m - future_m(0, s), ey = g.mean_y_m - future_m(1, s);
-    squared_error_sum_m2_[u] += ex * ex + ey * ey;
-    double m2 = 0;
-    gaussian_nll(g, future_m(0, s), future_m(1, s), &m2);
-    if (m2 <= 4.0) ++inside_2sigma_[u];
+    if (nn::mahalanobis2({g.mean_x_m, g.mean_y_m, g.sigma_x_m, g.sigma_y_m, g.rho}, future_m(0, s), future_m(1, s)) <= 4.0) ++inside_2sigma_[u];
     nll_sum_ += mixture_nll(modes, u, future_m(0, s), future_m(1, s));
   }
   displacement_sum_m_ += ade_m.front() * steps_;

@@ -25,8 +25,7 @@ Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<St
       for (int s = 0; s < steps; ++s) {
         const nn::Gaussian2 g = nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(col).segment<kGaussianOutputs>(kGaussianOutputs * best));
         const Eigen::Vector2d truth = samples[start + j].target_m.col(s);
-        const double zx = (truth.x() - g.mu_x) / g.sigma_x, zy = (truth.y() - g.mu_y) / g.sigma_y;
-        m2[static_cast<std::size_t>(s)].push_back((zx * zx + zy * zy - 2 * g.rho * zx * zy) / (1 - g.rho * g.rho));
+        m2[static_cast<std::size_t>(s)].push_back(nn::mahalanobis2(g, truth.x(), truth.y()));
       }
     }
   }

@@ -14,6 +14,11 @@ Gaussian2 gaussian_from_raw(const Eigen::Ref<const Eigen::VectorXd>& raw) {
   return {raw[0], raw[1], std::exp(raw[2]), std::exp(raw[3]), std::clamp(std::tanh(raw[4]), -kRhoLimit, kRhoLimit)};
 }
 
+double mahalanobis2(const Gaussian2& g, double x, double y) {
+  const double zx = (x - g.mu_x) / g.sigma_x, zy = (y - g.mu_y) / g.sigma_y;
+  return (zx * zx + zy * zy - 2.0 * g.rho * zx * zy) / (1.0 - g.rho * g.rho);
+}
+
 double gaussian_nll(const Eigen::MatrixXd& raw, const Eigen::MatrixXd& target, Eigen::MatrixXd& draw) {
   if (raw.rows() != 5 || target.rows() != 2 || raw.cols() != target.cols()) {
     throw std::invalid_argument("gaussian_nll: raw must be 5 x B and target 2 x B");

@@ -19,6 +19,9 @@ struct Gaussian2 {
 
 Gaussian2 gaussian_from_raw(const Eigen::Ref<const Eigen::VectorXd>& raw);
 
+// The squared Mahalanobis distance of (x, y) from g: 4 or less is inside its 2-sigma ellipse.
+double mahalanobis2(const Gaussian2& g, double x, double y);
+
 // raw, target: 5 x batch and 2 x batch. Returns the mean NLL over the batch; draw (5 x batch) gets
 // dMeanNLL/draw.
 double gaussian_nll(const Eigen::MatrixXd& raw, const Eigen::MatrixXd& target, Eigen::MatrixXd& draw);

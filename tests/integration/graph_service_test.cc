@@ -82,22 +82,36 @@ std::uint64_t rejected(const ::roadcast::ServiceStatus& s, const std::string& re
   return 0;
 }
 
+// What a test talks to the service with, on one participant: a writer of rc/agents and readers of
+// rc/graph and rc/status.
+struct Client {
+  explicit Client(int domain)
+      : p(domain, kProfile),
+        writer(p, dds::kAgentsTopic, dds::data_writer_qos()),
+        reader(p, dds::kGraphTopic, dds::data_reader_qos()),
+        status(p, dds::kStatusTopic, dds::status_reader_qos()) {}
+  // The writer and the graph reader matched the service.
+  bool matched() { return dds::wait_for_matched(writer, 1, 20s) && dds::wait_for_matched(reader, 1, 20s); }
+
+  dds::DdsParticipant p;
+  AgentsWriter writer;
+  GraphReader reader;
+  StatusReader status;
+};
+
 TEST(GraphService, ForecastsEveryFrameAsTheLibraryDoes) {
   const int domain = 61;
   auto service = start_graph_service(domain);
-  dds::DdsParticipant p(domain, kProfile);
-  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
-  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
-  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+  Client c(domain);
+  ASSERT_TRUE(c.matched());
 
   const core::Scene scene = small_scene();
   for (const core::Frame& f : scene.frames) {
     ::roadcast::AgentFrame sample = dds::to_agent_frame("scene-a", f);
-    ASSERT_TRUE(writer.write(sample));
+    ASSERT_TRUE(c.writer.write(sample));
     std::this_thread::sleep_for(2ms);
   }
-  const auto got = collect(reader, scene.frames.size(), 30s);
+  const auto got = collect(c.reader, scene.frames.size(), 30s);
   ASSERT_EQ(got.size(), scene.frames.size());
 
   graph::GraphStage expected{config::GraphServiceConfig()};
@@ -129,12 +143,8 @@ TEST(GraphService, ForecastsEveryFrameAsTheLibraryDoes) {
 TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   const int domain = 62;
   auto service = start_graph_service(domain);
-  dds::DdsParticipant p(domain, kProfile);
-  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
-  StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
-  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
-  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+  Client c(domain);
+  ASSERT_TRUE(c.matched());
 
   const core::Scene scene = small_scene();
   std::vector<::roadcast::AgentFrame> samples;
@@ -164,11 +174,11 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   samples.push_back(bad_class);  // one agent refused
   samples.push_back(valid(7));
   for (auto& s : samples) {
-    ASSERT_TRUE(writer.write(s));
+    ASSERT_TRUE(c.writer.write(s));
     std::this_thread::sleep_for(5ms);
   }
   // Frames 0, 1, 2, the bad-class frame 6 and frame 7 are forecast.
-  const auto got = collect(reader, 5, 20s);
+  const auto got = collect(c.reader, 5, 20s);
   ASSERT_EQ(got.size(), 5u);
   std::vector<std::uint64_t> sequences;
   for (const auto& g : got) sequences.push_back(g.sequence_number());
@@ -176,7 +186,7 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   EXPECT_EQ(got[1].agent_ids().size(), scene.frames[1].agents.size() - 1);
   EXPECT_EQ(got[2].agent_ids().size(), scene.frames[2].agents.size() - 2);
 
-  const auto s = await_status(status, [](const auto& s) { return s.frames_in() >= 9; }, 10s);
+  const auto s = await_status(c.status, [](const auto& s) { return s.frames_in() >= 9; }, 10s);
   EXPECT_EQ(s.frames_in(), 9u);
   EXPECT_EQ(s.frames_out(), 5u);
   EXPECT_EQ(rejected(s, "non_finite_value"), 1u);
@@ -228,10 +238,7 @@ class RawAgentFrameType : public eprosima::fastdds::dds::TopicDataType {
 TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
   const int domain = 63;
   auto service = start_graph_service(domain);
-  dds::DdsParticipant p(domain, kProfile);
-  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
-  StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
+  Client c(domain);
   dds::DdsParticipant hostile_participant(domain, kProfile);
   auto* raw_topic = hostile_participant.topic(dds::kAgentsTopic, new RawAgentFrameType());
   auto* raw_writer = hostile_participant.publisher()->create_datawriter(raw_topic, dds::data_writer_qos());
@@ -242,14 +249,13 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
     ASSERT_LT(std::chrono::steady_clock::now(), until) << "the raw writer never matched the service";
     std::this_thread::sleep_for(5ms);
   }
-  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
-  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+  ASSERT_TRUE(c.matched());
 
   const core::Scene scene = small_scene();
   constexpr std::size_t kFrames = 20;
   for (std::size_t i = 0; i < kFrames; ++i) {
     ::roadcast::AgentFrame valid = dds::to_agent_frame("cam", scene.frames[i]);
-    ASSERT_TRUE(writer.write(valid));
+    ASSERT_TRUE(c.writer.write(valid));
     eprosima::fastrtps::rtps::SerializedPayload_t payload(1 << 16);
     ASSERT_TRUE(::roadcast::AgentFramePubSubType().serialize(&valid, &payload));
     std::string bad_header("\xff\x6e\xff\xff", 4);                                    // the fuzzer's find
@@ -258,11 +264,11 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
     for (std::string* bytes : {&bad_header, &one_byte, &truncated}) ASSERT_EQ(raw_writer->write(bytes), true);
     std::this_thread::sleep_for(20ms);
   }
-  const auto got = collect(reader, kFrames, 20s);
+  const auto got = collect(c.reader, kFrames, 20s);
   EXPECT_EQ(got.size(), kFrames) << "every valid frame is forecast";
   // Each is counted as the service takes it; on this shared machine the reader's history (keep
   // last 32, both writers') may let a few go untaken in a stall, uncounted as any lost sample is.
-  const auto s = await_status(status, [](const auto& s) { return rejected(s, "malformed_sample") >= 3 * kFrames; }, 5s);
+  const auto s = await_status(c.status, [](const auto& s) { return rejected(s, "malformed_sample") >= 3 * kFrames; }, 5s);
   EXPECT_LE(rejected(s, "malformed_sample"), 3 * kFrames);
   EXPECT_GE(rejected(s, "malformed_sample"), 3 * kFrames * 3 / 4);
   std::cout << "[ measured ] " << rejected(s, "malformed_sample") << " of " << 3 * kFrames
@@ -398,24 +404,21 @@ TEST(GraphService, StopsCleanlyOnSigtermAndSigint) {
 
 TEST(GraphService, StartedAfterItsPublisherCatchesUp) {
   const int domain = 64;
-  dds::DdsParticipant p(domain, kProfile);
-  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
+  Client c(domain);
   const core::Scene scene = small_scene();
   // Frames published before the service exists are gone (volatile topic); the ones after are not.
   for (int i = 0; i < 3; ++i) {
     ::roadcast::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
-    writer.write(s);
+    c.writer.write(s);
   }
   auto service = start_graph_service(domain);
-  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
-  ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
+  ASSERT_TRUE(c.matched());
   for (std::size_t i = 3; i < 13; ++i) {
     ::roadcast::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
-    writer.write(s);
+    c.writer.write(s);
     std::this_thread::sleep_for(2ms);
   }
-  const auto got = collect(reader, 10, 20s);
+  const auto got = collect(c.reader, 10, 20s);
   ASSERT_EQ(got.size(), 10u);
   EXPECT_EQ(got.front().sequence_number(), 3u);
   EXPECT_EQ(got.back().sequence_number(), 12u);

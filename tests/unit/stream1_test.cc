@@ -217,8 +217,7 @@ TEST(SigmaCalibration, TwoSigmaHoldsWhatAGaussianPromisesAtEveryStep) {
       for (int s = 0; s < 4; ++s) {
         const nn::Gaussian2 a = nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).segment<5>(5 * best));
         const Eigen::Vector2d t = samples[j].target_m.col(s);
-        const double zx = (t.x() - a.mu_x) / a.sigma_x, zy = (t.y() - a.mu_y) / a.sigma_y;
-        inside[static_cast<std::size_t>(s)] += (zx * zx + zy * zy - 2 * a.rho * zx * zy) / (1 - a.rho * a.rho) <= 4.0;
+        inside[static_cast<std::size_t>(s)] += nn::mahalanobis2(a, t.x(), t.y()) <= 4.0;
       }
     }
     for (double& v : inside) v /= static_cast<double>(samples.size());
