@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "forecast/agent_frame.h"
 #include "forecast/track_sampling.h"
 #include "nn/gaussian_head.h"
 #include "nn/softmax.h"
@@ -50,23 +51,32 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
     }
     mode_order_.col(col) = Eigen::Map<const Eigen::VectorXi>(order.data(), K);
   }
+  std::vector<forecast::AgentFrameTransform> frames;
+  frames.reserve(observations.size());
+  for (const Stream1Observation& o : observations) frames.push_back(o.frame);
+  const forecast::AgentFrames world(frames);
   for (int s = 0; s < steps; ++s) {
-    // sigma = exp and rho = tanh of the raw outputs (nn::gaussian_from_raw), over the whole step
-    // at once in float: copied to a contiguous buffer first, Eigen vectorizes them end to end
-    // (over a strided block, each column's remainder goes through scalar libm). Only the rows of
-    // each are read.
-    raw_ = inference_.step_outputs(s);
-    const Eigen::MatrixXf& raw = raw_;
-    exp_ = raw_.array().exp();
-    tanh_ = raw_.array().tanh();
+    // One step of every agent: transposed, so that each output is a contiguous column of agents
+    // and the rest (nn::gaussian_from_raw's exp and tanh in float, the frame mapping in double)
+    // runs vectorized down the columns. The modes stay in the network's order until the copy out.
+    outputs_ = inference_.step_outputs(s).transpose().array();
+    for (int k = 0; k < K; ++k) {
+      const Eigen::Index r = kGaussianOutputs * k;
+      outputs_.middleCols(r + 2, 2) = outputs_.middleCols(r + 2, 2).exp();
+      outputs_.col(r + 4) = outputs_.col(r + 4).tanh();
+    }
+    gaussians_ = outputs_.cast<double>();
+    for (int k = 0; k < K; ++k) {
+      gaussians_.col(kGaussianOutputs * k + 4) = gaussians_.col(kGaussianOutputs * k + 4).max(-nn::kRhoLimit).min(nn::kRhoLimit);
+    }
+    world.to_world(gaussians_);
     for (std::size_t j = 0; j < rows.size(); ++j) {
-      const Eigen::Index col = static_cast<Eigen::Index>(j);
+      const Eigen::Index row = static_cast<Eigen::Index>(j);
       forecast::TrajectoryPrediction& prediction = *out[rows[j]];
       for (int rank = 0; rank < K; ++rank) {
-        const Eigen::Index r = kGaussianOutputs * mode_order_(rank, col);
-        const forecast::GaussianStep agent_frame{raw(r, col), raw(r + 1, col), exp_(r + 2, col), exp_(r + 3, col),
-                                                 std::clamp(static_cast<double>(tanh_(r + 4, col)), -nn::kRhoLimit, nn::kRhoLimit)};
-        prediction.modes[static_cast<std::size_t>(rank)].steps[static_cast<std::size_t>(s)] = observations[j].frame.to_world(agent_frame);
+        const Eigen::Index c = kGaussianOutputs * mode_order_(rank, row);
+        prediction.modes[static_cast<std::size_t>(rank)].steps[static_cast<std::size_t>(s)] = {
+            gaussians_(row, c), gaussians_(row, c + 1), gaussians_(row, c + 2), gaussians_(row, c + 3), gaussians_(row, c + 4)};
       }
     }
   }

@@ -29,10 +29,10 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   std::string model_id_;
   Stream1Inference inference_;  // of model_
   // Work buffers of predict, kept between calls: the modes of each agent most likely first, and
-  // one step's raw outputs, their exp and tanh.
+  // one step's outputs (agents x outputs) as the network gives them and as Gaussians.
   Eigen::MatrixXi mode_order_;
-  Eigen::MatrixXf raw_;
-  Eigen::ArrayXXf exp_, tanh_;
+  Eigen::ArrayXXf outputs_;
+  Eigen::ArrayXXd gaussians_;
 };
 
 }  // namespace roadcast::learned

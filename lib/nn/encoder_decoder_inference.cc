@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "nn/flush_subnormals.h"
+
 namespace roadcast::nn {
 namespace {
 
@@ -62,6 +64,7 @@ template <typename Scalar>
 void EncoderDecoderInference<Scalar>::run() {
   const Eigen::Index B = batch_, H = hidden_, T = observed_steps_, S = shape_.predicted_steps;
   if (B < 1) throw std::logic_error("EncoderDecoderInference: run() before inputs()");
+  const FlushSubnormals flush;  // saturated gates and decaying cells make subnormals: see its header
   reserve(wx_, 4 * H, T * B);
   reserve(z_, 4 * H, B);
   reserve(h_, H, B);

@@ -1,10 +1,13 @@
 // Forecast cost per frame as roadcast-trajectory and roadcast-spectral run it: every agent of a
 // frame through the shipped stream 1 model (one batched pass) or the constant-velocity baseline,
-// and the shipped stream 2 model. Run: build/tests/bench/bench_forecast [--benchmark_filter=...]
+// and the shipped stream 2 model; and the trajectory stage on synthetic traffic, ordinary and
+// after an overload. Run: build/tests/bench/bench_forecast [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include "data/synthetic_scene.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "forecast/spectrum_predictor.h"
+#include "forecast/trajectory_stage.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 
@@ -65,6 +68,42 @@ void Stream2PerFrame(benchmark::State& state) {
   state.counters["agents"] = n;
 }
 BENCHMARK(Stream2PerFrame)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicrosecond);
+
+// The trajectory stage (tracks, stream 1, the fallback) on 270 synthetic agents at 10 Hz, timed
+// over the 20 frames that follow 3 s of ordinary frames, or 3 s of ordinary frames and then 1 s
+// of frames at 30 times the rate (the overload of faults_test: the same scene, stamps 3.3 ms
+// apart). Frames that fast leave tracks the model has never seen, and before subnormal floats
+// were flushed (nn/flush_subnormals.h) its saturated gates made the frames after them cost 1.45
+// times an ordinary one here (7.2 against 4.95 ms), and up to 2.6 times after faults_test's 5 s.
+void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, bool after_overload) {
+  config::SyntheticConfig synthetic;
+  synthetic.set_agents(270);
+  synthetic.set_duration_s(20);
+  synthetic.set_warmup_s(5);
+  const core::Scene scene = data::generate_synthetic_scene(synthetic).scene;
+  const config::TrajectoryServiceConfig c;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::int64_t now_ns = 0;
+    std::uint64_t sequence = 0;
+    forecast::TrajectoryStage stage(c, learned::make_trajectory_predictor(c), {}, [&] { return now_ns; });
+    const auto send = [&](int frames, std::int64_t period_ns) {
+      for (int i = 0; i < frames; ++i, now_ns += period_ns) {
+        core::Frame f = scene.frames[sequence % scene.frames.size()];
+        f.stamp_ns = now_ns;
+        f.sequence = sequence++;
+        benchmark::DoNotOptimize(stage.process("bench", f).forecasts.data());
+      }
+    };
+    send(30, 100'000'000);
+    if (after_overload) send(300, 100'000'000 / 30);
+    state.ResumeTiming();
+    send(20, 100'000'000);
+  }
+  state.counters["s_per_frame"] = benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, ordinary, false)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, after_overload, true)->Iterations(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

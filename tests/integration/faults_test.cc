@@ -442,7 +442,9 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
     }
     ASSERT_FALSE(held.empty()) << "cycle " << cycle << ": the service never opened its shared memory";
     std::this_thread::sleep_for(200ms);
+    held = segments_held_by(service->pid());
     for (const auto& dead : left_by_the_dead) {
+      if (held.count(dead)) continue;  // the new one was given its predecessor's port: that name is its own now
       EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << "cycle " << cycle << ": " << dead << " is still there";
     }
     left_by_the_dead = held;
@@ -452,7 +454,10 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   }
   auto last = start_service("graph", domain, shm);
   std::this_thread::sleep_for(1s);
-  for (const auto& dead : left_by_the_dead) EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << dead;
+  const std::set<std::string> last_holds = segments_held_by(last->pid());
+  for (const auto& dead : left_by_the_dead) {
+    if (!last_holds.count(dead)) EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << dead;
+  }
   for (const auto& live : mine) EXPECT_TRUE(std::filesystem::exists("/dev/shm/" + live)) << "a live participant's " << live;
   last->signal(SIGTERM);
   EXPECT_EQ(last->wait(5s), 0);

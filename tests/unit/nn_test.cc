@@ -1,10 +1,12 @@
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "gradient_check.h"
+#include "nn/flush_subnormals.h"
 #include "nn/gaussian_head.h"
 #include "nn/linear_layer.h"
 #include "nn/lstm_layer.h"
@@ -18,6 +20,31 @@ Eigen::MatrixXd random_matrix(Eigen::Index r, Eigen::Index c, std::mt19937_64& r
   Eigen::MatrixXd m(r, c);
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
   return m;
+}
+
+// Through volatiles, so that the compiler cannot fold the product at build time.
+float product(float a, float b) {
+  volatile float x = a, y = b;
+  return x * y;
+}
+
+TEST(FlushSubnormals, FlushesInItsScopeOnlyAndRestoresTheModeAfter) {
+  if (!FlushSubnormals::supported()) GTEST_SKIP() << "this CPU's flush-to-zero mode is not known to RoadCast";
+  const float subnormal = std::numeric_limits<float>::denorm_min() * 1000.0f;
+  ASSERT_GT(product(1e-30f, 1e-10f), 0.0f) << "subnormal results before the scope";
+  ASSERT_GT(product(subnormal, 1.0f), 0.0f);
+  {
+    const FlushSubnormals flush;
+    EXPECT_EQ(product(1e-30f, 1e-10f), 0.0f) << "a subnormal result";
+    EXPECT_EQ(product(subnormal, 1.0f), 0.0f) << "a subnormal operand";
+    EXPECT_FLOAT_EQ(product(1e-20f, 1e-10f), 1e-30f) << "normal numbers are untouched";
+    {
+      const FlushSubnormals nested;
+    }
+    EXPECT_EQ(product(1e-30f, 1e-10f), 0.0f) << "a nested scope restores the outer one's mode";
+  }
+  EXPECT_GT(product(1e-30f, 1e-10f), 0.0f) << "subnormal results after the scope";
+  EXPECT_GT(product(subnormal, 1.0f), 0.0f);
 }
 
 TEST(GradientCheck, LinearLayer) {
