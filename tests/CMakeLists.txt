@@ -32,6 +32,7 @@ roadcast_test(forecast_stages_test roadcast_forecast roadcast_behavior)
 roadcast_test(stream1_test roadcast_learned)
 roadcast_test(stream2_test roadcast_learned)
 roadcast_test(eval_test roadcast_eval)
+roadcast_test(train_test roadcast_train)
 roadcast_test(loadtest_test roadcast_loadtest)
 roadcast_test(dds_conversion_test roadcast_dds)
 

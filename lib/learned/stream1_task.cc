@@ -1,5 +1,6 @@
 #include "learned/stream1_task.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -157,6 +158,37 @@ double Stream1Task::cluster_term(const std::vector<const Stream1Sample*>& batch,
     }
   }
   return term;
+}
+
+ValidationScore Stream1Task::validate() {
+  ValidationScore score;
+  if (validation_.empty()) return score;
+  score.loss = mean_loss(validation_);
+  const int steps = model_.geometry().predicted_steps;
+  double ade = 0, fde = 0, min_fde = 0;
+  constexpr std::size_t kBatch = 512;
+  for (std::size_t start = 0; start < validation_.size(); start += kBatch) {
+    std::vector<const Stream1Observation*> batch;
+    for (std::size_t k = start; k < std::min(validation_.size(), start + kBatch); ++k) batch.push_back(&validation_[k].observation);
+    const std::vector<Eigen::MatrixXd> out = model_.forward(batch);
+    for (std::size_t j = 0; j < batch.size(); ++j) {
+      const Eigen::Index col = static_cast<Eigen::Index>(j);
+      const Eigen::Matrix2Xd& truth = validation_[start + j].target_m;
+      const auto error_m = [&](int mode, int step) {
+        return (out[static_cast<std::size_t>(step)].col(col).segment<2>(kGaussianOutputs * mode) - truth.col(step)).norm();
+      };
+      Eigen::Index best = 0;
+      model_.mode_logits().col(col).maxCoeff(&best);
+      for (int s = 0; s < steps; ++s) ade += error_m(static_cast<int>(best), s) / steps;
+      fde += error_m(static_cast<int>(best), steps - 1);
+      double least = std::numeric_limits<double>::infinity();
+      for (int m = 0; m < model_.modes(); ++m) least = std::min(least, error_m(m, steps - 1));
+      min_fde += least;
+    }
+  }
+  const double n = static_cast<double>(validation_.size());
+  score.errors = {{"ade_m", ade / n}, {"fde_m", fde / n}, {"min_fde_m", min_fde / n}};
+  return score;
 }
 
 double Stream1Task::mean_loss(const std::vector<Stream1Sample>& samples) {

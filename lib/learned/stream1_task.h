@@ -37,7 +37,9 @@ class Stream1Task : public TrainingTask {
   std::size_t train_size() const override { return train_.size(); }
   std::vector<nn::Parameter*> parameters() override { return model_.parameters(); }
   double train_loss(const std::vector<std::size_t>& batch, bool warm_up, bool backward) override;
-  double validation_loss() override { return mean_loss(validation_); }
+  // The loss, and the most likely mode's ADE and FDE and the least FDE of all modes, in metres.
+  ValidationScore validate() override;
+  std::vector<std::string> error_names() const override { return {"ade_m", "fde_m", "min_fde_m"}; }
   model::ModelFile to_file() override { return model_.to_file(); }
   void restore(const model::ModelFile& file) override;
   // With calibrate_sigma: the sigma scale per step (learned/sigma_calibration.h) on the validation samples.

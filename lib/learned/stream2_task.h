@@ -21,7 +21,7 @@ class Stream2Task : public TrainingTask {
   std::size_t train_size() const override { return train_.size(); }
   std::vector<nn::Parameter*> parameters() override { return model_.parameters(); }
   double train_loss(const std::vector<std::size_t>& batch, bool warm_up, bool backward) override;
-  double validation_loss() override { return mean_squared_error(validation_); }
+  ValidationScore validate() override { return {mean_squared_error(validation_), {}}; }
   model::ModelFile to_file() override { return model_.to_file(); }
   void restore(const model::ModelFile& file) override;
 

@@ -1,5 +1,6 @@
 #include "learned/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -14,16 +15,37 @@ std::unique_ptr<nn::Optimizer> make_optimizer(const config::TrainingSchedule& c,
   return std::make_unique<nn::Adam>(std::move(params), c.learning_rate());
 }
 
+std::string error_name(config::TrainingSchedule::Selection s) {
+  switch (s) {
+    case config::TrainingSchedule::MOST_LIKELY_FDE: return "fde_m";
+    case config::TrainingSchedule::MOST_LIKELY_ADE: return "ade_m";
+    case config::TrainingSchedule::MIN_FDE: return "min_fde_m";
+    default: return "";
+  }
+}
+
 }  // namespace
 
 Trainer::Trainer(const config::TrainingSchedule& schedule, TrainingTask& task)
     : schedule_(schedule),
       task_(task),
       optimizer_(make_optimizer(schedule, task.parameters())),
-      best_validation_loss_(std::numeric_limits<double>::infinity()) {
+      select_by_(error_name(schedule.select_best_by())),
+      best_score_(std::numeric_limits<double>::infinity()) {
   if (task_.train_size() == 0) throw std::invalid_argument("training: no training samples");
   if (schedule_.batch_size() < 1 || schedule_.steps() < 1) throw std::invalid_argument("training: batch_size and steps must be positive");
+  const std::vector<std::string> names = task_.error_names();
+  if (!select_by_.empty() && std::find(names.begin(), names.end(), select_by_) == names.end()) {
+    throw std::invalid_argument("training: select_best_by " + config::TrainingSchedule::Selection_Name(schedule.select_best_by()) +
+                                " is not measured by this stream (choose VALIDATION_LOSS)");
+  }
   best_ = task_.to_file();
+}
+
+double Trainer::selection_score(const ValidationScore& score) const {
+  if (select_by_.empty()) return score.loss;
+  const auto it = score.errors.find(select_by_);
+  return it == score.errors.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
 }
 
 model::ModelFile Trainer::checkpoint_file(int step) {
@@ -31,7 +53,7 @@ model::ModelFile Trainer::checkpoint_file(int step) {
   model::TrainingState& state = *f.mutable_training_state();
   state.set_step(static_cast<std::uint64_t>(step));
   optimizer_->save_state(state);
-  state.set_best_validation_loss(best_validation_loss_);
+  state.set_best_validation_loss(best_score_);
   *state.mutable_best_weights() = best_.weights();
   return f;
 }
@@ -41,7 +63,7 @@ void Trainer::resume(const model::ModelFile& checkpoint) {
   task_.restore(checkpoint);
   optimizer_->load_state(checkpoint.training_state());
   step_ = static_cast<int>(checkpoint.training_state().step());
-  best_validation_loss_ = checkpoint.training_state().best_validation_loss();
+  best_score_ = checkpoint.training_state().best_validation_loss();
   best_ = task_.to_file();
   *best_.mutable_weights() = checkpoint.training_state().best_weights();
 }
@@ -56,14 +78,20 @@ TrainingResult Trainer::train(const ProgressCallback& progress, const Checkpoint
   TrainingResult result;
   TrainingProgress p;
   p.steps = steps;
-  p.validation_loss = std::numeric_limits<double>::quiet_NaN();
-  double loss_sum = 0;
-  int loss_count = 0;
+  double loss_sum = 0, curve_loss_sum = 0;
+  int loss_count = 0, curve_loss_count = 0;
   std::vector<std::size_t> batch(batch_size);
   const auto validate = [&] {
-    p.validation_loss = task_.validation_loss();
-    if (p.validation_loss < best_validation_loss_) {
-      best_validation_loss_ = p.validation_loss;
+    p.validation = task_.validate();
+    if (std::isnan(p.validation.loss)) return;
+    result.curve.push_back({step_, curve_loss_count > 0 ? curve_loss_sum / curve_loss_count : std::numeric_limits<double>::quiet_NaN(), p.validation});
+    curve_loss_sum = 0;
+    curve_loss_count = 0;
+    const double score = selection_score(p.validation);
+    if (score < best_score_) {
+      best_score_ = score;
+      best_validation_ = p.validation;
+      best_step_ = step_;
       best_ = task_.to_file();
     }
   };
@@ -79,8 +107,13 @@ TrainingResult Trainer::train(const ProgressCallback& progress, const Checkpoint
     const double share = static_cast<double>(step_) / steps;
     optimizer_->set_learning_rate(schedule_.learning_rate() * (1.0 - (1.0 - schedule_.final_learning_rate_share()) * share));
     const bool warm_up = step_ < schedule_.warm_up_steps();
-    loss_sum += task_.train_loss(batch, warm_up, true);
+    const double loss = task_.train_loss(batch, warm_up, true);
+    loss_sum += loss;
     ++loss_count;
+    if (!warm_up) {
+      curve_loss_sum += loss;
+      ++curve_loss_count;
+    }
     nn::clip_gradients(task_.parameters(), schedule_.clip_norm());
     optimizer_->step();
     ++step_;
@@ -100,12 +133,14 @@ TrainingResult Trainer::train(const ProgressCallback& progress, const Checkpoint
       loss_count = 0;
     }
   }
-  validate();
-  if (std::isnan(p.validation_loss)) best_ = task_.to_file();
+  if (result.curve.empty() || result.curve.back().step != step_) validate();
+  if (std::isnan(p.validation.loss)) best_ = task_.to_file();
   if (checkpoint) checkpoint(checkpoint_file(step_));
   result.best = best_;
   result.steps_done = step_;
-  result.best_validation_loss = best_validation_loss_;
+  result.best_validation_score = best_score_;
+  result.best_validation = best_validation_;
+  result.best_step = best_step_;
   result.elapsed_s = elapsed_s();
   result.samples_per_s = static_cast<double>(step_ - first_step) * static_cast<double>(batch_size) / std::max(result.elapsed_s, 1e-9);
   return result;

@@ -1,10 +1,11 @@
 // What the training loop (trainer.h) trains: a model, a loss over batches of its training
-// samples, a validation loss to choose the best model by, and its model file.
+// samples, a validation score to choose the best model by, and its model file.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,14 @@
 #include "nn/parameter.h"
 
 namespace roadcast::learned {
+
+// One validation pass: the loss the task minimises and, where the task has them, errors in its
+// outputs' units by name (stream 1: "ade_m", "fde_m" of the most likely mode, "min_fde_m" over
+// all modes). NaN and none without validation samples.
+struct ValidationScore {
+  double loss = std::numeric_limits<double>::quiet_NaN();
+  std::map<std::string, double> errors;
+};
 
 class TrainingTask {
  public:
@@ -21,8 +30,9 @@ class TrainingTask {
   // The mean loss of the training samples `batch` (indices); warm_up selects the warm-up loss
   // where the task has one. With backward, the gradient accumulates in the parameters.
   virtual double train_loss(const std::vector<std::size_t>& batch, bool warm_up, bool backward) = 0;
-  // The loss the best model is chosen by; NaN without validation samples.
-  virtual double validation_loss() = 0;
+  virtual ValidationScore validate() = 0;
+  // The names validate() fills in its errors.
+  virtual std::vector<std::string> error_names() const { return {}; }
   virtual model::ModelFile to_file() = 0;
   // Loads the weights of a file of this task's architecture (std::runtime_error otherwise).
   virtual void restore(const model::ModelFile& file) = 0;

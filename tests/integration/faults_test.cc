@@ -456,7 +456,9 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   std::this_thread::sleep_for(1s);
   const std::set<std::string> last_holds = segments_held_by(last->pid());
   for (const auto& dead : left_by_the_dead) {
-    if (!last_holds.count(dead)) EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << dead;
+    if (!last_holds.count(dead)) {
+      EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << dead;
+    }
   }
   for (const auto& live : mine) EXPECT_TRUE(std::filesystem::exists("/dev/shm/" + live)) << "a live participant's " << live;
   last->signal(SIGTERM);

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -324,12 +325,12 @@ TEST(Trainer, Stream1LearnsAndResumesExactlyFromACheckpoint) {
     return Stream1Task(std::move(m), train, validation);
   };
   Stream1Task whole_task = make_task();
-  const double before = whole_task.validation_loss();
+  const double before = whole_task.validate().loss;
   Trainer whole(small_schedule(90), whole_task);
   std::vector<model::ModelFile> checkpoints;
   const TrainingResult r = whole.train(nullptr, [&](const model::ModelFile& f) { checkpoints.push_back(f); });
   EXPECT_EQ(r.steps_done, 90);
-  EXPECT_LT(r.best_validation_loss, before - 1.0) << "validation NLL from " << before;
+  EXPECT_LT(r.best_validation_score, before - 1.0) << "validation NLL from " << before;
   ASSERT_GE(checkpoints.size(), 3u);
   const model::ModelFile& final_state = checkpoints.back();
 
@@ -345,6 +346,60 @@ TEST(Trainer, Stream1LearnsAndResumesExactlyFromACheckpoint) {
   not_a_checkpoint.clear_training_state();
   Stream1Task other = make_task();
   EXPECT_THROW(Trainer(small_schedule(90), other).resume(not_a_checkpoint), std::runtime_error);
+}
+
+// Selected by the most likely mode's FDE: the kept model is the curve's least, the curve has one
+// point per validation, and the errors are metres against the recorded future: the served
+// predictor (float, world frame) on the same windows measures the same ADE and FDE.
+TEST(Trainer, KeepsTheModelOfTheLeastChosenErrorWithItsCurve) {
+  const Stream1Geometry g{8, 6, 0.1, 3, 2, true};
+  const auto train = make_stream1_samples(synthetic_windows(1, 8, 6), g);
+  const auto validation_windows = synthetic_windows(2, 8, 6);
+  const auto validation = make_stream1_samples(validation_windows, g);
+  Stream1Model m(g, net(8), 4);
+  m.fit_normalization(train);
+  Stream1Task task(std::move(m), train, validation);
+  config::TrainingSchedule schedule = small_schedule(90);
+  schedule.set_select_best_by(config::TrainingSchedule::MOST_LIKELY_FDE);
+  const TrainingResult r = Trainer(schedule, task).train(nullptr, nullptr);
+  ASSERT_EQ(r.curve.size(), 3u) << "validations at steps 30, 60 and 90";
+  double least = std::numeric_limits<double>::infinity();
+  int least_step = 0;
+  for (const CurvePoint& p : r.curve) {
+    EXPECT_TRUE(std::isfinite(p.train_loss)) << "step " << p.step;
+    ASSERT_EQ(p.validation.errors.size(), 3u);
+    EXPECT_LE(p.validation.errors.at("min_fde_m"), p.validation.errors.at("fde_m") + 1e-12);
+    if (p.validation.errors.at("fde_m") < least) {
+      least = p.validation.errors.at("fde_m");
+      least_step = p.step;
+    }
+  }
+  EXPECT_EQ(r.best_validation_score, least);
+  EXPECT_EQ(r.best_step, least_step);
+
+  Stream1Task kept(Stream1Model::from_file(r.best), train, validation);
+  const ValidationScore score = kept.validate();
+  EXPECT_NEAR(score.errors.at("fde_m"), least, 1e-12) << "the file written is the model scored";
+  Stream1Predictor served(Stream1Model::from_file(r.best), "kept");
+  std::vector<std::deque<forecast::TrackSample>> tracks;
+  for (const auto& w : validation_windows) tracks.push_back(as_track(w.observed_m));
+  std::vector<const std::deque<forecast::TrackSample>*> pointers;
+  for (const auto& t : tracks) pointers.push_back(&t);
+  const auto predictions = served.predict(pointers, {100'000'000, 6});
+  double ade = 0, fde = 0;
+  for (std::size_t k = 0; k < validation_windows.size(); ++k) {
+    ASSERT_TRUE(predictions[k]);
+    const auto& steps = predictions[k]->most_likely().steps;
+    for (int s = 0; s < 6; ++s) {
+      const double e = std::hypot(steps[static_cast<std::size_t>(s)].mean_x_m - validation_windows[k].future_m(0, s),
+                                  steps[static_cast<std::size_t>(s)].mean_y_m - validation_windows[k].future_m(1, s));
+      ade += e / 6;
+      if (s == 5) fde += e;
+    }
+  }
+  const double n = static_cast<double>(validation_windows.size());
+  EXPECT_NEAR(ade / n, score.errors.at("ade_m"), 1e-3);
+  EXPECT_NEAR(fde / n, score.errors.at("fde_m"), 1e-3);
 }
 
 // Four cars in a chain 6 m apart (one component, whose Fiedler vector splits it in two pairs) and

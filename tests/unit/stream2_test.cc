@@ -62,7 +62,7 @@ TEST(Stream2Model, GradientCheckAndFileRoundTrip) {
   const std::string path = ::testing::TempDir() + "/stream2.rcmodel";
   nn::write_model_file(path, file);
   Stream2Task loaded(Stream2Model::from_file(nn::read_model_file(path)), few, few);
-  EXPECT_EQ(loaded.validation_loss(), task.validation_loss());
+  EXPECT_EQ(loaded.validate().loss, task.validate().loss);
   file.mutable_architecture()->set_kind("stream1-lstm-encoder-decoder");
   EXPECT_THROW(Stream2Model::from_file(file), std::runtime_error);
 }
@@ -78,14 +78,18 @@ TEST(Stream2Task, TrainingLowersTheValidationErrorReproducibly) {
     s.set_time_budget_s(0);
     s.set_checkpoint_every_steps(0);
     s.set_validate_every_steps(50);
-    const double before = task.validation_loss();
+    const double before = task.validate().loss;
     const TrainingResult r = Trainer(s, task).train(nullptr, nullptr);
-    return std::make_pair(before, r.best_validation_loss);
+    return std::make_pair(before, r.best_validation_score);
   };
   const auto [before, after] = run();
   EXPECT_LT(after, 0.5 * before) << "validation MSE from " << before;
   EXPECT_EQ(run().second, after) << "the same seed trains the same";
   EXPECT_GT(Stream2Task::persistence_squared_error(validation.samples), 0.0);
+  Stream2Task task(Stream2Model(4, 8, 6, 0.1, 8, 3), train.samples, validation.samples);
+  config::TrainingSchedule by_fde;
+  by_fde.set_select_best_by(config::TrainingSchedule::MOST_LIKELY_FDE);
+  EXPECT_THROW(Trainer(by_fde, task), std::invalid_argument) << "stream 2 measures no trajectory errors";
 }
 
 // 20 observations at 0.1 s of agents 1 and 2, with agent 3 only in the last 5.

@@ -1,7 +1,8 @@
 // roadcast-train: trains stream 1 (the LSTM trajectory encoder-decoder, optionally regularized by
 // stream 2's spectral clusters) or stream 2 (the per-agent spectral encoder-decoder) on a
 // dataset's training split or on the synthetic generator, with a progress bar, resumable
-// checkpoints and the model of lowest validation loss written as a model file.
+// checkpoints, the model of the lowest validation score written as a model file, and the curves
+// that led to it as SVG.
 #include <filesystem>
 #include <iostream>
 
@@ -13,24 +14,34 @@
 #include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/progress_bar.h"
+#include "core/text_file.h"
 #include "core/text_proto.h"
 #include "common/dataset_options.h"
 #include "data/dataset_selection.h"
 #include "learned/trainer.h"
 #include "nn/model_file.h"
+#include "train/training_curves.h"
 #include "train/training_setup.h"
 #include "train_config.pb.h"
 
 namespace roadcast {
 namespace {
 
+// " ade_m 0.93 fde_m 2.01 ...", or nothing without errors.
+std::string format_errors(const learned::ValidationScore& score) {
+  std::string out;
+  for (const auto& [name, value] : score.errors) out += fmt::format(" {} {:.3f}", name, value);
+  return out;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{
       "Trains stream 1 (LSTM encoder over agent-centric positions, K trajectory modes with probabilities, each a "
       "bivariate Gaussian per future step, anchored winner takes all, optionally with the spectral-cluster regularizer) or stream 2 (LSTM encoder-decoder over each agent's spectral "
       "coordinates) on the training split of a dataset, or on the synthetic generator by default. Writes the model of "
-      "lowest validation loss; checkpoints periodically; --resume continues from the checkpoint."};
-  std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, log_level = "info";
+      "the lowest validation score (schedule.select_best_by: the loss, or stream 1's errors in metres); checkpoints "
+      "periodically; --resume continues from the checkpoint."};
+  std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, curves_dir, log_level = "info";
   tools::DatasetOptions dataset_options;
   std::optional<int> steps, stream;
   std::optional<double> time_budget_s;
@@ -44,6 +55,9 @@ int run(int argc, char** argv) {
   app.add_option("--out", out_path, "Model file to write");
   app.add_option("--checkpoint", checkpoint_path, "Checkpoint file (default: the model file + .checkpoint)");
   app.add_flag("--resume", resume, "Continue from the checkpoint");
+  app.add_option("--curves", curves_dir,
+                 "Write SVG curves into this folder: loss.svg (training and validation loss against the step) and, for "
+                 "stream 1, errors.svg (validation ADE, FDE and minFDE in metres); the kept model's step marked");
   app.add_option("--model-id", model_id, "Id stored in the model and named on every forecast (default: the file's stem)");
   core::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
@@ -80,8 +94,9 @@ int run(int argc, char** argv) {
     const auto result = trainer.train(
         [&](const learned::TrainingProgress& p) {
           bar.update(p.step, p.steps,
-                     fmt::format("step {}/{} {} {:.4f} val {} {:.4f} {}", p.step, p.steps, p.warm_up ? "warm-up" : loss_name, p.loss,
-                                 loss_name, p.validation_loss, core::ProgressBar::format_duration(p.elapsed_s)),
+                     fmt::format("step {}/{} {} {:.4f} val {} {:.4f}{} {}", p.step, p.steps, p.warm_up ? "warm-up" : loss_name,
+                                 p.loss, loss_name, p.validation.loss, format_errors(p.validation),
+                                 core::ProgressBar::format_duration(p.elapsed_s)),
                      p.eta_s);
         },
         [&](const model::ModelFile& checkpoint) { nn::write_model_file(checkpoint_path, checkpoint); });
@@ -100,14 +115,23 @@ int run(int argc, char** argv) {
       m->set_split(split);
       m->set_value(value);
     };
-    add_metric(loss_name, "validation", result.best_validation_loss);
+    add_metric(loss_name, "validation", result.best_validation.loss);
+    for (const auto& [name, value] : result.best_validation.errors) add_metric(name, "validation", value);
     for (const auto& [name, value] : prepared.validation_metrics) add_metric(name, "validation", value);
     add_metric("training_steps", "train", result.steps_done);
     add_metric("training_sequences_per_s", "train", result.samples_per_s);
     nn::write_model_file(out_path, file);
-    spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, best validation {} {:.4f}", out_path, model_id,
-                 result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s, loss_name,
-                 result.best_validation_loss);
+    spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, kept step {} by {}: validation {} {:.4f}{}", out_path,
+                 model_id, result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s,
+                 result.best_step, config::TrainingSchedule::Selection_Name(schedule.select_best_by()), loss_name,
+                 result.best_validation.loss, format_errors(result.best_validation));
+    if (!curves_dir.empty()) {
+      std::filesystem::create_directories(curves_dir);
+      core::write_text_file(curves_dir + "/loss.svg", train::loss_curve_plot(result.curve, loss_name, result.best_step));
+      const std::string errors = train::error_curve_plot(result.curve, result.best_step);
+      if (!errors.empty()) core::write_text_file(curves_dir + "/errors.svg", errors);
+      spdlog::info("wrote the training curves into {}", curves_dir);
+    }
     return 0;
   });
 }
