@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs RoadCast's build and test dependencies from Debian's packages, if any is missing.
+# Installs RoadCast's build and test dependencies from Debian's packages, if any is missing, and
+# the Debian packages named as arguments (the load test's PyTorch yardstick, say).
 # Idempotent and non-interactive; needs root (or sudo) only when something must be installed.
 set -euo pipefail
 
@@ -14,6 +15,7 @@ packages=(
   libsystemd-dev
   clang-14 libclang-rt-14-dev
   tcpdump iproute2 procps python3
+  "$@"
 )
 
 missing=()

@@ -29,16 +29,20 @@ std::vector<report::BenchmarkFigure> benchmark_medians(const std::string& json_t
 
 std::vector<report::TrainingSpeed> training_speeds(const std::vector<report::BenchmarkFigure>& benchmarks,
                                                    const std::string& pytorch_json_text) {
-  std::map<std::uint32_t, double> ours;
+  // (stream, batch) -> sequences/s, from bench_training's "Stream1TrainStep/64" and the like.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> ours;
   for (const report::BenchmarkFigure& b : benchmarks) {
-    if (b.name() == "Stream1TrainStep") ours[1] = b.items_per_second();
-    if (b.name() == "Stream2TrainStep") ours[2] = b.items_per_second();
+    for (const std::uint32_t stream : {1u, 2u}) {
+      const std::string prefix = "Stream" + std::to_string(stream) + "TrainStep/";
+      if (b.name().rfind(prefix, 0) == 0) ours[{stream, static_cast<std::uint32_t>(std::stoul(b.name().substr(prefix.size())))}] = b.items_per_second();
+    }
   }
   std::vector<report::TrainingSpeed> out;
-  for (const auto& [stream, rate] : ours) {
+  for (const auto& [key, rate] : ours) {
     report::TrainingSpeed t;
-    t.set_what("RoadCast stream " + std::to_string(stream) + " (double, 1 thread)");
-    t.set_stream(stream);
+    t.set_what("RoadCast stream " + std::to_string(key.first) + " (double, 1 thread)");
+    t.set_stream(key.first);
+    t.set_batch(key.second);
     t.set_sequences_per_s(rate);
     t.set_ratio_to_roadcast(1.0);
     out.push_back(t);
@@ -50,8 +54,9 @@ std::vector<report::TrainingSpeed> training_speeds(const std::vector<report::Ben
     report::TrainingSpeed t;
     t.set_what(r.value("name", ""));
     t.set_stream(r.value("stream", 0u));
+    t.set_batch(r.value("batch", 64u));
     t.set_sequences_per_s(r.value("sequences_per_s", 0.0));
-    const auto mine = ours.find(t.stream());
+    const auto mine = ours.find({t.stream(), t.batch()});
     if (mine != ours.end() && mine->second > 0) t.set_ratio_to_roadcast(t.sequences_per_s() / mine->second);
     out.push_back(t);
   }

@@ -34,11 +34,12 @@ void benchmarks_section(std::string& md, const report::LoadTestReport& r) {
 
 void training_section(std::string& md, const report::LoadTestReport& r) {
   if (r.training_size() == 0) return;
-  md += "## Training speed\n\nOne training step (forward, loss, backward through time, Adam) on a batch of 64 sequences of "
-        "each stream's network; RoadCast's `bench_training` beside PyTorch on the same networks, shapes, losses and "
-        "optimizer (`tools/train/pytorch_yardstick.py`, medians of 3).\n\n| trainer | sequences/s | PyTorch / RoadCast |\n|---|---|---|\n";
+  md += "## Training speed\n\nOne training step (forward, loss, backward through time, Adam) of each stream's network on "
+        "batches of 64, 256 and 1,024 sequences; RoadCast's `bench_training` beside PyTorch on the same networks, shapes, "
+        "losses and optimizer (`tools/train/pytorch_yardstick.py`, medians of 3); the ratio is to RoadCast at the same "
+        "batch.\n\n| trainer | batch | sequences/s | PyTorch / RoadCast |\n|---|---|---|---|\n";
   for (const report::TrainingSpeed& t : r.training()) {
-    md += fmt::format("| {} | {:.0f} | {:.2f} |\n", t.what(), t.sequences_per_s(), t.ratio_to_roadcast());
+    md += fmt::format("| {} | {} | {:.0f} | {:.2f} |\n", t.what(), t.batch(), t.sequences_per_s(), t.ratio_to_roadcast());
   }
   md += "\n";
 }

@@ -1,8 +1,12 @@
 // Training cost: one step (forward, loss and its gradient, backward through time, Adam) of each
-// stream's network on a batch of 64 sequences, with the shapes roadcast-train uses (stream 1: 19
-// input steps of 4 features, hidden 48, 30 future steps of 5 Gaussian outputs, NLL; stream 2: 20
-// steps of k = 4 spectral coordinates, hidden 32, 30 future steps, MSE). items_per_second is
-// sequences per second: the figure tools/train/pytorch_yardstick.py measures for PyTorch.
+// stream's network as roadcast-train builds it, on batches of 64, 256 and 1,024 sequences.
+// Stream 1: the served network, 19 input steps of 4 features, hidden 48, the direct head emitting
+// 30 future steps of 6 modes' Gaussians at once and the modes' logits; its loss here is every
+// mode's Gaussian NLL (averaged) plus the logits' cross-entropy against mode 0: the same products
+// as roadcast-train's winner takes all, which picks one mode's gradient a sample, and a loss a
+// yardstick can copy exactly. Stream 2: 20 steps of k = 4 spectral coordinates, hidden 32, the
+// recurrent decoder, 30 future steps, MSE. items_per_second is sequences per second, the figure
+// tools/train/pytorch_yardstick.py measures for PyTorch on the same networks and losses.
 // Run: build/tests/bench/bench_training
 #include <random>
 
@@ -11,56 +15,77 @@
 #include "nn/gaussian_head.h"
 #include "nn/lstm_encoder_decoder.h"
 #include "nn/optimizer.h"
+#include "nn/softmax.h"
 
 namespace {
 
 using namespace roadcast;
 
-constexpr int kBatch = 64;
+constexpr int kFutureSteps = 30;
+constexpr int kModes = 6;
+constexpr int kGaussianOutputs = 5;
 
-std::vector<Eigen::MatrixXd> random_steps(int steps, int rows, std::mt19937_64& rng) {
+Eigen::MatrixXd random_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
   std::normal_distribution<double> n;
-  std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(steps), Eigen::MatrixXd(rows, kBatch));
-  for (auto& m : out) m = m.unaryExpr([&](double) { return n(rng); });
+  return Eigen::MatrixXd(rows, cols).unaryExpr([&](double) { return n(rng); });
+}
+
+std::vector<Eigen::MatrixXd> random_steps(int steps, Eigen::Index rows, Eigen::Index batch, std::mt19937_64& rng) {
+  std::vector<Eigen::MatrixXd> out;
+  for (int s = 0; s < steps; ++s) out.push_back(random_matrix(rows, batch, rng));
   return out;
 }
 
-// loss(raw step, target step, d raw) -> loss value
-template <typename Loss>
-void train_steps(benchmark::State& state, int input, int hidden, int observed, int output, int target_rows, Loss loss) {
+void Stream1TrainStep(benchmark::State& state) {
+  const Eigen::Index batch = state.range(0);
   std::mt19937_64 rng(1);
-  nn::LstmEncoderDecoder network({input, hidden, 30, output}, rng);
+  nn::LstmEncoderDecoder network({4, 48, kFutureSteps, kGaussianOutputs * kModes, nn::DecoderKind::kDirect, kModes}, rng);
   nn::Adam adam(network.parameters(), 1e-3);
-  const auto x = random_steps(observed, input, rng);
-  const auto y = random_steps(30, target_rows, rng);
+  const auto x = random_steps(19, 4, batch, rng);
+  const auto y = random_steps(kFutureSteps, 2, batch, rng);
+  const std::vector<int> labels(static_cast<std::size_t>(batch), 0);
+  Eigen::MatrixXd d_mode, d_logits;
   for (auto _ : state) {
-    const std::vector<Eigen::MatrixXd> raw = network.forward(x);
+    const std::vector<Eigen::MatrixXd>& raw = network.forward(x);
+    std::vector<Eigen::MatrixXd> draw(raw.size(), Eigen::MatrixXd(kGaussianOutputs * kModes, batch));
+    double total = 0;
+    for (std::size_t s = 0; s < raw.size(); ++s) {
+      for (int m = 0; m < kModes; ++m) {
+        total += nn::gaussian_nll(raw[s].middleRows(kGaussianOutputs * m, kGaussianOutputs), y[s], d_mode);
+        draw[s].middleRows(kGaussianOutputs * m, kGaussianOutputs) = d_mode / static_cast<double>(raw.size() * kModes);
+      }
+    }
+    total += nn::cross_entropy(network.summary(), labels, d_logits);
+    network.backward(draw, d_logits);
+    adam.step();
+    benchmark::DoNotOptimize(total);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * batch);
+}
+BENCHMARK(Stream1TrainStep)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+void Stream2TrainStep(benchmark::State& state) {
+  const Eigen::Index batch = state.range(0);
+  std::mt19937_64 rng(1);
+  nn::LstmEncoderDecoder network({4, 32, kFutureSteps, 4}, rng);
+  nn::Adam adam(network.parameters(), 1e-3);
+  const auto x = random_steps(20, 4, batch, rng);
+  const auto y = random_steps(kFutureSteps, 4, batch, rng);
+  for (auto _ : state) {
+    const std::vector<Eigen::MatrixXd>& raw = network.forward(x);
     std::vector<Eigen::MatrixXd> draw(raw.size());
     double total = 0;
     for (std::size_t s = 0; s < raw.size(); ++s) {
-      total += loss(raw[s], y[s], draw[s]);
+      total += nn::mse(raw[s], y[s], draw[s]);
       draw[s] /= static_cast<double>(raw.size());
     }
     network.backward(draw);
     adam.step();
     benchmark::DoNotOptimize(total);
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBatch);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * batch);
 }
-
-void Stream1TrainStep(benchmark::State& state) {
-  train_steps(state, 4, 48, 19, 5, 2, [](const Eigen::MatrixXd& raw, const Eigen::MatrixXd& y, Eigen::MatrixXd& d) {
-    return nn::gaussian_nll(raw, y, d);
-  });
-}
-BENCHMARK(Stream1TrainStep)->Unit(benchmark::kMillisecond);
-
-void Stream2TrainStep(benchmark::State& state) {
-  train_steps(state, 4, 32, 20, 4, 4, [](const Eigen::MatrixXd& raw, const Eigen::MatrixXd& y, Eigen::MatrixXd& d) {
-    return nn::mse(raw, y, d);
-  });
-}
-BENCHMARK(Stream2TrainStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(Stream2TrainStep)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

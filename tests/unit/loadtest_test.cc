@@ -94,6 +94,27 @@ TEST(BenchmarkResults, MediansInMillisecondsAndBadInputRefused) {
                std::runtime_error);
 }
 
+TEST(BenchmarkResults, TrainingSpeedsComparedAtTheSameBatch) {
+  std::vector<report::BenchmarkFigure> ours(3);
+  ours[0].set_name("Stream1TrainStep/64");
+  ours[0].set_items_per_second(6000);
+  ours[1].set_name("Stream1TrainStep/1024");
+  ours[1].set_items_per_second(9000);
+  ours[2].set_name("Stream1PerFrame/270");
+  const std::string pytorch = R"({"torch": "1.13.1", "results": [
+    {"name": "pytorch stream 1 float32 1 thread batch 64", "stream": 1, "batch": 64, "sequences_per_s": 3000},
+    {"name": "pytorch stream 1 float32 1 thread batch 1024", "stream": 1, "batch": 1024, "sequences_per_s": 18000},
+    {"name": "pytorch stream 1 float32 1 thread batch 256", "stream": 1, "batch": 256, "sequences_per_s": 5000}]})";
+  const auto t = training_speeds(ours, pytorch);
+  ASSERT_EQ(t.size(), 5u) << "RoadCast at two batches, PyTorch at three";
+  EXPECT_EQ(t[0].batch(), 64u);
+  EXPECT_EQ(t[1].batch(), 1024u);
+  EXPECT_DOUBLE_EQ(t[2].ratio_to_roadcast(), 0.5) << "against RoadCast at batch 64";
+  EXPECT_DOUBLE_EQ(t[3].ratio_to_roadcast(), 2.0) << "against RoadCast at batch 1024";
+  EXPECT_DOUBLE_EQ(t[4].ratio_to_roadcast(), 0.0) << "no RoadCast figure at batch 256: no ratio";
+  EXPECT_THROW(training_speeds(ours, "[]"), std::runtime_error);
+}
+
 TEST(LoadMatrix, DefaultsAndLyftCases) {
   const auto no_lyft = load_matrix({}, "");
   ASSERT_EQ(no_lyft.size(), 16u) << "4 agent counts x (10 Hz with 1 and 2 workers, 20 Hz, flat out)";

@@ -7,6 +7,8 @@
 #   ./tools/loadtest/run.sh [--out DIR] [--no-benchmarks] ...
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
+# The training-speed yardstick: PyTorch, with OpenBLAS (without it PyTorch uses the reference BLAS).
+"$root/tools/setup-deps.sh" python3-torch libopenblas0-pthread
 "$root/tools/build.sh" roadcast-loadtest bench_graph bench_forecast bench_training
 build="${ROADCAST_BUILD_DIR:-$root/build}"
 cd "$root"
