@@ -25,6 +25,7 @@ struct GaussianStep {
 struct TrajectoryRequest {
   std::int64_t step_ns = 100'000'000;  // forecast step length
   int steps = 30;                      // horizon in steps
+  int modes = 0;                       // the most likely modes wanted at most; 0: all there are
 };
 
 struct TrajectoryMode {
@@ -34,7 +35,8 @@ struct TrajectoryMode {
 
 // One agent's forecast, and the method that made it: the model's id, or the baseline that stood
 // in for it (a track too short for the model). Modes are sorted by probability, most likely
-// first; their probabilities sum to 1.
+// first; their probabilities sum to 1, or to less when the request asked for fewer modes than
+// the method has (the rest is on the modes left out).
 struct TrajectoryPrediction {
   std::vector<TrajectoryMode> modes;
   std::string method;

@@ -15,7 +15,7 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
                events, std::move(clock)),
       events_(std::move(events)),
       predictor_(std::move(predictor)),
-      request_{std::llround(config.step_s() * 1e9), config.horizon_steps()},
+      request_{std::llround(config.step_s() * 1e9), config.horizon_steps(), static_cast<int>(config.published_modes())},
       shard_(config.shard_index(), config.shard_count()) {}
 
 TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, core::Frame& frame) {

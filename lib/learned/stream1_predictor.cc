@@ -35,6 +35,7 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
   inference_.run(batch);
   const int steps = std::clamp(request.steps, 0, g.predicted_steps);
   const int K = model_.modes();
+  const int served = request.modes > 0 ? std::min(K, request.modes) : K;  // the most likely ones
   const Eigen::MatrixXd p = nn::softmax(inference_.mode_logits().cast<double>());
   std::vector<int> order(static_cast<std::size_t>(K));
   for (std::size_t j = 0; j < rows.size(); ++j) {
@@ -43,8 +44,8 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p(a, col) > p(b, col); });
     forecast::TrajectoryPrediction& prediction = out[rows[j]].emplace();
     prediction.method = model_id_;
-    prediction.modes.resize(static_cast<std::size_t>(K));
-    for (int rank = 0; rank < K; ++rank) {
+    prediction.modes.resize(static_cast<std::size_t>(served));
+    for (int rank = 0; rank < served; ++rank) {
       forecast::TrajectoryMode& mode = prediction.modes[static_cast<std::size_t>(rank)];
       mode.probability = p(order[static_cast<std::size_t>(rank)], col);
       mode.steps.resize(static_cast<std::size_t>(steps));
@@ -73,7 +74,7 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
     for (std::size_t j = 0; j < rows.size(); ++j) {
       const Eigen::Index row = static_cast<Eigen::Index>(j);
       forecast::TrajectoryPrediction& prediction = *out[rows[j]];
-      for (int rank = 0; rank < K; ++rank) {
+      for (int rank = 0; rank < served; ++rank) {
         const Eigen::Index c = kGaussianOutputs * mode_order_(rank, row);
         prediction.modes[static_cast<std::size_t>(rank)].steps[static_cast<std::size_t>(s)] = {
             gaussians_(row, c), gaussians_(row, c + 1), gaussians_(row, c + 2), gaussians_(row, c + 3), gaussians_(row, c + 4)};

@@ -18,7 +18,8 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   Stream1Predictor(const Stream1Predictor&) = delete;
   Stream1Predictor& operator=(const Stream1Predictor&) = delete;
   std::string method() const override { return model_id_; }
-  // Forecasts min(request.steps, the model's horizon) steps; request.step_ns must be the model's
+  // Forecasts min(request.steps, the model's horizon) steps of the request.modes most likely modes
+  // (all with 0); request.step_ns must be the model's
   // step (the factory checks the service config against the model at start).
   // A track forecast must reach back observed_steps - 1 model steps (forecast::positions_on_step).
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(

@@ -152,6 +152,35 @@ TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
 }
 
 
+// The config's horizon, step and published modes reach the predictor as its request.
+class RequestRecorder : public TrajectoryPredictor {
+ public:
+  explicit RequestRecorder(TrajectoryRequest& seen) : seen_(seen) {}
+  std::string method() const override { return "records"; }
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+                                                           const TrajectoryRequest& request) override {
+    seen_ = request;
+    return std::vector<std::optional<TrajectoryPrediction>>(tracks.size());
+  }
+
+ private:
+  TrajectoryRequest& seen_;
+};
+
+TEST(TrajectoryStage, AsksThePredictorForTheConfiguredHorizonAndModes) {
+  config::TrajectoryServiceConfig c;
+  c.set_horizon_steps(12);
+  c.set_published_modes(2);
+  TrajectoryRequest seen{0, 0, 0};
+  TrajectoryStage stage(c, std::make_unique<RequestRecorder>(seen));
+  core::Frame f;
+  f.agents.push_back(core::Agent{});
+  stage.process("s", f);
+  EXPECT_EQ(seen.step_ns, 100'000'000);
+  EXPECT_EQ(seen.steps, 12);
+  EXPECT_EQ(seen.modes, 2);
+}
+
 // A writer that creeps its stamps (1 us a frame: nothing is ever old enough to forget by time) and
 // sends 1,000 new agent ids each frame: the state stays at the cap, the oldest agents going first.
 TEST(TrajectoryStage, TrackedAgentsStayAtTheCapUnderAWriterOfEndlessNewIds) {

@@ -502,6 +502,16 @@ TEST(TrajectoryPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRe
   EXPECT_EQ(f[0]->modes.size(), 6u) << "the shipped model has six modes";
   EXPECT_EQ(f[0]->most_likely().steps.size(), static_cast<std::size_t>(c.horizon_steps()));
   EXPECT_NEAR(f[0]->most_likely().steps[29].mean_x_m, track.back().x_m + 60 * std::cos(0.5), 10.0) << "20 m/s for 3 s, give or take";
+  // Asked for the two most likely modes (published_modes): the first two of all six, as they were.
+  const auto two = p->predict({&track}, {100'000'000, c.horizon_steps(), 2});
+  ASSERT_TRUE(two[0]);
+  ASSERT_EQ(two[0]->modes.size(), 2u);
+  for (std::size_t m = 0; m < 2; ++m) {
+    EXPECT_EQ(two[0]->modes[m].probability, f[0]->modes[m].probability);
+    EXPECT_EQ(two[0]->modes[m].steps[29].mean_x_m, f[0]->modes[m].steps[29].mean_x_m);
+    EXPECT_EQ(two[0]->modes[m].steps[29].rho, f[0]->modes[m].steps[29].rho);
+  }
+  EXPECT_LT(two[0]->modes[0].probability + two[0]->modes[1].probability, 1.0) << "the model's, not renormalized";
 
   c.set_step_s(0.05);
   EXPECT_THROW(make_trajectory_predictor(c), std::runtime_error) << "the model's step is 0.1 s";
