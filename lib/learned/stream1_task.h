@@ -9,6 +9,7 @@
 // what its probability is scored as. Validation: the same without the regularizer.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "learned/stream1_model.h"
@@ -27,6 +28,7 @@ struct ModeTraining {
   // anchor_margin) times the anchor's.
   double anchor_margin = 0.0;
   bool calibrate_sigma = false;
+  std::string select_best_by;  // one of Stream1Task::error_names(), or empty for the loss
 };
 
 class Stream1Task : public TrainingTask {
@@ -40,6 +42,7 @@ class Stream1Task : public TrainingTask {
   // The loss, and the most likely mode's ADE and FDE and the least FDE of all modes, in metres.
   ValidationScore validate() override;
   std::vector<std::string> error_names() const override { return {"ade_m", "fde_m", "min_fde_m"}; }
+  std::string selected_by() const override { return training_.select_best_by; }
   model::ModelFile to_file() override { return model_.to_file(); }
   void restore(const model::ModelFile& file) override;
   // With calibrate_sigma: the sigma scale per step (learned/sigma_calibration.h) on the validation samples.

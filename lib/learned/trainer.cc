@@ -15,29 +15,19 @@ std::unique_ptr<nn::Optimizer> make_optimizer(const config::TrainingSchedule& c,
   return std::make_unique<nn::Adam>(std::move(params), c.learning_rate());
 }
 
-std::string error_name(config::TrainingSchedule::Selection s) {
-  switch (s) {
-    case config::TrainingSchedule::MOST_LIKELY_FDE: return "fde_m";
-    case config::TrainingSchedule::MOST_LIKELY_ADE: return "ade_m";
-    case config::TrainingSchedule::MIN_FDE: return "min_fde_m";
-    default: return "";
-  }
-}
-
 }  // namespace
 
 Trainer::Trainer(const config::TrainingSchedule& schedule, TrainingTask& task)
     : schedule_(schedule),
       task_(task),
       optimizer_(make_optimizer(schedule, task.parameters())),
-      select_by_(error_name(schedule.select_best_by())),
+      select_by_(task.selected_by()),
       best_score_(std::numeric_limits<double>::infinity()) {
   if (task_.train_size() == 0) throw std::invalid_argument("training: no training samples");
   if (schedule_.batch_size() < 1 || schedule_.steps() < 1) throw std::invalid_argument("training: batch_size and steps must be positive");
   const std::vector<std::string> names = task_.error_names();
   if (!select_by_.empty() && std::find(names.begin(), names.end(), select_by_) == names.end()) {
-    throw std::invalid_argument("training: select_best_by " + config::TrainingSchedule::Selection_Name(schedule.select_best_by()) +
-                                " is not measured by this stream (choose VALIDATION_LOSS)");
+    throw std::invalid_argument("training: the task keeps its best model by " + select_by_ + ", which it does not measure");
   }
   best_ = task_.to_file();
 }

@@ -1,7 +1,7 @@
 // The training loop every stream shares: mini-batches drawn by seed and step (so a resumed run
 // draws what the uninterrupted one would), an optional warm-up loss, Adam or RMSprop with a
 // linearly falling learning rate and global-norm clipping, checkpoints that resume exactly, and
-// the model of the lowest validation score (schedule.select_best_by) kept, with the curve of
+// the model of the lowest validation score (the task's selected_by()) kept, with the curve of
 // training loss and validation scores that led to it.
 #pragma once
 
@@ -38,7 +38,7 @@ struct TrainingResult {
   model::ModelFile best;  // lowest validation score (the last model without validation)
   int steps_done = 0;
   bool stopped_by_time_budget = false;
-  double best_validation_score = 0.0;  // of select_best_by
+  double best_validation_score = 0.0;  // of the task's selected_by()
   int best_step = 0;                   // 0 when resumed past it
   ValidationScore best_validation;     // all of the best model's; empty when resumed past it
   std::vector<CurvePoint> curve;       // this run's validations (after a resume, from there on)
@@ -48,7 +48,7 @@ struct TrainingResult {
 
 class Trainer {
  public:
-  // Throws std::invalid_argument when the task does not report what select_best_by names.
+  // Throws std::invalid_argument when the task does not measure what it selects by.
   Trainer(const config::TrainingSchedule& schedule, TrainingTask& task);
 
   // Continues from a checkpoint written by this trainer's checkpoint callback.

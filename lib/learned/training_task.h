@@ -33,6 +33,8 @@ class TrainingTask {
   virtual ValidationScore validate() = 0;
   // The names validate() fills in its errors.
   virtual std::vector<std::string> error_names() const { return {}; }
+  // Which of them keeps the best model; empty: the loss.
+  virtual std::string selected_by() const { return ""; }
   virtual model::ModelFile to_file() = 0;
   // Loads the weights of a file of this task's architecture (std::runtime_error otherwise).
   virtual void restore(const model::ModelFile& file) = 0;

@@ -56,6 +56,17 @@ learned::FiedlerForecast learned_fiedler_forecast(const std::string& path, const
   return [forecasts](std::size_t window, double, int steps) { return Eigen::VectorXd((*forecasts)[window].head(steps)); };
 }
 
+// The name Stream1Task::validate() gives the error a selection keeps the best model by.
+std::string selection_error(config::Stream1TrainConfig::Selection s) {
+  switch (s) {
+    case config::Stream1TrainConfig::MOST_LIKELY_FDE: return "fde_m";
+    case config::Stream1TrainConfig::MOST_LIKELY_ADE: return "ade_m";
+    case config::Stream1TrainConfig::MIN_FDE: return "min_fde_m";
+    case config::Stream1TrainConfig::VALIDATION_NLL: break;
+  }
+  return "";
+}
+
 }  // namespace
 
 PreparedTraining prepare_training(const config::TrainConfig& config, const data::SelectedScenes& scenes) {
@@ -120,7 +131,8 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   model.fit_normalization(train);
   out.task = std::make_unique<learned::Stream1Task>(std::move(model), std::move(train),
                                                     learned::make_stream1_samples(validation_windows, geometry), r,
-                                                    learned::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(), s1.calibrate_sigma()});
+                                                    learned::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(), s1.calibrate_sigma(),
+                                                                          selection_error(s1.select_best_by())});
   out.label = "stream 1";
   out.validation_loss_name = "nll";
   return out;

@@ -358,10 +358,10 @@ TEST(Trainer, KeepsTheModelOfTheLeastChosenErrorWithItsCurve) {
   const auto validation = make_stream1_samples(validation_windows, g);
   Stream1Model m(g, net(8), 4);
   m.fit_normalization(train);
-  Stream1Task task(std::move(m), train, validation);
-  config::TrainingSchedule schedule = small_schedule(90);
-  schedule.set_select_best_by(config::TrainingSchedule::MOST_LIKELY_FDE);
-  const TrainingResult r = Trainer(schedule, task).train(nullptr, nullptr);
+  ModeTraining by_fde;
+  by_fde.select_best_by = "fde_m";
+  Stream1Task task(std::move(m), train, validation, {}, by_fde);
+  const TrainingResult r = Trainer(small_schedule(90), task).train(nullptr, nullptr);
   ASSERT_EQ(r.curve.size(), 3u) << "validations at steps 30, 60 and 90";
   double least = std::numeric_limits<double>::infinity();
   int least_step = 0;
@@ -378,6 +378,10 @@ TEST(Trainer, KeepsTheModelOfTheLeastChosenErrorWithItsCurve) {
   EXPECT_EQ(r.best_step, least_step);
 
   Stream1Task kept(Stream1Model::from_file(r.best), train, validation);
+  ModeTraining by_nothing_measured;
+  by_nothing_measured.select_best_by = "lateral_error_m";
+  Stream1Task unmeasured(Stream1Model::from_file(r.best), train, validation, {}, by_nothing_measured);
+  EXPECT_THROW(Trainer(small_schedule(90), unmeasured), std::invalid_argument);
   const ValidationScore score = kept.validate();
   EXPECT_NEAR(score.errors.at("fde_m"), least, 1e-12) << "the file written is the model scored";
   Stream1Predictor served(Stream1Model::from_file(r.best), "kept");

@@ -86,10 +86,6 @@ TEST(Stream2Task, TrainingLowersTheValidationErrorReproducibly) {
   EXPECT_LT(after, 0.5 * before) << "validation MSE from " << before;
   EXPECT_EQ(run().second, after) << "the same seed trains the same";
   EXPECT_GT(Stream2Task::persistence_squared_error(validation.samples), 0.0);
-  Stream2Task task(Stream2Model(4, 8, 6, 0.1, 8, 3), train.samples, validation.samples);
-  config::TrainingSchedule by_fde;
-  by_fde.set_select_best_by(config::TrainingSchedule::MOST_LIKELY_FDE);
-  EXPECT_THROW(Trainer(by_fde, task), std::invalid_argument) << "stream 2 measures no trajectory errors";
 }
 
 // 20 observations at 0.1 s of agents 1 and 2, with agent 3 only in the last 5.

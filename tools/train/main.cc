@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
       "Trains stream 1 (LSTM encoder over agent-centric positions, K trajectory modes with probabilities, each a "
       "bivariate Gaussian per future step, anchored winner takes all, optionally with the spectral-cluster regularizer) or stream 2 (LSTM encoder-decoder over each agent's spectral "
       "coordinates) on the training split of a dataset, or on the synthetic generator by default. Writes the model of "
-      "the lowest validation score (schedule.select_best_by: the loss, or stream 1's errors in metres); checkpoints "
+      "the lowest validation score (stream1.select_best_by: the NLL or an error in metres; stream 2: its MSE); checkpoints "
       "periodically; --resume continues from the checkpoint."};
   std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, curves_dir, log_level = "info";
   tools::DatasetOptions dataset_options;
@@ -123,7 +123,7 @@ int run(int argc, char** argv) {
     nn::write_model_file(out_path, file);
     spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, kept step {} by {}: validation {} {:.4f}{}", out_path,
                  model_id, result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s,
-                 result.best_step, config::TrainingSchedule::Selection_Name(schedule.select_best_by()), loss_name,
+                 result.best_step, prepared.task->selected_by().empty() ? loss_name : prepared.task->selected_by(), loss_name,
                  result.best_validation.loss, format_errors(result.best_validation));
     if (!curves_dir.empty()) {
       std::filesystem::create_directories(curves_dir);
