@@ -108,11 +108,19 @@ std::vector<std::string> Stream1Task::calibrate(model::ModelFile& best) {
                       validation_.size(), scale(0), scale(scale.size() - 1))};
 }
 
-double Stream1Task::loss(const std::vector<const Stream1Sample*>& batch, bool warm_up, bool regularize, bool backward) {
+std::vector<Eigen::MatrixXd> Stream1Task::forward(const std::vector<const Stream1Sample*>& batch) {
   std::vector<const Stream1Observation*> observations;
   observations.reserve(batch.size());
   for (const Stream1Sample* s : batch) observations.push_back(&s->observation);
-  const std::vector<Eigen::MatrixXd> out = model_.forward(observations);
+  return model_.forward(observations);
+}
+
+double Stream1Task::loss(const std::vector<const Stream1Sample*>& batch, bool warm_up, bool regularize, bool backward) {
+  return loss_of(batch, forward(batch), warm_up, regularize, backward);
+}
+
+double Stream1Task::loss_of(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::MatrixXd>& out, bool warm_up,
+                            bool regularize, bool backward) {
   const Eigen::Index B = static_cast<Eigen::Index>(batch.size());
   const std::vector<int> winner = winners(batch, out);
   std::vector<Eigen::MatrixXd> d_out(out.size(), Eigen::MatrixXd::Zero(kGaussianOutputs * model_.modes(), B));
@@ -163,17 +171,18 @@ double Stream1Task::cluster_term(const std::vector<const Stream1Sample*>& batch,
 ValidationScore Stream1Task::validate() {
   ValidationScore score;
   if (validation_.empty()) return score;
-  score.loss = mean_loss(validation_);
   const int steps = model_.geometry().predicted_steps;
-  double ade = 0, fde = 0, min_fde = 0;
+  double loss_sum = 0, ade = 0, fde = 0, min_fde = 0;
   constexpr std::size_t kBatch = 512;
   for (std::size_t start = 0; start < validation_.size(); start += kBatch) {
-    std::vector<const Stream1Observation*> batch;
-    for (std::size_t k = start; k < std::min(validation_.size(), start + kBatch); ++k) batch.push_back(&validation_[k].observation);
-    const std::vector<Eigen::MatrixXd> out = model_.forward(batch);
+    std::vector<const Stream1Sample*> batch;
+    for (std::size_t k = start; k < std::min(validation_.size(), start + kBatch); ++k) batch.push_back(&validation_[k]);
+    // One forward pass for the loss and the errors.
+    const std::vector<Eigen::MatrixXd> out = forward(batch);
+    loss_sum += loss_of(batch, out, false, false, false) * static_cast<double>(batch.size());
     for (std::size_t j = 0; j < batch.size(); ++j) {
       const Eigen::Index col = static_cast<Eigen::Index>(j);
-      const Eigen::Matrix2Xd& truth = validation_[start + j].target_m;
+      const Eigen::Matrix2Xd& truth = batch[j]->target_m;
       const auto error_m = [&](int mode, int step) {
         return (out[static_cast<std::size_t>(step)].col(col).segment<2>(kGaussianOutputs * mode) - truth.col(step)).norm();
       };
@@ -187,12 +196,9 @@ ValidationScore Stream1Task::validate() {
     }
   }
   const double n = static_cast<double>(validation_.size());
+  score.loss = loss_sum / n;
   score.errors = {{"ade_m", ade / n}, {"fde_m", fde / n}, {"min_fde_m", min_fde / n}};
   return score;
-}
-
-double Stream1Task::mean_loss(const std::vector<Stream1Sample>& samples) {
-  return batched_mean(samples, [this](const std::vector<const Stream1Sample*>& b) { return loss(b, false, false, false); });
 }
 
 }  // namespace roadcast::learned

@@ -48,13 +48,15 @@ class Stream1Task : public TrainingTask {
   // With calibrate_sigma: the sigma scale per step (learned/sigma_calibration.h) on the validation samples.
   std::vector<std::string> calibrate(model::ModelFile& best) override;
 
-  // The validation loss of samples, in batches, no gradients.
-  double mean_loss(const std::vector<Stream1Sample>& samples);
   // The loss of a batch, with the regularizer when enabled (what training minimises after the warm-up).
   double loss(const std::vector<const Stream1Sample*>& batch, bool warm_up, bool regularize, bool backward);
   Stream1Model& model() { return model_; }
 
  private:
+  std::vector<Eigen::MatrixXd> forward(const std::vector<const Stream1Sample*>& batch);
+  // The loss of a batch from its forward pass (out and the model's mode logits).
+  double loss_of(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::MatrixXd>& out, bool warm_up,
+                 bool regularize, bool backward);
   // b1 |mu - mu_c| + b2 |sigma - sigma_c| averaged over the batch at one step; adds its gradient to d.
   double cluster_term(const std::vector<const Stream1Sample*>& batch, int step, const Eigen::MatrixXd& out,
                       Eigen::MatrixXd& d) const;
