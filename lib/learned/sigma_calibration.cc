@@ -8,10 +8,11 @@
 
 namespace roadcast::learned {
 
-Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<Stream1Sample>& samples, double coverage) {
-  if (samples.empty()) throw std::invalid_argument("calibrated_sigma_scale: no samples");
+MahalanobisPool::MahalanobisPool(int predicted_steps) : m2_(static_cast<std::size_t>(std::max(predicted_steps, 1))) {}
+
+void MahalanobisPool::add(Stream1Model& model, const std::vector<Stream1Sample>& samples) {
   const int steps = model.geometry().predicted_steps;
-  std::vector<std::vector<double>> m2(static_cast<std::size_t>(steps));
+  if (static_cast<std::size_t>(steps) != m2_.size()) throw std::invalid_argument("MahalanobisPool: the model predicts another number of steps");
   constexpr std::size_t kBatch = 512;
   for (std::size_t start = 0; start < samples.size(); start += kBatch) {
     std::vector<const Stream1Observation*> batch;
@@ -25,19 +26,36 @@ Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<St
       for (int s = 0; s < steps; ++s) {
         const nn::Gaussian2 g = nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(col).segment<kGaussianOutputs>(kGaussianOutputs * best));
         const Eigen::Vector2d truth = samples[start + j].target_m.col(s);
-        m2[static_cast<std::size_t>(s)].push_back(nn::mahalanobis2(g, truth.x(), truth.y()));
+        m2_[static_cast<std::size_t>(s)].push_back(nn::mahalanobis2(g, truth.x(), truth.y()));
       }
     }
   }
-  const Eigen::VectorXd current = model.sigma_scale();
-  Eigen::VectorXd scale(steps);
-  for (int s = 0; s < steps; ++s) {
-    std::vector<double>& v = m2[static_cast<std::size_t>(s)];
+}
+
+Eigen::VectorXd MahalanobisPool::correction(double coverage) const {
+  if (windows() == 0) throw std::invalid_argument("sigma calibration: no windows");
+  Eigen::VectorXd factor(static_cast<Eigen::Index>(m2_.size()));
+  for (std::size_t s = 0; s < m2_.size(); ++s) {
+    std::vector<double> v = m2_[s];
     const std::size_t at = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(coverage * static_cast<double>(v.size()))) - 1);
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(at), v.end());
     // A quantile of 0 (every truth on the mean) would scale sigma to 0: keep a floor.
-    scale(s) = current(s) * std::sqrt(std::max(v[at], 1e-12) / 4.0);
+    factor(static_cast<Eigen::Index>(s)) = std::sqrt(std::max(v[at], 1e-12) / 4.0);
   }
+  return factor;
+}
+
+Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<Stream1Sample>& samples, double coverage) {
+  MahalanobisPool pool(model.geometry().predicted_steps);
+  pool.add(model, samples);
+  return model.sigma_scale().cwiseProduct(pool.correction(coverage));
+}
+
+Eigen::VectorXd apply_sigma_correction(model::ModelFile& file, const Eigen::VectorXd& correction) {
+  Stream1Model m = Stream1Model::from_file(file);
+  const Eigen::VectorXd scale = m.sigma_scale().cwiseProduct(correction);
+  m.set_sigma_scale(scale);
+  *file.mutable_normalization() = m.to_file().normalization();
   return scale;
 }
 

@@ -18,9 +18,30 @@ namespace roadcast::learned {
 
 inline constexpr double kTwoSigmaCoverage = 0.8646647167633873;  // 1 - exp(-2)
 
+// Per predicted step, the squared Mahalanobis distances of true positions from a model's most
+// likely mode, pooled over the windows (and the models) added.
+class MahalanobisPool {
+ public:
+  explicit MahalanobisPool(int predicted_steps);
+  // Each sample's true position at every step against the model's most likely mode, as the model
+  // stands (its current sigma scale included). The model's steps must be the pool's.
+  void add(Stream1Model& model, const std::vector<Stream1Sample>& samples);
+  std::size_t windows() const { return m2_.front().size(); }
+  // The factor per step on the sigmas of the models added that puts `coverage` of the pooled true
+  // positions inside the 2-sigma ellipse. Throws std::invalid_argument when the pool is empty.
+  Eigen::VectorXd correction(double coverage = kTwoSigmaCoverage) const;
+
+ private:
+  std::vector<std::vector<double>> m2_;  // per step
+};
+
 // The factor per predicted step (the model's current scale times the correction), from samples'
 // true positions against the model's most likely mode. Throws std::invalid_argument without samples.
 Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<Stream1Sample>& samples,
                                        double coverage = kTwoSigmaCoverage);
+
+// Multiplies a stream 1 model file's sigma scale by `correction` (one factor per step, measured on
+// the file's model as it stands); returns the new scale.
+Eigen::VectorXd apply_sigma_correction(model::ModelFile& file, const Eigen::VectorXd& correction);
 
 }  // namespace roadcast::learned

@@ -101,9 +101,9 @@ double Stream1Task::assigned_loss(const std::vector<const Stream1Sample*>& batch
 std::vector<std::string> Stream1Task::calibrate(model::ModelFile& best) {
   if (!training_.calibrate_sigma || validation_.empty()) return {};
   Stream1Model m = Stream1Model::from_file(best);
-  const Eigen::VectorXd scale = calibrated_sigma_scale(m, validation_);
-  m.set_sigma_scale(scale);
-  *best.mutable_normalization() = m.to_file().normalization();
+  MahalanobisPool pool(m.geometry().predicted_steps);
+  pool.add(m, validation_);
+  const Eigen::VectorXd scale = apply_sigma_correction(best, pool.correction());
   return {fmt::format("sigma calibrated on {} validation windows: x{:.2f} at the first step, x{:.2f} at the last",
                       validation_.size(), scale(0), scale(scale.size() - 1))};
 }

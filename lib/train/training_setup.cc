@@ -99,6 +99,11 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   }
 
   const auto& s1 = config.stream1();
+  if (s1.calibrate_sigma() && s1.calibration_folds() != 0 &&
+      (s1.calibration_folds() < 2 || static_cast<std::size_t>(s1.calibration_folds()) > scenes.train.size())) {
+    throw std::runtime_error(fmt::format("stream1.calibration_folds {}: 0, or 2 up to the {} training scenes", s1.calibration_folds(),
+                                         scenes.train.size()));
+  }
   learned::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s, s1.heading_steps(),
                                     s1.velocity_steps(),   s1.residual_over_constant_velocity()};
   if (geometry.velocity_steps == 0) {

@@ -23,7 +23,8 @@ struct PreparedTraining {
   std::vector<std::pair<std::string, double>> validation_metrics;  // e.g. the persistence baseline's MSE
 };
 
-// Throws std::runtime_error when there are no training windows or a stream 2 model does not fit.
+// Throws std::runtime_error when there are no training windows, a stream 2 model does not fit or
+// stream1.calibration_folds does not fit the training scenes.
 PreparedTraining prepare_training(const config::TrainConfig& config, const data::SelectedScenes& scenes);
 
 }  // namespace roadcast::train

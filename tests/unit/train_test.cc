@@ -1,10 +1,18 @@
 #include <cmath>
 #include <limits>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "data/dataset_selection.h"
+#include "eval/trajectory_evaluation.h"
+#include "learned/sigma_calibration.h"
+#include "learned/stream1_model.h"
+#include "nn/model_file.h"
+#include "train/out_of_fold_calibration.h"
 #include "train/training_curves.h"
+#include "train/training_setup.h"
 
 namespace roadcast::train {
 namespace {
@@ -42,6 +50,89 @@ TEST(TrainingCurves, LossAndErrorsAgainstTheStepWithTheKeptModelMarked) {
   EXPECT_EQ(count(errors, "<polyline"), 4u) << "three errors and the marker";
   for (auto& p : curve) p.validation.errors.clear();
   EXPECT_TRUE(error_curve_plot(curve, 60).empty()) << "a stream without errors in metres draws none";
+}
+
+std::vector<core::Scene> scenes_named(const std::vector<std::string>& names) {
+  std::vector<core::Scene> out(names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) out[k].name = names[k];
+  return out;
+}
+
+TEST(CalibrationFolds, EveryScenesInOneFoldDealtByNameEvenly) {
+  const auto scenes = scenes_named({"e", "b", "g", "a", "d", "c", "f"});
+  const auto folds = calibration_folds(scenes, 3);
+  ASSERT_EQ(folds.size(), 3u);
+  std::multiset<std::size_t> seen;
+  for (const auto& f : folds) {
+    EXPECT_GE(f.size(), 2u);
+    EXPECT_LE(f.size(), 3u);
+    seen.insert(f.begin(), f.end());
+  }
+  EXPECT_EQ(seen, (std::multiset<std::size_t>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(folds[0], (std::vector<std::size_t>{3, 4, 2})) << "a, d, g: dealt in the order of the names, not of the input";
+  const auto reordered = calibration_folds(scenes_named({"a", "b", "c", "d", "e", "f", "g"}), 3);
+  EXPECT_EQ(reordered[0], (std::vector<std::size_t>{0, 3, 6}));
+  EXPECT_THROW(calibration_folds(scenes, 1), std::invalid_argument);
+  EXPECT_THROW(calibration_folds(scenes, 8), std::invalid_argument);
+}
+
+config::TrainConfig small_synthetic_recipe() {
+  config::TrainConfig c;
+  config::DatasetSelection& d = *c.mutable_data();
+  d.mutable_synthetic()->set_agents(12);
+  d.mutable_synthetic()->set_duration_s(4);
+  d.mutable_synthetic()->set_warmup_s(1);
+  d.set_observed_steps(6);
+  d.set_predicted_steps(4);
+  d.set_window_stride(3);
+  c.mutable_stream1()->set_hidden_size(6);
+  c.mutable_stream1()->set_modes(2);
+  c.mutable_schedule()->set_steps(30);
+  c.mutable_schedule()->set_time_budget_s(0);
+  return c;
+}
+
+// Out of fold: one model per fold, each trained by the recipe on the other folds' scenes, so
+// every training window is scored once; the factor lands in the file as the new sigma scale.
+TEST(OutOfFoldCalibration, ScoresEveryTrainingWindowOnceWithAModelPerFold) {
+  config::TrainConfig config = small_synthetic_recipe();
+  config.mutable_stream1()->set_calibration_folds(2);
+  const data::SelectedScenes scenes = data::select_scenes(config.data());
+  ASSERT_EQ(scenes.train.size(), 4u);
+  PreparedTraining prepared = prepare_training(config, scenes);
+  learned::Trainer trainer(config.schedule(), *prepared.task);
+  const learned::TrainingResult result = trainer.train([](const learned::TrainingProgress&) {}, [](const model::ModelFile&) {});
+
+  std::set<int> folds_seen;
+  int last_step = 0;
+  const FoldProgress progress = [&](int fold, int folds, const learned::TrainingProgress& p) {
+    EXPECT_EQ(folds, 2);
+    folds_seen.insert(fold);
+    last_step = p.step;
+  };
+  const learned::Stream1Geometry geometry = learned::Stream1Model::from_file(result.best).geometry();
+  const OutOfFoldCorrection c = out_of_fold_sigma_correction(config, scenes, geometry, progress);
+  EXPECT_EQ(folds_seen, (std::set<int>{0, 1}));
+  EXPECT_EQ(last_step, 30) << "each fold model trains the recipe's steps";
+  const data::WindowOptions options{6, 4, 3};
+  EXPECT_EQ(c.windows, eval::windows_of(scenes.train, options).size());
+  ASSERT_EQ(c.factor.size(), 4);
+  EXPECT_TRUE((c.factor.array() > 0).all() && c.factor.allFinite());
+
+  model::ModelFile validation_calibrated = result.best, out_of_fold = result.best;
+  config::TrainConfig on_validation = config;
+  on_validation.mutable_stream1()->set_calibration_folds(0);
+  calibrate(on_validation, scenes, *prepared.task, validation_calibrated, progress);
+  calibrate(config, scenes, *prepared.task, out_of_fold, progress);
+  const Eigen::VectorXd scale = learned::Stream1Model::from_file(out_of_fold).sigma_scale();
+  EXPECT_LT((scale - c.factor).cwiseAbs().maxCoeff(), 1e-12) << "the same folds, the same factor on an uncalibrated model";
+  EXPECT_GT((scale - learned::Stream1Model::from_file(validation_calibrated).sigma_scale()).cwiseAbs().maxCoeff(), 1e-6)
+      << "out of fold is not the validation windows' factor";
+
+  config.mutable_stream1()->set_calibration_folds(1);
+  EXPECT_THROW(prepare_training(config, scenes), std::runtime_error);
+  config.mutable_stream1()->set_calibration_folds(5);
+  EXPECT_THROW(prepare_training(config, scenes), std::runtime_error) << "more folds than training scenes";
 }
 
 }  // namespace

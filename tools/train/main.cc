@@ -5,6 +5,7 @@
 // that led to it as SVG.
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -20,6 +21,7 @@
 #include "data/dataset_selection.h"
 #include "learned/trainer.h"
 #include "nn/model_file.h"
+#include "train/out_of_fold_calibration.h"
 #include "train/training_curves.h"
 #include "train/training_setup.h"
 #include "train_config.pb.h"
@@ -104,7 +106,18 @@ int run(int argc, char** argv) {
     if (result.stopped_by_time_budget) spdlog::warn("time budget reached after {} steps of {}", result.steps_done, schedule.steps());
 
     model::ModelFile file = result.best;
-    for (const std::string& note : prepared.task->calibrate(file)) spdlog::info("{}", note);
+    std::unique_ptr<core::ProgressBar> fold_bar;
+    int bar_fold = -1;
+    const auto notes = train::calibrate(config, scenes, *prepared.task, file, [&](int fold, int folds, const learned::TrainingProgress& p) {
+      if (fold != bar_fold) {
+        if (fold_bar) fold_bar->finish();
+        fold_bar = std::make_unique<core::ProgressBar>(fmt::format("calibration fold {}/{}", fold + 1, folds));
+        bar_fold = fold;
+      }
+      fold_bar->update(p.step, p.steps, fmt::format("step {}/{} {}", p.step, p.steps, core::ProgressBar::format_duration(p.elapsed_s)), p.eta_s);
+    });
+    if (fold_bar) fold_bar->finish();
+    for (const std::string& note : notes) spdlog::info("{}", note);
     file.set_model_id(model_id);
     google::protobuf::TextFormat::PrintToString(config, file.mutable_training_config());
     file.set_dataset(scenes.dataset);
