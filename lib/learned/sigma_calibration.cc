@@ -13,11 +13,10 @@ MahalanobisPool::MahalanobisPool(int predicted_steps) : m2_(static_cast<std::siz
 void MahalanobisPool::add(Stream1Model& model, const std::vector<Stream1Sample>& samples) {
   const int steps = model.geometry().predicted_steps;
   if (static_cast<std::size_t>(steps) != m2_.size()) throw std::invalid_argument("MahalanobisPool: the model predicts another number of steps");
-  constexpr std::size_t kBatch = 512;
-  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
-    std::vector<const Stream1Observation*> batch;
-    for (std::size_t k = start; k < std::min(samples.size(), start + kBatch); ++k) batch.push_back(&samples[k].observation);
-    const std::vector<Eigen::MatrixXd> out = model.forward(batch);
+  for_each_batch(samples, [&](const std::vector<const Stream1Sample*>& batch) {
+    std::vector<const Stream1Observation*> observations;
+    for (const Stream1Sample* sample : batch) observations.push_back(&sample->observation);
+    const std::vector<Eigen::MatrixXd> out = model.forward(observations);
     const Eigen::MatrixXd& logits = model.mode_logits();
     for (std::size_t j = 0; j < batch.size(); ++j) {
       const Eigen::Index col = static_cast<Eigen::Index>(j);
@@ -25,11 +24,11 @@ void MahalanobisPool::add(Stream1Model& model, const std::vector<Stream1Sample>&
       logits.col(col).maxCoeff(&best);
       for (int s = 0; s < steps; ++s) {
         const nn::Gaussian2 g = nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(col).segment<kGaussianOutputs>(kGaussianOutputs * best));
-        const Eigen::Vector2d truth = samples[start + j].target_m.col(s);
+        const Eigen::Vector2d truth = batch[j]->target_m.col(s);
         m2_[static_cast<std::size_t>(s)].push_back(nn::mahalanobis2(g, truth.x(), truth.y()));
       }
     }
-  }
+  });
 }
 
 Eigen::VectorXd MahalanobisPool::correction(double coverage) const {
@@ -43,12 +42,6 @@ Eigen::VectorXd MahalanobisPool::correction(double coverage) const {
     factor(static_cast<Eigen::Index>(s)) = std::sqrt(std::max(v[at], 1e-12) / 4.0);
   }
   return factor;
-}
-
-Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<Stream1Sample>& samples, double coverage) {
-  MahalanobisPool pool(model.geometry().predicted_steps);
-  pool.add(model, samples);
-  return model.sigma_scale().cwiseProduct(pool.correction(coverage));
 }
 
 Eigen::VectorXd apply_sigma_correction(model::ModelFile& file, const Eigen::VectorXd& correction) {

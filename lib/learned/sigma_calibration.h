@@ -13,6 +13,7 @@
 
 #include "learned/stream1_model.h"
 #include "learned/stream1_sample.h"
+#include "learned/training_task.h"
 
 namespace roadcast::learned {
 
@@ -34,11 +35,6 @@ class MahalanobisPool {
  private:
   std::vector<std::vector<double>> m2_;  // per step
 };
-
-// The factor per predicted step (the model's current scale times the correction), from samples'
-// true positions against the model's most likely mode. Throws std::invalid_argument without samples.
-Eigen::VectorXd calibrated_sigma_scale(Stream1Model& model, const std::vector<Stream1Sample>& samples,
-                                       double coverage = kTwoSigmaCoverage);
 
 // Multiplies a stream 1 model file's sigma scale by `correction` (one factor per step, measured on
 // the file's model as it stands); returns the new scale.

@@ -173,10 +173,7 @@ ValidationScore Stream1Task::validate() {
   if (validation_.empty()) return score;
   const int steps = model_.geometry().predicted_steps;
   double loss_sum = 0, ade = 0, fde = 0, min_fde = 0;
-  constexpr std::size_t kBatch = 512;
-  for (std::size_t start = 0; start < validation_.size(); start += kBatch) {
-    std::vector<const Stream1Sample*> batch;
-    for (std::size_t k = start; k < std::min(validation_.size(), start + kBatch); ++k) batch.push_back(&validation_[k]);
+  for_each_batch(validation_, [&](const std::vector<const Stream1Sample*>& batch) {
     // One forward pass for the loss and the errors.
     const std::vector<Eigen::MatrixXd> out = forward(batch);
     loss_sum += loss_of(batch, out, false, false, false) * static_cast<double>(batch.size());
@@ -194,7 +191,7 @@ ValidationScore Stream1Task::validate() {
       for (int m = 0; m < model_.modes(); ++m) least = std::min(least, error_m(m, steps - 1));
       min_fde += least;
     }
-  }
+  });
   const double n = static_cast<double>(validation_.size());
   score.loss = loss_sum / n;
   score.errors = {{"ade_m", ade / n}, {"fde_m", fde / n}, {"min_fde_m", min_fde / n}};

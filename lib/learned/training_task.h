@@ -43,18 +43,27 @@ class TrainingTask {
   virtual std::vector<std::string> calibrate(model::ModelFile& /*best*/) { return {}; }
 };
 
-// The mean of a per-sample loss over `samples` evaluated in batches (no gradients): loss_of(batch)
-// returns the mean over the batch of pointers it is given. NaN without samples.
+// Evaluation passes (no gradients) go through the network in batches of this many samples.
+inline constexpr std::size_t kEvaluationBatch = 512;
+
+// Calls each_batch(batch) for `samples` in order, kEvaluationBatch pointers at a time.
+template <typename Sample, typename EachBatch>
+void for_each_batch(const std::vector<Sample>& samples, EachBatch each_batch) {
+  std::vector<const Sample*> batch;
+  for (std::size_t start = 0; start < samples.size(); start += kEvaluationBatch) {
+    batch.clear();
+    for (std::size_t k = start; k < std::min(samples.size(), start + kEvaluationBatch); ++k) batch.push_back(&samples[k]);
+    each_batch(batch);
+  }
+}
+
+// The mean of a per-sample loss over `samples` evaluated in batches: loss_of(batch) returns the
+// mean over the batch of pointers it is given. NaN without samples.
 template <typename Sample, typename LossOf>
-double batched_mean(const std::vector<Sample>& samples, LossOf loss_of, std::size_t batch_size = 512) {
+double batched_mean(const std::vector<Sample>& samples, LossOf loss_of) {
   if (samples.empty()) return std::numeric_limits<double>::quiet_NaN();
   double total = 0;
-  std::vector<const Sample*> batch;
-  for (std::size_t start = 0; start < samples.size(); start += batch_size) {
-    batch.clear();
-    for (std::size_t k = start; k < std::min(samples.size(), start + batch_size); ++k) batch.push_back(&samples[k]);
-    total += loss_of(batch) * static_cast<double>(batch.size());
-  }
+  for_each_batch(samples, [&](const std::vector<const Sample*>& batch) { total += loss_of(batch) * static_cast<double>(batch.size()); });
   return total / static_cast<double>(samples.size());
 }
 

@@ -41,11 +41,10 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
     data::SelectedScenes fold_scenes;
     fold_scenes.dataset = scenes.dataset;
     fold_scenes.validation = scenes.validation;
+    std::vector<bool> in_fold(scenes.train.size(), false);
+    for (const std::size_t k : dealt[f]) in_fold[k] = true;
     std::vector<core::Scene> held_out;
-    for (std::size_t k = 0; k < scenes.train.size(); ++k) {
-      const bool in_fold = std::find(dealt[f].begin(), dealt[f].end(), k) != dealt[f].end();
-      (in_fold ? held_out : fold_scenes.train).push_back(scenes.train[k]);
-    }
+    for (std::size_t k = 0; k < scenes.train.size(); ++k) (in_fold[k] ? held_out : fold_scenes.train).push_back(scenes.train[k]);
     PreparedTraining prepared = prepare_training(fold_config, fold_scenes);
     learned::Trainer trainer(fold_config.schedule(), *prepared.task);
     const learned::TrainingResult result = trainer.train(

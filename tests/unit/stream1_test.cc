@@ -228,7 +228,9 @@ TEST(SigmaCalibration, TwoSigmaHoldsWhatAGaussianPromisesAtEveryStep) {
   double off = 0;
   for (double v : before) off = std::max(off, std::abs(v - kTwoSigmaCoverage));
   EXPECT_GT(off, 0.05) << "uncalibrated, the ellipses are off";
-  const Eigen::VectorXd scale = calibrated_sigma_scale(model, samples);
+  MahalanobisPool pool(4);
+  pool.add(model, samples);
+  const Eigen::VectorXd scale = model.sigma_scale().cwiseProduct(pool.correction());
   model.set_sigma_scale(scale);
   const std::vector<double> after = coverage(model);
   for (int s = 0; s < 4; ++s) EXPECT_NEAR(after[static_cast<std::size_t>(s)], kTwoSigmaCoverage, 0.01) << "step " << s;
