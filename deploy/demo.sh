@@ -56,7 +56,7 @@ done
 pids+=($!)
 "$build/tools/echo/roadcast-echo" rc/behavior --domain "$domain" --every 10 &
 pids+=($!)
-replay_args=(--domain "$domain" --rate "$rate" --loop --wait-subscribers 2 --log-level warn)
+replay_args=(--domain "$domain" --rate "$rate" --loop --wait-subscribers 3 --log-level warn)
 if [ ${#paths[@]} -eq 0 ]; then replay_args+=(--synthetic); else replay_args+=("${paths[@]}"); fi
 "$build/tools/replay/roadcast-replay" "${replay_args[@]}" >"$logs/replay.log" 2>&1 &
 pids+=($!)

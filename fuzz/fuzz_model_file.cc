@@ -1,7 +1,8 @@
 // Model files. The first byte, counted from '0': bit 0 repairs the rest (if it parses as a ModelFile it is written
 // anew with magic, version and checksum set, so the fuzzer reaches past the checksum into the
-// models' own checks), bit 1 picks the service that loads it (trajectory or spectral). A file the
-// service accepts at start must then forecast a short synthetic scene, finite.
+// models' own checks), bits 1 and 2 pick the service that loads it (trajectory, spectral or
+// behavior). A file the service accepts at start must then serve a short synthetic scene, its
+// forecasts finite.
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
@@ -27,7 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream(model_path, std::ios::binary | std::ios::trunc) << bytes;
   }
   roadcast::fuzz::PipelineConfigs configs;
-  if ((choice & 2) != 0) {
+  if ((choice & 4) != 0) {
+    configs.behavior.set_model_path(model_path);
+  } else if ((choice & 2) != 0) {
     configs.spectral.set_model_path(model_path);
   } else {
     configs.trajectory.set_model_path(model_path);

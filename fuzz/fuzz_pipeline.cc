@@ -78,24 +78,29 @@ class SharedSpectrumPredictor : public forecast::SpectrumPredictor {
 }  // namespace
 
 Pipeline::Pipeline(const PipelineConfigs& c)
-    : Pipeline(c, learned::make_trajectory_predictor(c.trajectory), learned::make_spectrum_predictor(c.spectral)) {}
+    : Pipeline(c, learned::make_trajectory_predictor(c.trajectory), learned::make_spectrum_predictor(c.spectral),
+               learned::load_behavior_model(c.behavior)) {}
 
 std::unique_ptr<Pipeline> Pipeline::with_shared_models() {
   static const PipelineConfigs defaults;
   static const std::shared_ptr<forecast::TrajectoryPredictor> trajectory = learned::make_trajectory_predictor(defaults.trajectory);
   static const std::shared_ptr<forecast::SpectrumPredictor> spectral = learned::make_spectrum_predictor(defaults.spectral);
+  static const learned::LoadedBehaviorModel behavior = learned::load_behavior_model(defaults.behavior);
   return std::unique_ptr<Pipeline>(new Pipeline(defaults, std::make_unique<SharedTrajectoryPredictor>(trajectory),
-                                                std::make_unique<SharedSpectrumPredictor>(spectral)));
+                                                std::make_unique<SharedSpectrumPredictor>(spectral), behavior));
 }
 
 Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
-                   std::unique_ptr<forecast::SpectrumPredictor> spectral)
+                   std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior)
     : graph_(c.graph, counters_, [this] { return now_ns_; }),
       trajectory_(c.trajectory, std::move(trajectory), counters_, [this] { return now_ns_; }),
       spectral_(c.spectral, std::move(spectral), counters_, [this] { return now_ns_; }),
-      behavior_(c.behavior, counters_, [this] { return now_ns_; }) {}
+      behavior_(c.behavior, counters_, [this] { return now_ns_; }),
+      learned_behavior_(c.behavior, std::move(behavior.model), behavior.model_id, counters_, [this] { return now_ns_; }) {}
 
 void Pipeline::agents(const ::roadcast::AgentFrame& sample) {
+  ::roadcast::BehaviorForecast labels;
+  if (learned_behavior_.process(sample, labels)) check_reads_back<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>(labels);
   ::roadcast::TrajectoryForecast forecast;
   if (trajectory_.process(sample, forecast)) {
     check_reads_back<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>(forecast);
@@ -145,6 +150,7 @@ void Pipeline::advance(std::int64_t ns) {
   trajectory_.housekeeping();
   spectral_.housekeeping();
   behavior_.housekeeping();
+  learned_behavior_.housekeeping();
 }
 
 }  // namespace roadcast::fuzz

@@ -1,5 +1,6 @@
 // The four services' sample steps (dds/service_steps.h), by default with their default configs and
-// shipped models, chained as the topics chain them, on a clock the input drives. Every message a step
+// shipped models, chained as the topics chain them (roadcast-behavior both ways: the learned
+// classifier on rc/agents, the rule on rc/spectrum_forecast), on a clock the input drives. Every message a step
 // publishes must serialize and read back, and every forecast must be finite with positive sigmas.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include "core/scene.h"
 #include "core/service_counters.h"
 #include "dds/service_steps.h"
+#include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcast.h"
 
 namespace roadcast::fuzz {
@@ -30,11 +32,12 @@ class Pipeline {
   // Default configs, and predictors shared by every pipeline of this process: the shipped models
   // read once (a predictor keeps no state between calls; the stages keep it all).
   static std::unique_ptr<Pipeline> with_shared_models();
-  // One sample into roadcast-graph and roadcast-trajectory; the graph published goes on.
+  // One sample into roadcast-graph, roadcast-trajectory and the learned roadcast-behavior; the
+  // graph published goes on.
   void agents(const ::roadcast::AgentFrame& sample);
   // One sample into roadcast-spectral; the forecast published goes on.
   void graph(const ::roadcast::TrafficGraph& sample);
-  // One sample into roadcast-behavior.
+  // One sample into the rule's roadcast-behavior.
   void spectrum(const ::roadcast::SpectrumForecast& sample);
   // The receiver's clock moves on, and every step does its housekeeping.
   void advance(std::int64_t ns);
@@ -43,7 +46,7 @@ class Pipeline {
 
  private:
   Pipeline(const PipelineConfigs& configs, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
-           std::unique_ptr<forecast::SpectrumPredictor> spectral);
+           std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior);
 
   std::int64_t now_ns_ = 1'000'000'000;
   core::ServiceCounters counters_;
@@ -51,6 +54,7 @@ class Pipeline {
   dds::TrajectoryStep trajectory_;
   dds::SpectralStep spectral_;
   dds::BehaviorStep behavior_;
+  dds::LearnedBehaviorStep learned_behavior_;
 };
 
 }  // namespace roadcast::fuzz

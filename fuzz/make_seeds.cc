@@ -95,6 +95,9 @@ void write_source_seeds(const fs::path& out, const fs::path& source) {
   write_seed(out / "model_file", "stream1-repaired", "1" + stream1);
   write_seed(out / "model_file", "stream2", "2" + stream2);
   write_seed(out / "model_file", "stream2-repaired", "3" + stream2);
+  const std::string behavior = read_bytes(source / "deploy/models/behavior-synthetic.rcmodel");
+  write_seed(out / "model_file", "behavior", "4" + behavior);
+  write_seed(out / "model_file", "behavior-repaired", "5" + behavior);
   for (const auto& e : fs::directory_iterator(source / "deploy/dds")) {
     write_seed(out / "dds_profile", e.path().filename().string(), read_bytes(e.path()));
   }

@@ -31,6 +31,11 @@ struct Rejection {
 struct ValidationResult {
   bool frame_accepted = true;
   std::vector<Rejection> rejections;
+  // The frame as a whole refused, for `reason`.
+  void refuse(RejectReason reason, std::string detail) {
+    frame_accepted = false;
+    rejections.push_back({reason, std::nullopt, std::move(detail)});
+  }
 };
 
 class FrameValidator {

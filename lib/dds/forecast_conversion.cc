@@ -130,12 +130,19 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
 
 ::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,
                                                  const std::vector<behavior::AgentLabel>& labels) {
+  return to_behavior_message(from.source_id(), from.stamp_ns(), from.sequence_number(), method,
+                             static_cast<double>(from.steps()) * static_cast<double>(from.step_ns()) * 1e-9, labels);
+}
+
+::roadcast::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
+                                                 const std::string& method, double horizon_s,
+                                                 const std::vector<behavior::AgentLabel>& labels) {
   ::roadcast::BehaviorForecast m;
-  m.source_id(from.source_id());
-  m.stamp_ns(from.stamp_ns());
-  m.sequence_number(from.sequence_number());
+  m.source_id(source_id);
+  m.stamp_ns(stamp_ns);
+  m.sequence_number(sequence);
   m.method(method);
-  m.horizon_s(static_cast<double>(from.steps()) * static_cast<double>(from.step_ns()) * 1e-9);
+  m.horizon_s(horizon_s);
   for (const behavior::AgentLabel& l : labels) {
     ::roadcast::AgentBehavior b;
     b.agent_id(l.agent_id);

@@ -28,6 +28,11 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
                            std::int64_t step_ns, const core::AgentShard& shard, const std::vector<forecast::AgentForecast>& forecasts,
                            ::roadcast::TrajectoryForecast& m);
 
+// horizon_s: how far ahead the labels look (the rule: the forecast's horizon; the learned
+// classifier labels the driver from the observed window: 0).
+::roadcast::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
+                                                 const std::string& method, double horizon_s,
+                                                 const std::vector<behavior::AgentLabel>& labels);
 ::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,
                                                  const std::vector<behavior::AgentLabel>& labels);
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "behavior/behavior_stage.h"
+#include "behavior/learned_behavior_stage.h"
 #include "core/receiver_clock.h"
 #include "core/service_counters.h"
 #include "dds/service_loop.h"
@@ -91,6 +92,20 @@ class BehaviorStep {
  private:
   StepLogs logs_;
   behavior::BehaviorStage stage_;
+};
+
+// The learned classifier's step: rc/agents in, rc/behavior out.
+class LearnedBehaviorStep {
+ public:
+  LearnedBehaviorStep(const config::BehaviorServiceConfig& config, behavior::BehaviorClassifierModel model, std::string method,
+                      core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
+  bool process(const ::roadcast::AgentFrame& sample, ::roadcast::BehaviorForecast& out);
+  void housekeeping();
+  const behavior::LearnedBehaviorStage& stage() const { return stage_; }
+
+ private:
+  StepLogs logs_;
+  behavior::LearnedBehaviorStage stage_;
 };
 
 }  // namespace roadcast::dds

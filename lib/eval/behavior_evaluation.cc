@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -9,7 +10,7 @@
 #include "behavior/confusion_matrix.h"
 #include "behavior/threshold_calibration.h"
 #include "graph/traffic_graph.h"
-#include "inspect/graph_stage_run.h"
+#include "eval/scene_behavior_features.h"
 #include "inspect/style_accuracy.h"
 
 namespace roadcast::eval {
@@ -49,6 +50,16 @@ bool comparable(const BehaviorWindow& w, const behavior::Thresholds& future_rule
   return truth_of(w, future_rule) != BehaviorLabel::kUnknown && w.theta_rate_observed && w.relative_speed;
 }
 
+void fill_confusion(const behavior::ConfusionMatrix& m, report::BehaviorScore& s) {
+  s.set_windows(static_cast<std::uint64_t>(m.total()));
+  s.set_weighted_accuracy(m.weighted_accuracy());
+  for (BehaviorLabel t : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding}) {
+    for (BehaviorLabel p : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding, BehaviorLabel::kUnknown}) {
+      s.add_confusion(static_cast<std::uint64_t>(m.count(t, p)));
+    }
+  }
+}
+
 report::BehaviorScore score(const std::string& method, const std::vector<BehaviorWindow>& train,
                             const std::vector<BehaviorWindow>& test, const behavior::Thresholds& future_rule,
                             std::optional<double> BehaviorWindow::*input) {
@@ -66,13 +77,20 @@ report::BehaviorScore score(const std::string& method, const std::vector<Behavio
   for (const BehaviorWindow& w : test) {
     if (comparable(w, future_rule)) m.add(truth_of(w, future_rule), behavior::classify(w.*input, th));
   }
-  s.set_windows(static_cast<std::uint64_t>(m.total()));
-  s.set_weighted_accuracy(m.weighted_accuracy());
-  for (BehaviorLabel t : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding}) {
-    for (BehaviorLabel p : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding, BehaviorLabel::kUnknown}) {
-      s.add_confusion(static_cast<std::uint64_t>(m.count(t, p)));
-    }
+  fill_confusion(m, s);
+  return s;
+}
+
+report::BehaviorScore score_classifier(const behavior::BehaviorClassifierModel& classifier, const std::string& model_id,
+                                       const std::vector<BehaviorWindow>& test, const behavior::Thresholds& future_rule) {
+  report::BehaviorScore s;
+  s.set_method("learned: " + model_id);
+  behavior::ConfusionMatrix m;
+  for (const BehaviorWindow& w : test) {
+    if (!comparable(w, future_rule)) continue;
+    m.add(truth_of(w, future_rule), w.features ? behavior::most_likely(classifier.probabilities(*w.features)) : BehaviorLabel::kUnknown);
   }
+  fill_confusion(m, s);
   return s;
 }
 
@@ -84,35 +102,42 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
   const auto variant = config.behavior().variant();
   std::map<std::string, const core::Scene*> scene_of;
   for (const core::Scene& s : scenes) scene_of[s.name] = &s;
-  // Per scene: theta' and speed per (frame, agent); computed once per scene.
-  std::map<std::string, std::map<std::pair<std::int64_t, core::AgentId>, double>> theta;
+  // Per scene: the graph stage's theta' and the speeds, computed once; per frame the graph and the
+  // classifier's features of every agent (windows of many agents end on the same frame).
+  std::map<std::string, std::unique_ptr<SceneBehaviorFeatures>> features_of_scene;
   std::map<std::string, std::map<std::int64_t, std::unordered_map<core::AgentId, double>>> speed;
   std::map<std::pair<std::string, std::int64_t>, graph::TrafficGraph> graphs;
+  std::map<std::pair<std::string, std::int64_t>, std::unordered_map<core::AgentId, Eigen::VectorXd>> features_at;
   std::vector<BehaviorWindow> out;
   out.reserve(windows.size());
   for (const data::TrajectoryWindow& w : windows) {
     const core::Scene& scene = *scene_of.at(w.scene);
     const int observed = static_cast<int>(w.observed_m.cols()), predicted = static_cast<int>(w.future_m.cols());
-    if (!theta.count(w.scene)) {
-      auto& t = theta[w.scene];
-      for (const auto& r : inspect::run_graph_stage(scene, config).rates) t[{r.frame_index, r.agent}] = r.rate(variant);
+    auto& scene_features = features_of_scene[w.scene];
+    if (!scene_features) {
+      scene_features = std::make_unique<SceneBehaviorFeatures>(scene, config, observed);
       speed[w.scene] = speeds(scene, observed - 1);
     }
-    const auto& t = theta.at(w.scene);
     BehaviorWindow b;
     const std::int64_t last = w.first_index + observed - 1;
-    if (auto it = t.find({last, w.agent}); it != t.end()) b.theta_rate_observed = it->second;
-    if (auto it = t.find({last + predicted, w.agent}); it != t.end()) b.theta_rate_future = it->second;
+    const auto rate = [&](std::int64_t frame) -> std::optional<double> {
+      const ObservedThetaRates r = scene_features->theta_rates(frame, w.agent);
+      return variant == config::BehaviorConfig::WEIGHTED_DEGREE ? r.weighted_degree : r.distinct_neighbours;
+    };
+    b.theta_rate_observed = rate(last);
+    b.theta_rate_future = rate(last + predicted);
     if (auto st = selected.styles.find(w.scene); st != selected.styles.end()) {
       if (auto s = st->second.find(w.agent); s != st->second.end()) b.style = s->second;
     }
+    auto at = features_at.find({w.scene, last});
+    if (at == features_at.end()) at = features_at.emplace(std::make_pair(w.scene, last), scene_features->at(last)).first;
+    if (const auto f = at->second.find(w.agent); f != at->second.end()) b.features = f->second;
     // Own speed over the observed window against the mean of the DGG neighbours' at its last frame.
     const auto& v = speed.at(w.scene);
     const core::Frame* frame = scene.frame_at(last);
     const auto speeds_now = v.find(last);
     if (frame != nullptr && speeds_now != v.end()) {
       const double own = (w.observed_m.col(observed - 1) - w.observed_m.col(0)).norm() / ((observed - 1) * scene.step_s());
-      // Windows of many agents end on the same frame: its graph is built once.
       auto cached = graphs.find({w.scene, last});
       if (cached == graphs.end()) cached = graphs.emplace(std::make_pair(w.scene, last), graph::build_traffic_graph(*frame, config.graph())).first;
       const graph::TrafficGraph& g = cached->second;
@@ -132,7 +157,8 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
   return out;
 }
 
-report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& train, const std::vector<BehaviorWindow>& test) {
+report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& train, const std::vector<BehaviorWindow>& test,
+                                         const behavior::BehaviorClassifierModel* classifier, const std::string& model_id) {
   report::BehaviorReport r;
   const bool styles = std::any_of(test.begin(), test.end(), [](const BehaviorWindow& w) { return w.style.has_value(); });
   // Tertiles of the training windows' future theta': the truth's thresholds on recordings.
@@ -160,6 +186,7 @@ report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& trai
   r.set_windows(defined);  // the methods' own counts say how many of these had theta' and neighbours
   *r.add_methods() = score("rule on theta' (held by stream 2)", train, test, future_rule, &BehaviorWindow::theta_rate_observed);
   *r.add_methods() = score("baseline: speed against the neighbours'", train, test, future_rule, &BehaviorWindow::relative_speed);
+  if (classifier != nullptr) *r.add_methods() = score_classifier(*classifier, model_id, test, future_rule);
   return r;
 }
 

@@ -31,4 +31,10 @@ const std::deque<TrackSample>* AgentHistory::track(core::AgentId id) const {
   return it == tracks_.end() ? nullptr : &it->second;
 }
 
+std::size_t tracked_agents(const core::SourceTable<AgentHistory>& sources) {
+  std::size_t n = 0;
+  sources.for_each([&](const std::string&, const AgentHistory& h) { n += h.agents(); });
+  return n;
+}
+
 }  // namespace roadcast::forecast

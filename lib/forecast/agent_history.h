@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "core/frame.h"
+#include "core/source_table.h"
 
 namespace roadcast::forecast {
 
@@ -42,5 +43,8 @@ class AgentHistory {
   AgentHistoryLimits limits_;
   std::unordered_map<core::AgentId, std::deque<TrackSample>> tracks_;
 };
+
+// The agents held by every source's history of a table.
+std::size_t tracked_agents(const core::SourceTable<AgentHistory>& sources);
 
 }  // namespace roadcast::forecast

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "forecast/history_admission.h"
+
 namespace roadcast::forecast {
 
 TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, std::unique_ptr<TrajectoryPredictor> predictor,
@@ -19,17 +21,10 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
       shard_(config.shard_index(), config.shard_count()) {}
 
 TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, core::Frame& frame) {
-  auto admitted = sources_.admit(source_id, frame);
   TrajectoryStageResult r;
-  r.validation = std::move(admitted.validation);
-  r.missed_frames = admitted.missed_frames;
-  if (admitted.state == nullptr) return r;
-  if (shard_.count() > 1) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
-  AgentHistory& history = *admitted.state;
-  const auto error = sources_.table().run_guarded(source_id, [&] {
-    if (const std::size_t evicted = history.update(frame); evicted > 0 && events_) {
-      events_(core::ServiceEvent::kAgentEvicted, source_id, evicted);
-    }
+  admit_and_run(sources_, source_id, frame, r, [&](AgentHistory& history) {
+    if (shard_.count() > 1) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
+    update_history(history, frame, events_, source_id);
     std::vector<const std::deque<TrackSample>*> tracks;
     std::vector<core::AgentId> ids;
     for (const core::Agent& a : frame.agents) {
@@ -43,20 +38,8 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
       if (predicted[k]) r.forecasts.push_back({ids[k], std::move(predicted[k]->modes), std::move(predicted[k]->method)});
     }
   });
-  if (error) {
-    r.forecasts.clear();
-    r.validation.frame_accepted = false;
-    r.validation.rejections.push_back({core::RejectReason::kInternalError, std::nullopt, *error});
-    return r;
-  }
-  r.accepted = true;
+  if (!r.accepted) r.forecasts.clear();
   return r;
-}
-
-std::size_t TrajectoryStage::tracked_agents() const {
-  std::size_t n = 0;
-  sources_.table().for_each([&](const std::string&, const AgentHistory& h) { n += h.agents(); });
-  return n;
 }
 
 }  // namespace roadcast::forecast

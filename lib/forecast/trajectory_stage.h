@@ -40,7 +40,7 @@ class TrajectoryStage {
   // Evicts sources idle on the receiver's clock; the service calls it between samples too.
   void evict_idle() { sources_.table().evict_idle(); }
   std::size_t sources() const { return sources_.table().size(); }
-  std::size_t tracked_agents() const;
+  std::size_t tracked_agents() const { return forecast::tracked_agents(sources_.table()); }
   const TrajectoryPredictor& predictor() const { return *predictor_; }
   std::int64_t step_ns() const { return request_.step_ns; }
   const core::AgentShard& shard() const { return shard_; }

@@ -14,8 +14,8 @@ const TopicPath* topic_path(const std::string& topic) {
       {"rc/graph", {{"rc/agents", "rc/graph"}, {"roadcast-graph"}}},
       {"rc/trajectory_forecast", {{"rc/agents", "rc/trajectory_forecast"}, {"roadcast-trajectory"}}},
       {"rc/spectrum_forecast", {{"rc/agents", "rc/graph", "rc/spectrum_forecast"}, {"roadcast-graph", "roadcast-spectral"}}},
-      {"rc/behavior",
-       {{"rc/agents", "rc/graph", "rc/spectrum_forecast", "rc/behavior"}, {"roadcast-graph", "roadcast-spectral", "roadcast-behavior"}}},
+      // The default behavior method: the learned classifier on rc/agents.
+      {"rc/behavior", {{"rc/agents", "rc/behavior"}, {"roadcast-behavior"}}},
   };
   const auto it = paths.find(topic);
   return it == paths.end() ? nullptr : &it->second;

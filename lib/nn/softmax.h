@@ -12,7 +12,9 @@ namespace roadcast::nn {
 Eigen::MatrixXd softmax(const Eigen::MatrixXd& logits);
 
 // Mean over the batch of -log softmax(logits)(label_j, j); dlogits gets its gradient,
-// (softmax - one-hot) / batch.
-double cross_entropy(const Eigen::MatrixXd& logits, const std::vector<int>& labels, Eigen::MatrixXd& dlogits);
+// (softmax - one-hot) / batch. With class_weights (one per row), the mean is weighted by each
+// column's label's weight: inverse class frequencies make it the loss of balanced accuracy.
+double cross_entropy(const Eigen::MatrixXd& logits, const std::vector<int>& labels, Eigen::MatrixXd& dlogits,
+                     const std::vector<double>& class_weights = {});
 
 }  // namespace roadcast::nn

@@ -13,6 +13,7 @@
 #include "learned/stream1_task.h"
 #include "learned/stream2_task.h"
 #include "nn/model_file.h"
+#include "train/behavior_training.h"
 
 namespace roadcast::train {
 namespace {
@@ -70,6 +71,7 @@ std::string selection_error(config::Stream1TrainConfig::Selection s) {
 }  // namespace
 
 PreparedTraining prepare_training(const config::TrainConfig& config, const data::SelectedScenes& scenes) {
+  if (config.stream() == config::TrainConfig::BEHAVIOR) return prepare_behavior_training(config, scenes);
   const config::DatasetSelection& data = config.data();
   const double step_s = scenes.step_s();
   const std::int64_t step_ns = std::llround(step_s * 1e9);

@@ -1,5 +1,7 @@
-// roadcast-behavior: rc/spectrum_forecast in, rc/behavior out: the paper's rule on each agent's
-// forecast theta' (behavior::label_agents).
+// roadcast-behavior: rc/behavior out, every agent labelled OVERSPEEDING, NEUTRAL or UNDERSPEEDING
+// by the config's method: the learned classifier on rc/agents (behavior::LearnedBehaviorStage,
+// the default), or the paper's rule on each agent's forecast theta' of rc/spectrum_forecast
+// (behavior::label_agents).
 #include <spdlog/spdlog.h>
 
 #include "core/program_setup.h"
@@ -8,14 +10,32 @@
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
 #include "dds/topics.h"
+#include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
 namespace {
 
+using Output = dds::Writer<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>;
+
+// Reads `topic`, labels each sample with `step` and publishes what it gives, until stopped.
+template <typename Sample, typename SampleType, typename Step>
+void serve_with(Step& step, const char* topic, dds::DdsParticipant& participant, Output& output, dds::StatusPublisher& status,
+                core::ServiceCounters& counters, const config::BehaviorServiceConfig& config) {
+  dds::Reader<Sample, SampleType> input(participant, topic, dds::data_reader_qos());
+  ::roadcast::BehaviorForecast out;
+  dds::serve<Sample>(input, status, counters, config.sources(), [&](Sample& sample) {
+    if (!step.process(sample, out)) return false;
+    if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
+    return true;
+  }, [&] { step.housekeeping(); });
+}
+
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-behavior: labels every agent OVERSPEEDING, NEUTRAL or UNDERSPEEDING from its forecast "
-               "theta' on rc/spectrum_forecast and publishes rc/behavior."};
+  CLI::App app{"roadcast-behavior: labels every agent OVERSPEEDING, NEUTRAL or UNDERSPEEDING and publishes rc/behavior: "
+               "by default with the learned classifier on rc/agents (the driving of each agent's observed window against "
+               "the traffic around it), or with method THETA_RULE by the paper's rule on the forecast theta' of "
+               "rc/spectrum_forecast."};
   dds::ServiceCommandLine<config::BehaviorServiceConfig> cli(app, "roadcast-behavior", "BehaviorServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
@@ -23,25 +43,37 @@ int run(int argc, char** argv) {
     const config::BehaviorServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     core::ServiceCounters counters;
-    dds::BehaviorStep step(config, counters);
-    const behavior::BehaviorStage& stage = step.stage();
-    const std::string& method = stage.method();
+    const bool learned = config.method() == config::BehaviorServiceConfig::LEARNED;
+    // Loaded before joining the domain: a missing or foreign model stops the service here.
+    std::optional<dds::LearnedBehaviorStep> learned_step;
+    std::optional<dds::BehaviorStep> rule_step;
+    std::string method, input_topic;
+    if (learned) {
+      learned::LoadedBehaviorModel loaded = learned::load_behavior_model(config, cli.config_dir());
+      spdlog::info("behavior model {} ({}): {} observed steps of {} s", loaded.path, loaded.model_id, loaded.model.observed_steps(),
+                   loaded.model.step_s());
+      learned_step.emplace(config, std::move(loaded.model), loaded.model_id, counters);
+      method = learned_step->stage().method();
+      input_topic = dds::kAgentsTopic;
+    } else {
+      rule_step.emplace(config, counters);
+      method = rule_step->stage().method();
+      input_topic = dds::kSpectrumForecastTopic;
+      spdlog::info("theta' rule: lambda1 {}, lambda2 {}", rule_step->stage().thresholds().lambda1, rule_step->stage().thresholds().lambda2);
+    }
 
     dds::DdsParticipant participant(common.domain, common.profile_path());
-    dds::Reader<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> input(
-        participant, dds::kSpectrumForecastTopic, dds::data_reader_qos());
-    dds::Writer<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType> output(participant, dds::kBehaviorTopic,
-                                                                                            dds::data_writer_qos(config.health()));
+    Output output(participant, dds::kBehaviorTopic, dds::data_writer_qos(config.health()));
     dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
                                 config.status_period_s(), config.health());
-    spdlog::info("roadcast-behavior on domain {} ({}), lambda1 {}, lambda2 {}, method {}", common.domain,
-                 common.profile_path(), stage.thresholds().lambda1, stage.thresholds().lambda2, method);
-    ::roadcast::BehaviorForecast out;
-    dds::serve<::roadcast::SpectrumForecast>(input, status, counters, config.sources(), [&](::roadcast::SpectrumForecast& sample) {
-      if (!step.process(sample, out)) return false;
-      if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
-      return true;
-    }, [&] { step.housekeeping(); });
+    spdlog::info("roadcast-behavior on domain {} ({}), method {}, reading {}", common.domain, common.profile_path(), method, input_topic);
+    if (learned) {
+      serve_with<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>(*learned_step, dds::kAgentsTopic, participant, output,
+                                                                          status, counters, config);
+    } else {
+      serve_with<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>(*rule_step, dds::kSpectrumForecastTopic,
+                                                                                      participant, output, status, counters, config);
+    }
     spdlog::info("roadcast-behavior stopped");
     return 0;
   });

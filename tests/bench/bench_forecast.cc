@@ -1,13 +1,15 @@
-// Forecast cost per frame as roadcast-trajectory and roadcast-spectral run it: every agent of a
-// frame through the shipped stream 1 model (one batched pass) or the constant-velocity baseline,
-// and the shipped stream 2 model; and the trajectory stage on synthetic traffic, ordinary and
-// after an overload. Run: build/tests/bench/bench_forecast [--benchmark_filter=...]
+// Forecast cost per frame as roadcast-trajectory, roadcast-spectral and roadcast-behavior run it:
+// every agent of a frame through the shipped stream 1 model (one batched pass) or the
+// constant-velocity baseline, and the shipped stream 2 model; the trajectory stage on synthetic
+// traffic, ordinary and after an overload; and the learned behavior stage on the same traffic. Run: build/tests/bench/bench_forecast [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
 #include "data/synthetic_scene.h"
+#include "behavior/learned_behavior_stage.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "forecast/spectrum_predictor.h"
 #include "forecast/trajectory_stage.h"
+#include "learned/behavior_model_loading.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 
@@ -104,6 +106,31 @@ void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, bool after_overl
 }
 BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, ordinary, false)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, after_overload, true)->Iterations(5)->Unit(benchmark::kMillisecond);
+
+// The learned behavior stage (tracks, features of every agent against the others, the classifier)
+// per frame of n synthetic agents at 10 Hz, after 3 s of frames have filled the tracks.
+void LearnedBehaviorStageOnSyntheticTraffic(benchmark::State& state) {
+  config::SyntheticConfig synthetic;
+  synthetic.set_agents(static_cast<int>(state.range(0)));
+  synthetic.set_duration_s(10);
+  const core::Scene scene = data::generate_synthetic_scene(synthetic).scene;
+  const config::BehaviorServiceConfig c;
+  const learned::LoadedBehaviorModel loaded = learned::load_behavior_model(c);
+  std::int64_t now_ns = 0;
+  std::uint64_t sequence = 0;
+  behavior::LearnedBehaviorStage stage(c, loaded.model, loaded.model_id, {}, [&] { return now_ns; });
+  const auto send = [&] {
+    core::Frame f = scene.frames[sequence % scene.frames.size()];
+    f.stamp_ns = now_ns;
+    f.sequence = sequence++;
+    now_ns += 100'000'000;
+    return stage.process("bench", f).labels.size();
+  };
+  for (int i = 0; i < 30; ++i) send();
+  for (auto _ : state) benchmark::DoNotOptimize(send());
+  state.counters["agents"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(LearnedBehaviorStageOnSyntheticTraffic)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "behavior/behavior_stage.h"
+#include "behavior/learned_behavior_stage.h"
 #include "core/child_process.h"
 #include "core/text_proto.h"
 #include "data/synthetic_scene.h"
@@ -20,6 +21,7 @@
 #include "dds/topics.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
+#include "learned/behavior_model_loading.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "graph/graph_stage.h"
@@ -31,17 +33,18 @@ namespace {
 using core::ChildProcess;
 using namespace std::chrono_literals;
 
-// Samples of `source` by sequence number, until `count` arrived or the timeout.
+// Samples of `source` (and of `method`, when given) by sequence number, until `count` arrived or
+// the timeout.
 template <typename T, typename PST>
 std::map<std::uint64_t, T> collect(dds::Reader<T, PST>& reader, const std::string& source, std::size_t count,
-                                   std::chrono::milliseconds timeout) {
+                                   std::chrono::milliseconds timeout, const std::string& method = "") {
   std::map<std::uint64_t, T> out;
   const auto end = std::chrono::steady_clock::now() + timeout;
   T s;
   while (out.size() < count && std::chrono::steady_clock::now() < end) {
     reader.wait(50ms);
     while (reader.take(s)) {
-      if (s.source_id() == source) out[s.sequence_number()] = s;
+      if (s.source_id() == source && (method.empty() || s.method() == method)) out[s.sequence_number()] = s;
     }
   }
   return out;
@@ -63,11 +66,11 @@ std::unique_ptr<ChildProcess> start_service(const std::string& name, int domain,
   return std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-" + name, args);
 }
 
-// Sends one-agent frames of a "probe" source until an output of it arrives on `output`: the
-// services have matched each other all the way down.
+// Sends one-agent frames of a "probe" source until an output of it (by `method`, when given)
+// arrives on `output`: the services have matched each other all the way down.
 template <typename T, typename PST>
 bool probe_comes_through(dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>& writer,
-                         dds::Reader<T, PST>& output) {
+                         dds::Reader<T, PST>& output, const std::string& method = "") {
   core::Frame probe;
   probe.agents.resize(1);
   for (std::uint64_t k = 0; k < 600; ++k) {
@@ -75,7 +78,7 @@ bool probe_comes_through(dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFr
     probe.sequence = k;
     ::roadcast::AgentFrame s = dds::to_agent_frame("probe", probe);
     writer.write(s);
-    if (!collect(output, "probe", 1, 50ms).empty()) return true;
+    if (!collect(output, "probe", 1, 50ms, method).empty()) return true;
   }
   return false;
 }
@@ -88,21 +91,34 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   config::GraphServiceConfig graph_config;
   core::load_text_proto(graph_config_path, graph_config);
 
+  // Two behavior services: the learned classifier (the default) on rc/agents and the rule on
+  // rc/spectrum_forecast, both publishing rc/behavior, told apart by their method.
   std::vector<std::unique_ptr<ChildProcess>> services;
   services.push_back(start_service("graph", domain, graph_config_path));
   for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain, deep_queue_config(s)));
+  services.push_back(start_service("behavior", domain, deep_queue_config("behavior-rule", "method: THETA_RULE\n")));
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> trajectories(
       p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
-  dds::Reader<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType> behaviors(p, dds::kBehaviorTopic,
-                                                                                            dds::data_reader_qos());
-  ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s)) << "graph and trajectory services subscribe to rc/agents";
+  // Each behavior reader hears both services (2 x 25 frames) while the test reads the others:
+  // deeper than the default 32.
+  using BehaviorReader = dds::Reader<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>;
+  auto deep = dds::data_reader_qos();
+  deep.history().depth = 256;
+  BehaviorReader rule_behaviors(p, dds::kBehaviorTopic, deep);
+  BehaviorReader learned_behaviors(p, dds::kBehaviorTopic, deep);
+  config::BehaviorServiceConfig bc;
+  const std::string rule_method = behavior::behavior_method(bc.behavior());
+  const learned::LoadedBehaviorModel behavior_model = learned::load_behavior_model(bc);
+  ASSERT_TRUE(dds::wait_for_matched(writer, 3, 30s)) << "graph, trajectory and the learned behavior service subscribe to rc/agents";
   ASSERT_TRUE(dds::wait_for_matched(trajectories, 1, 30s));
-  ASSERT_TRUE(dds::wait_for_matched(behaviors, 1, 30s));
+  ASSERT_TRUE(dds::wait_for_matched(rule_behaviors, 2, 30s));
+  ASSERT_TRUE(dds::wait_for_matched(learned_behaviors, 2, 30s));
   // The services must also have matched each other: a probe source must come all the way through
   // to rc/behavior before the scene is sent.
-  ASSERT_TRUE(probe_comes_through(writer, behaviors)) << "the chain graph -> spectral -> behavior never connected";
+  ASSERT_TRUE(probe_comes_through(writer, rule_behaviors, rule_method)) << "the chain graph -> spectral -> behavior never connected";
+  ASSERT_TRUE(probe_comes_through(writer, learned_behaviors, behavior_model.model_id));
 
   config::SyntheticConfig sc;
   sc.set_agents(40);
@@ -117,9 +133,11 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   }
   const std::size_t n = scene.frames.size();
   const auto traj = collect(trajectories, "pipe", n, 30s);
-  const auto beh = collect(behaviors, "pipe", n, 30s);
+  const auto beh = collect(rule_behaviors, "pipe", n, 30s, rule_method);
+  const auto learned_beh = collect(learned_behaviors, "pipe", n, 30s, behavior_model.model_id);
   ASSERT_EQ(traj.size(), n);
   ASSERT_EQ(beh.size(), n);
+  ASSERT_EQ(learned_beh.size(), n);
 
   // The same frames through the lib/ stages, in process.
   graph::GraphStage graph_stage(graph_config);
@@ -128,10 +146,10 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   ASSERT_EQ(trajectory_stage.predictor().method().rfind("stream1-synthetic", 0), 0u);
   config::SpectralServiceConfig spc;
   forecast::SpectralStage spectral_stage(spc, learned::make_spectrum_predictor(spc));
-  config::BehaviorServiceConfig bc;
   const behavior::Thresholds thresholds{bc.behavior().lambda1(), bc.behavior().lambda2()};
+  behavior::LearnedBehaviorStage learned_stage(bc, behavior_model.model, behavior_model.model_id);
   std::map<core::AgentId, int> seen;
-  std::size_t labelled = 0, by_model = 0;
+  std::size_t labelled = 0, by_model = 0, learned_labelled = 0;
   for (std::size_t i = 0; i < n; ++i) {
     core::Frame f = scene.frames[i];
     for (const auto& a : f.agents) ++seen[a.id];
@@ -177,14 +195,27 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
       EXPECT_EQ(static_cast<int>(b.agents()[a].label()), static_cast<int>(labels[a].label));
       labelled += labels[a].label != behavior::BehaviorLabel::kUnknown;
     }
+
+    core::Frame l = scene.frames[i];
+    const auto lr = learned_stage.process("pipe", l);
+    ASSERT_TRUE(lr.accepted);
+    const auto& lb = learned_beh.at(l.sequence);
+    EXPECT_EQ(lb.stamp_ns(), l.stamp_ns);
+    ASSERT_EQ(lb.agents().size(), lr.labels.size()) << "every agent gets a label";
+    for (std::size_t a = 0; a < lr.labels.size(); ++a) {
+      EXPECT_EQ(lb.agents()[a].agent_id(), lr.labels[a].agent_id);
+      EXPECT_EQ(static_cast<int>(lb.agents()[a].label()), static_cast<int>(lr.labels[a].label));
+      learned_labelled += lr.labels[a].label != behavior::BehaviorLabel::kUnknown;
+    }
   }
   EXPECT_GT(labelled, 0u) << "after the 1 s window, agents carry real labels";
+  EXPECT_GT(learned_labelled, 0u) << "after the classifier's 1.9 s window, too";
   EXPECT_GT(by_model, 0u) << "agents seen for 2 s are forecast by the model, not only the baseline";
 
   for (auto& s : services) s->signal(SIGTERM);
   const auto start = std::chrono::steady_clock::now();
   for (auto& s : services) EXPECT_EQ(s->wait(2s), 0);
-  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s) << "all four stop within 2 s";
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s) << "all five stop within 2 s";
 }
 
 

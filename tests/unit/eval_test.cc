@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "data/dataset_selection.h"
+#include "behavior/behavior_features.h"
 #include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
@@ -235,6 +236,28 @@ TEST(BehaviorEvaluation, RelativeSpeedThetaAndStylesPerWindow) {
   for (auto v : r.methods(1).confusion()) sum += v;
   EXPECT_EQ(sum, r.methods(1).windows());
   EXPECT_NE(r.truth().find("styles"), std::string::npos);
+
+  // A classifier of one unit on speed_vs_neighbours (faster: overspeeding, slower: neutral) is
+  // scored on the same windows, from the features of each window's observed frames.
+  for (const BehaviorWindow& w : b) {
+    ASSERT_TRUE(w.features);
+    EXPECT_NEAR((*w.features)(0), *w.relative_speed, 1e-9) << "the same speeds, the same neighbours";
+  }
+  const auto n = static_cast<Eigen::Index>(behavior::kBehaviorFeatureCount);
+  behavior::BehaviorClassifierModel classifier(1, 10, 0.1, {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)}, 1);
+  for (nn::Parameter* p : classifier.parameters()) p->value.setZero();
+  classifier.parameters()[0]->value(0, 0) = 10.0;                           // hidden = tanh(10 speed_vs_neighbours)
+  classifier.parameters()[2]->value.col(0) << 5.0, -5.0, 0.0;               // over, neutral, under
+  classifier.parameters()[3]->value.col(0) << 0.0, 0.0, -100.0;
+  const report::BehaviorReport learned = evaluate_behavior(b, b, &classifier, "one-unit");
+  ASSERT_EQ(learned.methods_size(), 3);
+  EXPECT_EQ(learned.methods(2).method(), "learned: one-unit");
+  EXPECT_EQ(learned.methods(2).windows(), learned.methods(0).windows());
+  EXPECT_DOUBLE_EQ(learned.methods(2).weighted_accuracy(), 1.0);
+  std::vector<BehaviorWindow> without = b;
+  without[0].features.reset();
+  const report::BehaviorScore partly = evaluate_behavior(b, without, &classifier, "one-unit").methods(2);
+  EXPECT_EQ(partly.confusion(3) + partly.confusion(7) + partly.confusion(11), 1u) << "no features: UNKNOWN";
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "nn/linear_layer.h"
 #include "nn/lstm_layer.h"
 #include "nn/optimizer.h"
+#include "nn/softmax.h"
 
 namespace roadcast::nn {
 namespace {
@@ -123,6 +124,28 @@ TEST(GradientCheck, GaussianNllAndMse) {
   Eigen::MatrixXd pred = random_matrix(2, 6, rng), dpred;
   mse(pred, target, dpred);
   EXPECT_LT(worst_relative_error(pred, dpred, [&] { return mse(pred, target, scratch); }), 1e-7);
+}
+
+// Class weights: a label's weight counts as that many copies of its columns, and the gradient is
+// the weighted mean's.
+TEST(CrossEntropy, ClassWeightsCountAsCopiesOfTheirSamples) {
+  std::mt19937_64 rng(3);
+  Eigen::MatrixXd logits = random_matrix(3, 4, rng);
+  const std::vector<int> labels = {0, 2, 2, 1};
+  Eigen::MatrixXd d, d_copies;
+  const double weighted = cross_entropy(logits, labels, d, {2.0, 1.0, 1.0});
+  Eigen::MatrixXd copies(3, 5);
+  copies << logits, logits.col(0);
+  EXPECT_NEAR(weighted, cross_entropy(copies, {0, 2, 2, 1, 0}, d_copies), 1e-12);
+  EXPECT_NEAR(cross_entropy(logits, labels, d_copies, {1.0, 1.0, 1.0}), cross_entropy(logits, labels, d_copies), 1e-15);
+  cross_entropy(logits, labels, d, {2.0, 0.5, 1.0});
+  const auto loss = [&] {
+    Eigen::MatrixXd unused;
+    return cross_entropy(logits, labels, unused, {2.0, 0.5, 1.0});
+  };
+  EXPECT_LT(worst_relative_error(logits, d, loss), 1e-7);
+  EXPECT_THROW(cross_entropy(logits, labels, d, {1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(cross_entropy(logits, labels, d, {0.0, 0.0, 0.0}), std::invalid_argument);
 }
 
 TEST(GaussianHead, KnownValuesAndStability) {

@@ -1,10 +1,12 @@
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "behavior/behavior_classifier_model.h"
 #include "data/dataset_selection.h"
 #include "eval/trajectory_evaluation.h"
 #include "learned/sigma_calibration.h"
@@ -133,6 +135,47 @@ TEST(OutOfFoldCalibration, ScoresEveryTrainingWindowOnceWithAModelPerFold) {
   EXPECT_THROW(prepare_training(config, scenes), std::runtime_error);
   config.mutable_stream1()->set_calibration_folds(5);
   EXPECT_THROW(prepare_training(config, scenes), std::runtime_error) << "more folds than training scenes";
+}
+
+// The behavior classifier trains on the selection's synthetic scenes and as many dense ones, each
+// agent labelled by its style; recordings, which have no styles, are refused.
+TEST(BehaviorTraining, FreeFlowAndDenseScenesOfKnownStylesLowerTheLoss) {
+  config::TrainConfig config = small_synthetic_recipe();
+  config.set_stream(config::TrainConfig::BEHAVIOR);
+  config.mutable_behavior()->set_hidden_size(8);
+  config.mutable_behavior()->set_sample_stride(5);
+  config.mutable_schedule()->set_steps(300);
+  config.mutable_schedule()->set_warm_up_steps(0);
+  config.mutable_schedule()->set_checkpoint_every_steps(0);
+  const data::SelectedScenes scenes = data::select_scenes(config.data());
+  PreparedTraining prepared = prepare_training(config, scenes);
+  EXPECT_EQ(prepared.label, "behavior");
+  ASSERT_EQ(prepared.notes.size(), 2u);
+  // 4 training scenes of 40 frames: windows of 6 end at frames 5, 10, ..., 35; 12 agents each.
+  EXPECT_NE(prepared.notes[0].find("336 training samples"), std::string::npos) << prepared.notes[0];
+  EXPECT_NE(prepared.notes[1].find("dense scenes (40 per km and lane): 336 training samples"), std::string::npos) << prepared.notes[1];
+  EXPECT_EQ(prepared.task->train_size(), 672u);
+
+  std::vector<std::size_t> all(prepared.task->train_size());
+  std::iota(all.begin(), all.end(), 0);
+  const double before = prepared.task->train_loss(all, false, false);
+  learned::Trainer trainer(config.schedule(), *prepared.task);
+  const learned::TrainingResult result = trainer.train([](const learned::TrainingProgress&) {}, [](const model::ModelFile&) {});
+  prepared.task->restore(result.best);
+  EXPECT_LT(prepared.task->train_loss(all, false, false), 0.8 * before);
+  EXPECT_EQ(prepared.task->selected_by(), "weighted_error");
+  ASSERT_TRUE(result.best_validation.errors.count("weighted_error"));
+  const behavior::BehaviorClassifierModel model = behavior::BehaviorClassifierModel::from_file(result.best);
+  EXPECT_EQ(model.observed_steps(), 6);
+  EXPECT_EQ(model.hidden_size(), 8);
+
+  config.mutable_data()->add_path("recording.csv");
+  try {
+    prepare_training(config, scenes);
+    ADD_FAILURE() << "recordings accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("synthetic"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

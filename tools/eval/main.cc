@@ -43,10 +43,14 @@ int run(int argc, char** argv) {
       "the constant-velocity baselines and every --model, on the same windows."};
   std::string config_path, json_path, markdown_path, plots_dir, log_level = "info";
   std::vector<std::string> model_paths;
+  std::string behavior_model_path;
   tools::DatasetOptions dataset_options;
   app.add_option("--config", config_path, "EvalConfig in protobuf text format (idl/eval_config.proto)")->check(CLI::ExistingFile);
   dataset_options.add_to(app);
   app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")->check(CLI::ExistingFile);
+  app.add_option("--behavior-model", behavior_model_path,
+                 "Behavior classifier model file (roadcast-train --stream 3) to score beside the rule and the speed baseline")
+      ->check(CLI::ExistingFile);
   app.add_option("--json", json_path, "Write the report as JSON here");
   app.add_option("--markdown", markdown_path, "Write the report as Markdown here");
   app.add_option("--plots", plots_dir,
@@ -123,13 +127,25 @@ int run(int argc, char** argv) {
     }
     bar.finish();
 
+    std::optional<behavior::BehaviorClassifierModel> classifier;
+    std::string classifier_id;
+    if (!behavior_model_path.empty()) {
+      const model::ModelFile file = nn::read_model_file(behavior_model_path);
+      classifier = behavior::BehaviorClassifierModel::from_file(file);
+      classifier_id = file.model_id();
+      if (classifier->observed_steps() != options.observed || std::llround(classifier->step_s() * 1e9) != step_ns) {
+        throw std::runtime_error(fmt::format("{}: the classifier observes {} steps of {} s, the windows {} of {} s", behavior_model_path,
+                                             classifier->observed_steps(), classifier->step_s(), options.observed, step_s));
+      }
+    }
     spdlog::info("behavior: running the graph stage over the training and test scenes");
     const auto test_windows = eval::windows_of(scenes.test, options);
     *report.mutable_behavior() = eval::evaluate_behavior(
         eval::behavior_windows(scenes.train, eval::spread_sample(eval::windows_of(scenes.train, options),
                                                                  static_cast<std::size_t>(config.max_calibration_windows())),
                                scenes, config.graph_stage()),
-        eval::behavior_windows(scenes.test, test_windows, scenes, config.graph_stage()));
+        eval::behavior_windows(scenes.test, test_windows, scenes, config.graph_stage()), classifier ? &*classifier : nullptr,
+        classifier_id);
 
     const std::string markdown = eval::format_eval_markdown(report);
     std::cout << markdown;

@@ -193,8 +193,8 @@ std::vector<std::string> LoadCaseRunner::replay_args(const LoadCaseSpec& spec, u
   const double scored_s = c.warmup_s() + c.case_duration_s();
   std::vector<std::string> args = {"--domain", std::to_string(env_.common.domain), "--dds-profile", env_.common.profile_path(),
                                    "--log-level", "warn", "--loop", "--wait-timeout", "30",
-                                   // graph, every trajectory worker and this load test read rc/agents
-                                   "--wait-subscribers", std::to_string(trajectory_workers + 2), "--source-prefix", prefix};
+                                   // graph, every trajectory worker, behavior and this load test read rc/agents
+                                   "--wait-subscribers", std::to_string(trajectory_workers + 3), "--source-prefix", prefix};
   // Off the scene's pace, stamps stamped at sending would squeeze or stretch the tracks' time:
   // keep the recorded ones, so every stage does its real work (stream 1 needs 1.9 s of track).
   if (spec.rate_hz != kSceneRateHz) args.push_back("--recorded-stamps");

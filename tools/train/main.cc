@@ -1,6 +1,6 @@
 // roadcast-train: trains stream 1 (the LSTM trajectory encoder-decoder, optionally regularized by
-// stream 2's spectral clusters) or stream 2 (the per-agent spectral encoder-decoder) on a
-// dataset's training split or on the synthetic generator, with a progress bar, resumable
+// stream 2's spectral clusters), stream 2 (the per-agent spectral encoder-decoder) or the behavior
+// classifier on a dataset's training split or on the synthetic generator, with a progress bar, resumable
 // checkpoints, the model of the lowest validation score written as a model file, and the curves
 // that led to it as SVG.
 #include <filesystem>
@@ -40,8 +40,10 @@ int run(int argc, char** argv) {
   CLI::App app{
       "Trains stream 1 (LSTM encoder over agent-centric positions, K trajectory modes with probabilities, each a "
       "bivariate Gaussian per future step, anchored winner takes all, optionally with the spectral-cluster regularizer) or stream 2 (LSTM encoder-decoder over each agent's spectral "
-      "coordinates) on the training split of a dataset, or on the synthetic generator by default. Writes the model of "
-      "the lowest validation score (stream1.select_best_by: the NLL or an error in metres; stream 2: its MSE); checkpoints "
+      "coordinates) on the training split of a dataset, or on the synthetic generator by default; or the behavior "
+      "classifier (a perceptron from each agent's driving against the traffic around it to its style) on synthetic scenes, "
+      "free flow and dense. Writes the model of the lowest validation score (stream1.select_best_by: the NLL or an error "
+      "in metres; stream 2: its MSE; behavior: 1 - weighted accuracy); checkpoints "
       "periodically; --resume continues from the checkpoint."};
   std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, curves_dir, log_level = "info";
   tools::DatasetOptions dataset_options;
@@ -50,8 +52,9 @@ int run(int argc, char** argv) {
   bool resume = false;
   app.add_option("--config", config_path, "TrainConfig in protobuf text format (idl/train_config.proto)")->check(CLI::ExistingFile);
   dataset_options.add_to(app);
-  app.add_option("--stream", stream, "1: stream 1 (trajectories), 2: stream 2 (spectra); overrides the config")
-      ->check(CLI::IsMember({1, 2}));
+  app.add_option("--stream", stream,
+                 "1: stream 1 (trajectories), 2: stream 2 (spectra), 3: the behavior classifier (synthetic only); overrides the config")
+      ->check(CLI::IsMember({1, 2, 3}));
   app.add_option("--steps", steps, "Optimizer steps (overrides the config)")->check(CLI::PositiveNumber);
   app.add_option("--time-budget", time_budget_s, "Stop after this many seconds of training; 0 = no budget")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out_path, "Model file to write");
@@ -75,7 +78,7 @@ int run(int argc, char** argv) {
     config::TrainingSchedule& schedule = *config.mutable_schedule();
     if (steps) schedule.set_steps(*steps);
     if (time_budget_s) schedule.set_time_budget_s(*time_budget_s);
-    if (stream) config.set_stream(*stream == 2 ? config::TrainConfig::STREAM2 : config::TrainConfig::STREAM1);
+    if (stream) config.set_stream(*stream == 3 ? config::TrainConfig::BEHAVIOR : *stream == 2 ? config::TrainConfig::STREAM2 : config::TrainConfig::STREAM1);
     core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
     spdlog::info("reading {}", data_config.path().empty() ? "the synthetic generator" : data_config.path(0));

@@ -1,0 +1,59 @@
+#include "behavior/learned_behavior_stage.h"
+
+#include <cmath>
+#include <limits>
+
+#include "behavior/behavior_features.h"
+#include "forecast/history_admission.h"
+#include "forecast/track_sampling.h"
+
+namespace roadcast::behavior {
+
+LearnedBehaviorStage::LearnedBehaviorStage(const config::BehaviorServiceConfig& config, BehaviorClassifierModel model,
+                                           std::string method, core::ServiceEventSink events, core::ReceiverClock clock)
+    : model_(std::move(model)),
+      method_(std::move(method)),
+      step_ns_(std::llround(model_.step_s() * 1e9)),
+      sources_(config.validation(), config.sources(),
+               [config, window_ns = (model_.observed_steps() - 1) * step_ns_, step_ns = step_ns_] {
+                 // One step more than the window: positions_on_step reads back to its start exactly.
+                 return forecast::AgentHistory({window_ns + step_ns, step_ns / 2, std::llround(config.max_gap_s() * 1e9),
+                                                std::llround(config.forget_after_s() * 1e9), config.sources().max_tracked_agents()});
+               },
+               events, std::move(clock)),
+      events_(std::move(events)) {}
+
+std::vector<AgentLabel> LearnedBehaviorStage::label(const core::Frame& frame, const forecast::AgentHistory& history) const {
+  std::vector<ObservedTrack> tracks;
+  std::vector<std::size_t> agent_of_track;
+  for (std::size_t a = 0; a < frame.agents.size(); ++a) {
+    const core::Agent& agent = frame.agents[a];
+    const auto* track = history.track(agent.id);
+    if (track == nullptr) continue;
+    if (auto positions = forecast::positions_on_step(*track, model_.observed_steps(), step_ns_)) {
+      tracks.push_back({agent.id, agent.cls, agent.length_m, std::move(*positions)});
+      agent_of_track.push_back(a);
+    }
+  }
+  std::vector<AgentLabel> labels;
+  labels.reserve(frame.agents.size());
+  for (const core::Agent& agent : frame.agents) labels.push_back({agent.id, BehaviorLabel::kUnknown, std::numeric_limits<double>::quiet_NaN()});
+  if (tracks.empty()) return labels;
+  FeatureGeometry geometry;
+  geometry.step_s = model_.step_s();
+  const Eigen::MatrixXd p = model_.probabilities(behavior_features(tracks, geometry));
+  for (std::size_t t = 0; t < tracks.size(); ++t) labels[agent_of_track[t]].label = most_likely(p.col(static_cast<Eigen::Index>(t)));
+  return labels;
+}
+
+LearnedBehaviorStage::Result LearnedBehaviorStage::process(const std::string& source_id, core::Frame& frame) {
+  Result r;
+  forecast::admit_and_run(sources_, source_id, frame, r, [&](forecast::AgentHistory& history) {
+    forecast::update_history(history, frame, events_, source_id);
+    r.labels = label(frame, history);
+  });
+  if (!r.accepted) r.labels.clear();
+  return r;
+}
+
+}  // namespace roadcast::behavior

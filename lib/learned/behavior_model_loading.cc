@@ -1,0 +1,22 @@
+#include "learned/behavior_model_loading.h"
+
+#include <stdexcept>
+
+#include "learned/model_path.h"
+#include "nn/model_file.h"
+
+namespace roadcast::learned {
+
+std::string default_behavior_model_path() { return ROADCAST_DEFAULT_BEHAVIOR_MODEL; }
+
+LoadedBehaviorModel load_behavior_model(const config::BehaviorServiceConfig& config, const std::string& config_dir) {
+  const std::string path = resolve_model_path(config.model_path(), default_behavior_model_path(), config_dir);
+  const model::ModelFile file = nn::read_model_file(path);
+  try {
+    return {behavior::BehaviorClassifierModel::from_file(file), file.model_id(), path};
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace roadcast::learned
