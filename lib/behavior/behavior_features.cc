@@ -25,6 +25,8 @@ struct Motion {
   double heading_lag_m = 0.0;  // how far the end's heading lies behind the last position (the start's ahead of the first)
 };
 
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
 std::optional<Eigen::Vector2d> unit(const Eigen::Vector2d& v) {
   const double n = v.norm();
   if (n < kMinHeadingDisplacementM) return std::nullopt;
@@ -46,7 +48,7 @@ Motion motion_of(const ObservedTrack& t, double step_s) {
   if (start && end) {
     m.heading_mean = unit(*start + *end);
     const double travelled_m = m.mean_speed_mps * step_s * static_cast<double>(steps - 1 - quarter);
-    m.curvature_per_m = std::atan2(start->x() * end->y() - start->y() * end->x(), start->dot(*end)) / travelled_m;
+    m.curvature_per_m = std::atan2(cross(*start, *end), start->dot(*end)) / travelled_m;
     m.heading_lag_m = 0.5 * m.mean_speed_mps * step_s * static_cast<double>(quarter);
   }
   if (!m.heading_mean) m.heading_mean = unit(overall);
@@ -63,15 +65,13 @@ double lateral_offset_m(const Eigen::Vector2d& me, const Eigen::Vector2d& refere
   const double turn = curvature_per_m * (lag_m + 0.5 * heading.dot(offset));
   const Eigen::Vector2d along(std::cos(turn) * heading.x() - std::sin(turn) * heading.y(),
                               std::sin(turn) * heading.x() + std::cos(turn) * heading.y());
-  return along.x() * offset.y() - along.y() * offset.x();
+  return cross(along, offset);
 }
 
 double relative_speed(double own_mps, double reference_mps) {
   const double r = (own_mps - reference_mps) / std::max(reference_mps, kReferenceSpeedFloorMps);
   return std::clamp(r, -kRelativeSpeedClip, kRelativeSpeedClip);
 }
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 struct MeanSpeed {
   double sum = 0.0;

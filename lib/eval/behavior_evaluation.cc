@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "behavior/behavior_features.h"
 #include "behavior/confusion_matrix.h"
 #include "behavior/threshold_calibration.h"
 #include "graph/traffic_graph.h"
@@ -86,9 +87,20 @@ report::BehaviorScore score_classifier(const behavior::BehaviorClassifierModel& 
   report::BehaviorScore s;
   s.set_method("learned: " + model_id);
   behavior::ConfusionMatrix m;
+  std::vector<const BehaviorWindow*> scored;  // comparable, with features: through the network in one pass
   for (const BehaviorWindow& w : test) {
     if (!comparable(w, future_rule)) continue;
-    m.add(truth_of(w, future_rule), w.features ? behavior::most_likely(classifier.probabilities(*w.features)) : BehaviorLabel::kUnknown);
+    if (w.features) {
+      scored.push_back(&w);
+    } else {
+      m.add(truth_of(w, future_rule), BehaviorLabel::kUnknown);
+    }
+  }
+  Eigen::MatrixXd features(static_cast<Eigen::Index>(behavior::kBehaviorFeatureCount), static_cast<Eigen::Index>(scored.size()));
+  for (std::size_t k = 0; k < scored.size(); ++k) features.col(static_cast<Eigen::Index>(k)) = *scored[k]->features;
+  const Eigen::MatrixXd p = classifier.probabilities(features);
+  for (std::size_t k = 0; k < scored.size(); ++k) {
+    m.add(truth_of(*scored[k], future_rule), behavior::most_likely(p.col(static_cast<Eigen::Index>(k))));
   }
   fill_confusion(m, s);
   return s;

@@ -50,11 +50,15 @@ BehaviorTask::BehaviorTask(behavior::BehaviorClassifierModel model, std::vector<
 }
 
 double BehaviorTask::loss(const std::vector<const BehaviorSample*>& batch, bool backward) {
+  return loss_of(model_.forward(feature_matrix(batch)), batch, backward);
+}
+
+double BehaviorTask::loss_of(const Eigen::MatrixXd& logits, const std::vector<const BehaviorSample*>& batch, bool backward) {
   std::vector<int> labels;
   labels.reserve(batch.size());
   for (const BehaviorSample* s : batch) labels.push_back(static_cast<int>(s->truth));
   Eigen::MatrixXd d_logits;
-  const double l = nn::cross_entropy(model_.forward(feature_matrix(batch)), labels, d_logits, class_weights_);
+  const double l = nn::cross_entropy(logits, labels, d_logits, class_weights_);
   if (backward) model_.backward(d_logits);
   return l;
 }
@@ -69,12 +73,16 @@ double BehaviorTask::train_loss(const std::vector<std::size_t>& batch, bool, boo
 ValidationScore BehaviorTask::validate() {
   ValidationScore score;
   if (validation_.empty()) return score;
-  score.loss = batched_mean(validation_, [this](const std::vector<const BehaviorSample*>& b) { return loss(b, false); });
+  // One network pass per batch for both the loss and the labels.
+  double total = 0;
   behavior::ConfusionMatrix m;
   for_each_batch(validation_, [&](const std::vector<const BehaviorSample*>& batch) {
-    const Eigen::MatrixXd p = model_.probabilities(feature_matrix(batch));
+    const Eigen::MatrixXd logits = model_.forward(feature_matrix(batch));
+    total += loss_of(logits, batch, false) * static_cast<double>(batch.size());
+    const Eigen::MatrixXd p = nn::softmax(logits);
     for (std::size_t j = 0; j < batch.size(); ++j) m.add(batch[j]->truth, behavior::most_likely(p.col(static_cast<Eigen::Index>(j))));
   });
+  score.loss = total / static_cast<double>(validation_.size());
   score.errors["weighted_error"] = 1.0 - m.weighted_accuracy();
   return score;
 }

@@ -40,6 +40,8 @@ class BehaviorTask : public TrainingTask {
 
  private:
   double loss(const std::vector<const BehaviorSample*>& batch, bool backward);
+  // The batch's class-weighted cross-entropy from its logits (the forward pass already made).
+  double loss_of(const Eigen::MatrixXd& logits, const std::vector<const BehaviorSample*>& batch, bool backward);
 
   behavior::BehaviorClassifierModel model_;
   std::vector<BehaviorSample> train_;
