@@ -9,6 +9,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# No code of ours reads errno after a math call; without this GCC keeps a scalar errno check on
+# every sqrt, and loops of them (stream 1's covariance rotation) do not vectorize.
+add_compile_options(-fno-math-errno)
 
 # The services' inference is float GEMM, bound by the vector units: by default build for this
 # machine's (AVX2/AVX-512 where present; about 3x on the LSTMs against the x86-64 baseline). A

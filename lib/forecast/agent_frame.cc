@@ -28,38 +28,29 @@ Eigen::Vector2d AgentFrameTransform::to_agent(const Eigen::Vector2d& world_m) co
 
 Eigen::Vector2d AgentFrameTransform::to_world(const Eigen::Vector2d& agent_m) const { return origin_m_ + rotation_ * agent_m; }
 
-AgentFrames::AgentFrames(const std::vector<AgentFrameTransform>& frames) {
-  const auto n = static_cast<Eigen::Index>(frames.size());
-  origin_x_m_.resize(n);
-  origin_y_m_.resize(n);
-  cos_.resize(n);
-  sin_.resize(n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const AgentFrameTransform& f = frames[static_cast<std::size_t>(j)];
-    const Eigen::Vector2d origin = f.to_world(Eigen::Vector2d::Zero());
-    origin_x_m_(j) = origin.x();
-    origin_y_m_(j) = origin.y();
-    cos_(j) = f.rotation()(0, 0);
-    sin_(j) = f.rotation()(1, 0);
-  }
-}
-
-void AgentFrames::to_world(Eigen::Ref<Eigen::ArrayXXd> g) const {
-  if (g.rows() != size() || g.cols() % 5 != 0) throw std::invalid_argument("AgentFrames: expected one row per agent, five columns per Gaussian");
-  const Eigen::ArrayXd cc = cos_.square(), ss = sin_.square(), cs = cos_ * sin_;
-  for (Eigen::Index k = 0; k < g.cols(); k += 5) {
-    const Eigen::ArrayXd mx = g.col(k), my = g.col(k + 1);
-    g.col(k) = origin_x_m_ + cos_ * mx - sin_ * my;
-    g.col(k + 1) = origin_y_m_ + sin_ * mx + cos_ * my;
+void AgentFrameTransform::rotate_to_world(Eigen::Ref<Eigen::Array<float, Eigen::Dynamic, 5>> g) const {
+  // |rho| stays under 1 where float rounding of a near-degenerate covariance would reach it.
+  constexpr float kRhoLimit = 1.0F - 1e-6F;
+  const auto c = static_cast<float>(rotation_(0, 0)), s = static_cast<float>(rotation_(1, 0));
+  const float cc = c * c, ss = s * s, cs = c * s;
+  float* __restrict mx = g.col(0).data();
+  float* __restrict my = g.col(1).data();
+  float* __restrict sx = g.col(2).data();
+  float* __restrict sy = g.col(3).data();
+  float* __restrict rho = g.col(4).data();
+  for (Eigen::Index i = 0; i < g.rows(); ++i) {
+    const float x = mx[i], y = my[i];
+    mx[i] = c * x - s * y;
+    my[i] = s * x + c * y;
     // R S R^T written out for R = [c -s; s c] and S = [a d; d b].
-    const Eigen::ArrayXd a = g.col(k + 2).square(), b = g.col(k + 3).square(), d = g.col(k + 4) * g.col(k + 2) * g.col(k + 3);
-    const Eigen::ArrayXd w00 = cc * a - 2.0 * cs * d + ss * b;
-    const Eigen::ArrayXd w11 = ss * a + 2.0 * cs * d + cc * b;
-    const Eigen::ArrayXd w01 = cs * (a - b) + (cc - ss) * d;
-    g.col(k + 2) = w00.max(0.0).sqrt();
-    g.col(k + 3) = w11.max(0.0).sqrt();
-    const Eigen::ArrayXd spread = g.col(k + 2) * g.col(k + 3);
-    g.col(k + 4) = (spread > 0.0).select((w01 / spread).max(-1.0).min(1.0), 0.0);
+    const float a = sx[i] * sx[i], b = sy[i] * sy[i], d = rho[i] * sx[i] * sy[i];
+    const float w00 = std::max(cc * a - 2.0F * cs * d + ss * b, 0.0F);
+    const float w11 = std::max(ss * a + 2.0F * cs * d + cc * b, 0.0F);
+    const float w01 = cs * (a - b) + (cc - ss) * d;
+    sx[i] = std::sqrt(w00);
+    sy[i] = std::sqrt(w11);
+    const float spread = sx[i] * sy[i];
+    rho[i] = spread > 0.0F ? std::clamp(w01 / spread, -kRhoLimit, kRhoLimit) : 0.0F;
   }
 }
 

@@ -1,14 +1,10 @@
 // The agent-centric frame stream 1 works in: origin at the agent's last observed position, x axis
 // along its heading. Positions go in; means and covariances come back out to the world frame (a
-// covariance rotates with the frame, so sigma_x, sigma_y and rho all change), for many agents at
-// once (AgentFrames).
+// covariance rotates with the frame, so sigma_x, sigma_y and rho all change).
 #pragma once
-
-#include <vector>
 
 #include <Eigen/Core>
 
-#include "forecast/trajectory_predictor.h"
 
 namespace roadcast::forecast {
 
@@ -24,6 +20,13 @@ class AgentFrameTransform {
 
   Eigen::Vector2d to_agent(const Eigen::Vector2d& world_m) const;
   Eigen::Vector2d to_world(const Eigen::Vector2d& agent_m) const;
+  // Gaussians in this frame, one a row (mean x, mean y, sigma x, sigma y, rho), turned to the
+  // world's axes in place: the means rotated but not moved (the world position is origin_m()
+  // plus the mean, added in double: float holds offsets well and map coordinates badly), the
+  // covariances R S R^T (so sigma x, sigma y and rho all change). Runs down the columns, where
+  // the compiler vectorizes it.
+  void rotate_to_world(Eigen::Ref<Eigen::Array<float, Eigen::Dynamic, 5>> gaussians) const;
+  const Eigen::Vector2d& origin_m() const { return origin_m_; }
   double heading_rad() const { return heading_rad_; }
   const Eigen::Matrix2d& rotation() const { return rotation_; }  // agent -> world
 
@@ -31,23 +34,6 @@ class AgentFrameTransform {
   Eigen::Vector2d origin_m_;
   double heading_rad_;
   Eigen::Matrix2d rotation_;  // agent -> world
-};
-
-// Many agents' frames, for mapping Gaussians to the world by the thousand: the serving path maps
-// every mode of every step of every agent, so the arithmetic runs down columns of agents, where
-// the compiler vectorizes it (its square roots and divisions most of all).
-class AgentFrames {
- public:
-  explicit AgentFrames(const std::vector<AgentFrameTransform>& frames);
-  Eigen::Index size() const { return origin_x_m_.size(); }
-
-  // gaussians: size() x 5m; row j holds m Gaussians in agent j's frame, five columns each (mean x,
-  // mean y, sigma x, sigma y, rho), replaced by the same Gaussians in the world frame: the mean
-  // moved and rotated, the covariance R S R^T.
-  void to_world(Eigen::Ref<Eigen::ArrayXXd> gaussians) const;
-
- private:
-  Eigen::ArrayXd origin_x_m_, origin_y_m_, cos_, sin_;
 };
 
 }  // namespace roadcast::forecast

@@ -2,9 +2,13 @@
 // observed position, x along its recent heading). Training, evaluation and the service all observe
 // through this one function, so the model never sees inputs made another way.
 //
-// Inputs, per observed step after the first: the position (x, y) and the displacement from the
-// step before (dx, dy), in the agent frame, metres. The residual option predicts the offset from
-// constant velocity (velocity averaged over velocity_steps, itself in the agent frame).
+// Features, per observed step after the first: the position (x, y) and the displacement from the
+// step before (dx, dy), in the agent frame, metres. The encoder reads them steps_per_input steps
+// at a time: each of its inputs holds that many consecutive steps' features, oldest first, so it
+// runs (observed_steps - 1) / steps_per_input steps over the whole history (fewer, wider steps
+// cost less: its recurrence is most of stream 1's arithmetic); the oldest steps that do not fill
+// an input are left out. The residual option predicts the offset from constant velocity (velocity
+// averaged over velocity_steps, itself in the agent frame).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +17,7 @@
 
 namespace roadcast::learned {
 
-inline constexpr int kStream1InputSize = 4;
+inline constexpr int kStream1StepFeatures = 4;  // x, y, dx, dy
 
 struct Stream1Geometry {
   int observed_steps = 20;
@@ -22,20 +26,27 @@ struct Stream1Geometry {
   int heading_steps = 5;
   int velocity_steps = 5;
   bool residual = true;
+  int steps_per_input = 1;
 };
+
+// The encoder's steps and the width of its inputs.
+int encoder_steps(const Stream1Geometry& geometry);
+int stream1_input_size(const Stream1Geometry& geometry);
 
 struct Stream1Observation {
   forecast::AgentFrameTransform frame;
-  Eigen::MatrixXd inputs;        // kStream1InputSize x (observed_steps - 1), not normalized
+  Eigen::MatrixXd inputs;        // stream1_input_size x encoder_steps, not normalized
   Eigen::Vector2d velocity_mps;  // agent frame, averaged over velocity_steps
 };
 
 // observed_m: 2 x observed_steps world positions, oldest first. Throws std::invalid_argument on
-// another width.
+// another width, or when steps_per_input is not 1 to observed_steps - 1.
 Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& geometry);
 
 // Where the model's output for future step s (0-based) is measured from, agent frame: the
-// constant-velocity position with the residual option, the origin without.
+// constant-velocity position with the residual option, the origin without; that is, the
+// observation's velocity times reference_time_s.
+double reference_time_s(const Stream1Geometry& geometry, int step);
 Eigen::Vector2d reference_m(const Stream1Observation& observation, const Stream1Geometry& geometry, int step);
 
 }  // namespace roadcast::learned

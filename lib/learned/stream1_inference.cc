@@ -1,18 +1,76 @@
 #include "learned/stream1_inference.h"
 
-namespace roadcast::learned {
+#include "nn/gaussian_head.h"
 
-Stream1Inference::Stream1Inference(const Stream1Model& model) : model_(model), network_(model.network()) {}
+namespace roadcast::learned {
+namespace {
+
+// Row q * K * S + m * S + s of the reordered head is the network's output s * 5 K + 5 m + q:
+// quantity q of mode m at future step s.
+std::vector<int> by_quantity_mode_step(const Stream1Model& model) {
+  const int K = model.modes(), S = model.geometry().predicted_steps;
+  std::vector<int> order;
+  order.reserve(static_cast<std::size_t>(kGaussianOutputs * K * S));
+  for (int q = 0; q < kGaussianOutputs; ++q) {
+    for (int m = 0; m < K; ++m) {
+      for (int s = 0; s < S; ++s) order.push_back(s * kGaussianOutputs * K + kGaussianOutputs * m + q);
+    }
+  }
+  return order;
+}
+
+bool is_direct(const Stream1Model& model) { return model.network().shape().decoder == nn::DecoderKind::kDirect; }
+
+}  // namespace
+
+Stream1Inference::Stream1Inference(const Stream1Model& model)
+    : model_(model),
+      network_(model.network(), is_direct(model) ? by_quantity_mode_step(model) : std::vector<int>{}),
+      order_(is_direct(model) ? std::vector<int>{} : by_quantity_mode_step(model)) {
+  const Stream1Geometry& g = model.geometry();
+  const int K = model.modes(), S = g.predicted_steps;
+  reference_time_s_.resize(K * S);
+  log_sigma_offset_.resize(K * S);
+  for (int m = 0; m < K; ++m) {
+    for (int s = 0; s < S; ++s) {
+      reference_time_s_(m * S + s) = static_cast<float>(reference_time_s(g, s));
+      log_sigma_offset_(m * S + s) = static_cast<float>(model.log_sigma_offset(s));
+    }
+  }
+}
 
 void Stream1Inference::run(const std::vector<const Stream1Observation*>& batch) {
   const Eigen::Index b = static_cast<Eigen::Index>(batch.size());
-  const int steps_in = model_.geometry().observed_steps - 1;
+  const int steps_in = encoder_steps(model_.geometry());
   Eigen::Ref<Eigen::MatrixXf> x = network_.inputs(steps_in, b);
   for (Eigen::Index j = 0; j < b; ++j) {
     for (int t = 0; t < steps_in; ++t) model_.normalized_input(*batch[static_cast<std::size_t>(j)], t, x.col(t * b + j));
   }
   network_.run();
-  for (int s = 0; s < network_.predicted_steps(); ++s) model_.raw_to_metres(network_.step_outputs(s), batch, s);
+  if (!order_.empty()) {
+    // The recurrent decoder gives its outputs step by step: gathered into the same layout.
+    const Eigen::Index O = kGaussianOutputs * model_.modes();
+    recurrent_outputs_.resize(static_cast<Eigen::Index>(order_.size()), b);
+    for (std::size_t r = 0; r < order_.size(); ++r) {
+      recurrent_outputs_.row(static_cast<Eigen::Index>(r)) = network_.step_outputs(order_[r] / static_cast<int>(O)).row(order_[r] % O);
+    }
+  }
+  const auto scale = static_cast<float>(model_.output_scale_m());
+  const auto rho_limit = static_cast<float>(nn::kRhoLimit);
+  for (Eigen::Index j = 0; j < b; ++j) {
+    Gaussians g = gaussians(j);
+    const Eigen::Vector2f velocity = batch[static_cast<std::size_t>(j)]->velocity_mps.cast<float>();
+    g.col(0) = g.col(0) * scale + velocity.x() * reference_time_s_;
+    g.col(1) = g.col(1) * scale + velocity.y() * reference_time_s_;
+    g.col(2) = (g.col(2) + log_sigma_offset_).exp();
+    g.col(3) = (g.col(3) + log_sigma_offset_).exp();
+    g.col(4) = g.col(4).tanh().max(-rho_limit).min(rho_limit);
+  }
+}
+
+Stream1Inference::Gaussians Stream1Inference::gaussians(Eigen::Index j) {
+  float* column = order_.empty() ? network_.direct_outputs().col(j).data() : recurrent_outputs_.col(j).data();
+  return Gaussians(column, reference_time_s_.size(), kGaussianOutputs);
 }
 
 }  // namespace roadcast::learned

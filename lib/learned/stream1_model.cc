@@ -19,15 +19,18 @@ const char* decoder_name(nn::DecoderKind d) { return d == nn::DecoderKind::kDire
 Stream1Model::Stream1Model(const Stream1Geometry& geometry, const Stream1Network& network, std::uint64_t seed)
     : geometry_(geometry),
       shape_(network),
-      input_mean_(Eigen::VectorXd::Zero(kStream1InputSize)),
-      input_std_(Eigen::VectorXd::Ones(kStream1InputSize)),
+      input_mean_(Eigen::VectorXd::Zero(stream1_input_size(geometry))),
+      input_std_(Eigen::VectorXd::Ones(stream1_input_size(geometry))),
       log_sigma_scale_(Eigen::VectorXd::Zero(std::max(geometry.predicted_steps, 0))),
       rng_(seed) {
   if (geometry.observed_steps < 2) throw std::invalid_argument("stream 1 needs at least 2 observed steps");
+  if (geometry.steps_per_input < 1 || geometry.steps_per_input > geometry.observed_steps - 1) {
+    throw std::invalid_argument("stream 1: steps_per_input is 1 to observed_steps - 1");
+  }
   if (!(geometry.step_s > 0)) throw std::invalid_argument("stream 1 needs a positive step");
   if (network.modes < 1 || network.modes > kMaxModes) throw std::invalid_argument("stream 1 needs 1 to 64 modes");
   network_ = std::make_unique<nn::LstmEncoderDecoder>(
-      nn::EncoderDecoderShape{kStream1InputSize, network.hidden_size, geometry.predicted_steps, kGaussianOutputs * network.modes,
+      nn::EncoderDecoderShape{stream1_input_size(geometry), network.hidden_size, geometry.predicted_steps, kGaussianOutputs * network.modes,
                               network.decoder, network.modes},
       rng_);
 }
@@ -37,17 +40,24 @@ Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
   if (a.kind() != kStream1Kind) {
     throw std::runtime_error("model '" + file.model_id() + "' is a '" + a.kind() + "', not a " + kStream1Kind);
   }
-  if (a.input_size() != kStream1InputSize) {
-    throw std::runtime_error("model '" + file.model_id() + "' takes " + std::to_string(a.input_size()) +
-                             " inputs per step; stream 1 makes " + std::to_string(kStream1InputSize));
-  }
-  const model::Normalization& n = file.normalization();
-  if (n.input_mean_size() != kStream1InputSize || n.input_std_size() != kStream1InputSize || !(n.output_scale_m() > 0)) {
-    throw std::runtime_error("model '" + file.model_id() + "': its normalization is incomplete");
-  }
   Stream1Geometry g{static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()), a.step_s(),
                     static_cast<int>(a.heading_steps()),  static_cast<int>(a.velocity_steps()),
-                    a.residual_over_constant_velocity()};
+                    a.residual_over_constant_velocity(),  std::max(static_cast<int>(a.steps_per_input()), 1)};
+  if (g.observed_steps < 2 || a.steps_per_input() > a.observed_steps() - 1) {
+    throw std::runtime_error("model '" + file.model_id() + "' observes " + std::to_string(a.observed_steps()) + " steps, " +
+                             std::to_string(a.steps_per_input()) + " per input: it needs at least 2, read at most observed_steps - 1 per input");
+  }
+  // Compared wide: a file's steps_per_input could overflow an int's input size.
+  if (std::uint64_t{a.input_size()} != std::uint64_t{kStream1StepFeatures} * static_cast<std::uint64_t>(g.steps_per_input)) {
+    throw std::runtime_error("model '" + file.model_id() + "' takes " + std::to_string(a.input_size()) +
+                             " inputs per encoder step; stream 1 makes " + std::to_string(kStream1StepFeatures) + " per step of " +
+                             std::to_string(g.steps_per_input) + " steps");
+  }
+  const int input_size = stream1_input_size(g);
+  const model::Normalization& n = file.normalization();
+  if (n.input_mean_size() != input_size || n.input_std_size() != input_size || !(n.output_scale_m() > 0)) {
+    throw std::runtime_error("model '" + file.model_id() + "': its normalization is incomplete");
+  }
   if (g.predicted_steps < 1) throw std::runtime_error("model '" + file.model_id() + "' predicts no steps");
   if (a.modes() < 1 || a.modes() > kMaxModes) {
     throw std::runtime_error("model '" + file.model_id() + "' names " + std::to_string(a.modes()) +
@@ -67,7 +77,7 @@ Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
     throw std::runtime_error("model '" + file.model_id() + "': its architecture needs more weights than the file holds");
   }
   Stream1Model m(g, network, 0);
-  for (int i = 0; i < kStream1InputSize; ++i) {
+  for (int i = 0; i < input_size; ++i) {
     m.input_mean_(i) = n.input_mean(i);
     m.input_std_(i) = n.input_std(i);
     if (!(m.input_std_(i) > 0)) throw std::runtime_error("model '" + file.model_id() + "': input std not positive");
@@ -92,7 +102,8 @@ model::ModelFile Stream1Model::to_file() {
   model::ModelFile f;
   model::Architecture& a = *f.mutable_architecture();
   a.set_kind(kStream1Kind);
-  a.set_input_size(kStream1InputSize);
+  a.set_input_size(static_cast<std::uint32_t>(stream1_input_size(geometry_)));
+  a.set_steps_per_input(static_cast<std::uint32_t>(geometry_.steps_per_input));
   a.set_hidden_size(static_cast<std::uint32_t>(shape_.hidden_size));
   a.set_modes(static_cast<std::uint32_t>(shape_.modes));
   a.set_decoder(decoder_name(shape_.decoder));
@@ -103,7 +114,7 @@ model::ModelFile Stream1Model::to_file() {
   a.set_velocity_steps(static_cast<std::uint32_t>(geometry_.velocity_steps));
   a.set_heading_steps(static_cast<std::uint32_t>(geometry_.heading_steps));
   model::Normalization& n = *f.mutable_normalization();
-  for (int i = 0; i < kStream1InputSize; ++i) {
+  for (Eigen::Index i = 0; i < input_mean_.size(); ++i) {
     n.add_input_mean(input_mean_(i));
     n.add_input_std(input_std_(i));
   }
@@ -117,7 +128,7 @@ model::ModelFile Stream1Model::to_file() {
 
 void Stream1Model::fit_normalization(const std::vector<Stream1Sample>& samples) {
   if (samples.empty()) throw std::invalid_argument("fit_normalization: no samples");
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kStream1InputSize), sq = sum;
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(input_mean_.size()), sq = sum;
   double count = 0, out_sq = 0, out_count = 0;
   for (const Stream1Sample& sample : samples) {
     const Stream1Observation& o = sample.observation;
@@ -149,10 +160,22 @@ void Stream1Model::set_sigma_scale(const Eigen::VectorXd& scale) {
   log_sigma_scale_ = scale.array().log();
 }
 
+void Stream1Model::raw_to_metres(Eigen::MatrixXd& raw, const std::vector<const Stream1Observation*>& batch, int s) const {
+  const double log_offset = log_sigma_offset(s);
+  for (std::size_t j = 0; j < batch.size(); ++j) {
+    const Eigen::Vector2d reference = reference_m(*batch[j], geometry_, s);
+    auto column = raw.col(static_cast<Eigen::Index>(j));
+    for (int m = 0; m < shape_.modes; ++m) {
+      column.segment<2>(kGaussianOutputs * m) = column.segment<2>(kGaussianOutputs * m) * output_scale_m_ + reference;
+      column.segment<2>(kGaussianOutputs * m + 2).array() += log_offset;
+    }
+  }
+}
+
 std::vector<Eigen::MatrixXd> Stream1Model::forward(const std::vector<const Stream1Observation*>& batch) {
   const Eigen::Index b = static_cast<Eigen::Index>(batch.size());
-  const int steps_in = geometry_.observed_steps - 1;
-  std::vector<Eigen::MatrixXd> inputs(static_cast<std::size_t>(steps_in), Eigen::MatrixXd(kStream1InputSize, b));
+  const int steps_in = encoder_steps(geometry_);
+  std::vector<Eigen::MatrixXd> inputs(static_cast<std::size_t>(steps_in), Eigen::MatrixXd(input_mean_.size(), b));
   for (Eigen::Index j = 0; j < b; ++j) {
     for (int t = 0; t < steps_in; ++t) normalized_input(*batch[static_cast<std::size_t>(j)], t, inputs[static_cast<std::size_t>(t)].col(j));
   }

@@ -65,25 +65,16 @@ class Stream1Model {
   void normalized_input(const Stream1Observation& observation, int t, Column&& into) const {
     into = (observation.inputs.col(t) - input_mean_).cwiseQuotient(input_std_).template cast<typename std::decay_t<Column>::Scalar>();
   }
-  // The network's raw outputs for future step s (5 K x batch, columns in batch order) to what
-  // forward() returns: means in metres from reference_m, log sigma in log metres (with the step's
-  // sigma scale).
-  template <typename Raw>
-  void raw_to_metres(Raw&& raw, const std::vector<const Stream1Observation*>& batch, int s) const {
-    using Scalar = typename std::decay_t<Raw>::Scalar;
-    const auto scale = static_cast<Scalar>(output_scale_m_);
-    const auto log_scale = static_cast<Scalar>(std::log(output_scale_m_) + log_sigma_scale_(s));
-    for (std::size_t j = 0; j < batch.size(); ++j) {
-      const Eigen::Matrix<Scalar, 2, 1> reference = reference_m(*batch[j], geometry_, s).template cast<Scalar>();
-      auto column = raw.col(static_cast<Eigen::Index>(j));
-      for (int m = 0; m < shape_.modes; ++m) {
-        column.template segment<2>(kGaussianOutputs * m) = column.template segment<2>(kGaussianOutputs * m) * scale + reference;
-        column.template segment<2>(kGaussianOutputs * m + 2).array() += log_scale;
-      }
-    }
-  }
+  // What maps the network's raw outputs to forward()'s: means are raw * output_scale_m() plus
+  // reference_m; log sigmas are raw plus log_sigma_offset(s) for future step s.
+  double output_scale_m() const { return output_scale_m_; }
+  double log_sigma_offset(int s) const { return std::log(output_scale_m_) + log_sigma_scale_(s); }
 
  private:
+  // The network's raw outputs for future step s (5 K x batch, columns in batch order) to what
+  // forward() returns.
+  void raw_to_metres(Eigen::MatrixXd& raw, const std::vector<const Stream1Observation*>& batch, int s) const;
+
   Stream1Geometry geometry_;
   Stream1Network shape_;
   Eigen::VectorXd input_mean_, input_std_;

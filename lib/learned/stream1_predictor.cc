@@ -6,7 +6,6 @@
 
 #include "forecast/agent_frame.h"
 #include "forecast/track_sampling.h"
-#include "nn/gaussian_head.h"
 #include "nn/softmax.h"
 
 namespace roadcast::learned {
@@ -28,56 +27,38 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
       rows.push_back(k);
     }
   }
-  if (observations.empty()) return out;
-  std::vector<const Stream1Observation*> batch;
-  for (const Stream1Observation& o : observations) batch.push_back(&o);
-  mode_order_.resize(model_.modes(), static_cast<Eigen::Index>(batch.size()));
-  inference_.run(batch);
-  const int steps = std::clamp(request.steps, 0, g.predicted_steps);
+  const int S = g.predicted_steps;
+  const int steps = std::clamp(request.steps, 0, S);
   const int K = model_.modes();
   const int served = request.modes > 0 ? std::min(K, request.modes) : K;  // the most likely ones
-  const Eigen::MatrixXd p = nn::softmax(inference_.mode_logits().cast<double>());
   std::vector<int> order(static_cast<std::size_t>(K));
-  for (std::size_t j = 0; j < rows.size(); ++j) {
-    const Eigen::Index col = static_cast<Eigen::Index>(j);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p(a, col) > p(b, col); });
-    forecast::TrajectoryPrediction& prediction = out[rows[j]].emplace();
-    prediction.method = model_id_;
-    prediction.modes.resize(static_cast<std::size_t>(served));
-    for (int rank = 0; rank < served; ++rank) {
-      forecast::TrajectoryMode& mode = prediction.modes[static_cast<std::size_t>(rank)];
-      mode.probability = p(order[static_cast<std::size_t>(rank)], col);
-      mode.steps.resize(static_cast<std::size_t>(steps));
-    }
-    mode_order_.col(col) = Eigen::Map<const Eigen::VectorXi>(order.data(), K);
-  }
-  std::vector<forecast::AgentFrameTransform> frames;
-  frames.reserve(observations.size());
-  for (const Stream1Observation& o : observations) frames.push_back(o.frame);
-  const forecast::AgentFrames world(frames);
-  for (int s = 0; s < steps; ++s) {
-    // One step of every agent: transposed, so that each output is a contiguous column of agents
-    // and the rest (nn::gaussian_from_raw's exp and tanh in float, the frame mapping in double)
-    // runs vectorized down the columns. The modes stay in the network's order until the copy out.
-    outputs_ = inference_.step_outputs(s).transpose().array();
-    for (int k = 0; k < K; ++k) {
-      const Eigen::Index r = kGaussianOutputs * k;
-      outputs_.middleCols(r + 2, 2) = outputs_.middleCols(r + 2, 2).exp();
-      outputs_.col(r + 4) = outputs_.col(r + 4).tanh();
-    }
-    gaussians_ = outputs_.cast<double>();
-    for (int k = 0; k < K; ++k) {
-      gaussians_.col(kGaussianOutputs * k + 4) = gaussians_.col(kGaussianOutputs * k + 4).max(-nn::kRhoLimit).min(nn::kRhoLimit);
-    }
-    world.to_world(gaussians_);
-    for (std::size_t j = 0; j < rows.size(); ++j) {
-      const Eigen::Index row = static_cast<Eigen::Index>(j);
-      forecast::TrajectoryPrediction& prediction = *out[rows[j]];
+  std::vector<const Stream1Observation*> batch;
+  for (std::size_t first = 0; first < observations.size(); first += kAgentsPerPass) {
+    const std::size_t count = std::min(kAgentsPerPass, observations.size() - first);
+    batch.clear();
+    for (std::size_t j = 0; j < count; ++j) batch.push_back(&observations[first + j]);
+    inference_.run(batch);
+    const Eigen::MatrixXd p = nn::softmax(inference_.mode_logits().cast<double>());
+    for (std::size_t j = 0; j < count; ++j) {
+      const Eigen::Index col = static_cast<Eigen::Index>(j);
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p(a, col) > p(b, col); });
+      Stream1Inference::Gaussians gaussians = inference_.gaussians(col);
+      const forecast::AgentFrameTransform& frame = batch[j]->frame;
+      frame.rotate_to_world(gaussians);
+      const double x0 = frame.origin_m().x(), y0 = frame.origin_m().y();
+      forecast::TrajectoryPrediction& prediction = out[rows[first + j]].emplace();
+      prediction.method = model_id_;
+      prediction.modes.resize(static_cast<std::size_t>(served));
       for (int rank = 0; rank < served; ++rank) {
-        const Eigen::Index c = kGaussianOutputs * mode_order_(rank, row);
-        prediction.modes[static_cast<std::size_t>(rank)].steps[static_cast<std::size_t>(s)] = {
-            gaussians_(row, c), gaussians_(row, c + 1), gaussians_(row, c + 2), gaussians_(row, c + 3), gaussians_(row, c + 4)};
+        const int m = order[static_cast<std::size_t>(rank)];
+        forecast::TrajectoryMode& mode = prediction.modes[static_cast<std::size_t>(rank)];
+        mode.probability = p(m, col);
+        mode.steps.resize(static_cast<std::size_t>(steps));
+        for (int s = 0; s < steps; ++s) {
+          const Eigen::Index r = m * S + s;
+          mode.steps[static_cast<std::size_t>(s)] = {x0 + gaussians(r, 0), y0 + gaussians(r, 1), gaussians(r, 2), gaussians(r, 3), gaussians(r, 4)};
+        }
       }
     }
   }

@@ -1,5 +1,5 @@
 // Stream 1 behind the TrajectoryPredictor interface: each track sampled on the model's step,
-// observed in its agent frame, all agents of a call in one batched pass, the modes sorted by
+// observed in its agent frame, the agents of a call in batched passes, the modes sorted by
 // their probability (the softmax of their logits), and the Gaussians mapped back to the world
 // frame (means moved, covariances rotated).
 #pragma once
@@ -14,6 +14,11 @@ namespace roadcast::learned {
 
 class Stream1Predictor : public forecast::TrajectoryPredictor {
  public:
+  // Agents per batched pass: a pass's work buffers (the direct head's outputs are 3.6 kB an agent
+  // for six modes of 30 steps) then stay in a core's second-level cache, and are finished
+  // before the next pass reuses them.
+  static constexpr std::size_t kAgentsPerPass = 64;
+
   Stream1Predictor(Stream1Model model, std::string model_id);
   Stream1Predictor(const Stream1Predictor&) = delete;
   Stream1Predictor& operator=(const Stream1Predictor&) = delete;
@@ -29,11 +34,6 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   Stream1Model model_;
   std::string model_id_;
   Stream1Inference inference_;  // of model_
-  // Work buffers of predict, kept between calls: the modes of each agent most likely first, and
-  // one step's outputs (agents x outputs) as the network gives them and as Gaussians.
-  Eigen::MatrixXi mode_order_;
-  Eigen::ArrayXXf outputs_;
-  Eigen::ArrayXXd gaussians_;
 };
 
 }  // namespace roadcast::learned

@@ -19,8 +19,10 @@ std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::Trajecto
 
 Stream1Sample mirrored(const Stream1Sample& sample) {
   Stream1Sample m = sample;
-  m.observation.inputs.row(1) *= -1.0;  // y
-  m.observation.inputs.row(3) *= -1.0;  // dy
+  for (Eigen::Index r = 0; r < m.observation.inputs.rows(); r += kStream1StepFeatures) {
+    m.observation.inputs.row(r + 1) *= -1.0;  // y
+    m.observation.inputs.row(r + 3) *= -1.0;  // dy
+  }
   m.observation.velocity_mps.y() *= -1.0;
   m.target_m.row(1) *= -1.0;
   if (m.cluster_centre_m.cols() > 0) m.cluster_centre_m.row(1) *= -1.0;

@@ -1,33 +1,58 @@
 #include "nn/encoder_decoder_inference.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "nn/flush_subnormals.h"
 
 namespace roadcast::nn {
 namespace {
 
-template <typename Scalar>
-Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> cast_or_empty(const Eigen::MatrixXd* m) {
-  return m ? m->cast<Scalar>() : Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>();
+// [W b U] of an LSTM layer: its product with [x; 1; h] is W x + b + U h.
+Eigen::MatrixXd stacked_layer(const LstmLayer& layer) {
+  Eigen::MatrixXd out(layer.w().rows(), layer.w().cols() + 1 + layer.u().cols());
+  out << layer.w(), layer.b().col(0), layer.u();
+  return out;
+}
+
+// [b A] of a linear layer: its product with [1; h] is A h + b.
+Eigen::MatrixXd stacked_head(const LinearLayer& layer) {
+  Eigen::MatrixXd out(layer.a().rows(), 1 + layer.a().cols());
+  out << layer.b().col(0), layer.a();
+  return out;
+}
+
+// rows reordered: row r of the result is row order[r] of m (order, a permutation of m's rows).
+Eigen::MatrixXd reordered_rows(const Eigen::MatrixXd& m, const std::vector<int>& order) {
+  const std::invalid_argument not_a_permutation("EncoderDecoderInference: direct_output_order is not a permutation of the head's outputs");
+  if (static_cast<Eigen::Index>(order.size()) != m.rows()) throw not_a_permutation;
+  std::vector<bool> seen(order.size(), false);
+  Eigen::MatrixXd out(m.rows(), m.cols());
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const int from = order[r];
+    if (from < 0 || from >= m.rows() || seen[static_cast<std::size_t>(from)]) throw not_a_permutation;
+    seen[static_cast<std::size_t>(from)] = true;
+    out.row(static_cast<Eigen::Index>(r)) = m.row(from);
+  }
+  return out;
 }
 
 }  // namespace
 
 template <typename Scalar>
-EncoderDecoderInference<Scalar>::EncoderDecoderInference(const LstmEncoderDecoder& network)
+EncoderDecoderInference<Scalar>::EncoderDecoderInference(const LstmEncoderDecoder& network, const std::vector<int>& direct_output_order)
     : shape_(network.shape()),
+      input_size_(static_cast<int>(network.encoder().w().cols())),
       hidden_(network.encoder().hidden_size()),
-      encoder_w_(network.encoder().w().template cast<Scalar>()),
-      encoder_u_(network.encoder().u().template cast<Scalar>()),
-      decoder_w_(cast_or_empty<Scalar>(network.decoder() ? &network.decoder()->w() : nullptr)),
-      decoder_u_(cast_or_empty<Scalar>(network.decoder() ? &network.decoder()->u() : nullptr)),
-      head_a_(network.head().a().template cast<Scalar>()),
-      summary_a_(cast_or_empty<Scalar>(network.summary_head() ? &network.summary_head()->a() : nullptr)),
-      encoder_b_(network.encoder().b().col(0).template cast<Scalar>()),
-      decoder_b_(network.decoder() ? network.decoder()->b().col(0).template cast<Scalar>() : decltype(decoder_b_)()),
-      head_b_(network.head().b().col(0).template cast<Scalar>()),
-      summary_b_(network.summary_head() ? network.summary_head()->b().col(0).template cast<Scalar>() : decltype(summary_b_)()) {}
+      encoder_(stacked_layer(network.encoder()).template cast<Scalar>()),
+      decoder_(network.decoder() ? stacked_layer(*network.decoder()).template cast<Scalar>() : Matrix()),
+      head_(stacked_head(network.head()).template cast<Scalar>()),
+      summary_head_(network.summary_head() ? stacked_head(*network.summary_head()).template cast<Scalar>() : Matrix()) {
+  if (direct_output_order.empty()) return;
+  if (shape_.decoder != DecoderKind::kDirect) throw std::invalid_argument("EncoderDecoderInference: only a direct head's outputs can be reordered");
+  head_ = reordered_rows(stacked_head(network.head()), direct_output_order).template cast<Scalar>();
+  reordered_ = true;
+}
 
 template <typename Scalar>
 void EncoderDecoderInference<Scalar>::reserve(Matrix& m, Eigen::Index rows, Eigen::Index cols) {
@@ -45,73 +70,80 @@ Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInfer
 }
 
 template <typename Scalar>
-void EncoderDecoderInference<Scalar>::step(const Matrix& u, const Eigen::Ref<const Matrix>& wx, Eigen::Index batch) {
+void EncoderDecoderInference<Scalar>::step(const Matrix& weights, Matrix& stacked, Eigen::Index batch) {
   const Eigen::Index H = hidden_;
-  auto z = z_.leftCols(batch);
-  auto h = h_.leftCols(batch);
-  auto c = c_.leftCols(batch);
-  // Into a copy of W x: Eigen's product assignment would first zero z and then add the input.
-  z = wx;
-  z.noalias() += u * h;
-  z.topRows(2 * H) = z.topRows(2 * H).array().logistic().matrix();                // i, f
-  z.middleRows(2 * H, H) = z.middleRows(2 * H, H).array().tanh().matrix();        // g
-  z.bottomRows(H) = z.bottomRows(H).array().logistic().matrix();                  // o
-  c.array() = z.middleRows(H, H).array() * c.array() + z.topRows(H).array() * z.middleRows(2 * H, H).array();
-  h.array() = z.bottomRows(H).array() * c.array().tanh();
+  z_.leftCols(batch).noalias() = weights * stacked.leftCols(batch);
+  for (Eigen::Index j = 0; j < batch; ++j) {
+    const auto z = z_.col(j).array();  // rows [i; f; g; o]
+    auto c = c_.col(j).array();
+    c = z.segment(H, H).logistic() * c + z.head(H).logistic() * z.segment(2 * H, H).tanh();
+    // Into h_, whose columns are aligned as stacked's rows below the input are not: Eigen would
+    // otherwise run the first elements of each column's tanh and logistic one at a time.
+    h_.col(j).array() = z.tail(H).logistic() * c.tanh();
+  }
+  stacked.bottomRows(H).leftCols(batch) = h_.leftCols(batch);
 }
 
 template <typename Scalar>
 void EncoderDecoderInference<Scalar>::run() {
-  const Eigen::Index B = batch_, H = hidden_, T = observed_steps_, S = shape_.predicted_steps;
+  const Eigen::Index B = batch_, H = hidden_, I = input_size_, T = observed_steps_, S = shape_.predicted_steps;
   if (B < 1) throw std::logic_error("EncoderDecoderInference: run() before inputs()");
   const FlushSubnormals flush;  // saturated gates and decaying cells make subnormals: see its header
-  reserve(wx_, 4 * H, T * B);
+  reserve(encoder_stacked_, I + 1 + H, B);
   reserve(z_, 4 * H, B);
-  reserve(h_, H, B);
   reserve(c_, H, B);
+  reserve(h_, H, B);
 
-  // Encoder: W x + b for every step in one product, then the recurrence from zero state.
-  wx_.leftCols(T * B).colwise() = encoder_b_;
-  wx_.leftCols(T * B).noalias() += encoder_w_ * x_.leftCols(T * B);
-  h_.leftCols(B).setZero();
+  // Encoder: from zero state, each step's inputs copied above the constant row.
+  encoder_stacked_.row(I).setOnes();
+  encoder_stacked_.bottomRows(H).setZero();
   c_.leftCols(B).setZero();
-  const Matrix& wx_all = wx_;
-  for (Eigen::Index t = 0; t < T; ++t) step(encoder_u_, wx_all.middleCols(t * B, B), B);
+  for (Eigen::Index t = 0; t < T; ++t) {
+    encoder_stacked_.topRows(I).leftCols(B) = x_.middleCols(t * B, B);
+    step(encoder_, encoder_stacked_, B);
+  }
+  const auto one_and_h = encoder_stacked_.bottomRows(H + 1).leftCols(B);
 
   if (shape_.summary_size > 0) {
     reserve(summary_, shape_.summary_size, B);
-    summary_.leftCols(B).colwise() = summary_b_;
-    summary_.leftCols(B).noalias() += summary_a_ * h_.leftCols(B);
+    summary_.leftCols(B).noalias() = summary_head_ * one_and_h;
   }
   if (shape_.decoder == DecoderKind::kDirect) {
     // Every step's outputs from the encoder's final h in one product.
-    reserve(out_, head_a_.rows(), B);
-    out_.leftCols(B).colwise() = head_b_;
-    out_.leftCols(B).noalias() += head_a_ * h_.leftCols(B);
+    reserve(out_, head_.rows(), B);
+    out_.leftCols(B).noalias() = head_ * one_and_h;
     return;
   }
-  reserve(decoded_, H, S * B);
+  // Decoder: the encoder's final h is its input at every step; it starts from zero state.
+  reserve(decoder_stacked_, H + 1 + H, B);
+  reserve(decoded_, 1 + H, S * B);
   reserve(out_, shape_.output_size, S * B);
-  // Decoder: its constant input (the encoder's final h) through W once; it starts from zero state.
-  wx_.leftCols(B).colwise() = decoder_b_;
-  wx_.leftCols(B).noalias() += decoder_w_ * h_.leftCols(B);
-  h_.leftCols(B).setZero();
+  decoder_stacked_.topRows(H).leftCols(B) = encoder_stacked_.bottomRows(H).leftCols(B);
+  decoder_stacked_.row(H).setOnes();
+  decoder_stacked_.bottomRows(H).setZero();
   c_.leftCols(B).setZero();
+  decoded_.row(0).setOnes();
   for (Eigen::Index s = 0; s < S; ++s) {
-    step(decoder_u_, wx_all.leftCols(B), B);
-    decoded_.middleCols(s * B, B) = h_.leftCols(B);
+    step(decoder_, decoder_stacked_, B);
+    decoded_.bottomRows(H).middleCols(s * B, B) = decoder_stacked_.bottomRows(H).leftCols(B);
   }
   // The head on every step's hidden state in one product.
-  out_.leftCols(S * B).colwise() = head_b_;
-  out_.leftCols(S * B).noalias() += head_a_ * decoded_.leftCols(S * B);
+  out_.leftCols(S * B).noalias() = head_ * decoded_.leftCols(S * B);
 }
 
 template <typename Scalar>
 typename EncoderDecoderInference<Scalar>::Block EncoderDecoderInference<Scalar>::step_outputs(int s) {
   if (s < 0 || s >= shape_.predicted_steps) throw std::out_of_range("EncoderDecoderInference: no such step");
+  if (reordered_) throw std::logic_error("EncoderDecoderInference: a reordered head's outputs are direct_outputs(), not by step");
   const Eigen::Index O = shape_.output_size;
   if (shape_.decoder == DecoderKind::kDirect) return out_.block(s * O, 0, O, batch_);
   return out_.middleCols(s * batch_, batch_);
+}
+
+template <typename Scalar>
+typename EncoderDecoderInference<Scalar>::Block EncoderDecoderInference<Scalar>::direct_outputs() {
+  if (shape_.decoder != DecoderKind::kDirect) throw std::logic_error("EncoderDecoderInference: direct_outputs() of a recurrent decoder");
+  return out_.leftCols(batch_);
 }
 
 template <typename Scalar>

@@ -107,7 +107,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
                                          scenes.train.size()));
   }
   learned::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s, s1.heading_steps(),
-                                    s1.velocity_steps(),   s1.residual_over_constant_velocity()};
+                                    s1.velocity_steps(),   s1.residual_over_constant_velocity(), s1.steps_per_input()};
   if (geometry.velocity_steps == 0) {
     const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
     geometry.velocity_steps = fit.best.velocity_steps;

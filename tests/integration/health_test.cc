@@ -249,7 +249,7 @@ class NotifySocket {
 };
 
 // roadcast-graph under systemd's notify protocol, its watchdog at 0.2 s: READY=1, then WATCHDOG=1
-// every 0.1 s; frames that take 0.35 s each (1,000 agents within 8 m, the cost limit lifted)
+// every 0.1 s; frames that take about 0.75 s each (1,500 agents within 8 x 12 m, the cost limit lifted)
 // starve the watchdog, as a stuck loop would, so systemd would restart it; then the pings resume,
 // and SIGTERM sends STOPPING=1.
 TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
@@ -292,7 +292,7 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
   const std::size_t before = messages.size();
   core::Frame crowd;
-  for (int i = 0; i < 1000; ++i) {
+  for (int i = 0; i < 1500; ++i) {
     core::Agent a;
     a.id = static_cast<core::AgentId>(i + 1);
     a.x_m = 8.0 * (i % 32) / 32;
@@ -315,7 +315,7 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
   listen_for(1s);
   EXPECT_EQ(child->wait(5s), 0);
   EXPECT_EQ(messages.back().second, "STOPPING=1");
-  std::cout << "[ measured ] watchdog pings starved for " << starved_s << " s by frames of 0.35 s\n";
+  std::cout << "[ measured ] watchdog pings starved for " << starved_s << " s by frames of 1,500 agents\n";
 }
 
 }  // namespace

@@ -247,7 +247,10 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
     probe.agents.resize(1);
     std::set<std::pair<std::uint32_t, std::uint32_t>> answered;  // (shard_count, shard_index)
     ::roadcast::TrajectoryForecast f;
-    for (std::uint64_t k = 0; k < 600 && answered.size() < 3; ++k) {
+    // By the clock, not by count: the matched workers answer within a millisecond, so a count
+    // of probes can run out before the last worker has matched.
+    const auto deadline = std::chrono::steady_clock::now() + 30s;
+    for (std::uint64_t k = 0; std::chrono::steady_clock::now() < deadline && answered.size() < 3; ++k) {
       probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
       probe.sequence = k;
       ::roadcast::AgentFrame s = dds::to_agent_frame("probe", probe);

@@ -27,51 +27,53 @@ TEST(AgentFrame, CovarianceRotatesWithTheFrame) {
   // Long along the heading (x in the agent frame), heading at 45 degrees: in the world the spread
   // is equal in x and y and fully positively correlated in the limit of a thin ellipse. Beside it,
   // an agent heading along world x keeps its ellipse.
-  const AgentFrames frames({AgentFrameTransform({0, 0}, M_PI / 4), AgentFrameTransform({3, 4}, 0.0)});
-  Eigen::ArrayXXd g(2, 5);
-  g.row(0) << 1.0, 0.0, 2.0, 0.5, 0.0;
-  g.row(1) << 0.0, 0.0, 2.0, 0.5, 0.3;
-  frames.to_world(g);
-  EXPECT_NEAR(g(0, 0), std::sqrt(0.5), 1e-12);
-  EXPECT_NEAR(g(0, 1), std::sqrt(0.5), 1e-12);
-  EXPECT_NEAR(g(0, 2), g(0, 3), 1e-12);
+  Eigen::Array<float, 1, 5> g;
+  g << 1.0F, 0.0F, 2.0F, 0.5F, 0.0F;
+  AgentFrameTransform({0, 0}, M_PI / 4).rotate_to_world(g);
+  EXPECT_NEAR(g(0), std::sqrt(0.5), 1e-6) << "rotated";
+  EXPECT_NEAR(g(1), std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(g(2), g(3), 1e-6);
   const double var = 0.5 * (4.0 + 0.25), cov = 0.5 * (4.0 - 0.25);
-  EXPECT_NEAR(g(0, 2) * g(0, 2), var, 1e-12);
-  EXPECT_NEAR(g(0, 4), cov / var, 1e-12);
-  EXPECT_NEAR(g(1, 0), 3.0, 1e-12) << "the mean moves to the agent's origin";
-  EXPECT_NEAR(g(1, 1), 4.0, 1e-12);
-  EXPECT_NEAR(g(1, 2), 2.0, 1e-12);
-  EXPECT_NEAR(g(1, 4), 0.3, 1e-12);
-  Eigen::ArrayXXd wrong(2, 4);
-  EXPECT_THROW(frames.to_world(wrong), std::invalid_argument);
+  EXPECT_NEAR(g(2) * g(2), var, 1e-5);
+  EXPECT_NEAR(g(4), cov / var, 1e-6);
+  Eigen::Array<float, 1, 5> along_x;
+  along_x << 0.0F, 0.0F, 2.0F, 0.5F, 0.3F;
+  const AgentFrameTransform at({3, 4}, 0.0);
+  at.rotate_to_world(along_x);
+  EXPECT_EQ(along_x(0), 0.0F) << "rotated, not moved: the origin is added by the caller";
+  EXPECT_EQ(at.origin_m(), Eigen::Vector2d(3, 4));
+  EXPECT_NEAR(along_x(2), 2.0, 1e-6);
+  EXPECT_NEAR(along_x(4), 0.3, 1e-6);
+  Eigen::Array<float, 1, 5> degenerate;
+  degenerate << 0.0F, 0.0F, 1.0F, 1e-3F, 0.999999F;
+  AgentFrameTransform({0, 0}, 0.7).rotate_to_world(degenerate);
+  EXPECT_LT(std::abs(degenerate(4)), 1.0F) << "a thin ellipse stays a Gaussian after float rounding";
 }
 
-TEST(AgentFrame, ManyAgentsAndModesMapAsOneMatrixProductEach) {
-  // Every Gaussian against R S R^T and o + R mu computed with 2x2 matrices, one at a time.
+TEST(AgentFrame, ManyModesRotateAsTheirMatrixProducts) {
+  // Every Gaussian against R S R^T and R mu computed with 2x2 matrices in double, one at a time.
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<AgentFrameTransform> f;
-  for (int j = 0; j < 37; ++j) f.emplace_back(Eigen::Vector2d(1000 * u(rng), 1000 * u(rng)), M_PI * u(rng));
-  const int modes = 3;
-  Eigen::ArrayXXd agent_frame(37, 5 * modes);
-  for (Eigen::Index j = 0; j < agent_frame.rows(); ++j) {
-    for (int k = 0; k < modes; ++k) agent_frame.row(j).segment(5 * k, 5) << 50 * u(rng), 5 * u(rng), 0.1 + std::abs(u(rng)), 0.1 + std::abs(u(rng)), 0.99 * u(rng);
-  }
-  Eigen::ArrayXXd world = agent_frame;
-  AgentFrames(f).to_world(world);
-  for (Eigen::Index j = 0; j < agent_frame.rows(); ++j) {
-    const Eigen::Matrix2d& r = f[static_cast<std::size_t>(j)].rotation();
-    for (int k = 0; k < modes; ++k) {
-      const auto a = agent_frame.row(j).segment(5 * k, 5), w = world.row(j).segment(5 * k, 5);
-      const Eigen::Vector2d mean = f[static_cast<std::size_t>(j)].to_world(Eigen::Vector2d(a(0), a(1)));
+  for (int j = 0; j < 37; ++j) {
+    const AgentFrameTransform f(Eigen::Vector2d(1000 * u(rng), 1000 * u(rng)), M_PI * u(rng));
+    Eigen::Array<float, Eigen::Dynamic, 5> agent_frame(19, 5);
+    for (Eigen::Index i = 0; i < agent_frame.rows(); ++i) {
+      agent_frame.row(i) << 50 * u(rng), 5 * u(rng), 0.1 + std::abs(u(rng)), 0.1 + std::abs(u(rng)), 0.99 * u(rng);
+    }
+    Eigen::Array<float, Eigen::Dynamic, 5> world = agent_frame;
+    f.rotate_to_world(world);
+    const Eigen::Matrix2d& r = f.rotation();
+    for (Eigen::Index i = 0; i < agent_frame.rows(); ++i) {
+      const Eigen::Array<double, 1, 5> a = agent_frame.row(i).cast<double>(), w = world.row(i).cast<double>();
+      const Eigen::Vector2d mean = r * Eigen::Vector2d(a(0), a(1));
       Eigen::Matrix2d s;
       s << a(2) * a(2), a(4) * a(2) * a(3), a(4) * a(2) * a(3), a(3) * a(3);
       const Eigen::Matrix2d expected = r * s * r.transpose();
-      EXPECT_NEAR(w(0), mean.x(), 1e-9);
-      EXPECT_NEAR(w(1), mean.y(), 1e-9);
-      EXPECT_NEAR(w(2) * w(2), expected(0, 0), 1e-12);
-      EXPECT_NEAR(w(3) * w(3), expected(1, 1), 1e-12);
-      EXPECT_NEAR(w(4) * w(2) * w(3), expected(0, 1), 1e-12) << "agent " << j << " mode " << k;
+      EXPECT_NEAR(w(0), mean.x(), 1e-4);
+      EXPECT_NEAR(w(1), mean.y(), 1e-4);
+      EXPECT_NEAR(w(2) * w(2), expected(0, 0), 1e-5);
+      EXPECT_NEAR(w(3) * w(3), expected(1, 1), 1e-5);
+      EXPECT_NEAR(w(4) * w(2) * w(3), expected(0, 1), 1e-5) << "agent " << j << " row " << i;
     }
   }
 }

@@ -89,6 +89,32 @@ TEST_P(BothDecoders, InferenceMatchesTheTrainingForwardInDoubleAndFloat) {
   }
 }
 
+// A reordered direct head serves the same outputs in the asked order; an order that is not a
+// permutation, or one for a recurrent decoder, is refused.
+TEST(EncoderDecoderInference, ReordersTheDirectHeadsOutputs) {
+  std::mt19937_64 rng(4);
+  LstmEncoderDecoder network({3, 6, 4, 5, DecoderKind::kDirect, 0}, rng);
+  std::vector<int> reversed(20);
+  for (int r = 0; r < 20; ++r) reversed[static_cast<std::size_t>(r)] = 19 - r;
+  EncoderDecoderInference<double> plain(network), reordered(network, reversed);
+  std::normal_distribution<double> n;
+  const Eigen::MatrixXd x = Eigen::MatrixXd::NullaryExpr(3, 6 * 2, [&] { return n(rng); });
+  plain.inputs(6, 2) = x;
+  reordered.inputs(6, 2) = x;
+  plain.run();
+  reordered.run();
+  const Eigen::MatrixXd want = plain.direct_outputs(), got = reordered.direct_outputs();
+  ASSERT_EQ(got.rows(), 20);
+  for (int r = 0; r < 20; ++r) EXPECT_EQ(got.row(r), want.row(19 - r)) << "row " << r;
+  EXPECT_THROW(reordered.step_outputs(0), std::logic_error) << "steps are in the network's order";
+  std::vector<int> repeated = reversed;
+  repeated[3] = repeated[4];
+  EXPECT_THROW(EncoderDecoderInference<double>(network, repeated), std::invalid_argument);
+  EXPECT_THROW(EncoderDecoderInference<double>(network, std::vector<int>(19, 0)), std::invalid_argument);
+  LstmEncoderDecoder recurrent({3, 6, 4, 5, DecoderKind::kRecurrent, 0}, rng);
+  EXPECT_THROW(EncoderDecoderInference<double>(recurrent, reversed), std::invalid_argument);
+}
+
 INSTANTIATE_TEST_SUITE_P(Decoders, BothDecoders, ::testing::Values(DecoderKind::kRecurrent, DecoderKind::kDirect),
                          [](const auto& info) { return info.param == DecoderKind::kDirect ? "Direct" : "Recurrent"; });
 

@@ -53,7 +53,7 @@ Stream1Network net(int hidden, int modes = 3, nn::DecoderKind decoder = nn::Deco
 TEST(Stream1Features, AgentCentricPositionsAndDisplacements) {
   const Stream1Geometry g{5, 3, 0.1, 2, 2, true};
   const Stream1Observation o = observe(straight(5, 10.0, 0.7, {100, -50}), g);
-  ASSERT_EQ(o.inputs.rows(), kStream1InputSize);
+  ASSERT_EQ(o.inputs.rows(), kStream1StepFeatures);
   ASSERT_EQ(o.inputs.cols(), 4);
   for (int t = 0; t < 4; ++t) {
     EXPECT_NEAR(o.inputs(0, t), -1.0 * (3 - t), 1e-9) << "x: metres behind the last position";
@@ -65,6 +65,32 @@ TEST(Stream1Features, AgentCentricPositionsAndDisplacements) {
   EXPECT_NEAR(reference_m(o, g, 2).x(), 3.0, 1e-9) << "constant velocity 0.3 s ahead";
   EXPECT_EQ(reference_m(o, Stream1Geometry{5, 3, 0.1, 2, 2, false}, 2), Eigen::Vector2d::Zero());
   EXPECT_THROW(observe(straight(4, 1, 0), g), std::invalid_argument);
+}
+
+// Read two steps at a time, the encoder's inputs are the same features side by side, the oldest
+// that do not fill an input left out; mirroring flips every y of them.
+TEST(Stream1Features, StepsPerInputStacksConsecutiveStepsOldestLeftOut) {
+  Eigen::Matrix2Xd track = straight(6, 10.0, 0.3, {5, 7});
+  track(1, 3) += 0.4;
+  const Stream1Geometry one{6, 3, 0.1, 2, 2, true};
+  Stream1Geometry two = one;
+  two.steps_per_input = 2;
+  const Stream1Observation a = observe(track, one), b = observe(track, two);
+  ASSERT_EQ(encoder_steps(two), 2) << "5 steps of features, 2 a time: 2 inputs, the oldest step left out";
+  ASSERT_EQ(b.inputs.rows(), 8);
+  ASSERT_EQ(b.inputs.cols(), 2);
+  for (int e = 0; e < 2; ++e) {
+    EXPECT_EQ(b.inputs.col(e).head(4), a.inputs.col(1 + 2 * e)) << "input " << e << ": the older step on top";
+    EXPECT_EQ(b.inputs.col(e).tail(4), a.inputs.col(2 + 2 * e));
+  }
+  EXPECT_EQ(b.velocity_mps, a.velocity_mps);
+  const Stream1Sample m = mirrored(Stream1Sample{b, Eigen::Matrix2Xd::Zero(2, 3)});
+  for (const int r : {1, 3, 5, 7}) EXPECT_EQ(m.observation.inputs.row(r), -b.inputs.row(r)) << "row " << r << " is a y";
+  for (const int r : {0, 2, 4, 6}) EXPECT_EQ(m.observation.inputs.row(r), b.inputs.row(r));
+  Stream1Geometry too_many = one;
+  too_many.steps_per_input = 6;
+  EXPECT_THROW(observe(track, too_many), std::invalid_argument) << "more steps per input than there are";
+  EXPECT_THROW(Stream1Model(too_many, net(4), 1), std::invalid_argument);
 }
 
 // The whole training loss, winner takes all (each sample's closest mode gets the NLL or, in the
@@ -180,6 +206,21 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   model::ModelFile huge = file;
   huge.mutable_architecture()->set_predicted_steps(4'000'000'000u);
   EXPECT_THROW(Stream1Model::from_file(huge), std::runtime_error) << "refused before allocating a head of 4e9 steps";
+  model::ModelFile stacked = file;
+  stacked.mutable_architecture()->set_steps_per_input(2);
+  EXPECT_THROW(Stream1Model::from_file(stacked), std::runtime_error) << "two steps per input are 8 inputs, the file has 4";
+  stacked.mutable_architecture()->set_steps_per_input(4'000'000'000u);
+  EXPECT_THROW(Stream1Model::from_file(stacked), std::runtime_error) << "more steps per input than observed";
+  model::ModelFile before_steps_per_input = file;
+  before_steps_per_input.mutable_architecture()->clear_steps_per_input();
+  EXPECT_EQ(Stream1Model::from_file(before_steps_per_input).geometry().steps_per_input, 1) << "files from before it read one step per input";
+  Stream1Geometry two = g;
+  two.steps_per_input = 2;
+  Stream1Model wide(two, net(5), 3);
+  wide.fit_normalization(make_stream1_samples(windows, two));
+  const Stream1Model wide_loaded = Stream1Model::from_file(wide.to_file());
+  EXPECT_EQ(wide_loaded.geometry().steps_per_input, 2);
+  EXPECT_EQ(wide_loaded.network().encoder().w().cols(), 8);
   model::ModelFile wider = file;
   wider.mutable_architecture()->set_hidden_size(6);
   try {
@@ -241,10 +282,11 @@ TEST(SigmaCalibration, TwoSigmaHoldsWhatAGaussianPromisesAtEveryStep) {
   EXPECT_THROW(Stream1Model::from_file(short_scale), std::runtime_error) << "one factor per step";
 }
 
-TEST(Stream1Inference, GivesWhatTheModelsForwardGivesToFloatPrecision) {
+TEST_P(Stream1Decoders, InferenceGivesWhatTheModelsForwardGivesToFloatPrecision) {
   SmallModel small;
   const auto& samples = small.samples;
-  Stream1Model& model = small.model;
+  Stream1Model model(small.g, net(5, 3, GetParam()), 2);
+  model.fit_normalization(samples);
   ASSERT_GE(samples.size(), 8u);
   Stream1Inference inference(model);
   for (const std::size_t n : {std::size_t{8}, std::size_t{3}}) {
@@ -252,11 +294,20 @@ TEST(Stream1Inference, GivesWhatTheModelsForwardGivesToFloatPrecision) {
     for (std::size_t j = 0; j < n; ++j) batch.push_back(&samples[j].observation);
     const auto expected = model.forward(batch);
     inference.run(batch);
-    for (int s = 0; s < 4; ++s) {
-      const Eigen::MatrixXd got = inference.step_outputs(s).cast<double>();
-      ASSERT_EQ(got.rows(), 15) << "5 outputs of each of 3 modes";
-      ASSERT_EQ(got.cols(), static_cast<Eigen::Index>(n));
-      EXPECT_LT((got - expected[static_cast<std::size_t>(s)]).cwiseAbs().maxCoeff(), 1e-4) << n << " agents, step " << s;
+    for (std::size_t j = 0; j < n; ++j) {
+      const Stream1Inference::Gaussians got = inference.gaussians(static_cast<Eigen::Index>(j));
+      ASSERT_EQ(got.rows(), 3 * 4) << "3 modes of 4 steps";
+      for (int m = 0; m < 3; ++m) {
+        for (int s = 0; s < 4; ++s) {
+          const nn::Gaussian2 want = nn::gaussian_from_raw(expected[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).segment(kGaussianOutputs * m, kGaussianOutputs));
+          const auto row = got.row(m * 4 + s).cast<double>();
+          EXPECT_NEAR(row(0), want.mu_x, 1e-4) << n << " agents, agent " << j << ", mode " << m << ", step " << s;
+          EXPECT_NEAR(row(1), want.mu_y, 1e-4);
+          EXPECT_NEAR(row(2), want.sigma_x, 1e-4 * want.sigma_x);
+          EXPECT_NEAR(row(3), want.sigma_y, 1e-4 * want.sigma_y);
+          EXPECT_NEAR(row(4), want.rho, 1e-5);
+        }
+      }
     }
     EXPECT_LT((inference.mode_logits().cast<double>() - model.mode_logits()).cwiseAbs().maxCoeff(), 1e-5) << n << " agents";
   }

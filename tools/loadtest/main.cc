@@ -78,7 +78,8 @@ std::string pytorch_figures(const std::string& log_dir) {
 // head per step, or the direct head's one product; the mode logits.
 double stream1_mflop_per_agent() {
   const model::Architecture a = nn::read_model_file(std::string(ROADCAST_SOURCE_DIR) + "/deploy/models/stream1-synthetic.rcmodel").architecture();
-  const double gates = 4.0 * a.hidden_size(), steps_in = a.observed_steps() - 1.0, outputs = 5.0 * a.modes();
+  const double gates = 4.0 * a.hidden_size(), outputs = 5.0 * a.modes();
+  const double steps_in = std::floor((a.observed_steps() - 1.0) / std::max(a.steps_per_input(), 1u));
   const double encoder = steps_in * 2 * gates * (a.input_size() + a.hidden_size());
   const double decoder = a.decoder() == "direct" ? 0.0 : 2 * gates * a.hidden_size() * (1.0 + a.predicted_steps());
   const double head = a.predicted_steps() * 2.0 * outputs * a.hidden_size();
