@@ -28,9 +28,7 @@ Eigen::Vector2d AgentFrameTransform::to_agent(const Eigen::Vector2d& world_m) co
 
 Eigen::Vector2d AgentFrameTransform::to_world(const Eigen::Vector2d& agent_m) const { return origin_m_ + rotation_ * agent_m; }
 
-void AgentFrameTransform::rotate_to_world(Eigen::Ref<Eigen::Array<float, Eigen::Dynamic, 5>> g) const {
-  // |rho| stays under 1 where float rounding of a near-degenerate covariance would reach it.
-  constexpr float kRhoLimit = 1.0F - 1e-6F;
+void AgentFrameTransform::rotate_to_world(Eigen::Ref<Eigen::Array<float, Eigen::Dynamic, 5>> g, float rho_limit) const {
   const auto c = static_cast<float>(rotation_(0, 0)), s = static_cast<float>(rotation_(1, 0));
   const float cc = c * c, ss = s * s, cs = c * s;
   float* __restrict mx = g.col(0).data();
@@ -50,7 +48,7 @@ void AgentFrameTransform::rotate_to_world(Eigen::Ref<Eigen::Array<float, Eigen::
     sx[i] = std::sqrt(w00);
     sy[i] = std::sqrt(w11);
     const float spread = sx[i] * sy[i];
-    rho[i] = spread > 0.0F ? std::clamp(w01 / spread, -kRhoLimit, kRhoLimit) : 0.0F;
+    rho[i] = spread > 0.0F ? std::clamp(w01 / spread, -rho_limit, rho_limit) : 0.0F;
   }
 }
 

@@ -23,9 +23,10 @@ class AgentFrameTransform {
   // Gaussians in this frame, one a row (mean x, mean y, sigma x, sigma y, rho), turned to the
   // world's axes in place: the means rotated but not moved (the world position is origin_m()
   // plus the mean, added in double: float holds offsets well and map coordinates badly), the
-  // covariances R S R^T (so sigma x, sigma y and rho all change). Runs down the columns, where
-  // the compiler vectorizes it.
-  void rotate_to_world(Eigen::Ref<Eigen::Array<float, Eigen::Dynamic, 5>> gaussians) const;
+  // covariances R S R^T (so sigma x, sigma y and rho all change), |rho| kept within rho_limit
+  // (under 1, where float rounding of a thin ellipse would reach it). Runs down the columns,
+  // where the compiler vectorizes it.
+  void rotate_to_world(Eigen::Ref<Eigen::Array<float, Eigen::Dynamic, 5>> gaussians, float rho_limit) const;
   const Eigen::Vector2d& origin_m() const { return origin_m_; }
   double heading_rad() const { return heading_rad_; }
   const Eigen::Matrix2d& rotation() const { return rotation_; }  // agent -> world

@@ -29,6 +29,9 @@ struct Stream1Geometry {
   int steps_per_input = 1;
 };
 
+// Returns geometry; throws std::invalid_argument unless it observes at least 2 steps and reads
+// 1 to observed_steps - 1 of them per input.
+const Stream1Geometry& checked_geometry(const Stream1Geometry& geometry);
 // The encoder's steps and the width of its inputs.
 int encoder_steps(const Stream1Geometry& geometry);
 int stream1_input_size(const Stream1Geometry& geometry);

@@ -1,5 +1,7 @@
 #include "learned/stream1_inference.h"
 
+#include <utility>
+
 #include "nn/gaussian_head.h"
 
 namespace roadcast::learned {
@@ -23,10 +25,12 @@ bool is_direct(const Stream1Model& model) { return model.network().shape().decod
 
 }  // namespace
 
-Stream1Inference::Stream1Inference(const Stream1Model& model)
+Stream1Inference::Stream1Inference(const Stream1Model& model) : Stream1Inference(model, by_quantity_mode_step(model)) {}
+
+Stream1Inference::Stream1Inference(const Stream1Model& model, std::vector<int> layout)
     : model_(model),
-      network_(model.network(), is_direct(model) ? by_quantity_mode_step(model) : std::vector<int>{}),
-      order_(is_direct(model) ? std::vector<int>{} : by_quantity_mode_step(model)) {
+      network_(model.network(), is_direct(model) ? layout : std::vector<int>{}),
+      order_(is_direct(model) ? std::vector<int>{} : std::move(layout)) {
   const Stream1Geometry& g = model.geometry();
   const int K = model.modes(), S = g.predicted_steps;
   reference_time_s_.resize(K * S);

@@ -33,6 +33,10 @@ class Stream1Inference {
   const Stream1Model& model() const { return model_; }
 
  private:
+  // layout: the network's output of each row of Gaussians, the direct head's order or the
+  // recurrent decoder's gather.
+  Stream1Inference(const Stream1Model& model, std::vector<int> layout);
+
   const Stream1Model& model_;
   nn::EncoderDecoderInference<float> network_;
   // Recurrent decoder only: the network's output of each row of Gaussians (direct: the head is

@@ -17,16 +17,12 @@ const char* decoder_name(nn::DecoderKind d) { return d == nn::DecoderKind::kDire
 }  // namespace
 
 Stream1Model::Stream1Model(const Stream1Geometry& geometry, const Stream1Network& network, std::uint64_t seed)
-    : geometry_(geometry),
+    : geometry_(checked_geometry(geometry)),
       shape_(network),
       input_mean_(Eigen::VectorXd::Zero(stream1_input_size(geometry))),
       input_std_(Eigen::VectorXd::Ones(stream1_input_size(geometry))),
       log_sigma_scale_(Eigen::VectorXd::Zero(std::max(geometry.predicted_steps, 0))),
       rng_(seed) {
-  if (geometry.observed_steps < 2) throw std::invalid_argument("stream 1 needs at least 2 observed steps");
-  if (geometry.steps_per_input < 1 || geometry.steps_per_input > geometry.observed_steps - 1) {
-    throw std::invalid_argument("stream 1: steps_per_input is 1 to observed_steps - 1");
-  }
   if (!(geometry.step_s > 0)) throw std::invalid_argument("stream 1 needs a positive step");
   if (network.modes < 1 || network.modes > kMaxModes) throw std::invalid_argument("stream 1 needs 1 to 64 modes");
   network_ = std::make_unique<nn::LstmEncoderDecoder>(

@@ -6,6 +6,7 @@
 
 #include "forecast/agent_frame.h"
 #include "forecast/track_sampling.h"
+#include "nn/gaussian_head.h"
 #include "nn/softmax.h"
 
 namespace roadcast::learned {
@@ -45,7 +46,7 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p(a, col) > p(b, col); });
       Stream1Inference::Gaussians gaussians = inference_.gaussians(col);
       const forecast::AgentFrameTransform& frame = batch[j]->frame;
-      frame.rotate_to_world(gaussians);
+      frame.rotate_to_world(gaussians, static_cast<float>(nn::kRhoLimit));
       const double x0 = frame.origin_m().x(), y0 = frame.origin_m().y();
       forecast::TrajectoryPrediction& prediction = out[rows[first + j]].emplace();
       prediction.method = model_id_;

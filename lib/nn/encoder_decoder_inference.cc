@@ -22,8 +22,12 @@ Eigen::MatrixXd stacked_head(const LinearLayer& layer) {
   return out;
 }
 
-// rows reordered: row r of the result is row order[r] of m (order, a permutation of m's rows).
-Eigen::MatrixXd reordered_rows(const Eigen::MatrixXd& m, const std::vector<int>& order) {
+// The network's [b A] of its outputs, row r its output order[r] (order: a permutation of them, or
+// empty for the network's order; only a direct head's can be reordered).
+Eigen::MatrixXd stacked_head_in_order(const LstmEncoderDecoder& network, const std::vector<int>& order) {
+  const Eigen::MatrixXd m = stacked_head(network.head());
+  if (order.empty()) return m;
+  if (network.shape().decoder != DecoderKind::kDirect) throw std::invalid_argument("EncoderDecoderInference: only a direct head's outputs can be reordered");
   const std::invalid_argument not_a_permutation("EncoderDecoderInference: direct_output_order is not a permutation of the head's outputs");
   if (static_cast<Eigen::Index>(order.size()) != m.rows()) throw not_a_permutation;
   std::vector<bool> seen(order.size(), false);
@@ -46,13 +50,9 @@ EncoderDecoderInference<Scalar>::EncoderDecoderInference(const LstmEncoderDecode
       hidden_(network.encoder().hidden_size()),
       encoder_(stacked_layer(network.encoder()).template cast<Scalar>()),
       decoder_(network.decoder() ? stacked_layer(*network.decoder()).template cast<Scalar>() : Matrix()),
-      head_(stacked_head(network.head()).template cast<Scalar>()),
-      summary_head_(network.summary_head() ? stacked_head(*network.summary_head()).template cast<Scalar>() : Matrix()) {
-  if (direct_output_order.empty()) return;
-  if (shape_.decoder != DecoderKind::kDirect) throw std::invalid_argument("EncoderDecoderInference: only a direct head's outputs can be reordered");
-  head_ = reordered_rows(stacked_head(network.head()), direct_output_order).template cast<Scalar>();
-  reordered_ = true;
-}
+      head_(stacked_head_in_order(network, direct_output_order).template cast<Scalar>()),
+      summary_head_(network.summary_head() ? stacked_head(*network.summary_head()).template cast<Scalar>() : Matrix()),
+      reordered_(!direct_output_order.empty()) {}
 
 template <typename Scalar>
 void EncoderDecoderInference<Scalar>::reserve(Matrix& m, Eigen::Index rows, Eigen::Index cols) {

@@ -61,7 +61,7 @@ class EncoderDecoderInference {
   int input_size_, hidden_;
   // [W b U] of the encoder and the recurrent decoder; [b A] of the heads.
   Matrix encoder_, decoder_, head_, summary_head_;
-  bool reordered_ = false;
+  bool reordered_;
   // Work buffers, kept at the largest size seen: the inputs; the encoder's [x_t; 1; h]; the
   // decoder's [h_encoder; 1; h] and its states [1; h] of every step; gates, cell, new state,
   // outputs.

@@ -12,6 +12,8 @@
 namespace roadcast::forecast {
 namespace {
 
+constexpr float kRhoLimit = 1.0F - 1e-6F;  // the limit asked for (stream 1 passes nn::kRhoLimit)
+
 TEST(AgentFrame, RoundTripsAndPutsTheHeadingOnX) {
   const AgentFrameTransform t({10, 5}, M_PI / 2);  // heading north
   const Eigen::Vector2d ahead = t.to_agent({10, 8});
@@ -29,7 +31,7 @@ TEST(AgentFrame, CovarianceRotatesWithTheFrame) {
   // an agent heading along world x keeps its ellipse.
   Eigen::Array<float, 1, 5> g;
   g << 1.0F, 0.0F, 2.0F, 0.5F, 0.0F;
-  AgentFrameTransform({0, 0}, M_PI / 4).rotate_to_world(g);
+  AgentFrameTransform({0, 0}, M_PI / 4).rotate_to_world(g, kRhoLimit);
   EXPECT_NEAR(g(0), std::sqrt(0.5), 1e-6) << "rotated";
   EXPECT_NEAR(g(1), std::sqrt(0.5), 1e-6);
   EXPECT_NEAR(g(2), g(3), 1e-6);
@@ -39,14 +41,14 @@ TEST(AgentFrame, CovarianceRotatesWithTheFrame) {
   Eigen::Array<float, 1, 5> along_x;
   along_x << 0.0F, 0.0F, 2.0F, 0.5F, 0.3F;
   const AgentFrameTransform at({3, 4}, 0.0);
-  at.rotate_to_world(along_x);
+  at.rotate_to_world(along_x, kRhoLimit);
   EXPECT_EQ(along_x(0), 0.0F) << "rotated, not moved: the origin is added by the caller";
   EXPECT_EQ(at.origin_m(), Eigen::Vector2d(3, 4));
   EXPECT_NEAR(along_x(2), 2.0, 1e-6);
   EXPECT_NEAR(along_x(4), 0.3, 1e-6);
   Eigen::Array<float, 1, 5> degenerate;
   degenerate << 0.0F, 0.0F, 1.0F, 1e-3F, 0.999999F;
-  AgentFrameTransform({0, 0}, 0.7).rotate_to_world(degenerate);
+  AgentFrameTransform({0, 0}, 0.7).rotate_to_world(degenerate, kRhoLimit);
   EXPECT_LT(std::abs(degenerate(4)), 1.0F) << "a thin ellipse stays a Gaussian after float rounding";
 }
 
@@ -61,7 +63,7 @@ TEST(AgentFrame, ManyModesRotateAsTheirMatrixProducts) {
       agent_frame.row(i) << 50 * u(rng), 5 * u(rng), 0.1 + std::abs(u(rng)), 0.1 + std::abs(u(rng)), 0.99 * u(rng);
     }
     Eigen::Array<float, Eigen::Dynamic, 5> world = agent_frame;
-    f.rotate_to_world(world);
+    f.rotate_to_world(world, kRhoLimit);
     const Eigen::Matrix2d& r = f.rotation();
     for (Eigen::Index i = 0; i < agent_frame.rows(); ++i) {
       const Eigen::Array<double, 1, 5> a = agent_frame.row(i).cast<double>(), w = world.row(i).cast<double>();
