@@ -54,9 +54,11 @@ class SharedTrajectoryPredictor : public forecast::TrajectoryPredictor {
   explicit SharedTrajectoryPredictor(std::shared_ptr<forecast::TrajectoryPredictor> p) : p_(std::move(p)) {}
   std::string method() const override { return p_->method(); }
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
-                                                                     const forecast::TrajectoryRequest& request) override {
-    return p_->predict(tracks, request);
+                                                                     const forecast::TrajectoryRequest& request,
+                                                                     const forecast::NeighbourTracks& neighbours) override {
+    return p_->predict(tracks, request, neighbours);
   }
+  double neighbour_radius_m() const override { return p_->neighbour_radius_m(); }
 
  private:
   std::shared_ptr<forecast::TrajectoryPredictor> p_;

@@ -8,7 +8,7 @@ endfunction()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-roadcast_module(core roadcast_proto CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
+roadcast_module(core roadcast_proto Eigen3::Eigen CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
 roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto roadcast_nn Eigen3::Eigen)
 roadcast_module(cluster Eigen3::Eigen)
@@ -20,7 +20,7 @@ if(ROADCAST_FUZZ)
   # The networks' arithmetic reads no input: comparisons traced in its loops only slow the fuzzers.
   target_compile_options(roadcast_nn PRIVATE -fno-sanitize-coverage=trace-cmp)
 endif()
-roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph roadcast_behavior fmt::fmt)
+roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph roadcast_cluster roadcast_behavior fmt::fmt)
 target_compile_definitions(roadcast_learned PRIVATE
   ROADCAST_DEFAULT_STREAM1_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream1-synthetic.rcmodel"
   ROADCAST_DEFAULT_STREAM2_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream2-synthetic.rcmodel"

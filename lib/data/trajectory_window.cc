@@ -1,18 +1,57 @@
 #include "data/trajectory_window.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "core/track.h"
 
 namespace roadcast::data {
+namespace {
+
+// The agent's position in a frame of its track, or nullptr when the track has no point there.
+const core::Agent* at_frame(const core::Track& track, std::int64_t frame_index) {
+  const auto it = std::lower_bound(track.points.begin(), track.points.end(), frame_index,
+                                   [](const core::TrackPoint& p, std::int64_t i) { return p.frame_index < i; });
+  return it != track.points.end() && it->frame_index == frame_index ? &it->agent : nullptr;
+}
+
+// The neighbours of agent `self` at (x, y) in the frame at last_index, nearest first, with their
+// positions over the `observed` frames up to it.
+Eigen::MatrixXd neighbours_of(const core::Scene& scene, const std::map<core::AgentId, core::Track>& tracks, core::AgentId self,
+                              const core::Agent& agent, std::int64_t last_index, int observed, double radius_m) {
+  const core::Frame* last = scene.frame_at(last_index);
+  std::vector<std::pair<double, core::AgentId>> near;
+  for (const core::Agent& a : last->agents) {
+    const double d = std::hypot(a.x_m - agent.x_m, a.y_m - agent.y_m);
+    if (a.id != self && d < radius_m) near.emplace_back(d, a.id);
+  }
+  std::sort(near.begin(), near.end());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Constant(2 * static_cast<Eigen::Index>(near.size()), observed,
+                                                  std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t j = 0; j < near.size(); ++j) {
+    const core::Track& track = tracks.at(near[j].second);
+    for (int k = 0; k < observed; ++k) {
+      if (const core::Agent* a = at_frame(track, last_index - observed + 1 + k)) {
+        out.block<2, 1>(2 * static_cast<Eigen::Index>(j), k) << a->x_m, a->y_m;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<TrajectoryWindow> make_windows(const core::Scene& scene, const WindowOptions& options) {
-  if (options.observed < 1 || options.predicted < 1 || options.stride < 1) {
-    throw std::invalid_argument("make_windows: observed, predicted and stride must be positive");
+  if (options.observed < 1 || options.predicted < 1 || options.stride < 1 || !(options.neighbour_radius_m >= 0.0)) {
+    throw std::invalid_argument("make_windows: observed, predicted and stride must be positive, the neighbour radius not negative");
   }
   const int length = options.observed + options.predicted;
   std::vector<TrajectoryWindow> windows;
-  for (const auto& [id, track] : core::build_tracks(scene)) {
+  const auto tracks = core::build_tracks(scene);
+  for (const auto& [id, track] : tracks) {
     const auto& p = track.points;
     // Runs of consecutive grid indices; windows never straddle a gap.
     std::size_t run_start = 0;
@@ -29,6 +68,10 @@ std::vector<TrajectoryWindow> make_windows(const core::Scene& scene, const Windo
         for (int k = 0; k < length; ++k) {
           const core::Agent& a = p[s + k].agent;
           (k < options.observed ? w.observed_m.col(k) : w.future_m.col(k - options.observed)) << a.x_m, a.y_m;
+        }
+        if (options.neighbour_radius_m > 0.0) {
+          const core::TrackPoint& last = p[s + options.observed - 1];
+          w.neighbours_m = neighbours_of(scene, tracks, id, last.agent, last.frame_index, options.observed, options.neighbour_radius_m);
         }
         windows.push_back(std::move(w));
       }

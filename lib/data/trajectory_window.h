@@ -19,12 +19,17 @@ struct TrajectoryWindow {
   std::int64_t first_index = 0;  // grid index of the first observed frame
   Eigen::Matrix2Xd observed_m;   // 2 x observed, world frame, as recorded
   Eigen::Matrix2Xd future_m;     // 2 x predicted: ground truth, never modified
+  // The other agents closer than WindowOptions::neighbour_radius_m to the agent in its last
+  // observed frame, nearest first: rows 2j and 2j + 1 are neighbour j's world positions in each
+  // observed frame (columns as observed_m), NaN in a frame without it. No rows without a radius.
+  Eigen::MatrixXd neighbours_m;
 };
 
 struct WindowOptions {
   int observed = 20;
   int predicted = 30;
   int stride = 1;  // frames between the starts of an agent's successive windows
+  double neighbour_radius_m = 0.0;  // 0: no neighbours recorded
 };
 
 std::vector<TrajectoryWindow> make_windows(const core::Scene& scene, const WindowOptions& options);

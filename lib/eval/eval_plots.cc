@@ -89,11 +89,8 @@ std::string forecast_plot(const core::Scene& scene, const data::WindowOptions& o
   std::vector<std::string> names;
   for (forecast::TrajectoryPredictor* p : methods) {
     names.push_back(p->method());
-    std::vector<std::deque<forecast::TrackSample>> tracks;
-    for (const auto* w : chosen) tracks.push_back(observed_track(*w, scene.step_ns));
-    std::vector<const std::deque<forecast::TrackSample>*> pointers;
-    for (const auto& t : tracks) pointers.push_back(&t);
-    const auto f = p->predict(pointers, {scene.step_ns, options.predicted});
+    const WindowTracks t = window_tracks(chosen, scene.step_ns, p->neighbour_radius_m() > 0.0);
+    const auto f = p->predict(t.track_pointers, {scene.step_ns, options.predicted}, t.neighbour_pointers);
     for (std::size_t k = 0; k < chosen.size(); ++k) agents[k].forecasts.push_back(f[k] ? f[k]->most_likely().steps : std::vector<forecast::GaussianStep>{});
   }
   std::vector<int> ellipses;

@@ -20,6 +20,34 @@ std::deque<forecast::TrackSample> observed_track(const data::TrajectoryWindow& w
   return track;
 }
 
+std::vector<std::deque<forecast::TrackSample>> neighbour_tracks(const data::TrajectoryWindow& w, std::int64_t step_ns) {
+  std::vector<std::deque<forecast::TrackSample>> out;
+  const Eigen::Index last = w.neighbours_m.cols() - 1;
+  for (Eigen::Index r = 0; r + 1 < w.neighbours_m.rows(); r += 2) {
+    std::deque<forecast::TrackSample> track;
+    for (Eigen::Index t = last; t >= 0 && w.neighbours_m.block<2, 1>(r, t).allFinite(); --t) {
+      track.push_front({(w.first_index + t) * step_ns, w.neighbours_m(r, t), w.neighbours_m(r + 1, t)});
+    }
+    if (!track.empty()) out.push_back(std::move(track));
+  }
+  return out;
+}
+
+WindowTracks window_tracks(const std::vector<const data::TrajectoryWindow*>& windows, std::int64_t step_ns, bool with_neighbours) {
+  WindowTracks out;
+  out.tracks.reserve(windows.size());
+  for (const auto* w : windows) {
+    out.tracks.push_back(observed_track(*w, step_ns));
+    if (with_neighbours) out.neighbours.push_back(neighbour_tracks(*w, step_ns));
+  }
+  for (const auto& t : out.tracks) out.track_pointers.push_back(&t);
+  for (const auto& around : out.neighbours) {
+    auto& pointers = out.neighbour_pointers.emplace_back();
+    for (const auto& t : around) pointers.push_back(&t);
+  }
+  return out;
+}
+
 report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
                                        const std::vector<data::TrajectoryWindow>& windows, std::int64_t step_ns,
                                        double miss_threshold_m, const std::string& kind, const std::vector<int>& top_k) {
@@ -29,12 +57,10 @@ report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
   const forecast::TrajectoryRequest request{step_ns, steps};
   for (std::size_t start = 0; start < windows.size(); start += kBatch) {
     const std::size_t end = std::min(windows.size(), start + kBatch);
-    std::vector<std::deque<forecast::TrackSample>> tracks;
-    tracks.reserve(end - start);
-    for (std::size_t k = start; k < end; ++k) tracks.push_back(observed_track(windows[k], step_ns));
-    std::vector<const std::deque<forecast::TrackSample>*> pointers;
-    for (const auto& t : tracks) pointers.push_back(&t);
-    const auto forecasts = predictor.predict(pointers, request);
+    std::vector<const data::TrajectoryWindow*> batch;
+    for (std::size_t k = start; k < end; ++k) batch.push_back(&windows[k]);
+    const WindowTracks t = window_tracks(batch, step_ns, predictor.neighbour_radius_m() > 0.0);
+    const auto forecasts = predictor.predict(t.track_pointers, request, t.neighbour_pointers);
     for (std::size_t k = start; k < end; ++k) {
       const auto& f = forecasts[k - start];
       if (!f) {

@@ -15,7 +15,7 @@ std::string ConstantVelocityPredictor::method() const {
 }
 
 std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::predict(
-    const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request) {
+    const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request, const NeighbourTracks& /*unread*/) {
   const std::string name = method();
   std::vector<std::optional<TrajectoryPrediction>> out;
   out.reserve(tracks.size());

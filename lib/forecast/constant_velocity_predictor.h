@@ -19,7 +19,7 @@ class ConstantVelocityPredictor : public TrajectoryPredictor {
   explicit ConstantVelocityPredictor(ConstantVelocityParameters p);
   std::string method() const override;
   std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                           const TrajectoryRequest& request) override;
+                                                           const TrajectoryRequest& request, const NeighbourTracks& neighbours) override;
   std::optional<std::vector<GaussianStep>> predict_one(const std::deque<TrackSample>& track,
                                                        const TrajectoryRequest& request) const;
 

@@ -43,15 +43,23 @@ struct TrajectoryPrediction {
   const TrajectoryMode& most_likely() const { return modes.front(); }
 };
 
+// Per track of a predict() call, the tracks of the agents around it (at least those closer than
+// the predictor's neighbour_radius_m() at its last sample, in any order), each ending at that
+// track's last stamp; empty: no neighbours given, as for a predictor that reads none.
+using NeighbourTracks = std::vector<std::vector<const std::deque<TrackSample>*>>;
+
 class TrajectoryPredictor {
  public:
   virtual ~TrajectoryPredictor() = default;
   // The configured method: every method its forecasts can name.
   virtual std::string method() const = 0;
+  // How far around an agent the predictor reads its neighbours; 0: it reads none.
+  virtual double neighbour_radius_m() const { return 0.0; }
   // For each track its forecast, or nullopt when the track does not suffice. All agents of a frame
   // come in one call, so a learned model runs them through its network in one batched pass.
+  // neighbours: empty, or one list per track.
   virtual std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                                   const TrajectoryRequest& request) = 0;
+                                                                   const TrajectoryRequest& request, const NeighbourTracks& neighbours) = 0;
 };
 
 }  // namespace roadcast::forecast

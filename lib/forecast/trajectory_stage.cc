@@ -2,9 +2,32 @@
 
 #include <cmath>
 
+#include "core/neighbor_grid.h"
 #include "forecast/history_admission.h"
 
 namespace roadcast::forecast {
+namespace {
+
+// Per agent of the frame, the tracks of the others closer than radius_m in it (a grid search:
+// O(agents) at road densities).
+NeighbourTracks neighbours_within(const AgentHistory& history, const core::Frame& frame, double radius_m) {
+  std::vector<Eigen::Vector2d> positions;
+  positions.reserve(frame.agents.size());
+  for (const core::Agent& a : frame.agents) positions.emplace_back(a.x_m, a.y_m);
+  NeighbourTracks out(frame.agents.size());
+  core::NeighborGrid(positions, radius_m).for_each_pair_within(radius_m, [&](int i, int j, double) {
+    const auto* ti = history.track(frame.agents[static_cast<std::size_t>(i)].id);
+    const auto* tj = history.track(frame.agents[static_cast<std::size_t>(j)].id);
+    if (ti != nullptr && tj != nullptr) {
+      out[static_cast<std::size_t>(i)].push_back(tj);
+      out[static_cast<std::size_t>(j)].push_back(ti);
+    }
+    return true;
+  });
+  return out;
+}
+
+}  // namespace
 
 TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, std::unique_ptr<TrajectoryPredictor> predictor,
                                  core::ServiceEventSink events, core::ReceiverClock clock)
@@ -23,17 +46,23 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
 TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, core::Frame& frame) {
   TrajectoryStageResult r;
   admit_and_run(sources_, source_id, frame, r, [&](AgentHistory& history) {
-    if (shard_.count() > 1) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
+    const double radius_m = predictor_->neighbour_radius_m();
+    // Only this worker's agents are kept, unless the predictor reads the neighbours of each.
+    if (shard_.count() > 1 && radius_m <= 0.0) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
     update_history(history, frame, events_, source_id);
+    NeighbourTracks around = radius_m > 0.0 ? neighbours_within(history, frame, radius_m) : NeighbourTracks{};
     std::vector<const std::deque<TrackSample>*> tracks;
     std::vector<core::AgentId> ids;
-    for (const core::Agent& a : frame.agents) {
-      if (const auto* track = history.track(a.id)) {
-        tracks.push_back(track);
-        ids.push_back(a.id);
-      }
+    NeighbourTracks neighbours;
+    for (std::size_t k = 0; k < frame.agents.size(); ++k) {
+      const core::AgentId id = frame.agents[k].id;
+      const auto* track = history.track(id);
+      if (track == nullptr || !shard_.owns(id)) continue;
+      tracks.push_back(track);
+      ids.push_back(id);
+      if (!around.empty()) neighbours.push_back(std::move(around[k]));
     }
-    auto predicted = predictor_->predict(tracks, request_);
+    auto predicted = predictor_->predict(tracks, request_, neighbours);
     for (std::size_t k = 0; k < ids.size(); ++k) {
       if (predicted[k]) r.forecasts.push_back({ids[k], std::move(predicted[k]->modes), std::move(predicted[k]->method)});
     }

@@ -1,8 +1,10 @@
 // The trajectory stage as roadcast-trajectory runs it: frames of any number of sources admitted
 // (core::SourceAdmission: order, state, content), each source's agent tracks kept, and every agent
-// with enough observed samples forecast by the configured predictor. With sharding, only this
-// worker's agents are kept and forecast; every agent of the frame is validated, so all workers
-// refuse the same frames. A frame whose forecast throws is refused (internal_error) and its
+// with enough observed samples forecast by the configured predictor, with the tracks of the agents
+// around it when the predictor reads neighbours. With sharding, only this worker's agents are
+// forecast, and only their tracks kept unless the predictor reads neighbours (then every agent's,
+// so that each of this worker's sees all of its neighbours); every agent of the frame is
+// validated, so all workers refuse the same frames. A frame whose forecast throws is refused (internal_error) and its
 // source reset; the stage goes on.
 #pragma once
 

@@ -6,13 +6,14 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "cluster/kmeans.h"
 #include "graph/spectrum.h"
 #include "graph/traffic_graph.h"
 
 namespace roadcast::learned {
 
-FiedlerForecast persistence_fiedler_forecast() {
-  return [](std::size_t, double last, int steps) { return Eigen::VectorXd::Constant(steps, last); };
+SpectralForecast persistence_spectral_forecast() {
+  return [](std::size_t, const Eigen::VectorXd& last, int steps) { return Eigen::MatrixXd(last.replicate(1, steps)); };
 }
 
 namespace {
@@ -20,8 +21,28 @@ namespace {
 struct Member {
   std::size_t sample;
   int component;
-  Eigen::VectorXd fiedler;  // forecast, per step
+  Eigen::MatrixXd coordinates;  // forecast, k x steps
 };
+
+// Per member, its cluster at future step t: (component, side or k-means label).
+std::vector<std::pair<int, int>> clusters_at(const std::vector<Member>& members, int t,
+                                             const config::SpectralRegularizationConfig& r, int k) {
+  std::vector<std::pair<int, int>> out(members.size());
+  if (r.clustering() == config::SpectralRegularizationConfig::BISECTION) {
+    for (std::size_t i = 0; i < members.size(); ++i) out[i] = {members[i].component, members[i].coordinates(1, t) >= 0.0 ? 1 : 0};
+    return out;
+  }
+  std::map<int, std::vector<std::size_t>> by_component;
+  for (std::size_t i = 0; i < members.size(); ++i) by_component[members[i].component].push_back(i);
+  const int wanted = r.clusters() > 0 ? r.clusters() : k;
+  for (const auto& [component, rows] : by_component) {
+    Eigen::MatrixXd points(static_cast<Eigen::Index>(rows.size()), k);
+    for (std::size_t j = 0; j < rows.size(); ++j) points.row(static_cast<Eigen::Index>(j)) = members[rows[j]].coordinates.col(t).transpose();
+    const auto labels = cluster::kmeans(points, std::min<int>(wanted, static_cast<int>(rows.size()))).labels;
+    for (std::size_t j = 0; j < rows.size(); ++j) out[rows[j]] = {component, labels[j]};
+  }
+  return out;
+}
 
 // World-frame mean and covariance of a cluster's true positions at one step.
 struct ClusterMoments {
@@ -35,7 +56,8 @@ struct ClusterMoments {
 ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples,
                                           const std::vector<data::TrajectoryWindow>& windows,
                                           const std::vector<core::Scene>& scenes, const config::GraphConfig& graph_config,
-                                          const config::SpectrumConfig& spectrum_config, const FiedlerForecast& forecast) {
+                                          const config::SpectrumConfig& spectrum_config, const SpectralForecast& forecast,
+                                          const config::SpectralRegularizationConfig& clustering) {
   if (samples.size() != windows.size()) throw std::invalid_argument("attach_cluster_targets: one sample per window");
   ClusterTargetStats stats;
   stats.samples = samples.size();
@@ -56,14 +78,19 @@ ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples,
     if (last == nullptr) continue;
     const graph::TrafficGraph g = graph::build_traffic_graph(*last, graph_config);
     const graph::Spectrum spectrum = graph::compute_spectrum(g, spectrum_config);
-    const Eigen::VectorXd fiedler = spectrum.agent_fiedler(g.size());
+    const Eigen::MatrixXd embedding = spectrum.agent_embedding(g.size());
+    if (embedding.cols() < 2) throw std::invalid_argument("attach_cluster_targets: clustering needs spectrum k of 2 or more");
     std::unordered_map<core::AgentId, int> row_of;
     for (int r = 0; r < g.size(); ++r) row_of[g.ids[static_cast<std::size_t>(r)]] = r;
     std::vector<Member> members;
     for (std::size_t k : members_of_group) {
       const auto row = row_of.find(windows[k].agent);
       if (row == row_of.end()) continue;
-      members.push_back({k, g.component_of[static_cast<std::size_t>(row->second)], forecast(k, fiedler[row->second], steps)});
+      Eigen::MatrixXd coordinates = forecast(k, embedding.row(row->second).transpose(), steps);
+      if (coordinates.rows() != embedding.cols() || coordinates.cols() < steps) {
+        throw std::invalid_argument("attach_cluster_targets: a spectral forecast of another width or horizon");
+      }
+      members.push_back({k, g.component_of[static_cast<std::size_t>(row->second)], std::move(coordinates)});
     }
     for (const Member& m : members) {
       Stream1Sample& s = samples[m.sample];
@@ -72,18 +99,19 @@ ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples,
       s.cluster_valid.assign(static_cast<std::size_t>(steps), false);
     }
     for (int t = 0; t < steps; ++t) {
-      // Spectral bisection: a cluster is one sign of the Fiedler coordinate within one component.
-      std::map<std::pair<int, bool>, ClusterMoments> clusters;
-      auto key_of = [t](const Member& m) { return std::make_pair(m.component, m.fiedler[t] >= 0.0); };
-      for (const Member& m : members) {
-        ClusterMoments& c = clusters[key_of(m)];
+      const auto cluster_of = clusters_at(members, t, clustering, static_cast<int>(embedding.cols()));
+      std::map<std::pair<int, int>, ClusterMoments> clusters;
+      for (std::size_t i = 0; i < members.size(); ++i) {
+        const Member& m = members[i];
+        ClusterMoments& c = clusters[cluster_of[i]];
         const Eigen::Vector2d p = windows[m.sample].future_m.col(t);
         c.sum += p;
         c.outer += p * p.transpose();
         ++c.count;
       }
-      for (const Member& m : members) {
-        const ClusterMoments& c = clusters[key_of(m)];
+      for (std::size_t i = 0; i < members.size(); ++i) {
+        const Member& m = members[i];
+        const ClusterMoments& c = clusters[cluster_of[i]];
         if (c.count < 2) continue;
         const Eigen::Vector2d mean = c.sum / c.count;
         const Eigen::Matrix2d cov = c.outer / c.count - mean * mean.transpose();

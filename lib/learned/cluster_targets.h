@@ -1,7 +1,9 @@
 // The spectral-cluster regularizer's targets for stream 1 samples (training only): per sample and
 // future step, the centre and per-axis spread of the true future positions of the agent's
-// cluster, in the sample's agent frame. Clusters come from spectral bisection of the last observed
-// DGG's components on the forecast Fiedler coordinates (train_config.proto says why).
+// cluster, in the sample's agent frame. Clusters are made within each component of the last
+// observed DGG from stream 2's forecast spectral coordinates: by spectral bisection on the Fiedler
+// coordinate (our reading), or by k-means on all k coordinates (the paper's spectral clustering;
+// train_config.proto says both).
 #pragma once
 
 #include <functional>
@@ -11,13 +13,15 @@
 #include "data/trajectory_window.h"
 #include "graph_config.pb.h"
 #include "learned/stream1_sample.h"
+#include "train_config.pb.h"
 
 namespace roadcast::learned {
 
-// Stream 2's forecast of the Fiedler coordinate of windows[window]'s agent at each future step;
-// last_observed_fiedler is its coordinate in the last observed graph (what persistence holds).
-using FiedlerForecast = std::function<Eigen::VectorXd(std::size_t window, double last_observed_fiedler, int steps)>;
-FiedlerForecast persistence_fiedler_forecast();
+// Stream 2's forecast of windows[window]'s agent's k spectral coordinates (k x steps, row 1 the
+// Fiedler coordinate); last_observed is its row of the last observed graph's embedding (what
+// persistence holds).
+using SpectralForecast = std::function<Eigen::MatrixXd(std::size_t window, const Eigen::VectorXd& last_observed, int steps)>;
+SpectralForecast persistence_spectral_forecast();
 
 struct ClusterTargetStats {
   std::size_t samples = 0;
@@ -30,6 +34,7 @@ struct ClusterTargetStats {
 ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples,
                                           const std::vector<data::TrajectoryWindow>& windows,
                                           const std::vector<core::Scene>& scenes, const config::GraphConfig& graph,
-                                          const config::SpectrumConfig& spectrum, const FiedlerForecast& forecast);
+                                          const config::SpectrumConfig& spectrum, const SpectralForecast& forecast,
+                                          const config::SpectralRegularizationConfig& clustering = {});
 
 }  // namespace roadcast::learned

@@ -11,18 +11,21 @@ std::string FallbackPredictor::method() const {
 }
 
 std::vector<std::optional<forecast::TrajectoryPrediction>> FallbackPredictor::predict(
-    const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) {
-  auto out = primary_->predict(tracks, request);
+    const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
+    const forecast::NeighbourTracks& neighbours) {
+  auto out = primary_->predict(tracks, request, neighbours);
   std::vector<const std::deque<forecast::TrackSample>*> rest;
+  forecast::NeighbourTracks rest_neighbours;
   std::vector<std::size_t> rows;
   for (std::size_t k = 0; k < out.size(); ++k) {
     if (!out[k]) {
       rest.push_back(tracks[k]);
+      if (!neighbours.empty()) rest_neighbours.push_back(neighbours[k]);
       rows.push_back(k);
     }
   }
   if (rest.empty()) return out;
-  auto filled = fallback_->predict(rest, request);
+  auto filled = fallback_->predict(rest, request, rest_neighbours);
   for (std::size_t j = 0; j < rows.size(); ++j) out[rows[j]] = std::move(filled[j]);
   return out;
 }

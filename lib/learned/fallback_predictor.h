@@ -15,7 +15,9 @@ class FallbackPredictor : public forecast::TrajectoryPredictor {
                     std::unique_ptr<forecast::TrajectoryPredictor> fallback);
   std::string method() const override;
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
-      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) override;
+      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
+      const forecast::NeighbourTracks& neighbours) override;
+  double neighbour_radius_m() const override { return primary_->neighbour_radius_m(); }
 
  private:
   std::unique_ptr<forecast::TrajectoryPredictor> primary_, fallback_;

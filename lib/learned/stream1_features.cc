@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace roadcast::learned {
 
@@ -12,17 +14,62 @@ const Stream1Geometry& checked_geometry(const Stream1Geometry& g) {
     throw std::invalid_argument("stream 1: steps_per_input " + std::to_string(g.steps_per_input) + " is not 1 to observed_steps - 1 (" +
                                 std::to_string(g.observed_steps - 1) + ")");
   }
+  if (g.neighbours < 0 || g.neighbours > kMaxStream1Neighbours || (g.neighbours > 0 && !(g.neighbour_radius_m > 0.0))) {
+    throw std::invalid_argument("stream 1: " + std::to_string(g.neighbours) + " neighbour slots within " +
+                                std::to_string(g.neighbour_radius_m) + " m: wants 0 to " + std::to_string(kMaxStream1Neighbours) +
+                                " slots and a positive radius");
+  }
   return g;
 }
 
 int encoder_steps(const Stream1Geometry& g) { return (g.observed_steps - 1) / std::max(g.steps_per_input, 1); }
 
-int stream1_input_size(const Stream1Geometry& g) { return kStream1StepFeatures * g.steps_per_input; }
+int stream1_input_size(const Stream1Geometry& g) {
+  return kStream1StepFeatures * g.steps_per_input + kStream1NeighbourFeatures * g.neighbours;
+}
 
-Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& g) {
+bool lateral_input(const Stream1Geometry& g, int row) {
+  const int track_rows = kStream1StepFeatures * g.steps_per_input;
+  const int within = row < track_rows ? row % kStream1StepFeatures : (row - track_rows) % kStream1NeighbourFeatures;
+  return within == 1 || within == 3;  // y, dy
+}
+
+namespace {
+
+// The neighbours' slots: the nearest neighbours_m row pairs seen at the last step within the
+// radius, and for each the first column of its unbroken run of sightings up to the last step.
+struct NeighbourSlot {
+  Eigen::Index rows;
+  Eigen::Index first;
+};
+
+std::vector<NeighbourSlot> neighbour_slots(const Eigen::Matrix2Xd& observed_m, const Eigen::MatrixXd& neighbours_m,
+                                           const Stream1Geometry& g) {
+  const Eigen::Index last = observed_m.cols() - 1;
+  std::vector<std::pair<double, NeighbourSlot>> near;
+  for (Eigen::Index r = 0; r + 1 < neighbours_m.rows(); r += 2) {
+    const double d = (neighbours_m.block<2, 1>(r, last) - observed_m.col(last)).norm();
+    if (!(d < g.neighbour_radius_m)) continue;  // NaN (unseen) too
+    Eigen::Index first = last;
+    while (first > 0 && neighbours_m.block<2, 1>(r, first - 1).allFinite()) --first;
+    near.push_back({d, {r, first}});
+  }
+  std::stable_sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<NeighbourSlot> slots;
+  for (std::size_t k = 0; k < near.size() && static_cast<int>(k) < g.neighbours; ++k) slots.push_back(near[k].second);
+  return slots;
+}
+
+}  // namespace
+
+Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& g, const Eigen::MatrixXd& neighbours_m) {
   if (observed_m.cols() != checked_geometry(g).observed_steps) {
     throw std::invalid_argument("stream 1 observes " + std::to_string(g.observed_steps) + " positions, got " +
                                 std::to_string(observed_m.cols()));
+  }
+  if (neighbours_m.size() > 0 && (neighbours_m.cols() != observed_m.cols() || neighbours_m.rows() % 2 != 0)) {
+    throw std::invalid_argument("stream 1: neighbours of " + std::to_string(neighbours_m.rows()) + " rows and " +
+                                std::to_string(neighbours_m.cols()) + " steps, not two rows each over the observed steps");
   }
   Stream1Observation o{forecast::AgentFrameTransform::from_positions(observed_m, g.heading_steps), {}, {}};
   const Eigen::Index n = observed_m.cols();
@@ -32,8 +79,26 @@ Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geom
   // are written one step a column into the inputs' storage.
   const Eigen::Index steps = encoder_steps(g), first = n - steps * g.steps_per_input;
   o.inputs.resize(stream1_input_size(g), steps);
-  Eigen::Map<Eigen::MatrixXd> features(o.inputs.data(), kStream1StepFeatures, steps * g.steps_per_input);
-  for (Eigen::Index t = first; t < n; ++t) features.col(t - first) << local.col(t), local.col(t) - local.col(t - 1);
+  const Eigen::Index track_rows = kStream1StepFeatures * g.steps_per_input;
+  for (Eigen::Index i = 0; i < steps; ++i) {
+    Eigen::Map<Eigen::MatrixXd> features(o.inputs.col(i).data(), kStream1StepFeatures, g.steps_per_input);
+    for (Eigen::Index k = 0; k < g.steps_per_input; ++k) {
+      const Eigen::Index t = first + i * g.steps_per_input + k;
+      features.col(k) << local.col(t), local.col(t) - local.col(t - 1);
+    }
+  }
+  o.inputs.bottomRows(o.inputs.rows() - track_rows).setZero();
+  const auto slots = g.neighbours > 0 ? neighbour_slots(observed_m, neighbours_m, g) : std::vector<NeighbourSlot>{};
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    const Eigen::Index row = track_rows + kStream1NeighbourFeatures * static_cast<Eigen::Index>(k);
+    for (Eigen::Index i = 0; i < steps; ++i) {
+      const Eigen::Index t = first + (i + 1) * g.steps_per_input - 1;  // the input's last step
+      if (t - 1 < slots[k].first) continue;
+      const Eigen::Vector2d now = o.frame.to_agent(neighbours_m.block<2, 1>(slots[k].rows, t));
+      const Eigen::Vector2d before = o.frame.to_agent(neighbours_m.block<2, 1>(slots[k].rows, t - 1));
+      o.inputs.block<kStream1NeighbourFeatures, 1>(row, i) << now - local.col(t), (now - before) - (local.col(t) - local.col(t - 1)), 1.0;
+    }
+  }
   const Eigen::Index k = std::min<Eigen::Index>(std::max(g.velocity_steps, 1), n - 1);
   o.velocity_mps = (local.col(n - 1) - local.col(n - 1 - k)) / (static_cast<double>(k) * g.step_s);
   return o;

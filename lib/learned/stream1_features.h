@@ -9,6 +9,15 @@
 // cost less: its recurrence is most of stream 1's arithmetic); the oldest steps that do not fill
 // an input are left out. The residual option predicts the offset from constant velocity (velocity
 // averaged over velocity_steps, itself in the agent frame).
+//
+// Graph context (with neighbours > 0): the agent's neighbours in the DGG at its last observation
+// (the other agents closer than neighbour_radius_m), the nearest `neighbours` of them, each in a
+// slot of its own over the whole history. Every encoder input then also holds, per slot and at
+// the input's last step, the neighbour's position relative to the agent and its displacement
+// over that step relative to the agent's (agent frame axes, metres) and 1, or five zeros where
+// the slot is empty or the neighbour was not seen at that step and the one before. A neighbour
+// counts from the most recent of its sightings that run unbroken to the last step, as a live
+// track does.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,7 +26,8 @@
 
 namespace roadcast::learned {
 
-inline constexpr int kStream1StepFeatures = 4;  // x, y, dx, dy
+inline constexpr int kStream1StepFeatures = 4;       // x, y, dx, dy
+inline constexpr int kStream1NeighbourFeatures = 5;  // relative x, y, dx, dy; seen
 
 struct Stream1Geometry {
   int observed_steps = 20;
@@ -27,14 +37,20 @@ struct Stream1Geometry {
   int velocity_steps = 5;
   bool residual = true;
   int steps_per_input = 1;
+  int neighbours = 0;  // context slots; 0: no graph context
+  double neighbour_radius_m = 10.0;
 };
 
-// Returns geometry; throws std::invalid_argument unless it observes at least 2 steps and reads
-// 1 to observed_steps - 1 of them per input.
+// Returns geometry; throws std::invalid_argument unless it observes at least 2 steps, reads
+// 1 to observed_steps - 1 of them per input, and has 0 to kMaxStream1Neighbours slots (with a positive
+// radius when any).
+inline constexpr int kMaxStream1Neighbours = 64;
 const Stream1Geometry& checked_geometry(const Stream1Geometry& geometry);
 // The encoder's steps and the width of its inputs.
 int encoder_steps(const Stream1Geometry& geometry);
 int stream1_input_size(const Stream1Geometry& geometry);
+// Whether an input row is lateral (an agent-frame y), which mirroring across the heading negates.
+bool lateral_input(const Stream1Geometry& geometry, int row);
 
 struct Stream1Observation {
   forecast::AgentFrameTransform frame;
@@ -42,9 +58,12 @@ struct Stream1Observation {
   Eigen::Vector2d velocity_mps;  // agent frame, averaged over velocity_steps
 };
 
-// observed_m: 2 x observed_steps world positions, oldest first. Throws std::invalid_argument on
-// another width, or when steps_per_input is not 1 to observed_steps - 1.
-Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& geometry);
+// observed_m: 2 x observed_steps world positions, oldest first. neighbours_m: the candidate
+// neighbours' world positions at the same steps, two rows each (x, y), NaN where unseen; those
+// not closer than the radius at the last step are passed over, so any superset will do. Throws
+// std::invalid_argument on other widths or a geometry checked_geometry refuses.
+Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& geometry,
+                           const Eigen::MatrixXd& neighbours_m = {});
 
 // Where the model's output for future step s (0-based) is measured from, agent frame: the
 // constant-velocity position with the residual option, the origin without; that is, the

@@ -36,18 +36,26 @@ Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
   if (a.kind() != kStream1Kind) {
     throw std::runtime_error("model '" + file.model_id() + "' is a '" + a.kind() + "', not a " + kStream1Kind);
   }
-  Stream1Geometry g{static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()), a.step_s(),
-                    static_cast<int>(a.heading_steps()),  static_cast<int>(a.velocity_steps()),
-                    a.residual_over_constant_velocity(),  std::max(static_cast<int>(a.steps_per_input()), 1)};
-  if (g.observed_steps < 2 || a.steps_per_input() > a.observed_steps() - 1) {
+  if (a.observed_steps() < 2 || a.steps_per_input() > a.observed_steps() - 1 || a.neighbours() > static_cast<std::uint32_t>(kMaxStream1Neighbours) ||
+      (a.neighbours() > 0 && !(a.neighbour_radius_m() > 0.0))) {
     throw std::runtime_error("model '" + file.model_id() + "' observes " + std::to_string(a.observed_steps()) + " steps, " +
-                             std::to_string(a.steps_per_input()) + " per input: it needs at least 2, read at most observed_steps - 1 per input");
+                             std::to_string(a.steps_per_input()) + " per input, with " + std::to_string(a.neighbours()) +
+                             " neighbours within " + std::to_string(a.neighbour_radius_m()) +
+                             " m: it needs at least 2, reads at most observed_steps - 1 per input, has at most " +
+                             std::to_string(kMaxStream1Neighbours) + " neighbours and a positive radius with any");
   }
+  const Stream1Geometry g{static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()), a.step_s(),
+                          static_cast<int>(a.heading_steps()),  static_cast<int>(a.velocity_steps()),
+                          a.residual_over_constant_velocity(),  std::max(static_cast<int>(a.steps_per_input()), 1),
+                          static_cast<int>(a.neighbours()),     a.neighbour_radius_m()};
   // Compared wide: a file's steps_per_input could overflow an int's input size.
-  if (std::uint64_t{a.input_size()} != std::uint64_t{kStream1StepFeatures} * static_cast<std::uint64_t>(g.steps_per_input)) {
+  const std::uint64_t made = std::uint64_t{kStream1StepFeatures} * static_cast<std::uint64_t>(g.steps_per_input) +
+                             std::uint64_t{kStream1NeighbourFeatures} * static_cast<std::uint64_t>(g.neighbours);
+  if (std::uint64_t{a.input_size()} != made) {
     throw std::runtime_error("model '" + file.model_id() + "' takes " + std::to_string(a.input_size()) +
-                             " inputs per encoder step; stream 1 makes " + std::to_string(kStream1StepFeatures) + " per step of " +
-                             std::to_string(g.steps_per_input) + " steps");
+                             " inputs per encoder step; stream 1 makes " + std::to_string(made) + " (" +
+                             std::to_string(kStream1StepFeatures) + " per step of " + std::to_string(g.steps_per_input) + " steps, " +
+                             std::to_string(kStream1NeighbourFeatures) + " per neighbour of " + std::to_string(g.neighbours) + ")");
   }
   const int input_size = stream1_input_size(g);
   const model::Normalization& n = file.normalization();
@@ -100,6 +108,8 @@ model::ModelFile Stream1Model::to_file() {
   a.set_kind(kStream1Kind);
   a.set_input_size(static_cast<std::uint32_t>(stream1_input_size(geometry_)));
   a.set_steps_per_input(static_cast<std::uint32_t>(geometry_.steps_per_input));
+  a.set_neighbours(static_cast<std::uint32_t>(geometry_.neighbours));
+  a.set_neighbour_radius_m(geometry_.neighbour_radius_m);
   a.set_hidden_size(static_cast<std::uint32_t>(shape_.hidden_size));
   a.set_modes(static_cast<std::uint32_t>(shape_.modes));
   a.set_decoder(decoder_name(shape_.decoder));

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
+#include "core/stamp.h"
 #include "forecast/agent_frame.h"
 #include "forecast/track_sampling.h"
 #include "nn/gaussian_head.h"
@@ -14,17 +17,48 @@ namespace roadcast::learned {
 Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id)
     : model_(std::move(model)), model_id_(std::move(model_id)), inference_(model_) {}
 
+double Stream1Predictor::neighbour_radius_m() const {
+  const Stream1Geometry& g = model_.geometry();
+  return g.neighbours > 0 ? g.neighbour_radius_m : 0.0;
+}
+
+namespace {
+
+// The neighbours' positions on the agent's steps (two rows each, NaN where unseen); a neighbour
+// whose track ends at another time than the agent's (to within a quarter step) is passed over.
+Eigen::MatrixXd neighbour_positions(const std::deque<forecast::TrackSample>& track,
+                                    const std::vector<const std::deque<forecast::TrackSample>*>& neighbours, int steps,
+                                    std::int64_t step_ns) {
+  Eigen::MatrixXd out(2 * static_cast<Eigen::Index>(neighbours.size()), steps);
+  Eigen::Index rows = 0;
+  for (const auto* n : neighbours) {
+    if (n->empty() || n == &track || core::stamp_distance_ns(n->back().stamp_ns, track.back().stamp_ns) > step_ns / 4) continue;
+    out.middleRows<2>(rows) = forecast::reached_positions_on_step(*n, steps, step_ns);
+    rows += 2;
+  }
+  out.conservativeResize(rows, steps);
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::predict(
-    const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) {
+    const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
+    const forecast::NeighbourTracks& neighbours) {
+  if (!neighbours.empty() && neighbours.size() != tracks.size()) {
+    throw std::invalid_argument("stream 1: " + std::to_string(neighbours.size()) + " neighbour lists for " + std::to_string(tracks.size()) + " tracks");
+  }
   const Stream1Geometry& g = model_.geometry();
   const std::int64_t step_ns = std::llround(g.step_s * 1e9);
+  const bool context = g.neighbours > 0 && !neighbours.empty();
   std::vector<std::optional<forecast::TrajectoryPrediction>> out(tracks.size());
   std::vector<Stream1Observation> observations;
   std::vector<std::size_t> rows;
   observations.reserve(tracks.size());
   for (std::size_t k = 0; k < tracks.size(); ++k) {
     if (auto positions = forecast::positions_on_step(*tracks[k], g.observed_steps, step_ns)) {
-      observations.push_back(observe(*positions, g));
+      observations.push_back(
+          observe(*positions, g, context ? neighbour_positions(*tracks[k], neighbours[k], g.observed_steps, step_ns) : Eigen::MatrixXd()));
       rows.push_back(k);
     }
   }

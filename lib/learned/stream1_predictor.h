@@ -28,7 +28,9 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   // step (the factory checks the service config against the model at start).
   // A track forecast must reach back observed_steps - 1 model steps (forecast::positions_on_step).
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
-      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request) override;
+      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
+      const forecast::NeighbourTracks& neighbours) override;
+  double neighbour_radius_m() const override;
 
  private:
   Stream1Model model_;

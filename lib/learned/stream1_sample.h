@@ -19,13 +19,17 @@ struct Stream1Sample {
   std::vector<bool> cluster_valid{};  // per step: the agent's cluster has two agents or more
 };
 
-// Windows must have the geometry's observed and predicted widths (std::invalid_argument if not).
+// Windows must have the geometry's observed and predicted widths (std::invalid_argument if not);
+// their neighbours give the graph context of a geometry with neighbour slots.
 std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows,
                                                 const Stream1Geometry& geometry);
+
+// The sample with every neighbour slot empty, as if the agent had been alone.
+Stream1Sample without_neighbours(const Stream1Sample& sample, const Stream1Geometry& geometry);
 
 // The sample of the window mirrored across the agent's heading (left and right swapped: every
 // agent-frame y negated), which is what observing the mirrored track gives. Training data only:
 // its frame stays the original's, so it maps nothing back to a world.
-Stream1Sample mirrored(const Stream1Sample& sample);
+Stream1Sample mirrored(const Stream1Sample& sample, const Stream1Geometry& geometry);
 
 }  // namespace roadcast::learned

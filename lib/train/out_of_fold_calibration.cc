@@ -32,8 +32,7 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
   config::TrainConfig fold_config = config;
   fold_config.mutable_stream1()->set_velocity_steps(geometry.velocity_steps);
   fold_config.mutable_stream1()->set_calibration_folds(0);
-  const config::DatasetSelection& data = config.data();
-  const data::WindowOptions options{data.observed_steps(), data.predicted_steps(), data.window_stride()};
+  const data::WindowOptions options = training_window_options(config);
 
   learned::MahalanobisPool pool(geometry.predicted_steps);
   const auto dealt = calibration_folds(scenes.train, folds);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -26,8 +27,8 @@ std::map<std::string, learned::SceneEmbeddings> embeddings_of(const std::vector<
   return out;
 }
 
-// Stream 2's forecast Fiedler coordinates (column 1 of the embedding) for every window.
-learned::FiedlerForecast learned_fiedler_forecast(const std::string& path, const std::vector<data::TrajectoryWindow>& windows,
+// Stream 2's forecast spectral coordinates for every window.
+learned::SpectralForecast learned_spectral_forecast(const std::string& path, const std::vector<data::TrajectoryWindow>& windows,
                                                   const std::vector<core::Scene>& scenes,
                                                   const config::SpectralRegularizationConfig& r) {
   const model::ModelFile file = nn::read_model_file(path);
@@ -40,7 +41,7 @@ learned::FiedlerForecast learned_fiedler_forecast(const std::string& path, const
     throw std::runtime_error(path + ": stream 2's window does not fit these windows");
   }
   const auto samples = learned::make_stream2_samples(windows, embeddings_of(scenes, r.graph(), r.spectrum()));
-  auto forecasts = std::make_shared<std::vector<Eigen::VectorXd>>(samples.size());
+  auto forecasts = std::make_shared<std::vector<Eigen::MatrixXd>>(samples.size());
   std::vector<Eigen::MatrixXd> observed(samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) observed[k] = samples[k].observed.rightCols(model->observed_steps());
   constexpr std::size_t kBatch = 512;
@@ -49,12 +50,12 @@ learned::FiedlerForecast learned_fiedler_forecast(const std::string& path, const
     for (std::size_t k = start; k < std::min(samples.size(), start + kBatch); ++k) batch.push_back(&observed[k]);
     const auto out = model->forward(batch);
     for (std::size_t j = 0; j < batch.size(); ++j) {
-      Eigen::VectorXd f(static_cast<Eigen::Index>(out.size()));
-      for (std::size_t s = 0; s < out.size(); ++s) f[static_cast<Eigen::Index>(s)] = out[s](1, static_cast<Eigen::Index>(j));
+      Eigen::MatrixXd f(model->k(), static_cast<Eigen::Index>(out.size()));
+      for (std::size_t s = 0; s < out.size(); ++s) f.col(static_cast<Eigen::Index>(s)) = out[s].col(static_cast<Eigen::Index>(j));
       (*forecasts)[start + j] = std::move(f);
     }
   }
-  return [forecasts](std::size_t window, double, int steps) { return Eigen::VectorXd((*forecasts)[window].head(steps)); };
+  return [forecasts](std::size_t window, const Eigen::VectorXd&, int steps) { return Eigen::MatrixXd((*forecasts)[window].leftCols(steps)); };
 }
 
 // The name Stream1Task::validate() gives the error a selection keeps the best model by.
@@ -70,12 +71,19 @@ std::string selection_error(config::Stream1TrainConfig::Selection s) {
 
 }  // namespace
 
+data::WindowOptions training_window_options(const config::TrainConfig& config) {
+  const config::DatasetSelection& data = config.data();
+  const auto& s1 = config.stream1();
+  const bool context = config.stream() == config::TrainConfig::STREAM1 && s1.neighbours() > 0;
+  return {data.observed_steps(), data.predicted_steps(), data.window_stride(), context ? s1.neighbour_radius_m() : 0.0};
+}
+
 PreparedTraining prepare_training(const config::TrainConfig& config, const data::SelectedScenes& scenes) {
   if (config.stream() == config::TrainConfig::BEHAVIOR) return prepare_behavior_training(config, scenes);
   const config::DatasetSelection& data = config.data();
   const double step_s = scenes.step_s();
   const std::int64_t step_ns = std::llround(step_s * 1e9);
-  const data::WindowOptions options{data.observed_steps(), data.predicted_steps(), data.window_stride()};
+  const data::WindowOptions options = training_window_options(config);
   const auto train_windows = eval::windows_of(scenes.train, options);
   const auto validation_windows = eval::spread_sample(eval::windows_of(scenes.validation, options),
                                                       static_cast<std::size_t>(config.schedule().validation_windows()));
@@ -107,7 +115,8 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
                                          scenes.train.size()));
   }
   learned::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s, s1.heading_steps(),
-                                    s1.velocity_steps(),   s1.residual_over_constant_velocity(), s1.steps_per_input()};
+                                    s1.velocity_steps(),   s1.residual_over_constant_velocity(), s1.steps_per_input(),
+                                    s1.neighbours(),       s1.neighbour_radius_m()};
   if (geometry.velocity_steps == 0) {
     const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
     geometry.velocity_steps = fit.best.velocity_steps;
@@ -118,12 +127,13 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   const auto& r = s1.regularization();
   if (r.enabled()) {
     const bool learned_s2 = r.stream2() == config::SpectralRegularizationConfig::LEARNED;
-    const learned::FiedlerForecast forecast = learned_s2 ? learned_fiedler_forecast(r.stream2_model(), train_windows, scenes.train, r)
-                                                         : learned::persistence_fiedler_forecast();
-    const auto stats = learned::attach_cluster_targets(train, train_windows, scenes.train, r.graph(), r.spectrum(), forecast);
-    out.notes.push_back(fmt::format("spectral-cluster regularization (b1 {}, b2 {}, stream 2: {}): {} of {} sample-steps in a "
+    const learned::SpectralForecast forecast = learned_s2 ? learned_spectral_forecast(r.stream2_model(), train_windows, scenes.train, r)
+                                                          : learned::persistence_spectral_forecast();
+    const auto stats = learned::attach_cluster_targets(train, train_windows, scenes.train, r.graph(), r.spectrum(), forecast, r);
+    out.notes.push_back(fmt::format("spectral-cluster regularization ({}, b1 {}, b2 {}, stream 2: {}): {} of {} sample-steps in a "
                                     "cluster of two or more (mean size {:.1f})",
-                                    r.b1(), r.b2(), learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
+                                    config::SpectralRegularizationConfig::Clustering_Name(r.clustering()), r.b1(), r.b2(),
+                                    learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
                                     stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
   }
   const learned::Stream1Network network{s1.hidden_size(), s1.modes(),
@@ -131,8 +141,19 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   if (s1.mirror()) {
     const std::size_t recorded = train.size();
     train.reserve(2 * recorded);
-    for (std::size_t k = 0; k < recorded; ++k) train.push_back(learned::mirrored(train[k]));
+    for (std::size_t k = 0; k < recorded; ++k) train.push_back(learned::mirrored(train[k], geometry));
     out.notes.push_back(fmt::format("mirrored: {} training samples, half of them mirrored across the heading", train.size()));
+  }
+  if (s1.neighbours() > 0 && s1.neighbour_dropout() > 0.0) {
+    std::mt19937_64 rng(config.schedule().seed() ^ 0x6e65696768626f75ULL);
+    std::bernoulli_distribution drop(s1.neighbour_dropout());
+    std::size_t dropped = 0;
+    for (auto& sample : train) {
+      if (!drop(rng)) continue;
+      sample = learned::without_neighbours(sample, geometry);
+      ++dropped;
+    }
+    out.notes.push_back(fmt::format("neighbour dropout: {} of {} training samples without their neighbours", dropped, train.size()));
   }
   learned::Stream1Model model(geometry, network, config.schedule().seed());
   model.fit_normalization(train);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "data/dataset_selection.h"
+#include "data/trajectory_window.h"
 #include "learned/training_task.h"
 #include "train_config.pb.h"
 
@@ -22,6 +23,10 @@ struct PreparedTraining {
   std::vector<std::string> notes;      // for the log
   std::vector<std::pair<std::string, double>> validation_metrics;  // e.g. the persistence baseline's MSE
 };
+
+// The windows the config's stream trains on: the data's widths and stride, and stream 1's
+// neighbours when it reads graph context.
+data::WindowOptions training_window_options(const config::TrainConfig& config);
 
 // Throws std::runtime_error when there are no training windows, a stream 2 model does not fit or
 // stream1.calibration_folds does not fit the training scenes.

@@ -2,6 +2,8 @@
 // every agent of a frame through the shipped stream 1 model (one batched pass) or the
 // constant-velocity baseline, and the shipped stream 2 model; the trajectory stage on synthetic
 // traffic, ordinary and after an overload; and the learned behavior stage on the same traffic. Run: build/tests/bench/bench_forecast [--benchmark_filter=...]
+#include <cmath>
+
 #include <benchmark/benchmark.h>
 
 #include "data/synthetic_scene.h"
@@ -30,8 +32,19 @@ void run_trajectory(benchmark::State& state, forecast::TrajectoryPredictor& pred
   const auto all = tracks(static_cast<int>(state.range(0)));
   std::vector<const std::deque<forecast::TrackSample>*> pointers;
   for (const auto& t : all) pointers.push_back(&t);
+  // For a model with graph context, each agent's neighbours as the stage finds them (that search
+  // is the stage benchmarks' cost); reading them is this one's.
+  forecast::NeighbourTracks neighbours;
+  if (const double r = predictor.neighbour_radius_m(); r > 0.0) {
+    for (const auto* a : pointers) {
+      auto& around = neighbours.emplace_back();
+      for (const auto* b : pointers) {
+        if (a != b && std::hypot(a->back().x_m - b->back().x_m, a->back().y_m - b->back().y_m) < r) around.push_back(b);
+      }
+    }
+  }
   for (auto _ : state) {
-    auto f = predictor.predict(pointers, {100'000'000, 30});
+    auto f = predictor.predict(pointers, {100'000'000, 30}, neighbours);
     benchmark::DoNotOptimize(f.data());
   }
   state.counters["agents"] = static_cast<double>(state.range(0));

@@ -104,7 +104,8 @@ class Spy : public forecast::TrajectoryPredictor {
  public:
   std::string method() const override { return "spy"; }
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
-      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& r) override {
+      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& r,
+      const forecast::NeighbourTracks&) override {
     std::vector<std::optional<forecast::TrajectoryPrediction>> out;
     for (const auto* t : tracks) {
       sizes.insert(t->size());

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -66,9 +67,9 @@ class ThrowingPredictor : public TrajectoryPredictor {
  public:
   std::string method() const override { return "throws-on-frame-3"; }
   std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                           const TrajectoryRequest& request) override {
+                                                           const TrajectoryRequest& request, const NeighbourTracks& neighbours) override {
     if (++calls_ == 3) throw std::runtime_error("injected fault");
-    return cv_.predict(tracks, request);
+    return cv_.predict(tracks, request, neighbours);
   }
 
  private:
@@ -158,7 +159,7 @@ class RequestRecorder : public TrajectoryPredictor {
   explicit RequestRecorder(TrajectoryRequest& seen) : seen_(seen) {}
   std::string method() const override { return "records"; }
   std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                           const TrajectoryRequest& request) override {
+                                                           const TrajectoryRequest& request, const NeighbourTracks&) override {
     seen_ = request;
     return std::vector<std::optional<TrajectoryPrediction>>(tracks.size());
   }
@@ -262,6 +263,64 @@ TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
   bad.set_shard_index(2);
   EXPECT_THROW(TrajectoryStage(bad, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{})),
                std::invalid_argument);
+}
+
+// A predictor that reads neighbours within 10 m and records, per agent it forecasts (by its last x),
+// the last x of each neighbour it was given.
+class NeighbourRecorder : public TrajectoryPredictor {
+ public:
+  NeighbourRecorder(std::map<double, std::set<double>>& seen, std::vector<double>& asked) : seen_(seen), asked_(asked) {}
+  std::string method() const override { return "records neighbours"; }
+  double neighbour_radius_m() const override { return 10.0; }
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+                                                           const TrajectoryRequest&, const NeighbourTracks& neighbours) override {
+    EXPECT_EQ(neighbours.size(), tracks.size());
+    for (std::size_t k = 0; k < tracks.size() && k < neighbours.size(); ++k) {
+      asked_.push_back(tracks[k]->back().x_m);
+      auto& around = seen_[tracks[k]->back().x_m];
+      for (const auto* n : neighbours[k]) around.insert(n->back().x_m);
+    }
+    return std::vector<std::optional<TrajectoryPrediction>>(tracks.size());
+  }
+
+ private:
+  std::map<double, std::set<double>>& seen_;
+  std::vector<double>& asked_;
+};
+
+// A predictor that reads neighbours gets, for each agent, the tracks of every agent closer than its
+// radius, this worker's or another's: sharding splits the forecasts, not the graph.
+TEST(TrajectoryStage, GivesEachAgentItsNeighboursAcrossShards) {
+  core::Frame f;
+  for (core::AgentId id = 0; id < 20; ++id) {
+    core::Agent a;
+    a.id = 2 * id;
+    a.x_m = 4.0 * static_cast<double>(id);  // 4 m apart: within 10 m of the two on either side
+    f.agents.push_back(a);
+  }
+  std::map<double, std::set<double>> seen;
+  std::size_t forecast = 0;
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    config::TrajectoryServiceConfig c;
+    c.set_shard_count(2);
+    c.set_shard_index(i);
+    std::vector<double> asked;
+    TrajectoryStage stage(c, std::make_unique<NeighbourRecorder>(seen, asked));
+    core::Frame g = f;
+    ASSERT_TRUE(stage.process("s", g).accepted);
+    forecast += asked.size();
+    for (const double x : asked) EXPECT_TRUE(stage.shard().owns(static_cast<core::AgentId>(x / 2.0))) << "only its own agents are forecast";
+    EXPECT_EQ(stage.tracked_agents(), 20u) << "every agent's track kept, for the neighbours";
+  }
+  EXPECT_EQ(forecast, 20u);
+  ASSERT_EQ(seen.size(), 20u);
+  for (const auto& [x, around] : seen) {
+    std::set<double> expected;
+    for (const double d : {-8.0, -4.0, 4.0, 8.0}) {
+      if (x + d >= 0.0 && x + d <= 76.0) expected.insert(x + d);
+    }
+    EXPECT_EQ(around, expected) << "agent at x " << x;
+  }
 }
 
 }  // namespace

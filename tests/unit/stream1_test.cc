@@ -7,6 +7,7 @@
 
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
+#include "eval/trajectory_evaluation.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "gradient_check.h"
 #include "learned/cluster_targets.h"
@@ -84,13 +85,64 @@ TEST(Stream1Features, StepsPerInputStacksConsecutiveStepsOldestLeftOut) {
     EXPECT_EQ(b.inputs.col(e).tail(4), a.inputs.col(2 + 2 * e));
   }
   EXPECT_EQ(b.velocity_mps, a.velocity_mps);
-  const Stream1Sample m = mirrored(Stream1Sample{b, Eigen::Matrix2Xd::Zero(2, 3)});
+  const Stream1Sample m = mirrored(Stream1Sample{b, Eigen::Matrix2Xd::Zero(2, 3)}, two);
   for (const int r : {1, 3, 5, 7}) EXPECT_EQ(m.observation.inputs.row(r), -b.inputs.row(r)) << "row " << r << " is a y";
   for (const int r : {0, 2, 4, 6}) EXPECT_EQ(m.observation.inputs.row(r), b.inputs.row(r));
   Stream1Geometry too_many = one;
   too_many.steps_per_input = 6;
   EXPECT_THROW(observe(track, too_many), std::invalid_argument) << "more steps per input than there are";
   EXPECT_THROW(Stream1Model(too_many, net(4), 1), std::invalid_argument);
+}
+
+// Graph context: per slot (nearest neighbour first, within the radius at the last step), at each
+// input's last step the neighbour's offset and relative displacement in the agent frame and a 1;
+// zeros for an empty slot and where the neighbour was unseen; mirroring flips their y too.
+TEST(Stream1Features, NeighbourSlotsHoldRelativePositionAndMotionNearestFirst) {
+  Stream1Geometry g{7, 3, 0.1, 2, 2, true};
+  g.steps_per_input = 2;
+  g.neighbours = 3;
+  g.neighbour_radius_m = 10.0;
+  // Heading along world y (agent x = world y, agent y = -world x), 1 m a step.
+  const Eigen::Matrix2Xd track = straight(7, 10.0, M_PI / 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixXd around(6, 7);
+  around.topRows(2) = track.colwise() + Eigen::Vector2d(-3.0, 4.0);  // 4 m ahead, 3 m left, same speed
+  around.middleRows(2, 2) = straight(7, 20.0, M_PI / 2, {2.0, 0.0});    // 2 m right, faster: 2 m a step
+  around.middleRows(2, 2).col(2).setConstant(nan);                        // unseen at step 2
+  around.bottomRows(2) = track.colwise() + Eigen::Vector2d(0.0, 30.0);  // out of the radius
+  const Stream1Observation o = observe(track, g, around);
+  ASSERT_EQ(stream1_input_size(g), 8 + 15);
+  ASSERT_EQ(o.inputs.rows(), 23);
+  ASSERT_EQ(o.inputs.cols(), 3);
+  // The neighbour 5 m away fills the first slot, the one 6.3 m away the second.
+  for (int i = 0; i < 3; ++i) {
+    const int t = 2 + 2 * i;  // the input's last step
+    const auto first = o.inputs.col(i).segment<5>(8), second = o.inputs.col(i).segment<5>(13), third = o.inputs.col(i).segment<5>(18);
+    EXPECT_NEAR(first(0), 4.0, 1e-9) << "input " << i;
+    EXPECT_NEAR(first(1), 3.0, 1e-9) << "world -x is the agent's left";
+    EXPECT_NEAR(first(2), 0.0, 1e-9);
+    EXPECT_NEAR(first(3), 0.0, 1e-9);
+    EXPECT_EQ(first(4), 1.0);
+    if (t == 2) {
+      EXPECT_EQ(second, Eigen::VectorXd::Zero(5)) << "unseen at step 2: nothing from it until its run, which starts after";
+    } else {
+      EXPECT_NEAR(second(0), 1.0 * t, 1e-9) << "it gains 1 m a step";
+      EXPECT_NEAR(second(1), -2.0, 1e-9);
+      EXPECT_NEAR(second(2), 1.0, 1e-9);
+      EXPECT_EQ(second(4), 1.0);
+    }
+    EXPECT_EQ(third, Eigen::VectorXd::Zero(5)) << "30 m off: the slot stays empty";
+  }
+  const Stream1Sample m = mirrored(Stream1Sample{o, Eigen::Matrix2Xd::Zero(2, 3)}, g);
+  for (int r = 0; r < 23; ++r) {
+    const bool lateral = r < 8 ? (r % 4 == 1 || r % 4 == 3) : ((r - 8) % 5 == 1 || (r - 8) % 5 == 3);
+    EXPECT_EQ(lateral_input(g, r), lateral) << "row " << r;
+    EXPECT_EQ(m.observation.inputs.row(r), (lateral ? -1.0 : 1.0) * o.inputs.row(r)) << "row " << r;
+  }
+  EXPECT_EQ(observe(track, g).inputs.bottomRows(15), Eigen::MatrixXd::Zero(15, 3)) << "no neighbours given: every slot empty";
+  EXPECT_THROW(observe(track, g, around.leftCols(6)), std::invalid_argument) << "neighbours over other steps";
+  g.neighbour_radius_m = 0.0;
+  EXPECT_THROW(observe(track, g, around), std::invalid_argument) << "slots need a radius";
 }
 
 // The whole training loss, winner takes all (each sample's closest mode gets the NLL or, in the
@@ -111,7 +163,10 @@ TEST_P(Stream1Decoders, WinnerTakesAllLossGradientChecks) {
   }
   Stream1Model model(g, net(3, 3, GetParam()), 7);
   model.fit_normalization(samples);
-  Stream1Task task(std::move(model), samples, {}, {}, {0.7, GetParam() == nn::DecoderKind::kDirect});
+  ModeTraining anchored;
+  anchored.mode_loss_weight = 0.7;
+  anchored.anchored = GetParam() == nn::DecoderKind::kDirect;
+  Stream1Task task(std::move(model), samples, {}, {}, anchored);
   std::vector<const Stream1Sample*> batch;
   for (const auto& s : samples) batch.push_back(&s);
   for (const bool warm_up : {true, false}) {
@@ -174,6 +229,18 @@ TEST(Stream1Task, TwoModesLearnAFork) {
   EXPECT_NEAR(p2[0], 0.5, 0.15) << "each turn wins half the samples";
 }
 
+// Whether Stream1Model::from_file refuses the file once `edit` has changed its architecture.
+template <typename Edit>
+bool refused(model::ModelFile file, Edit edit) {
+  edit(*file.mutable_architecture());
+  try {
+    Stream1Model::from_file(file);
+  } catch (const std::runtime_error&) {
+    return true;
+  }
+  return false;
+}
+
 TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   const auto windows = synthetic_windows(1, 6, 4);
@@ -203,14 +270,9 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   model::ModelFile recurrent = file;
   recurrent.mutable_architecture()->set_decoder("recurrent");
   EXPECT_THROW(Stream1Model::from_file(recurrent), std::runtime_error) << "its weights are of the direct decoder";
-  model::ModelFile huge = file;
-  huge.mutable_architecture()->set_predicted_steps(4'000'000'000u);
-  EXPECT_THROW(Stream1Model::from_file(huge), std::runtime_error) << "refused before allocating a head of 4e9 steps";
-  model::ModelFile stacked = file;
-  stacked.mutable_architecture()->set_steps_per_input(2);
-  EXPECT_THROW(Stream1Model::from_file(stacked), std::runtime_error) << "two steps per input are 8 inputs, the file has 4";
-  stacked.mutable_architecture()->set_steps_per_input(4'000'000'000u);
-  EXPECT_THROW(Stream1Model::from_file(stacked), std::runtime_error) << "more steps per input than observed";
+  EXPECT_TRUE(refused(file, [](auto& a) { a.set_predicted_steps(4'000'000'000u); })) << "refused before allocating a head of 4e9 steps";
+  EXPECT_TRUE(refused(file, [](auto& a) { a.set_steps_per_input(2); })) << "two steps per input are 8 inputs, the file has 4";
+  EXPECT_TRUE(refused(file, [](auto& a) { a.set_steps_per_input(4'000'000'000u); })) << "more steps per input than observed";
   model::ModelFile before_steps_per_input = file;
   before_steps_per_input.mutable_architecture()->clear_steps_per_input();
   EXPECT_EQ(Stream1Model::from_file(before_steps_per_input).geometry().steps_per_input, 1) << "files from before it read one step per input";
@@ -221,6 +283,19 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   const Stream1Model wide_loaded = Stream1Model::from_file(wide.to_file());
   EXPECT_EQ(wide_loaded.geometry().steps_per_input, 2);
   EXPECT_EQ(wide_loaded.network().encoder().w().cols(), 8);
+  Stream1Geometry context = g;
+  context.neighbours = 2;
+  context.neighbour_radius_m = 12.5;
+  Stream1Model with_context(context, net(5), 3);
+  with_context.fit_normalization(make_stream1_samples(windows, context));
+  const model::ModelFile context_file = with_context.to_file();
+  const Stream1Model context_loaded = Stream1Model::from_file(context_file);
+  EXPECT_EQ(context_loaded.geometry().neighbours, 2);
+  EXPECT_EQ(context_loaded.geometry().neighbour_radius_m, 12.5);
+  EXPECT_EQ(context_loaded.network().encoder().w().cols(), 4 + 10);
+  EXPECT_TRUE(refused(context_file, [](auto& a) { a.set_neighbours(3); })) << "three slots are 19 inputs, the file has 14";
+  EXPECT_TRUE(refused(context_file, [](auto& a) { a.set_neighbours(4'000'000'000u); })) << "beyond the slots a model may have";
+  EXPECT_TRUE(refused(context_file, [](auto& a) { a.set_neighbour_radius_m(0.0); })) << "slots without a radius";
   model::ModelFile wider = file;
   wider.mutable_architecture()->set_hidden_size(6);
   try {
@@ -229,6 +304,52 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("encoder.W"), std::string::npos) << e.what();
   }
+}
+
+// Served with the tracks of the agents around each (as the stage and the evaluation give them), a
+// model with graph context forecasts what it gives on the training samples of the same windows;
+// the context changes the forecasts, and none given reads as empty slots.
+TEST(Stream1Predictor, ServesGraphContextAsTrainedOnIt) {
+  config::SyntheticConfig c;
+  c.set_agents(30);
+  c.set_duration_s(8);
+  c.set_warmup_s(10);
+  c.set_seed(3);
+  const auto windows = data::make_windows(data::generate_synthetic_scene(c).scene, {6, 4, 5, 15.0});
+  Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  g.neighbours = 3;
+  g.neighbour_radius_m = 15.0;
+  const auto samples = make_stream1_samples(windows, g);
+  Stream1Model model(g, net(6), 5);
+  model.fit_normalization(samples);
+  std::vector<const Stream1Observation*> batch;
+  for (const auto& s : samples) batch.push_back(&s.observation);
+  const auto out = model.forward(batch);
+  const Eigen::MatrixXd logits = model.mode_logits();
+  Stream1Predictor served(Stream1Model::from_file(model.to_file()), "context");
+  EXPECT_EQ(served.neighbour_radius_m(), 15.0);
+  std::vector<const data::TrajectoryWindow*> pointers;
+  for (const auto& w : windows) pointers.push_back(&w);
+  const eval::WindowTracks t = eval::window_tracks(pointers, 100'000'000, true);
+  const auto with = served.predict(t.track_pointers, {100'000'000, 4}, t.neighbour_pointers);
+  const auto without = served.predict(t.track_pointers, {100'000'000, 4}, {});
+  std::size_t with_neighbours = 0, changed = 0;
+  for (std::size_t k = 0; k < windows.size(); ++k) {
+    ASSERT_TRUE(with[k] && without[k]);
+    Eigen::Index best = 0;
+    logits.col(static_cast<Eigen::Index>(k)).maxCoeff(&best);
+    for (int s = 0; s < 4; ++s) {
+      const Eigen::Vector2d mean = out[static_cast<std::size_t>(s)].block<2, 1>(5 * best, static_cast<Eigen::Index>(k));
+      const Eigen::Vector2d world = samples[k].observation.frame.to_world(mean);
+      EXPECT_NEAR(with[k]->most_likely().steps[static_cast<std::size_t>(s)].mean_x_m, world.x(), 2e-3) << "window " << k;
+      EXPECT_NEAR(with[k]->most_likely().steps[static_cast<std::size_t>(s)].mean_y_m, world.y(), 2e-3) << "window " << k;
+    }
+    if (windows[k].neighbours_m.rows() > 0) ++with_neighbours;
+    if (std::abs(with[k]->most_likely().steps.back().mean_x_m - without[k]->most_likely().steps.back().mean_x_m) > 1e-4) ++changed;
+  }
+  EXPECT_GT(with_neighbours, windows.size() / 2) << "30 agents on a road: most have a neighbour within 15 m";
+  EXPECT_GE(changed, with_neighbours / 2) << "the context reaches the forecast";
+  EXPECT_THROW(served.predict(t.track_pointers, {100'000'000, 4}, {{}}), std::invalid_argument) << "one list for many tracks";
 }
 
 // Windows of a synthetic scene (observe 6, forecast 4 steps) and an untrained three-mode model
@@ -328,7 +449,7 @@ TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   const Eigen::Matrix2Xd moved = (r * track).colwise() + shift;
   const auto t1 = as_track(track), t2 = as_track(moved);
   const std::deque<forecast::TrackSample> short_track = as_track(straight(3, 1, 0));
-  const auto f = predictor.predict({&t1, &t2, &short_track}, {100'000'000, 3});
+  const auto f = predictor.predict({&t1, &t2, &short_track}, {100'000'000, 3}, {});
   ASSERT_TRUE(f[0] && f[1]);
   EXPECT_FALSE(f[2]) << "3 samples are too few for 6 observed steps";
   ASSERT_EQ(f[0]->modes.size(), 3u);
@@ -336,7 +457,9 @@ TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   double total = 0;
   for (std::size_t m = 0; m < 3; ++m) {
     total += f[0]->modes[m].probability;
-    if (m > 0) EXPECT_GE(f[0]->modes[m - 1].probability, f[0]->modes[m].probability) << "most likely first";
+    if (m > 0) {
+      EXPECT_GE(f[0]->modes[m - 1].probability, f[0]->modes[m].probability) << "most likely first";
+    }
     EXPECT_NEAR(f[0]->modes[m].probability, f[1]->modes[m].probability, 1e-6) << "the same odds wherever the road lies";
     ASSERT_EQ(f[0]->modes[m].steps.size(), 3u) << "the request's horizon, under the model's";
     for (int s = 0; s < 3; ++s) {
@@ -442,7 +565,7 @@ TEST(Trainer, KeepsTheModelOfTheLeastChosenErrorWithItsCurve) {
   for (const auto& w : validation_windows) tracks.push_back(as_track(w.observed_m));
   std::vector<const std::deque<forecast::TrackSample>*> pointers;
   for (const auto& t : tracks) pointers.push_back(&t);
-  const auto predictions = served.predict(pointers, {100'000'000, 6});
+  const auto predictions = served.predict(pointers, {100'000'000, 6}, {});
   double ade = 0, fde = 0;
   for (std::size_t k = 0; k < validation_windows.size(); ++k) {
     ASSERT_TRUE(predictions[k]);
@@ -488,7 +611,7 @@ TEST(ClusterTargets, SpectralBisectionOfTheLastObservedGraph) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   auto samples = make_stream1_samples(windows, g);
   const auto stats = attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(),
-                                            persistence_fiedler_forecast());
+                                            persistence_spectral_forecast());
   EXPECT_EQ(stats.steps_with_target, 4u * 4u) << "the chain's four cars at each of 4 steps";
   EXPECT_DOUBLE_EQ(stats.mean_cluster_size, 2.0);
   for (std::size_t k = 0; k < windows.size(); ++k) {
@@ -507,12 +630,42 @@ TEST(ClusterTargets, SpectralBisectionOfTheLastObservedGraph) {
   }
 }
 
+// The paper's spectral clustering, k-means on the forecast coordinates within each component: on
+// the chain's two smallest eigenvectors, two clusters per component are the bisection's pairs;
+// as many clusters as agents leave each alone, so nothing is a target.
+TEST(ClusterTargets, KMeansOnTheEigenvectorsWithinEachComponent) {
+  const core::Scene scene = chain_scene();
+  const auto windows = data::make_windows(scene, {6, 4, 100});
+  const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  config::SpectrumConfig two;
+  two.set_k(2);
+  auto bisected = make_stream1_samples(windows, g);
+  attach_cluster_targets(bisected, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast());
+  config::SpectralRegularizationConfig kmeans;
+  kmeans.set_clustering(config::SpectralRegularizationConfig::KMEANS_EIGENVECTORS);
+  auto clustered = make_stream1_samples(windows, g);
+  const auto stats = attach_cluster_targets(clustered, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans);
+  EXPECT_EQ(stats.steps_with_target, 4u * 4u);
+  for (std::size_t k = 0; k < windows.size(); ++k) {
+    EXPECT_EQ(clustered[k].cluster_valid, bisected[k].cluster_valid) << "agent " << windows[k].agent;
+    EXPECT_EQ(clustered[k].cluster_centre_m, bisected[k].cluster_centre_m) << "agent " << windows[k].agent;
+  }
+  kmeans.set_clusters(4);
+  auto alone = make_stream1_samples(windows, g);
+  EXPECT_EQ(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans).steps_with_target,
+            0u) << "four clusters of the four cars";
+  config::SpectrumConfig one;
+  one.set_k(1);
+  EXPECT_THROW(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), one, persistence_spectral_forecast()), std::invalid_argument)
+      << "no Fiedler coordinate to cluster on";
+}
+
 TEST(Stream1Task, RegularizedLossGradientChecks) {
   const core::Scene scene = chain_scene();
   const auto windows = data::make_windows(scene, {6, 4, 100});
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   auto samples = make_stream1_samples(windows, g);
-  attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(), persistence_fiedler_forecast());
+  attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(), persistence_spectral_forecast());
   config::SpectralRegularizationConfig r;
   r.set_enabled(true);
   r.set_b1(0.7);
@@ -539,7 +692,7 @@ TEST(FallbackPredictor, ShortTracksGetTheBaseline) {
   FallbackPredictor p(std::make_unique<Stream1Predictor>(std::move(model), "m"),
                       std::make_unique<forecast::ConstantVelocityPredictor>(forecast::ConstantVelocityParameters{}));
   const auto long_track = as_track(straight(8, 10, 0)), short_track = as_track(straight(2, 10, 0));
-  const auto f = p.predict({&short_track, &long_track}, {100'000'000, 4});
+  const auto f = p.predict({&short_track, &long_track}, {100'000'000, 4}, {});
   ASSERT_TRUE(f[0] && f[1]);
   ASSERT_EQ(f[0]->modes.size(), 1u) << "the baseline has one mode";
   EXPECT_NEAR(f[0]->most_likely().steps[3].mean_x_m, 1.0 + 4.0, 1e-9) << "constant velocity for the short track";
@@ -554,13 +707,13 @@ TEST(TrajectoryPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRe
   auto p = make_trajectory_predictor(c);
   EXPECT_NE(p->method().find("stream1"), std::string::npos) << p->method();
   const auto track = as_track(straight(25, 20, 0.5));
-  const auto f = p->predict({&track}, {100'000'000, c.horizon_steps()});
+  const auto f = p->predict({&track}, {100'000'000, c.horizon_steps()}, {});
   ASSERT_TRUE(f[0]);
   EXPECT_EQ(f[0]->modes.size(), 6u) << "the shipped model has six modes";
   EXPECT_EQ(f[0]->most_likely().steps.size(), static_cast<std::size_t>(c.horizon_steps()));
   EXPECT_NEAR(f[0]->most_likely().steps[29].mean_x_m, track.back().x_m + 60 * std::cos(0.5), 10.0) << "20 m/s for 3 s, give or take";
   // Asked for the two most likely modes (published_modes): the first two of all six, as they were.
-  const auto two = p->predict({&track}, {100'000'000, c.horizon_steps(), 2});
+  const auto two = p->predict({&track}, {100'000'000, c.horizon_steps(), 2}, {});
   ASSERT_TRUE(two[0]);
   ASSERT_EQ(two[0]->modes.size(), 2u);
   for (std::size_t m = 0; m < 2; ++m) {

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -46,6 +48,45 @@ TEST(Windows, NeverStraddleAGapAndKeepGroundTruthAsRecorded) {
   EXPECT_EQ(make_windows(track_with_gap(), o).size(), 3u);
   o.observed = 0;
   EXPECT_THROW(make_windows(track_with_gap(), o), std::invalid_argument);
+}
+
+// Neighbours are the agents near the agent in its last observed frame, nearest first, each over
+// the observed frames, NaN where a frame lacks it; the future never enters.
+TEST(Windows, RecordTheNeighboursOfTheLastObservedFrameNearestFirst) {
+  core::Scene s;
+  s.step_ns = 100;
+  for (int i = 0; i < 5; ++i) {
+    core::Frame f;
+    f.index = i;
+    f.stamp_ns = i * 100;
+    auto add = [&](core::AgentId id, double x, double y) {
+      core::Agent a;
+      a.id = id;
+      a.x_m = x;
+      a.y_m = y;
+      f.agents.push_back(a);
+    };
+    add(1, i, 0);
+    if (i != 1) add(2, i, 6);       // 6 m away, missing from frame 1
+    add(3, i + 3, 0);               // 3 m ahead
+    if (i < 2) add(4, i, 2);        // gone by the last observed frame
+    add(5, i, 20);                  // too far
+    s.frames.push_back(f);
+  }
+  WindowOptions o{3, 2, 10, 10.0};
+  const auto all = make_windows(s, o);
+  const auto w = std::find_if(all.begin(), all.end(), [](const TrajectoryWindow& x) { return x.agent == 1; });
+  ASSERT_NE(w, all.end());
+  ASSERT_EQ(w->neighbours_m.rows(), 4) << "agents 3 and 2; 4 left before frame 2, 5 is 20 m off";
+  ASSERT_EQ(w->neighbours_m.cols(), 3);
+  EXPECT_DOUBLE_EQ(w->neighbours_m(0, 2), 5.0) << "agent 3 first, in frame 2";
+  EXPECT_DOUBLE_EQ(w->neighbours_m(0, 0), 3.0);
+  EXPECT_DOUBLE_EQ(w->neighbours_m(3, 0), 6.0) << "agent 2 second";
+  EXPECT_TRUE(std::isnan(w->neighbours_m(2, 1)) && std::isnan(w->neighbours_m(3, 1))) << "agent 2 is not in frame 1";
+  o.neighbour_radius_m = 0.0;
+  EXPECT_EQ(make_windows(s, o).front().neighbours_m.rows(), 0) << "none without a radius";
+  o.neighbour_radius_m = -1.0;
+  EXPECT_THROW(make_windows(s, o), std::invalid_argument);
 }
 
 TEST(SceneSplit, ByFileNameStableAndNearTheFraction) {

@@ -2,6 +2,7 @@
 // future: constant velocity from the last two positions, constant velocity averaged over k steps
 // (k and both baselines' sigmas fitted on the training split), and each stream 1 model given, all
 // on the same windows in the same run. Markdown on stdout; JSON, Markdown and SVG files on request.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -71,7 +72,7 @@ int run(int argc, char** argv) {
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
     const double step_s = scenes.step_s();
     const std::int64_t step_ns = std::llround(step_s * 1e9);
-    const data::WindowOptions options{data_config.observed_steps(), data_config.predicted_steps(), data_config.window_stride()};
+    data::WindowOptions options{data_config.observed_steps(), data_config.predicted_steps(), data_config.window_stride()};
     const auto calibration = eval::spread_sample(eval::windows_of(scenes.train, options),
                                                  static_cast<std::size_t>(config.max_calibration_windows()));
     if (calibration.empty()) throw std::runtime_error("no training windows to fit the baselines on");
@@ -106,6 +107,8 @@ int run(int argc, char** argv) {
         throw std::runtime_error(fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
       }
       methods.emplace_back(std::make_unique<learned::Stream1Predictor>(std::move(model), file.model_id()), "learned");
+      // The test windows hold the neighbours that any model reads.
+      options.neighbour_radius_m = std::max(options.neighbour_radius_m, methods.back().first->neighbour_radius_m());
     }
 
     const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {

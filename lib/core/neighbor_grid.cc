@@ -1,9 +1,9 @@
-#include "graph/neighbor_grid.h"
+#include "core/neighbor_grid.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace roadcast::graph {
+namespace roadcast::core {
 
 NeighborGrid::NeighborGrid(const std::vector<Eigen::Vector2d>& points, double cell_m)
     : points_(points), cell_m_(cell_m) {
@@ -27,4 +27,4 @@ std::int64_t NeighborGrid::cell_of(double v) const {
   return static_cast<std::int64_t>(std::floor(v / cell_m_));
 }
 
-}  // namespace roadcast::graph
+}  // namespace roadcast::core

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-namespace roadcast::graph {
+namespace roadcast::core {
 
 class NeighborGrid {
  public:
@@ -62,4 +62,4 @@ bool NeighborGrid::for_each_pair_within(double radius_m, F&& f) const {
   return true;
 }
 
-}  // namespace roadcast::graph
+}  // namespace roadcast::core
