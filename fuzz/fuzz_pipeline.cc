@@ -58,7 +58,7 @@ class SharedTrajectoryPredictor : public forecast::TrajectoryPredictor {
                                                                      const forecast::NeighbourTracks& neighbours) override {
     return p_->predict(tracks, request, neighbours);
   }
-  double neighbour_radius_m() const override { return p_->neighbour_radius_m(); }
+  forecast::NeighbourReach neighbour_reach() const override { return p_->neighbour_reach(); }
 
  private:
   std::shared_ptr<forecast::TrajectoryPredictor> p_;

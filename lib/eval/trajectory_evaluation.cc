@@ -59,7 +59,7 @@ report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
     const std::size_t end = std::min(windows.size(), start + kBatch);
     std::vector<const data::TrajectoryWindow*> batch;
     for (std::size_t k = start; k < end; ++k) batch.push_back(&windows[k]);
-    const WindowTracks t = window_tracks(batch, step_ns, predictor.neighbour_radius_m() > 0.0);
+    const WindowTracks t = window_tracks(batch, step_ns, predictor.neighbour_reach().reads());
     const auto forecasts = predictor.predict(t.track_pointers, request, t.neighbour_pointers);
     for (std::size_t k = start; k < end; ++k) {
       const auto& f = forecasts[k - start];

@@ -4,6 +4,7 @@
 // so a learned model replaces the baseline without touching the DDS shell.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -43,9 +44,17 @@ struct TrajectoryPrediction {
   const TrajectoryMode& most_likely() const { return modes.front(); }
 };
 
-// Per track of a predict() call, the tracks of the agents around it (at least those closer than
-// the predictor's neighbour_radius_m() at its last sample, in any order), each ending at that
-// track's last stamp; empty: no neighbours given, as for a predictor that reads none.
+// Which neighbours a predictor reads of an agent: the `count` nearest of those closer than
+// radius_m at its last sample; none with a count of 0.
+struct NeighbourReach {
+  double radius_m = 0.0;
+  std::size_t count = 0;
+  bool reads() const { return count > 0; }
+};
+
+// Per track of a predict() call, the tracks of the agents around it (at least the predictor's
+// neighbour_reach() of it, in any order), each ending at that track's last stamp; empty: no
+// neighbours given, as for a predictor that reads none.
 using NeighbourTracks = std::vector<std::vector<const std::deque<TrackSample>*>>;
 
 class TrajectoryPredictor {
@@ -53,8 +62,8 @@ class TrajectoryPredictor {
   virtual ~TrajectoryPredictor() = default;
   // The configured method: every method its forecasts can name.
   virtual std::string method() const = 0;
-  // How far around an agent the predictor reads its neighbours; 0: it reads none.
-  virtual double neighbour_radius_m() const { return 0.0; }
+  // Which neighbours of an agent the predictor reads; by default none.
+  virtual NeighbourReach neighbour_reach() const { return {}; }
   // For each track its forecast, or nullopt when the track does not suffice. All agents of a frame
   // come in one call, so a learned model runs them through its network in one batched pass.
   // neighbours: empty, or one list per track.

@@ -1,6 +1,8 @@
 #include "forecast/trajectory_stage.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/neighbor_grid.h"
 #include "forecast/history_admission.h"
@@ -8,22 +10,36 @@
 namespace roadcast::forecast {
 namespace {
 
-// Per agent of the frame, the tracks of the others closer than radius_m in it (a grid search:
-// O(agents) at road densities).
-NeighbourTracks neighbours_within(const AgentHistory& history, const core::Frame& frame, double radius_m) {
+// Per agent of the frame, the tracks of the reach.count others nearest it of those closer than
+// reach.radius_m (a grid search: O(agents) at road densities; the lists never outgrow the count,
+// however crowded a frame).
+NeighbourTracks neighbours_within(const AgentHistory& history, const core::Frame& frame, const NeighbourReach& reach) {
   std::vector<Eigen::Vector2d> positions;
   positions.reserve(frame.agents.size());
   for (const core::Agent& a : frame.agents) positions.emplace_back(a.x_m, a.y_m);
-  NeighbourTracks out(frame.agents.size());
-  core::NeighborGrid(positions, radius_m).for_each_pair_within(radius_m, [&](int i, int j, double) {
+  std::vector<std::vector<std::pair<double, const std::deque<TrackSample>*>>> nearest(frame.agents.size());
+  auto offer = [&](std::size_t agent, double distance_m, const std::deque<TrackSample>* track) {
+    auto& kept = nearest[agent];
+    if (kept.size() < reach.count) {
+      kept.emplace_back(distance_m, track);
+      return;
+    }
+    auto farthest = std::max_element(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (distance_m < farthest->first) *farthest = {distance_m, track};
+  };
+  core::NeighborGrid(positions, reach.radius_m).for_each_pair_within(reach.radius_m, [&](int i, int j, double distance_m) {
     const auto* ti = history.track(frame.agents[static_cast<std::size_t>(i)].id);
     const auto* tj = history.track(frame.agents[static_cast<std::size_t>(j)].id);
     if (ti != nullptr && tj != nullptr) {
-      out[static_cast<std::size_t>(i)].push_back(tj);
-      out[static_cast<std::size_t>(j)].push_back(ti);
+      offer(static_cast<std::size_t>(i), distance_m, tj);
+      offer(static_cast<std::size_t>(j), distance_m, ti);
     }
     return true;
   });
+  NeighbourTracks out(frame.agents.size());
+  for (std::size_t k = 0; k < nearest.size(); ++k) {
+    for (const auto& [distance_m, track] : nearest[k]) out[k].push_back(track);
+  }
   return out;
 }
 
@@ -46,11 +62,11 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
 TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, core::Frame& frame) {
   TrajectoryStageResult r;
   admit_and_run(sources_, source_id, frame, r, [&](AgentHistory& history) {
-    const double radius_m = predictor_->neighbour_radius_m();
+    const NeighbourReach reach = predictor_->neighbour_reach();
     // Only this worker's agents are kept, unless the predictor reads the neighbours of each.
-    if (shard_.count() > 1 && radius_m <= 0.0) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
+    if (shard_.count() > 1 && !reach.reads()) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
     update_history(history, frame, events_, source_id);
-    NeighbourTracks around = radius_m > 0.0 ? neighbours_within(history, frame, radius_m) : NeighbourTracks{};
+    NeighbourTracks around = reach.reads() ? neighbours_within(history, frame, reach) : NeighbourTracks{};
     std::vector<const std::deque<TrackSample>*> tracks;
     std::vector<core::AgentId> ids;
     NeighbourTracks neighbours;

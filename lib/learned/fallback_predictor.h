@@ -17,7 +17,7 @@ class FallbackPredictor : public forecast::TrajectoryPredictor {
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
       const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
       const forecast::NeighbourTracks& neighbours) override;
-  double neighbour_radius_m() const override { return primary_->neighbour_radius_m(); }
+  forecast::NeighbourReach neighbour_reach() const override { return primary_->neighbour_reach(); }
 
  private:
   std::unique_ptr<forecast::TrajectoryPredictor> primary_, fallback_;

@@ -17,9 +17,9 @@ namespace roadcast::learned {
 Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id)
     : model_(std::move(model)), model_id_(std::move(model_id)), inference_(model_) {}
 
-double Stream1Predictor::neighbour_radius_m() const {
+forecast::NeighbourReach Stream1Predictor::neighbour_reach() const {
   const Stream1Geometry& g = model_.geometry();
-  return g.neighbours > 0 ? g.neighbour_radius_m : 0.0;
+  return {g.neighbours > 0 ? g.neighbour_radius_m : 0.0, static_cast<std::size_t>(g.neighbours)};
 }
 
 namespace {

@@ -30,7 +30,7 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
       const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
       const forecast::NeighbourTracks& neighbours) override;
-  double neighbour_radius_m() const override;
+  forecast::NeighbourReach neighbour_reach() const override;
 
  private:
   Stream1Model model_;

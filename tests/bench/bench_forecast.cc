@@ -35,7 +35,8 @@ void run_trajectory(benchmark::State& state, forecast::TrajectoryPredictor& pred
   // For a model with graph context, each agent's neighbours as the stage finds them (that search
   // is the stage benchmarks' cost); reading them is this one's.
   forecast::NeighbourTracks neighbours;
-  if (const double r = predictor.neighbour_radius_m(); r > 0.0) {
+  if (const forecast::NeighbourReach reach = predictor.neighbour_reach(); reach.reads()) {
+    const double r = reach.radius_m;
     for (const auto* a : pointers) {
       auto& around = neighbours.emplace_back();
       for (const auto* b : pointers) {

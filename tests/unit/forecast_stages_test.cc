@@ -265,13 +265,14 @@ TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
                std::invalid_argument);
 }
 
-// A predictor that reads neighbours within 10 m and records, per agent it forecasts (by its last x),
-// the last x of each neighbour it was given.
+// A predictor that reads the `count` nearest neighbours within 10 m and records, per agent it
+// forecasts (by its last x), the last x of each neighbour it was given.
 class NeighbourRecorder : public TrajectoryPredictor {
  public:
-  NeighbourRecorder(std::map<double, std::set<double>>& seen, std::vector<double>& asked) : seen_(seen), asked_(asked) {}
+  NeighbourRecorder(std::map<double, std::set<double>>& seen, std::vector<double>& asked, std::size_t count = 8)
+      : seen_(seen), asked_(asked), reach_count_(count) {}
   std::string method() const override { return "records neighbours"; }
-  double neighbour_radius_m() const override { return 10.0; }
+  NeighbourReach neighbour_reach() const override { return {10.0, reach_count_}; }
   std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
                                                            const TrajectoryRequest&, const NeighbourTracks& neighbours) override {
     EXPECT_EQ(neighbours.size(), tracks.size());
@@ -286,6 +287,7 @@ class NeighbourRecorder : public TrajectoryPredictor {
  private:
   std::map<double, std::set<double>>& seen_;
   std::vector<double>& asked_;
+  std::size_t reach_count_;
 };
 
 // A predictor that reads neighbours gets, for each agent, the tracks of every agent closer than its
@@ -321,6 +323,32 @@ TEST(TrajectoryStage, GivesEachAgentItsNeighboursAcrossShards) {
     }
     EXPECT_EQ(around, expected) << "agent at x " << x;
   }
+  // Reading 2, each agent gets its 2 nearest (the two 4 m away, inside the road).
+  seen.clear();
+  std::vector<double> asked;
+  TrajectoryStage nearest(config::TrajectoryServiceConfig(), std::make_unique<NeighbourRecorder>(seen, asked, 2));
+  core::Frame g = f;
+  ASSERT_TRUE(nearest.process("s", g).accepted);
+  EXPECT_EQ(seen.at(40.0), (std::set<double>{36.0, 44.0}));
+  EXPECT_EQ(seen.at(0.0), (std::set<double>{4.0, 8.0}));
+}
+
+// However crowded a frame, each agent is given at most the neighbours the predictor reads: 2,000
+// agents within a metre are 2 million pairs, but 2,000 lists of 4.
+TEST(TrajectoryStage, NeighbourListsStayWithinTheReachInACrowd) {
+  core::Frame f;
+  for (core::AgentId id = 0; id < 2000; ++id) {
+    core::Agent a;
+    a.id = id;
+    a.x_m = 0.0005 * static_cast<double>(id);
+    f.agents.push_back(a);
+  }
+  std::map<double, std::set<double>> seen;
+  std::vector<double> asked;
+  TrajectoryStage stage(config::TrajectoryServiceConfig(), std::make_unique<NeighbourRecorder>(seen, asked, 4));
+  ASSERT_TRUE(stage.process("s", f).accepted);
+  ASSERT_EQ(asked.size(), 2000u);
+  for (const auto& [x, around] : seen) EXPECT_EQ(around.size(), 4u) << "agent at x " << x;
 }
 
 }  // namespace

@@ -327,7 +327,8 @@ TEST(Stream1Predictor, ServesGraphContextAsTrainedOnIt) {
   const auto out = model.forward(batch);
   const Eigen::MatrixXd logits = model.mode_logits();
   Stream1Predictor served(Stream1Model::from_file(model.to_file()), "context");
-  EXPECT_EQ(served.neighbour_radius_m(), 15.0);
+  EXPECT_EQ(served.neighbour_reach().radius_m, 15.0);
+  EXPECT_EQ(served.neighbour_reach().count, 3u);
   std::vector<const data::TrajectoryWindow*> pointers;
   for (const auto& w : windows) pointers.push_back(&w);
   const eval::WindowTracks t = eval::window_tracks(pointers, 100'000'000, true);
