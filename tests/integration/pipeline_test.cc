@@ -21,10 +21,13 @@
 #include "dds/topics.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
+#include "data/trajectory_window.h"
 #include "learned/behavior_model_loading.h"
+#include "learned/stream1_model.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "graph/graph_stage.h"
+#include "nn/model_file.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -221,14 +224,26 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
 
 // Two trajectory workers sharded by agent id and one unsharded, all on rc/trajectory_forecast:
 // for every frame the two parts hold every agent the unsharded worker forecast, each exactly once.
-TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
-  const int domain = 75;
+// The traffic the sharded workers are fed.
+core::Scene sharded_scene() {
+  config::SyntheticConfig sc;
+  sc.set_agents(60);
+  sc.set_duration_s(3);
+  sc.set_warmup_s(5);
+  return data::generate_synthetic_scene(sc).scene;
+}
+
+// Two workers, each forecasting its shard of the agents, and one forecasting them all, on
+// `domain`, with `extra` in each one's config: the shards forecast every agent exactly once, as
+// the whole one does (its forecasts, by sequence number, into `whole_out` when given).
+void sharded_workers_forecast_as_one(int domain, const std::string& extra,
+                                     std::map<std::uint64_t, ::roadcast::TrajectoryForecast>* whole_out = nullptr) {
   std::vector<std::unique_ptr<ChildProcess>> workers;
   for (int k = 0; k < 2; ++k) {
-    const std::string config = deep_queue_config("shard" + std::to_string(k), "shard_count: 2\nshard_index: " + std::to_string(k) + "\n");
-    workers.push_back(start_service("trajectory", domain, config));
+    const std::string name = "shard" + std::to_string(domain) + "-" + std::to_string(k);
+    workers.push_back(start_service("trajectory", domain, deep_queue_config(name, extra + "shard_count: 2\nshard_index: " + std::to_string(k) + "\n")));
   }
-  workers.push_back(start_service("trajectory", domain, deep_queue_config("whole")));
+  workers.push_back(start_service("trajectory", domain, deep_queue_config("whole" + std::to_string(domain), extra)));
   // Per frame: the unsharded forecast, and each shard's part, taken on arrival (the three writers
   // share the reader's history of 32); declared before the reader, so they outlive its callbacks.
   std::map<std::uint64_t, ::roadcast::TrajectoryForecast> whole;
@@ -261,11 +276,7 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
     ASSERT_EQ(answered.size(), 3u) << "not every worker connected";
   }
 
-  config::SyntheticConfig sc;
-  sc.set_agents(60);
-  sc.set_duration_s(3);
-  sc.set_warmup_s(5);
-  const core::Scene scene = data::generate_synthetic_scene(sc).scene;
+  const core::Scene scene = sharded_scene();
   reader.on_data([&] {
     ::roadcast::TrajectoryForecast s;
     while (reader.take(s)) {
@@ -323,6 +334,74 @@ TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) {
   EXPECT_GT(forecasts, 40u * n) << "most of the 60 agents in most frames";
   for (auto& w : workers) w->signal(SIGTERM);
   for (auto& w : workers) EXPECT_EQ(w->wait(3s), 0);
+  if (whole_out != nullptr) *whole_out = whole;
+}
+
+TEST(Pipeline, TwoShardedTrajectoryWorkersForecastEveryAgentExactlyOnce) { sharded_workers_forecast_as_one(75, ""); }
+
+// A predictor without the neighbours its model reads: what a worker that kept only its own
+// agents would forecast.
+class WithoutNeighbours : public forecast::TrajectoryPredictor {
+ public:
+  explicit WithoutNeighbours(std::unique_ptr<forecast::TrajectoryPredictor> p) : p_(std::move(p)) {}
+  std::string method() const override { return p_->method(); }
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
+                                                                     const forecast::TrajectoryRequest& request,
+                                                                     const forecast::NeighbourTracks&) override {
+    return p_->predict(tracks, request, {});
+  }
+
+ private:
+  std::unique_ptr<forecast::TrajectoryPredictor> p_;
+};
+
+// With a model that reads each agent's neighbours, a worker's agents still see all of theirs,
+// the other worker's too: the shards forecast what one worker does, and that is what the library's
+// stage forecasts with the neighbours, not without. The model is untrained but normalized on
+// this traffic, so its forecasts move with the neighbours it is given.
+TEST(Pipeline, ShardedWorkersWithGraphContextForecastAsOne) {
+  config::SyntheticConfig sc;
+  sc.set_agents(60);
+  sc.set_duration_s(8);  // windows of 5 s
+  sc.set_warmup_s(5);
+  sc.set_seed(7);
+  learned::Stream1Geometry g{20, 30, 0.1, 5, 5, true, 3};
+  g.neighbours = 4;
+  g.neighbour_radius_m = 30.0;
+  const auto windows = data::make_windows(data::generate_synthetic_scene(sc).scene, {20, 30, 5, g.neighbour_radius_m});
+  learned::Stream1Model model(g, {16, 6, nn::DecoderKind::kDirect}, 3);
+  model.fit_normalization(learned::make_stream1_samples(windows, g));
+  model::ModelFile file = model.to_file();
+  file.set_model_id("stream1-context-untrained");
+  const std::string path = ::testing::TempDir() + "/stream1-context.rcmodel";
+  nn::write_model_file(path, file);
+  const std::string extra = "model_path: \"" + path + "\"\n";
+  std::map<std::uint64_t, ::roadcast::TrajectoryForecast> served;
+  sharded_workers_forecast_as_one(76, extra, &served);
+
+  config::TrajectoryServiceConfig c;
+  c.set_model_path(path);
+  forecast::TrajectoryStage with(c, learned::make_trajectory_predictor(c));
+  forecast::TrajectoryStage without(c, std::make_unique<WithoutNeighbours>(learned::make_trajectory_predictor(c)));
+  std::size_t compared = 0, moved = 0;
+  for (const core::Frame& recorded : sharded_scene().frames) {
+    core::Frame f = recorded, g = recorded;
+    const auto r = with.process("shards", f);
+    const auto alone = without.process("shards", g);
+    ASSERT_TRUE(served.count(f.sequence)) << "frame " << f.sequence;
+    const auto& out = served.at(f.sequence).agents();
+    ASSERT_EQ(out.size(), r.forecasts.size()) << "frame " << f.sequence;
+    ASSERT_EQ(alone.forecasts.size(), r.forecasts.size());
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      ASSERT_EQ(out[k].agent_id(), r.forecasts[k].id);
+      const double x = out[k].modes().at(0).steps().back().mean_x_m();
+      EXPECT_NEAR(x, r.forecasts[k].modes.at(0).steps.back().mean_x_m, 1e-3) << "agent " << out[k].agent_id();
+      ++compared;
+      if (std::abs(x - alone.forecasts[k].modes.at(0).steps.back().mean_x_m) > 1e-2) ++moved;
+    }
+  }
+  EXPECT_GT(compared, 1000u);
+  EXPECT_GT(moved, compared / 4) << "the neighbours move the forecasts";
 }
 
 // Sources at 5, 10 and 20 Hz (the models' step is 0.1 s): every agent seen for the models' 2 s is
