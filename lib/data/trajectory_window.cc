@@ -18,17 +18,18 @@ const core::Agent* at_frame(const core::Track& track, std::int64_t frame_index) 
   return it != track.points.end() && it->frame_index == frame_index ? &it->agent : nullptr;
 }
 
-// The neighbours of agent `self` at (x, y) in the frame at last_index, nearest first, with their
-// positions over the `observed` frames up to it.
+// The neighbours of agent `self` in the frame at last_index (options' radius and count), nearest
+// first, with their positions over the `observed` frames up to it.
 Eigen::MatrixXd neighbours_of(const core::Scene& scene, const std::map<core::AgentId, core::Track>& tracks, core::AgentId self,
-                              const core::Agent& agent, std::int64_t last_index, int observed, double radius_m) {
+                              const core::Agent& agent, std::int64_t last_index, int observed, const WindowOptions& options) {
   const core::Frame* last = scene.frame_at(last_index);
   std::vector<std::pair<double, core::AgentId>> near;
   for (const core::Agent& a : last->agents) {
     const double d = std::hypot(a.x_m - agent.x_m, a.y_m - agent.y_m);
-    if (a.id != self && d < radius_m) near.emplace_back(d, a.id);
+    if (a.id != self && d < options.neighbour_radius_m) near.emplace_back(d, a.id);
   }
   std::sort(near.begin(), near.end());
+  if (options.max_neighbours > 0 && near.size() > options.max_neighbours) near.resize(options.max_neighbours);
   Eigen::MatrixXd out = Eigen::MatrixXd::Constant(2 * static_cast<Eigen::Index>(near.size()), observed,
                                                   std::numeric_limits<double>::quiet_NaN());
   for (std::size_t j = 0; j < near.size(); ++j) {
@@ -71,7 +72,7 @@ std::vector<TrajectoryWindow> make_windows(const core::Scene& scene, const Windo
         }
         if (options.neighbour_radius_m > 0.0) {
           const core::TrackPoint& last = p[s + options.observed - 1];
-          w.neighbours_m = neighbours_of(scene, tracks, id, last.agent, last.frame_index, options.observed, options.neighbour_radius_m);
+          w.neighbours_m = neighbours_of(scene, tracks, id, last.agent, last.frame_index, options.observed, options);
         }
         windows.push_back(std::move(w));
       }

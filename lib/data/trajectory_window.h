@@ -2,6 +2,7 @@
 // `predicted` future ones, on consecutive grid frames (a gap ends a window).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,7 +21,7 @@ struct TrajectoryWindow {
   Eigen::Matrix2Xd observed_m;   // 2 x observed, world frame, as recorded
   Eigen::Matrix2Xd future_m;     // 2 x predicted: ground truth, never modified
   // The other agents closer than WindowOptions::neighbour_radius_m to the agent in its last
-  // observed frame, nearest first: rows 2j and 2j + 1 are neighbour j's world positions in each
+  // observed frame (the max_neighbours nearest of them), nearest first: rows 2j and 2j + 1 are neighbour j's world positions in each
   // observed frame (columns as observed_m), NaN in a frame without it. No rows without a radius.
   Eigen::MatrixXd neighbours_m;
 };
@@ -30,6 +31,7 @@ struct WindowOptions {
   int predicted = 30;
   int stride = 1;  // frames between the starts of an agent's successive windows
   double neighbour_radius_m = 0.0;  // 0: no neighbours recorded
+  std::size_t max_neighbours = 0;   // the nearest this many of them; 0: all
 };
 
 std::vector<TrajectoryWindow> make_windows(const core::Scene& scene, const WindowOptions& options);

@@ -75,7 +75,8 @@ data::WindowOptions training_window_options(const config::TrainConfig& config) {
   const config::DatasetSelection& data = config.data();
   const auto& s1 = config.stream1();
   const bool context = config.stream() == config::TrainConfig::STREAM1 && s1.neighbours() > 0;
-  return {data.observed_steps(), data.predicted_steps(), data.window_stride(), context ? s1.neighbour_radius_m() : 0.0};
+  return {data.observed_steps(), data.predicted_steps(), data.window_stride(), context ? s1.neighbour_radius_m() : 0.0,
+          context ? static_cast<std::size_t>(s1.neighbours()) : 0};
 }
 
 PreparedTraining prepare_training(const config::TrainConfig& config, const data::SelectedScenes& scenes) {

@@ -83,6 +83,10 @@ TEST(Windows, RecordTheNeighboursOfTheLastObservedFrameNearestFirst) {
   EXPECT_DOUBLE_EQ(w->neighbours_m(0, 0), 3.0);
   EXPECT_DOUBLE_EQ(w->neighbours_m(3, 0), 6.0) << "agent 2 second";
   EXPECT_TRUE(std::isnan(w->neighbours_m(2, 1)) && std::isnan(w->neighbours_m(3, 1))) << "agent 2 is not in frame 1";
+  o.max_neighbours = 1;
+  const auto nearest = make_windows(s, o);
+  ASSERT_EQ(nearest.front().neighbours_m.rows(), 2) << "the nearest one only";
+  EXPECT_DOUBLE_EQ(nearest.front().neighbours_m(0, 2), 5.0) << "agent 3";
   o.neighbour_radius_m = 0.0;
   EXPECT_EQ(make_windows(s, o).front().neighbours_m.rows(), 0) << "none without a radius";
   o.neighbour_radius_m = -1.0;

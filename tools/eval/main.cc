@@ -108,7 +108,9 @@ int run(int argc, char** argv) {
       }
       methods.emplace_back(std::make_unique<learned::Stream1Predictor>(std::move(model), file.model_id()), "learned");
       // The test windows hold the neighbours that any model reads.
-      options.neighbour_radius_m = std::max(options.neighbour_radius_m, methods.back().first->neighbour_reach().radius_m);
+      const forecast::NeighbourReach reach = methods.back().first->neighbour_reach();
+      options.neighbour_radius_m = std::max(options.neighbour_radius_m, reach.radius_m);
+      options.max_neighbours = std::max(options.max_neighbours, reach.count);
     }
 
     const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {
