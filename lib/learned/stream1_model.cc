@@ -1,6 +1,7 @@
 #include "learned/stream1_model.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -36,18 +37,22 @@ Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
   if (a.kind() != kStream1Kind) {
     throw std::runtime_error("model '" + file.model_id() + "' is a '" + a.kind() + "', not a " + kStream1Kind);
   }
-  if (a.observed_steps() < 2 || a.steps_per_input() > a.observed_steps() - 1 || a.neighbours() > static_cast<std::uint32_t>(kMaxStream1Neighbours) ||
-      (a.neighbours() > 0 && !(a.neighbour_radius_m() > 0.0))) {
+  // The fields the geometry check reads must first fit its ints; then it is the one check.
+  constexpr std::uint32_t kIntMax = std::numeric_limits<int>::max();
+  if (a.observed_steps() > kIntMax || a.steps_per_input() > kIntMax || a.neighbours() > kIntMax) {
     throw std::runtime_error("model '" + file.model_id() + "' observes " + std::to_string(a.observed_steps()) + " steps, " +
                              std::to_string(a.steps_per_input()) + " per input, with " + std::to_string(a.neighbours()) +
-                             " neighbours within " + std::to_string(a.neighbour_radius_m()) +
-                             " m: it needs at least 2, reads at most observed_steps - 1 per input, has at most " +
-                             std::to_string(kMaxStream1Neighbours) + " neighbours and a positive radius with any");
+                             " neighbours: more than any stream 1 reads");
   }
   const Stream1Geometry g{static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()), a.step_s(),
                           static_cast<int>(a.heading_steps()),  static_cast<int>(a.velocity_steps()),
                           a.residual_over_constant_velocity(),  std::max(static_cast<int>(a.steps_per_input()), 1),
                           static_cast<int>(a.neighbours()),     a.neighbour_radius_m()};
+  try {
+    checked_geometry(g);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("model '" + file.model_id() + "': " + e.what());
+  }
   // Compared wide: a file's steps_per_input could overflow an int's input size.
   const std::uint64_t made = std::uint64_t{kStream1StepFeatures} * static_cast<std::uint64_t>(g.steps_per_input) +
                              std::uint64_t{kStream1NeighbourFeatures} * static_cast<std::uint64_t>(g.neighbours);

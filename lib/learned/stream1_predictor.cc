@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "core/stamp.h"
 #include "forecast/agent_frame.h"
@@ -24,16 +25,20 @@ forecast::NeighbourReach Stream1Predictor::neighbour_reach() const {
 
 namespace {
 
+using Track = std::deque<forecast::TrackSample>;
+
 // The neighbours' positions on the agent's steps (two rows each, NaN where unseen); a neighbour
 // whose track ends at another time than the agent's (to within a quarter step) is passed over.
-Eigen::MatrixXd neighbour_positions(const std::deque<forecast::TrackSample>& track,
-                                    const std::vector<const std::deque<forecast::TrackSample>*>& neighbours, int steps,
-                                    std::int64_t step_ns) {
+// Each track is read on the steps once per call however many agents list it (`sampled`).
+Eigen::MatrixXd neighbour_positions(const Track& track, const std::vector<const Track*>& neighbours, int steps, std::int64_t step_ns,
+                                    std::unordered_map<const Track*, Eigen::Matrix2Xd>& sampled) {
   Eigen::MatrixXd out(2 * static_cast<Eigen::Index>(neighbours.size()), steps);
   Eigen::Index rows = 0;
-  for (const auto* n : neighbours) {
+  for (const Track* n : neighbours) {
     if (n->empty() || n == &track || core::stamp_distance_ns(n->back().stamp_ns, track.back().stamp_ns) > step_ns / 4) continue;
-    out.middleRows<2>(rows) = forecast::reached_positions_on_step(*n, steps, step_ns);
+    auto [at, fresh] = sampled.try_emplace(n);
+    if (fresh) at->second = forecast::reached_positions_on_step(*n, steps, step_ns);
+    out.middleRows<2>(rows) = at->second;
     rows += 2;
   }
   out.conservativeResize(rows, steps);
@@ -54,11 +59,12 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
   std::vector<std::optional<forecast::TrajectoryPrediction>> out(tracks.size());
   std::vector<Stream1Observation> observations;
   std::vector<std::size_t> rows;
+  std::unordered_map<const Track*, Eigen::Matrix2Xd> sampled;
   observations.reserve(tracks.size());
   for (std::size_t k = 0; k < tracks.size(); ++k) {
     if (auto positions = forecast::positions_on_step(*tracks[k], g.observed_steps, step_ns)) {
-      observations.push_back(
-          observe(*positions, g, context ? neighbour_positions(*tracks[k], neighbours[k], g.observed_steps, step_ns) : Eigen::MatrixXd()));
+      observations.push_back(observe(
+          *positions, g, context ? neighbour_positions(*tracks[k], neighbours[k], g.observed_steps, step_ns, sampled) : Eigen::MatrixXd()));
       rows.push_back(k);
     }
   }
