@@ -32,11 +32,16 @@ void check_finite(const ::roadcast::TrajectoryForecast& f) {
       ROADCAST_FUZZ_CHECK(mode.probability() <= previous, "modes not sorted most likely first");
       previous = mode.probability();
       total += mode.probability();
-      for (const auto& s : mode.steps()) {
-        ROADCAST_FUZZ_CHECK(std::isfinite(s.mean_x_m()) && std::isfinite(s.mean_y_m()), "a forecast mean not finite");
-        ROADCAST_FUZZ_CHECK(std::isfinite(s.sigma_x_m()) && s.sigma_x_m() > 0 && std::isfinite(s.sigma_y_m()) && s.sigma_y_m() > 0,
+      const std::size_t steps = mode.mean_x_m().size();
+      ROADCAST_FUZZ_CHECK(mode.mean_y_m().size() == steps && mode.sigma_x_m().size() == steps &&
+                              mode.sigma_y_m().size() == steps && mode.rho().size() == steps,
+                          "a mode's step sequences of different lengths");
+      for (std::size_t s = 0; s < steps; ++s) {
+        ROADCAST_FUZZ_CHECK(std::isfinite(mode.mean_x_m()[s]) && std::isfinite(mode.mean_y_m()[s]), "a forecast mean not finite");
+        ROADCAST_FUZZ_CHECK(std::isfinite(mode.sigma_x_m()[s]) && mode.sigma_x_m()[s] > 0 && std::isfinite(mode.sigma_y_m()[s]) &&
+                                mode.sigma_y_m()[s] > 0,
                             "a forecast sigma not finite and positive");
-        ROADCAST_FUZZ_CHECK(std::isfinite(s.rho()) && std::abs(s.rho()) < 1, "a forecast rho outside (-1, 1)");
+        ROADCAST_FUZZ_CHECK(std::isfinite(mode.rho()[s]) && std::abs(mode.rho()[s]) < 1, "a forecast rho outside (-1, 1)");
       }
     }
     ROADCAST_FUZZ_CHECK(std::abs(total - 1.0) < 1e-6, "mode probabilities that do not sum to 1");

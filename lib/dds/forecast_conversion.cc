@@ -114,15 +114,19 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
       const forecast::TrajectoryMode& from = f.modes[k_mode];
       ::roadcast::TrajectoryMode& mode = a.modes()[k_mode];
       mode.probability(from.probability);
-      mode.steps().resize(from.steps.size());
-      for (std::size_t s = 0; s < from.steps.size(); ++s) {
+      const std::size_t steps = from.steps.size();
+      mode.mean_x_m().resize(steps);
+      mode.mean_y_m().resize(steps);
+      mode.sigma_x_m().resize(steps);
+      mode.sigma_y_m().resize(steps);
+      mode.rho().resize(steps);
+      for (std::size_t s = 0; s < steps; ++s) {
         const forecast::GaussianStep& g = from.steps[s];
-        ::roadcast::GaussianStep& out = mode.steps()[s];
-        out.mean_x_m(g.mean_x_m);
-        out.mean_y_m(g.mean_y_m);
-        out.sigma_x_m(g.sigma_x_m);
-        out.sigma_y_m(g.sigma_y_m);
-        out.rho(g.rho);
+        mode.mean_x_m()[s] = g.mean_x_m;
+        mode.mean_y_m()[s] = g.mean_y_m;
+        mode.sigma_x_m()[s] = g.sigma_x_m;
+        mode.sigma_y_m()[s] = g.sigma_y_m;
+        mode.rho()[s] = g.rho;
       }
     }
   }

@@ -173,9 +173,13 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
         const auto& got = t.agents()[a].modes()[m];
         const auto& want = expected_t.forecasts[a].modes[m];
         EXPECT_EQ(got.probability(), want.probability);
-        ASSERT_EQ(got.steps().size(), want.steps.size());
-        EXPECT_EQ(got.steps().back().mean_x_m(), want.steps.back().mean_x_m);
-        EXPECT_EQ(got.steps().back().sigma_y_m(), want.steps.back().sigma_y_m);
+        ASSERT_EQ(got.mean_x_m().size(), want.steps.size());
+        for (std::size_t s = 0; s < want.steps.size(); ++s) {
+          const forecast::GaussianStep& g = want.steps[s];
+          EXPECT_EQ(std::vector<double>({got.mean_x_m()[s], got.mean_y_m().at(s), got.sigma_x_m().at(s), got.sigma_y_m().at(s), got.rho().at(s)}),
+                    std::vector<double>({g.mean_x_m, g.mean_y_m, g.sigma_x_m, g.sigma_y_m, g.rho}))
+              << "agent " << expected_t.forecasts[a].id << " mode " << m << " step " << s;
+        }
       }
     }
 
@@ -327,7 +331,7 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
       const auto it = from_shards.find(a.agent_id());
       ASSERT_NE(it, from_shards.end()) << "agent " << a.agent_id() << " not forecast by either shard in frame " << seq;
       // The same model on another batch: equal to float rounding.
-      EXPECT_NEAR(it->second->modes().at(0).steps().back().mean_x_m(), a.modes().at(0).steps().back().mean_x_m(), 1e-3);
+      EXPECT_NEAR(it->second->modes().at(0).mean_x_m().back(), a.modes().at(0).mean_x_m().back(), 1e-3);
       ++forecasts;
     }
   }
@@ -394,7 +398,7 @@ TEST(Pipeline, ShardedWorkersWithGraphContextForecastAsOne) {
     ASSERT_EQ(alone.forecasts.size(), r.forecasts.size());
     for (std::size_t k = 0; k < out.size(); ++k) {
       ASSERT_EQ(out[k].agent_id(), r.forecasts[k].id);
-      const double x = out[k].modes().at(0).steps().back().mean_x_m();
+      const double x = out[k].modes().at(0).mean_x_m().back();
       EXPECT_NEAR(x, r.forecasts[k].modes.at(0).steps.back().mean_x_m, 1e-3) << "agent " << out[k].agent_id();
       ++compared;
       if (std::abs(x - alone.forecasts[k].modes.at(0).steps.back().mean_x_m) > 1e-2) ++moved;

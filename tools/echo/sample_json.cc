@@ -1,5 +1,6 @@
 #include "sample_json.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -100,12 +101,8 @@ json to_json(const ::roadcast::TrajectoryForecast& s) {
   for (const auto& a : s.agents()) {
     json modes = json::array();
     for (const auto& m : a.modes()) {
-      json steps = json::array();
-      for (const auto& g : m.steps()) {
-        steps.push_back({{"x_m", g.mean_x_m()}, {"y_m", g.mean_y_m()}, {"sigma_x_m", g.sigma_x_m()},
-                         {"sigma_y_m", g.sigma_y_m()}, {"rho", g.rho()}});
-      }
-      modes.push_back({{"probability", m.probability()}, {"steps", steps}});
+      modes.push_back({{"probability", m.probability()}, {"mean_x_m", numbers(m.mean_x_m())}, {"mean_y_m", numbers(m.mean_y_m())},
+                       {"sigma_x_m", numbers(m.sigma_x_m())}, {"sigma_y_m", numbers(m.sigma_y_m())}, {"rho", numbers(m.rho())}});
     }
     j["agents"].push_back({{"agent_id", a.agent_id()}, {"method", a.method()}, {"modes", modes}});
   }
@@ -155,12 +152,16 @@ std::string summary(const ::roadcast::SpectrumForecast& s) {
 
 std::string summary(const ::roadcast::TrajectoryForecast& s) {
   std::string first;
-  if (!s.agents().empty() && !s.agents()[0].modes().empty() && !s.agents()[0].modes()[0].steps().empty()) {
+  if (!s.agents().empty() && !s.agents()[0].modes().empty()) {
     const auto& a = s.agents()[0];
-    const auto& last = a.modes()[0].steps().back();
-    first = fmt::format(", agent {}: {} modes, the most likely (p {:.2f}) at the horizon ({:.1f}, {:.1f}) m +- ({:.1f}, {:.1f})",
-                        a.agent_id(), a.modes().size(), a.modes()[0].probability(), last.mean_x_m(), last.mean_y_m(),
-                        last.sigma_x_m(), last.sigma_y_m());
+    const auto& m = a.modes()[0];
+    // A foreign writer's sequences need not have one length: the horizon is the last step all have.
+    const std::size_t steps = std::min({m.mean_x_m().size(), m.mean_y_m().size(), m.sigma_x_m().size(), m.sigma_y_m().size()});
+    if (steps > 0) {
+      first = fmt::format(", agent {}: {} modes, the most likely (p {:.2f}) at the horizon ({:.1f}, {:.1f}) m +- ({:.1f}, {:.1f})",
+                          a.agent_id(), a.modes().size(), m.probability(), m.mean_x_m()[steps - 1], m.mean_y_m()[steps - 1],
+                          m.sigma_x_m()[steps - 1], m.sigma_y_m()[steps - 1]);
+    }
   }
   return fmt::format("source {} seq {} method {} agents {}{}", s.source_id(), s.sequence_number(), s.method(),
                      s.agents().size(), first);
