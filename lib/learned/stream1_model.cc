@@ -13,8 +13,6 @@ namespace {
 
 constexpr int kMaxModes = 64;
 
-const char* decoder_name(nn::DecoderKind d) { return d == nn::DecoderKind::kDirect ? "direct" : "recurrent"; }
-
 }  // namespace
 
 Stream1Model::Stream1Model(const Stream1Geometry& geometry, const Stream1Network& network, std::uint64_t seed)
@@ -72,11 +70,7 @@ Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
     throw std::runtime_error("model '" + file.model_id() + "' names " + std::to_string(a.modes()) +
                              " trajectory modes (1 to 64; a file of 0 predates multimodal stream 1: retrain it)");
   }
-  if (a.decoder() != decoder_name(nn::DecoderKind::kDirect) && a.decoder() != decoder_name(nn::DecoderKind::kRecurrent)) {
-    throw std::runtime_error("model '" + file.model_id() + "' has decoder '" + a.decoder() + "', neither 'direct' nor 'recurrent'");
-  }
-  const Stream1Network network{static_cast<int>(a.hidden_size()), static_cast<int>(a.modes()),
-                               a.decoder() == decoder_name(nn::DecoderKind::kDirect) ? nn::DecoderKind::kDirect : nn::DecoderKind::kRecurrent};
+  const Stream1Network network{static_cast<int>(a.hidden_size()), static_cast<int>(a.modes()), nn::file_decoder(file, std::nullopt)};
   // The architecture is read before any weight: it must not ask for more than the file holds.
   std::size_t values = 0;
   for (const model::Tensor& t : file.weights()) values += static_cast<std::size_t>(t.values_size());
@@ -117,7 +111,7 @@ model::ModelFile Stream1Model::to_file() {
   a.set_neighbour_radius_m(geometry_.neighbour_radius_m);
   a.set_hidden_size(static_cast<std::uint32_t>(shape_.hidden_size));
   a.set_modes(static_cast<std::uint32_t>(shape_.modes));
-  a.set_decoder(decoder_name(shape_.decoder));
+  a.set_decoder(nn::decoder_name(shape_.decoder));
   a.set_observed_steps(static_cast<std::uint32_t>(geometry_.observed_steps));
   a.set_predicted_steps(static_cast<std::uint32_t>(geometry_.predicted_steps));
   a.set_step_s(geometry_.step_s);

@@ -7,14 +7,16 @@
 
 namespace roadcast::learned {
 
-Stream2Model::Stream2Model(int k, int observed_steps, int predicted_steps, double step_s, int hidden_size, std::uint64_t seed)
+Stream2Model::Stream2Model(int k, int observed_steps, int predicted_steps, double step_s, int hidden_size, nn::DecoderKind decoder,
+                           std::uint64_t seed)
     : k_(k),
       observed_steps_(observed_steps),
       predicted_steps_(predicted_steps),
       step_s_(step_s),
       hidden_size_(hidden_size),
+      decoder_(decoder),
       rng_(seed),
-      network_(std::make_unique<nn::LstmEncoderDecoder>(nn::EncoderDecoderShape{k, hidden_size, predicted_steps, k}, rng_)) {
+      network_(std::make_unique<nn::LstmEncoderDecoder>(nn::EncoderDecoderShape{k, hidden_size, predicted_steps, k, decoder}, rng_)) {
   if (k < 1 || observed_steps < 1) throw std::invalid_argument("stream 2 needs k and observed steps of at least 1");
 }
 
@@ -26,8 +28,9 @@ Stream2Model Stream2Model::from_file(const model::ModelFile& file) {
   if (a.spectrum_k() < 1 || a.input_size() != a.spectrum_k() || a.predicted_steps() < 1 || a.observed_steps() < 1) {
     throw std::runtime_error("model '" + file.model_id() + "': its architecture is incomplete");
   }
+  // Files from before the choice name none: recurrent, the only decoder then.
   Stream2Model m(static_cast<int>(a.spectrum_k()), static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()),
-                 a.step_s(), static_cast<int>(a.hidden_size()), 0);
+                 a.step_s(), static_cast<int>(a.hidden_size()), nn::file_decoder(file, nn::DecoderKind::kRecurrent), 0);
   nn::restore_parameters(file, m.parameters());
   return m;
 }
@@ -42,6 +45,7 @@ model::ModelFile Stream2Model::to_file() {
   a.set_observed_steps(static_cast<std::uint32_t>(observed_steps_));
   a.set_predicted_steps(static_cast<std::uint32_t>(predicted_steps_));
   a.set_step_s(step_s_);
+  a.set_decoder(nn::decoder_name(decoder_));
   nn::store_parameters(parameters(), f);
   return f;
 }

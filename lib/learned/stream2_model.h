@@ -1,6 +1,7 @@
 // Stream 2: per agent, the LSTM encoder-decoder from its k spectral coordinates over the observed
 // frames to the same over the future frames (the per-agent form: independent of the agent count).
 // Trained on the squared error; persistence (the last observed coordinates held) is its baseline.
+// Either decoder (nn::DecoderKind).
 // Model files of kind "stream2-lstm-encoder-decoder".
 #pragma once
 
@@ -24,7 +25,8 @@ struct Stream2Sample {
 
 class Stream2Model {
  public:
-  Stream2Model(int k, int observed_steps, int predicted_steps, double step_s, int hidden_size, std::uint64_t seed);
+  Stream2Model(int k, int observed_steps, int predicted_steps, double step_s, int hidden_size, nn::DecoderKind decoder,
+               std::uint64_t seed);
   static Stream2Model from_file(const model::ModelFile& file);
   model::ModelFile to_file();
 
@@ -38,12 +40,14 @@ class Stream2Model {
   int predicted_steps() const { return predicted_steps_; }
   double step_s() const { return step_s_; }
   int hidden_size() const { return hidden_size_; }
+  nn::DecoderKind decoder() const { return decoder_; }
   const nn::LstmEncoderDecoder& network() const { return *network_; }
 
  private:
   int k_, observed_steps_, predicted_steps_;
   double step_s_;
   int hidden_size_;
+  nn::DecoderKind decoder_;
   std::mt19937_64 rng_;
   std::unique_ptr<nn::LstmEncoderDecoder> network_;
 };

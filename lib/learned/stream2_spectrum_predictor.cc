@@ -27,6 +27,7 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
       if (history[i].embedding.cols() != model_.k()) return f;
       if (rows.count(i) != 0) continue;
       auto& r = rows[i];
+      r.reserve(history[i].ids.size());
       for (std::size_t row = 0; row < history[i].ids.size(); ++row) r[history[i].ids[row]] = static_cast<Eigen::Index>(row);
     }
   }
@@ -38,8 +39,9 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
   // Each agent of the newest observation seen at every observation its steps read.
   const forecast::SpectrumObservation& last = history.back();
   std::vector<Eigen::Index> forecast_rows, step_rows;  // step_rows: (before, after) per agent per step
+  std::vector<Eigen::Index> found;
   for (std::size_t r = 0; r < last.ids.size(); ++r) {
-    std::vector<Eigen::Index> found;
+    found.clear();
     for (const forecast::StepSource& s : *sources) {
       const Eigen::Index b = row_of(s.before, last.ids[r]), a = row_of(s.after, last.ids[r]);
       if (b < 0 || a < 0) break;
@@ -50,26 +52,27 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
     forecast_rows.push_back(static_cast<Eigen::Index>(r));
     step_rows.insert(step_rows.end(), found.begin(), found.end());
   }
-  if (forecast_rows.empty()) return f;
-  const Eigen::Index b = static_cast<Eigen::Index>(forecast_rows.size());
-  Eigen::Ref<Eigen::MatrixXf> x = network_.inputs(observed, b);
-  for (Eigen::Index j = 0; j < b; ++j) {
-    for (int t = 0; t < observed; ++t) {
-      const forecast::StepSource& s = (*sources)[static_cast<std::size_t>(t)];
-      const std::size_t at = 2 * static_cast<std::size_t>(j * observed + t);
-      const Eigen::RowVectorXd before = history[s.before].embedding.row(step_rows[at]);
-      const Eigen::RowVectorXd after = history[s.after].embedding.row(step_rows[at + 1]);
-      x.col(t * b + j) = (before + s.weight * (after - before)).transpose().cast<float>();
-    }
-  }
-  network_.run();
   const int horizon = std::min(steps, model_.predicted_steps());
-  for (Eigen::Index j = 0; j < b; ++j) {
-    const auto row = static_cast<std::size_t>(forecast_rows[static_cast<std::size_t>(j)]);
-    f.methods[row] = model_id_;
-    for (int s = 0; s < horizon; ++s) {
-      f.embedding[static_cast<std::size_t>(s)].row(forecast_rows[static_cast<std::size_t>(j)]) =
-          network_.step_outputs(s).col(j).transpose().cast<double>();
+  const Eigen::Index agents = static_cast<Eigen::Index>(forecast_rows.size());
+  for (Eigen::Index first = 0; first < agents; first += kAgentsPerPass) {
+    const Eigen::Index b = std::min(kAgentsPerPass, agents - first);
+    Eigen::Ref<Eigen::MatrixXf> x = network_.inputs(observed, b);
+    for (Eigen::Index j = 0; j < b; ++j) {
+      for (int t = 0; t < observed; ++t) {
+        const forecast::StepSource& s = (*sources)[static_cast<std::size_t>(t)];
+        const std::size_t at = 2 * static_cast<std::size_t>((first + j) * observed + t);
+        const auto before = history[s.before].embedding.row(step_rows[at]);
+        const auto after = history[s.after].embedding.row(step_rows[at + 1]);
+        x.col(t * b + j) = (before + s.weight * (after - before)).transpose().cast<float>();
+      }
+    }
+    network_.run();
+    for (Eigen::Index j = 0; j < b; ++j) {
+      const Eigen::Index row = forecast_rows[static_cast<std::size_t>(first + j)];
+      f.methods[static_cast<std::size_t>(row)] = model_id_;
+      for (int s = 0; s < horizon; ++s) {
+        f.embedding[static_cast<std::size_t>(s)].row(row) = network_.step_outputs(s).col(j).transpose().cast<double>();
+      }
     }
   }
   return f;

@@ -3,6 +3,15 @@
 #include <stdexcept>
 
 namespace roadcast::nn {
+
+const char* decoder_name(DecoderKind decoder) { return decoder == DecoderKind::kDirect ? "direct" : "recurrent"; }
+
+std::optional<DecoderKind> decoder_of_name(const std::string& name) {
+  for (const DecoderKind d : {DecoderKind::kRecurrent, DecoderKind::kDirect}) {
+    if (name == decoder_name(d)) return d;
+  }
+  return std::nullopt;
+}
 namespace {
 
 int head_outputs(const EncoderDecoderShape& s) {

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "nn/linear_layer.h"
@@ -18,6 +19,11 @@
 namespace roadcast::nn {
 
 enum class DecoderKind { kRecurrent, kDirect };
+
+// A decoder's name in model files (model.proto Architecture.decoder): "recurrent" or "direct";
+// decoder_of_name of any other name is none.
+const char* decoder_name(DecoderKind decoder);
+std::optional<DecoderKind> decoder_of_name(const std::string& name);
 
 struct EncoderDecoderShape {
   int input_size = 1;

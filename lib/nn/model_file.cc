@@ -98,4 +98,11 @@ void restore_parameters(const model::ModelFile& file, const std::vector<Paramete
   if (!by_name.empty()) throw std::runtime_error("model file: tensor '" + by_name.begin()->first + "' belongs to no parameter of this model");
 }
 
+DecoderKind file_decoder(const model::ModelFile& file, std::optional<DecoderKind> if_unnamed) {
+  const std::string& name = file.architecture().decoder();
+  const std::optional<DecoderKind> d = name.empty() ? if_unnamed : decoder_of_name(name);
+  if (!d) throw std::runtime_error("model '" + file.model_id() + "' has decoder '" + name + "', neither 'direct' nor 'recurrent'");
+  return *d;
+}
+
 }  // namespace roadcast::nn

@@ -3,10 +3,12 @@
 // another format version, corrupt or truncated weights, or weights that do not fit the model.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "model.pb.h"
+#include "nn/lstm_encoder_decoder.h"
 #include "nn/parameter.h"
 
 namespace roadcast::nn {
@@ -27,5 +29,9 @@ void store_parameters(const std::vector<Parameter*>& params, model::ModelFile& f
 void restore_parameters(const model::ModelFile& file, const std::vector<Parameter*>& params);
 
 std::uint64_t weights_checksum(const model::ModelFile& file);
+
+// The file's Architecture.decoder; a file that names none has `if_unnamed` (none: refused too).
+// Throws std::runtime_error naming the model for a name that is neither decoder.
+DecoderKind file_decoder(const model::ModelFile& file, std::optional<DecoderKind> if_unnamed);
 
 }  // namespace roadcast::nn

@@ -69,6 +69,8 @@ std::string selection_error(config::Stream1TrainConfig::Selection s) {
   return "";
 }
 
+nn::DecoderKind decoder_kind(config::Decoder d) { return d == config::DIRECT ? nn::DecoderKind::kDirect : nn::DecoderKind::kRecurrent; }
+
 }  // namespace
 
 data::WindowOptions training_window_options(const config::TrainConfig& config) {
@@ -102,7 +104,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     out.notes.push_back(fmt::format("stream 2 on k = {} spectral coordinates; persistence's validation MSE {:.5f}", s2.spectrum().k(), persistence));
     out.validation_metrics.emplace_back("persistence_mse", persistence);
     learned::Stream2Model model(static_cast<int>(s2.spectrum().k()), data.observed_steps(), data.predicted_steps(), step_s,
-                                s2.hidden_size(), config.schedule().seed());
+                                s2.hidden_size(), decoder_kind(s2.decoder()), config.schedule().seed());
     out.task = std::make_unique<learned::Stream2Task>(std::move(model), std::move(train), std::move(validation));
     out.label = "stream 2";
     out.validation_loss_name = "mse";
@@ -138,7 +140,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
                                     stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
   }
   const learned::Stream1Network network{s1.hidden_size(), s1.modes(),
-                                        s1.decoder() == config::Stream1TrainConfig::DIRECT ? nn::DecoderKind::kDirect : nn::DecoderKind::kRecurrent};
+                                        decoder_kind(s1.decoder())};
   if (s1.mirror()) {
     const std::size_t recorded = train.size();
     train.reserve(2 * recorded);

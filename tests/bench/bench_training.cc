@@ -5,7 +5,7 @@
 // mode's Gaussian NLL (averaged) plus the logits' cross-entropy against mode 0: the same products
 // as roadcast-train's winner takes all, which picks one mode's gradient a sample, and a loss a
 // yardstick can copy exactly. Stream 2: 20 steps of k = 4 spectral coordinates, hidden 32, the
-// recurrent decoder, 30 future steps, MSE. items_per_second is sequences per second, the figure
+// direct head, 30 future steps, MSE. items_per_second is sequences per second, the figure
 // tools/train/pytorch_yardstick.py measures for PyTorch on the same networks and losses.
 // Run: build/tests/bench/bench_training
 #include <random>
@@ -67,7 +67,7 @@ BENCHMARK(Stream1TrainStep)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMill
 void Stream2TrainStep(benchmark::State& state) {
   const Eigen::Index batch = state.range(0);
   std::mt19937_64 rng(1);
-  nn::LstmEncoderDecoder network({4, 32, kFutureSteps, 4}, rng);
+  nn::LstmEncoderDecoder network({4, 32, kFutureSteps, 4, nn::DecoderKind::kDirect}, rng);
   nn::Adam adam(network.parameters(), 1e-3);
   const auto x = random_steps(20, 4, batch, rng);
   const auto y = random_steps(kFutureSteps, 4, batch, rng);

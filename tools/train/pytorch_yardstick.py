@@ -6,8 +6,8 @@ of 64, 256 and 1,024. Stream 1, the served network: an LSTM encoder over 19 step
 hidden 48, a linear head from its final hidden state to 30 future steps of 6 modes' bivariate
 Gaussians (5 outputs each) and another to the 6 modes' logits; loss: every mode's Gaussian NLL
 (averaged) plus the logits' cross-entropy against mode 0. Stream 2: an LSTM encoder over 20 steps
-of 4 inputs, hidden 32, an LSTM decoder fed its final hidden state at each of 30 future steps, a
-linear head, MSE. Prints and writes (--json) sequences per second, the median of --repeats
+of 4 inputs, hidden 32, a linear head from its final hidden state to 30 future steps of 4
+coordinates, MSE. Prints and writes (--json) sequences per second, the median of --repeats
 timings, for float32 and float64 on one thread and on all cores. Needs Debian's python3-torch and,
 for a fair figure, libopenblas0-pthread (without it PyTorch falls back to the reference BLAS);
 not part of CI.
@@ -49,17 +49,16 @@ def multimodal_loss(out, target):
     return nll + torch.nn.functional.cross_entropy(logits, labels)
 
 
-class EncoderDecoder(torch.nn.Module):
+class Direct(torch.nn.Module):
     def __init__(self, inputs, hidden, outputs):
         super().__init__()
         self.encoder = torch.nn.LSTM(inputs, hidden)
-        self.decoder = torch.nn.LSTM(hidden, hidden)
-        self.head = torch.nn.Linear(hidden, outputs)
+        self.head = torch.nn.Linear(hidden, FUTURE * outputs)
+        self.outputs = outputs
 
     def forward(self, x):  # x: steps x batch x inputs
         _, (h, _) = self.encoder(x)
-        decoded, _ = self.decoder(h.expand(FUTURE, -1, -1).contiguous())
-        return self.head(decoded)  # FUTURE x batch x outputs
+        return self.head(h[0]).view(-1, FUTURE, self.outputs).transpose(0, 1)  # FUTURE x batch x outputs
 
 
 def gaussian_nll(raw, target):
@@ -77,7 +76,7 @@ def sequences_per_s(stream, dtype, batch, steps, repeats):
     if stream == 1:
         net, observed, target_dim, loss_fn = DirectMultimodal(4, 48), 19, 2, multimodal_loss
     else:
-        net, observed, target_dim, loss_fn = EncoderDecoder(4, 32, 4), 20, 4, torch.nn.functional.mse_loss
+        net, observed, target_dim, loss_fn = Direct(4, 32, 4), 20, 4, torch.nn.functional.mse_loss
     net = net.to(dtype)
     adam = torch.optim.Adam(net.parameters(), lr=1e-3)
     x = torch.randn(observed, batch, 4, dtype=dtype)
