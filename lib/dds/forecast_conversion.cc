@@ -8,6 +8,11 @@ constexpr std::size_t kMaxForecastSteps = 100'000;
 constexpr std::size_t kMaxSpectrumK = 64;  // GraphConfig.spectrum.k's bound
 // Embedding rows are entries of unit eigenvectors; a little above 1 is rounding.
 constexpr double kMaxEmbeddingEntry = 1.0 + 1e-9;
+
+double* resized(std::vector<double>& v, std::size_t n) {
+  v.resize(n);
+  return v.data();
+}
 }  // namespace
 
 std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast::TrafficGraph& m,
@@ -115,18 +120,17 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
       ::roadcast::TrajectoryMode& mode = a.modes()[k_mode];
       mode.probability(from.probability);
       const std::size_t steps = from.steps.size();
-      mode.mean_x_m().resize(steps);
-      mode.mean_y_m().resize(steps);
-      mode.sigma_x_m().resize(steps);
-      mode.sigma_y_m().resize(steps);
-      mode.rho().resize(steps);
+      // The generated accessors are calls into the type support library: each sequence is
+      // reached once, then written through its data pointer.
+      double* const columns[] = {resized(mode.mean_x_m(), steps), resized(mode.mean_y_m(), steps),
+                                 resized(mode.sigma_x_m(), steps), resized(mode.sigma_y_m(), steps), resized(mode.rho(), steps)};
       for (std::size_t s = 0; s < steps; ++s) {
         const forecast::GaussianStep& g = from.steps[s];
-        mode.mean_x_m()[s] = g.mean_x_m;
-        mode.mean_y_m()[s] = g.mean_y_m;
-        mode.sigma_x_m()[s] = g.sigma_x_m;
-        mode.sigma_y_m()[s] = g.sigma_y_m;
-        mode.rho()[s] = g.rho;
+        columns[0][s] = g.mean_x_m;
+        columns[1][s] = g.mean_y_m;
+        columns[2][s] = g.sigma_x_m;
+        columns[3][s] = g.sigma_y_m;
+        columns[4][s] = g.rho;
       }
     }
   }
