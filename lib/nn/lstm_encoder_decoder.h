@@ -1,9 +1,9 @@
 // Both streams' network: an LSTM encoder over the observed steps, then one of two decoders of its
 // final hidden state h:
 //   - recurrent: an LSTM over the future steps (fed h at every step, as in CS-LSTM) and a linear
-//     head per step (what stream 2 uses, and stream 1 before it was multimodal);
+//     head per step (both streams' decoder before the direct head replaced it; still a choice);
 //   - direct: one linear head from h to every future step's outputs at once (MTP-style), which costs
-//     one product instead of a recurrence over the horizon.
+//     one product instead of a recurrence over the horizon (both streams' default).
 // An optional summary head maps h to outputs that are not per step (stream 1's mode logits).
 // What the inputs and outputs mean is the caller's (learned::Stream1Model, ...).
 #pragma once

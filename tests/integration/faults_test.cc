@@ -305,11 +305,13 @@ TEST(Faults, AConsumerThatNeverReadsSlowsNoService) {
   source.send(10, 8s);
   const auto stalled_to = Clock::now();
   std::this_thread::sleep_for(500ms);
-  // The median: p99 of 80 frames is their slowest one, which the other tests running beside this
-  // one on the shared 2-core machine decide more than this consumer does.
+  // The median: p99 of 80 frames is their slowest one, which the shared 2-core machine decides
+  // more than this consumer does. A blocked or throttled writer costs hundreds of ms and frames;
+  // the bound leaves the few ms a slow spell of the machine moves a median by (alone 5.0 to 8.5 ms,
+  // beside it 5.1 to 13.4 ms over five runs), as the overload test's recovery bound does.
   const double alone = p50_ms(latencies.between(alone_from, alone_to));
   const double stalled = p50_ms(latencies.between(stalled_from + 1s, stalled_to));
-  EXPECT_LT(stalled, std::max(1.5 * alone, alone + 3.0)) << "p50 " << alone << " ms alone, " << stalled << " ms beside it";
+  EXPECT_LT(stalled, std::max(1.5 * alone, alone + 5.0)) << "p50 " << alone << " ms alone, " << stalled << " ms beside it";
   const std::size_t received = latencies.count() - before;
   EXPECT_GE(received, 78u) << "every forecast of the 8 s (80 frames) reached the prompt consumer";
   std::cout << "[ measured ] trajectory forecast latency p50 " << alone << " ms alone, " << stalled << " ms (p99 "
