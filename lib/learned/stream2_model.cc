@@ -14,7 +14,6 @@ Stream2Model::Stream2Model(int k, int observed_steps, int predicted_steps, doubl
       predicted_steps_(predicted_steps),
       step_s_(step_s),
       hidden_size_(hidden_size),
-      decoder_(decoder),
       rng_(seed),
       network_(std::make_unique<nn::LstmEncoderDecoder>(nn::EncoderDecoderShape{k, hidden_size, predicted_steps, k, decoder}, rng_)) {
   if (k < 1 || observed_steps < 1) throw std::invalid_argument("stream 2 needs k and observed steps of at least 1");
@@ -45,7 +44,7 @@ model::ModelFile Stream2Model::to_file() {
   a.set_observed_steps(static_cast<std::uint32_t>(observed_steps_));
   a.set_predicted_steps(static_cast<std::uint32_t>(predicted_steps_));
   a.set_step_s(step_s_);
-  a.set_decoder(nn::decoder_name(decoder_));
+  a.set_decoder(nn::decoder_name(decoder()));
   nn::store_parameters(parameters(), f);
   return f;
 }

@@ -40,14 +40,13 @@ class Stream2Model {
   int predicted_steps() const { return predicted_steps_; }
   double step_s() const { return step_s_; }
   int hidden_size() const { return hidden_size_; }
-  nn::DecoderKind decoder() const { return decoder_; }
+  nn::DecoderKind decoder() const { return network_->shape().decoder; }
   const nn::LstmEncoderDecoder& network() const { return *network_; }
 
  private:
   int k_, observed_steps_, predicted_steps_;
   double step_s_;
   int hidden_size_;
-  nn::DecoderKind decoder_;
   std::mt19937_64 rng_;
   std::unique_ptr<nn::LstmEncoderDecoder> network_;
 };
