@@ -1,5 +1,6 @@
 #include "dds/forecast_conversion.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace roadcast::dds {
@@ -9,7 +10,8 @@ constexpr std::size_t kMaxSpectrumK = 64;  // GraphConfig.spectrum.k's bound
 // Embedding rows are entries of unit eigenvectors; a little above 1 is rounding.
 constexpr double kMaxEmbeddingEntry = 1.0 + 1e-9;
 
-double* resized(std::vector<double>& v, std::size_t n) {
+template <typename T>
+T* resized(std::vector<T>& v, std::size_t n) {
   v.resize(n);
   return v.data();
 }
@@ -119,19 +121,15 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
       const forecast::TrajectoryMode& from = f.modes[k_mode];
       ::roadcast::TrajectoryMode& mode = a.modes()[k_mode];
       mode.probability(from.probability);
-      const std::size_t steps = from.steps.size();
+      const forecast::GaussianSteps& g = from.steps;
+      const std::size_t n = g.size();
       // The generated accessors are calls into the type support library: each sequence is
-      // reached once, then written through its data pointer.
-      double* const columns[] = {resized(mode.mean_x_m(), steps), resized(mode.mean_y_m(), steps),
-                                 resized(mode.sigma_x_m(), steps), resized(mode.sigma_y_m(), steps), resized(mode.rho(), steps)};
-      for (std::size_t s = 0; s < steps; ++s) {
-        const forecast::GaussianStep& g = from.steps[s];
-        columns[0][s] = g.mean_x_m;
-        columns[1][s] = g.mean_y_m;
-        columns[2][s] = g.sigma_x_m;
-        columns[3][s] = g.sigma_y_m;
-        columns[4][s] = g.rho;
-      }
+      // reached once and filled from its column in one pass (the spread narrowed to float).
+      std::copy_n(g.column(forecast::GaussianSteps::kMeanX), n, resized(mode.mean_x_m(), n));
+      std::copy_n(g.column(forecast::GaussianSteps::kMeanY), n, resized(mode.mean_y_m(), n));
+      std::copy_n(g.column(forecast::GaussianSteps::kSigmaX), n, resized(mode.sigma_x_m(), n));
+      std::copy_n(g.column(forecast::GaussianSteps::kSigmaY), n, resized(mode.sigma_y_m(), n));
+      std::copy_n(g.column(forecast::GaussianSteps::kRho), n, resized(mode.rho(), n));
     }
   }
 }

@@ -91,7 +91,7 @@ std::string forecast_plot(const core::Scene& scene, const data::WindowOptions& o
     names.push_back(p->method());
     const WindowTracks t = window_tracks(chosen, scene.step_ns, p->neighbour_reach().reads());
     const auto f = p->predict(t.track_pointers, {scene.step_ns, options.predicted}, t.neighbour_pointers);
-    for (std::size_t k = 0; k < chosen.size(); ++k) agents[k].forecasts.push_back(f[k] ? f[k]->most_likely().steps : std::vector<forecast::GaussianStep>{});
+    for (std::size_t k = 0; k < chosen.size(); ++k) agents[k].forecasts.push_back(f[k] ? f[k]->most_likely().steps : forecast::GaussianSteps{});
   }
   std::vector<int> ellipses;
   for (int s = 1; s <= options.predicted; ++s) {

@@ -42,7 +42,9 @@ std::string svg_scene_plot(const std::string& title, const std::vector<std::stri
   for (const SceneAgentPlot& a : agents) {
     for (Eigen::Index t = 0; t < a.observed_m.cols(); ++t) extend(a.observed_m.col(t));
     for (Eigen::Index t = 0; t < a.future_m.cols(); ++t) extend(a.future_m.col(t));
-    for (const auto& f : a.forecasts) for (const auto& g : f) extend({g.mean_x_m, g.mean_y_m});
+    for (const forecast::GaussianSteps& f : a.forecasts) {
+      for (std::size_t s = 0; s < f.size(); ++s) extend({f[s].mean_x_m, f[s].mean_y_m});
+    }
   }
   if (!(hi.x() >= lo.x())) lo = hi = Eigen::Vector2d::Zero();
   const double span = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1.0});
@@ -65,11 +67,12 @@ std::string svg_scene_plot(const std::string& title, const std::vector<std::stri
     for (std::size_t m = 0; m < a.forecasts.size(); ++m) {
       const char* colour = kMethodColours[m % std::size(kMethodColours)];
       std::vector<Eigen::Vector2d> mean = {obs.back()};
-      for (const auto& g : a.forecasts[m]) mean.push_back(px({g.mean_x_m, g.mean_y_m}));
+      const forecast::GaussianSteps& f = a.forecasts[m];
+      for (std::size_t s = 0; s < f.size(); ++s) mean.push_back(px({f[s].mean_x_m, f[s].mean_y_m}));
       out += polyline(mean, colour, "stroke-dasharray=\"4 2\"");
       for (int s : ellipse_steps) {
         if (s < 0 || s >= static_cast<int>(a.forecasts[m].size())) continue;
-        const forecast::GaussianStep& g = a.forecasts[m][static_cast<std::size_t>(s)];
+        const forecast::GaussianStep g = a.forecasts[m][static_cast<std::size_t>(s)];
         const Ellipse e = two_sigma_ellipse(g);
         const Eigen::Vector2d c = px({g.mean_x_m, g.mean_y_m});
         // SVG's y axis points down: the angle flips sign.

@@ -15,7 +15,7 @@ namespace roadcast::eval {
 struct SceneAgentPlot {
   Eigen::Matrix2Xd observed_m;
   Eigen::Matrix2Xd future_m;
-  std::vector<std::vector<forecast::GaussianStep>> forecasts;  // one per method, in methods order
+  std::vector<forecast::GaussianSteps> forecasts;  // one per method, in methods order
 };
 
 // ellipse_steps: 0-based future steps whose 2-sigma ellipses are drawn.

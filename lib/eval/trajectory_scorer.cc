@@ -52,7 +52,7 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   std::vector<double> ade_m(modes.size(), 0.0), fde_m(modes.size(), 0.0);
   for (std::size_t k = 0; k < modes.size(); ++k) {
     for (int s = 0; s < steps_; ++s) {
-      const forecast::GaussianStep& g = modes[k].steps[static_cast<std::size_t>(s)];
+      const forecast::GaussianStep g = modes[k].steps[static_cast<std::size_t>(s)];
       const double e = std::hypot(g.mean_x_m - future_m(0, s), g.mean_y_m - future_m(1, s));
       if (k == 0) squared_error_sum_m2_[static_cast<std::size_t>(s)] += e * e;
       ade_m[k] += e / steps_;
@@ -62,7 +62,7 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   const forecast::TrajectoryMode& best = modes.front();
   for (int s = 0; s < steps_; ++s) {
     const auto u = static_cast<std::size_t>(s);
-    const forecast::GaussianStep& g = best.steps[u];
+    const forecast::GaussianStep g = best.steps[u];
     if (nn::mahalanobis2({g.mean_x_m, g.mean_y_m, g.sigma_x_m, g.sigma_y_m, g.rho}, future_m(0, s), future_m(1, s)) <= 4.0) ++inside_2sigma_[u];
     nll_sum_ += mixture_nll(modes, u, future_m(0, s), future_m(1, s));
   }

@@ -26,7 +26,7 @@ std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::pred
   return out;
 }
 
-std::optional<std::vector<GaussianStep>> ConstantVelocityPredictor::predict_one(const std::deque<TrackSample>& track,
+std::optional<GaussianSteps> ConstantVelocityPredictor::predict_one(const std::deque<TrackSample>& track,
                                                                                 const TrajectoryRequest& r) const {
   if (track.size() < static_cast<std::size_t>(p_.velocity_steps) + 1) return std::nullopt;
   const TrackSample& last = track.back();
@@ -34,11 +34,11 @@ std::optional<std::vector<GaussianStep>> ConstantVelocityPredictor::predict_one(
   const double dt_s = static_cast<double>(core::stamp_diff_ns(last.stamp_ns, first.stamp_ns)) * 1e-9;
   if (!(dt_s > 0)) return std::nullopt;
   const double vx = (last.x_m - first.x_m) / dt_s, vy = (last.y_m - first.y_m) / dt_s;
-  std::vector<GaussianStep> steps(static_cast<std::size_t>(std::max(r.steps, 0)));
+  GaussianSteps steps(static_cast<std::size_t>(std::max(r.steps, 0)));
   for (int s = 0; s < r.steps; ++s) {
     const double t = static_cast<double>(s + 1) * static_cast<double>(r.step_ns) * 1e-9;
     const double sigma = p_.sigma0_m + p_.sigma_growth_mps * t;
-    steps[s] = {last.x_m + vx * t, last.y_m + vy * t, sigma, sigma, 0.0};
+    steps.set(static_cast<std::size_t>(s), {last.x_m + vx * t, last.y_m + vy * t, sigma, sigma, 0.0});
   }
   return steps;
 }

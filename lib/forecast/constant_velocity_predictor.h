@@ -20,7 +20,7 @@ class ConstantVelocityPredictor : public TrajectoryPredictor {
   std::string method() const override;
   std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
                                                            const TrajectoryRequest& request, const NeighbourTracks& neighbours) override;
-  std::optional<std::vector<GaussianStep>> predict_one(const std::deque<TrackSample>& track,
+  std::optional<GaussianSteps> predict_one(const std::deque<TrackSample>& track,
                                                        const TrajectoryRequest& request) const;
 
  private:

@@ -12,16 +12,9 @@
 #include <vector>
 
 #include "forecast/agent_history.h"
+#include "forecast/gaussian_steps.h"
 
 namespace roadcast::forecast {
-
-struct GaussianStep {
-  double mean_x_m = 0.0;
-  double mean_y_m = 0.0;
-  double sigma_x_m = 0.0;
-  double sigma_y_m = 0.0;
-  double rho = 0.0;
-};
 
 struct TrajectoryRequest {
   std::int64_t step_ns = 100'000'000;  // forecast step length
@@ -31,7 +24,7 @@ struct TrajectoryRequest {
 
 struct TrajectoryMode {
   double probability = 1.0;
-  std::vector<GaussianStep> steps;
+  GaussianSteps steps;
 };
 
 // One agent's forecast, and the method that made it: the model's id, or the baseline that stood

@@ -95,10 +95,12 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
         const int m = order[static_cast<std::size_t>(rank)];
         forecast::TrajectoryMode& mode = prediction.modes[static_cast<std::size_t>(rank)];
         mode.probability = p(m, col);
-        mode.steps.resize(static_cast<std::size_t>(steps));
-        for (int s = 0; s < steps; ++s) {
-          const Eigen::Index r = m * S + s;
-          mode.steps[static_cast<std::size_t>(s)] = {x0 + gaussians(r, 0), y0 + gaussians(r, 1), gaussians(r, 2), gaussians(r, 3), gaussians(r, 4)};
+        mode.steps = forecast::GaussianSteps(static_cast<std::size_t>(steps));
+        // The network's columns are the mode's: five contiguous copies, the means moved to the world.
+        const double offset[] = {x0, y0, 0.0, 0.0, 0.0};
+        for (std::size_t c = 0; c < forecast::GaussianSteps::kColumns; ++c) {
+          Eigen::Map<Eigen::ArrayXd>(mode.steps.column(static_cast<forecast::GaussianSteps::Column>(c)), steps) =
+              gaussians.col(static_cast<Eigen::Index>(c)).segment(m * S, steps).cast<double>() + offset[c];
         }
       }
     }

@@ -1,5 +1,8 @@
 #include "loadtest/load_matrix.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 namespace roadcast::loadtest {
@@ -8,6 +11,11 @@ namespace {
 template <typename T>
 std::vector<T> or_default(const google::protobuf::RepeatedField<T>& given, std::vector<T> fallback) {
   return given.empty() ? fallback : std::vector<T>(given.begin(), given.end());
+}
+
+double scored_duration_s(const config::LoadTestConfig& config, double rate_hz) {
+  const double for_frames_s = rate_hz > 0 ? static_cast<double>(config.min_scored_frames()) / rate_hz : 0.0;
+  return std::max(config.case_duration_s(), for_frames_s);
 }
 
 }  // namespace
@@ -42,6 +50,7 @@ std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, cons
         c.scene_key = fmt::format("synthetic-{}", agents);
         c.agents = agents;
         c.rate_hz = rate;
+        c.duration_s = scored_duration_s(config, rate);
         cases.push_back(c);
       }
     }
@@ -56,10 +65,21 @@ std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, cons
       c.path = lyft_path;
       c.rate_hz = rate;
       c.trajectory_workers = workers < 1 ? 1 : workers;
+      c.duration_s = scored_duration_s(config, rate);
       cases.push_back(c);
     }
   }
   return cases;
+}
+
+void check_case_timeouts(const std::vector<LoadCaseSpec>& cases, const config::LoadTestConfig& config) {
+  for (const LoadCaseSpec& c : cases) {
+    const double needed_s = config.warmup_s() + c.duration_s + config.drain_s();
+    if (needed_s > config.case_timeout_s()) {
+      throw std::invalid_argument(fmt::format("case \"{}\" needs {:g} s (warm-up {:g}, scored {:g}, drain {:g}), over case_timeout_s {:g}",
+                                              c.name, needed_s, config.warmup_s(), c.duration_s, config.drain_s(), config.case_timeout_s()));
+    }
+  }
 }
 
 }  // namespace roadcast::loadtest

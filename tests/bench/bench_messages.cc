@@ -20,7 +20,8 @@ std::vector<forecast::AgentForecast> forecasts(int agents) {
     f.modes.resize(6);
     for (auto& m : f.modes) {
       m.probability = 1.0 / 6.0;
-      for (int s = 0; s < 30; ++s) m.steps.push_back({100.0 + s, 50.0 - s, 0.1 * s, 0.2 * s, 0.3});
+      m.steps = forecast::GaussianSteps(30);
+      for (int s = 0; s < 30; ++s) m.steps.set(static_cast<std::size_t>(s), {100.0 + s, 50.0 - s, 0.1 * s, 0.2 * s, 0.3});
     }
   }
   return out;

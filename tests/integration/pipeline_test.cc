@@ -176,8 +176,10 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
         ASSERT_EQ(got.mean_x_m().size(), want.steps.size());
         for (std::size_t s = 0; s < want.steps.size(); ++s) {
           const forecast::GaussianStep& g = want.steps[s];
-          EXPECT_EQ(std::vector<double>({got.mean_x_m()[s], got.mean_y_m().at(s), got.sigma_x_m().at(s), got.sigma_y_m().at(s), got.rho().at(s)}),
-                    std::vector<double>({g.mean_x_m, g.mean_y_m, g.sigma_x_m, g.sigma_y_m, g.rho}))
+          EXPECT_EQ(std::vector<double>({got.mean_x_m()[s], got.mean_y_m().at(s)}), std::vector<double>({g.mean_x_m, g.mean_y_m}))
+              << "agent " << expected_t.forecasts[a].id << " mode " << m << " step " << s;
+          EXPECT_EQ(std::vector<float>({got.sigma_x_m().at(s), got.sigma_y_m().at(s), got.rho().at(s)}),
+                    std::vector<float>({static_cast<float>(g.sigma_x_m), static_cast<float>(g.sigma_y_m), static_cast<float>(g.rho)}))
               << "agent " << expected_t.forecasts[a].id << " mode " << m << " step " << s;
         }
       }

@@ -2,6 +2,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,21 @@
 
 namespace roadcast::forecast {
 namespace {
+
+TEST(GaussianSteps, HoldsEachQuantityOfTheStepsAsOneContiguousColumn) {
+  const GaussianSteps g = {{1, 2, 3, 4, 0.5}, {10, 20, 30, 40, -0.5}, {100, 200, 300, 400, 0.25}};
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(std::vector<double>(g.column(GaussianSteps::kMeanX), g.column(GaussianSteps::kMeanX) + 3), std::vector<double>({1, 10, 100}));
+  EXPECT_EQ(std::vector<double>(g.column(GaussianSteps::kSigmaY), g.column(GaussianSteps::kSigmaY) + 3), std::vector<double>({4, 40, 400}));
+  EXPECT_EQ(std::vector<double>(g.column(GaussianSteps::kRho), g.column(GaussianSteps::kRho) + 3), std::vector<double>({0.5, -0.5, 0.25}));
+  EXPECT_EQ(g[1].mean_y_m, 20);
+  EXPECT_EQ(g.back().sigma_x_m, 300);
+  GaussianSteps h(2);
+  h.set(1, {5, 6, 7, 8, 0.1});
+  EXPECT_EQ(h[0].sigma_x_m, 0) << "new steps are zero";
+  EXPECT_EQ(h[1].rho, 0.1);
+  EXPECT_EQ(h.column(GaussianSteps::kMeanY)[1], 6);
+}
 
 SpectrumObservation observation(std::int64_t stamp_ns, std::uint64_t sequence, double value) {
   SpectrumObservation o;
@@ -236,7 +252,7 @@ TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
   for (std::int64_t k = 0; k < 4; ++k) {
     core::Frame f = frame(k);
     const auto expected = whole.process("s", f);
-    std::map<core::AgentId, std::vector<GaussianStep>> got;
+    std::map<core::AgentId, GaussianSteps> got;
     std::size_t parts = 0;
     for (auto& stage : shards) {
       core::Frame g = frame(k);

@@ -1,3 +1,4 @@
+#include <map>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -127,6 +128,27 @@ TEST(LoadMatrix, DefaultsAndLyftCases) {
   EXPECT_EQ(with.back().name, lyft_case_name(0, 2));
   EXPECT_EQ(with.back().trajectory_workers, 2u);
   EXPECT_FALSE(with.back().synthetic);
+}
+
+TEST(LoadMatrix, CasesAtARateAreStretchedToScoreEnoughFramesAndMustFitTheirTimeout) {
+  config::LoadTestConfig c;
+  c.set_case_duration_s(8);
+  c.set_min_scored_frames(300);
+  const auto cases = load_matrix(c, "/data/lyft");
+  std::map<double, double> duration_at_rate;
+  for (const auto& spec : cases) duration_at_rate[spec.rate_hz] = spec.duration_s;
+  EXPECT_DOUBLE_EQ(duration_at_rate.at(10), 30.0) << "300 frames at 10 Hz";
+  EXPECT_DOUBLE_EQ(duration_at_rate.at(20), 15.0);
+  EXPECT_DOUBLE_EQ(duration_at_rate.at(200), 8.0) << "case_duration_s is longer than 1.5 s of frames";
+  EXPECT_DOUBLE_EQ(duration_at_rate.at(0), 8.0) << "flat out has no rate to stretch by";
+  EXPECT_NO_THROW(check_case_timeouts(cases, c)) << "2.5 + 30 + 3 s within the default 60 s";
+  c.set_min_scored_frames(600);  // 60 s at 10 Hz
+  try {
+    check_case_timeouts(load_matrix(c, ""), c);
+    ADD_FAILURE() << "a 10 Hz case of 65.5 s under a 60 s timeout";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("synthetic 50 agents @ 10 Hz\" needs 65.5 s"), std::string::npos) << e.what();
+  }
 }
 
 report::LoadCase passing_case(const std::string& name, double rate_hz, double p99_ms) {

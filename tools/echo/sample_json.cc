@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -13,9 +14,13 @@ using nlohmann::json;
 // NaN (an undefined theta') has no JSON spelling: null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json numbers(const std::vector<double>& v) {
+// A float as its shortest decimal (0.3, not the double nearest it, 0.30000001192092896).
+json number(float v) { return std::isfinite(v) ? json(std::strtod(fmt::format("{}", v).c_str(), nullptr)) : json(nullptr); }
+
+template <typename T>
+json numbers(const std::vector<T>& v) {
   json a = json::array();
-  for (const double x : v) a.push_back(number(x));
+  for (const T x : v) a.push_back(number(x));
   return a;
 }
 

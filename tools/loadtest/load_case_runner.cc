@@ -190,7 +190,7 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
 std::vector<std::string> LoadCaseRunner::replay_args(const LoadCaseSpec& spec, unsigned trajectory_workers,
                                                      const std::string& prefix) const {
   const config::LoadTestConfig& c = env_.config;
-  const double scored_s = c.warmup_s() + c.case_duration_s();
+  const double scored_s = c.warmup_s() + spec.duration_s;
   std::vector<std::string> args = {"--domain", std::to_string(env_.common.domain), "--dds-profile", env_.common.profile_path(),
                                    "--log-level", "warn", "--loop", "--wait-timeout", "30",
                                    // graph, every trajectory worker, behavior and this load test read rc/agents
@@ -276,7 +276,7 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
   }
   const bool up = workers > 0 && wait_for_services(workers, processes.size(), note);
   const auto case_start = std::chrono::steady_clock::now();
-  const double scored_s = c.warmup_s() + c.case_duration_s();
+  const double scored_s = c.warmup_s() + spec.duration_s;
   struct UsageAt {
     ProcessUsage usage;
     std::int64_t at_ns;

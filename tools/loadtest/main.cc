@@ -186,6 +186,7 @@ int run(int argc, char** argv) {
       lyft_path.clear();
     }
     auto cases = loadtest::load_matrix(env.config, lyft_path);
+    loadtest::check_case_timeouts(cases, env.config);
     if (use_running) {  // the worker count is whatever runs: one case per scene and rate
       std::erase_if(cases, [](const loadtest::LoadCaseSpec& c) { return c.trajectory_workers != 1; });
     }
