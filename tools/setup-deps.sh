@@ -15,6 +15,7 @@ packages=(
   libsystemd-dev
   clang-14 libclang-rt-14-dev
   tcpdump iproute2 procps python3
+  openssl libxml2-utils
   "$@"
 )
 

@@ -4,18 +4,11 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include "dds/topic_names.h"
 #include "health_config.pb.h"
 
 namespace roadcast::dds {
 
-inline constexpr const char* kAgentsTopic = "rc/agents";
-inline constexpr const char* kGraphTopic = "rc/graph";
-inline constexpr const char* kSpectrumForecastTopic = "rc/spectrum_forecast";
-inline constexpr const char* kTrajectoryForecastTopic = "rc/trajectory_forecast";
-inline constexpr const char* kBehaviorTopic = "rc/behavior";
-inline constexpr const char* kStatusTopic = "rc/status";
-// roadcast-loadtest's bare floor (LoadProbe), on the data topics' QoS.
-inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
 
 // Data topics: reliable, volatile, keep last 32 (a reader slower than its input loses the oldest
 // frames, which counts as a drop, and never blocks the writer).

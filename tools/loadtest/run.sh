@@ -2,7 +2,7 @@
 # The README's load test command: installs what is missing, builds the services, the replay, the
 # load test and the benchmarks, and runs the shipped matrix (tools/loadtest/loadtest.pbtxt),
 # writing REPORT.md, report.json and latency.svg beside this script (logs in logs/, not committed).
-# About 8 minutes on 2 cores; extra arguments go to roadcast-loadtest (--help lists them).
+# About 20 minutes on 2 cores; extra arguments go to roadcast-loadtest (--help lists them).
 #
 #   ./tools/loadtest/run.sh [--out DIR] [--no-benchmarks] ...
 set -euo pipefail

@@ -1,0 +1,52 @@
+#include "security/topic_grants.h"
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
+#include "dds/topic_names.h"
+
+namespace roadcast::security {
+
+const std::vector<TopicGrant>& program_grants() {
+  using namespace dds;  // the topic names
+  static const std::vector<TopicGrant> grants = {
+      {"roadcast-graph", {kGraphTopic, kStatusTopic}, {kAgentsTopic}},
+      {"roadcast-trajectory", {kTrajectoryForecastTopic, kStatusTopic}, {kAgentsTopic}},
+      {"roadcast-spectral", {kSpectrumForecastTopic, kStatusTopic}, {kGraphTopic}},
+      // The learned classifier reads the agents, the theta' rule stream 2's forecast.
+      {"roadcast-behavior", {kBehaviorTopic, kStatusTopic}, {kAgentsTopic, kSpectrumForecastTopic}},
+      {"roadcast-replay", {kAgentsTopic}, {}},
+      {"roadcast-echo", {}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},
+      // Its floor probe is a child process of the same identity, publisher and reader of the probe topic.
+      {"roadcast-loadtest", {kLoadProbeTopic}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic, kLoadProbeTopic}},
+  };
+  return grants;
+}
+
+std::optional<TopicGrant> program_grant(const std::string& identity) {
+  for (const TopicGrant& g : program_grants()) {
+    if (g.identity == identity) return g;
+  }
+  return std::nullopt;
+}
+
+void check_grant(const TopicGrant& grant) {
+  const std::string& id = grant.identity;
+  const bool name_ok = !id.empty() && id.size() <= 64 && id.front() != '.' && std::all_of(id.begin(), id.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '-' || c == '_' || c == '.';
+  });
+  if (!name_ok) {
+    throw std::invalid_argument("identity \"" + id + "\": 1 to 64 letters, digits, '-', '_' or '.', not starting with '.'");
+  }
+  for (const auto* topics : {&grant.publish, &grant.subscribe}) {
+    for (const std::string& t : *topics) {
+      const bool topic_ok = t.size() > 3 && t.rfind("rc/", 0) == 0 && t.back() != '/' && std::all_of(t.begin() + 3, t.end(), [](unsigned char c) {
+        return std::isalnum(c) || c == '_' || c == '/';
+      });
+      if (!topic_ok) throw std::invalid_argument("identity \"" + id + "\": topic \"" + t + "\" is not a RoadCast topic (rc/...)");
+    }
+  }
+}
+
+}  // namespace roadcast::security
