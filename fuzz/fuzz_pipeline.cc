@@ -22,7 +22,9 @@ void check_reads_back(const T& message) {
   ROADCAST_FUZZ_CHECK((back && to_cdr<T, PubSubType>(*back) == bytes), "a published message does not read back as itself");
 }
 
-void check_finite(const ::roadcast::TrajectoryForecast& f) {
+// published_modes: the config's; with fewer modes than the method has, the published ones' probabilities
+// sum to less than 1 (the rest is on the modes left out).
+void check_finite(const ::roadcast::TrajectoryForecast& f, std::uint32_t published_modes) {
   for (const auto& agent : f.agents()) {
     ROADCAST_FUZZ_CHECK(!agent.modes().empty(), "an agent forecast without a mode");
     double total = 0, previous = 1;
@@ -44,7 +46,9 @@ void check_finite(const ::roadcast::TrajectoryForecast& f) {
         ROADCAST_FUZZ_CHECK(std::isfinite(mode.rho()[s]) && std::abs(mode.rho()[s]) < 1, "a forecast rho outside (-1, 1)");
       }
     }
-    ROADCAST_FUZZ_CHECK(std::abs(total - 1.0) < 1e-6, "mode probabilities that do not sum to 1");
+    const bool every_mode = published_modes == 0 || agent.modes().size() < published_modes;
+    ROADCAST_FUZZ_CHECK(every_mode ? std::abs(total - 1.0) < 1e-6 : total > 0 && total < 1.0 + 1e-6,
+                        every_mode ? "mode probabilities that do not sum to 1" : "published modes' probabilities above 1 or none");
   }
 }
 
@@ -99,7 +103,8 @@ std::unique_ptr<Pipeline> Pipeline::with_shared_models() {
 
 Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
                    std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior)
-    : graph_(c.graph, counters_, [this] { return now_ns_; }),
+    : published_modes_(c.trajectory.published_modes()),
+      graph_(c.graph, counters_, [this] { return now_ns_; }),
       trajectory_(c.trajectory, std::move(trajectory), counters_, [this] { return now_ns_; }),
       spectral_(c.spectral, std::move(spectral), counters_, [this] { return now_ns_; }),
       behavior_(c.behavior, counters_, [this] { return now_ns_; }),
@@ -111,7 +116,7 @@ void Pipeline::agents(const ::roadcast::AgentFrame& sample) {
   ::roadcast::TrajectoryForecast forecast;
   if (trajectory_.process(sample, forecast)) {
     check_reads_back<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>(forecast);
-    check_finite(forecast);
+    check_finite(forecast, published_modes_);
   }
   ::roadcast::TrafficGraph out;
   if (!graph_.process(sample, out)) return;

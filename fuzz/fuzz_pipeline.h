@@ -49,6 +49,7 @@ class Pipeline {
            std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior);
 
   std::int64_t now_ns_ = 1'000'000'000;
+  std::uint32_t published_modes_;  // the trajectory config's: 0 publishes every mode
   core::ServiceCounters counters_;
   dds::GraphStep graph_;
   dds::TrajectoryStep trajectory_;
