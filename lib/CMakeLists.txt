@@ -29,7 +29,7 @@ roadcast_module(eval roadcast_learned roadcast_data roadcast_inspect fmt::fmt)
 roadcast_module(train roadcast_eval roadcast_learned fmt::fmt)
 find_package(nlohmann_json REQUIRED)
 # DDS Security's documents and keystore, free of DDS: the plugins read what it writes.
-roadcast_module(security fmt::fmt)
+roadcast_module(security roadcast_core fmt::fmt)
 roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)
 
 # The DDS glue: the only module that includes Fast DDS.

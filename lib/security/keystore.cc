@@ -1,0 +1,74 @@
+#include "security/keystore.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "security/governance_document.h"
+#include "security/openssl_command.h"
+
+namespace roadcast::security {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
+void new_key(const fs::path& key) {
+  openssl_or_throw(key.string(), {"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", key.string()});
+  fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
+}
+
+std::int64_t not_after(const KeystoreOptions& o) { return o.not_before_unix_s + static_cast<std::int64_t>(o.validity_days) * 86400; }
+
+void sign_document(const fs::path& ca_dir, const fs::path& xml, const fs::path& signed_out) {
+  openssl_or_throw(signed_out.string(), {"smime", "-sign", "-text", "-in", xml.string(), "-out", signed_out.string(), "-signer",
+                                         (ca_dir / "public" / "ca.cert.pem").string(), "-inkey", (ca_dir / "private" / "ca.key.pem").string()});
+}
+
+}  // namespace
+
+DistinguishedName identity_subject(const std::string& organization, const std::string& identity) {
+  return DistinguishedName({{"O", organization}, {"CN", identity}});
+}
+
+void create_keystore(const fs::path& dir, const KeystoreOptions& o) {
+  if (fs::exists(dir)) throw std::runtime_error(dir.string() + ": exists already; a keystore is made in a new folder");
+  fs::create_directories(dir / "public");
+  fs::create_directories(dir / "private");
+  fs::create_directories(dir / "enclaves");
+  const fs::path ca_key = dir / "private" / "ca.key.pem", ca_cert = dir / "public" / "ca.cert.pem";
+  new_key(ca_key);
+  const DistinguishedName ca({{"O", o.organization}, {"CN", o.organization + " CA"}});
+  openssl_or_throw(ca_cert.string(), {"req", "-new", "-x509", "-sha256", "-key", ca_key.string(), "-subj", ca.openssl_subject(), "-days",
+                                      std::to_string(o.validity_days), "-out", ca_cert.string()});
+  const fs::path governance = dir / "enclaves" / "governance.xml";
+  write_file(governance, governance_xml(roadcast_governance(o.domains)));
+  sign_document(dir, governance, dir / "enclaves" / "governance.p7s");
+  for (const TopicGrant& g : program_grants()) add_identity(dir, g, o);
+}
+
+void add_identity(const fs::path& dir, const TopicGrant& grant, const KeystoreOptions& o) {
+  check_grant(grant);
+  const fs::path d = dir / "enclaves" / grant.identity;
+  if (fs::exists(d)) throw std::runtime_error(d.string() + ": the identity exists already");
+  fs::create_directories(d);
+  const fs::path key = d / "key.pem", csr = d / "request.csr", cert = d / "cert.pem";
+  new_key(key);
+  const DistinguishedName subject = identity_subject(o.organization, grant.identity);
+  openssl_or_throw(csr.string(), {"req", "-new", "-sha256", "-key", key.string(), "-subj", subject.openssl_subject(), "-out", csr.string()});
+  openssl_or_throw(cert.string(), {"x509", "-req", "-sha256", "-in", csr.string(), "-CA", (dir / "public" / "ca.cert.pem").string(), "-CAkey",
+                                   (dir / "private" / "ca.key.pem").string(), "-set_serial", fmt::format("{}", std::hash<std::string>{}(grant.identity) >> 1), "-days",
+                                   std::to_string(o.validity_days), "-out", cert.string()});
+  fs::remove(csr);
+  const fs::path permissions = d / "permissions.xml";
+  write_file(permissions, permissions_xml(grant, subject.rfc2253(), {o.not_before_unix_s, not_after(o)}, o.domains));
+  sign_document(dir, permissions, d / "permissions.p7s");
+}
+
+}  // namespace roadcast::security

@@ -1,0 +1,39 @@
+// A RoadCast keystore: one CA (EC prime256v1, SHA-256: the only curve and digest the plugins
+// accept) that issues every identity's certificate and signs the governance and every
+// permissions document. Layout after SROS2's:
+//
+//   DIR/public/ca.cert.pem                   the CA certificate (identity and permissions CA)
+//   DIR/private/ca.key.pem                   its key (0600); keep it off the vehicle
+//   DIR/enclaves/governance.xml, .p7s        the domain's governance, and as signed
+//   DIR/enclaves/NAME/cert.pem, key.pem      an identity's certificate and key (0600)
+//   DIR/enclaves/NAME/permissions.xml, .p7s  its permissions, and as signed
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "security/distinguished_name.h"
+#include "security/permissions_document.h"
+#include "security/topic_grants.h"
+
+namespace roadcast::security {
+
+struct KeystoreOptions {
+  std::string organization = "RoadCast";
+  // Certificates are valid from their making (openssl 3.0 sets no other start) for validity_days;
+  // the permissions from not_before_unix_s (the making, by the tool) for as long.
+  std::int64_t not_before_unix_s = 0;
+  int validity_days = 365;
+  DomainRange domains;
+};
+
+DistinguishedName identity_subject(const std::string& organization, const std::string& identity);
+
+// Makes DIR (which must not exist) with the CA, the governance and an identity for each of
+// RoadCast's programs. Throws std::runtime_error naming the step and openssl's words.
+void create_keystore(const std::filesystem::path& dir, const KeystoreOptions& options);
+// A further identity (a consumer, say) in an existing keystore, issued by its CA.
+void add_identity(const std::filesystem::path& dir, const TopicGrant& grant, const KeystoreOptions& options);
+
+}  // namespace roadcast::security

@@ -1,0 +1,110 @@
+#include "security/keystore_check.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "security/distinguished_name.h"
+#include "security/openssl_command.h"
+
+namespace roadcast::security {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+// The text after "prefix" on openssl's output, or "" when it printed something else.
+std::string after(const std::string& output, const std::string& prefix) {
+  return output.rfind(prefix, 0) == 0 ? trimmed(output.substr(prefix.size())) : "";
+}
+
+FileCheck check_certificate(const fs::path& cert, const fs::path& ca) {
+  FileCheck c{cert, false, ""};
+  if (!fs::exists(cert)) return {cert, false, "missing"};
+  const CommandResult issued = run_openssl({"verify", "-CAfile", ca.string(), cert.string()});
+  if (issued.exit_code != 0) return {cert, false, "not issued by the keystore's CA or expired: " + trimmed(issued.output)};
+  const CommandResult end = run_openssl({"x509", "-noout", "-enddate", "-in", cert.string()});
+  c.ok = true;
+  c.detail = "issued by the keystore's CA, valid until " + after(end.output, "notAfter=");
+  return c;
+}
+
+FileCheck check_key(const fs::path& key, const fs::path& cert) {
+  if (!fs::exists(key)) return {key, false, "missing"};
+  struct stat st{};
+  if (::stat(key.c_str(), &st) != 0) return {key, false, "cannot be read"};
+  if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0) return {key, false, "readable by others than its owner (chmod 600)"};
+  const CommandResult from_key = run_openssl({"pkey", "-pubout", "-in", key.string()});
+  if (from_key.exit_code != 0) return {key, false, "not a private key: " + trimmed(from_key.output)};
+  const CommandResult from_cert = run_openssl({"x509", "-noout", "-pubkey", "-in", cert.string()});
+  if (from_cert.exit_code != 0 || from_cert.output != from_key.output) return {key, false, "not the key of " + cert.filename().string()};
+  return {key, true, "the private key of " + cert.filename().string() + ", owner only"};
+}
+
+// The signed document's content, when the CA signed it and it is unchanged.
+FileCheck check_signed(const fs::path& signed_doc, const fs::path& ca, std::string& content) {
+  if (!fs::exists(signed_doc)) return {signed_doc, false, "missing"};
+  const fs::path out = fs::temp_directory_path() / ("roadcast-keystore-check-" + std::to_string(::getpid()) + ".xml");
+  const CommandResult r = run_openssl({"smime", "-verify", "-text", "-in", signed_doc.string(), "-CAfile", ca.string(), "-out", out.string()});
+  content = read_all(out);
+  fs::remove(out);
+  if (r.exit_code != 0) return {signed_doc, false, "not signed by the keystore's CA, or changed since: " + trimmed(r.output)};
+  return {signed_doc, true, "signed by the keystore's CA, unchanged"};
+}
+
+std::string between(const std::string& s, const std::string& open, const std::string& close) {
+  const auto a = s.find(open);
+  if (a == std::string::npos) return "";
+  const auto b = s.find(close, a + open.size());
+  return b == std::string::npos ? "" : s.substr(a + open.size(), b - a - open.size());
+}
+
+}  // namespace
+
+std::vector<FileCheck> check_keystore(const fs::path& dir) {
+  const fs::path ca = dir / "public" / "ca.cert.pem";
+  if (!fs::exists(ca)) throw std::runtime_error(dir.string() + ": no keystore here (no public/ca.cert.pem)");
+  std::vector<FileCheck> out;
+  out.push_back(check_certificate(ca, ca));
+  std::string governance;
+  out.push_back(check_signed(dir / "enclaves" / "governance.p7s", ca, governance));
+  std::vector<fs::path> identities;
+  if (fs::is_directory(dir / "enclaves")) {
+    for (const auto& e : fs::directory_iterator(dir / "enclaves")) {
+      if (e.is_directory()) identities.push_back(e.path());
+    }
+  }
+  std::sort(identities.begin(), identities.end());
+  for (const fs::path& d : identities) {
+    const fs::path cert = d / "cert.pem";
+    const FileCheck c = check_certificate(cert, ca);
+    out.push_back(c);
+    out.push_back(check_key(d / "key.pem", cert));
+    std::string permissions;
+    FileCheck p = check_signed(d / "permissions.p7s", ca, permissions);
+    if (p.ok && c.ok) {
+      const CommandResult subject = run_openssl({"x509", "-noout", "-subject", "-nameopt", "RFC2253", "-in", cert.string()});
+      const std::string want = after(subject.output, "subject=");
+      const std::string got = between(permissions, "<subject_name>", "</subject_name>");
+      if (got != want) p = {p.file, false, "its subject_name \"" + got + "\" is not the certificate's subject \"" + want + "\" (RFC 2253)"};
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace roadcast::security

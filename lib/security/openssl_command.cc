@@ -1,0 +1,40 @@
+#include "security/openssl_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "core/child_process.h"
+
+namespace roadcast::security {
+
+CommandResult run_openssl(const std::vector<std::string>& args) {
+  const char* named = std::getenv("ROADCAST_OPENSSL");
+  const std::string path = named != nullptr && *named != '\0' ? named : "/usr/bin/openssl";
+  static int calls = 0;
+  const std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                    ("roadcast-openssl-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".log");
+  CommandResult r;
+  {
+    core::ChildProcess p(path, args, out.string(), true);
+    const auto code = p.wait(std::chrono::minutes(2));
+    r.exit_code = code.value_or(-1);
+  }
+  std::ifstream log(out);
+  r.output.assign(std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>());
+  std::filesystem::remove(out);
+  return r;
+}
+
+std::string openssl_or_throw(const std::string& what, const std::vector<std::string>& args) {
+  CommandResult r = run_openssl(args);
+  if (r.exit_code != 0) throw std::runtime_error(what + ": openssl exited " + std::to_string(r.exit_code) + ": " + r.output);
+  return r.output;
+}
+
+}  // namespace roadcast::security
