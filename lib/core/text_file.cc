@@ -1,7 +1,7 @@
 #include "core/text_file.h"
 
 #include <fstream>
-#include <sstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace roadcast::core {
@@ -13,9 +13,11 @@ void write_text_file(const std::string& path, const std::string& text) {
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path);
-  std::ostringstream text;
-  if (!in || !(text << in.rdbuf())) throw std::runtime_error(path + ": cannot read");
-  return text.str();
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  // Not `text << in.rdbuf()`: it fails on an empty file, which is a file of no text.
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw std::runtime_error(path + ": cannot read");
+  return text;
 }
 
 }  // namespace roadcast::core

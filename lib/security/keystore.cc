@@ -1,10 +1,10 @@
 #include "security/keystore.h"
 
-#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "core/text_file.h"
 #include "security/governance_document.h"
 #include "security/openssl_command.h"
 
@@ -12,12 +12,6 @@ namespace roadcast::security {
 namespace {
 
 namespace fs = std::filesystem;
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
-}
 
 void new_key(const fs::path& key) {
   openssl_or_throw(key.string(), {"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", key.string()});
@@ -48,7 +42,7 @@ void create_keystore(const fs::path& dir, const KeystoreOptions& o) {
   openssl_or_throw(ca_cert.string(), {"req", "-new", "-x509", "-sha256", "-key", ca_key.string(), "-subj", ca.openssl_subject(), "-days",
                                       std::to_string(o.validity_days), "-out", ca_cert.string()});
   const fs::path governance = dir / "enclaves" / "governance.xml";
-  write_file(governance, governance_xml(roadcast_governance(o.domains)));
+  core::write_text_file(governance.string(), governance_xml(roadcast_governance(o.domains)));
   sign_document(dir, governance, dir / "enclaves" / "governance.p7s");
   for (const TopicGrant& g : program_grants()) add_identity(dir, g, o);
 }
@@ -67,7 +61,7 @@ void add_identity(const fs::path& dir, const TopicGrant& grant, const KeystoreOp
                                    std::to_string(o.validity_days), "-out", cert.string()});
   fs::remove(csr);
   const fs::path permissions = d / "permissions.xml";
-  write_file(permissions, permissions_xml(grant, subject.rfc2253(), {o.not_before_unix_s, not_after(o)}, o.domains));
+  core::write_text_file(permissions.string(), permissions_xml(grant, subject.rfc2253(), {o.not_before_unix_s, not_after(o)}, o.domains));
   sign_document(dir, permissions, d / "permissions.p7s");
 }
 

@@ -4,11 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
+#include "core/text_file.h"
 #include "security/distinguished_name.h"
 #include "security/openssl_command.h"
 
@@ -16,11 +14,6 @@ namespace roadcast::security {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
@@ -60,7 +53,7 @@ FileCheck check_signed(const fs::path& signed_doc, const fs::path& ca, std::stri
   if (!fs::exists(signed_doc)) return {signed_doc, false, "missing"};
   const fs::path out = fs::temp_directory_path() / ("roadcast-keystore-check-" + std::to_string(::getpid()) + ".xml");
   const CommandResult r = run_openssl({"smime", "-verify", "-text", "-in", signed_doc.string(), "-CAfile", ca.string(), "-out", out.string()});
-  content = read_all(out);
+  content = fs::exists(out) ? core::read_text_file(out.string()) : "";
   fs::remove(out);
   if (r.exit_code != 0) return {signed_doc, false, "not signed by the keystore's CA, or changed since: " + trimmed(r.output)};
   return {signed_doc, true, "signed by the keystore's CA, unchanged"};

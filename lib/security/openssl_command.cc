@@ -5,11 +5,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "core/child_process.h"
+#include "core/text_file.h"
 
 namespace roadcast::security {
 
@@ -25,8 +24,7 @@ CommandResult run_openssl(const std::vector<std::string>& args) {
     const auto code = p.wait(std::chrono::minutes(2));
     r.exit_code = code.value_or(-1);
   }
-  std::ifstream log(out);
-  r.output.assign(std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>());
+  r.output = core::read_text_file(out.string());
   std::filesystem::remove(out);
   return r;
 }
