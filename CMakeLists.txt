@@ -48,6 +48,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 # The loopback-only DDS profile every program loads unless told otherwise (deploy/dds/).
 set(ROADCAST_DEFAULT_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-loopback.xml")
+set(ROADCAST_SECURE_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-secure-loopback.xml")
 
 add_subdirectory(idl)
 add_subdirectory(lib)

@@ -3,32 +3,42 @@
 # the synthetic default (or of the dataset paths given), shows live forecasts and every stage's
 # status, and after --duration seconds (default 20) or Ctrl-C stops everything it started.
 #
-#   ./deploy/demo.sh [--duration S] [--rate R] [DATASET_PATH ...]
+#   ./deploy/demo.sh [--duration S] [--rate R] [--secure] [DATASET_PATH ...]
 #
-# DDS stays on loopback (deploy/dds/roadcast-loopback.xml). ROADCAST_DEMO_DOMAIN picks the domain
-# (default 42); ROADCAST_SKIP_BUILD=1 uses an existing build.
+# DDS stays on loopback (deploy/dds/roadcast-loopback.xml). --secure makes a throwaway keystore
+# (roadcast-keystore create) and runs every process under DDS Security as its own identity, on
+# deploy/dds/roadcast-secure-loopback.xml. ROADCAST_DEMO_DOMAIN picks the domain (default 42);
+# ROADCAST_SKIP_BUILD=1 uses an existing build.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="${ROADCAST_BUILD_DIR:-$root/build}"
 domain="${ROADCAST_DEMO_DOMAIN:-42}"
 duration=20
 rate=1
+secure=0
 paths=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --duration) duration=$2; shift 2 ;;
     --rate) rate=$2; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    --secure) secure=1; shift ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) paths+=("$1"); shift ;;
   esac
 done
 
 if [ "${ROADCAST_SKIP_BUILD:-0}" != 1 ]; then
   "$root/tools/build.sh" roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior \
-    roadcast-replay roadcast-echo
+    roadcast-replay roadcast-echo roadcast-keystore
 fi
 
 logs=$(mktemp -d)
+if [ $secure -eq 1 ]; then
+  "$build/tools/keystore/roadcast-keystore" create "$logs/keystore" --days 1 --domain-min "$domain" --domain-max "$domain"
+  "$build/tools/keystore/roadcast-keystore" verify "$logs/keystore" >"$logs/keystore-verify.txt"
+  # Every program below runs as its own identity of it (their default --identity).
+  export ROADCAST_KEYSTORE="$logs/keystore"
+fi
 pids=()
 stop_all() {
   trap - INT TERM EXIT
@@ -47,7 +57,7 @@ stop_all() {
 trap stop_all EXIT
 trap 'exit 0' INT TERM
 
-echo "demo: domain $domain, four services, replay of ${paths[*]:-the synthetic default} for ${duration} s"
+echo "demo: domain $domain, four services, replay of ${paths[*]:-the synthetic default} for ${duration} s$([ $secure -eq 1 ] && echo ", under DDS Security (keystore $logs/keystore)")"
 for s in graph trajectory spectral behavior; do
   "$build/services/roadcast-$s" --domain "$domain" >"$logs/$s.log" 2>&1 &
   pids+=($!)

@@ -33,5 +33,6 @@ roadcast_module(security roadcast_core fmt::fmt)
 roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)
 
 # The DDS glue: the only module that includes Fast DDS.
-roadcast_module(dds roadcast_core roadcast_graph roadcast_forecast roadcast_behavior roadcast_idl CLI11::CLI11 spdlog::spdlog)
-target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}")
+roadcast_module(dds roadcast_core roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
+  ROADCAST_SECURE_DDS_PROFILE="${ROADCAST_SECURE_DDS_PROFILE}")

@@ -40,45 +40,32 @@ roadcast_test(train_test roadcast_train)
 roadcast_test(loadtest_test roadcast_loadtest)
 roadcast_test(dds_conversion_test roadcast_dds)
 
-# Multi-process tests: the built services and tools driven over DDS on loopback.
-add_executable(graph_service_test integration/graph_service_test.cc)
-target_link_libraries(graph_service_test PRIVATE roadcast_dds roadcast_data GTest::gtest_main)
-target_compile_definitions(graph_service_test PRIVATE
-  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
-  ROADCAST_GRAPH_SERVICE="$<TARGET_FILE:roadcast-graph>"
-  ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>"
-  ROADCAST_ECHO_TOOL="$<TARGET_FILE:roadcast-echo>")
-add_dependencies(graph_service_test roadcast-graph roadcast-replay roadcast-echo)
-gtest_discover_tests(graph_service_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+# Multi-process tests: the built services and tools driven over DDS on loopback. Each gets the
+# profiles' paths and every program's (ROADCAST_SERVICE_DIR for the four services), links the
+# DDS glue, the data module and ARGN, and is discovered with the test properties given after it.
+set(roadcast_programs roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-echo roadcast-loadtest)
+function(roadcast_process_test name libraries)
+  add_executable(${name} integration/${name}.cc)
+  target_link_libraries(${name} PRIVATE roadcast_dds roadcast_data ${libraries} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
+    ROADCAST_SECURE_DDS_PROFILE="${ROADCAST_SECURE_DDS_PROFILE}"
+    ROADCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>"
+    ROADCAST_GRAPH_SERVICE="$<TARGET_FILE:roadcast-graph>"
+    ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>"
+    ROADCAST_ECHO_TOOL="$<TARGET_FILE:roadcast-echo>"
+    ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>")
+  add_dependencies(${name} ${roadcast_programs})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
+endfunction()
 
-add_executable(pipeline_test integration/pipeline_test.cc)
-target_link_libraries(pipeline_test PRIVATE roadcast_dds roadcast_learned roadcast_data GTest::gtest_main)
-target_compile_definitions(pipeline_test PRIVATE
-  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
-  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>")
-add_dependencies(pipeline_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior)
-gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
-
-add_executable(health_test integration/health_test.cc)
-target_link_libraries(health_test PRIVATE roadcast_dds roadcast_data GTest::gtest_main)
-target_compile_definitions(health_test PRIVATE
-  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
-  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>"
-  ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>")
-add_dependencies(health_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay)
-gtest_discover_tests(health_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
-
-add_executable(faults_test integration/faults_test.cc)
-target_link_libraries(faults_test PRIVATE roadcast_dds roadcast_data roadcast_loadtest GTest::gtest_main)
-target_compile_definitions(faults_test PRIVATE
-  ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
-  ROADCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ROADCAST_SERVICE_DIR="$<TARGET_FILE_DIR:roadcast-graph>"
-  ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>"
-  ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>")
-add_dependencies(faults_test roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-loadtest)
+roadcast_process_test(graph_service_test "" TIMEOUT 120)
+roadcast_process_test(pipeline_test roadcast_learned TIMEOUT 120)
+roadcast_process_test(secured_test "" TIMEOUT 180)
+roadcast_process_test(health_test "" TIMEOUT 120)
 # Alone: they compare latencies and gaps, which the other tests beside them on 2 cores would decide.
-gtest_discover_tests(faults_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+roadcast_process_test(faults_test roadcast_loadtest TIMEOUT 180 RUN_SERIAL TRUE)
 
 set(guard ${CMAKE_CURRENT_SOURCE_DIR}/integration/outside_loopback_guard.sh)
 add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
@@ -86,13 +73,20 @@ add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo> 66)
 set_tests_properties(LoopbackOnly.NoPacketLeavesLoopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+add_test(NAME Secured.NoPlainTextOnTheWire
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/plaintext_capture.sh $<TARGET_FILE:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo> $<TARGET_FILE:roadcast-keystore> 97)
+set_tests_properties(Secured.NoPlainTextOnTheWire PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 if(ROADCAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
 add_test(NAME Demo.LivePipelineAndCleanStop
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(Demo.LivePipelineAndCleanStop PROPERTIES TIMEOUT 120)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 71)
+add_test(NAME Demo.SecuredLivePipelineAndCleanStop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 98 --secure)
+set_tests_properties(Demo.LivePipelineAndCleanStop Demo.SecuredLivePipelineAndCleanStop PROPERTIES TIMEOUT 120)
 
 add_test(NAME Tools.TrainResumeEvaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
@@ -110,8 +104,9 @@ if(CycloneDDS_FOUND)
   # Under the packet guard: Cyclone's loopback config must keep it on loopback too.
   add_test(NAME Interop.CycloneConsumerReadsRoadCastTopics
            COMMAND ${guard} 72 ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_interop.sh ${PROJECT_SOURCE_DIR}
-                   $<TARGET_FILE_DIR:roadcast-graph> $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:cyclone_subscriber>)
-  set_tests_properties(Interop.CycloneConsumerReadsRoadCastTopics PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+                   $<TARGET_FILE_DIR:roadcast-graph> $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:cyclone_subscriber>
+                   $<TARGET_FILE:roadcast-echo> $<TARGET_FILE:roadcast-keystore>)
+  set_tests_properties(Interop.CycloneConsumerReadsRoadCastTopics PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 else()
   message(WARNING "Cyclone DDS not found: the interop test is not built (tools/setup-deps.sh installs it)")
 endif()

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -9,22 +10,23 @@
 
 namespace roadcast::dds {
 
-std::string default_dds_profile_path() {
+std::string default_dds_profile_path(bool secure) {
   if (const char* env = std::getenv("ROADCAST_DDS_PROFILE"); env != nullptr && *env != '\0') return env;
-  return ROADCAST_DEFAULT_DDS_PROFILE;
+  return secure ? ROADCAST_SECURE_DDS_PROFILE : ROADCAST_DEFAULT_DDS_PROFILE;
 }
 
-void load_dds_profile(const std::string& path) {
+void load_dds_profile(const std::string& path, bool secure) {
   // Fast DDS keeps the first profile of a name a process loads: a second file would be ignored.
-  static std::string loaded;
-  if (!loaded.empty() && loaded != path) {
-    throw std::runtime_error(path + ": this process already runs on the DDS profile " + loaded + " (one per process)");
+  static std::map<bool, std::string> loaded;
+  if (const auto it = loaded.find(secure); it != loaded.end() && it->second != path) {
+    throw std::runtime_error(path + ": this process already runs on the DDS profile " + it->second + " (one per process" +
+                             (secure ? " for secured participants)" : ")"));
   }
-  load_dds_profile_file(path);
-  loaded = path;
+  load_dds_profile_file(path, secure);
+  loaded[secure] = path;
 }
 
-void load_dds_profile_file(const std::string& path) {
+void load_dds_profile_file(const std::string& path, bool secure) {
   using eprosima::fastdds::dds::DomainParticipantFactory;
   using eprosima::fastrtps::types::ReturnCode_t;
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": DDS profile not found");
@@ -33,9 +35,15 @@ void load_dds_profile_file(const std::string& path) {
     throw std::runtime_error(path + ": DDS profile does not parse (see the XMLPARSER errors above)");
   }
   eprosima::fastdds::dds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error(path + ": DDS profile has no participant profile '" + std::string(kParticipantProfile) + "'");
+  if (factory->get_participant_qos_from_profile(participant_profile(secure), qos) == ReturnCode_t::RETCODE_OK) return;
+  if (secure) {
+    throw std::runtime_error(path + ": a keystore needs a secure DDS profile, with a participant profile '" + kSecureParticipantProfile +
+                             "' (deploy/dds/roadcast-secure-loopback.xml is one)");
   }
+  if (factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) == ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
+  }
+  throw std::runtime_error(path + ": DDS profile has no participant profile '" + std::string(kParticipantProfile) + "'");
 }
 
 }  // namespace roadcast::dds

@@ -9,16 +9,31 @@ namespace roadcast::dds {
 
 // The participant profile every RoadCast profile file defines.
 inline constexpr const char* kParticipantProfile = "roadcast_participant";
+// The one a program run with a keystore takes, from a secure profile file (it names the security
+// plugins): a name of its own, so that one process can hold a plain and a secured participant
+// (the load test measures both in one run) and one file can define both.
+inline constexpr const char* kSecureParticipantProfile = "roadcast_secure_participant";
+inline const char* participant_profile(bool secure) { return secure ? kSecureParticipantProfile : kParticipantProfile; }
 
 // ROADCAST_DDS_PROFILE from the environment when set, else the loopback-only profile of this
-// source tree (deploy/dds/roadcast-loopback.xml).
-std::string default_dds_profile_path();
+// source tree: deploy/dds/roadcast-loopback.xml, or with a keystore (`secure`) its secured form
+// deploy/dds/roadcast-secure-loopback.xml.
+std::string default_dds_profile_path(bool secure = false);
 
-// Throws std::runtime_error when the file is absent, does not parse, or lacks kParticipantProfile,
-// and when the process already loaded another profile file (Fast DDS would keep the first).
-void load_dds_profile(const std::string& path);
+// Who a participant is under DDS Security: an identity of a keystore (roadcast-keystore). An empty
+// keystore: unsecured.
+struct ParticipantSecurity {
+  std::string keystore;
+  std::string identity;
+  bool enabled() const { return !keystore.empty(); }
+};
+
+// Throws std::runtime_error when the file is absent, does not parse, or lacks
+// participant_profile(secure), and when the process already loaded another profile file for it
+// (Fast DDS would keep the first).
+void load_dds_profile(const std::string& path, bool secure = false);
 // The same without the once-per-process guard: Fast DDS parses `path` and its participant profile
 // is looked up (the fuzz target runs this, forgetting the profiles between inputs).
-void load_dds_profile_file(const std::string& path);
+void load_dds_profile_file(const std::string& path, bool secure = false);
 
 }  // namespace roadcast::dds

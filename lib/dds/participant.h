@@ -20,14 +20,18 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "dds/dds_profile.h"
 #include "dds/guarded_type_support.h"
 
 namespace roadcast::dds {
 
 class DdsParticipant {
  public:
-  // Loads the profile (fatal when it cannot be), then joins `domain_id` with it.
-  DdsParticipant(int domain_id, const std::string& profile_path);
+  // Loads the profile (fatal when it cannot be), then joins `domain_id` with it. With a keystore,
+  // first checks the identity's credentials whole and adds them to the profile, which must name
+  // the security plugins (security::check_secure_profile); without one, a profile that turns
+  // security on is refused. Every refusal throws std::runtime_error naming the file and the reason.
+  DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security = {});
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;

@@ -1,17 +1,32 @@
 #include "dds/program_options.h"
 
+#include <cstdlib>
+
 #include "core/program_setup.h"
-#include "dds/dds_profile.h"
 
 namespace roadcast::dds {
 
-std::string CommonOptions::profile_path() const { return dds_profile.empty() ? default_dds_profile_path() : dds_profile; }
+std::string CommonOptions::keystore_dir() const {
+  if (!keystore.empty()) return keystore;
+  const char* env = std::getenv("ROADCAST_KEYSTORE");
+  return env == nullptr ? "" : env;
+}
 
-void add_common_options(CLI::App& app, CommonOptions& o) {
+std::string CommonOptions::profile_path() const {
+  return dds_profile.empty() ? default_dds_profile_path(!keystore_dir().empty()) : dds_profile;
+}
+
+void add_common_options(CLI::App& app, CommonOptions& o, const std::string& program) {
+  o.identity = program;
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--dds-profile", o.dds_profile,
                  "Fast DDS XML profile (default: $ROADCAST_DDS_PROFILE, else the loopback-only "
-                 "deploy/dds/roadcast-loopback.xml); a profile that cannot be loaded is fatal");
+                 "deploy/dds/roadcast-loopback.xml, or with a keystore deploy/dds/roadcast-secure-loopback.xml); a "
+                 "profile that cannot be loaded is fatal");
+  app.add_option("--keystore", o.keystore,
+                 "Run under DDS Security as --identity of this roadcast-keystore folder (default: $ROADCAST_KEYSTORE; "
+                 "neither: unsecured). Its files are checked at start: a bad one is fatal, naming the file and why");
+  app.add_option("--identity", o.identity, "The keystore identity to run as")->capture_default_str();
   core::add_log_level_option(app, o.log_level);
 }
 

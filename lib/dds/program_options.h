@@ -1,4 +1,5 @@
-// The flags every RoadCast program shares (--domain, --dds-profile, --log-level), and logging.
+// The flags every RoadCast program shares (--domain, --dds-profile, --keystore, --identity,
+// --log-level), and logging.
 #pragma once
 
 #include <functional>
@@ -6,17 +7,24 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dds/dds_profile.h"
+
 namespace roadcast::dds {
 
 struct CommonOptions {
   int domain = 0;
-  std::string dds_profile;  // empty: default_dds_profile_path()
+  std::string dds_profile;  // empty: default_dds_profile_path(secured)
+  std::string keystore;     // empty: $ROADCAST_KEYSTORE, and when that is unset too, unsecured
+  std::string identity;     // the keystore identity; add_common_options sets the program's name
   std::string log_level = "info";
 
+  std::string keystore_dir() const;
   std::string profile_path() const;
+  ParticipantSecurity security() const { return {keystore_dir(), identity}; }
 };
 
-void add_common_options(CLI::App& app, CommonOptions& options);
+// `program`: the program's name, its identity in a keystore ("roadcast-graph").
+void add_common_options(CLI::App& app, CommonOptions& options, const std::string& program);
 // Logs to stderr under `name` at the chosen level.
 void setup_logging(const std::string& name, const CommonOptions& options);
 

@@ -20,7 +20,7 @@ template <typename Config>
 class ServiceCommandLine {
  public:
   ServiceCommandLine(CLI::App& app, std::string service, const std::string& config_help) : service_(std::move(service)) {
-    add_common_options(app, common_);
+    add_common_options(app, common_, service_);
     app.add_option("--config", config_path_, config_help + " in protobuf text format; absent fields keep their defaults")
         ->check(CLI::ExistingFile);
   }

@@ -61,7 +61,7 @@ void add_identity(const fs::path& dir, const TopicGrant& grant, const KeystoreOp
                                    std::to_string(o.validity_days), "-out", cert.string()});
   fs::remove(csr);
   const fs::path permissions = d / "permissions.xml";
-  core::write_text_file(permissions.string(), permissions_xml(grant, subject.rfc2253(), {o.not_before_unix_s, not_after(o)}, o.domains));
+  core::write_text_file(permissions.string(), permissions_xml(grant, subject.rfc2253(), widened_for_local_time({o.not_before_unix_s, not_after(o)}), o.domains));
   sign_document(dir, permissions, d / "permissions.p7s");
 }
 

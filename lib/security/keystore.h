@@ -21,8 +21,9 @@ namespace roadcast::security {
 
 struct KeystoreOptions {
   std::string organization = "RoadCast";
-  // Certificates are valid from their making (openssl 3.0 sets no other start) for validity_days;
-  // the permissions from not_before_unix_s (the making, by the tool) for as long.
+  // Certificates are valid from their making (openssl 3.0 sets no other start) for validity_days
+  // (negative: expired, for tests); the permissions from not_before_unix_s (the making, by the
+  // tool) for as long, widened for Fast DDS's reading in local time (widened_for_local_time).
   std::int64_t not_before_unix_s = 0;
   int validity_days = 365;
   DomainRange domains;

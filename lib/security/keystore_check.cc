@@ -4,11 +4,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <ctime>
+#include <optional>
 #include <stdexcept>
 
 #include "core/text_file.h"
 #include "security/distinguished_name.h"
 #include "security/openssl_command.h"
+#include "security/permissions_document.h"
 
 namespace roadcast::security {
 namespace {
@@ -66,36 +69,55 @@ std::string between(const std::string& s, const std::string& open, const std::st
   return b == std::string::npos ? "" : s.substr(a + open.size(), b - a - open.size());
 }
 
+fs::path ca_certificate(const fs::path& dir) { return dir / "public" / "ca.cert.pem"; }
+
+// The permissions' validity (dateTimes in UTC, as permissions_xml writes them) against now.
+FileCheck check_window(const fs::path& file, const std::string& permissions, std::int64_t now_unix_s) {
+  const std::string from = between(permissions, "<not_before>", "</not_before>"), to = between(permissions, "<not_after>", "</not_after>");
+  const std::optional<std::int64_t> from_s = parse_utc_date_time(from), to_s = parse_utc_date_time(to);
+  if (!from_s || !to_s) return {file, false, "its validity \"" + from + "\" to \"" + to + "\" is not a pair of UTC dateTimes"};
+  if (now_unix_s < *from_s) return {file, false, "not valid before " + from + " UTC"};
+  if (now_unix_s > *to_s) return {file, false, "expired at " + to + " UTC"};
+  return {file, true, "signed by the keystore's CA, unchanged, valid until " + to + " UTC"};
+}
+
 }  // namespace
 
-std::vector<FileCheck> check_keystore(const fs::path& dir) {
-  const fs::path ca = dir / "public" / "ca.cert.pem";
+std::vector<FileCheck> check_domain_files(const fs::path& dir) {
+  const fs::path ca = ca_certificate(dir);
   if (!fs::exists(ca)) throw std::runtime_error(dir.string() + ": no keystore here (no public/ca.cert.pem)");
-  std::vector<FileCheck> out;
-  out.push_back(check_certificate(ca, ca));
   std::string governance;
-  out.push_back(check_signed(dir / "enclaves" / "governance.p7s", ca, governance));
-  std::vector<fs::path> identities;
+  return {check_certificate(ca, ca), check_signed(dir / "enclaves" / "governance.p7s", ca, governance)};
+}
+
+std::vector<FileCheck> check_identity(const fs::path& dir, const std::string& identity, std::int64_t now_unix_s) {
+  const fs::path ca = ca_certificate(dir), d = dir / "enclaves" / identity, cert = d / "cert.pem";
+  if (!fs::is_directory(d)) return {{d, false, "no such identity in the keystore (roadcast-keystore add-identity makes one)"}};
+  const FileCheck c = check_certificate(cert, ca);
+  std::string permissions;
+  FileCheck p = check_signed(d / "permissions.p7s", ca, permissions);
+  if (p.ok && c.ok) {
+    const CommandResult subject = run_openssl({"x509", "-noout", "-subject", "-nameopt", "RFC2253", "-in", cert.string()});
+    const std::string want = after(subject.output, "subject=");
+    const std::string got = between(permissions, "<subject_name>", "</subject_name>");
+    if (got != want) p = {p.file, false, "its subject_name \"" + got + "\" is not the certificate's subject \"" + want + "\" (RFC 2253)"};
+  }
+  if (p.ok) p = check_window(p.file, permissions, now_unix_s);
+  return {c, check_key(d / "key.pem", cert), p};
+}
+
+std::vector<FileCheck> check_keystore(const fs::path& dir) {
+  std::vector<FileCheck> out = check_domain_files(dir);
+  std::vector<std::string> identities;
   if (fs::is_directory(dir / "enclaves")) {
     for (const auto& e : fs::directory_iterator(dir / "enclaves")) {
-      if (e.is_directory()) identities.push_back(e.path());
+      if (e.is_directory()) identities.push_back(e.path().filename().string());
     }
   }
   std::sort(identities.begin(), identities.end());
-  for (const fs::path& d : identities) {
-    const fs::path cert = d / "cert.pem";
-    const FileCheck c = check_certificate(cert, ca);
-    out.push_back(c);
-    out.push_back(check_key(d / "key.pem", cert));
-    std::string permissions;
-    FileCheck p = check_signed(d / "permissions.p7s", ca, permissions);
-    if (p.ok && c.ok) {
-      const CommandResult subject = run_openssl({"x509", "-noout", "-subject", "-nameopt", "RFC2253", "-in", cert.string()});
-      const std::string want = after(subject.output, "subject=");
-      const std::string got = between(permissions, "<subject_name>", "</subject_name>");
-      if (got != want) p = {p.file, false, "its subject_name \"" + got + "\" is not the certificate's subject \"" + want + "\" (RFC 2253)"};
-    }
-    out.push_back(p);
+  const std::int64_t now = static_cast<std::int64_t>(std::time(nullptr));
+  for (const std::string& identity : identities) {
+    for (FileCheck& c : check_identity(dir, identity, now)) out.push_back(std::move(c));
   }
   return out;
 }

@@ -1,9 +1,12 @@
-// What roadcast-keystore list and verify report: every file of a keystore checked with openssl
-// against the keystore's CA (certificates issued by it and unexpired, each key the pair of its
-// certificate and private to its owner, the governance and each permissions document signed by
-// it and unchanged, each permissions' subject_name the certificate's subject exactly).
+// What roadcast-keystore list and verify report, and what a program checks of its own identity
+// before it joins the domain: every file checked with openssl against the keystore's CA
+// (certificates issued by it and unexpired, each key the pair of its certificate and private to
+// its owner, the governance and each permissions document signed by it and unchanged, each
+// permissions' subject_name the certificate's subject exactly and its validity window open now,
+// read in UTC).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,7 +19,12 @@ struct FileCheck {
   std::string detail;  // what holds ("valid until Dec 18 03:59:00 2027 GMT") or why not
 };
 
-// Throws std::runtime_error when dir is no keystore (no public/ca.cert.pem).
+// The CA certificate and the signed governance. Throws std::runtime_error when dir is no
+// keystore (no public/ca.cert.pem).
+std::vector<FileCheck> check_domain_files(const std::filesystem::path& dir);
+// One identity's certificate, key and signed permissions, checked at `now_unix_s`.
+std::vector<FileCheck> check_identity(const std::filesystem::path& dir, const std::string& identity, std::int64_t now_unix_s);
+// Both, for every identity of the keystore, at the current time.
 std::vector<FileCheck> check_keystore(const std::filesystem::path& dir);
 
 }  // namespace roadcast::security

@@ -1,5 +1,6 @@
 #include "security/permissions_document.h"
 
+#include <cstdio>
 #include <ctime>
 #include <stdexcept>
 #include <vector>
@@ -26,6 +27,29 @@ std::string utc_date_time(std::int64_t unix_s) {
   if (gmtime_r(&t, &utc) == nullptr) throw std::invalid_argument(fmt::format("{} s is not a calendar time", unix_s));
   return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}", utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min,
                      utc.tm_sec);
+}
+
+std::optional<std::int64_t> parse_utc_date_time(const std::string& text) {
+  std::tm utc{};
+  char rest = 0;
+  if (text.size() != 19 || std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%c", &utc.tm_year, &utc.tm_mon, &utc.tm_mday, &utc.tm_hour,
+                                       &utc.tm_min, &utc.tm_sec, &rest) != 6) {
+    return std::nullopt;
+  }
+  utc.tm_year -= 1900;
+  utc.tm_mon -= 1;
+  const std::tm asked = utc;
+  const std::int64_t s = static_cast<std::int64_t>(timegm(&utc));
+  // timegm normalises 2026-02-30 to March: a date that moved was no date.
+  if (utc.tm_mday != asked.tm_mday || utc.tm_mon != asked.tm_mon || utc.tm_hour != asked.tm_hour || utc.tm_min != asked.tm_min ||
+      utc.tm_sec != asked.tm_sec) {
+    return std::nullopt;
+  }
+  return s;
+}
+
+ValidityWindow widened_for_local_time(const ValidityWindow& c) {
+  return {c.not_before_unix_s - kLocalTimeMargin_s, c.not_after_unix_s + kLocalTimeMargin_s};
 }
 
 std::string permissions_xml(const TopicGrant& grant, const std::string& subject_name, const ValidityWindow& validity,

@@ -26,7 +26,7 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::GraphStep step(config, counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
     dds::Writer<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> output(participant, dds::kGraphTopic,

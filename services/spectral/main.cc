@@ -27,7 +27,7 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
     dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
                                                                                    dds::data_reader_qos());
     dds::Writer<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> output(

@@ -29,7 +29,7 @@ int run(int argc, char** argv) {
     dds::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
     const forecast::TrajectoryStage& stage = step.stage();
 
-    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
     dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
     dds::Writer<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> output(

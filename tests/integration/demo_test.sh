@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# deploy/demo.sh on an existing build: live forecasts from both output topics, the status of all
-# four stages, and no process left behind.
+# deploy/demo.sh on an existing build, on DOMAIN with any further demo flags (--secure): live
+# forecasts from both output topics, the status of all four stages, and no process left behind.
 set -u
-root=$1 build=$2
-out=$(ROADCAST_SKIP_BUILD=1 ROADCAST_BUILD_DIR="$build" ROADCAST_DEMO_DOMAIN=71 timeout 90 "$root/deploy/demo.sh" --duration 5 2>&1)
+root=$1 build=$2 domain=$3
+shift 3
+out=$(ROADCAST_SKIP_BUILD=1 ROADCAST_BUILD_DIR="$build" ROADCAST_DEMO_DOMAIN=$domain timeout 90 "$root/deploy/demo.sh" --duration 5 "$@" 2>&1)
 rc=$?
 echo "$out" | tail -8
 fail=0
@@ -13,6 +14,9 @@ echo "$out" | grep -q "^rc/behavior source synthetic-ring-seed1 .* agents 120" |
 for s in graph trajectory spectral behavior; do
   echo "$out" | grep -q "^rc/status roadcast-$s .* RUNNING" || { echo "no status of roadcast-$s"; fail=1; }
 done
+if [ "${1:-}" = --secure ]; then
+  echo "$out" | grep -q "under DDS Security" || { echo "the demo did not say it ran secured"; fail=1; }
+fi
 sleep 0.5
-if pgrep -f -- "--domain 71" >/dev/null; then echo "processes left behind:"; pgrep -fa -- "--domain 71"; fail=1; fi
+if pgrep -f -- "--domain $domain" >/dev/null; then echo "processes left behind:"; pgrep -fa -- "--domain $domain"; fail=1; fi
 exit $fail

@@ -6,6 +6,10 @@
 #include <set>
 
 #include <csignal>
+#include <ctime>
+#include <filesystem>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -29,6 +33,7 @@
 #include "graph/graph_stage.h"
 #include "nn/model_file.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "security/keystore.h"
 
 namespace roadcast {
 namespace {
@@ -62,10 +67,13 @@ std::string deep_queue_config(const std::string& name, const std::string& extra 
   return path;
 }
 
-// roadcast-<name> on `domain`, with a config file when one is given.
-std::unique_ptr<ChildProcess> start_service(const std::string& name, int domain, const std::string& config = "") {
+// roadcast-<name> on `domain`, with a config file when one is given, secured as itself when a
+// keystore is.
+std::unique_ptr<ChildProcess> start_service(const std::string& name, int domain, const std::string& config = "",
+                                            const std::string& keystore = "") {
   std::vector<std::string> args = {"--domain", std::to_string(domain)};
   if (!config.empty()) args.insert(args.end(), {"--config", config});
+  if (!keystore.empty()) args.insert(args.end(), {"--keystore", keystore});
   return std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-" + name, args);
 }
 
@@ -86,8 +94,9 @@ bool probe_comes_through(dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFr
   return false;
 }
 
-TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
-  const int domain = 70;
+// The whole pipeline on `domain`, secured with `keystore` when one is given (this test then runs
+// as its identity "pipeline-test"): every forecast equal to what the library computes.
+void four_services_forecast_every_agent_as_the_library_does(int domain, const std::string& keystore) {
   // A 1 s theta' window, so that behavior labels are defined within this short scene.
   const std::string graph_config_path = ::testing::TempDir() + "/pipeline_graph.pbtxt";
   std::ofstream(graph_config_path) << "degree { window_s: 1.0 }\nsources { max_pending_per_source: 256 }\n";
@@ -97,10 +106,10 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   // Two behavior services: the learned classifier (the default) on rc/agents and the rule on
   // rc/spectrum_forecast, both publishing rc/behavior, told apart by their method.
   std::vector<std::unique_ptr<ChildProcess>> services;
-  services.push_back(start_service("graph", domain, graph_config_path));
-  for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain, deep_queue_config(s)));
-  services.push_back(start_service("behavior", domain, deep_queue_config("behavior-rule", "method: THETA_RULE\n")));
-  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  services.push_back(start_service("graph", domain, graph_config_path, keystore));
+  for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain, deep_queue_config(s), keystore));
+  services.push_back(start_service("behavior", domain, deep_queue_config("behavior-rule", "method: THETA_RULE\n"), keystore));
+  dds::DdsParticipant p(domain, keystore.empty() ? ROADCAST_DEFAULT_DDS_PROFILE : ROADCAST_SECURE_DDS_PROFILE, {keystore, "pipeline-test"});
   dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> trajectories(
       p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
@@ -225,6 +234,20 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) {
   const auto start = std::chrono::steady_clock::now();
   for (auto& s : services) EXPECT_EQ(s->wait(2s), 0);
   EXPECT_LT(std::chrono::steady_clock::now() - start, 2s) << "all five stop within 2 s";
+}
+
+TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) { four_services_forecast_every_agent_as_the_library_does(70, ""); }
+
+// Under DDS Security every forecast is the library's too, so the same as the unsecured pipeline's.
+TEST(Pipeline, SecuredFourServicesForecastEveryAgentAsTheLibraryDoes) {
+  const std::filesystem::path keystore = ::testing::TempDir() + "/pipeline-keystore-" + std::to_string(::getpid());
+  std::filesystem::remove_all(keystore);
+  security::KeystoreOptions options;
+  options.not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
+  security::create_keystore(keystore, options);
+  security::add_identity(keystore, {"pipeline-test", {dds::kAgentsTopic}, {dds::kTrajectoryForecastTopic, dds::kBehaviorTopic}}, options);
+  four_services_forecast_every_agent_as_the_library_does(90, keystore.string());
+  std::filesystem::remove_all(keystore);
 }
 
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 
 #include "dds/agent_frame_conversion.h"
@@ -106,6 +107,26 @@ TEST(DdsProfile, ASecondProfileInOneProcessIsRefused) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("roadcast-loopback.xml"), std::string::npos) << e.what();
   }
+  // Secured participants take a profile of their own name, so both kinds live in one process.
+  const std::string secure = ROADCAST_SOURCE_DIR "/deploy/dds/roadcast-secure-loopback.xml";
+  EXPECT_NO_THROW(load_dds_profile(secure, true));
+  EXPECT_THROW(load_dds_profile(shm, true), std::runtime_error) << "one profile for secured participants too";
+}
+
+TEST(DdsProfile, APlainProfileIsRefusedForAKeystoreAndASecureOneWithout) {
+  const auto message = [](const std::string& file, bool secure) {
+    // Fast DDS keeps every profile a process loaded: forget them, so each file is judged alone.
+    eprosima::fastrtps::xmlparser::XMLProfileManager::DeleteInstance();
+    try {
+      load_dds_profile_file(ROADCAST_SOURCE_DIR "/deploy/dds/" + file, secure);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("roadcast-secure-loopback.xml", false).find("a secure DDS profile, and no keystore given"), std::string::npos);
+  EXPECT_NE(message("roadcast-shm.xml", true).find("roadcast-shm.xml: a keystore needs a secure DDS profile"), std::string::npos);
+  EXPECT_EQ(message("roadcast-secure-loopback.xml", true), "");
 }
 
 }  // namespace

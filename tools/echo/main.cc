@@ -93,7 +93,7 @@ int run(int argc, char** argv) {
   common.log_level = "warn";
   std::string topic;
   EchoOptions o;
-  dds::add_common_options(app, common);
+  dds::add_common_options(app, common, "roadcast-echo");
   app.add_option("topic", topic, "Topic to print")
       ->required()
       ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic,
@@ -120,7 +120,7 @@ int run(int argc, char** argv) {
     return 2;
   }
   return core::exit_code_of([&] {
-    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
     using namespace ::roadcast;
     if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));

@@ -55,7 +55,7 @@ double seconds_between(std::int64_t from_ns, std::int64_t to_ns) { return static
 }  // namespace
 
 LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
-    : env_(env), participant_(env.common.domain, env.common.profile_path()) {
+    : env_(env), participant_(env.common.domain, env.common.profile_path(), env.common.security()) {
   // Every data sample goes to the running case's records if it is the case's source and new.
   auto accept = [this](const std::string& source) -> std::shared_ptr<Arrivals> {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -151,8 +151,7 @@ std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCa
     if (seen.size() < kServices.size()) note = fmt::format("{} of the {} services report on rc/status", seen.size(), kServices.size());
     return out;
   }
-  const std::vector<std::string> common = {"--domain", std::to_string(env_.common.domain), "--dds-profile",
-                                           env_.common.profile_path(), "--log-level", "warn"};
+  const std::vector<std::string> common = child_common_args();
   for (const std::string& service : kServices) {
     const unsigned copies = service == "trajectory" ? spec.trajectory_workers : 1;
     for (unsigned k = 0; k < copies; ++k) {
@@ -187,14 +186,20 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
   return false;
 }
 
+std::vector<std::string> LoadCaseRunner::child_common_args() const {
+  std::vector<std::string> args = {"--domain", std::to_string(env_.common.domain), "--dds-profile", env_.common.profile_path(), "--log-level", "warn"};
+  if (const std::string keystore = env_.common.keystore_dir(); !keystore.empty()) args.insert(args.end(), {"--keystore", keystore});
+  return args;
+}
+
 std::vector<std::string> LoadCaseRunner::replay_args(const LoadCaseSpec& spec, unsigned trajectory_workers,
                                                      const std::string& prefix) const {
   const config::LoadTestConfig& c = env_.config;
   const double scored_s = c.warmup_s() + spec.duration_s;
-  std::vector<std::string> args = {"--domain", std::to_string(env_.common.domain), "--dds-profile", env_.common.profile_path(),
-                                   "--log-level", "warn", "--loop", "--wait-timeout", "30",
-                                   // graph, every trajectory worker, behavior and this load test read rc/agents
-                                   "--wait-subscribers", std::to_string(trajectory_workers + 3), "--source-prefix", prefix};
+  std::vector<std::string> args = child_common_args();
+  args.insert(args.end(), {"--loop", "--wait-timeout", "30",
+                           // graph, every trajectory worker, behavior and this load test read rc/agents
+                           "--wait-subscribers", std::to_string(trajectory_workers + 3), "--source-prefix", prefix});
   // Off the scene's pace, stamps stamped at sending would squeeze or stretch the tracks' time:
   // keep the recorded ones, so every stage does its real work (stream 1 needs 1.9 s of track).
   if (spec.rate_hz != kSceneRateHz) args.push_back("--recorded-stamps");
@@ -225,9 +230,9 @@ std::vector<report::FloorHop> LoadCaseRunner::measure_floor(const report::LoadCa
     probing_ = true;
     probe_start_ns_ = dds::wall_clock_ns();
   }
-  std::vector<std::string> args = {"probe", "--domain", std::to_string(env_.common.domain), "--dds-profile", env_.common.profile_path(),
-                                   "--log-level", "warn", "--count", std::to_string(env_.config.floor_samples()), "--rate",
-                                   fmt::format("{:g}", env_.config.floor_rate_hz())};
+  std::vector<std::string> args = child_common_args();
+  args.insert(args.begin(), "probe");
+  args.insert(args.end(), {"--count", std::to_string(env_.config.floor_samples()), "--rate", fmt::format("{:g}", env_.config.floor_rate_hz())});
   for (const std::uint64_t s : sizes) args.insert(args.end(), {"--size", std::to_string(s)});
   core::ChildProcess probe(env_.self_path, args, fmt::format("{}/case{:02}-floor.log", env_.log_dir, index + 1), true);
   const double expected_s = static_cast<double>(sizes.size() * env_.config.floor_samples()) / env_.config.floor_rate_hz();

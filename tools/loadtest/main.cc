@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
   std::string service_dir = ROADCAST_SERVICE_DIR, replay_path = ROADCAST_REPLAY_TOOL;
   bool use_running = false, no_benchmarks = false;
   std::string from_json;
-  dds::add_common_options(app, common);
+  dds::add_common_options(app, common, "roadcast-loadtest");
   app.add_option("--config", config_path, "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
       ->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "Folder for REPORT.md, report.json, latency.svg and the processes' logs (logs/)");
@@ -125,7 +125,7 @@ int run(int argc, char** argv) {
   loadtest::ProbeOptions probe;
   CLI::App* probe_app = app.add_subcommand("probe", "The floor's bare publisher (started by the load test itself): LoadProbe "
                                                     "samples of each --size on rc/loadtest/probe");
-  dds::add_common_options(*probe_app, probe.common);
+  dds::add_common_options(*probe_app, probe.common, "roadcast-loadtest");
   probe_app->add_option("--size", probe.sizes_bytes, "Serialized bytes per sample (repeat for several)")->required();
   probe_app->add_option("--count", probe.count, "Samples per size")->check(CLI::PositiveNumber);
   probe_app->add_option("--rate", probe.rate_hz, "Samples per second")->check(CLI::PositiveNumber);
@@ -133,7 +133,7 @@ int run(int argc, char** argv) {
   loadtest::StallOptions stall;
   CLI::App* stall_app = app.add_subcommand("stall", "A consumer that subscribes to a data topic and never reads, until "
                                                     "stopped: what a hung subscriber does to RoadCast's writers");
-  dds::add_common_options(*stall_app, stall.common);
+  dds::add_common_options(*stall_app, stall.common, "roadcast-loadtest");
   stall_app->add_option("topic", stall.topic, "The topic")
       ->required()
       ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,

@@ -48,7 +48,7 @@ int run(int argc, char** argv) {
   int agents = synthetic_config.agents();
   std::uint64_t seed = synthetic_config.seed();
   double duration_s = synthetic_config.duration_s();
-  dds::add_common_options(app, common);
+  dds::add_common_options(app, common, "roadcast-replay");
   app.add_option("paths", paths, "Dataset files or folders");
   app.add_flag("--synthetic", synthetic, "Replay synthetic traffic (the default without paths)");
   app.add_option("--synthetic-sources", synthetic_sources, "Synthetic: independent scenes (seeds seed, seed+1, ...)")
@@ -100,7 +100,7 @@ int run(int argc, char** argv) {
     std::vector<Source> sources;
     for (const core::Scene& s : scenes) sources.push_back({source_prefix + std::filesystem::path(s.name).filename().string(), &s});
 
-    dds::DdsParticipant participant(common.domain, common.profile_path());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
     dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,
                                                                                 dds::data_writer_qos());
     if (wait_subscribers > 0) {
