@@ -28,14 +28,44 @@ std::string workers_label(unsigned workers) {
 }
 }  // namespace
 
-std::string synthetic_case_name(unsigned agents, double rate_hz, unsigned trajectory_workers) {
+std::string synthetic_case_name(unsigned agents, double rate_hz, unsigned trajectory_workers, bool secured) {
   return fmt::format("synthetic {} agents @ {}", agents, rate_label(rate_hz)) +
-         (trajectory_workers == 1 ? "" : ", " + workers_label(trajectory_workers));
+         (trajectory_workers == 1 ? "" : ", " + workers_label(trajectory_workers)) + (secured ? ", secured" : "");
 }
 
-std::string lyft_case_name(double rate_hz, unsigned trajectory_workers) {
-  return fmt::format("lyft @ {}, {}", rate_label(rate_hz), workers_label(trajectory_workers));
+std::string lyft_case_name(double rate_hz, unsigned trajectory_workers, bool secured) {
+  return fmt::format("lyft @ {}, {}", rate_label(rate_hz), workers_label(trajectory_workers)) + (secured ? ", secured" : "");
 }
+
+namespace {
+
+LoadCaseSpec synthetic_case(const config::LoadTestConfig& config, unsigned agents, double rate, unsigned workers, bool secured) {
+  LoadCaseSpec c;
+  c.trajectory_workers = workers < 1 ? 1 : workers;
+  c.name = synthetic_case_name(agents, rate, c.trajectory_workers, secured);
+  // A secured floor is a floor of its own: the bare hop pays the encryption too.
+  c.scene_key = fmt::format("synthetic-{}{}", agents, secured ? "-secured" : "");
+  c.agents = agents;
+  c.rate_hz = rate;
+  c.duration_s = scored_duration_s(config, rate);
+  c.secured = secured;
+  return c;
+}
+
+LoadCaseSpec lyft_case(const config::LoadTestConfig& config, const std::string& lyft_path, double rate, unsigned workers, bool secured) {
+  LoadCaseSpec c;
+  c.trajectory_workers = workers < 1 ? 1 : workers;
+  c.name = lyft_case_name(rate, c.trajectory_workers, secured);
+  c.scene_key = secured ? "lyft-secured" : "lyft";
+  c.synthetic = false;
+  c.path = lyft_path;
+  c.rate_hz = rate;
+  c.duration_s = scored_duration_s(config, rate);
+  c.secured = secured;
+  return c;
+}
+
+}  // namespace
 
 std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, const std::string& lyft_path) {
   std::vector<LoadCaseSpec> cases;
@@ -44,31 +74,16 @@ std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, cons
       const std::vector<std::uint32_t> one = {1};
       for (const unsigned workers :
            rate == kSceneRateHz ? or_default<std::uint32_t>(config.synthetic_trajectory_workers(), {1, 2}) : one) {
-        LoadCaseSpec c;
-        c.trajectory_workers = workers < 1 ? 1 : workers;
-        c.name = synthetic_case_name(agents, rate, c.trajectory_workers);
-        c.scene_key = fmt::format("synthetic-{}", agents);
-        c.agents = agents;
-        c.rate_hz = rate;
-        c.duration_s = scored_duration_s(config, rate);
-        cases.push_back(c);
+        cases.push_back(synthetic_case(config, agents, rate, workers, false));
       }
     }
   }
+  for (const unsigned agents : config.secured_agent_counts()) cases.push_back(synthetic_case(config, agents, kSceneRateHz, 1, true));
   if (lyft_path.empty()) return cases;
   for (const unsigned workers : or_default<std::uint32_t>(config.lyft_trajectory_workers(), {1, 2})) {
-    for (const double rate : or_default<double>(config.lyft_rates_hz(), {10, 20, 200, 0})) {
-      LoadCaseSpec c;
-      c.name = lyft_case_name(rate, workers < 1 ? 1 : workers);
-      c.scene_key = "lyft";
-      c.synthetic = false;
-      c.path = lyft_path;
-      c.rate_hz = rate;
-      c.trajectory_workers = workers < 1 ? 1 : workers;
-      c.duration_s = scored_duration_s(config, rate);
-      cases.push_back(c);
-    }
+    for (const double rate : or_default<double>(config.lyft_rates_hz(), {10, 20, 200, 0})) cases.push_back(lyft_case(config, lyft_path, rate, workers, false));
   }
+  for (const double rate : config.secured_lyft_rates_hz()) cases.push_back(lyft_case(config, lyft_path, rate, 1, true));
   return cases;
 }
 

@@ -21,6 +21,7 @@ struct LoadCaseSpec {
   double rate_hz = 0;      // 0: flat out
   unsigned trajectory_workers = 1;
   double duration_s = 0;   // scored, after the warm-up: case_duration_s, stretched by min_scored_frames
+  bool secured = false;    // every process under DDS Security
 };
 
 // lyft_path is used as given (the caller resolves it); empty leaves the Lyft cases out.
@@ -29,7 +30,7 @@ std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, cons
 // together exceed case_timeout_s: it would be cut short every time.
 void check_case_timeouts(const std::vector<LoadCaseSpec>& cases, const config::LoadTestConfig& config);
 std::string rate_label(double rate_hz);  // "10 Hz", "flat out"
-std::string synthetic_case_name(unsigned agents, double rate_hz, unsigned trajectory_workers = 1);
-std::string lyft_case_name(double rate_hz, unsigned trajectory_workers);
+std::string synthetic_case_name(unsigned agents, double rate_hz, unsigned trajectory_workers = 1, bool secured = false);
+std::string lyft_case_name(double rate_hz, unsigned trajectory_workers, bool secured = false);
 
 }  // namespace roadcast::loadtest

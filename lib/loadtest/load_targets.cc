@@ -44,8 +44,6 @@ std::optional<PathCost> path_cost(const report::LoadCase& c, const std::string& 
   return cost;
 }
 
-namespace {
-
 const report::LoadCase* find_case(const report::LoadTestReport& r, const std::string& name) {
   for (const report::LoadCase& c : r.cases()) {
     if (c.name() == name && c.topics_size() > 0) return &c;
@@ -59,6 +57,8 @@ const report::TopicLoad* find_topic(const report::LoadCase& c, const std::string
   }
   return nullptr;
 }
+
+namespace {
 
 const report::BenchmarkFigure* find_benchmark(const report::LoadTestReport& r, const std::string& name) {
   for (const report::BenchmarkFigure& b : r.benchmarks()) {

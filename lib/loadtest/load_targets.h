@@ -32,6 +32,11 @@ struct PathCost {
 };
 std::optional<PathCost> path_cost(const report::LoadCase& c, const std::string& topic);
 
+// The completed case of that name (one with topics), and a case's figures for a topic; nullptr
+// when there is none.
+const report::LoadCase* find_case(const report::LoadTestReport& r, const std::string& name);
+const report::TopicLoad* find_topic(const report::LoadCase& c, const std::string& topic);
+
 // The output topics whose frames count for "through all four stages".
 inline const std::vector<const char*>& stage_topics() {
   static const std::vector<const char*> topics = {"rc/graph", "rc/trajectory_forecast", "rc/spectrum_forecast",

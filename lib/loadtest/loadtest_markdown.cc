@@ -127,7 +127,7 @@ void sharding_section(std::string& md, const report::LoadTestReport& r) {
   std::string rows;
   for (const report::LoadCase& c : r.cases()) {
     const bool synthetic = c.scene() == "synthetic";
-    if (synthetic && c.rate_hz() != kSceneRateHz) continue;  // one worker only
+    if ((synthetic && c.rate_hz() != kSceneRateHz) || c.secured()) continue;  // one worker only; security's cost apart
     for (const report::TopicLoad& t : c.topics()) {
       if (t.topic() != "rc/trajectory_forecast") continue;
       rows += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {} / {} | {} | {} |\n",
@@ -141,6 +141,43 @@ void sharding_section(std::string& md, const report::LoadTestReport& r) {
         "topic; a frame counts when both parts have arrived, its latency is the later part's.\n\n"
         "| scene | rate asked | workers | sent (frames/s) | whole forecasts/s | whole / sent | p50 (ms) | p99 (ms) |\n"
         "|---|---|---|---|---|---|---|---|\n" + rows + "\n";
+}
+
+const report::ServiceLoad* service_of(const report::LoadCase& c, const std::string& service) {
+  for (const report::ServiceLoad& s : c.services()) {
+    if (s.service() == service) return &s;
+  }
+  return nullptr;
+}
+
+// Each secured case beside its unsecured twin of the same run.
+void security_section(std::string& md, const report::LoadTestReport& r) {
+  std::string rows;
+  for (const report::LoadCase& secured : r.cases()) {
+    if (!secured.secured() || secured.topics_size() == 0) continue;
+    const std::string suffix = ", secured", name = secured.name();
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const report::LoadCase* plain = find_case(r, name.substr(0, name.size() - suffix.size()));
+    if (plain == nullptr) continue;
+    for (const char* topic : {"rc/trajectory_forecast", "rc/behavior"}) {
+      const report::TopicLoad *p = find_topic(*plain, topic), *s = find_topic(secured, topic);
+      if (p == nullptr || s == nullptr || p->latency().samples() == 0 || s->latency().samples() == 0) continue;
+      rows += fmt::format("| {} | {} | {} / {} | {} / {} | {:.2f}x / {:.2f}x | {} / {} | {} / {} |\n", plain->name(), topic,
+                          ms(p->latency().p50_ms()), ms(p->latency().p99_ms()), ms(s->latency().p50_ms()), ms(s->latency().p99_ms()),
+                          s->latency().p50_ms() / p->latency().p50_ms(), s->latency().p99_ms() / p->latency().p99_ms(),
+                          p->received(), p->expected(), s->received(), s->expected());
+    }
+    const report::ServiceLoad *pt = service_of(*plain, "roadcast-trajectory"), *st = service_of(secured, "roadcast-trajectory");
+    if (pt != nullptr && st != nullptr) {
+      rows += fmt::format("| | roadcast-trajectory CPU % | {:.0f} | {:.0f} | {:.2f}x | | |\n", pt->cpu_percent(), st->cpu_percent(),
+                          pt->cpu_percent() > 0 ? st->cpu_percent() / pt->cpu_percent() : 0.0);
+    }
+  }
+  if (rows.empty()) return;
+  md += "## What DDS Security costs\n\nEach secured case (every process secured as its own identity, data encrypted, rc/status "
+        "signed, on the secure loopback profile) beside the same case unsecured, in this run. Latency p50 / p99 in ms.\n\n"
+        "| case | topic | unsecured | secured | secured / unsecured | whole / sent, unsecured | secured |\n"
+        "|---|---|---|---|---|---|---|\n" + rows + "\n";
 }
 
 }  // namespace
@@ -161,6 +198,7 @@ std::string loadtest_markdown(const report::LoadTestReport& r) {
   floor_section(md, r);
   services_section(md, r);
   sharding_section(md, r);
+  security_section(md, r);
   md += "![latency against agents](latency.svg)\n";
   return md;
 }
@@ -171,7 +209,7 @@ std::string latency_plot(const report::LoadTestReport& r, double rate_hz) {
   auto add = [&](const std::string& topic, unsigned workers, const std::string& suffix) {
     eval::LineSeries p50{topic + " p50" + suffix, {}, {}}, p99{topic + " p99" + suffix, {}, {}};
     for (const report::LoadCase& c : r.cases()) {
-      if (c.scene() != "synthetic" || c.rate_hz() != rate_hz || c.trajectory_workers() != workers) continue;
+      if (c.scene() != "synthetic" || c.rate_hz() != rate_hz || c.trajectory_workers() != workers || c.secured()) continue;
       for (const report::TopicLoad& t : c.topics()) {
         if (t.topic() != topic || t.latency().samples() == 0) continue;
         p50.x.push_back(c.agents_mean());

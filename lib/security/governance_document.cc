@@ -1,5 +1,8 @@
 #include "security/governance_document.h"
 
+#include <algorithm>
+#include <optional>
+
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -17,11 +20,19 @@ const char* protection_name(Protection p) {
   return "NONE";
 }
 
-Governance roadcast_governance(const DomainRange& domains) {
+Governance roadcast_governance(const DomainRange& domains, Protection data_topics) {
   Governance g;
   g.domains = domains;
-  g.topics = {{"rc/status", Protection::kSign, Protection::kSign}, {"*", Protection::kEncrypt, Protection::kEncrypt}};
+  g.topics = {{"rc/status", std::min(Protection::kSign, data_topics), std::min(Protection::kSign, data_topics)},
+              {"*", data_topics, data_topics}};
   return g;
+}
+
+std::optional<Protection> protection_from_name(const std::string& name) {
+  for (const Protection p : {Protection::kNone, Protection::kSign, Protection::kEncrypt}) {
+    if (name == protection_name(p)) return p;
+  }
+  return std::nullopt;
 }
 
 std::string governance_xml(const Governance& g) {

@@ -3,6 +3,7 @@
 // and how discovery, liveliness and each topic class are protected.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,8 +11,9 @@
 
 namespace roadcast::security {
 
-enum class Protection { kNone, kSign, kEncrypt };
-const char* protection_name(Protection p);  // "NONE", "SIGN", "ENCRYPT"
+enum class Protection { kNone, kSign, kEncrypt };  // in order of strength
+const char* protection_name(Protection p);          // "NONE", "SIGN", "ENCRYPT"
+std::optional<Protection> protection_from_name(const std::string& name);
 
 // One topic class: the topics matching expression (fnmatch, as the plugin matches it), the first
 // matching rule applying.
@@ -33,8 +35,11 @@ struct Governance {
 
 // RoadCast's: the data topics encrypted (agents' positions and forecasts are what an outsider must
 // not read), rc/status signed (a health report: readers must trust it, nothing in it is secret,
-// and signing costs less than encrypting), and every other topic encrypted.
-Governance roadcast_governance(const DomainRange& domains = {});
+// and signing costs less than encrypting), and every other topic encrypted. `data_topics` SIGN
+// leaves the data readable on the wire but unforgeable (and rc/status signed), NONE leaves
+// authentication and access control alone (and rc/status unprotected too): choices for a closed
+// network where the encryption's cost matters, measured in the load test.
+Governance roadcast_governance(const DomainRange& domains = {}, Protection data_topics = Protection::kEncrypt);
 
 // Throws std::invalid_argument for no topic rules, an empty expression or a range whose min
 // exceeds its max.

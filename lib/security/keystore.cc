@@ -42,7 +42,7 @@ void create_keystore(const fs::path& dir, const KeystoreOptions& o) {
   openssl_or_throw(ca_cert.string(), {"req", "-new", "-x509", "-sha256", "-key", ca_key.string(), "-subj", ca.openssl_subject(), "-days",
                                       std::to_string(o.validity_days), "-out", ca_cert.string()});
   const fs::path governance = dir / "enclaves" / "governance.xml";
-  core::write_text_file(governance.string(), governance_xml(roadcast_governance(o.domains)));
+  core::write_text_file(governance.string(), governance_xml(roadcast_governance(o.domains, o.data_protection)));
   sign_document(dir, governance, dir / "enclaves" / "governance.p7s");
   for (const TopicGrant& g : program_grants()) add_identity(dir, g, o);
 }

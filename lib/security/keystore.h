@@ -14,6 +14,7 @@
 #include <string>
 
 #include "security/distinguished_name.h"
+#include "security/governance_document.h"
 #include "security/permissions_document.h"
 #include "security/topic_grants.h"
 
@@ -27,6 +28,7 @@ struct KeystoreOptions {
   std::int64_t not_before_unix_s = 0;
   int validity_days = 365;
   DomainRange domains;
+  Protection data_protection = Protection::kEncrypt;  // of the data topics (roadcast_governance)
 };
 
 DistinguishedName identity_subject(const std::string& organization, const std::string& identity);

@@ -130,6 +130,28 @@ TEST(LoadMatrix, DefaultsAndLyftCases) {
   EXPECT_FALSE(with.back().synthetic);
 }
 
+TEST(LoadMatrix, SecuredCasesRunBesideTheUnsecuredOnesWithAFloorOfTheirOwn) {
+  config::LoadTestConfig c;
+  c.add_agent_counts(270);
+  c.add_rates_hz(10);
+  c.add_synthetic_trajectory_workers(1);
+  c.add_lyft_rates_hz(200);
+  c.add_lyft_trajectory_workers(1);
+  c.add_secured_agent_counts(270);
+  c.add_secured_lyft_rates_hz(200);
+  const auto cases = load_matrix(c, "/data/lyft");
+  ASSERT_EQ(cases.size(), 4u);
+  EXPECT_EQ(cases[1].name, "synthetic 270 agents @ 10 Hz, secured");
+  EXPECT_EQ(cases[3].name, "lyft @ 200 Hz, 1 trajectory worker, secured");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    EXPECT_EQ(cases[i].secured, i % 2 == 1) << cases[i].name;
+    EXPECT_EQ(cases[i].trajectory_workers, 1u);
+  }
+  EXPECT_NE(cases[0].scene_key, cases[1].scene_key) << "the secured bare hop is measured on its own";
+  EXPECT_EQ(cases[0].duration_s, cases[1].duration_s) << "scored alike";
+  EXPECT_EQ(load_matrix(c, "").size(), 2u) << "no Lyft scene, no secured Lyft case";
+}
+
 TEST(LoadMatrix, CasesAtARateAreStretchedToScoreEnoughFramesAndMustFitTheirTimeout) {
   config::LoadTestConfig c;
   c.set_case_duration_s(8);
@@ -227,6 +249,27 @@ TEST(LoadTargets, MetMissedAndNotRun) {
   EXPECT_NE(md.find("| 270 agents @ 10 Hz: no drops | 3 frames lost | **no** |"), std::string::npos) << md;
   const std::string svg = latency_plot(r, 10);
   EXPECT_NE(svg.find("rc/trajectory_forecast p99"), std::string::npos);
+}
+
+TEST(LoadtestMarkdown, EachSecuredCaseStandsBesideItsUnsecuredTwinAndOutOfTheOtherTables) {
+  report::LoadTestReport r;
+  *r.add_cases() = passing_case(synthetic_case_name(270, 10), 10, 8);
+  report::LoadCase secured = passing_case(synthetic_case_name(270, 10, 1, true), 10, 12);
+  secured.set_secured(true);
+  *r.add_cases() = secured;
+  const std::string md = loadtest_markdown(r);
+  const auto section = md.find("## What DDS Security costs");
+  ASSERT_NE(section, std::string::npos) << md;
+  EXPECT_NE(md.find("| synthetic 270 agents @ 10 Hz | rc/trajectory_forecast | 4.00 / 8.00 | 6.00 / 12.00 | 1.50x / 1.50x | 80 / 80 | 80 / 80 |",
+                    section),
+            std::string::npos)
+      << md.substr(section);
+  const std::string row = "| synthetic, 270 agents | 10 Hz | 1 |";
+  ASSERT_NE(md.find(row), std::string::npos) << md;
+  EXPECT_EQ(md.find(row), md.rfind(row)) << "one row in the sharding table: the unsecured case's";
+  report::LoadTestReport plain_only;
+  *plain_only.add_cases() = r.cases(0);
+  EXPECT_EQ(latency_plot(r, 10), latency_plot(plain_only, 10)) << "the secured case is not plotted as a second point at 270 agents";
 }
 
 }  // namespace

@@ -191,5 +191,20 @@ TEST(GovernanceDocument, NobodyJoinsUnauthenticatedDataIsEncryptedStatusSigned) 
   fs::remove_all(dir);
 }
 
+// A closed network may trade the encryption for its cost: the data topics signed or unprotected,
+// rc/status never more than signed, discovery and liveliness encrypted whatever the choice.
+TEST(GovernanceDocument, TheDataTopicsProtectionIsAChoiceAndStatusNeverExceedsSigning) {
+  for (const Protection p : {Protection::kNone, Protection::kSign, Protection::kEncrypt}) {
+    const Governance g = roadcast_governance({}, p);
+    ASSERT_EQ(g.topics.size(), 2u);
+    EXPECT_EQ(g.topics[1].data, p);
+    EXPECT_EQ(g.topics[1].metadata, p);
+    EXPECT_EQ(g.topics[0].data, p == Protection::kNone ? Protection::kNone : Protection::kSign) << protection_name(p);
+    EXPECT_EQ(g.discovery, Protection::kEncrypt);
+    EXPECT_EQ(protection_from_name(protection_name(p)), p);
+  }
+  EXPECT_FALSE(protection_from_name("encrypt")) << "the names are the documents' own, upper case";
+}
+
 }  // namespace
 }  // namespace roadcast::security

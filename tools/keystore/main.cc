@@ -35,6 +35,12 @@ int main(int argc, char** argv) {
   add_common(create);
   create->add_option("--domain-min", options.domains.min, "Lowest domain id the permissions allow")->capture_default_str();
   create->add_option("--domain-max", options.domains.max, "Highest domain id the permissions allow")->capture_default_str();
+  std::string data_protection = "ENCRYPT";
+  create->add_option("--data-protection", data_protection,
+                     "How the governance protects the data topics: ENCRYPT, SIGN (readable on the wire, unforgeable) or NONE "
+                     "(authentication and access control only); rc/status is signed unless NONE")
+      ->check(CLI::IsMember({"ENCRYPT", "SIGN", "NONE"}))
+      ->capture_default_str();
   security::TopicGrant grant;
   CLI::App* add = app.add_subcommand("add-identity", "Issue a further identity (a consumer) in an existing keystore");
   add_common(add);
@@ -49,6 +55,7 @@ int main(int argc, char** argv) {
   core::setup_logging("roadcast-keystore", log_level);
   return core::exit_code_of([&] {
     if (*create) {
+      options.data_protection = *security::protection_from_name(data_protection);
       security::create_keystore(dir, options);
       spdlog::info("keystore {} made: {} program identities", dir, security::program_grants().size());
     } else if (*add) {

@@ -55,7 +55,7 @@ double seconds_between(std::int64_t from_ns, std::int64_t to_ns) { return static
 }  // namespace
 
 LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
-    : env_(env), participant_(env.common.domain, env.common.profile_path(), env.common.security()) {
+    : env_(env), participant_(env.domain, env.dds_profile, env.security) {
   // Every data sample goes to the running case's records if it is the case's source and new.
   auto accept = [this](const std::string& source) -> std::shared_ptr<Arrivals> {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -187,8 +187,8 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
 }
 
 std::vector<std::string> LoadCaseRunner::child_common_args() const {
-  std::vector<std::string> args = {"--domain", std::to_string(env_.common.domain), "--dds-profile", env_.common.profile_path(), "--log-level", "warn"};
-  if (const std::string keystore = env_.common.keystore_dir(); !keystore.empty()) args.insert(args.end(), {"--keystore", keystore});
+  std::vector<std::string> args = {"--domain", std::to_string(env_.domain), "--dds-profile", env_.dds_profile, "--log-level", "warn"};
+  if (env_.security.enabled()) args.insert(args.end(), {"--keystore", env_.security.keystore});
   return args;
 }
 
@@ -260,6 +260,7 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
   out.set_scene(spec.synthetic ? "synthetic" : spec.path);
   out.set_rate_hz(spec.rate_hz);
   out.set_trajectory_workers(spec.trajectory_workers);
+  out.set_secured(spec.secured);
   auto arrivals = std::make_shared<Arrivals>();
   arrivals->prefix = fmt::format("loadtest{:02}-", index + 1);
   const bool from_stamp = spec.rate_hz == kSceneRateHz;

@@ -25,7 +25,9 @@
 namespace roadcast::loadtest {
 
 struct LoadTestEnvironment {
-  dds::CommonOptions common;     // domain, profile and keystore for every process
+  int domain = 0;
+  std::string dds_profile;          // every process's
+  dds::ParticipantSecurity security;  // every process's: each its own identity of this keystore
   std::string service_dir;       // where roadcast-graph, ... are
   std::string replay_path;
   std::string self_path;         // this program, for the probe publisher
@@ -53,7 +55,8 @@ class LoadCaseRunner {
 
   std::vector<Process> start_services(const LoadCaseSpec& spec, std::size_t index, std::string& note);
   bool wait_for_services(unsigned trajectory_workers, std::size_t processes, std::string& note);
-  // --domain, --dds-profile, --log-level warn and, when secured, --keystore: what every child runs on.
+  // --domain, --dds-profile, --log-level warn and, when secured, --keystore: what every child runs on
+  // (each its own identity).
   std::vector<std::string> child_common_args() const;
   std::vector<std::string> replay_args(const LoadCaseSpec& spec, unsigned trajectory_workers, const std::string& prefix) const;
   std::vector<report::FloorHop> measure_floor(const report::LoadCase& c, std::size_t index);

@@ -2,7 +2,10 @@
 // and rates and reports, per output topic, end-to-end latency, throughput and losses, per service
 // CPU, memory and compute time, the bare DDS hop beside them, the Google Benchmark compute figures
 // and the targets, met or not: REPORT.md, report.json and latency.svg in --out.
+#include <algorithm>
+#include <cstdlib>
 #include <ctime>
+#include <memory>
 #include <filesystem>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +31,8 @@
 #include "loadtest/loadtest_markdown.h"
 #include "loadtest/process_usage.h"
 #include "nn/model_file.h"
+#include "security/identity_credentials.h"
+#include "security/keystore.h"
 
 namespace roadcast {
 namespace {
@@ -99,6 +104,17 @@ void write_report(report::LoadTestReport& r, const std::string& out_dir) {
   }
 }
 
+// A keystore for the secured cases alone, made anew in `dir`, valid for two days.
+std::string throwaway_keystore(const std::string& dir) {
+  fs::remove_all(dir);
+  security::KeystoreOptions options;
+  options.not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
+  options.validity_days = 2;
+  security::create_keystore(dir, options);
+  spdlog::info("secured cases: a throwaway keystore in {}", dir);
+  return dir;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"roadcast-loadtest: starts the four RoadCast services (or uses running ones), replays synthetic scenes of "
                "50 to 1000 agents and the Lyft scene at 10 Hz, 20 Hz, 200 Hz (Lyft) and flat out, with one and two trajectory workers, and reports end-to-end latency, throughput, "
@@ -110,6 +126,9 @@ int run(int argc, char** argv) {
   bool use_running = false, no_benchmarks = false;
   std::string from_json;
   dds::add_common_options(app, common, "roadcast-loadtest");
+  app.get_option("--keystore")
+      ->description("The keystore of the secured cases (the config's secured_agent_counts and secured_lyft_rates_hz; default: "
+                    "$ROADCAST_KEYSTORE, else a throwaway one made in the logs folder). The other cases run unsecured");
   app.add_option("--config", config_path, "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
       ->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "Folder for REPORT.md, report.json, latency.svg and the processes' logs (logs/)");
@@ -168,7 +187,10 @@ int run(int argc, char** argv) {
       return 0;
     }
     loadtest::LoadTestEnvironment env;
-    env.common = common;
+    env.domain = common.domain;
+    env.dds_profile = common.dds_profile.empty() ? dds::default_dds_profile_path(false) : common.dds_profile;
+    std::string keystore = common.keystore_dir();
+    ::unsetenv("ROADCAST_KEYSTORE");  // the unsecured cases' processes must not inherit it
     env.service_dir = service_dir;
     env.replay_path = replay_path;
     env.self_path = fs::canonical("/proc/self/exe").string();
@@ -187,8 +209,16 @@ int run(int argc, char** argv) {
     }
     auto cases = loadtest::load_matrix(env.config, lyft_path);
     loadtest::check_case_timeouts(cases, env.config);
-    if (use_running) {  // the worker count is whatever runs: one case per scene and rate
-      std::erase_if(cases, [](const loadtest::LoadCaseSpec& c) { return c.trajectory_workers != 1; });
+    if (use_running) {  // the worker count and the security are whatever runs: one case per scene and rate
+      std::erase_if(cases, [](const loadtest::LoadCaseSpec& c) { return c.trajectory_workers != 1 || c.secured; });
+    }
+    // The secured cases' environment, its credentials checked before anything runs.
+    loadtest::LoadTestEnvironment secured_env = env;
+    if (std::any_of(cases.begin(), cases.end(), [](const loadtest::LoadCaseSpec& c) { return c.secured; })) {
+      if (keystore.empty()) keystore = throwaway_keystore(env.log_dir + "/keystore");
+      security::checked_credentials(keystore, common.identity);
+      secured_env.security = {keystore, common.identity};
+      secured_env.dds_profile = common.dds_profile.empty() ? dds::default_dds_profile_path(true) : common.dds_profile;
     }
 
     report::LoadTestReport r;
@@ -197,11 +227,13 @@ int run(int argc, char** argv) {
     r.set_command(command);
     r.set_machine(loadtest::machine_description());
     r.set_started_utc(utc_now());
-    r.set_dds_profile(fs::path(common.profile_path()).filename().string());
+    r.set_dds_profile(fs::path(env.dds_profile).filename().string() +
+                      (secured_env.security.enabled() ? " (secured cases: " + fs::path(secured_env.dds_profile).filename().string() + ")" : ""));
     const auto start = std::chrono::steady_clock::now();
     spdlog::info("{} cases on domain {}, up to {:g} s; logs in {}", cases.size(), common.domain, env.config.max_total_s(), env.log_dir);
     {
       loadtest::LoadCaseRunner runner(env);
+      std::unique_ptr<loadtest::LoadCaseRunner> secured_runner;  // its participant joins at the first secured case
       core::ProgressBar progress("load test");
       for (std::size_t i = 0; i < cases.size(); ++i) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -211,7 +243,8 @@ int run(int argc, char** argv) {
           skipped.set_note(core::stop_requested() ? "not run: stopped" : "not run: the run's time bound (max_total_s) was reached");
           continue;
         }
-        *r.add_cases() = runner.run(cases[i], i, cases.size(), progress);
+        if (cases[i].secured && !secured_runner) secured_runner = std::make_unique<loadtest::LoadCaseRunner>(secured_env);
+        *r.add_cases() = (cases[i].secured ? *secured_runner : runner).run(cases[i], i, cases.size(), progress);
         const report::LoadCase& c = r.cases(r.cases_size() - 1);
         if (!c.completed()) spdlog::warn("{}: {}", c.name(), c.note());
       }
