@@ -1,5 +1,7 @@
 #include "dds/dds_profile.h"
 
+#include "core/config_check.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -37,11 +39,11 @@ void load_dds_profile_file(const std::string& path, bool secure) {
   eprosima::fastdds::dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(participant_profile(secure), qos) == ReturnCode_t::RETCODE_OK) return;
   if (secure) {
-    throw std::runtime_error(path + ": a keystore needs a secure DDS profile, with a participant profile '" + kSecureParticipantProfile +
+    throw core::ConfigError(path + ": a keystore needs a secure DDS profile, with a participant profile '" + kSecureParticipantProfile +
                              "' (deploy/dds/roadcast-secure-loopback.xml is one)");
   }
   if (factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) == ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error(path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
+    throw core::ConfigError(path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
   }
   throw std::runtime_error(path + ": DDS profile has no participant profile '" + std::string(kParticipantProfile) + "'");
 }

@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/config_check.h"
 #include "dds/dds_profile.h"
 #include "security/identity_credentials.h"
 
@@ -40,7 +41,7 @@ DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, c
     participant_ = factory->create_participant(domain_id, qos);
   } else {
     if (security::enables_security(properties_of(qos))) {
-      throw std::runtime_error(profile_path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
+      throw core::ConfigError(profile_path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
     }
     participant_ = factory->create_participant_with_profile(domain_id, kParticipantProfile);
   }

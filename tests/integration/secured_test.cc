@@ -219,18 +219,23 @@ TEST(Secured, AProgramWhoseCredentialsDoNotHoldStopsAtStartNamingTheFileAndWhy) 
       {"nobody", {"enclaves/nobody: no such identity"}}};
   for (const auto& [identity, words] : cases) {
     const auto [code, out] = run_graph_service(dir, identity, secured(domain, keystore, {"--identity", identity}));
-    EXPECT_NE(code, 0) << identity << ": " << out;
+    EXPECT_EQ(code, 78) << identity << ": EX_CONFIG, which systemd does not restart into: " << out;
     for (const std::string& w : words) EXPECT_NE(out.find(w), std::string::npos) << identity << ": \"" << w << "\" not in:\n" << out;
     EXPECT_EQ(out.find("Cannot create participant"), std::string::npos) << identity << ": stopped before Fast DDS was asked:\n" << out;
   }
+  {
+    const auto [code, out] = run_graph_service(dir, "no-such-keystore", secured(domain, dir / "nowhere", {}));
+    EXPECT_EQ(code, 78);
+    EXPECT_NE(out.find("nowhere: no keystore here"), std::string::npos) << out;
+  }
   {  // a keystore with a profile that does not turn security on, and the secure profile without one
     const auto [code, out] = run_graph_service(dir, "plain-profile", secured(domain, keystore, {"--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE}));
-    EXPECT_NE(code, 0);
+    EXPECT_EQ(code, 78);
     EXPECT_NE(out.find("roadcast-loopback.xml: a keystore needs a secure DDS profile"), std::string::npos) << out;
   }
   {
     const auto [code, out] = run_graph_service(dir, "no-keystore", {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_SECURE_DDS_PROFILE});
-    EXPECT_NE(code, 0);
+    EXPECT_EQ(code, 78);
     EXPECT_NE(out.find("a secure DDS profile, and no keystore given"), std::string::npos) << out;
   }
   fs::remove_all(dir);
