@@ -174,8 +174,9 @@ void security_section(std::string& md, const report::LoadTestReport& r) {
     }
   }
   if (rows.empty()) return;
-  md += "## What DDS Security costs\n\nEach secured case (every process secured as its own identity, data encrypted, rc/status "
-        "signed, on the secure loopback profile) beside the same case unsecured, in this run. Latency p50 / p99 in ms.\n\n"
+  md += "## What DDS Security costs\n\nEach secured case (every process secured as its own identity of the keystore, on the secure "
+        "loopback profile, the topics protected as its governance says: roadcast-keystore's default encrypts the data and signs "
+        "rc/status) beside the same case unsecured, in this run. Latency p50 / p99 in ms.\n\n"
         "| case | topic | unsecured | secured | secured / unsecured | whole / sent, unsecured | secured |\n"
         "|---|---|---|---|---|---|---|\n" + rows + "\n";
 }
