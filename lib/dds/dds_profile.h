@@ -28,9 +28,10 @@ struct ParticipantSecurity {
   bool enabled() const { return !keystore.empty(); }
 };
 
-// Throws std::runtime_error when the file is absent, does not parse, or lacks
-// participant_profile(secure), and when the process already loaded another profile file for it
-// (Fast DDS would keep the first).
+// Throws std::runtime_error when the file is absent or does not parse, and when the process
+// already loaded another profile file for it (Fast DDS would keep the first); core::ConfigError
+// when it lacks participant_profile(secure), saying whether it is a secure profile run without a
+// keystore or a plain one run with one.
 void load_dds_profile(const std::string& path, bool secure = false);
 // The same without the once-per-process guard: Fast DDS parses `path` and its participant profile
 // is looked up (the fuzz target runs this, forgetting the profiles between inputs).

@@ -30,7 +30,8 @@ class DdsParticipant {
   // Loads the profile (fatal when it cannot be), then joins `domain_id` with it. With a keystore,
   // first checks the identity's credentials whole and adds them to the profile, which must name
   // the security plugins (security::check_secure_profile); without one, a profile that turns
-  // security on is refused. Every refusal throws std::runtime_error naming the file and the reason.
+  // security on is refused. Every refusal throws (core::ConfigError for the credentials and the
+  // profile's kind) naming the file and the reason.
   DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security = {});
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;

@@ -28,9 +28,17 @@ std::string after(const std::string& output, const std::string& prefix) {
   return output.rfind(prefix, 0) == 0 ? trimmed(output.substr(prefix.size())) : "";
 }
 
+// Why a file cannot be used ("missing", or not readable by the user this runs as: a service runs
+// as its own), or "" when it can be read.
+std::string unreadable(const fs::path& p) {
+  if (!fs::exists(p)) return "missing";
+  if (::access(p.c_str(), R_OK) != 0) return "cannot be read by this user (uid " + std::to_string(::getuid()) + ")";
+  return "";
+}
+
 FileCheck check_certificate(const fs::path& cert, const fs::path& ca) {
   FileCheck c{cert, false, ""};
-  if (!fs::exists(cert)) return {cert, false, "missing"};
+  if (const std::string why = unreadable(cert); !why.empty()) return {cert, false, why};
   const CommandResult issued = run_openssl({"verify", "-CAfile", ca.string(), cert.string()});
   if (issued.exit_code != 0) return {cert, false, "not issued by the keystore's CA or expired: " + trimmed(issued.output)};
   const CommandResult end = run_openssl({"x509", "-noout", "-enddate", "-in", cert.string()});
@@ -40,7 +48,7 @@ FileCheck check_certificate(const fs::path& cert, const fs::path& ca) {
 }
 
 FileCheck check_key(const fs::path& key, const fs::path& cert) {
-  if (!fs::exists(key)) return {key, false, "missing"};
+  if (const std::string why = unreadable(key); !why.empty()) return {key, false, why};
   struct stat st{};
   if (::stat(key.c_str(), &st) != 0) return {key, false, "cannot be read"};
   if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0) return {key, false, "readable by others than its owner (chmod 600)"};
@@ -53,7 +61,7 @@ FileCheck check_key(const fs::path& key, const fs::path& cert) {
 
 // The signed document's content, when the CA signed it and it is unchanged.
 FileCheck check_signed(const fs::path& signed_doc, const fs::path& ca, std::string& content) {
-  if (!fs::exists(signed_doc)) return {signed_doc, false, "missing"};
+  if (const std::string why = unreadable(signed_doc); !why.empty()) return {signed_doc, false, why};
   const fs::path out = fs::temp_directory_path() / ("roadcast-keystore-check-" + std::to_string(::getpid()) + ".xml");
   const CommandResult r = run_openssl({"smime", "-verify", "-text", "-in", signed_doc.string(), "-CAfile", ca.string(), "-out", out.string()});
   content = fs::exists(out) ? core::read_text_file(out.string()) : "";

@@ -241,6 +241,21 @@ TEST(Secured, AProgramWhoseCredentialsDoNotHoldStopsAtStartNamingTheFileAndWhy) 
   fs::remove_all(dir);
 }
 
+// A service runs as its own user: a key only root can read stops it at start, by name.
+TEST(Secured, AKeyTheServicesUserCannotReadStopsItAtStart) {
+  if (::geteuid() != 0 || !fs::exists("/usr/bin/setpriv")) GTEST_SKIP() << "needs root and setpriv to run a service as another user";
+  const fs::path dir = work_dir("unreadable");
+  const fs::path keystore = new_keystore(dir);  // keys 0600, owned by root
+  const fs::path log = dir / "nobody.log";
+  std::vector<std::string> args = {"--reuid=65534", "--regid=65534", "--clear-groups", ROADCAST_GRAPH_SERVICE};
+  for (const std::string& a : secured(99, keystore, {})) args.push_back(a);
+  ChildProcess p("/usr/bin/setpriv", args, log.string(), true);
+  EXPECT_EQ(p.wait(30s).value_or(-1), 78);
+  const std::string out = core::read_text_file(log.string());
+  EXPECT_NE(out.find("roadcast-graph/key.pem: cannot be read by this user (uid 65534)"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
 // Fast DDS reads the permissions' validity in local time: a keystore made this minute must work
 // at once 10 h west of UTC and 14 h east of it.
 TEST(Secured, AFreshKeystoreWorksAtOnceWhereLocalTimeIsNotUtc) {
