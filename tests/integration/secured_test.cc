@@ -246,8 +246,12 @@ TEST(Secured, AKeyTheServicesUserCannotReadStopsItAtStart) {
   if (::geteuid() != 0 || !fs::exists("/usr/bin/setpriv")) GTEST_SKIP() << "needs root and setpriv to run a service as another user";
   const fs::path dir = work_dir("unreadable");
   const fs::path keystore = new_keystore(dir);  // keys 0600, owned by root
-  const fs::path log = dir / "nobody.log";
-  std::vector<std::string> args = {"--reuid=65534", "--regid=65534", "--clear-groups", ROADCAST_GRAPH_SERVICE};
+  // The service and its profile copied beside the keystore: the build tree may lie where that user cannot go.
+  const fs::path service = dir / "roadcast-graph", profile = dir / "secure.xml", log = dir / "nobody.log";
+  fs::copy_file(ROADCAST_GRAPH_SERVICE, service);
+  fs::copy_file(ROADCAST_SECURE_DDS_PROFILE, profile);
+  fs::permissions(profile, fs::perms::others_read, fs::perm_options::add);
+  std::vector<std::string> args = {"--reuid=65534", "--regid=65534", "--clear-groups", service.string(), "--dds-profile", profile.string()};
   for (const std::string& a : secured(99, keystore, {})) args.push_back(a);
   ChildProcess p("/usr/bin/setpriv", args, log.string(), true);
   EXPECT_EQ(p.wait(30s).value_or(-1), 78);
