@@ -1,7 +1,5 @@
 #include "dds/dds_profile.h"
 
-#include "core/config_check.h"
-
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -10,6 +8,9 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include "core/config_check.h"
+#include "security/identity_credentials.h"
+
 namespace roadcast::dds {
 
 std::string default_dds_profile_path(bool secure) {
@@ -17,18 +18,33 @@ std::string default_dds_profile_path(bool secure) {
   return secure ? ROADCAST_SECURE_DDS_PROFILE : ROADCAST_DEFAULT_DDS_PROFILE;
 }
 
-void load_dds_profile(const std::string& path, bool secure) {
+namespace {
+
+security::Properties properties_of(const eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  security::Properties out;
+  for (const auto& p : qos.properties().properties()) out.emplace_back(p.name(), p.value());
+  return out;
+}
+
+core::ConfigError secure_without_keystore(const std::string& path) {
+  return core::ConfigError(path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
+}
+
+}  // namespace
+
+eprosima::fastdds::dds::DomainParticipantQos load_dds_profile(const std::string& path, bool secure) {
   // Fast DDS keeps the first profile of a name a process loads: a second file would be ignored.
   static std::map<bool, std::string> loaded;
   if (const auto it = loaded.find(secure); it != loaded.end() && it->second != path) {
     throw std::runtime_error(path + ": this process already runs on the DDS profile " + it->second + " (one per process" +
                              (secure ? " for secured participants)" : ")"));
   }
-  load_dds_profile_file(path, secure);
+  auto qos = load_dds_profile_file(path, secure);
   loaded[secure] = path;
+  return qos;
 }
 
-void load_dds_profile_file(const std::string& path, bool secure) {
+eprosima::fastdds::dds::DomainParticipantQos load_dds_profile_file(const std::string& path, bool secure) {
   using eprosima::fastdds::dds::DomainParticipantFactory;
   using eprosima::fastrtps::types::ReturnCode_t;
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": DDS profile not found");
@@ -37,14 +53,19 @@ void load_dds_profile_file(const std::string& path, bool secure) {
     throw std::runtime_error(path + ": DDS profile does not parse (see the XMLPARSER errors above)");
   }
   eprosima::fastdds::dds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(participant_profile(secure), qos) == ReturnCode_t::RETCODE_OK) return;
+  if (factory->get_participant_qos_from_profile(participant_profile(secure), qos) == ReturnCode_t::RETCODE_OK) {
+    if (secure) {
+      security::check_secure_profile(properties_of(qos), path);
+    } else if (security::enables_security(properties_of(qos))) {
+      throw secure_without_keystore(path);
+    }
+    return qos;
+  }
   if (secure) {
     throw core::ConfigError(path + ": a keystore needs a secure DDS profile, with a participant profile '" + kSecureParticipantProfile +
                              "' (deploy/dds/roadcast-secure-loopback.xml is one)");
   }
-  if (factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) == ReturnCode_t::RETCODE_OK) {
-    throw core::ConfigError(path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
-  }
+  if (factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) == ReturnCode_t::RETCODE_OK) throw secure_without_keystore(path);
   throw std::runtime_error(path + ": DDS profile has no participant profile '" + std::string(kParticipantProfile) + "'");
 }
 

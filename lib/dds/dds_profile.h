@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
 namespace roadcast::dds {
 
 // The participant profile every RoadCast profile file defines.
@@ -28,13 +30,14 @@ struct ParticipantSecurity {
   bool enabled() const { return !keystore.empty(); }
 };
 
-// Throws std::runtime_error when the file is absent or does not parse, and when the process
-// already loaded another profile file for it (Fast DDS would keep the first); core::ConfigError
-// when it lacks participant_profile(secure), saying whether it is a secure profile run without a
-// keystore or a plain one run with one.
-void load_dds_profile(const std::string& path, bool secure = false);
+// The participant QoS of participant_profile(secure) in the file. Throws std::runtime_error when
+// the file is absent or does not parse, and when the process already loaded another profile file
+// for it (Fast DDS would keep the first); core::ConfigError when the profile is not of its kind: a
+// secure profile run without a keystore, a plain one run with one, or a secure one that names other
+// plugins or credential files of its own (security::check_secure_profile).
+eprosima::fastdds::dds::DomainParticipantQos load_dds_profile(const std::string& path, bool secure = false);
 // The same without the once-per-process guard: Fast DDS parses `path` and its participant profile
-// is looked up (the fuzz target runs this, forgetting the profiles between inputs).
-void load_dds_profile_file(const std::string& path, bool secure = false);
+// is looked up and checked (the fuzz target runs this, forgetting the profiles between inputs).
+eprosima::fastdds::dds::DomainParticipantQos load_dds_profile_file(const std::string& path, bool secure = false);
 
 }  // namespace roadcast::dds

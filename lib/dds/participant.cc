@@ -4,7 +4,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/config_check.h"
 #include "dds/dds_profile.h"
 #include "security/identity_credentials.h"
 
@@ -12,37 +11,17 @@ namespace roadcast::dds {
 
 using namespace eprosima::fastdds::dds;
 
-namespace {
-
-security::Properties properties_of(const DomainParticipantQos& qos) {
-  security::Properties out;
-  for (const auto& p : qos.properties().properties()) out.emplace_back(p.name(), p.value());
-  return out;
-}
-
-// Checks the identity's credentials whole and hands them to the profile's security plugins.
-void add_credentials(DomainParticipantQos& qos, const std::string& profile_path, const ParticipantSecurity& s) {
-  security::check_secure_profile(properties_of(qos), profile_path);
-  for (const auto& [name, value] : security::credential_properties(security::checked_credentials(s.keystore, s.identity))) {
-    qos.properties().properties().emplace_back(name, value);
-  }
-  spdlog::info("DDS Security on: identity {} of keystore {}", s.identity, s.keystore);
-}
-
-}  // namespace
-
 DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security) {
-  load_dds_profile(profile_path, security.enabled());
+  DomainParticipantQos qos = load_dds_profile(profile_path, security.enabled());
   auto* factory = DomainParticipantFactory::get_instance();
-  DomainParticipantQos qos;
-  factory->get_participant_qos_from_profile(participant_profile(security.enabled()), qos);
   if (security.enabled()) {
-    add_credentials(qos, profile_path, security);
+    // The identity's credentials, checked whole, handed to the profile's security plugins.
+    for (const auto& [name, value] : security::credential_properties(security::checked_credentials(security.keystore, security.identity))) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+    spdlog::info("DDS Security on: identity {} of keystore {}", security.identity, security.keystore);
     participant_ = factory->create_participant(domain_id, qos);
   } else {
-    if (security::enables_security(properties_of(qos))) {
-      throw core::ConfigError(profile_path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
-    }
     participant_ = factory->create_participant_with_profile(domain_id, kParticipantProfile);
   }
   if (participant_ == nullptr) {

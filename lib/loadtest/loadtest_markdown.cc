@@ -156,7 +156,7 @@ void security_section(std::string& md, const report::LoadTestReport& r) {
   for (const report::LoadCase& secured : r.cases()) {
     if (!secured.secured() || secured.topics_size() == 0) continue;
     const std::string suffix = ", secured", name = secured.name();
-    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    if (!name.ends_with(suffix)) continue;
     const report::LoadCase* plain = find_case(r, name.substr(0, name.size() - suffix.size()));
     if (plain == nullptr) continue;
     for (const char* topic : {"rc/trajectory_forecast", "rc/behavior"}) {

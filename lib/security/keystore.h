@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <ctime>
 #include <filesystem>
 #include <string>
 
@@ -23,9 +24,10 @@ namespace roadcast::security {
 struct KeystoreOptions {
   std::string organization = "RoadCast";
   // Certificates are valid from their making (openssl 3.0 sets no other start) for validity_days
-  // (negative: expired, for tests); the permissions from not_before_unix_s (the making, by the
-  // tool) for as long, widened for Fast DDS's reading in local time (widened_for_local_time).
-  std::int64_t not_before_unix_s = 0;
+  // (negative: expired, for tests); the permissions from not_before_unix_s (by default the moment
+  // the options are made) for as long, widened for Fast DDS's reading in local time
+  // (widened_for_local_time).
+  std::int64_t not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
   int validity_days = 365;
   DomainRange domains;
   Protection data_protection = Protection::kEncrypt;  // of the data topics (roadcast_governance)

@@ -6,7 +6,6 @@
 #include <set>
 
 #include <csignal>
-#include <ctime>
 #include <filesystem>
 
 #include <unistd.h>
@@ -242,8 +241,7 @@ TEST(Pipeline, FourServicesForecastEveryAgentAsTheLibraryDoes) { four_services_f
 TEST(Pipeline, SecuredFourServicesForecastEveryAgentAsTheLibraryDoes) {
   const std::filesystem::path keystore = ::testing::TempDir() + "/pipeline-keystore-" + std::to_string(::getpid());
   std::filesystem::remove_all(keystore);
-  security::KeystoreOptions options;
-  options.not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
+  const security::KeystoreOptions options;
   security::create_keystore(keystore, options);
   security::add_identity(keystore, {"pipeline-test", {dds::kAgentsTopic}, {dds::kTrajectoryForecastTopic, dds::kBehaviorTopic}}, options);
   four_services_forecast_every_agent_as_the_library_does(90, keystore.string());

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -41,15 +40,10 @@ fs::path work_dir(const std::string& name) {
   return p;
 }
 
-security::KeystoreOptions now_options() {
-  security::KeystoreOptions o;
-  o.not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
-  return o;
-}
 
 fs::path new_keystore(const fs::path& dir) {
   const fs::path k = dir / "keystore";
-  security::create_keystore(k, now_options());
+  security::create_keystore(k, {});
   return k;
 }
 
@@ -134,7 +128,7 @@ TEST(Secured, AnIdentityOfAnotherCaIsRefusedAndInjectsNothing) {
   const fs::path keystore = new_keystore(dir);
   // A keystore of its own, good in itself, with an identity named as the real replay.
   const fs::path rogue = dir / "rogue";
-  security::create_keystore(rogue, now_options());
+  security::create_keystore(rogue, {});
   SecuredGraphPipeline pipeline(domain, keystore, dir);
   dds::DdsParticipant p(domain, ROADCAST_SECURE_DDS_PROFILE, {rogue.string(), "roadcast-replay"});
   AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
@@ -151,7 +145,7 @@ TEST(Secured, AnIdentityAllowedOnlyBehaviorGetsBehaviorAndCanNeitherWriteNorRead
   const int domain = 93;
   const fs::path dir = work_dir("behavior-only");
   const fs::path keystore = new_keystore(dir);
-  security::add_identity(keystore, {"planner", {}, {dds::kBehaviorTopic}}, now_options());
+  security::add_identity(keystore, {"planner", {}, {dds::kBehaviorTopic}}, {});
   std::vector<std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "spectral", "behavior"}) {
     services.push_back(std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-" + std::string(s), secured(domain, keystore, {}),
@@ -197,14 +191,14 @@ TEST(Secured, AProgramWhoseCredentialsDoNotHoldStopsAtStartNamingTheFileAndWhy) 
   const int domain = 94;
   const fs::path dir = work_dir("credentials");
   const fs::path keystore = new_keystore(dir), other = dir / "other";
-  security::create_keystore(other, now_options());
-  security::KeystoreOptions expired = now_options();
+  security::create_keystore(other, {});
+  security::KeystoreOptions expired;
   expired.validity_days = -1;
   const fs::path enclaves = keystore / "enclaves";
   // Four identities of the graph service's grant, each bad in its own way.
   for (const char* name : {"expired", "wrong-ca", "tampered", "keyless"}) {
     security::add_identity(keystore, {name, {dds::kGraphTopic, dds::kStatusTopic}, {dds::kAgentsTopic}},
-                           std::string(name) == "expired" ? expired : now_options());
+                           std::string(name) == "expired" ? expired : security::KeystoreOptions());
   }
   fs::copy_file(other / "enclaves" / "roadcast-graph" / "cert.pem", enclaves / "wrong-ca" / "cert.pem", fs::copy_options::overwrite_existing);
   fs::copy_file(other / "enclaves" / "roadcast-graph" / "key.pem", enclaves / "wrong-ca" / "key.pem", fs::copy_options::overwrite_existing);

@@ -25,9 +25,8 @@ fs::path fresh_path(const std::string& name) {
   return p;
 }
 
-KeystoreOptions now_options() {
+KeystoreOptions two_day_options() {
   KeystoreOptions o;
-  o.not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
   o.validity_days = 2;
   return o;
 }
@@ -40,24 +39,24 @@ std::map<std::string, FileCheck> checks_by_file(const fs::path& dir) {
 
 TEST(Keystore, CreatesEveryProgramsIdentityAndEveryFilePassesItsCheck) {
   const fs::path dir = fresh_path("create");
-  create_keystore(dir, now_options());
-  add_identity(dir, {"planner", {}, {"rc/behavior"}}, now_options());
+  create_keystore(dir, two_day_options());
+  add_identity(dir, {"planner", {}, {"rc/behavior"}}, two_day_options());
   const auto checks = checks_by_file(dir);
   EXPECT_EQ(checks.size(), 2u + 3u * (program_grants().size() + 1)) << "the CA, the governance, three files per identity";
   for (const auto& [file, c] : checks) EXPECT_TRUE(c.ok) << file << ": " << c.detail;
   EXPECT_TRUE(checks.count("enclaves/planner/permissions.p7s"));
   EXPECT_EQ(fs::status(dir / "private" / "ca.key.pem").permissions() & (fs::perms::group_all | fs::perms::others_all), fs::perms::none);
-  EXPECT_THROW(create_keystore(dir, now_options()), std::runtime_error) << "never over an existing keystore";
-  EXPECT_THROW(add_identity(dir, {"planner", {}, {}}, now_options()), std::runtime_error) << "the identity exists already";
-  EXPECT_THROW(add_identity(dir, {"no/such", {}, {}}, now_options()), std::invalid_argument);
+  EXPECT_THROW(create_keystore(dir, two_day_options()), std::runtime_error) << "never over an existing keystore";
+  EXPECT_THROW(add_identity(dir, {"planner", {}, {}}, two_day_options()), std::runtime_error) << "the identity exists already";
+  EXPECT_THROW(add_identity(dir, {"no/such", {}, {}}, two_day_options()), std::invalid_argument);
   fs::remove_all(dir);
 }
 
 // Each way a keystore goes bad is named on its own file, and the rest stays good.
 TEST(Keystore, ATamperedDocumentAForeignCertificateAndAMissingOrOpenKeyFailTheirCheck) {
   const fs::path dir = fresh_path("bad"), other = fresh_path("other");
-  create_keystore(dir, now_options());
-  create_keystore(other, now_options());
+  create_keystore(dir, two_day_options());
+  create_keystore(other, two_day_options());
   {  // one byte of the signed text changed: a topic the graph may now subscribe
     const fs::path p = dir / "enclaves" / "roadcast-graph" / "permissions.p7s";
     std::ifstream in(p);
@@ -108,8 +107,8 @@ std::string between(const std::string& s, const std::string& open, const std::st
 // What a program checks before it joins the domain: its own files, each failure naming the file.
 TEST(Keystore, AProgramsCredentialsAreCheckedWholeAndEachFailureNamesItsFileAndWhy) {
   const fs::path dir = fresh_path("credentials"), other = fresh_path("credentials-other");
-  create_keystore(dir, now_options());
-  create_keystore(other, now_options());
+  create_keystore(dir, two_day_options());
+  create_keystore(other, two_day_options());
   const IdentityCredentials good = checked_credentials(dir, "roadcast-graph");
   EXPECT_EQ(good.private_key, dir / "enclaves" / "roadcast-graph" / "key.pem");
   const Properties properties = credential_properties(good);
@@ -119,7 +118,7 @@ TEST(Keystore, AProgramsCredentialsAreCheckedWholeAndEachFailureNamesItsFileAndW
     EXPECT_TRUE(fs::exists(value.substr(7))) << value;
   }
 
-  KeystoreOptions expired = now_options();
+  KeystoreOptions expired = two_day_options();
   expired.validity_days = -1;
   add_identity(dir, {"expired-echo", {}, {"rc/graph"}}, expired);
   fs::copy_file(other / "enclaves" / "roadcast-replay" / "cert.pem", dir / "enclaves" / "roadcast-replay" / "cert.pem",
@@ -155,7 +154,7 @@ TEST(Keystore, AProgramsCredentialsAreCheckedWholeAndEachFailureNamesItsFileAndW
 // Fast DDS reads the permissions' times as local time: they are 14 h wider than the certificate.
 TEST(Keystore, PermissionsWindowsAreTheCertificatesWidenedByFourteenHoursEachSide) {
   const fs::path dir = fresh_path("window");
-  create_keystore(dir, now_options());
+  create_keystore(dir, two_day_options());
   const fs::path d = dir / "enclaves" / "roadcast-graph";
   std::ifstream in(d / "permissions.xml");
   const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -1,6 +1,5 @@
 // roadcast-keystore: makes and checks the DDS Security keystore of a RoadCast deployment (the
 // layout is in lib/security/keystore.h; the README's "Security" says how programs use it).
-#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -23,7 +22,6 @@ int main(int argc, char** argv) {
   core::add_log_level_option(app, log_level);
   std::string dir;
   security::KeystoreOptions options;
-  options.not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
   auto add_common = [&](CLI::App* sub) {
     sub->add_option("dir", dir, "The keystore folder")->required();
     sub->add_option("--organization", options.organization, "The O of every subject")->capture_default_str();

@@ -108,7 +108,6 @@ void write_report(report::LoadTestReport& r, const std::string& out_dir) {
 std::string throwaway_keystore(const std::string& dir) {
   fs::remove_all(dir);
   security::KeystoreOptions options;
-  options.not_before_unix_s = static_cast<std::int64_t>(std::time(nullptr));
   options.validity_days = 2;
   security::create_keystore(dir, options);
   spdlog::info("secured cases: a throwaway keystore in {}", dir);
