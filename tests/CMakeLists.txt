@@ -12,6 +12,7 @@ function(roadcast_test name)
 endfunction()
 
 roadcast_test(core_test roadcast_core)
+roadcast_test(resident_heap_test roadcast_core)
 roadcast_test(source_table_test roadcast_core)
 roadcast_test(config_check_test roadcast_core)
 roadcast_test(traffic_graph_test roadcast_graph)

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/config_check.h"
+#include "core/resident_heap.h"
 #include "core/stop_signal.h"
 #include "core/text_proto.h"
 #include "dds/program_options.h"
@@ -24,12 +25,13 @@ class ServiceCommandLine {
     app.add_option("--config", config_path_, config_help + " in protobuf text format; absent fields keep their defaults")
         ->check(CLI::ExistingFile);
   }
-  // After parsing: logs as the service, turns SIGINT/SIGTERM into a stop request, loads the config
-  // and checks it whole (throws with file and line on one that does not parse, core::ConfigError
-  // naming every field out of its bounds), and removes the shared-memory files dead participants
-  // left: all before the service joins the domain.
+  // After parsing: logs as the service, keeps its heap resident (core/resident_heap.h), turns
+  // SIGINT/SIGTERM into a stop request, loads the config and checks it whole (throws with file and
+  // line on one that does not parse, core::ConfigError naming every field out of its bounds), and
+  // removes the shared-memory files dead participants left: all before the service joins the domain.
   Config start() {
     setup_logging(service_, common_);
+    spdlog::debug("{}", core::keep_heap_resident().describe());
     core::install_stop_signal_handlers();
     Config config;
     if (!config_path_.empty()) core::load_text_proto(config_path_, config);

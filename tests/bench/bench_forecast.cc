@@ -147,5 +147,3 @@ void LearnedBehaviorStageOnSyntheticTraffic(benchmark::State& state) {
 BENCHMARK(LearnedBehaviorStageOnSyntheticTraffic)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-BENCHMARK_MAIN();

@@ -127,5 +127,3 @@ BENCHMARK(BM_ComponentDense)->Arg(16)->Arg(32)->Arg(64)->Arg(96)->Arg(128)->Arg(
 BENCHMARK(BM_ComponentSparse)->Arg(16)->Arg(32)->Arg(64)->Arg(96)->Arg(128)->Arg(256)->Arg(512)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-BENCHMARK_MAIN();

@@ -55,5 +55,3 @@ void TrajectoryMessageSerialization(benchmark::State& state) {
 BENCHMARK(TrajectoryMessageSerialization)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-BENCHMARK_MAIN();

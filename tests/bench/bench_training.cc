@@ -88,5 +88,3 @@ void Stream2TrainStep(benchmark::State& state) {
 BENCHMARK(Stream2TrainStep)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-BENCHMARK_MAIN();

@@ -15,6 +15,7 @@
 #include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/progress_bar.h"
+#include "core/resident_heap.h"
 #include "core/text_file.h"
 #include "core/text_proto.h"
 #include "common/dataset_options.h"
@@ -71,6 +72,7 @@ int run(int argc, char** argv) {
   if (model_id.empty()) model_id = std::filesystem::path(out_path).stem().string();
 
   return core::exit_code_of([&] {
+    spdlog::debug("{}", core::keep_heap_resident().describe());  // as the benchmarks of its step run
     config::TrainConfig config;
     if (!config_path.empty()) core::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
