@@ -24,7 +24,7 @@ void check_reads_back(const T& message) {
 
 // published_modes: the config's; with fewer modes than the method has, the published ones' probabilities
 // sum to less than 1 (the rest is on the modes left out).
-void check_finite(const ::roadcast::TrajectoryForecast& f, std::uint32_t published_modes) {
+void check_finite(const ::roadcast_msgs::msg::TrajectoryForecast& f, std::uint32_t published_modes) {
   for (const auto& agent : f.agents()) {
     ROADCAST_FUZZ_CHECK(!agent.modes().empty(), "an agent forecast without a mode");
     double total = 0, previous = 1;
@@ -52,7 +52,7 @@ void check_finite(const ::roadcast::TrajectoryForecast& f, std::uint32_t publish
   }
 }
 
-void check_finite(const ::roadcast::SpectrumForecast& f) {
+void check_finite(const ::roadcast_msgs::msg::SpectrumForecast& f) {
   for (double v : f.embedding()) ROADCAST_FUZZ_CHECK(std::isfinite(v), "a spectrum forecast embedding not finite");
   for (double v : f.theta_rate()) ROADCAST_FUZZ_CHECK(!std::isinf(v), "a spectrum forecast theta' infinite");
 }
@@ -110,32 +110,32 @@ Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::Trajector
       behavior_(c.behavior, counters_, [this] { return now_ns_; }),
       learned_behavior_(c.behavior, std::move(behavior.model), behavior.model_id, counters_, [this] { return now_ns_; }) {}
 
-void Pipeline::agents(const ::roadcast::AgentFrame& sample) {
-  ::roadcast::BehaviorForecast labels;
-  if (learned_behavior_.process(sample, labels)) check_reads_back<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>(labels);
-  ::roadcast::TrajectoryForecast forecast;
+void Pipeline::agents(const ::roadcast_msgs::msg::AgentFrame& sample) {
+  ::roadcast_msgs::msg::BehaviorForecast labels;
+  if (learned_behavior_.process(sample, labels)) check_reads_back<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>(labels);
+  ::roadcast_msgs::msg::TrajectoryForecast forecast;
   if (trajectory_.process(sample, forecast)) {
-    check_reads_back<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>(forecast);
+    check_reads_back<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(forecast);
     check_finite(forecast, published_modes_);
   }
-  ::roadcast::TrafficGraph out;
+  ::roadcast_msgs::msg::TrafficGraph out;
   if (!graph_.process(sample, out)) return;
-  check_reads_back<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>(out);
+  check_reads_back<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>(out);
   graph(out);
 }
 
-void Pipeline::graph(const ::roadcast::TrafficGraph& sample) {
-  ::roadcast::SpectrumForecast out;
+void Pipeline::graph(const ::roadcast_msgs::msg::TrafficGraph& sample) {
+  ::roadcast_msgs::msg::SpectrumForecast out;
   if (!spectral_.process(sample, out)) return;
-  check_reads_back<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>(out);
+  check_reads_back<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(out);
   check_finite(out);
   spectrum(out);
 }
 
-void Pipeline::spectrum(const ::roadcast::SpectrumForecast& sample) {
-  ::roadcast::BehaviorForecast out;
+void Pipeline::spectrum(const ::roadcast_msgs::msg::SpectrumForecast& sample) {
+  ::roadcast_msgs::msg::BehaviorForecast out;
   if (!behavior_.process(sample, out)) return;
-  check_reads_back<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>(out);
+  check_reads_back<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>(out);
 }
 
 const core::Scene& small_synthetic_scene() {

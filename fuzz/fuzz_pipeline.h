@@ -34,11 +34,11 @@ class Pipeline {
   static std::unique_ptr<Pipeline> with_shared_models();
   // One sample into roadcast-graph, roadcast-trajectory and the learned roadcast-behavior; the
   // graph published goes on.
-  void agents(const ::roadcast::AgentFrame& sample);
+  void agents(const ::roadcast_msgs::msg::AgentFrame& sample);
   // One sample into roadcast-spectral; the forecast published goes on.
-  void graph(const ::roadcast::TrafficGraph& sample);
+  void graph(const ::roadcast_msgs::msg::TrafficGraph& sample);
   // One sample into the rule's roadcast-behavior.
-  void spectrum(const ::roadcast::SpectrumForecast& sample);
+  void spectrum(const ::roadcast_msgs::msg::SpectrumForecast& sample);
   // The receiver's clock moves on, and every step does its housekeeping.
   void advance(std::int64_t ns);
   // Every frame of `scene` into agents(), a step apart.

@@ -8,7 +8,7 @@
 #define ROADCAST_FUZZ_PUBSUB(type) ROADCAST_FUZZ_PASTE(type, PubSubType)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using Sample = ::roadcast::ROADCAST_FUZZ_SAMPLE;
-  return roadcast::fuzz::run_samples<Sample, ::roadcast::ROADCAST_FUZZ_PUBSUB(ROADCAST_FUZZ_SAMPLE)>(
+  using Sample = ::roadcast_msgs::msg::ROADCAST_FUZZ_SAMPLE;
+  return roadcast::fuzz::run_samples<Sample, ::roadcast_msgs::msg::ROADCAST_FUZZ_PUBSUB(ROADCAST_FUZZ_SAMPLE)>(
       data, size, [](roadcast::fuzz::Pipeline& p, const Sample& s) { p.ROADCAST_FUZZ_ENTRY(s); });
 }

@@ -69,14 +69,14 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
     now_ns += kRecordAdvance * 10'000'000LL;
     core::Frame frame = scene.frames[i];
     if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
-    const ::roadcast::AgentFrame a = dds::to_agent_frame(name, frame);
-    add_record(agents, to_cdr<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>(a));
-    ::roadcast::TrafficGraph g;
+    const ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame(name, frame);
+    add_record(agents, to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(a));
+    ::roadcast_msgs::msg::TrafficGraph g;
     if (!graph.process(a, g)) continue;
-    add_record(graphs, to_cdr<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>(g));
-    ::roadcast::SpectrumForecast s;
+    add_record(graphs, to_cdr<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>(g));
+    ::roadcast_msgs::msg::SpectrumForecast s;
     if (!spectral.process(g, s)) continue;
-    add_record(spectra, to_cdr<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>(s));
+    add_record(spectra, to_cdr<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(s));
   }
   write_seed(out / "agent_frame", name, agents);
   write_seed(out / "traffic_graph", name, graphs);

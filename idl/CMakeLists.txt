@@ -27,15 +27,16 @@ target_link_libraries(roadcast_proto PUBLIC protobuf::libprotobuf)
 target_compile_options(roadcast_proto PRIVATE -w)
 set_target_properties(roadcast_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# DDS topic types: fastddsgen writes the C++ at build time. Without -typeobject, on purpose: type
-# information breaks matching with other vendors (../shared/DDS-NOTES.md).
+# DDS topic types: fastddsgen writes the C++ at build time, with -typeros2 so that each type is
+# registered under its ROS 2 name (roadcast_msgs::msg::dds_::AgentFrame_). Without -typeobject, on
+# purpose: type information breaks matching with other vendors (../shared/DDS-NOTES.md).
 set(dds_out ${CMAKE_CURRENT_BINARY_DIR}/roadcast_dds)
 set(dds_generated ${dds_out}/roadcast.cxx ${dds_out}/roadcast.h ${dds_out}/roadcastPubSubTypes.cxx
                   ${dds_out}/roadcastPubSubTypes.h)
 add_custom_command(
   OUTPUT ${dds_generated}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${dds_out}
-  COMMAND ${FASTDDSGEN} -replace -d ${dds_out} ${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl > ${dds_out}/fastddsgen.log
+  COMMAND ${FASTDDSGEN} -replace -typeros2 -d ${dds_out} ${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl > ${dds_out}/fastddsgen.log
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl
   COMMENT "fastddsgen roadcast.idl")
 add_library(roadcast_idl STATIC ${dds_out}/roadcast.cxx ${dds_out}/roadcastPubSubTypes.cxx)

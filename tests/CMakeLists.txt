@@ -99,7 +99,20 @@ set_tests_properties(Tools.LoadTestRunsOneCaseAndStopsEverything PROPERTIES TIME
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
 find_package(CycloneDDS QUIET)
 if(CycloneDDS_FOUND)
-  idlc_generate(TARGET roadcast_cyclone_types FILES ${PROJECT_SOURCE_DIR}/idl/roadcast.idl WARNINGS no-implicit-extensibility)
+  # fastddsgen -typeros2 names each type as ROS 2 does (roadcast_msgs::msg::dds_::AgentFrame_); Cyclone
+  # takes a type's name from the IDL, so it builds from a copy laid out that way (../shared/DDS-NOTES.md).
+  file(READ ${PROJECT_SOURCE_DIR}/idl/roadcast.idl idl)
+  string(REGEX MATCHALL "struct [A-Za-z]+ {" structs "${idl}")
+  foreach(s IN LISTS structs)
+    string(REGEX REPLACE "struct ([A-Za-z]+) {" "\\1" name "${s}")
+    string(REPLACE "struct ${name} {" "struct ${name}_ {" idl "${idl}")
+    string(REPLACE "sequence<${name}>" "sequence<${name}_>" idl "${idl}")
+  endforeach()
+  string(REPLACE "module msg {" "module msg { module dds_ {" idl "${idl}")
+  string(REPLACE "};  // module msg" "}; };  // module msg" idl "${idl}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cyclone_idl/roadcast.idl "${idl}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/idl/roadcast.idl)
+  idlc_generate(TARGET roadcast_cyclone_types FILES ${CMAKE_CURRENT_BINARY_DIR}/cyclone_idl/roadcast.idl WARNINGS no-implicit-extensibility)
   add_executable(cyclone_subscriber interop/cyclone_subscriber.c)
   target_link_libraries(cyclone_subscriber PRIVATE roadcast_cyclone_types CycloneDDS::ddsc)
   # Under the packet guard: Cyclone's loopback config must keep it on loopback too.

@@ -9,7 +9,7 @@
 namespace roadcast::dds {
 
 // A class code outside the enum is kept as is, for core::FrameValidator to refuse and count.
-core::Frame to_core_frame(const ::roadcast::AgentFrame& sample);
-::roadcast::AgentFrame to_agent_frame(const std::string& source_id, const core::Frame& frame);
+core::Frame to_core_frame(const ::roadcast_msgs::msg::AgentFrame& sample);
+::roadcast_msgs::msg::AgentFrame to_agent_frame(const std::string& source_id, const core::Frame& frame);
 
 }  // namespace roadcast::dds

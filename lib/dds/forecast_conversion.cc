@@ -4,6 +4,13 @@
 #include <cmath>
 
 namespace roadcast::dds {
+
+namespace wire = ::roadcast_msgs::msg::AgentBehavior_Constants;
+static_assert(static_cast<std::uint8_t>(behavior::BehaviorLabel::kOverspeeding) == wire::OVERSPEEDING &&
+                  static_cast<std::uint8_t>(behavior::BehaviorLabel::kNeutral) == wire::NEUTRAL &&
+                  static_cast<std::uint8_t>(behavior::BehaviorLabel::kUnderspeeding) == wire::UNDERSPEEDING &&
+                  static_cast<std::uint8_t>(behavior::BehaviorLabel::kUnknown) == wire::UNKNOWN,
+              "the behavior labels are the IDL's AgentBehavior_Constants");
 namespace {
 constexpr std::size_t kMaxForecastSteps = 100'000;
 constexpr std::size_t kMaxSpectrumK = 64;  // GraphConfig.spectrum.k's bound
@@ -17,7 +24,7 @@ T* resized(std::vector<T>& v, std::size_t n) {
 }
 }  // namespace
 
-std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast::TrafficGraph& m,
+std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast_msgs::msg::TrafficGraph& m,
                                                                      config::BehaviorConfig::ThetaVariant variant,
                                                                      std::string& error) {
   const std::size_t n = m.agent_ids().size(), k = m.k();
@@ -58,9 +65,9 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
   return o;
 }
 
-::roadcast::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
+::roadcast_msgs::msg::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
                                                           const forecast::SpectrumForecast& f) {
-  ::roadcast::SpectrumForecast m;
+  ::roadcast_msgs::msg::SpectrumForecast m;
   m.source_id(source_id);
   m.stamp_ns(f.stamp_ns);
   m.sequence_number(f.sequence);
@@ -82,7 +89,7 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
   return m;
 }
 
-std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast::SpectrumForecast& m, std::string& error) {
+std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast_msgs::msg::SpectrumForecast& m, std::string& error) {
   const std::size_t n = m.agent_ids().size(), steps = m.steps();
   // More steps than any config allows (horizon_steps <= 1000): refused before anything is sized by it.
   if (steps > kMaxForecastSteps) {
@@ -101,7 +108,7 @@ std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roa
 
 void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, const std::string& method,
                            std::int64_t step_ns, const core::AgentShard& shard, const std::vector<forecast::AgentForecast>& forecasts,
-                           ::roadcast::TrajectoryForecast& m) {
+                           ::roadcast_msgs::msg::TrajectoryForecast& m) {
   m.source_id(source_id);
   m.stamp_ns(stamp_ns);
   m.sequence_number(sequence);
@@ -113,13 +120,13 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
   m.agents().resize(forecasts.size());
   for (std::size_t k = 0; k < forecasts.size(); ++k) {
     const forecast::AgentForecast& f = forecasts[k];
-    ::roadcast::AgentTrajectory& a = m.agents()[k];
+    ::roadcast_msgs::msg::AgentTrajectory& a = m.agents()[k];
     a.agent_id(f.id);
     a.method(f.method);
     a.modes().resize(f.modes.size());
     for (std::size_t k_mode = 0; k_mode < f.modes.size(); ++k_mode) {
       const forecast::TrajectoryMode& from = f.modes[k_mode];
-      ::roadcast::TrajectoryMode& mode = a.modes()[k_mode];
+      ::roadcast_msgs::msg::TrajectoryMode& mode = a.modes()[k_mode];
       mode.probability(from.probability);
       const forecast::GaussianSteps& g = from.steps;
       const std::size_t n = g.size();
@@ -134,25 +141,25 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
   }
 }
 
-::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,
+::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const ::roadcast_msgs::msg::SpectrumForecast& from, const std::string& method,
                                                  const std::vector<behavior::AgentLabel>& labels) {
   return to_behavior_message(from.source_id(), from.stamp_ns(), from.sequence_number(), method,
                              static_cast<double>(from.steps()) * static_cast<double>(from.step_ns()) * 1e-9, labels);
 }
 
-::roadcast::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
+::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
                                                  const std::string& method, double horizon_s,
                                                  const std::vector<behavior::AgentLabel>& labels) {
-  ::roadcast::BehaviorForecast m;
+  ::roadcast_msgs::msg::BehaviorForecast m;
   m.source_id(source_id);
   m.stamp_ns(stamp_ns);
   m.sequence_number(sequence);
   m.method(method);
   m.horizon_s(horizon_s);
   for (const behavior::AgentLabel& l : labels) {
-    ::roadcast::AgentBehavior b;
+    ::roadcast_msgs::msg::AgentBehavior b;
     b.agent_id(l.agent_id);
-    b.label(static_cast<::roadcast::BehaviorLabel>(l.label));
+    b.label(static_cast<std::uint8_t>(l.label));
     b.theta_rate(l.theta_rate);
     m.agents().push_back(b);
   }

@@ -14,26 +14,26 @@
 namespace roadcast::dds {
 
 // nullopt, with `error` set, when the arrays disagree in size with the agent count and k.
-std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast::TrafficGraph& m,
+std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast_msgs::msg::TrafficGraph& m,
                                                                      config::BehaviorConfig::ThetaVariant variant,
                                                                      std::string& error);
-::roadcast::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
+::roadcast_msgs::msg::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
                                                           const forecast::SpectrumForecast& f);
 // Per step, per agent theta' of an rc/spectrum_forecast sample; nullopt (and `error`) when malformed.
-std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast::SpectrumForecast& m, std::string& error);
+std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast_msgs::msg::SpectrumForecast& m, std::string& error);
 
 // Into `m`, reusing its storage: the service keeps one message for all frames, so that a frame's
 // forecasts (270 agents x 30 steps) allocate nothing once the largest frame was seen.
 void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, const std::string& method,
                            std::int64_t step_ns, const core::AgentShard& shard, const std::vector<forecast::AgentForecast>& forecasts,
-                           ::roadcast::TrajectoryForecast& m);
+                           ::roadcast_msgs::msg::TrajectoryForecast& m);
 
 // horizon_s: how far ahead the labels look (the rule: the forecast's horizon; the learned
 // classifier labels the driver from the observed window: 0).
-::roadcast::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
+::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
                                                  const std::string& method, double horizon_s,
                                                  const std::vector<behavior::AgentLabel>& labels);
-::roadcast::BehaviorForecast to_behavior_message(const ::roadcast::SpectrumForecast& from, const std::string& method,
+::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const ::roadcast_msgs::msg::SpectrumForecast& from, const std::string& method,
                                                  const std::vector<behavior::AgentLabel>& labels);
 
 }  // namespace roadcast::dds

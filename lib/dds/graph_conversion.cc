@@ -4,11 +4,11 @@
 
 namespace roadcast::dds {
 
-::roadcast::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame,
+::roadcast_msgs::msg::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame,
                                           const graph::GraphFrame& g, const graph::AccumulatedDegreeTracker& degrees) {
   const int n = g.graph.size();
   const int k = g.spectrum.k;
-  ::roadcast::TrafficGraph m;
+  ::roadcast_msgs::msg::TrafficGraph m;
   m.source_id(source_id);
   m.stamp_ns(frame.stamp_ns);
   m.sequence_number(frame.sequence);
@@ -16,7 +16,7 @@ namespace roadcast::dds {
   m.agent_ids(g.graph.ids);
   m.edges().reserve(g.graph.edges.size());
   for (const graph::Edge& e : g.graph.edges) {
-    ::roadcast::GraphEdge out;
+    ::roadcast_msgs::msg::GraphEdge out;
     out.row_i(static_cast<std::uint32_t>(e.i));
     out.row_j(static_cast<std::uint32_t>(e.j));
     out.weight(e.weight);

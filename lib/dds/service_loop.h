@@ -59,7 +59,7 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
       arrived = T();
     }
   });
-  status.publish(::roadcast::STARTING);
+  status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STARTING);
   core::SystemdNotifier systemd;
   systemd.ready("serving");
   LogThrottle throttle;
@@ -87,7 +87,7 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
     systemd.loop_alive();
   }
   systemd.stopping();
-  status.publish(::roadcast::STOPPING);
+  status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STOPPING);
 }
 
 // Counts every refusal and logs the first ten, then every thousandth.

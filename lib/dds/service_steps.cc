@@ -9,7 +9,7 @@ namespace roadcast::dds {
 GraphStep::GraphStep(const config::GraphServiceConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
 
-bool GraphStep::process(const ::roadcast::AgentFrame& sample, ::roadcast::TrafficGraph& out) {
+bool GraphStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrafficGraph& out) {
   core::Frame frame = to_core_frame(sample);
   const graph::GraphStageResult r = stage_.process(sample.source_id(), frame);
   logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);
@@ -29,7 +29,7 @@ TrajectoryStep::TrajectoryStep(const config::TrajectoryServiceConfig& config,
     : logs_(counters), stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)),
       method_(stage_.predictor().method()) {}
 
-bool TrajectoryStep::process(const ::roadcast::AgentFrame& sample, ::roadcast::TrajectoryForecast& out) {
+bool TrajectoryStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrajectoryForecast& out) {
   core::Frame frame = to_core_frame(sample);
   const forecast::TrajectoryStageResult r = stage_.process(sample.source_id(), frame);
   logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);
@@ -49,7 +49,7 @@ SpectralStep::SpectralStep(const config::SpectralServiceConfig& config, std::uni
     : logs_(counters), variant_(config.variant()), stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)),
       method_(stage_.predictor().method()) {}
 
-bool SpectralStep::process(const ::roadcast::TrafficGraph& sample, ::roadcast::SpectrumForecast& out) {
+bool SpectralStep::process(const ::roadcast_msgs::msg::TrafficGraph& sample, ::roadcast_msgs::msg::SpectrumForecast& out) {
   std::string error;
   auto observation = to_spectrum_observation(sample, variant_, error);
   if (!observation) {
@@ -76,7 +76,7 @@ BehaviorStep::BehaviorStep(const config::BehaviorServiceConfig& config, core::Se
                            core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
 
-bool BehaviorStep::process(const ::roadcast::SpectrumForecast& sample, ::roadcast::BehaviorForecast& out) {
+bool BehaviorStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
   std::string error;
   const auto rates = forecast_theta_rates(sample, error);
   if (!rates) {
@@ -103,7 +103,7 @@ LearnedBehaviorStep::LearnedBehaviorStep(const config::BehaviorServiceConfig& co
                                          std::string method, core::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, std::move(model), std::move(method), logs_.events.sink(), std::move(clock)) {}
 
-bool LearnedBehaviorStep::process(const ::roadcast::AgentFrame& sample, ::roadcast::BehaviorForecast& out) {
+bool LearnedBehaviorStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
   core::Frame frame = to_core_frame(sample);
   const behavior::LearnedBehaviorStage::Result r = stage_.process(sample.source_id(), frame);
   logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);

@@ -43,7 +43,7 @@ class GraphStep {
  public:
   GraphStep(const config::GraphServiceConfig& config, core::ServiceCounters& counters,
             core::ReceiverClock clock = core::steady_now_ns);
-  bool process(const ::roadcast::AgentFrame& sample, ::roadcast::TrafficGraph& out);
+  bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrafficGraph& out);
   void housekeeping();
 
  private:
@@ -55,7 +55,7 @@ class TrajectoryStep {
  public:
   TrajectoryStep(const config::TrajectoryServiceConfig& config, std::unique_ptr<forecast::TrajectoryPredictor> predictor,
                  core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
-  bool process(const ::roadcast::AgentFrame& sample, ::roadcast::TrajectoryForecast& out);
+  bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrajectoryForecast& out);
   void housekeeping();
   const forecast::TrajectoryStage& stage() const { return stage_; }
   const std::string& method() const { return method_; }
@@ -70,7 +70,7 @@ class SpectralStep {
  public:
   SpectralStep(const config::SpectralServiceConfig& config, std::unique_ptr<forecast::SpectrumPredictor> predictor,
                core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
-  bool process(const ::roadcast::TrafficGraph& sample, ::roadcast::SpectrumForecast& out);
+  bool process(const ::roadcast_msgs::msg::TrafficGraph& sample, ::roadcast_msgs::msg::SpectrumForecast& out);
   void housekeeping();
   const std::string& method() const { return method_; }
 
@@ -85,7 +85,7 @@ class BehaviorStep {
  public:
   BehaviorStep(const config::BehaviorServiceConfig& config, core::ServiceCounters& counters,
                core::ReceiverClock clock = core::steady_now_ns);
-  bool process(const ::roadcast::SpectrumForecast& sample, ::roadcast::BehaviorForecast& out);
+  bool process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out);
   void housekeeping();
   const behavior::BehaviorStage& stage() const { return stage_; }
 
@@ -99,7 +99,7 @@ class LearnedBehaviorStep {
  public:
   LearnedBehaviorStep(const config::BehaviorServiceConfig& config, behavior::BehaviorClassifierModel model, std::string method,
                       core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
-  bool process(const ::roadcast::AgentFrame& sample, ::roadcast::BehaviorForecast& out);
+  bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::BehaviorForecast& out);
   void housekeeping();
   const behavior::LearnedBehaviorStage& stage() const { return stage_; }
 

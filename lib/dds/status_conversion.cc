@@ -10,9 +10,9 @@ std::string default_instance_name() {
   return std::string(host) + ":" + std::to_string(getpid());
 }
 
-::roadcast::ServiceStatus to_status_message(const ServiceIdentity& who, ::roadcast::ServiceState state,
+::roadcast_msgs::msg::ServiceStatus to_status_message(const ServiceIdentity& who, std::uint8_t state,
                                             const core::CounterSnapshot& c, std::int64_t stamp_ns) {
-  ::roadcast::ServiceStatus s;
+  ::roadcast_msgs::msg::ServiceStatus s;
   s.service(who.service);
   s.instance(who.instance);
   s.method(who.method);
@@ -24,7 +24,7 @@ std::string default_instance_name() {
   for (int i = 0; i < core::kRejectReasonCount; ++i) {
     const auto reason = static_cast<core::RejectReason>(i);
     if (c.rejected.count(reason) == 0) continue;
-    ::roadcast::RejectionCount r;
+    ::roadcast_msgs::msg::RejectionCount r;
     r.reason(std::string(core::reject_reason_name(reason)));
     r.count(static_cast<std::uint64_t>(c.rejected.count(reason)));
     s.rejected().push_back(r);
@@ -32,7 +32,7 @@ std::string default_instance_name() {
   for (int i = 0; i < core::kServiceEventCount; ++i) {
     const auto event = static_cast<core::ServiceEvent>(i);
     if (c.events.count(event) == 0) continue;
-    ::roadcast::EventCount e;
+    ::roadcast_msgs::msg::EventCount e;
     e.event(std::string(core::service_event_name(event)));
     e.count(static_cast<std::uint64_t>(c.events.count(event)));
     s.events().push_back(e);

@@ -25,11 +25,11 @@ StatusPublisher::StatusPublisher(DdsParticipant& participant, const std::string&
                       std::chrono::milliseconds(std::llround(period_s * 1000)), health) {}
 
 void StatusPublisher::tick() {
-  if (std::chrono::steady_clock::now() - last_ >= period_) publish(::roadcast::RUNNING);
+  if (std::chrono::steady_clock::now() - last_ >= period_) publish(::roadcast_msgs::msg::ServiceStatus_Constants::RUNNING);
 }
 
-void StatusPublisher::publish(::roadcast::ServiceState state) {
-  ::roadcast::ServiceStatus s = to_status_message(identity_, state, counters_.snapshot(), wall_clock_ns());
+void StatusPublisher::publish(std::uint8_t state) {
+  ::roadcast_msgs::msg::ServiceStatus s = to_status_message(identity_, state, counters_.snapshot(), wall_clock_ns());
   writer_.write(s);
   last_ = std::chrono::steady_clock::now();
 }

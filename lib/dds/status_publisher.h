@@ -21,10 +21,10 @@ class StatusPublisher {
                   const config::HealthConfig& health);
   // Publishes when a period has passed since the last sample.
   void tick();
-  void publish(::roadcast::ServiceState state);
+  void publish(std::uint8_t state);
 
  private:
-  Writer<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> writer_;
+  Writer<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> writer_;
   ServiceIdentity identity_;
   const core::ServiceCounters& counters_;
   std::chrono::milliseconds period_;

@@ -16,14 +16,14 @@
 namespace roadcast {
 namespace {
 
-using Output = dds::Writer<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>;
+using Output = dds::Writer<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>;
 
 // Reads `topic`, labels each sample with `step` and publishes what it gives, until stopped.
 template <typename Sample, typename SampleType, typename Step>
 void serve_with(Step& step, const char* topic, dds::DdsParticipant& participant, Output& output, dds::StatusPublisher& status,
                 core::ServiceCounters& counters, const config::BehaviorServiceConfig& config) {
   dds::Reader<Sample, SampleType> input(participant, topic, dds::data_reader_qos());
-  ::roadcast::BehaviorForecast out;
+  ::roadcast_msgs::msg::BehaviorForecast out;
   dds::serve<Sample>(input, status, counters, config.sources(), [&](Sample& sample) {
     if (!step.process(sample, out)) return false;
     if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
@@ -68,10 +68,10 @@ int run(int argc, char** argv) {
                                 config.status_period_s(), config.health());
     spdlog::info("roadcast-behavior on domain {} ({}), method {}, reading {}", common.domain, common.profile_path(), method, input_topic);
     if (learned) {
-      serve_with<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>(*learned_step, dds::kAgentsTopic, participant, output,
+      serve_with<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(*learned_step, dds::kAgentsTopic, participant, output,
                                                                           status, counters, config);
     } else {
-      serve_with<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>(*rule_step, dds::kSpectrumForecastTopic,
+      serve_with<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(*rule_step, dds::kSpectrumForecastTopic,
                                                                                       participant, output, status, counters, config);
     }
     spdlog::info("roadcast-behavior stopped");

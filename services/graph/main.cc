@@ -27,16 +27,16 @@ int run(int argc, char** argv) {
     dds::GraphStep step(config, counters);
 
     dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
-    dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
+    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
-    dds::Writer<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> output(participant, dds::kGraphTopic,
+    dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, dds::kGraphTopic,
                                                                                     dds::data_writer_qos(config.health()));
     dds::StatusPublisher status(participant, "roadcast-graph", config.instance(), graph::GraphStage::kMethod, counters,
                                 config.status_period_s(), config.health());
     spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(),
                  config.graph().mu_m(), config.spectrum().k());
-    ::roadcast::TrafficGraph out;
-    dds::serve<::roadcast::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast::AgentFrame& sample) {
+    ::roadcast_msgs::msg::TrafficGraph out;
+    dds::serve<::roadcast_msgs::msg::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast_msgs::msg::AgentFrame& sample) {
       if (!step.process(sample, out)) return false;
       if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;

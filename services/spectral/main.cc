@@ -28,17 +28,17 @@ int run(int argc, char** argv) {
     dds::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
 
     dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
-    dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
+    dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
                                                                                    dds::data_reader_qos());
-    dds::Writer<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> output(
+    dds::Writer<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> output(
         participant, dds::kSpectrumForecastTopic, dds::data_writer_qos(config.health()));
     const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters,
                                 config.status_period_s(), config.health());
     spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(),
                  config.horizon_steps(), method);
-    ::roadcast::SpectrumForecast out;
-    dds::serve<::roadcast::TrafficGraph>(input, status, counters, config.sources(), [&](::roadcast::TrafficGraph& sample) {
+    ::roadcast_msgs::msg::SpectrumForecast out;
+    dds::serve<::roadcast_msgs::msg::TrafficGraph>(input, status, counters, config.sources(), [&](::roadcast_msgs::msg::TrafficGraph& sample) {
       if (!step.process(sample, out)) return false;
       if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;

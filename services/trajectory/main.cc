@@ -30,9 +30,9 @@ int run(int argc, char** argv) {
     const forecast::TrajectoryStage& stage = step.stage();
 
     dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
-    dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
+    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
-    dds::Writer<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> output(
+    dds::Writer<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> output(
         participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos(config.health(), config.writer_history_depth()));
     const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
@@ -40,8 +40,8 @@ int run(int argc, char** argv) {
     spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain,
                  common.profile_path(), config.horizon_steps(), config.step_s(), method, stage.shard().index(),
                  stage.shard().count());
-    ::roadcast::TrajectoryForecast message;  // reused frame after frame
-    dds::serve<::roadcast::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast::AgentFrame& sample) {
+    ::roadcast_msgs::msg::TrajectoryForecast message;  // reused frame after frame
+    dds::serve<::roadcast_msgs::msg::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast_msgs::msg::AgentFrame& sample) {
       if (!step.process(sample, message)) return false;
       if (!output.write(message)) counters.event(core::ServiceEvent::kWriteFailed);
       return true;

@@ -29,7 +29,7 @@ std::vector<forecast::AgentForecast> forecasts(int agents) {
 
 void TrajectoryMessageConversion(benchmark::State& state) {
   const auto f = forecasts(static_cast<int>(state.range(0)));
-  ::roadcast::TrajectoryForecast m;
+  ::roadcast_msgs::msg::TrajectoryForecast m;
   for (auto _ : state) {
     dds::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), f, m);
     benchmark::DoNotOptimize(m.agents().data());
@@ -39,9 +39,9 @@ BENCHMARK(TrajectoryMessageConversion)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 void TrajectoryMessageSerialization(benchmark::State& state) {
   const auto f = forecasts(static_cast<int>(state.range(0)));
-  ::roadcast::TrajectoryForecast m;
+  ::roadcast_msgs::msg::TrajectoryForecast m;
   dds::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), f, m);
-  ::roadcast::TrajectoryForecastPubSubType type;
+  ::roadcast_msgs::msg::TrajectoryForecastPubSubType type;
   const std::uint32_t size = type.getSerializedSizeProvider(&m)();
   eprosima::fastrtps::rtps::SerializedPayload_t payload(size);
   for (auto _ : state) {

@@ -105,7 +105,7 @@ TEST(Faults, AKilledStageRestartsWithin1sAndTheOthersNeverStop) {
   std::map<std::string, std::unique_ptr<ChildProcess>> services;
   for (const auto& s : stages) services[s] = start_service(s, domain);
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  using namespace ::roadcast;
+  using namespace ::roadcast_msgs::msg;
   auto graph = arrivals_of<TrafficGraph, TrafficGraphPubSubType>(p, dds::kGraphTopic, arrivals["graph"]);
   auto trajectory = arrivals_of<TrajectoryForecast, TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic,
                                                                                  arrivals["trajectory"]);
@@ -163,7 +163,7 @@ class PacedSource {
     const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(seconds);
     auto next = Clock::now();
     while (Clock::now() < end) {
-      ::roadcast::AgentFrame f = dds::to_agent_frame("replay-paced", scene_.frames[sequence_ % scene_.frames.size()]);
+      ::roadcast_msgs::msg::AgentFrame f = dds::to_agent_frame("replay-paced", scene_.frames[sequence_ % scene_.frames.size()]);
       f.stamp_ns(dds::wall_clock_ns());
       f.sequence_number(sequence_++);
       writer_.write(f);
@@ -173,7 +173,7 @@ class PacedSource {
   }
 
  private:
-  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer_;
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer_;
   core::Scene scene_;
   std::uint64_t sequence_ = 0;
 };
@@ -203,12 +203,12 @@ class Latencies {
   std::vector<std::pair<Clock::time_point, double>> samples_;
 };
 
-using ForecastReader = dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>;
+using ForecastReader = dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>;
 
 // The paced source's trajectory forecasts into `latencies`, on arrival.
 void measure_paced_forecasts(ForecastReader& reader, Latencies& latencies) {
   reader.on_data([&reader, &latencies] {
-    ::roadcast::TrajectoryForecast f;
+    ::roadcast_msgs::msg::TrajectoryForecast f;
     while (reader.take(f)) {
       if (f.source_id() == "replay-paced") latencies.add(f.stamp_ns());
     }
@@ -329,11 +329,11 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
   std::map<std::string, std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "trajectory"}) services[s] = start_service(s, domain);
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
   ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
   auto agent = [](std::uint64_t id) {
-    ::roadcast::Agent a;
+    ::roadcast_msgs::msg::Agent a;
     a.id(id);
     a.x_m(static_cast<double>(id % 1000) * 20.0);
     a.y_m(static_cast<double>(id / 1000 % 1000) * 20.0);
@@ -349,7 +349,7 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
   const auto at_start = rss();
   auto next = Clock::now();
   for (std::uint64_t k = 0; k < 100'000; ++k) {
-    ::roadcast::AgentFrame f;
+    ::roadcast_msgs::msg::AgentFrame f;
     f.source_id("hostile-" + std::to_string(k));
     f.stamp_ns(1);
     f.sequence_number(0);
@@ -365,7 +365,7 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
   std::uint64_t id = 10'000'000;
   next = Clock::now();
   for (std::uint64_t k = 0; k < 1000; ++k) {  // 100 frames/s for 10 s, 100 new agents each
-    ::roadcast::AgentFrame f;
+    ::roadcast_msgs::msg::AgentFrame f;
     f.source_id("creeping");
     f.stamp_ns(static_cast<std::int64_t>(k) * 1000);
     f.sequence_number(k);
@@ -377,7 +377,7 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
   }
   std::this_thread::sleep_for(1s);
   at_end = rss();
-  ::roadcast::ServiceStatus st, graph_status;
+  ::roadcast_msgs::msg::ServiceStatus st, graph_status;
   const auto until = Clock::now() + 5s;
   while (Clock::now() < until) {
     status.wait(100ms);
@@ -430,7 +430,7 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   const int domain = 86;
   const std::string shm = ROADCAST_SOURCE_DIR "/deploy/dds/roadcast-shm.xml";
   dds::DdsParticipant p(domain, shm);
-  dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
   const std::set<std::string> mine = segments_held_by(getpid());
   ASSERT_FALSE(mine.empty()) << "this test's own participant holds a segment";
   std::set<std::string> left_by_the_dead;

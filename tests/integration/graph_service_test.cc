@@ -24,9 +24,9 @@ namespace {
 
 using core::ChildProcess;
 using namespace std::chrono_literals;
-using AgentsWriter = dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>;
-using GraphReader = dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>;
-using StatusReader = dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType>;
+using AgentsWriter = dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>;
+using GraphReader = dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>;
+using StatusReader = dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType>;
 
 const std::string kProfile = ROADCAST_DEFAULT_DDS_PROFILE;
 
@@ -49,10 +49,10 @@ core::Scene small_scene() {
 }
 
 // Collects rc/graph samples until `count` arrived or the timeout.
-std::vector<::roadcast::TrafficGraph> collect(GraphReader& reader, std::size_t count, std::chrono::milliseconds timeout) {
-  std::vector<::roadcast::TrafficGraph> out;
+std::vector<::roadcast_msgs::msg::TrafficGraph> collect(GraphReader& reader, std::size_t count, std::chrono::milliseconds timeout) {
+  std::vector<::roadcast_msgs::msg::TrafficGraph> out;
   const auto end = std::chrono::steady_clock::now() + timeout;
-  ::roadcast::TrafficGraph g;
+  ::roadcast_msgs::msg::TrafficGraph g;
   while (out.size() < count && std::chrono::steady_clock::now() < end) {
     reader.wait(50ms);
     while (reader.take(g)) out.push_back(g);
@@ -61,9 +61,9 @@ std::vector<::roadcast::TrafficGraph> collect(GraphReader& reader, std::size_t c
 }
 
 // The latest status of the service whose counters satisfy `done`, or the last one seen.
-::roadcast::ServiceStatus await_status(StatusReader& reader, const std::function<bool(const ::roadcast::ServiceStatus&)>& done,
+::roadcast_msgs::msg::ServiceStatus await_status(StatusReader& reader, const std::function<bool(const ::roadcast_msgs::msg::ServiceStatus&)>& done,
                                        std::chrono::milliseconds timeout) {
-  ::roadcast::ServiceStatus s, last;
+  ::roadcast_msgs::msg::ServiceStatus s, last;
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     reader.wait(100ms);
@@ -75,7 +75,7 @@ std::vector<::roadcast::TrafficGraph> collect(GraphReader& reader, std::size_t c
   return last;
 }
 
-std::uint64_t rejected(const ::roadcast::ServiceStatus& s, const std::string& reason) {
+std::uint64_t rejected(const ::roadcast_msgs::msg::ServiceStatus& s, const std::string& reason) {
   for (const auto& r : s.rejected()) {
     if (r.reason() == reason) return r.count();
   }
@@ -107,7 +107,7 @@ TEST(GraphService, ForecastsEveryFrameAsTheLibraryDoes) {
 
   const core::Scene scene = small_scene();
   for (const core::Frame& f : scene.frames) {
-    ::roadcast::AgentFrame sample = dds::to_agent_frame("scene-a", f);
+    ::roadcast_msgs::msg::AgentFrame sample = dds::to_agent_frame("scene-a", f);
     ASSERT_TRUE(c.writer.write(sample));
     std::this_thread::sleep_for(2ms);
   }
@@ -119,7 +119,7 @@ TEST(GraphService, ForecastsEveryFrameAsTheLibraryDoes) {
     core::Frame f = scene.frames[i];
     const graph::GraphStageResult r = expected.process("scene-a", f);
     ASSERT_TRUE(r.graph);
-    const ::roadcast::TrafficGraph& g = got[i];
+    const ::roadcast_msgs::msg::TrafficGraph& g = got[i];
     EXPECT_EQ(g.source_id(), "scene-a");
     EXPECT_EQ(g.stamp_ns(), f.stamp_ns);
     EXPECT_EQ(g.sequence_number(), f.sequence);
@@ -147,30 +147,30 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   ASSERT_TRUE(c.matched());
 
   const core::Scene scene = small_scene();
-  std::vector<::roadcast::AgentFrame> samples;
+  std::vector<::roadcast_msgs::msg::AgentFrame> samples;
   auto valid = [&](std::size_t i) { return dds::to_agent_frame("cam", scene.frames[i]); };
   samples.push_back(valid(0));
-  ::roadcast::AgentFrame nan = valid(1);
+  ::roadcast_msgs::msg::AgentFrame nan = valid(1);
   nan.agents()[0].x_m(std::nan(""));
   samples.push_back(nan);  // one agent refused, the frame kept
-  ::roadcast::AgentFrame dup = valid(2);
+  ::roadcast_msgs::msg::AgentFrame dup = valid(2);
   dup.agents()[1].id(dup.agents()[0].id());
   samples.push_back(dup);  // both copies refused
-  ::roadcast::AgentFrame back = valid(0);
+  ::roadcast_msgs::msg::AgentFrame back = valid(0);
   back.sequence_number(99);
   samples.push_back(back);  // stamp going backwards: frame refused
-  ::roadcast::AgentFrame empty = valid(3);
+  ::roadcast_msgs::msg::AgentFrame empty = valid(3);
   empty.agents().clear();
   samples.push_back(empty);  // refused
-  ::roadcast::AgentFrame huge = valid(4);
+  ::roadcast_msgs::msg::AgentFrame huge = valid(4);
   huge.agents().resize(10000, huge.agents()[0]);
   for (std::size_t i = 0; i < huge.agents().size(); ++i) huge.agents()[i].id(100000 + i);
   samples.push_back(huge);  // too many agents: refused
-  ::roadcast::AgentFrame long_name = valid(5);
+  ::roadcast_msgs::msg::AgentFrame long_name = valid(5);
   long_name.source_id(std::string(5000, 'x'));
   samples.push_back(long_name);  // oversized source id: refused
-  ::roadcast::AgentFrame bad_class = valid(6);
-  bad_class.agents()[0].agent_class(static_cast<::roadcast::AgentClass>(77));
+  ::roadcast_msgs::msg::AgentFrame bad_class = valid(6);
+  bad_class.agents()[0].agent_class(static_cast<std::uint8_t>(77));
   samples.push_back(bad_class);  // one agent refused
   samples.push_back(valid(7));
   for (auto& s : samples) {
@@ -212,7 +212,7 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
 class RawAgentFrameType : public eprosima::fastdds::dds::TopicDataType {
  public:
   RawAgentFrameType() {
-    setName(::roadcast::AgentFramePubSubType().getName());
+    setName(::roadcast_msgs::msg::AgentFramePubSubType().getName());
     m_typeSize = 1 << 16;
     m_isGetKeyDefined = false;
   }
@@ -254,10 +254,10 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
   const core::Scene scene = small_scene();
   constexpr std::size_t kFrames = 20;
   for (std::size_t i = 0; i < kFrames; ++i) {
-    ::roadcast::AgentFrame valid = dds::to_agent_frame("cam", scene.frames[i]);
+    ::roadcast_msgs::msg::AgentFrame valid = dds::to_agent_frame("cam", scene.frames[i]);
     ASSERT_TRUE(c.writer.write(valid));
     eprosima::fastrtps::rtps::SerializedPayload_t payload(1 << 16);
-    ASSERT_TRUE(::roadcast::AgentFramePubSubType().serialize(&valid, &payload));
+    ASSERT_TRUE(::roadcast_msgs::msg::AgentFramePubSubType().serialize(&valid, &payload));
     std::string bad_header("\xff\x6e\xff\xff", 4);                                    // the fuzzer's find
     std::string one_byte("?", 1);                                                        // no header at all
     std::string truncated(reinterpret_cast<const char*>(payload.data), payload.length / 2);  // cut mid-agent
@@ -287,7 +287,7 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   std::mutex mutex;
   std::map<std::uint64_t, std::chrono::steady_clock::time_point> calm_received;
   std::vector<std::chrono::steady_clock::time_point> status_at;
-  ::roadcast::ServiceStatus last;
+  ::roadcast_msgs::msg::ServiceStatus last;
   // Two writers, as two sources would be in a vehicle: each with its own history.
   AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   AgentsWriter flood_writer(p, dds::kAgentsTopic, dds::data_writer_qos());
@@ -297,17 +297,17 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   ASSERT_TRUE(dds::wait_for_matched(flood_writer, 1, 20s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
   reader.on_data([&] {
-    ::roadcast::TrafficGraph g;
+    ::roadcast_msgs::msg::TrafficGraph g;
     while (reader.take(g)) {
       std::lock_guard lock(mutex);
       if (g.source_id() == "calm") calm_received.emplace(g.sequence_number(), std::chrono::steady_clock::now());
     }
   });
   status.on_data([&] {
-    ::roadcast::ServiceStatus st;
+    ::roadcast_msgs::msg::ServiceStatus st;
     while (status.take(st)) {
       std::lock_guard lock(mutex);
-      if (st.state() == ::roadcast::RUNNING) status_at.push_back(std::chrono::steady_clock::now());
+      if (st.state() == ::roadcast_msgs::msg::ServiceStatus_Constants::RUNNING) status_at.push_back(std::chrono::steady_clock::now());
       last = st;
     }
   });
@@ -318,7 +318,7 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   const core::Scene scene = data::generate_synthetic_scene(c).scene;
   // The calm source: 10 Hz stamps; its first frames until one comes through (discovery is not
   // what this measures).
-  ::roadcast::AgentFrame calm = dds::to_agent_frame("calm", scene.frames[0]);
+  ::roadcast_msgs::msg::AgentFrame calm = dds::to_agent_frame("calm", scene.frames[0]);
   std::uint64_t calm_sequence = 0;
   auto send_calm = [&] {
     calm.stamp_ns(static_cast<std::int64_t>(calm_sequence) * 100'000'000);
@@ -339,7 +339,7 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   const auto start = std::chrono::steady_clock::now();
   auto next_calm = start, next_flood = start;
   while (std::chrono::steady_clock::now() - start < 6s) {
-    ::roadcast::AgentFrame f = dds::to_agent_frame("flood", scene.frames[flood_sequence % scene.frames.size()]);
+    ::roadcast_msgs::msg::AgentFrame f = dds::to_agent_frame("flood", scene.frames[flood_sequence % scene.frames.size()]);
     f.stamp_ns(static_cast<std::int64_t>(flood_sequence) * 10'000'000);
     f.sequence_number(flood_sequence++);
     flood_writer.write(f);
@@ -408,13 +408,13 @@ TEST(GraphService, StartedAfterItsPublisherCatchesUp) {
   const core::Scene scene = small_scene();
   // Frames published before the service exists are gone (volatile topic); the ones after are not.
   for (int i = 0; i < 3; ++i) {
-    ::roadcast::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
+    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
     c.writer.write(s);
   }
   auto service = start_graph_service(domain);
   ASSERT_TRUE(c.matched());
   for (std::size_t i = 3; i < 13; ++i) {
-    ::roadcast::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
+    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
     c.writer.write(s);
     std::this_thread::sleep_for(2ms);
   }

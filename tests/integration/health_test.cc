@@ -87,7 +87,7 @@ double seconds_to_learn_of_a_kill(const std::string& service, const std::string&
 TEST(Health, AConsumerLearnsAStageDiedWithinTheLease) {
   const auto data = dds::data_reader_qos(0.0, 0.5);
   const auto status = dds::status_reader_qos(0.5);
-  using namespace ::roadcast;
+  using namespace ::roadcast_msgs::msg;
   const std::vector<std::pair<std::string, double>> learned = {
       {"roadcast-graph rc/graph", seconds_to_learn_of_a_kill<TrafficGraph, TrafficGraphPubSubType>("graph", dds::kGraphTopic, 81, data)},
       {"roadcast-trajectory rc/trajectory_forecast",
@@ -116,12 +116,12 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
   std::mutex mutex;
   std::optional<Clock::time_point> first_missed;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  using ForecastReader = dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>;
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  using ForecastReader = dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>;
   ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos(1.0));
   ForecastReader too_demanding(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos(0.2));
   reader.listen({[&] {
-                   ::roadcast::TrajectoryForecast f;
+                   ::roadcast_msgs::msg::TrajectoryForecast f;
                    while (reader.take(f)) ++samples;
                  },
                  {},
@@ -142,7 +142,7 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
     f.stamp_ns = static_cast<std::int64_t>(k) * 100'000'000;
     f.sequence = k;
     for (auto& a : f.agents) a.x_m += 2.0;
-    ::roadcast::AgentFrame s = dds::to_agent_frame("deadline", f);
+    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("deadline", f);
     writer.write(s);
     last_sent = Clock::now();
     std::this_thread::sleep_for(100ms);
@@ -165,9 +165,9 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
 double seconds_to_first_sample(int domain) {
   const auto start = Clock::now();
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> reader(p, dds::kAgentsTopic, dds::data_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> reader(p, dds::kAgentsTopic, dds::data_reader_qos());
   while (Clock::now() - start < 10s) {
-    ::roadcast::AgentFrame f;
+    ::roadcast_msgs::msg::AgentFrame f;
     if (reader.wait(5ms) && reader.take(f)) return std::chrono::duration<double>(Clock::now() - start).count();
   }
   return 10;
@@ -288,7 +288,7 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
   EXPECT_LT(longest_ping_gap(0), 0.2) << "an idle loop feeds the watchdog in time";
 
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
   const std::size_t before = messages.size();
   core::Frame crowd;
@@ -302,7 +302,7 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
   for (std::uint64_t k = 0; k < 4; ++k) {
     crowd.stamp_ns = static_cast<std::int64_t>(k + 1) * 100'000'000;
     crowd.sequence = k;
-    ::roadcast::AgentFrame s = dds::to_agent_frame("crowd", crowd);
+    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("crowd", crowd);
     writer.write(s);
   }
   listen_for(4s);

@@ -79,14 +79,14 @@ std::unique_ptr<ChildProcess> start_service(const std::string& name, int domain,
 // Sends one-agent frames of a "probe" source until an output of it (by `method`, when given)
 // arrives on `output`: the services have matched each other all the way down.
 template <typename T, typename PST>
-bool probe_comes_through(dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>& writer,
+bool probe_comes_through(dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>& writer,
                          dds::Reader<T, PST>& output, const std::string& method = "") {
   core::Frame probe;
   probe.agents.resize(1);
   for (std::uint64_t k = 0; k < 600; ++k) {
     probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
     probe.sequence = k;
-    ::roadcast::AgentFrame s = dds::to_agent_frame("probe", probe);
+    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("probe", probe);
     writer.write(s);
     if (!collect(output, "probe", 1, 50ms, method).empty()) return true;
   }
@@ -109,12 +109,12 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain, deep_queue_config(s), keystore));
   services.push_back(start_service("behavior", domain, deep_queue_config("behavior-rule", "method: THETA_RULE\n"), keystore));
   dds::DdsParticipant p(domain, keystore.empty() ? ROADCAST_DEFAULT_DDS_PROFILE : ROADCAST_SECURE_DDS_PROFILE, {keystore, "pipeline-test"});
-  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> trajectories(
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> trajectories(
       p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
   // Each behavior reader hears both services (2 x 25 frames) while the test reads the others:
   // deeper than the default 32.
-  using BehaviorReader = dds::Reader<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>;
+  using BehaviorReader = dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>;
   auto deep = dds::data_reader_qos();
   deep.history().depth = 256;
   BehaviorReader rule_behaviors(p, dds::kBehaviorTopic, deep);
@@ -138,7 +138,7 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   sc.set_density_per_km_lane(40);
   const core::Scene scene = data::generate_synthetic_scene(sc).scene;
   for (const core::Frame& f : scene.frames) {
-    ::roadcast::AgentFrame s = dds::to_agent_frame("pipe", f);
+    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("pipe", f);
     ASSERT_TRUE(writer.write(s));
     std::this_thread::sleep_for(3ms);
   }
@@ -264,7 +264,7 @@ core::Scene sharded_scene() {
 // `domain`, with `extra` in each one's config: the shards forecast every agent exactly once, as
 // the whole one does (its forecasts, by sequence number, into `whole_out` when given).
 void sharded_workers_forecast_as_one(int domain, const std::string& extra,
-                                     std::map<std::uint64_t, ::roadcast::TrajectoryForecast>* whole_out = nullptr) {
+                                     std::map<std::uint64_t, ::roadcast_msgs::msg::TrajectoryForecast>* whole_out = nullptr) {
   std::vector<std::unique_ptr<ChildProcess>> workers;
   for (int k = 0; k < 2; ++k) {
     const std::string name = "shard" + std::to_string(domain) + "-" + std::to_string(k);
@@ -273,13 +273,13 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
   workers.push_back(start_service("trajectory", domain, deep_queue_config("whole" + std::to_string(domain), extra)));
   // Per frame: the unsharded forecast, and each shard's part, taken on arrival (the three writers
   // share the reader's history of 32); declared before the reader, so they outlive its callbacks.
-  std::map<std::uint64_t, ::roadcast::TrajectoryForecast> whole;
-  std::map<std::uint64_t, std::map<std::uint32_t, ::roadcast::TrajectoryForecast>> parts;
+  std::map<std::uint64_t, ::roadcast_msgs::msg::TrajectoryForecast> whole;
+  std::map<std::uint64_t, std::map<std::uint32_t, ::roadcast_msgs::msg::TrajectoryForecast>> parts;
   std::size_t twice = 0;
   std::mutex mutex;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
                                                                                               dds::data_reader_qos());
   ASSERT_TRUE(dds::wait_for_matched(writer, 3, 30s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 3, 30s));
@@ -288,14 +288,14 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
     core::Frame probe;
     probe.agents.resize(1);
     std::set<std::pair<std::uint32_t, std::uint32_t>> answered;  // (shard_count, shard_index)
-    ::roadcast::TrajectoryForecast f;
+    ::roadcast_msgs::msg::TrajectoryForecast f;
     // By the clock, not by count: the matched workers answer within a millisecond, so a count
     // of probes can run out before the last worker has matched.
     const auto deadline = std::chrono::steady_clock::now() + 30s;
     for (std::uint64_t k = 0; std::chrono::steady_clock::now() < deadline && answered.size() < 3; ++k) {
       probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
       probe.sequence = k;
-      ::roadcast::AgentFrame s = dds::to_agent_frame("probe", probe);
+      ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("probe", probe);
       writer.write(s);
       reader.wait(50ms);
       while (reader.take(f)) answered.insert({f.shard_count(), f.shard_index()});
@@ -305,7 +305,7 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
 
   const core::Scene scene = sharded_scene();
   reader.on_data([&] {
-    ::roadcast::TrajectoryForecast s;
+    ::roadcast_msgs::msg::TrajectoryForecast s;
     while (reader.take(s)) {
       if (s.source_id() != "shards") continue;
       std::lock_guard lock(mutex);
@@ -317,7 +317,7 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
     }
   });
   for (const core::Frame& f : scene.frames) {
-    ::roadcast::AgentFrame a = dds::to_agent_frame("shards", f);
+    ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame("shards", f);
     ASSERT_TRUE(writer.write(a));
     std::this_thread::sleep_for(10ms);
   }
@@ -343,7 +343,7 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
   ASSERT_TRUE(complete()) << whole.size() << " whole and " << parts.size() << " sharded frames of " << n;
   std::size_t forecasts = 0;
   for (const auto& [seq, w] : whole) {
-    std::map<std::uint64_t, const ::roadcast::AgentTrajectory*> from_shards;
+    std::map<std::uint64_t, const ::roadcast_msgs::msg::AgentTrajectory*> from_shards;
     for (const auto& [shard, part] : parts.at(seq)) {
       for (const auto& a : part.agents()) {
         EXPECT_TRUE(from_shards.emplace(a.agent_id(), &a).second) << "agent " << a.agent_id() << " forecast twice in frame " << seq;
@@ -403,7 +403,7 @@ TEST(Pipeline, ShardedWorkersWithGraphContextForecastAsOne) {
   const std::string path = ::testing::TempDir() + "/stream1-context.rcmodel";
   nn::write_model_file(path, file);
   const std::string extra = "model_path: \"" + path + "\"\n";
-  std::map<std::uint64_t, ::roadcast::TrajectoryForecast> served;
+  std::map<std::uint64_t, ::roadcast_msgs::msg::TrajectoryForecast> served;
   sharded_workers_forecast_as_one(76, extra, &served);
 
   config::TrajectoryServiceConfig c;
@@ -439,10 +439,10 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
   std::vector<std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "trajectory", "spectral"}) services.push_back(start_service(s, domain));
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType> trajectories(
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> trajectories(
       p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
-  dds::Reader<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType> spectra(p, dds::kSpectrumForecastTopic,
+  dds::Reader<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> spectra(p, dds::kSpectrumForecastTopic,
                                                                                           dds::data_reader_qos());
   ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
   ASSERT_TRUE(dds::wait_for_matched(trajectories, 1, 30s));
@@ -457,14 +457,14 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
     sc.set_density_per_km_lane(40);
     const core::Scene scene = data::generate_synthetic_scene(sc).scene;
     const std::string source = "rate-" + std::to_string(static_cast<int>(rate_hz));
-    std::map<std::uint64_t, ::roadcast::TrajectoryForecast> t;
-    std::map<std::uint64_t, ::roadcast::SpectrumForecast> g;
+    std::map<std::uint64_t, ::roadcast_msgs::msg::TrajectoryForecast> t;
+    std::map<std::uint64_t, ::roadcast_msgs::msg::SpectrumForecast> g;
     auto take = [&](std::chrono::milliseconds wait) {
       for (auto& [seq, f] : collect(trajectories, source, 1000, wait)) t[seq] = f;
       for (auto& [seq, f] : collect(spectra, source, 1000, wait)) g[seq] = f;
     };
     for (const core::Frame& f : scene.frames) {
-      ::roadcast::AgentFrame a = dds::to_agent_frame(source, f);
+      ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame(source, f);
       ASSERT_TRUE(writer.write(a));
       take(5ms);  // while sending: the readers keep the last 32 only
     }
@@ -493,7 +493,7 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
 TEST(Pipeline, EveryServiceRefusesAnInvalidConfigBeforeJoiningTheDomain) {
   const int domain = 74;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType> status(p, dds::kStatusTopic,
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic,
                                                                                    dds::status_reader_qos());
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"graph", "graph { mu_m: -1 }"},
@@ -526,7 +526,7 @@ TEST(Pipeline, EveryServiceRefusesAnInvalidConfigBeforeJoiningTheDomain) {
     EXPECT_NE(out.find(config), std::string::npos) << out;
     EXPECT_NE(out.find(expected[i]), std::string::npos) << out;
   }
-  ::roadcast::ServiceStatus s;
+  ::roadcast_msgs::msg::ServiceStatus s;
   EXPECT_FALSE(status.take(s)) << "no service published a status: none joined the domain";
   EXPECT_EQ(status.matched(), 0);
 }

@@ -30,8 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 using core::ChildProcess;
 using namespace std::chrono_literals;
-using AgentsWriter = dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>;
-using GraphReader = dds::Reader<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>;
+using AgentsWriter = dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>;
+using GraphReader = dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>;
 
 fs::path work_dir(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("roadcast-secured-" + name + "-" + std::to_string(::getpid()));
@@ -77,7 +77,7 @@ struct SecuredGraphPipeline {
 };
 
 // A probe frame of `source` with one agent, sequence k.
-::roadcast::AgentFrame injected_frame(const std::string& source, std::uint64_t k) {
+::roadcast_msgs::msg::AgentFrame injected_frame(const std::string& source, std::uint64_t k) {
   core::Frame f;
   f.agents.resize(1);
   f.stamp_ns = static_cast<std::int64_t>(k + 1) * 100'000'000;
@@ -88,7 +88,7 @@ struct SecuredGraphPipeline {
 // Writes injected frames for as long as the pipeline's echo takes to get its graphs.
 void inject_while_the_pipeline_runs(AgentsWriter& writer, SecuredGraphPipeline& pipeline, const std::string& source) {
   for (std::uint64_t k = 0; pipeline.echo->running() && k < 1200; ++k) {
-    ::roadcast::AgentFrame s = injected_frame(source, k);
+    ::roadcast_msgs::msg::AgentFrame s = injected_frame(source, k);
     writer.write(s);
     std::this_thread::sleep_for(50ms);
   }
@@ -101,7 +101,7 @@ TEST(Secured, AParticipantWithoutCredentialsDiscoversNothingSecuredAndInjectsNot
   SecuredGraphPipeline pipeline(domain, keystore, dir);
   dds::DdsParticipant plain(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   GraphReader graphs(plain, dds::kGraphTopic, dds::data_reader_qos());
-  dds::Reader<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> agents(plain, dds::kAgentsTopic, dds::data_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> agents(plain, dds::kAgentsTopic, dds::data_reader_qos());
   AgentsWriter writer(plain, dds::kAgentsTopic, dds::data_writer_qos());
   inject_while_the_pipeline_runs(writer, pipeline, "plain-intruder");
   ASSERT_EQ(pipeline.echo_result(), 0) << "the secured pipeline ran: " << pipeline.echoed();
@@ -109,9 +109,9 @@ TEST(Secured, AParticipantWithoutCredentialsDiscoversNothingSecuredAndInjectsNot
   EXPECT_EQ(graphs.matched(), 0) << "no secured writer of rc/graph matched the plain reader";
   EXPECT_EQ(agents.matched(), 1) << "the plain reader of rc/agents matched this participant's writer alone";
   EXPECT_EQ(writer.matched(), 1) << "the plain writer of rc/agents matched this participant's reader alone";
-  ::roadcast::TrafficGraph g;
+  ::roadcast_msgs::msg::TrafficGraph g;
   EXPECT_FALSE(graphs.take(g)) << "a plain reader got a secured graph";
-  ::roadcast::AgentFrame a;
+  ::roadcast_msgs::msg::AgentFrame a;
   std::size_t own = 0;
   while (agents.take(a)) {
     EXPECT_EQ(a.source_id(), "plain-intruder") << "a plain reader got the secured replay's frames";
@@ -154,16 +154,16 @@ TEST(Secured, AnIdentityAllowedOnlyBehaviorGetsBehaviorAndCanNeitherWriteNorRead
   dds::DdsParticipant p(domain, ROADCAST_SECURE_DDS_PROFILE, {keystore.string(), "planner"});
   EXPECT_THROW(AgentsWriter(p, dds::kAgentsTopic, dds::data_writer_qos()), std::runtime_error) << "no permission to publish rc/agents";
   EXPECT_THROW(GraphReader(p, dds::kGraphTopic, dds::data_reader_qos()), std::runtime_error) << "no permission to read rc/graph";
-  EXPECT_THROW((dds::Reader<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic,
+  EXPECT_THROW((dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic,
                                                                                                      dds::data_reader_qos())),
                std::runtime_error);
-  dds::Reader<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType> behaviors(p, dds::kBehaviorTopic, dds::data_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType> behaviors(p, dds::kBehaviorTopic, dds::data_reader_qos());
   ChildProcess replay(ROADCAST_REPLAY_TOOL,
                       secured(domain, keystore, {"--synthetic", "--agents", "20", "--duration", "3", "--rate", "2", "--loop", "--wait-subscribers", "2"}),
                       (dir / "replay.log").string(), true);
   std::size_t received = 0;
   const auto end = std::chrono::steady_clock::now() + 60s;
-  ::roadcast::BehaviorForecast b;
+  ::roadcast_msgs::msg::BehaviorForecast b;
   while (received < 5 && std::chrono::steady_clock::now() < end) {
     behaviors.wait(100ms);
     while (behaviors.take(b)) received += !b.agents().empty();

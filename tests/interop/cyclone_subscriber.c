@@ -1,4 +1,5 @@
-/* A consumer built with another vendor's DDS (Cyclone DDS, C API) from idl/roadcast.idl: it
+/* A consumer built with another vendor's DDS (Cyclone DDS, C API) from idl/roadcast.idl (in the layout
+ * that gives its types ROS 2's names, tests/CMakeLists.txt): it
  * subscribes to rc/agents or rc/behavior, prints one line per sample and exits 0 after `count`
  * samples, 1 on timeout. Usage: cyclone_subscriber TOPIC DOMAIN COUNT TIMEOUT_S */
 #include <stdio.h>
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
     fprintf(stderr, "cannot create a participant: %s\n", dds_strretcode(-participant));
     return 1;
   }
-  const dds_topic_descriptor_t* desc = agents_topic ? &roadcast_AgentFrame_desc : &roadcast_BehaviorForecast_desc;
+  const dds_topic_descriptor_t* desc = agents_topic ? &roadcast_msgs_msg_dds__AgentFrame__desc : &roadcast_msgs_msg_dds__BehaviorForecast__desc;
   dds_entity_t topic = dds_create_topic(participant, desc, topic_name, NULL, NULL);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
@@ -47,11 +48,11 @@ int main(int argc, char** argv) {
     }
     if (!info[0].valid_data) continue;
     if (agents_topic) {
-      const roadcast_AgentFrame* f = samples[0];
+      const roadcast_msgs_msg_dds__AgentFrame_* f = samples[0];
       printf("rc/agents source %s seq %llu agents %u\n", f->source_id, (unsigned long long)f->sequence_number,
              (unsigned)f->agents._length);
     } else {
-      const roadcast_BehaviorForecast* b = samples[0];
+      const roadcast_msgs_msg_dds__BehaviorForecast_* b = samples[0];
       printf("rc/behavior source %s seq %llu method %s agents %u\n", b->source_id, (unsigned long long)b->sequence_number,
              b->method, (unsigned)b->agents._length);
     }

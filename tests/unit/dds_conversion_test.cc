@@ -11,12 +11,13 @@
 #include "dds/agent_frame_conversion.h"
 #include "dds/dds_profile.h"
 #include "dds/forecast_conversion.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::dds {
 namespace {
 
-::roadcast::TrafficGraph graph(std::size_t agents, std::uint32_t k) {
-  ::roadcast::TrafficGraph g;
+::roadcast_msgs::msg::TrafficGraph graph(std::size_t agents, std::uint32_t k) {
+  ::roadcast_msgs::msg::TrafficGraph g;
   g.source_id("s");
   g.k(k);
   for (std::size_t i = 0; i < agents; ++i) g.agent_ids().push_back(i + 1);
@@ -64,7 +65,7 @@ TEST(DdsConversion, AGraphWhoseEmbeddingIsNoUnitEigenvectorIsRefused) {
 }
 
 TEST(DdsConversion, ASpectrumForecastWhoseRatesDisagreeIsRefused) {
-  ::roadcast::SpectrumForecast f;
+  ::roadcast_msgs::msg::SpectrumForecast f;
   f.agent_ids({1, 2});
   f.steps(3);
   f.theta_rate().assign(6, 0.1);
@@ -83,15 +84,28 @@ TEST(DdsConversion, ASpectrumForecastWhoseRatesDisagreeIsRefused) {
 }
 
 TEST(DdsConversion, AnUnknownClassCodeReachesTheValidator) {
-  ::roadcast::AgentFrame s;
-  ::roadcast::Agent a;
-  a.agent_class(static_cast<::roadcast::AgentClass>(77));
-  s.agents().push_back(a);
-  a.agent_class(static_cast<::roadcast::AgentClass>(0xFFFFFFFFu));
-  s.agents().push_back(a);
+  ::roadcast_msgs::msg::AgentFrame s;
+  ::roadcast_msgs::msg::Agent a;
+  for (const std::uint8_t code : {std::uint8_t{77}, std::uint8_t{255}}) {
+    a.agent_class(code);
+    s.agents().push_back(a);
+  }
   const core::Frame f = to_core_frame(s);
   EXPECT_EQ(static_cast<int>(f.agents[0].cls), 77);
-  EXPECT_EQ(static_cast<int>(f.agents[1].cls), 255) << "beyond a byte: still past the last class";
+  EXPECT_EQ(static_cast<int>(f.agents[1].cls), 255);
+  EXPECT_EQ(core::agent_class_name(f.agents[1].cls), "invalid") << "an unknown code is not made a known class";
+}
+
+// fastddsgen -typeros2: every type registers under the name a ROS 2 node uses for it, which the
+// ros2/ message package and other vendors' programs built from the IDL in ROS 2's layout match.
+TEST(DdsConversion, EveryTopicTypeHasItsRos2Name) {
+  EXPECT_EQ(::roadcast_msgs::msg::AgentFramePubSubType().getName(), std::string("roadcast_msgs::msg::dds_::AgentFrame_"));
+  EXPECT_EQ(::roadcast_msgs::msg::TrafficGraphPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::TrafficGraph_"));
+  EXPECT_EQ(::roadcast_msgs::msg::SpectrumForecastPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::SpectrumForecast_"));
+  EXPECT_EQ(::roadcast_msgs::msg::TrajectoryForecastPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::TrajectoryForecast_"));
+  EXPECT_EQ(::roadcast_msgs::msg::BehaviorForecastPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::BehaviorForecast_"));
+  EXPECT_EQ(::roadcast_msgs::msg::ServiceStatusPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::ServiceStatus_"));
+  EXPECT_EQ(::roadcast_msgs::msg::LoadProbePubSubType().getName(), std::string("roadcast_msgs::msg::dds_::LoadProbe_"));
 }
 
 // Fast DDS keeps the first profile of a name a process loads and would ignore a second file

@@ -121,7 +121,7 @@ int run(int argc, char** argv) {
   }
   return core::exit_code_of([&] {
     dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
-    using namespace ::roadcast;
+    using namespace ::roadcast_msgs::msg;
     if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     if (topic == dds::kSpectrumForecastTopic) {

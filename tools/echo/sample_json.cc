@@ -24,19 +24,19 @@ json numbers(const std::vector<T>& v) {
   return a;
 }
 
-const char* label_name(::roadcast::BehaviorLabel l) {
+const char* label_name(std::uint8_t l) {
   switch (l) {
-    case ::roadcast::OVERSPEEDING: return "OVERSPEEDING";
-    case ::roadcast::NEUTRAL: return "NEUTRAL";
-    case ::roadcast::UNDERSPEEDING: return "UNDERSPEEDING";
+    case ::roadcast_msgs::msg::AgentBehavior_Constants::OVERSPEEDING: return "OVERSPEEDING";
+    case ::roadcast_msgs::msg::AgentBehavior_Constants::NEUTRAL: return "NEUTRAL";
+    case ::roadcast_msgs::msg::AgentBehavior_Constants::UNDERSPEEDING: return "UNDERSPEEDING";
     default: return "UNKNOWN";
   }
 }
 
-const char* state_name(::roadcast::ServiceState s) {
+const char* state_name(std::uint8_t s) {
   switch (s) {
-    case ::roadcast::STARTING: return "STARTING";
-    case ::roadcast::RUNNING: return "RUNNING";
+    case ::roadcast_msgs::msg::ServiceStatus_Constants::STARTING: return "STARTING";
+    case ::roadcast_msgs::msg::ServiceStatus_Constants::RUNNING: return "RUNNING";
     default: return "STOPPING";
   }
 }
@@ -48,7 +48,7 @@ json header(const T& s) {
 
 }  // namespace
 
-json to_json(const ::roadcast::AgentFrame& s) {
+json to_json(const ::roadcast_msgs::msg::AgentFrame& s) {
   json j = header(s);
   j["agents"] = json::array();
   for (const auto& a : s.agents()) {
@@ -65,7 +65,7 @@ json to_json(const ::roadcast::AgentFrame& s) {
   return j;
 }
 
-json to_json(const ::roadcast::TrafficGraph& s) {
+json to_json(const ::roadcast_msgs::msg::TrafficGraph& s) {
   json j = header(s);
   j["mu_m"] = s.mu_m();
   j["agent_ids"] = s.agent_ids();
@@ -83,7 +83,7 @@ json to_json(const ::roadcast::TrafficGraph& s) {
   return j;
 }
 
-json to_json(const ::roadcast::SpectrumForecast& s) {
+json to_json(const ::roadcast_msgs::msg::SpectrumForecast& s) {
   json j = header(s);
   j["method"] = s.method();
   j["step_ns"] = s.step_ns();
@@ -96,7 +96,7 @@ json to_json(const ::roadcast::SpectrumForecast& s) {
   return j;
 }
 
-json to_json(const ::roadcast::TrajectoryForecast& s) {
+json to_json(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
   json j = header(s);
   j["method"] = s.method();
   j["step_ns"] = s.step_ns();
@@ -114,7 +114,7 @@ json to_json(const ::roadcast::TrajectoryForecast& s) {
   return j;
 }
 
-json to_json(const ::roadcast::BehaviorForecast& s) {
+json to_json(const ::roadcast_msgs::msg::BehaviorForecast& s) {
   json j = header(s);
   j["method"] = s.method();
   j["horizon_s"] = s.horizon_s();
@@ -125,7 +125,7 @@ json to_json(const ::roadcast::BehaviorForecast& s) {
   return j;
 }
 
-json to_json(const ::roadcast::ServiceStatus& s) {
+json to_json(const ::roadcast_msgs::msg::ServiceStatus& s) {
   json rejected = json::object();
   for (const auto& r : s.rejected()) rejected[r.reason()] = r.count();
   json events = json::object();
@@ -139,23 +139,23 @@ json to_json(const ::roadcast::ServiceStatus& s) {
           {"processing_p50_us", s.processing_p50_us()}, {"processing_p99_us", s.processing_p99_us()}};
 }
 
-std::string summary(const ::roadcast::AgentFrame& s) {
+std::string summary(const ::roadcast_msgs::msg::AgentFrame& s) {
   return fmt::format("source {} seq {} agents {}", s.source_id(), s.sequence_number(), s.agents().size());
 }
 
-std::string summary(const ::roadcast::TrafficGraph& s) {
+std::string summary(const ::roadcast_msgs::msg::TrafficGraph& s) {
   std::size_t defined = 0;
   for (const double r : s.theta_rate_distinct()) defined += std::isfinite(r);
   return fmt::format("source {} seq {} agents {} edges {} components {} theta' defined {}", s.source_id(),
                      s.sequence_number(), s.agent_ids().size(), s.edges().size(), s.component_count(), defined);
 }
 
-std::string summary(const ::roadcast::SpectrumForecast& s) {
+std::string summary(const ::roadcast_msgs::msg::SpectrumForecast& s) {
   return fmt::format("source {} seq {} method {} agents {} steps {} k {}", s.source_id(), s.sequence_number(), s.method(),
                      s.agent_ids().size(), s.steps(), s.k());
 }
 
-std::string summary(const ::roadcast::TrajectoryForecast& s) {
+std::string summary(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
   std::string first;
   if (!s.agents().empty() && !s.agents()[0].modes().empty()) {
     const auto& a = s.agents()[0];
@@ -172,14 +172,14 @@ std::string summary(const ::roadcast::TrajectoryForecast& s) {
                      s.agents().size(), first);
 }
 
-std::string summary(const ::roadcast::BehaviorForecast& s) {
+std::string summary(const ::roadcast_msgs::msg::BehaviorForecast& s) {
   std::size_t counts[4] = {0, 0, 0, 0};
   for (const auto& a : s.agents()) ++counts[std::min<std::uint32_t>(static_cast<std::uint32_t>(a.label()), 3)];
   return fmt::format("source {} seq {} method {} agents {}: over {} neutral {} under {} unknown {}", s.source_id(),
                      s.sequence_number(), s.method(), s.agents().size(), counts[0], counts[1], counts[2], counts[3]);
 }
 
-std::string summary(const ::roadcast::ServiceStatus& s) {
+std::string summary(const ::roadcast_msgs::msg::ServiceStatus& s) {
   std::string rejected;
   for (const auto& r : s.rejected()) rejected += fmt::format(" {}={}", r.reason(), r.count());
   std::string events;

@@ -9,18 +9,18 @@
 
 namespace roadcast::echo {
 
-nlohmann::json to_json(const ::roadcast::AgentFrame& s);
-nlohmann::json to_json(const ::roadcast::TrafficGraph& s);
-nlohmann::json to_json(const ::roadcast::SpectrumForecast& s);
-nlohmann::json to_json(const ::roadcast::TrajectoryForecast& s);
-nlohmann::json to_json(const ::roadcast::BehaviorForecast& s);
-nlohmann::json to_json(const ::roadcast::ServiceStatus& s);
+nlohmann::json to_json(const ::roadcast_msgs::msg::AgentFrame& s);
+nlohmann::json to_json(const ::roadcast_msgs::msg::TrafficGraph& s);
+nlohmann::json to_json(const ::roadcast_msgs::msg::SpectrumForecast& s);
+nlohmann::json to_json(const ::roadcast_msgs::msg::TrajectoryForecast& s);
+nlohmann::json to_json(const ::roadcast_msgs::msg::BehaviorForecast& s);
+nlohmann::json to_json(const ::roadcast_msgs::msg::ServiceStatus& s);
 
-std::string summary(const ::roadcast::AgentFrame& s);
-std::string summary(const ::roadcast::TrafficGraph& s);
-std::string summary(const ::roadcast::SpectrumForecast& s);
-std::string summary(const ::roadcast::TrajectoryForecast& s);
-std::string summary(const ::roadcast::BehaviorForecast& s);
-std::string summary(const ::roadcast::ServiceStatus& s);
+std::string summary(const ::roadcast_msgs::msg::AgentFrame& s);
+std::string summary(const ::roadcast_msgs::msg::TrafficGraph& s);
+std::string summary(const ::roadcast_msgs::msg::SpectrumForecast& s);
+std::string summary(const ::roadcast_msgs::msg::TrajectoryForecast& s);
+std::string summary(const ::roadcast_msgs::msg::BehaviorForecast& s);
+std::string summary(const ::roadcast_msgs::msg::ServiceStatus& s);
 
 }  // namespace roadcast::echo

@@ -23,14 +23,14 @@ std::size_t probe_payload_bytes(std::uint64_t serialized_bytes) {
 
 int publish_probes(const ProbeOptions& o) {
   dds::DdsParticipant participant(o.common.domain, o.common.profile_path(), o.common.security());
-  dds::Writer<::roadcast::LoadProbe, ::roadcast::LoadProbePubSubType> writer(participant, dds::kLoadProbeTopic, dds::data_writer_qos());
+  dds::Writer<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType> writer(participant, dds::kLoadProbeTopic, dds::data_writer_qos());
   if (!dds::wait_for_matched(writer, o.wait_subscribers, std::chrono::seconds(30))) {
     throw std::runtime_error("probe: no subscriber matched within 30 s");
   }
   const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / std::max(o.rate_hz, 1e-3)));
   auto next = std::chrono::steady_clock::now();
   std::uint64_t sequence = 0;
-  ::roadcast::LoadProbe probe;
+  ::roadcast_msgs::msg::LoadProbe probe;
   for (const std::uint64_t bytes : o.sizes_bytes) {
     probe.payload().assign(probe_payload_bytes(bytes), 0x5a);
     for (int i = 0; i < o.count && !core::stop_requested(); ++i) {

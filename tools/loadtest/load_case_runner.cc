@@ -62,8 +62,8 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
     return current_ && !current_->source.empty() && source == current_->source ? current_ : nullptr;
   };
   const auto qos = dds::data_reader_qos();
-  agents_ = std::make_unique<TopicRecorder<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>>(
-      participant_, dds::kAgentsTopic, qos, [this](const ::roadcast::AgentFrame& s, std::int64_t now, std::uint64_t bytes) {
+  agents_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>>(
+      participant_, dds::kAgentsTopic, qos, [this](const ::roadcast_msgs::msg::AgentFrame& s, std::int64_t now, std::uint64_t bytes) {
         std::shared_ptr<Arrivals> a;
         {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -80,35 +80,35 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
         a->agents_seen += n;
         if (n > a->agents_max.load()) a->agents_max = n;
       });
-  graph_ = std::make_unique<TopicRecorder<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>>(
-      participant_, dds::kGraphTopic, qos, [accept](const ::roadcast::TrafficGraph& s, std::int64_t now, std::uint64_t bytes) {
+  graph_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>>(
+      participant_, dds::kGraphTopic, qos, [accept](const ::roadcast_msgs::msg::TrafficGraph& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->graph.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
-  trajectory_ = std::make_unique<TopicRecorder<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>>(
+  trajectory_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>>(
       participant_, dds::kTrajectoryForecastTopic, qos,
-      [accept](const ::roadcast::TrajectoryForecast& s, std::int64_t now, std::uint64_t bytes) {
+      [accept](const ::roadcast_msgs::msg::TrajectoryForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) {
           a->trajectory.record(s.sequence_number(), s.stamp_ns(), now, s.shard_count(), bytes);
         }
       });
-  spectrum_ = std::make_unique<TopicRecorder<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>>(
+  spectrum_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>>(
       participant_, dds::kSpectrumForecastTopic, qos,
-      [accept](const ::roadcast::SpectrumForecast& s, std::int64_t now, std::uint64_t bytes) {
+      [accept](const ::roadcast_msgs::msg::SpectrumForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->spectrum.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
-  behavior_ = std::make_unique<TopicRecorder<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>>(
+  behavior_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>>(
       participant_, dds::kBehaviorTopic, qos,
-      [accept](const ::roadcast::BehaviorForecast& s, std::int64_t now, std::uint64_t bytes) {
+      [accept](const ::roadcast_msgs::msg::BehaviorForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->behavior.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
-  status_reader_ = std::make_unique<TopicRecorder<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType>>(
+  status_reader_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType>>(
       participant_, dds::kStatusTopic, dds::status_reader_qos(),
-      [this](const ::roadcast::ServiceStatus& s, std::int64_t, std::uint64_t) {
+      [this](const ::roadcast_msgs::msg::ServiceStatus& s, std::int64_t, std::uint64_t) {
         std::lock_guard<std::mutex> lock(mutex_);
         status_[s.instance()] = s;
       });
-  probes_ = std::make_unique<TopicRecorder<::roadcast::LoadProbe, ::roadcast::LoadProbePubSubType>>(
-      participant_, dds::kLoadProbeTopic, qos, [this](const ::roadcast::LoadProbe& s, std::int64_t now, std::uint64_t) {
+  probes_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType>>(
+      participant_, dds::kLoadProbeTopic, qos, [this](const ::roadcast_msgs::msg::LoadProbe& s, std::int64_t now, std::uint64_t) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (probing_ && s.stamp_ns() >= probe_start_ns_) probe_ms_[s.payload().size()].push_back(static_cast<double>(now - s.stamp_ns()) * 1e-6);
       });
@@ -124,9 +124,9 @@ std::string LoadCaseRunner::method_of(const std::string& service) const {
   return "";
 }
 
-std::map<pid_t, ::roadcast::ServiceStatus> LoadCaseRunner::statuses() const {
+std::map<pid_t, ::roadcast_msgs::msg::ServiceStatus> LoadCaseRunner::statuses() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::map<pid_t, ::roadcast::ServiceStatus> out;
+  std::map<pid_t, ::roadcast_msgs::msg::ServiceStatus> out;
   for (const auto& [instance, s] : status_) out[pid_of_instance(instance)] = s;
   return out;
 }
@@ -142,7 +142,7 @@ std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCa
       seen.clear();
       out.clear();
       for (const auto& [pid, s] : statuses()) {
-        if (pid < 0 || s.state() == ::roadcast::STOPPING) continue;
+        if (pid < 0 || s.state() == ::roadcast_msgs::msg::ServiceStatus_Constants::STOPPING) continue;
         const int k = ++seen[s.service()];
         out.push_back({k == 1 ? s.service() : fmt::format("{}#{}", s.service(), k), pid, nullptr});
       }
@@ -175,7 +175,7 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
   const auto end = std::chrono::steady_clock::now() + 30s;
   while (std::chrono::steady_clock::now() < end && !core::stop_requested()) {
     std::size_t reporting = 0;
-    for (const auto& [pid, s] : statuses()) reporting += pid >= 0 && s.state() != ::roadcast::STOPPING;
+    for (const auto& [pid, s] : statuses()) reporting += pid >= 0 && s.state() != ::roadcast_msgs::msg::ServiceStatus_Constants::STOPPING;
     if (trajectory_->matched() >= static_cast<int>(trajectory_workers) && graph_->matched() >= 1 && spectrum_->matched() >= 1 &&
         behavior_->matched() >= 1 && reporting >= processes) {
       return true;

@@ -60,23 +60,23 @@ class LoadCaseRunner {
   std::vector<std::string> child_common_args() const;
   std::vector<std::string> replay_args(const LoadCaseSpec& spec, unsigned trajectory_workers, const std::string& prefix) const;
   std::vector<report::FloorHop> measure_floor(const report::LoadCase& c, std::size_t index);
-  std::map<pid_t, ::roadcast::ServiceStatus> statuses() const;
+  std::map<pid_t, ::roadcast_msgs::msg::ServiceStatus> statuses() const;
 
   LoadTestEnvironment env_;
   dds::DdsParticipant participant_;
   mutable std::mutex mutex_;
   std::shared_ptr<Arrivals> current_;                      // the running case's records
-  std::map<std::string, ::roadcast::ServiceStatus> status_; // latest per instance
+  std::map<std::string, ::roadcast_msgs::msg::ServiceStatus> status_; // latest per instance
   std::map<std::size_t, std::vector<double>> probe_ms_;    // floor latencies by payload size
   bool probing_ = false;
   std::int64_t probe_start_ns_ = 0;
-  std::unique_ptr<TopicRecorder<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType>> agents_;
-  std::unique_ptr<TopicRecorder<::roadcast::TrafficGraph, ::roadcast::TrafficGraphPubSubType>> graph_;
-  std::unique_ptr<TopicRecorder<::roadcast::TrajectoryForecast, ::roadcast::TrajectoryForecastPubSubType>> trajectory_;
-  std::unique_ptr<TopicRecorder<::roadcast::SpectrumForecast, ::roadcast::SpectrumForecastPubSubType>> spectrum_;
-  std::unique_ptr<TopicRecorder<::roadcast::BehaviorForecast, ::roadcast::BehaviorForecastPubSubType>> behavior_;
-  std::unique_ptr<TopicRecorder<::roadcast::ServiceStatus, ::roadcast::ServiceStatusPubSubType>> status_reader_;
-  std::unique_ptr<TopicRecorder<::roadcast::LoadProbe, ::roadcast::LoadProbePubSubType>> probes_;
+  std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>> agents_;
+  std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>> graph_;
+  std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>> trajectory_;
+  std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>> spectrum_;
+  std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>> behavior_;
+  std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType>> status_reader_;
+  std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType>> probes_;
 };
 
 }  // namespace roadcast::loadtest

@@ -32,7 +32,7 @@ int subscribe_and_never_read(const StallOptions& o) {
 }  // namespace
 
 int stall(const StallOptions& o) {
-  using namespace ::roadcast;
+  using namespace ::roadcast_msgs::msg;
   if (o.topic == dds::kAgentsTopic) return subscribe_and_never_read<AgentFrame, AgentFramePubSubType>(o);
   if (o.topic == dds::kGraphTopic) return subscribe_and_never_read<TrafficGraph, TrafficGraphPubSubType>(o);
   if (o.topic == dds::kSpectrumForecastTopic) return subscribe_and_never_read<SpectrumForecast, SpectrumForecastPubSubType>(o);

@@ -101,7 +101,7 @@ int run(int argc, char** argv) {
     for (const core::Scene& s : scenes) sources.push_back({source_prefix + std::filesystem::path(s.name).filename().string(), &s});
 
     dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
-    dds::Writer<::roadcast::AgentFrame, ::roadcast::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,
+    dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,
                                                                                 dds::data_writer_qos());
     if (wait_subscribers > 0) {
       spdlog::info("waiting for {} subscriber(s) on {}", wait_subscribers, dds::kAgentsTopic);
@@ -148,7 +148,7 @@ int run(int argc, char** argv) {
       core::Frame frame = next->scene->frames[next->next++];
       frame.stamp_ns = recorded_stamps ? frame.stamp_ns + next->loop_offset_ns : dds::wall_clock_ns();
       frame.sequence = next->sequence++;
-      ::roadcast::AgentFrame sample = dds::to_agent_frame(next->id, frame);
+      ::roadcast_msgs::msg::AgentFrame sample = dds::to_agent_frame(next->id, frame);
       writer.write(sample);
       ++sent;
       const auto now = std::chrono::steady_clock::now();
