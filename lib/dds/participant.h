@@ -22,6 +22,7 @@
 
 #include "dds/dds_profile.h"
 #include "dds/guarded_type_support.h"
+#include "dds/topic_names.h"
 
 namespace roadcast::dds {
 
@@ -31,14 +32,16 @@ class DdsParticipant {
   // first checks the identity's credentials whole and adds them to the profile, which must name
   // the security plugins (security::check_secure_profile); without one, a profile that turns
   // security on is refused. Every refusal throws (core::ConfigError for the credentials and the
-  // profile's kind) naming the file and the reason.
-  DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security = {});
+  // profile's kind) naming the file and the reason. Its topics are named on the wire as `naming` says.
+  DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security = {},
+                 TopicNaming naming = TopicNaming::kNative);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
 
-  // The topic of that name, its type registered on first use (without type information, which
-  // other vendors' DDS rejects).
+  // The topic of that native name (rc/...), on the wire in the participant's naming, its type
+  // registered on first use (without type information, which other vendors' DDS rejects; unkeyed
+  // under ROS 2's naming).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TopicDataType* type);
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
@@ -47,6 +50,7 @@ class DdsParticipant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  TopicNaming naming_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
 };
 

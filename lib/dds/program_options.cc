@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "core/config_check.h"
 #include "core/program_setup.h"
 
 namespace roadcast::dds {
@@ -16,6 +17,13 @@ std::string CommonOptions::profile_path() const {
   return dds_profile.empty() ? default_dds_profile_path(!keystore_dir().empty()) : dds_profile;
 }
 
+TopicNaming CommonOptions::naming() const {
+  const char* env = std::getenv("ROADCAST_TOPIC_NAMING");
+  const std::string name = !topic_naming.empty() ? topic_naming : env != nullptr ? env : "native";
+  if (const std::optional<TopicNaming> n = topic_naming_from_name(name)) return *n;
+  throw core::ConfigError("ROADCAST_TOPIC_NAMING=\"" + name + "\": the topic naming is native or ros2");
+}
+
 void add_common_options(CLI::App& app, CommonOptions& o, const std::string& program) {
   o.identity = program;
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
@@ -27,6 +35,10 @@ void add_common_options(CLI::App& app, CommonOptions& o, const std::string& prog
                  "Run under DDS Security as --identity of this roadcast-keystore folder (default: $ROADCAST_KEYSTORE; "
                  "neither: unsecured). Its files are checked at start: a bad one is fatal, naming the file and why");
   app.add_option("--identity", o.identity, "The keystore identity to run as")->capture_default_str();
+  app.add_option("--topic-naming", o.topic_naming,
+                 "native: topics rc/<name>; ros2: rt/roadcast/<name>, unkeyed, the DDS topics of the ROS 2 topics "
+                 "/roadcast/<name> (default: $ROADCAST_TOPIC_NAMING, else native). Every program of a pipeline must use the same")
+      ->check(CLI::IsMember({"native", "ros2"}));
   core::add_log_level_option(app, o.log_level);
 }
 

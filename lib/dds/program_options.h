@@ -1,5 +1,5 @@
 // The flags every RoadCast program shares (--domain, --dds-profile, --keystore, --identity,
-// --log-level), and logging.
+// --topic-naming, --log-level), and logging.
 #pragma once
 
 #include <functional>
@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dds/dds_profile.h"
+#include "dds/topic_names.h"
 
 namespace roadcast::dds {
 
@@ -16,11 +17,14 @@ struct CommonOptions {
   std::string dds_profile;  // empty: default_dds_profile_path(secured)
   std::string keystore;     // empty: $ROADCAST_KEYSTORE, and when that is unset too, unsecured
   std::string identity;     // the keystore identity; add_common_options sets the program's name
+  std::string topic_naming; // "native" or "ros2"; empty: $ROADCAST_TOPIC_NAMING, and when that is unset too, native
   std::string log_level = "info";
 
   std::string keystore_dir() const;
   std::string profile_path() const;
   ParticipantSecurity security() const { return {keystore_dir(), identity}; }
+  // Throws core::ConfigError for a $ROADCAST_TOPIC_NAMING that names no naming.
+  TopicNaming naming() const;
 };
 
 // `program`: the program's name, its identity in a keystore ("roadcast-graph").

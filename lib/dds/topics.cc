@@ -51,7 +51,7 @@ DataWriterQos status_writer_qos(const config::HealthConfig& health) {
   return with_liveliness(with(DataWriterQos(), TRANSIENT_LOCAL_DURABILITY_QOS, 1), health);
 }
 DataReaderQos status_reader_qos(double liveliness_lease_s) {
-  return with_requested_liveliness(with(DataReaderQos(), TRANSIENT_LOCAL_DURABILITY_QOS, 1), liveliness_lease_s);
+  return with_requested_liveliness(with(DataReaderQos(), TRANSIENT_LOCAL_DURABILITY_QOS, kStatusReaderDepth), liveliness_lease_s);
 }
 
 }  // namespace roadcast::dds

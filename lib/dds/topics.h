@@ -22,8 +22,12 @@ eprosima::fastdds::dds::DataWriterQos data_writer_qos(const config::HealthConfig
 // watches a writer only for a reader with a finite lease, and times it out by the reader's);
 // it matches writers that offer that lease or a shorter one.
 eprosima::fastdds::dds::DataReaderQos data_reader_qos(double deadline_s = 0.0, double liveliness_lease_s = 0.0);
-// rc/status: reliable, transient local, keep last 1 per service instance, so a monitor that
-// starts late sees every service's latest status at once; a service's with its liveliness.
+// rc/status: reliable, transient local, each service instance's writer keeping its last status,
+// so a monitor that starts late sees every service's latest status at once; a service's with its
+// liveliness. Readers keep the last kStatusReaderDepth per instance: under ROS 2's naming the topic
+// is unkeyed, one instance for all services, and that many is what keeps the statuses of several
+// services that arrive together (as at a monitor's start) until they are taken.
+inline constexpr int kStatusReaderDepth = 16;
 eprosima::fastdds::dds::DataWriterQos status_writer_qos(const config::HealthConfig& health = {});
 eprosima::fastdds::dds::DataReaderQos status_reader_qos(double liveliness_lease_s = 0.0);
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "dds/topic_names.h"
 #include "security/security_xml.h"
 
 namespace roadcast::security {
@@ -23,7 +24,9 @@ const char* protection_name(Protection p) {
 Governance roadcast_governance(const DomainRange& domains, Protection data_topics) {
   Governance g;
   g.domains = domains;
-  g.topics = {{"rc/status", std::min(Protection::kSign, data_topics), std::min(Protection::kSign, data_topics)},
+  const Protection status = std::min(Protection::kSign, data_topics);
+  g.topics = {{dds::kStatusTopic, status, status},
+              {dds::wire_topic_name(dds::kStatusTopic, dds::TopicNaming::kRos2), status, status},
               {"*", data_topics, data_topics}};
   return g;
 }

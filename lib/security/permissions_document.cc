@@ -7,15 +7,23 @@
 
 #include <fmt/format.h>
 
+#include "dds/topic_names.h"
 #include "security/security_xml.h"
 
 namespace roadcast::security {
 namespace {
 
+// Each topic under both namings (dds/topic_names.h): a grant of rc/behavior is one of
+// rt/roadcast/behavior too, so that one keystore serves a pipeline of either.
 std::string topics_rule(const char* element, const std::vector<std::string>& topics) {
   if (topics.empty()) return "";
   std::string out = fmt::format("        <{}>\n          <topics>\n", element);
-  for (const std::string& t : topics) out += fmt::format("            <topic>{}</topic>\n", xml_text(t));
+  for (const std::string& t : topics) {
+    out += fmt::format("            <topic>{}</topic>\n", xml_text(t));
+    if (const std::string ros = dds::wire_topic_name(t, dds::TopicNaming::kRos2); ros != t) {
+      out += fmt::format("            <topic>{}</topic>\n", xml_text(ros));
+    }
+  }
   return out + fmt::format("          </topics>\n        </{}>\n", element);
 }
 

@@ -2,7 +2,8 @@
 # Interop: RoadCast (Fast DDS) publishes, a consumer built with Cyclone DDS from idl/roadcast.idl
 # subscribes, on loopback. rc/agents straight from the replay, rc/behavior from the services.
 # Then the same pipeline under DDS Security: the Cyclone consumer, without credentials, receives
-# nothing over the whole replay while a secured roadcast-echo gets its samples.
+# nothing over the whole replay while a secured roadcast-echo gets its samples. Then under ROS 2's
+# topic naming: Cyclone reads rt/roadcast/trajectory_forecast.
 set -u
 root=$1 services=$2 replay=$3 subscriber=$4 echo_tool=$5 keystore_tool=$6
 domain=72
@@ -45,4 +46,33 @@ echo "secured: roadcast-echo $(wc -l < "$work/secured-echo.txt") behavior sample
 [ $re -eq 0 ] || { echo "the secured echo got no rc/behavior: the secured pipeline did not run"; fail=1; }
 [ -s "$work/secured-agents.txt" ] && { echo "Cyclone without credentials got secured rc/agents"; fail=1; }
 [ -s "$work/secured-behavior.txt" ] && { echo "Cyclone without credentials got secured rc/behavior"; fail=1; }
+kill -TERM "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
+pids=()
+
+# ROS 2's naming, switched on for every RoadCast program by ROADCAST_TOPIC_NAMING: the topics are
+# rt/roadcast/<name> and unkeyed. The Cyclone reader (ROS 2's type names) gets whole trajectory
+# forecasts, every service's rc/status still reaches the echo although that topic is unkeyed now,
+# and a reader of the native rc/trajectory_forecast gets nothing.
+domain=68
+export ROADCAST_TOPIC_NAMING=ros2
+ros=(--domain $domain --log-level warn)
+for s in graph trajectory spectral behavior; do
+  "$services/roadcast-$s" "${ros[@]}" & pids+=($!)
+done
+"$subscriber" rt/roadcast/trajectory_forecast $domain 5 60 > "$work/ros-trajectory.txt" & st=$!
+"$echo_tool" rc/status "${ros[@]}" --count 16 --timeout 60 > "$work/ros-status.txt" & ss=$!
+ROADCAST_TOPIC_NAMING=native "$echo_tool" rc/trajectory_forecast "${ros[@]}" --count 1 --timeout 30 > "$work/native-trajectory.txt" & sn=$!
+# Three subscribers on rt/roadcast/agents: the graph, trajectory and behavior services.
+"$replay" "${ros[@]}" --synthetic --agents 30 --duration 4 --rate 4 --loop --wait-subscribers 3 & pids+=($!)
+wait $st; rt=$?
+wait $ss; rs=$?
+wait $sn; rn=$?
+head -2 "$work/ros-trajectory.txt"
+echo "ROS 2 naming: status from $(grep -o 'roadcast-[a-z]*' "$work/ros-status.txt" | sort -u | tr '\n' ' ')"
+[ $rt -eq 0 ] && grep -q "^rt/roadcast/trajectory_forecast .* agents 30 modes [1-9]" "$work/ros-trajectory.txt" ||
+  { echo "Cyclone got no rt/roadcast/trajectory_forecast"; fail=1; }
+for s in graph trajectory spectral behavior; do
+  [ $rs -eq 0 ] && grep -q "roadcast-$s" "$work/ros-status.txt" || { echo "no rt/roadcast/status of roadcast-$s"; fail=1; }
+done
+[ $rn -ne 0 ] && [ ! -s "$work/native-trajectory.txt" ] || { echo "a native reader got rc/trajectory_forecast under ROS 2's naming"; fail=1; }
 exit $fail

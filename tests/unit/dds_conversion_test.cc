@@ -8,9 +8,11 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 
+#include "core/config_check.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/dds_profile.h"
 #include "dds/forecast_conversion.h"
+#include "dds/program_options.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::dds {
@@ -106,6 +108,24 @@ TEST(DdsConversion, EveryTopicTypeHasItsRos2Name) {
   EXPECT_EQ(::roadcast_msgs::msg::BehaviorForecastPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::BehaviorForecast_"));
   EXPECT_EQ(::roadcast_msgs::msg::ServiceStatusPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::ServiceStatus_"));
   EXPECT_EQ(::roadcast_msgs::msg::LoadProbePubSubType().getName(), std::string("roadcast_msgs::msg::dds_::LoadProbe_"));
+}
+
+TEST(TopicNaming, Ros2NamesAreTheRtTopicsOfRoadcastAndTheSwitchIsChecked) {
+  EXPECT_EQ(wire_topic_name(kTrajectoryForecastTopic, TopicNaming::kRos2), "rt/roadcast/trajectory_forecast");
+  EXPECT_EQ(wire_topic_name(kLoadProbeTopic, TopicNaming::kRos2), "rt/roadcast/loadtest/probe");
+  EXPECT_EQ(wire_topic_name(kAgentsTopic, TopicNaming::kNative), "rc/agents");
+  EXPECT_EQ(wire_topic_name("elsewhere/topic", TopicNaming::kRos2), "elsewhere/topic") << "only RoadCast's own names move";
+  ASSERT_EQ(::unsetenv("ROADCAST_TOPIC_NAMING"), 0);
+  CommonOptions o;
+  EXPECT_EQ(o.naming(), TopicNaming::kNative);
+  ASSERT_EQ(::setenv("ROADCAST_TOPIC_NAMING", "ros2", 1), 0);
+  EXPECT_EQ(o.naming(), TopicNaming::kRos2);
+  o.topic_naming = "native";
+  EXPECT_EQ(o.naming(), TopicNaming::kNative) << "the flag before the environment";
+  o.topic_naming.clear();
+  ASSERT_EQ(::setenv("ROADCAST_TOPIC_NAMING", "ROS2", 1), 0);
+  EXPECT_THROW(o.naming(), core::ConfigError);
+  ::unsetenv("ROADCAST_TOPIC_NAMING");
 }
 
 // Fast DDS keeps the first profile of a name a process loads and would ignore a second file

@@ -139,6 +139,8 @@ TEST(PermissionsDocument, GrantsTheTopicsInTheirSectionsAndDeniesTheRest) {
   const std::string subscribe = between(xml, "<subscribe>", "</subscribe>");
   EXPECT_NE(subscribe.find("<topic>rc/behavior</topic>"), std::string::npos);
   EXPECT_NE(subscribe.find("<topic>rc/trajectory_forecast</topic>"), std::string::npos);
+  EXPECT_NE(subscribe.find("<topic>rt/roadcast/behavior</topic>"), std::string::npos) << "a grant holds under ROS 2's naming too";
+  EXPECT_NE(subscribe.find("<topic>rt/roadcast/trajectory_forecast</topic>"), std::string::npos);
   EXPECT_EQ(between(xml, "<default>", "</default>"), "DENY");
   EXPECT_EQ(between(xml, "<min>", "</min>"), "5");
   EXPECT_EQ(between(xml, "<max>", "</max>"), "9");
@@ -146,7 +148,8 @@ TEST(PermissionsDocument, GrantsTheTopicsInTheirSectionsAndDeniesTheRest) {
   EXPECT_EQ(between(xml, "<not_after>", "</not_after>"), "2030-03-17T17:46:40");
   const std::string graph = permissions_xml(*program_grant("roadcast-graph"), "CN=roadcast-graph,O=RoadCast", {0, 1});
   EXPECT_EQ(between(between(graph, "<publish>", "</publish>"), "<topics>", "</topics>"),
-            "\n            <topic>rc/graph</topic>\n            <topic>rc/status</topic>\n          ");
+            "\n            <topic>rc/graph</topic>\n            <topic>rt/roadcast/graph</topic>\n"
+            "            <topic>rc/status</topic>\n            <topic>rt/roadcast/status</topic>\n          ");
   EXPECT_THROW(permissions_xml(grant, "", {0, 1}), std::invalid_argument);
   EXPECT_THROW(permissions_xml(grant, "CN=planner", {1, 1}), std::invalid_argument);
   EXPECT_THROW(permissions_xml(grant, "CN=planner", {0, 1}, {9, 5}), std::invalid_argument);
@@ -176,12 +179,16 @@ TEST(GovernanceDocument, NobodyJoinsUnauthenticatedDataIsEncryptedStatusSigned) 
   EXPECT_EQ(between(xml, "<enable_join_access_control>", "</"), "true");
   EXPECT_EQ(between(xml, "<discovery_protection_kind>", "</"), "ENCRYPT");
   EXPECT_EQ(between(xml, "<liveliness_protection_kind>", "</"), "ENCRYPT");
-  // The first matching rule applies: rc/status before the rule for every other topic.
-  const auto status = xml.find("<topic_expression>rc/status</topic_expression>"), rest = xml.find("<topic_expression>*</topic_expression>");
-  ASSERT_NE(status, std::string::npos);
+  // The first matching rule applies: rc/status (and rt/roadcast/status, its ROS 2 name) before
+  // the rule for every other topic.
+  const auto rest = xml.find("<topic_expression>*</topic_expression>");
   ASSERT_NE(rest, std::string::npos);
-  EXPECT_LT(status, rest);
-  EXPECT_EQ(between(xml.substr(status), "<data_protection_kind>", "</"), "SIGN");
+  for (const char* name : {"rc/status", "rt/roadcast/status"}) {
+    const auto status = xml.find(std::string("<topic_expression>") + name + "</topic_expression>");
+    ASSERT_NE(status, std::string::npos) << name;
+    EXPECT_LT(status, rest) << name;
+    EXPECT_EQ(between(xml.substr(status), "<data_protection_kind>", "</"), "SIGN") << name;
+  }
   EXPECT_EQ(between(xml.substr(rest), "<data_protection_kind>", "</"), "ENCRYPT");
   EXPECT_EQ(between(xml.substr(rest), "<metadata_protection_kind>", "</"), "ENCRYPT");
   Governance none = roadcast_governance();
@@ -196,10 +203,13 @@ TEST(GovernanceDocument, NobodyJoinsUnauthenticatedDataIsEncryptedStatusSigned) 
 TEST(GovernanceDocument, TheDataTopicsProtectionIsAChoiceAndStatusNeverExceedsSigning) {
   for (const Protection p : {Protection::kNone, Protection::kSign, Protection::kEncrypt}) {
     const Governance g = roadcast_governance({}, p);
-    ASSERT_EQ(g.topics.size(), 2u);
-    EXPECT_EQ(g.topics[1].data, p);
-    EXPECT_EQ(g.topics[1].metadata, p);
-    EXPECT_EQ(g.topics[0].data, p == Protection::kNone ? Protection::kNone : Protection::kSign) << protection_name(p);
+    ASSERT_EQ(g.topics.size(), 3u);
+    EXPECT_EQ(g.topics[2].expression, "*");
+    EXPECT_EQ(g.topics[2].data, p);
+    EXPECT_EQ(g.topics[2].metadata, p);
+    for (int status = 0; status < 2; ++status) {
+      EXPECT_EQ(g.topics[status].data, p == Protection::kNone ? Protection::kNone : Protection::kSign) << protection_name(p);
+    }
     EXPECT_EQ(g.discovery, Protection::kEncrypt);
     EXPECT_EQ(protection_from_name(protection_name(p)), p);
   }

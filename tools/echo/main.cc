@@ -120,7 +120,7 @@ int run(int argc, char** argv) {
     return 2;
   }
   return core::exit_code_of([&] {
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
     using namespace ::roadcast_msgs::msg;
     if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));

@@ -55,7 +55,7 @@ double seconds_between(std::int64_t from_ns, std::int64_t to_ns) { return static
 }  // namespace
 
 LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
-    : env_(env), participant_(env.domain, env.dds_profile, env.security) {
+    : env_(env), participant_(env.domain, env.dds_profile, env.security, env.naming) {
   // Every data sample goes to the running case's records if it is the case's source and new.
   auto accept = [this](const std::string& source) -> std::shared_ptr<Arrivals> {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -187,7 +187,8 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
 }
 
 std::vector<std::string> LoadCaseRunner::child_common_args() const {
-  std::vector<std::string> args = {"--domain", std::to_string(env_.domain), "--dds-profile", env_.dds_profile, "--log-level", "warn"};
+  std::vector<std::string> args = {"--domain",       std::to_string(env_.domain),           "--dds-profile", env_.dds_profile,
+                                   "--topic-naming", dds::topic_naming_name(env_.naming), "--log-level",   "warn"};
   if (env_.security.enabled()) args.insert(args.end(), {"--keystore", env_.security.keystore});
   return args;
 }

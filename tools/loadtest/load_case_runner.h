@@ -28,6 +28,7 @@ struct LoadTestEnvironment {
   int domain = 0;
   std::string dds_profile;          // every process's
   dds::ParticipantSecurity security;  // every process's: each its own identity of this keystore
+  dds::TopicNaming naming = dds::TopicNaming::kNative;  // every process's
   std::string service_dir;       // where roadcast-graph, ... are
   std::string replay_path;
   std::string self_path;         // this program, for the probe publisher

@@ -188,6 +188,7 @@ int run(int argc, char** argv) {
     loadtest::LoadTestEnvironment env;
     env.domain = common.domain;
     env.dds_profile = common.dds_profile.empty() ? dds::default_dds_profile_path(false) : common.dds_profile;
+    env.naming = common.naming();
     std::string keystore = common.keystore_dir();
     ::unsetenv("ROADCAST_KEYSTORE");  // the unsecured cases' processes must not inherit it
     env.service_dir = service_dir;

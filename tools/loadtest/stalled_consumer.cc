@@ -15,7 +15,7 @@ namespace {
 
 template <typename T, typename PubSubType>
 int subscribe_and_never_read(const StallOptions& o) {
-  dds::DdsParticipant participant(o.common.domain, o.common.profile_path(), o.common.security());
+  dds::DdsParticipant participant(o.common.domain, o.common.profile_path(), o.common.security(), o.common.naming());
   auto qos = dds::data_reader_qos();
   if (o.keep_all > 0) {
     qos.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;

@@ -100,7 +100,7 @@ int run(int argc, char** argv) {
     std::vector<Source> sources;
     for (const core::Scene& s : scenes) sources.push_back({source_prefix + std::filesystem::path(s.name).filename().string(), &s});
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
     dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,
                                                                                 dds::data_writer_qos());
     if (wait_subscribers > 0) {
