@@ -40,6 +40,7 @@ roadcast_test(eval_test roadcast_eval)
 roadcast_test(train_test roadcast_train)
 roadcast_test(loadtest_test roadcast_loadtest)
 roadcast_test(dds_conversion_test roadcast_dds)
+roadcast_test(ros2_messages_test)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback. Each gets the
 # profiles' paths and every program's (ROADCAST_SERVICE_DIR for the four services), links the

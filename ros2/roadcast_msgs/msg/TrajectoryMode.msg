@@ -1,0 +1,7 @@
+# Field for field the struct TrajectoryMode of idl/roadcast.idl (module roadcast_msgs::msg), which says what each carries.
+float64 probability
+float64[] mean_x_m
+float64[] mean_y_m
+float32[] sigma_x_m
+float32[] sigma_y_m
+float32[] rho  # correlation of x and y, in (-1, 1)
