@@ -1,8 +1,20 @@
 #!/usr/bin/env bash
 # Installs RoadCast's build and test dependencies from Debian's packages, if any is missing, and
-# the Debian packages named as arguments (the load test's PyTorch yardstick, say).
-# Idempotent and non-interactive; needs root (or sudo) only when something must be installed.
+# the Debian packages named as arguments (the load test's PyTorch yardstick, say); then the npm
+# packages the tests check RoadCast's outputs with (tests/node/package-lock.json) into
+# tests/node/node_modules. Idempotent and non-interactive; needs root (or sudo) only when
+# something must be installed.
 set -euo pipefail
+node_dir="$(cd "$(dirname "$0")/../tests/node" && pwd)"
+
+# The locked npm packages, unless node_modules already holds exactly them.
+install_node_packages() {
+  if [ -f "$node_dir/node_modules/.package-lock.json" ] && [ "$node_dir/node_modules/.package-lock.json" -nt "$node_dir/package-lock.json" ]; then
+    return 0
+  fi
+  echo "setup-deps: npm packages for the tests into tests/node/node_modules"
+  npm ci --prefix "$node_dir" --no-audit --no-fund --loglevel=error
+}
 
 packages=(
   build-essential cmake pkg-config
@@ -23,7 +35,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js and npm from Debian unless a node with npm is there already (another packaging of it).
+command -v node >/dev/null && command -v npm >/dev/null || missing+=(nodejs npm)
 if [ ${#missing[@]} -eq 0 ]; then
+  install_node_packages
   exit 0
 fi
 
@@ -36,3 +51,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_node_packages
