@@ -1,6 +1,7 @@
 # Protobuf schemas of the configs (text format) and reports. Generated code lives in the build tree.
 add_library(roadcast_proto
   field_bounds.proto
+  topic_naming.proto
   source_limits.proto
   health_config.proto
   graph_config.proto

@@ -17,9 +17,10 @@ std::string CommonOptions::profile_path() const {
   return dds_profile.empty() ? default_dds_profile_path(!keystore_dir().empty()) : dds_profile;
 }
 
-TopicNaming CommonOptions::naming() const {
+TopicNaming CommonOptions::naming(TopicNaming otherwise) const {
   const char* env = std::getenv("ROADCAST_TOPIC_NAMING");
-  const std::string name = !topic_naming.empty() ? topic_naming : env != nullptr ? env : "native";
+  if (topic_naming.empty() && env == nullptr) return otherwise;
+  const std::string name = !topic_naming.empty() ? topic_naming : env;
   if (const std::optional<TopicNaming> n = topic_naming_from_name(name)) return *n;
   throw core::ConfigError("ROADCAST_TOPIC_NAMING=\"" + name + "\": the topic naming is native or ros2");
 }

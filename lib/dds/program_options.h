@@ -23,8 +23,9 @@ struct CommonOptions {
   std::string keystore_dir() const;
   std::string profile_path() const;
   ParticipantSecurity security() const { return {keystore_dir(), identity}; }
-  // Throws core::ConfigError for a $ROADCAST_TOPIC_NAMING that names no naming.
-  TopicNaming naming() const;
+  // --topic-naming, else $ROADCAST_TOPIC_NAMING, else `otherwise` (a service's config); throws
+  // core::ConfigError for a $ROADCAST_TOPIC_NAMING that names no naming.
+  TopicNaming naming(TopicNaming otherwise = TopicNaming::kNative) const;
 };
 
 // `program`: the program's name, its identity in a keystore ("roadcast-graph").

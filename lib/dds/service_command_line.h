@@ -14,6 +14,7 @@
 #include "core/text_proto.h"
 #include "dds/program_options.h"
 #include "dds/shm_cleanup.h"
+#include "topic_naming.pb.h"
 
 namespace roadcast::dds {
 
@@ -44,6 +45,10 @@ class ServiceCommandLine {
     return config;
   }
   const CommonOptions& common() const { return common_; }
+  // The topics' naming: --topic-naming, else $ROADCAST_TOPIC_NAMING, else the config's.
+  TopicNaming naming(const Config& config) const {
+    return common_.naming(config.topic_naming() == ::roadcast::config::ROS2 ? TopicNaming::kRos2 : TopicNaming::kNative);
+  }
   // Where paths inside the config are taken from: the config file's folder, else the current one.
   std::string config_dir() const {
     const std::string dir = std::filesystem::path(config_path_).parent_path().string();

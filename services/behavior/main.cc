@@ -62,7 +62,7 @@ int run(int argc, char** argv) {
       spdlog::info("theta' rule: lambda1 {}, lambda2 {}", rule_step->stage().thresholds().lambda1, rule_step->stage().thresholds().lambda2);
     }
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
     Output output(participant, dds::kBehaviorTopic, dds::data_writer_qos(config.health()));
     dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
                                 config.status_period_s(), config.health());

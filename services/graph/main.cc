@@ -26,7 +26,7 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::GraphStep step(config, counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
     dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
                                                                                dds::data_reader_qos());
     dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, dds::kGraphTopic,

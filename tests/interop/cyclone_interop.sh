@@ -49,16 +49,20 @@ echo "secured: roadcast-echo $(wc -l < "$work/secured-echo.txt") behavior sample
 kill -TERM "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
 pids=()
 
-# ROS 2's naming, switched on for every RoadCast program by ROADCAST_TOPIC_NAMING: the topics are
+# ROS 2's naming, switched on for every RoadCast program by ROADCAST_TOPIC_NAMING (the trajectory
+# service by its config): the topics are
 # rt/roadcast/<name> and unkeyed. The Cyclone reader (ROS 2's type names) gets whole trajectory
 # forecasts, every service's rc/status still reaches the echo although that topic is unkeyed now,
 # and a reader of the native rc/trajectory_forecast gets nothing.
 domain=68
 export ROADCAST_TOPIC_NAMING=ros2
 ros=(--domain $domain --log-level warn)
-for s in graph trajectory spectral behavior; do
+for s in graph spectral behavior; do
   "$services/roadcast-$s" "${ros[@]}" & pids+=($!)
 done
+# The trajectory service takes the naming from its config instead (topic_naming: ROS2).
+echo "topic_naming: ROS2" > "$work/trajectory-ros2.pbtxt"
+env -u ROADCAST_TOPIC_NAMING "$services/roadcast-trajectory" "${ros[@]}" --config "$work/trajectory-ros2.pbtxt" & pids+=($!)
 "$subscriber" rt/roadcast/trajectory_forecast $domain 5 60 > "$work/ros-trajectory.txt" & st=$!
 "$echo_tool" rc/status "${ros[@]}" --count 16 --timeout 60 > "$work/ros-status.txt" & ss=$!
 ROADCAST_TOPIC_NAMING=native "$echo_tool" rc/trajectory_forecast "${ros[@]}" --count 1 --timeout 30 > "$work/native-trajectory.txt" & sn=$!

@@ -118,10 +118,11 @@ TEST(TopicNaming, Ros2NamesAreTheRtTopicsOfRoadcastAndTheSwitchIsChecked) {
   ASSERT_EQ(::unsetenv("ROADCAST_TOPIC_NAMING"), 0);
   CommonOptions o;
   EXPECT_EQ(o.naming(), TopicNaming::kNative);
+  EXPECT_EQ(o.naming(TopicNaming::kRos2), TopicNaming::kRos2) << "neither flag nor environment: the config's";
   ASSERT_EQ(::setenv("ROADCAST_TOPIC_NAMING", "ros2", 1), 0);
   EXPECT_EQ(o.naming(), TopicNaming::kRos2);
   o.topic_naming = "native";
-  EXPECT_EQ(o.naming(), TopicNaming::kNative) << "the flag before the environment";
+  EXPECT_EQ(o.naming(TopicNaming::kRos2), TopicNaming::kNative) << "the flag before the environment and the config";
   o.topic_naming.clear();
   ASSERT_EQ(::setenv("ROADCAST_TOPIC_NAMING", "ROS2", 1), 0);
   EXPECT_THROW(o.naming(), core::ConfigError);
