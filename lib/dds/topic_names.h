@@ -17,7 +17,6 @@ inline constexpr const char* kStatusTopic = "rc/status";
 // roadcast-loadtest's bare floor (LoadProbe), on the data topics' QoS.
 inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
 
-
 // How the topics are named on the wire. Native: rc/<name>. ROS 2: rt/roadcast/<name>, the DDS
 // topic of the ROS 2 topic /roadcast/<name> (ROS 2 reads only topics under rt/), with every
 // endpoint unkeyed, as ROS 2's are (a keyed and an unkeyed endpoint never match). Programs name

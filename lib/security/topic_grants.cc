@@ -41,7 +41,9 @@ void check_grant(const TopicGrant& grant) {
   }
   for (const auto* topics : {&grant.publish, &grant.subscribe}) {
     for (const std::string& t : *topics) {
-      const bool topic_ok = t.size() > 3 && t.rfind("rc/", 0) == 0 && t.back() != '/' && std::all_of(t.begin() + 3, t.end(), [](unsigned char c) {
+      const std::size_t prefix = dds::kNativeTopicPrefix.size();  // a grant names the native topic: it holds under either naming
+      const bool topic_ok = t.size() > prefix && t.rfind(dds::kNativeTopicPrefix, 0) == 0 && t.back() != '/' &&
+                            std::all_of(t.begin() + static_cast<std::ptrdiff_t>(prefix), t.end(), [](unsigned char c) {
         return std::isalnum(c) || c == '_' || c == '/';
       });
       if (!topic_ok) throw std::invalid_argument("identity \"" + id + "\": topic \"" + t + "\" is not a RoadCast topic (rc/...)");
