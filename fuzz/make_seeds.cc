@@ -22,9 +22,11 @@
 #include "data/dataset_reader.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/service_steps.h"
+#include "dds/topic_names.h"
 #include "fuzz_cdr.h"
 #include "fuzz_pipeline.h"
 #include "learned/spectrum_predictor_factory.h"
+#include "mcap/mcap_writer.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -56,6 +58,27 @@ void add_record(std::string& records, const std::string& payload) {
   records += payload;
 }
 
+// Small MCAP recordings of the scene's rc/agents, as roadcast-record writes them: ROS 2's form
+// in chunks of a few frames, and the native form in one zstd chunk when the build has zstd.
+void write_recording_seeds(const fs::path& dir, const std::string& name, const core::Scene& scene) {
+  fs::create_directories(dir);
+  for (const bool ros2 : {true, false}) {
+    mcap::WriterOptions options{ros2 ? "ros2" : "", "roadcast-fuzz-seeds", 4096,
+                                !ros2 && mcap::compression_available(mcap::Compression::kZstd) ? mcap::Compression::kZstd
+                                                                                                 : mcap::Compression::kNone};
+    mcap::McapWriter w((dir / (name + (ros2 ? "-ros2.mcap" : "-native.mcap"))).string(), options);
+    const std::uint16_t schema = w.add_schema({"roadcast_msgs/msg/AgentFrame", ros2 ? "ros2msg" : "omgidl", "int64 stamp_ns\n"});
+    const std::uint16_t channel = w.add_channel({ros2 ? "/roadcast/agents" : dds::kAgentsTopic, "cdr", schema, {}});
+    for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
+      core::Frame frame = scene.frames[i];
+      if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
+      const std::string cdr = to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(dds::to_agent_frame(name, frame));
+      const auto t = static_cast<std::uint64_t>(frame.stamp_ns);
+      w.write_message(channel, static_cast<std::uint32_t>(i + 1), t, t, reinterpret_cast<const std::uint8_t*>(cdr.data()), cdr.size());
+    }
+  }
+}
+
 // rc/agents, and what roadcast-graph and roadcast-spectral publish from them.
 void write_sample_seeds(const fs::path& out, const std::string& name, const core::Scene& scene) {
   core::ServiceCounters counters;
@@ -81,6 +104,7 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
   write_seed(out / "agent_frame", name, agents);
   write_seed(out / "traffic_graph", name, graphs);
   write_seed(out / "spectrum_forecast", name, spectra);
+  write_recording_seeds(out / "mcap_recording", name, scene);
 }
 
 void write_source_seeds(const fs::path& out, const fs::path& source) {

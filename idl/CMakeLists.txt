@@ -44,3 +44,16 @@ add_library(roadcast_idl STATIC ${dds_out}/roadcast.cxx ${dds_out}/roadcastPubSu
 target_include_directories(roadcast_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(roadcast_idl PUBLIC fastrtps fastcdr)
 target_compile_options(roadcast_idl PRIVATE -w)
+
+# The .msg files and the IDL as text in the binaries, for the schemas of MCAP recordings.
+file(GLOB ros2_msgs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ros2/roadcast_msgs/msg/*.msg)
+set(schema_texts ${CMAKE_CURRENT_BINARY_DIR}/roadcast_schemas/schema_texts.cc)
+add_custom_command(
+  OUTPUT ${schema_texts}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/roadcast_schemas
+  COMMAND ${CMAKE_COMMAND} -DMSG_DIR=${PROJECT_SOURCE_DIR}/ros2/roadcast_msgs/msg -DIDL=${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl
+          -DOUT=${schema_texts} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  DEPENDS ${ros2_msgs} ${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  COMMENT "schema texts of the topic types")
+add_library(roadcast_schemas STATIC ${schema_texts})
+target_include_directories(roadcast_schemas PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

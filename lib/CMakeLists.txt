@@ -28,11 +28,22 @@ target_compile_definitions(roadcast_learned PRIVATE
 roadcast_module(eval roadcast_learned roadcast_data roadcast_inspect fmt::fmt)
 roadcast_module(train roadcast_eval roadcast_learned fmt::fmt)
 find_package(nlohmann_json REQUIRED)
+# MCAP files, written and read from the specification (mcap.dev/spec); zstd chunks when Debian's
+# libzstd is there (optional), CRC32 from zlib.
+find_package(ZLIB REQUIRED)
+pkg_check_modules(ZSTD IMPORTED_TARGET libzstd)
+roadcast_module(mcap ZLIB::ZLIB fmt::fmt spdlog::spdlog)
+if(ZSTD_FOUND)
+  target_link_libraries(roadcast_mcap PUBLIC PkgConfig::ZSTD)
+  target_compile_definitions(roadcast_mcap PRIVATE ROADCAST_HAVE_ZSTD)
+else()
+  message(STATUS "libzstd not found: MCAP recordings can only be uncompressed")
+endif()
 # DDS Security's documents and keystore, free of DDS: the plugins read what it writes.
 roadcast_module(security roadcast_core fmt::fmt)
 roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)
 
 # The DDS glue: the only module that includes Fast DDS.
-roadcast_module(dds roadcast_core roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog)
+roadcast_module(dds roadcast_core roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
   ROADCAST_SECURE_DDS_PROFILE="${ROADCAST_SECURE_DDS_PROFILE}")

@@ -23,6 +23,7 @@ roadcast_test(behavior_classifier_test roadcast_behavior)
 roadcast_test(learned_behavior_stage_test roadcast_learned roadcast_inspect)
 roadcast_test(cluster_test roadcast_cluster)
 roadcast_test(security_test roadcast_security)
+roadcast_test(mcap_test roadcast_mcap roadcast_schemas)
 roadcast_test(keystore_test roadcast_security)
 roadcast_test(readers_test roadcast_data)
 roadcast_test(synthetic_test roadcast_data)
@@ -45,7 +46,7 @@ roadcast_test(ros2_messages_test)
 # Multi-process tests: the built services and tools driven over DDS on loopback. Each gets the
 # profiles' paths and every program's (ROADCAST_SERVICE_DIR for the four services), links the
 # DDS glue, the data module and ARGN, and is discovered with the test properties given after it.
-set(roadcast_programs roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-echo roadcast-loadtest)
+set(roadcast_programs roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-echo roadcast-loadtest roadcast-record)
 function(roadcast_process_test name libraries)
   add_executable(${name} integration/${name}.cc)
   target_link_libraries(${name} PRIVATE roadcast_dds roadcast_data ${libraries} GTest::gtest_main)
@@ -104,6 +105,12 @@ target_link_libraries(ros2_cdr_samples PRIVATE roadcast_idl)
 add_test(NAME Interop.Ros2DecodersReadEveryTopicTypeByTheMessagePackage
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/ros2_decode_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ros2_cdr_samples>)
 set_tests_properties(Interop.Ros2DecodersReadEveryTopicTypeByTheMessagePackage PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+# MCAP recordings of the live pipeline, read by Foxglove's reader and ROS 2's decoders (npm).
+add_test(NAME Interop.McapRecordingsReadByFoxgloveAndReplayedAsFixtures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/mcap_record_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record> $<TARGET_FILE:roadcast-echo>)
+set_tests_properties(Interop.McapRecordingsReadByFoxgloveAndReplayedAsFixtures PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
 
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
 find_package(CycloneDDS QUIET)

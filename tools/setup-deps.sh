@@ -24,7 +24,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen
   cyclonedds-dev cyclonedds-tools
-  libsystemd-dev
+  libsystemd-dev zlib1g-dev libzstd-dev
   clang-14 libclang-rt-14-dev
   tcpdump iproute2 procps python3
   openssl libxml2-utils

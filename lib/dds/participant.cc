@@ -36,8 +36,16 @@ DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, c
 
 DdsParticipant::~DdsParticipant() {
   if (participant_ == nullptr) return;
+  participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void DdsParticipant::on_writer_discovery(std::function<void(const DiscoveredWriter&)> on_writer) {
+  if (discovery_) throw std::logic_error("a participant's writer discovery is heard once");
+  discovery_ = std::make_unique<WriterDiscoveryListener>(std::move(on_writer));
+  // No status: discovery callbacks reach a participant's listener whatever its mask.
+  participant_->set_listener(discovery_.get(), StatusMask::none());
 }
 
 Topic* DdsParticipant::topic(const std::string& name, TopicDataType* type) {

@@ -23,6 +23,7 @@
 #include "dds/dds_profile.h"
 #include "dds/guarded_type_support.h"
 #include "dds/topic_names.h"
+#include "dds/writer_discovery.h"
 
 namespace roadcast::dds {
 
@@ -43,6 +44,9 @@ class DdsParticipant {
   // registered on first use (without type information, which other vendors' DDS rejects; unkeyed
   // under ROS 2's naming).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TopicDataType* type);
+  // From now on `on_writer` hears of every writer discovered on the domain (and of each leaving),
+  // on Fast DDS's discovery thread. Once per participant; whatever it uses must outlive this.
+  void on_writer_discovery(std::function<void(const DiscoveredWriter&)> on_writer);
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
 
@@ -52,6 +56,7 @@ class DdsParticipant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   TopicNaming naming_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::unique_ptr<WriterDiscoveryListener> discovery_;
 };
 
 // Waits until `matched()` reaches `count`; false on timeout. Discovery takes from milliseconds to
@@ -159,9 +164,16 @@ class Reader {
   }
   // Takes the next sample with valid data into `sample`; false when none is left.
   bool take(T& sample) {
+    std::int64_t source_timestamp_ns = 0;
+    return take(sample, source_timestamp_ns);
+  }
+  // The same, with the time its writer stamped it with when writing it (the writer's clock).
+  bool take(T& sample, std::int64_t& source_timestamp_ns) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) return true;
+      if (!info.valid_data) continue;
+      source_timestamp_ns = info.source_timestamp.to_ns();
+      return true;
     }
     return false;
   }

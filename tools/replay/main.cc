@@ -1,9 +1,10 @@
-// roadcast-replay: publishes rc/agents from recordings (any supported format) or the synthetic
-// generator, each scene as its own source, all scenes at once; at recorded pace times --rate or
-// as fast as possible. The load generator of the load test.
+// roadcast-replay: publishes rc/agents from recordings (any supported format, or an MCAP file of
+// roadcast-record's) or the synthetic generator, each scene as its own source, all scenes at once;
+// at recorded pace times --rate or as fast as possible. The load generator of the load test.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -16,6 +17,7 @@
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
+#include "dds/recorded_agent_frames.h"
 #include "dds/status_publisher.h"
 #include "dds/topics.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
@@ -23,9 +25,18 @@
 namespace roadcast {
 namespace {
 
+// A scene to play and where its time starts: a dataset's scenes each at its first frame (all start
+// at once), an MCAP recording's sources at the recording's first stamp (they keep their offsets).
+struct PlayedScene {
+  core::Scene scene;
+  std::string source_id;
+  std::int64_t origin_ns;
+};
+
 struct Source {
   std::string id;
   const core::Scene* scene;
+  std::int64_t origin_ns = 0;
   std::size_t next = 0;       // next frame to send
   std::uint64_t sequence = 0;
   std::int64_t loop_offset_ns = 0;  // added to recorded stamps on later loops, so they keep rising
@@ -49,7 +60,9 @@ int run(int argc, char** argv) {
   std::uint64_t seed = synthetic_config.seed();
   double duration_s = synthetic_config.duration_s();
   dds::add_common_options(app, common, "roadcast-replay");
-  app.add_option("paths", paths, "Dataset files or folders");
+  app.add_option("paths", paths,
+                 "Dataset files or folders, or MCAP recordings (roadcast-record's; their rc/agents, either naming, each "
+                 "source as recorded: with --recorded-stamps, a regression fixture for the services)");
   app.add_flag("--synthetic", synthetic, "Replay synthetic traffic (the default without paths)");
   app.add_option("--synthetic-sources", synthetic_sources, "Synthetic: independent scenes (seeds seed, seed+1, ...)")
       ->check(CLI::Range(1, 1000));
@@ -73,23 +86,41 @@ int run(int argc, char** argv) {
   core::install_stop_signal_handlers();
 
   return core::exit_code_of([&] {
-    std::vector<core::Scene> scenes;
+    std::vector<PlayedScene> scenes;
+    auto add_dataset_scene = [&](core::Scene s) {
+      std::string id = source_prefix + std::filesystem::path(s.name).filename().string();
+      const std::int64_t origin = s.frames.empty() ? 0 : s.frames.front().stamp_ns;
+      scenes.push_back({std::move(s), std::move(id), origin});
+    };
     if (synthetic || paths.empty()) {
       synthetic_config.set_agents(agents);
       synthetic_config.set_duration_s(duration_s);
       core::check_config(synthetic_config, "the synthetic flags");
       for (int i = 0; i < synthetic_sources; ++i) {
         synthetic_config.set_seed(seed + static_cast<std::uint64_t>(i));
-        scenes.push_back(data::generate_synthetic_scene(synthetic_config).scene);
+        add_dataset_scene(data::generate_synthetic_scene(synthetic_config).scene);
       }
     }
     const auto format = format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
     for (const std::string& path : paths) {
       data::ReadReport report;
-      for (core::Scene& s : data::read_dataset(path, format, report)) scenes.push_back(std::move(s));
-      if (report.error_count > 0) spdlog::warn("{}: {} malformed or refused lines skipped", path, report.error_count);
+      if (!format && dds::is_mcap_file(path)) {
+        std::vector<core::Scene> recorded = dds::read_recorded_agent_frames(path, report);
+        std::int64_t origin = std::numeric_limits<std::int64_t>::max();
+        for (const core::Scene& s : recorded) origin = std::min(origin, s.frames.front().stamp_ns);
+        for (core::Scene& s : recorded) {
+          std::string id = source_prefix + s.name;
+          scenes.push_back({std::move(s), std::move(id), origin});
+        }
+      } else {
+        for (core::Scene& s : data::read_dataset(path, format, report)) add_dataset_scene(std::move(s));
+      }
+      if (report.error_count > 0) {
+        spdlog::warn("{}: {} malformed or refused lines skipped{}", path, report.error_count,
+                     report.errors.empty() ? "" : ", the first: " + report.errors.front());
+      }
     }
-    scenes.erase(std::remove_if(scenes.begin(), scenes.end(), [](const core::Scene& s) { return s.frames.empty(); }),
+    scenes.erase(std::remove_if(scenes.begin(), scenes.end(), [](const PlayedScene& s) { return s.scene.frames.empty(); }),
                  scenes.end());
     if (scenes.size() > max_scenes) {
       spdlog::warn("{} scenes; playing the first {} (--max-scenes)", scenes.size(), max_scenes);
@@ -98,7 +129,7 @@ int run(int argc, char** argv) {
     if (scenes.empty()) throw std::runtime_error("nothing to replay");
 
     std::vector<Source> sources;
-    for (const core::Scene& s : scenes) sources.push_back({source_prefix + std::filesystem::path(s.name).filename().string(), &s});
+    for (const PlayedScene& s : scenes) sources.push_back({s.source_id, &s.scene, s.origin_ns});
 
     dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
     dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,
@@ -123,7 +154,7 @@ int run(int argc, char** argv) {
       std::int64_t due_ns = 0;
       for (Source& s : sources) {
         if (s.next >= s.scene->frames.size()) continue;
-        const std::int64_t t = s.scene->frames[s.next].stamp_ns - s.scene->frames.front().stamp_ns;
+        const std::int64_t t = s.scene->frames[s.next].stamp_ns - s.origin_ns;
         if (next == nullptr || t < due_ns) {
           next = &s;
           due_ns = t;
@@ -133,7 +164,7 @@ int run(int argc, char** argv) {
         if (!loop) break;
         std::int64_t longest = 0;
         for (Source& s : sources) {
-          const std::int64_t span = s.scene->frames.back().stamp_ns - s.scene->frames.front().stamp_ns + s.scene->step_ns;
+          const std::int64_t span = s.scene->frames.back().stamp_ns - s.origin_ns + s.scene->step_ns;
           longest = std::max(longest, span);
           s.loop_offset_ns += span;
           s.next = 0;

@@ -1,0 +1,22 @@
+// The rc/agents frames of an MCAP recording (roadcast-record's, or any whose channel is rc/agents
+// or ROS 2's /roadcast/agents with CDR messages), as scenes for roadcast-replay: one per source id,
+// named by it, its frames in recorded order with their recorded stamps and sequences.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "data/read_report.h"
+
+namespace roadcast::dds {
+
+// Throws mcap::McapError when the file is not a whole MCAP file (cut short, say) or no channel of
+// it carries rc/agents; a message that does not decode is counted in `report` as an error naming
+// the file and the message, and skipped.
+std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, data::ReadReport& report);
+
+// True when the file begins with MCAP's magic.
+bool is_mcap_file(const std::string& path);
+
+}  // namespace roadcast::dds

@@ -1,0 +1,52 @@
+// A recording of topics into one MCAP file, shared by the threads that receive them: a channel
+// per topic, made when its first message arrives, with the topic's schema and the QoS its
+// writers offered (offered_qos_profiles); each message numbered per channel and stamped with the
+// time it was received. An open chunk is closed once it reaches the writer's size or once it is
+// older than max_chunk_age on the recorder's own steady clock, so that a recorder killed loses at
+// most that much.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "mcap/mcap_writer.h"
+#include "mcap/offered_qos.h"
+
+namespace roadcast::mcap {
+
+class TopicRecording {
+ public:
+  TopicRecording(const std::string& path, WriterOptions options, std::chrono::steady_clock::duration max_chunk_age);
+
+  // A writer on `topic` offers `qos` (by writer id; a writer seen again replaces what it offered);
+  // forget_writer when it leaves. A channel lists the writers known when it is made.
+  void offer(const std::string& topic, const std::string& writer_id, const OfferedQos& qos);
+  void forget_writer(const std::string& topic, const std::string& writer_id);
+
+  void record(const std::string& topic, const Schema& schema, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+              const std::uint8_t* data, std::size_t size);
+  // Closes the open chunk if it is older than max_chunk_age at `now`; the owner calls it often.
+  void close_chunk_if_old(std::chrono::steady_clock::time_point now);
+  // Finishes the file (summary, footer); nothing is recorded after it.
+  void close();
+
+  WriterStatistics statistics() const;
+
+ private:
+  std::uint16_t channel_for(const std::string& topic, const Schema& schema);
+
+  mutable std::mutex mutex_;
+  McapWriter writer_;
+  std::chrono::steady_clock::duration max_chunk_age_;
+  std::optional<std::chrono::steady_clock::time_point> chunk_opened_;
+  bool closed_ = false;
+  std::map<std::string, std::map<std::string, OfferedQos>> offered_;  // topic -> writer -> QoS
+  std::map<std::string, std::uint16_t> channels_;                      // topic -> channel id
+  std::map<std::uint16_t, std::uint32_t> sequences_;                   // channel -> last sequence
+};
+
+}  // namespace roadcast::mcap
