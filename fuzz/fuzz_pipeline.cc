@@ -4,7 +4,7 @@
 
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
-#include "fuzz_cdr.h"
+#include "dds/cdr_bytes.h"
 #include "fuzz_check.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
@@ -15,11 +15,11 @@ namespace {
 
 template <typename T, typename PubSubType>
 void check_reads_back(const T& message) {
-  const std::string bytes = to_cdr<T, PubSubType>(message);
+  const std::string bytes = dds::to_cdr<T, PubSubType>(message);
   ROADCAST_FUZZ_CHECK(!bytes.empty(), "a published message does not serialize");
-  const auto back = from_cdr<T, PubSubType>(bytes);
+  const auto back = dds::from_cdr<T, PubSubType>(bytes);
   // Bytes, not operator==: NaN (theta' while undefined) is never equal to itself.
-  ROADCAST_FUZZ_CHECK((back && to_cdr<T, PubSubType>(*back) == bytes), "a published message does not read back as itself");
+  ROADCAST_FUZZ_CHECK((back && dds::to_cdr<T, PubSubType>(*back) == bytes), "a published message does not read back as itself");
 }
 
 // published_modes: the config's; with fewer modes than the method has, the published ones' probabilities

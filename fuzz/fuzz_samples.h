@@ -7,7 +7,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include "fuzz_cdr.h"
+#include "dds/cdr_bytes.h"
+
 #include "fuzz_input.h"
 #include "fuzz_pipeline.h"
 
@@ -20,7 +21,7 @@ int run_samples(const std::uint8_t* data, std::size_t size, Feed feed) {
   RecordReader records(data, size);
   while (const auto record = records.next()) {
     pipeline->advance(record->clock_advance_ns);
-    if (auto sample = from_cdr<T, PubSubType>(record->payload)) feed(*pipeline, *sample);
+    if (auto sample = dds::from_cdr<T, PubSubType>(record->payload)) feed(*pipeline, *sample);
   }
   return 0;
 }

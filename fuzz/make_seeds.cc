@@ -21,9 +21,9 @@
 #include "data/dataset_format.h"
 #include "data/dataset_reader.h"
 #include "dds/agent_frame_conversion.h"
+#include "dds/cdr_bytes.h"
 #include "dds/service_steps.h"
 #include "dds/topic_names.h"
-#include "fuzz_cdr.h"
 #include "fuzz_pipeline.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "mcap/mcap_writer.h"
@@ -72,7 +72,7 @@ void write_recording_seeds(const fs::path& dir, const std::string& name, const c
     for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
       core::Frame frame = scene.frames[i];
       if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
-      const std::string cdr = to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(dds::to_agent_frame(name, frame));
+      const std::string cdr = dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(dds::to_agent_frame(name, frame));
       const auto t = static_cast<std::uint64_t>(frame.stamp_ns);
       w.write_message(channel, static_cast<std::uint32_t>(i + 1), t, t, reinterpret_cast<const std::uint8_t*>(cdr.data()), cdr.size());
     }
@@ -93,13 +93,13 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
     core::Frame frame = scene.frames[i];
     if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
     const ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame(name, frame);
-    add_record(agents, to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(a));
+    add_record(agents, dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(a));
     ::roadcast_msgs::msg::TrafficGraph g;
     if (!graph.process(a, g)) continue;
-    add_record(graphs, to_cdr<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>(g));
+    add_record(graphs, dds::to_cdr<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>(g));
     ::roadcast_msgs::msg::SpectrumForecast s;
     if (!spectral.process(g, s)) continue;
-    add_record(spectra, to_cdr<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(s));
+    add_record(spectra, dds::to_cdr<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(s));
   }
   write_seed(out / "agent_frame", name, agents);
   write_seed(out / "traffic_graph", name, graphs);

@@ -101,7 +101,7 @@ set_tests_properties(Tools.LoadTestRunsOneCaseAndStopsEverything PROPERTIES TIME
 # ROS 2's decoders (npm, installed by tools/setup-deps.sh) read every topic type as RoadCast's
 # writers serialize it, by the message package's .msg files.
 add_executable(ros2_cdr_samples interop/ros2_cdr_samples.cc)
-target_link_libraries(ros2_cdr_samples PRIVATE roadcast_idl)
+target_link_libraries(ros2_cdr_samples PRIVATE roadcast_dds)
 add_test(NAME Interop.Ros2DecodersReadEveryTopicTypeByTheMessagePackage
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/ros2_decode_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ros2_cdr_samples>)
 set_tests_properties(Interop.Ros2DecodersReadEveryTopicTypeByTheMessagePackage PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)

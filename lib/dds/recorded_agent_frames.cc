@@ -1,23 +1,21 @@
 #include "dds/recorded_agent_frames.h"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 
 #include <fmt/format.h>
 
 #include "dds/agent_frame_conversion.h"
-#include "dds/guarded_type_support.h"
+#include "dds/cdr_bytes.h"
 #include "dds/topic_names.h"
 #include "mcap/mcap_reader.h"
-#include "mcap/opcode.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::dds {
 namespace {
 
 bool carries_agents(const mcap::Channel& c) {
-  return c.message_encoding == "cdr" && (c.topic == kAgentsTopic || c.topic == "/roadcast/agents" ||
+  return c.message_encoding == "cdr" && (c.topic == kAgentsTopic || c.topic == ros2_topic_name(kAgentsTopic) ||
                                          c.topic == wire_topic_name(kAgentsTopic, TopicNaming::kRos2));
 }
 
@@ -32,19 +30,10 @@ std::int64_t median_step_ns(const std::vector<core::Frame>& frames) {
 
 }  // namespace
 
-bool is_mcap_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::array<char, mcap::kMagic.size()> head{};
-  if (!f.read(head.data(), static_cast<std::streamsize>(head.size()))) return false;
-  return std::equal(head.begin(), head.end(), mcap::kMagic.begin(), [](char a, std::uint8_t b) { return static_cast<std::uint8_t>(a) == b; });
-}
-
 std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, data::ReadReport& report) {
   mcap::McapReader reader(path);
-  GuardedTypeSupport<::roadcast_msgs::msg::AgentFramePubSubType> type;
   std::map<std::string, core::Scene> scenes;
   mcap::McapMessage message;
-  ::roadcast_msgs::msg::AgentFrame sample;
   bool any_channel = false;
   std::int64_t index = 0;
   while (reader.next(message)) {
@@ -52,16 +41,15 @@ std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, dat
     if (!carries_agents(reader.channels().at(message.channel_id))) continue;
     any_channel = true;
     ++report.lines;
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(message.data.size()));
-    std::copy(message.data.begin(), message.data.end(), payload.data);
-    payload.length = static_cast<std::uint32_t>(message.data.size());
-    if (!type.deserialize(&payload, &sample)) {
+    const auto sample = from_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(
+        std::string_view(reinterpret_cast<const char*>(message.data.data()), message.data.size()));
+    if (!sample) {
       report.error(path, index, fmt::format("message {} of the agents channel does not decode as an AgentFrame", message.sequence));
       continue;
     }
-    core::Scene& scene = scenes[sample.source_id()];
-    scene.name = sample.source_id();
-    scene.frames.push_back(to_core_frame(sample));
+    core::Scene& scene = scenes[sample->source_id()];
+    scene.name = sample->source_id();
+    scene.frames.push_back(to_core_frame(*sample));
   }
   if (!any_channel) throw mcap::McapError(path + ": no rc/agents (or /roadcast/agents) messages in it");
   std::vector<core::Scene> out;

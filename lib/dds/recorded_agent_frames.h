@@ -16,7 +16,4 @@ namespace roadcast::dds {
 // the file and the message, and skipped.
 std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, data::ReadReport& report);
 
-// True when the file begins with MCAP's magic.
-bool is_mcap_file(const std::string& path);
-
 }  // namespace roadcast::dds

@@ -32,8 +32,7 @@ Compression compression_from_name(const std::string& name) {
   throw std::invalid_argument("unknown compression '" + name + "' (none or zstd)");
 }
 
-std::vector<std::uint8_t> compress(Compression c, const std::vector<std::uint8_t>& records) {
-  if (c == Compression::kNone) return records;
+std::vector<std::uint8_t> zstd_compress(const std::vector<std::uint8_t>& records) {
 #ifdef ROADCAST_HAVE_ZSTD
   std::vector<std::uint8_t> out(ZSTD_compressBound(records.size()));
   const std::size_t n = ZSTD_compress(out.data(), out.size(), records.data(), records.size(), kZstdLevel);
@@ -41,6 +40,7 @@ std::vector<std::uint8_t> compress(Compression c, const std::vector<std::uint8_t
   out.resize(n);
   return out;
 #else
+  (void)records;
   throw std::invalid_argument("zstd: this build has no libzstd");
 #endif
 }

@@ -17,7 +17,8 @@ std::string compression_field(Compression c);
 Compression compression_from_name(const std::string& name);
 bool compression_available(Compression c);
 
-std::vector<std::uint8_t> compress(Compression c, const std::vector<std::uint8_t>& records);
+// A chunk's records compressed with zstd; throws std::invalid_argument in a build without libzstd.
+std::vector<std::uint8_t> zstd_compress(const std::vector<std::uint8_t>& records);
 // The chunk's records from its field and bytes; throws std::runtime_error when the compression is
 // unknown here or the bytes do not decompress to exactly `uncompressed_size`.
 std::vector<std::uint8_t> decompress(const std::string& field, const std::uint8_t* data, std::size_t size,

@@ -65,6 +65,13 @@ class Cursor {
 
 }  // namespace
 
+bool is_mcap_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::array<char, kMagic.size()> head{};
+  if (!f.read(head.data(), static_cast<std::streamsize>(head.size()))) return false;
+  return std::equal(head.begin(), head.end(), kMagic.begin(), [](char a, std::uint8_t b) { return static_cast<std::uint8_t>(a) == b; });
+}
+
 McapReader::McapReader(const std::string& path) : path_(path), file_(path, std::ios::binary) {
   if (!file_) throw McapError("cannot open " + path + ": " + std::strerror(errno));
   file_.seekg(0, std::ios::end);

@@ -28,6 +28,9 @@ struct McapMessage {
   std::vector<std::uint8_t> data;
 };
 
+// True when the file begins with MCAP's magic (what it is, not whether it is whole).
+bool is_mcap_file(const std::string& path);
+
 class McapReader {
  public:
   explicit McapReader(const std::string& path);

@@ -116,41 +116,48 @@ void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence,
 
 void McapWriter::close_chunk() {
   if (chunk_.empty()) return;
-  const std::vector<std::uint8_t> compressed = compress(options_.compression, chunk_.bytes());
+  const bool zstd = options_.compression == Compression::kZstd;
+  const std::vector<std::uint8_t> zstd_records = zstd ? zstd_compress(chunk_.bytes()) : std::vector<std::uint8_t>();
+  const std::vector<std::uint8_t>& records = zstd ? zstd_records : chunk_.bytes();
+  const std::string compression = compression_field(options_.compression);
   ChunkIndex index{};
   index.start_ns = chunk_has_messages_ ? chunk_start_ns_ : 0;
   index.end_ns = chunk_has_messages_ ? chunk_end_ns_ : 0;
   index.offset = stats_.file_bytes;
-  index.compressed_size = compressed.size();
+  index.compressed_size = records.size();
   index.uncompressed_size = chunk_.size();
 
-  RecordBuilder out;
-  out.begin_record(static_cast<std::uint8_t>(Opcode::kChunk));
-  out.u64(index.start_ns);
-  out.u64(index.end_ns);
-  out.u64(index.uncompressed_size);
-  out.u32(crc32_update(0, chunk_.bytes().data(), chunk_.size()));
-  out.string(compression_field(options_.compression));
-  out.u64(compressed.size());
-  out.raw(compressed.data(), compressed.size());
-  out.end_record();
-  index.length = out.size();
+  // The Chunk record up to its records, which go to the file from their own buffer, uncopied;
+  // so its length is computed, not patched.
+  RecordBuilder head;
+  head.u8(static_cast<std::uint8_t>(Opcode::kChunk));
+  head.u64(8 + 8 + 8 + 4 + (4 + compression.size()) + 8 + records.size());
+  head.u64(index.start_ns);
+  head.u64(index.end_ns);
+  head.u64(index.uncompressed_size);
+  head.u32(crc32_update(0, chunk_.bytes().data(), chunk_.size()));
+  head.string(compression);
+  head.u64(records.size());
+  write_file(head.bytes(), true);
+  write_file(records, true);
+  index.length = head.size() + records.size();
   // Message indexes in time order (a wall clock can step back between two messages).
+  RecordBuilder indexes;
   for (auto& [channel, entries] : chunk_messages_) {
     std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    index.message_index_offsets[channel] = index.offset + out.size();
-    out.begin_record(static_cast<std::uint8_t>(Opcode::kMessageIndex));
-    out.u16(channel);
-    const std::size_t at = out.begin_prefixed(4);
+    index.message_index_offsets[channel] = index.offset + index.length + indexes.size();
+    indexes.begin_record(static_cast<std::uint8_t>(Opcode::kMessageIndex));
+    indexes.u16(channel);
+    const std::size_t at = indexes.begin_prefixed(4);
     for (const auto& [time_ns, offset] : entries) {
-      out.u64(time_ns);
-      out.u64(offset);
+      indexes.u64(time_ns);
+      indexes.u64(offset);
     }
-    out.end_prefixed(at, 4);
-    out.end_record();
+    indexes.end_prefixed(at, 4);
+    indexes.end_record();
   }
-  index.index_length = out.size() - index.length;
-  write_file(out.bytes(), true);
+  index.index_length = indexes.size();
+  write_file(indexes.bytes(), true);
   if (std::fflush(file_) != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
   chunk_indexes_.push_back(index);
   ++stats_.chunk_count;

@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
+#include "dds/cdr_bytes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace msg = ::roadcast_msgs::msg;
@@ -16,13 +15,11 @@ namespace msg = ::roadcast_msgs::msg;
 namespace {
 
 template <typename PubSubType, typename T>
-bool write(const std::string& dir, const std::string& type, T& sample) {
-  PubSubType support;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(support.getSerializedSizeProvider(&sample)());
-  std::fill(payload.data, payload.data + payload.max_size, 0);  // alignment padding reads 0, as ROS 2 writes it
-  if (!support.serialize(&sample, &payload)) return false;
+bool write(const std::string& dir, const std::string& type, const T& sample) {
+  const std::string bytes = roadcast::dds::to_cdr<T, PubSubType>(sample);
+  if (bytes.empty()) return false;
   std::ofstream out(dir + "/" + type + ".cdr", std::ios::binary);
-  out.write(reinterpret_cast<const char*>(payload.data), payload.length);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   return static_cast<bool>(out);
 }
 

@@ -2,6 +2,8 @@
 // cut short or corrupted refused with the byte and the reason, the ros2msg schemas of the message
 // package, rosbag2's QoS YAML, and the recording's channels, sequences and chunks closed by age.
 // Foxglove's own reader checks the same files in tests/interop/mcap_record_test.sh.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 

@@ -6,16 +6,15 @@
 // IDL as an omgidl schema. Messages are CDR as a Fast DDS writer serializes them.
 #include <atomic>
 #include <chrono>
-#include <cstring>
 #include <memory>
 #include <thread>
 #include <vector>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
 #include <spdlog/spdlog.h>
 
 #include "core/program_setup.h"
 #include "core/stop_signal.h"
+#include "dds/cdr_bytes.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/status_publisher.h"
@@ -60,18 +59,13 @@ class TypedRecordedTopic : public RecordedTopic {
     std::int64_t source_ns = 0;
     while (reader_.take(sample_, source_ns)) {
       const auto log_ns = static_cast<std::uint64_t>(dds::wall_clock_ns());
-      const std::uint32_t size = type_.getSerializedSizeProvider(&sample_)();
-      payload_.reserve(size);
-      // Fast CDR skips alignment padding without writing it: zeroed, it does not carry the bytes
-      // of the sample before (decoders that write a message back write zeros there).
-      std::memset(payload_.data, 0, size);
-      payload_.length = 0;
-      if (!type_.serialize(&sample_, &payload_)) {
+      const auto* payload = serializer_.serialize(sample_);
+      if (payload == nullptr) {
         spdlog::warn("{}: a sample that does not serialize again was not recorded", channel_topic_);
         continue;
       }
       recording_.record(channel_topic_, schema_, log_ns, source_ns > 0 ? static_cast<std::uint64_t>(source_ns) : log_ns,
-                        payload_.data, payload_.length);
+                        payload->data, payload->length);
       recorded_.fetch_add(1, std::memory_order_relaxed);
     }
   }
@@ -80,9 +74,8 @@ class TypedRecordedTopic : public RecordedTopic {
   mcap::Schema schema_;
   mcap::TopicRecording& recording_;
   std::atomic<std::uint64_t>& recorded_;
-  PubSubType type_;
   T sample_;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload_;
+  dds::CdrSerializer<T, PubSubType> serializer_;
   dds::Reader<T, PubSubType> reader_;  // last: its callbacks use the members above
 };
 
@@ -117,8 +110,7 @@ mcap::Schema schema_of(const std::string& type, dds::TopicNaming naming) {
 
 // The channel's topic: ROS 2's name (/roadcast/agents) under its naming, the DDS name otherwise.
 std::string channel_topic_of(const std::string& topic, dds::TopicNaming naming) {
-  const std::string wire = dds::wire_topic_name(topic, naming);
-  return naming == dds::TopicNaming::kRos2 ? "/" + wire.substr(3) : wire;
+  return naming == dds::TopicNaming::kRos2 ? dds::ros2_topic_name(topic) : topic;
 }
 
 std::unique_ptr<RecordedTopic> record_topic(dds::DdsParticipant& participant, const std::string& topic, dds::TopicNaming naming,

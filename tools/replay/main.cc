@@ -18,6 +18,7 @@
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/recorded_agent_frames.h"
+#include "mcap/mcap_reader.h"
 #include "dds/status_publisher.h"
 #include "dds/topics.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
@@ -104,7 +105,7 @@ int run(int argc, char** argv) {
     const auto format = format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
     for (const std::string& path : paths) {
       data::ReadReport report;
-      if (!format && dds::is_mcap_file(path)) {
+      if (!format && mcap::is_mcap_file(path)) {
         std::vector<core::Scene> recorded = dds::read_recorded_agent_frames(path, report);
         std::int64_t origin = std::numeric_limits<std::int64_t>::max();
         for (const core::Scene& s : recorded) origin = std::min(origin, s.frames.front().stamp_ns);
