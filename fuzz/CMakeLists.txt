@@ -39,5 +39,7 @@ roadcast_fuzz_target(dds_profile SOURCES fuzz_dds_profile.cc)
 roadcast_fuzz_target(mcap_recording SOURCES fuzz_mcap_recording.cc)
 roadcast_fuzz_target(agent_frame SOURCES fuzz_samples.cc DEFINITIONS ROADCAST_FUZZ_SAMPLE=AgentFrame ROADCAST_FUZZ_ENTRY=agents)
 roadcast_fuzz_target(traffic_graph SOURCES fuzz_samples.cc DEFINITIONS ROADCAST_FUZZ_SAMPLE=TrafficGraph ROADCAST_FUZZ_ENTRY=graph)
+roadcast_fuzz_target(trajectory_forecast SOURCES fuzz_samples.cc
+                     DEFINITIONS ROADCAST_FUZZ_SAMPLE=TrajectoryForecast ROADCAST_FUZZ_ENTRY=trajectory_forecast)
 roadcast_fuzz_target(spectrum_forecast SOURCES fuzz_samples.cc
                      DEFINITIONS ROADCAST_FUZZ_SAMPLE=SpectrumForecast ROADCAST_FUZZ_ENTRY=spectrum)

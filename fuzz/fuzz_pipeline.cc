@@ -8,6 +8,7 @@
 #include "fuzz_check.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::fuzz {
@@ -49,6 +50,26 @@ void check_finite(const ::roadcast_msgs::msg::TrajectoryForecast& f, std::uint32
     const bool every_mode = published_modes == 0 || agent.modes().size() < published_modes;
     ROADCAST_FUZZ_CHECK(every_mode ? std::abs(total - 1.0) < 1e-6 : total > 0 && total < 1.0 + 1e-6,
                         every_mode ? "mode probabilities that do not sum to 1" : "published modes' probabilities above 1 or none");
+  }
+}
+
+void check_finite(const ::autoware_perception_msgs::msg::PredictedObjects& m) {
+  auto finite_pose = [](const ::geometry_msgs::msg::Pose& p) {
+    const auto& q = p.orientation();
+    return std::isfinite(p.position().x()) && std::isfinite(p.position().y()) &&
+           std::abs(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w() - 1.0) < 1e-9;
+  };
+  for (const auto& o : m.objects()) {
+    const auto& k = o.kinematics();
+    ROADCAST_FUZZ_CHECK(finite_pose(k.initial_pose_with_covariance().pose()), "an object pose not finite or not a unit quaternion");
+    ROADCAST_FUZZ_CHECK(std::isfinite(k.initial_twist_with_covariance().twist().linear().x()) &&
+                            std::isfinite(k.initial_twist_with_covariance().twist().linear().y()),
+                        "an object twist not finite");
+    ROADCAST_FUZZ_CHECK(k.predicted_paths().size() <= 10, "more predicted paths than Autoware's bound");
+    for (const auto& path : k.predicted_paths()) {
+      ROADCAST_FUZZ_CHECK(!path.path().empty() && path.path().size() <= 100, "a predicted path empty or beyond Autoware's bound");
+      for (const auto& pose : path.path()) ROADCAST_FUZZ_CHECK(finite_pose(pose), "a path pose not finite or not a unit quaternion");
+    }
   }
 }
 
@@ -108,15 +129,42 @@ Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::Trajector
       trajectory_(c.trajectory, std::move(trajectory), counters_, [this] { return now_ns_; }),
       spectral_(c.spectral, std::move(spectral), counters_, [this] { return now_ns_; }),
       behavior_(c.behavior, counters_, [this] { return now_ns_; }),
-      learned_behavior_(c.behavior, std::move(behavior.model), behavior.model_id, counters_, [this] { return now_ns_; }) {}
+      learned_behavior_(c.behavior, std::move(behavior.model), behavior.model_id, counters_, [this] { return now_ns_; }),
+      autoware_(c.autoware, counters_, [this] { return now_ns_; }) {}
+
+template <typename Sample>
+void Pipeline::to_autoware(const Sample& sample) {
+  ::autoware_perception_msgs::msg::PredictedObjects out;
+  if (!autoware_.process(sample, out)) return;
+  check_reads_back<::autoware_perception_msgs::msg::PredictedObjects, ::autoware_perception_msgs::msg::PredictedObjectsPubSubType>(out);
+  check_finite(out);
+}
+
+void Pipeline::trajectory_forecast(const ::roadcast_msgs::msg::TrajectoryForecast& sample) {
+  ::roadcast_msgs::msg::AgentFrame frame;
+  frame.source_id(sample.source_id());
+  frame.stamp_ns(sample.stamp_ns());
+  frame.sequence_number(sample.sequence_number());
+  for (const auto& a : sample.agents()) {
+    ::roadcast_msgs::msg::Agent agent;
+    agent.id(a.agent_id());
+    agent.length_m(4.0);
+    agent.width_m(2.0);
+    frame.agents().push_back(agent);
+  }
+  to_autoware(frame);
+  to_autoware(sample);
+}
 
 void Pipeline::agents(const ::roadcast_msgs::msg::AgentFrame& sample) {
+  to_autoware(sample);
   ::roadcast_msgs::msg::BehaviorForecast labels;
   if (learned_behavior_.process(sample, labels)) check_reads_back<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>(labels);
   ::roadcast_msgs::msg::TrajectoryForecast forecast;
   if (trajectory_.process(sample, forecast)) {
     check_reads_back<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(forecast);
     check_finite(forecast, published_modes_);
+    to_autoware(forecast);
   }
   ::roadcast_msgs::msg::TrafficGraph out;
   if (!graph_.process(sample, out)) return;
@@ -163,6 +211,7 @@ void Pipeline::advance(std::int64_t ns) {
   spectral_.housekeeping();
   behavior_.housekeeping();
   learned_behavior_.housekeeping();
+  autoware_.housekeeping();
 }
 
 }  // namespace roadcast::fuzz

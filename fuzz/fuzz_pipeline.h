@@ -1,7 +1,8 @@
-// The four services' sample steps (dds/service_steps.h), by default with their default configs and
+// The services' sample steps (dds/service_steps.h), by default with their default configs and
 // shipped models, chained as the topics chain them (roadcast-behavior both ways: the learned
-// classifier on rc/agents, the rule on rc/spectrum_forecast), on a clock the input drives. Every message a step
-// publishes must serialize and read back, and every forecast must be finite with positive sigmas.
+// classifier on rc/agents, the rule on rc/spectrum_forecast; roadcast-autoware on rc/agents and
+// the trajectory forecasts), on a clock the input drives. Every message a step publishes must
+// serialize and read back, and every forecast must be finite with positive sigmas.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,7 @@ struct PipelineConfigs {
   config::TrajectoryServiceConfig trajectory;
   config::SpectralServiceConfig spectral;
   config::BehaviorServiceConfig behavior;
+  config::AutowareAdapterConfig autoware;
 };
 
 // 2.5 s of 20 synthetic agents at 10 Hz: the models' histories (2 s) fill, and they forecast.
@@ -39,12 +41,19 @@ class Pipeline {
   void graph(const ::roadcast_msgs::msg::TrafficGraph& sample);
   // One sample into the rule's roadcast-behavior.
   void spectrum(const ::roadcast_msgs::msg::SpectrumForecast& sample);
+  // One sample into roadcast-autoware, after a frame of its key (source, stamp, sequence) holding
+  // an agent for each id it forecasts, so that a whole sample completes its frame.
+  void trajectory_forecast(const ::roadcast_msgs::msg::TrajectoryForecast& sample);
   // The receiver's clock moves on, and every step does its housekeeping.
   void advance(std::int64_t ns);
   // Every frame of `scene` into agents(), a step apart.
   void replay(const core::Scene& scene);
 
  private:
+  // An rc/agents or rc/trajectory_forecast sample into roadcast-autoware.
+  template <typename Sample>
+  void to_autoware(const Sample& sample);
+
   Pipeline(const PipelineConfigs& configs, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
            std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior);
 
@@ -56,6 +65,7 @@ class Pipeline {
   dds::SpectralStep spectral_;
   dds::BehaviorStep behavior_;
   dds::LearnedBehaviorStep learned_behavior_;
+  dds::AutowareStep autoware_;
 };
 
 }  // namespace roadcast::fuzz

@@ -1,6 +1,6 @@
 // One topic's samples, as a broken or hostile writer could send them, through the services'
 // steps. CMake builds it once per topic: ROADCAST_FUZZ_SAMPLE is the type (AgentFrame,
-// TrafficGraph, SpectrumForecast), ROADCAST_FUZZ_ENTRY the pipeline's entry for it.
+// TrafficGraph, TrajectoryForecast, SpectrumForecast), ROADCAST_FUZZ_ENTRY the pipeline's entry for it.
 #include "fuzz_samples.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 

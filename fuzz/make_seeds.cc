@@ -79,7 +79,7 @@ void write_recording_seeds(const fs::path& dir, const std::string& name, const c
   }
 }
 
-// rc/agents, and what roadcast-graph and roadcast-spectral publish from them.
+// rc/agents, and what roadcast-graph, roadcast-spectral and roadcast-trajectory publish from them.
 void write_sample_seeds(const fs::path& out, const std::string& name, const core::Scene& scene) {
   core::ServiceCounters counters;
   std::int64_t now_ns = 0;
@@ -87,13 +87,21 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
   dds::GraphStep graph(config::GraphServiceConfig(), counters, clock);
   dds::SpectralStep spectral(config::SpectralServiceConfig(), learned::make_spectrum_predictor(config::SpectralServiceConfig()),
                              counters, clock);
-  std::string agents, graphs, spectra;
+  dds::TrajectoryStep trajectory(config::TrajectoryServiceConfig(),
+                                 learned::make_trajectory_predictor(config::TrajectoryServiceConfig()), counters, clock);
+  std::string agents, graphs, spectra, forecasts;
   for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
     now_ns += kRecordAdvance * 10'000'000LL;
     core::Frame frame = scene.frames[i];
     if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
     const ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame(name, frame);
     add_record(agents, dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(a));
+    ::roadcast_msgs::msg::TrajectoryForecast t;
+    if (trajectory.process(a, t)) {
+      // A record holds 64 KB: six modes of 30 steps for 8 agents are 40 KB.
+      if (t.agents().size() > 8) t.agents().resize(8);
+      add_record(forecasts, dds::to_cdr<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(t));
+    }
     ::roadcast_msgs::msg::TrafficGraph g;
     if (!graph.process(a, g)) continue;
     add_record(graphs, dds::to_cdr<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>(g));
@@ -104,6 +112,7 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
   write_seed(out / "agent_frame", name, agents);
   write_seed(out / "traffic_graph", name, graphs);
   write_seed(out / "spectrum_forecast", name, spectra);
+  write_seed(out / "trajectory_forecast", name, forecasts);
   write_recording_seeds(out / "mcap_recording", name, scene);
 }
 

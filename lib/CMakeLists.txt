@@ -41,9 +41,11 @@ else()
 endif()
 # DDS Security's documents and keystore, free of DDS: the plugins read what it writes.
 roadcast_module(security roadcast_core fmt::fmt)
+# roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects.
+roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
 roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)
 
 # The DDS glue: the only module that includes Fast DDS.
-roadcast_module(dds roadcast_core roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog)
+roadcast_module(dds roadcast_core roadcast_autoware roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
   ROADCAST_SECURE_DDS_PROFILE="${ROADCAST_SECURE_DDS_PROFILE}")

@@ -24,6 +24,7 @@ roadcast_test(learned_behavior_stage_test roadcast_learned roadcast_inspect)
 roadcast_test(cluster_test roadcast_cluster)
 roadcast_test(security_test roadcast_security)
 roadcast_test(mcap_test roadcast_mcap roadcast_schemas)
+roadcast_test(autoware_adapter_test roadcast_autoware)
 roadcast_test(keystore_test roadcast_security)
 roadcast_test(readers_test roadcast_data)
 roadcast_test(synthetic_test roadcast_data)
@@ -111,6 +112,13 @@ add_test(NAME Interop.McapRecordingsReadByFoxgloveAndReplayedAsFixtures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/mcap_record_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record> $<TARGET_FILE:roadcast-echo>)
 set_tests_properties(Interop.McapRecordingsReadByFoxgloveAndReplayedAsFixtures PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
+
+# roadcast-autoware's PredictedObjects, recorded from a live pipeline and read by ROS 2's decoders
+# (npm) by Autoware's definitions, checked against the recorded frames and forecasts.
+add_test(NAME Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/autoware_adapter_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record>)
+set_tests_properties(Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInputs PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
 find_package(CycloneDDS QUIET)

@@ -19,8 +19,10 @@ enum class ServiceEvent : std::uint8_t {
   kSourceEvictedLru,           // the least recently used source, to make room for a new one
   kAgentEvicted,               // an agent forgotten at SourceLimits.max_tracked_agents
   kWriteFailed,                // a DDS write returned an error
+  kFrameGivenUp,               // roadcast-autoware: a frame whose agents or forecasts never all came
+  kForecastCut,                // roadcast-autoware: modes or steps beyond Autoware's bounds left out
 };
-inline constexpr int kServiceEventCount = 7;
+inline constexpr int kServiceEventCount = 9;
 
 std::string_view service_event_name(ServiceEvent e);
 

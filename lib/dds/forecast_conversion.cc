@@ -141,6 +141,45 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
   }
 }
 
+std::optional<autoware::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m, std::string& error) {
+  if (m.shard_count() == 0 || m.shard_index() >= m.shard_count()) {
+    error = "shard_index " + std::to_string(m.shard_index()) + " of shard_count " + std::to_string(m.shard_count());
+    return std::nullopt;
+  }
+  autoware::ForecastPart part;
+  part.source_id = m.source_id();
+  part.stamp_ns = m.stamp_ns();
+  part.sequence = m.sequence_number();
+  part.step_ns = m.step_ns();
+  part.shard_index = m.shard_index();
+  part.shard_count = m.shard_count();
+  part.agents.resize(m.agents().size());
+  for (std::size_t k = 0; k < m.agents().size(); ++k) {
+    const ::roadcast_msgs::msg::AgentTrajectory& a = m.agents()[k];
+    forecast::AgentForecast& f = part.agents[k];
+    f.id = a.agent_id();
+    f.method = a.method();
+    f.modes.resize(a.modes().size());
+    for (std::size_t k_mode = 0; k_mode < a.modes().size(); ++k_mode) {
+      const ::roadcast_msgs::msg::TrajectoryMode& from = a.modes()[k_mode];
+      const std::size_t n = from.mean_x_m().size();
+      if (from.mean_y_m().size() != n || from.sigma_x_m().size() != n || from.sigma_y_m().size() != n || from.rho().size() != n) {
+        error = "agent " + std::to_string(a.agent_id()) + ", mode " + std::to_string(k_mode) + ": its five sequences differ in length";
+        return std::nullopt;
+      }
+      forecast::TrajectoryMode& mode = f.modes[k_mode];
+      mode.probability = from.probability();
+      mode.steps = forecast::GaussianSteps(n);
+      std::copy_n(from.mean_x_m().data(), n, mode.steps.column(forecast::GaussianSteps::kMeanX));
+      std::copy_n(from.mean_y_m().data(), n, mode.steps.column(forecast::GaussianSteps::kMeanY));
+      std::copy_n(from.sigma_x_m().data(), n, mode.steps.column(forecast::GaussianSteps::kSigmaX));
+      std::copy_n(from.sigma_y_m().data(), n, mode.steps.column(forecast::GaussianSteps::kSigmaY));
+      std::copy_n(from.rho().data(), n, mode.steps.column(forecast::GaussianSteps::kRho));
+    }
+  }
+  return part;
+}
+
 ::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const ::roadcast_msgs::msg::SpectrumForecast& from, const std::string& method,
                                                  const std::vector<behavior::AgentLabel>& labels) {
   return to_behavior_message(from.source_id(), from.stamp_ns(), from.sequence_number(), method,

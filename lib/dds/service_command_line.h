@@ -36,7 +36,7 @@ class ServiceCommandLine {
     core::install_stop_signal_handlers();
     Config config;
     if (!config_path_.empty()) core::load_text_proto(config_path_, config);
-    core::check_config(config, config_path_.empty() ? "defaults" : config_path_);
+    core::check_config(config, config_origin());
     const ShmCleanup shm = remove_dead_shm_files();
     if (shm.segments_removed + shm.ports_removed > 0) {
       spdlog::info("removed the shared-memory files of dead participants: {} segments, {} ports ({} in use)",
@@ -55,6 +55,8 @@ class ServiceCommandLine {
     return dir.empty() ? "." : dir;
   }
   const std::string& service() const { return service_; }
+  // What config errors name: the config file, or "defaults".
+  std::string config_origin() const { return config_path_.empty() ? "defaults" : config_path_; }
 
  private:
   std::string service_;

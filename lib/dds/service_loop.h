@@ -32,6 +32,71 @@ class LogThrottle {
   std::uint64_t logged_ = 0;
 };
 
+// The parts of serve(), below, which a service with several input topics puts together itself:
+// each reader's samples, as one Item type (a std::variant of the topics' types), wait in one queue
+// and are served round robin by source; undecodable counts the samples of all its inputs that did
+// not deserialize, so far.
+template <typename Item>
+std::shared_ptr<core::LatestPerSource<Item>> pending_samples(const config::SourceLimits& limits) {
+  // Shared with the receive threads, which may still be in a callback as the loop returns.
+  return std::make_shared<core::LatestPerSource<Item>>(limits.max_sources(), limits.max_pending_per_source());
+}
+
+template <typename Item, typename T, typename PubSubType>
+void queue_arrivals(Reader<T, PubSubType>& input, std::shared_ptr<core::LatestPerSource<Item>> pending,
+                    core::ServiceCounters& counters, const config::SourceLimits& limits) {
+  const std::size_t key_length = limits.max_source_id_length() + 1;  // longer ids share a slot: all are refused
+  input.on_data([pending, &input, &counters, key_length] {
+    T arrived;
+    while (input.take(arrived)) {
+      counters.frame_in();
+      const std::string key = arrived.source_id().substr(0, key_length);
+      pending->offer(key, Item(std::move(arrived)));
+      arrived = T();
+    }
+  });
+}
+
+// Samples a reader of PubSubType dropped as they did not deserialize (dds/guarded_type_support.h).
+template <typename PubSubType>
+std::uint64_t undecodable_count() {
+  return GuardedTypeSupport<PubSubType>::undecodable().load();
+}
+
+template <typename Item>
+void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status, core::ServiceCounters& counters,
+                   const std::function<bool(Item&)>& on_sample, const std::function<void()>& housekeeping,
+                   const std::function<std::uint64_t()>& undecodable) {
+  status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STARTING);
+  core::SystemdNotifier systemd;
+  systemd.ready("serving");
+  LogThrottle throttle;
+  std::uint64_t undecodable_seen = 0;
+  while (!core::stop_requested()) {
+    if (std::optional<Item> sample = pending.take(std::chrono::milliseconds(100))) {
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        if (on_sample(*sample)) {
+          counters.frame_out(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        }
+      } catch (const std::exception& e) {
+        counters.rejected(core::RejectReason::kInternalError);
+        if (throttle.next()) spdlog::error("a sample could not be processed ({}): {}", "internal_error", e.what());
+      }
+    }
+    if (const std::uint64_t n = undecodable(); n > undecodable_seen) {
+      counters.rejected(core::RejectReason::kMalformedSample, static_cast<std::int64_t>(n - undecodable_seen));
+      if (throttle.next()) spdlog::warn("{} samples that do not deserialize dropped (malformed_sample)", n - undecodable_seen);
+      undecodable_seen = n;
+    }
+    housekeeping();
+    status.tick();
+    systemd.loop_alive();
+  }
+  systemd.stopping();
+  status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STOPPING);
+}
+
 // Samples are taken on arrival, on Fast DDS's receive thread, into core::LatestPerSource: the
 // newest max_pending_per_source samples of each source wait for the stage (a burst of one source
 // lets go of its own oldest and never pushes out another's; those let go show as dropped, by the
@@ -47,47 +112,9 @@ template <typename T, typename PubSubType>
 void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceCounters& counters,
            const config::SourceLimits& limits, const std::function<bool(T&)>& on_sample,
            const std::function<void()>& housekeeping) {
-  // Shared with the receive thread, which may still be in a callback as the loop returns.
-  auto pending = std::make_shared<core::LatestPerSource<T>>(limits.max_sources(), limits.max_pending_per_source());
-  const std::size_t key_length = limits.max_source_id_length() + 1;  // longer ids share a slot: all are refused
-  input.on_data([pending, &input, &counters, key_length] {
-    T arrived;
-    while (input.take(arrived)) {
-      counters.frame_in();
-      const std::string key = arrived.source_id().substr(0, key_length);
-      pending->offer(key, std::move(arrived));
-      arrived = T();
-    }
-  });
-  status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STARTING);
-  core::SystemdNotifier systemd;
-  systemd.ready("serving");
-  LogThrottle throttle;
-  std::uint64_t undecodable_seen = 0;
-  while (!core::stop_requested()) {
-    if (std::optional<T> sample = pending->take(std::chrono::milliseconds(100))) {
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        if (on_sample(*sample)) {
-          counters.frame_out(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
-        }
-      } catch (const std::exception& e) {
-        counters.rejected(core::RejectReason::kInternalError);
-        if (throttle.next()) spdlog::error("a sample could not be processed ({}): {}", "internal_error", e.what());
-      }
-    }
-    // Samples the reader dropped as they did not deserialize (dds/guarded_type_support.h).
-    if (const std::uint64_t n = GuardedTypeSupport<PubSubType>::undecodable().load(); n > undecodable_seen) {
-      counters.rejected(core::RejectReason::kMalformedSample, static_cast<std::int64_t>(n - undecodable_seen));
-      if (throttle.next()) spdlog::warn("{} samples that do not deserialize dropped (malformed_sample)", n - undecodable_seen);
-      undecodable_seen = n;
-    }
-    housekeeping();
-    status.tick();
-    systemd.loop_alive();
-  }
-  systemd.stopping();
-  status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STOPPING);
+  const auto pending = pending_samples<T>(limits);
+  queue_arrivals(input, pending, counters, limits);
+  serve_pending<T>(*pending, status, counters, on_sample, housekeeping, undecodable_count<PubSubType>);
 }
 
 // Counts every refusal and logs the first ten, then every thousandth.

@@ -3,6 +3,7 @@
 #include "dds/agent_frame_conversion.h"
 #include "dds/forecast_conversion.h"
 #include "dds/graph_conversion.h"
+#include "dds/predicted_objects_message.h"
 
 namespace roadcast::dds {
 
@@ -115,6 +116,38 @@ bool LearnedBehaviorStep::process(const ::roadcast_msgs::msg::AgentFrame& sample
 void LearnedBehaviorStep::housekeeping() {
   stage_.evict_idle();
   logs_.counters.set_state_size(stage_.sources(), stage_.tracked_agents());
+}
+
+AutowareStep::AutowareStep(const config::AutowareAdapterConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock)
+    : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)), frame_id_(config.frame_id()) {}
+
+bool AutowareStep::finish(const std::string& source_id, std::uint64_t sequence, const autoware::AdapterStage::Result& r,
+                          ::autoware_perception_msgs::msg::PredictedObjects& out) {
+  logs_.refusals.record(source_id, sequence, r.validation);
+  if (!r.published) return false;
+  to_predicted_objects_message(objects_, frame_id_, out);
+  return true;
+}
+
+bool AutowareStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::autoware_perception_msgs::msg::PredictedObjects& out) {
+  return finish(sample.source_id(), sample.sequence_number(), stage_.add_agents(sample.source_id(), to_core_frame(sample), objects_), out);
+}
+
+bool AutowareStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& sample,
+                           ::autoware_perception_msgs::msg::PredictedObjects& out) {
+  std::string error;
+  std::optional<autoware::ForecastPart> part = to_forecast_part(sample, error);
+  if (!part) {
+    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+    return false;
+  }
+  return finish(sample.source_id(), sample.sequence_number(), stage_.add_forecast(std::move(*part), objects_), out);
+}
+
+void AutowareStep::housekeeping() {
+  stage_.expire();
+  const autoware::FrameJoin::Held held = stage_.held();
+  logs_.counters.set_state_size(held.sources, held.agents);
 }
 
 }  // namespace roadcast::dds

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "autoware/adapter_stage.h"
 #include "behavior/behavior_stage.h"
 #include "behavior/learned_behavior_stage.h"
 #include "core/receiver_clock.h"
@@ -14,6 +15,7 @@
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
 #include "graph/graph_stage.h"
+#include "roadcast_dds/autoware_perception.h"
 #include "roadcast_dds/roadcast.h"
 
 namespace roadcast::dds {
@@ -106,6 +108,26 @@ class LearnedBehaviorStep {
  private:
   StepLogs logs_;
   behavior::LearnedBehaviorStage stage_;
+};
+
+// roadcast-autoware's step: rc/agents and rc/trajectory_forecast in, Autoware's PredictedObjects
+// out when a sample completes its frame.
+class AutowareStep {
+ public:
+  AutowareStep(const config::AutowareAdapterConfig& config, core::ServiceCounters& counters,
+               core::ReceiverClock clock = core::steady_now_ns);
+  bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
+  bool process(const ::roadcast_msgs::msg::TrajectoryForecast& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
+  void housekeeping();
+
+ private:
+  bool finish(const std::string& source_id, std::uint64_t sequence, const autoware::AdapterStage::Result& r,
+              ::autoware_perception_msgs::msg::PredictedObjects& out);
+
+  StepLogs logs_;
+  autoware::AdapterStage stage_;
+  std::string frame_id_;
+  autoware::PredictedObjects objects_;  // kept: its storage is reused frame after frame
 };
 
 }  // namespace roadcast::dds

@@ -14,6 +14,9 @@ inline constexpr const char* kSpectrumForecastTopic = "rc/spectrum_forecast";
 inline constexpr const char* kTrajectoryForecastTopic = "rc/trajectory_forecast";
 inline constexpr const char* kBehaviorTopic = "rc/behavior";
 inline constexpr const char* kStatusTopic = "rc/status";
+// roadcast-autoware's default output: the DDS topic of Autoware's ROS 2 topic
+// /perception/object_recognition/objects, under either naming (AutowareAdapterConfig.output_topic).
+inline constexpr const char* kAutowareObjectsTopic = "rt/perception/object_recognition/objects";
 // roadcast-loadtest's bare floor (LoadProbe), on the data topics' QoS.
 inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
 

@@ -30,6 +30,14 @@ std::string resource_name(const std::string& type, const std::string& package) {
 
 std::string package_of(const std::string& resource) { return resource.substr(0, resource.find('/')); }
 
+// "p/msg/T" -> "p/T": how rosbag2 names a dependency on its MSG line (the name as a .msg field
+// writes it), and the only form ROS 2's decoders match a field of another package against.
+std::string field_type_name(const std::string& resource) {
+  const auto first = resource.find('/');
+  const auto last = resource.rfind('/');
+  return first == last ? resource : resource.substr(0, first) + resource.substr(last);
+}
+
 }  // namespace
 
 std::vector<std::string> used_message_types(const std::string& msg_text, const std::string& package) {
@@ -72,7 +80,7 @@ std::string ros2msg_schema(const std::string& type, const MsgDefinitions& defini
     if (!written.insert(name).second) continue;
     const std::string& text = definition(name, user);
     if (!schema.empty() && schema.back() != '\n') schema += '\n';
-    schema += std::string(80, '=') + "\nMSG: " + name + "\n" + text;
+    schema += std::string(80, '=') + "\nMSG: " + field_type_name(name) + "\n" + text;
     push_used(name);
   }
   return schema;

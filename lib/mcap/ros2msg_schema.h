@@ -1,6 +1,7 @@
 // The `ros2msg` schema of a ROS 2 message type as MCAP stores it (and rosbag2 writes it): the
 // type's .msg text first, then every message type it uses, directly or through another, once each,
-// each after a line of 80 '=' and a line "MSG: <package>/msg/<Type>".
+// each after a line of 80 '=' and a line "MSG: <package>/<Type>" (rosbag2 names a dependency as a
+// field of a .msg names it; ROS 2's decoders resolve "std_msgs/Header" against that name only).
 #pragma once
 
 #include <map>

@@ -16,6 +16,8 @@ const std::vector<TopicGrant>& program_grants() {
       {"roadcast-spectral", {kSpectrumForecastTopic, kStatusTopic}, {kGraphTopic}},
       // The learned classifier reads the agents, the theta' rule stream 2's forecast.
       {"roadcast-behavior", {kBehaviorTopic, kStatusTopic}, {kAgentsTopic, kSpectrumForecastTopic}},
+      // Autoware's topic is the adapter's default output; a deployment that renames it grants its own.
+      {"roadcast-autoware", {kAutowareObjectsTopic, kStatusTopic}, {kAgentsTopic, kTrajectoryForecastTopic}},
       {"roadcast-replay", {kAgentsTopic}, {}},
       {"roadcast-echo", {}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},
       // Its floor probe is a child process of the same identity, publisher and reader of the probe topic.
@@ -41,12 +43,16 @@ void check_grant(const TopicGrant& grant) {
   }
   for (const auto* topics : {&grant.publish, &grant.subscribe}) {
     for (const std::string& t : *topics) {
-      const std::size_t prefix = dds::kNativeTopicPrefix.size();  // a grant names the native topic: it holds under either naming
-      const bool topic_ok = t.size() > prefix && t.rfind(dds::kNativeTopicPrefix, 0) == 0 && t.back() != '/' &&
-                            std::all_of(t.begin() + static_cast<std::ptrdiff_t>(prefix), t.end(), [](unsigned char c) {
+      // A grant names a native topic (it holds under either naming), or a ROS 2 topic's DDS name
+      // (rt/...), as roadcast-autoware's output is.
+      const std::string_view prefix = t.rfind(dds::kNativeTopicPrefix, 0) == 0 ? dds::kNativeTopicPrefix : std::string_view("rt/");
+      const bool topic_ok = t.size() > prefix.size() && t.rfind(prefix, 0) == 0 && t.back() != '/' &&
+                            std::all_of(t.begin() + static_cast<std::ptrdiff_t>(prefix.size()), t.end(), [](unsigned char c) {
         return std::isalnum(c) || c == '_' || c == '/';
       });
-      if (!topic_ok) throw std::invalid_argument("identity \"" + id + "\": topic \"" + t + "\" is not a RoadCast topic (rc/...)");
+      if (!topic_ok) {
+        throw std::invalid_argument("identity \"" + id + "\": topic \"" + t + "\" is not a RoadCast topic (rc/...) or a ROS 2 one (rt/...)");
+      }
     }
   }
 }

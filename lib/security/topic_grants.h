@@ -16,13 +16,14 @@ struct TopicGrant {
   std::vector<std::string> subscribe;
 };
 
-// The four services, the replay, the echo tool and the load test.
+// The four services, the Autoware adapter, the replay, the echo tool and the load test.
 const std::vector<TopicGrant>& program_grants();
 std::optional<TopicGrant> program_grant(const std::string& identity);
 
 // Throws std::invalid_argument for an identity name that cannot name a keystore folder and a
 // certificate's common name (letters, digits, '-', '_' and '.', 1 to 64 characters, not starting
-// with '.'), or a topic outside RoadCast's names (rc/ followed by letters, digits, '_' and '/').
+// with '.'), or a topic outside RoadCast's names (rc/ followed by letters, digits, '_' and '/')
+// and ROS 2's (rt/ likewise).
 void check_grant(const TopicGrant& grant);
 
 }  // namespace roadcast::security

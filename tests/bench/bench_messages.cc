@@ -1,15 +1,23 @@
 // What a forecast costs between the stage and the wire, as roadcast-trajectory publishes it: the
 // stage's forecasts converted to the IDL sample (dds::to_trajectory_message) and that sample
-// serialized to CDR by its type support, for every agent of a frame (6 modes of 30 steps).
-// Run: build/tests/bench/bench_messages
+// serialized to CDR by its type support, for every agent of a frame (6 modes of 30 steps). And
+// what roadcast-autoware adds to such a frame: the forecast sample read into the join, the frame
+// built as Autoware's objects (dds::AutowareStep, both samples), the PredictedObjects message
+// converted and serialized. Run: build/tests/bench/bench_messages
 #include <benchmark/benchmark.h>
 
+#include "core/service_counters.h"
+#include "dds/agent_frame_conversion.h"
 #include "dds/forecast_conversion.h"
+#include "dds/predicted_objects_message.h"
+#include "dds/service_steps.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace {
 
 using namespace roadcast;
+namespace dds = roadcast::dds;
 
 std::vector<forecast::AgentForecast> forecasts(int agents) {
   std::vector<forecast::AgentForecast> out(static_cast<std::size_t>(agents));
@@ -27,6 +35,21 @@ std::vector<forecast::AgentForecast> forecasts(int agents) {
   return out;
 }
 
+// `m` serialized to CDR by its type support, once per iteration, into one buffer.
+template <typename PubSubType, typename T>
+void serialize_each_iteration(benchmark::State& state, T& m) {
+  PubSubType type;
+  const std::uint32_t size = type.getSerializedSizeProvider(&m)();
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(size);
+  for (auto _ : state) {
+    payload.length = 0;
+    payload.pos = 0;
+    type.serialize(&m, &payload);
+    benchmark::DoNotOptimize(payload.data);
+  }
+  state.counters["bytes"] = static_cast<double>(size);
+}
+
 void TrajectoryMessageConversion(benchmark::State& state) {
   const auto f = forecasts(static_cast<int>(state.range(0)));
   ::roadcast_msgs::msg::TrajectoryForecast m;
@@ -41,17 +64,63 @@ void TrajectoryMessageSerialization(benchmark::State& state) {
   const auto f = forecasts(static_cast<int>(state.range(0)));
   ::roadcast_msgs::msg::TrajectoryForecast m;
   dds::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), f, m);
-  ::roadcast_msgs::msg::TrajectoryForecastPubSubType type;
-  const std::uint32_t size = type.getSerializedSizeProvider(&m)();
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(size);
-  for (auto _ : state) {
-    payload.length = 0;
-    payload.pos = 0;
-    type.serialize(&m, &payload);
-    benchmark::DoNotOptimize(payload.data);
-  }
-  state.counters["bytes"] = static_cast<double>(size);
+  serialize_each_iteration<::roadcast_msgs::msg::TrajectoryForecastPubSubType>(state, m);
 }
 BENCHMARK(TrajectoryMessageSerialization)->Arg(270)->Unit(benchmark::kMicrosecond);
+
+::roadcast_msgs::msg::TrajectoryForecast trajectory_message(int agents) {
+  ::roadcast_msgs::msg::TrajectoryForecast m;
+  dds::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), forecasts(agents), m);
+  return m;
+}
+
+::roadcast_msgs::msg::AgentFrame agent_frame(int agents, std::int64_t stamp_ns, std::uint64_t sequence) {
+  core::Frame f;
+  f.stamp_ns = stamp_ns;
+  f.sequence = sequence;
+  for (int a = 0; a < agents; ++a) {
+    core::Agent agent;
+    agent.id = static_cast<core::AgentId>(a);
+    agent.x_m = 100.0 + a;
+    agent.y_m = 50.0;
+    agent.has_velocity = true;
+    agent.vx_mps = 10.0;
+    agent.length_m = 4.5;
+    agent.width_m = 1.8;
+    f.agents.push_back(agent);
+  }
+  return dds::to_agent_frame("synthetic", f);
+}
+
+// roadcast-autoware's whole step for one frame: its agents, then its forecast, out as the message.
+void AutowareStepPerFrame(benchmark::State& state) {
+  const int agents = static_cast<int>(state.range(0));
+  ::roadcast_msgs::msg::TrajectoryForecast forecast = trajectory_message(agents);
+  core::ServiceCounters counters;
+  dds::AutowareStep step(config::AutowareAdapterConfig(), counters);
+  ::autoware_perception_msgs::msg::PredictedObjects out;
+  std::uint64_t sequence = 2;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const auto frame = agent_frame(agents, 1, sequence);
+    forecast.sequence_number(sequence++);
+    state.ResumeTiming();
+    step.process(frame, out);
+    if (!step.process(forecast, out)) state.SkipWithError("the frame did not complete");
+    benchmark::DoNotOptimize(out.objects().data());
+  }
+}
+BENCHMARK(AutowareStepPerFrame)->Arg(270)->Unit(benchmark::kMicrosecond);
+
+void AutowareMessageSerialization(benchmark::State& state) {
+  const int agents = static_cast<int>(state.range(0));
+  core::ServiceCounters counters;
+  dds::AutowareStep step(config::AutowareAdapterConfig(), counters);
+  ::autoware_perception_msgs::msg::PredictedObjects m;
+  step.process(agent_frame(agents, 1, 2), m);
+  step.process(trajectory_message(agents), m);
+  serialize_each_iteration<::autoware_perception_msgs::msg::PredictedObjectsPubSubType>(state, m);
+}
+BENCHMARK(AutowareMessageSerialization)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

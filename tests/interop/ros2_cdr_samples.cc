@@ -1,13 +1,17 @@
 // Writes one sample of every RoadCast topic type, serialized exactly as its writer puts it on the
 // wire (CDR with its encapsulation header), into DIR/<Type>.cdr, for ros2_decode.js to read with
-// ROS 2's own decoders against ros2/roadcast_msgs. Every field holds a value of its own, so a
-// field read from the wrong place shows. Usage: ros2_cdr_samples DIR
+// ROS 2's own decoders against ros2/roadcast_msgs; and roadcast-autoware's PredictedObjects, made
+// by the adapter's own conversion, against the Autoware and ROS 2 definitions of ros2/interfaces.
+// Every field holds a value of its own, so a field read from the wrong place shows.
+// Usage: ros2_cdr_samples DIR
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "dds/cdr_bytes.h"
+#include "dds/predicted_objects_message.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace msg = ::roadcast_msgs::msg;
@@ -151,6 +155,36 @@ msg::ServiceStatus service_status() {
   return s;
 }
 
+// Two objects, the first with two paths of three poses; covariances with a value per entry.
+::autoware_perception_msgs::msg::PredictedObjects predicted_objects() {
+  roadcast::autoware::PredictedObjects objects;
+  objects.stamp_ns = 1'700'000'000'123'456'789LL;
+  for (int i = 0; i < 2; ++i) {
+    roadcast::autoware::PredictedObject& o = objects.objects.emplace_back();
+    for (std::size_t b = 0; b < o.uuid.size(); ++b) o.uuid[b] = static_cast<std::uint8_t>(16 * i + b);
+    o.label = i == 0 ? roadcast::autoware::ObjectLabel::kTruck : roadcast::autoware::ObjectLabel::kPedestrian;
+    o.existence_probability = 0.875F;
+    o.pose = roadcast::autoware::planar_pose(12.5 + i, -3.25, 0.5);
+    for (std::size_t c = 0; c < o.pose_covariance.size(); ++c) o.pose_covariance[c] = 0.01 * static_cast<double>(c);
+    o.longitudinal_mps = 7.0;
+    o.lateral_mps = -0.5;
+    o.twist_covariance[0] = 900.0;
+    o.twist_covariance[7] = 400.0;
+    o.length_m = 9.5;
+    o.width_m = 2.5;
+    o.height_m = 3.5;
+    for (int p = 0; i == 0 && p < 2; ++p) {
+      roadcast::autoware::PredictedPath& path = o.paths.emplace_back();
+      path.time_step_ns = 100'000'000;
+      path.confidence = p == 0 ? 0.75F : 0.25F;
+      for (int k = 0; k < 3; ++k) path.poses.push_back(roadcast::autoware::planar_pose(12.5 + k, -3.25 + p * k, 0.25 * k));
+    }
+  }
+  ::autoware_perception_msgs::msg::PredictedObjects m;
+  roadcast::dds::to_predicted_objects_message(objects, "map", m);
+  return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -173,7 +207,8 @@ int main(int argc, char** argv) {
                   write<msg::SpectrumForecastPubSubType>(dir, "SpectrumForecast", s) &&
                   write<msg::TrajectoryForecastPubSubType>(dir, "TrajectoryForecast", t) &&
                   write<msg::BehaviorForecastPubSubType>(dir, "BehaviorForecast", b) &&
-                  write<msg::ServiceStatusPubSubType>(dir, "ServiceStatus", st) && write<msg::LoadProbePubSubType>(dir, "LoadProbe", p);
+                  write<msg::ServiceStatusPubSubType>(dir, "ServiceStatus", st) && write<msg::LoadProbePubSubType>(dir, "LoadProbe", p) &&
+                  write<::autoware_perception_msgs::msg::PredictedObjectsPubSubType>(dir, "PredictedObjects", predicted_objects());
   if (!ok) std::fprintf(stderr, "a sample could not be serialized or written into %s\n", dir.c_str());
   return ok ? 0 : 1;
 }

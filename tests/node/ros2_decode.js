@@ -2,26 +2,32 @@
 // from npm (@foxglove/rosmsg parses the package's .msg files, @foxglove/rosmsg2-serialization reads
 // and writes CDR by them), prints one JSON line per sample, and exits 1 unless every sample decodes
 // to its end and writes back to the very same bytes: then the .msg files describe the wire exactly.
-// Usage: node ros2_decode.js MSG_DIR DIR
+// A type's definition is looked for in each package's msg folder given.
+// Usage: node ros2_decode.js DIR PACKAGE/msg...
 "use strict";
 const fs = require("fs");
 const path = require("path");
 const { parse } = require("@foxglove/rosmsg");
 const { MessageReader, MessageWriter } = require("@foxglove/rosmsg2-serialization");
 
-const [msgDir, sampleDir] = process.argv.slice(2);
-if (!msgDir || !sampleDir) {
-  console.error("usage: node ros2_decode.js MSG_DIR DIR");
+const [sampleDir, ...msgDirs] = process.argv.slice(2);
+if (!sampleDir || msgDirs.length === 0) {
+  console.error("usage: node ros2_decode.js DIR PACKAGE/msg...");
   process.exit(2);
 }
+// Every .msg given: { package, type, file }.
+const messages = msgDirs.flatMap((dir) =>
+  fs.readdirSync(dir).filter((f) => f.endsWith(".msg")).sort().map((f) => ({ package: path.basename(path.dirname(path.resolve(dir))), type: path.basename(f, ".msg"), file: path.join(dir, f) })));
 
-// The type's definition followed by every other message of the package, as rosbag2 stores one.
+// The type's definition followed by every other message given, each after its MSG: line as
+// rosbag2 writes it (package/Type).
 function definition(type) {
-  let text = fs.readFileSync(path.join(msgDir, `${type}.msg`), "utf8");
-  for (const file of fs.readdirSync(msgDir).sort()) {
-    if (file === `${type}.msg` || !file.endsWith(".msg")) continue;
-    text += `\n${"=".repeat(80)}\nMSG: roadcast_msgs/${path.basename(file, ".msg")}\n`;
-    text += fs.readFileSync(path.join(msgDir, file), "utf8");
+  const top = messages.find((m) => m.type === type);
+  if (!top) throw new Error(`no .msg for ${type}`);
+  let text = fs.readFileSync(top.file, "utf8");
+  for (const m of messages) {
+    if (m === top) continue;
+    text += `\n${"=".repeat(80)}\nMSG: ${m.package}/${m.type}\n${fs.readFileSync(m.file, "utf8")}`;
   }
   return text;
 }

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "autoware_adapter_config.pb.h"
 #include "core/config_check.h"
 #include "core/text_proto.h"
 #include "eval_config.pb.h"
@@ -34,7 +35,8 @@ std::vector<std::function<std::unique_ptr<Message>()>> all_configs() {
           [] { return std::make_unique<config::InspectConfig>(); },
           [] { return std::make_unique<config::TrainConfig>(); },
           [] { return std::make_unique<config::EvalConfig>(); },
-          [] { return std::make_unique<config::LoadTestConfig>(); }};
+          [] { return std::make_unique<config::LoadTestConfig>(); },
+          [] { return std::make_unique<config::AutowareAdapterConfig>(); }};
 }
 
 // One probe of one bound of one field: in a fresh config of `top`, the field at `path` set just
@@ -271,6 +273,7 @@ TEST(ConfigCheck, EveryShippedConfigAndRecipePasses) {
   expect_valid<config::SpectralServiceConfig>(root / "deploy/config/spectral.pbtxt");
   expect_valid<config::BehaviorServiceConfig>(root / "deploy/config/behavior.pbtxt");
   expect_valid<config::InspectConfig>(root / "deploy/config/inspect.pbtxt");
+  expect_valid<config::AutowareAdapterConfig>(root / "deploy/config/autoware.pbtxt");
   expect_valid<config::LoadTestConfig>(root / "tools/loadtest/loadtest.pbtxt");
   expect_valid<config::EvalConfig>(root / "tools/eval/argoverse1.pbtxt");
   int recipes = 0;

@@ -4,6 +4,7 @@
 // DDS profile in one process is an error, not a silent no-op.
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "dds/agent_frame_conversion.h"
 #include "dds/dds_profile.h"
 #include "dds/forecast_conversion.h"
+#include "dds/predicted_objects_message.h"
 #include "dds/program_options.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -100,6 +102,62 @@ TEST(DdsConversion, AnUnknownClassCodeReachesTheValidator) {
 
 // fastddsgen -typeros2: every type registers under the name a ROS 2 node uses for it, which the
 // ros2/ message package and other vendors' programs built from the IDL in ROS 2's layout match.
+TEST(DdsConversion, PredictedObjectsCarryEachHeadingAsItsQuaternionAndStampsAsRos2Times) {
+  autoware::PredictedObjects objects;
+  objects.stamp_ns = -1'500'000'000;  // before the epoch: seconds floored, nanoseconds positive
+  const std::vector<double> yaws = {0.0, 1e-9, 0.5, std::numbers::pi / 2, 3.0, std::numbers::pi - 1e-12, std::numbers::pi,
+                                    -std::numbers::pi, -3.0, -std::numbers::pi / 2, -0.5};
+  autoware::PredictedObject& o = objects.objects.emplace_back();
+  o.pose = autoware::planar_pose(1.0, 2.0, 0.0);
+  autoware::PredictedPath& path = o.paths.emplace_back();
+  path.time_step_ns = 2'250'000'000;
+  for (double yaw : yaws) path.poses.push_back(autoware::planar_pose(0, 0, yaw));
+  ::autoware_perception_msgs::msg::PredictedObjects m;
+  to_predicted_objects_message(objects, "odom", m);
+  EXPECT_EQ(m.header().stamp().sec(), -2);
+  EXPECT_EQ(m.header().stamp().nanosec(), 500'000'000u);
+  EXPECT_EQ(m.header().frame_id(), "odom");
+  const auto& p = m.objects().at(0).kinematics().predicted_paths().at(0);
+  EXPECT_EQ(p.time_step().sec(), 2);
+  EXPECT_EQ(p.time_step().nanosec(), 250'000'000u);
+  for (std::size_t i = 0; i < yaws.size(); ++i) {
+    const auto& q = p.path().at(i).orientation();
+    // The same rotation as (0, 0, sin(yaw/2), cos(yaw/2)), up to the sign every quaternion has twice.
+    const double sign = q.w() * std::cos(yaws[i] / 2) + q.z() * std::sin(yaws[i] / 2) >= 0 ? 1.0 : -1.0;
+    EXPECT_NEAR(sign * q.z(), std::sin(yaws[i] / 2), 1e-12) << yaws[i];
+    EXPECT_NEAR(sign * q.w(), std::cos(yaws[i] / 2), 1e-12) << yaws[i];
+    EXPECT_EQ(q.x(), 0.0);
+    EXPECT_EQ(q.y(), 0.0);
+    EXPECT_NEAR(q.z() * q.z() + q.w() * q.w(), 1.0, 1e-15) << yaws[i];
+  }
+}
+
+TEST(DdsConversion, AForecastPartThatDoesNotConvertIsRefusedWithAReason) {
+  ::roadcast_msgs::msg::TrajectoryForecast t;
+  t.shard_index(2);
+  t.shard_count(2);
+  std::string error;
+  EXPECT_FALSE(to_forecast_part(t, error));
+  EXPECT_NE(error.find("shard_index 2 of shard_count 2"), std::string::npos) << error;
+  t.shard_index(0);
+  ::roadcast_msgs::msg::AgentTrajectory a;
+  a.agent_id(5);
+  ::roadcast_msgs::msg::TrajectoryMode mode;
+  mode.mean_x_m({1, 2});
+  mode.mean_y_m({1, 2});
+  mode.sigma_x_m({1, 2});
+  mode.sigma_y_m({1});
+  mode.rho({0, 0});
+  a.modes().push_back(mode);
+  t.agents().push_back(a);
+  EXPECT_FALSE(to_forecast_part(t, error));
+  EXPECT_NE(error.find("agent 5, mode 0"), std::string::npos) << error;
+  t.agents()[0].modes()[0].sigma_y_m({1, 2});
+  const auto part = to_forecast_part(t, error);
+  ASSERT_TRUE(part);
+  EXPECT_EQ(part->agents.at(0).modes.at(0).steps[1].mean_x_m, 2.0);
+}
+
 TEST(DdsConversion, EveryTopicTypeHasItsRos2Name) {
   EXPECT_EQ(::roadcast_msgs::msg::AgentFramePubSubType().getName(), std::string("roadcast_msgs::msg::dds_::AgentFrame_"));
   EXPECT_EQ(::roadcast_msgs::msg::TrafficGraphPubSubType().getName(), std::string("roadcast_msgs::msg::dds_::TrafficGraph_"));

@@ -166,8 +166,8 @@ TEST(Ros2msgSchema, TheTypeFirstThenEveryTypeItUsesOnceEachAfterItsDelimiter) {
   };
   EXPECT_EQ(used_message_types(defs.at("p/msg/Top"), "p"), (std::vector<std::string>{"p/msg/Mid", "p/msg/Leaf"}));
   const std::string delimiter = std::string(80, '=') + "\nMSG: ";
-  EXPECT_EQ(ros2msg_schema("p/msg/Top", defs), defs.at("p/msg/Top") + delimiter + "p/msg/Mid\n" + defs.at("p/msg/Mid") + delimiter +
-                                                   "p/msg/Leaf\n" + defs.at("p/msg/Leaf") + delimiter + "q/msg/Far\n" + defs.at("q/msg/Far"));
+  EXPECT_EQ(ros2msg_schema("p/msg/Top", defs), defs.at("p/msg/Top") + delimiter + "p/Mid\n" + defs.at("p/msg/Mid") + delimiter +
+                                                   "p/Leaf\n" + defs.at("p/msg/Leaf") + delimiter + "q/Far\n" + defs.at("q/msg/Far"));
   EXPECT_THROW(ros2msg_schema("p/msg/None", defs), std::invalid_argument);
   MsgDefinitions missing = defs;
   missing.erase("q/msg/Far");
@@ -181,10 +181,21 @@ TEST(Ros2msgSchema, TheTypeFirstThenEveryTypeItUsesOnceEachAfterItsDelimiter) {
 
 TEST(Ros2msgSchema, EveryTopicTypeOfTheMessagePackageResolves) {
   const auto& defs = schemas::ros2_message_definitions();
-  EXPECT_EQ(defs.size(), 14u);
+  EXPECT_EQ(defs.size(), 14u + 21u);  // roadcast_msgs, and ros2/interfaces for PredictedObjects
   const std::string forecast = ros2msg_schema("roadcast_msgs/msg/TrajectoryForecast", defs);
-  EXPECT_NE(forecast.find("MSG: roadcast_msgs/msg/AgentTrajectory\n"), std::string::npos);
-  EXPECT_NE(forecast.find("MSG: roadcast_msgs/msg/TrajectoryMode\n"), std::string::npos);
+  EXPECT_NE(forecast.find("MSG: roadcast_msgs/AgentTrajectory\n"), std::string::npos);
+  EXPECT_NE(forecast.find("MSG: roadcast_msgs/TrajectoryMode\n"), std::string::npos);
+  // Across packages: every type PredictedObjects uses, from four packages, once each.
+  const std::string objects = ros2msg_schema("autoware_perception_msgs/msg/PredictedObjects", defs);
+  for (const char* used : {"std_msgs/Header", "builtin_interfaces/Time", "builtin_interfaces/Duration", "unique_identifier_msgs/UUID",
+                           "geometry_msgs/PoseWithCovariance", "geometry_msgs/Point32", "autoware_perception_msgs/PredictedPath",
+                           "autoware_perception_msgs/Shape"}) {
+    const std::string line = std::string("\nMSG: ") + used + "\n";
+    const auto at = objects.find(line);
+    EXPECT_NE(at, std::string::npos) << used;
+    EXPECT_EQ(objects.find(line, at + 1), std::string::npos) << used << " twice";
+  }
+  EXPECT_NE(schemas::autoware_perception_idl().find("module autoware_perception_msgs"), std::string::npos);
   for (const char* type : {"AgentFrame", "TrafficGraph", "SpectrumForecast", "BehaviorForecast", "ServiceStatus", "LoadProbe"}) {
     EXPECT_NO_THROW(ros2msg_schema(std::string("roadcast_msgs/msg/") + type, defs)) << type;
   }

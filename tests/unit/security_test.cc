@@ -95,7 +95,7 @@ TEST(DistinguishedName, OpensslMakesTheSubjectAndPrintsItBackAsRfc2253) {
 
 TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
   const std::set<std::string> topics = {dds::kAgentsTopic,   dds::kGraphTopic,  dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,
-                                        dds::kBehaviorTopic, dds::kStatusTopic, dds::kLoadProbeTopic};
+                                        dds::kBehaviorTopic, dds::kStatusTopic, dds::kLoadProbeTopic, dds::kAutowareObjectsTopic};
   std::set<std::string> names;
   for (const TopicGrant& g : program_grants()) {
     EXPECT_NO_THROW(check_grant(g)) << g.identity;
@@ -104,7 +104,7 @@ TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
       for (const std::string& t : *list) EXPECT_TRUE(topics.count(t)) << g.identity << ": " << t;
     }
   }
-  for (const char* service : {"roadcast-graph", "roadcast-trajectory", "roadcast-spectral", "roadcast-behavior"}) {
+  for (const char* service : {"roadcast-graph", "roadcast-trajectory", "roadcast-spectral", "roadcast-behavior", "roadcast-autoware"}) {
     const auto g = program_grant(service);
     ASSERT_TRUE(g) << service;
     EXPECT_EQ(g->publish.size(), 2u) << service << ": its output and rc/status, nothing else";
@@ -123,7 +123,8 @@ TEST(TopicGrants, RefusesNamesThatCannotNameAFolderAndTopicsOutsideRoadCast) {
   for (const std::string& bad : std::vector<std::string>{"", ".hidden", "a/b", "a b", std::string(65, 'x')}) {
     EXPECT_THROW(check_grant({bad, {}, {}}), std::invalid_argument) << "\"" << bad << "\"";
   }
-  for (const std::string bad : {"behavior", "rc/", "rc/a b", "rc/*", "rc/x/", "other/rc/agents"}) {
+  EXPECT_NO_THROW(check_grant({"planner", {}, {"rt/perception/object_recognition/objects"}}));
+  for (const std::string bad : {"behavior", "rc/", "rc/a b", "rc/*", "rc/x/", "other/rc/agents", "rt/", "rt/a b", "/perception/objects"}) {
     EXPECT_THROW(check_grant({"planner", {bad}, {}}), std::invalid_argument) << bad;
     EXPECT_THROW(check_grant({"planner", {}, {bad}}), std::invalid_argument) << bad;
   }

@@ -21,6 +21,7 @@
 #include "dds/topics.h"
 #include "mcap/ros2msg_schema.h"
 #include "mcap/topic_recording.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "schema_texts.h"
 
@@ -81,34 +82,40 @@ class TypedRecordedTopic : public RecordedTopic {
 
 struct TopicType {
   const char* topic;
+  const char* package;
   const char* type;  // the IDL's and the message package's name
 };
 constexpr TopicType kTopicTypes[] = {
-    {dds::kAgentsTopic, "AgentFrame"},
-    {dds::kGraphTopic, "TrafficGraph"},
-    {dds::kSpectrumForecastTopic, "SpectrumForecast"},
-    {dds::kTrajectoryForecastTopic, "TrajectoryForecast"},
-    {dds::kBehaviorTopic, "BehaviorForecast"},
-    {dds::kStatusTopic, "ServiceStatus"},
+    {dds::kAgentsTopic, "roadcast_msgs", "AgentFrame"},
+    {dds::kGraphTopic, "roadcast_msgs", "TrafficGraph"},
+    {dds::kSpectrumForecastTopic, "roadcast_msgs", "SpectrumForecast"},
+    {dds::kTrajectoryForecastTopic, "roadcast_msgs", "TrajectoryForecast"},
+    {dds::kBehaviorTopic, "roadcast_msgs", "BehaviorForecast"},
+    {dds::kStatusTopic, "roadcast_msgs", "ServiceStatus"},
+    // roadcast-autoware's default output topic, whatever the naming.
+    {dds::kAutowareObjectsTopic, "autoware_perception_msgs", "PredictedObjects"},
 };
 
-std::string type_of(const std::string& topic) {
+const TopicType& type_of(const std::string& topic) {
   for (const TopicType& t : kTopicTypes) {
-    if (topic == t.topic) return t.type;
+    if (topic == t.topic) return t;
   }
   throw std::invalid_argument("not a RoadCast topic: " + topic);
 }
 
-// The schema of a topic's type in the file's form: ros2msg under ROS 2's naming, omgidl otherwise.
-mcap::Schema schema_of(const std::string& type, dds::TopicNaming naming) {
+// The schema of a topic's type in the file's form: ros2msg under ROS 2's naming, omgidl (the
+// type's IDL file, whole) otherwise.
+mcap::Schema schema_of(const TopicType& t, dds::TopicNaming naming) {
+  const std::string package = t.package;
   if (naming == dds::TopicNaming::kRos2) {
-    const std::string name = "roadcast_msgs/msg/" + type;
+    const std::string name = package + "/msg/" + t.type;
     return {name, "ros2msg", mcap::ros2msg_schema(name, schemas::ros2_message_definitions())};
   }
-  return {"roadcast_msgs::msg::" + type, "omgidl", schemas::roadcast_idl()};
+  return {package + "::msg::" + t.type, "omgidl", package == "roadcast_msgs" ? schemas::roadcast_idl() : schemas::autoware_perception_idl()};
 }
 
-// The channel's topic: ROS 2's name (/roadcast/agents) under its naming, the DDS name otherwise.
+// The channel's topic: ROS 2's name (/roadcast/agents, /perception/object_recognition/objects) under
+// its naming, the DDS name otherwise.
 std::string channel_topic_of(const std::string& topic, dds::TopicNaming naming) {
   return naming == dds::TopicNaming::kRos2 ? dds::ros2_topic_name(topic) : topic;
 }
@@ -116,14 +123,19 @@ std::string channel_topic_of(const std::string& topic, dds::TopicNaming naming) 
 std::unique_ptr<RecordedTopic> record_topic(dds::DdsParticipant& participant, const std::string& topic, dds::TopicNaming naming,
                                             mcap::TopicRecording& recording, std::atomic<std::uint64_t>& recorded) {
   using namespace ::roadcast_msgs::msg;
-  const std::string type = type_of(topic);
+  const TopicType& t = type_of(topic);
+  const std::string type = t.type;
   const std::string channel = channel_topic_of(topic, naming);
-  mcap::Schema schema = schema_of(type, naming);
+  mcap::Schema schema = schema_of(t, naming);
   const auto data_qos = dds::data_reader_qos();
   if (type == "AgentFrame") return std::make_unique<TypedRecordedTopic<AgentFrame, AgentFramePubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
   if (type == "TrafficGraph") return std::make_unique<TypedRecordedTopic<TrafficGraph, TrafficGraphPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
   if (type == "SpectrumForecast") return std::make_unique<TypedRecordedTopic<SpectrumForecast, SpectrumForecastPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
   if (type == "TrajectoryForecast") return std::make_unique<TypedRecordedTopic<TrajectoryForecast, TrajectoryForecastPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
+  if (type == "PredictedObjects") {
+    using namespace ::autoware_perception_msgs::msg;
+    return std::make_unique<TypedRecordedTopic<PredictedObjects, PredictedObjectsPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
+  }
   if (type == "BehaviorForecast") return std::make_unique<TypedRecordedTopic<BehaviorForecast, BehaviorForecastPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
   return std::make_unique<TypedRecordedTopic<ServiceStatus, ServiceStatusPubSubType>>(participant, topic, channel, schema, dds::status_reader_qos(), recording, recorded);
 }
@@ -137,7 +149,7 @@ int run(int argc, char** argv) {
   std::vector<std::string> all;
   for (const TopicType& t : kTopicTypes) all.push_back(t.topic);
   dds::add_common_options(app, common, "roadcast-record");
-  app.add_option("topics", o.topics, "Topics to record, by their native names (default: all six)")->check(CLI::IsMember(all));
+  app.add_option("topics", o.topics, "Topics to record, by their native names (default: all seven: RoadCast's six and roadcast-autoware's default output)")->check(CLI::IsMember(all));
   app.add_option("--out", o.out, "The MCAP file to write (replaced if it exists)")->required();
   app.add_option("--chunk-size", o.chunk_size_bytes, "Close a chunk once its records reach this many bytes (uncompressed)")
       ->check(CLI::Range(std::uint64_t{1024}, std::uint64_t{64} << 20));

@@ -1,0 +1,87 @@
+#include "autoware/adapter_stage.h"
+
+#include <fmt/format.h>
+
+#include "core/validation_limits.h"
+
+namespace roadcast::autoware {
+
+AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
+    : config_(config), events_(std::move(events)), validator_(core::validation_limits(config.validation())),
+      join_(config.max_pending_frames(), static_cast<std::int64_t>(config.max_wait_s() * 1e9), std::move(clock)), builder_(config) {}
+
+bool AdapterStage::source_id_refused(const std::string& source_id, core::ValidationResult& validation) const {
+  if (source_id.size() <= config_.sources().max_source_id_length()) return false;
+  validation.refuse(core::RejectReason::kOversizedSourceId,
+                    fmt::format("source_id of {} bytes (at most {})", source_id.size(), config_.sources().max_source_id_length()));
+  return true;
+}
+
+void AdapterStage::refuse_part(PartRefusal refusal, const std::string& source_id, core::ValidationResult& validation) {
+  if (refusal == PartRefusal::kShardCountDiffers) {
+    validation.refuse(core::RejectReason::kMalformedSample, "a forecast part whose shard_count differs from its frame's other parts");
+  } else if (refusal == PartRefusal::kDuplicate) {
+    validation.refuse(core::RejectReason::kMalformedSample, "a second copy of a part of a frame still waiting");
+  }
+  report_given_up(source_id);
+}
+
+void AdapterStage::report_given_up(const std::string& source_id) {
+  if (const std::uint64_t n = join_.gave_up() - given_up_reported_; n > 0) {
+    events_(core::ServiceEvent::kFrameGivenUp, source_id, n);
+    given_up_reported_ = join_.gave_up();
+  }
+}
+
+bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationResult& validation, PredictedObjects& out) {
+  if (!joined) return false;
+  BuildCounts counts;
+  builder_.build(*joined, out, counts);
+  if (counts.forecasts_without_agent > 0) {
+    validation.rejections.push_back({core::RejectReason::kMalformedSample, std::nullopt,
+                                     fmt::format("{} forecasts for agents the frame does not hold", counts.forecasts_without_agent)});
+  }
+  if (counts.modes_not_finite > 0) {
+    validation.rejections.push_back({core::RejectReason::kNonFiniteValue, std::nullopt,
+                                     fmt::format("{} forecast modes with a non-finite mean or probability", counts.modes_not_finite)});
+  }
+  if (const std::uint64_t cut = counts.modes_beyond_bound + counts.paths_cut; cut > 0) {
+    events_(core::ServiceEvent::kForecastCut, joined->source_id, cut);
+  }
+  return true;
+}
+
+AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core::Frame frame, PredictedObjects& out) {
+  Result r;
+  if (source_id_refused(source_id, r.validation)) return r;
+  r.validation = validator_.validate(frame);
+  if (!r.validation.frame_accepted) return r;
+  PartRefusal refusal = PartRefusal::kNone;
+  std::optional<JoinedFrame> joined = join_.add_agents(source_id, std::move(frame), refusal);
+  refuse_part(refusal, source_id, r.validation);
+  r.published = publish(std::move(joined), r.validation, out);
+  return r;
+}
+
+AdapterStage::Result AdapterStage::add_forecast(ForecastPart part, PredictedObjects& out) {
+  Result r;
+  if (source_id_refused(part.source_id, r.validation)) return r;
+  if (part.agents.size() > config_.validation().max_agents()) {
+    r.validation.refuse(core::RejectReason::kTooManyAgents,
+                        fmt::format("{} agents (at most {})", part.agents.size(), config_.validation().max_agents()));
+    return r;
+  }
+  const std::string source_id = part.source_id;
+  PartRefusal refusal = PartRefusal::kNone;
+  std::optional<JoinedFrame> joined = join_.add_forecast(std::move(part), refusal);
+  refuse_part(refusal, source_id, r.validation);
+  r.published = publish(std::move(joined), r.validation, out);
+  return r;
+}
+
+void AdapterStage::expire() {
+  join_.expire();
+  report_given_up("");
+}
+
+}  // namespace roadcast::autoware

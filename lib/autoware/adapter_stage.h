@@ -1,0 +1,50 @@
+// roadcast-autoware's processing, free of DDS: rc/agents frames (checked as the services check
+// them) and rc/trajectory_forecast parts in, joined per frame (autoware::FrameJoin), out as
+// PredictedObjects once a frame is complete. Everything left out is counted: refused agents and
+// samples by reason, frames given up and forecasts cut to Autoware's bounds as events.
+#pragma once
+
+#include <string>
+
+#include "autoware/frame_join.h"
+#include "autoware/predicted_objects.h"
+#include "autoware/predicted_objects_builder.h"
+#include "autoware_adapter_config.pb.h"
+#include "core/frame_validator.h"
+#include "core/receiver_clock.h"
+#include "core/service_event.h"
+
+namespace roadcast::autoware {
+
+class AdapterStage {
+ public:
+  AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events,
+               core::ReceiverClock clock = core::steady_now_ns);
+
+  // Each returns what was refused and whether `out` now holds a completed frame's objects.
+  struct Result {
+    core::ValidationResult validation;
+    bool published = false;
+  };
+  Result add_agents(const std::string& source_id, core::Frame frame, PredictedObjects& out);
+  Result add_forecast(ForecastPart part, PredictedObjects& out);
+  // Gives up the frames that waited too long.
+  void expire();
+  std::size_t pending_frames() const { return join_.pending(); }
+  FrameJoin::Held held() const { return join_.held(); }
+
+ private:
+  bool source_id_refused(const std::string& source_id, core::ValidationResult& validation) const;
+  void refuse_part(PartRefusal refusal, const std::string& source_id, core::ValidationResult& validation);
+  bool publish(std::optional<JoinedFrame> joined, core::ValidationResult& validation, PredictedObjects& out);
+  void report_given_up(const std::string& source_id);
+
+  config::AutowareAdapterConfig config_;
+  core::ServiceEventSink events_;
+  core::FrameValidator validator_;
+  FrameJoin join_;
+  PredictedObjectsBuilder builder_;
+  std::uint64_t given_up_reported_ = 0;
+};
+
+}  // namespace roadcast::autoware

@@ -1,0 +1,81 @@
+// Joins what roadcast-autoware needs of one frame, which arrives in parts on two topics and in any
+// order: the frame's agents (rc/agents) and its trajectory forecasts (rc/trajectory_forecast, one
+// part per trajectory worker, shard_index of shard_count). A frame is complete, and handed out
+// once, when its agents and every shard are in. Parts are matched by (source_id, stamp_ns,
+// sequence_number). State is bounded by count (max_pending frames in all: a further one gives up
+// the oldest) and by the adapter's own clock (a frame incomplete max_wait after its first part is
+// given up), never by the stamps a source sends.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/frame.h"
+#include "core/receiver_clock.h"
+#include "forecast/trajectory_stage.h"
+
+namespace roadcast::autoware {
+
+struct ForecastPart {
+  std::string source_id;
+  std::int64_t stamp_ns = 0;
+  std::uint64_t sequence = 0;
+  std::int64_t step_ns = 0;
+  std::uint32_t shard_index = 0;
+  std::uint32_t shard_count = 1;
+  std::vector<forecast::AgentForecast> agents;
+};
+
+struct JoinedFrame {
+  std::string source_id;
+  core::Frame frame;  // its agents
+  std::int64_t step_ns = 0;
+  std::vector<forecast::AgentForecast> forecasts;  // every shard's, in shard order
+};
+
+// Why a part was not taken: counted by the adapter (malformed_sample), the frame's other parts kept.
+enum class PartRefusal { kNone, kShardCountDiffers, kDuplicate };
+
+class FrameJoin {
+ public:
+  FrameJoin(std::size_t max_pending, std::int64_t max_wait_ns, core::ReceiverClock clock = core::steady_now_ns);
+
+  // The frame, when this part completes it.
+  std::optional<JoinedFrame> add_agents(const std::string& source_id, core::Frame frame, PartRefusal& refusal);
+  std::optional<JoinedFrame> add_forecast(ForecastPart part, PartRefusal& refusal);
+  // Gives up the frames waiting for longer than max_wait; returns how many. The adds give up the
+  // oldest beyond max_pending themselves; gave_up() counts both.
+  std::size_t expire();
+  std::uint64_t gave_up() const { return gave_up_; }
+  std::size_t pending() const { return pending_.size(); }
+  // The sources of the frames waiting, and the agents their parts hold (frames and forecasts).
+  struct Held {
+    std::size_t sources = 0;
+    std::size_t agents = 0;
+  };
+  Held held() const;
+
+ private:
+  using Key = std::tuple<std::string, std::int64_t, std::uint64_t>;
+  struct Pending {
+    std::int64_t first_arrival_ns = 0;
+    std::optional<core::Frame> frame;
+    std::int64_t step_ns = 0;
+    std::uint32_t shard_count = 0;  // 0: no shard in yet
+    std::map<std::uint32_t, std::vector<forecast::AgentForecast>> shards;
+  };
+  Pending& entry(const Key& key);
+  std::optional<JoinedFrame> complete_if_ready(std::map<Key, Pending>::iterator it);
+
+  std::size_t max_pending_;
+  std::int64_t max_wait_ns_;
+  core::ReceiverClock clock_;
+  std::map<Key, Pending> pending_;
+  std::uint64_t gave_up_ = 0;
+};
+
+}  // namespace roadcast::autoware

@@ -1,0 +1,120 @@
+#include "autoware/predicted_objects_builder.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "autoware/object_uuid.h"
+
+namespace roadcast::autoware {
+
+ObjectLabel object_label(core::AgentClass cls) {
+  switch (cls) {
+    case core::AgentClass::kCar: return ObjectLabel::kCar;
+    case core::AgentClass::kTruck: return ObjectLabel::kTruck;
+    case core::AgentClass::kCyclist: return ObjectLabel::kBicycle;
+    case core::AgentClass::kPedestrian: return ObjectLabel::kPedestrian;
+    case core::AgentClass::kOther: return ObjectLabel::kUnknown;
+  }
+  return ObjectLabel::kUnknown;
+}
+
+PredictedObjectsBuilder::PredictedObjectsBuilder(const config::AutowareAdapterConfig& config) : config_(config) {}
+
+double PredictedObjectsBuilder::height_of(core::AgentClass cls) const {
+  const auto& h = config_.height();
+  switch (cls) {
+    case core::AgentClass::kCar: return h.car_m();
+    case core::AgentClass::kTruck: return h.truck_m();
+    case core::AgentClass::kCyclist: return h.cyclist_m();
+    case core::AgentClass::kPedestrian: return h.pedestrian_m();
+    case core::AgentClass::kOther: return h.other_m();
+  }
+  return h.other_m();
+}
+
+void PredictedObjectsBuilder::add_path(const forecast::TrajectoryMode& mode, std::int64_t step_ns, PredictedObject& object,
+                                       BuildCounts& counts) const {
+  const forecast::GaussianSteps& steps = mode.steps;
+  const double* xs = steps.column(forecast::GaussianSteps::kMeanX);
+  const double* ys = steps.column(forecast::GaussianSteps::kMeanY);
+  bool finite = std::isfinite(mode.probability);
+  for (std::size_t s = 0; finite && s < steps.size(); ++s) finite = std::isfinite(xs[s]) && std::isfinite(ys[s]);
+  if (!finite) {
+    ++counts.modes_not_finite;
+    return;
+  }
+  PredictedPath& path = object.paths.emplace_back();
+  path.time_step_ns = step_ns;
+  path.confidence = static_cast<float>(mode.probability);
+  const std::size_t poses = std::min(steps.size() + 1, kMaxPathPoses);
+  if (steps.size() + 1 > kMaxPathPoses) ++counts.paths_cut;
+  path.poses.resize(poses);
+  path.poses[0] = object.pose;
+  const double min_step = config_.min_heading_step_m();
+  for (std::size_t i = 1; i < poses; ++i) {
+    const PlanarPose& before = path.poses[i - 1];
+    PlanarPose& p = path.poses[i];
+    p.x_m = xs[i - 1];
+    p.y_m = ys[i - 1];
+    const double dx = p.x_m - before.x_m, dy = p.y_m - before.y_m;
+    const double length = std::sqrt(dx * dx + dy * dy);
+    // The direction it arrives from: a standing agent's noise does not spin it.
+    if (length >= min_step && length > 0.0) {
+      p.cos_yaw = dx / length;
+      p.sin_yaw = dy / length;
+    } else {
+      p.cos_yaw = before.cos_yaw;
+      p.sin_yaw = before.sin_yaw;
+    }
+  }
+}
+
+void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts) const {
+  out.stamp_ns = joined.frame.stamp_ns;
+  out.objects.resize(joined.frame.agents.size());
+  std::unordered_map<core::AgentId, std::size_t> row_of;
+  row_of.reserve(joined.frame.agents.size());
+  const double unknown_variance = config_.unmeasured_speed_sigma_mps() * config_.unmeasured_speed_sigma_mps();
+  for (std::size_t i = 0; i < joined.frame.agents.size(); ++i) {
+    const core::Agent& a = joined.frame.agents[i];
+    row_of[a.id] = i;
+    PredictedObject& o = out.objects[i];
+    o.uuid = object_uuid(joined.source_id, a.id);
+    o.label = object_label(a.cls);
+    o.existence_probability = config_.existence_probability();
+    o.pose = planar_pose(a.x_m, a.y_m, a.heading_rad);
+    o.pose_covariance.fill(0.0);
+    o.twist_covariance.fill(0.0);
+    if (a.has_velocity) {
+      const double c = o.pose.cos_yaw, s = o.pose.sin_yaw;
+      o.longitudinal_mps = a.vx_mps * c + a.vy_mps * s;
+      o.lateral_mps = -a.vx_mps * s + a.vy_mps * c;
+    } else {
+      o.longitudinal_mps = 0.0;
+      o.lateral_mps = 0.0;
+      o.twist_covariance[0] = unknown_variance;       // (x, x)
+      o.twist_covariance[6 + 1] = unknown_variance;   // (y, y)
+    }
+    o.length_m = a.length_m;
+    o.width_m = a.width_m;
+    o.height_m = height_of(a.cls);
+    o.paths.clear();
+  }
+  for (const forecast::AgentForecast& f : joined.forecasts) {
+    const auto it = row_of.find(f.id);
+    if (it == row_of.end()) {
+      ++counts.forecasts_without_agent;
+      continue;
+    }
+    PredictedObject& o = out.objects[it->second];
+    for (const forecast::TrajectoryMode& mode : f.modes) {
+      if (o.paths.size() == kMaxPaths) {
+        ++counts.modes_beyond_bound;
+        continue;
+      }
+      add_path(mode, joined.step_ns, o, counts);
+    }
+  }
+}
+
+}  // namespace roadcast::autoware

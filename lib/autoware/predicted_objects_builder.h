@@ -1,0 +1,46 @@
+// A joined frame (its agents and their trajectory forecasts) as Autoware's PredictedObjects. Each
+// agent of the frame is one object: a UUID from its source and id, its class as Autoware's label,
+// its pose (heading as yaw), its velocity in its own frame, a bounding box from its length and
+// width (height by class), and one PredictedPath per mode, most likely first: the agent's pose at
+// the frame's stamp, then the mode's mean position at each step, each pose turned to the path's
+// direction of travel, time_step the forecast's step, confidence the mode's probability. The
+// forecast's spread has no field in PredictedPath and is not carried (rc/trajectory_forecast has it).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "autoware/frame_join.h"
+#include "autoware/predicted_objects.h"
+#include "autoware_adapter_config.pb.h"
+
+namespace roadcast::autoware {
+
+// Autoware's bounds: PredictedObjectKinematics.predicted_paths <= 10, PredictedPath.path <= 100.
+inline constexpr std::size_t kMaxPaths = 10;
+inline constexpr std::size_t kMaxPathPoses = 100;
+
+// What a build left out, for the adapter to count: never silently.
+struct BuildCounts {
+  std::uint64_t forecasts_without_agent = 0;  // a forecast for an id the frame does not hold
+  std::uint64_t modes_beyond_bound = 0;       // modes past an agent's first 10 (the most likely: the service sorts them)
+  std::uint64_t paths_cut = 0;                // paths longer than 100 poses, cut to 100
+  std::uint64_t modes_not_finite = 0;         // a mode with a non-finite mean or probability: left out
+};
+
+class PredictedObjectsBuilder {
+ public:
+  explicit PredictedObjectsBuilder(const config::AutowareAdapterConfig& config);
+  // Into `out`, reusing its storage.
+  void build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts) const;
+
+ private:
+  double height_of(core::AgentClass cls) const;
+  void add_path(const forecast::TrajectoryMode& mode, std::int64_t step_ns, PredictedObject& object, BuildCounts& counts) const;
+
+  config::AutowareAdapterConfig config_;
+};
+
+ObjectLabel object_label(core::AgentClass cls);
+
+}  // namespace roadcast::autoware

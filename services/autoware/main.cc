@@ -1,0 +1,84 @@
+// roadcast-autoware: rc/agents and rc/trajectory_forecast in, Autoware's
+// autoware_perception_msgs/msg/PredictedObjects out (default topic
+// rt/perception/object_recognition/objects): each frame once its agents and every shard of its
+// forecasts are in (autoware::AdapterStage), as Autoware's planning reads predicted objects.
+#include <variant>
+
+#include <spdlog/spdlog.h>
+
+#include "core/config_check.h"
+#include "core/program_setup.h"
+#include "dds/program_options.h"
+#include "dds/service_command_line.h"
+#include "dds/service_loop.h"
+#include "dds/service_steps.h"
+#include "dds/topics.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+
+namespace roadcast {
+namespace {
+
+namespace rc = ::roadcast_msgs::msg;
+using Input = std::variant<rc::AgentFrame, rc::TrajectoryForecast>;
+
+// What check_config cannot say of a string field.
+void check_output_topic(const config::AutowareAdapterConfig& config, const std::string& origin) {
+  const std::string& topic = config.output_topic();
+  if (topic.empty() || topic.substr(0, dds::kNativeTopicPrefix.size()) == dds::kNativeTopicPrefix ||
+      topic.substr(0, dds::kRos2TopicPrefix.size()) == dds::kRos2TopicPrefix) {
+    throw core::ConfigError(origin + ": output_topic = \"" + topic + "\": allowed a DDS topic name outside RoadCast's own (" +
+                            std::string(dds::kNativeTopicPrefix) + ", " + std::string(dds::kRos2TopicPrefix) + ")");
+  }
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-autoware: publishes RoadCast's forecasts as Autoware's autoware_perception_msgs/msg/PredictedObjects "
+               "(default DDS topic rt/perception/object_recognition/objects, the ROS 2 topic "
+               "/perception/object_recognition/objects): every agent of a frame of rc/agents with one predicted path per mode "
+               "of its rc/trajectory_forecast, once the frame's agents and all its forecast shards are in."};
+  dds::ServiceCommandLine<config::AutowareAdapterConfig> cli(app, "roadcast-autoware", "AutowareAdapterConfig (idl/autoware_adapter_config.proto)");
+  CLI11_PARSE(app, argc, argv);
+
+  return core::exit_code_of([&] {
+    const config::AutowareAdapterConfig config = cli.start();
+    check_output_topic(config, cli.config_origin());
+    const dds::CommonOptions& common = cli.common();
+    core::ServiceCounters counters;
+    dds::AutowareStep step(config, counters);
+
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
+    dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic, dds::data_reader_qos());
+    dds::Reader<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic,
+                                                                                   dds::data_reader_qos());
+    dds::Writer<::autoware_perception_msgs::msg::PredictedObjects, ::autoware_perception_msgs::msg::PredictedObjectsPubSubType> output(
+        participant, config.output_topic(), dds::data_writer_qos(config.health(), config.writer_history_depth()));
+    dds::StatusPublisher status(participant, "roadcast-autoware", config.instance(), "autoware-predicted-objects", counters,
+                                config.status_period_s(), config.health());
+    spdlog::info("roadcast-autoware on domain {} ({}): {} and {} to {} (frame {})", common.domain, common.profile_path(),
+                 dds::kAgentsTopic, dds::kTrajectoryForecastTopic, config.output_topic(), config.frame_id());
+
+    const auto pending = dds::pending_samples<Input>(config.sources());
+    dds::queue_arrivals(agents, pending, counters, config.sources());
+    dds::queue_arrivals(forecasts, pending, counters, config.sources());
+    ::autoware_perception_msgs::msg::PredictedObjects message;  // reused frame after frame
+    dds::serve_pending<Input>(
+        *pending, status, counters,
+        [&](Input& sample) {
+          if (!std::visit([&](const auto& s) { return step.process(s, message); }, sample)) return false;
+          if (!output.write(message)) counters.event(core::ServiceEvent::kWriteFailed);
+          return true;
+        },
+        [&] { step.housekeeping(); },
+        [] {
+          return dds::undecodable_count<rc::AgentFramePubSubType>() + dds::undecodable_count<rc::TrajectoryForecastPubSubType>();
+        });
+    spdlog::info("roadcast-autoware stopped");
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }

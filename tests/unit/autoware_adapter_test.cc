@@ -1,0 +1,272 @@
+// roadcast-autoware's processing: the join of a frame's agents and forecast shards (in any order,
+// bounded by count and by the adapter's clock), the objects built from it in Autoware's terms, and
+// everything left out counted.
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "autoware/adapter_stage.h"
+#include "autoware/frame_join.h"
+#include "autoware/object_uuid.h"
+#include "autoware/predicted_objects_builder.h"
+#include "dds/topic_names.h"
+
+namespace roadcast::autoware {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+
+core::Frame frame(std::int64_t stamp_ns, std::uint64_t sequence, std::vector<core::Agent> agents) {
+  core::Frame f;
+  f.stamp_ns = stamp_ns;
+  f.sequence = sequence;
+  f.agents = std::move(agents);
+  return f;
+}
+
+core::Agent agent(core::AgentId id, double x, double y, core::AgentClass cls = core::AgentClass::kCar) {
+  core::Agent a;
+  a.id = id;
+  a.cls = cls;
+  a.x_m = x;
+  a.y_m = y;
+  a.length_m = 4.5;
+  a.width_m = 1.8;
+  return a;
+}
+
+// One mode moving by (dx, dy) each step from (x, y).
+forecast::TrajectoryMode mode(double probability, double x, double y, double dx, double dy, std::size_t steps) {
+  forecast::TrajectoryMode m;
+  m.probability = probability;
+  m.steps = forecast::GaussianSteps(steps);
+  for (std::size_t s = 0; s < steps; ++s) {
+    m.steps.set(s, {x + dx * static_cast<double>(s + 1), y + dy * static_cast<double>(s + 1), 0.5, 0.5, 0.0});
+  }
+  return m;
+}
+
+ForecastPart part(const std::string& source, std::int64_t stamp_ns, std::uint64_t sequence, std::uint32_t shard_index,
+                  std::uint32_t shard_count, std::vector<forecast::AgentForecast> agents) {
+  ForecastPart p;
+  p.source_id = source;
+  p.stamp_ns = stamp_ns;
+  p.sequence = sequence;
+  p.step_ns = 100 * kMs;
+  p.shard_index = shard_index;
+  p.shard_count = shard_count;
+  p.agents = std::move(agents);
+  return p;
+}
+
+forecast::AgentForecast forecast_of(core::AgentId id, std::vector<forecast::TrajectoryMode> modes) {
+  return {id, std::move(modes), "test"};
+}
+
+TEST(ObjectUuid, StablePerSourceAndAgentAndTheIdReadsBack) {
+  const auto a = object_uuid("cam-front", 0x0102030405060708ULL);
+  EXPECT_EQ(a, object_uuid("cam-front", 0x0102030405060708ULL));
+  EXPECT_NE(a, object_uuid("cam-rear", 0x0102030405060708ULL));
+  EXPECT_NE(a, object_uuid("cam-front", 0x0102030405060709ULL));
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(a[static_cast<std::size_t>(8 + i)], i + 1);
+}
+
+TEST(FrameJoin, AFrameIsHandedOutOnceItsAgentsAndEveryShardAreInInAnyOrder) {
+  FrameJoin join(8, 1000 * kMs);
+  PartRefusal refusal;
+  EXPECT_FALSE(join.add_forecast(part("s", 100, 1, 1, 2, {forecast_of(2, {})}), refusal));
+  EXPECT_FALSE(join.add_agents("s", frame(100, 1, {agent(1, 0, 0), agent(2, 5, 0)}), refusal));
+  // The same stamp under another sequence number is another frame (a restarted source).
+  EXPECT_FALSE(join.add_forecast(part("s", 100, 7, 0, 2, {forecast_of(1, {})}), refusal));
+  const auto joined = join.add_forecast(part("s", 100, 1, 0, 2, {forecast_of(1, {})}), refusal);
+  ASSERT_TRUE(joined);
+  EXPECT_EQ(refusal, PartRefusal::kNone);
+  EXPECT_EQ(joined->source_id, "s");
+  EXPECT_EQ(joined->frame.agents.size(), 2u);
+  ASSERT_EQ(joined->forecasts.size(), 2u);
+  EXPECT_EQ(joined->forecasts[0].id, 1u);  // shard order
+  EXPECT_EQ(joined->forecasts[1].id, 2u);
+  EXPECT_EQ(joined->step_ns, 100 * kMs);
+  EXPECT_EQ(join.pending(), 1u);  // sequence 7's part still waits
+  EXPECT_EQ(join.gave_up(), 0u);
+}
+
+TEST(FrameJoin, ADuplicatePartOrADisagreeingShardCountIsRefusedAndTheFrameKept) {
+  FrameJoin join(8, 1000 * kMs);
+  PartRefusal refusal;
+  join.add_forecast(part("s", 100, 1, 0, 2, {}), refusal);
+  join.add_forecast(part("s", 100, 1, 0, 2, {}), refusal);
+  EXPECT_EQ(refusal, PartRefusal::kDuplicate);
+  join.add_forecast(part("s", 100, 1, 1, 3, {}), refusal);
+  EXPECT_EQ(refusal, PartRefusal::kShardCountDiffers);
+  join.add_agents("s", frame(100, 1, {}), refusal);
+  EXPECT_EQ(refusal, PartRefusal::kNone);
+  join.add_agents("s", frame(100, 1, {}), refusal);
+  EXPECT_EQ(refusal, PartRefusal::kDuplicate);
+  EXPECT_TRUE(join.add_forecast(part("s", 100, 1, 1, 2, {}), refusal));
+}
+
+TEST(FrameJoin, BoundedByCountAndByTheAdaptersClockNotBySourceStamps) {
+  std::int64_t now = 0;
+  FrameJoin join(3, 500 * kMs, [&] { return now; });
+  PartRefusal refusal;
+  for (std::uint64_t i = 0; i < 5; ++i) {
+    now = static_cast<std::int64_t>(i) * kMs;
+    // Stamps running backwards: the order of arrival decides which is oldest.
+    join.add_agents("s", frame(1'000'000 - static_cast<std::int64_t>(i), i, {}), refusal);
+  }
+  EXPECT_EQ(join.pending(), 3u);
+  EXPECT_EQ(join.gave_up(), 2u);
+  // The first frame's forecast comes after its frame was given up: it waits anew, and the oldest
+  // waiting (arrived at 2 ms) makes room.
+  EXPECT_FALSE(join.add_forecast(part("s", 1'000'000, 0, 0, 1, {}), refusal));
+  EXPECT_EQ(join.gave_up(), 3u);
+  now = 504 * kMs;
+  EXPECT_EQ(join.expire(), 1u);  // arrived at 3 ms; those of 4 ms are not past 500 ms yet
+  EXPECT_EQ(join.pending(), 2u);
+  now = 504 * kMs + 1;
+  EXPECT_EQ(join.expire(), 2u);
+  EXPECT_EQ(join.gave_up(), 6u);
+  const auto held = join.held();
+  EXPECT_EQ(held.sources, 0u);
+}
+
+TEST(FrameJoin, HeldCountsSourcesAndAgents) {
+  FrameJoin join(8, 1000 * kMs);
+  PartRefusal refusal;
+  join.add_agents("a", frame(1, 1, {agent(1, 0, 0), agent(2, 0, 0)}), refusal);
+  join.add_agents("a", frame(2, 2, {agent(1, 0, 0)}), refusal);
+  join.add_forecast(part("b", 1, 1, 0, 2, {forecast_of(9, {})}), refusal);
+  EXPECT_EQ(join.held().sources, 2u);
+  EXPECT_EQ(join.held().agents, 4u);
+}
+
+config::AutowareAdapterConfig adapter_config() { return {}; }
+
+TEST(PredictedObjectsBuilder, EachAgentAnObjectInAutowaresTerms) {
+  JoinedFrame j;
+  j.source_id = "s";
+  core::Agent car = agent(7, 10, 20);
+  car.heading_rad = std::numbers::pi / 2;
+  car.has_velocity = true;
+  car.vx_mps = 0.5;
+  car.vy_mps = 5.0;
+  core::Agent walker = agent(8, -3, 4, core::AgentClass::kPedestrian);
+  j.frame = frame(1'700'000'000'250'000'000LL, 3, {car, walker, agent(9, 0, 0, core::AgentClass::kOther)});
+  j.step_ns = 100 * kMs;
+  j.forecasts = {forecast_of(7, {mode(0.75, 10, 20, 0, 1, 30), mode(0.25, 10, 20, -1, 0, 30)}),
+                 forecast_of(8, {mode(1.0, -3, 4, 0.001, 0, 30)})};
+  PredictedObjects out;
+  BuildCounts counts;
+  PredictedObjectsBuilder(adapter_config()).build(j, out, counts);
+  EXPECT_EQ(out.stamp_ns, j.frame.stamp_ns);
+  ASSERT_EQ(out.objects.size(), 3u);
+  const PredictedObject& c = out.objects[0];
+  EXPECT_EQ(c.uuid, object_uuid("s", 7));
+  EXPECT_EQ(c.label, ObjectLabel::kCar);
+  EXPECT_FLOAT_EQ(c.existence_probability, 1.0F);
+  EXPECT_DOUBLE_EQ(c.pose.x_m, 10);
+  EXPECT_DOUBLE_EQ(c.pose.yaw_rad(), std::numbers::pi / 2);
+  // Heading +y: forward is vy, left is -vx.
+  EXPECT_NEAR(c.longitudinal_mps, 5.0, 1e-12);
+  EXPECT_NEAR(c.lateral_mps, -0.5, 1e-12);
+  EXPECT_EQ(c.twist_covariance[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.length_m, 4.5);
+  EXPECT_DOUBLE_EQ(c.height_m, 1.5);
+  ASSERT_EQ(c.paths.size(), 2u);
+  const PredictedPath& p = c.paths[0];
+  EXPECT_FLOAT_EQ(p.confidence, 0.75F);
+  EXPECT_EQ(p.time_step_ns, 100 * kMs);
+  ASSERT_EQ(p.poses.size(), 31u);  // the pose now, then 30 steps
+  EXPECT_DOUBLE_EQ(p.poses[0].x_m, 10);
+  EXPECT_DOUBLE_EQ(p.poses[0].y_m, 20);
+  EXPECT_DOUBLE_EQ(p.poses[30].y_m, 50);
+  EXPECT_NEAR(p.poses[5].yaw_rad(), std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(std::abs(c.paths[1].poses[5].yaw_rad()), std::numbers::pi, 1e-12);  // the second mode turns west
+  const PredictedObject& w = out.objects[1];
+  EXPECT_EQ(w.label, ObjectLabel::kPedestrian);
+  EXPECT_DOUBLE_EQ(w.height_m, 1.7);
+  // Not measured: zero, with a variance that says unknown.
+  EXPECT_EQ(w.longitudinal_mps, 0.0);
+  EXPECT_DOUBLE_EQ(w.twist_covariance[0], 900.0);
+  EXPECT_DOUBLE_EQ(w.twist_covariance[7], 900.0);
+  // Steps of 1 mm (below min_heading_step_m) keep the heading it had.
+  ASSERT_EQ(w.paths.size(), 1u);
+  EXPECT_EQ(w.paths[0].poses[10].yaw_rad(), 0.0);
+  const PredictedObject& other = out.objects[2];
+  EXPECT_EQ(other.label, ObjectLabel::kUnknown);
+  EXPECT_TRUE(other.paths.empty());  // no forecast: an object without paths
+  EXPECT_EQ(counts.forecasts_without_agent + counts.modes_beyond_bound + counts.paths_cut + counts.modes_not_finite, 0u);
+}
+
+TEST(PredictedObjectsBuilder, WhatAutowaresBoundsOrNonFiniteValuesLeaveOutIsCounted) {
+  JoinedFrame j;
+  j.source_id = "s";
+  j.frame = frame(0, 0, {agent(1, 0, 0)});
+  j.step_ns = 100 * kMs;
+  std::vector<forecast::TrajectoryMode> modes;
+  for (int m = 0; m < 12; ++m) modes.push_back(mode(1.0 / 12, 0, 0, 1, static_cast<double>(m), 150));
+  modes[3].steps.set(40, {std::numeric_limits<double>::quiet_NaN(), 0, 1, 1, 0});
+  j.forecasts = {forecast_of(1, modes), forecast_of(99, {mode(1, 0, 0, 1, 0, 3)})};
+  PredictedObjects out;
+  BuildCounts counts;
+  PredictedObjectsBuilder(adapter_config()).build(j, out, counts);
+  ASSERT_EQ(out.objects.size(), 1u);
+  EXPECT_EQ(out.objects[0].paths.size(), 10u);  // 11 finite modes, the first 10 kept
+  EXPECT_EQ(counts.modes_not_finite, 1u);
+  EXPECT_EQ(counts.modes_beyond_bound, 1u);
+  EXPECT_EQ(counts.paths_cut, 10u);
+  EXPECT_EQ(out.objects[0].paths[0].poses.size(), kMaxPathPoses);
+  EXPECT_EQ(counts.forecasts_without_agent, 1u);
+}
+
+TEST(AdapterStage, BadInputIsRefusedAndCountedAndTheRestPublished) {
+  std::int64_t now = 0;
+  std::vector<std::pair<core::ServiceEvent, std::uint64_t>> events;
+  config::AutowareAdapterConfig config;
+  config.set_max_wait_s(0.5);
+  config.mutable_validation()->set_max_agents(3);
+  AdapterStage stage(config, [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events.emplace_back(e, n); },
+                     [&] { return now; });
+  PredictedObjects out;
+  // A source id beyond the limit: refused whole.
+  auto r = stage.add_agents(std::string(65, 'x'), frame(1, 1, {agent(1, 0, 0)}), out);
+  EXPECT_FALSE(r.validation.frame_accepted);
+  EXPECT_EQ(r.validation.rejections.at(0).reason, core::RejectReason::kOversizedSourceId);
+  // A forecast of more agents than validation.max_agents: refused whole.
+  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {}), forecast_of(2, {}), forecast_of(3, {}), forecast_of(4, {})}), out);
+  EXPECT_EQ(r.validation.rejections.at(0).reason, core::RejectReason::kTooManyAgents);
+  // An agent with a NaN position is dropped by the validator; its neighbour is published.
+  r = stage.add_agents("s", frame(1, 1, {agent(1, 0, 0), agent(2, std::nan(""), 0)}), out);
+  EXPECT_TRUE(r.validation.frame_accepted);
+  EXPECT_EQ(r.validation.rejections.at(0).reason, core::RejectReason::kNonFiniteValue);
+  EXPECT_FALSE(r.published);
+  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)}), forecast_of(2, {mode(1, 0, 0, 1, 0, 30)})}), out);
+  EXPECT_TRUE(r.published);
+  ASSERT_EQ(out.objects.size(), 1u);
+  EXPECT_EQ(out.objects[0].paths.size(), 1u);
+  // The forecast of the dropped agent has no object to go to: counted as malformed.
+  ASSERT_EQ(r.validation.rejections.size(), 1u);
+  EXPECT_EQ(r.validation.rejections[0].reason, core::RejectReason::kMalformedSample);
+  // A frame whose forecast never comes is given up after max_wait on the adapter's clock.
+  stage.add_agents("s", frame(2, 2, {agent(1, 0, 0)}), out);
+  EXPECT_EQ(stage.pending_frames(), 1u);
+  now = 400 * kMs;
+  stage.expire();
+  EXPECT_EQ(stage.pending_frames(), 1u);
+  now = 501 * kMs;
+  stage.expire();
+  EXPECT_EQ(stage.pending_frames(), 0u);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].first, core::ServiceEvent::kFrameGivenUp);
+  EXPECT_EQ(events[0].second, 1u);
+}
+
+TEST(AutowareAdapterConfig, TheDefaultOutputIsAutowaresObjectsTopic) {
+  EXPECT_EQ(config::AutowareAdapterConfig().output_topic(), dds::kAutowareObjectsTopic);
+}
+
+}  // namespace
+}  // namespace roadcast::autoware
