@@ -45,6 +45,11 @@ bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationRe
     validation.rejections.push_back({core::RejectReason::kNonFiniteValue, std::nullopt,
                                      fmt::format("{} forecast modes with a non-finite mean or probability", counts.modes_not_finite)});
   }
+  if (counts.modes_absurd > 0) {
+    validation.rejections.push_back({core::RejectReason::kAbsurdCoordinate, std::nullopt,
+                                     fmt::format("{} forecast modes with a mean beyond {} m", counts.modes_absurd,
+                                                 config_.validation().max_abs_coordinate_m())});
+  }
   if (const std::uint64_t cut = counts.modes_beyond_bound + counts.paths_cut; cut > 0) {
     events_(core::ServiceEvent::kForecastCut, joined->source_id, cut);
   }

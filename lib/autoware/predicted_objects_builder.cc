@@ -38,9 +38,15 @@ void PredictedObjectsBuilder::add_path(const forecast::TrajectoryMode& mode, std
   const double* xs = steps.column(forecast::GaussianSteps::kMeanX);
   const double* ys = steps.column(forecast::GaussianSteps::kMeanY);
   bool finite = std::isfinite(mode.probability);
-  for (std::size_t s = 0; finite && s < steps.size(); ++s) finite = std::isfinite(xs[s]) && std::isfinite(ys[s]);
-  if (!finite) {
-    ++counts.modes_not_finite;
+  bool plausible = true;
+  // Means as far out as the agents may be: beyond, a step's length would overflow to infinity.
+  const double max_abs = config_.validation().max_abs_coordinate_m();
+  for (std::size_t s = 0; finite && plausible && s < steps.size(); ++s) {
+    finite = std::isfinite(xs[s]) && std::isfinite(ys[s]);
+    plausible = std::abs(xs[s]) <= max_abs && std::abs(ys[s]) <= max_abs;
+  }
+  if (!finite || !plausible) {
+    ++(finite ? counts.modes_absurd : counts.modes_not_finite);
     return;
   }
   PredictedPath& path = object.paths.emplace_back();

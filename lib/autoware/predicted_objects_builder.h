@@ -26,6 +26,7 @@ struct BuildCounts {
   std::uint64_t modes_beyond_bound = 0;       // modes past an agent's first 10 (the most likely: the service sorts them)
   std::uint64_t paths_cut = 0;                // paths longer than 100 poses, cut to 100
   std::uint64_t modes_not_finite = 0;         // a mode with a non-finite mean or probability: left out
+  std::uint64_t modes_absurd = 0;             // a mode with a mean beyond validation.max_abs_coordinate_m: left out
 };
 
 class PredictedObjectsBuilder {

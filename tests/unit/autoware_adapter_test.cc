@@ -198,7 +198,8 @@ TEST(PredictedObjectsBuilder, EachAgentAnObjectInAutowaresTerms) {
   const PredictedObject& other = out.objects[2];
   EXPECT_EQ(other.label, ObjectLabel::kUnknown);
   EXPECT_TRUE(other.paths.empty());  // no forecast: an object without paths
-  EXPECT_EQ(counts.forecasts_without_agent + counts.modes_beyond_bound + counts.paths_cut + counts.modes_not_finite, 0u);
+  EXPECT_EQ(counts.forecasts_without_agent + counts.modes_beyond_bound + counts.paths_cut + counts.modes_not_finite + counts.modes_absurd,
+            0u);
 }
 
 TEST(PredictedObjectsBuilder, WhatAutowaresBoundsOrNonFiniteValuesLeaveOutIsCounted) {
@@ -209,15 +210,21 @@ TEST(PredictedObjectsBuilder, WhatAutowaresBoundsOrNonFiniteValuesLeaveOutIsCoun
   std::vector<forecast::TrajectoryMode> modes;
   for (int m = 0; m < 12; ++m) modes.push_back(mode(1.0 / 12, 0, 0, 1, static_cast<double>(m), 150));
   modes[3].steps.set(40, {std::numeric_limits<double>::quiet_NaN(), 0, 1, 1, 0});
+  // Finite, but so far out that a step between two means would overflow (found by the fuzzer).
+  modes[5].steps.set(60, {1e308, -1e308, 1, 1, 0});
   j.forecasts = {forecast_of(1, modes), forecast_of(99, {mode(1, 0, 0, 1, 0, 3)})};
   PredictedObjects out;
   BuildCounts counts;
   PredictedObjectsBuilder(adapter_config()).build(j, out, counts);
   ASSERT_EQ(out.objects.size(), 1u);
-  EXPECT_EQ(out.objects[0].paths.size(), 10u);  // 11 finite modes, the first 10 kept
+  EXPECT_EQ(out.objects[0].paths.size(), 10u);  // 10 plausible modes kept
   EXPECT_EQ(counts.modes_not_finite, 1u);
-  EXPECT_EQ(counts.modes_beyond_bound, 1u);
+  EXPECT_EQ(counts.modes_absurd, 1u);
+  EXPECT_EQ(counts.modes_beyond_bound, 0u);
   EXPECT_EQ(counts.paths_cut, 10u);
+  for (const PredictedPath& p : out.objects[0].paths) {
+    for (const PlanarPose& pose : p.poses) EXPECT_NEAR(pose.cos_yaw * pose.cos_yaw + pose.sin_yaw * pose.sin_yaw, 1.0, 1e-12);
+  }
   EXPECT_EQ(out.objects[0].paths[0].poses.size(), kMaxPathPoses);
   EXPECT_EQ(counts.forecasts_without_agent, 1u);
 }
@@ -262,6 +269,17 @@ TEST(AdapterStage, BadInputIsRefusedAndCountedAndTheRestPublished) {
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].first, core::ServiceEvent::kFrameGivenUp);
   EXPECT_EQ(events[0].second, 1u);
+}
+
+TEST(AdapterStage, AModeFarBeyondTheMapIsRefusedAsAbsurdAndTheOthersPublished) {
+  AdapterStage stage(config::AutowareAdapterConfig(), [](core::ServiceEvent, const std::string&, std::uint64_t) {});
+  PredictedObjects out;
+  stage.add_agents("s", frame(1, 1, {agent(1, 0, 0)}), out);
+  const auto r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(0.5, 0, 0, 1, 0, 30), mode(0.5, 0, 0, 1e9, 0, 30)})}), out);
+  ASSERT_TRUE(r.published);
+  EXPECT_EQ(out.objects.at(0).paths.size(), 1u);
+  ASSERT_EQ(r.validation.rejections.size(), 1u);
+  EXPECT_EQ(r.validation.rejections[0].reason, core::RejectReason::kAbsurdCoordinate);
 }
 
 TEST(AutowareAdapterConfig, TheDefaultOutputIsAutowaresObjectsTopic) {
