@@ -117,7 +117,7 @@ set_tests_properties(Interop.McapRecordingsReadByFoxgloveAndReplayedAsFixtures P
 # (npm) by Autoware's definitions, checked against the recorded frames and forecasts.
 add_test(NAME Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/autoware_adapter_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
-                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record>)
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record> $<TARGET_FILE:roadcast-echo>)
 set_tests_properties(Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInputs PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.

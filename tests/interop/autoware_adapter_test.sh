@@ -4,10 +4,12 @@
 # recorded by roadcast-record; @mcap/core reads the recording (CRCs, index) and ROS 2's decoders
 # read every PredictedObjects by the Autoware definitions stored in it, to its last byte; then
 # autoware_vs_inputs.py checks each against the recorded rc/agents frame and trajectory forecasts
-# of its stamp, field for field (and that a changed value fails the check). Prints the adapter's
-# added latency: the recorder's receive time of PredictedObjects less that of the frame's last shard.
+# of its stamp, field for field (and that a changed value fails the check), and that every sample
+# roadcast-echo --json printed of the adapter's topic is in the recording, equal field for field.
+# Prints the adapter's added latency: the recorder's receive time of PredictedObjects less that of
+# the frame's last shard.
 set -u
-root=$1 services=$2 replay=$3 record=$4
+root=$1 services=$2 replay=$3 record=$4 echo_tool=$5
 node_dir=$root/tests/node
 if [ ! -d "$node_dir/node_modules/@mcap/core" ]; then
   echo "the npm readers are not installed: tools/setup-deps.sh puts them in tests/node/node_modules"
@@ -26,6 +28,7 @@ done
 "$services/roadcast-autoware" --domain $domain --log-level info > "$work/autoware.log" 2>&1 & pids+=($!)
 "$record" rc/agents rc/trajectory_forecast rt/perception/object_recognition/objects --domain $domain --out "$work/aw.mcap" \
   --chunk-age 0.2 --log-level info > "$work/record.log" 2>&1 & rec=$!
+"$echo_tool" rt/perception/object_recognition/objects --domain $domain --json > "$work/echo.jsonl" & echo_pid=$!
 # The replay starts once the recorder has discovered both trajectory writers and the adapter's, and
 # four subscribers are on rc/agents (two workers, the adapter, the recorder).
 for _ in $(seq 200); do
@@ -36,11 +39,11 @@ done
 "$replay" --domain $domain --synthetic --agents 20 --duration 4 --rate 2 --wait-subscribers 4 --log-level info > "$work/replay.log" 2>&1 || fail=1
 frames=$(sed -n 's/.*done: \([0-9]*\) frames.*/\1/p' "$work/replay.log")
 sleep 1.5
-kill -INT $rec; wait $rec
+kill -INT $rec $echo_pid; wait $rec $echo_pid
 kill -TERM "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
 pids=()
 node "$node_dir/mcap_check.js" "$work/aw.mcap" --decode /roadcast/agents --decode /roadcast/trajectory_forecast \
   --decode /perception/object_recognition/objects > "$work/aw.json" || { echo "aw.mcap: $(head -c 600 "$work/aw.json")"; fail=1; }
-python3 "$root/tests/interop/autoware_vs_inputs.py" "$work/aw.json" "${frames:-0}" || fail=1
+python3 "$root/tests/interop/autoware_vs_inputs.py" "$work/aw.json" "${frames:-0}" "$work/echo.jsonl" || fail=1
 [ -n "${KEEP_WORK:-}" ] && echo "work: $work"
 exit $fail

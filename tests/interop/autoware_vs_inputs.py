@@ -1,8 +1,10 @@
 """roadcast-autoware's PredictedObjects, decoded from a recording by ROS 2's decoders, against the
 recorded rc/agents frame and rc/trajectory_forecast shards of the same stamp: field for field what
 the adapter is documented to publish (README, "Autoware"). Then the same check on a copy with one
-path position moved by 1 micrometre must fail. Prints the adapter's added latency on the recorder's
-clock. Usage: autoware_vs_inputs.py RECORDING.json FRAMES"""
+path position moved by 1 micrometre must fail. Then every sample roadcast-echo --json printed of
+the topic must be in the recording and equal, field for field (float32 fields as float32). Prints
+the adapter's added latency on the recorder's clock.
+Usage: autoware_vs_inputs.py RECORDING.json FRAMES ECHO.jsonl"""
 import copy
 import json
 import math
@@ -93,6 +95,42 @@ def check(objects_msgs, frames, forecasts):
     return problems
 
 
+FLOAT32_FIELDS = {"existence_probability", "probability", "confidence"}
+
+
+def same(echoed, decoded, key=""):
+    """Whether roadcast-echo's JSON of a sample equals ROS 2's decoding of it."""
+    if isinstance(echoed, dict):
+        return isinstance(decoded, dict) and echoed.keys() == decoded.keys() and all(same(echoed[k], decoded[k], k) for k in echoed)
+    if isinstance(echoed, list):
+        return isinstance(decoded, list) and len(echoed) == len(decoded) and all(same(a, b, key) for a, b in zip(echoed, decoded))
+    if key in FLOAT32_FIELDS:
+        return f32(echoed) == f32(decoded)
+    return echoed == decoded
+
+
+def compare_echo(echo_path, objects):
+    problems = []
+    by_stamp = {ns(e["message"]["header"]["stamp"]): e["message"] for e in objects}
+    echoed = [json.loads(line) for line in open(echo_path) if '"header"' in line]
+    for e in echoed:
+        e.pop("topic", None)
+        e.pop("age_ms", None)
+        m = by_stamp.get(ns(e["header"]["stamp"]))
+        if m is None or not same(e, m):
+            problems.append(f"echoed sample {e['header']['stamp']} {'not recorded' if m is None else 'differs from its recording'}")
+    # The check itself: a confidence changed by one float32 step differs.
+    if echoed and not problems:
+        tampered = copy.deepcopy(echoed[-1])
+        for o in tampered["objects"]:
+            if o["kinematics"]["predicted_paths"]:
+                o["kinematics"]["predicted_paths"][0]["confidence"] = f32(o["kinematics"]["predicted_paths"][0]["confidence"]) * (1 + 2**-20)
+                break
+        if same(tampered, by_stamp[ns(tampered["header"]["stamp"])]):
+            problems.append("a confidence changed by 2^-20 passed the echo comparison")
+    return len(echoed), problems
+
+
 def main():
     d = json.load(open(sys.argv[1]))
     frames_sent = int(sys.argv[2])
@@ -137,6 +175,11 @@ def main():
     if added_ms:
         print(f"added latency (recorder's clock, PredictedObjects less the last shard): median {added_ms[len(added_ms) // 2]:.2f} ms, "
               f"max {added_ms[-1]:.2f} ms over {len(added_ms)} frames")
+    echoed, echo_problems = compare_echo(sys.argv[3], objects)
+    print(f"{echoed} samples echoed by roadcast-echo --json, {echoed - len(echo_problems)} equal to their recording")
+    problems += echo_problems
+    if echoed < frames_sent * 3 // 4:
+        problems.append(f"only {echoed} of {frames_sent} samples echoed")
     for p in problems[:20]:
         print("problem:", p)
     sys.exit(1 if problems else 0)

@@ -1,4 +1,5 @@
-// roadcast-echo TOPIC: prints every sample of a RoadCast topic as a readable line or a JSON line,
+// roadcast-echo TOPIC: prints every sample of a RoadCast topic (or of roadcast-autoware's default
+// output) as a readable line or a JSON line,
 // with its age against its source frame's stamp, and the health events of its writers
 // (liveliness changes; with --deadline, missed deadlines).
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "dds/program_options.h"
 #include "dds/status_publisher.h"
 #include "dds/topics.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "sample_json.h"
 
@@ -69,7 +71,7 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
     if (o.timeout_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) break;
     reader.wait(std::chrono::milliseconds(100));
     while (reader.take(sample)) {
-      const double age_ms = static_cast<double>(dds::wall_clock_ns() - sample.stamp_ns()) * 1e-6;
+      const double age_ms = static_cast<double>(dds::wall_clock_ns() - echo::stamp_ns_of(sample)) * 1e-6;
       ++received;
       if ((received - 1) % o.every != 0) continue;
       if (o.json) {
@@ -97,7 +99,7 @@ int run(int argc, char** argv) {
   app.add_option("topic", topic, "Topic to print")
       ->required()
       ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic,
-                             dds::kTrajectoryForecastTopic, dds::kBehaviorTopic, dds::kStatusTopic}));
+                             dds::kTrajectoryForecastTopic, dds::kBehaviorTopic, dds::kStatusTopic, dds::kAutowareObjectsTopic}));
   app.add_flag("--json", o.json, "One JSON object per line instead of a summary line");
   app.add_option("--every", o.every, "Print one sample in this many (the others are still received)")
       ->check(CLI::PositiveNumber);
@@ -129,6 +131,11 @@ int run(int argc, char** argv) {
     }
     if (topic == dds::kTrajectoryForecastTopic) {
       return echo<TrajectoryForecast, TrajectoryForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
+    }
+    if (topic == dds::kAutowareObjectsTopic) {
+      using ::autoware_perception_msgs::msg::PredictedObjects;
+      using ::autoware_perception_msgs::msg::PredictedObjectsPubSubType;
+      return echo<PredictedObjects, PredictedObjectsPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
     }
     if (topic == dds::kBehaviorTopic) {
       return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));

@@ -191,4 +191,69 @@ std::string summary(const ::roadcast_msgs::msg::ServiceStatus& s) {
                      s.tracked_agents(), s.processing_p50_us(), s.processing_p99_us());
 }
 
+namespace {
+
+json vector3(const ::geometry_msgs::msg::Vector3& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
+
+json pose_json(const ::geometry_msgs::msg::Pose& p) {
+  const auto& q = p.orientation();
+  return {{"position", {{"x", p.position().x()}, {"y", p.position().y()}, {"z", p.position().z()}}},
+          {"orientation", {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}}};
+}
+
+template <typename Time>
+json time_json(const Time& t) {
+  return {{"sec", t.sec()}, {"nanosec", t.nanosec()}};
+}
+
+json covariance(const std::array<double, 36>& c) { return json(std::vector<double>(c.begin(), c.end())); }
+
+}  // namespace
+
+json to_json(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
+  json objects = json::array();
+  for (const auto& o : s.objects()) {
+    json classification = json::array();
+    for (const auto& c : o.classification()) classification.push_back({{"label", c.label()}, {"probability", number(c.probability())}});
+    const auto& k = o.kinematics();
+    json paths = json::array();
+    for (const auto& p : k.predicted_paths()) {
+      json poses = json::array();
+      for (const auto& pose : p.path()) poses.push_back(pose_json(pose));
+      paths.push_back({{"path", poses}, {"time_step", time_json(p.time_step())}, {"confidence", number(p.confidence())}});
+    }
+    json footprint = json::array();
+    for (const auto& pt : o.shape().footprint().points()) footprint.push_back({{"x", number(pt.x())}, {"y", number(pt.y())}, {"z", number(pt.z())}});
+    const auto& twist = k.initial_twist_with_covariance();
+    const auto& accel = k.initial_acceleration_with_covariance();
+    objects.push_back(
+        {{"object_id", {{"uuid", std::vector<int>(o.object_id().uuid().begin(), o.object_id().uuid().end())}}},
+         {"existence_probability", number(o.existence_probability())},
+         {"classification", classification},
+         {"kinematics",
+          {{"initial_pose_with_covariance",
+            {{"pose", pose_json(k.initial_pose_with_covariance().pose())}, {"covariance", covariance(k.initial_pose_with_covariance().covariance())}}},
+           {"initial_twist_with_covariance",
+            {{"twist", {{"linear", vector3(twist.twist().linear())}, {"angular", vector3(twist.twist().angular())}}},
+             {"covariance", covariance(twist.covariance())}}},
+           {"initial_acceleration_with_covariance",
+            {{"accel", {{"linear", vector3(accel.accel().linear())}, {"angular", vector3(accel.accel().angular())}}},
+             {"covariance", covariance(accel.covariance())}}},
+           {"predicted_paths", paths}}},
+         {"shape", {{"type", o.shape().type()}, {"footprint", {{"points", footprint}}}, {"dimensions", vector3(o.shape().dimensions())}}}});
+  }
+  return {{"header", {{"stamp", time_json(s.header().stamp())}, {"frame_id", s.header().frame_id()}}}, {"objects", objects}};
+}
+
+std::string summary(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
+  std::size_t paths = 0;
+  for (const auto& o : s.objects()) paths += o.kinematics().predicted_paths().size();
+  return fmt::format("frame {} stamp {}.{:09} objects {} paths {}", s.header().frame_id(), s.header().stamp().sec(),
+                     s.header().stamp().nanosec(), s.objects().size(), paths);
+}
+
+std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
+  return static_cast<std::int64_t>(s.header().stamp().sec()) * 1'000'000'000 + s.header().stamp().nanosec();
+}
+
 }  // namespace roadcast::echo

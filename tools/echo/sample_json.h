@@ -1,10 +1,12 @@
-// Every RoadCast topic type as JSON (roadcast-echo --json) and as one readable line.
+// Every RoadCast topic type as JSON (roadcast-echo --json) and as one readable line; Autoware's
+// PredictedObjects (roadcast-autoware's output) with the field names of its .msg files.
 #pragma once
 
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "roadcast_dds/autoware_perception.h"
 #include "roadcast_dds/roadcast.h"
 
 namespace roadcast::echo {
@@ -15,6 +17,7 @@ nlohmann::json to_json(const ::roadcast_msgs::msg::SpectrumForecast& s);
 nlohmann::json to_json(const ::roadcast_msgs::msg::TrajectoryForecast& s);
 nlohmann::json to_json(const ::roadcast_msgs::msg::BehaviorForecast& s);
 nlohmann::json to_json(const ::roadcast_msgs::msg::ServiceStatus& s);
+nlohmann::json to_json(const ::autoware_perception_msgs::msg::PredictedObjects& s);
 
 std::string summary(const ::roadcast_msgs::msg::AgentFrame& s);
 std::string summary(const ::roadcast_msgs::msg::TrafficGraph& s);
@@ -22,5 +25,13 @@ std::string summary(const ::roadcast_msgs::msg::SpectrumForecast& s);
 std::string summary(const ::roadcast_msgs::msg::TrajectoryForecast& s);
 std::string summary(const ::roadcast_msgs::msg::BehaviorForecast& s);
 std::string summary(const ::roadcast_msgs::msg::ServiceStatus& s);
+std::string summary(const ::autoware_perception_msgs::msg::PredictedObjects& s);
+
+// The stamp of the source frame a sample came from, ns.
+template <typename T>
+std::int64_t stamp_ns_of(const T& s) {
+  return s.stamp_ns();
+}
+std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::PredictedObjects& s);
 
 }  // namespace roadcast::echo
