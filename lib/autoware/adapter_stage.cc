@@ -17,13 +17,12 @@ bool AdapterStage::source_id_refused(const std::string& source_id, core::Validat
   return true;
 }
 
-void AdapterStage::refuse_part(PartRefusal refusal, const std::string& source_id, core::ValidationResult& validation) {
+void AdapterStage::refuse_part(PartRefusal refusal, core::ValidationResult& validation) {
   if (refusal == PartRefusal::kShardCountDiffers) {
     validation.refuse(core::RejectReason::kMalformedSample, "a forecast part whose shard_count differs from its frame's other parts");
   } else if (refusal == PartRefusal::kDuplicate) {
     validation.refuse(core::RejectReason::kMalformedSample, "a second copy of a part of a frame still waiting");
   }
-  report_given_up(source_id);
 }
 
 void AdapterStage::report_given_up(const std::string& source_id) {
@@ -63,7 +62,8 @@ AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core
   if (!r.validation.frame_accepted) return r;
   PartRefusal refusal = PartRefusal::kNone;
   std::optional<JoinedFrame> joined = join_.add_agents(source_id, std::move(frame), refusal);
-  refuse_part(refusal, source_id, r.validation);
+  refuse_part(refusal, r.validation);
+  report_given_up(source_id);  // a new frame may have pushed out the oldest waiting
   r.published = publish(std::move(joined), r.validation, out);
   return r;
 }
@@ -79,7 +79,8 @@ AdapterStage::Result AdapterStage::add_forecast(ForecastPart part, PredictedObje
   const std::string source_id = part.source_id;
   PartRefusal refusal = PartRefusal::kNone;
   std::optional<JoinedFrame> joined = join_.add_forecast(std::move(part), refusal);
-  refuse_part(refusal, source_id, r.validation);
+  refuse_part(refusal, r.validation);
+  report_given_up(source_id);
   r.published = publish(std::move(joined), r.validation, out);
   return r;
 }

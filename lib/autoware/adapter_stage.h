@@ -35,7 +35,7 @@ class AdapterStage {
 
  private:
   bool source_id_refused(const std::string& source_id, core::ValidationResult& validation) const;
-  void refuse_part(PartRefusal refusal, const std::string& source_id, core::ValidationResult& validation);
+  static void refuse_part(PartRefusal refusal, core::ValidationResult& validation);
   bool publish(std::optional<JoinedFrame> joined, core::ValidationResult& validation, PredictedObjects& out);
   void report_given_up(const std::string& source_id);
 

@@ -10,15 +10,8 @@
 # the frame's last shard.
 set -u
 root=$1 services=$2 replay=$3 record=$4 echo_tool=$5
-node_dir=$root/tests/node
-if [ ! -d "$node_dir/node_modules/@mcap/core" ]; then
-  echo "the npm readers are not installed: tools/setup-deps.sh puts them in tests/node/node_modules"
-  exit 77
-fi
-work=$(mktemp -d)
-pids=()
-trap 'kill -TERM "${pids[@]}" 2>/dev/null; wait 2>/dev/null; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
-fail=0
+needs_npm=@mcap/core
+. "$root/tests/interop/npm_client_test.sh"
 export ROADCAST_TOPIC_NAMING=ros2
 domain=77
 for i in 0 1; do

@@ -12,16 +12,9 @@
 #    the file.
 set -u
 root=$1 services=$2 replay=$3 record=$4 echo_tool=$5
-node_dir=$root/tests/node
+needs_npm=@mcap/core
+. "$root/tests/interop/npm_client_test.sh"
 check=$node_dir/mcap_check.js
-if [ ! -d "$node_dir/node_modules/@mcap/core" ]; then
-  echo "the npm readers are not installed: tools/setup-deps.sh puts them in tests/node/node_modules"
-  exit 77
-fi
-work=$(mktemp -d)
-pids=()
-trap 'kill -TERM "${pids[@]}" 2>/dev/null; wait 2>/dev/null; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
-fail=0
 topics=(agents graph spectrum_forecast trajectory_forecast behavior status)
 
 # Waits until FILE's line count has stayed the same, and above 0, for 2 s (at most 40 s).

@@ -83,17 +83,18 @@ class TypedRecordedTopic : public RecordedTopic {
 struct TopicType {
   const char* topic;
   const char* package;
-  const char* type;  // the IDL's and the message package's name
+  const char* type;                // the IDL's and the message package's name
+  const std::string& (*idl)();     // the IDL file that defines it, whole (schema_texts.h)
 };
-constexpr TopicType kTopicTypes[] = {
-    {dds::kAgentsTopic, "roadcast_msgs", "AgentFrame"},
-    {dds::kGraphTopic, "roadcast_msgs", "TrafficGraph"},
-    {dds::kSpectrumForecastTopic, "roadcast_msgs", "SpectrumForecast"},
-    {dds::kTrajectoryForecastTopic, "roadcast_msgs", "TrajectoryForecast"},
-    {dds::kBehaviorTopic, "roadcast_msgs", "BehaviorForecast"},
-    {dds::kStatusTopic, "roadcast_msgs", "ServiceStatus"},
+const TopicType kTopicTypes[] = {
+    {dds::kAgentsTopic, "roadcast_msgs", "AgentFrame", schemas::roadcast_idl},
+    {dds::kGraphTopic, "roadcast_msgs", "TrafficGraph", schemas::roadcast_idl},
+    {dds::kSpectrumForecastTopic, "roadcast_msgs", "SpectrumForecast", schemas::roadcast_idl},
+    {dds::kTrajectoryForecastTopic, "roadcast_msgs", "TrajectoryForecast", schemas::roadcast_idl},
+    {dds::kBehaviorTopic, "roadcast_msgs", "BehaviorForecast", schemas::roadcast_idl},
+    {dds::kStatusTopic, "roadcast_msgs", "ServiceStatus", schemas::roadcast_idl},
     // roadcast-autoware's default output topic, whatever the naming.
-    {dds::kAutowareObjectsTopic, "autoware_perception_msgs", "PredictedObjects"},
+    {dds::kAutowareObjectsTopic, "autoware_perception_msgs", "PredictedObjects", schemas::autoware_perception_idl},
 };
 
 const TopicType& type_of(const std::string& topic) {
@@ -111,7 +112,7 @@ mcap::Schema schema_of(const TopicType& t, dds::TopicNaming naming) {
     const std::string name = package + "/msg/" + t.type;
     return {name, "ros2msg", mcap::ros2msg_schema(name, schemas::ros2_message_definitions())};
   }
-  return {package + "::msg::" + t.type, "omgidl", package == "roadcast_msgs" ? schemas::roadcast_idl() : schemas::autoware_perception_idl()};
+  return {package + "::msg::" + t.type, "omgidl", t.idl()};
 }
 
 // The channel's topic: ROS 2's name (/roadcast/agents, /perception/object_recognition/objects) under
