@@ -3,8 +3,11 @@
 # the synthetic default (or of the dataset paths given), shows live forecasts and every stage's
 # status, and after --duration seconds (default 20) or Ctrl-C stops everything it started.
 #
-#   ./deploy/demo.sh [--duration S] [--rate R] [--secure] [DATASET_PATH ...]
+#   ./deploy/demo.sh [--duration S] [--rate R] [--secure] [--view] [DATASET_PATH ...]
 #
+# --view also starts roadcast-view: the live page at http://127.0.0.1:8765/ (opened in a browser
+# when the desktop has one) and the same stream for Foxglove (a Foxglove WebSocket connection to
+# ws://127.0.0.1:8765); ROADCAST_VIEW_PORT picks the port (0: any free one).
 # DDS stays on loopback (deploy/dds/roadcast-loopback.xml). --secure makes a throwaway keystore
 # (roadcast-keystore create) and runs every process under DDS Security as its own identity, on
 # deploy/dds/roadcast-secure-loopback.xml. ROADCAST_DEMO_DOMAIN picks the domain (default 42);
@@ -16,20 +19,23 @@ domain="${ROADCAST_DEMO_DOMAIN:-42}"
 duration=20
 rate=1
 secure=0
+view=0
+view_port="${ROADCAST_VIEW_PORT:-8765}"
 paths=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --duration) duration=$2; shift 2 ;;
     --rate) rate=$2; shift 2 ;;
     --secure) secure=1; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --view) view=1; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) paths+=("$1"); shift ;;
   esac
 done
 
 if [ "${ROADCAST_SKIP_BUILD:-0}" != 1 ]; then
   "$root/tools/build.sh" roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior \
-    roadcast-replay roadcast-echo roadcast-keystore
+    roadcast-replay roadcast-echo roadcast-keystore roadcast-view
 fi
 
 logs=$(mktemp -d)
@@ -52,6 +58,7 @@ stop_all() {
   done
   kill -KILL "${pids[@]}" 2>/dev/null || true
   wait 2>/dev/null || true
+  [ -f "$logs/view.log" ] && echo "demo: $(grep -o 'roadcast-view stopped.*' "$logs/view.log")"
   echo "demo: stopped every process it started (logs in $logs)"
 }
 trap stop_all EXIT
@@ -62,11 +69,26 @@ for s in graph trajectory spectral behavior; do
   "$build/services/roadcast-$s" --domain "$domain" >"$logs/$s.log" 2>&1 &
   pids+=($!)
 done
+readers=3  # of rc/agents: graph, trajectory, behavior
+if [ $view -eq 1 ]; then
+  "$build/tools/view/roadcast-view" --domain "$domain" --port "$view_port" >"$logs/view.log" 2>&1 &
+  pids+=($!)
+  readers=4
+  url=
+  for _ in $(seq 100); do
+    url=$(sed -n 's|.* \(http://[0-9.:]*/\) .*|\1|p' "$logs/view.log")
+    [ -n "$url" ] && break
+    kill -0 "${pids[-1]}" 2>/dev/null || { echo "demo: roadcast-view did not start:"; cat "$logs/view.log"; exit 1; }
+    sleep 0.1
+  done
+  echo "demo: live view at $url (Foxglove: a Foxglove WebSocket connection to ws://${url#http://})"
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && command -v xdg-open >/dev/null; then xdg-open "$url" >/dev/null 2>&1 || true; fi
+fi
 "$build/tools/echo/roadcast-echo" rc/trajectory_forecast --domain "$domain" --every 10 &
 pids+=($!)
 "$build/tools/echo/roadcast-echo" rc/behavior --domain "$domain" --every 10 &
 pids+=($!)
-replay_args=(--domain "$domain" --rate "$rate" --loop --wait-subscribers 3 --log-level warn)
+replay_args=(--domain "$domain" --rate "$rate" --loop --wait-subscribers "$readers" --log-level warn)
 if [ ${#paths[@]} -eq 0 ]; then replay_args+=(--synthetic); else replay_args+=("${paths[@]}"); fi
 "$build/tools/replay/roadcast-replay" "${replay_args[@]}" >"$logs/replay.log" 2>&1 &
 pids+=($!)

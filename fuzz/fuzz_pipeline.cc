@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/cdr_bytes.h"
@@ -107,6 +109,39 @@ class SharedSpectrumPredictor : public forecast::SpectrumPredictor {
   std::shared_ptr<forecast::SpectrumPredictor> p_;
 };
 
+// A SceneUpdate's JSON, read without building it (a frame of many agents is megabytes): valid
+// JSON whose top level is an object, and without a null anywhere (a number that was not finite).
+struct SceneCheck : nlohmann::json_sax<nlohmann::json> {
+  bool nulls = false, top_object = false;
+  int depth = 0;
+  bool null() override { return !(nulls = true); }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override {
+    if (depth++ == 0) top_object = true;
+    return true;
+  }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return --depth >= 0; }
+  bool start_array(std::size_t) override { return ++depth > 0; }
+  bool end_array() override { return --depth >= 0; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
+void check_scenes(const std::vector<std::string>& scenes) {
+  for (const std::string& text : scenes) {
+    SceneCheck check;
+    const bool valid = nlohmann::json::sax_parse(text, &check);
+    ROADCAST_FUZZ_CHECK(valid || check.nulls, "a scene that is not JSON");
+    ROADCAST_FUZZ_CHECK(!check.nulls, "a scene with a null (a number that was not finite)");
+    ROADCAST_FUZZ_CHECK(check.top_object && text.front() == '{', "a scene that is not a JSON object");
+  }
+}
+
 }  // namespace
 
 Pipeline::Pipeline(const PipelineConfigs& c)
@@ -130,7 +165,13 @@ Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::Trajector
       spectral_(c.spectral, std::move(spectral), counters_, [this] { return now_ns_; }),
       behavior_(c.behavior, counters_, [this] { return now_ns_; }),
       learned_behavior_(c.behavior, std::move(behavior.model), behavior.model_id, counters_, [this] { return now_ns_; }),
-      autoware_(c.autoware, counters_, [this] { return now_ns_; }) {}
+      autoware_(c.autoware, counters_, [this] { return now_ns_; }),
+      view_(view::AssemblyLimits{}, [this] { return now_ns_; }) {}
+
+template <typename Sample>
+void Pipeline::to_view(const Sample& sample) {
+  check_scenes(view_.process(sample));
+}
 
 template <typename Sample>
 void Pipeline::to_autoware(const Sample& sample) {
@@ -154,10 +195,13 @@ void Pipeline::trajectory_forecast(const ::roadcast_msgs::msg::TrajectoryForecas
   }
   to_autoware(frame);
   to_autoware(sample);
+  to_view(frame);
+  to_view(sample);
 }
 
 void Pipeline::agents(const ::roadcast_msgs::msg::AgentFrame& sample) {
   to_autoware(sample);
+  to_view(sample);
   ::roadcast_msgs::msg::BehaviorForecast labels;
   if (learned_behavior_.process(sample, labels)) check_reads_back<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>(labels);
   ::roadcast_msgs::msg::TrajectoryForecast forecast;
@@ -173,6 +217,7 @@ void Pipeline::agents(const ::roadcast_msgs::msg::AgentFrame& sample) {
 }
 
 void Pipeline::graph(const ::roadcast_msgs::msg::TrafficGraph& sample) {
+  to_view(sample);
   ::roadcast_msgs::msg::SpectrumForecast out;
   if (!spectral_.process(sample, out)) return;
   check_reads_back<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(out);
@@ -212,6 +257,7 @@ void Pipeline::advance(std::int64_t ns) {
   behavior_.housekeeping();
   learned_behavior_.housekeeping();
   autoware_.housekeeping();
+  check_scenes(view_.expire());
 }
 
 }  // namespace roadcast::fuzz

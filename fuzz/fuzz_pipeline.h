@@ -1,8 +1,11 @@
 // The services' sample steps (dds/service_steps.h), by default with their default configs and
 // shipped models, chained as the topics chain them (roadcast-behavior both ways: the learned
 // classifier on rc/agents, the rule on rc/spectrum_forecast; roadcast-autoware on rc/agents and
-// the trajectory forecasts), on a clock the input drives. Every message a step publishes must
-// serialize and read back, and every forecast must be finite with positive sigmas.
+// the trajectory forecasts; roadcast-view on the input samples and the graphs: what it draws of the
+// services' own forecasts is what check_finite checks, and drawing them under ASan would cost
+// the target two thirds of its runs), on a clock the input drives. Every message a step publishes
+// must serialize and read back, every forecast must be finite with positive sigmas, and every
+// scene the view shows must be JSON without a null.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +14,7 @@
 #include "core/scene.h"
 #include "core/service_counters.h"
 #include "dds/service_steps.h"
+#include "dds/view_step.h"
 #include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcast.h"
 
@@ -34,14 +38,14 @@ class Pipeline {
   // Default configs, and predictors shared by every pipeline of this process: the shipped models
   // read once (a predictor keeps no state between calls; the stages keep it all).
   static std::unique_ptr<Pipeline> with_shared_models();
-  // One sample into roadcast-graph, roadcast-trajectory and the learned roadcast-behavior; the
-  // graph published goes on.
+  // One sample into roadcast-graph, roadcast-trajectory, the learned roadcast-behavior and
+  // roadcast-view; the graph published goes on.
   void agents(const ::roadcast_msgs::msg::AgentFrame& sample);
-  // One sample into roadcast-spectral; the forecast published goes on.
+  // One sample into roadcast-spectral and roadcast-view; the forecast published goes on.
   void graph(const ::roadcast_msgs::msg::TrafficGraph& sample);
   // One sample into the rule's roadcast-behavior.
   void spectrum(const ::roadcast_msgs::msg::SpectrumForecast& sample);
-  // One sample into roadcast-autoware, after a frame of its key (source, stamp, sequence) holding
+  // One sample into roadcast-autoware and roadcast-view, after a frame of its key (source, stamp, sequence) holding
   // an agent for each id it forecasts, so that a whole sample completes its frame.
   void trajectory_forecast(const ::roadcast_msgs::msg::TrajectoryForecast& sample);
   // The receiver's clock moves on, and every step does its housekeeping.
@@ -53,6 +57,8 @@ class Pipeline {
   // An rc/agents or rc/trajectory_forecast sample into roadcast-autoware.
   template <typename Sample>
   void to_autoware(const Sample& sample);
+  template <typename Sample>
+  void to_view(const Sample& sample);
 
   Pipeline(const PipelineConfigs& configs, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
            std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior);
@@ -66,6 +72,7 @@ class Pipeline {
   dds::BehaviorStep behavior_;
   dds::LearnedBehaviorStep learned_behavior_;
   dds::AutowareStep autoware_;
+  dds::ViewStep view_;
 };
 
 }  // namespace roadcast::fuzz

@@ -43,9 +43,20 @@ endif()
 roadcast_module(security roadcast_core fmt::fmt)
 # roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects.
 roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
+# roadcast-view's frames and scenes (Foxglove's SceneUpdate as JSON).
+roadcast_module(view roadcast_core roadcast_forecast roadcast_behavior nlohmann_json::nlohmann_json fmt::fmt)
+# A Foxglove WebSocket server on Debian's websocketpp and standalone asio, which build as C++17
+# only (websocketpp 0.8's templates are not C++20); its header keeps them out of its users.
+find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
+find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
+find_package(Threads REQUIRED)
+roadcast_module(websocket nlohmann_json::nlohmann_json Threads::Threads)
+set_target_properties(roadcast_websocket PROPERTIES CXX_STANDARD 17)
+target_include_directories(roadcast_websocket SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE_DIR} ${ASIO_INCLUDE_DIR})
+target_compile_definitions(roadcast_websocket PRIVATE ASIO_STANDALONE)
 roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)
 
 # The DDS glue: the only module that includes Fast DDS.
-roadcast_module(dds roadcast_core roadcast_autoware roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog)
+roadcast_module(dds roadcast_core roadcast_autoware roadcast_view roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
   ROADCAST_SECURE_DDS_PROFILE="${ROADCAST_SECURE_DDS_PROFILE}")

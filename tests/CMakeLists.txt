@@ -25,6 +25,10 @@ roadcast_test(cluster_test roadcast_cluster)
 roadcast_test(security_test roadcast_security)
 roadcast_test(mcap_test roadcast_mcap roadcast_schemas)
 roadcast_test(autoware_adapter_test roadcast_autoware)
+roadcast_test(view_scene_test roadcast_view)
+roadcast_test(view_assembly_test roadcast_view)
+roadcast_test(json_writer_test roadcast_view)
+roadcast_test(foxglove_protocol_test roadcast_websocket)
 roadcast_test(keystore_test roadcast_security)
 roadcast_test(readers_test roadcast_data)
 roadcast_test(synthetic_test roadcast_data)
@@ -88,9 +92,10 @@ endif()
 
 add_test(NAME Demo.LivePipelineAndCleanStop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 71)
-add_test(NAME Demo.SecuredLivePipelineAndCleanStop
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 98 --secure)
-set_tests_properties(Demo.LivePipelineAndCleanStop Demo.SecuredLivePipelineAndCleanStop PROPERTIES TIMEOUT 120)
+# Secured, with the live view too (its own identity in the keystore).
+add_test(NAME Demo.SecuredLivePipelineWithViewAndCleanStop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 98 --secure --view)
+set_tests_properties(Demo.LivePipelineAndCleanStop Demo.SecuredLivePipelineWithViewAndCleanStop PROPERTIES TIMEOUT 120)
 
 add_test(NAME Tools.TrainResumeEvaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
@@ -119,6 +124,14 @@ add_test(NAME Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/autoware_adapter_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record> $<TARGET_FILE:roadcast-echo>)
 set_tests_properties(Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInputs PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# roadcast-view through Foxglove's WebSocket client and headless Chromium on a live pipeline; the
+# page's screenshot is kept in the build's tests/view-output.
+add_test(NAME Interop.ViewSeenByFoxglovesClientAndHeadlessChromium
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/view_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-view> $<TARGET_FILE:roadcast-echo>
+                 ${CMAKE_CURRENT_BINARY_DIR}/view-output)
+set_tests_properties(Interop.ViewSeenByFoxglovesClientAndHeadlessChromium PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
 find_package(CycloneDDS QUIET)

@@ -68,7 +68,7 @@ AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core
   return r;
 }
 
-AdapterStage::Result AdapterStage::add_forecast(ForecastPart part, PredictedObjects& out) {
+AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part, PredictedObjects& out) {
   Result r;
   if (source_id_refused(part.source_id, r.validation)) return r;
   if (part.agents.size() > config_.validation().max_agents()) {

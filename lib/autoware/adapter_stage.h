@@ -27,7 +27,7 @@ class AdapterStage {
     bool published = false;
   };
   Result add_agents(const std::string& source_id, core::Frame frame, PredictedObjects& out);
-  Result add_forecast(ForecastPart part, PredictedObjects& out);
+  Result add_forecast(forecast::ForecastPart part, PredictedObjects& out);
   // Gives up the frames that waited too long.
   void expire();
   std::size_t pending_frames() const { return join_.pending(); }

@@ -49,7 +49,7 @@ std::optional<JoinedFrame> FrameJoin::add_agents(const std::string& source_id, c
   return complete_if_ready(pending_.find(key));
 }
 
-std::optional<JoinedFrame> FrameJoin::add_forecast(ForecastPart part, PartRefusal& refusal) {
+std::optional<JoinedFrame> FrameJoin::add_forecast(forecast::ForecastPart part, PartRefusal& refusal) {
   refusal = PartRefusal::kNone;
   const Key key{part.source_id, part.stamp_ns, part.sequence};
   Pending& p = entry(key);

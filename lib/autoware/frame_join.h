@@ -16,19 +16,10 @@
 
 #include "core/frame.h"
 #include "core/receiver_clock.h"
+#include "forecast/forecast_part.h"
 #include "forecast/trajectory_stage.h"
 
 namespace roadcast::autoware {
-
-struct ForecastPart {
-  std::string source_id;
-  std::int64_t stamp_ns = 0;
-  std::uint64_t sequence = 0;
-  std::int64_t step_ns = 0;
-  std::uint32_t shard_index = 0;
-  std::uint32_t shard_count = 1;
-  std::vector<forecast::AgentForecast> agents;
-};
 
 struct JoinedFrame {
   std::string source_id;
@@ -46,7 +37,7 @@ class FrameJoin {
 
   // The frame, when this part completes it.
   std::optional<JoinedFrame> add_agents(const std::string& source_id, core::Frame frame, PartRefusal& refusal);
-  std::optional<JoinedFrame> add_forecast(ForecastPart part, PartRefusal& refusal);
+  std::optional<JoinedFrame> add_forecast(forecast::ForecastPart part, PartRefusal& refusal);
   // Gives up the frames waiting for longer than max_wait; returns how many. The adds give up the
   // oldest beyond max_pending themselves; gave_up() counts both.
   std::size_t expire();

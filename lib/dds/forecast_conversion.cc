@@ -141,12 +141,12 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
   }
 }
 
-std::optional<autoware::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m, std::string& error) {
+std::optional<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m, std::string& error) {
   if (m.shard_count() == 0 || m.shard_index() >= m.shard_count()) {
     error = "shard_index " + std::to_string(m.shard_index()) + " of shard_count " + std::to_string(m.shard_count());
     return std::nullopt;
   }
-  autoware::ForecastPart part;
+  forecast::ForecastPart part;
   part.source_id = m.source_id();
   part.stamp_ns = m.stamp_ns();
   part.sequence = m.sequence_number();

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "autoware/frame_join.h"
+#include "forecast/forecast_part.h"
 #include "behavior/behavior_stage.h"
 #include "behavior_config.pb.h"
 #include "forecast/spectrum_forecast.h"
@@ -29,9 +29,9 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
                            std::int64_t step_ns, const core::AgentShard& shard, const std::vector<forecast::AgentForecast>& forecasts,
                            ::roadcast_msgs::msg::TrajectoryForecast& m);
 
-// An rc/trajectory_forecast sample as roadcast-autoware joins it; nullopt (and `error`) when
+// An rc/trajectory_forecast sample as roadcast-autoware and roadcast-view join it; nullopt (and `error`) when
 // malformed: a mode whose sequences differ in length, a shard index not below its count.
-std::optional<autoware::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m, std::string& error);
+std::optional<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m, std::string& error);
 
 // horizon_s: how far ahead the labels look (the rule: the forecast's horizon; the learned
 // classifier labels the driver from the observed window: 0).

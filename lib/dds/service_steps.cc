@@ -136,7 +136,7 @@ bool AutowareStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::aut
 bool AutowareStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& sample,
                            ::autoware_perception_msgs::msg::PredictedObjects& out) {
   std::string error;
-  std::optional<autoware::ForecastPart> part = to_forecast_part(sample, error);
+  std::optional<forecast::ForecastPart> part = to_forecast_part(sample, error);
   if (!part) {
     logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
     return false;

@@ -19,6 +19,8 @@ const std::vector<TopicGrant>& program_grants() {
       // Autoware's topic is the adapter's default output; a deployment that renames it grants its own.
       {"roadcast-autoware", {kAutowareObjectsTopic, kStatusTopic}, {kAgentsTopic, kTrajectoryForecastTopic}},
       {"roadcast-replay", {kAgentsTopic}, {}},
+      // The live view only reads: each frame's parts and every stage's status.
+      {"roadcast-view", {}, {kAgentsTopic, kGraphTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},
       {"roadcast-echo", {}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},
       // Its floor probe is a child process of the same identity, publisher and reader of the probe topic.
       {"roadcast-loadtest", {kLoadProbeTopic}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic, kLoadProbeTopic}},

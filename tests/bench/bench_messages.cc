@@ -3,7 +3,8 @@
 // serialized to CDR by its type support, for every agent of a frame (6 modes of 30 steps). And
 // what roadcast-autoware adds to such a frame: the forecast sample read into the join, the frame
 // built as Autoware's objects (dds::AutowareStep, both samples), the PredictedObjects message
-// converted and serialized. Run: build/tests/bench/bench_messages
+// converted and serialized. And what roadcast-view sends for such a frame: its SceneUpdate built
+// and written as JSON text. Run: build/tests/bench/bench_messages
 #include <benchmark/benchmark.h>
 
 #include "core/service_counters.h"
@@ -13,6 +14,7 @@
 #include "dds/service_steps.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "view/scene_update.h"
 
 namespace {
 
@@ -122,5 +124,26 @@ void AutowareMessageSerialization(benchmark::State& state) {
   serialize_each_iteration<::autoware_perception_msgs::msg::PredictedObjectsPubSubType>(state, m);
 }
 BENCHMARK(AutowareMessageSerialization)->Arg(270)->Unit(benchmark::kMicrosecond);
+
+// roadcast-view's work per frame shown: the SceneUpdate (boxes, 6 mode paths, 3 ellipses per
+// agent; the DGG's edges) and its JSON text.
+void ViewSceneUpdatePerFrame(benchmark::State& state) {
+  const int agents = static_cast<int>(state.range(0));
+  view::ViewFrame f;
+  f.source_id = "synthetic";
+  f.frame = dds::to_core_frame(agent_frame(agents, 1, 2));
+  f.step_ns = 100'000'000;
+  f.forecasts = forecasts(agents);
+  for (int a = 0; a + 1 < agents; ++a) f.edges.emplace_back(a, a + 1);
+  f.has_graph = true;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string text = view::scene_update(f);
+    bytes = text.size();
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(ViewSceneUpdatePerFrame)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

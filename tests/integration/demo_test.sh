@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# deploy/demo.sh on an existing build, on DOMAIN with any further demo flags (--secure): live
-# forecasts from both output topics, the status of all four stages, and no process left behind.
+# deploy/demo.sh on an existing build, on DOMAIN with any further demo flags (--secure, --view):
+# live forecasts from both output topics, the status of all four stages, with --view the page
+# served and frames shown, and no process left behind.
 set -u
 root=$1 build=$2 domain=$3
 shift 3
-out=$(ROADCAST_SKIP_BUILD=1 ROADCAST_BUILD_DIR="$build" ROADCAST_DEMO_DOMAIN=$domain timeout 90 "$root/deploy/demo.sh" --duration 5 "$@" 2>&1)
+out=$(ROADCAST_SKIP_BUILD=1 ROADCAST_VIEW_PORT=0 ROADCAST_BUILD_DIR="$build" ROADCAST_DEMO_DOMAIN=$domain timeout 90 "$root/deploy/demo.sh" --duration 5 "$@" 2>&1)
 rc=$?
 echo "$out" | tail -8
 fail=0
@@ -14,7 +15,12 @@ echo "$out" | grep -q "^rc/behavior source synthetic-ring-seed1 .* agents 120" |
 for s in graph trajectory spectral behavior; do
   echo "$out" | grep -q "^rc/status roadcast-$s .* RUNNING" || { echo "no status of roadcast-$s"; fail=1; }
 done
-if [ "${1:-}" = --secure ]; then
+if [[ " $* " == *" --view "* ]]; then
+  echo "$out" | grep -q "^demo: live view at http://127.0.0.1:[0-9]*/" || { echo "the demo did not say where the view is"; fail=1; }
+  shown=$(echo "$out" | sed -n 's/^demo: roadcast-view stopped: \([0-9]*\) frames shown.*/\1/p')
+  [ "${shown:-0}" -gt 10 ] || { echo "the view showed ${shown:-no} frames"; fail=1; }
+fi
+if [[ " $* " == *" --secure "* ]]; then
   echo "$out" | grep -q "under DDS Security" || { echo "the demo did not say it ran secured"; fail=1; }
 fi
 sleep 0.5

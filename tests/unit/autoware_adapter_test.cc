@@ -48,9 +48,9 @@ forecast::TrajectoryMode mode(double probability, double x, double y, double dx,
   return m;
 }
 
-ForecastPart part(const std::string& source, std::int64_t stamp_ns, std::uint64_t sequence, std::uint32_t shard_index,
+forecast::ForecastPart part(const std::string& source, std::int64_t stamp_ns, std::uint64_t sequence, std::uint32_t shard_index,
                   std::uint32_t shard_count, std::vector<forecast::AgentForecast> agents) {
-  ForecastPart p;
+  forecast::ForecastPart p;
   p.source_id = source;
   p.stamp_ns = stamp_ns;
   p.sequence = sequence;

@@ -17,7 +17,7 @@
 #include "dds/topics.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
-#include "sample_json.h"
+#include "dds/sample_json.h"
 
 namespace roadcast {
 namespace {
@@ -71,16 +71,16 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
     if (o.timeout_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) break;
     reader.wait(std::chrono::milliseconds(100));
     while (reader.take(sample)) {
-      const double age_ms = static_cast<double>(dds::wall_clock_ns() - echo::stamp_ns_of(sample)) * 1e-6;
+      const double age_ms = static_cast<double>(dds::wall_clock_ns() - dds::stamp_ns_of(sample)) * 1e-6;
       ++received;
       if ((received - 1) % o.every != 0) continue;
       if (o.json) {
-        nlohmann::json j = echo::to_json(sample);
+        nlohmann::json j = dds::to_json(sample);
         j["topic"] = topic;
         j["age_ms"] = age_ms;
         print(j.dump());
       } else {
-        print(fmt::format("{} {} age {:.2f} ms", topic, echo::summary(sample), age_ms));
+        print(fmt::format("{} {} age {:.2f} ms", topic, dds::summary(sample), age_ms));
       }
       if (o.count > 0 && ++seen >= o.count) return 0;
     }

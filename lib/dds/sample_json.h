@@ -1,5 +1,6 @@
-// Every RoadCast topic type as JSON (roadcast-echo --json) and as one readable line; Autoware's
-// PredictedObjects (roadcast-autoware's output) with the field names of its .msg files.
+// Every RoadCast topic type as JSON (roadcast-echo --json, roadcast-view's status channel) and as
+// one readable line; Autoware's PredictedObjects (roadcast-autoware's output) with the field names
+// of its .msg files.
 #pragma once
 
 #include <string>
@@ -9,7 +10,7 @@
 #include "roadcast_dds/autoware_perception.h"
 #include "roadcast_dds/roadcast.h"
 
-namespace roadcast::echo {
+namespace roadcast::dds {
 
 nlohmann::json to_json(const ::roadcast_msgs::msg::AgentFrame& s);
 nlohmann::json to_json(const ::roadcast_msgs::msg::TrafficGraph& s);
@@ -34,4 +35,4 @@ std::int64_t stamp_ns_of(const T& s) {
 }
 std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::PredictedObjects& s);
 
-}  // namespace roadcast::echo
+}  // namespace roadcast::dds

@@ -1,0 +1,68 @@
+#include "dds/view_step.h"
+
+#include <spdlog/spdlog.h>
+
+#include "dds/agent_frame_conversion.h"
+#include "dds/forecast_conversion.h"
+#include "dds/view_conversion.h"
+
+namespace roadcast::dds {
+
+ViewStep::ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock) : assembly_(limits, std::move(clock)) {}
+
+std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::AgentFrame& s) {
+  core::Frame frame = to_core_frame(s);
+  const core::ValidationResult v = validator_.validate(frame);
+  if (!v.frame_accepted) {
+    refuse(s.source_id(), "agents", v.rejections.front().detail);
+    return {};
+  }
+  counts_.agents_refused += v.rejections.size();
+  return show(assembly_.add_agents(s.source_id(), s.sequence_number(), std::move(frame)));
+}
+
+std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrafficGraph& s) {
+  std::string error;
+  auto edges = graph_edges(s, error);
+  if (!edges) {
+    refuse(s.source_id(), "graph", error);
+    return {};
+  }
+  return show(assembly_.add_graph(s.source_id(), s.stamp_ns(), s.sequence_number(), std::move(*edges)));
+}
+
+std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
+  std::string error;
+  auto part = to_forecast_part(s, error);
+  if (!part) {
+    refuse(s.source_id(), "trajectory forecast", error);
+    return {};
+  }
+  return show(assembly_.add_forecast(std::move(*part)));
+}
+
+std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::BehaviorForecast& s) {
+  return show(assembly_.add_labels(s.source_id(), s.stamp_ns(), s.sequence_number(), behavior_labels(s)));
+}
+
+std::vector<std::string> ViewStep::expire() { return show(assembly_.expire()); }
+
+ViewStep::Counts ViewStep::counts() const {
+  Counts c = counts_;
+  c.assembly = assembly_.counts();
+  return c;
+}
+
+std::vector<std::string> ViewStep::show(const std::vector<view::ViewFrame>& frames) {
+  std::vector<std::string> scenes;
+  for (const view::ViewFrame& f : frames) scenes.push_back(view::scene_update(f));
+  counts_.frames_shown += frames.size();
+  return scenes;
+}
+
+void ViewStep::refuse(const std::string& source_id, const char* what, const std::string& why) {
+  ++counts_.samples_refused;
+  spdlog::warn("{} of source \"{}\" refused: {}", what, source_id, why);
+}
+
+}  // namespace roadcast::dds

@@ -1,0 +1,48 @@
+// roadcast-view's processing of its four input topics, free of sockets: each sample checked and
+// converted (rc/agents as the services check frames; a graph edge outside its rows, a malformed
+// trajectory forecast refused with the reason logged), the frame's parts assembled
+// (view::SceneAssembly) and each frame shown as a SceneUpdate's JSON text. Not thread-safe: the
+// caller serializes the calls.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/frame_validator.h"
+#include "core/receiver_clock.h"
+#include "roadcast_dds/roadcast.h"
+#include "view/scene_assembly.h"
+#include "view/scene_update.h"
+
+namespace roadcast::dds {
+
+class ViewStep {
+ public:
+  explicit ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock = core::steady_now_ns);
+
+  // Each returns the SceneUpdates of the frames it shows, oldest first.
+  std::vector<std::string> process(const ::roadcast_msgs::msg::AgentFrame& sample);
+  std::vector<std::string> process(const ::roadcast_msgs::msg::TrafficGraph& sample);
+  std::vector<std::string> process(const ::roadcast_msgs::msg::TrajectoryForecast& sample);
+  std::vector<std::string> process(const ::roadcast_msgs::msg::BehaviorForecast& sample);
+  // The frames that waited long enough.
+  std::vector<std::string> expire();
+
+  struct Counts {
+    std::uint64_t frames_shown = 0;
+    std::uint64_t samples_refused = 0;
+    std::uint64_t agents_refused = 0;
+    view::SceneAssembly::Counts assembly;
+  };
+  Counts counts() const;
+
+ private:
+  std::vector<std::string> show(const std::vector<view::ViewFrame>& frames);
+  void refuse(const std::string& source_id, const char* what, const std::string& why);
+
+  core::FrameValidator validator_;
+  view::SceneAssembly assembly_;
+  Counts counts_;
+};
+
+}  // namespace roadcast::dds

@@ -1,0 +1,180 @@
+// roadcast-view: RoadCast seen live. Serves on 127.0.0.1:8765 by default (another address only
+// with --address) (a) the Foxglove WebSocket protocol, foxglove.websocket.v1, with two JSON
+// channels: /roadcast/scene, one foxglove.SceneUpdate per frame shown (agents as boxes coloured by
+// behavior, DGG edges, each mode's mean path, the most likely mode's 2σ ellipses), and
+// /roadcast/status, every stage's rc/status; and (b) on the same port, over HTTP, a page of its
+// own that draws the same stream as a bird's-eye view with every stage's health and a pause/step
+// control. Frames are assembled from rc/agents, rc/graph, rc/trajectory_forecast and rc/behavior
+// (view::SceneAssembly) and shown once, in the order their agents came.
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "core/program_setup.h"
+#include "core/stop_signal.h"
+#include "dds/participant.h"
+#include "dds/program_options.h"
+#include "dds/sample_json.h"
+#include "dds/status_publisher.h"
+#include "dds/topics.h"
+#include "dds/view_step.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+#include "view/wire_json.h"
+#include "view_files.h"
+#include "websocket/foxglove_server.h"
+
+namespace roadcast {
+namespace {
+
+namespace rc = ::roadcast_msgs::msg;
+
+constexpr std::uint32_t kSceneChannel = 1;
+constexpr std::uint32_t kStatusChannel = 2;
+
+struct ViewOptions {
+  websocket::ServerOptions server;
+  double max_buffered_mb = 16;
+  view::AssemblyLimits limits;
+  double max_wait_s = 0.5;
+  std::size_t max_sources = 64;
+};
+
+std::vector<websocket::Channel> channels() {
+  return {{kSceneChannel, "/roadcast/scene", "json", "foxglove.SceneUpdate", view_files::text("schemas/scene_update.schema.json"), "jsonschema"},
+          {kStatusChannel, "/roadcast/status", "json", "roadcast_msgs/msg/ServiceStatus",
+           view_files::text("schemas/service_status.schema.json"), "jsonschema"}};
+}
+
+std::vector<websocket::HttpFile> page_files() {
+  return {{"/", "text/html; charset=utf-8", view_files::text("page/index.html")},
+          {"/view.js", "text/javascript; charset=utf-8", view_files::text("page/view.js")},
+          {"/view.css", "text/css; charset=utf-8", view_files::text("page/view.css")}};
+}
+
+bool is_loopback(const std::string& address) { return address.rfind("127.", 0) == 0 || address == "::1"; }
+
+// The frames as they are assembled (dds::ViewStep), each sent as a SceneUpdate; statuses as they come.
+class Viewer {
+ public:
+  Viewer(const view::AssemblyLimits& limits, websocket::FoxgloveServer& server) : step_(limits), server_(server) {}
+
+  template <typename Sample>
+  void process(const Sample& s) {
+    std::lock_guard lock(mutex_);
+    send(step_.process(s));
+  }
+  void status(const rc::ServiceStatus& s) { server_.publish(kStatusChannel, dds::wall_clock_ns(), view::wire_json(dds::to_json(s))); }
+  void expire() {
+    std::lock_guard lock(mutex_);
+    send(step_.expire());
+  }
+  dds::ViewStep::Counts counts() {
+    std::lock_guard lock(mutex_);
+    return step_.counts();
+  }
+
+ private:
+  void send(std::vector<std::string> scenes) {
+    for (std::string& s : scenes) server_.publish(kSceneChannel, dds::wall_clock_ns(), std::move(s));
+  }
+
+  std::mutex mutex_;
+  dds::ViewStep step_;
+  websocket::FoxgloveServer& server_;
+};
+
+template <typename T, typename PubSubType>
+class ViewedTopic {
+ public:
+  template <typename Handler>
+  ViewedTopic(dds::DdsParticipant& participant, const char* topic, const eprosima::fastdds::dds::DataReaderQos& qos, Handler handler)
+      : reader_(participant, topic, qos) {
+    reader_.on_data([this, handler] {
+      std::int64_t source_ns = 0;
+      while (reader_.take(sample_, source_ns)) handler(sample_);
+    });
+  }
+
+ private:
+  T sample_;
+  dds::Reader<T, PubSubType> reader_;  // last: its callback uses the member above
+};
+
+int run(int argc, char** argv) {
+  CLI::App app{"roadcast-view: RoadCast live, for Foxglove and for a browser. Serves the Foxglove WebSocket protocol "
+               "(foxglove.websocket.v1: /roadcast/scene as foxglove.SceneUpdate, /roadcast/status) and, on the same port, "
+               "a page of its own (http://ADDRESS:PORT/) drawing the same stream with every stage's health."};
+  dds::CommonOptions common;
+  ViewOptions o;
+  dds::add_common_options(app, common, "roadcast-view");
+  app.add_option("--address", o.server.address, "The address to serve on; anything but loopback is reachable from other hosts")
+      ->capture_default_str();
+  app.add_option("--port", o.server.port, "The TCP port (0: any free one, logged)")->capture_default_str();
+  app.add_option("--max-clients", o.server.max_clients, "Connections served at once; more are refused")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}))
+      ->capture_default_str();
+  app.add_option("--max-buffered-mb", o.max_buffered_mb,
+                 "A client with more than this many MB not yet sent to it is skipped, message by message, until it catches up")
+      ->check(CLI::Range(0.1, 1024.0))
+      ->capture_default_str();
+  app.add_option("--max-sources", o.max_sources, "Sources shown at once; a further one replaces the least recently heard")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{4096}))
+      ->capture_default_str();
+  app.add_option("--max-wait", o.max_wait_s, "Seconds a frame waits for its graph, forecasts and labels before it is shown without them")
+      ->check(CLI::Range(0.01, 10.0))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  dds::setup_logging("roadcast-view", common);
+  core::install_stop_signal_handlers();
+
+  return core::exit_code_of([&] {
+    o.server.max_buffered_bytes = static_cast<std::size_t>(o.max_buffered_mb * 1e6);
+    o.limits.max_sources = o.max_sources;
+    o.limits.max_wait_ns = std::llround(o.max_wait_s * 1e9);
+    if (!is_loopback(o.server.address)) spdlog::warn("serving on {}: reachable from other hosts, without authentication", o.server.address);
+    // Listening first: a port in use fails the start before anything joins the domain.
+    websocket::FoxgloveServer server(o.server, channels(), page_files());
+    Viewer viewer(o.limits, server);
+
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
+    const auto data_qos = dds::data_reader_qos();
+    ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic, data_qos,
+                                                                [&](const auto& s) { viewer.process(s); });
+    ViewedTopic<rc::TrafficGraph, rc::TrafficGraphPubSubType> graph(participant, dds::kGraphTopic, data_qos,
+                                                                   [&](const auto& s) { viewer.process(s); });
+    ViewedTopic<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic, data_qos,
+                                                                                   [&](const auto& s) { viewer.process(s); });
+    ViewedTopic<rc::BehaviorForecast, rc::BehaviorForecastPubSubType> behavior(participant, dds::kBehaviorTopic, data_qos,
+                                                                              [&](const auto& s) { viewer.process(s); });
+    ViewedTopic<rc::ServiceStatus, rc::ServiceStatusPubSubType> status(participant, dds::kStatusTopic, dds::status_reader_qos(),
+                                                                      [&](const auto& s) { viewer.status(s); });
+    spdlog::info("roadcast-view on domain {} ({}): http://{}:{}/ and ws://{}:{} (foxglove.websocket.v1)", common.domain,
+                 common.profile_path(), o.server.address, server.port(), o.server.address, server.port());
+
+    auto last_progress = std::chrono::steady_clock::now();
+    while (!core::stop_requested()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      viewer.expire();
+      if (const auto now = std::chrono::steady_clock::now(); now - last_progress >= std::chrono::seconds(10)) {
+        last_progress = now;
+        const auto c = viewer.counts();
+        const auto s = server.stats();
+        spdlog::info("{} frames shown, {} clients, {} messages sent, {} skipped (slow clients), {} samples refused, {} parts dropped",
+                     c.frames_shown, s.clients, s.messages_sent, s.messages_skipped, c.samples_refused, c.assembly.parts_dropped);
+      }
+    }
+    const auto c = viewer.counts();
+    const auto s = server.stats();
+    spdlog::info("roadcast-view stopped: {} frames shown, {} connections, {} messages sent, {} skipped, {} client messages refused",
+                 c.frames_shown, s.connections, s.messages_sent, s.messages_skipped, s.client_messages_refused);
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace roadcast
+
+int main(int argc, char** argv) { return roadcast::run(argc, argv); }
