@@ -25,7 +25,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen
   cyclonedds-dev cyclonedds-tools
   libsystemd-dev zlib1g-dev libzstd-dev
-  libwebsocketpp-dev libasio-dev chromium
+  libwebsocketpp-dev libasio-dev chromium fonts-liberation
   clang-14 libclang-rt-14-dev
   tcpdump iproute2 procps python3
   openssl libxml2-utils

@@ -85,6 +85,27 @@ JsonWriter& JsonWriter::value(double v) {
   return *this;
 }
 
+JsonWriter& JsonWriter::value_mm(double v) {
+  if (!(std::abs(v) < 1e15)) return value(v);  // and NaN
+  separate();
+  // In integer millimetres: integer formatting is several times faster than fixed-point.
+  const long long mm = std::llround(v * 1000.0);
+  const unsigned long long magnitude = mm < 0 ? 0ULL - static_cast<unsigned long long>(mm) : static_cast<unsigned long long>(mm);
+  char buffer[32];
+  char* end = buffer;
+  if (mm < 0) *end++ = '-';
+  end = std::to_chars(end, buffer + sizeof buffer, magnitude / 1000).ptr;
+  if (unsigned frac = static_cast<unsigned>(magnitude % 1000); frac != 0) {
+    *end++ = '.';
+    const char digits[3] = {static_cast<char>('0' + frac / 100), static_cast<char>('0' + frac / 10 % 10), static_cast<char>('0' + frac % 10)};
+    int n = 3;
+    while (digits[n - 1] == '0') --n;  // 12.500 -> 12.5
+    for (int i = 0; i < n; ++i) *end++ = digits[i];
+  }
+  out_.append(buffer, end);
+  return *this;
+}
+
 JsonWriter& JsonWriter::value(std::int64_t v) {
   separate();
   char buffer[24];

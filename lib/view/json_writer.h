@@ -1,6 +1,7 @@
 // JSON text written as it goes, for roadcast-view's SceneUpdates: a frame of 270 agents is about
 // 200,000 numbers, which nlohmann::json's tree of objects took 90 ms to build and print; written
-// straight (numbers by std::to_chars, in the shortest form that reads back the same) 7.6 ms. Strings are
+// straight (numbers by std::to_chars, in the shortest form that reads back the same, or in
+// millimetres) a fraction of that. Strings are
 // escaped, and bytes that are not UTF-8 written as U+FFFD (a hostile source's ids need not be
 // UTF-8); a non-finite number, which JSON cannot carry, is written as null.
 #pragma once
@@ -19,6 +20,9 @@ class JsonWriter {
   JsonWriter& end_array();
   JsonWriter& key(std::string_view name);  // of the object's next member
   JsonWriter& value(double v);
+  // v to the millimetre, the text without trailing zeros: a point drawn, for which the shortest
+  // exact form would be twice the text.
+  JsonWriter& value_mm(double v);
   JsonWriter& value(std::int64_t v);
   JsonWriter& value(int v) { return value(static_cast<std::int64_t>(v)); }
   JsonWriter& value(bool v);

@@ -43,6 +43,12 @@ void point(JsonWriter& w, double x, double y, double z = 0.0) {
   w.begin_object().key("x").value(x).key("y").value(y).key("z").value(z).end_object();
 }
 
+// A point of a line (a path, an ellipse, an edge) to the millimetre: a 270-agent frame's text is
+// 4.4 MB with every digit and 2.8 MB so; the agents' own poses stay exact.
+void line_point(JsonWriter& w, double x, double y, double z = 0.0) {
+  w.begin_object().key("x").value_mm(x).key("y").value_mm(y).key("z").value_mm(z).end_object();
+}
+
 void pose(JsonWriter& w, double x, double y, double z, double yaw) {
   w.begin_object().key("position");
   point(w, x, y, z);
@@ -109,7 +115,7 @@ void ellipse(JsonWriter& w, const forecast::GaussianStep& g, int n) {
   for (int i = 0; i < n; ++i) {
     const double t = 2 * std::numbers::pi * i / n;
     const double u = std::cos(t), v = std::sin(t);
-    point(w, g.mean_x_m + sx * u, g.mean_y_m + sy * (r * u + q * v));
+    line_point(w, g.mean_x_m + sx * u, g.mean_y_m + sy * (r * u + q * v));
   }
   end_line(w, kEllipseColor);
 }
@@ -133,8 +139,8 @@ void agent_entity(JsonWriter& w, const ViewFrame& f, const core::Agent& a, const
     for (const forecast::TrajectoryMode& m : forecast->modes) {
       if (!drawable(m)) continue;
       begin_line(w, kLineStrip, 0.08);
-      point(w, a.x_m, a.y_m);
-      for (std::size_t s = 0; s < m.steps.size(); ++s) point(w, m.steps[s].mean_x_m, m.steps[s].mean_y_m);
+      line_point(w, a.x_m, a.y_m);
+      for (std::size_t s = 0; s < m.steps.size(); ++s) line_point(w, m.steps[s].mean_x_m, m.steps[s].mean_y_m);
       Color c = kModeColor;
       c.a = 0.2 + 0.8 * std::clamp(m.probability, 0.0, 1.0);
       end_line(w, c);
@@ -171,8 +177,8 @@ void frame_entity(JsonWriter& w, const ViewFrame& f, const SceneOptions& o) {
   for (const auto& [i, j] : f.edges) {
     const auto a = agent_of.find(i), b = agent_of.find(j);
     if (a == agent_of.end() || b == agent_of.end()) continue;  // an edge to an agent not in the frame
-    point(w, a->second->x_m, a->second->y_m, 0.05);
-    point(w, b->second->x_m, b->second->y_m, 0.05);
+    line_point(w, a->second->x_m, a->second->y_m, 0.05);
+    line_point(w, b->second->x_m, b->second->y_m, 0.05);
   }
   end_line(w, kEdgeColor);
   end_entity(w);

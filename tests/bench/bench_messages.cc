@@ -134,6 +134,16 @@ void ViewSceneUpdatePerFrame(benchmark::State& state) {
   f.frame = dds::to_core_frame(agent_frame(agents, 1, 2));
   f.step_ns = 100'000'000;
   f.forecasts = forecasts(agents);
+  // Coordinates as they come, with all their digits (the text of 100.0 is short, of 100.3727... not).
+  for (auto& agent : f.frame.agents) agent.x_m += 0.1234567891234 * static_cast<double>(agent.id);
+  for (auto& a : f.forecasts) {
+    for (auto& m : a.modes) {
+      for (std::size_t k = 0; k < m.steps.size(); ++k) {
+        const double t = static_cast<double>(k) + 0.1234567891234 * static_cast<double>(a.id);
+        m.steps.set(k, {100.0 + 1.0123456789 * t, 50.0 - 0.9876543219 * t, 0.1 + 0.0712345 * t, 0.2 + 0.0812345 * t, 0.3});
+      }
+    }
+  }
   for (int a = 0; a + 1 < agents; ++a) f.edges.emplace_back(a, a + 1);
   f.has_graph = true;
   std::size_t bytes = 0;

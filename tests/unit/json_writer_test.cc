@@ -47,5 +47,13 @@ TEST(JsonWriter, StringsAreEscapedAndMadeUtf8AndNonFiniteNumbersAreNull) {
   EXPECT_TRUE(j[5].is_null());
 }
 
+TEST(JsonWriter, MillimetresAreWrittenShortAndRoundedHalfAwayFromZero) {
+  JsonWriter w;
+  w.begin_array();
+  for (const double v : {12.5, 3.0, -0.0004, -1.2345, 0.001, -264.445573349862, 1e20}) w.value_mm(v);
+  w.value_mm(std::numeric_limits<double>::infinity()).end_array();
+  EXPECT_EQ(w.text(), "[12.5,3,0,-1.235,0.001,-264.446,1e+20,null]");
+}
+
 }  // namespace
 }  // namespace roadcast::view
