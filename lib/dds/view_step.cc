@@ -8,7 +8,8 @@
 
 namespace roadcast::dds {
 
-ViewStep::ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock) : assembly_(limits, std::move(clock)) {}
+ViewStep::ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock, std::function<bool()> scenes_wanted)
+    : scenes_wanted_(std::move(scenes_wanted)), assembly_(limits, std::move(clock)) {}
 
 std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::AgentFrame& s) {
   core::Frame frame = to_core_frame(s);
@@ -55,8 +56,9 @@ ViewStep::Counts ViewStep::counts() const {
 
 std::vector<std::string> ViewStep::show(const std::vector<view::ViewFrame>& frames) {
   std::vector<std::string> scenes;
-  for (const view::ViewFrame& f : frames) scenes.push_back(view::scene_update(f));
   counts_.frames_shown += frames.size();
+  if (frames.empty() || !scenes_wanted_()) return scenes;
+  for (const view::ViewFrame& f : frames) scenes.push_back(view::scene_update(f));
   return scenes;
 }
 

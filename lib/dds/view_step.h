@@ -5,6 +5,7 @@
 // caller serializes the calls.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,10 @@ namespace roadcast::dds {
 
 class ViewStep {
  public:
-  explicit ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock = core::steady_now_ns);
+  // scenes_wanted: whether anyone takes the scenes now; when not, frames are still assembled and
+  // counted as shown (the next scene's deletions stay right) but their text is not made.
+  explicit ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock = core::steady_now_ns,
+                    std::function<bool()> scenes_wanted = [] { return true; });
 
   // Each returns the SceneUpdates of the frames it shows, oldest first.
   std::vector<std::string> process(const ::roadcast_msgs::msg::AgentFrame& sample);
@@ -40,6 +44,7 @@ class ViewStep {
   std::vector<std::string> show(const std::vector<view::ViewFrame>& frames);
   void refuse(const std::string& source_id, const char* what, const std::string& why);
 
+  std::function<bool()> scenes_wanted_;
   core::FrameValidator validator_;
   view::SceneAssembly assembly_;
   Counts counts_;

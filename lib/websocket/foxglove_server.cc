@@ -34,6 +34,17 @@ struct FoxgloveServer::Impl {
   std::map<Handle, FoxgloveSession, std::owner_less<Handle>> sessions;
   mutable std::mutex stats_mutex;
   ServerStats stats;
+  std::map<std::uint32_t, std::size_t> subscribers;  // per channel; under stats_mutex
+
+  // After a client's subscriptions change: the clients subscribed to each channel.
+  void count_subscribers() {
+    std::map<std::uint32_t, std::size_t> counts;
+    for (const auto& [h, session] : sessions) {
+      for (const std::uint32_t c : channel_ids) counts[c] += session.subscription_of(c).has_value();
+    }
+    std::lock_guard lock(stats_mutex);
+    subscribers = std::move(counts);
+  }
   std::uint16_t port = 0;
   // Payloads published and not yet sent out: bounded, so that a stalled server thread skips
   // messages rather than queueing them without end.
@@ -80,6 +91,7 @@ struct FoxgloveServer::Impl {
 
   void close(Handle h) {
     sessions.erase(h);
+    count_subscribers();
     std::lock_guard lock(stats_mutex);
     stats.clients = sessions.size();
   }
@@ -94,6 +106,7 @@ struct FoxgloveServer::Impl {
     }
     const std::uint64_t before = it->second.refused();
     if (const auto reply = it->second.handle_text(m->get_payload())) send_text(h, *reply);
+    count_subscribers();
     count(&ServerStats::client_messages_refused, it->second.refused() - before);
   }
 
@@ -188,6 +201,12 @@ void FoxgloveServer::publish(std::uint32_t channel_id, std::uint64_t receive_ns,
     m.send_to_subscribers(channel_id, receive_ns, payload);
     m.queued.fetch_sub(1);
   });
+}
+
+bool FoxgloveServer::subscribed(std::uint32_t channel_id) const {
+  std::lock_guard lock(impl_->stats_mutex);
+  const auto it = impl_->subscribers.find(channel_id);
+  return it != impl_->subscribers.end() && it->second > 0;
 }
 
 ServerStats FoxgloveServer::stats() const {

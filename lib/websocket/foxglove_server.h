@@ -51,6 +51,9 @@ class FoxgloveServer {
   std::uint16_t port() const;
   // Thread-safe: sends the payload on the channel to every client subscribed to it.
   void publish(std::uint32_t channel_id, std::uint64_t receive_ns, std::string payload);
+  // Thread-safe: whether any client is subscribed to the channel now (a payload nobody takes
+  // need not be made).
+  bool subscribed(std::uint32_t channel_id) const;
   ServerStats stats() const;
 
  private:

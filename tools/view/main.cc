@@ -59,14 +59,17 @@ bool is_loopback(const std::string& address) { return address.rfind("127.", 0) =
 // The frames as they are assembled (dds::ViewStep), each sent as a SceneUpdate; statuses as they come.
 class Viewer {
  public:
-  Viewer(const view::AssemblyLimits& limits, websocket::FoxgloveServer& server) : step_(limits), server_(server) {}
+  Viewer(const view::AssemblyLimits& limits, websocket::FoxgloveServer& server)
+      : step_(limits, core::steady_now_ns, [&server] { return server.subscribed(kSceneChannel); }), server_(server) {}
 
   template <typename Sample>
   void process(const Sample& s) {
     std::lock_guard lock(mutex_);
     send(step_.process(s));
   }
-  void status(const rc::ServiceStatus& s) { server_.publish(kStatusChannel, dds::wall_clock_ns(), view::wire_json(dds::to_json(s))); }
+  void status(const rc::ServiceStatus& s) {
+    if (server_.subscribed(kStatusChannel)) server_.publish(kStatusChannel, dds::wall_clock_ns(), view::wire_json(dds::to_json(s)));
+  }
   void expire() {
     std::lock_guard lock(mutex_);
     send(step_.expire());
