@@ -55,6 +55,16 @@ bool FrameArrivals::whole(std::uint64_t sequence) const {
   return it != frames_.end() && it->second.parts_received >= it->second.parts_expected;
 }
 
+std::map<std::uint64_t, std::pair<std::int64_t, std::int64_t>> FrameArrivals::whole_frames(std::uint64_t first,
+                                                                                         std::uint64_t last) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::map<std::uint64_t, std::pair<std::int64_t, std::int64_t>> out;
+  for (auto it = frames_.lower_bound(first); it != frames_.end() && it->first <= last; ++it) {
+    if (it->second.parts_received >= it->second.parts_expected) out[it->first] = {it->second.stamp_ns, it->second.last_received_ns};
+  }
+  return out;
+}
+
 report::TopicLoad FrameArrivals::score(std::uint64_t first, std::uint64_t last, double window_s, const FrameArrivals* origin) const {
   // The origin's arrival times first: its lock is not taken under this one.
   std::map<std::uint64_t, std::int64_t> origin_ns;

@@ -37,6 +37,8 @@ class FrameArrivals {
   std::optional<std::int64_t> received_of(std::uint64_t sequence) const;
   // Whether frame `sequence` arrived whole.
   bool whole(std::uint64_t sequence) const;
+  // The frames first..last that arrived whole: sequence -> (source stamp, receipt of the last part), ns.
+  std::map<std::uint64_t, std::pair<std::int64_t, std::int64_t>> whole_frames(std::uint64_t first, std::uint64_t last) const;
   const std::string& topic() const { return topic_; }
 
  private:

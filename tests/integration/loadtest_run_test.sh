@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # roadcast-loadtest as a user runs it, on a one-case matrix and the same case secured: it starts
 # the four services and the replay, scores every output topic, measures the floor, writes the three
-# report files, and leaves no process of its own behind.
+# report files and each case's frame timeline, and leaves no process of its own behind.
 set -u
 loadtest=$1 domain=$2
 dir=$(mktemp -d)
@@ -35,6 +35,18 @@ for c in r["cases"]:
     floor = {f["topic"]: f for f in c["floor"]}
     assert floor["rc/trajectory_forecast"]["latency"]["samples"] == "20", (c["name"], floor)
 assert r["trajectoryMethod"].startswith("stream1-synthetic"), r["trajectoryMethod"]
+# Each case's frame timeline: a line per scored frame, as many whole frames per topic as the report
+# counts, the forecast's median the report's p50.
+import csv, math, os
+for i, c in enumerate(r["cases"]):
+    rows = list(csv.DictReader(open(os.path.join(os.path.dirname(sys.argv[1]), "logs", f"case{i + 1:02}-frames.csv"))))
+    topics = {t["topic"]: t for t in c["topics"]}
+    for name, t in topics.items():
+        column = [float(row[name + "_ms"]) for row in rows if row[name + "_ms"]]
+        assert len(column) == int(t["received"]), (c["name"], name, len(column), t["received"])
+    forecast = sorted(float(row["rc/trajectory_forecast_ms"]) for row in rows if row["rc/trajectory_forecast_ms"])
+    median = forecast[math.ceil(0.5 * len(forecast)) - 1]
+    assert abs(median - topics["rc/trajectory_forecast"]["latency"]["p50Ms"]) < 0.002, (median, topics["rc/trajectory_forecast"])
 PY
 sleep 0.5
 if pgrep -f -- "--domain $domain" >/dev/null; then echo "left running:"; pgrep -af -- "--domain $domain"; fail=1; fi

@@ -6,6 +6,7 @@
 #include "core/percentile.h"
 #include "loadtest/benchmark_results.h"
 #include "loadtest/frame_arrivals.h"
+#include "loadtest/frame_timeline.h"
 #include "loadtest/latency_summary.h"
 #include "loadtest/load_matrix.h"
 #include "loadtest/load_targets.h"
@@ -61,6 +62,23 @@ TEST(FrameArrivals, AFrameIsWholeWhenEveryShardArrivedAndLatencyIsTheLastPart) {
   EXPECT_EQ(from_origin.latency().p50_ms(), 1);
   EXPECT_EQ(a.last(), 9u);
   EXPECT_EQ(a.score(20, 30, 1).received(), 0u) << "frames never sent";
+}
+
+TEST(FrameTimeline, ALinePerFrameWithEachTopicsWholeArrivalAfterTheStamp) {
+  const std::int64_t ms = 1'000'000;
+  FrameArrivals agents("rc/agents"), forecast("rc/trajectory_forecast");
+  for (std::uint64_t seq = 0; seq < 4; ++seq) {
+    const std::int64_t stamp = 1'000 * ms + static_cast<std::int64_t>(seq) * 100 * ms;
+    if (seq != 2) agents.record(seq, stamp, stamp + ms / 2, 1, 100);  // the load test missed input frame 2
+    forecast.record(seq, stamp, stamp + 4 * ms, 2, 1000);
+    if (seq != 1) forecast.record(seq, stamp, stamp + 7 * ms + 250'000, 2, 1000);  // frame 1 lost a part
+  }
+  EXPECT_EQ(frame_timeline_csv({&agents, &forecast}, 1, 3),
+            "sequence,stamp_ns,rc/agents_ms,rc/trajectory_forecast_ms\n"
+            "1,1100000000,0.500,\n"
+            "2,1200000000,,7.250\n"
+            "3,1300000000,0.500,7.250\n");
+  EXPECT_EQ(frame_timeline_csv({&agents}, 5, 9), "sequence,stamp_ns,rc/agents_ms\n") << "frames never sent: no lines";
 }
 
 TEST(ProcessUsage, ParsesStatAndStatusAndReadsItself) {

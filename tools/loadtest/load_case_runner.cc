@@ -15,6 +15,7 @@
 #include "dds/status_publisher.h"
 #include "dds/topics.h"
 #include "floor_probe.h"
+#include "loadtest/frame_timeline.h"
 #include "loadtest/latency_summary.h"
 #include "loadtest/process_usage.h"
 
@@ -30,6 +31,7 @@ struct LoadCaseRunner::Arrivals {
   FrameArrivals agents{dds::kAgentsTopic}, graph{dds::kGraphTopic}, trajectory{dds::kTrajectoryForecastTopic},
       spectrum{dds::kSpectrumForecastTopic}, behavior{dds::kBehaviorTopic};
   std::vector<const FrameArrivals*> outputs() const { return {&graph, &trajectory, &spectrum, &behavior}; }
+  std::vector<const FrameArrivals*> topics() const { return {&agents, &graph, &trajectory, &spectrum, &behavior}; }
 };
 
 namespace {
@@ -357,6 +359,8 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
     for (const FrameArrivals* f : arrivals->outputs()) {
       *out.add_topics() = f->score(*first, *last, window_s, from_stamp ? nullptr : &arrivals->agents);
     }
+    const std::string timeline = fmt::format("{}/case{:02}-frames.csv", env_.log_dir, index + 1);
+    std::ofstream(timeline) << frame_timeline_csv(arrivals->topics(), *first, *last);
     if (arrivals->trajectory.duplicates() > 0) {
       note += fmt::format(" {} trajectory parts arrived twice.", arrivals->trajectory.duplicates());
     }

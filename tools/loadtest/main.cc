@@ -130,7 +130,7 @@ int run(int argc, char** argv) {
                     "$ROADCAST_KEYSTORE, else a throwaway one made in the logs folder). The other cases run unsecured");
   app.add_option("--config", config_path, "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "Folder for REPORT.md, report.json, latency.svg and the processes' logs (logs/)");
+  app.add_option("--out", out_dir, "Folder for REPORT.md, report.json, latency.svg, the processes' logs and each case's frame timeline (logs/caseNN-frames.csv)");
   app.add_option("--lyft", lyft_path, "The Lyft scene folder or file (default: the config's lyft_path)");
   app.add_flag("--use-running", use_running, "Drive services already running on --domain instead of starting them");
   app.add_option("--service-dir", service_dir, "Where the roadcast-graph, -trajectory, -spectral and -behavior programs are");
