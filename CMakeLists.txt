@@ -46,7 +46,28 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-# The loopback-only DDS profile every program loads unless told otherwise (deploy/dds/).
+# The installed layout (GNU's: bin/, share/roadcast/, etc/roadcast/), and the build tree laid out
+# the same way: programs in build/bin, their data in build/share/roadcast. A program finds its data
+# by the relative path from bin to data (core/installed_paths.h), never by a path of this machine.
+include(GNUInstallDirs)
+set(ROADCAST_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/roadcast)
+file(RELATIVE_PATH ROADCAST_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/roadcast)
+set(ROADCAST_BUILD_BINDIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+cmake_path(ABSOLUTE_PATH ROADCAST_BIN_TO_DATA BASE_DIRECTORY ${ROADCAST_BUILD_BINDIR} NORMALIZE
+           OUTPUT_VARIABLE ROADCAST_BUILD_DATADIR)
+# The data, staged into the build tree at configure time (an edit of a source file re-runs it).
+foreach(pattern dds/*.xml models/*.rcmodel)
+  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/${pattern})
+  foreach(f ${files})
+    cmake_path(GET pattern PARENT_PATH sub)
+    cmake_path(GET f FILENAME name)
+    configure_file(${f} ${ROADCAST_BUILD_DATADIR}/${sub}/${name} COPYONLY)
+  endforeach()
+endforeach()
+configure_file(tools/train/pytorch_yardstick.py ${ROADCAST_BUILD_DATADIR}/train/pytorch_yardstick.py COPYONLY)
+
+# The loopback-only DDS profile every program loads unless told otherwise (deploy/dds/); the tests
+# name the source tree's copy.
 set(ROADCAST_DEFAULT_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-loopback.xml")
 set(ROADCAST_SECURE_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-secure-loopback.xml")
 
@@ -56,8 +77,11 @@ if(ROADCAST_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${ROADCAST_BUILD_BINDIR})
 add_subdirectory(services)
 add_subdirectory(tools)
+add_subdirectory(deploy)
+unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
 
 if(ROADCAST_BUILD_TESTS)
   find_package(GTest REQUIRED)

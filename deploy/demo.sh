@@ -40,8 +40,8 @@ fi
 
 logs=$(mktemp -d)
 if [ $secure -eq 1 ]; then
-  "$build/tools/keystore/roadcast-keystore" create "$logs/keystore" --days 1 --domain-min "$domain" --domain-max "$domain"
-  "$build/tools/keystore/roadcast-keystore" verify "$logs/keystore" >"$logs/keystore-verify.txt"
+  "$build/bin/roadcast-keystore" create "$logs/keystore" --days 1 --domain-min "$domain" --domain-max "$domain"
+  "$build/bin/roadcast-keystore" verify "$logs/keystore" >"$logs/keystore-verify.txt"
   # Every program below runs as its own identity of it (their default --identity).
   export ROADCAST_KEYSTORE="$logs/keystore"
 fi
@@ -66,12 +66,12 @@ trap 'exit 0' INT TERM
 
 echo "demo: domain $domain, four services, replay of ${paths[*]:-the synthetic default} for ${duration} s$([ $secure -eq 1 ] && echo ", under DDS Security (keystore $logs/keystore)")"
 for s in graph trajectory spectral behavior; do
-  "$build/services/roadcast-$s" --domain "$domain" >"$logs/$s.log" 2>&1 &
+  "$build/bin/roadcast-$s" --domain "$domain" >"$logs/$s.log" 2>&1 &
   pids+=($!)
 done
 readers=3  # of rc/agents: graph, trajectory, behavior
 if [ $view -eq 1 ]; then
-  "$build/tools/view/roadcast-view" --domain "$domain" --port "$view_port" >"$logs/view.log" 2>&1 &
+  "$build/bin/roadcast-view" --domain "$domain" --port "$view_port" >"$logs/view.log" 2>&1 &
   pids+=($!)
   readers=4
   url=
@@ -84,17 +84,17 @@ if [ $view -eq 1 ]; then
   echo "demo: live view at $url (Foxglove: a Foxglove WebSocket connection to ws://${url#http://})"
   if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && command -v xdg-open >/dev/null; then xdg-open "$url" >/dev/null 2>&1 || true; fi
 fi
-"$build/tools/echo/roadcast-echo" rc/trajectory_forecast --domain "$domain" --every 10 &
+"$build/bin/roadcast-echo" rc/trajectory_forecast --domain "$domain" --every 10 &
 pids+=($!)
-"$build/tools/echo/roadcast-echo" rc/behavior --domain "$domain" --every 10 &
+"$build/bin/roadcast-echo" rc/behavior --domain "$domain" --every 10 &
 pids+=($!)
 replay_args=(--domain "$domain" --rate "$rate" --loop --wait-subscribers "$readers" --log-level warn)
 if [ ${#paths[@]} -eq 0 ]; then replay_args+=(--synthetic); else replay_args+=("${paths[@]}"); fi
-"$build/tools/replay/roadcast-replay" "${replay_args[@]}" >"$logs/replay.log" 2>&1 &
+"$build/bin/roadcast-replay" "${replay_args[@]}" >"$logs/replay.log" 2>&1 &
 pids+=($!)
 
 sleep "$duration" &
 wait $! || true
 echo "demo: status of every stage"
 # Transient local: every stage's latest status arrives at once, then their periodic ones.
-"$build/tools/echo/roadcast-echo" rc/status --domain "$domain" --timeout 3 || true
+"$build/bin/roadcast-echo" rc/status --domain "$domain" --timeout 3 || true

@@ -9,6 +9,7 @@ endfunction()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 roadcast_module(core roadcast_proto Eigen3::Eigen CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
+target_compile_definitions(roadcast_core PRIVATE ROADCAST_BIN_TO_DATA="${ROADCAST_BIN_TO_DATA}")
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
 roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto roadcast_nn Eigen3::Eigen)
 roadcast_module(cluster Eigen3::Eigen)
@@ -21,10 +22,6 @@ if(ROADCAST_FUZZ)
   target_compile_options(roadcast_nn PRIVATE -fno-sanitize-coverage=trace-cmp)
 endif()
 roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph roadcast_cluster roadcast_behavior fmt::fmt)
-target_compile_definitions(roadcast_learned PRIVATE
-  ROADCAST_DEFAULT_STREAM1_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream1-synthetic.rcmodel"
-  ROADCAST_DEFAULT_STREAM2_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/stream2-synthetic.rcmodel"
-  ROADCAST_DEFAULT_BEHAVIOR_MODEL="${PROJECT_SOURCE_DIR}/deploy/models/behavior-synthetic.rcmodel")
 roadcast_module(eval roadcast_learned roadcast_data roadcast_inspect fmt::fmt)
 roadcast_module(train roadcast_eval roadcast_learned fmt::fmt)
 find_package(nlohmann_json REQUIRED)
@@ -58,5 +55,3 @@ roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nl
 
 # The DDS glue: the only module that includes Fast DDS.
 roadcast_module(dds roadcast_core roadcast_autoware roadcast_view roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
-target_compile_definitions(roadcast_dds PRIVATE ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
-  ROADCAST_SECURE_DDS_PROFILE="${ROADCAST_SECURE_DDS_PROFILE}")

@@ -97,6 +97,12 @@ add_test(NAME Demo.SecuredLivePipelineWithViewAndCleanStop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 98 --secure --view)
 set_tests_properties(Demo.LivePipelineAndCleanStop Demo.SecuredLivePipelineWithViewAndCleanStop PROPERTIES TIMEOUT 120)
 
+# The installed tree alone runs the pipeline: cmake --install into a throwaway prefix, the source
+# and build trees hidden (a mount namespace: root, which CI has; skipped without it).
+add_test(NAME Install.ThePipelineRunsFromTheInstalledFilesAlone
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 81)
+set_tests_properties(Install.ThePipelineRunsFromTheInstalledFilesAlone PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
 add_test(NAME Tools.TrainResumeEvaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
 set_tests_properties(Tools.TrainResumeEvaluate PROPERTIES TIMEOUT 120)

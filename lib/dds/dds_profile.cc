@@ -9,13 +9,14 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include "core/config_check.h"
+#include "core/installed_paths.h"
 #include "security/identity_credentials.h"
 
 namespace roadcast::dds {
 
 std::string default_dds_profile_path(bool secure) {
   if (const char* env = std::getenv("ROADCAST_DDS_PROFILE"); env != nullptr && *env != '\0') return env;
-  return secure ? ROADCAST_SECURE_DDS_PROFILE : ROADCAST_DEFAULT_DDS_PROFILE;
+  return core::data_file(secure ? "dds/roadcast-secure-loopback.xml" : "dds/roadcast-loopback.xml");
 }
 
 namespace {

@@ -17,9 +17,9 @@ inline constexpr const char* kParticipantProfile = "roadcast_participant";
 inline constexpr const char* kSecureParticipantProfile = "roadcast_secure_participant";
 inline const char* participant_profile(bool secure) { return secure ? kSecureParticipantProfile : kParticipantProfile; }
 
-// ROADCAST_DDS_PROFILE from the environment when set, else the loopback-only profile of this
-// source tree: deploy/dds/roadcast-loopback.xml, or with a keystore (`secure`) its secured form
-// deploy/dds/roadcast-secure-loopback.xml.
+// ROADCAST_DDS_PROFILE from the environment when set, else the loopback-only profile installed
+// beside the program (core::data_file: dds/roadcast-loopback.xml, or with a keystore (`secure`)
+// its secured form dds/roadcast-secure-loopback.xml; deploy/dds/ in the source tree).
 std::string default_dds_profile_path(bool secure = false);
 
 // Who a participant is under DDS Security: an identity of a keystore (roadcast-keystore). An empty

@@ -30,8 +30,9 @@ void add_common_options(CLI::App& app, CommonOptions& o, const std::string& prog
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--dds-profile", o.dds_profile,
                  "Fast DDS XML profile (default: $ROADCAST_DDS_PROFILE, else the loopback-only "
-                 "deploy/dds/roadcast-loopback.xml, or with a keystore deploy/dds/roadcast-secure-loopback.xml); a "
-                 "profile that cannot be loaded is fatal");
+                 "roadcast-loopback.xml, or with a keystore roadcast-secure-loopback.xml, of the data folder: "
+                 "$ROADCAST_DATA_DIR/dds, else ../share/roadcast/dds beside this program); a profile that cannot be "
+                 "loaded is fatal");
   app.add_option("--keystore", o.keystore,
                  "Run under DDS Security as --identity of this roadcast-keystore folder (default: $ROADCAST_KEYSTORE; "
                  "neither: unsecured). Its files are checked at start: a bad one is fatal, naming the file and why");

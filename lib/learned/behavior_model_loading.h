@@ -9,7 +9,7 @@
 
 namespace roadcast::learned {
 
-// The model shipped in deploy/models, used when the config names none.
+// The model shipped in deploy/models (installed as share/roadcast/models), used when the config names none.
 std::string default_behavior_model_path();
 
 struct LoadedBehaviorModel {

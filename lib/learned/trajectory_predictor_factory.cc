@@ -1,5 +1,6 @@
 #include "learned/trajectory_predictor_factory.h"
 
+#include "core/installed_paths.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "learned/fallback_predictor.h"
 #include "learned/model_path.h"
@@ -8,7 +9,7 @@
 
 namespace roadcast::learned {
 
-std::string default_stream1_model_path() { return ROADCAST_DEFAULT_STREAM1_MODEL; }
+std::string default_stream1_model_path() { return core::data_file("models/stream1-synthetic.rcmodel"); }
 
 std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const config::TrajectoryServiceConfig& config,
                                                                          const std::string& config_dir) {

@@ -12,7 +12,7 @@
 
 namespace roadcast::learned {
 
-// The model shipped in deploy/models, used when the config names none.
+// The model shipped in deploy/models (installed as share/roadcast/models), used when the config names none.
 std::string default_stream1_model_path();
 
 // config_dir: the folder relative model paths are taken from (the config file's). Throws

@@ -1,5 +1,7 @@
 # Google Benchmark programs: built with the project, run by hand (not part of ctest). Each runs
-# with the services' heap (bench_main.cc).
+# with the services' heap (bench_main.cc). In build/bin beside the programs, where roadcast-loadtest
+# looks for them; not installed.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${ROADCAST_BUILD_BINDIR})
 find_package(benchmark REQUIRED)
 add_library(roadcast_bench_main STATIC bench_main.cc)
 target_link_libraries(roadcast_bench_main PUBLIC roadcast_core benchmark::benchmark)

@@ -1,7 +1,7 @@
 // Forecast cost per frame as roadcast-trajectory, roadcast-spectral and roadcast-behavior run it:
 // every agent of a frame through the shipped stream 1 model (one batched pass) or the
 // constant-velocity baseline, and the shipped stream 2 model; the trajectory stage on synthetic
-// traffic, ordinary and after an overload; and the learned behavior stage on the same traffic. Run: build/tests/bench/bench_forecast [--benchmark_filter=...]
+// traffic, ordinary and after an overload; and the learned behavior stage on the same traffic. Run: build/bin/bench_forecast [--benchmark_filter=...]
 #include <cmath>
 
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
 // Graph stage cost per frame: DGG + canonical spectrum + alignment + accumulated degrees, as the
-// roadcast-graph service runs it. Run: build/tests/bench/bench_graph [--benchmark_filter=...]
+// roadcast-graph service runs it. Run: build/bin/bench_graph [--benchmark_filter=...]
 #include <cmath>
 #include <filesystem>
 #include <map>

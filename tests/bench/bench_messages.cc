@@ -4,7 +4,7 @@
 // what roadcast-autoware adds to such a frame: the forecast sample read into the join, the frame
 // built as Autoware's objects (dds::AutowareStep, both samples), the PredictedObjects message
 // converted and serialized. And what roadcast-view sends for such a frame: its SceneUpdate built
-// and written as JSON text. Run: build/tests/bench/bench_messages
+// and written as JSON text. Run: build/bin/bench_messages
 #include <benchmark/benchmark.h>
 
 #include "core/service_counters.h"

@@ -7,7 +7,7 @@
 // yardstick can copy exactly. Stream 2: 20 steps of k = 4 spectral coordinates, hidden 32, the
 // direct head, 30 future steps, MSE. items_per_second is sequences per second, the figure
 // tools/train/pytorch_yardstick.py measures for PyTorch on the same networks and losses.
-// Run: build/tests/bench/bench_training
+// Run: build/bin/bench_training
 #include <random>
 
 #include <benchmark/benchmark.h>

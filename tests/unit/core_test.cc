@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/frame_validator.h"
+#include "core/installed_paths.h"
 #include "core/progress_bar.h"
 #include "core/scene.h"
 #include "core/text_proto.h"
@@ -13,6 +14,22 @@
 
 namespace roadcast::core {
 namespace {
+
+// The data folder is found beside the program, as installed: this test runs in build/tests, and
+// the build stages share/roadcast beside it, so the shipped profile and models are where the
+// services look; $ROADCAST_DATA_DIR, when set, wins.
+TEST(InstalledPaths, TheDataFolderIsBesideTheProgramUnlessTheEnvironmentNamesOne) {
+  ::unsetenv("ROADCAST_DATA_DIR");
+  EXPECT_EQ(program_dir(), std::filesystem::canonical("/proc/self/exe").parent_path());
+  EXPECT_EQ(data_dir(), (program_dir() / ".." / "share" / "roadcast").lexically_normal());
+  EXPECT_TRUE(std::filesystem::exists(data_file("dds/roadcast-loopback.xml"))) << data_file("dds/roadcast-loopback.xml");
+  EXPECT_TRUE(std::filesystem::exists(data_file("models/stream1-synthetic.rcmodel")));
+  ::setenv("ROADCAST_DATA_DIR", "/opt/elsewhere/data", 1);
+  EXPECT_EQ(data_file("models/x.rcmodel"), "/opt/elsewhere/data/models/x.rcmodel");
+  ::setenv("ROADCAST_DATA_DIR", "", 1);
+  EXPECT_EQ(data_dir(), (program_dir() / ".." / "share" / "roadcast").lexically_normal()) << "empty: not set";
+  ::unsetenv("ROADCAST_DATA_DIR");
+}
 
 Agent car(AgentId id, double x, double y) {
   Agent a;

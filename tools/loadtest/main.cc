@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/config_check.h"
+#include "core/installed_paths.h"
 #include "core/program_setup.h"
 #include "core/child_process.h"
 #include "core/json_report.h"
@@ -30,6 +31,7 @@
 #include "loadtest/load_targets.h"
 #include "loadtest/loadtest_markdown.h"
 #include "loadtest/process_usage.h"
+#include "learned/trajectory_predictor_factory.h"
 #include "nn/model_file.h"
 #include "security/identity_credentials.h"
 #include "security/keystore.h"
@@ -66,7 +68,7 @@ std::vector<report::BenchmarkFigure> run_benchmark(const std::string& program, c
 // PyTorch's training figures (tools/train/pytorch_yardstick.py with Debian's python3-torch), or
 // "" with a warning when it cannot run here.
 std::string pytorch_figures(const std::string& log_dir) {
-  const std::string script = std::string(ROADCAST_SOURCE_DIR) + "/tools/train/pytorch_yardstick.py";
+  const std::string script = core::data_file("train/pytorch_yardstick.py");
   const std::string out = log_dir + "/pytorch.json";
   fs::remove(out);
   spdlog::info("PyTorch's training speed on the same networks ({})", script);
@@ -82,7 +84,7 @@ std::string pytorch_figures(const std::string& log_dir) {
 // and U h over the observed steps; the recurrent decoder's W once and U h per future step with its
 // head per step, or the direct head's one product; the mode logits.
 double stream1_mflop_per_agent() {
-  const model::Architecture a = nn::read_model_file(std::string(ROADCAST_SOURCE_DIR) + "/deploy/models/stream1-synthetic.rcmodel").architecture();
+  const model::Architecture a = nn::read_model_file(learned::default_stream1_model_path()).architecture();
   const double gates = 4.0 * a.hidden_size(), outputs = 5.0 * a.modes();
   const double steps_in = std::floor((a.observed_steps() - 1.0) / std::max(a.steps_per_input(), 1u));
   const double encoder = steps_in * 2 * gates * (a.input_size() + a.hidden_size());
@@ -120,8 +122,10 @@ int run(int argc, char** argv) {
                "losses, CPU and memory per service, the bare DDS hop and the compute benchmarks against the targets."};
   dds::CommonOptions common;
   common.domain = 77;
-  std::string config_path, out_dir = "build/loadtest", lyft_path, bench_dir = ROADCAST_BENCH_DIR;
-  std::string service_dir = ROADCAST_SERVICE_DIR, replay_path = ROADCAST_REPLAY_TOOL;
+  // The services, the replay and the benchmarks are this program's siblings (build/bin, or the installed bin/).
+  const std::string siblings = core::program_dir().string();
+  std::string config_path, out_dir = "build/loadtest", lyft_path, bench_dir = siblings;
+  std::string service_dir = siblings, replay_path = siblings + "/roadcast-replay";
   bool use_running = false, no_benchmarks = false;
   std::string from_json;
   dds::add_common_options(app, common, "roadcast-loadtest");
@@ -133,9 +137,9 @@ int run(int argc, char** argv) {
   app.add_option("--out", out_dir, "Folder for REPORT.md, report.json, latency.svg, the processes' logs and each case's frame timeline (logs/caseNN-frames.csv)");
   app.add_option("--lyft", lyft_path, "The Lyft scene folder or file (default: the config's lyft_path)");
   app.add_flag("--use-running", use_running, "Drive services already running on --domain instead of starting them");
-  app.add_option("--service-dir", service_dir, "Where the roadcast-graph, -trajectory, -spectral and -behavior programs are");
-  app.add_option("--replay", replay_path, "The roadcast-replay program");
-  app.add_option("--bench-dir", bench_dir, "Where bench_graph, bench_forecast and bench_training are");
+  app.add_option("--service-dir", service_dir, "Where the roadcast-graph, -trajectory, -spectral and -behavior programs are (default: this program's folder)");
+  app.add_option("--replay", replay_path, "The roadcast-replay program (default: the one in this program's folder)");
+  app.add_option("--bench-dir", bench_dir, "Where bench_graph, bench_forecast and bench_training are (default: this program's folder, as in the build tree; they are not installed)");
   app.add_flag("--no-benchmarks", no_benchmarks, "Leave out the Google Benchmark figures");
   app.add_option("--from-json", from_json, "Run nothing: check the targets of a report.json again and write the report files to --out")
       ->check(CLI::ExistingFile);
@@ -201,7 +205,7 @@ int run(int argc, char** argv) {
     env.log_dir = fs::canonical(out_dir + "/logs").string();
     if (lyft_path.empty() && !env.config.lyft_path().empty()) {
       const fs::path p(env.config.lyft_path());
-      lyft_path = p.is_absolute() ? p.string() : (fs::path(ROADCAST_SOURCE_DIR) / p).lexically_normal().string();
+      lyft_path = fs::absolute(p).lexically_normal().string();
     }
     if (!lyft_path.empty() && !fs::exists(lyft_path)) {
       spdlog::warn("{} is absent: the Lyft cases are left out", lyft_path);

@@ -12,4 +12,4 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 "$root/tools/build.sh" roadcast-loadtest bench_graph bench_forecast bench_training
 build="${ROADCAST_BUILD_DIR:-$root/build}"
 cd "$root"
-exec "$build/tools/loadtest/roadcast-loadtest" --config tools/loadtest/loadtest.pbtxt --out tools/loadtest "$@"
+exec "$build/bin/roadcast-loadtest" --config tools/loadtest/loadtest.pbtxt --out tools/loadtest "$@"

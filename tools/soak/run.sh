@@ -12,7 +12,7 @@ build="${ROADCAST_BUILD_DIR:-$root/build}"
 out="$root/tools/soak"
 cd "$root"
 # Relative to the root (cd above): the report records its command line, and no checkout's path.
-"$build/tools/loadtest/roadcast-loadtest" --config tools/soak/soak.pbtxt --no-benchmarks --out tools/soak/run "$@"
+"$build/bin/roadcast-loadtest" --config tools/soak/soak.pbtxt --no-benchmarks --out tools/soak/run "$@"
 mv "$out/run/REPORT.md" "$out/REPORT-loadtest.md"
 mv "$out/run/report.json" "$out/report.json"
 python3 "$root/tools/soak/verdict.py" "$out/report.json" > "$out/REPORT.md"
