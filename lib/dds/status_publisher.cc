@@ -1,14 +1,11 @@
 #include "dds/status_publisher.h"
 
+#include "core/wall_clock.h"
 #include "dds/topics.h"
 
 #include <cmath>
 
 namespace roadcast::dds {
-
-std::int64_t wall_clock_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity,
                                  const core::ServiceCounters& counters, std::chrono::milliseconds period,
@@ -29,7 +26,7 @@ void StatusPublisher::tick() {
 }
 
 void StatusPublisher::publish(std::uint8_t state) {
-  ::roadcast_msgs::msg::ServiceStatus s = to_status_message(identity_, state, counters_.snapshot(), wall_clock_ns());
+  ::roadcast_msgs::msg::ServiceStatus s = to_status_message(identity_, state, counters_.snapshot(), core::wall_clock_ns());
   writer_.write(s);
   last_ = std::chrono::steady_clock::now();
 }

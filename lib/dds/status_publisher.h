@@ -31,7 +31,4 @@ class StatusPublisher {
   std::chrono::steady_clock::time_point last_{};
 };
 
-// Wall-clock now in ns since the epoch: the time base of stamps and sample ages.
-std::int64_t wall_clock_ns();
-
 }  // namespace roadcast::dds

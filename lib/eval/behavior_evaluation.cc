@@ -12,7 +12,7 @@
 #include "behavior/threshold_calibration.h"
 #include "graph/traffic_graph.h"
 #include "eval/scene_behavior_features.h"
-#include "inspect/style_accuracy.h"
+#include "offline/style_accuracy.h"
 
 namespace roadcast::eval {
 namespace {
@@ -42,7 +42,7 @@ std::map<std::int64_t, std::unordered_map<core::AgentId, double>> speeds(const c
 }
 
 BehaviorLabel truth_of(const BehaviorWindow& w, const behavior::Thresholds& future_rule) {
-  if (w.style) return inspect::label_of_style(*w.style);
+  if (w.style) return offline::label_of_style(*w.style);
   return w.theta_rate_future ? behavior::classify(w.theta_rate_future, future_rule) : BehaviorLabel::kUnknown;
 }
 

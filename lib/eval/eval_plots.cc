@@ -8,8 +8,8 @@
 #include "eval/svg_line_plot.h"
 #include "eval/svg_scene_plot.h"
 #include "eval/trajectory_evaluation.h"
-#include "inspect/graph_stage_run.h"
-#include "inspect/style_accuracy.h"
+#include "offline/graph_stage_run.h"
+#include "offline/style_accuracy.h"
 
 namespace roadcast::eval {
 namespace {
@@ -43,7 +43,7 @@ std::string rmse_plot(const report::EvalReport& report) {
 std::string theta_plot(const core::Scene& scene, const data::SelectedScenes& selected, const config::InspectConfig& config,
                        const report::BehaviorReport& behavior, std::size_t max_agents) {
   std::map<core::AgentId, LineSeries> by_agent;
-  for (const auto& r : inspect::run_graph_stage(scene, config).rates) {
+  for (const auto& r : offline::run_graph_stage(scene, config).rates) {
     auto it = by_agent.find(r.agent);
     if (it == by_agent.end()) {
       if (by_agent.size() >= max_agents) continue;
@@ -57,7 +57,7 @@ std::string theta_plot(const core::Scene& scene, const data::SelectedScenes& sel
   std::vector<LineSeries> series;
   for (auto& [id, s] : by_agent) {
     behavior::BehaviorLabel label = behavior::classify(s.y.back(), truth);
-    if (styles != selected.styles.end()) label = inspect::label_of_style(styles->second.at(id));
+    if (styles != selected.styles.end()) label = offline::label_of_style(styles->second.at(id));
     s.colour = colour_of(label);
     series.push_back(std::move(s));
   }

@@ -1,13 +1,13 @@
 #include "eval/scene_behavior_features.h"
 
-#include "inspect/graph_stage_run.h"
-#include "inspect/style_accuracy.h"
+#include "offline/graph_stage_run.h"
+#include "offline/style_accuracy.h"
 
 namespace roadcast::eval {
 
 SceneBehaviorFeatures::SceneBehaviorFeatures(const core::Scene& scene, const config::InspectConfig& graph_stage, int observed_steps)
     : scene_(scene), observed_steps_(observed_steps) {
-  for (const inspect::ThetaRateSample& r : inspect::run_graph_stage(scene, graph_stage).rates) {
+  for (const offline::ThetaRateSample& r : offline::run_graph_stage(scene, graph_stage).rates) {
     theta_[{r.frame_index, r.agent}] = {r.distinct_neighbours, r.weighted_degree};
   }
 }
@@ -39,7 +39,7 @@ std::vector<learned::BehaviorSample> style_samples(const std::vector<core::Scene
     for (std::int64_t index = first; index <= last; index += stride) {
       for (auto& [agent, f] : features.at(index)) {
         const auto style = scene_styles->second.find(agent);
-        if (style != scene_styles->second.end()) out.push_back({std::move(f), inspect::label_of_style(style->second)});
+        if (style != scene_styles->second.end()) out.push_back({std::move(f), offline::label_of_style(style->second)});
       }
     }
   }

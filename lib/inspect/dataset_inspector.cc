@@ -7,8 +7,8 @@
 #include "behavior/behavior_rule.h"
 #include "data/synthetic_scene.h"
 #include "inspect/distribution.h"
-#include "inspect/graph_stage_run.h"
-#include "inspect/style_accuracy.h"
+#include "offline/graph_stage_run.h"
+#include "offline/style_accuracy.h"
 
 namespace roadcast::inspect {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 void append(std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); }
 
 report::DatasetReport summarize_scenes(const std::string& path, const std::string& format,
-                                       const std::vector<core::Scene>& scenes, const std::vector<GraphStageRun>& runs,
+                                       const std::vector<core::Scene>& scenes, const std::vector<offline::GraphStageRun>& runs,
                                        const data::ReadReport& read, const config::InspectConfig& config) {
   report::DatasetReport r;
   r.set_path(path);
@@ -38,13 +38,13 @@ report::DatasetReport summarize_scenes(const std::string& path, const std::strin
   }
   const behavior::Thresholds thresholds{config.behavior().lambda1(), config.behavior().lambda2()};
   std::int64_t over_edge_limit = 0;
-  for (const GraphStageRun& run : runs) {
+  for (const offline::GraphStageRun& run : runs) {
     over_edge_limit += run.frames_over_edge_limit;
     append(edges, run.edges);
     append(components, run.components);
     append(largest, run.largest_component);
     append(us, run.process_us);
-    for (const ThetaRateSample& s : run.rates) {
+    for (const offline::ThetaRateSample& s : run.rates) {
       const double rate = s.rate(config.behavior().variant());
       rates.push_back(rate);
       (*r.mutable_behavior_labels())[std::string(behavior::behavior_label_name(behavior::classify(rate, thresholds)))] += 1;
@@ -80,9 +80,9 @@ report::DatasetReport inspect_scenes(const std::string& path, const std::string&
                                      const std::vector<core::Scene>& scenes, const data::ReadReport& read,
                                      const config::InspectConfig& config) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<GraphStageRun> runs;
+  std::vector<offline::GraphStageRun> runs;
   runs.reserve(scenes.size());
-  for (const core::Scene& s : scenes) runs.push_back(run_graph_stage(s, config));
+  for (const core::Scene& s : scenes) runs.push_back(offline::run_graph_stage(s, config));
   report::DatasetReport r = summarize_scenes(path, format, scenes, runs, read, config);
   r.set_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return r;
@@ -95,11 +95,11 @@ report::DatasetReport inspect_synthetic(const config::InspectConfig& config) {
   calibration_config.set_seed(config.synthetic().seed() + config.calibration_seed_offset());
   const data::SyntheticScene calibration = data::generate_synthetic_scene(calibration_config);
 
-  const GraphStageRun run = run_graph_stage(scene.scene, config);
-  const GraphStageRun calibration_run = run_graph_stage(calibration.scene, config);
+  const offline::GraphStageRun run = offline::run_graph_stage(scene.scene, config);
+  const offline::GraphStageRun calibration_run = offline::run_graph_stage(calibration.scene, config);
   report::DatasetReport r = summarize_scenes(scene.scene.name, "synthetic", {scene.scene}, {run}, {}, config);
   for (const auto variant : {config::BehaviorConfig::DISTINCT_NEIGHBOURS, config::BehaviorConfig::WEIGHTED_DEGREE}) {
-    *r.add_synthetic_accuracy() = style_accuracy(calibration_run, calibration.styles, run, scene.styles, variant);
+    *r.add_synthetic_accuracy() = offline::style_accuracy(calibration_run, calibration.styles, run, scene.styles, variant);
   }
   r.set_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return r;

@@ -17,6 +17,7 @@
 
 #include "core/child_process.h"
 #include "core/percentile.h"
+#include "core/wall_clock.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
@@ -164,7 +165,7 @@ class PacedSource {
     auto next = Clock::now();
     while (Clock::now() < end) {
       ::roadcast_msgs::msg::AgentFrame f = dds::to_agent_frame("replay-paced", scene_.frames[sequence_ % scene_.frames.size()]);
-      f.stamp_ns(dds::wall_clock_ns());
+      f.stamp_ns(core::wall_clock_ns());
       f.sequence_number(sequence_++);
       writer_.write(f);
       next += period;
@@ -183,7 +184,7 @@ class Latencies {
  public:
   void add(std::int64_t stamp_ns) {
     std::lock_guard lock(mutex_);
-    samples_.emplace_back(Clock::now(), static_cast<double>(dds::wall_clock_ns() - stamp_ns) * 1e-6);
+    samples_.emplace_back(Clock::now(), static_cast<double>(core::wall_clock_ns() - stamp_ns) * 1e-6);
   }
   std::size_t count() {
     std::lock_guard lock(mutex_);

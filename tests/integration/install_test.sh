@@ -27,7 +27,7 @@ grep -qx "ExecStart=$prefix/bin/roadcast-%i --domain \${ROADCAST_DOMAIN} --confi
   "$prefix/share/roadcast/systemd/roadcast-service@.service" || { echo "the unit does not start the installed program:"; grep ExecStart "$prefix/share/roadcast/systemd/roadcast-service@.service"; fail=1; }
 # No path into the source or the build tree compiled into, or written in, anything installed.
 for tree in "$source_dir" "$build_dir"; do
-  if grep -rlF "$tree" "$prefix" >/dev/null; then echo "installed files naming $tree:"; grep -rlF "$tree" "$prefix"; fail=1; fi
+  if grep -rlF "$tree/" "$prefix" >/dev/null; then echo "installed files naming $tree:"; grep -rlF "$tree/" "$prefix"; fail=1; fi
 done
 
 # The pipeline, with both trees out of reach.

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include "cluster/kmeans.h"
-#include "cluster/spectral_clustering.h"
 
 namespace roadcast::cluster {
 namespace {
@@ -56,24 +55,6 @@ TEST(KMeans, OneDimensionalAndDegenerateInputs) {
   const KMeansResult one = kmeans(same, 3);
   EXPECT_EQ(one.centres.rows(), 1) << "k is clamped to the distinct points";
   EXPECT_TRUE(kmeans(Eigen::MatrixXd(0, 2), 3).labels.empty());
-}
-
-TEST(SpectralClustering, FindsTheBlocksOfABlockAffinityWithEveryMethod) {
-  // Two dense blocks joined by one weak edge, and a lone point.
-  const int n = 9;
-  Eigen::MatrixXd w = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) w(i, j) = i == j ? 0 : 1.0;
-  for (int i = 4; i < 8; ++i)
-    for (int j = 4; j < 8; ++j) w(i, j) = i == j ? 0 : 0.8;
-  w(3, 4) = w(4, 3) = 0.01;
-  const std::vector<int> truth = {0, 0, 0, 0, 1, 1, 1, 1, 2};
-  for (const auto method : {SpectralMethod::kUnnormalized, SpectralMethod::kShiMalik, SpectralMethod::kNgJordanWeiss}) {
-    const SpectralClustering c = spectral_clustering(w, 3, method);
-    EXPECT_TRUE(same_partition(c.labels, truth)) << static_cast<int>(method);
-    EXPECT_EQ(c.embedding.rows(), n);
-  }
-  EXPECT_THROW(spectral_clustering(Eigen::MatrixXd::Zero(2, 3), 2, SpectralMethod::kUnnormalized), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "behavior/confusion_matrix.h"
 #include "behavior/learned_behavior_stage.h"
 #include "data/synthetic_scene.h"
-#include "inspect/style_accuracy.h"
+#include "offline/style_accuracy.h"
 #include "learned/behavior_model_loading.h"
 
 namespace roadcast::behavior {
@@ -45,7 +45,7 @@ TEST(LearnedBehaviorStage, TheShippedModelTellsHeldOutStylesApart) {
           continue;
         }
         run.unknown_after_window += l.label == BehaviorLabel::kUnknown;
-        run.matrix.add(inspect::label_of_style(scene.styles.at(l.agent_id)), l.label);
+        run.matrix.add(offline::label_of_style(scene.styles.at(l.agent_id)), l.label);
       }
     }
     EXPECT_EQ(run.known_before_window, 0) << "nobody is labelled before a full window";

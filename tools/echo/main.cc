@@ -11,6 +11,7 @@
 
 #include "core/program_setup.h"
 #include "core/stop_signal.h"
+#include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/status_publisher.h"
@@ -71,7 +72,7 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
     if (o.timeout_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) break;
     reader.wait(std::chrono::milliseconds(100));
     while (reader.take(sample)) {
-      const double age_ms = static_cast<double>(dds::wall_clock_ns() - dds::stamp_ns_of(sample)) * 1e-6;
+      const double age_ms = static_cast<double>(core::wall_clock_ns() - dds::stamp_ns_of(sample)) * 1e-6;
       ++received;
       if ((received - 1) % o.every != 0) continue;
       if (o.json) {

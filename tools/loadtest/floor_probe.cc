@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/stop_signal.h"
+#include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
 #include "dds/topics.h"
@@ -36,7 +37,7 @@ int publish_probes(const ProbeOptions& o) {
     for (int i = 0; i < o.count && !core::stop_requested(); ++i) {
       std::this_thread::sleep_until(next);
       next += period;
-      probe.stamp_ns(dds::wall_clock_ns());
+      probe.stamp_ns(core::wall_clock_ns());
       probe.sequence_number(sequence++);
       writer.write(probe);
     }

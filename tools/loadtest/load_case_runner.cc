@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/stop_signal.h"
+#include "core/wall_clock.h"
 #include "dds/status_publisher.h"
 #include "dds/topics.h"
 #include "floor_probe.h"
@@ -231,7 +232,7 @@ std::vector<report::FloorHop> LoadCaseRunner::measure_floor(const report::LoadCa
     std::lock_guard<std::mutex> lock(mutex_);
     probe_ms_.clear();
     probing_ = true;
-    probe_start_ns_ = dds::wall_clock_ns();
+    probe_start_ns_ = core::wall_clock_ns();
   }
   std::vector<std::string> args = child_common_args();
   args.insert(args.begin(), "probe");
@@ -300,13 +301,13 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
     processes.push_back({"roadcast-replay", replay->pid(), nullptr});
     auto snapshot = [&](std::map<pid_t, UsageAt>& into) {
       for (const Process& p : processes) {
-        if (auto u = read_process_usage(p.pid)) into[p.pid] = {*u, dds::wall_clock_ns()};
+        if (auto u = read_process_usage(p.pid)) into[p.pid] = {*u, core::wall_clock_ns()};
       }
     };
     while (!core::stop_requested()) {
       std::this_thread::sleep_for(100ms);
       const std::int64_t first = arrivals->first_received_ns.load();
-      const double since_first = first > 0 ? seconds_between(first, dds::wall_clock_ns()) : 0.0;
+      const double since_first = first > 0 ? seconds_between(first, core::wall_clock_ns()) : 0.0;
       if (!warm && first > 0 && since_first >= c.warmup_s()) {
         snapshot(at_warm);
         warm = true;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <thread>
 
+#include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
 
@@ -36,7 +37,7 @@ class TopicRecorder {
     while (!stop_) {
       reader_.wait(std::chrono::milliseconds(50));
       while (!stop_ && reader_.take(sample)) {
-        const std::int64_t now = dds::wall_clock_ns();
+        const std::int64_t now = core::wall_clock_ns();
         on_sample_(sample, now, type.getSerializedSizeProvider(&sample)());
       }
     }

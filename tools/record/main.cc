@@ -14,6 +14,7 @@
 
 #include "core/program_setup.h"
 #include "core/stop_signal.h"
+#include "core/wall_clock.h"
 #include "dds/cdr_bytes.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
@@ -59,7 +60,7 @@ class TypedRecordedTopic : public RecordedTopic {
   void take_all() {
     std::int64_t source_ns = 0;
     while (reader_.take(sample_, source_ns)) {
-      const auto log_ns = static_cast<std::uint64_t>(dds::wall_clock_ns());
+      const auto log_ns = static_cast<std::uint64_t>(core::wall_clock_ns());
       const auto* payload = serializer_.serialize(sample_);
       if (payload == nullptr) {
         spdlog::warn("{}: a sample that does not serialize again was not recorded", channel_topic_);

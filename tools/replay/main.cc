@@ -12,6 +12,7 @@
 #include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/stop_signal.h"
+#include "core/wall_clock.h"
 #include "data/dataset_reader.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
@@ -178,7 +179,7 @@ int run(int argc, char** argv) {
         std::this_thread::sleep_until(due);
       }
       core::Frame frame = next->scene->frames[next->next++];
-      frame.stamp_ns = recorded_stamps ? frame.stamp_ns + next->loop_offset_ns : dds::wall_clock_ns();
+      frame.stamp_ns = recorded_stamps ? frame.stamp_ns + next->loop_offset_ns : core::wall_clock_ns();
       frame.sequence = next->sequence++;
       ::roadcast_msgs::msg::AgentFrame sample = dds::to_agent_frame(next->id, frame);
       writer.write(sample);

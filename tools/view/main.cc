@@ -15,6 +15,7 @@
 
 #include "core/program_setup.h"
 #include "core/stop_signal.h"
+#include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/sample_json.h"
@@ -68,7 +69,7 @@ class Viewer {
     send(step_.process(s));
   }
   void status(const rc::ServiceStatus& s) {
-    if (server_.subscribed(kStatusChannel)) server_.publish(kStatusChannel, dds::wall_clock_ns(), view::wire_json(dds::to_json(s)));
+    if (server_.subscribed(kStatusChannel)) server_.publish(kStatusChannel, core::wall_clock_ns(), view::wire_json(dds::to_json(s)));
   }
   void expire() {
     std::lock_guard lock(mutex_);
@@ -81,7 +82,7 @@ class Viewer {
 
  private:
   void send(std::vector<std::string> scenes) {
-    for (std::string& s : scenes) server_.publish(kSceneChannel, dds::wall_clock_ns(), std::move(s));
+    for (std::string& s : scenes) server_.publish(kSceneChannel, core::wall_clock_ns(), std::move(s));
   }
 
   std::mutex mutex_;

@@ -9,7 +9,7 @@
 #include "core/scene.h"
 #include "inspect_config.pb.h"
 
-namespace roadcast::inspect {
+namespace roadcast::offline {
 
 struct ThetaRateSample {
   core::AgentId agent = 0;
@@ -34,4 +34,4 @@ struct GraphStageRun {
 
 GraphStageRun run_graph_stage(const core::Scene& scene, const config::InspectConfig& config);
 
-}  // namespace roadcast::inspect
+}  // namespace roadcast::offline

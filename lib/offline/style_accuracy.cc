@@ -1,4 +1,4 @@
-#include "inspect/style_accuracy.h"
+#include "offline/style_accuracy.h"
 
 #include <vector>
 
@@ -6,7 +6,7 @@
 #include "behavior/confusion_matrix.h"
 #include "behavior/threshold_calibration.h"
 
-namespace roadcast::inspect {
+namespace roadcast::offline {
 behavior::BehaviorLabel label_of_style(data::DriverStyle style) {
   switch (style) {
     case data::DriverStyle::kAggressive: return behavior::BehaviorLabel::kOverspeeding;
@@ -45,4 +45,4 @@ report::ThresholdAccuracy style_accuracy(const GraphStageRun& calibration,
   return out;
 }
 
-}  // namespace roadcast::inspect
+}  // namespace roadcast::offline

@@ -8,10 +8,10 @@
 #include "behavior/behavior_label.h"
 #include "behavior_config.pb.h"
 #include "data/driver_style.h"
-#include "inspect/graph_stage_run.h"
+#include "offline/graph_stage_run.h"
 #include "inspect_report.pb.h"
 
-namespace roadcast::inspect {
+namespace roadcast::offline {
 
 behavior::BehaviorLabel label_of_style(data::DriverStyle style);
 
@@ -21,4 +21,4 @@ report::ThresholdAccuracy style_accuracy(const GraphStageRun& calibration,
                                          const std::map<core::AgentId, data::DriverStyle>& evaluation_styles,
                                          config::BehaviorConfig::ThetaVariant variant);
 
-}  // namespace roadcast::inspect
+}  // namespace roadcast::offline

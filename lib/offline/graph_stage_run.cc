@@ -1,11 +1,11 @@
-#include "inspect/graph_stage_run.h"
+#include "offline/graph_stage_run.h"
 
 #include <algorithm>
 #include <chrono>
 
 #include "graph/graph_processor.h"
 
-namespace roadcast::inspect {
+namespace roadcast::offline {
 
 GraphStageRun run_graph_stage(const core::Scene& scene, const config::InspectConfig& config) {
   graph::GraphProcessor processor(config.graph(), config.spectrum(), config.degree());
@@ -35,4 +35,4 @@ GraphStageRun run_graph_stage(const core::Scene& scene, const config::InspectCon
   return run;
 }
 
-}  // namespace roadcast::inspect
+}  // namespace roadcast::offline
