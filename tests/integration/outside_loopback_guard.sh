@@ -13,12 +13,13 @@ ifaces=$(ip -o link show up | awk -F': ' '{print $2}' | cut -d@ -f1 | grep -v '^
 work=$(mktemp -d)
 captures=()
 trap 'kill -INT "${captures[@]}" 2>/dev/null; wait 2>/dev/null; rm -rf "$work"' EXIT
-# RTPS ports of this domain (7400 + 250 * domain and the next 250), those of domain 0, any
-# multicast, and IGMP joins.
+# What leaves the machine (-Q out) to the RTPS ports of this domain (7400 + 250 * domain and the
+# next 250) or of domain 0, to any multicast group, and IGMP joins. Destination ports only: another
+# program's DNS query from an ephemeral port that happens to lie in the range is not RTPS.
 low=$((7400 + 250 * domain)); high=$((low + 249))
-filter="igmp or (udp and (dst net 224.0.0.0/4 or portrange 7400-7650 or portrange $low-$high))"
+filter="igmp or (udp and (dst net 224.0.0.0/4 or dst portrange 7400-7650 or dst portrange $low-$high))"
 for i in $ifaces; do
-  tcpdump -i "$i" -n -U -w "$work/$i.pcap" "$filter" 2>"$work/$i.log" &
+  tcpdump -i "$i" -Q out -n -U -w "$work/$i.pcap" "$filter" 2>"$work/$i.log" &
   captures+=($!)
 done
 # Start the command only once every capture is listening.
