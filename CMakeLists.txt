@@ -55,16 +55,7 @@ file(RELATIVE_PATH ROADCAST_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INS
 set(ROADCAST_BUILD_BINDIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 cmake_path(ABSOLUTE_PATH ROADCAST_BIN_TO_DATA BASE_DIRECTORY ${ROADCAST_BUILD_BINDIR} NORMALIZE
            OUTPUT_VARIABLE ROADCAST_BUILD_DATADIR)
-# The data, staged into the build tree at configure time (an edit of a source file re-runs it).
-foreach(pattern dds/*.xml models/*.rcmodel)
-  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/${pattern})
-  foreach(f ${files})
-    cmake_path(GET pattern PARENT_PATH sub)
-    cmake_path(GET f FILENAME name)
-    configure_file(${f} ${ROADCAST_BUILD_DATADIR}/${sub}/${name} COPYONLY)
-  endforeach()
-endforeach()
-configure_file(tools/train/pytorch_yardstick.py ${ROADCAST_BUILD_DATADIR}/train/pytorch_yardstick.py COPYONLY)
+include(deploy/data.cmake)
 
 # The loopback-only DDS profile every program loads unless told otherwise (deploy/dds/); the tests
 # name the source tree's copy.

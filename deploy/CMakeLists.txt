@@ -16,11 +16,9 @@ install(TARGETS roadcast-graph roadcast-trajectory roadcast-spectral roadcast-be
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 file(GLOB configs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/*.pbtxt)
 install(FILES ${configs} DESTINATION ${ROADCAST_INSTALL_SYSCONFDIR})
-file(GLOB profiles CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dds/*.xml)
-install(FILES ${profiles} DESTINATION ${ROADCAST_INSTALL_DATADIR}/dds)
-file(GLOB models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.rcmodel)
-install(FILES ${models} DESTINATION ${ROADCAST_INSTALL_DATADIR}/models)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/train/pytorch_yardstick.py DESTINATION ${ROADCAST_INSTALL_DATADIR}/train)
+install(FILES ${ROADCAST_DATA_PROFILES} DESTINATION ${ROADCAST_INSTALL_DATADIR}/dds)
+install(FILES ${ROADCAST_DATA_MODELS} DESTINATION ${ROADCAST_INSTALL_DATADIR}/models)
+install(PROGRAMS ${ROADCAST_DATA_YARDSTICK} DESTINATION ${ROADCAST_INSTALL_DATADIR}/train)
 install(FILES systemd/roadcast.target DESTINATION ${ROADCAST_INSTALL_DATADIR}/systemd)
 # The unit names the programs and configs where this install puts them: written at install time,
 # with the prefix `cmake --install --prefix` was given (and under DESTDIR when one is set).

@@ -14,7 +14,7 @@ std::string frame_timeline_csv(const std::vector<const FrameArrivals*>& topics, 
     out += "," + t->topic() + "_ms";
   }
   out += "\n";
-  for (std::uint64_t s = first; s <= last && last >= first; ++s) {
+  for (std::uint64_t s = first; s <= last; ++s) {
     std::string line;
     std::int64_t stamp_ns = 0;
     bool any = false;
