@@ -3,7 +3,6 @@ add_library(roadcast_proto
   field_bounds.proto
   topic_naming.proto
   source_limits.proto
-  health_config.proto
   graph_config.proto
   behavior_config.proto
   synthetic_config.proto

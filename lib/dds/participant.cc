@@ -11,9 +11,11 @@ namespace roadcast::dds {
 
 using namespace eprosima::fastdds::dds;
 
-DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security, TopicNaming naming)
+DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security, TopicNaming naming,
+                               const std::string& qos_profile_path)
     : naming_(naming) {
   DomainParticipantQos qos = load_dds_profile(profile_path, security.enabled());
+  load_qos_profiles(qos_profile_path);
   auto* factory = DomainParticipantFactory::get_instance();
   if (security.enabled()) {
     // The identity's credentials, checked whole, handed to the profile's security plugins.

@@ -22,6 +22,7 @@
 
 #include "dds/dds_profile.h"
 #include "dds/guarded_type_support.h"
+#include "dds/qos_profiles.h"
 #include "dds/topic_names.h"
 #include "dds/writer_discovery.h"
 
@@ -29,13 +30,14 @@ namespace roadcast::dds {
 
 class DdsParticipant {
  public:
-  // Loads the profile (fatal when it cannot be), then joins `domain_id` with it. With a keystore,
+  // Loads the profile and the endpoint QoS profiles (fatal when either cannot be), then joins
+  // `domain_id` with the profile. With a keystore,
   // first checks the identity's credentials whole and adds them to the profile, which must name
   // the security plugins (security::check_secure_profile); without one, a profile that turns
   // security on is refused. Every refusal throws (core::ConfigError for the credentials and the
   // profile's kind) naming the file and the reason. Its topics are named on the wire as `naming` says.
   DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security = {},
-                 TopicNaming naming = TopicNaming::kNative);
+                 TopicNaming naming = TopicNaming::kNative, const std::string& qos_profile_path = default_qos_profile_path());
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
@@ -47,6 +49,9 @@ class DdsParticipant {
   // From now on `on_writer` hears of every writer discovered on the domain (and of each leaving),
   // on Fast DDS's discovery thread. Once per participant; whatever it uses must outlive this.
   void on_writer_discovery(std::function<void(const DiscoveredWriter&)> on_writer);
+  // The QoS of a writer or reader on that topic (native name) from the QoS profiles (dds/qos_profiles.h).
+  eprosima::fastdds::dds::DataWriterQos writer_qos(const std::string& topic) const { return dds::writer_qos(*publisher_, topic); }
+  eprosima::fastdds::dds::DataReaderQos reader_qos(const std::string& topic) const { return dds::reader_qos(*subscriber_, topic); }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
 
@@ -78,6 +83,8 @@ class Writer {
       : writer_(p.publisher()->create_datawriter(p.topic(topic, new GuardedTypeSupport<PubSubType>()), qos)) {
     if (writer_ == nullptr) throw std::runtime_error("cannot create a DDS writer on " + topic);
   }
+  // With the topic's QoS from the profiles.
+  Writer(DdsParticipant& p, const std::string& topic) : Writer(p, topic, p.writer_qos(topic)) {}
   bool write(T& sample) { return writer_->write(&sample); }
   // Blocks until every matched reader acknowledged what was written, or the timeout.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
@@ -136,6 +143,8 @@ class Reader {
       : subscriber_(p.subscriber()), reader_(subscriber_->create_datareader(p.topic(topic, new GuardedTypeSupport<PubSubType>()), qos)) {
     if (reader_ == nullptr) throw std::runtime_error("cannot create a DDS reader on " + topic);
   }
+  // With the topic's QoS from the profiles.
+  Reader(DdsParticipant& p, const std::string& topic) : Reader(p, topic, p.reader_qos(topic)) {}
   // Deletes the DataReader before its listener: Fast DDS may be inside a callback as the listener
   // is unset, and deleting the reader waits for that callback to end.
   ~Reader() {

@@ -33,6 +33,10 @@ void add_common_options(CLI::App& app, CommonOptions& o, const std::string& prog
                  "roadcast-loopback.xml, or with a keystore roadcast-secure-loopback.xml, of the data folder: "
                  "$ROADCAST_DATA_DIR/dds, else ../share/roadcast/dds beside this program); a profile that cannot be "
                  "loaded is fatal");
+  app.add_option("--qos-profile", o.qos_profile,
+                 "Fast DDS XML file of endpoint QoS profiles: a topic's own (named after it, rc/graph, ...), else its "
+                 "kind's (roadcast_data_writer, ...), else RoadCast's built-in one (default: $ROADCAST_QOS_PROFILE, else "
+                 "roadcast-qos.xml of the data folder); a file that cannot be loaded is fatal");
   app.add_option("--keystore", o.keystore,
                  "Run under DDS Security as --identity of this roadcast-keystore folder (default: $ROADCAST_KEYSTORE; "
                  "neither: unsecured). Its files are checked at start: a bad one is fatal, naming the file and why");

@@ -1,5 +1,5 @@
-// The flags every RoadCast program shares (--domain, --dds-profile, --keystore, --identity,
-// --topic-naming, --log-level), and logging.
+// The flags every RoadCast program shares (--domain, --dds-profile, --qos-profile, --keystore,
+// --identity, --topic-naming, --log-level), and logging.
 #pragma once
 
 #include <functional>
@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dds/dds_profile.h"
+#include "dds/qos_profiles.h"
 #include "dds/topic_names.h"
 
 namespace roadcast::dds {
@@ -15,6 +16,7 @@ namespace roadcast::dds {
 struct CommonOptions {
   int domain = 0;
   std::string dds_profile;  // empty: default_dds_profile_path(secured)
+  std::string qos_profile;  // empty: default_qos_profile_path()
   std::string keystore;     // empty: $ROADCAST_KEYSTORE, and when that is unset too, unsecured
   std::string identity;     // the keystore identity; add_common_options sets the program's name
   std::string topic_naming; // "native" or "ros2"; empty: $ROADCAST_TOPIC_NAMING, and when that is unset too, native
@@ -22,6 +24,7 @@ struct CommonOptions {
 
   std::string keystore_dir() const;
   std::string profile_path() const;
+  std::string qos_profile_path() const { return qos_profile.empty() ? default_qos_profile_path() : qos_profile; }
   ParticipantSecurity security() const { return {keystore_dir(), identity}; }
   // --topic-naming, else $ROADCAST_TOPIC_NAMING, else `otherwise` (a service's config); throws
   // core::ConfigError for a $ROADCAST_TOPIC_NAMING that names no naming.

@@ -1,25 +1,22 @@
 #include "dds/status_publisher.h"
 
 #include "core/wall_clock.h"
-#include "dds/topics.h"
 
 #include <cmath>
 
 namespace roadcast::dds {
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity,
-                                 const core::ServiceCounters& counters, std::chrono::milliseconds period,
-                                 const config::HealthConfig& health)
-    : writer_(participant, kStatusTopic, status_writer_qos(health)),
+                                 const core::ServiceCounters& counters, std::chrono::milliseconds period)
+    : writer_(participant, kStatusTopic),
       identity_(std::move(identity)),
       counters_(counters),
       period_(period) {}
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
-                                 const std::string& method, const core::ServiceCounters& counters, double period_s,
-                                 const config::HealthConfig& health)
+                                 const std::string& method, const core::ServiceCounters& counters, double period_s)
     : StatusPublisher(participant, {service, instance.empty() ? default_instance_name() : instance, method}, counters,
-                      std::chrono::milliseconds(std::llround(period_s * 1000)), health) {}
+                      std::chrono::milliseconds(std::llround(period_s * 1000))) {}
 
 void StatusPublisher::tick() {
   if (std::chrono::steady_clock::now() - last_ >= period_) publish(::roadcast_msgs::msg::ServiceStatus_Constants::RUNNING);

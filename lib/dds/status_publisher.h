@@ -6,19 +6,18 @@
 #include "core/service_counters.h"
 #include "dds/participant.h"
 #include "dds/status_conversion.h"
-#include "health_config.pb.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::dds {
 
 class StatusPublisher {
  public:
+  // Its writer's QoS is rc/status's from the participant's QoS profiles.
   StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
-                  std::chrono::milliseconds period, const config::HealthConfig& health);
-  // `instance` empty: host:pid. `period_s` and `health` as the service configs give them.
+                  std::chrono::milliseconds period);
+  // `instance` empty: host:pid. `period_s` as the service configs give it.
   StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
-                  const std::string& method, const core::ServiceCounters& counters, double period_s,
-                  const config::HealthConfig& health);
+                  const std::string& method, const core::ServiceCounters& counters, double period_s);
   // Publishes when a period has passed since the last sample.
   void tick();
   void publish(std::uint8_t state);

@@ -1,5 +1,5 @@
 // RoadCast's topic names, free of Fast DDS so that the keystore's permissions name the same
-// topics the programs use (lib/dds/topics.h has their QoS).
+// topics the programs use (deploy/dds/roadcast-qos.xml and dds/qos_profiles.h give their QoS).
 #pragma once
 
 #include <optional>

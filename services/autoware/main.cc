@@ -12,7 +12,6 @@
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
-#include "dds/topics.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -47,14 +46,13 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::AutowareStep step(config, counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
-    dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic, dds::data_reader_qos());
-    dds::Reader<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic,
-                                                                                   dds::data_reader_qos());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic);
+    dds::Reader<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic);
     dds::Writer<::autoware_perception_msgs::msg::PredictedObjects, ::autoware_perception_msgs::msg::PredictedObjectsPubSubType> output(
-        participant, config.output_topic(), dds::data_writer_qos(config.health(), config.writer_history_depth()));
+        participant, config.output_topic());
     dds::StatusPublisher status(participant, "roadcast-autoware", config.instance(), "autoware-predicted-objects", counters,
-                                config.status_period_s(), config.health());
+                                config.status_period_s());
     spdlog::info("roadcast-autoware on domain {} ({}): {} and {} to {} (frame {})", common.domain, common.profile_path(),
                  dds::kAgentsTopic, dds::kTrajectoryForecastTopic, config.output_topic(), config.frame_id());
 

@@ -9,7 +9,6 @@
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
-#include "dds/topics.h"
 #include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -22,7 +21,7 @@ using Output = dds::Writer<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_ms
 template <typename Sample, typename SampleType, typename Step>
 void serve_with(Step& step, const char* topic, dds::DdsParticipant& participant, Output& output, dds::StatusPublisher& status,
                 core::ServiceCounters& counters, const config::BehaviorServiceConfig& config) {
-  dds::Reader<Sample, SampleType> input(participant, topic, dds::data_reader_qos());
+  dds::Reader<Sample, SampleType> input(participant, topic);
   ::roadcast_msgs::msg::BehaviorForecast out;
   dds::serve<Sample>(input, status, counters, config.sources(), [&](Sample& sample) {
     if (!step.process(sample, out)) return false;
@@ -62,10 +61,10 @@ int run(int argc, char** argv) {
       spdlog::info("theta' rule: lambda1 {}, lambda2 {}", rule_step->stage().thresholds().lambda1, rule_step->stage().thresholds().lambda2);
     }
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
-    Output output(participant, dds::kBehaviorTopic, dds::data_writer_qos(config.health()));
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    Output output(participant, dds::kBehaviorTopic);
     dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
-                                config.status_period_s(), config.health());
+                                config.status_period_s());
     spdlog::info("roadcast-behavior on domain {} ({}), method {}, reading {}", common.domain, common.profile_path(), method, input_topic);
     if (learned) {
       serve_with<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(*learned_step, dds::kAgentsTopic, participant, output,

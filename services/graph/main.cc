@@ -7,7 +7,6 @@
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
-#include "dds/topics.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -26,13 +25,11 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::GraphStep step(config, counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
-    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
-                                                                               dds::data_reader_qos());
-    dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, dds::kGraphTopic,
-                                                                                    dds::data_writer_qos(config.health()));
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic);
+    dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, dds::kGraphTopic);
     dds::StatusPublisher status(participant, "roadcast-graph", config.instance(), graph::GraphStage::kMethod, counters,
-                                config.status_period_s(), config.health());
+                                config.status_period_s());
     spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(),
                  config.graph().mu_m(), config.spectrum().k());
     ::roadcast_msgs::msg::TrafficGraph out;

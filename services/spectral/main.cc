@@ -8,7 +8,6 @@
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
-#include "dds/topics.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -27,14 +26,13 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
-    dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, dds::kGraphTopic,
-                                                                                   dds::data_reader_qos());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, dds::kGraphTopic);
     dds::Writer<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> output(
-        participant, dds::kSpectrumForecastTopic, dds::data_writer_qos(config.health()));
+        participant, dds::kSpectrumForecastTopic);
     const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters,
-                                config.status_period_s(), config.health());
+                                config.status_period_s());
     spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(),
                  config.horizon_steps(), method);
     ::roadcast_msgs::msg::SpectrumForecast out;

@@ -9,7 +9,6 @@
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
-#include "dds/topics.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -29,14 +28,13 @@ int run(int argc, char** argv) {
     dds::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
     const forecast::TrajectoryStage& stage = step.stage();
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config));
-    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic,
-                                                                               dds::data_reader_qos());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic);
     dds::Writer<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> output(
-        participant, dds::kTrajectoryForecastTopic, dds::data_writer_qos(config.health(), config.writer_history_depth()));
+        participant, dds::kTrajectoryForecastTopic);
     const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
-                                config.status_period_s(), config.health());
+                                config.status_period_s());
     spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain,
                  common.profile_path(), config.horizon_steps(), config.step_s(), method, stage.shard().index(),
                  stage.shard().count());

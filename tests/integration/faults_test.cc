@@ -22,7 +22,6 @@
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
-#include "dds/topics.h"
 #include "loadtest/process_usage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -75,7 +74,7 @@ class Arrivals {
 
 template <typename T, typename PST>
 std::unique_ptr<dds::Reader<T, PST>> arrivals_of(dds::DdsParticipant& p, const std::string& topic, Arrivals& arrivals) {
-  auto reader = std::make_unique<dds::Reader<T, PST>>(p, topic, dds::data_reader_qos());
+  auto reader = std::make_unique<dds::Reader<T, PST>>(p, topic);
   auto* r = reader.get();
   reader->on_data([r, &arrivals] {
     T sample;
@@ -150,7 +149,7 @@ TEST(Faults, AKilledStageRestartsWithin1sAndTheOthersNeverStop) {
 // the latency of each forecast of it from that stamp, measured by a prompt consumer (on arrival).
 class PacedSource {
  public:
-  PacedSource(dds::DdsParticipant& p, int agents) : writer_(p, dds::kAgentsTopic, dds::data_writer_qos()) {
+  PacedSource(dds::DdsParticipant& p, int agents) : writer_(p, dds::kAgentsTopic) {
     config::SyntheticConfig c;
     c.set_agents(agents);
     c.set_duration_s(20);
@@ -236,7 +235,7 @@ TEST(Faults, AfterAnOverloadLatencyRecoversWithin2sAndMemoryStaysFlat) {
   for (const char* s : {"graph", "trajectory", "spectral", "behavior"}) services[s] = start_service(s, domain);
   Latencies latencies;  // before the reader: it outlives its callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
+  ForecastReader reader(p, dds::kTrajectoryForecastTopic);
   measure_paced_forecasts(reader, latencies);
   PacedSource source(p, 270);
   ASSERT_TRUE(source.matched(2));
@@ -288,7 +287,7 @@ TEST(Faults, AConsumerThatNeverReadsSlowsNoService) {
   auto service = start_service("trajectory", domain);
   Latencies latencies;  // before the reader: it outlives its callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
+  ForecastReader reader(p, dds::kTrajectoryForecastTopic);
   measure_paced_forecasts(reader, latencies);
   PacedSource source(p, 270);
   ASSERT_TRUE(source.matched(1));
@@ -330,8 +329,8 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
   std::map<std::string, std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "trajectory"}) services[s] = start_service(s, domain);
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
   auto agent = [](std::uint64_t id) {
     ::roadcast_msgs::msg::Agent a;
@@ -431,7 +430,7 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   const int domain = 86;
   const std::string shm = ROADCAST_SOURCE_DIR "/deploy/dds/roadcast-shm.xml";
   dds::DdsParticipant p(domain, shm);
-  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic, dds::status_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic);
   const std::set<std::string> mine = segments_held_by(getpid());
   ASSERT_FALSE(mine.empty()) << "this test's own participant holds a segment";
   std::set<std::string> left_by_the_dead;

@@ -15,7 +15,6 @@
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
-#include "dds/topics.h"
 #include "graph/graph_stage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -87,9 +86,9 @@ std::uint64_t rejected(const ::roadcast_msgs::msg::ServiceStatus& s, const std::
 struct Client {
   explicit Client(int domain)
       : p(domain, kProfile),
-        writer(p, dds::kAgentsTopic, dds::data_writer_qos()),
-        reader(p, dds::kGraphTopic, dds::data_reader_qos()),
-        status(p, dds::kStatusTopic, dds::status_reader_qos()) {}
+        writer(p, dds::kAgentsTopic),
+        reader(p, dds::kGraphTopic),
+        status(p, dds::kStatusTopic) {}
   // The writer and the graph reader matched the service.
   bool matched() { return dds::wait_for_matched(writer, 1, 20s) && dds::wait_for_matched(reader, 1, 20s); }
 
@@ -241,7 +240,7 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
   Client c(domain);
   dds::DdsParticipant hostile_participant(domain, kProfile);
   auto* raw_topic = hostile_participant.topic(dds::kAgentsTopic, new RawAgentFrameType());
-  auto* raw_writer = hostile_participant.publisher()->create_datawriter(raw_topic, dds::data_writer_qos());
+  auto* raw_writer = hostile_participant.publisher()->create_datawriter(raw_topic, hostile_participant.writer_qos(dds::kAgentsTopic));
   ASSERT_NE(raw_writer, nullptr);
   const auto until = std::chrono::steady_clock::now() + 20s;
   eprosima::fastdds::dds::PublicationMatchedStatus raw_matched;
@@ -289,10 +288,10 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   std::vector<std::chrono::steady_clock::time_point> status_at;
   ::roadcast_msgs::msg::ServiceStatus last;
   // Two writers, as two sources would be in a vehicle: each with its own history.
-  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  AgentsWriter flood_writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  GraphReader reader(p, dds::kGraphTopic, dds::data_reader_qos());
-  StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
+  AgentsWriter writer(p, dds::kAgentsTopic);
+  AgentsWriter flood_writer(p, dds::kAgentsTopic);
+  GraphReader reader(p, dds::kGraphTopic);
+  StatusReader status(p, dds::kStatusTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
   ASSERT_TRUE(dds::wait_for_matched(flood_writer, 1, 20s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
@@ -393,7 +392,7 @@ TEST(GraphService, StopsCleanlyOnSigtermAndSigint) {
   for (const int sig : {SIGTERM, SIGINT}) {
     auto service = start_graph_service(63);
     dds::DdsParticipant p(63, kProfile);
-    StatusReader status(p, dds::kStatusTopic, dds::status_reader_qos());
+    StatusReader status(p, dds::kStatusTopic);
     ASSERT_TRUE(dds::wait_for_matched(status, 1, 20s));
     service->signal(sig);
     const auto start = std::chrono::steady_clock::now();

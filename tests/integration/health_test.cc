@@ -22,7 +22,7 @@
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
-#include "dds/topics.h"
+#include "dds/builtin_qos.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -58,12 +58,11 @@ struct LivelinessLog {
 };
 
 template <typename T, typename PST>
-double seconds_to_learn_of_a_kill(const std::string& service, const std::string& topic, int domain,
-                                  const eprosima::fastdds::dds::DataReaderQos& qos) {
+double seconds_to_learn_of_a_kill(const std::string& service, const std::string& topic, int domain, double lease_s) {
   auto child = start_service(service, domain);
   LivelinessLog log;  // before the participant and its reader: it outlives their callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<T, PST> reader(p, topic, qos);
+  dds::Reader<T, PST> reader(p, topic, dds::requesting(p.reader_qos(topic), 0.0, lease_s));
   reader.listen(log.events());
   const auto deadline = Clock::now() + 30s;
   while (!log.saw_alive() && Clock::now() < deadline) std::this_thread::sleep_for(10ms);
@@ -85,19 +84,18 @@ double seconds_to_learn_of_a_kill(const std::string& service, const std::string&
 // Every service's writers offer a 0.5 s liveliness lease: a consumer that requests it learns of a
 // kill -9 within it (the lease, plus this shared machine's scheduling).
 TEST(Health, AConsumerLearnsAStageDiedWithinTheLease) {
-  const auto data = dds::data_reader_qos(0.0, 0.5);
-  const auto status = dds::status_reader_qos(0.5);
+  const double lease_s = 0.5;
   using namespace ::roadcast_msgs::msg;
   const std::vector<std::pair<std::string, double>> learned = {
-      {"roadcast-graph rc/graph", seconds_to_learn_of_a_kill<TrafficGraph, TrafficGraphPubSubType>("graph", dds::kGraphTopic, 81, data)},
+      {"roadcast-graph rc/graph", seconds_to_learn_of_a_kill<TrafficGraph, TrafficGraphPubSubType>("graph", dds::kGraphTopic, 81, lease_s)},
       {"roadcast-trajectory rc/trajectory_forecast",
-       seconds_to_learn_of_a_kill<TrajectoryForecast, TrajectoryForecastPubSubType>("trajectory", dds::kTrajectoryForecastTopic, 81, data)},
+       seconds_to_learn_of_a_kill<TrajectoryForecast, TrajectoryForecastPubSubType>("trajectory", dds::kTrajectoryForecastTopic, 81, lease_s)},
       {"roadcast-spectral rc/spectrum_forecast",
-       seconds_to_learn_of_a_kill<SpectrumForecast, SpectrumForecastPubSubType>("spectral", dds::kSpectrumForecastTopic, 81, data)},
+       seconds_to_learn_of_a_kill<SpectrumForecast, SpectrumForecastPubSubType>("spectral", dds::kSpectrumForecastTopic, 81, lease_s)},
       {"roadcast-behavior rc/behavior",
-       seconds_to_learn_of_a_kill<BehaviorForecast, BehaviorForecastPubSubType>("behavior", dds::kBehaviorTopic, 81, data)},
+       seconds_to_learn_of_a_kill<BehaviorForecast, BehaviorForecastPubSubType>("behavior", dds::kBehaviorTopic, 81, lease_s)},
       {"roadcast-behavior rc/status",
-       seconds_to_learn_of_a_kill<ServiceStatus, ServiceStatusPubSubType>("behavior", dds::kStatusTopic, 81, status)},
+       seconds_to_learn_of_a_kill<ServiceStatus, ServiceStatusPubSubType>("behavior", dds::kStatusTopic, 81, lease_s)},
   };
   for (const auto& [what, s] : learned) {
     EXPECT_GT(s, 0.0) << what << ": its writer never came alive";
@@ -116,10 +114,10 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
   std::mutex mutex;
   std::optional<Clock::time_point> first_missed;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
   using ForecastReader = dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>;
-  ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos(1.0));
-  ForecastReader too_demanding(p, dds::kTrajectoryForecastTopic, dds::data_reader_qos(0.2));
+  ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::requesting(p.reader_qos(dds::kTrajectoryForecastTopic), 1.0, 0.0));
+  ForecastReader too_demanding(p, dds::kTrajectoryForecastTopic, dds::requesting(p.reader_qos(dds::kTrajectoryForecastTopic), 0.2, 0.0));
   reader.listen({[&] {
                    ::roadcast_msgs::msg::TrajectoryForecast f;
                    while (reader.take(f)) ++samples;
@@ -165,7 +163,7 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
 double seconds_to_first_sample(int domain) {
   const auto start = Clock::now();
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> reader(p, dds::kAgentsTopic, dds::data_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> reader(p, dds::kAgentsTopic);
   while (Clock::now() - start < 10s) {
     ::roadcast_msgs::msg::AgentFrame f;
     if (reader.wait(5ms) && reader.take(f)) return std::chrono::duration<double>(Clock::now() - start).count();
@@ -288,7 +286,7 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
   EXPECT_LT(longest_ping_gap(0), 0.2) << "an idle loop feeds the watchdog in time";
 
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
   const std::size_t before = messages.size();
   core::Frame crowd;

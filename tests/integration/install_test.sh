@@ -17,7 +17,7 @@ cmake --install "$build_dir" --prefix "$prefix" >"$prefix.log" 2>&1 || { echo "c
 rm -f "$prefix.log"
 for f in bin/roadcast-graph bin/roadcast-trajectory bin/roadcast-spectral bin/roadcast-behavior bin/roadcast-autoware \
          bin/roadcast-replay bin/roadcast-echo bin/roadcast-record bin/roadcast-view bin/roadcast-keystore bin/roadcast-loadtest \
-         etc/roadcast/trajectory.pbtxt share/roadcast/dds/roadcast-loopback.xml share/roadcast/dds/roadcast-secure-loopback.xml \
+         etc/roadcast/trajectory.pbtxt share/roadcast/dds/roadcast-loopback.xml share/roadcast/dds/roadcast-secure-loopback.xml share/roadcast/dds/roadcast-qos.xml \
          share/roadcast/models/stream1-synthetic.rcmodel share/roadcast/models/stream2-synthetic.rcmodel \
          share/roadcast/models/behavior-synthetic.rcmodel share/roadcast/systemd/roadcast-service@.service \
          share/roadcast/systemd/roadcast.target share/roadcast/train/pytorch_yardstick.py; do
@@ -51,6 +51,7 @@ forecasts=\$(grep -v liveliness "$prefix/echo.txt" | grep -c "rc/trajectory_fore
 echo "[ measured ] \$forecasts forecasts from the installed pipeline"
 [ "\$forecasts" -ge 5 ] || { echo "too few forecasts:"; head "$prefix/echo.txt"; status=1; }
 grep -q "share/roadcast/dds/roadcast-loopback.xml" "$prefix/trajectory.log" || { echo "the service did not say it runs on the installed profile:"; head -5 "$prefix/trajectory.log"; status=1; }
+grep -q "endpoint QoS from $prefix/share/roadcast/dds/roadcast-qos.xml" "$prefix/trajectory.log" || { echo "the service did not say it takes the installed QoS profiles:"; head -5 "$prefix/trajectory.log"; status=1; }
 grep -q "stream1-synthetic" "$prefix/trajectory.log" || { echo "not the installed model:"; head -5 "$prefix/trajectory.log"; status=1; }
 exit \$status
 SCRIPT

@@ -21,7 +21,6 @@
 #include "dds/forecast_conversion.h"
 #include "dds/graph_conversion.h"
 #include "dds/participant.h"
-#include "dds/topics.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
 #include "data/trajectory_window.h"
@@ -109,13 +108,13 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain, deep_queue_config(s), keystore));
   services.push_back(start_service("behavior", domain, deep_queue_config("behavior-rule", "method: THETA_RULE\n"), keystore));
   dds::DdsParticipant p(domain, keystore.empty() ? ROADCAST_DEFAULT_DDS_PROFILE : ROADCAST_SECURE_DDS_PROFILE, {keystore, "pipeline-test"});
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
   dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> trajectories(
-      p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
+      p, dds::kTrajectoryForecastTopic);
   // Each behavior reader hears both services (2 x 25 frames) while the test reads the others:
   // deeper than the default 32.
   using BehaviorReader = dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>;
-  auto deep = dds::data_reader_qos();
+  auto deep = p.reader_qos(dds::kBehaviorTopic);
   deep.history().depth = 256;
   BehaviorReader rule_behaviors(p, dds::kBehaviorTopic, deep);
   BehaviorReader learned_behaviors(p, dds::kBehaviorTopic, deep);
@@ -278,9 +277,8 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
   std::size_t twice = 0;
   std::mutex mutex;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
-  dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic,
-                                                                                              dds::data_reader_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
+  dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 3, 30s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 3, 30s));
   // Each worker must also have matched this writer: probe frames until all three answer.
@@ -439,11 +437,10 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
   std::vector<std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "trajectory", "spectral"}) services.push_back(start_service(s, domain));
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
   dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> trajectories(
-      p, dds::kTrajectoryForecastTopic, dds::data_reader_qos());
-  dds::Reader<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> spectra(p, dds::kSpectrumForecastTopic,
-                                                                                          dds::data_reader_qos());
+      p, dds::kTrajectoryForecastTopic);
+  dds::Reader<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> spectra(p, dds::kSpectrumForecastTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
   ASSERT_TRUE(dds::wait_for_matched(trajectories, 1, 30s));
   ASSERT_TRUE(dds::wait_for_matched(spectra, 1, 30s));
@@ -493,8 +490,7 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
 TEST(Pipeline, EveryServiceRefusesAnInvalidConfigBeforeJoiningTheDomain) {
   const int domain = 74;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic,
-                                                                                   dds::status_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic);
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"graph", "graph { mu_m: -1 }"},
       {"graph", "spectrum { k: 0 }"},

@@ -20,7 +20,6 @@
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
-#include "dds/topics.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "security/keystore.h"
 
@@ -100,9 +99,9 @@ TEST(Secured, AParticipantWithoutCredentialsDiscoversNothingSecuredAndInjectsNot
   const fs::path keystore = new_keystore(dir);
   SecuredGraphPipeline pipeline(domain, keystore, dir);
   dds::DdsParticipant plain(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  GraphReader graphs(plain, dds::kGraphTopic, dds::data_reader_qos());
-  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> agents(plain, dds::kAgentsTopic, dds::data_reader_qos());
-  AgentsWriter writer(plain, dds::kAgentsTopic, dds::data_writer_qos());
+  GraphReader graphs(plain, dds::kGraphTopic);
+  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> agents(plain, dds::kAgentsTopic);
+  AgentsWriter writer(plain, dds::kAgentsTopic);
   inject_while_the_pipeline_runs(writer, pipeline, "plain-intruder");
   ASSERT_EQ(pipeline.echo_result(), 0) << "the secured pipeline ran: " << pipeline.echoed();
   // Each plain endpoint matched only its plain sibling in this participant, none of the pipeline's.
@@ -131,7 +130,7 @@ TEST(Secured, AnIdentityOfAnotherCaIsRefusedAndInjectsNothing) {
   security::create_keystore(rogue, {});
   SecuredGraphPipeline pipeline(domain, keystore, dir);
   dds::DdsParticipant p(domain, ROADCAST_SECURE_DDS_PROFILE, {rogue.string(), "roadcast-replay"});
-  AgentsWriter writer(p, dds::kAgentsTopic, dds::data_writer_qos());
+  AgentsWriter writer(p, dds::kAgentsTopic);
   inject_while_the_pipeline_runs(writer, pipeline, "rogue-intruder");
   ASSERT_EQ(pipeline.echo_result(), 0) << "the secured pipeline ran on, unaffected: " << pipeline.echoed();
   EXPECT_EQ(writer.matched(), 0) << "the graph service never matched the rogue writer";
@@ -152,12 +151,11 @@ TEST(Secured, AnIdentityAllowedOnlyBehaviorGetsBehaviorAndCanNeitherWriteNorRead
                                                       (dir / (std::string(s) + ".log")).string(), true));
   }
   dds::DdsParticipant p(domain, ROADCAST_SECURE_DDS_PROFILE, {keystore.string(), "planner"});
-  EXPECT_THROW(AgentsWriter(p, dds::kAgentsTopic, dds::data_writer_qos()), std::runtime_error) << "no permission to publish rc/agents";
-  EXPECT_THROW(GraphReader(p, dds::kGraphTopic, dds::data_reader_qos()), std::runtime_error) << "no permission to read rc/graph";
-  EXPECT_THROW((dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic,
-                                                                                                     dds::data_reader_qos())),
+  EXPECT_THROW(AgentsWriter(p, dds::kAgentsTopic), std::runtime_error) << "no permission to publish rc/agents";
+  EXPECT_THROW(GraphReader(p, dds::kGraphTopic), std::runtime_error) << "no permission to read rc/graph";
+  EXPECT_THROW((dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic)),
                std::runtime_error);
-  dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType> behaviors(p, dds::kBehaviorTopic, dds::data_reader_qos());
+  dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType> behaviors(p, dds::kBehaviorTopic);
   ChildProcess replay(ROADCAST_REPLAY_TOOL,
                       secured(domain, keystore, {"--synthetic", "--agents", "20", "--duration", "3", "--rate", "2", "--loop", "--wait-subscribers", "2"}),
                       (dir / "replay.log").string(), true);
@@ -241,11 +239,13 @@ TEST(Secured, AKeyTheServicesUserCannotReadStopsItAtStart) {
   const fs::path dir = work_dir("unreadable");
   const fs::path keystore = new_keystore(dir);  // keys 0600, owned by root
   // The service and its profile copied beside the keystore: the build tree may lie where that user cannot go.
-  const fs::path service = dir / "roadcast-graph", profile = dir / "secure.xml", log = dir / "nobody.log";
+  const fs::path service = dir / "roadcast-graph", profile = dir / "secure.xml", qos = dir / "qos.xml", log = dir / "nobody.log";
   fs::copy_file(ROADCAST_GRAPH_SERVICE, service);
   fs::copy_file(ROADCAST_SECURE_DDS_PROFILE, profile);
-  fs::permissions(profile, fs::perms::others_read, fs::perm_options::add);
-  std::vector<std::string> args = {"--reuid=65534", "--regid=65534", "--clear-groups", service.string(), "--dds-profile", profile.string()};
+  fs::copy_file(dds::default_qos_profile_path(), qos);
+  for (const auto& f : {profile, qos}) fs::permissions(f, fs::perms::others_read, fs::perm_options::add);
+  std::vector<std::string> args = {"--reuid=65534", "--regid=65534", "--clear-groups", service.string(),
+                                   "--dds-profile", profile.string(), "--qos-profile", qos.string()};
   for (const std::string& a : secured(99, keystore, {})) args.push_back(a);
   ChildProcess p("/usr/bin/setpriv", args, log.string(), true);
   EXPECT_EQ(p.wait(30s).value_or(-1), 78);

@@ -15,7 +15,6 @@
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/status_publisher.h"
-#include "dds/topics.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "dds/sample_json.h"
@@ -108,11 +107,11 @@ int run(int argc, char** argv) {
   app.add_option("--timeout", o.timeout_s, "Exit after this many seconds")->check(CLI::NonNegativeNumber);
   app.add_option("--deadline", o.deadline_s,
                  "Request this deadline (s) on a data topic and print a line whenever a sample is later (the "
-                 "services offer 1 s: HealthConfig.deadline_s)")
+                 "services offer 1 s: deploy/dds/roadcast-qos.xml)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--liveliness", o.liveliness_s,
                  "Request this liveliness lease (s) and print a line whenever a writer's liveliness changes: a writer "
-                 "that died is reported within it. The services offer 0.5 s (HealthConfig.liveliness_lease_s); a "
+                 "that died is reported within it. The services offer 0.5 s (deploy/dds/roadcast-qos.xml); a "
                  "writer offering a longer lease does not match (a line says so). 0: none")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
@@ -123,25 +122,26 @@ int run(int argc, char** argv) {
     return 2;
   }
   return core::exit_code_of([&] {
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming(), common.qos_profile_path());
+    const auto qos = dds::requesting(participant.reader_qos(topic), o.deadline_s, o.liveliness_s);
     using namespace ::roadcast_msgs::msg;
-    if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
-    if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
+    if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, qos);
+    if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, qos);
     if (topic == dds::kSpectrumForecastTopic) {
-      return echo<SpectrumForecast, SpectrumForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
+      return echo<SpectrumForecast, SpectrumForecastPubSubType>(participant, topic, o, qos);
     }
     if (topic == dds::kTrajectoryForecastTopic) {
-      return echo<TrajectoryForecast, TrajectoryForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
+      return echo<TrajectoryForecast, TrajectoryForecastPubSubType>(participant, topic, o, qos);
     }
     if (topic == dds::kAutowareObjectsTopic) {
       using ::autoware_perception_msgs::msg::PredictedObjects;
       using ::autoware_perception_msgs::msg::PredictedObjectsPubSubType;
-      return echo<PredictedObjects, PredictedObjectsPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
+      return echo<PredictedObjects, PredictedObjectsPubSubType>(participant, topic, o, qos);
     }
     if (topic == dds::kBehaviorTopic) {
-      return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, dds::data_reader_qos(o.deadline_s, o.liveliness_s));
+      return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, qos);
     }
-    return echo<ServiceStatus, ServiceStatusPubSubType>(participant, topic, o, dds::status_reader_qos(o.liveliness_s));
+    return echo<ServiceStatus, ServiceStatusPubSubType>(participant, topic, o, qos);
   });
 }
 

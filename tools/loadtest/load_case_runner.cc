@@ -14,7 +14,6 @@
 #include "core/stop_signal.h"
 #include "core/wall_clock.h"
 #include "dds/status_publisher.h"
-#include "dds/topics.h"
 #include "floor_probe.h"
 #include "loadtest/frame_timeline.h"
 #include "loadtest/latency_summary.h"
@@ -58,15 +57,14 @@ double seconds_between(std::int64_t from_ns, std::int64_t to_ns) { return static
 }  // namespace
 
 LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
-    : env_(env), participant_(env.domain, env.dds_profile, env.security, env.naming) {
+    : env_(env), participant_(env.domain, env.dds_profile, env.security, env.naming, env.qos_profile) {
   // Every data sample goes to the running case's records if it is the case's source and new.
   auto accept = [this](const std::string& source) -> std::shared_ptr<Arrivals> {
     std::lock_guard<std::mutex> lock(mutex_);
     return current_ && !current_->source.empty() && source == current_->source ? current_ : nullptr;
   };
-  const auto qos = dds::data_reader_qos();
   agents_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>>(
-      participant_, dds::kAgentsTopic, qos, [this](const ::roadcast_msgs::msg::AgentFrame& s, std::int64_t now, std::uint64_t bytes) {
+      participant_, dds::kAgentsTopic, participant_.reader_qos(dds::kAgentsTopic), [this](const ::roadcast_msgs::msg::AgentFrame& s, std::int64_t now, std::uint64_t bytes) {
         std::shared_ptr<Arrivals> a;
         {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -84,34 +82,34 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
         if (n > a->agents_max.load()) a->agents_max = n;
       });
   graph_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>>(
-      participant_, dds::kGraphTopic, qos, [accept](const ::roadcast_msgs::msg::TrafficGraph& s, std::int64_t now, std::uint64_t bytes) {
+      participant_, dds::kGraphTopic, participant_.reader_qos(dds::kGraphTopic), [accept](const ::roadcast_msgs::msg::TrafficGraph& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->graph.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
   trajectory_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>>(
-      participant_, dds::kTrajectoryForecastTopic, qos,
+      participant_, dds::kTrajectoryForecastTopic, participant_.reader_qos(dds::kTrajectoryForecastTopic),
       [accept](const ::roadcast_msgs::msg::TrajectoryForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) {
           a->trajectory.record(s.sequence_number(), s.stamp_ns(), now, s.shard_count(), bytes);
         }
       });
   spectrum_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>>(
-      participant_, dds::kSpectrumForecastTopic, qos,
+      participant_, dds::kSpectrumForecastTopic, participant_.reader_qos(dds::kSpectrumForecastTopic),
       [accept](const ::roadcast_msgs::msg::SpectrumForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->spectrum.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
   behavior_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>>(
-      participant_, dds::kBehaviorTopic, qos,
+      participant_, dds::kBehaviorTopic, participant_.reader_qos(dds::kBehaviorTopic),
       [accept](const ::roadcast_msgs::msg::BehaviorForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->behavior.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
   status_reader_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType>>(
-      participant_, dds::kStatusTopic, dds::status_reader_qos(),
+      participant_, dds::kStatusTopic, participant_.reader_qos(dds::kStatusTopic),
       [this](const ::roadcast_msgs::msg::ServiceStatus& s, std::int64_t, std::uint64_t) {
         std::lock_guard<std::mutex> lock(mutex_);
         status_[s.instance()] = s;
       });
   probes_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType>>(
-      participant_, dds::kLoadProbeTopic, qos, [this](const ::roadcast_msgs::msg::LoadProbe& s, std::int64_t now, std::uint64_t) {
+      participant_, dds::kLoadProbeTopic, participant_.reader_qos(dds::kLoadProbeTopic), [this](const ::roadcast_msgs::msg::LoadProbe& s, std::int64_t now, std::uint64_t) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (probing_ && s.stamp_ns() >= probe_start_ns_) probe_ms_[s.payload().size()].push_back(static_cast<double>(now - s.stamp_ns()) * 1e-6);
       });
@@ -191,7 +189,8 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
 
 std::vector<std::string> LoadCaseRunner::child_common_args() const {
   std::vector<std::string> args = {"--domain",       std::to_string(env_.domain),           "--dds-profile", env_.dds_profile,
-                                   "--topic-naming", dds::topic_naming_name(env_.naming), "--log-level",   "warn"};
+                                   "--qos-profile",  env_.qos_profile,                    "--topic-naming", dds::topic_naming_name(env_.naming),
+                                   "--log-level",    "warn"};
   if (env_.security.enabled()) args.insert(args.end(), {"--keystore", env_.security.keystore});
   return args;
 }

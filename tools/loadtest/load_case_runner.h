@@ -27,6 +27,7 @@ namespace roadcast::loadtest {
 struct LoadTestEnvironment {
   int domain = 0;
   std::string dds_profile;          // every process's
+  std::string qos_profile;          // every process's endpoint QoS profiles
   dds::ParticipantSecurity security;  // every process's: each its own identity of this keystore
   dds::TopicNaming naming = dds::TopicNaming::kNative;  // every process's
   std::string service_dir;       // where roadcast-graph, ... are
@@ -56,7 +57,7 @@ class LoadCaseRunner {
 
   std::vector<Process> start_services(const LoadCaseSpec& spec, std::size_t index, std::string& note);
   bool wait_for_services(unsigned trajectory_workers, std::size_t processes, std::string& note);
-  // --domain, --dds-profile, --log-level warn and, when secured, --keystore: what every child runs on
+  // --domain, --dds-profile, --qos-profile, --log-level warn and, when secured, --keystore: what every child runs on
   // (each its own identity).
   std::vector<std::string> child_common_args() const;
   std::vector<std::string> replay_args(const LoadCaseSpec& spec, unsigned trajectory_workers, const std::string& prefix) const;

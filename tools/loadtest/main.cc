@@ -25,7 +25,6 @@
 #include "dds/program_options.h"
 #include "floor_probe.h"
 #include "stalled_consumer.h"
-#include "dds/topics.h"
 #include "load_case_runner.h"
 #include "loadtest/benchmark_results.h"
 #include "loadtest/load_targets.h"
@@ -192,6 +191,7 @@ int run(int argc, char** argv) {
     loadtest::LoadTestEnvironment env;
     env.domain = common.domain;
     env.dds_profile = common.dds_profile.empty() ? dds::default_dds_profile_path(false) : common.dds_profile;
+    env.qos_profile = common.qos_profile_path();
     env.naming = common.naming();
     std::string keystore = common.keystore_dir();
     ::unsetenv("ROADCAST_KEYSTORE");  // the unsecured cases' processes must not inherit it

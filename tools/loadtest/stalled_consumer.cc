@@ -7,7 +7,6 @@
 
 #include "core/stop_signal.h"
 #include "dds/participant.h"
-#include "dds/topics.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::loadtest {
@@ -15,8 +14,8 @@ namespace {
 
 template <typename T, typename PubSubType>
 int subscribe_and_never_read(const StallOptions& o) {
-  dds::DdsParticipant participant(o.common.domain, o.common.profile_path(), o.common.security(), o.common.naming());
-  auto qos = dds::data_reader_qos();
+  dds::DdsParticipant participant(o.common.domain, o.common.profile_path(), o.common.security(), o.common.naming(), o.common.qos_profile_path());
+  auto qos = participant.reader_qos(o.topic);
   if (o.keep_all > 0) {
     qos.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
     qos.resource_limits().max_samples = o.keep_all;

@@ -19,7 +19,6 @@
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/status_publisher.h"
-#include "dds/topics.h"
 #include "mcap/ros2msg_schema.h"
 #include "mcap/topic_recording.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
@@ -49,10 +48,10 @@ template <typename T, typename PubSubType>
 class TypedRecordedTopic : public RecordedTopic {
  public:
   TypedRecordedTopic(dds::DdsParticipant& participant, const std::string& topic, const std::string& channel_topic,
-                     mcap::Schema schema, const eprosima::fastdds::dds::DataReaderQos& qos, mcap::TopicRecording& recording,
+                     mcap::Schema schema, mcap::TopicRecording& recording,
                      std::atomic<std::uint64_t>& recorded)
       : channel_topic_(channel_topic), schema_(std::move(schema)), recording_(recording), recorded_(recorded),
-        reader_(participant, topic, qos) {
+        reader_(participant, topic) {
     reader_.on_data([this] { take_all(); });
   }
 
@@ -129,17 +128,16 @@ std::unique_ptr<RecordedTopic> record_topic(dds::DdsParticipant& participant, co
   const std::string type = t.type;
   const std::string channel = channel_topic_of(topic, naming);
   mcap::Schema schema = schema_of(t, naming);
-  const auto data_qos = dds::data_reader_qos();
-  if (type == "AgentFrame") return std::make_unique<TypedRecordedTopic<AgentFrame, AgentFramePubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
-  if (type == "TrafficGraph") return std::make_unique<TypedRecordedTopic<TrafficGraph, TrafficGraphPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
-  if (type == "SpectrumForecast") return std::make_unique<TypedRecordedTopic<SpectrumForecast, SpectrumForecastPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
-  if (type == "TrajectoryForecast") return std::make_unique<TypedRecordedTopic<TrajectoryForecast, TrajectoryForecastPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
+  if (type == "AgentFrame") return std::make_unique<TypedRecordedTopic<AgentFrame, AgentFramePubSubType>>(participant, topic, channel, schema, recording, recorded);
+  if (type == "TrafficGraph") return std::make_unique<TypedRecordedTopic<TrafficGraph, TrafficGraphPubSubType>>(participant, topic, channel, schema, recording, recorded);
+  if (type == "SpectrumForecast") return std::make_unique<TypedRecordedTopic<SpectrumForecast, SpectrumForecastPubSubType>>(participant, topic, channel, schema, recording, recorded);
+  if (type == "TrajectoryForecast") return std::make_unique<TypedRecordedTopic<TrajectoryForecast, TrajectoryForecastPubSubType>>(participant, topic, channel, schema, recording, recorded);
   if (type == "PredictedObjects") {
     using namespace ::autoware_perception_msgs::msg;
-    return std::make_unique<TypedRecordedTopic<PredictedObjects, PredictedObjectsPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
+    return std::make_unique<TypedRecordedTopic<PredictedObjects, PredictedObjectsPubSubType>>(participant, topic, channel, schema, recording, recorded);
   }
-  if (type == "BehaviorForecast") return std::make_unique<TypedRecordedTopic<BehaviorForecast, BehaviorForecastPubSubType>>(participant, topic, channel, schema, data_qos, recording, recorded);
-  return std::make_unique<TypedRecordedTopic<ServiceStatus, ServiceStatusPubSubType>>(participant, topic, channel, schema, dds::status_reader_qos(), recording, recorded);
+  if (type == "BehaviorForecast") return std::make_unique<TypedRecordedTopic<BehaviorForecast, BehaviorForecastPubSubType>>(participant, topic, channel, schema, recording, recorded);
+  return std::make_unique<TypedRecordedTopic<ServiceStatus, ServiceStatusPubSubType>>(participant, topic, channel, schema, recording, recorded);
 }
 
 int run(int argc, char** argv) {
@@ -181,7 +179,7 @@ int run(int argc, char** argv) {
     std::map<std::string, std::string> channel_of_wire;  // wire topic -> channel topic
     for (const std::string& topic : o.topics) channel_of_wire[dds::wire_topic_name(topic, naming)] = channel_topic_of(topic, naming);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), naming);
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), naming, common.qos_profile_path());
     participant.on_writer_discovery([&](const dds::DiscoveredWriter& w) {
       const auto it = channel_of_wire.find(w.wire_topic);
       if (it == channel_of_wire.end()) return;

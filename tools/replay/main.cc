@@ -21,7 +21,6 @@
 #include "dds/recorded_agent_frames.h"
 #include "mcap/mcap_reader.h"
 #include "dds/status_publisher.h"
-#include "dds/topics.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -133,9 +132,8 @@ int run(int argc, char** argv) {
     std::vector<Source> sources;
     for (const PlayedScene& s : scenes) sources.push_back({s.source_id, &s.scene, s.origin_ns});
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
-    dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, dds::kAgentsTopic,
-                                                                                dds::data_writer_qos());
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming(), common.qos_profile_path());
+    dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, dds::kAgentsTopic);
     if (wait_subscribers > 0) {
       spdlog::info("waiting for {} subscriber(s) on {}", wait_subscribers, dds::kAgentsTopic);
       if (!dds::wait_for_matched(writer, wait_subscribers, std::chrono::milliseconds(static_cast<int>(wait_timeout_s * 1000)))) {

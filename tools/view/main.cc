@@ -20,7 +20,6 @@
 #include "dds/program_options.h"
 #include "dds/sample_json.h"
 #include "dds/status_publisher.h"
-#include "dds/topics.h"
 #include "dds/view_step.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "view/wire_json.h"
@@ -94,8 +93,7 @@ template <typename T, typename PubSubType>
 class ViewedTopic {
  public:
   template <typename Handler>
-  ViewedTopic(dds::DdsParticipant& participant, const char* topic, const eprosima::fastdds::dds::DataReaderQos& qos, Handler handler)
-      : reader_(participant, topic, qos) {
+  ViewedTopic(dds::DdsParticipant& participant, const char* topic, Handler handler) : reader_(participant, topic) {
     reader_.on_data([this, handler] {
       std::int64_t source_ns = 0;
       while (reader_.take(sample_, source_ns)) handler(sample_);
@@ -143,17 +141,16 @@ int run(int argc, char** argv) {
     websocket::FoxgloveServer server(o.server, channels(), page_files());
     Viewer viewer(o.limits, server);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming());
-    const auto data_qos = dds::data_reader_qos();
-    ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic, data_qos,
+    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming(), common.qos_profile_path());
+    ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic,
                                                                 [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::TrafficGraph, rc::TrafficGraphPubSubType> graph(participant, dds::kGraphTopic, data_qos,
+    ViewedTopic<rc::TrafficGraph, rc::TrafficGraphPubSubType> graph(participant, dds::kGraphTopic,
                                                                    [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic, data_qos,
+    ViewedTopic<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic,
                                                                                    [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::BehaviorForecast, rc::BehaviorForecastPubSubType> behavior(participant, dds::kBehaviorTopic, data_qos,
+    ViewedTopic<rc::BehaviorForecast, rc::BehaviorForecastPubSubType> behavior(participant, dds::kBehaviorTopic,
                                                                               [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::ServiceStatus, rc::ServiceStatusPubSubType> status(participant, dds::kStatusTopic, dds::status_reader_qos(),
+    ViewedTopic<rc::ServiceStatus, rc::ServiceStatusPubSubType> status(participant, dds::kStatusTopic,
                                                                       [&](const auto& s) { viewer.status(s); });
     spdlog::info("roadcast-view on domain {} ({}): http://{}:{}/ and ws://{}:{} (foxglove.websocket.v1)", common.domain,
                  common.profile_path(), o.server.address, server.port(), o.server.address, server.port());
