@@ -9,17 +9,34 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# tools/build.sh (both README commands, so CI) turns this on: a warning fails the build.
+option(ROADCAST_WERROR "Treat compiler warnings as errors" OFF)
+if(ROADCAST_WERROR)
+  add_compile_options(-Werror)
+endif()
 # No code of ours reads errno after a math call; without this GCC keeps a scalar errno check on
 # every sqrt, and loops of them (stream 1's covariance rotation) do not vectorize.
 add_compile_options(-fno-math-errno)
 
-# The services' inference is float GEMM, bound by the vector units: by default build for this
-# machine's (AVX2/AVX-512 where present; about 3x on the LSTMs against the x86-64 baseline). A
-# build for another machine names its target (-DROADCAST_TARGET_ARCH=x86-64-v3, armv8.2-a, ...);
-# empty keeps the compiler's default.
-set(ROADCAST_TARGET_ARCH native CACHE STRING "-march= for RoadCast's code (empty: the compiler default)")
+# The services' inference is float GEMM, bound by the vector units. By default an x86-64 build
+# runs on any x86-64-v3 machine (AVX2, FMA: Haswell, Zen and later), so a binary copied to another
+# vehicle computer runs; native (this machine's AVX-512, where present) is an opt-in for
+# benchmarks, and the README's load test states the speed of each. Other processors keep the
+# compiler's default unless told (armv8.2-a, ...); empty: the compiler's default.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  set(roadcast_default_arch x86-64-v3)
+else()
+  set(roadcast_default_arch "")
+endif()
+set(ROADCAST_TARGET_ARCH ${roadcast_default_arch} CACHE STRING "-march= for RoadCast's code (native: this machine's; empty: the compiler default)")
 if(ROADCAST_TARGET_ARCH)
   add_compile_options(-march=${ROADCAST_TARGET_ARCH})
+endif()
+# GCC 12's intrinsics headers are where two false alarms under Eigen's vector code point
+# (cmake/gcc12_intrinsics.h says which): silenced for those headers' lines alone, by a header
+# every file includes first.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-include ${PROJECT_SOURCE_DIR}/cmake/gcc12_intrinsics.h)
 endif()
 
 option(ROADCAST_BUILD_TESTS "Build the unit tests" ON)

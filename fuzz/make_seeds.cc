@@ -118,7 +118,7 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
 
 void write_source_seeds(const fs::path& out, const fs::path& source) {
   const char* services[] = {"graph", "trajectory", "spectral", "behavior"};
-  for (char i = 0; i < 4; ++i) {
+  for (int i = 0; i < 4; ++i) {
     write_seed(out / "text_config", services[i], std::string(1, static_cast<char>('0' + i)) + "\n" +
                                                      read_bytes(source / "deploy/config" / (std::string(services[i]) + ".pbtxt")));
   }

@@ -104,6 +104,13 @@ add_test(NAME Install.ThePipelineRunsFromTheInstalledFilesAlone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 81)
 set_tests_properties(Install.ThePipelineRunsFromTheInstalledFilesAlone PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
+# A portable build's programs use nothing beyond their target (skipped for native and other targets).
+add_test(NAME Build.TheProgramsUseNoInstructionBeyondTheirTarget
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/instruction_set_test.sh "${ROADCAST_TARGET_ARCH}"
+                 $<TARGET_FILE:roadcast-graph> $<TARGET_FILE:roadcast-trajectory> $<TARGET_FILE:roadcast-spectral>
+                 $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware> $<TARGET_FILE:roadcast-replay>)
+set_tests_properties(Build.TheProgramsUseNoInstructionBeyondTheirTarget PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
 add_test(NAME Tools.TrainResumeEvaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
 set_tests_properties(Tools.TrainResumeEvaluate PROPERTIES TIMEOUT 120)

@@ -38,7 +38,8 @@ inline std::string wire_topic_name(std::string_view native, TopicNaming naming) 
 // The ROS 2 topic whose DDS topic is that name's under ROS 2's naming: "rc/agents" -> "/roadcast/agents"
 // (what ROS 2's tools and rosbag2 recordings call it).
 inline std::string ros2_topic_name(std::string_view native) {
-  return "/" + wire_topic_name(native, TopicNaming::kRos2).substr(std::string_view("rt/").size());
+  std::string name = "/";
+  return name.append(wire_topic_name(native, TopicNaming::kRos2), std::string_view("rt/").size());
 }
 
 inline const char* topic_naming_name(TopicNaming naming) { return naming == TopicNaming::kRos2 ? "ros2" : "native"; }

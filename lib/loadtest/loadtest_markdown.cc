@@ -186,8 +186,8 @@ void security_section(std::string& md, const report::LoadTestReport& r) {
 std::string loadtest_markdown(const report::LoadTestReport& r) {
   std::string md = "# RoadCast load test report\n\n";
   md += fmt::format("Made by `{}`, started {} UTC, {:.0f} s in all.\n\n", r.command(), r.started_utc(), r.wall_s());
-  md += fmt::format("- Machine: {}\n- DDS profile: `{}`\n- Trajectory: `{}`; spectral: `{}`\n\n", r.machine(), r.dds_profile(),
-                    r.trajectory_method(), r.spectral_method());
+  md += fmt::format("- Machine: {}\n- Build: `{}`\n- DDS profile: `{}`\n- Trajectory: `{}`; spectral: `{}`\n\n", r.machine(),
+                    r.build_target().empty() ? "not recorded" : r.build_target(), r.dds_profile(), r.trajectory_method(), r.spectral_method());
   md += "Each case starts the four services afresh (so CPU, memory and their compute windows are the case's own), replays "
         "its scene with `roadcast-replay` and subscribes to every output like any consumer would; then it stops "
         "everything it started. Flat out, the replay sends as fast as it can for the case's time: the stages keep the newest "

@@ -178,7 +178,7 @@ class BusyCores {
     for (int i = 0; i < 2; ++i) {
       threads_.emplace_back([this] {
         volatile std::uint64_t x = 0;
-        while (!stop_) ++x;
+        while (!stop_) x = x + 1;  // a volatile store each turn: the loop is not optimized away
       });
     }
   }

@@ -263,8 +263,10 @@ TEST(LoadTargets, MetMissedAndNotRun) {
 
   r.clear_targets();
   for (const auto& t : targets) *r.add_targets() = t;
+  r.set_build_target("-march=x86-64-v3");
   const std::string md = loadtest_markdown(r);
   EXPECT_NE(md.find("| 270 agents @ 10 Hz: no drops | 3 frames lost | **no** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- Build: `-march=x86-64-v3`"), std::string::npos) << "the speed figures name the instruction set they ran on";
   const std::string svg = latency_plot(r, 10);
   EXPECT_NE(svg.find("rc/trajectory_forecast p99"), std::string::npos);
 }

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/build_target.h"
 #include "core/config_check.h"
 #include "core/installed_paths.h"
 #include "core/program_setup.h"
@@ -230,6 +231,7 @@ int run(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
     r.set_command(command);
     r.set_machine(loadtest::machine_description());
+    r.set_build_target(core::build_target());
     r.set_started_utc(utc_now());
     r.set_dds_profile(fs::path(env.dds_profile).filename().string() +
                       (secured_env.security.enabled() ? " (secured cases: " + fs::path(secured_env.dds_profile).filename().string() + ")" : ""));
