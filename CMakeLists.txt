@@ -89,6 +89,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${ROADCAST_BUILD_BINDIR})
 add_subdirectory(services)
 add_subdirectory(tools)
 add_subdirectory(deploy)
+include(deploy/package.cmake)
 unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
 
 if(ROADCAST_BUILD_TESTS)

@@ -111,6 +111,13 @@ add_test(NAME Build.TheProgramsUseNoInstructionBeyondTheirTarget
                  $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware> $<TARGET_FILE:roadcast-replay>)
 set_tests_properties(Build.TheProgramsUseNoInstructionBeyondTheirTarget PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
+# The Debian package: lintian, then installed, started, fed, stopped and purged in a clean root
+# booted by systemd-nspawn (root, which CI has; skipped without it).
+add_test(NAME Package.TheDebInstallsRunsAndPurgesCleanInABootedDebianRoot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/package_test.sh ${PROJECT_BINARY_DIR})
+# Alone: debootstrap, lintian and a booted root beside the latency tests would decide their figures.
+set_tests_properties(Package.TheDebInstallsRunsAndPurgesCleanInABootedDebianRoot PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
 add_test(NAME Tools.TrainResumeEvaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
 set_tests_properties(Tools.TrainResumeEvaluate PROPERTIES TIMEOUT 120)

@@ -29,6 +29,7 @@ packages=(
   clang-14 libclang-rt-14-dev
   tcpdump iproute2 procps python3
   openssl libxml2-utils
+  lintian debootstrap systemd-container help2man
   "$@"
 )
 

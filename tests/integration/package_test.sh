@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# The Debian package as a user meets it. Builds it from this build tree (cpack -G DEB), checks it
+# with lintian (no error), reads its control data (conffiles, maintainer scripts, the units, the
+# dependencies dpkg-shlibdeps found), then in a clean Debian 12 root made by debootstrap and booted
+# by systemd-nspawn (systemd as its PID 1, a network namespace of its own: nothing it does leaves
+# it): installs the package with apt, starts roadcast.target, sees forecasts from a replay with the
+# package's own roadcast-replay and roadcast-echo, stops the target, purges the package, and finds
+# nothing left behind (every file of the root compared before and after; the roadcast user gone).
+# Needs root, debootstrap, systemd-nspawn and Debian's mirror: for the root once (kept in the build
+# tree as a tarball) and for the package's dependencies each run. ROADCAST_KEEP_PACKAGE_TEST=1 keeps
+# the work folder (the booted root's /result says every step). Usage: package_test.sh BUILD_DIR
+set -euo pipefail
+build=$1
+[ "$(id -u)" -eq 0 ] || { echo "needs root (debootstrap, systemd-nspawn)"; exit 77; }
+for tool in cpack lintian debootstrap systemd-nspawn dpkg-deb; do
+  command -v "$tool" >/dev/null || { echo "$tool is missing (tools/setup-deps.sh installs it)"; exit 1; }
+done
+work=$(mktemp -d /tmp/roadcast-package.XXXXXX)
+trap '[ -n "${ROADCAST_KEEP_PACKAGE_TEST:-}" ] || rm -rf "$work"' EXIT
+fail=0
+
+echo "== the package"
+cpack -G DEB -B "$work/out" --config "$build/CPackConfig.cmake" >"$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; exit 1; }
+deb=$(ls "$work"/out/roadcast_*.deb)
+echo "built $(basename "$deb"), $(du -h "$deb" | cut -f1)"
+lintian --tag-display-limit 0 "$deb" >"$work/lintian.txt" 2>&1 || true
+errors=$(grep -c '^E:' "$work/lintian.txt" || true)
+warnings=$(grep -c '^W:' "$work/lintian.txt" || true)
+echo "[ measured ] lintian: $errors errors, $warnings warnings ($(grep '^W:' "$work/lintian.txt" | awk '{print $3}' | sort | uniq -c | tr -s ' ' | paste -sd, -))"
+[ "$errors" -eq 0 ] || { grep '^E:' "$work/lintian.txt"; fail=1; }
+
+mkdir "$work/control" "$work/files"
+dpkg-deb -e "$deb" "$work/control"
+dpkg-deb -x "$deb" "$work/files"
+etc_files=$(cd "$work/files" && find etc -type f | sed 's|^|/|' | sort)
+[ -n "$etc_files" ] && [ "$etc_files" = "$(sort "$work/control/conffiles")" ] || {
+  echo "the conffiles are not the files in /etc:"; echo "$etc_files"; echo "--"; cat "$work/control/conffiles"; fail=1; }
+for script in postinst prerm postrm; do [ -x "$work/control/$script" ] || { echo "no $script"; fail=1; }; done
+unit="$work/files/lib/systemd/system/roadcast-service@.service"
+grep -qx 'ExecStart=/usr/bin/roadcast-%i --domain ${ROADCAST_DOMAIN} --config /etc/roadcast/%i.pbtxt' "$unit" || {
+  echo "the unit does not start the packaged program:"; grep ExecStart "$unit"; fail=1; }
+[ -f "$work/files/lib/systemd/system/roadcast.target" ] || { echo "no roadcast.target"; fail=1; }
+depends=$(dpkg-deb -f "$deb" Depends)
+echo "Depends: $depends"
+for d in adduser libfastrtps2.9 libprotobuf32 libc6; do
+  [[ "$depends" == *"$d"* ]] || { echo "Depends lacks $d"; fail=1; }
+done
+
+echo "== a clean Debian 12 root"
+root_tar="$build/package-test-root.tar"
+if [ ! -f "$root_tar" ]; then
+  echo "debootstrap (once; kept as $root_tar)"
+  debootstrap --variant=minbase --include=systemd,systemd-sysv,dbus,adduser bookworm "$work/seed" http://deb.debian.org/debian \
+    >"$work/debootstrap.log" 2>&1 || { tail -20 "$work/debootstrap.log"; exit 1; }
+  tar -C "$work/seed" -cf "$root_tar.part" . && mv "$root_tar.part" "$root_tar"
+  rm -rf "$work/seed"
+fi
+root="$work/root"
+mkdir "$root" && tar -C "$root" -xf "$root_tar"
+# The package's dependencies fetched into the root's apt cache while the host's network is there,
+# so that apt installs it inside the booted root, offline, as on a vehicle with a local mirror.
+cp "$deb" "$root/roadcast.deb"
+chroot "$root" apt-get update -qq >"$work/apt.log" 2>&1 || { cat "$work/apt.log"; exit 1; }
+chroot "$root" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --download-only --no-install-recommends /roadcast.deb \
+  >>"$work/apt.log" 2>&1 || { cat "$work/apt.log"; exit 1; }
+
+# What the booted root runs: every step's outcome as a line of /result, then power off.
+cat >"$root/package-steps.sh" <<'STEPS'
+#!/bin/sh
+exec >/result 2>&1
+set -x
+snapshot() {  # every file and link of the root but the volatile and bookkeeping ones
+  find / -xdev \( -path /proc -o -path /sys -o -path /dev -o -path /run -o -path /tmp -o -path /var/tmp \
+    -o -path /var/log -o -path /var/cache -o -path /var/lib/apt -o -path /var/lib/dpkg -o -path /var/lib/systemd \
+    -o -path /var/backups -o -path /result -o -path /roadcast.deb -o -path /package-steps.sh -o -path /etc/ld.so.cache \) -prune \
+    -o \( -type f -o -type l -o -type d \) -print | sort
+}
+step() { if "$@"; then echo "STEP ok: $*"; else echo "STEP FAILED: $*"; fi; }
+snapshot >/tmp/before
+# dpkg first, then apt for its dependencies (from the cache, offline), installed as automatic ones
+# that the purge's --autoremove takes away again.
+dpkg -i /roadcast.deb
+step env DEBIAN_FRONTEND=noninteractive apt-get install -f -y -q --no-install-recommends --no-download
+step sh -c "dpkg-query -W -f='\${Status}' roadcast | grep -qx 'install ok installed'"
+step getent passwd roadcast
+# The snapshot sees what an install adds (the comparison after the purge is not blind).
+snapshot >/tmp/installed
+echo "INSTALLED $(comm -13 /tmp/before /tmp/installed | grep -c '^/usr/bin/roadcast-')"
+step systemctl start roadcast.target
+for s in graph trajectory spectral behavior; do step systemctl is-active --quiet "roadcast-service@$s.service"; done
+/usr/bin/roadcast-echo rc/trajectory_forecast --timeout 60 --count 5 >/tmp/echo.txt &
+echo_pid=$!
+/usr/bin/roadcast-replay --synthetic --agents 20 --loop --rate 10 --wait-subscribers 3 --log-level warn &
+replay_pid=$!
+step wait $echo_pid
+kill $replay_pid; wait $replay_pid
+echo "FORECASTS $(grep -v liveliness /tmp/echo.txt | grep -c rc/trajectory_forecast)"
+step systemctl stop roadcast.target
+for s in graph trajectory spectral behavior; do step sh -c "! systemctl is-active --quiet roadcast-service@$s.service"; done
+journalctl -u 'roadcast-service@*' --no-pager | tail -20
+step env DEBIAN_FRONTEND=noninteractive apt-get purge -y -q --autoremove roadcast
+step sh -c "! getent passwd roadcast"
+step sh -c "! ps -eo args | grep -q '^/usr/bin/roadcast-'"
+snapshot >/tmp/after
+set +x
+echo "LEFT BEHIND:"; comm -13 /tmp/before /tmp/after
+echo "GONE:"; comm -23 /tmp/before /tmp/after
+echo "END"
+systemctl poweroff
+STEPS
+chmod +x "$root/package-steps.sh"
+cat >"$root/etc/systemd/system/package-steps.service" <<'UNIT'
+[Unit]
+Description=RoadCast's package test steps
+After=multi-user.target
+[Service]
+Type=oneshot
+ExecStart=/package-steps.sh
+[Install]
+WantedBy=multi-user.target
+UNIT
+ln -s /etc/systemd/system/package-steps.service "$root/etc/systemd/system/multi-user.target.wants/package-steps.service"
+
+echo "== booted (systemd-nspawn)"
+timeout 300 systemd-nspawn --quiet --boot --register=no --keep-unit --private-network --directory "$root" --machine "roadcast-package-$$" \
+  >"$work/boot.log" 2>&1 </dev/null || { echo "the root did not boot and power off in 300 s:"; tail -30 "$work/boot.log"; fail=1; }
+[ -f "$root/result" ] || { echo "no result from the booted root:"; tail -30 "$work/boot.log"; exit 1; }
+grep -E '^(STEP|FORECASTS|INSTALLED)' "$root/result"
+installed=$(sed -n 's/^INSTALLED //p' "$root/result")
+[ "${installed:-0}" -eq 14 ] || { echo "the root's snapshot saw ${installed:-no} of the 14 programs the install added"; fail=1; }
+if grep -q '^STEP FAILED' "$root/result" || ! grep -q '^END' "$root/result"; then cat "$root/result"; fail=1; fi
+forecasts=$(sed -n 's/^FORECASTS //p' "$root/result")
+echo "[ measured ] $forecasts forecasts from the packaged services in the booted root"
+[ "${forecasts:-0}" -ge 5 ] || fail=1
+left=$(sed -n '/^LEFT BEHIND:/,/^GONE:/p' "$root/result" | sed '1d;$d')
+gone=$(sed -n '/^GONE:/,/^END/p' "$root/result" | sed '1d;$d')
+[ -z "$left" ] || { echo "left behind after the purge:"; echo "$left"; fail=1; }
+[ -z "$gone" ] || { echo "gone from the root after the purge (it was there before the install):"; echo "$gone"; fail=1; }
+exit $fail
