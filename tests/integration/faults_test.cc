@@ -443,12 +443,20 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
       held = segments_held_by(service->pid());
     }
     ASSERT_FALSE(held.empty()) << "cycle " << cycle << ": the service never opened its shared memory";
-    std::this_thread::sleep_for(200ms);
-    held = segments_held_by(service->pid());
-    for (const auto& dead : left_by_the_dead) {
-      if (held.count(dead)) continue;  // the new one was given its predecessor's port: that name is its own now
-      EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + dead)) << "cycle " << cycle << ": " << dead << " is still there";
+    // Each of the dead one's files gone, or the new one's: it may be given its predecessor's port,
+    // whose name is its own then (it opens its ports as it comes up, so it is given a second).
+    std::set<std::string> still_there;
+    std::this_thread::sleep_for(100ms);
+    for (int i = 0; i < 20; ++i) {
+      std::this_thread::sleep_for(100ms);
+      held = segments_held_by(service->pid());
+      still_there.clear();
+      for (const auto& dead : left_by_the_dead) {
+        if (!held.count(dead) && std::filesystem::exists("/dev/shm/" + dead)) still_there.insert(dead);
+      }
+      if (still_there.empty()) break;
     }
+    for (const auto& dead : still_there) ADD_FAILURE() << "cycle " << cycle << ": " << dead << " is still there";
     left_by_the_dead = held;
     service->signal(SIGKILL);
     service->wait(5s);
