@@ -23,7 +23,8 @@ add_compile_options(-fno-math-errno)
 # vehicle computer runs; native (this machine's AVX-512, where present) is an opt-in for
 # benchmarks, and the README's load test states the speed of each. Other processors keep the
 # compiler's default unless told (armv8.2-a, ...); empty: the compiler's default.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+string(REGEX MATCH "^(x86_64|AMD64)$" roadcast_x86_64 "${CMAKE_SYSTEM_PROCESSOR}")
+if(roadcast_x86_64)
   set(roadcast_default_arch x86-64-v3)
 else()
   set(roadcast_default_arch "")
@@ -35,7 +36,7 @@ endif()
 # GCC 12's intrinsics headers are where two false alarms under Eigen's vector code point
 # (cmake/gcc12_intrinsics.h says which): silenced for those headers' lines alone, by a header
 # every file includes first.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+if(roadcast_x86_64 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-include ${PROJECT_SOURCE_DIR}/cmake/gcc12_intrinsics.h)
 endif()
 

@@ -23,6 +23,7 @@ set(programs
 find_program(HELP2MAN help2man REQUIRED)
 set(targets "")
 set(pages "")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/man)
 foreach(entry ${programs})
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 program)
@@ -31,7 +32,6 @@ foreach(entry ${programs})
   # The page is the program's own --help, so it says what the program does today.
   set(page ${CMAKE_CURRENT_BINARY_DIR}/man/${program}.1)
   add_custom_command(OUTPUT ${page}.gz
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
     COMMAND ${HELP2MAN} --no-info --no-discard-stderr --version-string=${PROJECT_VERSION} --name=${whatis}
             --output=${page} $<TARGET_FILE:${program}>
     COMMAND gzip -9nf ${page}
@@ -54,6 +54,13 @@ file(STRINGS debian/changelog changelog_head LIMIT_COUNT 1)
 if(NOT changelog_head MATCHES "^roadcast \\(${PROJECT_VERSION}\\) ")
   message(FATAL_ERROR "deploy/debian/changelog's latest entry is not of version ${PROJECT_VERSION}: ${changelog_head}")
 endif()
+# The package's maintainer (package.cmake's contact) is who signed the latest entry.
+file(STRINGS debian/changelog changelog_signature REGEX "^ -- " LIMIT_COUNT 1)
+string(REGEX REPLACE "^ -- (.*>)  .*$" "\\1" ROADCAST_MAINTAINER "${changelog_signature}")
+if(NOT ROADCAST_MAINTAINER MATCHES "^[^<]+ <[^>]+>$")
+  message(FATAL_ERROR "deploy/debian/changelog's latest entry has no ' -- Name <address>  date' line: ${changelog_signature}")
+endif()
+set(ROADCAST_MAINTAINER ${ROADCAST_MAINTAINER} PARENT_SCOPE)
 execute_process(COMMAND gzip -9n -c ${CMAKE_CURRENT_BINARY_DIR}/changelog OUTPUT_FILE ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz
                 COMMAND_ERROR_IS_FATAL ANY)
 install(FILES debian/copyright ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -7,7 +7,7 @@
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME roadcast)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-set(CPACK_PACKAGE_CONTACT "Roadcast maintainers <maintainers@users.noreply.roadcast.example>")
+set(CPACK_PACKAGE_CONTACT ${ROADCAST_MAINTAINER})  # who signed deploy/debian/changelog's latest entry
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "forecasts of road agents' trajectories and behavior, over DDS")
 # The extended description; the synopsis is the summary above.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "RoadCast predicts, for every agent around a vehicle, its trajectory over the
@@ -35,11 +35,8 @@ foreach(c ${ROADCAST_CONFIGS})
   string(APPEND conffiles "/etc/roadcast/${name}\n")
 endforeach()
 file(WRITE ${PROJECT_BINARY_DIR}/deploy/debian/conffiles "${conffiles}")
-foreach(script postinst prerm postrm)
-  configure_file(${PROJECT_SOURCE_DIR}/deploy/debian/${script} ${PROJECT_BINARY_DIR}/deploy/debian/${script} COPYONLY)
-endforeach()
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
-    ${PROJECT_BINARY_DIR}/deploy/debian/conffiles ${PROJECT_BINARY_DIR}/deploy/debian/postinst
-    ${PROJECT_BINARY_DIR}/deploy/debian/prerm ${PROJECT_BINARY_DIR}/deploy/debian/postrm)
+    ${PROJECT_BINARY_DIR}/deploy/debian/conffiles ${PROJECT_SOURCE_DIR}/deploy/debian/postinst
+    ${PROJECT_SOURCE_DIR}/deploy/debian/prerm ${PROJECT_SOURCE_DIR}/deploy/debian/postrm)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 include(CPack)

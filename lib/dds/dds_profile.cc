@@ -2,7 +2,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -10,6 +9,7 @@
 
 #include "core/config_check.h"
 #include "core/installed_paths.h"
+#include "dds/profile_file_once.h"
 #include "security/identity_credentials.h"
 
 namespace roadcast::dds {
@@ -34,14 +34,9 @@ core::ConfigError secure_without_keystore(const std::string& path) {
 }  // namespace
 
 eprosima::fastdds::dds::DomainParticipantQos load_dds_profile(const std::string& path, bool secure) {
-  // Fast DDS keeps the first profile of a name a process loads: a second file would be ignored.
-  static std::map<bool, std::string> loaded;
-  if (const auto it = loaded.find(secure); it != loaded.end() && it->second != path) {
-    throw std::runtime_error(path + ": this process already runs on the DDS profile " + it->second + " (one per process" +
-                             (secure ? " for secured participants)" : ")"));
-  }
-  auto qos = load_dds_profile_file(path, secure);
-  loaded[secure] = path;
+  load_profile_file_once(secure ? "DDS profile for secured participants" : "DDS profile", path, [&] { load_dds_profile_file(path, secure); });
+  eprosima::fastdds::dds::DomainParticipantQos qos;  // there and checked: the file's load found it
+  eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(participant_profile(secure), qos);
   return qos;
 }
 

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dds/dds_profile.h"
+#include "dds/participant.h"
 #include "dds/qos_profiles.h"
 #include "dds/topic_names.h"
 
@@ -29,6 +30,12 @@ struct CommonOptions {
   // --topic-naming, else $ROADCAST_TOPIC_NAMING, else `otherwise` (a service's config); throws
   // core::ConfigError for a $ROADCAST_TOPIC_NAMING that names no naming.
   TopicNaming naming(TopicNaming otherwise = TopicNaming::kNative) const;
+  // Joins the domain as these options say (DdsParticipant: fatal when a file cannot be loaded), its
+  // topics named `naming_now` (a service's from its config: ServiceCommandLine::naming).
+  DdsParticipant participant(TopicNaming naming_now) const {
+    return DdsParticipant(domain, profile_path(), security(), naming_now, qos_profile_path());
+  }
+  DdsParticipant participant() const { return participant(naming()); }
 };
 
 // `program`: the program's name, its identity in a keystore ("roadcast-graph").

@@ -2,14 +2,13 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <mutex>
-#include <optional>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <spdlog/spdlog.h>
 
 #include "core/installed_paths.h"
+#include "dds/profile_file_once.h"
 
 namespace roadcast::dds {
 
@@ -24,19 +23,13 @@ std::string default_qos_profile_path() {
 }
 
 void load_qos_profiles(const std::string& path) {
-  static std::mutex mutex;
-  static std::optional<std::string> loaded;
-  const std::lock_guard lock(mutex);
-  if (loaded) {
-    if (*loaded == path) return;
-    throw std::runtime_error(path + ": this process already runs on the QoS profiles of " + *loaded + " (one file per process)");
-  }
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": QoS profile file not found");
-  if (eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error(path + ": QoS profile file does not parse (see the XMLPARSER errors above)");
-  }
-  loaded = path;
-  spdlog::info("endpoint QoS from {}", path);
+  load_profile_file_once("QoS profiles", path, [&] {
+    if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": QoS profile file not found");
+    if (eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(path + ": QoS profile file does not parse (see the XMLPARSER errors above)");
+    }
+    spdlog::info("endpoint QoS from {}", path);
+  });
 }
 
 namespace {

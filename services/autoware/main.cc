@@ -46,7 +46,7 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::AutowareStep step(config, counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic);
     dds::Reader<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic);
     dds::Writer<::autoware_perception_msgs::msg::PredictedObjects, ::autoware_perception_msgs::msg::PredictedObjectsPubSubType> output(

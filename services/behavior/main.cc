@@ -61,7 +61,7 @@ int run(int argc, char** argv) {
       spdlog::info("theta' rule: lambda1 {}, lambda2 {}", rule_step->stage().thresholds().lambda1, rule_step->stage().thresholds().lambda2);
     }
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant(cli.naming(config));
     Output output(participant, dds::kBehaviorTopic);
     dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
                                 config.status_period_s());

@@ -25,7 +25,7 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::GraphStep step(config, counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic);
     dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, dds::kGraphTopic);
     dds::StatusPublisher status(participant, "roadcast-graph", config.instance(), graph::GraphStage::kMethod, counters,

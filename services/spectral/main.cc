@@ -26,7 +26,7 @@ int run(int argc, char** argv) {
     core::ServiceCounters counters;
     dds::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, dds::kGraphTopic);
     dds::Writer<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> output(
         participant, dds::kSpectrumForecastTopic);

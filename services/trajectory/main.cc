@@ -28,7 +28,7 @@ int run(int argc, char** argv) {
     dds::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
     const forecast::TrajectoryStage& stage = step.stage();
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), cli.naming(config), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic);
     dds::Writer<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> output(
         participant, dds::kTrajectoryForecastTopic);

@@ -122,7 +122,7 @@ int run(int argc, char** argv) {
     return 2;
   }
   return core::exit_code_of([&] {
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming(), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant();
     const auto qos = dds::requesting(participant.reader_qos(topic), o.deadline_s, o.liveliness_s);
     using namespace ::roadcast_msgs::msg;
     if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, qos);

@@ -22,7 +22,7 @@ std::size_t probe_payload_bytes(std::uint64_t serialized_bytes) {
 }
 
 int publish_probes(const ProbeOptions& o) {
-  dds::DdsParticipant participant(o.common.domain, o.common.profile_path(), o.common.security(), o.common.naming(), o.common.qos_profile_path());
+  dds::DdsParticipant participant = o.common.participant();
   dds::Writer<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType> writer(participant, dds::kLoadProbeTopic);
   if (!dds::wait_for_matched(writer, o.wait_subscribers, std::chrono::seconds(30))) {
     throw std::runtime_error("probe: no subscriber matched within 30 s");

@@ -14,7 +14,7 @@ namespace {
 
 template <typename T, typename PubSubType>
 int subscribe_and_never_read(const StallOptions& o) {
-  dds::DdsParticipant participant(o.common.domain, o.common.profile_path(), o.common.security(), o.common.naming(), o.common.qos_profile_path());
+  dds::DdsParticipant participant = o.common.participant();
   auto qos = participant.reader_qos(o.topic);
   if (o.keep_all > 0) {
     qos.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;

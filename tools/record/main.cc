@@ -179,7 +179,7 @@ int run(int argc, char** argv) {
     std::map<std::string, std::string> channel_of_wire;  // wire topic -> channel topic
     for (const std::string& topic : o.topics) channel_of_wire[dds::wire_topic_name(topic, naming)] = channel_topic_of(topic, naming);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), naming, common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant(naming);
     participant.on_writer_discovery([&](const dds::DiscoveredWriter& w) {
       const auto it = channel_of_wire.find(w.wire_topic);
       if (it == channel_of_wire.end()) return;

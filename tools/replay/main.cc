@@ -132,7 +132,7 @@ int run(int argc, char** argv) {
     std::vector<Source> sources;
     for (const PlayedScene& s : scenes) sources.push_back({s.source_id, &s.scene, s.origin_ns});
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming(), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant();
     dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, dds::kAgentsTopic);
     if (wait_subscribers > 0) {
       spdlog::info("waiting for {} subscriber(s) on {}", wait_subscribers, dds::kAgentsTopic);

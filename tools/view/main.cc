@@ -141,7 +141,7 @@ int run(int argc, char** argv) {
     websocket::FoxgloveServer server(o.server, channels(), page_files());
     Viewer viewer(o.limits, server);
 
-    dds::DdsParticipant participant(common.domain, common.profile_path(), common.security(), common.naming(), common.qos_profile_path());
+    dds::DdsParticipant participant = common.participant();
     ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic,
                                                                 [&](const auto& s) { viewer.process(s); });
     ViewedTopic<rc::TrafficGraph, rc::TrafficGraphPubSubType> graph(participant, dds::kGraphTopic,
