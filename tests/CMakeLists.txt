@@ -82,6 +82,22 @@ add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo> 66)
 set_tests_properties(LoopbackOnly.NoPacketLeavesLoopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# Every shipped profile is well-formed XML: Fast DDS's parser forgives what other XML tools refuse
+# (a double hyphen inside a comment, as three of them had).
+add_test(NAME Profiles.EveryShippedXmlFileIsWellFormed COMMAND xmllint --noout ${ROADCAST_DATA_PROFILES})
+
+# Two hosts (network namespaces over a veth pair): through a Discovery Server and its restart, and
+# by static peers (the vehicle-network profile filled in); nothing on the link but the pair's
+# unicast and, under the guard, nothing on this machine's own interfaces.
+add_test(NAME TwoHosts.ForecastsCrossTheLinkAndOutliveTheDiscoveryServersRestart
+         COMMAND ${guard} 57 ${CMAKE_CURRENT_SOURCE_DIR}/integration/two_hosts_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:roadcast-graph> 57 discovery-server)
+add_test(NAME TwoHosts.ForecastsCrossTheLinkWithStaticPeers
+         COMMAND ${guard} 56 ${CMAKE_CURRENT_SOURCE_DIR}/integration/two_hosts_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:roadcast-graph> 56 static-peers)
+set_tests_properties(TwoHosts.ForecastsCrossTheLinkAndOutliveTheDiscoveryServersRestart TwoHosts.ForecastsCrossTheLinkWithStaticPeers
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
 add_test(NAME Secured.NoPlainTextOnTheWire
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/plaintext_capture.sh $<TARGET_FILE:roadcast-graph>
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo> $<TARGET_FILE:roadcast-keystore> 97)

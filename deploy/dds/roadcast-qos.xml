@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- RoadCast's endpoint QoS: every RoadCast program loads this file beside its transport profile
-     (--qos-profile FILE, else $ROADCAST_QOS_PROFILE, else this one from the data folder) and stops
+     (its qos-profile option, else $ROADCAST_QOS_PROFILE, else this one from the data folder) and stops
      if it cannot be loaded. Edit a copy to tune a deployment without a rebuild.
 
      Which profile an endpoint takes: the data_writer (data_reader) profile named after its topic

@@ -2,8 +2,8 @@
 <!-- Shared memory only: every RoadCast process on one host, no UDP at all (not even on loopback).
      Discovery runs over shared memory too. For throughput (the replay sends 11,000 frames/s of 270
      agents over it, 3,200 over UDP loopback); a restart after kill -9 is slower to be reached
-     again than with the default loopback profile (0.7 to 0.9 s against 0.06 to 0.26 s). Use: --dds-profile deploy/dds/roadcast-shm.xml or
-     ROADCAST_DDS_PROFILE. Processes in other network namespaces still see each other (SHM ignores
+     again than with the default loopback profile (0.7 to 0.9 s against 0.06 to 0.26 s). Use: a program's dds-profile option, or
+     ROADCAST_DDS_PROFILE, naming this file. Processes in other network namespaces still see each other (SHM ignores
      them): give parallel runs distinct domain ids. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- OPT-IN deployment profile for a real vehicle network: UDPv4 on the vehicle's interface plus
      shared memory, discovery by unicast to the listed peers (no multicast). Never the default:
-     edit VEHICLE_INTERFACE_ADDRESS and the peers for your vehicle, then pass
-     --dds-profile deploy/dds/roadcast-vehicle-network.xml (or set ROADCAST_DDS_PROFILE). Left as
+     edit VEHICLE_INTERFACE_ADDRESS and the peers for your vehicle, then name the file with the
+     programs' dds-profile option (or ROADCAST_DDS_PROFILE). Left as
      is, the placeholders do not parse as addresses and the program stops. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -10,7 +10,10 @@
       <transport_descriptor>
         <transport_id>roadcast_udp_vehicle</transport_id>
         <type>UDPv4</type>
+        <!-- 127.0.0.1 beside the host's own address: Fast DDS sends to a participant on its own
+             host at 127.0.0.1, so a host's programs must listen on loopback too. -->
         <interfaceWhiteList>
+          <address>127.0.0.1</address>
           <address>VEHICLE_INTERFACE_ADDRESS</address>
         </interfaceWhiteList>
         <sendBufferSize>4194304</sendBufferSize>
@@ -47,7 +50,13 @@
             <locator/>
           </metatrafficUnicastLocatorList>
           <initialPeersList>
-            <!-- one locator per host of the vehicle network that runs RoadCast or its consumers -->
+            <!-- This host's own programs, then one locator per other host of the vehicle network
+                 that runs RoadCast or its consumers. -->
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
             <locator>
               <udpv4>
                 <address>PEER_HOST_ADDRESS</address>
