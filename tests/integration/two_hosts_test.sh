@@ -28,9 +28,14 @@ else
   fill 10.77.0.1 10.77.0.2 "$profile_a" && fill 10.77.0.2 10.77.0.1 "$profile_b" || exit 1
 fi
 hosts=() programs=()
+stop() { # PIDS...: signal and wait for exactly these (a bare wait would wait for the hosts too)
+  local signal=$1; shift
+  [ $# -gt 0 ] || return 0
+  kill -$signal "$@" 2>/dev/null; wait "$@" 2>/dev/null
+}
 cleanup() {
-  kill -TERM "${programs[@]}" 2>/dev/null; wait "${programs[@]}" 2>/dev/null
-  kill -KILL "${hosts[@]}" 2>/dev/null; wait 2>/dev/null  # the namespaces, and the veth pair with them
+  stop TERM "${programs[@]}"
+  stop KILL "${hosts[@]}"  # the namespaces, and the veth pair with them
   [ -n "${ROADCAST_KEEP_TWO_HOSTS_TEST:-}" ] && echo "kept $work" || rm -rf "$work"
 }
 trap cleanup EXIT
@@ -41,14 +46,16 @@ check() { # CONDITION MESSAGE...
 
 # A host: a process in a network and a mount namespace of its own (its own /dev/shm, so shared
 # memory cannot carry what the link should), which every program of the host enters.
+# Ready once it sleeps: its namespaces made, its /dev/shm mounted, its loopback up.
 start_host() {
   unshare --net --mount --propagation private sh -c \
     'mount -t tmpfs -o size=64m roadcast-host-shm /dev/shm && ip link set lo up && exec sleep infinity' >/dev/null 2>&1 &
-  hosts+=($!)
-  echo $!
+  started=$!; hosts+=($started)
+  for _ in $(seq 100); do [ "$(cat /proc/$started/comm 2>/dev/null)" = sleep ] && return 0; sleep 0.05; done
+  echo "a host did not come up"; exit 1
 }
-host_a=$(start_host) host_b=$(start_host)
-for _ in $(seq 50); do [ "$(readlink /proc/$host_a/ns/net)" != "$(readlink /proc/self/ns/net)" ] && [ "$(readlink /proc/$host_b/ns/net)" != "$(readlink /proc/self/ns/net)" ] && break; sleep 0.05; done
+start_host; host_a=$started
+start_host; host_b=$started
 # Run on a host, in the test's folder (nsenter would start it in /).
 on() { local host=$1; shift; nsenter -t "$host" -n -m -- sh -c 'cd "$0" && exec "$@"' "$work" "$@"; }
 # The same in the background, its output to OUT and ERR (folder-relative): $started is its pid,
@@ -72,7 +79,7 @@ for _ in $(seq 100); do grep -q "listening on" "$work/tcpdump.log" && break; sle
 
 # The server keeps a backup of what it learnt in its folder, and a restarted server takes it up
 # again: without it the clients, which still hold the server as matched, never tell it again what
-# they had told it, and a newcomer met no one for the minute measured (README, "Two hosts").
+# they had told it, and a newcomer met no one for the minute measured (README, "More than one host").
 mkdir -p "$work/server"
 start_server() { # LOG
   spawn $host_a $1 $1 sh -c 'cd server && exec fast-discovery-server -i 0 -l 10.77.0.1 -p 11811 -b'
@@ -134,7 +141,7 @@ if [ $mode = discovery-server ]; then
   wait $newcomer; newcomer_code=$?
   served_at=$(date +%s.%N)
   sleep 2  # the consumers go on after the restart
-  kill -INT "${programs[@]}" 2>/dev/null; wait "${programs[@]}" 2>/dev/null; programs=()
+  stop INT "${programs[@]}"; programs=()
   lost_no_sample forecasts_on_a $killed_at $restarted_at || fail=1
   lost_no_sample behavior_on_b $killed_at $restarted_at || fail=1
   check '[ $newcomer_code -eq 0 ]' "a participant that joined while the server was down had $(samples newcomer) rc/graph samples 60 s after (exit $newcomer_code)"
@@ -146,7 +153,7 @@ if [ $mode = discovery-server ]; then
     echo "[ measured ] the newcomer's 5th rc/graph sample $(python3 -c "print(f'{$served_at - $restarted_at:.2f}')") s after the server's restart"
   fi
 else
-  kill -INT "${programs[@]}" 2>/dev/null; wait "${programs[@]}" 2>/dev/null; programs=()
+  stop INT "${programs[@]}"; programs=()
 fi
 
 # The link: RTPS both ways, discovery through the server's port, and nothing but the two hosts.
