@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define ROADCAST_FUZZ_CHECK(condition, what)                                              \
-  do {                                                                                    \
-    if (!(condition)) {                                                                   \
+#define ROADCAST_FUZZ_CHECK(condition, what)                                                 \
+  do {                                                                                       \
+    if (!(condition)) {                                                                      \
       std::fprintf(stderr, "fuzz property broken at %s:%d: %s\n", __FILE__, __LINE__, what); \
-      std::abort();                                                                       \
-    }                                                                                     \
+      std::abort();                                                                          \
+    }                                                                                        \
   } while (false)

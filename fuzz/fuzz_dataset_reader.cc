@@ -16,9 +16,8 @@
 namespace {
 
 constexpr roadcast::data::DatasetFormat kFormats[] = {
-    roadcast::data::DatasetFormat::kApolloScape, roadcast::data::DatasetFormat::kArgoverse1,
-    roadcast::data::DatasetFormat::kArgoverse2,  roadcast::data::DatasetFormat::kLyft,
-    roadcast::data::DatasetFormat::kInteraction, roadcast::data::DatasetFormat::kNgsimTxt,
+    roadcast::data::DatasetFormat::kApolloScape, roadcast::data::DatasetFormat::kArgoverse1,  roadcast::data::DatasetFormat::kArgoverse2,
+    roadcast::data::DatasetFormat::kLyft,        roadcast::data::DatasetFormat::kInteraction, roadcast::data::DatasetFormat::kNgsimTxt,
     roadcast::data::DatasetFormat::kNgsimCsv,    roadcast::data::DatasetFormat::kEthUcy,
 };
 constexpr std::size_t kChoices = sizeof(kFormats) / sizeof(kFormats[0]) + 1;

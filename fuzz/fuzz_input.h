@@ -23,7 +23,8 @@ class RecordReader {
     if (size_ - pos_ < 3) return std::nullopt;
     Record r;
     r.clock_advance_ns = static_cast<std::int64_t>(static_cast<std::uint8_t>(data_[pos_])) * 10'000'000;
-    const std::size_t length = static_cast<std::uint8_t>(data_[pos_ + 1]) | static_cast<std::size_t>(static_cast<std::uint8_t>(data_[pos_ + 2])) << 8;
+    const std::size_t length =
+        static_cast<std::uint8_t>(data_[pos_ + 1]) | static_cast<std::size_t>(static_cast<std::uint8_t>(data_[pos_ + 2])) << 8;
     pos_ += 3;
     const std::size_t n = length < size_ - pos_ ? length : size_ - pos_;
     r.payload = std::string_view(data_ + pos_, n);

@@ -38,14 +38,14 @@ void check_finite(const ::roadcast_msgs::msg::TrajectoryForecast& f, std::uint32
       previous = mode.probability();
       total += mode.probability();
       const std::size_t steps = mode.mean_x_m().size();
-      ROADCAST_FUZZ_CHECK(mode.mean_y_m().size() == steps && mode.sigma_x_m().size() == steps &&
-                              mode.sigma_y_m().size() == steps && mode.rho().size() == steps,
+      ROADCAST_FUZZ_CHECK(mode.mean_y_m().size() == steps && mode.sigma_x_m().size() == steps && mode.sigma_y_m().size() == steps &&
+                              mode.rho().size() == steps,
                           "a mode's step sequences of different lengths");
       for (std::size_t s = 0; s < steps; ++s) {
         ROADCAST_FUZZ_CHECK(std::isfinite(mode.mean_x_m()[s]) && std::isfinite(mode.mean_y_m()[s]), "a forecast mean not finite");
-        ROADCAST_FUZZ_CHECK(std::isfinite(mode.sigma_x_m()[s]) && mode.sigma_x_m()[s] > 0 && std::isfinite(mode.sigma_y_m()[s]) &&
-                                mode.sigma_y_m()[s] > 0,
-                            "a forecast sigma not finite and positive");
+        ROADCAST_FUZZ_CHECK(
+            std::isfinite(mode.sigma_x_m()[s]) && mode.sigma_x_m()[s] > 0 && std::isfinite(mode.sigma_y_m()[s]) && mode.sigma_y_m()[s] > 0,
+            "a forecast sigma not finite and positive");
         ROADCAST_FUZZ_CHECK(std::isfinite(mode.rho()[s]) && std::abs(mode.rho()[s]) < 1, "a forecast rho outside (-1, 1)");
       }
     }
@@ -100,8 +100,7 @@ class SharedSpectrumPredictor : public forecast::SpectrumPredictor {
  public:
   explicit SharedSpectrumPredictor(std::shared_ptr<forecast::SpectrumPredictor> p) : p_(std::move(p)) {}
   std::string method() const override { return p_->method(); }
-  forecast::SpectrumForecast predict(const std::deque<forecast::SpectrumObservation>& history, int steps,
-                                     std::int64_t step_ns) override {
+  forecast::SpectrumForecast predict(const std::deque<forecast::SpectrumObservation>& history, int steps, std::int64_t step_ns) override {
     return p_->predict(history, steps, step_ns);
   }
 
@@ -203,7 +202,8 @@ void Pipeline::agents(const ::roadcast_msgs::msg::AgentFrame& sample) {
   to_autoware(sample);
   to_view(sample);
   ::roadcast_msgs::msg::BehaviorForecast labels;
-  if (learned_behavior_.process(sample, labels)) check_reads_back<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>(labels);
+  if (learned_behavior_.process(sample, labels))
+    check_reads_back<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>(labels);
   ::roadcast_msgs::msg::TrajectoryForecast forecast;
   if (trajectory_.process(sample, forecast)) {
     check_reads_back<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(forecast);

@@ -1,7 +1,7 @@
 // The services' text-format configs. The first byte picks the service ('0' graph, '1' trajectory,
-// '2' spectral, '3' behavior; any other byte counts from '0' modulo 4), the rest is its config file. A config that parses and passes core::check_config is one a service would run
-// with, so the whole pipeline is built with it and a short synthetic scene goes through: a config
-// the check lets through must not crash, hang or make a forecast that is not finite.
+// '2' spectral, '3' behavior; any other byte counts from '0' modulo 4), the rest is its config file. A config that parses and passes
+// core::check_config is one a service would run with, so the whole pipeline is built with it and a short synthetic scene goes through: a
+// config the check lets through must not crash, hang or make a forecast that is not finite.
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>

@@ -26,8 +26,8 @@
 #include "dds/topic_names.h"
 #include "fuzz_pipeline.h"
 #include "learned/spectrum_predictor_factory.h"
-#include "mcap/mcap_writer.h"
 #include "learned/trajectory_predictor_factory.h"
+#include "mcap/mcap_writer.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast::fuzz {
@@ -63,16 +63,17 @@ void add_record(std::string& records, const std::string& payload) {
 void write_recording_seeds(const fs::path& dir, const std::string& name, const core::Scene& scene) {
   fs::create_directories(dir);
   for (const bool ros2 : {true, false}) {
-    mcap::WriterOptions options{ros2 ? "ros2" : "", "roadcast-fuzz-seeds", 4096,
-                                !ros2 && mcap::compression_available(mcap::Compression::kZstd) ? mcap::Compression::kZstd
-                                                                                                 : mcap::Compression::kNone};
+    mcap::WriterOptions options{
+        ros2 ? "ros2" : "", "roadcast-fuzz-seeds", 4096,
+        !ros2 && mcap::compression_available(mcap::Compression::kZstd) ? mcap::Compression::kZstd : mcap::Compression::kNone};
     mcap::McapWriter w((dir / (name + (ros2 ? "-ros2.mcap" : "-native.mcap"))).string(), options);
     const std::uint16_t schema = w.add_schema({"roadcast_msgs/msg/AgentFrame", ros2 ? "ros2msg" : "omgidl", "int64 stamp_ns\n"});
     const std::uint16_t channel = w.add_channel({ros2 ? "/roadcast/agents" : dds::kAgentsTopic, "cdr", schema, {}});
     for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
       core::Frame frame = scene.frames[i];
       if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
-      const std::string cdr = dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(dds::to_agent_frame(name, frame));
+      const std::string cdr =
+          dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(dds::to_agent_frame(name, frame));
       const auto t = static_cast<std::uint64_t>(frame.stamp_ns);
       w.write_message(channel, static_cast<std::uint32_t>(i + 1), t, t, reinterpret_cast<const std::uint8_t*>(cdr.data()), cdr.size());
     }
@@ -85,10 +86,10 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
   std::int64_t now_ns = 0;
   auto clock = [&now_ns] { return now_ns; };
   dds::GraphStep graph(config::GraphServiceConfig(), counters, clock);
-  dds::SpectralStep spectral(config::SpectralServiceConfig(), learned::make_spectrum_predictor(config::SpectralServiceConfig()),
-                             counters, clock);
-  dds::TrajectoryStep trajectory(config::TrajectoryServiceConfig(),
-                                 learned::make_trajectory_predictor(config::TrajectoryServiceConfig()), counters, clock);
+  dds::SpectralStep spectral(config::SpectralServiceConfig(), learned::make_spectrum_predictor(config::SpectralServiceConfig()), counters,
+                             clock);
+  dds::TrajectoryStep trajectory(config::TrajectoryServiceConfig(), learned::make_trajectory_predictor(config::TrajectoryServiceConfig()),
+                                 counters, clock);
   std::string agents, graphs, spectra, forecasts;
   for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
     now_ns += kRecordAdvance * 10'000'000LL;
@@ -119,8 +120,9 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
 void write_source_seeds(const fs::path& out, const fs::path& source) {
   const char* services[] = {"graph", "trajectory", "spectral", "behavior"};
   for (int i = 0; i < 4; ++i) {
-    write_seed(out / "text_config", services[i], std::string(1, static_cast<char>('0' + i)) + "\n" +
-                                                     read_bytes(source / "deploy/config" / (std::string(services[i]) + ".pbtxt")));
+    write_seed(
+        out / "text_config", services[i],
+        std::string(1, static_cast<char>('0' + i)) + "\n" + read_bytes(source / "deploy/config" / (std::string(services[i]) + ".pbtxt")));
   }
   const std::string stream1 = read_bytes(source / "deploy/models/stream1-synthetic.rcmodel");
   const std::string stream2 = read_bytes(source / "deploy/models/stream2-synthetic.rcmodel");
@@ -180,7 +182,9 @@ int main(int argc, char** argv) {
   CLI::App app{"roadcast-fuzz-seeds: writes every fuzz target's seed corpus (one folder per target)."};
   std::string out, source, data;
   app.add_option("out", out, "the folder to write the corpora into")->required();
-  app.add_option("--source", source, "the RoadCast source tree (configs, models, profiles, fuzz/seeds)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--source", source, "the RoadCast source tree (configs, models, profiles, fuzz/seeds)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   app.add_option("--data", data, "recordings to seed from as well (../shared/data); skipped when absent");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);

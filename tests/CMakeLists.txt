@@ -82,6 +82,9 @@ add_test(NAME LoopbackOnly.NoPacketLeavesLoopback
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-echo> 66)
 set_tests_properties(LoopbackOnly.NoPacketLeavesLoopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# Every C++ source follows .clang-format (tools/format.sh applies it).
+add_test(NAME Format.EverySourceFileFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
+
 # Every shipped profile is well-formed XML: Fast DDS's parser forgives what other XML tools refuse
 # (a double hyphen inside a comment, as three of them had).
 add_test(NAME Profiles.EveryShippedXmlFileIsWellFormed COMMAND xmllint --noout ${ROADCAST_DATA_PROFILES})

@@ -26,7 +26,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libsystemd-dev zlib1g-dev libzstd-dev
   libwebsocketpp-dev libasio-dev chromium fonts-liberation
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format-14
   tcpdump iproute2 procps python3
   openssl libxml2-utils
   lintian debootstrap systemd-container help2man

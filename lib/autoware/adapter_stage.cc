@@ -7,8 +7,11 @@
 namespace roadcast::autoware {
 
 AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
-    : config_(config), events_(std::move(events)), validator_(core::validation_limits(config.validation())),
-      join_(config.max_pending_frames(), static_cast<std::int64_t>(config.max_wait_s() * 1e9), std::move(clock)), builder_(config) {}
+    : config_(config),
+      events_(std::move(events)),
+      validator_(core::validation_limits(config.validation())),
+      join_(config.max_pending_frames(), static_cast<std::int64_t>(config.max_wait_s() * 1e9), std::move(clock)),
+      builder_(config) {}
 
 bool AdapterStage::source_id_refused(const std::string& source_id, core::ValidationResult& validation) const {
   if (source_id.size() <= config_.sources().max_source_id_length()) return false;
@@ -45,9 +48,9 @@ bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationRe
                                      fmt::format("{} forecast modes with a non-finite mean or probability", counts.modes_not_finite)});
   }
   if (counts.modes_absurd > 0) {
-    validation.rejections.push_back({core::RejectReason::kAbsurdCoordinate, std::nullopt,
-                                     fmt::format("{} forecast modes with a mean beyond {} m", counts.modes_absurd,
-                                                 config_.validation().max_abs_coordinate_m())});
+    validation.rejections.push_back(
+        {core::RejectReason::kAbsurdCoordinate, std::nullopt,
+         fmt::format("{} forecast modes with a mean beyond {} m", counts.modes_absurd, config_.validation().max_abs_coordinate_m())});
   }
   if (const std::uint64_t cut = counts.modes_beyond_bound + counts.paths_cut; cut > 0) {
     events_(core::ServiceEvent::kForecastCut, joined->source_id, cut);

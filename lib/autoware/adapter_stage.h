@@ -18,8 +18,7 @@ namespace roadcast::autoware {
 
 class AdapterStage {
  public:
-  AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events,
-               core::ReceiverClock clock = core::steady_now_ns);
+  AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock = core::steady_now_ns);
 
   // Each returns what was refused and whether `out` now holds a completed frame's objects.
   struct Result {

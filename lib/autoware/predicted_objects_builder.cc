@@ -9,11 +9,16 @@ namespace roadcast::autoware {
 
 ObjectLabel object_label(core::AgentClass cls) {
   switch (cls) {
-    case core::AgentClass::kCar: return ObjectLabel::kCar;
-    case core::AgentClass::kTruck: return ObjectLabel::kTruck;
-    case core::AgentClass::kCyclist: return ObjectLabel::kBicycle;
-    case core::AgentClass::kPedestrian: return ObjectLabel::kPedestrian;
-    case core::AgentClass::kOther: return ObjectLabel::kUnknown;
+    case core::AgentClass::kCar:
+      return ObjectLabel::kCar;
+    case core::AgentClass::kTruck:
+      return ObjectLabel::kTruck;
+    case core::AgentClass::kCyclist:
+      return ObjectLabel::kBicycle;
+    case core::AgentClass::kPedestrian:
+      return ObjectLabel::kPedestrian;
+    case core::AgentClass::kOther:
+      return ObjectLabel::kUnknown;
   }
   return ObjectLabel::kUnknown;
 }
@@ -23,11 +28,16 @@ PredictedObjectsBuilder::PredictedObjectsBuilder(const config::AutowareAdapterCo
 double PredictedObjectsBuilder::height_of(core::AgentClass cls) const {
   const auto& h = config_.height();
   switch (cls) {
-    case core::AgentClass::kCar: return h.car_m();
-    case core::AgentClass::kTruck: return h.truck_m();
-    case core::AgentClass::kCyclist: return h.cyclist_m();
-    case core::AgentClass::kPedestrian: return h.pedestrian_m();
-    case core::AgentClass::kOther: return h.other_m();
+    case core::AgentClass::kCar:
+      return h.car_m();
+    case core::AgentClass::kTruck:
+      return h.truck_m();
+    case core::AgentClass::kCyclist:
+      return h.cyclist_m();
+    case core::AgentClass::kPedestrian:
+      return h.pedestrian_m();
+    case core::AgentClass::kOther:
+      return h.other_m();
   }
   return h.other_m();
 }
@@ -98,8 +108,8 @@ void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects&
     } else {
       o.longitudinal_mps = 0.0;
       o.lateral_mps = 0.0;
-      o.twist_covariance[0] = unknown_variance;       // (x, x)
-      o.twist_covariance[6 + 1] = unknown_variance;   // (y, y)
+      o.twist_covariance[0] = unknown_variance;      // (x, x)
+      o.twist_covariance[6 + 1] = unknown_variance;  // (y, y)
     }
     o.length_m = a.length_m;
     o.width_m = a.width_m;

@@ -24,7 +24,8 @@ BehaviorClassifierModel::BehaviorClassifierModel(int hidden_size, int observed_s
       rng_(seed),
       hidden_(kFeatures, hidden_size, rng_, "behavior.hidden"),
       output_(hidden_size, kBehaviorClassCount, rng_, "behavior.output") {
-  if (observed_steps < 4 || !(step_s > 0)) throw std::invalid_argument("behavior model: needs 4 observed steps at least and a positive step");
+  if (observed_steps < 4 || !(step_s > 0))
+    throw std::invalid_argument("behavior model: needs 4 observed steps at least and a positive step");
   if (scaling_.mean.size() != kFeatures || scaling_.std.size() != kFeatures || !(scaling_.std.array() > 0).all() ||
       !scaling_.mean.allFinite() || !scaling_.std.allFinite()) {
     throw std::invalid_argument("behavior model: a finite mean and a positive spread per feature");
@@ -47,7 +48,8 @@ BehaviorClassifierModel BehaviorClassifierModel::from_file(const model::ModelFil
     }
   }
   const model::Normalization& n = file.normalization();
-  if (n.input_mean_size() != kFeatures || n.input_std_size() != kFeatures) throw std::runtime_error(name + ": its input scaling is incomplete");
+  if (n.input_mean_size() != kFeatures || n.input_std_size() != kFeatures)
+    throw std::runtime_error(name + ": its input scaling is incomplete");
   FeatureScaling s{Eigen::Map<const Eigen::VectorXd>(n.input_mean().data(), kFeatures),
                    Eigen::Map<const Eigen::VectorXd>(n.input_std().data(), kFeatures)};
   try {

@@ -10,7 +10,7 @@ namespace roadcast::behavior {
 namespace {
 
 constexpr double kSameDirectionCos = 0.8660254037844386;  // cos 30 degrees
-constexpr double kMinHeadingDisplacementM = 0.2;  // below this a stretch of track shows no heading
+constexpr double kMinHeadingDisplacementM = 0.2;          // below this a stretch of track shows no heading
 constexpr double kReferenceSpeedFloorMps = 1.0;
 constexpr double kRelativeSpeedClip = 2.0;
 constexpr double kHeadwayCapS = 10.0;  // also the headway of an agent without a leader
@@ -22,7 +22,7 @@ struct Motion {
   std::optional<Eigen::Vector2d> heading_now;    // unit, over the last quarter of the window
   std::optional<Eigen::Vector2d> heading_mean;   // unit, mean of the first and last quarter's
   double curvature_per_m = 0.0;                  // heading change per metre travelled, left positive
-  double heading_lag_m = 0.0;  // how far the end's heading lies behind the last position (the start's ahead of the first)
+  double heading_lag_m = 0.0;                    // how far the end's heading lies behind the last position (the start's ahead of the first)
 };
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -59,8 +59,8 @@ Motion motion_of(const ObservedTrack& t, double step_s) {
 // us on the reference's arc: the direction its curvature gives halfway from it to me. heading was
 // measured lag_m along the arc behind the reference's position (ahead of it when negative). An
 // agent keeping its lane keeps this offset, on a curve too.
-double lateral_offset_m(const Eigen::Vector2d& me, const Eigen::Vector2d& reference, const Eigen::Vector2d& heading,
-                        double curvature_per_m, double lag_m) {
+double lateral_offset_m(const Eigen::Vector2d& me, const Eigen::Vector2d& reference, const Eigen::Vector2d& heading, double curvature_per_m,
+                        double lag_m) {
   const Eigen::Vector2d offset = me - reference;
   const double turn = curvature_per_m * (lag_m + 0.5 * heading.dot(offset));
   const Eigen::Vector2d along(std::cos(turn) * heading.x() - std::sin(turn) * heading.y(),
@@ -148,9 +148,9 @@ Eigen::VectorXd features_of(const std::vector<ObservedTrack>& tracks, const std:
 
 const std::array<std::string_view, kBehaviorFeatureCount>& behavior_feature_names() {
   static constexpr std::array<std::string_view, kBehaviorFeatureCount> kNames = {
-      "speed_vs_neighbours", "has_neighbours", "speed_vs_flow", "has_flow", "speed_vs_lane", "has_lane",
-      "acceleration_mps2", "speed_std_mps", "lateral_shift_m", "time_headway_s", "has_leader",
-      "closing_speed_mps", "log1p_neighbours", "class_car", "class_truck", "class_cyclist", "class_pedestrian", "class_other"};
+      "speed_vs_neighbours", "has_neighbours", "speed_vs_flow",   "has_flow",       "speed_vs_lane",    "has_lane",
+      "acceleration_mps2",   "speed_std_mps",  "lateral_shift_m", "time_headway_s", "has_leader",       "closing_speed_mps",
+      "log1p_neighbours",    "class_car",      "class_truck",     "class_cyclist",  "class_pedestrian", "class_other"};
   return kNames;
 }
 
@@ -159,7 +159,8 @@ Eigen::MatrixXd behavior_features(const std::vector<ObservedTrack>& tracks, cons
   motion.reserve(tracks.size());
   for (const ObservedTrack& t : tracks) {
     if (t.positions_m.cols() < 4) throw std::invalid_argument("behavior features: a track needs 4 steps at least");
-    if (t.positions_m.cols() != tracks.front().positions_m.cols()) throw std::invalid_argument("behavior features: tracks of different lengths");
+    if (t.positions_m.cols() != tracks.front().positions_m.cols())
+      throw std::invalid_argument("behavior features: tracks of different lengths");
     motion.push_back(motion_of(t, geometry.step_s));
   }
   Eigen::MatrixXd out(static_cast<Eigen::Index>(kBehaviorFeatureCount), static_cast<Eigen::Index>(tracks.size()));

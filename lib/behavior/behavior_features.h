@@ -28,15 +28,15 @@ namespace roadcast::behavior {
 struct ObservedTrack {
   core::AgentId id = 0;
   core::AgentClass cls = core::AgentClass::kCar;
-  double length_m = 0.0;      // 0 when the source gives none
+  double length_m = 0.0;         // 0 when the source gives none
   Eigen::Matrix2Xd positions_m;  // 2 x steps, oldest first; the last column is the frame in hand
 };
 
 struct FeatureGeometry {
   double step_s = 0.1;
-  double neighbourhood_m = 10.0;   // the DGG's radius mu: who counts as a neighbour
-  double flow_range_m = 100.0;     // how far the traffic flow and the leader are looked for
-  double lane_half_width_m = 1.75; // same lane: lateral offset below this
+  double neighbourhood_m = 10.0;    // the DGG's radius mu: who counts as a neighbour
+  double flow_range_m = 100.0;      // how far the traffic flow and the leader are looked for
+  double lane_half_width_m = 1.75;  // same lane: lateral offset below this
 };
 
 inline constexpr std::size_t kBehaviorFeatureCount = 18;

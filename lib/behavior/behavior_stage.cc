@@ -28,12 +28,12 @@ std::string behavior_method(const config::BehaviorConfig& config) {
   return "theta-rule-" + config::BehaviorConfig::ThetaVariant_Name(config.variant());
 }
 
-BehaviorStage::BehaviorStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events,
-                             core::ReceiverClock clock)
+BehaviorStage::BehaviorStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
     : thresholds_{config.behavior().lambda1(), config.behavior().lambda2()},
       method_(behavior_method(config.behavior())),
       max_agents_(config.max_agents()),
-      sources_(config.sources(), [] { return std::monostate(); }, std::move(events), std::move(clock)) {}
+      sources_(
+          config.sources(), [] { return std::monostate(); }, std::move(events), std::move(clock)) {}
 
 BehaviorStage::Result BehaviorStage::process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
                                              const std::vector<std::uint64_t>& agent_ids,

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "behavior/behavior_rule.h"
 #include "behavior_config.pb.h"
-#include <variant>
 
 #include "core/source_table.h"
 #include "forecast_service_config.pb.h"
@@ -24,8 +24,8 @@ struct AgentLabel {
 };
 
 // theta_rate: per forecast step, per agent (as SpectrumForecast carries it).
-std::vector<AgentLabel> label_agents(const std::vector<std::uint64_t>& agent_ids,
-                                     const std::vector<std::vector<double>>& theta_rate, const Thresholds& thresholds);
+std::vector<AgentLabel> label_agents(const std::vector<std::uint64_t>& agent_ids, const std::vector<std::vector<double>>& theta_rate,
+                                     const Thresholds& thresholds);
 
 std::string behavior_method(const config::BehaviorConfig& config);
 
@@ -43,8 +43,8 @@ class BehaviorStage {
     std::uint64_t missed_frames = 0;
     std::vector<AgentLabel> labels;
   };
-  Result process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
-                 const std::vector<std::uint64_t>& agent_ids, const std::vector<std::vector<double>>& theta_rate);
+  Result process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, const std::vector<std::uint64_t>& agent_ids,
+                 const std::vector<std::vector<double>>& theta_rate);
   // A sample that did not convert (malformed_sample): not counted again as missed.
   void note_refused(const std::string& source_id, std::uint64_t sequence) { sources_.note_refused(source_id, sequence); }
   void evict_idle() { sources_.evict_idle(); }

@@ -9,18 +9,19 @@
 
 namespace roadcast::behavior {
 
-LearnedBehaviorStage::LearnedBehaviorStage(const config::BehaviorServiceConfig& config, BehaviorClassifierModel model,
-                                           std::string method, core::ServiceEventSink events, core::ReceiverClock clock)
+LearnedBehaviorStage::LearnedBehaviorStage(const config::BehaviorServiceConfig& config, BehaviorClassifierModel model, std::string method,
+                                           core::ServiceEventSink events, core::ReceiverClock clock)
     : model_(std::move(model)),
       method_(std::move(method)),
       step_ns_(std::llround(model_.step_s() * 1e9)),
-      sources_(config.validation(), config.sources(),
-               [config, window_ns = (model_.observed_steps() - 1) * step_ns_, step_ns = step_ns_] {
-                 // One step more than the window: positions_on_step reads back to its start exactly.
-                 return forecast::AgentHistory({window_ns + step_ns, step_ns / 2, std::llround(config.max_gap_s() * 1e9),
-                                                std::llround(config.forget_after_s() * 1e9), config.sources().max_tracked_agents()});
-               },
-               events, std::move(clock)),
+      sources_(
+          config.validation(), config.sources(),
+          [config, window_ns = (model_.observed_steps() - 1) * step_ns_, step_ns = step_ns_] {
+            // One step more than the window: positions_on_step reads back to its start exactly.
+            return forecast::AgentHistory({window_ns + step_ns, step_ns / 2, std::llround(config.max_gap_s() * 1e9),
+                                           std::llround(config.forget_after_s() * 1e9), config.sources().max_tracked_agents()});
+          },
+          events, std::move(clock)),
       events_(std::move(events)) {}
 
 std::vector<AgentLabel> LearnedBehaviorStage::label(const core::Frame& frame, const forecast::AgentHistory& history) const {
@@ -37,7 +38,8 @@ std::vector<AgentLabel> LearnedBehaviorStage::label(const core::Frame& frame, co
   }
   std::vector<AgentLabel> labels;
   labels.reserve(frame.agents.size());
-  for (const core::Agent& agent : frame.agents) labels.push_back({agent.id, BehaviorLabel::kUnknown, std::numeric_limits<double>::quiet_NaN()});
+  for (const core::Agent& agent : frame.agents)
+    labels.push_back({agent.id, BehaviorLabel::kUnknown, std::numeric_limits<double>::quiet_NaN()});
   if (tracks.empty()) return labels;
   FeatureGeometry geometry;
   geometry.step_s = model_.step_s();

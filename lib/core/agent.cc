@@ -4,8 +4,7 @@
 
 namespace roadcast::core {
 namespace {
-constexpr std::array<std::string_view, kAgentClassCount> kNames = {"car", "truck", "cyclist",
-                                                                  "pedestrian", "other"};
+constexpr std::array<std::string_view, kAgentClassCount> kNames = {"car", "truck", "cyclist", "pedestrian", "other"};
 }
 
 std::string_view agent_class_name(AgentClass c) {

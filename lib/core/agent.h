@@ -13,7 +13,7 @@ using AgentId = std::uint64_t;
 // Closed set of classes. A source's class that maps to none of these is rejected, never guessed.
 enum class AgentClass : std::uint8_t {
   kCar = 0,
-  kTruck = 1,  // trucks, buses and other big vehicles
+  kTruck = 1,    // trucks, buses and other big vehicles
   kCyclist = 2,  // bicycles and motorcycles with their riders
   kPedestrian = 3,
   kOther = 4,  // a road agent whose source gives no class (Lyft UNKNOWN, Argoverse OTHERS)

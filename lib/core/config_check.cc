@@ -43,12 +43,18 @@ std::pair<double, std::string> numeric_value(const Message& m, const FieldDescri
   const Reflection& r = *m.GetReflection();
   const bool rep = f.is_repeated();
   switch (f.cpp_type()) {
-    case FieldDescriptor::CPPTYPE_INT32: return number(rep ? r.GetRepeatedInt32(m, &f, index) : r.GetInt32(m, &f));
-    case FieldDescriptor::CPPTYPE_INT64: return number(rep ? r.GetRepeatedInt64(m, &f, index) : r.GetInt64(m, &f));
-    case FieldDescriptor::CPPTYPE_UINT32: return number(rep ? r.GetRepeatedUInt32(m, &f, index) : r.GetUInt32(m, &f));
-    case FieldDescriptor::CPPTYPE_UINT64: return number(rep ? r.GetRepeatedUInt64(m, &f, index) : r.GetUInt64(m, &f));
-    case FieldDescriptor::CPPTYPE_FLOAT: return number(rep ? r.GetRepeatedFloat(m, &f, index) : r.GetFloat(m, &f));
-    default: return number(rep ? r.GetRepeatedDouble(m, &f, index) : r.GetDouble(m, &f));
+    case FieldDescriptor::CPPTYPE_INT32:
+      return number(rep ? r.GetRepeatedInt32(m, &f, index) : r.GetInt32(m, &f));
+    case FieldDescriptor::CPPTYPE_INT64:
+      return number(rep ? r.GetRepeatedInt64(m, &f, index) : r.GetInt64(m, &f));
+    case FieldDescriptor::CPPTYPE_UINT32:
+      return number(rep ? r.GetRepeatedUInt32(m, &f, index) : r.GetUInt32(m, &f));
+    case FieldDescriptor::CPPTYPE_UINT64:
+      return number(rep ? r.GetRepeatedUInt64(m, &f, index) : r.GetUInt64(m, &f));
+    case FieldDescriptor::CPPTYPE_FLOAT:
+      return number(rep ? r.GetRepeatedFloat(m, &f, index) : r.GetFloat(m, &f));
+    default:
+      return number(rep ? r.GetRepeatedDouble(m, &f, index) : r.GetDouble(m, &f));
   }
 }
 
@@ -75,8 +81,7 @@ std::optional<Broken> broken_bound(const Message& m, const config::FieldBounds& 
     if (name.empty()) continue;
     const FieldDescriptor* other = m.GetDescriptor()->FindFieldByName(name);
     if (other == nullptr || other->is_repeated() || !is_numeric(*other)) {
-      return Broken{fmt::format("a bound on '{}', which is not a numeric field of {} (a schema error)", name, m.GetTypeName()),
-                    name};
+      return Broken{fmt::format("a bound on '{}', which is not a numeric field of {} (a schema error)", name, m.GetTypeName()), name};
     }
     const auto [limit, written] = numeric_value(m, *other, 0);
     if (strict ? !(v < limit) : !(v <= limit)) return Broken{fmt::format("{} {} ({})", strict ? "<" : "<=", name, written), name};
@@ -122,8 +127,8 @@ std::vector<ConfigViolation> config_violations(const Message& config) {
 void check_config(const Message& config, const std::string& origin) {
   const auto violations = config_violations(config);
   if (violations.empty()) return;
-  std::string what = fmt::format("{}: invalid {} ({} field{}):", origin, config.GetTypeName(), violations.size(),
-                                 violations.size() == 1 ? "" : "s");
+  std::string what =
+      fmt::format("{}: invalid {} ({} field{}):", origin, config.GetTypeName(), violations.size(), violations.size() == 1 ? "" : "s");
   for (const auto& v : violations) what += fmt::format("\n  {} = {}: allowed {}", v.field, v.value, v.allowed);
   throw ConfigError(what);
 }

@@ -9,8 +9,8 @@ bool finite(double v) { return std::isfinite(v); }
 }  // namespace
 
 std::optional<RejectReason> FrameValidator::check_agent(const Agent& a, std::string& detail) const {
-  if (!finite(a.x_m) || !finite(a.y_m) || !finite(a.heading_rad) || !finite(a.length_m) ||
-      !finite(a.width_m) || (a.has_velocity && (!finite(a.vx_mps) || !finite(a.vy_mps)))) {
+  if (!finite(a.x_m) || !finite(a.y_m) || !finite(a.heading_rad) || !finite(a.length_m) || !finite(a.width_m) ||
+      (a.has_velocity && (!finite(a.vx_mps) || !finite(a.vy_mps)))) {
     detail = "non-finite value";
     return RejectReason::kNonFiniteValue;
   }
@@ -42,9 +42,8 @@ ValidationResult FrameValidator::validate(Frame& frame) {
     return result;
   };
   if (frame.agents.size() > limits_.max_agents) {
-    return refuse_frame(RejectReason::kTooManyAgents, std::to_string(frame.agents.size()) +
-                                                          " agents, limit " +
-                                                          std::to_string(limits_.max_agents));
+    return refuse_frame(RejectReason::kTooManyAgents,
+                        std::to_string(frame.agents.size()) + " agents, limit " + std::to_string(limits_.max_agents));
   }
   if (frame.agents.empty() && limits_.reject_empty_frames) {
     return refuse_frame(RejectReason::kEmptyFrame, "no agents");

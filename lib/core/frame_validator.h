@@ -16,7 +16,7 @@ namespace roadcast::core {
 struct ValidationLimits {
   // Larger than any map frame in use (ECEF is ~6.4e6 m); beyond it a coordinate is garbage.
   double max_abs_coordinate_m = 1e7;
-  double max_size_m = 50.0;   // length or width
+  double max_size_m = 50.0;  // length or width
   double max_speed_mps = 100.0;
   std::size_t max_agents = 5000;
   bool reject_empty_frames = false;  // an empty road is valid in a recording; a service may refuse it

@@ -5,8 +5,7 @@
 
 namespace roadcast::core {
 
-NeighborGrid::NeighborGrid(const std::vector<Eigen::Vector2d>& points, double cell_m)
-    : points_(points), cell_m_(cell_m) {
+NeighborGrid::NeighborGrid(const std::vector<Eigen::Vector2d>& points, double cell_m) : points_(points), cell_m_(cell_m) {
   if (!(cell_m > 0)) throw std::invalid_argument("NeighborGrid: cell size must be positive");
   cells_.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -23,8 +22,6 @@ std::size_t NeighborGrid::min_pairs_within_cell() const {
   return pairs;
 }
 
-std::int64_t NeighborGrid::cell_of(double v) const {
-  return static_cast<std::int64_t>(std::floor(v / cell_m_));
-}
+std::int64_t NeighborGrid::cell_of(double v) const { return static_cast<std::int64_t>(std::floor(v / cell_m_)); }
 
 }  // namespace roadcast::core

@@ -12,8 +12,7 @@ constexpr auto kLinePeriod = std::chrono::seconds(5);
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label, std::FILE* out)
-    : label_(std::move(label)), out_(out), terminal_(isatty(fileno(out)) == 1) {}
+ProgressBar::ProgressBar(std::string label, std::FILE* out) : label_(std::move(label)), out_(out), terminal_(isatty(fileno(out)) == 1) {}
 
 std::string ProgressBar::format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";

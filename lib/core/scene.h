@@ -25,9 +25,7 @@ struct Scene {
   double step_s() const { return static_cast<double>(step_ns) * 1e-9; }
   // Sampled off its step: stamps jitter by a few ms everywhere, so irregular means a tenth of the
   // frames off the grid, or any frame lost to a shared slot. Evaluations report such scenes apart.
-  bool irregular() const {
-    return skipped_frames > 0 || 10 * off_grid_frames > static_cast<std::int64_t>(frames.size());
-  }
+  bool irregular() const { return skipped_frames > 0 || 10 * off_grid_frames > static_cast<std::int64_t>(frames.size()); }
   // The frame at a grid index, or nullptr for a gap or an index out of range.
   const Frame* frame_at(std::int64_t index) const;
 };

@@ -12,15 +12,15 @@
 namespace roadcast::core {
 
 enum class ServiceEvent : std::uint8_t {
-  kSourceResetSequence = 0,    // its sequence number went back: a restarted source
-  kSourceResetStampJump,       // its stamp moved by more than SourceLimits.max_stamp_jump_s
-  kSourceResetInternalError,   // processing one of its samples threw
-  kSourceEvictedIdle,          // nothing accepted for SourceLimits.idle_timeout_s (receiver's clock)
-  kSourceEvictedLru,           // the least recently used source, to make room for a new one
-  kAgentEvicted,               // an agent forgotten at SourceLimits.max_tracked_agents
-  kWriteFailed,                // a DDS write returned an error
-  kFrameGivenUp,               // roadcast-autoware: a frame whose agents or forecasts never all came
-  kForecastCut,                // roadcast-autoware: modes or steps beyond Autoware's bounds left out
+  kSourceResetSequence = 0,   // its sequence number went back: a restarted source
+  kSourceResetStampJump,      // its stamp moved by more than SourceLimits.max_stamp_jump_s
+  kSourceResetInternalError,  // processing one of its samples threw
+  kSourceEvictedIdle,         // nothing accepted for SourceLimits.idle_timeout_s (receiver's clock)
+  kSourceEvictedLru,          // the least recently used source, to make room for a new one
+  kAgentEvicted,              // an agent forgotten at SourceLimits.max_tracked_agents
+  kWriteFailed,               // a DDS write returned an error
+  kFrameGivenUp,              // roadcast-autoware: a frame whose agents or forecasts never all came
+  kForecastCut,               // roadcast-autoware: modes or steps beyond Autoware's bounds left out
 };
 inline constexpr int kServiceEventCount = 9;
 

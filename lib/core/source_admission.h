@@ -25,8 +25,8 @@ class SourceAdmission {
     std::uint64_t missed_frames = 0;  // sequence numbers never seen since the source's last frame
   };
 
-  SourceAdmission(const config::ValidationConfig& validation, const config::SourceLimits& sources,
-                  std::function<State()> make_state, ServiceEventSink sink, ReceiverClock clock = steady_now_ns)
+  SourceAdmission(const config::ValidationConfig& validation, const config::SourceLimits& sources, std::function<State()> make_state,
+                  ServiceEventSink sink, ReceiverClock clock = steady_now_ns)
       : validator_(validation_limits(validation)), table_(sources, std::move(make_state), std::move(sink), std::move(clock)) {}
 
   // Validates `frame` in place (bad agents removed) once its order is found good.

@@ -57,8 +57,8 @@ class SourceTable {
     Admitted a;
     if (source_id.size() > limits_.max_source_id_length()) {
       a.refused = RejectReason::kOversizedSourceId;
-      a.detail = "source id of " + std::to_string(source_id.size()) + " characters, limit " +
-                 std::to_string(limits_.max_source_id_length());
+      a.detail =
+          "source id of " + std::to_string(source_id.size()) + " characters, limit " + std::to_string(limits_.max_source_id_length());
       return a;
     }
     auto found = index_.find(source_id);

@@ -18,9 +18,7 @@ constexpr std::int64_t stamp_diff_ns(std::int64_t later, std::int64_t earlier) {
   return clamp_stamp(static_cast<__int128>(later) - earlier);
 }
 // stamp + delta, clamped.
-constexpr std::int64_t stamp_add_ns(std::int64_t stamp, std::int64_t delta) {
-  return clamp_stamp(static_cast<__int128>(stamp) + delta);
-}
+constexpr std::int64_t stamp_add_ns(std::int64_t stamp, std::int64_t delta) { return clamp_stamp(static_cast<__int128>(stamp) + delta); }
 // |a - b|, clamped.
 constexpr std::int64_t stamp_distance_ns(std::int64_t a, std::int64_t b) {
   const std::int64_t d = stamp_diff_ns(a, b);

@@ -40,8 +40,7 @@ void parse_text_proto(const std::string& text, const std::string& origin, google
   CollectingErrors errors(origin);
   parser.RecordErrorsTo(&errors);
   if (!parser.ParseFromString(text, &message)) {
-    throw std::runtime_error(errors.first().empty() ? origin + ": invalid " + message.GetTypeName()
-                                                    : errors.first());
+    throw std::runtime_error(errors.first().empty() ? origin + ": invalid " + message.GetTypeName() : errors.first());
   }
 }
 

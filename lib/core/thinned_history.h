@@ -15,8 +15,7 @@ namespace roadcast::core {
 // previous newest when it lies within min_spacing_ns of the one before it, and the oldest while
 // the next one already reaches back span_ns (so the whole span stays covered).
 template <typename Sample, typename StampOf>
-void append_thinned(std::deque<Sample>& history, Sample sample, std::int64_t span_ns, std::int64_t min_spacing_ns,
-                    StampOf&& stamp_of) {
+void append_thinned(std::deque<Sample>& history, Sample sample, std::int64_t span_ns, std::int64_t min_spacing_ns, StampOf&& stamp_of) {
   const std::size_t n = history.size();
   if (n >= 2 && stamp_diff_ns(stamp_of(history[n - 1]), stamp_of(history[n - 2])) < min_spacing_ns) history.pop_back();
   history.push_back(std::move(sample));

@@ -20,9 +20,9 @@ class Argoverse1Format : public RowFormat {
     ParsedRow row;
     row.stamp_ns = f.stamp_ns_of_decimal(cols_["TIMESTAMP"], 1e9);
     row.source_id = std::string(f.text(cols_["TRACK_ID"]));
-    row.agent.cls = class_from_vocabulary(f.text(cols_["OBJECT_TYPE"]), {{"AV", core::AgentClass::kCar},
-                                                                       {"AGENT", core::AgentClass::kCar},
-                                                                       {"OTHERS", core::AgentClass::kOther}});
+    row.agent.cls =
+        class_from_vocabulary(f.text(cols_["OBJECT_TYPE"]),
+                              {{"AV", core::AgentClass::kCar}, {"AGENT", core::AgentClass::kCar}, {"OTHERS", core::AgentClass::kOther}});
     read_agent_columns(f, cols_, {.x = "X", .y = "Y"}, row.agent);
     return row;
   }

@@ -11,8 +11,7 @@ class Argoverse2Format : public RowFormat {
   bool has_header() const override { return true; }
   std::int64_t nominal_step_ns() const override { return kStepNs; }
   void read_header(const LineFields& h) override {
-    cols_ = ColumnIndex(h, {"timestep", "track_id", "object_type", "position_x", "position_y", "heading",
-                            "velocity_x", "velocity_y"});
+    cols_ = ColumnIndex(h, {"timestep", "track_id", "object_type", "position_x", "position_y", "heading", "velocity_x", "velocity_y"});
   }
 
   ParsedRow parse(const LineFields& f) const override {
@@ -21,14 +20,17 @@ class Argoverse2Format : public RowFormat {
     row.stamp_ns = f.stamp_ns(cols_["timestep"], kStepNs);
     row.source_id = std::string(f.text(cols_["track_id"]));
     using C = core::AgentClass;
-    row.agent.cls = class_from_vocabulary(f.text(cols_["object_type"]),
-                                          {{"vehicle", C::kCar}, {"bus", C::kTruck}, {"cyclist", C::kCyclist},
-                                           {"motorcyclist", C::kCyclist}, {"riderless_bicycle", C::kCyclist},
-                                           {"pedestrian", C::kPedestrian}, {"static", C::kOther},
-                                           {"background", C::kOther}, {"construction", C::kOther},
-                                           {"unknown", C::kOther}});
-    read_agent_columns(f, cols_,
-                       {.x = "position_x", .y = "position_y", .heading = "heading", .vx = "velocity_x", .vy = "velocity_y"},
+    row.agent.cls = class_from_vocabulary(f.text(cols_["object_type"]), {{"vehicle", C::kCar},
+                                                                         {"bus", C::kTruck},
+                                                                         {"cyclist", C::kCyclist},
+                                                                         {"motorcyclist", C::kCyclist},
+                                                                         {"riderless_bicycle", C::kCyclist},
+                                                                         {"pedestrian", C::kPedestrian},
+                                                                         {"static", C::kOther},
+                                                                         {"background", C::kOther},
+                                                                         {"construction", C::kOther},
+                                                                         {"unknown", C::kOther}});
+    read_agent_columns(f, cols_, {.x = "position_x", .y = "position_y", .heading = "heading", .vx = "velocity_x", .vy = "velocity_y"},
                        row.agent);
     return row;
   }

@@ -78,14 +78,22 @@ std::optional<DatasetFormat> detect_format(const std::string& path) {
 
 std::unique_ptr<RowFormat> make_row_format(DatasetFormat f) {
   switch (f) {
-    case DatasetFormat::kApolloScape: return make_apolloscape_format();
-    case DatasetFormat::kArgoverse1: return make_argoverse1_format();
-    case DatasetFormat::kArgoverse2: return make_argoverse2_format();
-    case DatasetFormat::kLyft: return make_lyft_format();
-    case DatasetFormat::kInteraction: return make_interaction_format();
-    case DatasetFormat::kNgsimTxt: return make_ngsim_format(false);
-    case DatasetFormat::kNgsimCsv: return make_ngsim_format(true);
-    case DatasetFormat::kEthUcy: return make_ethucy_format();
+    case DatasetFormat::kApolloScape:
+      return make_apolloscape_format();
+    case DatasetFormat::kArgoverse1:
+      return make_argoverse1_format();
+    case DatasetFormat::kArgoverse2:
+      return make_argoverse2_format();
+    case DatasetFormat::kLyft:
+      return make_lyft_format();
+    case DatasetFormat::kInteraction:
+      return make_interaction_format();
+    case DatasetFormat::kNgsimTxt:
+      return make_ngsim_format(false);
+    case DatasetFormat::kNgsimCsv:
+      return make_ngsim_format(true);
+    case DatasetFormat::kEthUcy:
+      return make_ethucy_format();
   }
   return nullptr;
 }

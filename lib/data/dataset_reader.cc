@@ -49,8 +49,7 @@ core::Scene read_scene_stream(std::istream& in, const std::string& path, Dataset
   return builder.build(report);
 }
 
-std::vector<core::Scene> read_dataset(const std::string& path, std::optional<DatasetFormat> format,
-                                      ReadReport& report) {
+std::vector<core::Scene> read_dataset(const std::string& path, std::optional<DatasetFormat> format, ReadReport& report) {
   namespace fs = std::filesystem;
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such file or folder");
   if (!fs::is_directory(path)) return {read_scene_file(path, format, report)};

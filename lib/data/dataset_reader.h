@@ -22,7 +22,6 @@ core::Scene read_scene_stream(std::istream& in, const std::string& path, Dataset
 
 // A file or a folder. With `format` unset each file's format is detected; files that are not
 // recognised (READMEs, JSON, the Lyft ego file) are listed in report.skipped_files.
-std::vector<core::Scene> read_dataset(const std::string& path, std::optional<DatasetFormat> format,
-                                      ReadReport& report);
+std::vector<core::Scene> read_dataset(const std::string& path, std::optional<DatasetFormat> format, ReadReport& report);
 
 }  // namespace roadcast::data

@@ -14,8 +14,8 @@ double SelectedScenes::step_s() const {
   for (const auto* side : {&train, &validation, &test, &irregular_test}) {
     for (const core::Scene& s : *side) {
       if (step_ns != 0 && s.step_ns != step_ns) {
-        throw std::runtime_error("scenes of different steps (" + std::to_string(step_ns) + " and " +
-                                 std::to_string(s.step_ns) + " ns, " + s.name + "): select one dataset at a time");
+        throw std::runtime_error("scenes of different steps (" + std::to_string(step_ns) + " and " + std::to_string(s.step_ns) + " ns, " +
+                                 s.name + "): select one dataset at a time");
       }
       step_ns = s.step_ns;
     }
@@ -72,9 +72,8 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
       }
     }
     std::ostringstream rule;
-    rule << "files by name hash: test fraction " << selection.test_fraction() << " (seed " << selection.split_seed()
-         << "), validation " << selection.validation_fraction() << " of the rest"
-         << (selection.exclude_irregular() ? ", irregularly sampled files apart" : "");
+    rule << "files by name hash: test fraction " << selection.test_fraction() << " (seed " << selection.split_seed() << "), validation "
+         << selection.validation_fraction() << " of the rest" << (selection.exclude_irregular() ? ", irregularly sampled files apart" : "");
     out.split_rule = rule.str();
   }
   if (out.train.empty()) throw std::runtime_error(out.dataset + ": no training scenes in this selection");

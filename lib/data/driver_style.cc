@@ -6,9 +6,12 @@ namespace roadcast::data {
 
 std::string_view driver_style_name(DriverStyle s) {
   switch (s) {
-    case DriverStyle::kAggressive: return "aggressive";
-    case DriverStyle::kNormal: return "normal";
-    case DriverStyle::kConservative: return "conservative";
+    case DriverStyle::kAggressive:
+      return "aggressive";
+    case DriverStyle::kNormal:
+      return "normal";
+    case DriverStyle::kConservative:
+      return "conservative";
   }
   return "invalid";
 }

@@ -22,14 +22,21 @@ class InteractionFormat : public RowFormat {
     using C = core::AgentClass;
     // The dataset does not tell walking from riding VRUs apart ("pedestrian/bicycle"); they move at
     // walking pace, so they are pedestrians here.
-    row.agent.cls = class_from_vocabulary(f.text(cols_["agent_type"]),
-                                          {{"car", C::kCar}, {"truck", C::kTruck}, {"bus", C::kTruck},
-                                           {"bicycle", C::kCyclist}, {"motorcycle", C::kCyclist},
-                                           {"pedestrian", C::kPedestrian}, {"pedestrian/bicycle", C::kPedestrian}});
+    row.agent.cls = class_from_vocabulary(f.text(cols_["agent_type"]), {{"car", C::kCar},
+                                                                        {"truck", C::kTruck},
+                                                                        {"bus", C::kTruck},
+                                                                        {"bicycle", C::kCyclist},
+                                                                        {"motorcycle", C::kCyclist},
+                                                                        {"pedestrian", C::kPedestrian},
+                                                                        {"pedestrian/bicycle", C::kPedestrian}});
     read_agent_columns(f, cols_,
-                       {.x = "x", .y = "y", .heading = cols_.has("psi_rad") ? "psi_rad" : "",
-                        .length = cols_.has("length") ? "length" : "", .width = cols_.has("width") ? "width" : "",
-                        .vx = "vx", .vy = "vy"},
+                       {.x = "x",
+                        .y = "y",
+                        .heading = cols_.has("psi_rad") ? "psi_rad" : "",
+                        .length = cols_.has("length") ? "length" : "",
+                        .width = cols_.has("width") ? "width" : "",
+                        .vx = "vx",
+                        .vy = "vy"},
                        row.agent);
     return row;
   }

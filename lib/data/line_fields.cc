@@ -54,9 +54,7 @@ double LineFields::number(std::size_t i) const {
   return v;
 }
 
-double LineFields::number_or(std::size_t i, double fallback) const {
-  return text(i).empty() ? fallback : number(i);
-}
+double LineFields::number_or(std::size_t i, double fallback) const { return text(i).empty() ? fallback : number(i); }
 
 std::int64_t LineFields::integer(std::size_t i) const {
   const std::string_view t = text(i);
@@ -90,8 +88,7 @@ void LineFields::require_at_least(std::size_t n) const {
   }
 }
 
-ColumnIndex::ColumnIndex(const LineFields& header, const std::vector<std::string_view>& required)
-    : width_(header.size()) {
+ColumnIndex::ColumnIndex(const LineFields& header, const std::vector<std::string_view>& required) : width_(header.size()) {
   for (std::size_t i = 0; i < header.size(); ++i) columns_.emplace_back(std::string(header.text(i)), i);
   for (const auto name : required) {
     if (!has(name)) throw FieldError("header has no column '" + std::string(name) + "'");

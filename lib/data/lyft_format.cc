@@ -20,14 +20,21 @@ class LyftFormat : public RowFormat {
     row.stamp_ns = f.stamp_ns(cols_["timestamp_ns"], 1);
     row.source_id = std::string(f.text(cols_["track_id"]));
     using C = core::AgentClass;
-    row.agent.cls = class_from_vocabulary(
-        f.text(cols_["label"]),
-        {{"CAR", C::kCar}, {"VAN", C::kCar}, {"TRUCK", C::kTruck}, {"BUS", C::kTruck}, {"TRAM", C::kTruck},
-         {"EMERGENCY_VEHICLE", C::kTruck}, {"OTHER_VEHICLE", C::kTruck}, {"CYCLIST", C::kCyclist},
-         {"MOTORCYCLIST", C::kCyclist}, {"BICYCLE", C::kCyclist}, {"MOTORCYCLE", C::kCyclist},
-         {"PEDESTRIAN", C::kPedestrian}, {"UNKNOWN", C::kOther}, {"ANIMAL", C::kOther}});
-    read_agent_columns(f, cols_,
-                       {.x = "x", .y = "y", .heading = "yaw", .length = "length", .width = "width", .vx = "vx", .vy = "vy"},
+    row.agent.cls = class_from_vocabulary(f.text(cols_["label"]), {{"CAR", C::kCar},
+                                                                   {"VAN", C::kCar},
+                                                                   {"TRUCK", C::kTruck},
+                                                                   {"BUS", C::kTruck},
+                                                                   {"TRAM", C::kTruck},
+                                                                   {"EMERGENCY_VEHICLE", C::kTruck},
+                                                                   {"OTHER_VEHICLE", C::kTruck},
+                                                                   {"CYCLIST", C::kCyclist},
+                                                                   {"MOTORCYCLIST", C::kCyclist},
+                                                                   {"BICYCLE", C::kCyclist},
+                                                                   {"MOTORCYCLE", C::kCyclist},
+                                                                   {"PEDESTRIAN", C::kPedestrian},
+                                                                   {"UNKNOWN", C::kOther},
+                                                                   {"ANIMAL", C::kOther}});
+    read_agent_columns(f, cols_, {.x = "x", .y = "y", .heading = "yaw", .length = "length", .width = "width", .vx = "vx", .vy = "vy"},
                        row.agent);
     return row;
   }

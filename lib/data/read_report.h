@@ -12,8 +12,8 @@ namespace roadcast::data {
 struct ReadReport {
   static constexpr std::size_t kKeptMessages = 50;
 
-  std::int64_t lines = 0;        // data lines read (header and blank lines not counted)
-  std::int64_t error_count = 0;  // malformed lines and refused agents, all counted
+  std::int64_t lines = 0;           // data lines read (header and blank lines not counted)
+  std::int64_t error_count = 0;     // malformed lines and refused agents, all counted
   std::vector<std::string> errors;  // the first kKeptMessages, as "file:line: what"
   core::RejectionCounts rejected;
   std::vector<std::string> skipped_files;  // in a folder: files of no supported format

@@ -19,9 +19,7 @@ class RoadGeometry {
   int lanes() const { return lanes_; }  // lanes for motor vehicles, 0 the rightmost
   // A bike lane to the right of lane 0, for cyclists only; its index follows the motor lanes.
   int bike_lane() const { return lanes_; }
-  double lane_centre_m(int lane) const {
-    return lane == bike_lane() ? -0.5 * kBikeLaneWidthM : (lane + 0.5) * lane_width_m_;
-  }
+  double lane_centre_m(int lane) const { return lane == bike_lane() ? -0.5 * kBikeLaneWidthM : (lane + 0.5) * lane_width_m_; }
   static constexpr double kBikeLaneWidthM = 1.5;
   // Longitudinal distance from a to b in the direction of travel (wrapped on a ring).
   double ahead_m(double from_s, double to_s) const;

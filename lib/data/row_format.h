@@ -21,8 +21,8 @@ struct ParsedRow {
 class RowFormat {
  public:
   virtual ~RowFormat() = default;
-  virtual char delimiter() const = 0;   // ',' or ' ' for runs of whitespace
-  virtual bool has_header() const = 0;  // the first non-blank line names the columns
+  virtual char delimiter() const = 0;                // ',' or ' ' for runs of whitespace
+  virtual bool has_header() const = 0;               // the first non-blank line names the columns
   virtual std::int64_t nominal_step_ns() const = 0;  // the dataset's sampling step; 0 = infer
   // Reads the header (when has_header); throws FieldError when a needed column is absent.
   virtual void read_header(const LineFields& header) { (void)header; }
@@ -54,7 +54,6 @@ struct AgentColumns {
 };
 // Reads the named fields of one row into `agent`. Position and velocity must be numbers; heading and
 // size may be empty (read as 0: unknown). Velocity is set only when the format names vx and vy.
-void read_agent_columns(const LineFields& fields, const ColumnIndex& columns, const AgentColumns& names,
-                        core::Agent& agent);
+void read_agent_columns(const LineFields& fields, const ColumnIndex& columns, const AgentColumns& names, core::Agent& agent);
 
 }  // namespace roadcast::data

@@ -18,8 +18,7 @@ std::int64_t median_step(const std::vector<std::int64_t>& stamps) {
 
 }  // namespace
 
-SceneBuilder::SceneBuilder(std::string name, std::int64_t nominal_step_ns)
-    : name_(std::move(name)), nominal_step_ns_(nominal_step_ns) {}
+SceneBuilder::SceneBuilder(std::string name, std::int64_t nominal_step_ns) : name_(std::move(name)), nominal_step_ns_(nominal_step_ns) {}
 
 void SceneBuilder::add(std::int64_t stamp_ns, const std::string& source_id, core::Agent agent, std::int64_t line) {
   auto [it, inserted] = ids_.try_emplace(source_id, static_cast<core::AgentId>(names_.size() + 1));
@@ -57,8 +56,7 @@ core::Scene SceneBuilder::build(ReadReport& report) {
     }
     if (!scene.frames.empty() && frame.index <= scene.frames.back().index) {
       report.error(name_, rows_[first].line,
-                   "frame at stamp " + std::to_string(frame.stamp_ns) +
-                       " ns falls on the grid slot of the previous frame; frame skipped");
+                   "frame at stamp " + std::to_string(frame.stamp_ns) + " ns falls on the grid slot of the previous frame; frame skipped");
       ++scene.skipped_frames;
       continue;
     }

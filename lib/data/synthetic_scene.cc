@@ -10,8 +10,8 @@ SyntheticScene generate_synthetic_scene(const config::SyntheticConfig& config) {
   TrafficSimulator sim(config);
   SyntheticScene out;
   const auto step_ns = static_cast<std::int64_t>(std::llround(config.step_s() * 1e9));
-  out.scene.name = "synthetic-" + std::string(config.road() == config::SyntheticConfig::RING ? "ring" : "straight") +
-                   "-seed" + std::to_string(config.seed());
+  out.scene.name = "synthetic-" + std::string(config.road() == config::SyntheticConfig::RING ? "ring" : "straight") + "-seed" +
+                   std::to_string(config.seed());
   out.scene.step_ns = step_ns;
   const auto frames = static_cast<std::int64_t>(std::llround(config.duration_s() / config.step_s()));
   for (std::int64_t k = 0; k < frames; ++k) {

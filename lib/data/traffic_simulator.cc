@@ -8,9 +8,9 @@
 namespace roadcast::data {
 namespace {
 
-constexpr double kSafeBrakingMps2 = 4.0;   // MOBIL: a change may not force a follower to brake harder
-constexpr double kMinChangeGapM = 1.0;     // bumper-to-bumper room required on both sides
-constexpr double kChangeCooldownS = 4.0;   // between two changes of one vehicle
+constexpr double kSafeBrakingMps2 = 4.0;  // MOBIL: a change may not force a follower to brake harder
+constexpr double kMinChangeGapM = 1.0;    // bumper-to-bumper room required on both sides
+constexpr double kChangeCooldownS = 4.0;  // between two changes of one vehicle
 
 double smoothstep(double p) { return p * p * (3.0 - 2.0 * p); }
 double smoothstep_rate(double p) { return 6.0 * p * (1.0 - p); }
@@ -24,9 +24,7 @@ double synthetic_road_length_m(const config::SyntheticConfig& c) {
 }
 
 TrafficSimulator::TrafficSimulator(const config::SyntheticConfig& config)
-    : config_(config),
-      road_(config.road(), synthetic_road_length_m(config), config.lanes(), config.lane_width_m()),
-      rng_(config.seed()) {
+    : config_(config), road_(config.road(), synthetic_road_length_m(config), config.lanes(), config.lane_width_m()), rng_(config.seed()) {
   if (config.lanes() < 1) throw std::invalid_argument("synthetic: lanes must be at least 1");
   if (config.agents() < 1) throw std::invalid_argument("synthetic: agents must be at least 1");
   if (!(config.step_s() > 0)) throw std::invalid_argument("synthetic: step_s must be positive");
@@ -67,8 +65,7 @@ TrafficSimulator::TrafficSimulator(const config::SyntheticConfig& config)
       Vehicle v = make_vehicle(classes[members[k]], styles[members[k]]);
       v.lane = v.from_lane = l;
       v.s_m = (static_cast<double>(k) + 0.5 + jitter(rng_)) * spacing;
-      v.v_mps = std::clamp((spacing - v.length_m - v.idm.min_gap_m) / (2.0 * v.idm.time_headway_s), 0.0,
-                           0.7 * v.idm.desired_speed_mps);
+      v.v_mps = std::clamp((spacing - v.length_m - v.idm.min_gap_m) / (2.0 * v.idm.time_headway_s), 0.0, 0.7 * v.idm.desired_speed_mps);
       vehicles_.push_back(v);
     }
   }
@@ -202,9 +199,7 @@ void TrafficSimulator::decide_lane_changes(std::vector<std::vector<int>>& occ, s
     me.change_progress = 0.0;
     me.since_change_s = 0.0;
     auto& lane = occ[best_lane];
-    lane.insert(std::upper_bound(lane.begin(), lane.end(), i,
-                                 [&](int a, int b) { return vehicles_[a].s_m < vehicles_[b].s_m; }),
-                i);
+    lane.insert(std::upper_bound(lane.begin(), lane.end(), i, [&](int a, int b) { return vehicles_[a].s_m < vehicles_[b].s_m; }), i);
   }
 }
 
@@ -217,12 +212,14 @@ void TrafficSimulator::spawn_on_straight_road() {
     const double r = u(rng_);
     // On the bike lane a cyclist enters at the cyclist share of the inflow.
     if (bike && r >= config_.cyclist_fraction()) continue;
-    const core::AgentClass cls = bike ? core::AgentClass::kCyclist
-                                      : (r < config_.truck_fraction() ? core::AgentClass::kTruck : core::AgentClass::kCar);
+    const core::AgentClass cls =
+        bike ? core::AgentClass::kCyclist : (r < config_.truck_fraction() ? core::AgentClass::kTruck : core::AgentClass::kCar);
     const double rs = u(rng_);
     DriverStyle style = DriverStyle::kNormal;
-    if (rs < config_.aggressive_fraction()) style = DriverStyle::kAggressive;
-    else if (rs < config_.aggressive_fraction() + config_.conservative_fraction()) style = DriverStyle::kConservative;
+    if (rs < config_.aggressive_fraction())
+      style = DriverStyle::kAggressive;
+    else if (rs < config_.aggressive_fraction() + config_.conservative_fraction())
+      style = DriverStyle::kConservative;
     // The vehicle nearest the entry in this lane decides whether there is room.
     double speed = bike ? config_.cyclist_desired_speed_mps() : 0.7 * config_.car_desired_speed_mps();
     if (!occ[l].empty()) {
@@ -274,8 +271,7 @@ void TrafficSimulator::step() {
     }
   }
   if (!road_.ring()) {
-    vehicles_.erase(std::remove_if(vehicles_.begin(), vehicles_.end(),
-                                   [&](const Vehicle& v) { return v.s_m > road_.length_m(); }),
+    vehicles_.erase(std::remove_if(vehicles_.begin(), vehicles_.end(), [&](const Vehicle& v) { return v.s_m > road_.length_m(); }),
                     vehicles_.end());
     spawn_on_straight_road();
   }

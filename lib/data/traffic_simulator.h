@@ -30,9 +30,9 @@ struct Vehicle {
   double width_m = 1.8;
   double s_m = 0.0;  // front bumper, along the road
   double v_mps = 0.0;
-  double a_mps2 = 0.0;  // acceleration applied in the last step
-  int lane = 0;         // the lane it is in, or is changing into
-  int from_lane = 0;    // == lane unless changing
+  double a_mps2 = 0.0;           // acceleration applied in the last step
+  int lane = 0;                  // the lane it is in, or is changing into
+  int from_lane = 0;             // == lane unless changing
   double change_progress = 1.0;  // 0..1 during a change
   double since_change_s = 1e9;
 

@@ -30,8 +30,8 @@ Eigen::MatrixXd neighbours_of(const core::Scene& scene, const std::map<core::Age
   }
   std::sort(near.begin(), near.end());
   if (options.max_neighbours > 0 && near.size() > options.max_neighbours) near.resize(options.max_neighbours);
-  Eigen::MatrixXd out = Eigen::MatrixXd::Constant(2 * static_cast<Eigen::Index>(near.size()), observed,
-                                                  std::numeric_limits<double>::quiet_NaN());
+  Eigen::MatrixXd out =
+      Eigen::MatrixXd::Constant(2 * static_cast<Eigen::Index>(near.size()), observed, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t j = 0; j < near.size(); ++j) {
     const core::Track& track = tracks.at(near[j].second);
     for (int k = 0; k < observed; ++k) {

@@ -29,7 +29,7 @@ struct TrajectoryWindow {
 struct WindowOptions {
   int observed = 20;
   int predicted = 30;
-  int stride = 1;  // frames between the starts of an agent's successive windows
+  int stride = 1;                   // frames between the starts of an agent's successive windows
   double neighbour_radius_m = 0.0;  // 0: no neighbours recorded
   std::size_t max_neighbours = 0;   // the nearest this many of them; 0: all
 };

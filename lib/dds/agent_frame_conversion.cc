@@ -3,10 +3,11 @@
 namespace roadcast::dds {
 
 namespace wire = ::roadcast_msgs::msg::Agent_Constants;
-static_assert(static_cast<std::uint8_t>(core::AgentClass::kCar) == wire::CAR && static_cast<std::uint8_t>(core::AgentClass::kTruck) == wire::TRUCK &&
-              static_cast<std::uint8_t>(core::AgentClass::kCyclist) == wire::CYCLIST &&
-              static_cast<std::uint8_t>(core::AgentClass::kPedestrian) == wire::PEDESTRIAN &&
-              static_cast<std::uint8_t>(core::AgentClass::kOther) == wire::OTHER && core::kAgentClassCount == 5,
+static_assert(static_cast<std::uint8_t>(core::AgentClass::kCar) == wire::CAR &&
+                  static_cast<std::uint8_t>(core::AgentClass::kTruck) == wire::TRUCK &&
+                  static_cast<std::uint8_t>(core::AgentClass::kCyclist) == wire::CYCLIST &&
+                  static_cast<std::uint8_t>(core::AgentClass::kPedestrian) == wire::PEDESTRIAN &&
+                  static_cast<std::uint8_t>(core::AgentClass::kOther) == wire::OTHER && core::kAgentClassCount == 5,
               "the agent classes are the IDL's Agent_Constants");
 
 core::Frame to_core_frame(const ::roadcast_msgs::msg::AgentFrame& sample) {

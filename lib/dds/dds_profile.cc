@@ -34,7 +34,8 @@ core::ConfigError secure_without_keystore(const std::string& path) {
 }  // namespace
 
 eprosima::fastdds::dds::DomainParticipantQos load_dds_profile(const std::string& path, bool secure) {
-  load_profile_file_once(secure ? "DDS profile for secured participants" : "DDS profile", path, [&] { load_dds_profile_file(path, secure); });
+  load_profile_file_once(secure ? "DDS profile for secured participants" : "DDS profile", path,
+                         [&] { load_dds_profile_file(path, secure); });
   eprosima::fastdds::dds::DomainParticipantQos qos;  // there and checked: the file's load found it
   eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(participant_profile(secure), qos);
   return qos;
@@ -59,9 +60,10 @@ eprosima::fastdds::dds::DomainParticipantQos load_dds_profile_file(const std::st
   }
   if (secure) {
     throw core::ConfigError(path + ": a keystore needs a secure DDS profile, with a participant profile '" + kSecureParticipantProfile +
-                             "' (deploy/dds/roadcast-secure-loopback.xml is one)");
+                            "' (deploy/dds/roadcast-secure-loopback.xml is one)");
   }
-  if (factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) == ReturnCode_t::RETCODE_OK) throw secure_without_keystore(path);
+  if (factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) == ReturnCode_t::RETCODE_OK)
+    throw secure_without_keystore(path);
   throw std::runtime_error(path + ": DDS profile has no participant profile '" + std::string(kParticipantProfile) + "'");
 }
 

@@ -25,8 +25,7 @@ T* resized(std::vector<T>& v, std::size_t n) {
 }  // namespace
 
 std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast_msgs::msg::TrafficGraph& m,
-                                                                     config::BehaviorConfig::ThetaVariant variant,
-                                                                     std::string& error) {
+                                                                     config::BehaviorConfig::ThetaVariant variant, std::string& error) {
   const std::size_t n = m.agent_ids().size(), k = m.k();
   const auto& rates = variant == config::BehaviorConfig::WEIGHTED_DEGREE ? m.theta_rate_weighted() : m.theta_rate_distinct();
   if (k == 0 || m.embedding().size() != n * k || rates.size() != n) {
@@ -66,7 +65,7 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
 }
 
 ::roadcast_msgs::msg::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
-                                                          const forecast::SpectrumForecast& f) {
+                                                                    const forecast::SpectrumForecast& f) {
   ::roadcast_msgs::msg::SpectrumForecast m;
   m.source_id(source_id);
   m.stamp_ns(f.stamp_ns);
@@ -97,8 +96,8 @@ std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roa
     return std::nullopt;
   }
   if (m.theta_rate().size() != n * steps) {
-    error = std::to_string(m.theta_rate().size()) + " theta' values for " + std::to_string(steps) + " steps of " +
-            std::to_string(n) + " agents";
+    error = std::to_string(m.theta_rate().size()) + " theta' values for " + std::to_string(steps) + " steps of " + std::to_string(n) +
+            " agents";
     return std::nullopt;
   }
   std::vector<std::vector<double>> out(steps);
@@ -181,14 +180,14 @@ std::optional<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::ms
 }
 
 ::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const ::roadcast_msgs::msg::SpectrumForecast& from, const std::string& method,
-                                                 const std::vector<behavior::AgentLabel>& labels) {
+                                                           const std::vector<behavior::AgentLabel>& labels) {
   return to_behavior_message(from.source_id(), from.stamp_ns(), from.sequence_number(), method,
                              static_cast<double>(from.steps()) * static_cast<double>(from.step_ns()) * 1e-9, labels);
 }
 
 ::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
-                                                 const std::string& method, double horizon_s,
-                                                 const std::vector<behavior::AgentLabel>& labels) {
+                                                           const std::string& method, double horizon_s,
+                                                           const std::vector<behavior::AgentLabel>& labels) {
   ::roadcast_msgs::msg::BehaviorForecast m;
   m.source_id(source_id);
   m.stamp_ns(stamp_ns);

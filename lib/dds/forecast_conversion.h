@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "forecast/forecast_part.h"
 #include "behavior/behavior_stage.h"
 #include "behavior_config.pb.h"
+#include "forecast/forecast_part.h"
 #include "forecast/spectrum_forecast.h"
 #include "forecast/trajectory_stage.h"
 #include "roadcast_dds/roadcast.h"
@@ -16,10 +16,9 @@ namespace roadcast::dds {
 
 // nullopt, with `error` set, when the arrays disagree in size with the agent count and k.
 std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast_msgs::msg::TrafficGraph& m,
-                                                                     config::BehaviorConfig::ThetaVariant variant,
-                                                                     std::string& error);
+                                                                     config::BehaviorConfig::ThetaVariant variant, std::string& error);
 ::roadcast_msgs::msg::SpectrumForecast to_spectrum_forecast_message(const std::string& source_id, const std::string& method,
-                                                          const forecast::SpectrumForecast& f);
+                                                                    const forecast::SpectrumForecast& f);
 // Per step, per agent theta' of an rc/spectrum_forecast sample; nullopt (and `error`) when malformed.
 std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast_msgs::msg::SpectrumForecast& m, std::string& error);
 
@@ -36,9 +35,9 @@ std::optional<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::ms
 // horizon_s: how far ahead the labels look (the rule: the forecast's horizon; the learned
 // classifier labels the driver from the observed window: 0).
 ::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
-                                                 const std::string& method, double horizon_s,
-                                                 const std::vector<behavior::AgentLabel>& labels);
+                                                           const std::string& method, double horizon_s,
+                                                           const std::vector<behavior::AgentLabel>& labels);
 ::roadcast_msgs::msg::BehaviorForecast to_behavior_message(const ::roadcast_msgs::msg::SpectrumForecast& from, const std::string& method,
-                                                 const std::vector<behavior::AgentLabel>& labels);
+                                                           const std::vector<behavior::AgentLabel>& labels);
 
 }  // namespace roadcast::dds

@@ -4,8 +4,8 @@
 
 namespace roadcast::dds {
 
-::roadcast_msgs::msg::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame,
-                                          const graph::GraphFrame& g, const graph::AccumulatedDegreeTracker& degrees) {
+::roadcast_msgs::msg::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame, const graph::GraphFrame& g,
+                                                    const graph::AccumulatedDegreeTracker& degrees) {
   const int n = g.graph.size();
   const int k = g.spectrum.k;
   ::roadcast_msgs::msg::TrafficGraph m;

@@ -10,7 +10,7 @@
 
 namespace roadcast::dds {
 
-::roadcast_msgs::msg::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame,
-                                          const graph::GraphFrame& graph, const graph::AccumulatedDegreeTracker& degrees);
+::roadcast_msgs::msg::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame, const graph::GraphFrame& graph,
+                                                    const graph::AccumulatedDegreeTracker& degrees);
 
 }  // namespace roadcast::dds

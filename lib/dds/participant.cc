@@ -28,8 +28,9 @@ DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, c
     participant_ = factory->create_participant_with_profile(domain_id, kParticipantProfile);
   }
   if (participant_ == nullptr) {
-    throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain_id) + " with " + profile_path +
-                             (security.enabled() ? " and identity " + security.identity + " (Fast DDS's security log above says why)" : ""));
+    throw std::runtime_error(
+        "cannot create a DDS participant on domain " + std::to_string(domain_id) + " with " + profile_path +
+        (security.enabled() ? " and identity " + security.identity + " (Fast DDS's security log above says why)" : ""));
   }
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);

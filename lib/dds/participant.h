@@ -119,8 +119,7 @@ class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader*) override {
     if (events_.data) events_.data();
   }
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
-                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
     if (events_.liveliness) events_.liveliness(s.alive_count, s.not_alive_count);
   }
   void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
@@ -161,9 +160,9 @@ class Reader {
     using eprosima::fastdds::dds::StatusMask;
     if (listener_) throw std::logic_error("a reader listens once");
     listener_ = std::make_unique<ReaderListener>(std::move(events));
-    reader_->set_listener(listener_.get(),
-                          StatusMask::data_available() << StatusMask::liveliness_changed() << StatusMask::requested_deadline_missed()
-                                                        << StatusMask::requested_incompatible_qos());
+    reader_->set_listener(listener_.get(), StatusMask::data_available()
+                                               << StatusMask::liveliness_changed() << StatusMask::requested_deadline_missed()
+                                               << StatusMask::requested_incompatible_qos());
     listener_->on_data_available(reader_);
   }
   void on_data(std::function<void()> data) { listen({std::move(data), {}, {}, {}}); }

@@ -16,11 +16,11 @@ namespace roadcast::dds {
 
 struct CommonOptions {
   int domain = 0;
-  std::string dds_profile;  // empty: default_dds_profile_path(secured)
-  std::string qos_profile;  // empty: default_qos_profile_path()
-  std::string keystore;     // empty: $ROADCAST_KEYSTORE, and when that is unset too, unsecured
-  std::string identity;     // the keystore identity; add_common_options sets the program's name
-  std::string topic_naming; // "native" or "ros2"; empty: $ROADCAST_TOPIC_NAMING, and when that is unset too, native
+  std::string dds_profile;   // empty: default_dds_profile_path(secured)
+  std::string qos_profile;   // empty: default_qos_profile_path()
+  std::string keystore;      // empty: $ROADCAST_KEYSTORE, and when that is unset too, unsecured
+  std::string identity;      // the keystore identity; add_common_options sets the program's name
+  std::string topic_naming;  // "native" or "ros2"; empty: $ROADCAST_TOPIC_NAMING, and when that is unset too, native
   std::string log_level = "info";
 
   std::string keystore_dir() const;

@@ -52,16 +52,14 @@ Qos profile_qos(const std::string& topic, const char* kind_profile, Qos builtin,
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(const eprosima::fastdds::dds::Publisher& publisher, const std::string& native_topic) {
   const TopicKind kind = topic_kind(native_topic);
-  return profile_qos(native_topic, writer_profile(kind), builtin_writer_qos(kind), [&](const std::string& name, auto& qos) {
-    return publisher.get_datawriter_qos_from_profile(name, qos);
-  });
+  return profile_qos(native_topic, writer_profile(kind), builtin_writer_qos(kind),
+                     [&](const std::string& name, auto& qos) { return publisher.get_datawriter_qos_from_profile(name, qos); });
 }
 
 eprosima::fastdds::dds::DataReaderQos reader_qos(const eprosima::fastdds::dds::Subscriber& subscriber, const std::string& native_topic) {
   const TopicKind kind = topic_kind(native_topic);
-  return profile_qos(native_topic, reader_profile(kind), builtin_reader_qos(kind), [&](const std::string& name, auto& qos) {
-    return subscriber.get_datareader_qos_from_profile(name, qos);
-  });
+  return profile_qos(native_topic, reader_profile(kind), builtin_reader_qos(kind),
+                     [&](const std::string& name, auto& qos) { return subscriber.get_datareader_qos_from_profile(name, qos); });
 }
 
 }  // namespace roadcast::dds

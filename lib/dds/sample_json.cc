@@ -26,18 +26,25 @@ json numbers(const std::vector<T>& v) {
 
 const char* label_name(std::uint8_t l) {
   switch (l) {
-    case ::roadcast_msgs::msg::AgentBehavior_Constants::OVERSPEEDING: return "OVERSPEEDING";
-    case ::roadcast_msgs::msg::AgentBehavior_Constants::NEUTRAL: return "NEUTRAL";
-    case ::roadcast_msgs::msg::AgentBehavior_Constants::UNDERSPEEDING: return "UNDERSPEEDING";
-    default: return "UNKNOWN";
+    case ::roadcast_msgs::msg::AgentBehavior_Constants::OVERSPEEDING:
+      return "OVERSPEEDING";
+    case ::roadcast_msgs::msg::AgentBehavior_Constants::NEUTRAL:
+      return "NEUTRAL";
+    case ::roadcast_msgs::msg::AgentBehavior_Constants::UNDERSPEEDING:
+      return "UNDERSPEEDING";
+    default:
+      return "UNKNOWN";
   }
 }
 
 const char* state_name(std::uint8_t s) {
   switch (s) {
-    case ::roadcast_msgs::msg::ServiceStatus_Constants::STARTING: return "STARTING";
-    case ::roadcast_msgs::msg::ServiceStatus_Constants::RUNNING: return "RUNNING";
-    default: return "STOPPING";
+    case ::roadcast_msgs::msg::ServiceStatus_Constants::STARTING:
+      return "STARTING";
+    case ::roadcast_msgs::msg::ServiceStatus_Constants::RUNNING:
+      return "RUNNING";
+    default:
+      return "STOPPING";
   }
 }
 
@@ -52,9 +59,12 @@ json to_json(const ::roadcast_msgs::msg::AgentFrame& s) {
   json j = header(s);
   j["agents"] = json::array();
   for (const auto& a : s.agents()) {
-    json ja = {{"id", a.id()},         {"class", static_cast<std::uint32_t>(a.agent_class())},
-               {"x_m", a.x_m()},       {"y_m", a.y_m()},
-               {"heading_rad", a.heading_rad()}, {"length_m", a.length_m()},
+    json ja = {{"id", a.id()},
+               {"class", static_cast<std::uint32_t>(a.agent_class())},
+               {"x_m", a.x_m()},
+               {"y_m", a.y_m()},
+               {"heading_rad", a.heading_rad()},
+               {"length_m", a.length_m()},
                {"width_m", a.width_m()}};
     if (a.has_velocity()) {
       ja["vx_mps"] = a.vx_mps();
@@ -106,8 +116,12 @@ json to_json(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
   for (const auto& a : s.agents()) {
     json modes = json::array();
     for (const auto& m : a.modes()) {
-      modes.push_back({{"probability", m.probability()}, {"mean_x_m", numbers(m.mean_x_m())}, {"mean_y_m", numbers(m.mean_y_m())},
-                       {"sigma_x_m", numbers(m.sigma_x_m())}, {"sigma_y_m", numbers(m.sigma_y_m())}, {"rho", numbers(m.rho())}});
+      modes.push_back({{"probability", m.probability()},
+                       {"mean_x_m", numbers(m.mean_x_m())},
+                       {"mean_y_m", numbers(m.mean_y_m())},
+                       {"sigma_x_m", numbers(m.sigma_x_m())},
+                       {"sigma_y_m", numbers(m.sigma_y_m())},
+                       {"rho", numbers(m.rho())}});
     }
     j["agents"].push_back({{"agent_id", a.agent_id()}, {"method", a.method()}, {"modes", modes}});
   }
@@ -130,13 +144,20 @@ json to_json(const ::roadcast_msgs::msg::ServiceStatus& s) {
   for (const auto& r : s.rejected()) rejected[r.reason()] = r.count();
   json events = json::object();
   for (const auto& e : s.events()) events[e.event()] = e.count();
-  return {{"service", s.service()},         {"instance", s.instance()},
-          {"stamp_ns", s.stamp_ns()},       {"state", state_name(s.state())},
-          {"method", s.method()},           {"frames_in", s.frames_in()},
-          {"frames_out", s.frames_out()},   {"dropped", s.dropped()},
-          {"rejected", rejected},           {"events", events},
-          {"sources", s.sources()},         {"tracked_agents", s.tracked_agents()},
-          {"processing_p50_us", s.processing_p50_us()}, {"processing_p99_us", s.processing_p99_us()}};
+  return {{"service", s.service()},
+          {"instance", s.instance()},
+          {"stamp_ns", s.stamp_ns()},
+          {"state", state_name(s.state())},
+          {"method", s.method()},
+          {"frames_in", s.frames_in()},
+          {"frames_out", s.frames_out()},
+          {"dropped", s.dropped()},
+          {"rejected", rejected},
+          {"events", events},
+          {"sources", s.sources()},
+          {"tracked_agents", s.tracked_agents()},
+          {"processing_p50_us", s.processing_p50_us()},
+          {"processing_p99_us", s.processing_p99_us()}};
 }
 
 std::string summary(const ::roadcast_msgs::msg::AgentFrame& s) {
@@ -146,8 +167,8 @@ std::string summary(const ::roadcast_msgs::msg::AgentFrame& s) {
 std::string summary(const ::roadcast_msgs::msg::TrafficGraph& s) {
   std::size_t defined = 0;
   for (const double r : s.theta_rate_distinct()) defined += std::isfinite(r);
-  return fmt::format("source {} seq {} agents {} edges {} components {} theta' defined {}", s.source_id(),
-                     s.sequence_number(), s.agent_ids().size(), s.edges().size(), s.component_count(), defined);
+  return fmt::format("source {} seq {} agents {} edges {} components {} theta' defined {}", s.source_id(), s.sequence_number(),
+                     s.agent_ids().size(), s.edges().size(), s.component_count(), defined);
 }
 
 std::string summary(const ::roadcast_msgs::msg::SpectrumForecast& s) {
@@ -168,15 +189,14 @@ std::string summary(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
                           m.sigma_x_m()[steps - 1], m.sigma_y_m()[steps - 1]);
     }
   }
-  return fmt::format("source {} seq {} method {} agents {}{}", s.source_id(), s.sequence_number(), s.method(),
-                     s.agents().size(), first);
+  return fmt::format("source {} seq {} method {} agents {}{}", s.source_id(), s.sequence_number(), s.method(), s.agents().size(), first);
 }
 
 std::string summary(const ::roadcast_msgs::msg::BehaviorForecast& s) {
   std::size_t counts[4] = {0, 0, 0, 0};
   for (const auto& a : s.agents()) ++counts[std::min<std::uint32_t>(static_cast<std::uint32_t>(a.label()), 3)];
-  return fmt::format("source {} seq {} method {} agents {}: over {} neutral {} under {} unknown {}", s.source_id(),
-                     s.sequence_number(), s.method(), s.agents().size(), counts[0], counts[1], counts[2], counts[3]);
+  return fmt::format("source {} seq {} method {} agents {}: over {} neutral {} under {} unknown {}", s.source_id(), s.sequence_number(),
+                     s.method(), s.agents().size(), counts[0], counts[1], counts[2], counts[3]);
 }
 
 std::string summary(const ::roadcast_msgs::msg::ServiceStatus& s) {
@@ -184,11 +204,12 @@ std::string summary(const ::roadcast_msgs::msg::ServiceStatus& s) {
   for (const auto& r : s.rejected()) rejected += fmt::format(" {}={}", r.reason(), r.count());
   std::string events;
   for (const auto& e : s.events()) events += fmt::format(" {}={}", e.event(), e.count());
-  return fmt::format("{} {} {} method {} in {} out {} dropped {} rejected{} events{} sources {} agents {} p50 {:.0f} us "
-                     "p99 {:.0f} us",
-                     s.service(), s.instance(), state_name(s.state()), s.method(), s.frames_in(), s.frames_out(),
-                     s.dropped(), rejected.empty() ? " 0" : rejected, events.empty() ? " 0" : events, s.sources(),
-                     s.tracked_agents(), s.processing_p50_us(), s.processing_p99_us());
+  return fmt::format(
+      "{} {} {} method {} in {} out {} dropped {} rejected{} events{} sources {} agents {} p50 {:.0f} us "
+      "p99 {:.0f} us",
+      s.service(), s.instance(), state_name(s.state()), s.method(), s.frames_in(), s.frames_out(), s.dropped(),
+      rejected.empty() ? " 0" : rejected, events.empty() ? " 0" : events, s.sources(), s.tracked_agents(), s.processing_p50_us(),
+      s.processing_p99_us());
 }
 
 namespace {
@@ -223,7 +244,8 @@ json to_json(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
       paths.push_back({{"path", poses}, {"time_step", time_json(p.time_step())}, {"confidence", number(p.confidence())}});
     }
     json footprint = json::array();
-    for (const auto& pt : o.shape().footprint().points()) footprint.push_back({{"x", number(pt.x())}, {"y", number(pt.y())}, {"z", number(pt.z())}});
+    for (const auto& pt : o.shape().footprint().points())
+      footprint.push_back({{"x", number(pt.x())}, {"y", number(pt.y())}, {"z", number(pt.z())}});
     const auto& twist = k.initial_twist_with_covariance();
     const auto& accel = k.initial_acceleration_with_covariance();
     objects.push_back(
@@ -232,7 +254,8 @@ json to_json(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
          {"classification", classification},
          {"kinematics",
           {{"initial_pose_with_covariance",
-            {{"pose", pose_json(k.initial_pose_with_covariance().pose())}, {"covariance", covariance(k.initial_pose_with_covariance().covariance())}}},
+            {{"pose", pose_json(k.initial_pose_with_covariance().pose())},
+             {"covariance", covariance(k.initial_pose_with_covariance().covariance())}}},
            {"initial_twist_with_covariance",
             {{"twist", {{"linear", vector3(twist.twist().linear())}, {"angular", vector3(twist.twist().angular())}}},
              {"covariance", covariance(twist.covariance())}}},

@@ -39,8 +39,8 @@ class ServiceCommandLine {
     core::check_config(config, config_origin());
     const ShmCleanup shm = remove_dead_shm_files();
     if (shm.segments_removed + shm.ports_removed > 0) {
-      spdlog::info("removed the shared-memory files of dead participants: {} segments, {} ports ({} in use)",
-                   shm.segments_removed, shm.ports_removed, shm.in_use);
+      spdlog::info("removed the shared-memory files of dead participants: {} segments, {} ports ({} in use)", shm.segments_removed,
+                   shm.ports_removed, shm.in_use);
     }
     return config;
   }

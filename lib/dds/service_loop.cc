@@ -2,13 +2,11 @@
 
 namespace roadcast::dds {
 
-void RefusalLog::record(const std::string& source_id, std::uint64_t sequence, core::RejectReason reason,
-                        const std::string& what) {
+void RefusalLog::record(const std::string& source_id, std::uint64_t sequence, core::RejectReason reason, const std::string& what) {
   counters_.rejected(reason);
   if (throttle_.next()) {
     // A hostile source id could be megabytes long: log its head only.
-    spdlog::warn("source '{}' sample {}: refused {} ({})", source_id.substr(0, 64), sequence, what,
-                 core::reject_reason_name(reason));
+    spdlog::warn("source '{}' sample {}: refused {} ({})", source_id.substr(0, 64), sequence, what, core::reject_reason_name(reason));
   }
 }
 

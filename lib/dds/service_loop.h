@@ -43,8 +43,8 @@ std::shared_ptr<core::LatestPerSource<Item>> pending_samples(const config::Sourc
 }
 
 template <typename Item, typename T, typename PubSubType>
-void queue_arrivals(Reader<T, PubSubType>& input, std::shared_ptr<core::LatestPerSource<Item>> pending,
-                    core::ServiceCounters& counters, const config::SourceLimits& limits) {
+void queue_arrivals(Reader<T, PubSubType>& input, std::shared_ptr<core::LatestPerSource<Item>> pending, core::ServiceCounters& counters,
+                    const config::SourceLimits& limits) {
   const std::size_t key_length = limits.max_source_id_length() + 1;  // longer ids share a slot: all are refused
   input.on_data([pending, &input, &counters, key_length] {
     T arrived;
@@ -109,9 +109,8 @@ void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status
 // status keeps its period under any input rate) and the systemd watchdog is fed: from the loop
 // itself, so a loop stuck on one sample starves it.
 template <typename T, typename PubSubType>
-void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceCounters& counters,
-           const config::SourceLimits& limits, const std::function<bool(T&)>& on_sample,
-           const std::function<void()>& housekeeping) {
+void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceCounters& counters, const config::SourceLimits& limits,
+           const std::function<bool(T&)>& on_sample, const std::function<void()>& housekeeping) {
   const auto pending = pending_samples<T>(limits);
   queue_arrivals(input, pending, counters, limits);
   serve_pending<T>(*pending, status, counters, on_sample, housekeeping, undecodable_count<PubSubType>);

@@ -24,19 +24,16 @@ void GraphStep::housekeeping() {
   logs_.counters.set_state_size(stage_.sources(), stage_.tracked_agents());
 }
 
-TrajectoryStep::TrajectoryStep(const config::TrajectoryServiceConfig& config,
-                               std::unique_ptr<forecast::TrajectoryPredictor> predictor, core::ServiceCounters& counters,
-                               core::ReceiverClock clock)
-    : logs_(counters), stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)),
-      method_(stage_.predictor().method()) {}
+TrajectoryStep::TrajectoryStep(const config::TrajectoryServiceConfig& config, std::unique_ptr<forecast::TrajectoryPredictor> predictor,
+                               core::ServiceCounters& counters, core::ReceiverClock clock)
+    : logs_(counters), stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)), method_(stage_.predictor().method()) {}
 
 bool TrajectoryStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrajectoryForecast& out) {
   core::Frame frame = to_core_frame(sample);
   const forecast::TrajectoryStageResult r = stage_.process(sample.source_id(), frame);
   logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);
   if (!r.accepted) return false;
-  to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence, method_, stage_.step_ns(), stage_.shard(),
-                        r.forecasts, out);
+  to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence, method_, stage_.step_ns(), stage_.shard(), r.forecasts, out);
   return true;
 }
 
@@ -47,7 +44,9 @@ void TrajectoryStep::housekeeping() {
 
 SpectralStep::SpectralStep(const config::SpectralServiceConfig& config, std::unique_ptr<forecast::SpectrumPredictor> predictor,
                            core::ServiceCounters& counters, core::ReceiverClock clock)
-    : logs_(counters), variant_(config.variant()), stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)),
+    : logs_(counters),
+      variant_(config.variant()),
+      stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)),
       method_(stage_.predictor().method()) {}
 
 bool SpectralStep::process(const ::roadcast_msgs::msg::TrafficGraph& sample, ::roadcast_msgs::msg::SpectrumForecast& out) {
@@ -73,8 +72,7 @@ void SpectralStep::housekeeping() {
   logs_.counters.set_state_size(stage_.sources(), stage_.tracked_agents());
 }
 
-BehaviorStep::BehaviorStep(const config::BehaviorServiceConfig& config, core::ServiceCounters& counters,
-                           core::ReceiverClock clock)
+BehaviorStep::BehaviorStep(const config::BehaviorServiceConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
 
 bool BehaviorStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
@@ -133,8 +131,7 @@ bool AutowareStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::aut
   return finish(sample.source_id(), sample.sequence_number(), stage_.add_agents(sample.source_id(), to_core_frame(sample), objects_), out);
 }
 
-bool AutowareStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& sample,
-                           ::autoware_perception_msgs::msg::PredictedObjects& out) {
+bool AutowareStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& sample, ::autoware_perception_msgs::msg::PredictedObjects& out) {
   std::string error;
   std::optional<forecast::ForecastPart> part = to_forecast_part(sample, error);
   if (!part) {

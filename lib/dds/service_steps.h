@@ -27,8 +27,7 @@ class StepLogs {
   StepLogs(const StepLogs&) = delete;
   StepLogs& operator=(const StepLogs&) = delete;
   // A frame's validation (refusals counted and logged) and the frames missed before it.
-  void record(const std::string& source_id, std::uint64_t sequence, const core::ValidationResult& validation,
-              std::uint64_t missed_frames) {
+  void record(const std::string& source_id, std::uint64_t sequence, const core::ValidationResult& validation, std::uint64_t missed_frames) {
     refusals.record(source_id, sequence, validation);
     if (missed_frames > 0) counters.dropped(missed_frames);
   }
@@ -43,8 +42,7 @@ class StepLogs {
 
 class GraphStep {
  public:
-  GraphStep(const config::GraphServiceConfig& config, core::ServiceCounters& counters,
-            core::ReceiverClock clock = core::steady_now_ns);
+  GraphStep(const config::GraphServiceConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrafficGraph& out);
   void housekeeping();
 

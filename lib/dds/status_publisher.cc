@@ -6,12 +6,9 @@
 
 namespace roadcast::dds {
 
-StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity,
-                                 const core::ServiceCounters& counters, std::chrono::milliseconds period)
-    : writer_(participant, kStatusTopic),
-      identity_(std::move(identity)),
-      counters_(counters),
-      period_(period) {}
+StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
+                                 std::chrono::milliseconds period)
+    : writer_(participant, kStatusTopic), identity_(std::move(identity)), counters_(counters), period_(period) {}
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
                                  const std::string& method, const core::ServiceCounters& counters, double period_s)

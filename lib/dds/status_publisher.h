@@ -16,8 +16,8 @@ class StatusPublisher {
   StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
                   std::chrono::milliseconds period);
   // `instance` empty: host:pid. `period_s` as the service configs give it.
-  StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
-                  const std::string& method, const core::ServiceCounters& counters, double period_s);
+  StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance, const std::string& method,
+                  const core::ServiceCounters& counters, double period_s);
   // Publishes when a period has passed since the last sample.
   void tick();
   void publish(std::uint8_t state);

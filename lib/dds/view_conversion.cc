@@ -20,8 +20,9 @@ std::optional<std::vector<view::Edge>> graph_edges(const ::roadcast_msgs::msg::T
 std::unordered_map<core::AgentId, behavior::BehaviorLabel> behavior_labels(const ::roadcast_msgs::msg::BehaviorForecast& m) {
   std::unordered_map<core::AgentId, behavior::BehaviorLabel> labels;
   for (const auto& a : m.agents()) {
-    labels[a.agent_id()] = a.label() <= static_cast<std::uint8_t>(behavior::BehaviorLabel::kUnknown) ? static_cast<behavior::BehaviorLabel>(a.label())
-                                                                                                   : behavior::BehaviorLabel::kUnknown;
+    labels[a.agent_id()] = a.label() <= static_cast<std::uint8_t>(behavior::BehaviorLabel::kUnknown)
+                               ? static_cast<behavior::BehaviorLabel>(a.label())
+                               : behavior::BehaviorLabel::kUnknown;
   }
   return labels;
 }

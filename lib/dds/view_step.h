@@ -21,8 +21,9 @@ class ViewStep {
  public:
   // scenes_wanted: whether anyone takes the scenes now; when not, frames are still assembled and
   // counted as shown (the next scene's deletions stay right) but their text is not made.
-  explicit ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock = core::steady_now_ns,
-                    std::function<bool()> scenes_wanted = [] { return true; });
+  explicit ViewStep(
+      const view::AssemblyLimits& limits, core::ReceiverClock clock = core::steady_now_ns,
+      std::function<bool()> scenes_wanted = [] { return true; });
 
   // Each returns the SceneUpdates of the frames it shows, oldest first.
   std::vector<std::string> process(const ::roadcast_msgs::msg::AgentFrame& sample);

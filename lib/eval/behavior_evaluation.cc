@@ -10,8 +10,8 @@
 #include "behavior/behavior_features.h"
 #include "behavior/confusion_matrix.h"
 #include "behavior/threshold_calibration.h"
-#include "graph/traffic_graph.h"
 #include "eval/scene_behavior_features.h"
+#include "graph/traffic_graph.h"
 #include "offline/style_accuracy.h"
 
 namespace roadcast::eval {
@@ -55,15 +55,15 @@ void fill_confusion(const behavior::ConfusionMatrix& m, report::BehaviorScore& s
   s.set_windows(static_cast<std::uint64_t>(m.total()));
   s.set_weighted_accuracy(m.weighted_accuracy());
   for (BehaviorLabel t : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding}) {
-    for (BehaviorLabel p : {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding, BehaviorLabel::kUnknown}) {
+    for (BehaviorLabel p :
+         {BehaviorLabel::kOverspeeding, BehaviorLabel::kNeutral, BehaviorLabel::kUnderspeeding, BehaviorLabel::kUnknown}) {
       s.add_confusion(static_cast<std::uint64_t>(m.count(t, p)));
     }
   }
 }
 
-report::BehaviorScore score(const std::string& method, const std::vector<BehaviorWindow>& train,
-                            const std::vector<BehaviorWindow>& test, const behavior::Thresholds& future_rule,
-                            std::optional<double> BehaviorWindow::*input) {
+report::BehaviorScore score(const std::string& method, const std::vector<BehaviorWindow>& train, const std::vector<BehaviorWindow>& test,
+                            const behavior::Thresholds& future_rule, std::optional<double> BehaviorWindow::*input) {
   std::vector<behavior::LabelledRate> calibration;
   for (const BehaviorWindow& w : train) {
     const BehaviorLabel t = truth_of(w, future_rule);
@@ -108,8 +108,7 @@ report::BehaviorScore score_classifier(const behavior::BehaviorClassifierModel& 
 
 }  // namespace
 
-std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& scenes,
-                                             const std::vector<data::TrajectoryWindow>& windows,
+std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& scenes, const std::vector<data::TrajectoryWindow>& windows,
                                              const data::SelectedScenes& selected, const config::InspectConfig& config) {
   const auto variant = config.behavior().variant();
   std::map<std::string, const core::Scene*> scene_of;
@@ -151,10 +150,12 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
     if (frame != nullptr && speeds_now != v.end()) {
       const double own = (w.observed_m.col(observed - 1) - w.observed_m.col(0)).norm() / ((observed - 1) * scene.step_s());
       auto cached = graphs.find({w.scene, last});
-      if (cached == graphs.end()) cached = graphs.emplace(std::make_pair(w.scene, last), graph::build_traffic_graph(*frame, config.graph())).first;
+      if (cached == graphs.end())
+        cached = graphs.emplace(std::make_pair(w.scene, last), graph::build_traffic_graph(*frame, config.graph())).first;
       const graph::TrafficGraph& g = cached->second;
       int row = -1;
-      for (int r = 0; r < g.size(); ++r) if (g.ids[static_cast<std::size_t>(r)] == w.agent) row = r;
+      for (int r = 0; r < g.size(); ++r)
+        if (g.ids[static_cast<std::size_t>(r)] == w.agent) row = r;
       double sum = 0;
       int n = 0;
       for (const graph::Edge& e : g.edges) {
@@ -175,7 +176,8 @@ report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& trai
   const bool styles = std::any_of(test.begin(), test.end(), [](const BehaviorWindow& w) { return w.style.has_value(); });
   // Tertiles of the training windows' future theta': the truth's thresholds on recordings.
   std::vector<double> rates;
-  for (const BehaviorWindow& w : train) if (w.theta_rate_future) rates.push_back(*w.theta_rate_future);
+  for (const BehaviorWindow& w : train)
+    if (w.theta_rate_future) rates.push_back(*w.theta_rate_future);
   behavior::Thresholds future_rule;
   if (!rates.empty()) {
     std::sort(rates.begin(), rates.end());

@@ -31,8 +31,7 @@ struct BehaviorWindow {
 };
 
 // One per window, in order. config: the graph stage's (mu, spectrum, theta' window) and variant.
-std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& scenes,
-                                             const std::vector<data::TrajectoryWindow>& windows,
+std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& scenes, const std::vector<data::TrajectoryWindow>& windows,
                                              const data::SelectedScenes& selected, const config::InspectConfig& config);
 
 // Scores the rule on theta' and the relative-speed baseline on the same test windows (those with a
@@ -40,7 +39,6 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
 // With a classifier (named model_id), it is scored on the same windows; a window without features
 // counts as UNKNOWN, i.e. wrong.
 report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& train, const std::vector<BehaviorWindow>& test,
-                                         const behavior::BehaviorClassifierModel* classifier = nullptr,
-                                         const std::string& model_id = "");
+                                         const behavior::BehaviorClassifierModel* classifier = nullptr, const std::string& model_id = "");
 
 }  // namespace roadcast::eval

@@ -51,8 +51,8 @@ forecast::ConstantVelocityParameters sigma_line(const Errors& e, double windows,
 
 }  // namespace
 
-forecast::ConstantVelocityParameters fit_constant_velocity_sigma(const std::vector<data::TrajectoryWindow>& train,
-                                                                 std::int64_t step_ns, int k) {
+forecast::ConstantVelocityParameters fit_constant_velocity_sigma(const std::vector<data::TrajectoryWindow>& train, std::int64_t step_ns,
+                                                                 int k) {
   if (train.empty()) throw std::invalid_argument("fit_constant_velocity: no training windows");
   return sigma_line(errors_of(train, step_ns, k), static_cast<double>(train.size()), static_cast<double>(step_ns) * 1e-9, k);
 }

@@ -20,8 +20,8 @@ struct ConstantVelocityFit {
 ConstantVelocityFit fit_constant_velocity(const std::vector<data::TrajectoryWindow>& train, std::int64_t step_ns, int max_k);
 
 // Only the sigma line for a given k.
-forecast::ConstantVelocityParameters fit_constant_velocity_sigma(const std::vector<data::TrajectoryWindow>& train,
-                                                                 std::int64_t step_ns, int k);
+forecast::ConstantVelocityParameters fit_constant_velocity_sigma(const std::vector<data::TrajectoryWindow>& train, std::int64_t step_ns,
+                                                                 int k);
 
 // At most `at_most` windows spread evenly over the list (0: all), so fits over huge training sets
 // stay quick yet span every scene.

@@ -8,8 +8,8 @@ namespace roadcast::eval {
 
 std::string format_eval_markdown(const report::EvalReport& r) {
   std::string out = fmt::format("## {}\n\nObserve {} steps, predict {} steps of {} s ({} s). Split: {}. Miss: FDE above {} m. {}\n",
-                                r.dataset(), r.observed_steps(), r.predicted_steps(), r.step_s(),
-                                r.predicted_steps() * r.step_s(), r.split_rule(), r.miss_threshold_m(), r.baseline_choice());
+                                r.dataset(), r.observed_steps(), r.predicted_steps(), r.step_s(), r.predicted_steps() * r.step_s(),
+                                r.split_rule(), r.miss_threshold_m(), r.baseline_choice());
   // RMSE at every whole second of the horizon.
   std::vector<int> columns;
   for (std::uint32_t s = 1; s <= r.predicted_steps(); ++s) {
@@ -43,16 +43,18 @@ std::string format_eval_markdown(const report::EvalReport& r) {
       for (const report::TopKScore& k : m.top_k()) {
         out += fmt::format(" {:.3f} | {:.3f} | {:.3f} | {:.3f} |", k.min_ade_m(), k.min_fde_m(), k.miss_rate(), k.brier_min_fde_m());
       }
-      for (int s : columns) out += fmt::format(" {:.3f} |", s <= m.coverage_2sigma_per_step_size() ? m.coverage_2sigma_per_step(s - 1) : NAN);
+      for (int s : columns)
+        out += fmt::format(" {:.3f} |", s <= m.coverage_2sigma_per_step_size() ? m.coverage_2sigma_per_step(s - 1) : NAN);
       out += "\n";
     }
   }
   if (r.has_behavior() && r.behavior().methods_size() > 0) {
     const report::BehaviorReport& b = r.behavior();
-    out += fmt::format("\n### behavior (test split; truth: {}; {} windows)\n\n| method | windows | weighted accuracy | "
-                       "confusion (rows true over / neutral / under; columns predicted, then unknown) | thresholds |\n"
-                       "|---|---|---|---|---|\n",
-                       b.truth(), b.windows());
+    out += fmt::format(
+        "\n### behavior (test split; truth: {}; {} windows)\n\n| method | windows | weighted accuracy | "
+        "confusion (rows true over / neutral / under; columns predicted, then unknown) | thresholds |\n"
+        "|---|---|---|---|---|\n",
+        b.truth(), b.windows());
     for (const report::BehaviorScore& m : b.methods()) {
       std::string confusion;
       for (int row = 0; row * 4 < m.confusion_size(); ++row) {

@@ -16,10 +16,14 @@ namespace {
 
 const char* colour_of(behavior::BehaviorLabel label) {
   switch (label) {
-    case behavior::BehaviorLabel::kOverspeeding: return "#d62728";
-    case behavior::BehaviorLabel::kNeutral: return "#7f7f7f";
-    case behavior::BehaviorLabel::kUnderspeeding: return "#1f77b4";
-    default: return "#bcbd22";
+    case behavior::BehaviorLabel::kOverspeeding:
+      return "#d62728";
+    case behavior::BehaviorLabel::kNeutral:
+      return "#7f7f7f";
+    case behavior::BehaviorLabel::kUnderspeeding:
+      return "#1f77b4";
+    default:
+      return "#bcbd22";
   }
 }
 
@@ -75,7 +79,8 @@ std::string forecast_plot(const core::Scene& scene, const data::WindowOptions& o
   std::map<std::int64_t, std::vector<const data::TrajectoryWindow*>> by_start;
   for (const auto& w : windows) by_start[w.first_index].push_back(&w);
   std::vector<const data::TrajectoryWindow*> chosen;
-  for (const auto& [start, ws] : by_start) if (ws.size() > chosen.size()) chosen = ws;
+  for (const auto& [start, ws] : by_start)
+    if (ws.size() > chosen.size()) chosen = ws;
   // The agents nearest the first one, so the plot shows a neighbourhood rather than a whole road.
   if (!chosen.empty()) {
     const Eigen::Vector2d centre = chosen.front()->observed_m.rightCols<1>();
@@ -91,15 +96,17 @@ std::string forecast_plot(const core::Scene& scene, const data::WindowOptions& o
     names.push_back(p->method());
     const WindowTracks t = window_tracks(chosen, scene.step_ns, p->neighbour_reach().reads());
     const auto f = p->predict(t.track_pointers, {scene.step_ns, options.predicted}, t.neighbour_pointers);
-    for (std::size_t k = 0; k < chosen.size(); ++k) agents[k].forecasts.push_back(f[k] ? f[k]->most_likely().steps : forecast::GaussianSteps{});
+    for (std::size_t k = 0; k < chosen.size(); ++k)
+      agents[k].forecasts.push_back(f[k] ? f[k]->most_likely().steps : forecast::GaussianSteps{});
   }
   std::vector<int> ellipses;
   for (int s = 1; s <= options.predicted; ++s) {
     const double t = s * scene.step_s();
     if (std::abs(t - std::round(t)) < 1e-6) ellipses.push_back(s - 1);
   }
-  return svg_scene_plot(scene.name + ": forecasts from frame " + (chosen.empty() ? std::string("-") : std::to_string(chosen.front()->first_index)),
-                        names, agents, ellipses);
+  return svg_scene_plot(
+      scene.name + ": forecasts from frame " + (chosen.empty() ? std::string("-") : std::to_string(chosen.front()->first_index)), names,
+      agents, ellipses);
 }
 
 }  // namespace roadcast::eval

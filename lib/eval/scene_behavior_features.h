@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "core/scene.h"
 #include "behavior/behavior_features.h"
+#include "core/scene.h"
 #include "data/driver_style.h"
 #include "inspect_config.pb.h"
 #include "learned/behavior_task.h"

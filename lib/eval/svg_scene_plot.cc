@@ -32,8 +32,8 @@ Ellipse two_sigma_ellipse(const forecast::GaussianStep& g) {
           std::atan2(major.y(), major.x())};
 }
 
-std::string svg_scene_plot(const std::string& title, const std::vector<std::string>& methods,
-                           const std::vector<SceneAgentPlot>& agents, const std::vector<int>& ellipse_steps) {
+std::string svg_scene_plot(const std::string& title, const std::vector<std::string>& methods, const std::vector<SceneAgentPlot>& agents,
+                           const std::vector<int>& ellipse_steps) {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   auto extend = [&](const Eigen::Vector2d& p) {
     lo = lo.cwiseMin(p);
@@ -76,16 +76,18 @@ std::string svg_scene_plot(const std::string& title, const std::vector<std::stri
         const Ellipse e = two_sigma_ellipse(g);
         const Eigen::Vector2d c = px({g.mean_x_m, g.mean_y_m});
         // SVG's y axis points down: the angle flips sign.
-        out += fmt::format("<ellipse cx=\"{:.1f}\" cy=\"{:.1f}\" rx=\"{:.2f}\" ry=\"{:.2f}\" transform=\"rotate({:.1f} {:.1f} {:.1f})\" "
-                           "fill=\"none\" stroke=\"{}\" stroke-opacity=\"0.6\"/>\n",
-                           c.x(), c.y(), e.a_m * scale, e.b_m * scale, -e.angle_rad * 180.0 / M_PI, c.x(), c.y(), colour);
+        out += fmt::format(
+            "<ellipse cx=\"{:.1f}\" cy=\"{:.1f}\" rx=\"{:.2f}\" ry=\"{:.2f}\" transform=\"rotate({:.1f} {:.1f} {:.1f})\" "
+            "fill=\"none\" stroke=\"{}\" stroke-opacity=\"0.6\"/>\n",
+            c.x(), c.y(), e.a_m * scale, e.b_m * scale, -e.angle_rad * 180.0 / M_PI, c.x(), c.y(), colour);
       }
     }
   }
   double ly = 50;
   auto legend = [&](const std::string& colour, const std::string& name, bool dashed) {
-    out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\" {4}/><text x=\"{5}\" y=\"{6}\">{7}</text>\n",
-                       kSize + 8, ly, kSize + 28, colour, dashed ? "stroke-dasharray=\"4 2\"" : "", kSize + 34, ly + 4, svg_escape(name));
+    out += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\" {4}/><text x=\"{5}\" y=\"{6}\">{7}</text>\n",
+        kSize + 8, ly, kSize + 28, colour, dashed ? "stroke-dasharray=\"4 2\"" : "", kSize + 34, ly + 4, svg_escape(name));
     ly += 20;
   };
   legend("black", "observed", false);

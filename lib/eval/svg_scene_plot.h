@@ -19,8 +19,8 @@ struct SceneAgentPlot {
 };
 
 // ellipse_steps: 0-based future steps whose 2-sigma ellipses are drawn.
-std::string svg_scene_plot(const std::string& title, const std::vector<std::string>& methods,
-                           const std::vector<SceneAgentPlot>& agents, const std::vector<int>& ellipse_steps);
+std::string svg_scene_plot(const std::string& title, const std::vector<std::string>& methods, const std::vector<SceneAgentPlot>& agents,
+                           const std::vector<int>& ellipse_steps);
 
 // The 2-sigma ellipse of a Gaussian: semi-axes (m) and the rotation of the first (rad).
 struct Ellipse {

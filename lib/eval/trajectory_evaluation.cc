@@ -48,9 +48,9 @@ WindowTracks window_tracks(const std::vector<const data::TrajectoryWindow*>& win
   return out;
 }
 
-report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
-                                       const std::vector<data::TrajectoryWindow>& windows, std::int64_t step_ns,
-                                       double miss_threshold_m, const std::string& kind, const std::vector<int>& top_k) {
+report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor, const std::vector<data::TrajectoryWindow>& windows,
+                                       std::int64_t step_ns, double miss_threshold_m, const std::string& kind,
+                                       const std::vector<int>& top_k) {
   if (windows.empty()) return report::MethodScore();
   const int steps = static_cast<int>(windows.front().future_m.cols());
   TrajectoryScorer scorer(steps, miss_threshold_m, top_k);

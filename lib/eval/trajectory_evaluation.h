@@ -32,9 +32,9 @@ WindowTracks window_tracks(const std::vector<const data::TrajectoryWindow*>& win
 
 // Throws std::runtime_error when the predictor leaves a full window without a forecast. top_k: the
 // K of minADE_K and its kin (TrajectoryScorer).
-report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
-                                       const std::vector<data::TrajectoryWindow>& windows, std::int64_t step_ns,
-                                       double miss_threshold_m, const std::string& kind, const std::vector<int>& top_k = {1, 6});
+report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor, const std::vector<data::TrajectoryWindow>& windows,
+                                       std::int64_t step_ns, double miss_threshold_m, const std::string& kind,
+                                       const std::vector<int>& top_k = {1, 6});
 
 // Windows of all scenes, with the selection's observed, predicted and stride (and the neighbours
 // within the largest radius any evaluated predictor reads).

@@ -42,7 +42,8 @@ TrajectoryScorer::TrajectoryScorer(int predicted_steps, double miss_threshold_m,
 }
 
 void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m) {
-  if (modes.empty() || future_m.cols() != steps_) throw std::invalid_argument("TrajectoryScorer: no modes, or ground truth not of the horizon");
+  if (modes.empty() || future_m.cols() != steps_)
+    throw std::invalid_argument("TrajectoryScorer: no modes, or ground truth not of the horizon");
   for (const forecast::TrajectoryMode& m : modes) {
     if (static_cast<int>(m.steps.size()) < steps_) throw std::invalid_argument("TrajectoryScorer: a mode shorter than the horizon");
   }
@@ -63,7 +64,8 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   for (int s = 0; s < steps_; ++s) {
     const auto u = static_cast<std::size_t>(s);
     const forecast::GaussianStep g = best.steps[u];
-    if (nn::mahalanobis2({g.mean_x_m, g.mean_y_m, g.sigma_x_m, g.sigma_y_m, g.rho}, future_m(0, s), future_m(1, s)) <= 4.0) ++inside_2sigma_[u];
+    if (nn::mahalanobis2({g.mean_x_m, g.mean_y_m, g.sigma_x_m, g.sigma_y_m, g.rho}, future_m(0, s), future_m(1, s)) <= 4.0)
+      ++inside_2sigma_[u];
     nll_sum_ += mixture_nll(modes, u, future_m(0, s), future_m(1, s));
   }
   displacement_sum_m_ += ade_m.front() * steps_;
@@ -71,7 +73,8 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   if (fde_m.front() > miss_threshold_m_) ++misses_;
   for (TopK& t : top_k_) {
     const std::size_t n = std::min(modes.size(), static_cast<std::size_t>(t.k));
-    const std::size_t k = static_cast<std::size_t>(std::min_element(fde_m.begin(), fde_m.begin() + static_cast<std::ptrdiff_t>(n)) - fde_m.begin());
+    const std::size_t k =
+        static_cast<std::size_t>(std::min_element(fde_m.begin(), fde_m.begin() + static_cast<std::ptrdiff_t>(n)) - fde_m.begin());
     t.ade_sum_m += ade_m[k];
     t.fde_sum_m += fde_m[k];
     t.brier_fde_sum_m += fde_m[k] + (1.0 - modes[k].probability) * (1.0 - modes[k].probability);

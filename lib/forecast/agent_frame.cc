@@ -12,8 +12,7 @@ AgentFrameTransform::AgentFrameTransform(Eigen::Vector2d origin_m, double headin
   rotation_ << c, -s, s, c;
 }
 
-AgentFrameTransform AgentFrameTransform::from_positions(const Eigen::Matrix2Xd& observed_m, int steps,
-                                                        double min_displacement_m) {
+AgentFrameTransform AgentFrameTransform::from_positions(const Eigen::Matrix2Xd& observed_m, int steps, double min_displacement_m) {
   if (observed_m.cols() == 0) throw std::invalid_argument("AgentFrameTransform: no observed positions");
   const Eigen::Index last = observed_m.cols() - 1;
   const Eigen::Index back = std::min<Eigen::Index>(std::max(steps, 1), last);

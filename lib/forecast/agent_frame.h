@@ -5,7 +5,6 @@
 
 #include <Eigen/Core>
 
-
 namespace roadcast::forecast {
 
 class AgentFrameTransform {
@@ -15,8 +14,7 @@ class AgentFrameTransform {
   // From observed positions (2 x n, oldest first): origin at the last, heading along the
   // displacement over the last `steps` steps; when it barely moved (under min_displacement_m),
   // along world x.
-  static AgentFrameTransform from_positions(const Eigen::Matrix2Xd& observed_m, int steps,
-                                            double min_displacement_m = 0.1);
+  static AgentFrameTransform from_positions(const Eigen::Matrix2Xd& observed_m, int steps, double min_displacement_m = 0.1);
 
   Eigen::Vector2d to_agent(const Eigen::Vector2d& world_m) const;
   Eigen::Vector2d to_world(const Eigen::Vector2d& agent_m) const;

@@ -19,8 +19,7 @@ std::size_t AgentHistory::update(const core::Frame& frame) {
     core::append_thinned(t, TrackSample{frame.stamp_ns, a.x_m, a.y_m}, limits_.history_ns, limits_.min_spacing_ns, stamp_of);
   }
   for (auto it = tracks_.begin(); it != tracks_.end();) {
-    it = core::stamp_diff_ns(frame.stamp_ns, it->second.back().stamp_ns) > limits_.forget_after_ns ? tracks_.erase(it)
-                                                                                                    : std::next(it);
+    it = core::stamp_diff_ns(frame.stamp_ns, it->second.back().stamp_ns) > limits_.forget_after_ns ? tracks_.erase(it) : std::next(it);
   }
   return core::evict_least_recent(tracks_, limits_.max_agents, frame.stamp_ns,
                                   [](const std::deque<TrackSample>& t) { return t.back().stamp_ns; });

@@ -10,9 +10,7 @@ ConstantVelocityPredictor::ConstantVelocityPredictor(ConstantVelocityParameters 
   if (p_.velocity_steps < 1) throw std::invalid_argument("constant velocity: velocity_steps must be at least 1");
 }
 
-std::string ConstantVelocityPredictor::method() const {
-  return "constant-velocity-k" + std::to_string(p_.velocity_steps);
-}
+std::string ConstantVelocityPredictor::method() const { return "constant-velocity-k" + std::to_string(p_.velocity_steps); }
 
 std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::predict(
     const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request, const NeighbourTracks& /*unread*/) {
@@ -27,7 +25,7 @@ std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::pred
 }
 
 std::optional<GaussianSteps> ConstantVelocityPredictor::predict_one(const std::deque<TrackSample>& track,
-                                                                                const TrajectoryRequest& r) const {
+                                                                    const TrajectoryRequest& r) const {
   if (track.size() < static_cast<std::size_t>(p_.velocity_steps) + 1) return std::nullopt;
   const TrackSample& last = track.back();
   const TrackSample& first = track[track.size() - 1 - static_cast<std::size_t>(p_.velocity_steps)];

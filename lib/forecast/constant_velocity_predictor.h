@@ -20,8 +20,7 @@ class ConstantVelocityPredictor : public TrajectoryPredictor {
   std::string method() const override;
   std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
                                                            const TrajectoryRequest& request, const NeighbourTracks& neighbours) override;
-  std::optional<GaussianSteps> predict_one(const std::deque<TrackSample>& track,
-                                                       const TrajectoryRequest& request) const;
+  std::optional<GaussianSteps> predict_one(const std::deque<TrackSample>& track, const TrajectoryRequest& request) const;
 
  private:
   ConstantVelocityParameters p_;

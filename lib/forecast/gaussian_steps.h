@@ -30,9 +30,7 @@ class GaussianSteps {
 
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
-  GaussianStep operator[](std::size_t s) const {
-    return {at(kMeanX, s), at(kMeanY, s), at(kSigmaX, s), at(kSigmaY, s), at(kRho, s)};
-  }
+  GaussianStep operator[](std::size_t s) const { return {at(kMeanX, s), at(kMeanY, s), at(kSigmaX, s), at(kSigmaY, s), at(kRho, s)}; }
   GaussianStep back() const { return (*this)[size_ - 1]; }
   void set(std::size_t s, const GaussianStep& g);
   const double* column(Column c) const { return columns_.data() + c * size_; }

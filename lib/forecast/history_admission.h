@@ -15,8 +15,8 @@ namespace roadcast::forecast {
 // Fills result.validation, .missed_frames and .accepted (admitted and the work done; when not,
 // the caller drops what the work made).
 template <typename Result, typename Work>
-void admit_and_run(core::SourceAdmission<AgentHistory>& sources, const std::string& source_id, core::Frame& frame,
-                   Result& result, Work&& work) {
+void admit_and_run(core::SourceAdmission<AgentHistory>& sources, const std::string& source_id, core::Frame& frame, Result& result,
+                   Work&& work) {
   auto admitted = sources.admit(source_id, frame);
   result.validation = std::move(admitted.validation);
   result.missed_frames = admitted.missed_frames;

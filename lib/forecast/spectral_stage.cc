@@ -14,13 +14,14 @@ SpectralStage::SpectralStage(const config::SpectralServiceConfig& config, std::u
       history_ns_(std::llround(config.history_s() * 1e9)),
       max_gap_ns_(std::llround(config.max_gap_s() * 1e9)),
       predictor_(std::move(predictor)),
-      sources_(config.sources(), [] { return std::deque<SpectrumObservation>(); }, std::move(events), std::move(clock)) {}
+      sources_(
+          config.sources(), [] { return std::deque<SpectrumObservation>(); }, std::move(events), std::move(clock)) {}
 
 SpectralStageResult SpectralStage::process(const std::string& source_id, SpectrumObservation observation) {
   SpectralStageResult r;
   const std::size_t agents = observation.ids.size();
-  const auto admitted = sources_.admit(source_id, observation.stamp_ns, observation.sequence,
-                                       [&] { return agents <= config_.max_agents(); });
+  const auto admitted =
+      sources_.admit(source_id, observation.stamp_ns, observation.sequence, [&] { return agents <= config_.max_agents(); });
   r.missed_frames = admitted.missed_frames;
   if (admitted.refused) {
     r.refused = admitted.refused;

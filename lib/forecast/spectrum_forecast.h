@@ -26,9 +26,9 @@ struct SpectrumForecast {
   std::uint64_t sequence = 0;
   std::int64_t step_ns = 0;
   std::vector<core::AgentId> ids;
-  std::vector<std::string> methods;               // per agent: the model, or the baseline that stood in
-  std::vector<Eigen::MatrixXd> embedding;         // per step, n x k
-  std::vector<std::vector<double>> theta_rate;    // per step, n
+  std::vector<std::string> methods;             // per agent: the model, or the baseline that stood in
+  std::vector<Eigen::MatrixXd> embedding;       // per step, n x k
+  std::vector<std::vector<double>> theta_rate;  // per step, n
 };
 
 }  // namespace roadcast::forecast

@@ -2,8 +2,7 @@
 
 namespace roadcast::forecast {
 
-SpectrumForecast PersistenceSpectrumPredictor::predict(const std::deque<SpectrumObservation>& history, int steps,
-                                                       std::int64_t step_ns) {
+SpectrumForecast PersistenceSpectrumPredictor::predict(const std::deque<SpectrumObservation>& history, int steps, std::int64_t step_ns) {
   const SpectrumObservation& last = history.back();
   SpectrumForecast f;
   f.stamp_ns = last.stamp_ns;

@@ -8,7 +8,8 @@
 namespace roadcast::forecast {
 
 std::optional<Eigen::Matrix2Xd> positions_on_step(const std::deque<TrackSample>& track, int steps, std::int64_t step_ns) {
-  const auto sources = step_sources(track.size(), [&](std::size_t i) { return track[i].stamp_ns; }, steps, step_ns);
+  const auto sources = step_sources(
+      track.size(), [&](std::size_t i) { return track[i].stamp_ns; }, steps, step_ns);
   if (!sources) return std::nullopt;
   Eigen::Matrix2Xd out(2, steps);
   for (int j = 0; j < steps; ++j) {

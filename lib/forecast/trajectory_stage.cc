@@ -47,13 +47,14 @@ NeighbourTracks neighbours_within(const AgentHistory& history, const core::Frame
 
 TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, std::unique_ptr<TrajectoryPredictor> predictor,
                                  core::ServiceEventSink events, core::ReceiverClock clock)
-    : sources_(config.validation(), config.sources(),
-               [config] {
-                 return AgentHistory({std::llround(config.history_s() * 1e9), std::llround(config.step_s() * 0.5e9),
-                                      std::llround(config.max_gap_s() * 1e9), std::llround(config.forget_after_s() * 1e9),
-                                      config.sources().max_tracked_agents()});
-               },
-               events, std::move(clock)),
+    : sources_(
+          config.validation(), config.sources(),
+          [config] {
+            return AgentHistory({std::llround(config.history_s() * 1e9), std::llround(config.step_s() * 0.5e9),
+                                 std::llround(config.max_gap_s() * 1e9), std::llround(config.forget_after_s() * 1e9),
+                                 config.sources().max_tracked_agents()});
+          },
+          events, std::move(clock)),
       events_(std::move(events)),
       predictor_(std::move(predictor)),
       request_{std::llround(config.step_s() * 1e9), config.horizon_steps(), static_cast<int>(config.published_modes())},

@@ -56,8 +56,7 @@ std::size_t AccumulatedDegreeTracker::update(const core::Frame& frame, const Tra
   for (auto it = agents_.begin(); it != agents_.end();) {
     it = core::stamp_diff_ns(frame.stamp_ns, it->second.last_stamp_ns) > forget_ns_ ? agents_.erase(it) : std::next(it);
   }
-  return core::evict_least_recent(agents_, max_agents_, frame.stamp_ns,
-                                  [](const AgentState& state) { return state.last_stamp_ns; });
+  return core::evict_least_recent(agents_, max_agents_, frame.stamp_ns, [](const AgentState& state) { return state.last_stamp_ns; });
 }
 
 void AccumulatedDegreeTracker::meet(AgentState& s, core::AgentId other, std::int64_t stamp_ns) const {
@@ -68,8 +67,8 @@ void AccumulatedDegreeTracker::meet(AgentState& s, core::AgentId other, std::int
   }
   ++s.theta;
   if (s.met.size() >= max_neighbours_) {
-    const auto oldest = std::min_element(s.met.begin(), s.met.end(),
-                                         [](const Met& a, const Met& b) { return a.last_met_ns < b.last_met_ns; });
+    const auto oldest =
+        std::min_element(s.met.begin(), s.met.end(), [](const Met& a, const Met& b) { return a.last_met_ns < b.last_met_ns; });
     const bool before = oldest < it;
     s.met.erase(oldest);
     if (before) --it;  // the insertion point moved down with the erase
@@ -96,8 +95,8 @@ std::optional<double> AccumulatedDegreeTracker::theta_rate(core::AgentId id, The
   const std::int64_t span_ns = core::stamp_diff_ns(last.stamp_ns, first.stamp_ns);
   // Allow a tenth of a window of slack for stamps that jitter around the grid.
   if (span_ns < window_ns_ - window_ns_ / 10) return std::nullopt;
-  const double change = variant == config::BehaviorConfig::WEIGHTED_DEGREE ? last.weighted_degree - first.weighted_degree
-                                                                         : last.theta - first.theta;
+  const double change =
+      variant == config::BehaviorConfig::WEIGHTED_DEGREE ? last.weighted_degree - first.weighted_degree : last.theta - first.theta;
   return change / (static_cast<double>(span_ns) * 1e-9);
 }
 

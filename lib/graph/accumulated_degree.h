@@ -55,8 +55,8 @@ class AccumulatedDegreeTracker {
     std::int64_t last_met_ns;
   };
   struct AgentState {
-    std::vector<Met> met;  // sorted by id: 16 bytes a neighbour
-    std::uint64_t theta = 0;  // distinct neighbours counted; the remembered ones may be fewer
+    std::vector<Met> met;        // sorted by id: 16 bytes a neighbour
+    std::uint64_t theta = 0;     // distinct neighbours counted; the remembered ones may be fewer
     std::deque<Sample> history;  // oldest first; the window plus one sample, thinned
     std::int64_t last_stamp_ns = 0;
     double last_x_m = 0, last_y_m = 0;

@@ -3,12 +3,10 @@
 namespace roadcast::graph {
 
 GraphStage::GraphStage(const config::GraphServiceConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
-    : sources_(config.validation(), config.sources(),
-               [config] {
-                 return GraphProcessor(config.graph(), config.spectrum(), config.degree(),
-                                       config.sources().max_tracked_agents());
-               },
-               events, std::move(clock)),
+    : sources_(
+          config.validation(), config.sources(),
+          [config] { return GraphProcessor(config.graph(), config.spectrum(), config.degree(), config.sources().max_tracked_agents()); },
+          events, std::move(clock)),
       events_(std::move(events)) {}
 
 GraphStageResult GraphStage::process(const std::string& source_id, core::Frame& frame) {

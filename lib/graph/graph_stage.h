@@ -14,8 +14,8 @@
 namespace roadcast::graph {
 
 struct GraphStageResult {
-  core::ValidationResult validation;  // what was refused in this frame, and why
-  std::optional<GraphFrame> graph;    // unset when the frame as a whole was refused
+  core::ValidationResult validation;                  // what was refused in this frame, and why
+  std::optional<GraphFrame> graph;                    // unset when the frame as a whole was refused
   const AccumulatedDegreeTracker* degrees = nullptr;  // the source's, after this frame
   // Frames of this source that never arrived: the gap in sequence numbers since its last frame.
   std::uint64_t missed_frames = 0;
@@ -23,8 +23,7 @@ struct GraphStageResult {
 
 class GraphStage {
  public:
-  GraphStage(const config::GraphServiceConfig& config, core::ServiceEventSink events = {},
-             core::ReceiverClock clock = core::steady_now_ns);
+  GraphStage(const config::GraphServiceConfig& config, core::ServiceEventSink events = {}, core::ReceiverClock clock = core::steady_now_ns);
 
   // `frame` is validated in place (bad agents removed) and then processed.
   GraphStageResult process(const std::string& source_id, core::Frame& frame);

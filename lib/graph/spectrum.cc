@@ -80,7 +80,7 @@ Eigen::MatrixXd canonical_subspace_basis(const Eigen::MatrixXd& basis) {
   for (Eigen::Index col = 0; col < basis.cols(); ++col) {
     const Eigen::Index r = pivot_row(remaining);
     const Eigen::VectorXd c = remaining.row(r).transpose().normalized();  // coefficients in `remaining`
-    out.col(col) = remaining * c;  // projection of agent r's unit vector, normalized: entry r > 0
+    out.col(col) = remaining * c;                                         // projection of agent r's unit vector, normalized: entry r > 0
     if (remaining.cols() == 1) break;
     // An orthonormal basis of c's complement: the last columns of a Householder Q of c.
     Eigen::HouseholderQR<Eigen::MatrixXd> qr(c);

@@ -56,8 +56,8 @@ TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eig
   core::NeighborGrid grid(g.positions_m, g.mu_m);
   const std::size_t max_edges = config.max_edges();
   auto too_many = [&](const std::string& found) {
-    return EdgeLimitExceeded(found + " edges among " + std::to_string(g.size()) + " agents within " +
-                             std::to_string(g.mu_m) + " m, limit " + std::to_string(max_edges) + " (GraphConfig.max_edges)");
+    return EdgeLimitExceeded(found + " edges among " + std::to_string(g.size()) + " agents within " + std::to_string(g.mu_m) +
+                             " m, limit " + std::to_string(max_edges) + " (GraphConfig.max_edges)");
   };
   if (const std::size_t at_least = grid.min_pairs_within_cell(); at_least > max_edges) {
     throw too_many("at least " + std::to_string(at_least));
@@ -72,8 +72,7 @@ TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eig
   });
   if (!within_limit) throw too_many("more than " + std::to_string(max_edges));
   // Grid order is hash order; sort so the edge list is reproducible.
-  std::sort(g.edges.begin(), g.edges.end(),
-            [](const Edge& a, const Edge& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  std::sort(g.edges.begin(), g.edges.end(), [](const Edge& a, const Edge& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   label_components(g);
   return g;
 }

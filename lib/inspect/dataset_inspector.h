@@ -12,9 +12,8 @@
 
 namespace roadcast::inspect {
 
-report::DatasetReport inspect_scenes(const std::string& path, const std::string& format,
-                                     const std::vector<core::Scene>& scenes, const data::ReadReport& read,
-                                     const config::InspectConfig& config);
+report::DatasetReport inspect_scenes(const std::string& path, const std::string& format, const std::vector<core::Scene>& scenes,
+                                     const data::ReadReport& read, const config::InspectConfig& config);
 
 // The synthetic scene of config.synthetic(), plus the behavior rule's accuracy against the true
 // styles for both theta' variants, with thresholds calibrated on a second scene (seed +

@@ -25,13 +25,12 @@ std::string counts(const google::protobuf::Map<std::string, std::int64_t>& m) {
 std::string format_report_table(const report::InspectReport& report) {
   std::ostringstream o;
   for (const report::DatasetReport& d : report.datasets()) {
-    auto row = [&](const std::string& name, const std::string& value) {
-      o << "  " << std::left << std::setw(40) << name << value << "\n";
-    };
+    auto row = [&](const std::string& name, const std::string& value) { o << "  " << std::left << std::setw(40) << name << value << "\n"; };
     o << d.path() << " (" << d.format() << ")\n";
     std::ostringstream step;
     step << std::fixed << std::setprecision(3) << d.step_s() << " s";
-    row("scenes", std::to_string(d.scenes()) + (d.irregular_scenes() ? " (" + std::to_string(d.irregular_scenes()) + " irregularly sampled)" : ""));
+    row("scenes",
+        std::to_string(d.scenes()) + (d.irregular_scenes() ? " (" + std::to_string(d.irregular_scenes()) + " irregularly sampled)" : ""));
     row("frames", std::to_string(d.frames()));
     row("step", step.str());
     row("agents", std::to_string(d.agents()));
@@ -46,13 +45,13 @@ std::string format_report_table(const report::InspectReport& report) {
     row("graph stage per frame (us)", us.str());
     row("theta' (min/mean/max, 1/s)", dist(d.theta_rate(), 3));
     row("behavior labels (agent-frames)", counts(d.behavior_labels()));
-    row("malformed or refused lines", std::to_string(d.read_errors()) + (d.rejected_by_reason().empty() ? "" : " (" + counts(d.rejected_by_reason()) + ")"));
+    row("malformed or refused lines",
+        std::to_string(d.read_errors()) + (d.rejected_by_reason().empty() ? "" : " (" + counts(d.rejected_by_reason()) + ")"));
     for (const auto& e : d.first_read_errors()) row("", e);
     for (const report::ThresholdAccuracy& a : d.synthetic_accuracy()) {
       std::ostringstream acc;
-      acc << std::fixed << std::setprecision(3) << a.weighted_accuracy() << " (lambda1 " << a.lambda1() << ", lambda2 "
-          << a.lambda2() << ", calibration " << a.calibration_weighted_accuracy() << ", " << a.samples()
-          << " agent-frames)";
+      acc << std::fixed << std::setprecision(3) << a.weighted_accuracy() << " (lambda1 " << a.lambda1() << ", lambda2 " << a.lambda2()
+          << ", calibration " << a.calibration_weighted_accuracy() << ", " << a.samples() << " agent-frames)";
       row("weighted accuracy " + a.variant(), acc.str());
       static const char* kNames[] = {"over", "neutral", "under"};
       for (int t = 0; t < 3 && a.confusion_size() == 9; ++t) {

@@ -35,7 +35,10 @@ behavior::FeatureScaling feature_scaling(const std::vector<BehaviorSample>& samp
 
 BehaviorTask::BehaviorTask(behavior::BehaviorClassifierModel model, std::vector<BehaviorSample> train,
                            std::vector<BehaviorSample> validation)
-    : model_(std::move(model)), train_(std::move(train)), validation_(std::move(validation)), class_weights_(behavior::kBehaviorClassCount, 0.0) {
+    : model_(std::move(model)),
+      train_(std::move(train)),
+      validation_(std::move(validation)),
+      class_weights_(behavior::kBehaviorClassCount, 0.0) {
   if (train_.empty()) throw std::invalid_argument("behavior training: no training samples");
   std::vector<double> count(behavior::kBehaviorClassCount, 0.0);
   for (const BehaviorSample& s : train_) {

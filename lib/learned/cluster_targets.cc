@@ -25,8 +25,8 @@ struct Member {
 };
 
 // Per member, its cluster at future step t: (component, side or k-means label).
-std::vector<std::pair<int, int>> clusters_at(const std::vector<Member>& members, int t,
-                                             const config::SpectralRegularizationConfig& r, int k) {
+std::vector<std::pair<int, int>> clusters_at(const std::vector<Member>& members, int t, const config::SpectralRegularizationConfig& r,
+                                             int k) {
   std::vector<std::pair<int, int>> out(members.size());
   if (r.clustering() == config::SpectralRegularizationConfig::BISECTION) {
     for (std::size_t i = 0; i < members.size(); ++i) out[i] = {members[i].component, members[i].coordinates(1, t) >= 0.0 ? 1 : 0};
@@ -37,7 +37,8 @@ std::vector<std::pair<int, int>> clusters_at(const std::vector<Member>& members,
   const int wanted = r.clusters() > 0 ? r.clusters() : k;
   for (const auto& [component, rows] : by_component) {
     Eigen::MatrixXd points(static_cast<Eigen::Index>(rows.size()), k);
-    for (std::size_t j = 0; j < rows.size(); ++j) points.row(static_cast<Eigen::Index>(j)) = members[rows[j]].coordinates.col(t).transpose();
+    for (std::size_t j = 0; j < rows.size(); ++j)
+      points.row(static_cast<Eigen::Index>(j)) = members[rows[j]].coordinates.col(t).transpose();
     const auto labels = cluster::kmeans(points, std::min<int>(wanted, static_cast<int>(rows.size()))).labels;
     for (std::size_t j = 0; j < rows.size(); ++j) out[rows[j]] = {component, labels[j]};
   }
@@ -53,8 +54,7 @@ struct ClusterMoments {
 
 }  // namespace
 
-ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples,
-                                          const std::vector<data::TrajectoryWindow>& windows,
+ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples, const std::vector<data::TrajectoryWindow>& windows,
                                           const std::vector<core::Scene>& scenes, const config::GraphConfig& graph_config,
                                           const config::SpectrumConfig& spectrum_config, const SpectralForecast& forecast,
                                           const config::SpectralRegularizationConfig& clustering) {

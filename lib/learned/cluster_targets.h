@@ -31,8 +31,7 @@ struct ClusterTargetStats {
 
 // samples[i] was made from windows[i]; windows come from `scenes`. Sets each sample's cluster
 // targets (left empty where no step has a cluster of two).
-ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples,
-                                          const std::vector<data::TrajectoryWindow>& windows,
+ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples, const std::vector<data::TrajectoryWindow>& windows,
                                           const std::vector<core::Scene>& scenes, const config::GraphConfig& graph,
                                           const config::SpectrumConfig& spectrum, const SpectralForecast& forecast,
                                           const config::SpectralRegularizationConfig& clustering = {});

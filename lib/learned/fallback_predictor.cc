@@ -6,9 +6,7 @@ FallbackPredictor::FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredict
                                      std::unique_ptr<forecast::TrajectoryPredictor> fallback)
     : primary_(std::move(primary)), fallback_(std::move(fallback)) {}
 
-std::string FallbackPredictor::method() const {
-  return primary_->method() + " (" + fallback_->method() + " for short tracks)";
-}
+std::string FallbackPredictor::method() const { return primary_->method() + " (" + fallback_->method() + " for short tracks)"; }
 
 std::vector<std::optional<forecast::TrajectoryPrediction>> FallbackPredictor::predict(
     const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,

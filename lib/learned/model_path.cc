@@ -23,9 +23,8 @@ void check_model_fits(const std::string& name, const ModelShape& model, const Se
   }
   const double needed_s = (model.observed_steps - 1) * model.step_s;
   if (service.history_s < needed_s - 1e-9) {
-    throw std::runtime_error(name + " observes " + std::to_string(model.observed_steps) + " steps (" +
-                             std::to_string(needed_s) + " s); the config keeps " + service.history_field + " " +
-                             std::to_string(service.history_s) + " s");
+    throw std::runtime_error(name + " observes " + std::to_string(model.observed_steps) + " steps (" + std::to_string(needed_s) +
+                             " s); the config keeps " + service.history_field + " " + std::to_string(service.history_s) + " s");
   }
 }
 

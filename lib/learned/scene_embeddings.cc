@@ -4,8 +4,7 @@
 
 namespace roadcast::learned {
 
-SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphConfig& graph,
-                                 const config::SpectrumConfig& spectrum) {
+SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphConfig& graph, const config::SpectrumConfig& spectrum) {
   graph::GraphProcessor processor(graph, spectrum, config::DegreeConfig());
   SceneEmbeddings out;
   for (const core::Frame& f : scene.frames) {

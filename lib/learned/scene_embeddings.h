@@ -17,7 +17,6 @@ namespace roadcast::learned {
 // frame index -> agent -> its k coordinates.
 using SceneEmbeddings = std::map<std::int64_t, std::unordered_map<core::AgentId, Eigen::VectorXd>>;
 
-SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphConfig& graph,
-                                 const config::SpectrumConfig& spectrum);
+SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphConfig& graph, const config::SpectrumConfig& spectrum);
 
 }  // namespace roadcast::learned

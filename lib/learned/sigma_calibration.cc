@@ -12,7 +12,8 @@ MahalanobisPool::MahalanobisPool(int predicted_steps) : m2_(static_cast<std::siz
 
 void MahalanobisPool::add(Stream1Model& model, const std::vector<Stream1Sample>& samples) {
   const int steps = model.geometry().predicted_steps;
-  if (static_cast<std::size_t>(steps) != m2_.size()) throw std::invalid_argument("MahalanobisPool: the model predicts another number of steps");
+  if (static_cast<std::size_t>(steps) != m2_.size())
+    throw std::invalid_argument("MahalanobisPool: the model predicts another number of steps");
   for_each_batch(samples, [&](const std::vector<const Stream1Sample*>& batch) {
     std::vector<const Stream1Observation*> observations;
     for (const Stream1Sample* sample : batch) observations.push_back(&sample->observation);
@@ -23,7 +24,8 @@ void MahalanobisPool::add(Stream1Model& model, const std::vector<Stream1Sample>&
       Eigen::Index best = 0;
       logits.col(col).maxCoeff(&best);
       for (int s = 0; s < steps; ++s) {
-        const nn::Gaussian2 g = nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(col).segment<kGaussianOutputs>(kGaussianOutputs * best));
+        const nn::Gaussian2 g =
+            nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(col).segment<kGaussianOutputs>(kGaussianOutputs * best));
         const Eigen::Vector2d truth = batch[j]->target_m.col(s);
         m2_[static_cast<std::size_t>(s)].push_back(nn::mahalanobis2(g, truth.x(), truth.y()));
       }

@@ -62,8 +62,7 @@ struct Stream1Observation {
 // neighbours' world positions at the same steps, two rows each (x, y), NaN where unseen; those
 // not closer than the radius at the last step are passed over, so any superset will do. Throws
 // std::invalid_argument on other widths or a geometry checked_geometry refuses.
-Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& geometry,
-                           const Eigen::MatrixXd& neighbours_m = {});
+Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& geometry, const Eigen::MatrixXd& neighbours_m = {});
 
 // Where the model's output for future step s (0-based) is measured from, agent frame: the
 // constant-velocity position with the residual option, the origin without; that is, the

@@ -42,10 +42,15 @@ Stream1Model Stream1Model::from_file(const model::ModelFile& file) {
                              std::to_string(a.steps_per_input()) + " per input, with " + std::to_string(a.neighbours()) +
                              " neighbours: more than any stream 1 reads");
   }
-  const Stream1Geometry g{static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()), a.step_s(),
-                          static_cast<int>(a.heading_steps()),  static_cast<int>(a.velocity_steps()),
-                          a.residual_over_constant_velocity(),  std::max(static_cast<int>(a.steps_per_input()), 1),
-                          static_cast<int>(a.neighbours()),     a.neighbour_radius_m()};
+  const Stream1Geometry g{static_cast<int>(a.observed_steps()),
+                          static_cast<int>(a.predicted_steps()),
+                          a.step_s(),
+                          static_cast<int>(a.heading_steps()),
+                          static_cast<int>(a.velocity_steps()),
+                          a.residual_over_constant_velocity(),
+                          std::max(static_cast<int>(a.steps_per_input()), 1),
+                          static_cast<int>(a.neighbours()),
+                          a.neighbour_radius_m()};
   try {
     checked_geometry(g);
   } catch (const std::invalid_argument& e) {

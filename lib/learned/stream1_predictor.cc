@@ -51,7 +51,8 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
     const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
     const forecast::NeighbourTracks& neighbours) {
   if (!neighbours.empty() && neighbours.size() != tracks.size()) {
-    throw std::invalid_argument("stream 1: " + std::to_string(neighbours.size()) + " neighbour lists for " + std::to_string(tracks.size()) + " tracks");
+    throw std::invalid_argument("stream 1: " + std::to_string(neighbours.size()) + " neighbour lists for " + std::to_string(tracks.size()) +
+                                " tracks");
   }
   const Stream1Geometry& g = model_.geometry();
   const std::int64_t step_ns = std::llround(g.step_s * 1e9);

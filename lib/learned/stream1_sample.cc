@@ -4,8 +4,7 @@
 
 namespace roadcast::learned {
 
-std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows,
-                                                const Stream1Geometry& g) {
+std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows, const Stream1Geometry& g) {
   std::vector<Stream1Sample> out;
   out.reserve(windows.size());
   for (const data::TrajectoryWindow& w : windows) {

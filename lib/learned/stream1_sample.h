@@ -21,8 +21,7 @@ struct Stream1Sample {
 
 // Windows must have the geometry's observed and predicted widths (std::invalid_argument if not);
 // their neighbours give the graph context of a geometry with neighbour slots.
-std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows,
-                                                const Stream1Geometry& geometry);
+std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows, const Stream1Geometry& geometry);
 
 // The sample with every neighbour slot empty, as if the agent had been alone.
 Stream1Sample without_neighbours(const Stream1Sample& sample, const Stream1Geometry& geometry);

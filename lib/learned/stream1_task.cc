@@ -33,7 +33,8 @@ void Stream1Task::restore(const model::ModelFile& file) {
   const Stream1Geometry& a = restored.geometry();
   const Stream1Geometry& b = model_.geometry();
   if (restored.hidden_size() != model_.hidden_size() || restored.modes() != model_.modes() ||
-      restored.network_shape().decoder != model_.network_shape().decoder || a.predicted_steps != b.predicted_steps || a.observed_steps != b.observed_steps) {
+      restored.network_shape().decoder != model_.network_shape().decoder || a.predicted_steps != b.predicted_steps ||
+      a.observed_steps != b.observed_steps) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
   }
   // Into the parameters in place: the optimizer holds their addresses.
@@ -78,7 +79,8 @@ double Stream1Task::assigned_loss(const std::vector<const Stream1Sample*>& batch
     const Eigen::MatrixXd& o = out[static_cast<std::size_t>(s)];
     for (Eigen::Index i = 0; i < n; ++i) {
       target.col(i) = samples[static_cast<std::size_t>(i)]->target_m.col(s);
-      raw.col(i) = o.col(columns[static_cast<std::size_t>(i)]).segment<kGaussianOutputs>(kGaussianOutputs * modes[static_cast<std::size_t>(i)]);
+      raw.col(i) =
+          o.col(columns[static_cast<std::size_t>(i)]).segment<kGaussianOutputs>(kGaussianOutputs * modes[static_cast<std::size_t>(i)]);
     }
     if (warm_up) {
       Eigen::MatrixXd d_mean;
@@ -104,8 +106,8 @@ std::vector<std::string> Stream1Task::calibrate(model::ModelFile& best) {
   MahalanobisPool pool(m.geometry().predicted_steps);
   pool.add(m, validation_);
   const Eigen::VectorXd scale = apply_sigma_correction(best, pool.correction());
-  return {fmt::format("sigma calibrated on {} validation windows: x{:.2f} at the first step, x{:.2f} at the last",
-                      validation_.size(), scale(0), scale(scale.size() - 1))};
+  return {fmt::format("sigma calibrated on {} validation windows: x{:.2f} at the first step, x{:.2f} at the last", validation_.size(),
+                      scale(0), scale(scale.size() - 1))};
 }
 
 std::vector<Eigen::MatrixXd> Stream1Task::forward(const std::vector<const Stream1Sample*>& batch) {

@@ -55,11 +55,10 @@ class Stream1Task : public TrainingTask {
  private:
   std::vector<Eigen::MatrixXd> forward(const std::vector<const Stream1Sample*>& batch);
   // The loss of a batch from its forward pass (out and the model's mode logits).
-  double loss_of(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::MatrixXd>& out, bool warm_up,
-                 bool regularize, bool backward);
+  double loss_of(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::MatrixXd>& out, bool warm_up, bool regularize,
+                 bool backward);
   // b1 |mu - mu_c| + b2 |sigma - sigma_c| averaged over the batch at one step; adds its gradient to d.
-  double cluster_term(const std::vector<const Stream1Sample*>& batch, int step, const Eigen::MatrixXd& out,
-                      Eigen::MatrixXd& d) const;
+  double cluster_term(const std::vector<const Stream1Sample*>& batch, int step, const Eigen::MatrixXd& out, Eigen::MatrixXd& d) const;
 
   // The loss of batch[columns[i]] assigned to mode modes[i] at every step (the means' squared error
   // in the warm-up, else the NLL and the regularizer), as a share of the whole batch; its gradient

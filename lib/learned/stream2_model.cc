@@ -28,8 +28,8 @@ Stream2Model Stream2Model::from_file(const model::ModelFile& file) {
     throw std::runtime_error("model '" + file.model_id() + "': its architecture is incomplete");
   }
   // Files from before the choice name none: recurrent, the only decoder then.
-  Stream2Model m(static_cast<int>(a.spectrum_k()), static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()),
-                 a.step_s(), static_cast<int>(a.hidden_size()), nn::file_decoder(file, nn::DecoderKind::kRecurrent), 0);
+  Stream2Model m(static_cast<int>(a.spectrum_k()), static_cast<int>(a.observed_steps()), static_cast<int>(a.predicted_steps()), a.step_s(),
+                 static_cast<int>(a.hidden_size()), nn::file_decoder(file, nn::DecoderKind::kRecurrent), 0);
   nn::restore_parameters(file, m.parameters());
   return m;
 }

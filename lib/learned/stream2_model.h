@@ -25,8 +25,7 @@ struct Stream2Sample {
 
 class Stream2Model {
  public:
-  Stream2Model(int k, int observed_steps, int predicted_steps, double step_s, int hidden_size, nn::DecoderKind decoder,
-               std::uint64_t seed);
+  Stream2Model(int k, int observed_steps, int predicted_steps, double step_s, int hidden_size, nn::DecoderKind decoder, std::uint64_t seed);
   static Stream2Model from_file(const model::ModelFile& file);
   model::ModelFile to_file();
 

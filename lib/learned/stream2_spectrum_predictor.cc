@@ -12,13 +12,13 @@ namespace roadcast::learned {
 Stream2SpectrumPredictor::Stream2SpectrumPredictor(Stream2Model model, std::string model_id)
     : model_(std::move(model)), model_id_(std::move(model_id)), network_(model_.network()) {}
 
-forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<forecast::SpectrumObservation>& history,
-                                                             int steps, std::int64_t step_ns) {
+forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<forecast::SpectrumObservation>& history, int steps,
+                                                             std::int64_t step_ns) {
   forecast::SpectrumForecast f = persistence_.predict(history, steps, step_ns);
   const int observed = model_.observed_steps();
   const std::int64_t model_step_ns = std::llround(model_.step_s() * 1e9);
-  const auto sources = forecast::step_sources(history.size(), [&](std::size_t i) { return history[i].stamp_ns; }, observed,
-                                              model_step_ns);
+  const auto sources = forecast::step_sources(
+      history.size(), [&](std::size_t i) { return history[i].stamp_ns; }, observed, model_step_ns);
   if (!sources) return f;
   // Rows of each agent in every observation a step reads.
   std::map<std::size_t, std::unordered_map<core::AgentId, Eigen::Index>> rows;

@@ -22,8 +22,7 @@ class Stream2SpectrumPredictor : public forecast::SpectrumPredictor {
 
   Stream2SpectrumPredictor(Stream2Model model, std::string model_id);
   std::string method() const override { return model_id_; }
-  forecast::SpectrumForecast predict(const std::deque<forecast::SpectrumObservation>& history, int steps,
-                                     std::int64_t step_ns) override;
+  forecast::SpectrumForecast predict(const std::deque<forecast::SpectrumObservation>& history, int steps, std::int64_t step_ns) override;
 
  private:
   Stream2Model model_;

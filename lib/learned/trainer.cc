@@ -74,7 +74,8 @@ TrainingResult Trainer::train(const ProgressCallback& progress, const Checkpoint
   const auto validate = [&] {
     p.validation = task_.validate();
     if (std::isnan(p.validation.loss)) return;
-    result.curve.push_back({step_, curve_loss_count > 0 ? curve_loss_sum / curve_loss_count : std::numeric_limits<double>::quiet_NaN(), p.validation});
+    result.curve.push_back(
+        {step_, curve_loss_count > 0 ? curve_loss_sum / curve_loss_count : std::numeric_limits<double>::quiet_NaN(), p.validation});
     curve_loss_sum = 0;
     curve_loss_count = 0;
     const double score = selection_score(p.validation);

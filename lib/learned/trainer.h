@@ -20,8 +20,8 @@ struct TrainingProgress {
   int step = 0;   // optimizer steps done
   int steps = 0;  // planned
   bool warm_up = false;
-  double loss = 0.0;            // mean over the steps since the previous report
-  ValidationScore validation;   // the last computed; NaN before the first or without validation
+  double loss = 0.0;           // mean over the steps since the previous report
+  ValidationScore validation;  // the last computed; NaN before the first or without validation
   double elapsed_s = 0.0;
   double eta_s = 0.0;
 };

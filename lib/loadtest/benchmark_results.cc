@@ -34,7 +34,8 @@ std::vector<report::TrainingSpeed> training_speeds(const std::vector<report::Ben
   for (const report::BenchmarkFigure& b : benchmarks) {
     for (const std::uint32_t stream : {1u, 2u}) {
       const std::string prefix = "Stream" + std::to_string(stream) + "TrainStep/";
-      if (b.name().rfind(prefix, 0) == 0) ours[{stream, static_cast<std::uint32_t>(std::stoul(b.name().substr(prefix.size())))}] = b.items_per_second();
+      if (b.name().rfind(prefix, 0) == 0)
+        ours[{stream, static_cast<std::uint32_t>(std::stoul(b.name().substr(prefix.size())))}] = b.items_per_second();
     }
   }
   std::vector<report::TrainingSpeed> out;

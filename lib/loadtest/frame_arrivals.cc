@@ -55,8 +55,7 @@ bool FrameArrivals::whole(std::uint64_t sequence) const {
   return it != frames_.end() && it->second.parts_received >= it->second.parts_expected;
 }
 
-std::map<std::uint64_t, std::pair<std::int64_t, std::int64_t>> FrameArrivals::whole_frames(std::uint64_t first,
-                                                                                         std::uint64_t last) const {
+std::map<std::uint64_t, std::pair<std::int64_t, std::int64_t>> FrameArrivals::whole_frames(std::uint64_t first, std::uint64_t last) const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::map<std::uint64_t, std::pair<std::int64_t, std::int64_t>> out;
   for (auto it = frames_.lower_bound(first); it != frames_.end() && it->first <= last; ++it) {

@@ -20,8 +20,7 @@ class FrameArrivals {
 
   // One sample of the frame `sequence`, stamped stamp_ns at the source, received at received_ns
   // (same clock), part of a frame split into `parts` samples (1 unless sharded).
-  void record(std::uint64_t sequence, std::int64_t stamp_ns, std::int64_t received_ns, std::uint32_t parts,
-              std::uint64_t payload_bytes);
+  void record(std::uint64_t sequence, std::int64_t stamp_ns, std::int64_t received_ns, std::uint32_t parts, std::uint64_t payload_bytes);
 
   // Scores the frames first..last (inclusive, the scored window's source frames): each one that
   // did not arrive whole counts as missing; throughput is whole frames per second over

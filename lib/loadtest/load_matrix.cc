@@ -23,9 +23,7 @@ double scored_duration_s(const config::LoadTestConfig& config, double rate_hz) {
 std::string rate_label(double rate_hz) { return rate_hz > 0 ? fmt::format("{:g} Hz", rate_hz) : "flat out"; }
 
 namespace {
-std::string workers_label(unsigned workers) {
-  return fmt::format("{} trajectory worker{}", workers, workers == 1 ? "" : "s");
-}
+std::string workers_label(unsigned workers) { return fmt::format("{} trajectory worker{}", workers, workers == 1 ? "" : "s"); }
 }  // namespace
 
 std::string synthetic_case_name(unsigned agents, double rate_hz, unsigned trajectory_workers, bool secured) {
@@ -72,8 +70,7 @@ std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, cons
   for (const unsigned agents : or_default<std::uint32_t>(config.agent_counts(), {50, 145, 270, 1000})) {
     for (const double rate : or_default<double>(config.rates_hz(), {10, 20, 0})) {
       const std::vector<std::uint32_t> one = {1};
-      for (const unsigned workers :
-           rate == kSceneRateHz ? or_default<std::uint32_t>(config.synthetic_trajectory_workers(), {1, 2}) : one) {
+      for (const unsigned workers : rate == kSceneRateHz ? or_default<std::uint32_t>(config.synthetic_trajectory_workers(), {1, 2}) : one) {
         cases.push_back(synthetic_case(config, agents, rate, workers, false));
       }
     }
@@ -81,7 +78,8 @@ std::vector<LoadCaseSpec> load_matrix(const config::LoadTestConfig& config, cons
   for (const unsigned agents : config.secured_agent_counts()) cases.push_back(synthetic_case(config, agents, kSceneRateHz, 1, true));
   if (lyft_path.empty()) return cases;
   for (const unsigned workers : or_default<std::uint32_t>(config.lyft_trajectory_workers(), {1, 2})) {
-    for (const double rate : or_default<double>(config.lyft_rates_hz(), {10, 20, 200, 0})) cases.push_back(lyft_case(config, lyft_path, rate, workers, false));
+    for (const double rate : or_default<double>(config.lyft_rates_hz(), {10, 20, 200, 0}))
+      cases.push_back(lyft_case(config, lyft_path, rate, workers, false));
   }
   for (const double rate : config.secured_lyft_rates_hz()) cases.push_back(lyft_case(config, lyft_path, rate, 1, true));
   return cases;
@@ -92,7 +90,8 @@ void check_case_timeouts(const std::vector<LoadCaseSpec>& cases, const config::L
     const double needed_s = config.warmup_s() + c.duration_s + config.drain_s();
     if (needed_s > config.case_timeout_s()) {
       throw std::invalid_argument(fmt::format("case \"{}\" needs {:g} s (warm-up {:g}, scored {:g}, drain {:g}), over case_timeout_s {:g}",
-                                              c.name, needed_s, config.warmup_s(), c.duration_s, config.drain_s(), config.case_timeout_s()));
+                                              c.name, needed_s, config.warmup_s(), c.duration_s, config.drain_s(),
+                                              config.case_timeout_s()));
     }
   }
 }

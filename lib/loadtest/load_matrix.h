@@ -13,15 +13,15 @@ namespace roadcast::loadtest {
 inline constexpr double kSceneRateHz = 10.0;  // the synthetic generator's and Lyft's recorded rate
 
 struct LoadCaseSpec {
-  std::string name;        // "synthetic 270 agents @ 10 Hz", "lyft @ flat out, 2 trajectory workers"
-  std::string scene_key;   // cases of one key share payload sizes, hence one floor measurement
+  std::string name;       // "synthetic 270 agents @ 10 Hz", "lyft @ flat out, 2 trajectory workers"
+  std::string scene_key;  // cases of one key share payload sizes, hence one floor measurement
   bool synthetic = true;
-  unsigned agents = 0;     // synthetic only
-  std::string path;        // a recording otherwise
-  double rate_hz = 0;      // 0: flat out
+  unsigned agents = 0;  // synthetic only
+  std::string path;     // a recording otherwise
+  double rate_hz = 0;   // 0: flat out
   unsigned trajectory_workers = 1;
-  double duration_s = 0;   // scored, after the warm-up: case_duration_s, stretched by min_scored_frames
-  bool secured = false;    // every process under DDS Security
+  double duration_s = 0;  // scored, after the warm-up: case_duration_s, stretched by min_scored_frames
+  bool secured = false;   // every process under DDS Security
 };
 
 // lyft_path is used as given (the caller resolves it); empty leaves the Lyft cases out.

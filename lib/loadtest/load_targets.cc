@@ -79,15 +79,15 @@ report::TargetCheck check(const std::string& target, bool measured, const std::s
 std::string latency_why(const report::LoadCase& c, const report::TopicLoad& t) {
   const auto cost = path_cost(c, t.topic());
   if (!cost) return "";
-  return fmt::format("on its path the bare hops take {:.2f} ms and the stages compute {:.2f} ms at their p50 (end to end p50 "
-                     "{:.1f} ms), but {:.1f} ms at their p99 (end to end {:.1f} ms): the stages share the machine's cores with "
-                     "the {} other processes of the case, which work on the same frame at the same moment",
-                     cost->hops_p50_ms, cost->compute_p50_ms, t.latency().p50_ms(), cost->compute_p99_ms, t.latency().p99_ms(),
-                     c.services_size() - 1);
+  return fmt::format(
+      "on its path the bare hops take {:.2f} ms and the stages compute {:.2f} ms at their p50 (end to end p50 "
+      "{:.1f} ms), but {:.1f} ms at their p99 (end to end {:.1f} ms): the stages share the machine's cores with "
+      "the {} other processes of the case, which work on the same frame at the same moment",
+      cost->hops_p50_ms, cost->compute_p50_ms, t.latency().p50_ms(), cost->compute_p99_ms, t.latency().p99_ms(), c.services_size() - 1);
 }
 
-report::TargetCheck latency_target(const report::LoadTestReport& r, const std::string& topic, double limit_ms,
-                                   const std::string& target, unsigned workers) {
+report::TargetCheck latency_target(const report::LoadTestReport& r, const std::string& topic, double limit_ms, const std::string& target,
+                                   unsigned workers) {
   const report::LoadCase* c = find_case(r, synthetic_case_name(270, 10, workers));
   const report::TopicLoad* t = c ? find_topic(*c, topic) : nullptr;
   if (t == nullptr || t->latency().samples() == 0) return check(target, false, "", false);
@@ -108,8 +108,8 @@ std::uint64_t drops(const report::LoadCase& c) {
 // no queue growing (second half's median latency at most twice the first's plus 5 ms), and no
 // service's memory growing by more than 10 % of its peak.
 report::TargetCheck sustained_target(const report::LoadTestReport& r, unsigned workers, double rate_hz) {
-  const std::string target = fmt::format("Lyft scene: {:g} frames/s sustained through all four stages, {} trajectory worker{}",
-                                         rate_hz, workers, workers == 1 ? "" : "s");
+  const std::string target = fmt::format("Lyft scene: {:g} frames/s sustained through all four stages, {} trajectory worker{}", rate_hz,
+                                         workers, workers == 1 ? "" : "s");
   const report::LoadCase* c = find_case(r, lyft_case_name(rate_hz, workers));
   if (c == nullptr) return check(target, false, "", false);
   double slowest = 1e300;
@@ -123,9 +123,8 @@ report::TargetCheck sustained_target(const report::LoadTestReport& r, unsigned w
   bool growing_memory = false;
   for (const report::ServiceLoad& s : c->services()) growing_memory |= s.rss_growth_mb() > 0.1 * s.peak_rss_mb();
   const std::uint64_t lost = drops(*c);
-  const std::string what = fmt::format("slowest stage {:.0f} frames/s ({:.2f}x), {} frames lost{}{}", slowest,
-                                       slowest / rate_hz, lost, growing_queue ? ", latency growing" : "",
-                                       growing_memory ? ", memory growing" : "");
+  const std::string what = fmt::format("slowest stage {:.0f} frames/s ({:.2f}x), {} frames lost{}{}", slowest, slowest / rate_hz, lost,
+                                       growing_queue ? ", latency growing" : "", growing_memory ? ", memory growing" : "");
   return check(target, true, what, slowest >= 0.98 * rate_hz && lost == 0 && !growing_queue && !growing_memory);
 }
 
@@ -147,8 +146,7 @@ std::vector<report::TargetCheck> check_targets(const report::LoadTestReport& r) 
     out.push_back(latency_target(r, "rc/behavior", 20, where + ": p99 agents -> behavior < 20 ms", workers));
     const std::string target = where + ": no drops";
     const report::LoadCase* c = find_case(r, synthetic_case_name(270, 10, workers));
-    out.push_back(c ? check(target, true, fmt::format("{} frames lost", drops(*c)), drops(*c) == 0)
-                    : check(target, false, "", false));
+    out.push_back(c ? check(target, true, fmt::format("{} frames lost", drops(*c)), drops(*c) == 0) : check(target, false, "", false));
   }
   out.push_back(sustained_target(r, 1, 200));
   out.push_back(sustained_target(r, 2, 200));
@@ -159,10 +157,11 @@ std::vector<report::TargetCheck> check_targets(const report::LoadTestReport& r) 
   if (inference.measured_in_run() && !inference.met() && r.stream1_mflop_per_agent() > 0) {
     const double mflop = 270 * r.stream1_mflop_per_agent();
     const double ms = find_benchmark(r, "Stream1PerFrame/270")->median_ms();
-    inference.set_why(fmt::format("the served stream 1 model is {:.0f} MFLOP per frame at 270 agents, done at {:.0f} GFLOP/s on one "
-                                  "core; under 2 ms needs {:.0f} GFLOP/s, or less arithmetic (a smaller or streaming encoder) "
-                                  "or the work split over cores (sharded workers)",
-                                  mflop, mflop / ms, mflop / 2.0));
+    inference.set_why(
+        fmt::format("the served stream 1 model is {:.0f} MFLOP per frame at 270 agents, done at {:.0f} GFLOP/s on one "
+                    "core; under 2 ms needs {:.0f} GFLOP/s, or less arithmetic (a smaller or streaming encoder) "
+                    "or the work split over cores (sharded workers)",
+                    mflop, mflop / ms, mflop / 2.0));
   }
   return out;
 }

@@ -39,8 +39,7 @@ const report::TopicLoad* find_topic(const report::LoadCase& c, const std::string
 
 // The output topics whose frames count for "through all four stages".
 inline const std::vector<const char*>& stage_topics() {
-  static const std::vector<const char*> topics = {"rc/graph", "rc/trajectory_forecast", "rc/spectrum_forecast",
-                                                  "rc/behavior"};
+  static const std::vector<const char*> topics = {"rc/graph", "rc/trajectory_forecast", "rc/spectrum_forecast", "rc/behavior"};
   return topics;
 }
 

@@ -34,10 +34,11 @@ void benchmarks_section(std::string& md, const report::LoadTestReport& r) {
 
 void training_section(std::string& md, const report::LoadTestReport& r) {
   if (r.training_size() == 0) return;
-  md += "## Training speed\n\nOne training step (forward, loss, backward through time, Adam) of each stream's network on "
-        "batches of 64, 256 and 1,024 sequences; RoadCast's `bench_training` beside PyTorch on the same networks, shapes, "
-        "losses and optimizer (`tools/train/pytorch_yardstick.py`, medians of 3); the ratio is to RoadCast at the same "
-        "batch.\n\n| trainer | batch | sequences/s | PyTorch / RoadCast |\n|---|---|---|---|\n";
+  md +=
+      "## Training speed\n\nOne training step (forward, loss, backward through time, Adam) of each stream's network on "
+      "batches of 64, 256 and 1,024 sequences; RoadCast's `bench_training` beside PyTorch on the same networks, shapes, "
+      "losses and optimizer (`tools/train/pytorch_yardstick.py`, medians of 3); the ratio is to RoadCast at the same "
+      "batch.\n\n| trainer | batch | sequences/s | PyTorch / RoadCast |\n|---|---|---|---|\n";
   for (const report::TrainingSpeed& t : r.training()) {
     md += fmt::format("| {} | {} | {:.0f} | {:.2f} |\n", t.what(), t.batch(), t.sequences_per_s(), t.ratio_to_roadcast());
   }
@@ -45,12 +46,13 @@ void training_section(std::string& md, const report::LoadTestReport& r) {
 }
 
 void latency_section(std::string& md, const report::LoadTestReport& r) {
-  md += "## End-to-end latency per case\n\nTo receipt of the whole output frame (every shard's part) by the load test's "
-        "subscriber, from the source frame's stamp (cases at the scene's own 10 Hz: the replay stamps each frame as it sends "
-        "it) or, marked *from input arrival*, from the load test's own receipt of the rc/agents frame (other rates keep the "
-        "recorded stamps, so that the stages see tracks at their real spacing). Warm-up frames are not scored. Latency in ms.\n\n"
-        "| case | sent (frames/s) | topic | whole / sent | p50 | p90 | p99 | max | frames/s | p50 1st / 2nd half |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "## End-to-end latency per case\n\nTo receipt of the whole output frame (every shard's part) by the load test's "
+      "subscriber, from the source frame's stamp (cases at the scene's own 10 Hz: the replay stamps each frame as it sends "
+      "it) or, marked *from input arrival*, from the load test's own receipt of the rc/agents frame (other rates keep the "
+      "recorded stamps, so that the stages see tracks at their real spacing). Warm-up frames are not scored. Latency in ms.\n\n"
+      "| case | sent (frames/s) | topic | whole / sent | p50 | p90 | p99 | max | frames/s | p50 1st / 2nd half |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const report::LoadCase& c : r.cases()) {
     if (c.topics_size() == 0) {
       md += fmt::format("| {} | | not completed: {} | | | | | | | |\n", c.name(), c.note());
@@ -73,12 +75,15 @@ void latency_section(std::string& md, const report::LoadTestReport& r) {
 }
 
 void floor_section(std::string& md, const report::LoadTestReport& r) {
-  md += "## The pipeline over the bare hop\n\nThe floor: a bare Fast DDS publisher and subscriber (separate processes, the same "
-        "profile and QoS) sending payloads of each topic's size. For each output, the sum of the bare hops on its path and of "
-        "the stages' own compute time (their rc/status p50; of several workers, the slowest) beside the pipeline's p50; the rest is scheduling and queueing "
-        "on 2 shared cores. Cases at 10 Hz, ms.\n\n"
-        "| case | topic | payload (KB) | bare hops on its path (p50) | stage compute (p50) | hops + compute | pipeline p50 | pipeline / (hops + compute) |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "## The pipeline over the bare hop\n\nThe floor: a bare Fast DDS publisher and subscriber (separate processes, the same "
+      "profile and QoS) sending payloads of each topic's size. For each output, the sum of the bare hops on its path and of "
+      "the stages' own compute time (their rc/status p50; of several workers, the slowest) beside the pipeline's p50; the rest is "
+      "scheduling and queueing "
+      "on 2 shared cores. Cases at 10 Hz, ms.\n\n"
+      "| case | topic | payload (KB) | bare hops on its path (p50) | stage compute (p50) | hops + compute | pipeline p50 | pipeline / "
+      "(hops + compute) |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   for (const report::LoadCase& c : r.cases()) {
     if (c.rate_hz() != 10 || c.floor_size() == 0) continue;
     bool first = true;
@@ -88,8 +93,8 @@ void floor_section(std::string& md, const report::LoadTestReport& r) {
       const double hops = cost->hops_p50_ms, compute = cost->compute_p50_ms;
       const double total = hops + compute;
       md += fmt::format("| {} | {} | {:.1f} | {} | {} | {} | {} | {:.1f}x |\n", first ? c.name() : "", t.topic(),
-                        static_cast<double>(t.payload_bytes_p50()) / 1024.0, ms(hops), ms(compute), ms(total),
-                        ms(t.latency().p50_ms()), total > 0 ? t.latency().p50_ms() / total : 0.0);
+                        static_cast<double>(t.payload_bytes_p50()) / 1024.0, ms(hops), ms(compute), ms(total), ms(t.latency().p50_ms()),
+                        total > 0 ? t.latency().p50_ms() / total : 0.0);
       first = false;
     }
   }
@@ -107,10 +112,11 @@ void floor_section(std::string& md, const report::LoadTestReport& r) {
 }
 
 void services_section(std::string& md, const report::LoadTestReport& r) {
-  md += "## Services per case\n\nCPU in % of one core over the scored window; memory from /proc (peak = VmHWM, growth = RSS at "
-        "the end minus after the warm-up); counters and compute time from each service's last rc/status.\n\n"
-        "| case | service | CPU % | peak RSS (MB) | RSS growth (MB) | in | out | dropped | rejected | compute p50 / p99 (ms) |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "## Services per case\n\nCPU in % of one core over the scored window; memory from /proc (peak = VmHWM, growth = RSS at "
+      "the end minus after the warm-up); counters and compute time from each service's last rc/status.\n\n"
+      "| case | service | CPU % | peak RSS (MB) | RSS growth (MB) | in | out | dropped | rejected | compute p50 / p99 (ms) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const report::LoadCase& c : r.cases()) {
     bool first = true;
     for (const report::ServiceLoad& s : c.services()) {
@@ -132,15 +138,17 @@ void sharding_section(std::string& md, const report::LoadTestReport& r) {
       if (t.topic() != "rc/trajectory_forecast") continue;
       rows += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {} / {} | {} | {} |\n",
                           synthetic ? fmt::format("synthetic, {:.0f} agents", c.agents_mean()) : "Lyft", rate_label(c.rate_hz()),
-                          c.trajectory_workers(), c.send_rate_hz(), t.throughput_hz(), t.received(), t.expected(),
-                          ms(t.latency().p50_ms()), ms(t.latency().p99_ms()));
+                          c.trajectory_workers(), c.send_rate_hz(), t.throughput_hz(), t.received(), t.expected(), ms(t.latency().p50_ms()),
+                          ms(t.latency().p99_ms()));
     }
   }
   if (rows.empty()) return;
-  md += "## Sharding: one and two trajectory workers\n\nWorkers split each frame's agents by id and publish to the same "
-        "topic; a frame counts when both parts have arrived, its latency is the later part's.\n\n"
-        "| scene | rate asked | workers | sent (frames/s) | whole forecasts/s | whole / sent | p50 (ms) | p99 (ms) |\n"
-        "|---|---|---|---|---|---|---|---|\n" + rows + "\n";
+  md +=
+      "## Sharding: one and two trajectory workers\n\nWorkers split each frame's agents by id and publish to the same "
+      "topic; a frame counts when both parts have arrived, its latency is the later part's.\n\n"
+      "| scene | rate asked | workers | sent (frames/s) | whole forecasts/s | whole / sent | p50 (ms) | p99 (ms) |\n"
+      "|---|---|---|---|---|---|---|---|\n" +
+      rows + "\n";
 }
 
 const report::ServiceLoad* service_of(const report::LoadCase& c, const std::string& service) {
@@ -164,8 +172,8 @@ void security_section(std::string& md, const report::LoadTestReport& r) {
       if (p == nullptr || s == nullptr || p->latency().samples() == 0 || s->latency().samples() == 0) continue;
       rows += fmt::format("| {} | {} | {} / {} | {} / {} | {:.2f}x / {:.2f}x | {} / {} | {} / {} |\n", plain->name(), topic,
                           ms(p->latency().p50_ms()), ms(p->latency().p99_ms()), ms(s->latency().p50_ms()), ms(s->latency().p99_ms()),
-                          s->latency().p50_ms() / p->latency().p50_ms(), s->latency().p99_ms() / p->latency().p99_ms(),
-                          p->received(), p->expected(), s->received(), s->expected());
+                          s->latency().p50_ms() / p->latency().p50_ms(), s->latency().p99_ms() / p->latency().p99_ms(), p->received(),
+                          p->expected(), s->received(), s->expected());
     }
     const report::ServiceLoad *pt = service_of(*plain, "roadcast-trajectory"), *st = service_of(secured, "roadcast-trajectory");
     if (pt != nullptr && st != nullptr) {
@@ -174,11 +182,13 @@ void security_section(std::string& md, const report::LoadTestReport& r) {
     }
   }
   if (rows.empty()) return;
-  md += "## What DDS Security costs\n\nEach secured case (every process secured as its own identity of the keystore, on the secure "
-        "loopback profile, the topics protected as its governance says: roadcast-keystore's default encrypts the data and signs "
-        "rc/status) beside the same case unsecured, in this run. Latency p50 / p99 in ms.\n\n"
-        "| case | topic | unsecured | secured | secured / unsecured | whole / sent, unsecured | secured |\n"
-        "|---|---|---|---|---|---|---|\n" + rows + "\n";
+  md +=
+      "## What DDS Security costs\n\nEach secured case (every process secured as its own identity of the keystore, on the secure "
+      "loopback profile, the topics protected as its governance says: roadcast-keystore's default encrypts the data and signs "
+      "rc/status) beside the same case unsecured, in this run. Latency p50 / p99 in ms.\n\n"
+      "| case | topic | unsecured | secured | secured / unsecured | whole / sent, unsecured | secured |\n"
+      "|---|---|---|---|---|---|---|\n" +
+      rows + "\n";
 }
 
 }  // namespace
@@ -187,11 +197,14 @@ std::string loadtest_markdown(const report::LoadTestReport& r) {
   std::string md = "# RoadCast load test report\n\n";
   md += fmt::format("Made by `{}`, started {} UTC, {:.0f} s in all.\n\n", r.command(), r.started_utc(), r.wall_s());
   md += fmt::format("- Machine: {}\n- Build: `{}`\n- DDS profile: `{}`\n- Trajectory: `{}`; spectral: `{}`\n\n", r.machine(),
-                    r.build_target().empty() ? "not recorded" : r.build_target(), r.dds_profile(), r.trajectory_method(), r.spectral_method());
-  md += "Each case starts the four services afresh (so CPU, memory and their compute windows are the case's own), replays "
-        "its scene with `roadcast-replay` and subscribes to every output like any consumer would; then it stops "
-        "everything it started. Flat out, the replay sends as fast as it can for the case's time: the stages keep the newest "
-        "pending frames of each source (`max_pending_per_source`, 8 by default) and count the rest as dropped, so their frames/s is what they sustain under overload.\n\n";
+                    r.build_target().empty() ? "not recorded" : r.build_target(), r.dds_profile(), r.trajectory_method(),
+                    r.spectral_method());
+  md +=
+      "Each case starts the four services afresh (so CPU, memory and their compute windows are the case's own), replays "
+      "its scene with `roadcast-replay` and subscribes to every output like any consumer would; then it stops "
+      "everything it started. Flat out, the replay sends as fast as it can for the case's time: the stages keep the newest "
+      "pending frames of each source (`max_pending_per_source`, 8 by default) and count the rest as dropped, so their frames/s is what "
+      "they sustain under overload.\n\n";
   targets_section(md, r);
   benchmarks_section(md, r);
   training_section(md, r);

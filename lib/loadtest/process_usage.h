@@ -9,9 +9,9 @@
 namespace roadcast::loadtest {
 
 struct ProcessUsage {
-  double cpu_s = 0;       // user + system time so far
-  double rss_mb = 0;      // resident now (VmRSS)
-  double peak_rss_mb = 0; // resident at most, over its life (VmHWM)
+  double cpu_s = 0;        // user + system time so far
+  double rss_mb = 0;       // resident now (VmRSS)
+  double peak_rss_mb = 0;  // resident at most, over its life (VmHWM)
 };
 
 // nullopt when the process is gone or /proc cannot be read.

@@ -26,7 +26,8 @@ bool compression_available(Compression c) {
 Compression compression_from_name(const std::string& name) {
   if (name == "none") return Compression::kNone;
   if (name == "zstd") {
-    if (!compression_available(Compression::kZstd)) throw std::invalid_argument("zstd: this build has no libzstd (install libzstd-dev and rebuild)");
+    if (!compression_available(Compression::kZstd))
+      throw std::invalid_argument("zstd: this build has no libzstd (install libzstd-dev and rebuild)");
     return Compression::kZstd;
   }
   throw std::invalid_argument("unknown compression '" + name + "' (none or zstd)");

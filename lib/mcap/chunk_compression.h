@@ -21,7 +21,6 @@ bool compression_available(Compression c);
 std::vector<std::uint8_t> zstd_compress(const std::vector<std::uint8_t>& records);
 // The chunk's records from its field and bytes; throws std::runtime_error when the compression is
 // unknown here or the bytes do not decompress to exactly `uncompressed_size`.
-std::vector<std::uint8_t> decompress(const std::string& field, const std::uint8_t* data, std::size_t size,
-                                     std::uint64_t uncompressed_size);
+std::vector<std::uint8_t> decompress(const std::string& field, const std::uint8_t* data, std::size_t size, std::uint64_t uncompressed_size);
 
 }  // namespace roadcast::mcap

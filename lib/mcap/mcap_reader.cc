@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstring>
 
-#include <fmt/format.h>
 #include "mcap/crc32.h"
 #include "mcap/opcode.h"
+#include <fmt/format.h>
 
 namespace roadcast::mcap {
 namespace {
@@ -132,8 +132,7 @@ void McapReader::check_footer() {
   }
 }
 
-bool McapReader::take_record(std::uint8_t opcode, const std::uint8_t* content, std::uint64_t size, std::uint64_t at,
-                             McapMessage& message) {
+bool McapReader::take_record(std::uint8_t opcode, const std::uint8_t* content, std::uint64_t size, std::uint64_t at, McapMessage& message) {
   try {
     Cursor c(content, size);
     switch (static_cast<Opcode>(opcode)) {
@@ -165,7 +164,8 @@ bool McapReader::take_record(std::uint8_t opcode, const std::uint8_t* content, s
         const std::uint64_t n = c.remaining();
         const std::uint8_t* data = c.bytes(n);
         message.data.assign(data, data + n);
-        if (channels_.count(message.channel_id) == 0) fail(at, fmt::format("a message on channel {}, which no Channel record preceded", message.channel_id));
+        if (channels_.count(message.channel_id) == 0)
+          fail(at, fmt::format("a message on channel {}, which no Channel record preceded", message.channel_id));
         return true;
       }
       default:
@@ -228,7 +228,8 @@ bool McapReader::next(McapMessage& message) {
       const std::string compression = c.string();
       const std::uint64_t size = c.u64();
       const std::uint8_t* records = c.bytes(size);
-      if (uncompressed_size > kMaxChunkBytes) fail(at, fmt::format("a chunk claims {} bytes uncompressed, above the {} read here", uncompressed_size, kMaxChunkBytes));
+      if (uncompressed_size > kMaxChunkBytes)
+        fail(at, fmt::format("a chunk claims {} bytes uncompressed, above the {} read here", uncompressed_size, kMaxChunkBytes));
       chunk_ = decompress(compression, records, size, uncompressed_size);
       if (crc != 0 && crc32_update(0, chunk_.data(), chunk_.size()) != crc) fail(at, "the chunk's CRC is wrong");
     } catch (const std::out_of_range& e) {

@@ -1,7 +1,8 @@
 // Reads an MCAP file written by McapWriter or any other writer of the specification: checked whole
 // when opened (the magic at both ends, the Footer, the summary's CRC), so that a file cut short is
 // refused before anything is played from it; then its messages in file order, chunk by chunk, each
-// chunk's CRC checked (a chunk above 256 MiB uncompressed is refused). Every refusal is an McapError naming the file, the byte and the reason.
+// chunk's CRC checked (a chunk above 256 MiB uncompressed is refused). Every refusal is an McapError naming the file, the byte and the
+// reason.
 #pragma once
 
 #include <cstdint>
@@ -62,7 +63,7 @@ class McapReader {
   std::map<std::uint16_t, Schema> schemas_;
   // The chunk being read: its records and the next one's place in them.
   std::vector<std::uint8_t> chunk_;
-  std::uint64_t chunk_at_ = 0;       // the chunk's offset in the file, for errors
+  std::uint64_t chunk_at_ = 0;  // the chunk's offset in the file, for errors
   std::size_t chunk_offset_ = 0;
 };
 

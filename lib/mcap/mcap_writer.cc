@@ -5,9 +5,9 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <spdlog/spdlog.h>
 #include "mcap/crc32.h"
 #include "mcap/opcode.h"
+#include <spdlog/spdlog.h>
 
 namespace roadcast::mcap {
 namespace {
@@ -92,8 +92,8 @@ std::uint16_t McapWriter::add_channel(const Channel& channel) {
   return id;
 }
 
-void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
-                               std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
+void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+                               const std::uint8_t* data, std::size_t size) {
   if (closed_) throw std::logic_error(path_ + " is closed");
   if (channel_id == 0 || channel_id > channels_.size()) throw std::invalid_argument("a message on a channel not added");
   chunk_messages_[channel_id].emplace_back(log_time_ns, chunk_.size());

@@ -63,8 +63,8 @@ class McapWriter {
   std::uint16_t add_schema(const Schema& schema);
   // The id of a new channel (ids from 1); its schema must have been added.
   std::uint16_t add_channel(const Channel& channel);
-  void write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
-                     std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size);
+  void write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+                     const std::uint8_t* data, std::size_t size);
   // Writes the open chunk, if it holds anything, and its message indexes, and flushes the file.
   void close_chunk();
   bool chunk_open() const { return !chunk_.empty(); }
@@ -87,9 +87,9 @@ class McapWriter {
   std::FILE* file_ = nullptr;
   bool closed_ = false;
   std::uint32_t data_crc_ = 0;
-  std::vector<Schema> schemas_;     // id = index + 1
-  std::vector<Channel> channels_;   // id = index + 1
-  RecordBuilder chunk_;             // the open chunk's records, uncompressed
+  std::vector<Schema> schemas_;    // id = index + 1
+  std::vector<Channel> channels_;  // id = index + 1
+  RecordBuilder chunk_;            // the open chunk's records, uncompressed
   std::uint64_t chunk_start_ns_ = 0, chunk_end_ns_ = 0;
   bool chunk_has_messages_ = false;
   // Per channel of the open chunk: (log time, offset in the chunk's records) of each message.

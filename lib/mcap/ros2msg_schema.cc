@@ -9,9 +9,8 @@ namespace roadcast::mcap {
 namespace {
 
 const std::set<std::string>& primitive_types() {
-  static const std::set<std::string> types = {"bool",   "byte",   "char",  "float32", "float64", "int8",
-                                              "uint8",  "int16",  "uint16", "int32",  "uint32",  "int64",
-                                              "uint64", "string", "wstring"};
+  static const std::set<std::string> types = {"bool",   "byte",  "char",   "float32", "float64", "int8",   "uint8",  "int16",
+                                              "uint16", "int32", "uint32", "int64",   "uint64",  "string", "wstring"};
   return types;
 }
 

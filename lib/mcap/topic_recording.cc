@@ -33,8 +33,8 @@ std::uint16_t TopicRecording::channel_for(const std::string& topic, const Schema
   return id;
 }
 
-void TopicRecording::record(const std::string& topic, const Schema& schema, std::uint64_t log_time_ns,
-                            std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
+void TopicRecording::record(const std::string& topic, const Schema& schema, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+                            const std::uint8_t* data, std::size_t size) {
   std::lock_guard lock(mutex_);
   if (closed_) return;
   if (!writer_.chunk_open()) chunk_opened_ = std::chrono::steady_clock::now();

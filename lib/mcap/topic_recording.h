@@ -45,8 +45,8 @@ class TopicRecording {
   std::optional<std::chrono::steady_clock::time_point> chunk_opened_;
   bool closed_ = false;
   std::map<std::string, std::map<std::string, OfferedQos>> offered_;  // topic -> writer -> QoS
-  std::map<std::string, std::uint16_t> channels_;                      // topic -> channel id
-  std::map<std::uint16_t, std::uint32_t> sequences_;                   // channel -> last sequence
+  std::map<std::string, std::uint16_t> channels_;                     // topic -> channel id
+  std::map<std::uint16_t, std::uint32_t> sequences_;                  // channel -> last sequence
 };
 
 }  // namespace roadcast::mcap

@@ -27,7 +27,8 @@ Eigen::MatrixXd stacked_head(const LinearLayer& layer) {
 Eigen::MatrixXd stacked_head_in_order(const LstmEncoderDecoder& network, const std::vector<int>& order) {
   const Eigen::MatrixXd m = stacked_head(network.head());
   if (order.empty()) return m;
-  if (network.shape().decoder != DecoderKind::kDirect) throw std::invalid_argument("EncoderDecoderInference: only a direct head's outputs can be reordered");
+  if (network.shape().decoder != DecoderKind::kDirect)
+    throw std::invalid_argument("EncoderDecoderInference: only a direct head's outputs can be reordered");
   const std::invalid_argument not_a_permutation("EncoderDecoderInference: direct_output_order is not a permutation of the head's outputs");
   if (static_cast<Eigen::Index>(order.size()) != m.rows()) throw not_a_permutation;
   std::vector<bool> seen(order.size(), false);
@@ -60,8 +61,8 @@ void EncoderDecoderInference<Scalar>::reserve(Matrix& m, Eigen::Index rows, Eige
 }
 
 template <typename Scalar>
-Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInference<Scalar>::inputs(
-    int observed_steps, Eigen::Index batch) {
+Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInference<Scalar>::inputs(int observed_steps,
+                                                                                                     Eigen::Index batch) {
   if (observed_steps < 1 || batch < 1) throw std::invalid_argument("EncoderDecoderInference: empty input");
   observed_steps_ = observed_steps;
   batch_ = batch;

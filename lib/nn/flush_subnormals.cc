@@ -8,7 +8,7 @@ namespace roadcast::nn {
 namespace {
 
 #if defined(__SSE2__)
-constexpr unsigned kFlushToZero = 1u << 15;     // MXCSR FTZ: subnormal results become 0
+constexpr unsigned kFlushToZero = 1u << 15;      // MXCSR FTZ: subnormal results become 0
 constexpr unsigned kDenormalsAreZero = 1u << 6;  // MXCSR DAZ: subnormal operands read as 0
 std::uint64_t read_mode() { return _mm_getcsr(); }
 void write_mode(std::uint64_t mode) { _mm_setcsr(static_cast<unsigned>(mode)); }

@@ -62,7 +62,8 @@ void LstmEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw, cons
     for (const Eigen::MatrixXd& d : decoder_->backward(dh, decoder_->zero_state(batch_), ddecoder_init)) dfinal.h += d;
   } else {
     Eigen::MatrixXd dall(head_.output_size(), batch_);
-    for (std::size_t s = 0; s < draw.size(); ++s) dall.middleRows(static_cast<Eigen::Index>(s) * shape_.output_size, shape_.output_size) = draw[s];
+    for (std::size_t s = 0; s < draw.size(); ++s)
+      dall.middleRows(static_cast<Eigen::Index>(s) * shape_.output_size, shape_.output_size) = draw[s];
     dfinal.h += head_.backward(context_, dall);
   }
   if (summary_head_ && dsummary.size() > 0) dfinal.h += summary_head_->backward(context_, dsummary);
@@ -72,9 +73,11 @@ void LstmEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw, cons
 
 std::vector<Parameter*> LstmEncoderDecoder::parameters() {
   std::vector<Parameter*> p = encoder_.parameters();
-  if (decoder_) for (Parameter* q : decoder_->parameters()) p.push_back(q);
+  if (decoder_)
+    for (Parameter* q : decoder_->parameters()) p.push_back(q);
   for (Parameter* q : head_.parameters()) p.push_back(q);
-  if (summary_head_) for (Parameter* q : summary_head_->parameters()) p.push_back(q);
+  if (summary_head_)
+    for (Parameter* q : summary_head_->parameters()) p.push_back(q);
   return p;
 }
 

@@ -29,7 +29,7 @@ struct EncoderDecoderShape {
   int input_size = 1;
   int hidden_size = 1;
   int predicted_steps = 1;
-  int output_size = 5;   // outputs per future step
+  int output_size = 5;  // outputs per future step
   DecoderKind decoder = DecoderKind::kRecurrent;
   int summary_size = 0;  // outputs of the summary head; 0: none
 };

@@ -37,14 +37,16 @@ std::vector<Eigen::MatrixXd> LstmLayer::forward(const std::vector<Eigen::MatrixX
   Eigen::MatrixXd all_x(input_size_, static_cast<Eigen::Index>(inputs.size()) * B);
   for (std::size_t t = 0; t < inputs.size(); ++t) all_x.middleCols(static_cast<Eigen::Index>(t) * B, B) = inputs[t];
   const Eigen::MatrixXd wx = w_.value * all_x;
-  return recur(inputs.size(), [&](std::size_t t) { return Eigen::Ref<const Eigen::MatrixXd>(wx.middleCols(static_cast<Eigen::Index>(t) * B, B)); },
-               initial);
+  return recur(
+      inputs.size(), [&](std::size_t t) { return Eigen::Ref<const Eigen::MatrixXd>(wx.middleCols(static_cast<Eigen::Index>(t) * B, B)); },
+      initial);
 }
 
 std::vector<Eigen::MatrixXd> LstmLayer::forward_repeated(const Eigen::MatrixXd& input, int steps, const State& initial) {
   x_.assign(static_cast<std::size_t>(std::max(steps, 0)), input);
   const Eigen::MatrixXd wx = w_.value * input;
-  return recur(x_.size(), [&](std::size_t) { return Eigen::Ref<const Eigen::MatrixXd>(wx); }, initial);
+  return recur(
+      x_.size(), [&](std::size_t) { return Eigen::Ref<const Eigen::MatrixXd>(wx); }, initial);
 }
 
 std::vector<Eigen::MatrixXd> LstmLayer::recur(std::size_t T, const std::function<Eigen::Ref<const Eigen::MatrixXd>(std::size_t)>& wx,
@@ -89,8 +91,7 @@ std::vector<Eigen::MatrixXd> LstmLayer::backward(const std::vector<Eigen::Matrix
     const Eigen::MatrixXd& g = gates_[s];
     const auto i = g.topRows(H), f = g.middleRows(H, H), gg = g.middleRows(2 * H, H), o = g.bottomRows(H);
     const Eigen::MatrixXd dht = (s < dh.size() && dh[s].size() > 0) ? Eigen::MatrixXd(dh[s] + dh_next) : dh_next;
-    const Eigen::MatrixXd dc =
-        dc_next + dht.cwiseProduct(o).cwiseProduct((1.0 - tanh_c_[s].array().square()).matrix());
+    const Eigen::MatrixXd dc = dc_next + dht.cwiseProduct(o).cwiseProduct((1.0 - tanh_c_[s].array().square()).matrix());
     Eigen::MatrixXd dz(4 * H, g.cols());
     dz.topRows(H) = dc.cwiseProduct(gg).cwiseProduct(i.cwiseProduct((1.0 - i.array()).matrix()));
     dz.middleRows(H, H) = dc.cwiseProduct(c_prev_[s]).cwiseProduct(f.cwiseProduct((1.0 - f.array()).matrix()));

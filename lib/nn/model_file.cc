@@ -52,13 +52,13 @@ model::ModelFile parse_model_file(const std::string& bytes, const std::string& p
     throw std::runtime_error(path + ": not a RoadCast model file (or corrupt beyond reading)");
   }
   if (file.format_version() != kModelFormatVersion) {
-    throw std::runtime_error(path + ": model format version " + std::to_string(file.format_version()) +
-                             ", this build reads version " + std::to_string(kModelFormatVersion));
+    throw std::runtime_error(path + ": model format version " + std::to_string(file.format_version()) + ", this build reads version " +
+                             std::to_string(kModelFormatVersion));
   }
   for (const model::Tensor& t : file.weights()) {
     if (static_cast<std::uint64_t>(t.values_size()) != static_cast<std::uint64_t>(t.rows()) * t.cols()) {
-      throw std::runtime_error(path + ": tensor '" + t.name() + "' holds " + std::to_string(t.values_size()) +
-                               " values for a " + std::to_string(t.rows()) + " x " + std::to_string(t.cols()) + " shape");
+      throw std::runtime_error(path + ": tensor '" + t.name() + "' holds " + std::to_string(t.values_size()) + " values for a " +
+                               std::to_string(t.rows()) + " x " + std::to_string(t.cols()) + " shape");
     }
   }
   if (weights_checksum(file) != file.weights_checksum()) {
@@ -88,14 +88,14 @@ void restore_parameters(const model::ModelFile& file, const std::vector<Paramete
     if (it == by_name.end()) throw std::runtime_error("model file: no tensor '" + p->name + "' for this model");
     const model::Tensor& t = *it->second;
     if (t.rows() != p->value.rows() || t.cols() != p->value.cols()) {
-      throw std::runtime_error("model file: tensor '" + p->name + "' is " + std::to_string(t.rows()) + " x " +
-                               std::to_string(t.cols()) + ", the model needs " + std::to_string(p->value.rows()) +
-                               " x " + std::to_string(p->value.cols()));
+      throw std::runtime_error("model file: tensor '" + p->name + "' is " + std::to_string(t.rows()) + " x " + std::to_string(t.cols()) +
+                               ", the model needs " + std::to_string(p->value.rows()) + " x " + std::to_string(p->value.cols()));
     }
     std::memcpy(p->value.data(), t.values().data(), sizeof(double) * static_cast<std::size_t>(p->value.size()));
     by_name.erase(it);
   }
-  if (!by_name.empty()) throw std::runtime_error("model file: tensor '" + by_name.begin()->first + "' belongs to no parameter of this model");
+  if (!by_name.empty())
+    throw std::runtime_error("model file: tensor '" + by_name.begin()->first + "' belongs to no parameter of this model");
 }
 
 DecoderKind file_decoder(const model::ModelFile& file, std::optional<DecoderKind> if_unnamed) {

@@ -51,8 +51,7 @@ void Optimizer::load_state(const model::TrainingState& state) {
       Eigen::MatrixXd& v = moments_[m][k];
       if (t.name() != params_[k]->name + "/" + std::to_string(m) || t.rows() != v.rows() || t.cols() != v.cols() ||
           t.values_size() != v.size()) {
-        throw std::runtime_error("checkpoint: optimizer tensor '" + t.name() + "' does not fit parameter '" +
-                                 params_[k]->name + "'");
+        throw std::runtime_error("checkpoint: optimizer tensor '" + t.name() + "' does not fit parameter '" + params_[k]->name + "'");
       }
       std::copy(t.values().begin(), t.values().end(), v.data());
     }

@@ -34,8 +34,7 @@ class Optimizer {
 
 class Adam : public Optimizer {
  public:
-  Adam(std::vector<Parameter*> params, double learning_rate = 1e-3, double beta1 = 0.9, double beta2 = 0.999,
-       double epsilon = 1e-8);
+  Adam(std::vector<Parameter*> params, double learning_rate = 1e-3, double beta1 = 0.9, double beta2 = 0.999, double epsilon = 1e-8);
   void step() override;
 
  private:

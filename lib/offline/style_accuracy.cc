@@ -9,9 +9,12 @@
 namespace roadcast::offline {
 behavior::BehaviorLabel label_of_style(data::DriverStyle style) {
   switch (style) {
-    case data::DriverStyle::kAggressive: return behavior::BehaviorLabel::kOverspeeding;
-    case data::DriverStyle::kNormal: return behavior::BehaviorLabel::kNeutral;
-    case data::DriverStyle::kConservative: return behavior::BehaviorLabel::kUnderspeeding;
+    case data::DriverStyle::kAggressive:
+      return behavior::BehaviorLabel::kOverspeeding;
+    case data::DriverStyle::kNormal:
+      return behavior::BehaviorLabel::kNeutral;
+    case data::DriverStyle::kConservative:
+      return behavior::BehaviorLabel::kUnderspeeding;
   }
   return behavior::BehaviorLabel::kUnknown;
 }

@@ -8,8 +8,8 @@
 #include "behavior/behavior_label.h"
 #include "behavior_config.pb.h"
 #include "data/driver_style.h"
-#include "offline/graph_stage_run.h"
 #include "inspect_report.pb.h"
+#include "offline/graph_stage_run.h"
 
 namespace roadcast::offline {
 

@@ -19,7 +19,7 @@ class DistinguishedName {
   // value not of printable ASCII.
   explicit DistinguishedName(std::vector<std::pair<std::string, std::string>> attributes);
 
-  std::string rfc2253() const;        // CN=roadcast-graph,O=RoadCast\, Inc.
+  std::string rfc2253() const;          // CN=roadcast-graph,O=RoadCast\, Inc.
   std::string openssl_subject() const;  // /O=RoadCast, Inc./CN=roadcast-graph
   const std::vector<std::pair<std::string, std::string>>& attributes() const { return attributes_; }
 

@@ -14,9 +14,12 @@ namespace roadcast::security {
 
 const char* protection_name(Protection p) {
   switch (p) {
-    case Protection::kNone: return "NONE";
-    case Protection::kSign: return "SIGN";
-    case Protection::kEncrypt: return "ENCRYPT";
+    case Protection::kNone:
+      return "NONE";
+    case Protection::kSign:
+      return "SIGN";
+    case Protection::kEncrypt:
+      return "ENCRYPT";
   }
   return "NONE";
 }

@@ -12,7 +12,7 @@
 namespace roadcast::security {
 
 enum class Protection { kNone, kSign, kEncrypt };  // in order of strength
-const char* protection_name(Protection p);          // "NONE", "SIGN", "ENCRYPT"
+const char* protection_name(Protection p);         // "NONE", "SIGN", "ENCRYPT"
 std::optional<Protection> protection_from_name(const std::string& name);
 
 // One topic class: the topics matching expression (fnmatch, as the plugin matches it), the first

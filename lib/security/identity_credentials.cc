@@ -36,7 +36,8 @@ IdentityCredentials checked_credentials(const fs::path& keystore, const std::str
   }
   if (!failed.empty()) throw core::ConfigError("the credentials of identity \"" + identity + "\" do not hold:" + failed);
   const fs::path d = keystore / "enclaves" / identity;
-  return {keystore / "public" / "ca.cert.pem", keystore / "enclaves" / "governance.p7s", d / "cert.pem", d / "key.pem", d / "permissions.p7s"};
+  return {keystore / "public" / "ca.cert.pem", keystore / "enclaves" / "governance.p7s", d / "cert.pem", d / "key.pem",
+          d / "permissions.p7s"};
 }
 
 Properties credential_properties(const IdentityCredentials& c) {
@@ -51,13 +52,15 @@ Properties credential_properties(const IdentityCredentials& c) {
 bool enables_security(const Properties& properties) { return value_of(properties, "dds.sec.auth.plugin") != nullptr; }
 
 void check_secure_profile(const Properties& properties, const std::string& profile_path) {
-  const std::pair<const char*, const char*> plugins[] = {
-      {"dds.sec.auth.plugin", "builtin.PKI-DH"}, {"dds.sec.access.plugin", "builtin.Access-Permissions"}, {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
+  const std::pair<const char*, const char*> plugins[] = {{"dds.sec.auth.plugin", "builtin.PKI-DH"},
+                                                         {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+                                                         {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
   for (const auto& [name, value] : plugins) {
     const std::string* v = value_of(properties, name);
     if (v == nullptr || *v != value) {
-      throw core::ConfigError(profile_path + ": a keystore needs a secure DDS profile, whose secured participant names the plugin (property " +
-                               name + " = " + value + "), as deploy/dds/roadcast-secure-loopback.xml does");
+      throw core::ConfigError(profile_path +
+                              ": a keystore needs a secure DDS profile, whose secured participant names the plugin (property " + name +
+                              " = " + value + "), as deploy/dds/roadcast-secure-loopback.xml does");
     }
   }
   for (const auto& [name, value] : properties) {

@@ -21,8 +21,9 @@ void new_key(const fs::path& key) {
 std::int64_t not_after(const KeystoreOptions& o) { return o.not_before_unix_s + static_cast<std::int64_t>(o.validity_days) * 86400; }
 
 void sign_document(const fs::path& ca_dir, const fs::path& xml, const fs::path& signed_out) {
-  openssl_or_throw(signed_out.string(), {"smime", "-sign", "-text", "-in", xml.string(), "-out", signed_out.string(), "-signer",
-                                         (ca_dir / "public" / "ca.cert.pem").string(), "-inkey", (ca_dir / "private" / "ca.key.pem").string()});
+  openssl_or_throw(signed_out.string(),
+                   {"smime", "-sign", "-text", "-in", xml.string(), "-out", signed_out.string(), "-signer",
+                    (ca_dir / "public" / "ca.cert.pem").string(), "-inkey", (ca_dir / "private" / "ca.key.pem").string()});
 }
 
 }  // namespace
@@ -55,13 +56,16 @@ void add_identity(const fs::path& dir, const TopicGrant& grant, const KeystoreOp
   const fs::path key = d / "key.pem", csr = d / "request.csr", cert = d / "cert.pem";
   new_key(key);
   const DistinguishedName subject = identity_subject(o.organization, grant.identity);
-  openssl_or_throw(csr.string(), {"req", "-new", "-sha256", "-key", key.string(), "-subj", subject.openssl_subject(), "-out", csr.string()});
-  openssl_or_throw(cert.string(), {"x509", "-req", "-sha256", "-in", csr.string(), "-CA", (dir / "public" / "ca.cert.pem").string(), "-CAkey",
-                                   (dir / "private" / "ca.key.pem").string(), "-set_serial", fmt::format("{}", std::hash<std::string>{}(grant.identity) >> 1), "-days",
+  openssl_or_throw(csr.string(),
+                   {"req", "-new", "-sha256", "-key", key.string(), "-subj", subject.openssl_subject(), "-out", csr.string()});
+  openssl_or_throw(cert.string(), {"x509", "-req", "-sha256", "-in", csr.string(), "-CA", (dir / "public" / "ca.cert.pem").string(),
+                                   "-CAkey", (dir / "private" / "ca.key.pem").string(), "-set_serial",
+                                   fmt::format("{}", std::hash<std::string>{}(grant.identity) >> 1), "-days",
                                    std::to_string(o.validity_days), "-out", cert.string()});
   fs::remove(csr);
   const fs::path permissions = d / "permissions.xml";
-  core::write_text_file(permissions.string(), permissions_xml(grant, subject.rfc2253(), widened_for_local_time({o.not_before_unix_s, not_after(o)}), o.domains));
+  core::write_text_file(permissions.string(),
+                        permissions_xml(grant, subject.rfc2253(), widened_for_local_time({o.not_before_unix_s, not_after(o)}), o.domains));
   sign_document(dir, permissions, d / "permissions.p7s");
 }
 

@@ -49,7 +49,7 @@ FileCheck check_certificate(const fs::path& cert, const fs::path& ca) {
 
 FileCheck check_key(const fs::path& key, const fs::path& cert) {
   if (const std::string why = unreadable(key); !why.empty()) return {key, false, why};
-  struct stat st{};
+  struct stat st {};
   if (::stat(key.c_str(), &st) != 0) return {key, false, "cannot be read"};
   if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0) return {key, false, "readable by others than its owner (chmod 600)"};
   const CommandResult from_key = run_openssl({"pkey", "-pubout", "-in", key.string()});
@@ -63,7 +63,8 @@ FileCheck check_key(const fs::path& key, const fs::path& cert) {
 FileCheck check_signed(const fs::path& signed_doc, const fs::path& ca, std::string& content) {
   if (const std::string why = unreadable(signed_doc); !why.empty()) return {signed_doc, false, why};
   const fs::path out = fs::temp_directory_path() / ("roadcast-keystore-check-" + std::to_string(::getpid()) + ".xml");
-  const CommandResult r = run_openssl({"smime", "-verify", "-text", "-in", signed_doc.string(), "-CAfile", ca.string(), "-out", out.string()});
+  const CommandResult r =
+      run_openssl({"smime", "-verify", "-text", "-in", signed_doc.string(), "-CAfile", ca.string(), "-out", out.string()});
   content = fs::exists(out) ? core::read_text_file(out.string()) : "";
   fs::remove(out);
   if (r.exit_code != 0) return {signed_doc, false, "not signed by the keystore's CA, or changed since: " + trimmed(r.output)};

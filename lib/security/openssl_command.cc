@@ -16,8 +16,8 @@ CommandResult run_openssl(const std::vector<std::string>& args) {
   const char* named = std::getenv("ROADCAST_OPENSSL");
   const std::string path = named != nullptr && *named != '\0' ? named : "/usr/bin/openssl";
   static int calls = 0;
-  const std::filesystem::path out = std::filesystem::temp_directory_path() /
-                                    ("roadcast-openssl-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".log");
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("roadcast-openssl-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".log");
   CommandResult r;
   {
     core::ChildProcess p(path, args, out.string(), true);

@@ -23,7 +23,9 @@ const std::vector<TopicGrant>& program_grants() {
       {"roadcast-view", {}, {kAgentsTopic, kGraphTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},
       {"roadcast-echo", {}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},
       // Its floor probe is a child process of the same identity, publisher and reader of the probe topic.
-      {"roadcast-loadtest", {kLoadProbeTopic}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic, kLoadProbeTopic}},
+      {"roadcast-loadtest",
+       {kLoadProbeTopic},
+       {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic, kLoadProbeTopic}},
   };
   return grants;
 }
@@ -49,11 +51,11 @@ void check_grant(const TopicGrant& grant) {
       // (rt/...), as roadcast-autoware's output is.
       const std::string_view prefix = t.rfind(dds::kNativeTopicPrefix, 0) == 0 ? dds::kNativeTopicPrefix : std::string_view("rt/");
       const bool topic_ok = t.size() > prefix.size() && t.rfind(prefix, 0) == 0 && t.back() != '/' &&
-                            std::all_of(t.begin() + static_cast<std::ptrdiff_t>(prefix.size()), t.end(), [](unsigned char c) {
-        return std::isalnum(c) || c == '_' || c == '/';
-      });
+                            std::all_of(t.begin() + static_cast<std::ptrdiff_t>(prefix.size()), t.end(),
+                                        [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '/'; });
       if (!topic_ok) {
-        throw std::invalid_argument("identity \"" + id + "\": topic \"" + t + "\" is not a RoadCast topic (rc/...) or a ROS 2 one (rt/...)");
+        throw std::invalid_argument("identity \"" + id + "\": topic \"" + t +
+                                    "\" is not a RoadCast topic (rc/...) or a ROS 2 one (rt/...)");
       }
     }
   }

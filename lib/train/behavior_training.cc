@@ -17,8 +17,9 @@ std::string class_shares(const std::vector<learned::BehaviorSample>& samples) {
   for (const auto& s : samples) ++count[static_cast<std::size_t>(s.truth)];
   std::string out;
   for (int c = 0; c < behavior::kBehaviorClassCount; ++c) {
-    out += fmt::format("{}{} {:.0f} %", c == 0 ? "" : ", ", behavior::behavior_label_name(static_cast<behavior::BehaviorLabel>(c)),
-                       100.0 * static_cast<double>(count[static_cast<std::size_t>(c)]) / static_cast<double>(std::max<std::size_t>(samples.size(), 1)));
+    out += fmt::format(
+        "{}{} {:.0f} %", c == 0 ? "" : ", ", behavior::behavior_label_name(static_cast<behavior::BehaviorLabel>(c)),
+        100.0 * static_cast<double>(count[static_cast<std::size_t>(c)]) / static_cast<double>(std::max<std::size_t>(samples.size(), 1)));
   }
   return out;
 }
@@ -28,7 +29,8 @@ std::string class_shares(const std::vector<learned::BehaviorSample>& samples) {
 PreparedTraining prepare_behavior_training(const config::TrainConfig& config, const data::SelectedScenes& scenes) {
   const config::DatasetSelection& data = config.data();
   if (!data.path().empty()) {
-    throw std::runtime_error("the behavior classifier trains on synthetic scenes (their drivers' styles are the truth): leave data.path empty");
+    throw std::runtime_error(
+        "the behavior classifier trains on synthetic scenes (their drivers' styles are the truth): leave data.path empty");
   }
   const config::BehaviorTrainConfig& b = config.behavior();
   config::DatasetSelection dense_selection = data;

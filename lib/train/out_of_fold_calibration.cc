@@ -15,7 +15,8 @@ namespace roadcast::train {
 
 std::vector<std::vector<std::size_t>> calibration_folds(const std::vector<core::Scene>& scenes, int folds) {
   if (folds < 2 || static_cast<std::size_t>(folds) > scenes.size()) {
-    throw std::invalid_argument(fmt::format("calibration_folds {}: needs 2 or more and at most the {} training scenes", folds, scenes.size()));
+    throw std::invalid_argument(
+        fmt::format("calibration_folds {}: needs 2 or more and at most the {} training scenes", folds, scenes.size()));
   }
   std::vector<std::size_t> order(scenes.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -46,8 +47,8 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
     for (std::size_t k = 0; k < scenes.train.size(); ++k) (in_fold[k] ? held_out : fold_scenes.train).push_back(scenes.train[k]);
     PreparedTraining prepared = prepare_training(fold_config, fold_scenes);
     learned::Trainer trainer(fold_config.schedule(), *prepared.task);
-    const learned::TrainingResult result = trainer.train(
-        [&](const learned::TrainingProgress& p) { progress(static_cast<int>(f), folds, p); }, [](const model::ModelFile&) {});
+    const learned::TrainingResult result =
+        trainer.train([&](const learned::TrainingProgress& p) { progress(static_cast<int>(f), folds, p); }, [](const model::ModelFile&) {});
     learned::Stream1Model fold_model = learned::Stream1Model::from_file(result.best);
     pool.add(fold_model, learned::make_stream1_samples(eval::windows_of(held_out, options), geometry));
   }
@@ -60,8 +61,9 @@ std::vector<std::string> calibrate(const config::TrainConfig& config, const data
   if (config.stream() != config::TrainConfig::STREAM1 || !config.stream1().calibrate_sigma() || folds == 0) return task.calibrate(best);
   const OutOfFoldCorrection c = out_of_fold_sigma_correction(config, scenes, learned::Stream1Model::from_file(best).geometry(), progress);
   const Eigen::VectorXd scale = learned::apply_sigma_correction(best, c.factor);
-  return {fmt::format("sigma calibrated out of fold ({} folds of the {} training scenes, {} windows): x{:.2f} at the first step, x{:.2f} at the last",
-                      folds, scenes.train.size(), c.windows, scale(0), scale(scale.size() - 1))};
+  return {fmt::format(
+      "sigma calibrated out of fold ({} folds of the {} training scenes, {} windows): x{:.2f} at the first step, x{:.2f} at the last",
+      folds, scenes.train.size(), c.windows, scale(0), scale(scale.size() - 1))};
 }
 
 }  // namespace roadcast::train

@@ -19,8 +19,7 @@
 namespace roadcast::train {
 namespace {
 
-std::map<std::string, learned::SceneEmbeddings> embeddings_of(const std::vector<core::Scene>& scenes,
-                                                              const config::GraphConfig& graph,
+std::map<std::string, learned::SceneEmbeddings> embeddings_of(const std::vector<core::Scene>& scenes, const config::GraphConfig& graph,
                                                               const config::SpectrumConfig& spectrum) {
   std::map<std::string, learned::SceneEmbeddings> out;
   for (const core::Scene& s : scenes) out[s.name] = learned::scene_embeddings(s, graph, spectrum);
@@ -29,13 +28,12 @@ std::map<std::string, learned::SceneEmbeddings> embeddings_of(const std::vector<
 
 // Stream 2's forecast spectral coordinates for every window.
 learned::SpectralForecast learned_spectral_forecast(const std::string& path, const std::vector<data::TrajectoryWindow>& windows,
-                                                  const std::vector<core::Scene>& scenes,
-                                                  const config::SpectralRegularizationConfig& r) {
+                                                    const std::vector<core::Scene>& scenes, const config::SpectralRegularizationConfig& r) {
   const model::ModelFile file = nn::read_model_file(path);
   auto model = std::make_shared<learned::Stream2Model>(learned::Stream2Model::from_file(file));
   if (model->k() != static_cast<int>(r.spectrum().k()) || model->k() < 2) {
-    throw std::runtime_error(fmt::format("{}: stream 2 of k = {} does not fit the regularization's spectrum k = {} (needs 2 or more)",
-                                         path, model->k(), r.spectrum().k()));
+    throw std::runtime_error(fmt::format("{}: stream 2 of k = {} does not fit the regularization's spectrum k = {} (needs 2 or more)", path,
+                                         model->k(), r.spectrum().k()));
   }
   if (model->predicted_steps() < windows.front().future_m.cols() || model->observed_steps() > windows.front().observed_m.cols()) {
     throw std::runtime_error(path + ": stream 2's window does not fit these windows");
@@ -55,16 +53,21 @@ learned::SpectralForecast learned_spectral_forecast(const std::string& path, con
       (*forecasts)[start + j] = std::move(f);
     }
   }
-  return [forecasts](std::size_t window, const Eigen::VectorXd&, int steps) { return Eigen::MatrixXd((*forecasts)[window].leftCols(steps)); };
+  return
+      [forecasts](std::size_t window, const Eigen::VectorXd&, int steps) { return Eigen::MatrixXd((*forecasts)[window].leftCols(steps)); };
 }
 
 // The name Stream1Task::validate() gives the error a selection keeps the best model by.
 std::string selection_error(config::Stream1TrainConfig::Selection s) {
   switch (s) {
-    case config::Stream1TrainConfig::MOST_LIKELY_FDE: return "fde_m";
-    case config::Stream1TrainConfig::MOST_LIKELY_ADE: return "ade_m";
-    case config::Stream1TrainConfig::MIN_FDE: return "min_fde_m";
-    case config::Stream1TrainConfig::VALIDATION_NLL: break;
+    case config::Stream1TrainConfig::MOST_LIKELY_FDE:
+      return "fde_m";
+    case config::Stream1TrainConfig::MOST_LIKELY_ADE:
+      return "ade_m";
+    case config::Stream1TrainConfig::MIN_FDE:
+      return "min_fde_m";
+    case config::Stream1TrainConfig::VALIDATION_NLL:
+      break;
   }
   return "";
 }
@@ -88,20 +91,21 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   const std::int64_t step_ns = std::llround(step_s * 1e9);
   const data::WindowOptions options = training_window_options(config);
   const auto train_windows = eval::windows_of(scenes.train, options);
-  const auto validation_windows = eval::spread_sample(eval::windows_of(scenes.validation, options),
-                                                      static_cast<std::size_t>(config.schedule().validation_windows()));
+  const auto validation_windows =
+      eval::spread_sample(eval::windows_of(scenes.validation, options), static_cast<std::size_t>(config.schedule().validation_windows()));
   if (train_windows.empty()) throw std::runtime_error("no training windows: the tracks are shorter than observed + predicted steps");
   PreparedTraining out;
-  out.notes.push_back(fmt::format("{}: {} training scenes ({} windows), {} validation scenes ({} windows used), {} irregular left out; step {} s",
-                                  scenes.dataset, scenes.train.size(), train_windows.size(), scenes.validation.size(),
-                                  validation_windows.size(), scenes.irregular_train, step_s));
+  out.notes.push_back(fmt::format(
+      "{}: {} training scenes ({} windows), {} validation scenes ({} windows used), {} irregular left out; step {} s", scenes.dataset,
+      scenes.train.size(), train_windows.size(), scenes.validation.size(), validation_windows.size(), scenes.irregular_train, step_s));
 
   if (config.stream() == config::TrainConfig::STREAM2) {
     const auto& s2 = config.stream2();
     auto train = learned::make_stream2_samples(train_windows, embeddings_of(scenes.train, s2.graph(), s2.spectrum()));
     auto validation = learned::make_stream2_samples(validation_windows, embeddings_of(scenes.validation, s2.graph(), s2.spectrum()));
     const double persistence = learned::Stream2Task::persistence_squared_error(validation);
-    out.notes.push_back(fmt::format("stream 2 on k = {} spectral coordinates; persistence's validation MSE {:.5f}", s2.spectrum().k(), persistence));
+    out.notes.push_back(
+        fmt::format("stream 2 on k = {} spectral coordinates; persistence's validation MSE {:.5f}", s2.spectrum().k(), persistence));
     out.validation_metrics.emplace_back("persistence_mse", persistence);
     learned::Stream2Model model(static_cast<int>(s2.spectrum().k()), data.observed_steps(), data.predicted_steps(), step_s,
                                 s2.hidden_size(), decoder_kind(s2.decoder()), config.schedule().seed());
@@ -114,12 +118,12 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   const auto& s1 = config.stream1();
   if (s1.calibrate_sigma() && s1.calibration_folds() != 0 &&
       (s1.calibration_folds() < 2 || static_cast<std::size_t>(s1.calibration_folds()) > scenes.train.size())) {
-    throw std::runtime_error(fmt::format("stream1.calibration_folds {}: 0, or 2 up to the {} training scenes", s1.calibration_folds(),
-                                         scenes.train.size()));
+    throw std::runtime_error(
+        fmt::format("stream1.calibration_folds {}: 0, or 2 up to the {} training scenes", s1.calibration_folds(), scenes.train.size()));
   }
-  learned::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s, s1.heading_steps(),
-                                    s1.velocity_steps(),   s1.residual_over_constant_velocity(), s1.steps_per_input(),
-                                    s1.neighbours(),       s1.neighbour_radius_m()};
+  learned::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s,
+                                    s1.heading_steps(),    s1.velocity_steps(),    s1.residual_over_constant_velocity(),
+                                    s1.steps_per_input(),  s1.neighbours(),        s1.neighbour_radius_m()};
   if (geometry.velocity_steps == 0) {
     const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
     geometry.velocity_steps = fit.best.velocity_steps;
@@ -133,14 +137,14 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     const learned::SpectralForecast forecast = learned_s2 ? learned_spectral_forecast(r.stream2_model(), train_windows, scenes.train, r)
                                                           : learned::persistence_spectral_forecast();
     const auto stats = learned::attach_cluster_targets(train, train_windows, scenes.train, r.graph(), r.spectrum(), forecast, r);
-    out.notes.push_back(fmt::format("spectral-cluster regularization ({}, b1 {}, b2 {}, stream 2: {}): {} of {} sample-steps in a "
-                                    "cluster of two or more (mean size {:.1f})",
-                                    config::SpectralRegularizationConfig::Clustering_Name(r.clustering()), r.b1(), r.b2(),
-                                    learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
-                                    stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
+    out.notes.push_back(
+        fmt::format("spectral-cluster regularization ({}, b1 {}, b2 {}, stream 2: {}): {} of {} sample-steps in a "
+                    "cluster of two or more (mean size {:.1f})",
+                    config::SpectralRegularizationConfig::Clustering_Name(r.clustering()), r.b1(), r.b2(),
+                    learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
+                    stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
   }
-  const learned::Stream1Network network{s1.hidden_size(), s1.modes(),
-                                        decoder_kind(s1.decoder())};
+  const learned::Stream1Network network{s1.hidden_size(), s1.modes(), decoder_kind(s1.decoder())};
   if (s1.mirror()) {
     const std::size_t recorded = train.size();
     train.reserve(2 * recorded);
@@ -160,10 +164,10 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   }
   learned::Stream1Model model(geometry, network, config.schedule().seed());
   model.fit_normalization(train);
-  out.task = std::make_unique<learned::Stream1Task>(std::move(model), std::move(train),
-                                                    learned::make_stream1_samples(validation_windows, geometry), r,
-                                                    learned::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(), s1.calibrate_sigma(),
-                                                                          selection_error(s1.select_best_by())});
+  out.task = std::make_unique<learned::Stream1Task>(
+      std::move(model), std::move(train), learned::make_stream1_samples(validation_windows, geometry), r,
+      learned::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(), s1.calibrate_sigma(),
+                            selection_error(s1.select_best_by())});
   out.label = "stream 1";
   out.validation_loss_name = "nll";
   return out;

@@ -1,7 +1,8 @@
 // From a TrainConfig and the selected scenes to a ready training task: windows, features, the
 // constant-velocity reference (k chosen on the training windows when the config leaves it 0),
 // normalization, stream 2's spectral sequences, and the spectral-cluster targets when stream 1 is
-// regularized (the behavior classifier: train/behavior_training.h). What it found is returned as lines to log and metrics to store in the model file.
+// regularized (the behavior classifier: train/behavior_training.h). What it found is returned as lines to log and metrics to store in the
+// model file.
 #pragma once
 
 #include <memory>
@@ -18,9 +19,9 @@ namespace roadcast::train {
 
 struct PreparedTraining {
   std::unique_ptr<learned::TrainingTask> task;
-  std::string label;                   // "stream 1", "stream 2", "behavior"
-  std::string validation_loss_name;    // "nll", "mse", "cross_entropy"
-  std::vector<std::string> notes;      // for the log
+  std::string label;                                               // "stream 1", "stream 2", "behavior"
+  std::string validation_loss_name;                                // "nll", "mse", "cross_entropy"
+  std::vector<std::string> notes;                                  // for the log
   std::vector<std::pair<std::string, double>> validation_metrics;  // e.g. the persistence baseline's MSE
 };
 

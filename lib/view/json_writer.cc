@@ -97,7 +97,8 @@ JsonWriter& JsonWriter::value_mm(double v) {
   end = std::to_chars(end, buffer + sizeof buffer, magnitude / 1000).ptr;
   if (unsigned frac = static_cast<unsigned>(magnitude % 1000); frac != 0) {
     *end++ = '.';
-    const char digits[3] = {static_cast<char>('0' + frac / 100), static_cast<char>('0' + frac / 10 % 10), static_cast<char>('0' + frac % 10)};
+    const char digits[3] = {static_cast<char>('0' + frac / 100), static_cast<char>('0' + frac / 10 % 10),
+                            static_cast<char>('0' + frac % 10)};
     int n = 3;
     while (digits[n - 1] == '0') --n;  // 12.500 -> 12.5
     for (int i = 0; i < n; ++i) *end++ = digits[i];

@@ -38,9 +38,8 @@ SceneAssembly::Pending* SceneAssembly::pending_for(Source& s, const std::string&
     return nullptr;
   }
   if (s.pending.size() >= limits_.max_pending) {
-    const auto oldest = std::min_element(s.pending.begin(), s.pending.end(), [](const auto& a, const auto& b) {
-      return a.second.arrival_order < b.second.arrival_order;
-    });
+    const auto oldest = std::min_element(s.pending.begin(), s.pending.end(),
+                                         [](const auto& a, const auto& b) { return a.second.arrival_order < b.second.arrival_order; });
     if (oldest->second.frame) {
       hand_out(s, oldest, out);
     } else {

@@ -34,10 +34,10 @@ using Edge = std::pair<core::AgentId, core::AgentId>;
 struct ViewFrame {
   std::string source_id;
   std::uint64_t sequence = 0;
-  core::Frame frame;          // its agents
-  std::vector<Edge> edges;    // the DGG's, by agent id
+  core::Frame frame;        // its agents
+  std::vector<Edge> edges;  // the DGG's, by agent id
   bool has_graph = false;
-  std::int64_t step_ns = 0;   // of the forecasts
+  std::int64_t step_ns = 0;                        // of the forecasts
   std::vector<forecast::AgentForecast> forecasts;  // every shard's in, in shard order
   std::uint32_t forecast_shards_in = 0;
   std::uint32_t forecast_shard_count = 0;  // 0: no forecast came
@@ -70,9 +70,9 @@ class SceneAssembly {
 
   // What was left out, for the view's counters.
   struct Counts {
-    std::uint64_t parts_dropped = 0;     // parts whose frame never got its agents, or came after it was shown
-    std::uint64_t parts_refused = 0;     // a duplicate part, or shard counts that disagree
-    std::uint64_t sources_evicted = 0;   // at max_sources, or idle
+    std::uint64_t parts_dropped = 0;    // parts whose frame never got its agents, or came after it was shown
+    std::uint64_t parts_refused = 0;    // a duplicate part, or shard counts that disagree
+    std::uint64_t sources_evicted = 0;  // at max_sources, or idle
   };
   const Counts& counts() const { return counts_; }
   std::size_t sources() const { return sources_.size(); }

@@ -16,10 +16,14 @@ struct Color {
 
 Color color_of(behavior::BehaviorLabel label) {
   switch (label) {
-    case behavior::BehaviorLabel::kOverspeeding: return {0.90, 0.20, 0.15, 0.9};
-    case behavior::BehaviorLabel::kNeutral: return {0.55, 0.55, 0.55, 0.9};
-    case behavior::BehaviorLabel::kUnderspeeding: return {0.15, 0.40, 0.90, 0.9};
-    case behavior::BehaviorLabel::kUnknown: break;
+    case behavior::BehaviorLabel::kOverspeeding:
+      return {0.90, 0.20, 0.15, 0.9};
+    case behavior::BehaviorLabel::kNeutral:
+      return {0.55, 0.55, 0.55, 0.9};
+    case behavior::BehaviorLabel::kUnderspeeding:
+      return {0.15, 0.40, 0.90, 0.9};
+    case behavior::BehaviorLabel::kUnknown:
+      break;
   }
   return {0.95, 0.95, 0.95, 0.6};
 }
@@ -52,7 +56,17 @@ void line_point(JsonWriter& w, double x, double y, double z = 0.0) {
 void pose(JsonWriter& w, double x, double y, double z, double yaw) {
   w.begin_object().key("position");
   point(w, x, y, z);
-  w.key("orientation").begin_object().key("x").value(0.0).key("y").value(0.0).key("z").value(std::sin(yaw / 2)).key("w").value(std::cos(yaw / 2)).end_object();
+  w.key("orientation")
+      .begin_object()
+      .key("x")
+      .value(0.0)
+      .key("y")
+      .value(0.0)
+      .key("z")
+      .value(std::sin(yaw / 2))
+      .key("w")
+      .value(std::cos(yaw / 2))
+      .end_object();
   w.end_object();
 }
 
@@ -80,7 +94,17 @@ void begin_entity(JsonWriter& w, const std::string& id, std::int64_t stamp_ns, c
   w.begin_object().key("timestamp");
   time_of(w, stamp_ns);
   // lifetime 0: until replaced or deleted.
-  w.key("frame_id").value(frame_id).key("id").value(id).key("lifetime").begin_object().key("sec").value(0).key("nsec").value(0).end_object();
+  w.key("frame_id")
+      .value(frame_id)
+      .key("id")
+      .value(id)
+      .key("lifetime")
+      .begin_object()
+      .key("sec")
+      .value(0)
+      .key("nsec")
+      .value(0)
+      .end_object();
   w.key("frame_locked").value(false).key("metadata").begin_array();
 }
 void end_metadata(JsonWriter& w) { w.end_array().key("arrows").empty_array().key("cubes").begin_array(); }

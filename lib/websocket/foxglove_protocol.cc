@@ -30,7 +30,8 @@ std::optional<std::uint32_t> id_of(const json& j, const char* field) {
 }  // namespace
 
 std::string server_info_message(const std::string& name, const std::string& session_id) {
-  return json{{"op", "serverInfo"}, {"name", name}, {"capabilities", json::array()}, {"metadata", json::object()}, {"sessionId", session_id}}
+  return json{
+      {"op", "serverInfo"}, {"name", name}, {"capabilities", json::array()}, {"metadata", json::object()}, {"sessionId", session_id}}
       .dump();
 }
 

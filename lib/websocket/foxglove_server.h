@@ -31,11 +31,11 @@ struct HttpFile {
 };
 
 struct ServerStats {
-  std::uint64_t clients = 0;            // connected now
-  std::uint64_t connections = 0;        // accepted in all
+  std::uint64_t clients = 0;              // connected now
+  std::uint64_t connections = 0;          // accepted in all
   std::uint64_t connections_refused = 0;  // at max_clients, or without the subprotocol
   std::uint64_t messages_sent = 0;
-  std::uint64_t messages_skipped = 0;   // a slow client's
+  std::uint64_t messages_skipped = 0;  // a slow client's
   std::uint64_t client_messages_refused = 0;
   std::uint64_t http_requests = 0;
 };

@@ -32,11 +32,13 @@ void check_output_topic(const config::AutowareAdapterConfig& config, const std::
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-autoware: publishes RoadCast's forecasts as Autoware's autoware_perception_msgs/msg/PredictedObjects "
-               "(default DDS topic rt/perception/object_recognition/objects, the ROS 2 topic "
-               "/perception/object_recognition/objects): every agent of a frame of rc/agents with one predicted path per mode "
-               "of its rc/trajectory_forecast, once the frame's agents and all its forecast shards are in."};
-  dds::ServiceCommandLine<config::AutowareAdapterConfig> cli(app, "roadcast-autoware", "AutowareAdapterConfig (idl/autoware_adapter_config.proto)");
+  CLI::App app{
+      "roadcast-autoware: publishes RoadCast's forecasts as Autoware's autoware_perception_msgs/msg/PredictedObjects "
+      "(default DDS topic rt/perception/object_recognition/objects, the ROS 2 topic "
+      "/perception/object_recognition/objects): every agent of a frame of rc/agents with one predicted path per mode "
+      "of its rc/trajectory_forecast, once the frame's agents and all its forecast shards are in."};
+  dds::ServiceCommandLine<config::AutowareAdapterConfig> cli(app, "roadcast-autoware",
+                                                             "AutowareAdapterConfig (idl/autoware_adapter_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return core::exit_code_of([&] {
@@ -53,8 +55,8 @@ int run(int argc, char** argv) {
         participant, config.output_topic());
     dds::StatusPublisher status(participant, "roadcast-autoware", config.instance(), "autoware-predicted-objects", counters,
                                 config.status_period_s());
-    spdlog::info("roadcast-autoware on domain {} ({}): {} and {} to {} (frame {})", common.domain, common.profile_path(),
-                 dds::kAgentsTopic, dds::kTrajectoryForecastTopic, config.output_topic(), config.frame_id());
+    spdlog::info("roadcast-autoware on domain {} ({}): {} and {} to {} (frame {})", common.domain, common.profile_path(), dds::kAgentsTopic,
+                 dds::kTrajectoryForecastTopic, config.output_topic(), config.frame_id());
 
     const auto pending = dds::pending_samples<Input>(config.sources());
     dds::queue_arrivals(agents, pending, counters, config.sources());
@@ -68,9 +70,7 @@ int run(int argc, char** argv) {
           return true;
         },
         [&] { step.housekeeping(); },
-        [] {
-          return dds::undecodable_count<rc::AgentFramePubSubType>() + dds::undecodable_count<rc::TrajectoryForecastPubSubType>();
-        });
+        [] { return dds::undecodable_count<rc::AgentFramePubSubType>() + dds::undecodable_count<rc::TrajectoryForecastPubSubType>(); });
     spdlog::info("roadcast-autoware stopped");
     return 0;
   });

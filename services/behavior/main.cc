@@ -23,19 +23,24 @@ void serve_with(Step& step, const char* topic, dds::DdsParticipant& participant,
                 core::ServiceCounters& counters, const config::BehaviorServiceConfig& config) {
   dds::Reader<Sample, SampleType> input(participant, topic);
   ::roadcast_msgs::msg::BehaviorForecast out;
-  dds::serve<Sample>(input, status, counters, config.sources(), [&](Sample& sample) {
-    if (!step.process(sample, out)) return false;
-    if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
-    return true;
-  }, [&] { step.housekeeping(); });
+  dds::serve<Sample>(
+      input, status, counters, config.sources(),
+      [&](Sample& sample) {
+        if (!step.process(sample, out)) return false;
+        if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
+        return true;
+      },
+      [&] { step.housekeeping(); });
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-behavior: labels every agent OVERSPEEDING, NEUTRAL or UNDERSPEEDING and publishes rc/behavior: "
-               "by default with the learned classifier on rc/agents (the driving of each agent's observed window against "
-               "the traffic around it), or with method THETA_RULE by the paper's rule on the forecast theta' of "
-               "rc/spectrum_forecast."};
-  dds::ServiceCommandLine<config::BehaviorServiceConfig> cli(app, "roadcast-behavior", "BehaviorServiceConfig (idl/forecast_service_config.proto)");
+  CLI::App app{
+      "roadcast-behavior: labels every agent OVERSPEEDING, NEUTRAL or UNDERSPEEDING and publishes rc/behavior: "
+      "by default with the learned classifier on rc/agents (the driving of each agent's observed window against "
+      "the traffic around it), or with method THETA_RULE by the paper's rule on the forecast theta' of "
+      "rc/spectrum_forecast."};
+  dds::ServiceCommandLine<config::BehaviorServiceConfig> cli(app, "roadcast-behavior",
+                                                             "BehaviorServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return core::exit_code_of([&] {
@@ -63,15 +68,14 @@ int run(int argc, char** argv) {
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
     Output output(participant, dds::kBehaviorTopic);
-    dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters,
-                                config.status_period_s());
+    dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters, config.status_period_s());
     spdlog::info("roadcast-behavior on domain {} ({}), method {}, reading {}", common.domain, common.profile_path(), method, input_topic);
     if (learned) {
-      serve_with<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(*learned_step, dds::kAgentsTopic, participant, output,
-                                                                          status, counters, config);
+      serve_with<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(
+          *learned_step, dds::kAgentsTopic, participant, output, status, counters, config);
     } else {
-      serve_with<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(*rule_step, dds::kSpectrumForecastTopic,
-                                                                                      participant, output, status, counters, config);
+      serve_with<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(
+          *rule_step, dds::kSpectrumForecastTopic, participant, output, status, counters, config);
     }
     spdlog::info("roadcast-behavior stopped");
     return 0;

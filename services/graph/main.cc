@@ -13,9 +13,10 @@ namespace roadcast {
 namespace {
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-graph: builds the traffic graph (DGG), its spectrum and the accumulated degrees of "
-               "every frame on rc/agents, per source, and publishes them on rc/graph. Invalid input is "
-               "refused, counted on rc/status and logged; the service goes on."};
+  CLI::App app{
+      "roadcast-graph: builds the traffic graph (DGG), its spectrum and the accumulated degrees of "
+      "every frame on rc/agents, per source, and publishes them on rc/graph. Invalid input is "
+      "refused, counted on rc/status and logged; the service goes on."};
   dds::ServiceCommandLine<config::GraphServiceConfig> cli(app, "roadcast-graph", "GraphServiceConfig (idl/graph_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
@@ -30,14 +31,17 @@ int run(int argc, char** argv) {
     dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, dds::kGraphTopic);
     dds::StatusPublisher status(participant, "roadcast-graph", config.instance(), graph::GraphStage::kMethod, counters,
                                 config.status_period_s());
-    spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(),
-                 config.graph().mu_m(), config.spectrum().k());
+    spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(), config.graph().mu_m(),
+                 config.spectrum().k());
     ::roadcast_msgs::msg::TrafficGraph out;
-    dds::serve<::roadcast_msgs::msg::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast_msgs::msg::AgentFrame& sample) {
-      if (!step.process(sample, out)) return false;
-      if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
-      return true;
-    }, [&] { step.housekeeping(); });
+    dds::serve<::roadcast_msgs::msg::AgentFrame>(
+        input, status, counters, config.sources(),
+        [&](::roadcast_msgs::msg::AgentFrame& sample) {
+          if (!step.process(sample, out)) return false;
+          if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
+          return true;
+        },
+        [&] { step.housekeeping(); });
     spdlog::info("roadcast-graph stopped");
     return 0;
   });

@@ -15,9 +15,11 @@ namespace roadcast {
 namespace {
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-spectral: forecasts each source's graph spectra and theta' over the next steps from "
-               "rc/graph and publishes rc/spectrum_forecast."};
-  dds::ServiceCommandLine<config::SpectralServiceConfig> cli(app, "roadcast-spectral", "SpectralServiceConfig (idl/forecast_service_config.proto)");
+  CLI::App app{
+      "roadcast-spectral: forecasts each source's graph spectra and theta' over the next steps from "
+      "rc/graph and publishes rc/spectrum_forecast."};
+  dds::ServiceCommandLine<config::SpectralServiceConfig> cli(app, "roadcast-spectral",
+                                                             "SpectralServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return core::exit_code_of([&] {
@@ -31,16 +33,18 @@ int run(int argc, char** argv) {
     dds::Writer<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> output(
         participant, dds::kSpectrumForecastTopic);
     const std::string& method = step.method();
-    dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters,
-                                config.status_period_s());
-    spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(),
-                 config.horizon_steps(), method);
+    dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters, config.status_period_s());
+    spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(), config.horizon_steps(),
+                 method);
     ::roadcast_msgs::msg::SpectrumForecast out;
-    dds::serve<::roadcast_msgs::msg::TrafficGraph>(input, status, counters, config.sources(), [&](::roadcast_msgs::msg::TrafficGraph& sample) {
-      if (!step.process(sample, out)) return false;
-      if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
-      return true;
-    }, [&] { step.housekeeping(); });
+    dds::serve<::roadcast_msgs::msg::TrafficGraph>(
+        input, status, counters, config.sources(),
+        [&](::roadcast_msgs::msg::TrafficGraph& sample) {
+          if (!step.process(sample, out)) return false;
+          if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
+          return true;
+        },
+        [&] { step.housekeeping(); });
     spdlog::info("roadcast-spectral stopped");
     return 0;
   });

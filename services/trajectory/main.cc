@@ -16,9 +16,11 @@ namespace roadcast {
 namespace {
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-trajectory: forecasts every agent's trajectory (modes with probabilities, each a bivariate "
-               "Gaussian per future step) from rc/agents and publishes rc/trajectory_forecast."};
-  dds::ServiceCommandLine<config::TrajectoryServiceConfig> cli(app, "roadcast-trajectory", "TrajectoryServiceConfig (idl/forecast_service_config.proto)");
+  CLI::App app{
+      "roadcast-trajectory: forecasts every agent's trajectory (modes with probabilities, each a bivariate "
+      "Gaussian per future step) from rc/agents and publishes rc/trajectory_forecast."};
+  dds::ServiceCommandLine<config::TrajectoryServiceConfig> cli(app, "roadcast-trajectory",
+                                                               "TrajectoryServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return core::exit_code_of([&] {
@@ -33,17 +35,18 @@ int run(int argc, char** argv) {
     dds::Writer<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> output(
         participant, dds::kTrajectoryForecastTopic);
     const std::string& method = step.method();
-    dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters,
-                                config.status_period_s());
-    spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain,
-                 common.profile_path(), config.horizon_steps(), config.step_s(), method, stage.shard().index(),
-                 stage.shard().count());
+    dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters, config.status_period_s());
+    spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain, common.profile_path(),
+                 config.horizon_steps(), config.step_s(), method, stage.shard().index(), stage.shard().count());
     ::roadcast_msgs::msg::TrajectoryForecast message;  // reused frame after frame
-    dds::serve<::roadcast_msgs::msg::AgentFrame>(input, status, counters, config.sources(), [&](::roadcast_msgs::msg::AgentFrame& sample) {
-      if (!step.process(sample, message)) return false;
-      if (!output.write(message)) counters.event(core::ServiceEvent::kWriteFailed);
-      return true;
-    }, [&] { step.housekeeping(); });
+    dds::serve<::roadcast_msgs::msg::AgentFrame>(
+        input, status, counters, config.sources(),
+        [&](::roadcast_msgs::msg::AgentFrame& sample) {
+          if (!step.process(sample, message)) return false;
+          if (!output.write(message)) counters.event(core::ServiceEvent::kWriteFailed);
+          return true;
+        },
+        [&] { step.housekeeping(); });
     spdlog::info("roadcast-trajectory stopped");
     return 0;
   });

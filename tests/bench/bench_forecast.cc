@@ -1,13 +1,14 @@
 // Forecast cost per frame as roadcast-trajectory, roadcast-spectral and roadcast-behavior run it:
 // every agent of a frame through the shipped stream 1 model (one batched pass) or the
 // constant-velocity baseline, and the shipped stream 2 model; the trajectory stage on synthetic
-// traffic, ordinary and after an overload; and the learned behavior stage on the same traffic. Run: build/bin/bench_forecast [--benchmark_filter=...]
+// traffic, ordinary and after an overload; and the learned behavior stage on the same traffic. Run: build/bin/bench_forecast
+// [--benchmark_filter=...]
 #include <cmath>
 
 #include <benchmark/benchmark.h>
 
-#include "data/synthetic_scene.h"
 #include "behavior/learned_behavior_stage.h"
+#include "data/synthetic_scene.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "forecast/spectrum_predictor.h"
 #include "forecast/trajectory_stage.h"

@@ -107,12 +107,11 @@ TEST(Faults, AKilledStageRestartsWithin1sAndTheOthersNeverStop) {
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   using namespace ::roadcast_msgs::msg;
   auto graph = arrivals_of<TrafficGraph, TrafficGraphPubSubType>(p, dds::kGraphTopic, arrivals["graph"]);
-  auto trajectory = arrivals_of<TrajectoryForecast, TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic,
-                                                                                 arrivals["trajectory"]);
+  auto trajectory = arrivals_of<TrajectoryForecast, TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic, arrivals["trajectory"]);
   auto spectral = arrivals_of<SpectrumForecast, SpectrumForecastPubSubType>(p, dds::kSpectrumForecastTopic, arrivals["spectral"]);
   auto behavior = arrivals_of<BehaviorForecast, BehaviorForecastPubSubType>(p, dds::kBehaviorTopic, arrivals["behavior"]);
-  ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--agents", "60", "--duration",
-                                             "60", "--loop", "--source-prefix", "replay-", "--log-level", "warn"});
+  ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--agents", "60", "--duration", "60",
+                                             "--loop", "--source-prefix", "replay-", "--log-level", "warn"});
   // Everything flowing first.
   const auto flowing_by = Clock::now() + 30s;
   bool flowing = false;
@@ -273,9 +272,9 @@ TEST(Faults, AfterAnOverloadLatencyRecoversWithin2sAndMemoryStaysFlat) {
     const double grown = rss_mb(*c) - rss_before[name];
     EXPECT_LT(grown, std::max(10.0, 0.1 * rss_before[name])) << "roadcast-" << name << " grew by " << grown << " MB";
   }
-  std::cout << "[ measured ] trajectory forecast latency p90: normal " << normal_p90 << " ms, under 30x overload "
-            << during_p90 << " ms; a 1 s window's p90 back within " << bound_ms << " ms " << recovery_s
-            << " s after it, p90 " << after_p90 << " ms from 2 s after it on; RSS";
+  std::cout << "[ measured ] trajectory forecast latency p90: normal " << normal_p90 << " ms, under 30x overload " << during_p90
+            << " ms; a 1 s window's p90 back within " << bound_ms << " ms " << recovery_s << " s after it, p90 " << after_p90
+            << " ms from 2 s after it on; RSS";
   for (const auto& [name, c] : services) std::cout << " " << name << " " << rss_before[name] << " -> " << rss_mb(*c) << " MB";
   std::cout << "\n";
 }
@@ -391,12 +390,12 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
   for (const auto& [name, mb] : at_end) {
     EXPECT_LT(after_sources.at(name) - at_start.at(name), 30.0) << "roadcast-" << name << " under 100,000 source ids";
     EXPECT_LT(mb - at_cap.at(name), 5.0) << "roadcast-" << name << " grew past the agent cap";
-    std::cout << "[ measured ] roadcast-" << name << " RSS " << at_start.at(name) << " MB at start, "
-              << after_sources.at(name) << " MB after 100,000 source ids, " << at_cap.at(name)
-              << " MB at the agent cap, " << mb << " MB after 100,000 new agent ids\n";
+    std::cout << "[ measured ] roadcast-" << name << " RSS " << at_start.at(name) << " MB at start, " << after_sources.at(name)
+              << " MB after 100,000 source ids, " << at_cap.at(name) << " MB at the agent cap, " << mb
+              << " MB after 100,000 new agent ids\n";
   }
-  std::cout << "[ measured ] roadcast-graph holds " << graph_status.sources() << " sources, "
-            << graph_status.tracked_agents() << " agents\n";
+  std::cout << "[ measured ] roadcast-graph holds " << graph_status.sources() << " sources, " << graph_status.tracked_agents()
+            << " agents\n";
 }
 
 // The shared-memory segments a participant holds: those whose lock file it holds with flock

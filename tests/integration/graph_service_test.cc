@@ -1,7 +1,7 @@
 // roadcast-graph as a separate process, driven over DDS on loopback, each test on its own domain.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -60,8 +60,9 @@ std::vector<::roadcast_msgs::msg::TrafficGraph> collect(GraphReader& reader, std
 }
 
 // The latest status of the service whose counters satisfy `done`, or the last one seen.
-::roadcast_msgs::msg::ServiceStatus await_status(StatusReader& reader, const std::function<bool(const ::roadcast_msgs::msg::ServiceStatus&)>& done,
-                                       std::chrono::milliseconds timeout) {
+::roadcast_msgs::msg::ServiceStatus await_status(StatusReader& reader,
+                                                 const std::function<bool(const ::roadcast_msgs::msg::ServiceStatus&)>& done,
+                                                 std::chrono::milliseconds timeout) {
   ::roadcast_msgs::msg::ServiceStatus s, last;
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
@@ -85,10 +86,7 @@ std::uint64_t rejected(const ::roadcast_msgs::msg::ServiceStatus& s, const std::
 // rc/graph and rc/status.
 struct Client {
   explicit Client(int domain)
-      : p(domain, kProfile),
-        writer(p, dds::kAgentsTopic),
-        reader(p, dds::kGraphTopic),
-        status(p, dds::kStatusTopic) {}
+      : p(domain, kProfile), writer(p, dds::kAgentsTopic), reader(p, dds::kGraphTopic), status(p, dds::kStatusTopic) {}
   // The writer and the graph reader matched the service.
   bool matched() { return dds::wait_for_matched(writer, 1, 20s) && dds::wait_for_matched(reader, 1, 20s); }
 
@@ -185,7 +183,8 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   EXPECT_EQ(got[1].agent_ids().size(), scene.frames[1].agents.size() - 1);
   EXPECT_EQ(got[2].agent_ids().size(), scene.frames[2].agents.size() - 2);
 
-  const auto s = await_status(c.status, [](const auto& s) { return s.frames_in() >= 9; }, 10s);
+  const auto s = await_status(
+      c.status, [](const auto& s) { return s.frames_in() >= 9; }, 10s);
   EXPECT_EQ(s.frames_in(), 9u);
   EXPECT_EQ(s.frames_out(), 5u);
   EXPECT_EQ(rejected(s, "non_finite_value"), 1u);
@@ -196,7 +195,7 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
   EXPECT_EQ(rejected(s, "oversized_source_id"), 1u);
   EXPECT_EQ(rejected(s, "unknown_class"), 1u);
   EXPECT_EQ(s.dropped(), 1u) << "only frame 5 of 'cam' never arrived (it went out under another name); the refused "
-                                 "ones count once, as refusals";
+                                "ones count once, as refusals";
   service->signal(SIGTERM);
   EXPECT_EQ(service->wait(5s), 0);
 }
@@ -257,8 +256,8 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
     ASSERT_TRUE(c.writer.write(valid));
     eprosima::fastrtps::rtps::SerializedPayload_t payload(1 << 16);
     ASSERT_TRUE(::roadcast_msgs::msg::AgentFramePubSubType().serialize(&valid, &payload));
-    std::string bad_header("\xff\x6e\xff\xff", 4);                                    // the fuzzer's find
-    std::string one_byte("?", 1);                                                        // no header at all
+    std::string bad_header("\xff\x6e\xff\xff", 4);                                           // the fuzzer's find
+    std::string one_byte("?", 1);                                                            // no header at all
     std::string truncated(reinterpret_cast<const char*>(payload.data), payload.length / 2);  // cut mid-agent
     for (std::string* bytes : {&bad_header, &one_byte, &truncated}) ASSERT_EQ(raw_writer->write(bytes), true);
     std::this_thread::sleep_for(20ms);
@@ -267,11 +266,12 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
   EXPECT_EQ(got.size(), kFrames) << "every valid frame is forecast";
   // Each is counted as the service takes it; on this shared machine the reader's history (keep
   // last 32, both writers') may let a few go untaken in a stall, uncounted as any lost sample is.
-  const auto s = await_status(c.status, [](const auto& s) { return rejected(s, "malformed_sample") >= 3 * kFrames; }, 5s);
+  const auto s = await_status(
+      c.status, [](const auto& s) { return rejected(s, "malformed_sample") >= 3 * kFrames; }, 5s);
   EXPECT_LE(rejected(s, "malformed_sample"), 3 * kFrames);
   EXPECT_GE(rejected(s, "malformed_sample"), 3 * kFrames * 3 / 4);
-  std::cout << "[ measured ] " << rejected(s, "malformed_sample") << " of " << 3 * kFrames
-            << " samples that do not deserialize counted, " << got.size() << " of " << kFrames << " valid frames forecast\n";
+  std::cout << "[ measured ] " << rejected(s, "malformed_sample") << " of " << 3 * kFrames << " samples that do not deserialize counted, "
+            << got.size() << " of " << kFrames << " valid frames forecast\n";
   EXPECT_EQ(s.frames_out(), kFrames);
   hostile_participant.publisher()->delete_datawriter(raw_writer);
   service->signal(SIGTERM);
@@ -377,12 +377,11 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
     longest_gap_s = std::max(longest_gap_s, std::chrono::duration<double>(during[i] - during[i - 1]).count());
   }
   EXPECT_LT(longest_gap_s, 1.5) << "rc/status keeps its 1 s period under the flood";
-  std::cout << "[ measured ] flood " << flood_sequence << " frames in 6 s, " << last.dropped() << " dropped; calm "
-            << latencies_ms.size() << " of " << calm_sent.size() << " through, latency median "
-            << latencies_ms[latencies_ms.size() / 2] << " ms, max " << latencies_ms.back() << " ms; longest rc/status gap "
-            << longest_gap_s << " s\n";
-  EXPECT_GT(last.dropped(), 0u) << "the flood's surplus counts as dropped; in " << last.frames_in() << " out "
-                                 << last.frames_out() << " sent " << flood_sequence + calm_sequence;
+  std::cout << "[ measured ] flood " << flood_sequence << " frames in 6 s, " << last.dropped() << " dropped; calm " << latencies_ms.size()
+            << " of " << calm_sent.size() << " through, latency median " << latencies_ms[latencies_ms.size() / 2] << " ms, max "
+            << latencies_ms.back() << " ms; longest rc/status gap " << longest_gap_s << " s\n";
+  EXPECT_GT(last.dropped(), 0u) << "the flood's surplus counts as dropped; in " << last.frames_in() << " out " << last.frames_out()
+                                << " sent " << flood_sequence + calm_sequence;
   EXPECT_EQ(last.events().size(), 0u) << "no source was reset or evicted";
   service->signal(SIGTERM);
   EXPECT_EQ(service->wait(5s), 0);
@@ -427,14 +426,13 @@ TEST(Tools, ReplayThroughTheServiceToEcho) {
   const int domain = 65;
   auto service = start_graph_service(domain);
   const std::string out = ::testing::TempDir() + "/echo_graph.jsonl";
-  ChildProcess echo(ROADCAST_ECHO_TOOL, {"rc/graph", "--domain", std::to_string(domain), "--json", "--count", "10",
-                                         "--timeout", "60"},
+  ChildProcess echo(ROADCAST_ECHO_TOOL, {"rc/graph", "--domain", std::to_string(domain), "--json", "--count", "10", "--timeout", "60"},
                     out);
   // In a loop until the echo has its samples: it may match the service later than the replay does.
   // Two sources at once: two synthetic scenes of different seeds, played side by side.
-  ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--synthetic-sources", "2",
-                                             "--agents", "30", "--duration", "2", "--rate", "4", "--loop",
-                                             "--wait-subscribers", "1", "--log-level", "warn"});
+  ChildProcess replay(ROADCAST_REPLAY_TOOL,
+                      {"--domain", std::to_string(domain), "--synthetic", "--synthetic-sources", "2", "--agents", "30", "--duration", "2",
+                       "--rate", "4", "--loop", "--wait-subscribers", "1", "--log-level", "warn"});
   ASSERT_EQ(echo.wait(60s), 0);
   replay.signal(SIGTERM);
   EXPECT_EQ(replay.wait(10s), 0);

@@ -21,8 +21,8 @@
 #include "core/child_process.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
-#include "dds/participant.h"
 #include "dds/builtin_qos.h"
+#include "dds/participant.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -88,8 +88,8 @@ TEST(Health, AConsumerLearnsAStageDiedWithinTheLease) {
   using namespace ::roadcast_msgs::msg;
   const std::vector<std::pair<std::string, double>> learned = {
       {"roadcast-graph rc/graph", seconds_to_learn_of_a_kill<TrafficGraph, TrafficGraphPubSubType>("graph", dds::kGraphTopic, 81, lease_s)},
-      {"roadcast-trajectory rc/trajectory_forecast",
-       seconds_to_learn_of_a_kill<TrajectoryForecast, TrajectoryForecastPubSubType>("trajectory", dds::kTrajectoryForecastTopic, 81, lease_s)},
+      {"roadcast-trajectory rc/trajectory_forecast", seconds_to_learn_of_a_kill<TrajectoryForecast, TrajectoryForecastPubSubType>(
+                                                         "trajectory", dds::kTrajectoryForecastTopic, 81, lease_s)},
       {"roadcast-spectral rc/spectrum_forecast",
        seconds_to_learn_of_a_kill<SpectrumForecast, SpectrumForecastPubSubType>("spectral", dds::kSpectrumForecastTopic, 81, lease_s)},
       {"roadcast-behavior rc/behavior",
@@ -198,10 +198,9 @@ class BusyCores {
 // sample is due every 0.1 s once matched.
 TEST(Discovery, ANewParticipantHasItsFirstSampleWithinHalfASecond) {
   const int domain = 84;
-  auto replay = std::make_unique<ChildProcess>(ROADCAST_REPLAY_TOOL,
-                                               std::vector<std::string>{"--domain", std::to_string(domain), "--synthetic",
-                                                                        "--agents", "30", "--duration", "30", "--loop",
-                                                                        "--log-level", "warn"});
+  auto replay = std::make_unique<ChildProcess>(
+      ROADCAST_REPLAY_TOOL, std::vector<std::string>{"--domain", std::to_string(domain), "--synthetic", "--agents", "30", "--duration",
+                                                     "30", "--loop", "--log-level", "warn"});
   ASSERT_LT(seconds_to_first_sample(domain), 10) << "the replay never published";
   for (const bool loaded : {false, true}) {
     std::optional<BusyCores> busy;

@@ -17,18 +17,18 @@
 #include "core/child_process.h"
 #include "core/text_proto.h"
 #include "data/synthetic_scene.h"
+#include "data/trajectory_window.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/forecast_conversion.h"
 #include "dds/graph_conversion.h"
 #include "dds/participant.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
-#include "data/trajectory_window.h"
-#include "learned/behavior_model_loading.h"
-#include "learned/stream1_model.h"
-#include "learned/spectrum_predictor_factory.h"
-#include "learned/trajectory_predictor_factory.h"
 #include "graph/graph_stage.h"
+#include "learned/behavior_model_loading.h"
+#include "learned/spectrum_predictor_factory.h"
+#include "learned/stream1_model.h"
+#include "learned/trajectory_predictor_factory.h"
 #include "nn/model_file.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "security/keystore.h"
@@ -196,8 +196,7 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
     const auto gr = graph_stage.process("pipe", g);
     ASSERT_TRUE(gr.graph);
     std::string error;
-    auto obs = dds::to_spectrum_observation(dds::to_graph_message("pipe", g, *gr.graph, *gr.degrees),
-                                            spc.variant(), error);
+    auto obs = dds::to_spectrum_observation(dds::to_graph_message("pipe", g, *gr.graph, *gr.degrees), spc.variant(), error);
     ASSERT_TRUE(obs) << error;
     const auto sr = spectral_stage.process("pipe", std::move(*obs));
     ASSERT_TRUE(sr.forecast);
@@ -247,7 +246,6 @@ TEST(Pipeline, SecuredFourServicesForecastEveryAgentAsTheLibraryDoes) {
   std::filesystem::remove_all(keystore);
 }
 
-
 // Two trajectory workers sharded by agent id and one unsharded, all on rc/trajectory_forecast:
 // for every frame the two parts hold every agent the unsharded worker forecast, each exactly once.
 // The traffic the sharded workers are fed.
@@ -267,7 +265,8 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
   std::vector<std::unique_ptr<ChildProcess>> workers;
   for (int k = 0; k < 2; ++k) {
     const std::string name = "shard" + std::to_string(domain) + "-" + std::to_string(k);
-    workers.push_back(start_service("trajectory", domain, deep_queue_config(name, extra + "shard_count: 2\nshard_index: " + std::to_string(k) + "\n")));
+    workers.push_back(
+        start_service("trajectory", domain, deep_queue_config(name, extra + "shard_count: 2\nshard_index: " + std::to_string(k) + "\n")));
   }
   workers.push_back(start_service("trajectory", domain, deep_queue_config("whole" + std::to_string(domain), extra)));
   // Per frame: the unsharded forecast, and each shard's part, taken on arrival (the three writers
@@ -278,7 +277,8 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
   std::mutex mutex;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
-  dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> reader(p, dds::kTrajectoryForecastTopic);
+  dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> reader(
+      p, dds::kTrajectoryForecastTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 3, 30s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 3, 30s));
   // Each worker must also have matched this writer: probe frames until all three answer.
@@ -440,7 +440,8 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
   dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
   dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> trajectories(
       p, dds::kTrajectoryForecastTopic);
-  dds::Reader<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> spectra(p, dds::kSpectrumForecastTopic);
+  dds::Reader<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> spectra(
+      p, dds::kSpectrumForecastTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
   ASSERT_TRUE(dds::wait_for_matched(trajectories, 1, 30s));
   ASSERT_TRUE(dds::wait_for_matched(spectra, 1, 30s));
@@ -468,8 +469,8 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
     const std::uint64_t last = scene.frames.back().sequence;
     for (int i = 0; i < 100 && !(t.count(last) && g.count(last)); ++i) take(50ms);
     // The last frame's forecasts: every agent has been seen for the whole 3 s.
-    ASSERT_TRUE(t.count(last) && g.count(last)) << source << ": " << t.size() << " and " << g.size() << " of "
-                                                << scene.frames.size() << " frames forecast";
+    ASSERT_TRUE(t.count(last) && g.count(last))
+        << source << ": " << t.size() << " and " << g.size() << " of " << scene.frames.size() << " frames forecast";
     std::size_t learned_trajectories = 0, learned_spectra = 0;
     for (const auto& a : t.at(last).agents()) learned_trajectories += a.method().rfind("stream1", 0) == 0;
     for (const auto& m : g.at(last).agent_method()) learned_spectra += m.rfind("stream2", 0) == 0;
@@ -514,8 +515,7 @@ TEST(Pipeline, EveryServiceRefusesAnInvalidConfigBeforeJoiningTheDomain) {
     const std::string config = ::testing::TempDir() + "/bad" + std::to_string(i) + ".pbtxt";
     const std::string log = ::testing::TempDir() + "/bad" + std::to_string(i) + ".log";
     std::ofstream(config) << text << "\n";
-    ChildProcess child(ROADCAST_SERVICE_DIR "/roadcast-" + service,
-                       {"--domain", std::to_string(domain), "--config", config}, log, true);
+    ChildProcess child(ROADCAST_SERVICE_DIR "/roadcast-" + service, {"--domain", std::to_string(domain), "--config", config}, log, true);
     EXPECT_EQ(child.wait(10s), 78) << service << ": " << text;
     std::ifstream in(log);
     const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

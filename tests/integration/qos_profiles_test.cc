@@ -61,8 +61,10 @@ TEST(QosProfiles, TheShippedFileIsTheBuiltInQos) {
   for (const auto kind : {dds::TopicKind::kData, dds::TopicKind::kStatus}) {
     eprosima::fastdds::dds::DataWriterQos w;
     eprosima::fastdds::dds::DataReaderQos r;
-    ASSERT_EQ(p.publisher()->get_datawriter_qos_from_profile(dds::writer_profile(kind), w), ReturnCode_t::RETCODE_OK) << dds::writer_profile(kind);
-    ASSERT_EQ(p.subscriber()->get_datareader_qos_from_profile(dds::reader_profile(kind), r), ReturnCode_t::RETCODE_OK) << dds::reader_profile(kind);
+    ASSERT_EQ(p.publisher()->get_datawriter_qos_from_profile(dds::writer_profile(kind), w), ReturnCode_t::RETCODE_OK)
+        << dds::writer_profile(kind);
+    ASSERT_EQ(p.subscriber()->get_datareader_qos_from_profile(dds::reader_profile(kind), r), ReturnCode_t::RETCODE_OK)
+        << dds::reader_profile(kind);
     EXPECT_TRUE(w == dds::builtin_writer_qos(kind)) << dds::writer_profile(kind) << " differs from the built-in writer QoS";
     EXPECT_TRUE(r == dds::builtin_reader_qos(kind)) << dds::reader_profile(kind) << " differs from the built-in reader QoS";
   }
@@ -139,7 +141,8 @@ TEST(QosProfiles, ADeploymentFileTunesAServiceWithoutARebuild) {
   </profiles>
 </dds>
 )");
-  core::ChildProcess service(ROADCAST_GRAPH_SERVICE, {"--domain", std::to_string(domain), "--log-level", "warn", "--qos-profile", qos_file});
+  core::ChildProcess service(ROADCAST_GRAPH_SERVICE,
+                             {"--domain", std::to_string(domain), "--log-level", "warn", "--qos-profile", qos_file});
   OfferedByTopic discovered;  // before the participant: it outlives the discovery callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   p.on_writer_discovery([&](const dds::DiscoveredWriter& w) {

@@ -39,7 +39,6 @@ fs::path work_dir(const std::string& name) {
   return p;
 }
 
-
 fs::path new_keystore(const fs::path& dir) {
   const fs::path k = dir / "keystore";
   security::create_keystore(k, {});
@@ -56,8 +55,8 @@ std::vector<std::string> secured(int domain, const fs::path& keystore, std::vect
 struct SecuredGraphPipeline {
   SecuredGraphPipeline(int domain, const fs::path& keystore, const fs::path& dir) : echo_out(dir / "graph.jsonl") {
     graph = std::make_unique<ChildProcess>(ROADCAST_GRAPH_SERVICE, secured(domain, keystore, {}), (dir / "graph.log").string(), true);
-    echo = std::make_unique<ChildProcess>(ROADCAST_ECHO_TOOL, secured(domain, keystore, {"rc/graph", "--json", "--count", "20", "--timeout", "60"}),
-                                          echo_out.string());
+    echo = std::make_unique<ChildProcess>(
+        ROADCAST_ECHO_TOOL, secured(domain, keystore, {"rc/graph", "--json", "--count", "20", "--timeout", "60"}), echo_out.string());
     replay = std::make_unique<ChildProcess>(
         ROADCAST_REPLAY_TOOL,
         secured(domain, keystore, {"--synthetic", "--agents", "20", "--duration", "3", "--rate", "2", "--loop", "--wait-subscribers", "1"}),
@@ -153,12 +152,14 @@ TEST(Secured, AnIdentityAllowedOnlyBehaviorGetsBehaviorAndCanNeitherWriteNorRead
   dds::DdsParticipant p(domain, ROADCAST_SECURE_DDS_PROFILE, {keystore.string(), "planner"});
   EXPECT_THROW(AgentsWriter(p, dds::kAgentsTopic), std::runtime_error) << "no permission to publish rc/agents";
   EXPECT_THROW(GraphReader(p, dds::kGraphTopic), std::runtime_error) << "no permission to read rc/graph";
-  EXPECT_THROW((dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic)),
+  EXPECT_THROW((dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(
+                   p, dds::kTrajectoryForecastTopic)),
                std::runtime_error);
   dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType> behaviors(p, dds::kBehaviorTopic);
-  ChildProcess replay(ROADCAST_REPLAY_TOOL,
-                      secured(domain, keystore, {"--synthetic", "--agents", "20", "--duration", "3", "--rate", "2", "--loop", "--wait-subscribers", "2"}),
-                      (dir / "replay.log").string(), true);
+  ChildProcess replay(
+      ROADCAST_REPLAY_TOOL,
+      secured(domain, keystore, {"--synthetic", "--agents", "20", "--duration", "3", "--rate", "2", "--loop", "--wait-subscribers", "2"}),
+      (dir / "replay.log").string(), true);
   std::size_t received = 0;
   const auto end = std::chrono::steady_clock::now() + 60s;
   ::roadcast_msgs::msg::BehaviorForecast b;
@@ -198,7 +199,8 @@ TEST(Secured, AProgramWhoseCredentialsDoNotHoldStopsAtStartNamingTheFileAndWhy) 
     security::add_identity(keystore, {name, {dds::kGraphTopic, dds::kStatusTopic}, {dds::kAgentsTopic}},
                            std::string(name) == "expired" ? expired : security::KeystoreOptions());
   }
-  fs::copy_file(other / "enclaves" / "roadcast-graph" / "cert.pem", enclaves / "wrong-ca" / "cert.pem", fs::copy_options::overwrite_existing);
+  fs::copy_file(other / "enclaves" / "roadcast-graph" / "cert.pem", enclaves / "wrong-ca" / "cert.pem",
+                fs::copy_options::overwrite_existing);
   fs::copy_file(other / "enclaves" / "roadcast-graph" / "key.pem", enclaves / "wrong-ca" / "key.pem", fs::copy_options::overwrite_existing);
   const fs::path tampered = enclaves / "tampered" / "permissions.p7s";
   core::write_text_file(tampered.string(), replaced_byte(core::read_text_file(tampered.string()), "rc/agents", 'A'));
@@ -221,12 +223,14 @@ TEST(Secured, AProgramWhoseCredentialsDoNotHoldStopsAtStartNamingTheFileAndWhy) 
     EXPECT_NE(out.find("nowhere: no keystore here"), std::string::npos) << out;
   }
   {  // a keystore with a profile that does not turn security on, and the secure profile without one
-    const auto [code, out] = run_graph_service(dir, "plain-profile", secured(domain, keystore, {"--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE}));
+    const auto [code, out] =
+        run_graph_service(dir, "plain-profile", secured(domain, keystore, {"--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE}));
     EXPECT_EQ(code, 78);
     EXPECT_NE(out.find("roadcast-loopback.xml: a keystore needs a secure DDS profile"), std::string::npos) << out;
   }
   {
-    const auto [code, out] = run_graph_service(dir, "no-keystore", {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_SECURE_DDS_PROFILE});
+    const auto [code, out] =
+        run_graph_service(dir, "no-keystore", {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_SECURE_DDS_PROFILE});
     EXPECT_EQ(code, 78);
     EXPECT_NE(out.find("a secure DDS profile, and no keystore given"), std::string::npos) << out;
   }
@@ -244,8 +248,8 @@ TEST(Secured, AKeyTheServicesUserCannotReadStopsItAtStart) {
   fs::copy_file(ROADCAST_SECURE_DDS_PROFILE, profile);
   fs::copy_file(dds::default_qos_profile_path(), qos);
   for (const auto& f : {profile, qos}) fs::permissions(f, fs::perms::others_read, fs::perm_options::add);
-  std::vector<std::string> args = {"--reuid=65534", "--regid=65534", "--clear-groups", service.string(),
-                                   "--dds-profile", profile.string(), "--qos-profile", qos.string()};
+  std::vector<std::string> args = {"--reuid=65534", "--regid=65534",  "--clear-groups", service.string(),
+                                   "--dds-profile", profile.string(), "--qos-profile",  qos.string()};
   for (const std::string& a : secured(99, keystore, {})) args.push_back(a);
   ChildProcess p("/usr/bin/setpriv", args, log.string(), true);
   EXPECT_EQ(p.wait(30s).value_or(-1), 78);

@@ -118,7 +118,8 @@ TEST(TrackSampling, PositionsOnTheModelStepFromAnyRate) {
     EXPECT_NEAR((*p5)(1, j), -0.5 * (j + 1), 1e-12);
   }
   // Stamps at the int64 extremes: no overflow, and a track that cannot reach back says so.
-  std::deque<TrackSample> extreme = {{std::numeric_limits<std::int64_t>::min(), 0, 0}, {std::numeric_limits<std::int64_t>::min() + 1, 1, 0}};
+  std::deque<TrackSample> extreme = {{std::numeric_limits<std::int64_t>::min(), 0, 0},
+                                     {std::numeric_limits<std::int64_t>::min() + 1, 1, 0}};
   EXPECT_FALSE(positions_on_step(extreme, 3, 100'000'000));
 }
 

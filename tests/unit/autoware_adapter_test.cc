@@ -49,7 +49,7 @@ forecast::TrajectoryMode mode(double probability, double x, double y, double dx,
 }
 
 forecast::ForecastPart part(const std::string& source, std::int64_t stamp_ns, std::uint64_t sequence, std::uint32_t shard_index,
-                  std::uint32_t shard_count, std::vector<forecast::AgentForecast> agents) {
+                            std::uint32_t shard_count, std::vector<forecast::AgentForecast> agents) {
   forecast::ForecastPart p;
   p.source_id = source;
   p.stamp_ns = stamp_ns;
@@ -235,8 +235,8 @@ TEST(AdapterStage, BadInputIsRefusedAndCountedAndTheRestPublished) {
   config::AutowareAdapterConfig config;
   config.set_max_wait_s(0.5);
   config.mutable_validation()->set_max_agents(3);
-  AdapterStage stage(config, [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events.emplace_back(e, n); },
-                     [&] { return now; });
+  AdapterStage stage(
+      config, [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events.emplace_back(e, n); }, [&] { return now; });
   PredictedObjects out;
   // A source id beyond the limit: refused whole.
   auto r = stage.add_agents(std::string(65, 'x'), frame(1, 1, {agent(1, 0, 0)}), out);
@@ -250,7 +250,8 @@ TEST(AdapterStage, BadInputIsRefusedAndCountedAndTheRestPublished) {
   EXPECT_TRUE(r.validation.frame_accepted);
   EXPECT_EQ(r.validation.rejections.at(0).reason, core::RejectReason::kNonFiniteValue);
   EXPECT_FALSE(r.published);
-  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)}), forecast_of(2, {mode(1, 0, 0, 1, 0, 30)})}), out);
+  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)}), forecast_of(2, {mode(1, 0, 0, 1, 0, 30)})}),
+                         out);
   EXPECT_TRUE(r.published);
   ASSERT_EQ(out.objects.size(), 1u);
   EXPECT_EQ(out.objects[0].paths.size(), 1u);

@@ -5,9 +5,9 @@
 
 #include "behavior/behavior_classifier_model.h"
 #include "behavior/behavior_features.h"
+#include "gradient_check.h"
 #include "nn/model_file.h"
 #include "nn/softmax.h"
-#include "gradient_check.h"
 
 namespace roadcast::behavior {
 namespace {
@@ -83,9 +83,8 @@ TEST(BehaviorFeatures, OneLaneOnACurveIsNeitherALaneChangeNorTwoLanes) {
 
   // Two lanes on that curve, 3.5 m apart, and a car changing from the outer to the inner one
   // within the window, against four cars keeping theirs (one ahead and one behind in each).
-  std::vector<ObservedTrack> traffic = {on_circle(1, 300, 0.0, 25), on_circle(2, 300, 40.0 / 300, 24),
-                                        on_circle(3, 296.5, -30.0 / 300, 26), on_circle(4, 296.5, 30.0 / 296.5, 25),
-                                        on_circle(5, 300, -45.0 / 300, 25)};
+  std::vector<ObservedTrack> traffic = {on_circle(1, 300, 0.0, 25), on_circle(2, 300, 40.0 / 300, 24), on_circle(3, 296.5, -30.0 / 300, 26),
+                                        on_circle(4, 296.5, 30.0 / 296.5, 25), on_circle(5, 300, -45.0 / 300, 25)};
   ObservedTrack& changing = traffic[0];
   for (int k = 0; k < kSteps; ++k) {
     const double p = static_cast<double>(k) / (kSteps - 1), shrink = 1.0 - 3.5 / 300 * p * p * (3 - 2 * p);
@@ -133,7 +132,7 @@ TEST(ObservedTracks, AgentsSeenOnEveryFrameOfTheWindowOnly) {
     f.index = k;
     f.agents.push_back({1, core::AgentClass::kCar, 1.0 * k, 0.0});
     if (k != 3) f.agents.push_back({2, core::AgentClass::kCyclist, 2.0 * k, 5.0});  // missing at frame 3
-    if (k >= 2) f.agents.push_back({3, core::AgentClass::kCar, 3.0 * k, 9.0});       // appears at frame 2
+    if (k >= 2) f.agents.push_back({3, core::AgentClass::kCar, 3.0 * k, 9.0});      // appears at frame 2
     scene.frames.push_back(f);
   }
   const auto tracks = observed_tracks(scene, 5, 4);
@@ -174,13 +173,15 @@ TEST(BehaviorClassifierModel, FileRoundTripsAndRefusesOtherFeatures) {
   BehaviorClassifierModel model(4, kSteps, kStepS, unit_scaling(), 5);
   model::ModelFile file = model.to_file();
   file.set_model_id("b");
-  const BehaviorClassifierModel back = BehaviorClassifierModel::from_file(nn::parse_model_file([&] {
-    model::ModelFile f = file;
-    f.set_magic(nn::kModelMagic);
-    f.set_format_version(nn::kModelFormatVersion);
-    f.set_weights_checksum(nn::weights_checksum(f));
-    return f.SerializeAsString();
-  }(), "b.rcmodel"));
+  const BehaviorClassifierModel back = BehaviorClassifierModel::from_file(nn::parse_model_file(
+      [&] {
+        model::ModelFile f = file;
+        f.set_magic(nn::kModelMagic);
+        f.set_format_version(nn::kModelFormatVersion);
+        f.set_weights_checksum(nn::weights_checksum(f));
+        return f.SerializeAsString();
+      }(),
+      "b.rcmodel"));
   const Eigen::MatrixXd x = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(kBehaviorFeatureCount), 3);
   EXPECT_TRUE(back.probabilities(x).isApprox(model.probabilities(x), 1e-15));
   EXPECT_EQ(back.observed_steps(), kSteps);

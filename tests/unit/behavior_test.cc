@@ -61,9 +61,7 @@ TEST(ThresholdCalibration, HandlesHeavilyTiedDiscreteRates) {
   EXPECT_LE(c.thresholds.lambda2, c.thresholds.lambda1);
 }
 
-TEST(ThresholdCalibration, EmptyInputIsAnError) {
-  EXPECT_THROW(calibrate_thresholds({}), std::invalid_argument);
-}
+TEST(ThresholdCalibration, EmptyInputIsAnError) { EXPECT_THROW(calibrate_thresholds({}), std::invalid_argument); }
 
 }  // namespace
 }  // namespace roadcast::behavior

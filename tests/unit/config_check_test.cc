@@ -47,8 +47,8 @@ struct Probe {
   std::string path;        // field path; a repeated field's element is [0]
   double outside = 0;
   double on_bound = 0;
-  std::string sibling;     // the field setting the bound, for a bound set by a sibling
-  std::string what;        // "min", "max", "sibling"
+  std::string sibling;  // the field setting the bound, for a bound set by a sibling
+  std::string what;     // "min", "max", "sibling"
 };
 
 void PrintTo(const Probe& p, std::ostream* os) { *os << p.top << "." << p.path << " (" << p.what << ")"; }
@@ -59,11 +59,16 @@ bool is_integer(const FieldDescriptor& f) {
 
 std::pair<double, double> representable(const FieldDescriptor& f) {
   switch (f.cpp_type()) {
-    case FieldDescriptor::CPPTYPE_INT32: return {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max()};
-    case FieldDescriptor::CPPTYPE_UINT32: return {0, std::numeric_limits<std::uint32_t>::max()};
-    case FieldDescriptor::CPPTYPE_INT64: return {-9e18, 9e18};
-    case FieldDescriptor::CPPTYPE_UINT64: return {0, 1.8e19};
-    default: return {-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    case FieldDescriptor::CPPTYPE_INT32:
+      return {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max()};
+    case FieldDescriptor::CPPTYPE_UINT32:
+      return {0, std::numeric_limits<std::uint32_t>::max()};
+    case FieldDescriptor::CPPTYPE_INT64:
+      return {-9e18, 9e18};
+    case FieldDescriptor::CPPTYPE_UINT64:
+      return {0, 1.8e19};
+    default:
+      return {-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
   }
 }
 
@@ -73,12 +78,24 @@ void set_value(Message& m, const FieldDescriptor& f, double v) {
   const bool rep = f.is_repeated();
   if (rep && r.FieldSize(m, &f) == 0) {
     switch (f.cpp_type()) {
-      case FieldDescriptor::CPPTYPE_INT32: r.AddInt32(&m, &f, 0); break;
-      case FieldDescriptor::CPPTYPE_UINT32: r.AddUInt32(&m, &f, 0); break;
-      case FieldDescriptor::CPPTYPE_INT64: r.AddInt64(&m, &f, 0); break;
-      case FieldDescriptor::CPPTYPE_UINT64: r.AddUInt64(&m, &f, 0); break;
-      case FieldDescriptor::CPPTYPE_FLOAT: r.AddFloat(&m, &f, 0); break;
-      default: r.AddDouble(&m, &f, 0); break;
+      case FieldDescriptor::CPPTYPE_INT32:
+        r.AddInt32(&m, &f, 0);
+        break;
+      case FieldDescriptor::CPPTYPE_UINT32:
+        r.AddUInt32(&m, &f, 0);
+        break;
+      case FieldDescriptor::CPPTYPE_INT64:
+        r.AddInt64(&m, &f, 0);
+        break;
+      case FieldDescriptor::CPPTYPE_UINT64:
+        r.AddUInt64(&m, &f, 0);
+        break;
+      case FieldDescriptor::CPPTYPE_FLOAT:
+        r.AddFloat(&m, &f, 0);
+        break;
+      default:
+        r.AddDouble(&m, &f, 0);
+        break;
     }
   }
   switch (f.cpp_type()) {
@@ -105,12 +122,18 @@ void set_value(Message& m, const FieldDescriptor& f, double v) {
 double get_value(const Message& m, const FieldDescriptor& f) {
   const auto& r = *m.GetReflection();
   switch (f.cpp_type()) {
-    case FieldDescriptor::CPPTYPE_INT32: return r.GetInt32(m, &f);
-    case FieldDescriptor::CPPTYPE_UINT32: return r.GetUInt32(m, &f);
-    case FieldDescriptor::CPPTYPE_INT64: return static_cast<double>(r.GetInt64(m, &f));
-    case FieldDescriptor::CPPTYPE_UINT64: return static_cast<double>(r.GetUInt64(m, &f));
-    case FieldDescriptor::CPPTYPE_FLOAT: return r.GetFloat(m, &f);
-    default: return r.GetDouble(m, &f);
+    case FieldDescriptor::CPPTYPE_INT32:
+      return r.GetInt32(m, &f);
+    case FieldDescriptor::CPPTYPE_UINT32:
+      return r.GetUInt32(m, &f);
+    case FieldDescriptor::CPPTYPE_INT64:
+      return static_cast<double>(r.GetInt64(m, &f));
+    case FieldDescriptor::CPPTYPE_UINT64:
+      return static_cast<double>(r.GetUInt64(m, &f));
+    case FieldDescriptor::CPPTYPE_FLOAT:
+      return r.GetFloat(m, &f);
+    default:
+      return r.GetDouble(m, &f);
   }
 }
 
@@ -129,8 +152,8 @@ Message* owner_of(Message& top, const std::string& path, const FieldDescriptor*&
 }
 
 // Each message type once (SyntheticConfig sits in several configs), at its first place.
-void collect_probes(const google::protobuf::Descriptor& d, const std::string& prefix, std::size_t config,
-                    const std::string& top, std::set<std::string>& seen, std::vector<Probe>& out) {
+void collect_probes(const google::protobuf::Descriptor& d, const std::string& prefix, std::size_t config, const std::string& top,
+                    std::set<std::string>& seen, std::vector<Probe>& out) {
   if (!seen.insert(d.full_name()).second) return;
   const std::unique_ptr<Message> fresh(all_configs()[config]());
   for (int i = 0; i < d.field_count(); ++i) {
@@ -212,14 +235,13 @@ TEST_P(BoundedField, JustOutsideIsRefusedByNameAndTheBoundItselfPasses) {
   EXPECT_TRUE(passed.empty()) << p.path << " = " << p.on_bound << " is on its bound, yet: " << passed.front().allowed;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryConfig, BoundedField, ::testing::ValuesIn(all_probes()),
-                         [](const ::testing::TestParamInfo<Probe>& info) {
-                           std::string name = info.param.top + "_" + info.param.path + "_" + info.param.what;
-                           for (char& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(EveryConfig, BoundedField, ::testing::ValuesIn(all_probes()), [](const ::testing::TestParamInfo<Probe>& info) {
+  std::string name = info.param.top + "_" + info.param.path + "_" + info.param.what;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+});
 
 // Every double of every config must be finite, bounded or not.
 TEST(ConfigCheck, NonFiniteDoublesAreRefusedEverywhere) {

@@ -143,17 +143,13 @@ TEST(Track, FollowsAgentsAcrossFramesInOrder) {
 
 TEST(TextProto, LoadsDefaultsAndOverridesAndNamesTheBadLine) {
   const std::string path = testing::TempDir() + "/graph.txt";
-  {
-    std::ofstream(path) << "# a comment\nmu_m: 7.5\n";
-  }
+  { std::ofstream(path) << "# a comment\nmu_m: 7.5\n"; }
   config::GraphConfig c;
   load_text_proto(path, c);
   EXPECT_DOUBLE_EQ(c.mu_m(), 7.5);
   config::SpectrumConfig defaults;
   EXPECT_EQ(defaults.k(), 4);
-  {
-    std::ofstream(path) << "mu_m: 7.5\nradius: 3\n";
-  }
+  { std::ofstream(path) << "mu_m: 7.5\nradius: 3\n"; }
   try {
     load_text_proto(path, c);
     FAIL() << "an unknown field must be an error";

@@ -105,8 +105,9 @@ TEST(DdsConversion, AnUnknownClassCodeReachesTheValidator) {
 TEST(DdsConversion, PredictedObjectsCarryEachHeadingAsItsQuaternionAndStampsAsRos2Times) {
   autoware::PredictedObjects objects;
   objects.stamp_ns = -1'500'000'000;  // before the epoch: seconds floored, nanoseconds positive
-  const std::vector<double> yaws = {0.0, 1e-9, 0.5, std::numbers::pi / 2, 3.0, std::numbers::pi - 1e-12, std::numbers::pi,
-                                    -std::numbers::pi, -3.0, -std::numbers::pi / 2, -0.5};
+  const std::vector<double> yaws = {
+      0.0, 1e-9, 0.5, std::numbers::pi / 2, 3.0, std::numbers::pi - 1e-12, std::numbers::pi, -std::numbers::pi, -3.0, -std::numbers::pi / 2,
+      -0.5};
   autoware::PredictedObject& o = objects.objects.emplace_back();
   o.pose = autoware::planar_pose(1.0, 2.0, 0.0);
   autoware::PredictedPath& path = o.paths.emplace_back();

@@ -7,16 +7,15 @@
 #include "data/trajectory_window.h"
 #include "forecast/agent_frame.h"
 #include "gradient_check.h"
-#include "nn/gaussian_head.h"
-#include "nn/optimizer.h"
 #include "nn/encoder_decoder_inference.h"
+#include "nn/gaussian_head.h"
 #include "nn/lstm_encoder_decoder.h"
+#include "nn/optimizer.h"
 
 namespace roadcast::nn {
 namespace {
 
-double mean_nll(const std::vector<Eigen::MatrixXd>& raw, const std::vector<Eigen::MatrixXd>& target,
-                std::vector<Eigen::MatrixXd>* draw) {
+double mean_nll(const std::vector<Eigen::MatrixXd>& raw, const std::vector<Eigen::MatrixXd>& target, std::vector<Eigen::MatrixXd>* draw) {
   double total = 0;
   for (std::size_t s = 0; s < raw.size(); ++s) {
     Eigen::MatrixXd d;
@@ -35,8 +34,10 @@ TEST_P(BothDecoders, GradientCheckThroughEncoderDecoderHeadAndSummary) {
   LstmEncoderDecoder model({2, 3, 4, 5, GetParam(), 2}, rng);
   std::normal_distribution<double> n;
   std::vector<Eigen::MatrixXd> obs(3, Eigen::MatrixXd(2, 2)), target(4, Eigen::MatrixXd(2, 2));
-  for (auto& m : obs) for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
-  for (auto& m : target) for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
+  for (auto& m : obs)
+    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
+  for (auto& m : target)
+    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
   const Eigen::MatrixXd summary_weight = Eigen::MatrixXd::Random(2, 2);
   const auto loss = [&] {
     const double nll = mean_nll(model.forward(obs), target, nullptr);
@@ -64,7 +65,8 @@ TEST_P(BothDecoders, InferenceMatchesTheTrainingForwardInDoubleAndFloat) {
   std::normal_distribution<double> n;
   for (const Eigen::Index batch : {6, 3, 6}) {
     std::vector<Eigen::MatrixXd> observed(8, Eigen::MatrixXd(4, batch));
-    for (auto& m : observed) for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = 2 * n(rng);
+    for (auto& m : observed)
+      for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = 2 * n(rng);
     const std::vector<Eigen::MatrixXd> expected = network.forward(observed);
     auto xd = in_double.inputs(8, batch);
     auto xf = in_float.inputs(8, batch);

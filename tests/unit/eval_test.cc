@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "data/dataset_selection.h"
 #include "behavior/behavior_features.h"
+#include "data/dataset_selection.h"
 #include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
@@ -75,7 +75,7 @@ TEST(TrajectoryScorer, ModesScoredAsArgoverseDefinesThem) {
   TrajectoryScorer scorer(2, 2.0, {1, 2});
   Eigen::Matrix2Xd truth(2, 2);
   truth << 1, 2, 0, 0;
-  const forecast::TrajectoryMode likely{0.7, {{1, 3, 1, 1, 0}, {2, 3, 1, 1, 0}}};     // 3 m off at both steps
+  const forecast::TrajectoryMode likely{0.7, {{1, 3, 1, 1, 0}, {2, 3, 1, 1, 0}}};      // 3 m off at both steps
   const forecast::TrajectoryMode unlikely{0.3, {{1, 0.5, 1, 1, 0}, {2, 1, 1, 1, 0}}};  // 0.5 m, then 1 m
   scorer.add({likely, unlikely}, truth);
   const report::MethodScore m = scorer.score("two", "learned");
@@ -93,8 +93,10 @@ TEST(TrajectoryScorer, ModesScoredAsArgoverseDefinesThem) {
   EXPECT_NEAR(m.top_k(1).min_fde_m(), 1.0, 1e-12);
   EXPECT_NEAR(m.top_k(1).miss_rate(), 0.0, 1e-12);
   EXPECT_NEAR(m.top_k(1).brier_min_fde_m(), 1.0 + 0.7 * 0.7, 1e-12);
-  const double step1 = -std::log(0.7 * std::exp(-gaussian_nll(likely.steps[0], 1, 0)) + 0.3 * std::exp(-gaussian_nll(unlikely.steps[0], 1, 0)));
-  const double step2 = -std::log(0.7 * std::exp(-gaussian_nll(likely.steps[1], 2, 0)) + 0.3 * std::exp(-gaussian_nll(unlikely.steps[1], 2, 0)));
+  const double step1 =
+      -std::log(0.7 * std::exp(-gaussian_nll(likely.steps[0], 1, 0)) + 0.3 * std::exp(-gaussian_nll(unlikely.steps[0], 1, 0)));
+  const double step2 =
+      -std::log(0.7 * std::exp(-gaussian_nll(likely.steps[1], 2, 0)) + 0.3 * std::exp(-gaussian_nll(unlikely.steps[1], 2, 0)));
   EXPECT_NEAR(m.nll(), (step1 + step2) / 2, 1e-12) << "the mixture's NLL";
   EXPECT_TRUE(std::isfinite(mixture_nll({likely, unlikely}, 0, 1e6, 0))) << "log-sum-exp: finite however far the truth";
 }
@@ -103,9 +105,9 @@ TEST(TrajectoryScorer, ModesScoredAsArgoverseDefinesThem) {
 class Spy : public forecast::TrajectoryPredictor {
  public:
   std::string method() const override { return "spy"; }
-  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(
-      const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& r,
-      const forecast::NeighbourTracks&) override {
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
+                                                                     const forecast::TrajectoryRequest& r,
+                                                                     const forecast::NeighbourTracks&) override {
     std::vector<std::optional<forecast::TrajectoryPrediction>> out;
     for (const auto* t : tracks) {
       sizes.insert(t->size());
@@ -144,8 +146,7 @@ TEST(ConstantVelocityFit, NoisyTracksChooseALongerAverage) {
   EXPECT_GT(fit.best.velocity_steps, 5) << "0.3 m noise per position: averaging wins";
   EXPECT_LT(fit.train_ade_m.back(), 0.5 * fit.train_ade_m.front());
   EXPECT_GT(fit.best.sigma_growth_mps, 0.0) << "errors grow with lead time";
-  EXPECT_EQ(fit_constant_velocity(windows_of(scenes, {4, 3, 2}), kStep, 10).train_ade_m.size(), 3u)
-      << "k capped at observed - 1";
+  EXPECT_EQ(fit_constant_velocity(windows_of(scenes, {4, 3, 2}), kStep, 10).train_ade_m.size(), 3u) << "k capped at observed - 1";
   EXPECT_EQ(spread_sample(windows, 7).size(), 7u);
   EXPECT_EQ(spread_sample(windows, 7).front().first_index, windows.front().first_index);
 }
@@ -247,8 +248,8 @@ TEST(BehaviorEvaluation, RelativeSpeedThetaAndStylesPerWindow) {
   const auto n = static_cast<Eigen::Index>(behavior::kBehaviorFeatureCount);
   behavior::BehaviorClassifierModel classifier(1, 10, 0.1, {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)}, 1);
   for (nn::Parameter* p : classifier.parameters()) p->value.setZero();
-  classifier.parameters()[0]->value(0, 0) = 10.0;                           // hidden = tanh(10 speed_vs_neighbours)
-  classifier.parameters()[2]->value.col(0) << 5.0, -5.0, 0.0;               // over, neutral, under
+  classifier.parameters()[0]->value(0, 0) = 10.0;              // hidden = tanh(10 speed_vs_neighbours)
+  classifier.parameters()[2]->value.col(0) << 5.0, -5.0, 0.0;  // over, neutral, under
   classifier.parameters()[3]->value.col(0) << 0.0, 0.0, -100.0;
   const report::BehaviorReport learned = evaluate_behavior(b, b, &classifier, "one-unit");
   ASSERT_EQ(learned.methods_size(), 3);

@@ -126,8 +126,7 @@ TEST(TrajectoryStage, AFaultInOneFrameResetsItsSourceAndTheStageGoesOn) {
 
 TEST(BehaviorStage, RuleOnTheMeanForecastRate) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto labels = behavior::label_agents({1, 2, 3, 4}, {{0.5, 0.0, nan, 0.03}, {0.3, nan, nan, 0.07}},
-                                             behavior::Thresholds{0.2, 0.05});
+  const auto labels = behavior::label_agents({1, 2, 3, 4}, {{0.5, 0.0, nan, 0.03}, {0.3, nan, nan, 0.07}}, behavior::Thresholds{0.2, 0.05});
   ASSERT_EQ(labels.size(), 4u);
   EXPECT_EQ(labels[0].label, behavior::BehaviorLabel::kOverspeeding);
   EXPECT_DOUBLE_EQ(labels[0].theta_rate, 0.4);
@@ -167,7 +166,6 @@ TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
   // Agent 2 missed a frame: its velocity comes from the stamps, 2 m over 0.2 s.
   EXPECT_NEAR(r2.forecasts[1].modes.at(0).steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
 }
-
 
 // The config's horizon, step and published modes reach the predictor as its request.
 class RequestRecorder : public TrajectoryPredictor {
@@ -277,8 +275,7 @@ TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
   config::TrajectoryServiceConfig bad;
   bad.set_shard_count(2);
   bad.set_shard_index(2);
-  EXPECT_THROW(TrajectoryStage(bad, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{})),
-               std::invalid_argument);
+  EXPECT_THROW(TrajectoryStage(bad, std::make_unique<ConstantVelocityPredictor>(ConstantVelocityParameters{})), std::invalid_argument);
 }
 
 // A predictor that reads the `count` nearest neighbours within 10 m and records, per agent it

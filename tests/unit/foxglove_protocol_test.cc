@@ -39,8 +39,8 @@ TEST(FoxgloveProtocol, SubscriptionsApplyEachOnItsOwnAndWhatIsRefusedIsAnsweredA
   EXPECT_FALSE(s.handle_text(R"({"op":"subscribe","subscriptions":[{"id":10,"channelId":1}]})"));
   EXPECT_EQ(s.subscription_of(1), 10u);
   // One good, one for a channel not advertised, one reusing an id: the good one applies.
-  const auto reply = s.handle_text(
-      R"({"op":"subscribe","subscriptions":[{"id":11,"channelId":2},{"id":12,"channelId":9},{"id":10,"channelId":2}]})");
+  const auto reply =
+      s.handle_text(R"({"op":"subscribe","subscriptions":[{"id":11,"channelId":2},{"id":12,"channelId":9},{"id":10,"channelId":2}]})");
   ASSERT_TRUE(reply);
   const json r = json::parse(*reply);
   EXPECT_EQ(r["op"], "status");

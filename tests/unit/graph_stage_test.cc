@@ -83,8 +83,7 @@ TEST(GraphStage, AFrameOverTheCostLimitIsRefusedQuicklyAndChangesNothing) {
 
 TEST(GraphStage, ARestartedSourceIsResetNotRefused) {
   std::map<core::ServiceEvent, std::uint64_t> events;
-  GraphStage stage(config::GraphServiceConfig(),
-                   [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events[e] += n; });
+  GraphStage stage(config::GraphServiceConfig(), [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events[e] += n; });
   // A recording replayed twice with its recorded stamps: the second run starts over.
   for (int run = 0; run < 2; ++run) {
     for (int k = 0; k < 40; ++k) {

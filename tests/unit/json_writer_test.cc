@@ -33,7 +33,7 @@ TEST(JsonWriter, StringsAreEscapedAndMadeUtf8AndNonFiniteNumbersAreNull) {
       .value("quote \" backslash \\ newline \n tab \t nul")
       .value(std::string_view("\x00", 1))
       .value("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x97")  // é € 🚗 stay
-      .value("bad \xff \xc3 \xed\xa0\x80 \xc0\xaf end")     // stray, truncated, a surrogate, overlong
+      .value("bad \xff \xc3 \xed\xa0\x80 \xc0\xaf end")    // stray, truncated, a surrogate, overlong
       .value(std::numeric_limits<double>::quiet_NaN())
       .value(-std::numeric_limits<double>::infinity())
       .end_array();

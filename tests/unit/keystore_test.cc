@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "security/keystore.h"
 #include "security/identity_credentials.h"
+#include "security/keystore.h"
 #include "security/keystore_check.h"
 #include "security/openssl_command.h"
 
@@ -187,7 +187,8 @@ TEST(Keystore, AKeystoreRunsOnlyWithAProfileThatNamesTheBuiltinPluginsAndNoFiles
   EXPECT_TRUE(enables_security(plugins));
   EXPECT_FALSE(enables_security({{"dds.persistence.plugin", "builtin.SQLITE3"}}));
   EXPECT_NO_THROW(check_secure_profile(plugins, "p.xml"));
-  EXPECT_NE(message_of([] { check_secure_profile({}, "plain.xml"); }).find("plain.xml: a keystore needs a secure DDS profile"), std::string::npos);
+  EXPECT_NE(message_of([] { check_secure_profile({}, "plain.xml"); }).find("plain.xml: a keystore needs a secure DDS profile"),
+            std::string::npos);
   Properties no_crypto(plugins.begin(), plugins.end() - 1);
   EXPECT_NE(message_of([&] { check_secure_profile(no_crypto, "p.xml"); }).find("dds.sec.crypto.plugin"), std::string::npos);
   Properties own_files = plugins;

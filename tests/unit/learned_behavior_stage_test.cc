@@ -7,8 +7,8 @@
 #include "behavior/confusion_matrix.h"
 #include "behavior/learned_behavior_stage.h"
 #include "data/synthetic_scene.h"
-#include "offline/style_accuracy.h"
 #include "learned/behavior_model_loading.h"
+#include "offline/style_accuracy.h"
 
 namespace roadcast::behavior {
 namespace {

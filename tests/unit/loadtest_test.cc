@@ -255,8 +255,7 @@ TEST(LoadTargets, MetMissedAndNotRun) {
   targets = check_targets(r);
   EXPECT_FALSE(targets[0].met());
   // rc/agents + rc/trajectory_forecast hops, the slower of the two trajectory workers.
-  EXPECT_NE(targets[0].why().find("the bare hops take 1.00 ms and the stages compute 3.00 ms"), std::string::npos)
-      << targets[0].why();
+  EXPECT_NE(targets[0].why().find("the bare hops take 1.00 ms and the stages compute 3.00 ms"), std::string::npos) << targets[0].why();
   EXPECT_FALSE(targets[2].met()) << "3 behavior frames lost";
   EXPECT_FALSE(targets[6].met()) << targets[6].measured();
   EXPECT_NE(targets[6].measured().find("latency growing"), std::string::npos);
@@ -280,9 +279,10 @@ TEST(LoadtestMarkdown, EachSecuredCaseStandsBesideItsUnsecuredTwinAndOutOfTheOth
   const std::string md = loadtest_markdown(r);
   const auto section = md.find("## What DDS Security costs");
   ASSERT_NE(section, std::string::npos) << md;
-  EXPECT_NE(md.find("| synthetic 270 agents @ 10 Hz | rc/trajectory_forecast | 4.00 / 8.00 | 6.00 / 12.00 | 1.50x / 1.50x | 80 / 80 | 80 / 80 |",
-                    section),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| synthetic 270 agents @ 10 Hz | rc/trajectory_forecast | 4.00 / 8.00 | 6.00 / 12.00 | 1.50x / 1.50x | 80 / 80 | 80 / 80 |",
+              section),
+      std::string::npos)
       << md.substr(section);
   const std::string row = "| synthetic, 270 agents | 10 Hz | 1 |";
   ASSERT_NE(md.find(row), std::string::npos) << md;

@@ -45,7 +45,8 @@ std::vector<Written> write_sample_file(const std::string& path, Compression comp
                                          w.add_channel({"/two", "cdr", b, {}}), w.add_channel({"/three", "cdr", a, {}})};
   std::vector<Written> written;
   for (int i = 0; i < 40; ++i) {
-    Written m{channels[static_cast<std::size_t>(i % 3)], 1000u + static_cast<std::uint64_t>(i), payload(100 + static_cast<std::size_t>(i) * 10, static_cast<std::uint8_t>(i))};
+    Written m{channels[static_cast<std::size_t>(i % 3)], 1000u + static_cast<std::uint64_t>(i),
+              payload(100 + static_cast<std::size_t>(i) * 10, static_cast<std::uint8_t>(i))};
     w.write_message(m.channel, static_cast<std::uint32_t>(i), m.log_time_ns, m.log_time_ns - 1, m.data.data(), m.data.size());
     written.push_back(m);
   }

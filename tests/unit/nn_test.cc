@@ -39,9 +39,7 @@ TEST(FlushSubnormals, FlushesInItsScopeOnlyAndRestoresTheModeAfter) {
     EXPECT_EQ(product(1e-30f, 1e-10f), 0.0f) << "a subnormal result";
     EXPECT_EQ(product(subnormal, 1.0f), 0.0f) << "a subnormal operand";
     EXPECT_FLOAT_EQ(product(1e-20f, 1e-10f), 1e-30f) << "normal numbers are untouched";
-    {
-      const FlushSubnormals nested;
-    }
+    { const FlushSubnormals nested; }
     EXPECT_EQ(product(1e-30f, 1e-10f), 0.0f) << "a nested scope restores the outer one's mode";
   }
   EXPECT_GT(product(1e-30f, 1e-10f), 0.0f) << "subnormal results after the scope";
@@ -169,8 +167,8 @@ std::vector<double> train_sine(std::uint64_t seed, int steps, bool rmsprop) {
   LinearLayer out(8, 1, rng);
   std::vector<Parameter*> params = lstm.parameters();
   for (Parameter* p : out.parameters()) params.push_back(p);
-  std::unique_ptr<Optimizer> opt = rmsprop ? std::unique_ptr<Optimizer>(new RmsProp(params, 5e-3))
-                                           : std::unique_ptr<Optimizer>(new Adam(params, 1e-2));
+  std::unique_ptr<Optimizer> opt =
+      rmsprop ? std::unique_ptr<Optimizer>(new RmsProp(params, 5e-3)) : std::unique_ptr<Optimizer>(new Adam(params, 1e-2));
   const int T = 12, B = 4;
   std::vector<Eigen::MatrixXd> x(T, Eigen::MatrixXd(1, B)), y(T, Eigen::MatrixXd(1, B));
   for (int b = 0; b < B; ++b) {

@@ -68,12 +68,12 @@ TEST(Readers, Argoverse1) {
 }
 
 TEST(Readers, Argoverse2) {
-  const std::string path = write_fixture(
-      "scenario.csv",
-      "timestep,track_id,object_type,object_category,observed,position_x,position_y,heading,velocity_x,velocity_y\n"
-      "0,138902,vehicle,0,1,-436.0899,1311.1899,1.9238,-0.7236,2.3575\n"
-      "0,AV,bus,3,1,-425.2,1413.6,1.49,0.93,10.27\n"
-      "1,138902,vehicle,0,1,-436.1,1311.4,1.9238,-0.7236,2.3575\n");
+  const std::string path =
+      write_fixture("scenario.csv",
+                    "timestep,track_id,object_type,object_category,observed,position_x,position_y,heading,velocity_x,velocity_y\n"
+                    "0,138902,vehicle,0,1,-436.0899,1311.1899,1.9238,-0.7236,2.3575\n"
+                    "0,AV,bus,3,1,-425.2,1413.6,1.49,0.93,10.27\n"
+                    "1,138902,vehicle,0,1,-436.1,1311.4,1.9238,-0.7236,2.3575\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kArgoverse2);
   ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
@@ -86,12 +86,11 @@ TEST(Readers, Argoverse2) {
 }
 
 TEST(Readers, Lyft) {
-  const std::string path = write_fixture(
-      "lyft.csv",
-      "frame_index,timestamp_ns,track_id,x,y,yaw,length,width,height,vx,vy,label,label_prob\n"
-      "0,1571846881502692276,1,-655.0327,1059.1473,2.26882,4.753,1.904,1.741,0.000,0.000,CAR,1.000\n"
-      "0,1571846881502692276,2,-678.9785,1084.4475,2.19073,0.5,0.5,1.7,0.3,0.1,PEDESTRIAN,0.9\n"
-      "1,1571846881602655686,1,-655.1,1059.2,2.26882,4.753,1.904,1.741,-0.5,0.6,CAR,1.000\n");
+  const std::string path = write_fixture("lyft.csv",
+                                         "frame_index,timestamp_ns,track_id,x,y,yaw,length,width,height,vx,vy,label,label_prob\n"
+                                         "0,1571846881502692276,1,-655.0327,1059.1473,2.26882,4.753,1.904,1.741,0.000,0.000,CAR,1.000\n"
+                                         "0,1571846881502692276,2,-678.9785,1084.4475,2.19073,0.5,0.5,1.7,0.3,0.1,PEDESTRIAN,0.9\n"
+                                         "1,1571846881602655686,1,-655.1,1059.2,2.26882,4.753,1.904,1.741,-0.5,0.6,CAR,1.000\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kLyft);
   ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
@@ -124,10 +123,11 @@ TEST(Readers, Interaction) {
 }
 
 TEST(Readers, NgsimTxtInFeet) {
-  const std::string path = write_fixture("trajectories-0750am-0805am.txt",
-                                         "   1   12   884 1113433136100  16.884 48.213 6042842.116 2133117.662 14.3 6.4 2 12.50 0.00 2 0 0 0.00 0.00\n"
-                                         "   1   13   884 1113433136200  16.938 49.463 6042842.012 2133118.909 14.3 6.4 2 12.50 0.00 2 0 0 0.00 0.00\n"
-                                         "   2   13   884 1113433136200  30.0 60.0 6042842.012 2133118.909 40.0 8.5 3 12.50 0.00 3 0 0 0.00 0.00\n");
+  const std::string path =
+      write_fixture("trajectories-0750am-0805am.txt",
+                    "   1   12   884 1113433136100  16.884 48.213 6042842.116 2133117.662 14.3 6.4 2 12.50 0.00 2 0 0 0.00 0.00\n"
+                    "   1   13   884 1113433136200  16.938 49.463 6042842.012 2133118.909 14.3 6.4 2 12.50 0.00 2 0 0 0.00 0.00\n"
+                    "   2   13   884 1113433136200  30.0 60.0 6042842.012 2133118.909 40.0 8.5 3 12.50 0.00 3 0 0 0.00 0.00\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kNgsimTxt);
   ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
@@ -141,10 +141,10 @@ TEST(Readers, NgsimTxtInFeet) {
 }
 
 TEST(Readers, NgsimCsvExport) {
-  const std::string path = write_fixture(
-      "ngsim.csv",
-      "Vehicle_ID,Frame_ID,Total_Frames,Global_Time,Local_X,Local_Y,Global_X,Global_Y,v_length,v_Width,v_Class,v_Vel\n"
-      "5,100,300,1118846980200,10.0,100.0,0,0,15.0,6.0,1,20.0\n");
+  const std::string path =
+      write_fixture("ngsim.csv",
+                    "Vehicle_ID,Frame_ID,Total_Frames,Global_Time,Local_X,Local_Y,Global_X,Global_Y,v_length,v_Width,v_Class,v_Vel\n"
+                    "5,100,300,1118846980200,10.0,100.0,0,0,15.0,6.0,1,20.0\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kNgsimCsv);
   ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
@@ -213,8 +213,8 @@ TEST(Readers, StampsBeyondWhatARecordingCanSpanAreMalformedLines) {
   ReadReport r;
   const core::Scene s = read_scene_file(path, DatasetFormat::kApolloScape, r);
   ASSERT_EQ(r.errors.size(), 2u);
-  EXPECT_NE(r.errors[0].find(path + ":2: column 1: 9223372036854775807 is beyond the time a recording can span"),
-            std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[0].find(path + ":2: column 1: 9223372036854775807 is beyond the time a recording can span"), std::string::npos)
+      << r.errors[0];
   EXPECT_EQ(s.frames.size(), 2u);
   const std::string eth = write_fixture("far_eth.txt", "0 1 1.0 1.0\n1e300 1 2.0 2.0\n-1e17 2 1.0 1.0\n10 1 1.5 1.0\n");
   ReadReport re;

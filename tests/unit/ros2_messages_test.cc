@@ -42,10 +42,16 @@ std::string without_comment(const std::string& line, const std::string& marker) 
 
 // The IDL's type as a .msg type: the mapping rosidl uses between the two.
 std::string ros2_type(const std::string& idl) {
-  static const std::map<std::string, std::string> scalars = {
-      {"unsigned long long", "uint64"}, {"long long", "int64"},  {"unsigned long", "uint32"}, {"long", "int32"},
-      {"double", "float64"},            {"float", "float32"},    {"boolean", "bool"},         {"string", "string"},
-      {"uint8", "uint8"},               {"octet", "byte"}};
+  static const std::map<std::string, std::string> scalars = {{"unsigned long long", "uint64"},
+                                                             {"long long", "int64"},
+                                                             {"unsigned long", "uint32"},
+                                                             {"long", "int32"},
+                                                             {"double", "float64"},
+                                                             {"float", "float32"},
+                                                             {"boolean", "bool"},
+                                                             {"string", "string"},
+                                                             {"uint8", "uint8"},
+                                                             {"octet", "byte"}};
   const std::smatch m = [&] {
     std::smatch r;
     std::regex_match(idl, r, std::regex(R"(sequence<(.+)>)"));
@@ -61,7 +67,8 @@ std::map<std::string, Message> idl_messages() {
   std::map<std::string, std::vector<std::string>> constants;
   std::istringstream in(read(kIdl));
   std::string line, in_struct, in_constants;
-  const std::regex field(R"((?:@key )?(sequence<[^>]+>|unsigned long long|long long|unsigned long|long|double|float|boolean|string|uint8|octet|[A-Za-z]+) (\w+);)");
+  const std::regex field(
+      R"((?:@key )?(sequence<[^>]+>|unsigned long long|long long|unsigned long|long|double|float|boolean|string|uint8|octet|[A-Za-z]+) (\w+);)");
   std::smatch m;
   while (std::getline(in, line)) {
     const std::string s = without_comment(line, "//");

@@ -72,7 +72,11 @@ TEST(DistinguishedName, Rfc2253ListsTheAttributesInReverseAndEscapesItsSpecials)
   EXPECT_THROW(DistinguishedName(Attributes{{"O", ""}}), std::invalid_argument);
   EXPECT_THROW(DistinguishedName(Attributes{{"O=1", "x"}}), std::invalid_argument);
   EXPECT_THROW(DistinguishedName(Attributes{{"CN", "a\nb"}}), std::invalid_argument);
-  EXPECT_THROW(DistinguishedName(Attributes{{"CN", "Stra\xc3\x9f" "e"}}), std::invalid_argument) << "not ASCII";
+  EXPECT_THROW(DistinguishedName(Attributes{{"CN",
+                                             "Stra\xc3\x9f"
+                                             "e"}}),
+               std::invalid_argument)
+      << "not ASCII";
 }
 
 // The string the plugin compares against is openssl's, so openssl decides: a certificate made
@@ -82,9 +86,9 @@ TEST(DistinguishedName, OpensslMakesTheSubjectAndPrintsItBackAsRfc2253) {
   for (const DistinguishedName& dn : {DistinguishedName({{"O", "RoadCast"}, {"CN", "roadcast-graph"}}),
                                       DistinguishedName({{"C", "DE"}, {"O", "RoadCast, Inc. / R+D"}, {"CN", "planner=1"}})}) {
     const fs::path key = dir / "key.pem", cert = dir / "cert.pem";
-    const auto [made_out, made] = run("openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -sha256 -days 1 -keyout " +
-                                      shell_quoted(key.string()) + " -out " + shell_quoted(cert.string()) + " -subj " +
-                                      shell_quoted(dn.openssl_subject()) + " 2>&1");
+    const auto [made_out, made] =
+        run("openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -sha256 -days 1 -keyout " +
+            shell_quoted(key.string()) + " -out " + shell_quoted(cert.string()) + " -subj " + shell_quoted(dn.openssl_subject()) + " 2>&1");
     ASSERT_EQ(made, 0) << made_out;
     const auto [subject, printed] = run("openssl x509 -noout -subject -nameopt RFC2253 -in " + shell_quoted(cert.string()));
     ASSERT_EQ(printed, 0);
@@ -95,7 +99,7 @@ TEST(DistinguishedName, OpensslMakesTheSubjectAndPrintsItBackAsRfc2253) {
 
 TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
   const std::set<std::string> topics = {dds::kAgentsTopic,   dds::kGraphTopic,  dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,
-                                        dds::kBehaviorTopic, dds::kStatusTopic, dds::kLoadProbeTopic, dds::kAutowareObjectsTopic};
+                                        dds::kBehaviorTopic, dds::kStatusTopic, dds::kLoadProbeTopic,        dds::kAutowareObjectsTopic};
   std::set<std::string> names;
   for (const TopicGrant& g : program_grants()) {
     EXPECT_NO_THROW(check_grant(g)) << g.identity;
@@ -168,7 +172,10 @@ TEST(PermissionsDocument, ValidityIsWrittenInUtcInAnyLocalTimeZone) {
     EXPECT_EQ(utc_date_time(0), "1970-01-01T00:00:00") << zone;
     EXPECT_EQ(utc_date_time(1'800'000'000), "2027-01-15T08:00:00") << zone;
   }
-  if (before) ::setenv("TZ", saved.c_str(), 1); else ::unsetenv("TZ");
+  if (before)
+    ::setenv("TZ", saved.c_str(), 1);
+  else
+    ::unsetenv("TZ");
   ::tzset();
 }
 

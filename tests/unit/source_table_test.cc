@@ -23,12 +23,13 @@ constexpr std::int64_t kSecond = 1'000'000'000;
 // A table whose state counts the samples since the source (re)started, on a clock the test moves.
 struct Harness {
   explicit Harness(config::SourceLimits limits = {})
-      : table(limits, [] { return 0; },
-              [this](ServiceEvent e, const std::string& id, std::uint64_t n) {
-                events[e] += n;
-                last_event_source = id;
-              },
-              [this] { return now_ns; }) {}
+      : table(
+            limits, [] { return 0; },
+            [this](ServiceEvent e, const std::string& id, std::uint64_t n) {
+              events[e] += n;
+              last_event_source = id;
+            },
+            [this] { return now_ns; }) {}
   // The state after the sample, or -1 when refused.
   int admit(const std::string& id, std::int64_t stamp_ns, std::uint64_t sequence) {
     last = table.admit(id, stamp_ns, sequence);

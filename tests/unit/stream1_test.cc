@@ -106,9 +106,9 @@ TEST(Stream1Features, NeighbourSlotsHoldRelativePositionAndMotionNearestFirst) {
   const Eigen::Matrix2Xd track = straight(7, 10.0, M_PI / 2);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::MatrixXd around(6, 7);
-  around.topRows(2) = track.colwise() + Eigen::Vector2d(-3.0, 4.0);  // 4 m ahead, 3 m left, same speed
+  around.topRows(2) = track.colwise() + Eigen::Vector2d(-3.0, 4.0);     // 4 m ahead, 3 m left, same speed
   around.middleRows(2, 2) = straight(7, 20.0, M_PI / 2, {2.0, 0.0});    // 2 m right, faster: 2 m a step
-  around.middleRows(2, 2).col(2).setConstant(nan);                        // unseen at step 2
+  around.middleRows(2, 2).col(2).setConstant(nan);                      // unseen at step 2
   around.bottomRows(2) = track.colwise() + Eigen::Vector2d(0.0, 30.0);  // out of the radius
   const Stream1Observation o = observe(track, g, around);
   ASSERT_EQ(stream1_input_size(g), 8 + 15);
@@ -275,7 +275,8 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   EXPECT_TRUE(refused(file, [](auto& a) { a.set_steps_per_input(4'000'000'000u); })) << "more steps per input than observed";
   model::ModelFile before_steps_per_input = file;
   before_steps_per_input.mutable_architecture()->clear_steps_per_input();
-  EXPECT_EQ(Stream1Model::from_file(before_steps_per_input).geometry().steps_per_input, 1) << "files from before it read one step per input";
+  EXPECT_EQ(Stream1Model::from_file(before_steps_per_input).geometry().steps_per_input, 1)
+      << "files from before it read one step per input";
   Stream1Geometry two = g;
   two.steps_per_input = 2;
   Stream1Model wide(two, net(5), 3);
@@ -379,7 +380,8 @@ TEST(SigmaCalibration, TwoSigmaHoldsWhatAGaussianPromisesAtEveryStep) {
       Eigen::Index best = 0;
       m.mode_logits().col(static_cast<Eigen::Index>(j)).maxCoeff(&best);
       for (int s = 0; s < 4; ++s) {
-        const nn::Gaussian2 a = nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).segment<5>(5 * best));
+        const nn::Gaussian2 a =
+            nn::gaussian_from_raw(out[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).segment<5>(5 * best));
         const Eigen::Vector2d t = samples[j].target_m.col(s);
         inside[static_cast<std::size_t>(s)] += nn::mahalanobis2(a, t.x(), t.y()) <= 4.0;
       }
@@ -421,7 +423,8 @@ TEST_P(Stream1Decoders, InferenceGivesWhatTheModelsForwardGivesToFloatPrecision)
       ASSERT_EQ(got.rows(), 3 * 4) << "3 modes of 4 steps";
       for (int m = 0; m < 3; ++m) {
         for (int s = 0; s < 4; ++s) {
-          const nn::Gaussian2 want = nn::gaussian_from_raw(expected[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).segment(kGaussianOutputs * m, kGaussianOutputs));
+          const nn::Gaussian2 want = nn::gaussian_from_raw(
+              expected[static_cast<std::size_t>(s)].col(static_cast<Eigen::Index>(j)).segment(kGaussianOutputs * m, kGaussianOutputs));
           const auto row = got.row(m * 4 + s).cast<double>();
           EXPECT_NEAR(row(0), want.mu_x, 1e-4) << n << " agents, agent " << j << ", mode " << m << ", step " << s;
           EXPECT_NEAR(row(1), want.mu_y, 1e-4);
@@ -611,8 +614,8 @@ TEST(ClusterTargets, SpectralBisectionOfTheLastObservedGraph) {
   ASSERT_EQ(windows.size(), 5u);
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   auto samples = make_stream1_samples(windows, g);
-  const auto stats = attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(),
-                                            persistence_spectral_forecast());
+  const auto stats =
+      attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(), persistence_spectral_forecast());
   EXPECT_EQ(stats.steps_with_target, 4u * 4u) << "the chain's four cars at each of 4 steps";
   EXPECT_DOUBLE_EQ(stats.mean_cluster_size, 2.0);
   for (std::size_t k = 0; k < windows.size(); ++k) {
@@ -645,7 +648,8 @@ TEST(ClusterTargets, KMeansOnTheEigenvectorsWithinEachComponent) {
   config::SpectralRegularizationConfig kmeans;
   kmeans.set_clustering(config::SpectralRegularizationConfig::KMEANS_EIGENVECTORS);
   auto clustered = make_stream1_samples(windows, g);
-  const auto stats = attach_cluster_targets(clustered, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans);
+  const auto stats =
+      attach_cluster_targets(clustered, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans);
   EXPECT_EQ(stats.steps_with_target, 4u * 4u);
   for (std::size_t k = 0; k < windows.size(); ++k) {
     EXPECT_EQ(clustered[k].cluster_valid, bisected[k].cluster_valid) << "agent " << windows[k].agent;
@@ -653,11 +657,14 @@ TEST(ClusterTargets, KMeansOnTheEigenvectorsWithinEachComponent) {
   }
   kmeans.set_clusters(4);
   auto alone = make_stream1_samples(windows, g);
-  EXPECT_EQ(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans).steps_with_target,
-            0u) << "four clusters of the four cars";
+  EXPECT_EQ(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans)
+                .steps_with_target,
+            0u)
+      << "four clusters of the four cars";
   config::SpectrumConfig one;
   one.set_k(1);
-  EXPECT_THROW(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), one, persistence_spectral_forecast()), std::invalid_argument)
+  EXPECT_THROW(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), one, persistence_spectral_forecast()),
+               std::invalid_argument)
       << "no Fiedler coordinate to cluster on";
 }
 

@@ -170,15 +170,15 @@ TEST_P(Stream2Served, WhatTheModelForwardsForEveryAgent) {
     const auto a = static_cast<Eigen::Index>(f.ids[static_cast<std::size_t>(r)] - 100);
     EXPECT_EQ(f.methods[static_cast<std::size_t>(r)], "s2");
     for (int s = 0; s < kPredicted; ++s) {
-      EXPECT_LT((f.embedding[static_cast<std::size_t>(s)].row(r).transpose() - want[static_cast<std::size_t>(s)].col(a)).cwiseAbs().maxCoeff(),
-                1e-5)
+      EXPECT_LT(
+          (f.embedding[static_cast<std::size_t>(s)].row(r).transpose() - want[static_cast<std::size_t>(s)].col(a)).cwiseAbs().maxCoeff(),
+          1e-5)
           << "agent " << a << " step " << s;
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Stream2SpectrumPredictor, Stream2Served,
-                         ::testing::Values(nn::DecoderKind::kRecurrent, nn::DecoderKind::kDirect),
+INSTANTIATE_TEST_SUITE_P(Stream2SpectrumPredictor, Stream2Served, ::testing::Values(nn::DecoderKind::kRecurrent, nn::DecoderKind::kDirect),
                          [](const auto& info) { return std::string(nn::decoder_name(info.param)); });
 
 TEST(SpectrumPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRefused) {

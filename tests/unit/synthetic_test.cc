@@ -88,8 +88,7 @@ void check_physics(const config::SyntheticConfig& c, int steps) {
         const Vehicle* leader = in[(i + 1) % in.size()];
         if (leader == follower) break;
         const double gap = sim.road().ahead_m(follower->s_m, leader->s_m) - leader->length_m;
-        ASSERT_GT(gap, 0.0) << "collision in lane " << lane << " at step " << k << ": " << follower->id << " into "
-                            << leader->id;
+        ASSERT_GT(gap, 0.0) << "collision in lane " << lane << " at step " << k << ": " << follower->id << " into " << leader->id;
       }
     }
   }

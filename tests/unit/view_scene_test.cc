@@ -44,7 +44,7 @@ TEST(SceneUpdate, EveryAgentItsBoxPathsAndEllipsesAndTheGraphItsLines) {
   EXPECT_EQ(a1["timestamp"]["nsec"], 500'000'000);
   EXPECT_DOUBLE_EQ(a1["cubes"][0]["size"]["x"].get<double>(), 4.0);
   EXPECT_GT(a1["cubes"][0]["color"]["r"].get<double>(), 0.8);  // overspeeding: red
-  ASSERT_EQ(a1["lines"].size(), 2u + 3u);                       // two modes, three ellipses
+  ASSERT_EQ(a1["lines"].size(), 2u + 3u);                      // two modes, three ellipses
   EXPECT_EQ(a1["lines"][0]["points"].size(), 31u);
   EXPECT_DOUBLE_EQ(a1["lines"][0]["points"][30]["x"].get<double>(), 39.0);
   const auto& ellipse_1s = a1["lines"][2];

@@ -67,10 +67,10 @@ TEST(Windows, RecordTheNeighboursOfTheLastObservedFrameNearestFirst) {
       f.agents.push_back(a);
     };
     add(1, i, 0);
-    if (i != 1) add(2, i, 6);       // 6 m away, missing from frame 1
-    add(3, i + 3, 0);               // 3 m ahead
-    if (i < 2) add(4, i, 2);        // gone by the last observed frame
-    add(5, i, 20);                  // too far
+    if (i != 1) add(2, i, 6);  // 6 m away, missing from frame 1
+    add(3, i + 3, 0);          // 3 m ahead
+    if (i < 2) add(4, i, 2);   // gone by the last observed frame
+    add(5, i, 20);             // too far
     s.frames.push_back(f);
   }
   WindowOptions o{3, 2, 10, 10.0};

@@ -14,20 +14,20 @@
 #include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
+#include "dds/sample_json.h"
 #include "dds/status_publisher.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
-#include "dds/sample_json.h"
 
 namespace roadcast {
 namespace {
 
 struct EchoOptions {
   bool json = false;
-  std::uint64_t every = 1;  // print one sample in this many
-  std::uint64_t count = 0;  // 0: until stopped
-  double timeout_s = 0;     // 0: none
-  double deadline_s = 0;    // requested deadline; 0: none
+  std::uint64_t every = 1;    // print one sample in this many
+  std::uint64_t count = 0;    // 0: until stopped
+  double timeout_s = 0;       // 0: none
+  double deadline_s = 0;      // requested deadline; 0: none
   double liveliness_s = 0.5;  // requested liveliness lease; 0: none
 };
 
@@ -89,8 +89,9 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-echo: subscribes to a RoadCast topic and prints its samples, each with its age (now minus the "
-               "stamp of the source frame it came from)."};
+  CLI::App app{
+      "roadcast-echo: subscribes to a RoadCast topic and prints its samples, each with its age (now minus the "
+      "stamp of the source frame it came from)."};
   dds::CommonOptions common;
   common.log_level = "warn";
   std::string topic;
@@ -98,11 +99,10 @@ int run(int argc, char** argv) {
   dds::add_common_options(app, common, "roadcast-echo");
   app.add_option("topic", topic, "Topic to print")
       ->required()
-      ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic,
-                             dds::kTrajectoryForecastTopic, dds::kBehaviorTopic, dds::kStatusTopic, dds::kAutowareObjectsTopic}));
+      ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,
+                             dds::kBehaviorTopic, dds::kStatusTopic, dds::kAutowareObjectsTopic}));
   app.add_flag("--json", o.json, "One JSON object per line instead of a summary line");
-  app.add_option("--every", o.every, "Print one sample in this many (the others are still received)")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--every", o.every, "Print one sample in this many (the others are still received)")->check(CLI::PositiveNumber);
   app.add_option("--count", o.count, "Exit after this many samples (exit code 1 if --timeout passes first)");
   app.add_option("--timeout", o.timeout_s, "Exit after this many seconds")->check(CLI::NonNegativeNumber);
   app.add_option("--deadline", o.deadline_s,

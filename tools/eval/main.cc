@@ -11,13 +11,13 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "common/dataset_options.h"
 #include "core/config_check.h"
-#include "core/program_setup.h"
 #include "core/json_report.h"
+#include "core/program_setup.h"
 #include "core/progress_bar.h"
 #include "core/text_file.h"
 #include "core/text_proto.h"
-#include "common/dataset_options.h"
 #include "data/dataset_selection.h"
 #include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
@@ -48,7 +48,8 @@ int run(int argc, char** argv) {
   tools::DatasetOptions dataset_options;
   app.add_option("--config", config_path, "EvalConfig in protobuf text format (idl/eval_config.proto)")->check(CLI::ExistingFile);
   dataset_options.add_to(app);
-  app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")->check(CLI::ExistingFile);
+  app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")
+      ->check(CLI::ExistingFile);
   app.add_option("--behavior-model", behavior_model_path,
                  "Behavior classifier model file (roadcast-train --stream 3) to score beside the rule and the speed baseline")
       ->check(CLI::ExistingFile);
@@ -73,8 +74,8 @@ int run(int argc, char** argv) {
     const double step_s = scenes.step_s();
     const std::int64_t step_ns = std::llround(step_s * 1e9);
     data::WindowOptions options{data_config.observed_steps(), data_config.predicted_steps(), data_config.window_stride()};
-    const auto calibration = eval::spread_sample(eval::windows_of(scenes.train, options),
-                                                 static_cast<std::size_t>(config.max_calibration_windows()));
+    const auto calibration =
+        eval::spread_sample(eval::windows_of(scenes.train, options), static_cast<std::size_t>(config.max_calibration_windows()));
     if (calibration.empty()) throw std::runtime_error("no training windows to fit the baselines on");
     const eval::ConstantVelocityFit fit = eval::fit_constant_velocity(calibration, step_ns, config.max_velocity_steps());
     const auto last_two = eval::fit_constant_velocity_sigma(calibration, step_ns, 1);
@@ -90,11 +91,11 @@ int run(int argc, char** argv) {
     if (top_k.empty()) top_k = {1, 6};
     std::string ades;
     for (double a : fit.train_ade_m) ades += fmt::format("{}{:.3f}", ades.empty() ? "" : " ", a);
-    report.set_baseline_choice(fmt::format(
-        "Averaged-velocity baseline: k = {} of 1..{} by training ADE ({} m); sigma(t) = s0 + g t fitted on {} training "
-        "windows (k = {}: {:.2f} + {:.2f} t m; k = 1: {:.2f} + {:.2f} t m).",
-        fit.best.velocity_steps, fit.train_ade_m.size(), ades, calibration.size(), fit.best.velocity_steps, fit.best.sigma0_m,
-        fit.best.sigma_growth_mps, last_two.sigma0_m, last_two.sigma_growth_mps));
+    report.set_baseline_choice(
+        fmt::format("Averaged-velocity baseline: k = {} of 1..{} by training ADE ({} m); sigma(t) = s0 + g t fitted on {} training "
+                    "windows (k = {}: {:.2f} + {:.2f} t m; k = 1: {:.2f} + {:.2f} t m).",
+                    fit.best.velocity_steps, fit.train_ade_m.size(), ades, calibration.size(), fit.best.velocity_steps, fit.best.sigma0_m,
+                    fit.best.sigma_growth_mps, last_two.sigma0_m, last_two.sigma_growth_mps));
 
     std::vector<std::pair<std::unique_ptr<forecast::TrajectoryPredictor>, std::string>> methods;
     methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(last_two), "baseline");
@@ -104,7 +105,8 @@ int run(int argc, char** argv) {
       const model::ModelFile file = nn::read_model_file(path);
       learned::Stream1Model model = learned::Stream1Model::from_file(file);
       if (std::llround(model.geometry().step_s * 1e9) != step_ns) {
-        throw std::runtime_error(fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
+        throw std::runtime_error(
+            fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
       }
       methods.emplace_back(std::make_unique<learned::Stream1Predictor>(std::move(model), file.model_id()), "learned");
       // The test windows hold the neighbours that any model reads.
@@ -113,8 +115,8 @@ int run(int argc, char** argv) {
       options.max_neighbours = std::max(options.max_neighbours, reach.count);
     }
 
-    const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {
-        {"test", &scenes.test}, {"test-irregular", &scenes.irregular_test}};
+    const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {{"test", &scenes.test},
+                                                                                         {"test-irregular", &scenes.irregular_test}};
     core::ProgressBar bar("evaluating");
     std::size_t done = 0;
     const std::size_t total = methods.size() * splits.size();
@@ -146,9 +148,10 @@ int run(int argc, char** argv) {
     spdlog::info("behavior: running the graph stage over the training and test scenes");
     const auto test_windows = eval::windows_of(scenes.test, options);
     *report.mutable_behavior() = eval::evaluate_behavior(
-        eval::behavior_windows(scenes.train, eval::spread_sample(eval::windows_of(scenes.train, options),
-                                                                 static_cast<std::size_t>(config.max_calibration_windows())),
-                               scenes, config.graph_stage()),
+        eval::behavior_windows(
+            scenes.train,
+            eval::spread_sample(eval::windows_of(scenes.train, options), static_cast<std::size_t>(config.max_calibration_windows())),
+            scenes, config.graph_stage()),
         eval::behavior_windows(scenes.test, test_windows, scenes, config.graph_stage()), classifier ? &*classifier : nullptr,
         classifier_id);
 

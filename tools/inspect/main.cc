@@ -9,8 +9,8 @@
 #include <spdlog/spdlog.h>
 
 #include "core/config_check.h"
-#include "core/program_setup.h"
 #include "core/json_report.h"
+#include "core/program_setup.h"
 #include "core/text_proto.h"
 #include "data/dataset_reader.h"
 #include "inspect/dataset_inspector.h"
@@ -35,10 +35,8 @@ int main(int argc, char** argv) {
   std::optional<double> duration_s;
   app.add_option("paths", paths, "Dataset files or folders (each folder is read recursively)");
   app.add_flag("--synthetic", synthetic, "Inspect the synthetic default scene (the default without paths)");
-  app.add_option("--format", format_name, "Dataset format instead of detection")
-      ->check(CLI::IsMember(data::dataset_format_names()));
-  app.add_option("--config", config_path, "InspectConfig in protobuf text format (idl/inspect_config.proto)")
-      ->check(CLI::ExistingFile);
+  app.add_option("--format", format_name, "Dataset format instead of detection")->check(CLI::IsMember(data::dataset_format_names()));
+  app.add_option("--config", config_path, "InspectConfig in protobuf text format (idl/inspect_config.proto)")->check(CLI::ExistingFile);
   app.add_option("--agents", agents, "Synthetic: number of agents (overrides the config)")->check(CLI::Range(1, 100000));
   app.add_option("--seed", seed, "Synthetic: seed (overrides the config)");
   app.add_option("--duration", duration_s, "Synthetic: recorded seconds (overrides the config)")->check(CLI::PositiveNumber);
@@ -54,13 +52,12 @@ int main(int argc, char** argv) {
     if (seed) config.mutable_synthetic()->set_seed(*seed);
     if (duration_s) config.mutable_synthetic()->set_duration_s(*duration_s);
     core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
-    const std::optional<data::DatasetFormat> format =
-        format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
+    const std::optional<data::DatasetFormat> format = format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
 
     report::InspectReport report;
     if (synthetic || paths.empty()) {
-      spdlog::info("generating the synthetic scene ({} agents, {} s) and its calibration twin",
-                   config.synthetic().agents(), config.synthetic().duration_s());
+      spdlog::info("generating the synthetic scene ({} agents, {} s) and its calibration twin", config.synthetic().agents(),
+                   config.synthetic().duration_s());
       *report.add_datasets() = inspect::inspect_synthetic(config);
     }
     for (const std::string& path : paths) {

@@ -14,9 +14,10 @@
 
 int main(int argc, char** argv) {
   using namespace roadcast;
-  CLI::App app{"Makes and checks RoadCast's DDS Security keystore: a CA, the signed governance, and for each identity (the four "
-               "services, the replay, the echo tool, the load test and any consumer added) a certificate, a key and signed "
-               "permissions that allow exactly its topics."};
+  CLI::App app{
+      "Makes and checks RoadCast's DDS Security keystore: a CA, the signed governance, and for each identity (the four "
+      "services, the replay, the echo tool, the load test and any consumer added) a certificate, a key and signed "
+      "permissions that allow exactly its topics."};
   app.require_subcommand(1);
   std::string log_level = "info";
   core::add_log_level_option(app, log_level);
@@ -34,9 +35,10 @@ int main(int argc, char** argv) {
   create->add_option("--domain-min", options.domains.min, "Lowest domain id the permissions allow")->capture_default_str();
   create->add_option("--domain-max", options.domains.max, "Highest domain id the permissions allow")->capture_default_str();
   std::string data_protection = "ENCRYPT";
-  create->add_option("--data-protection", data_protection,
-                     "How the governance protects the data topics: ENCRYPT, SIGN (readable on the wire, unforgeable) or NONE "
-                     "(authentication and access control only); rc/status is signed unless NONE")
+  create
+      ->add_option("--data-protection", data_protection,
+                   "How the governance protects the data topics: ENCRYPT, SIGN (readable on the wire, unforgeable) or NONE "
+                   "(authentication and access control only); rc/status is signed unless NONE")
       ->check(CLI::IsMember({"ENCRYPT", "SIGN", "NONE"}))
       ->capture_default_str();
   security::TopicGrant grant;

@@ -17,7 +17,7 @@ std::size_t probe_payload_bytes(std::uint64_t serialized_bytes);
 struct ProbeOptions {
   dds::CommonOptions common;
   std::vector<std::uint64_t> sizes_bytes;
-  int count = 100;           // per size
+  int count = 100;  // per size
   double rate_hz = 50;
   int wait_subscribers = 1;
 };

@@ -64,7 +64,8 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
     return current_ && !current_->source.empty() && source == current_->source ? current_ : nullptr;
   };
   agents_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>>(
-      participant_, dds::kAgentsTopic, participant_.reader_qos(dds::kAgentsTopic), [this](const ::roadcast_msgs::msg::AgentFrame& s, std::int64_t now, std::uint64_t bytes) {
+      participant_, dds::kAgentsTopic, participant_.reader_qos(dds::kAgentsTopic),
+      [this](const ::roadcast_msgs::msg::AgentFrame& s, std::int64_t now, std::uint64_t bytes) {
         std::shared_ptr<Arrivals> a;
         {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -82,16 +83,18 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
         if (n > a->agents_max.load()) a->agents_max = n;
       });
   graph_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>>(
-      participant_, dds::kGraphTopic, participant_.reader_qos(dds::kGraphTopic), [accept](const ::roadcast_msgs::msg::TrafficGraph& s, std::int64_t now, std::uint64_t bytes) {
+      participant_, dds::kGraphTopic, participant_.reader_qos(dds::kGraphTopic),
+      [accept](const ::roadcast_msgs::msg::TrafficGraph& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->graph.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
-  trajectory_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>>(
-      participant_, dds::kTrajectoryForecastTopic, participant_.reader_qos(dds::kTrajectoryForecastTopic),
-      [accept](const ::roadcast_msgs::msg::TrajectoryForecast& s, std::int64_t now, std::uint64_t bytes) {
-        if (auto a = accept(s.source_id())) {
-          a->trajectory.record(s.sequence_number(), s.stamp_ns(), now, s.shard_count(), bytes);
-        }
-      });
+  trajectory_ =
+      std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>>(
+          participant_, dds::kTrajectoryForecastTopic, participant_.reader_qos(dds::kTrajectoryForecastTopic),
+          [accept](const ::roadcast_msgs::msg::TrajectoryForecast& s, std::int64_t now, std::uint64_t bytes) {
+            if (auto a = accept(s.source_id())) {
+              a->trajectory.record(s.sequence_number(), s.stamp_ns(), now, s.shard_count(), bytes);
+            }
+          });
   spectrum_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>>(
       participant_, dds::kSpectrumForecastTopic, participant_.reader_qos(dds::kSpectrumForecastTopic),
       [accept](const ::roadcast_msgs::msg::SpectrumForecast& s, std::int64_t now, std::uint64_t bytes) {
@@ -109,9 +112,11 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
         status_[s.instance()] = s;
       });
   probes_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType>>(
-      participant_, dds::kLoadProbeTopic, participant_.reader_qos(dds::kLoadProbeTopic), [this](const ::roadcast_msgs::msg::LoadProbe& s, std::int64_t now, std::uint64_t) {
+      participant_, dds::kLoadProbeTopic, participant_.reader_qos(dds::kLoadProbeTopic),
+      [this](const ::roadcast_msgs::msg::LoadProbe& s, std::int64_t now, std::uint64_t) {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (probing_ && s.stamp_ns() >= probe_start_ns_) probe_ms_[s.payload().size()].push_back(static_cast<double>(now - s.stamp_ns()) * 1e-6);
+        if (probing_ && s.stamp_ns() >= probe_start_ns_)
+          probe_ms_[s.payload().size()].push_back(static_cast<double>(now - s.stamp_ns()) * 1e-6);
       });
 }
 
@@ -132,8 +137,7 @@ std::map<pid_t, ::roadcast_msgs::msg::ServiceStatus> LoadCaseRunner::statuses() 
   return out;
 }
 
-std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCaseSpec& spec, std::size_t index,
-                                                                    std::string& note) {
+std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCaseSpec& spec, std::size_t index, std::string& note) {
   std::vector<Process> out;
   if (env_.use_running) {
     // Their statuses are transient local: wait a moment for every running service's to arrive.
@@ -188,8 +192,10 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
 }
 
 std::vector<std::string> LoadCaseRunner::child_common_args() const {
-  std::vector<std::string> args = {"--domain",       std::to_string(env_.domain),           "--dds-profile", env_.dds_profile,
-                                   "--qos-profile",  env_.qos_profile,                    "--topic-naming", dds::topic_naming_name(env_.naming),
+  std::vector<std::string> args = {"--domain",       std::to_string(env_.domain),
+                                   "--dds-profile",  env_.dds_profile,
+                                   "--qos-profile",  env_.qos_profile,
+                                   "--topic-naming", dds::topic_naming_name(env_.naming),
                                    "--log-level",    "warn"};
   if (env_.security.enabled()) args.insert(args.end(), {"--keystore", env_.security.keystore});
   return args;
@@ -235,7 +241,8 @@ std::vector<report::FloorHop> LoadCaseRunner::measure_floor(const report::LoadCa
   }
   std::vector<std::string> args = child_common_args();
   args.insert(args.begin(), "probe");
-  args.insert(args.end(), {"--count", std::to_string(env_.config.floor_samples()), "--rate", fmt::format("{:g}", env_.config.floor_rate_hz())});
+  args.insert(args.end(),
+              {"--count", std::to_string(env_.config.floor_samples()), "--rate", fmt::format("{:g}", env_.config.floor_rate_hz())});
   for (const std::uint64_t s : sizes) args.insert(args.end(), {"--size", std::to_string(s)});
   core::ChildProcess probe(env_.self_path, args, fmt::format("{}/case{:02}-floor.log", env_.log_dir, index + 1), true);
   const double expected_s = static_cast<double>(sizes.size() * env_.config.floor_samples()) / env_.config.floor_rate_hz();
@@ -278,9 +285,8 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
   // Running services are taken as they are: as many trajectory workers as report.
   unsigned workers = spec.trajectory_workers;
   if (env_.use_running) {
-    workers = static_cast<unsigned>(std::count_if(processes.begin(), processes.end(), [](const Process& p) {
-      return p.name.rfind("roadcast-trajectory", 0) == 0;
-    }));
+    workers = static_cast<unsigned>(
+        std::count_if(processes.begin(), processes.end(), [](const Process& p) { return p.name.rfind("roadcast-trajectory", 0) == 0; }));
     out.set_trajectory_workers(workers);
   }
   const bool up = workers > 0 && wait_for_services(workers, processes.size(), note);

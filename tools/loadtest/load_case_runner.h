@@ -26,13 +26,13 @@ namespace roadcast::loadtest {
 
 struct LoadTestEnvironment {
   int domain = 0;
-  std::string dds_profile;          // every process's
-  std::string qos_profile;          // every process's endpoint QoS profiles
-  dds::ParticipantSecurity security;  // every process's: each its own identity of this keystore
+  std::string dds_profile;                              // every process's
+  std::string qos_profile;                              // every process's endpoint QoS profiles
+  dds::ParticipantSecurity security;                    // every process's: each its own identity of this keystore
   dds::TopicNaming naming = dds::TopicNaming::kNative;  // every process's
-  std::string service_dir;       // where roadcast-graph, ... are
+  std::string service_dir;                              // where roadcast-graph, ... are
   std::string replay_path;
-  std::string self_path;         // this program, for the probe publisher
+  std::string self_path;  // this program, for the probe publisher
   std::string log_dir;
   bool use_running = false;
   config::LoadTestConfig config;
@@ -67,9 +67,9 @@ class LoadCaseRunner {
   LoadTestEnvironment env_;
   dds::DdsParticipant participant_;
   mutable std::mutex mutex_;
-  std::shared_ptr<Arrivals> current_;                      // the running case's records
-  std::map<std::string, ::roadcast_msgs::msg::ServiceStatus> status_; // latest per instance
-  std::map<std::size_t, std::vector<double>> probe_ms_;    // floor latencies by payload size
+  std::shared_ptr<Arrivals> current_;                                  // the running case's records
+  std::map<std::string, ::roadcast_msgs::msg::ServiceStatus> status_;  // latest per instance
+  std::map<std::size_t, std::vector<double>> probe_ms_;                // floor latencies by payload size
   bool probing_ = false;
   std::int64_t probe_start_ns_ = 0;
   std::unique_ptr<TopicRecorder<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>> agents_;

@@ -5,36 +5,36 @@
 #include <algorithm>
 #include <cstdlib>
 #include <ctime>
-#include <memory>
 #include <filesystem>
+#include <memory>
 
 #include <CLI/CLI.hpp>
-#include <google/protobuf/util/json_util.h>
 #include <fmt/format.h>
+#include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 
 #include "core/build_target.h"
+#include "core/child_process.h"
 #include "core/config_check.h"
 #include "core/installed_paths.h"
-#include "core/program_setup.h"
-#include "core/child_process.h"
 #include "core/json_report.h"
+#include "core/program_setup.h"
 #include "core/progress_bar.h"
 #include "core/stop_signal.h"
 #include "core/text_file.h"
 #include "core/text_proto.h"
 #include "dds/program_options.h"
 #include "floor_probe.h"
-#include "stalled_consumer.h"
+#include "learned/trajectory_predictor_factory.h"
 #include "load_case_runner.h"
 #include "loadtest/benchmark_results.h"
 #include "loadtest/load_targets.h"
 #include "loadtest/loadtest_markdown.h"
 #include "loadtest/process_usage.h"
-#include "learned/trajectory_predictor_factory.h"
 #include "nn/model_file.h"
 #include "security/identity_credentials.h"
 #include "security/keystore.h"
+#include "stalled_consumer.h"
 
 namespace roadcast {
 namespace {
@@ -55,9 +55,10 @@ std::vector<report::BenchmarkFigure> run_benchmark(const std::string& program, c
     return {};
   }
   const std::string out = log_dir + "/" + fs::path(program).filename().string() + ".json";
-  core::ChildProcess p(program, {"--benchmark_filter=" + filter, "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true",
-                                 "--benchmark_format=json"},
-                       out);
+  core::ChildProcess p(
+      program,
+      {"--benchmark_filter=" + filter, "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true", "--benchmark_format=json"},
+      out);
   if (p.wait(std::chrono::minutes(5)).value_or(-1) != 0) {
     spdlog::warn("{} failed or took over 5 minutes: its figures are left out", program);
     return {};
@@ -117,9 +118,11 @@ std::string throwaway_keystore(const std::string& dir) {
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-loadtest: starts the four RoadCast services (or uses running ones), replays synthetic scenes of "
-               "50 to 1000 agents and the Lyft scene at 10 Hz, 20 Hz, 200 Hz (Lyft) and flat out, with one and two trajectory workers, and reports end-to-end latency, throughput, "
-               "losses, CPU and memory per service, the bare DDS hop and the compute benchmarks against the targets."};
+  CLI::App app{
+      "roadcast-loadtest: starts the four RoadCast services (or uses running ones), replays synthetic scenes of "
+      "50 to 1000 agents and the Lyft scene at 10 Hz, 20 Hz, 200 Hz (Lyft) and flat out, with one and two trajectory workers, and reports "
+      "end-to-end latency, throughput, "
+      "losses, CPU and memory per service, the bare DDS hop and the compute benchmarks against the targets."};
   dds::CommonOptions common;
   common.domain = 77;
   // The services, the replay and the benchmarks are this program's siblings (build/bin, or the installed bin/).
@@ -130,39 +133,49 @@ int run(int argc, char** argv) {
   std::string from_json;
   dds::add_common_options(app, common, "roadcast-loadtest");
   app.get_option("--keystore")
-      ->description("The keystore of the secured cases (the config's secured_agent_counts and secured_lyft_rates_hz; default: "
-                    "$ROADCAST_KEYSTORE, else a throwaway one made in the logs folder). The other cases run unsecured");
-  app.add_option("--config", config_path, "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
+      ->description(
+          "The keystore of the secured cases (the config's secured_agent_counts and secured_lyft_rates_hz; default: "
+          "$ROADCAST_KEYSTORE, else a throwaway one made in the logs folder). The other cases run unsecured");
+  app.add_option("--config", config_path,
+                 "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "Folder for REPORT.md, report.json, latency.svg, the processes' logs and each case's frame timeline (logs/caseNN-frames.csv)");
+  app.add_option(
+      "--out", out_dir,
+      "Folder for REPORT.md, report.json, latency.svg, the processes' logs and each case's frame timeline (logs/caseNN-frames.csv)");
   app.add_option("--lyft", lyft_path, "The Lyft scene folder or file (default: the config's lyft_path)");
   app.add_flag("--use-running", use_running, "Drive services already running on --domain instead of starting them");
-  app.add_option("--service-dir", service_dir, "Where the roadcast-graph, -trajectory, -spectral and -behavior programs are (default: this program's folder)");
+  app.add_option("--service-dir", service_dir,
+                 "Where the roadcast-graph, -trajectory, -spectral and -behavior programs are (default: this program's folder)");
   app.add_option("--replay", replay_path, "The roadcast-replay program (default: the one in this program's folder)");
-  app.add_option("--bench-dir", bench_dir, "Where bench_graph, bench_forecast and bench_training are (default: this program's folder, as in the build tree; they are not installed)");
+  app.add_option("--bench-dir", bench_dir,
+                 "Where bench_graph, bench_forecast and bench_training are (default: this program's folder, as in the build tree; they are "
+                 "not installed)");
   app.add_flag("--no-benchmarks", no_benchmarks, "Leave out the Google Benchmark figures");
   app.add_option("--from-json", from_json, "Run nothing: check the targets of a report.json again and write the report files to --out")
       ->check(CLI::ExistingFile);
 
   loadtest::ProbeOptions probe;
-  CLI::App* probe_app = app.add_subcommand("probe", "The floor's bare publisher (started by the load test itself): LoadProbe "
-                                                    "samples of each --size on rc/loadtest/probe");
+  CLI::App* probe_app = app.add_subcommand("probe",
+                                           "The floor's bare publisher (started by the load test itself): LoadProbe "
+                                           "samples of each --size on rc/loadtest/probe");
   dds::add_common_options(*probe_app, probe.common, "roadcast-loadtest");
   probe_app->add_option("--size", probe.sizes_bytes, "Serialized bytes per sample (repeat for several)")->required();
   probe_app->add_option("--count", probe.count, "Samples per size")->check(CLI::PositiveNumber);
   probe_app->add_option("--rate", probe.rate_hz, "Samples per second")->check(CLI::PositiveNumber);
   probe_app->add_option("--wait-subscribers", probe.wait_subscribers, "Subscribers to wait for")->check(CLI::NonNegativeNumber);
   loadtest::StallOptions stall;
-  CLI::App* stall_app = app.add_subcommand("stall", "A consumer that subscribes to a data topic and never reads, until "
-                                                    "stopped: what a hung subscriber does to RoadCast's writers");
+  CLI::App* stall_app = app.add_subcommand("stall",
+                                           "A consumer that subscribes to a data topic and never reads, until "
+                                           "stopped: what a hung subscriber does to RoadCast's writers");
   dds::add_common_options(*stall_app, stall.common, "roadcast-loadtest");
   stall_app->add_option("topic", stall.topic, "The topic")
       ->required()
-      ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,
-                             dds::kBehaviorTopic}));
-  stall_app->add_option("--keep-all", stall.keep_all,
-                        "Keep every sample up to this many, then refuse (never acknowledge) more: the worst reliable reader "
-                        "(default: keep the last 32, like any reader)")
+      ->check(CLI::IsMember(
+          {dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic, dds::kBehaviorTopic}));
+  stall_app
+      ->add_option("--keep-all", stall.keep_all,
+                   "Keep every sample up to this many, then refuse (never acknowledge) more: the worst reliable reader "
+                   "(default: keep the last 32, like any reader)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
@@ -233,8 +246,9 @@ int run(int argc, char** argv) {
     r.set_machine(loadtest::machine_description());
     r.set_build_target(core::build_target());
     r.set_started_utc(utc_now());
-    r.set_dds_profile(fs::path(env.dds_profile).filename().string() +
-                      (secured_env.security.enabled() ? " (secured cases: " + fs::path(secured_env.dds_profile).filename().string() + ")" : ""));
+    r.set_dds_profile(
+        fs::path(env.dds_profile).filename().string() +
+        (secured_env.security.enabled() ? " (secured cases: " + fs::path(secured_env.dds_profile).filename().string() + ")" : ""));
     const auto start = std::chrono::steady_clock::now();
     spdlog::info("{} cases on domain {}, up to {:g} s; logs in {}", cases.size(), common.domain, env.config.max_total_s(), env.log_dir);
     {

@@ -47,11 +47,9 @@ class RecordedTopic {
 template <typename T, typename PubSubType>
 class TypedRecordedTopic : public RecordedTopic {
  public:
-  TypedRecordedTopic(dds::DdsParticipant& participant, const std::string& topic, const std::string& channel_topic,
-                     mcap::Schema schema, mcap::TopicRecording& recording,
-                     std::atomic<std::uint64_t>& recorded)
-      : channel_topic_(channel_topic), schema_(std::move(schema)), recording_(recording), recorded_(recorded),
-        reader_(participant, topic) {
+  TypedRecordedTopic(dds::DdsParticipant& participant, const std::string& topic, const std::string& channel_topic, mcap::Schema schema,
+                     mcap::TopicRecording& recording, std::atomic<std::uint64_t>& recorded)
+      : channel_topic_(channel_topic), schema_(std::move(schema)), recording_(recording), recorded_(recorded), reader_(participant, topic) {
     reader_.on_data([this] { take_all(); });
   }
 
@@ -65,8 +63,8 @@ class TypedRecordedTopic : public RecordedTopic {
         spdlog::warn("{}: a sample that does not serialize again was not recorded", channel_topic_);
         continue;
       }
-      recording_.record(channel_topic_, schema_, log_ns, source_ns > 0 ? static_cast<std::uint64_t>(source_ns) : log_ns,
-                        payload->data, payload->length);
+      recording_.record(channel_topic_, schema_, log_ns, source_ns > 0 ? static_cast<std::uint64_t>(source_ns) : log_ns, payload->data,
+                        payload->length);
       recorded_.fetch_add(1, std::memory_order_relaxed);
     }
   }
@@ -83,8 +81,8 @@ class TypedRecordedTopic : public RecordedTopic {
 struct TopicType {
   const char* topic;
   const char* package;
-  const char* type;                // the IDL's and the message package's name
-  const std::string& (*idl)();     // the IDL file that defines it, whole (schema_texts.h)
+  const char* type;             // the IDL's and the message package's name
+  const std::string& (*idl)();  // the IDL file that defines it, whole (schema_texts.h)
 };
 const TopicType kTopicTypes[] = {
     {dds::kAgentsTopic, "roadcast_msgs", "AgentFrame", schemas::roadcast_idl},
@@ -128,28 +126,42 @@ std::unique_ptr<RecordedTopic> record_topic(dds::DdsParticipant& participant, co
   const std::string type = t.type;
   const std::string channel = channel_topic_of(topic, naming);
   mcap::Schema schema = schema_of(t, naming);
-  if (type == "AgentFrame") return std::make_unique<TypedRecordedTopic<AgentFrame, AgentFramePubSubType>>(participant, topic, channel, schema, recording, recorded);
-  if (type == "TrafficGraph") return std::make_unique<TypedRecordedTopic<TrafficGraph, TrafficGraphPubSubType>>(participant, topic, channel, schema, recording, recorded);
-  if (type == "SpectrumForecast") return std::make_unique<TypedRecordedTopic<SpectrumForecast, SpectrumForecastPubSubType>>(participant, topic, channel, schema, recording, recorded);
-  if (type == "TrajectoryForecast") return std::make_unique<TypedRecordedTopic<TrajectoryForecast, TrajectoryForecastPubSubType>>(participant, topic, channel, schema, recording, recorded);
+  if (type == "AgentFrame")
+    return std::make_unique<TypedRecordedTopic<AgentFrame, AgentFramePubSubType>>(participant, topic, channel, schema, recording, recorded);
+  if (type == "TrafficGraph")
+    return std::make_unique<TypedRecordedTopic<TrafficGraph, TrafficGraphPubSubType>>(participant, topic, channel, schema, recording,
+                                                                                      recorded);
+  if (type == "SpectrumForecast")
+    return std::make_unique<TypedRecordedTopic<SpectrumForecast, SpectrumForecastPubSubType>>(participant, topic, channel, schema,
+                                                                                              recording, recorded);
+  if (type == "TrajectoryForecast")
+    return std::make_unique<TypedRecordedTopic<TrajectoryForecast, TrajectoryForecastPubSubType>>(participant, topic, channel, schema,
+                                                                                                  recording, recorded);
   if (type == "PredictedObjects") {
     using namespace ::autoware_perception_msgs::msg;
-    return std::make_unique<TypedRecordedTopic<PredictedObjects, PredictedObjectsPubSubType>>(participant, topic, channel, schema, recording, recorded);
+    return std::make_unique<TypedRecordedTopic<PredictedObjects, PredictedObjectsPubSubType>>(participant, topic, channel, schema,
+                                                                                              recording, recorded);
   }
-  if (type == "BehaviorForecast") return std::make_unique<TypedRecordedTopic<BehaviorForecast, BehaviorForecastPubSubType>>(participant, topic, channel, schema, recording, recorded);
-  return std::make_unique<TypedRecordedTopic<ServiceStatus, ServiceStatusPubSubType>>(participant, topic, channel, schema, recording, recorded);
+  if (type == "BehaviorForecast")
+    return std::make_unique<TypedRecordedTopic<BehaviorForecast, BehaviorForecastPubSubType>>(participant, topic, channel, schema,
+                                                                                              recording, recorded);
+  return std::make_unique<TypedRecordedTopic<ServiceStatus, ServiceStatusPubSubType>>(participant, topic, channel, schema, recording,
+                                                                                      recorded);
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-record: records RoadCast's topics into an indexed, chunked MCAP file (under ROS 2's naming, "
-               "one that ROS 2's and Foxglove's tools read as a rosbag2 recording). Stops on SIGINT/SIGTERM, --duration "
-               "or --count and finishes the file; a recorder killed outright leaves every chunk it completed readable."};
+  CLI::App app{
+      "roadcast-record: records RoadCast's topics into an indexed, chunked MCAP file (under ROS 2's naming, "
+      "one that ROS 2's and Foxglove's tools read as a rosbag2 recording). Stops on SIGINT/SIGTERM, --duration "
+      "or --count and finishes the file; a recorder killed outright leaves every chunk it completed readable."};
   dds::CommonOptions common;
   RecordOptions o;
   std::vector<std::string> all;
   for (const TopicType& t : kTopicTypes) all.push_back(t.topic);
   dds::add_common_options(app, common, "roadcast-record");
-  app.add_option("topics", o.topics, "Topics to record, by their native names (default: all seven: RoadCast's six and roadcast-autoware's default output)")->check(CLI::IsMember(all));
+  app.add_option("topics", o.topics,
+                 "Topics to record, by their native names (default: all seven: RoadCast's six and roadcast-autoware's default output)")
+      ->check(CLI::IsMember(all));
   app.add_option("--out", o.out, "The MCAP file to write (replaced if it exists)")->required();
   app.add_option("--chunk-size", o.chunk_size_bytes, "Close a chunk once its records reach this many bytes (uncompressed)")
       ->check(CLI::Range(std::uint64_t{1024}, std::uint64_t{64} << 20));
@@ -174,8 +186,8 @@ int run(int argc, char** argv) {
     writer.compression = mcap::compression_from_name(o.compression);
     // Every topic's schema is resolved before anything joins the domain.
     for (const std::string& topic : o.topics) schema_of(type_of(topic), naming);
-    mcap::TopicRecording recording(o.out, writer, std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                      std::chrono::duration<double>(o.chunk_age_s)));
+    mcap::TopicRecording recording(
+        o.out, writer, std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.chunk_age_s)));
     std::map<std::string, std::string> channel_of_wire;  // wire topic -> channel topic
     for (const std::string& topic : o.topics) channel_of_wire[dds::wire_topic_name(topic, naming)] = channel_topic_of(topic, naming);
 
@@ -212,7 +224,8 @@ int run(int argc, char** argv) {
     readers.clear();  // no callback records after this
     recording.close();
     const auto s = recording.statistics();
-    spdlog::info("{}: {} messages in {} chunks, {:.1f} MB", o.out, s.message_count, s.chunk_count, static_cast<double>(s.file_bytes) * 1e-6);
+    spdlog::info("{}: {} messages in {} chunks, {:.1f} MB", o.out, s.message_count, s.chunk_count,
+                 static_cast<double>(s.file_bytes) * 1e-6);
     return 0;
   });
 }

@@ -19,8 +19,8 @@
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/recorded_agent_frames.h"
-#include "mcap/mcap_reader.h"
 #include "dds/status_publisher.h"
+#include "mcap/mcap_reader.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
 namespace roadcast {
@@ -38,14 +38,15 @@ struct Source {
   std::string id;
   const core::Scene* scene;
   std::int64_t origin_ns = 0;
-  std::size_t next = 0;       // next frame to send
+  std::size_t next = 0;  // next frame to send
   std::uint64_t sequence = 0;
   std::int64_t loop_offset_ns = 0;  // added to recorded stamps on later loops, so they keep rising
 };
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-replay: publishes rc/agents from datasets or synthetic traffic. Each scene (file) is one "
-               "source, named after its file; all play at once."};
+  CLI::App app{
+      "roadcast-replay: publishes rc/agents from datasets or synthetic traffic. Each scene (file) is one "
+      "source, named after its file; all play at once."};
   dds::CommonOptions common;
   std::vector<std::string> paths;
   bool synthetic = false, loop = false, recorded_stamps = false;
@@ -70,8 +71,7 @@ int run(int argc, char** argv) {
   app.add_option("--agents", agents, "Synthetic: agents per scene")->check(CLI::Range(1, 100000));
   app.add_option("--seed", seed, "Synthetic: seed");
   app.add_option("--duration", duration_s, "Synthetic: seconds per scene")->check(CLI::PositiveNumber);
-  app.add_option("--format", format_name, "Dataset format instead of detection")
-      ->check(CLI::IsMember(data::dataset_format_names()));
+  app.add_option("--format", format_name, "Dataset format instead of detection")->check(CLI::IsMember(data::dataset_format_names()));
   app.add_option("--rate", rate, "Pace as a multiple of the recorded one; 0 = as fast as possible")->check(CLI::NonNegativeNumber);
   app.add_flag("--loop", loop, "Start over at the end");
   app.add_option("--max-frames", max_frames, "Stop after this many frames in all (0 = no limit)")->check(CLI::NonNegativeNumber);
@@ -79,8 +79,7 @@ int run(int argc, char** argv) {
   app.add_option("--source-prefix", source_prefix, "Put this before every source id (tell runs apart)");
   app.add_flag("--recorded-stamps", recorded_stamps,
                "Keep the recorded stamps (default: stamp each frame with the wall clock as it is sent)");
-  app.add_option("--wait-subscribers", wait_subscribers, "Wait for this many subscribers before sending")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--wait-subscribers", wait_subscribers, "Wait for this many subscribers before sending")->check(CLI::NonNegativeNumber);
   app.add_option("--wait-timeout", wait_timeout_s, "Seconds to wait for them")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-replay", common);
@@ -121,8 +120,7 @@ int run(int argc, char** argv) {
                      report.errors.empty() ? "" : ", the first: " + report.errors.front());
       }
     }
-    scenes.erase(std::remove_if(scenes.begin(), scenes.end(), [](const PlayedScene& s) { return s.scene.frames.empty(); }),
-                 scenes.end());
+    scenes.erase(std::remove_if(scenes.begin(), scenes.end(), [](const PlayedScene& s) { return s.scene.frames.empty(); }), scenes.end());
     if (scenes.size() > max_scenes) {
       spdlog::warn("{} scenes; playing the first {} (--max-scenes)", scenes.size(), max_scenes);
       scenes.resize(max_scenes);

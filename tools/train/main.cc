@@ -12,13 +12,13 @@
 #include <google/protobuf/text_format.h>
 #include <spdlog/spdlog.h>
 
+#include "common/dataset_options.h"
 #include "core/config_check.h"
 #include "core/program_setup.h"
 #include "core/progress_bar.h"
 #include "core/resident_heap.h"
 #include "core/text_file.h"
 #include "core/text_proto.h"
-#include "common/dataset_options.h"
 #include "data/dataset_selection.h"
 #include "learned/trainer.h"
 #include "nn/model_file.h"
@@ -40,7 +40,8 @@ std::string format_errors(const learned::ValidationScore& score) {
 int run(int argc, char** argv) {
   CLI::App app{
       "Trains stream 1 (LSTM encoder over agent-centric positions, K trajectory modes with probabilities, each a "
-      "bivariate Gaussian per future step, anchored winner takes all, optionally with the spectral-cluster regularizer) or stream 2 (LSTM encoder-decoder over each agent's spectral "
+      "bivariate Gaussian per future step, anchored winner takes all, optionally with the spectral-cluster regularizer) or stream 2 (LSTM "
+      "encoder-decoder over each agent's spectral "
       "coordinates) on the training split of a dataset, or on the synthetic generator by default; or the behavior "
       "classifier (a perceptron from each agent's driving against the traffic around it to its style) on synthetic scenes, "
       "free flow and dense. Writes the model of the lowest validation score (stream1.select_best_by: the NLL or an error "
@@ -80,7 +81,10 @@ int run(int argc, char** argv) {
     config::TrainingSchedule& schedule = *config.mutable_schedule();
     if (steps) schedule.set_steps(*steps);
     if (time_budget_s) schedule.set_time_budget_s(*time_budget_s);
-    if (stream) config.set_stream(*stream == 3 ? config::TrainConfig::BEHAVIOR : *stream == 2 ? config::TrainConfig::STREAM2 : config::TrainConfig::STREAM1);
+    if (stream)
+      config.set_stream(*stream == 3   ? config::TrainConfig::BEHAVIOR
+                        : *stream == 2 ? config::TrainConfig::STREAM2
+                                       : config::TrainConfig::STREAM1);
     core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
     spdlog::info("reading {}", data_config.path().empty() ? "the synthetic generator" : data_config.path(0));
@@ -100,11 +104,11 @@ int run(int argc, char** argv) {
     const std::string loss_name = prepared.validation_loss_name;
     const auto result = trainer.train(
         [&](const learned::TrainingProgress& p) {
-          bar.update(p.step, p.steps,
-                     fmt::format("step {}/{} {} {:.4f} val {} {:.4f}{} {}", p.step, p.steps, p.warm_up ? "warm-up" : loss_name,
-                                 p.loss, loss_name, p.validation.loss, format_errors(p.validation),
-                                 core::ProgressBar::format_duration(p.elapsed_s)),
-                     p.eta_s);
+          bar.update(
+              p.step, p.steps,
+              fmt::format("step {}/{} {} {:.4f} val {} {:.4f}{} {}", p.step, p.steps, p.warm_up ? "warm-up" : loss_name, p.loss, loss_name,
+                          p.validation.loss, format_errors(p.validation), core::ProgressBar::format_duration(p.elapsed_s)),
+              p.eta_s);
         },
         [&](const model::ModelFile& checkpoint) { nn::write_model_file(checkpoint_path, checkpoint); });
     bar.finish();
@@ -119,7 +123,8 @@ int run(int argc, char** argv) {
         fold_bar = std::make_unique<core::ProgressBar>(fmt::format("calibration fold {}/{}", fold + 1, folds));
         bar_fold = fold;
       }
-      fold_bar->update(p.step, p.steps, fmt::format("step {}/{} {}", p.step, p.steps, core::ProgressBar::format_duration(p.elapsed_s)), p.eta_s);
+      fold_bar->update(p.step, p.steps, fmt::format("step {}/{} {}", p.step, p.steps, core::ProgressBar::format_duration(p.elapsed_s)),
+                       p.eta_s);
     });
     if (fold_bar) fold_bar->finish();
     for (const std::string& note : notes) spdlog::info("{}", note);
@@ -139,10 +144,10 @@ int run(int argc, char** argv) {
     add_metric("training_steps", "train", result.steps_done);
     add_metric("training_sequences_per_s", "train", result.samples_per_s);
     nn::write_model_file(out_path, file);
-    spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, kept step {} by {}: validation {} {:.4f}{}", out_path,
-                 model_id, result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s,
-                 result.best_step, prepared.task->selected_by().empty() ? loss_name : prepared.task->selected_by(), loss_name,
-                 result.best_validation.loss, format_errors(result.best_validation));
+    spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, kept step {} by {}: validation {} {:.4f}{}", out_path, model_id,
+                 result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s, result.best_step,
+                 prepared.task->selected_by().empty() ? loss_name : prepared.task->selected_by(), loss_name, result.best_validation.loss,
+                 format_errors(result.best_validation));
     if (!curves_dir.empty()) {
       std::filesystem::create_directories(curves_dir);
       core::write_text_file(curves_dir + "/loss.svg", train::loss_curve_plot(result.curve, loss_name, result.best_step));

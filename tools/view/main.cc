@@ -43,7 +43,8 @@ struct ViewOptions {
 };
 
 std::vector<websocket::Channel> channels() {
-  return {{kSceneChannel, "/roadcast/scene", "json", "foxglove.SceneUpdate", view_files::text("schemas/scene_update.schema.json"), "jsonschema"},
+  return {{kSceneChannel, "/roadcast/scene", "json", "foxglove.SceneUpdate", view_files::text("schemas/scene_update.schema.json"),
+           "jsonschema"},
           {kStatusChannel, "/roadcast/status", "json", "roadcast_msgs/msg/ServiceStatus",
            view_files::text("schemas/service_status.schema.json"), "jsonschema"}};
 }
@@ -106,9 +107,10 @@ class ViewedTopic {
 };
 
 int run(int argc, char** argv) {
-  CLI::App app{"roadcast-view: RoadCast live, for Foxglove and for a browser. Serves the Foxglove WebSocket protocol "
-               "(foxglove.websocket.v1: /roadcast/scene as foxglove.SceneUpdate, /roadcast/status) and, on the same port, "
-               "a page of its own (http://ADDRESS:PORT/) drawing the same stream with every stage's health."};
+  CLI::App app{
+      "roadcast-view: RoadCast live, for Foxglove and for a browser. Serves the Foxglove WebSocket protocol "
+      "(foxglove.websocket.v1: /roadcast/scene as foxglove.SceneUpdate, /roadcast/status) and, on the same port, "
+      "a page of its own (http://ADDRESS:PORT/) drawing the same stream with every stage's health."};
   dds::CommonOptions common;
   ViewOptions o;
   dds::add_common_options(app, common, "roadcast-view");
@@ -142,16 +144,15 @@ int run(int argc, char** argv) {
     Viewer viewer(o.limits, server);
 
     dds::DdsParticipant participant = common.participant();
-    ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic,
-                                                                [&](const auto& s) { viewer.process(s); });
+    ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic, [&](const auto& s) { viewer.process(s); });
     ViewedTopic<rc::TrafficGraph, rc::TrafficGraphPubSubType> graph(participant, dds::kGraphTopic,
-                                                                   [&](const auto& s) { viewer.process(s); });
+                                                                    [&](const auto& s) { viewer.process(s); });
     ViewedTopic<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic,
-                                                                                   [&](const auto& s) { viewer.process(s); });
+                                                                                    [&](const auto& s) { viewer.process(s); });
     ViewedTopic<rc::BehaviorForecast, rc::BehaviorForecastPubSubType> behavior(participant, dds::kBehaviorTopic,
-                                                                              [&](const auto& s) { viewer.process(s); });
+                                                                               [&](const auto& s) { viewer.process(s); });
     ViewedTopic<rc::ServiceStatus, rc::ServiceStatusPubSubType> status(participant, dds::kStatusTopic,
-                                                                      [&](const auto& s) { viewer.status(s); });
+                                                                       [&](const auto& s) { viewer.status(s); });
     spdlog::info("roadcast-view on domain {} ({}): http://{}:{}/ and ws://{}:{} (foxglove.websocket.v1)", common.domain,
                  common.profile_path(), o.server.address, server.port(), o.server.address, server.port());
 
