@@ -25,9 +25,12 @@ if(ROADCAST_FUZZ)
   # The networks' arithmetic reads no input: comparisons traced in its loops only slow the fuzzers.
   target_compile_options(roadcast_nn PRIVATE -fno-sanitize-coverage=trace-cmp)
 endif()
-roadcast_module(learned roadcast_nn roadcast_forecast roadcast_data roadcast_graph roadcast_cluster roadcast_behavior fmt::fmt)
+# Inference: the learned models read from their files and the predictors the services run. What
+# trains them (samples, tasks, the trainer, calibration, cluster targets) is roadcast_train, and the
+# dataset readers and the simulator roadcast_data: neither is linked into a service.
+roadcast_module(learned roadcast_nn roadcast_forecast roadcast_behavior roadcast_core fmt::fmt)
 roadcast_module(eval roadcast_learned roadcast_data roadcast_offline fmt::fmt)
-roadcast_module(train roadcast_eval roadcast_learned fmt::fmt)
+roadcast_module(train roadcast_eval roadcast_learned roadcast_data roadcast_graph roadcast_cluster roadcast_offline fmt::fmt)
 find_package(nlohmann_json REQUIRED)
 # MCAP files, written and read from the specification (mcap.dev/spec); zstd chunks when Debian's
 # libzstd is there (optional), CRC32 from zlib.

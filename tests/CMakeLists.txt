@@ -40,8 +40,8 @@ roadcast_test(model_file_test roadcast_nn)
 roadcast_test(encoder_decoder_test roadcast_nn roadcast_forecast roadcast_data)
 roadcast_test(agent_frame_test roadcast_forecast)
 roadcast_test(forecast_stages_test roadcast_forecast roadcast_behavior)
-roadcast_test(stream1_test roadcast_learned roadcast_eval)
-roadcast_test(stream2_test roadcast_learned)
+roadcast_test(stream1_test roadcast_train)
+roadcast_test(stream2_test roadcast_train)
 roadcast_test(eval_test roadcast_eval)
 roadcast_test(train_test roadcast_train)
 roadcast_test(loadtest_test roadcast_loadtest)
@@ -69,7 +69,7 @@ function(roadcast_process_test name libraries)
 endfunction()
 
 roadcast_process_test(graph_service_test "" TIMEOUT 120)
-roadcast_process_test(pipeline_test roadcast_learned TIMEOUT 120)
+roadcast_process_test(pipeline_test roadcast_train TIMEOUT 120)
 roadcast_process_test(secured_test "" TIMEOUT 180)
 roadcast_process_test(health_test "" TIMEOUT 120)
 roadcast_process_test(qos_profiles_test "" TIMEOUT 120)
@@ -129,6 +129,14 @@ add_test(NAME Build.TheProgramsUseNoInstructionBeyondTheirTarget
                  $<TARGET_FILE:roadcast-graph> $<TARGET_FILE:roadcast-trajectory> $<TARGET_FILE:roadcast-spectral>
                  $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware> $<TARGET_FILE:roadcast-replay>)
 set_tests_properties(Build.TheProgramsUseNoInstructionBeyondTheirTarget PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# The services link inference only (roadcast_learned): not the training code, the readers and
+# the simulator, the evaluation, the reports or k-means, by their link lines and their symbols.
+add_test(NAME Build.TheServicesLinkInferenceOnly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/inference_only_test.sh ${PROJECT_BINARY_DIR}/services/link_closure.txt
+                 $<TARGET_FILE:roadcast-train>
+                 $<TARGET_FILE:roadcast-graph> $<TARGET_FILE:roadcast-trajectory> $<TARGET_FILE:roadcast-spectral>
+                 $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware>)
 
 # The Debian package: lintian, then installed, started, fed, stopped and purged in a clean root
 # booted by systemd-nspawn (root, which CI has; skipped without it).

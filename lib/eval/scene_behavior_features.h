@@ -16,7 +16,6 @@
 #include "core/scene.h"
 #include "data/driver_style.h"
 #include "inspect_config.pb.h"
-#include "learned/behavior_task.h"
 
 namespace roadcast::eval {
 
@@ -41,11 +40,5 @@ class SceneBehaviorFeatures {
   int observed_steps_;
   std::map<std::pair<std::int64_t, core::AgentId>, ObservedThetaRates> theta_;
 };
-
-// Training samples of synthetic scenes: every agent with a known style at every stride-th frame
-// that ends a full observed window, labelled by its style.
-std::vector<learned::BehaviorSample> style_samples(const std::vector<core::Scene>& scenes,
-                                                   const std::map<std::string, std::map<core::AgentId, data::DriverStyle>>& styles,
-                                                   const config::InspectConfig& graph_stage, int observed_steps, int stride);
 
 }  // namespace roadcast::eval

@@ -136,24 +136,14 @@ model::ModelFile Stream1Model::to_file() {
   return f;
 }
 
-void Stream1Model::fit_normalization(const std::vector<Stream1Sample>& samples) {
-  if (samples.empty()) throw std::invalid_argument("fit_normalization: no samples");
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(input_mean_.size()), sq = sum;
-  double count = 0, out_sq = 0, out_count = 0;
-  for (const Stream1Sample& sample : samples) {
-    const Stream1Observation& o = sample.observation;
-    sum += o.inputs.rowwise().sum();
-    sq += o.inputs.cwiseAbs2().rowwise().sum();
-    count += static_cast<double>(o.inputs.cols());
-    for (int s = 0; s < geometry_.predicted_steps; ++s) {
-      out_sq += (sample.target_m.col(s) - reference_m(o, geometry_, s)).squaredNorm();
-      out_count += 2;
-    }
+void Stream1Model::set_normalization(const Stream1Normalization& normalization) {
+  if (normalization.input_mean.size() != input_mean_.size() || normalization.input_std.size() != input_std_.size()) {
+    throw std::invalid_argument("set_normalization: " + std::to_string(normalization.input_mean.size()) + " features, the model has " +
+                                std::to_string(input_mean_.size()));
   }
-  input_mean_ = sum / count;
-  // A constant feature (the last position is always the origin) keeps std 1 rather than 0.
-  input_std_ = (sq / count - input_mean_.cwiseAbs2()).cwiseMax(0).cwiseSqrt().unaryExpr([](double v) { return v > 1e-9 ? v : 1.0; });
-  output_scale_m_ = std::max(std::sqrt(out_sq / out_count), 1e-3);
+  input_mean_ = normalization.input_mean;
+  input_std_ = normalization.input_std;
+  output_scale_m_ = normalization.output_scale_m;
 }
 
 void Stream1Model::set_normalization_from(const Stream1Model& other) {

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "learned/stream1_features.h"
-#include "learned/stream1_sample.h"
 #include "model.pb.h"
 #include "nn/lstm_encoder_decoder.h"
 
@@ -21,6 +20,12 @@ namespace roadcast::learned {
 
 inline constexpr const char* kStream1Kind = "stream1-lstm-encoder-decoder";
 inline constexpr int kGaussianOutputs = 5;  // per mode and step: mu_x, mu_y, log sigma_x, log sigma_y, raw rho
+
+// Input mean and std per feature, and the scale of the outputs (metres per raw unit).
+struct Stream1Normalization {
+  Eigen::VectorXd input_mean, input_std;
+  double output_scale_m = 1.0;
+};
 
 struct Stream1Network {
   int hidden_size = 48;
@@ -37,8 +42,8 @@ class Stream1Model {
   // Architecture, normalization and weights; the caller adds what it knows (id, dataset, metrics).
   model::ModelFile to_file();
 
-  // Input mean and std per feature, and the output scale, from the training samples.
-  void fit_normalization(const std::vector<Stream1Sample>& samples);
+  // What the inputs and outputs are scaled by (train::fit_normalization fits it to training samples).
+  void set_normalization(const Stream1Normalization& normalization);
   void set_normalization_from(const Stream1Model& other);
   // Per future step, the factor on every mode's sigmas (learned/sigma_calibration.h); 1 until set.
   void set_sigma_scale(const Eigen::VectorXd& scale);

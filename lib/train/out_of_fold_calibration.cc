@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "eval/trajectory_evaluation.h"
-#include "learned/sigma_calibration.h"
 #include "learned/stream1_model.h"
+#include "train/sigma_calibration.h"
 #include "train/training_setup.h"
 
 namespace roadcast::train {
@@ -35,7 +35,7 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
   fold_config.mutable_stream1()->set_calibration_folds(0);
   const data::WindowOptions options = training_window_options(config);
 
-  learned::MahalanobisPool pool(geometry.predicted_steps);
+  train::MahalanobisPool pool(geometry.predicted_steps);
   const auto dealt = calibration_folds(scenes.train, folds);
   for (std::size_t f = 0; f < dealt.size(); ++f) {
     data::SelectedScenes fold_scenes;
@@ -46,21 +46,21 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
     std::vector<core::Scene> held_out;
     for (std::size_t k = 0; k < scenes.train.size(); ++k) (in_fold[k] ? held_out : fold_scenes.train).push_back(scenes.train[k]);
     PreparedTraining prepared = prepare_training(fold_config, fold_scenes);
-    learned::Trainer trainer(fold_config.schedule(), *prepared.task);
-    const learned::TrainingResult result =
-        trainer.train([&](const learned::TrainingProgress& p) { progress(static_cast<int>(f), folds, p); }, [](const model::ModelFile&) {});
+    train::Trainer trainer(fold_config.schedule(), *prepared.task);
+    const train::TrainingResult result =
+        trainer.train([&](const train::TrainingProgress& p) { progress(static_cast<int>(f), folds, p); }, [](const model::ModelFile&) {});
     learned::Stream1Model fold_model = learned::Stream1Model::from_file(result.best);
-    pool.add(fold_model, learned::make_stream1_samples(eval::windows_of(held_out, options), geometry));
+    pool.add(fold_model, train::make_stream1_samples(eval::windows_of(held_out, options), geometry));
   }
   return {pool.correction(), pool.windows()};
 }
 
-std::vector<std::string> calibrate(const config::TrainConfig& config, const data::SelectedScenes& scenes, learned::TrainingTask& task,
+std::vector<std::string> calibrate(const config::TrainConfig& config, const data::SelectedScenes& scenes, train::TrainingTask& task,
                                    model::ModelFile& best, const FoldProgress& progress) {
   const int folds = config.stream1().calibration_folds();
   if (config.stream() != config::TrainConfig::STREAM1 || !config.stream1().calibrate_sigma() || folds == 0) return task.calibrate(best);
   const OutOfFoldCorrection c = out_of_fold_sigma_correction(config, scenes, learned::Stream1Model::from_file(best).geometry(), progress);
-  const Eigen::VectorXd scale = learned::apply_sigma_correction(best, c.factor);
+  const Eigen::VectorXd scale = train::apply_sigma_correction(best, c.factor);
   return {fmt::format(
       "sigma calibrated out of fold ({} folds of the {} training scenes, {} windows): x{:.2f} at the first step, x{:.2f} at the last",
       folds, scenes.train.size(), c.windows, scale(0), scale(scale.size() - 1))};

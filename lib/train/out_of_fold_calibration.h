@@ -18,8 +18,8 @@
 
 #include "data/dataset_selection.h"
 #include "learned/stream1_features.h"
-#include "learned/trainer.h"
-#include "learned/training_task.h"
+#include "train/trainer.h"
+#include "train/training_task.h"
 #include "train_config.pb.h"
 
 namespace roadcast::train {
@@ -29,7 +29,7 @@ namespace roadcast::train {
 // std::invalid_argument when there are fewer scenes than folds or fewer than two folds.
 std::vector<std::vector<std::size_t>> calibration_folds(const std::vector<core::Scene>& scenes, int folds);
 
-using FoldProgress = std::function<void(int fold, int folds, const learned::TrainingProgress&)>;
+using FoldProgress = std::function<void(int fold, int folds, const train::TrainingProgress&)>;
 
 struct OutOfFoldCorrection {
   Eigen::VectorXd factor;   // per predicted step, on the sigmas of models trained by the recipe
@@ -44,7 +44,7 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
 // What is fitted after training into the best model's file: for stream 1 with calibrate_sigma, the
 // sigma scale, out of fold when stream1.calibration_folds is 2 or more (above), otherwise on the
 // validation windows (the task's own calibrate()). Returns notes for the log.
-std::vector<std::string> calibrate(const config::TrainConfig& config, const data::SelectedScenes& scenes, learned::TrainingTask& task,
+std::vector<std::string> calibrate(const config::TrainConfig& config, const data::SelectedScenes& scenes, train::TrainingTask& task,
                                    model::ModelFile& best, const FoldProgress& progress);
 
 }  // namespace roadcast::train

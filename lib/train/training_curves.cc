@@ -29,7 +29,7 @@ eval::LineSeries best_marker(const std::vector<eval::LineSeries>& series, int be
 
 }  // namespace
 
-std::string loss_curve_plot(const std::vector<learned::CurvePoint>& curve, const std::string& loss_name, int best_step) {
+std::string loss_curve_plot(const std::vector<train::CurvePoint>& curve, const std::string& loss_name, int best_step) {
   eval::LineSeries train{"training " + loss_name, {}, {}}, validation{"validation " + loss_name, {}, {}};
   for (const auto& p : curve) {
     if (std::isfinite(p.train_loss)) {
@@ -44,7 +44,7 @@ std::string loss_curve_plot(const std::vector<learned::CurvePoint>& curve, const
   return eval::svg_line_plot("Training and validation loss", "optimizer step", loss_name, series);
 }
 
-std::string error_curve_plot(const std::vector<learned::CurvePoint>& curve, int best_step) {
+std::string error_curve_plot(const std::vector<train::CurvePoint>& curve, int best_step) {
   std::vector<eval::LineSeries> series;
   for (const auto& p : curve) {
     for (const auto& [name, value] : p.validation.errors) {

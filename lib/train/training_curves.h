@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "learned/trainer.h"
+#include "train/trainer.h"
 
 namespace roadcast::train {
 
 // loss_name: what the stream's loss is called ("nll", "mse"). best_step: the kept model's.
-std::string loss_curve_plot(const std::vector<learned::CurvePoint>& curve, const std::string& loss_name, int best_step);
+std::string loss_curve_plot(const std::vector<train::CurvePoint>& curve, const std::string& loss_name, int best_step);
 // Empty when no point carries errors.
-std::string error_curve_plot(const std::vector<learned::CurvePoint>& curve, int best_step);
+std::string error_curve_plot(const std::vector<train::CurvePoint>& curve, int best_step);
 
 }  // namespace roadcast::train

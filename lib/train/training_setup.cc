@@ -9,26 +9,26 @@
 
 #include "eval/constant_velocity_fit.h"
 #include "eval/trajectory_evaluation.h"
-#include "learned/cluster_targets.h"
-#include "learned/scene_embeddings.h"
-#include "learned/stream1_task.h"
-#include "learned/stream2_task.h"
 #include "nn/model_file.h"
 #include "train/behavior_training.h"
+#include "train/cluster_targets.h"
+#include "train/scene_embeddings.h"
+#include "train/stream1_task.h"
+#include "train/stream2_task.h"
 
 namespace roadcast::train {
 namespace {
 
-std::map<std::string, learned::SceneEmbeddings> embeddings_of(const std::vector<core::Scene>& scenes, const config::GraphConfig& graph,
-                                                              const config::SpectrumConfig& spectrum) {
-  std::map<std::string, learned::SceneEmbeddings> out;
-  for (const core::Scene& s : scenes) out[s.name] = learned::scene_embeddings(s, graph, spectrum);
+std::map<std::string, train::SceneEmbeddings> embeddings_of(const std::vector<core::Scene>& scenes, const config::GraphConfig& graph,
+                                                            const config::SpectrumConfig& spectrum) {
+  std::map<std::string, train::SceneEmbeddings> out;
+  for (const core::Scene& s : scenes) out[s.name] = train::scene_embeddings(s, graph, spectrum);
   return out;
 }
 
 // Stream 2's forecast spectral coordinates for every window.
-learned::SpectralForecast learned_spectral_forecast(const std::string& path, const std::vector<data::TrajectoryWindow>& windows,
-                                                    const std::vector<core::Scene>& scenes, const config::SpectralRegularizationConfig& r) {
+train::SpectralForecast learned_spectral_forecast(const std::string& path, const std::vector<data::TrajectoryWindow>& windows,
+                                                  const std::vector<core::Scene>& scenes, const config::SpectralRegularizationConfig& r) {
   const model::ModelFile file = nn::read_model_file(path);
   auto model = std::make_shared<learned::Stream2Model>(learned::Stream2Model::from_file(file));
   if (model->k() != static_cast<int>(r.spectrum().k()) || model->k() < 2) {
@@ -38,7 +38,7 @@ learned::SpectralForecast learned_spectral_forecast(const std::string& path, con
   if (model->predicted_steps() < windows.front().future_m.cols() || model->observed_steps() > windows.front().observed_m.cols()) {
     throw std::runtime_error(path + ": stream 2's window does not fit these windows");
   }
-  const auto samples = learned::make_stream2_samples(windows, embeddings_of(scenes, r.graph(), r.spectrum()));
+  const auto samples = train::make_stream2_samples(windows, embeddings_of(scenes, r.graph(), r.spectrum()));
   auto forecasts = std::make_shared<std::vector<Eigen::MatrixXd>>(samples.size());
   std::vector<Eigen::MatrixXd> observed(samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) observed[k] = samples[k].observed.rightCols(model->observed_steps());
@@ -101,15 +101,15 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
 
   if (config.stream() == config::TrainConfig::STREAM2) {
     const auto& s2 = config.stream2();
-    auto train = learned::make_stream2_samples(train_windows, embeddings_of(scenes.train, s2.graph(), s2.spectrum()));
-    auto validation = learned::make_stream2_samples(validation_windows, embeddings_of(scenes.validation, s2.graph(), s2.spectrum()));
-    const double persistence = learned::Stream2Task::persistence_squared_error(validation);
+    auto train = train::make_stream2_samples(train_windows, embeddings_of(scenes.train, s2.graph(), s2.spectrum()));
+    auto validation = train::make_stream2_samples(validation_windows, embeddings_of(scenes.validation, s2.graph(), s2.spectrum()));
+    const double persistence = train::Stream2Task::persistence_squared_error(validation);
     out.notes.push_back(
         fmt::format("stream 2 on k = {} spectral coordinates; persistence's validation MSE {:.5f}", s2.spectrum().k(), persistence));
     out.validation_metrics.emplace_back("persistence_mse", persistence);
     learned::Stream2Model model(static_cast<int>(s2.spectrum().k()), data.observed_steps(), data.predicted_steps(), step_s,
                                 s2.hidden_size(), decoder_kind(s2.decoder()), config.schedule().seed());
-    out.task = std::make_unique<learned::Stream2Task>(std::move(model), std::move(train), std::move(validation));
+    out.task = std::make_unique<train::Stream2Task>(std::move(model), std::move(train), std::move(validation));
     out.label = "stream 2";
     out.validation_loss_name = "mse";
     return out;
@@ -130,13 +130,13 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     out.notes.push_back(fmt::format("constant-velocity reference: k = {} (lowest training ADE, {:.3f} m)", geometry.velocity_steps,
                                     fit.train_ade_m[static_cast<std::size_t>(geometry.velocity_steps - 1)]));
   }
-  auto train = learned::make_stream1_samples(train_windows, geometry);
+  auto train = train::make_stream1_samples(train_windows, geometry);
   const auto& r = s1.regularization();
   if (r.enabled()) {
     const bool learned_s2 = r.stream2() == config::SpectralRegularizationConfig::LEARNED;
-    const learned::SpectralForecast forecast = learned_s2 ? learned_spectral_forecast(r.stream2_model(), train_windows, scenes.train, r)
-                                                          : learned::persistence_spectral_forecast();
-    const auto stats = learned::attach_cluster_targets(train, train_windows, scenes.train, r.graph(), r.spectrum(), forecast, r);
+    const train::SpectralForecast forecast =
+        learned_s2 ? learned_spectral_forecast(r.stream2_model(), train_windows, scenes.train, r) : train::persistence_spectral_forecast();
+    const auto stats = train::attach_cluster_targets(train, train_windows, scenes.train, r.graph(), r.spectrum(), forecast, r);
     out.notes.push_back(
         fmt::format("spectral-cluster regularization ({}, b1 {}, b2 {}, stream 2: {}): {} of {} sample-steps in a "
                     "cluster of two or more (mean size {:.1f})",
@@ -148,7 +148,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   if (s1.mirror()) {
     const std::size_t recorded = train.size();
     train.reserve(2 * recorded);
-    for (std::size_t k = 0; k < recorded; ++k) train.push_back(learned::mirrored(train[k], geometry));
+    for (std::size_t k = 0; k < recorded; ++k) train.push_back(train::mirrored(train[k], geometry));
     out.notes.push_back(fmt::format("mirrored: {} training samples, half of them mirrored across the heading", train.size()));
   }
   if (s1.neighbours() > 0 && s1.neighbour_dropout() > 0.0) {
@@ -157,17 +157,17 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     std::size_t dropped = 0;
     for (auto& sample : train) {
       if (!drop(rng)) continue;
-      sample = learned::without_neighbours(sample, geometry);
+      sample = train::without_neighbours(sample, geometry);
       ++dropped;
     }
     out.notes.push_back(fmt::format("neighbour dropout: {} of {} training samples without their neighbours", dropped, train.size()));
   }
   learned::Stream1Model model(geometry, network, config.schedule().seed());
-  model.fit_normalization(train);
-  out.task = std::make_unique<learned::Stream1Task>(
-      std::move(model), std::move(train), learned::make_stream1_samples(validation_windows, geometry), r,
-      learned::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(), s1.calibrate_sigma(),
-                            selection_error(s1.select_best_by())});
+  model.set_normalization(train::fit_normalization(train, model.geometry()));
+  out.task =
+      std::make_unique<train::Stream1Task>(std::move(model), std::move(train), train::make_stream1_samples(validation_windows, geometry), r,
+                                           train::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(),
+                                                               s1.calibrate_sigma(), selection_error(s1.select_best_by())});
   out.label = "stream 1";
   out.validation_loss_name = "nll";
   return out;

@@ -12,13 +12,13 @@
 
 #include "data/dataset_selection.h"
 #include "data/trajectory_window.h"
-#include "learned/training_task.h"
+#include "train/training_task.h"
 #include "train_config.pb.h"
 
 namespace roadcast::train {
 
 struct PreparedTraining {
-  std::unique_ptr<learned::TrainingTask> task;
+  std::unique_ptr<train::TrainingTask> task;
   std::string label;                                               // "stream 1", "stream 2", "behavior"
   std::string validation_loss_name;                                // "nll", "mse", "cross_entropy"
   std::vector<std::string> notes;                                  // for the log

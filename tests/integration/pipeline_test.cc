@@ -32,6 +32,7 @@
 #include "nn/model_file.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "security/keystore.h"
+#include "train/stream1_sample.h"
 
 namespace roadcast {
 namespace {
@@ -395,7 +396,7 @@ TEST(Pipeline, ShardedWorkersWithGraphContextForecastAsOne) {
   g.neighbour_radius_m = 30.0;
   const auto windows = data::make_windows(data::generate_synthetic_scene(sc).scene, {20, 30, 5, g.neighbour_radius_m});
   learned::Stream1Model model(g, {16, 6, nn::DecoderKind::kDirect}, 3);
-  model.fit_normalization(learned::make_stream1_samples(windows, g));
+  model.set_normalization(train::fit_normalization(train::make_stream1_samples(windows, g), model.geometry()));
   model::ModelFile file = model.to_file();
   file.set_model_id("stream1-context-untrained");
   const std::string path = ::testing::TempDir() + "/stream1-context.rcmodel";

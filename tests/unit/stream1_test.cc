@@ -10,18 +10,18 @@
 #include "eval/trajectory_evaluation.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "gradient_check.h"
-#include "learned/cluster_targets.h"
 #include "learned/fallback_predictor.h"
-#include "learned/sigma_calibration.h"
 #include "learned/stream1_inference.h"
 #include "learned/stream1_predictor.h"
-#include "learned/stream1_task.h"
-#include "learned/trainer.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "nn/gaussian_head.h"
 #include "nn/model_file.h"
 #include "nn/optimizer.h"
 #include "nn/softmax.h"
+#include "train/cluster_targets.h"
+#include "train/sigma_calibration.h"
+#include "train/stream1_task.h"
+#include "train/trainer.h"
 
 namespace roadcast::learned {
 namespace {
@@ -85,7 +85,7 @@ TEST(Stream1Features, StepsPerInputStacksConsecutiveStepsOldestLeftOut) {
     EXPECT_EQ(b.inputs.col(e).tail(4), a.inputs.col(2 + 2 * e));
   }
   EXPECT_EQ(b.velocity_mps, a.velocity_mps);
-  const Stream1Sample m = mirrored(Stream1Sample{b, Eigen::Matrix2Xd::Zero(2, 3)}, two);
+  const train::Stream1Sample m = train::mirrored(train::Stream1Sample{b, Eigen::Matrix2Xd::Zero(2, 3)}, two);
   for (const int r : {1, 3, 5, 7}) EXPECT_EQ(m.observation.inputs.row(r), -b.inputs.row(r)) << "row " << r << " is a y";
   for (const int r : {0, 2, 4, 6}) EXPECT_EQ(m.observation.inputs.row(r), b.inputs.row(r));
   Stream1Geometry too_many = one;
@@ -133,7 +133,7 @@ TEST(Stream1Features, NeighbourSlotsHoldRelativePositionAndMotionNearestFirst) {
     }
     EXPECT_EQ(third, Eigen::VectorXd::Zero(5)) << "30 m off: the slot stays empty";
   }
-  const Stream1Sample m = mirrored(Stream1Sample{o, Eigen::Matrix2Xd::Zero(2, 3)}, g);
+  const train::Stream1Sample m = train::mirrored(train::Stream1Sample{o, Eigen::Matrix2Xd::Zero(2, 3)}, g);
   for (int r = 0; r < 23; ++r) {
     const bool lateral = r < 8 ? (r % 4 == 1 || r % 4 == 3) : ((r - 8) % 5 == 1 || (r - 8) % 5 == 3);
     EXPECT_EQ(lateral_input(g, r), lateral) << "row " << r;
@@ -152,22 +152,22 @@ class Stream1Decoders : public ::testing::TestWithParam<nn::DecoderKind> {};
 
 TEST_P(Stream1Decoders, WinnerTakesAllLossGradientChecks) {
   const Stream1Geometry g{4, 3, 0.1, 2, 2, true};
-  std::vector<Stream1Sample> samples;
+  std::vector<train::Stream1Sample> samples;
   std::mt19937_64 rng(3);
   std::normal_distribution<double> n;
   for (int k = 0; k < 5; ++k) {
     Eigen::Matrix2Xd obs = straight(4, 5.0 + k, 0.3 * k);
     for (Eigen::Index i = 0; i < obs.size(); ++i) obs.data()[i] += 0.05 * n(rng);
-    Stream1Sample s{observe(obs, g), 3.0 * Eigen::Matrix2Xd::Random(2, 3)};
+    train::Stream1Sample s{observe(obs, g), 3.0 * Eigen::Matrix2Xd::Random(2, 3)};
     samples.push_back(s);
   }
   Stream1Model model(g, net(3, 3, GetParam()), 7);
-  model.fit_normalization(samples);
-  ModeTraining anchored;
+  model.set_normalization(train::fit_normalization(samples, model.geometry()));
+  train::ModeTraining anchored;
   anchored.mode_loss_weight = 0.7;
   anchored.anchored = GetParam() == nn::DecoderKind::kDirect;
-  Stream1Task task(std::move(model), samples, {}, {}, anchored);
-  std::vector<const Stream1Sample*> batch;
+  train::Stream1Task task(std::move(model), samples, {}, {}, anchored);
+  std::vector<const train::Stream1Sample*> batch;
   for (const auto& s : samples) batch.push_back(&s);
   for (const bool warm_up : {true, false}) {
     for (nn::Parameter* p : task.parameters()) p->zero_grad();
@@ -190,19 +190,19 @@ INSTANTIATE_TEST_SUITE_P(Decoders, Stream1Decoders, ::testing::Values(nn::Decode
 // each, at about even odds.
 TEST(Stream1Task, TwoModesLearnAFork) {
   const Stream1Geometry g{5, 10, 0.1, 2, 1, true};
-  std::vector<Stream1Sample> samples;
+  std::vector<train::Stream1Sample> samples;
   for (int k = 0; k < 64; ++k) {
     const double side = k % 2 ? 1.0 : -1.0;
-    Stream1Sample s{observe(straight(5, 10.0, 0.0), g), Eigen::Matrix2Xd(2, 10)};
+    train::Stream1Sample s{observe(straight(5, 10.0, 0.0), g), Eigen::Matrix2Xd(2, 10)};
     for (int t = 0; t < 10; ++t) s.target_m.col(t) = Eigen::Vector2d(1.0 * (t + 1), side * 0.04 * (t + 1) * (t + 1));
     samples.push_back(s);
   }
-  std::vector<const Stream1Sample*> batch;
+  std::vector<const train::Stream1Sample*> batch;
   for (const auto& s : samples) batch.push_back(&s);
   const auto final_errors_m = [&](int modes) {
     Stream1Model model(g, net(8, modes), 5);
-    model.fit_normalization(samples);
-    Stream1Task task(std::move(model), samples, {});
+    model.set_normalization(train::fit_normalization(samples, model.geometry()));
+    train::Stream1Task task(std::move(model), samples, {});
     nn::Adam adam(task.parameters(), 1e-2);
     for (int step = 0; step < 400; ++step) {
       for (nn::Parameter* p : task.parameters()) p->zero_grad();
@@ -244,9 +244,9 @@ bool refused(model::ModelFile file, Edit edit) {
 TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   const auto windows = synthetic_windows(1, 6, 4);
-  const auto samples = make_stream1_samples(windows, g);
+  const auto samples = train::make_stream1_samples(windows, g);
   Stream1Model model(g, net(5), 2);
-  model.fit_normalization(samples);
+  model.set_normalization(train::fit_normalization(samples, model.geometry()));
   model::ModelFile file = model.to_file();
   file.set_model_id("round-trip");
   const std::string path = ::testing::TempDir() + "/stream1_round_trip.rcmodel";
@@ -280,7 +280,7 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   Stream1Geometry two = g;
   two.steps_per_input = 2;
   Stream1Model wide(two, net(5), 3);
-  wide.fit_normalization(make_stream1_samples(windows, two));
+  wide.set_normalization(train::fit_normalization(train::make_stream1_samples(windows, two), wide.geometry()));
   const Stream1Model wide_loaded = Stream1Model::from_file(wide.to_file());
   EXPECT_EQ(wide_loaded.geometry().steps_per_input, 2);
   EXPECT_EQ(wide_loaded.network().encoder().w().cols(), 8);
@@ -288,7 +288,7 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   context.neighbours = 2;
   context.neighbour_radius_m = 12.5;
   Stream1Model with_context(context, net(5), 3);
-  with_context.fit_normalization(make_stream1_samples(windows, context));
+  with_context.set_normalization(train::fit_normalization(train::make_stream1_samples(windows, context), with_context.geometry()));
   const model::ModelFile context_file = with_context.to_file();
   const Stream1Model context_loaded = Stream1Model::from_file(context_file);
   EXPECT_EQ(context_loaded.geometry().neighbours, 2);
@@ -320,9 +320,9 @@ TEST(Stream1Predictor, ServesGraphContextAsTrainedOnIt) {
   Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   g.neighbours = 3;
   g.neighbour_radius_m = 15.0;
-  const auto samples = make_stream1_samples(windows, g);
+  const auto samples = train::make_stream1_samples(windows, g);
   Stream1Model model(g, net(6), 5);
-  model.fit_normalization(samples);
+  model.set_normalization(train::fit_normalization(samples, model.geometry()));
   std::vector<const Stream1Observation*> batch;
   for (const auto& s : samples) batch.push_back(&s.observation);
   const auto out = model.forward(batch);
@@ -358,9 +358,9 @@ TEST(Stream1Predictor, ServesGraphContextAsTrainedOnIt) {
 // normalized on them.
 struct SmallModel {
   Stream1Geometry g{6, 4, 0.1, 3, 2, true};
-  std::vector<Stream1Sample> samples = make_stream1_samples(synthetic_windows(1, 6, 4), g);
+  std::vector<train::Stream1Sample> samples = train::make_stream1_samples(synthetic_windows(1, 6, 4), g);
   Stream1Model model{g, net(5), 2};
-  SmallModel() { model.fit_normalization(samples); }
+  SmallModel() { model.set_normalization(train::fit_normalization(samples, model.geometry())); }
 };
 
 // After calibration 86.5 % of the windows' true positions lie inside the most likely mode's 2-sigma
@@ -391,14 +391,14 @@ TEST(SigmaCalibration, TwoSigmaHoldsWhatAGaussianPromisesAtEveryStep) {
   };
   const std::vector<double> before = coverage(model);
   double off = 0;
-  for (double v : before) off = std::max(off, std::abs(v - kTwoSigmaCoverage));
+  for (double v : before) off = std::max(off, std::abs(v - train::kTwoSigmaCoverage));
   EXPECT_GT(off, 0.05) << "uncalibrated, the ellipses are off";
-  MahalanobisPool pool(4);
+  train::MahalanobisPool pool(4);
   pool.add(model, samples);
   const Eigen::VectorXd scale = model.sigma_scale().cwiseProduct(pool.correction());
   model.set_sigma_scale(scale);
   const std::vector<double> after = coverage(model);
-  for (int s = 0; s < 4; ++s) EXPECT_NEAR(after[static_cast<std::size_t>(s)], kTwoSigmaCoverage, 0.01) << "step " << s;
+  for (int s = 0; s < 4; ++s) EXPECT_NEAR(after[static_cast<std::size_t>(s)], train::kTwoSigmaCoverage, 0.01) << "step " << s;
   const Stream1Model loaded = Stream1Model::from_file(model.to_file());
   EXPECT_LT((loaded.sigma_scale() - scale).cwiseAbs().maxCoeff(), 1e-12);
   model::ModelFile short_scale = model.to_file();
@@ -410,7 +410,7 @@ TEST_P(Stream1Decoders, InferenceGivesWhatTheModelsForwardGivesToFloatPrecision)
   SmallModel small;
   const auto& samples = small.samples;
   Stream1Model model(small.g, net(5, 3, GetParam()), 2);
-  model.fit_normalization(samples);
+  model.set_normalization(train::fit_normalization(samples, model.geometry()));
   ASSERT_GE(samples.size(), 8u);
   Stream1Inference inference(model);
   for (const std::size_t n : {std::size_t{8}, std::size_t{3}}) {
@@ -441,8 +441,8 @@ TEST_P(Stream1Decoders, InferenceGivesWhatTheModelsForwardGivesToFloatPrecision)
 TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   Stream1Model model(g, net(5), 2);
-  const auto samples = make_stream1_samples(synthetic_windows(1, 6, 4), g);
-  model.fit_normalization(samples);
+  const auto samples = train::make_stream1_samples(synthetic_windows(1, 6, 4), g);
+  model.set_normalization(train::fit_normalization(samples, model.geometry()));
   Stream1Predictor predictor(std::move(model), "m");
   Eigen::Matrix2Xd track = straight(8, 12.0, 0.0);
   track(1, 7) += 0.3;  // a swerve, so the forecast is not symmetric
@@ -497,26 +497,26 @@ config::TrainingSchedule small_schedule(int steps) {
 
 TEST(Trainer, Stream1LearnsAndResumesExactlyFromACheckpoint) {
   const Stream1Geometry g{8, 6, 0.1, 3, 2, true};
-  const auto train = make_stream1_samples(synthetic_windows(1, 8, 6), g);
-  const auto validation = make_stream1_samples(synthetic_windows(2, 8, 6), g);
+  const auto train = train::make_stream1_samples(synthetic_windows(1, 8, 6), g);
+  const auto validation = train::make_stream1_samples(synthetic_windows(2, 8, 6), g);
   auto make_task = [&] {
     Stream1Model m(g, net(8), 4);
-    m.fit_normalization(train);
-    return Stream1Task(std::move(m), train, validation);
+    m.set_normalization(train::fit_normalization(train, m.geometry()));
+    return train::Stream1Task(std::move(m), train, validation);
   };
-  Stream1Task whole_task = make_task();
+  train::Stream1Task whole_task = make_task();
   const double before = whole_task.validate().loss;
-  Trainer whole(small_schedule(90), whole_task);
+  train::Trainer whole(small_schedule(90), whole_task);
   std::vector<model::ModelFile> checkpoints;
-  const TrainingResult r = whole.train(nullptr, [&](const model::ModelFile& f) { checkpoints.push_back(f); });
+  const train::TrainingResult r = whole.train(nullptr, [&](const model::ModelFile& f) { checkpoints.push_back(f); });
   EXPECT_EQ(r.steps_done, 90);
   EXPECT_LT(r.best_validation_score, before - 1.0) << "validation NLL from " << before;
   ASSERT_GE(checkpoints.size(), 3u);
   const model::ModelFile& final_state = checkpoints.back();
 
   // Stop at step 30 (the first checkpoint), resume, and end exactly where the whole run ended.
-  Stream1Task resumed_task = make_task();
-  Trainer resumed(small_schedule(90), resumed_task);
+  train::Stream1Task resumed_task = make_task();
+  train::Trainer resumed(small_schedule(90), resumed_task);
   resumed.resume(checkpoints.front());
   std::vector<model::ModelFile> later;
   resumed.train(nullptr, [&](const model::ModelFile& f) { later.push_back(f); });
@@ -524,8 +524,8 @@ TEST(Trainer, Stream1LearnsAndResumesExactlyFromACheckpoint) {
   EXPECT_EQ(nn::weights_checksum(later.back()), nn::weights_checksum(final_state)) << "the same weights, bit for bit";
   model::ModelFile not_a_checkpoint = r.best;
   not_a_checkpoint.clear_training_state();
-  Stream1Task other = make_task();
-  EXPECT_THROW(Trainer(small_schedule(90), other).resume(not_a_checkpoint), std::runtime_error);
+  train::Stream1Task other = make_task();
+  EXPECT_THROW(train::Trainer(small_schedule(90), other).resume(not_a_checkpoint), std::runtime_error);
 }
 
 // Selected by the most likely mode's FDE: the kept model is the curve's least, the curve has one
@@ -533,19 +533,19 @@ TEST(Trainer, Stream1LearnsAndResumesExactlyFromACheckpoint) {
 // predictor (float, world frame) on the same windows measures the same ADE and FDE.
 TEST(Trainer, KeepsTheModelOfTheLeastChosenErrorWithItsCurve) {
   const Stream1Geometry g{8, 6, 0.1, 3, 2, true};
-  const auto train = make_stream1_samples(synthetic_windows(1, 8, 6), g);
+  const auto train = train::make_stream1_samples(synthetic_windows(1, 8, 6), g);
   const auto validation_windows = synthetic_windows(2, 8, 6);
-  const auto validation = make_stream1_samples(validation_windows, g);
+  const auto validation = train::make_stream1_samples(validation_windows, g);
   Stream1Model m(g, net(8), 4);
-  m.fit_normalization(train);
-  ModeTraining by_fde;
+  m.set_normalization(train::fit_normalization(train, m.geometry()));
+  train::ModeTraining by_fde;
   by_fde.select_best_by = "fde_m";
-  Stream1Task task(std::move(m), train, validation, {}, by_fde);
-  const TrainingResult r = Trainer(small_schedule(90), task).train(nullptr, nullptr);
+  train::Stream1Task task(std::move(m), train, validation, {}, by_fde);
+  const train::TrainingResult r = train::Trainer(small_schedule(90), task).train(nullptr, nullptr);
   ASSERT_EQ(r.curve.size(), 3u) << "validations at steps 30, 60 and 90";
   double least = std::numeric_limits<double>::infinity();
   int least_step = 0;
-  for (const CurvePoint& p : r.curve) {
+  for (const train::CurvePoint& p : r.curve) {
     EXPECT_TRUE(std::isfinite(p.train_loss)) << "step " << p.step;
     ASSERT_EQ(p.validation.errors.size(), 3u);
     EXPECT_LE(p.validation.errors.at("min_fde_m"), p.validation.errors.at("fde_m") + 1e-12);
@@ -557,12 +557,12 @@ TEST(Trainer, KeepsTheModelOfTheLeastChosenErrorWithItsCurve) {
   EXPECT_EQ(r.best_validation_score, least);
   EXPECT_EQ(r.best_step, least_step);
 
-  Stream1Task kept(Stream1Model::from_file(r.best), train, validation);
-  ModeTraining by_nothing_measured;
+  train::Stream1Task kept(Stream1Model::from_file(r.best), train, validation);
+  train::ModeTraining by_nothing_measured;
   by_nothing_measured.select_best_by = "lateral_error_m";
-  Stream1Task unmeasured(Stream1Model::from_file(r.best), train, validation, {}, by_nothing_measured);
-  EXPECT_THROW(Trainer(small_schedule(90), unmeasured), std::invalid_argument);
-  const ValidationScore score = kept.validate();
+  train::Stream1Task unmeasured(Stream1Model::from_file(r.best), train, validation, {}, by_nothing_measured);
+  EXPECT_THROW(train::Trainer(small_schedule(90), unmeasured), std::invalid_argument);
+  const train::ValidationScore score = kept.validate();
   EXPECT_NEAR(score.errors.at("fde_m"), least, 1e-12) << "the file written is the model scored";
   Stream1Predictor served(Stream1Model::from_file(r.best), "kept");
   std::vector<std::deque<forecast::TrackSample>> tracks;
@@ -613,9 +613,9 @@ TEST(ClusterTargets, SpectralBisectionOfTheLastObservedGraph) {
   const auto windows = data::make_windows(scene, {6, 4, 100});
   ASSERT_EQ(windows.size(), 5u);
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
-  auto samples = make_stream1_samples(windows, g);
-  const auto stats =
-      attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(), persistence_spectral_forecast());
+  auto samples = train::make_stream1_samples(windows, g);
+  const auto stats = train::attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(),
+                                                   train::persistence_spectral_forecast());
   EXPECT_EQ(stats.steps_with_target, 4u * 4u) << "the chain's four cars at each of 4 steps";
   EXPECT_DOUBLE_EQ(stats.mean_cluster_size, 2.0);
   for (std::size_t k = 0; k < windows.size(); ++k) {
@@ -643,27 +643,28 @@ TEST(ClusterTargets, KMeansOnTheEigenvectorsWithinEachComponent) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   config::SpectrumConfig two;
   two.set_k(2);
-  auto bisected = make_stream1_samples(windows, g);
-  attach_cluster_targets(bisected, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast());
+  auto bisected = train::make_stream1_samples(windows, g);
+  train::attach_cluster_targets(bisected, windows, {scene}, config::GraphConfig(), two, train::persistence_spectral_forecast());
   config::SpectralRegularizationConfig kmeans;
   kmeans.set_clustering(config::SpectralRegularizationConfig::KMEANS_EIGENVECTORS);
-  auto clustered = make_stream1_samples(windows, g);
-  const auto stats =
-      attach_cluster_targets(clustered, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans);
+  auto clustered = train::make_stream1_samples(windows, g);
+  const auto stats = train::attach_cluster_targets(clustered, windows, {scene}, config::GraphConfig(), two,
+                                                   train::persistence_spectral_forecast(), kmeans);
   EXPECT_EQ(stats.steps_with_target, 4u * 4u);
   for (std::size_t k = 0; k < windows.size(); ++k) {
     EXPECT_EQ(clustered[k].cluster_valid, bisected[k].cluster_valid) << "agent " << windows[k].agent;
     EXPECT_EQ(clustered[k].cluster_centre_m, bisected[k].cluster_centre_m) << "agent " << windows[k].agent;
   }
   kmeans.set_clusters(4);
-  auto alone = make_stream1_samples(windows, g);
-  EXPECT_EQ(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), two, persistence_spectral_forecast(), kmeans)
-                .steps_with_target,
-            0u)
+  auto alone = train::make_stream1_samples(windows, g);
+  EXPECT_EQ(
+      train::attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), two, train::persistence_spectral_forecast(), kmeans)
+          .steps_with_target,
+      0u)
       << "four clusters of the four cars";
   config::SpectrumConfig one;
   one.set_k(1);
-  EXPECT_THROW(attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), one, persistence_spectral_forecast()),
+  EXPECT_THROW(train::attach_cluster_targets(alone, windows, {scene}, config::GraphConfig(), one, train::persistence_spectral_forecast()),
                std::invalid_argument)
       << "no Fiedler coordinate to cluster on";
 }
@@ -672,17 +673,18 @@ TEST(Stream1Task, RegularizedLossGradientChecks) {
   const core::Scene scene = chain_scene();
   const auto windows = data::make_windows(scene, {6, 4, 100});
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
-  auto samples = make_stream1_samples(windows, g);
-  attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(), persistence_spectral_forecast());
+  auto samples = train::make_stream1_samples(windows, g);
+  train::attach_cluster_targets(samples, windows, {scene}, config::GraphConfig(), config::SpectrumConfig(),
+                                train::persistence_spectral_forecast());
   config::SpectralRegularizationConfig r;
   r.set_enabled(true);
   r.set_b1(0.7);
   r.set_b2(1.3);
   Stream1Model m(g, net(3), 9);
-  m.fit_normalization(samples);
-  Stream1Task plain(Stream1Model::from_file(m.to_file()), samples, {});
-  Stream1Task task(std::move(m), samples, {}, r);
-  std::vector<const Stream1Sample*> batch;
+  m.set_normalization(train::fit_normalization(samples, m.geometry()));
+  train::Stream1Task plain(Stream1Model::from_file(m.to_file()), samples, {});
+  train::Stream1Task task(std::move(m), samples, {}, r);
+  std::vector<const train::Stream1Sample*> batch;
   for (const auto& s : samples) batch.push_back(&s);
   EXPECT_GT(task.loss(batch, false, true, false), plain.loss(batch, false, true, false) + 0.1) << "the term adds to the loss";
   EXPECT_EQ(task.loss(batch, false, false, false), plain.loss(batch, false, false, false)) << "and only the term";
@@ -696,7 +698,7 @@ TEST(Stream1Task, RegularizedLossGradientChecks) {
 TEST(FallbackPredictor, ShortTracksGetTheBaseline) {
   const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
   Stream1Model model(g, net(4), 2);
-  model.fit_normalization(make_stream1_samples(synthetic_windows(1, 6, 4), g));
+  model.set_normalization(train::fit_normalization(train::make_stream1_samples(synthetic_windows(1, 6, 4), g), model.geometry()));
   FallbackPredictor p(std::make_unique<Stream1Predictor>(std::move(model), "m"),
                       std::make_unique<forecast::ConstantVelocityPredictor>(forecast::ConstantVelocityParameters{}));
   const auto long_track = as_track(straight(8, 10, 0)), short_track = as_track(straight(2, 10, 0));

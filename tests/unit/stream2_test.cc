@@ -5,12 +5,12 @@
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
 #include "gradient_check.h"
-#include "learned/scene_embeddings.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/stream2_spectrum_predictor.h"
-#include "learned/stream2_task.h"
-#include "learned/trainer.h"
 #include "nn/model_file.h"
+#include "train/scene_embeddings.h"
+#include "train/stream2_task.h"
+#include "train/trainer.h"
 
 namespace roadcast::learned {
 namespace {
@@ -30,7 +30,8 @@ Data synthetic_stream2(std::uint64_t seed) {
   const core::Scene scene = data::generate_synthetic_scene(c).scene;
   Data d;
   d.windows = data::make_windows(scene, {8, 6, 4});
-  d.samples = make_stream2_samples(d.windows, {{scene.name, scene_embeddings(scene, config::GraphConfig(), config::SpectrumConfig())}});
+  d.samples = train::make_stream2_samples(d.windows,
+                                          {{scene.name, train::scene_embeddings(scene, config::GraphConfig(), config::SpectrumConfig())}});
   return d;
 }
 
@@ -44,7 +45,7 @@ TEST(Stream2Samples, TheAgentsAlignedCoordinatesOverItsWindow) {
   EXPECT_EQ(s.future.cols(), 6);
   // Column 0 is the component indicator 1/sqrt(n): positive for every agent, 1 for a lone one.
   for (const auto& x : d.samples) EXPECT_GT(x.observed(0, 0), 0.0);
-  EXPECT_THROW(make_stream2_samples(d.windows, {}), std::invalid_argument);
+  EXPECT_THROW(train::make_stream2_samples(d.windows, {}), std::invalid_argument);
 }
 
 TEST(Stream2Model, GradientCheckAndFileRoundTripWithEitherDecoder) {
@@ -53,7 +54,7 @@ TEST(Stream2Model, GradientCheckAndFileRoundTripWithEitherDecoder) {
     SCOPED_TRACE(nn::decoder_name(decoder));
     Stream2Model model(4, 8, 6, 0.1, 3, decoder, 5);
     std::vector<Stream2Sample> few(d.samples.begin(), d.samples.begin() + 3);
-    Stream2Task task(std::move(model), few, few);
+    train::Stream2Task task(std::move(model), few, few);
     std::vector<std::size_t> batch = {0, 1, 2};
     task.train_loss(batch, false, true);
     for (nn::Parameter* p : task.parameters()) {
@@ -66,7 +67,7 @@ TEST(Stream2Model, GradientCheckAndFileRoundTripWithEitherDecoder) {
     EXPECT_EQ(file.architecture().decoder(), nn::decoder_name(decoder));
     const std::string path = ::testing::TempDir() + "/stream2.rcmodel";
     nn::write_model_file(path, file);
-    Stream2Task loaded(Stream2Model::from_file(nn::read_model_file(path)), few, few);
+    train::Stream2Task loaded(Stream2Model::from_file(nn::read_model_file(path)), few, few);
     EXPECT_EQ(loaded.validate().loss, task.validate().loss);
     EXPECT_EQ(Stream2Model::from_file(file).decoder(), decoder);
     // A file from before the choice names no decoder: recurrent, and a direct one's weights misfit it.
@@ -88,7 +89,7 @@ TEST(Stream2Model, GradientCheckAndFileRoundTripWithEitherDecoder) {
 TEST(Stream2Task, TrainingLowersTheValidationErrorReproducibly) {
   const Data train = synthetic_stream2(1), validation = synthetic_stream2(2);
   auto run = [&] {
-    Stream2Task task(Stream2Model(4, 8, 6, 0.1, 8, nn::DecoderKind::kRecurrent, 3), train.samples, validation.samples);
+    train::Stream2Task task(Stream2Model(4, 8, 6, 0.1, 8, nn::DecoderKind::kRecurrent, 3), train.samples, validation.samples);
     config::TrainingSchedule s;
     s.set_steps(150);
     s.set_warm_up_steps(0);
@@ -97,13 +98,13 @@ TEST(Stream2Task, TrainingLowersTheValidationErrorReproducibly) {
     s.set_checkpoint_every_steps(0);
     s.set_validate_every_steps(50);
     const double before = task.validate().loss;
-    const TrainingResult r = Trainer(s, task).train(nullptr, nullptr);
+    const train::TrainingResult r = train::Trainer(s, task).train(nullptr, nullptr);
     return std::make_pair(before, r.best_validation_score);
   };
   const auto [before, after] = run();
   EXPECT_LT(after, 0.5 * before) << "validation MSE from " << before;
   EXPECT_EQ(run().second, after) << "the same seed trains the same";
-  EXPECT_GT(Stream2Task::persistence_squared_error(validation.samples), 0.0);
+  EXPECT_GT(train::Stream2Task::persistence_squared_error(validation.samples), 0.0);
 }
 
 // 20 observations at 0.1 s of agents 1 and 2, with agent 3 only in the last 5.

@@ -9,10 +9,10 @@
 #include "behavior/behavior_classifier_model.h"
 #include "data/dataset_selection.h"
 #include "eval/trajectory_evaluation.h"
-#include "learned/sigma_calibration.h"
 #include "learned/stream1_model.h"
 #include "nn/model_file.h"
 #include "train/out_of_fold_calibration.h"
+#include "train/sigma_calibration.h"
 #include "train/training_curves.h"
 #include "train/training_setup.h"
 
@@ -34,9 +34,9 @@ std::size_t polyline_points(const std::string& svg, std::size_t k) {
 }
 
 TEST(TrainingCurves, LossAndErrorsAgainstTheStepWithTheKeptModelMarked) {
-  std::vector<learned::CurvePoint> curve;
+  std::vector<train::CurvePoint> curve;
   for (int step : {30, 60, 90}) {
-    learned::ValidationScore v{3.0 - step / 60.0, {{"ade_m", 1.0 / step}, {"fde_m", 2.0 / step}, {"min_fde_m", 1.5 / step}}};
+    train::ValidationScore v{3.0 - step / 60.0, {{"ade_m", 1.0 / step}, {"fde_m", 2.0 / step}, {"min_fde_m", 1.5 / step}}};
     curve.push_back({step, step == 30 ? std::numeric_limits<double>::quiet_NaN() : 2.0, v});
   }
   const std::string loss = loss_curve_plot(curve, "nll", 60);
@@ -102,12 +102,12 @@ TEST(OutOfFoldCalibration, ScoresEveryTrainingWindowOnceWithAModelPerFold) {
   const data::SelectedScenes scenes = data::select_scenes(config.data());
   ASSERT_EQ(scenes.train.size(), 4u);
   PreparedTraining prepared = prepare_training(config, scenes);
-  learned::Trainer trainer(config.schedule(), *prepared.task);
-  const learned::TrainingResult result = trainer.train([](const learned::TrainingProgress&) {}, [](const model::ModelFile&) {});
+  train::Trainer trainer(config.schedule(), *prepared.task);
+  const train::TrainingResult result = trainer.train([](const train::TrainingProgress&) {}, [](const model::ModelFile&) {});
 
   std::set<int> folds_seen;
   int last_step = 0;
-  const FoldProgress progress = [&](int fold, int folds, const learned::TrainingProgress& p) {
+  const FoldProgress progress = [&](int fold, int folds, const train::TrainingProgress& p) {
     EXPECT_EQ(folds, 2);
     folds_seen.insert(fold);
     last_step = p.step;
@@ -159,8 +159,8 @@ TEST(BehaviorTraining, FreeFlowAndDenseScenesOfKnownStylesLowerTheLoss) {
   std::vector<std::size_t> all(prepared.task->train_size());
   std::iota(all.begin(), all.end(), 0);
   const double before = prepared.task->train_loss(all, false, false);
-  learned::Trainer trainer(config.schedule(), *prepared.task);
-  const learned::TrainingResult result = trainer.train([](const learned::TrainingProgress&) {}, [](const model::ModelFile&) {});
+  train::Trainer trainer(config.schedule(), *prepared.task);
+  const train::TrainingResult result = trainer.train([](const train::TrainingProgress&) {}, [](const model::ModelFile&) {});
   prepared.task->restore(result.best);
   EXPECT_LT(prepared.task->train_loss(all, false, false), 0.8 * before);
   EXPECT_EQ(prepared.task->selected_by(), "weighted_error");

@@ -20,9 +20,9 @@
 #include "core/text_file.h"
 #include "core/text_proto.h"
 #include "data/dataset_selection.h"
-#include "learned/trainer.h"
 #include "nn/model_file.h"
 #include "train/out_of_fold_calibration.h"
+#include "train/trainer.h"
 #include "train/training_curves.h"
 #include "train/training_setup.h"
 #include "train_config.pb.h"
@@ -31,7 +31,7 @@ namespace roadcast {
 namespace {
 
 // " ade_m 0.93 fde_m 2.01 ...", or nothing without errors.
-std::string format_errors(const learned::ValidationScore& score) {
+std::string format_errors(const train::ValidationScore& score) {
   std::string out;
   for (const auto& [name, value] : score.errors) out += fmt::format(" {} {:.3f}", name, value);
   return out;
@@ -92,7 +92,7 @@ int run(int argc, char** argv) {
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
     train::PreparedTraining prepared = train::prepare_training(config, scenes);
     for (const std::string& note : prepared.notes) spdlog::info("{}", note);
-    learned::Trainer trainer(schedule, *prepared.task);
+    train::Trainer trainer(schedule, *prepared.task);
     if (resume) {
       if (!std::filesystem::exists(checkpoint_path)) throw std::runtime_error(checkpoint_path + ": no checkpoint to resume");
       const model::ModelFile checkpoint = nn::read_model_file(checkpoint_path);
@@ -103,7 +103,7 @@ int run(int argc, char** argv) {
     core::ProgressBar bar("training " + prepared.label);
     const std::string loss_name = prepared.validation_loss_name;
     const auto result = trainer.train(
-        [&](const learned::TrainingProgress& p) {
+        [&](const train::TrainingProgress& p) {
           bar.update(
               p.step, p.steps,
               fmt::format("step {}/{} {} {:.4f} val {} {:.4f}{} {}", p.step, p.steps, p.warm_up ? "warm-up" : loss_name, p.loss, loss_name,
@@ -117,7 +117,7 @@ int run(int argc, char** argv) {
     model::ModelFile file = result.best;
     std::unique_ptr<core::ProgressBar> fold_bar;
     int bar_fold = -1;
-    const auto notes = train::calibrate(config, scenes, *prepared.task, file, [&](int fold, int folds, const learned::TrainingProgress& p) {
+    const auto notes = train::calibrate(config, scenes, *prepared.task, file, [&](int fold, int folds, const train::TrainingProgress& p) {
       if (fold != bar_fold) {
         if (fold_bar) fold_bar->finish();
         fold_bar = std::make_unique<core::ProgressBar>(fmt::format("calibration fold {}/{}", fold + 1, folds));

@@ -1,8 +1,8 @@
-#include "learned/scene_embeddings.h"
+#include "train/scene_embeddings.h"
 
 #include "graph/graph_processor.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
 SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphConfig& graph, const config::SpectrumConfig& spectrum) {
   graph::GraphProcessor processor(graph, spectrum, config::DegreeConfig());
@@ -16,4 +16,4 @@ SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphCo
   return out;
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

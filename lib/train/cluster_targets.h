@@ -12,10 +12,10 @@
 #include "core/scene.h"
 #include "data/trajectory_window.h"
 #include "graph_config.pb.h"
-#include "learned/stream1_sample.h"
+#include "train/stream1_sample.h"
 #include "train_config.pb.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
 // Stream 2's forecast of windows[window]'s agent's k spectral coordinates (k x steps, row 1 the
 // Fiedler coordinate); last_observed is its row of the last observed graph's embedding (what
@@ -36,4 +36,4 @@ ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples, c
                                           const config::SpectrumConfig& spectrum, const SpectralForecast& forecast,
                                           const config::SpectralRegularizationConfig& clustering = {});
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

@@ -12,11 +12,11 @@
 #include "core/scene.h"
 #include "graph_config.pb.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
 // frame index -> agent -> its k coordinates.
 using SceneEmbeddings = std::map<std::int64_t, std::unordered_map<core::AgentId, Eigen::VectorXd>>;
 
 SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphConfig& graph, const config::SpectrumConfig& spectrum);
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

@@ -9,9 +9,9 @@
 #include <Eigen/Core>
 
 #include "behavior/behavior_classifier_model.h"
-#include "learned/training_task.h"
+#include "train/training_task.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
 struct BehaviorSample {
   Eigen::VectorXd features;  // behavior::behavior_features()
@@ -49,4 +49,4 @@ class BehaviorTask : public TrainingTask {
   std::vector<double> class_weights_;  // per BehaviorLabel, mean 1 over the training samples
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

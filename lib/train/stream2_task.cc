@@ -1,4 +1,4 @@
-#include "learned/stream2_task.h"
+#include "train/stream2_task.h"
 
 #include <limits>
 #include <stdexcept>
@@ -6,17 +6,17 @@
 #include "nn/gaussian_head.h"
 #include "nn/model_file.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
-std::vector<Stream2Sample> make_stream2_samples(const std::vector<data::TrajectoryWindow>& windows,
-                                                const std::map<std::string, SceneEmbeddings>& embeddings_by_scene) {
-  std::vector<Stream2Sample> out;
+std::vector<learned::Stream2Sample> make_stream2_samples(const std::vector<data::TrajectoryWindow>& windows,
+                                                         const std::map<std::string, SceneEmbeddings>& embeddings_by_scene) {
+  std::vector<learned::Stream2Sample> out;
   out.reserve(windows.size());
   for (const data::TrajectoryWindow& w : windows) {
     const auto scene = embeddings_by_scene.find(w.scene);
     if (scene == embeddings_by_scene.end()) throw std::invalid_argument("stream 2 sample: no embeddings of scene " + w.scene);
     const Eigen::Index obs = w.observed_m.cols(), pred = w.future_m.cols();
-    Stream2Sample s;
+    learned::Stream2Sample s;
     for (Eigen::Index t = 0; t < obs + pred; ++t) {
       const Eigen::VectorXd& e = scene->second.at(w.first_index + t).at(w.agent);
       if (t == 0) {
@@ -30,17 +30,18 @@ std::vector<Stream2Sample> make_stream2_samples(const std::vector<data::Trajecto
   return out;
 }
 
-Stream2Task::Stream2Task(Stream2Model model, std::vector<Stream2Sample> train, std::vector<Stream2Sample> validation)
+Stream2Task::Stream2Task(learned::Stream2Model model, std::vector<learned::Stream2Sample> train,
+                         std::vector<learned::Stream2Sample> validation)
     : model_(std::move(model)), train_(std::move(train)), validation_(std::move(validation)) {}
 
 double Stream2Task::train_loss(const std::vector<std::size_t>& batch, bool, bool backward) {
-  std::vector<const Stream2Sample*> samples;
+  std::vector<const learned::Stream2Sample*> samples;
   for (std::size_t k : batch) samples.push_back(&train_[k]);
   return loss(samples, backward);
 }
 
 void Stream2Task::restore(const model::ModelFile& file) {
-  const Stream2Model restored = Stream2Model::from_file(file);
+  const learned::Stream2Model restored = learned::Stream2Model::from_file(file);
   if (restored.k() != model_.k() || restored.hidden_size() != model_.hidden_size() ||
       restored.predicted_steps() != model_.predicted_steps() || restored.observed_steps() != model_.observed_steps()) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
@@ -49,9 +50,9 @@ void Stream2Task::restore(const model::ModelFile& file) {
   nn::restore_parameters(file, model_.parameters());
 }
 
-double Stream2Task::loss(const std::vector<const Stream2Sample*>& batch, bool backward) {
+double Stream2Task::loss(const std::vector<const learned::Stream2Sample*>& batch, bool backward) {
   std::vector<const Eigen::MatrixXd*> observed;
-  for (const Stream2Sample* s : batch) observed.push_back(&s->observed);
+  for (const learned::Stream2Sample* s : batch) observed.push_back(&s->observed);
   const std::vector<Eigen::MatrixXd> out = model_.forward(observed);
   const int steps = model_.predicted_steps();
   std::vector<Eigen::MatrixXd> d_out(out.size());
@@ -66,14 +67,14 @@ double Stream2Task::loss(const std::vector<const Stream2Sample*>& batch, bool ba
   return total;
 }
 
-double Stream2Task::mean_squared_error(const std::vector<Stream2Sample>& samples) {
-  return batched_mean(samples, [this](const std::vector<const Stream2Sample*>& b) { return loss(b, false); });
+double Stream2Task::mean_squared_error(const std::vector<learned::Stream2Sample>& samples) {
+  return batched_mean(samples, [this](const std::vector<const learned::Stream2Sample*>& b) { return loss(b, false); });
 }
 
-double Stream2Task::persistence_squared_error(const std::vector<Stream2Sample>& samples) {
+double Stream2Task::persistence_squared_error(const std::vector<learned::Stream2Sample>& samples) {
   if (samples.empty()) return std::numeric_limits<double>::quiet_NaN();
   double total = 0, count = 0;
-  for (const Stream2Sample& s : samples) {
+  for (const learned::Stream2Sample& s : samples) {
     const Eigen::VectorXd last = s.observed.col(s.observed.cols() - 1);
     total += (s.future.colwise() - last).squaredNorm();
     count += static_cast<double>(s.future.size());
@@ -81,4 +82,4 @@ double Stream2Task::persistence_squared_error(const std::vector<Stream2Sample>& 
   return total / count;
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

@@ -1,4 +1,4 @@
-#include "learned/trainer.h"
+#include "train/trainer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-namespace roadcast::learned {
+namespace roadcast::train {
 namespace {
 
 std::unique_ptr<nn::Optimizer> make_optimizer(const config::TrainingSchedule& c, std::vector<nn::Parameter*> params) {
@@ -137,4 +137,4 @@ TrainingResult Trainer::train(const ProgressCallback& progress, const Checkpoint
   return result;
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

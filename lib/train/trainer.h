@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "learned/training_task.h"
 #include "nn/optimizer.h"
+#include "train/training_task.h"
 #include "train_config.pb.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
 struct TrainingProgress {
   int step = 0;   // optimizer steps done
@@ -74,4 +74,4 @@ class Trainer {
   model::ModelFile best_;
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

@@ -12,7 +12,7 @@
 #include "model.pb.h"
 #include "nn/parameter.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
 // One validation pass: the loss the task minimises and, where the task has them, errors in its
 // outputs' units by name (stream 1: "ade_m", "fde_m" of the most likely mode, "min_fde_m" over
@@ -67,4 +67,4 @@ double batched_mean(const std::vector<Sample>& samples, LossOf loss_of) {
   return total / static_cast<double>(samples.size());
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

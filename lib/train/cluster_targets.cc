@@ -1,4 +1,4 @@
-#include "learned/cluster_targets.h"
+#include "train/cluster_targets.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "graph/spectrum.h"
 #include "graph/traffic_graph.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 
 SpectralForecast persistence_spectral_forecast() {
   return [](std::size_t, const Eigen::VectorXd& last, int steps) { return Eigen::MatrixXd(last.replicate(1, steps)); };
@@ -137,4 +137,4 @@ ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples, c
   return stats;
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train

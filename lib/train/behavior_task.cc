@@ -1,4 +1,4 @@
-#include "learned/behavior_task.h"
+#include "train/behavior_task.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -8,7 +8,7 @@
 #include "nn/model_file.h"
 #include "nn/softmax.h"
 
-namespace roadcast::learned {
+namespace roadcast::train {
 namespace {
 
 Eigen::MatrixXd feature_matrix(const std::vector<const BehaviorSample*>& batch) {
@@ -98,4 +98,4 @@ void BehaviorTask::restore(const model::ModelFile& file) {
   nn::restore_parameters(file, model_.parameters());
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::train
