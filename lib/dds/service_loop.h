@@ -116,6 +116,23 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
   serve_pending<T>(*pending, status, counters, on_sample, housekeeping, undecodable_count<PubSubType>);
 }
 
+// serve() for a stage of one input topic and one output topic: `step.process(sample, out)` fills
+// `out` when the sample makes an output, which is then written (a write that fails is counted,
+// write_failed); `step.housekeeping()` is serve()'s housekeeping.
+template <typename T, typename PubSubType, typename Out, typename OutPubSubType, typename Step>
+void serve_step(Reader<T, PubSubType>& input, Writer<Out, OutPubSubType>& output, Step& step, StatusPublisher& status,
+                core::ServiceCounters& counters, const config::SourceLimits& limits) {
+  Out out;  // reused sample after sample
+  serve<T, PubSubType>(
+      input, status, counters, limits,
+      [&](T& sample) {
+        if (!step.process(sample, out)) return false;
+        if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
+        return true;
+      },
+      [&] { step.housekeeping(); });
+}
+
 // Counts every refusal and logs the first ten, then every thousandth.
 class RefusalLog {
  public:

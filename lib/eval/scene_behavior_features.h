@@ -14,7 +14,6 @@
 
 #include "behavior/behavior_features.h"
 #include "core/scene.h"
-#include "data/driver_style.h"
 #include "inspect_config.pb.h"
 
 namespace roadcast::eval {

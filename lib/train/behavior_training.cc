@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "behavior/behavior_label.h"
+#include "data/driver_style.h"
 #include "eval/scene_behavior_features.h"
 #include "offline/style_accuracy.h"
 #include "train/behavior_task.h"

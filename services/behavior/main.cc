@@ -22,15 +22,7 @@ template <typename Sample, typename SampleType, typename Step>
 void serve_with(Step& step, const char* topic, dds::DdsParticipant& participant, Output& output, dds::StatusPublisher& status,
                 core::ServiceCounters& counters, const config::BehaviorServiceConfig& config) {
   dds::Reader<Sample, SampleType> input(participant, topic);
-  ::roadcast_msgs::msg::BehaviorForecast out;
-  dds::serve<Sample>(
-      input, status, counters, config.sources(),
-      [&](Sample& sample) {
-        if (!step.process(sample, out)) return false;
-        if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
-        return true;
-      },
-      [&] { step.housekeeping(); });
+  dds::serve_step(input, output, step, status, counters, config.sources());
 }
 
 int run(int argc, char** argv) {

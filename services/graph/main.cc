@@ -33,15 +33,7 @@ int run(int argc, char** argv) {
                                 config.status_period_s());
     spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(), config.graph().mu_m(),
                  config.spectrum().k());
-    ::roadcast_msgs::msg::TrafficGraph out;
-    dds::serve<::roadcast_msgs::msg::AgentFrame>(
-        input, status, counters, config.sources(),
-        [&](::roadcast_msgs::msg::AgentFrame& sample) {
-          if (!step.process(sample, out)) return false;
-          if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
-          return true;
-        },
-        [&] { step.housekeeping(); });
+    dds::serve_step(input, output, step, status, counters, config.sources());
     spdlog::info("roadcast-graph stopped");
     return 0;
   });

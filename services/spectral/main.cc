@@ -36,15 +36,7 @@ int run(int argc, char** argv) {
     dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters, config.status_period_s());
     spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(), config.horizon_steps(),
                  method);
-    ::roadcast_msgs::msg::SpectrumForecast out;
-    dds::serve<::roadcast_msgs::msg::TrafficGraph>(
-        input, status, counters, config.sources(),
-        [&](::roadcast_msgs::msg::TrafficGraph& sample) {
-          if (!step.process(sample, out)) return false;
-          if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
-          return true;
-        },
-        [&] { step.housekeeping(); });
+    dds::serve_step(input, output, step, status, counters, config.sources());
     spdlog::info("roadcast-spectral stopped");
     return 0;
   });

@@ -38,15 +38,7 @@ int run(int argc, char** argv) {
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters, config.status_period_s());
     spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain, common.profile_path(),
                  config.horizon_steps(), config.step_s(), method, stage.shard().index(), stage.shard().count());
-    ::roadcast_msgs::msg::TrajectoryForecast message;  // reused frame after frame
-    dds::serve<::roadcast_msgs::msg::AgentFrame>(
-        input, status, counters, config.sources(),
-        [&](::roadcast_msgs::msg::AgentFrame& sample) {
-          if (!step.process(sample, message)) return false;
-          if (!output.write(message)) counters.event(core::ServiceEvent::kWriteFailed);
-          return true;
-        },
-        [&] { step.housekeeping(); });
+    dds::serve_step(input, output, step, status, counters, config.sources());
     spdlog::info("roadcast-trajectory stopped");
     return 0;
   });

@@ -56,13 +56,16 @@ start_host() {
 }
 start_host; host_a=$started
 start_host; host_b=$started
-# Run on a host, in the test's folder (nsenter would start it in /).
-on() { local host=$1; shift; nsenter -t "$host" -n -m -- sh -c 'cd "$0" && exec "$@"' "$work" "$@"; }
+# $enter: the command prefix that runs a program on HOST, in the test's folder (nsenter would
+# start it in /).
+enter_host() { enter=(nsenter -t "$1" -n -m -- sh -c 'cd "$0" && exec "$@"' "$work"); }
+on() { enter_host "$1"; shift; "${enter[@]}" "$@"; }
 # The same in the background, its output to OUT and ERR (folder-relative): $started is its pid,
 # the program's own (nsenter and sh exec it), so that a signal reaches the program.
 spawn() { # HOST OUT ERR PROGRAM ARGS...
-  local host=$1 out=$2 err=$3; shift 3
-  nsenter -t "$host" -n -m -- sh -c 'cd "$0" && exec "$@"' "$work" "$@" >"$work/$out" 2>"$work/$err" &
+  local out=$2 err=$3
+  enter_host "$1"; shift 3
+  "${enter[@]}" "$@" >"$work/$out" 2>"$work/$err" &
   started=$!; programs+=($started)
 }
 link_a=rc${domain}a link_b=rc${domain}b
