@@ -66,7 +66,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 # The installed layout (GNU's: bin/, share/roadcast/, etc/roadcast/), and the build tree laid out
 # the same way: programs in build/bin, their data in build/share/roadcast. A program finds its data
-# by the relative path from bin to data (core/installed_paths.h), never by a path of this machine.
+# by the relative path from bin to data (runtime/installed_paths.h), never by a path of this machine.
 include(GNUInstallDirs)
 set(ROADCAST_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/roadcast)
 file(RELATIVE_PATH ROADCAST_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/roadcast)

@@ -3,7 +3,7 @@
 # models and the training yardstick in share/roadcast/, the systemd units there too (in
 # /lib/systemd/system for the prefix /usr); a manual page per program in share/man/man1/; the
 # copyright and the changelog in share/doc/roadcast/.
-# The programs find the share/roadcast/ files relative to themselves (core/installed_paths.h).
+# The programs find the share/roadcast/ files relative to themselves (runtime/installed_paths.h).
 # Each installed program with what its manual page says it is (the page's NAME line).
 set(programs
   "roadcast-graph:builds the traffic graph and its spectrum of every frame of rc/agents"

@@ -1,4 +1,4 @@
-# The read-only data every program finds beside itself (core/installed_paths.h), listed once:
+# The read-only data every program finds beside itself (runtime/installed_paths.h), listed once:
 # staged here into the build tree's share/roadcast at configure time (an edit of one of these files
 # re-runs it), and installed by deploy/CMakeLists.txt from the same lists.
 file(GLOB ROADCAST_DATA_PROFILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/dds/*.xml)

@@ -57,7 +57,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!format) return 0;
   }
   std::istringstream in(text);
-  roadcast::data::ReadReport report;
+  roadcast::core::ReadReport report;
   try {
     check_scene(roadcast::data::read_scene_stream(in, "fuzz-input", *format, report));
   } catch (const std::runtime_error&) {

@@ -14,7 +14,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = roadcast::fuzz::process_temp_file("recording.mcap");
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  roadcast::data::ReadReport report;
+  roadcast::core::ReadReport report;
   try {
     const auto scenes = roadcast::dds::read_recorded_agent_frames(path, report);
     std::int64_t frames = 0;

@@ -12,11 +12,11 @@
 #include <memory>
 
 #include "core/scene.h"
-#include "core/service_counters.h"
 #include "dds/service_steps.h"
 #include "dds/view_step.h"
 #include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcast.h"
+#include "runtime/service_counters.h"
 
 namespace roadcast::fuzz {
 
@@ -65,7 +65,7 @@ class Pipeline {
 
   std::int64_t now_ns_ = 1'000'000'000;
   std::uint32_t published_modes_;  // the trajectory config's: 0 publishes every mode
-  core::ServiceCounters counters_;
+  runtime::ServiceCounters counters_;
   dds::GraphStep graph_;
   dds::TrajectoryStep trajectory_;
   dds::SpectralStep spectral_;

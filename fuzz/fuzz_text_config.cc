@@ -1,6 +1,6 @@
 // The services' text-format configs. The first byte picks the service ('0' graph, '1' trajectory,
 // '2' spectral, '3' behavior; any other byte counts from '0' modulo 4), the rest is its config file. A config that parses and passes
-// core::check_config is one a service would run with, so the whole pipeline is built with it and a short synthetic scene goes through: a
+// runtime::check_config is one a service would run with, so the whole pipeline is built with it and a short synthetic scene goes through: a
 // config the check lets through must not crash, hang or make a forecast that is not finite.
 #include <cstddef>
 #include <cstdint>
@@ -9,9 +9,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/config_check.h"
-#include "core/text_proto.h"
 #include "fuzz_pipeline.h"
+#include "runtime/config_check.h"
+#include "runtime/text_proto.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   google::protobuf::Message* chosen[] = {&configs.graph, &configs.trajectory, &configs.spectral, &configs.behavior};
   google::protobuf::Message& config = *chosen[static_cast<std::uint8_t>(data[0] - '0') % 4];
   try {
-    roadcast::core::parse_text_proto(text, "fuzz.pbtxt", config);
-    roadcast::core::check_config(config, "fuzz.pbtxt");
+    roadcast::runtime::parse_text_proto(text, "fuzz.pbtxt", config);
+    roadcast::runtime::check_config(config, "fuzz.pbtxt");
   } catch (const std::runtime_error&) {
     return 0;  // refused at start, with a message: what a bad config must get
   }

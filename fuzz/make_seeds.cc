@@ -17,18 +17,18 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "core/service_counters.h"
+#include "core/topic_names.h"
 #include "data/dataset_format.h"
 #include "data/dataset_reader.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/cdr_bytes.h"
 #include "dds/service_steps.h"
-#include "dds/topic_names.h"
 #include "fuzz_pipeline.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "mcap/mcap_writer.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/service_counters.h"
 
 namespace roadcast::fuzz {
 namespace {
@@ -68,7 +68,7 @@ void write_recording_seeds(const fs::path& dir, const std::string& name, const c
         !ros2 && mcap::compression_available(mcap::Compression::kZstd) ? mcap::Compression::kZstd : mcap::Compression::kNone};
     mcap::McapWriter w((dir / (name + (ros2 ? "-ros2.mcap" : "-native.mcap"))).string(), options);
     const std::uint16_t schema = w.add_schema({"roadcast_msgs/msg/AgentFrame", ros2 ? "ros2msg" : "omgidl", "int64 stamp_ns\n"});
-    const std::uint16_t channel = w.add_channel({ros2 ? "/roadcast/agents" : dds::kAgentsTopic, "cdr", schema, {}});
+    const std::uint16_t channel = w.add_channel({ros2 ? "/roadcast/agents" : core::kAgentsTopic, "cdr", schema, {}});
     for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
       core::Frame frame = scene.frames[i];
       if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
@@ -82,7 +82,7 @@ void write_recording_seeds(const fs::path& dir, const std::string& name, const c
 
 // rc/agents, and what roadcast-graph, roadcast-spectral and roadcast-trajectory publish from them.
 void write_sample_seeds(const fs::path& out, const std::string& name, const core::Scene& scene) {
-  core::ServiceCounters counters;
+  runtime::ServiceCounters counters;
   std::int64_t now_ns = 0;
   auto clock = [&now_ns] { return now_ns; };
   dds::GraphStep graph(config::GraphServiceConfig(), counters, clock);
@@ -168,7 +168,7 @@ int write_recording_seeds(const fs::path& out, const fs::path& data) {
     write_seed(out / "dataset_reader", name, std::string(1, static_cast<char>('0' + static_cast<int>(*format))) + text);
     write_seed(out / "dataset_reader", name + "-detected", "8" + text);
     std::istringstream in(text);
-    data::ReadReport report;
+    core::ReadReport report;
     write_sample_seeds(out, name, data::read_scene_stream(in, f.string(), *format, report));
     ++written;
   }

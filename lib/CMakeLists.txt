@@ -1,4 +1,6 @@
-# One static library per module; a module's sources are the .cc files of its folder.
+# One static library per module; a module's sources are the .cc files of its folder. The modules
+# are defined bottom up: each includes only those defined before it (ctest
+# Layout.EveryModuleIncludesOnlyTheModulesBelowIt), and the README's layout lists them so.
 function(roadcast_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
   add_library(roadcast_${name} STATIC ${sources})
@@ -8,34 +10,48 @@ endfunction()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-roadcast_module(core roadcast_proto Eigen3::Eigen CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
-target_compile_definitions(roadcast_core PRIVATE ROADCAST_BIN_TO_DATA="${ROADCAST_BIN_TO_DATA}")
-set_source_files_properties(core/build_target.cc PROPERTIES COMPILE_DEFINITIONS ROADCAST_TARGET_ARCH_NAME="${ROADCAST_TARGET_ARCH}")
-roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
-roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto roadcast_nn Eigen3::Eigen)
-roadcast_module(cluster Eigen3::Eigen)
-roadcast_module(data roadcast_core Eigen3::Eigen)
-# The graph stage run over a whole scene and the behavior labels' accuracy against true styles,
-# offline: what roadcast-inspect's and roadcast-eval's reports share.
-roadcast_module(offline roadcast_data roadcast_graph roadcast_behavior)
-roadcast_module(inspect roadcast_offline roadcast_data roadcast_graph roadcast_behavior)
-roadcast_module(forecast roadcast_core Eigen3::Eigen)
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+pkg_check_modules(ZSTD IMPORTED_TARGET libzstd)
+find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
+find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# What the programs share that knows nothing of traffic: text files, child processes, progress
+# bars, JSON reports, percentiles.
+roadcast_module(util protobuf::libprotobuf)
+# The domain and its validation: agents, frames, scenes and tracks, stamps and clocks, frames
+# checked and sources admitted, the bounded state kept per source, what reading input found, the
+# topics' names.
+roadcast_module(core roadcast_proto Eigen3::Eigen)
+# The service runtime: logging and exit codes, text-proto configs read and checked whole, stop
+# signals, systemd's readiness and watchdog, a service's counters, the installed layout, the
+# resident heap, the instruction set built for.
+roadcast_module(runtime roadcast_core roadcast_util roadcast_proto CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
+target_compile_definitions(roadcast_runtime PRIVATE ROADCAST_BIN_TO_DATA="${ROADCAST_BIN_TO_DATA}")
+set_source_files_properties(runtime/build_target.cc PROPERTIES COMPILE_DEFINITIONS ROADCAST_TARGET_ARCH_NAME="${ROADCAST_TARGET_ARCH}")
 roadcast_module(nn Eigen3::Eigen roadcast_proto)
 if(ROADCAST_FUZZ)
   # The networks' arithmetic reads no input: comparisons traced in its loops only slow the fuzzers.
   target_compile_options(roadcast_nn PRIVATE -fno-sanitize-coverage=trace-cmp)
 endif()
+
+# The stages the services run.
+roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
+roadcast_module(forecast roadcast_core Eigen3::Eigen)
+roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto roadcast_nn Eigen3::Eigen)
 # Inference: the learned models read from their files and the predictors the services run. What
 # trains them (samples, tasks, the trainer, calibration, cluster targets) is roadcast_train, and the
 # dataset readers and the simulator roadcast_data: neither is linked into a service.
-roadcast_module(learned roadcast_nn roadcast_forecast roadcast_behavior roadcast_core fmt::fmt)
-roadcast_module(eval roadcast_learned roadcast_data roadcast_offline fmt::fmt)
-roadcast_module(train roadcast_eval roadcast_learned roadcast_data roadcast_graph roadcast_cluster roadcast_offline fmt::fmt)
-find_package(nlohmann_json REQUIRED)
+roadcast_module(learned roadcast_nn roadcast_forecast roadcast_behavior roadcast_runtime fmt::fmt)
+# roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects.
+roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
+# roadcast-view's frames and scenes (Foxglove's SceneUpdate as JSON).
+roadcast_module(view roadcast_core roadcast_forecast roadcast_behavior nlohmann_json::nlohmann_json fmt::fmt)
+
+# Formats and transports.
 # MCAP files, written and read from the specification (mcap.dev/spec); zstd chunks when Debian's
 # libzstd is there (optional), CRC32 from zlib.
-find_package(ZLIB REQUIRED)
-pkg_check_modules(ZSTD IMPORTED_TARGET libzstd)
 roadcast_module(mcap ZLIB::ZLIB fmt::fmt spdlog::spdlog)
 if(ZSTD_FOUND)
   target_link_libraries(roadcast_mcap PUBLIC PkgConfig::ZSTD)
@@ -43,22 +59,24 @@ if(ZSTD_FOUND)
 else()
   message(STATUS "libzstd not found: MCAP recordings can only be uncompressed")
 endif()
-# DDS Security's documents and keystore, free of DDS: the plugins read what it writes.
-roadcast_module(security roadcast_core fmt::fmt)
-# roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects.
-roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
-# roadcast-view's frames and scenes (Foxglove's SceneUpdate as JSON).
-roadcast_module(view roadcast_core roadcast_forecast roadcast_behavior nlohmann_json::nlohmann_json fmt::fmt)
 # A Foxglove WebSocket server on Debian's websocketpp and standalone asio, which build as C++17
 # only (websocketpp 0.8's templates are not C++20); its header keeps them out of its users.
-find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
-find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
-find_package(Threads REQUIRED)
 roadcast_module(websocket nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(roadcast_websocket PROPERTIES CXX_STANDARD 17)
 target_include_directories(roadcast_websocket SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE_DIR} ${ASIO_INCLUDE_DIR})
 target_compile_definitions(roadcast_websocket PRIVATE ASIO_STANDALONE)
-roadcast_module(loadtest roadcast_eval roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)
-
+# DDS Security's documents and keystore, free of DDS: the plugins read what it writes.
+roadcast_module(security roadcast_runtime roadcast_util fmt::fmt)
 # The DDS glue: the only module that includes Fast DDS.
-roadcast_module(dds roadcast_core roadcast_autoware roadcast_view roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+roadcast_module(dds roadcast_runtime roadcast_autoware roadcast_view roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+
+# What only the tools link: the readers and the simulator, training, evaluation, the reports.
+roadcast_module(data roadcast_core Eigen3::Eigen)
+roadcast_module(cluster Eigen3::Eigen)
+# The graph stage run over a whole scene and the behavior labels' accuracy against true styles,
+# offline: what roadcast-inspect's and roadcast-eval's reports share.
+roadcast_module(offline roadcast_data roadcast_graph roadcast_behavior)
+roadcast_module(inspect roadcast_offline roadcast_data roadcast_graph roadcast_behavior roadcast_util)
+roadcast_module(eval roadcast_learned roadcast_data roadcast_offline fmt::fmt)
+roadcast_module(train roadcast_eval roadcast_learned roadcast_data roadcast_graph roadcast_cluster roadcast_offline fmt::fmt)
+roadcast_module(loadtest roadcast_eval roadcast_util roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)

@@ -12,9 +12,11 @@ function(roadcast_test name)
 endfunction()
 
 roadcast_test(core_test roadcast_core)
-roadcast_test(resident_heap_test roadcast_core)
 roadcast_test(source_table_test roadcast_core)
-roadcast_test(config_check_test roadcast_core)
+roadcast_test(runtime_test roadcast_runtime)
+roadcast_test(resident_heap_test roadcast_runtime)
+roadcast_test(config_check_test roadcast_runtime)
+roadcast_test(util_test roadcast_util)
 roadcast_test(traffic_graph_test roadcast_graph)
 roadcast_test(spectrum_test roadcast_graph)
 roadcast_test(accumulated_degree_test roadcast_graph)
@@ -33,7 +35,7 @@ roadcast_test(keystore_test roadcast_security)
 roadcast_test(readers_test roadcast_data)
 roadcast_test(synthetic_test roadcast_data)
 roadcast_test(windows_test roadcast_data)
-roadcast_test(inspect_test roadcast_inspect)
+roadcast_test(inspect_test roadcast_inspect roadcast_runtime)
 roadcast_test(graph_stage_test roadcast_graph)
 roadcast_test(nn_test roadcast_nn)
 roadcast_test(model_file_test roadcast_nn)
@@ -84,6 +86,10 @@ set_tests_properties(LoopbackOnly.NoPacketLeavesLoopback PROPERTIES SKIP_RETURN_
 
 # Every C++ source follows .clang-format (tools/format.sh applies it).
 add_test(NAME Format.EverySourceFileFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
+
+# lib/'s layers: each module includes only those lib/CMakeLists.txt defines before it, only
+# lib/dds includes Fast DDS, and the README's layout lists them in that order.
+add_test(NAME Layout.EveryModuleIncludesOnlyTheModulesBelowIt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/layering_test.sh ${PROJECT_SOURCE_DIR})
 
 # Every shipped profile is well-formed XML: Fast DDS's parser forgives what other XML tools refuse
 # (a double hyphen inside a comment, as three of them had).

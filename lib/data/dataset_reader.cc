@@ -10,7 +10,7 @@
 
 namespace roadcast::data {
 
-core::Scene read_scene_file(const std::string& path, std::optional<DatasetFormat> format, ReadReport& report) {
+core::Scene read_scene_file(const std::string& path, std::optional<DatasetFormat> format, core::ReadReport& report) {
   if (!format) format = detect_format(path);
   if (!format) throw std::runtime_error(path + ": not a supported dataset format (see --format)");
   std::ifstream in(path);
@@ -18,7 +18,7 @@ core::Scene read_scene_file(const std::string& path, std::optional<DatasetFormat
   return read_scene_stream(in, path, *format, report);
 }
 
-core::Scene read_scene_stream(std::istream& in, const std::string& path, DatasetFormat format, ReadReport& report) {
+core::Scene read_scene_stream(std::istream& in, const std::string& path, DatasetFormat format, core::ReadReport& report) {
   std::unique_ptr<RowFormat> rows = make_row_format(format);
   SceneBuilder builder(path, rows->nominal_step_ns());
   std::string line;
@@ -49,7 +49,7 @@ core::Scene read_scene_stream(std::istream& in, const std::string& path, Dataset
   return builder.build(report);
 }
 
-std::vector<core::Scene> read_dataset(const std::string& path, std::optional<DatasetFormat> format, ReadReport& report) {
+std::vector<core::Scene> read_dataset(const std::string& path, std::optional<DatasetFormat> format, core::ReadReport& report) {
   namespace fs = std::filesystem;
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such file or folder");
   if (!fs::is_directory(path)) return {read_scene_file(path, format, report)};

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/read_report.h"
 #include "core/scene.h"
 #include "data/driver_style.h"
-#include "data/read_report.h"
 #include "dataset_selection.pb.h"
 
 namespace roadcast::data {
@@ -24,7 +24,7 @@ struct SelectedScenes {
   std::size_t irregular_train = 0;          // train-side irregular recordings, left out
   // Synthetic scenes only: each agent's true driver style, by scene name.
   std::map<std::string, std::map<core::AgentId, DriverStyle>> styles;
-  ReadReport read;
+  core::ReadReport read;
   double step_s() const;  // the scenes' common step; throws when they differ
 };
 

@@ -27,7 +27,7 @@ void SceneBuilder::add(std::int64_t stamp_ns, const std::string& source_id, core
   rows_.push_back({stamp_ns, agent, line});
 }
 
-core::Scene SceneBuilder::build(ReadReport& report) {
+core::Scene SceneBuilder::build(core::ReadReport& report) {
   core::Scene scene;
   scene.name = name_;
   for (std::size_t i = 0; i < names_.size(); ++i) scene.source_ids[i + 1] = names_[i];

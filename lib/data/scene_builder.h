@@ -8,8 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/read_report.h"
 #include "core/scene.h"
-#include "data/read_report.h"
 
 namespace roadcast::data {
 
@@ -20,7 +20,7 @@ class SceneBuilder {
 
   // `agent.id` is ignored: the source's id string is interned into an AgentId.
   void add(std::int64_t stamp_ns, const std::string& source_id, core::Agent agent, std::int64_t line);
-  core::Scene build(ReadReport& report);
+  core::Scene build(core::ReadReport& report);
 
  private:
   struct Row {

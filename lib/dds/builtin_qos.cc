@@ -1,6 +1,6 @@
 #include "dds/builtin_qos.h"
 
-#include "dds/topic_names.h"
+#include "core/topic_names.h"
 
 namespace roadcast::dds {
 
@@ -30,7 +30,7 @@ DurabilityQosPolicyKind durability_of(TopicKind kind) {
 
 }  // namespace
 
-TopicKind topic_kind(const std::string& native_topic) { return native_topic == kStatusTopic ? TopicKind::kStatus : TopicKind::kData; }
+TopicKind topic_kind(const std::string& native_topic) { return native_topic == core::kStatusTopic ? TopicKind::kStatus : TopicKind::kData; }
 
 DataWriterQos builtin_writer_qos(TopicKind kind) {
   DataWriterQos qos = with<DataWriterQos>(durability_of(kind), kind == TopicKind::kStatus ? 1 : kDataHistoryDepth);

@@ -7,16 +7,16 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
-#include "core/config_check.h"
-#include "core/installed_paths.h"
 #include "dds/profile_file_once.h"
+#include "runtime/config_check.h"
+#include "runtime/installed_paths.h"
 #include "security/identity_credentials.h"
 
 namespace roadcast::dds {
 
 std::string default_dds_profile_path(bool secure) {
   if (const char* env = std::getenv("ROADCAST_DDS_PROFILE"); env != nullptr && *env != '\0') return env;
-  return core::data_file(secure ? "dds/roadcast-secure-loopback.xml" : "dds/roadcast-loopback.xml");
+  return runtime::data_file(secure ? "dds/roadcast-secure-loopback.xml" : "dds/roadcast-loopback.xml");
 }
 
 namespace {
@@ -27,8 +27,8 @@ security::Properties properties_of(const eprosima::fastdds::dds::DomainParticipa
   return out;
 }
 
-core::ConfigError secure_without_keystore(const std::string& path) {
-  return core::ConfigError(path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
+runtime::ConfigError secure_without_keystore(const std::string& path) {
+  return runtime::ConfigError(path + ": a secure DDS profile, and no keystore given (--keystore DIR or ROADCAST_KEYSTORE)");
 }
 
 }  // namespace
@@ -59,8 +59,8 @@ eprosima::fastdds::dds::DomainParticipantQos load_dds_profile_file(const std::st
     return qos;
   }
   if (secure) {
-    throw core::ConfigError(path + ": a keystore needs a secure DDS profile, with a participant profile '" + kSecureParticipantProfile +
-                            "' (deploy/dds/roadcast-secure-loopback.xml is one)");
+    throw runtime::ConfigError(path + ": a keystore needs a secure DDS profile, with a participant profile '" + kSecureParticipantProfile +
+                               "' (deploy/dds/roadcast-secure-loopback.xml is one)");
   }
   if (factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) == ReturnCode_t::RETCODE_OK)
     throw secure_without_keystore(path);

@@ -18,7 +18,7 @@ inline constexpr const char* kSecureParticipantProfile = "roadcast_secure_partic
 inline const char* participant_profile(bool secure) { return secure ? kSecureParticipantProfile : kParticipantProfile; }
 
 // ROADCAST_DDS_PROFILE from the environment when set, else the loopback-only profile installed
-// beside the program (core::data_file: dds/roadcast-loopback.xml, or with a keystore (`secure`)
+// beside the program (runtime::data_file: dds/roadcast-loopback.xml, or with a keystore (`secure`)
 // its secured form dds/roadcast-secure-loopback.xml; deploy/dds/ in the source tree).
 std::string default_dds_profile_path(bool secure = false);
 
@@ -32,7 +32,7 @@ struct ParticipantSecurity {
 
 // The participant QoS of participant_profile(secure) in the file. Throws std::runtime_error when
 // the file is absent or does not parse, and when the process already loaded another profile file
-// for it (Fast DDS would keep the first); core::ConfigError when the profile is not of its kind: a
+// for it (Fast DDS would keep the first); runtime::ConfigError when the profile is not of its kind: a
 // secure profile run without a keystore, a plain one run with one, or a secure one that names other
 // plugins or credential files of its own (security::check_secure_profile).
 eprosima::fastdds::dds::DomainParticipantQos load_dds_profile(const std::string& path, bool secure = false);

@@ -11,8 +11,8 @@ namespace roadcast::dds {
 
 using namespace eprosima::fastdds::dds;
 
-DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security, TopicNaming naming,
-                               const std::string& qos_profile_path)
+DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security,
+                               core::TopicNaming naming, const std::string& qos_profile_path)
     : naming_(naming) {
   DomainParticipantQos qos = load_dds_profile(profile_path, security.enabled());
   load_qos_profiles(qos_profile_path);
@@ -56,11 +56,11 @@ Topic* DdsParticipant::topic(const std::string& name, TopicDataType* type) {
   if (const auto it = topics_.find(name); it != topics_.end()) return it->second;
   support->auto_fill_type_information(false);
   support->auto_fill_type_object(false);
-  if (naming_ == TopicNaming::kRos2) support->m_isGetKeyDefined = false;  // ROS 2's endpoints are unkeyed
+  if (naming_ == core::TopicNaming::kRos2) support->m_isGetKeyDefined = false;  // ROS 2's endpoints are unkeyed
   if (support.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot register DDS type " + support.get_type_name());
   }
-  const std::string wire_name = wire_topic_name(name, naming_);
+  const std::string wire_name = core::wire_topic_name(name, naming_);
   Topic* t = participant_->create_topic(wire_name, support.get_type_name(), TOPIC_QOS_DEFAULT);
   if (t == nullptr) throw std::runtime_error("cannot create DDS topic " + wire_name);
   topics_[name] = t;

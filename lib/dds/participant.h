@@ -20,10 +20,10 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "core/topic_names.h"
 #include "dds/dds_profile.h"
 #include "dds/guarded_type_support.h"
 #include "dds/qos_profiles.h"
-#include "dds/topic_names.h"
 #include "dds/writer_discovery.h"
 
 namespace roadcast::dds {
@@ -34,10 +34,10 @@ class DdsParticipant {
   // `domain_id` with the profile. With a keystore,
   // first checks the identity's credentials whole and adds them to the profile, which must name
   // the security plugins (security::check_secure_profile); without one, a profile that turns
-  // security on is refused. Every refusal throws (core::ConfigError for the credentials and the
+  // security on is refused. Every refusal throws (runtime::ConfigError for the credentials and the
   // profile's kind) naming the file and the reason. Its topics are named on the wire as `naming` says.
   DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security = {},
-                 TopicNaming naming = TopicNaming::kNative, const std::string& qos_profile_path = default_qos_profile_path());
+                 core::TopicNaming naming = core::TopicNaming::kNative, const std::string& qos_profile_path = default_qos_profile_path());
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
@@ -59,7 +59,7 @@ class DdsParticipant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  TopicNaming naming_;
+  core::TopicNaming naming_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::unique_ptr<WriterDiscoveryListener> discovery_;
 };

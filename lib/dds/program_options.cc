@@ -2,8 +2,8 @@
 
 #include <cstdlib>
 
-#include "core/config_check.h"
-#include "core/program_setup.h"
+#include "runtime/config_check.h"
+#include "runtime/program_setup.h"
 
 namespace roadcast::dds {
 
@@ -17,12 +17,12 @@ std::string CommonOptions::profile_path() const {
   return dds_profile.empty() ? default_dds_profile_path(!keystore_dir().empty()) : dds_profile;
 }
 
-TopicNaming CommonOptions::naming(TopicNaming otherwise) const {
+core::TopicNaming CommonOptions::naming(core::TopicNaming otherwise) const {
   const char* env = std::getenv("ROADCAST_TOPIC_NAMING");
   if (topic_naming.empty() && env == nullptr) return otherwise;
   const std::string name = !topic_naming.empty() ? topic_naming : env;
-  if (const std::optional<TopicNaming> n = topic_naming_from_name(name)) return *n;
-  throw core::ConfigError("ROADCAST_TOPIC_NAMING=\"" + name + "\": the topic naming is native or ros2");
+  if (const std::optional<core::TopicNaming> n = core::topic_naming_from_name(name)) return *n;
+  throw runtime::ConfigError("ROADCAST_TOPIC_NAMING=\"" + name + "\": the topic naming is native or ros2");
 }
 
 void add_common_options(CLI::App& app, CommonOptions& o, const std::string& program) {
@@ -45,9 +45,9 @@ void add_common_options(CLI::App& app, CommonOptions& o, const std::string& prog
                  "native: topics rc/<name>; ros2: rt/roadcast/<name>, unkeyed, the DDS topics of the ROS 2 topics "
                  "/roadcast/<name> (default: $ROADCAST_TOPIC_NAMING, else native). Every program of a pipeline must use the same")
       ->check(CLI::IsMember({"native", "ros2"}));
-  core::add_log_level_option(app, o.log_level);
+  runtime::add_log_level_option(app, o.log_level);
 }
 
-void setup_logging(const std::string& name, const CommonOptions& o) { core::setup_logging(name, o.log_level); }
+void setup_logging(const std::string& name, const CommonOptions& o) { runtime::setup_logging(name, o.log_level); }
 
 }  // namespace roadcast::dds

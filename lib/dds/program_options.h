@@ -7,10 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/topic_names.h"
 #include "dds/dds_profile.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
-#include "dds/topic_names.h"
 
 namespace roadcast::dds {
 
@@ -28,11 +28,11 @@ struct CommonOptions {
   std::string qos_profile_path() const { return qos_profile.empty() ? default_qos_profile_path() : qos_profile; }
   ParticipantSecurity security() const { return {keystore_dir(), identity}; }
   // --topic-naming, else $ROADCAST_TOPIC_NAMING, else `otherwise` (a service's config); throws
-  // core::ConfigError for a $ROADCAST_TOPIC_NAMING that names no naming.
-  TopicNaming naming(TopicNaming otherwise = TopicNaming::kNative) const;
+  // runtime::ConfigError for a $ROADCAST_TOPIC_NAMING that names no naming.
+  core::TopicNaming naming(core::TopicNaming otherwise = core::TopicNaming::kNative) const;
   // Joins the domain as these options say (DdsParticipant: fatal when a file cannot be loaded), its
   // topics named `naming_now` (a service's from its config: ServiceCommandLine::naming).
-  DdsParticipant participant(TopicNaming naming_now) const {
+  DdsParticipant participant(core::TopicNaming naming_now) const {
     return DdsParticipant(domain, profile_path(), security(), naming_now, qos_profile_path());
   }
   DdsParticipant participant() const { return participant(naming()); }

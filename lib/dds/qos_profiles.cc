@@ -7,8 +7,8 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <spdlog/spdlog.h>
 
-#include "core/installed_paths.h"
 #include "dds/profile_file_once.h"
+#include "runtime/installed_paths.h"
 
 namespace roadcast::dds {
 
@@ -19,7 +19,7 @@ const char* reader_profile(TopicKind kind) { return kind == TopicKind::kStatus ?
 
 std::string default_qos_profile_path() {
   if (const char* env = std::getenv("ROADCAST_QOS_PROFILE"); env != nullptr && *env != '\0') return env;
-  return core::data_file("dds/roadcast-qos.xml");
+  return runtime::data_file("dds/roadcast-qos.xml");
 }
 
 void load_qos_profiles(const std::string& path) {

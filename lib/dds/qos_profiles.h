@@ -17,7 +17,7 @@ const char* writer_profile(TopicKind kind);  // roadcast_data_writer, roadcast_s
 const char* reader_profile(TopicKind kind);  // roadcast_data_reader, roadcast_status_reader
 
 // ROADCAST_QOS_PROFILE from the environment when set, else dds/roadcast-qos.xml of the data
-// folder (core::data_file).
+// folder (runtime::data_file).
 std::string default_qos_profile_path();
 
 // Loads the file's profiles into Fast DDS. Throws std::runtime_error naming the file when it is

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "core/topic_names.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/cdr_bytes.h"
-#include "dds/topic_names.h"
 #include "mcap/mcap_reader.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 
@@ -15,8 +15,8 @@ namespace roadcast::dds {
 namespace {
 
 bool carries_agents(const mcap::Channel& c) {
-  return c.message_encoding == "cdr" && (c.topic == kAgentsTopic || c.topic == ros2_topic_name(kAgentsTopic) ||
-                                         c.topic == wire_topic_name(kAgentsTopic, TopicNaming::kRos2));
+  return c.message_encoding == "cdr" && (c.topic == core::kAgentsTopic || c.topic == core::ros2_topic_name(core::kAgentsTopic) ||
+                                         c.topic == core::wire_topic_name(core::kAgentsTopic, core::TopicNaming::kRos2));
 }
 
 // The median step between a scene's stamps: its grid for frame indexes and loops.
@@ -30,7 +30,7 @@ std::int64_t median_step_ns(const std::vector<core::Frame>& frames) {
 
 }  // namespace
 
-std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, data::ReadReport& report) {
+std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, core::ReadReport& report) {
   mcap::McapReader reader(path);
   std::map<std::string, core::Scene> scenes;
   mcap::McapMessage message;

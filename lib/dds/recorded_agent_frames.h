@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "core/read_report.h"
 #include "core/scene.h"
-#include "data/read_report.h"
 
 namespace roadcast::dds {
 
 // Throws mcap::McapError when the file is not a whole MCAP file (cut short, say) or no channel of
 // it carries rc/agents; a message that does not decode is counted in `report` as an error naming
 // the file and the message, and skipped.
-std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, data::ReadReport& report);
+std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, core::ReadReport& report);
 
 }  // namespace roadcast::dds

@@ -8,12 +8,12 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "core/config_check.h"
-#include "core/resident_heap.h"
-#include "core/stop_signal.h"
-#include "core/text_proto.h"
 #include "dds/program_options.h"
 #include "dds/shm_cleanup.h"
+#include "runtime/config_check.h"
+#include "runtime/resident_heap.h"
+#include "runtime/stop_signal.h"
+#include "runtime/text_proto.h"
 #include "topic_naming.pb.h"
 
 namespace roadcast::dds {
@@ -26,17 +26,17 @@ class ServiceCommandLine {
     app.add_option("--config", config_path_, config_help + " in protobuf text format; absent fields keep their defaults")
         ->check(CLI::ExistingFile);
   }
-  // After parsing: logs as the service, keeps its heap resident (core/resident_heap.h), turns
+  // After parsing: logs as the service, keeps its heap resident (runtime/resident_heap.h), turns
   // SIGINT/SIGTERM into a stop request, loads the config and checks it whole (throws with file and
-  // line on one that does not parse, core::ConfigError naming every field out of its bounds), and
+  // line on one that does not parse, runtime::ConfigError naming every field out of its bounds), and
   // removes the shared-memory files dead participants left: all before the service joins the domain.
   Config start() {
     setup_logging(service_, common_);
-    spdlog::debug("{}", core::keep_heap_resident().describe());
-    core::install_stop_signal_handlers();
+    spdlog::debug("{}", runtime::keep_heap_resident().describe());
+    runtime::install_stop_signal_handlers();
     Config config;
-    if (!config_path_.empty()) core::load_text_proto(config_path_, config);
-    core::check_config(config, config_origin());
+    if (!config_path_.empty()) runtime::load_text_proto(config_path_, config);
+    runtime::check_config(config, config_origin());
     const ShmCleanup shm = remove_dead_shm_files();
     if (shm.segments_removed + shm.ports_removed > 0) {
       spdlog::info("removed the shared-memory files of dead participants: {} segments, {} ports ({} in use)", shm.segments_removed,
@@ -46,8 +46,8 @@ class ServiceCommandLine {
   }
   const CommonOptions& common() const { return common_; }
   // The topics' naming: --topic-naming, else $ROADCAST_TOPIC_NAMING, else the config's.
-  TopicNaming naming(const Config& config) const {
-    return common_.naming(config.topic_naming() == ::roadcast::config::ROS2 ? TopicNaming::kRos2 : TopicNaming::kNative);
+  core::TopicNaming naming(const Config& config) const {
+    return common_.naming(config.topic_naming() == ::roadcast::config::ROS2 ? core::TopicNaming::kRos2 : core::TopicNaming::kNative);
   }
   // Where paths inside the config are taken from: the config file's folder, else the current one.
   std::string config_dir() const {

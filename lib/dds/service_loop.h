@@ -13,12 +13,12 @@
 
 #include "core/frame_validator.h"
 #include "core/latest_per_source.h"
-#include "core/service_counters.h"
 #include "core/service_event.h"
-#include "core/stop_signal.h"
-#include "core/systemd_notifier.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
+#include "runtime/service_counters.h"
+#include "runtime/stop_signal.h"
+#include "runtime/systemd_notifier.h"
 #include "source_limits.pb.h"
 
 namespace roadcast::dds {
@@ -43,7 +43,7 @@ std::shared_ptr<core::LatestPerSource<Item>> pending_samples(const config::Sourc
 }
 
 template <typename Item, typename T, typename PubSubType>
-void queue_arrivals(Reader<T, PubSubType>& input, std::shared_ptr<core::LatestPerSource<Item>> pending, core::ServiceCounters& counters,
+void queue_arrivals(Reader<T, PubSubType>& input, std::shared_ptr<core::LatestPerSource<Item>> pending, runtime::ServiceCounters& counters,
                     const config::SourceLimits& limits) {
   const std::size_t key_length = limits.max_source_id_length() + 1;  // longer ids share a slot: all are refused
   input.on_data([pending, &input, &counters, key_length] {
@@ -64,15 +64,15 @@ std::uint64_t undecodable_count() {
 }
 
 template <typename Item>
-void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status, core::ServiceCounters& counters,
+void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status, runtime::ServiceCounters& counters,
                    const std::function<bool(Item&)>& on_sample, const std::function<void()>& housekeeping,
                    const std::function<std::uint64_t()>& undecodable) {
   status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STARTING);
-  core::SystemdNotifier systemd;
+  runtime::SystemdNotifier systemd;
   systemd.ready("serving");
   LogThrottle throttle;
   std::uint64_t undecodable_seen = 0;
-  while (!core::stop_requested()) {
+  while (!runtime::stop_requested()) {
     if (std::optional<Item> sample = pending.take(std::chrono::milliseconds(100))) {
       const auto start = std::chrono::steady_clock::now();
       try {
@@ -109,7 +109,7 @@ void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status
 // status keeps its period under any input rate) and the systemd watchdog is fed: from the loop
 // itself, so a loop stuck on one sample starves it.
 template <typename T, typename PubSubType>
-void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceCounters& counters, const config::SourceLimits& limits,
+void serve(Reader<T, PubSubType>& input, StatusPublisher& status, runtime::ServiceCounters& counters, const config::SourceLimits& limits,
            const std::function<bool(T&)>& on_sample, const std::function<void()>& housekeeping) {
   const auto pending = pending_samples<T>(limits);
   queue_arrivals(input, pending, counters, limits);
@@ -121,7 +121,7 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, core::ServiceC
 // write_failed); `step.housekeeping()` is serve()'s housekeeping.
 template <typename T, typename PubSubType, typename Out, typename OutPubSubType, typename Step>
 void serve_step(Reader<T, PubSubType>& input, Writer<Out, OutPubSubType>& output, Step& step, StatusPublisher& status,
-                core::ServiceCounters& counters, const config::SourceLimits& limits) {
+                runtime::ServiceCounters& counters, const config::SourceLimits& limits) {
   Out out;  // reused sample after sample
   serve<T, PubSubType>(
       input, status, counters, limits,
@@ -136,23 +136,23 @@ void serve_step(Reader<T, PubSubType>& input, Writer<Out, OutPubSubType>& output
 // Counts every refusal and logs the first ten, then every thousandth.
 class RefusalLog {
  public:
-  explicit RefusalLog(core::ServiceCounters& counters) : counters_(counters) {}
+  explicit RefusalLog(runtime::ServiceCounters& counters) : counters_(counters) {}
   void record(const std::string& source_id, std::uint64_t sequence, core::RejectReason reason, const std::string& what);
   void record(const std::string& source_id, std::uint64_t sequence, const core::ValidationResult& validation);
 
  private:
-  core::ServiceCounters& counters_;
+  runtime::ServiceCounters& counters_;
   LogThrottle throttle_;
 };
 
 // The stages' event sink: counts every event and logs the first ten, then every thousandth.
 class EventLog {
  public:
-  explicit EventLog(core::ServiceCounters& counters) : counters_(counters) {}
+  explicit EventLog(runtime::ServiceCounters& counters) : counters_(counters) {}
   core::ServiceEventSink sink();
 
  private:
-  core::ServiceCounters& counters_;
+  runtime::ServiceCounters& counters_;
   LogThrottle throttle_;
 };
 

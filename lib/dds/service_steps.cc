@@ -7,7 +7,7 @@
 
 namespace roadcast::dds {
 
-GraphStep::GraphStep(const config::GraphServiceConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock)
+GraphStep::GraphStep(const config::GraphServiceConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
 
 bool GraphStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrafficGraph& out) {
@@ -25,7 +25,7 @@ void GraphStep::housekeeping() {
 }
 
 TrajectoryStep::TrajectoryStep(const config::TrajectoryServiceConfig& config, std::unique_ptr<forecast::TrajectoryPredictor> predictor,
-                               core::ServiceCounters& counters, core::ReceiverClock clock)
+                               runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)), method_(stage_.predictor().method()) {}
 
 bool TrajectoryStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrajectoryForecast& out) {
@@ -43,7 +43,7 @@ void TrajectoryStep::housekeeping() {
 }
 
 SpectralStep::SpectralStep(const config::SpectralServiceConfig& config, std::unique_ptr<forecast::SpectrumPredictor> predictor,
-                           core::ServiceCounters& counters, core::ReceiverClock clock)
+                           runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters),
       variant_(config.variant()),
       stage_(config, std::move(predictor), logs_.events.sink(), std::move(clock)),
@@ -72,7 +72,7 @@ void SpectralStep::housekeeping() {
   logs_.counters.set_state_size(stage_.sources(), stage_.tracked_agents());
 }
 
-BehaviorStep::BehaviorStep(const config::BehaviorServiceConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock)
+BehaviorStep::BehaviorStep(const config::BehaviorServiceConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
 
 bool BehaviorStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
@@ -99,7 +99,7 @@ void BehaviorStep::housekeeping() {
 }
 
 LearnedBehaviorStep::LearnedBehaviorStep(const config::BehaviorServiceConfig& config, behavior::BehaviorClassifierModel model,
-                                         std::string method, core::ServiceCounters& counters, core::ReceiverClock clock)
+                                         std::string method, runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, std::move(model), std::move(method), logs_.events.sink(), std::move(clock)) {}
 
 bool LearnedBehaviorStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
@@ -116,7 +116,7 @@ void LearnedBehaviorStep::housekeeping() {
   logs_.counters.set_state_size(stage_.sources(), stage_.tracked_agents());
 }
 
-AutowareStep::AutowareStep(const config::AutowareAdapterConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock)
+AutowareStep::AutowareStep(const config::AutowareAdapterConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)), frame_id_(config.frame_id()) {}
 
 bool AutowareStep::finish(const std::string& source_id, std::uint64_t sequence, const autoware::AdapterStage::Result& r,

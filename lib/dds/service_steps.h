@@ -10,20 +10,20 @@
 #include "behavior/behavior_stage.h"
 #include "behavior/learned_behavior_stage.h"
 #include "core/receiver_clock.h"
-#include "core/service_counters.h"
 #include "dds/service_loop.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
 #include "graph/graph_stage.h"
 #include "roadcast_dds/autoware_perception.h"
 #include "roadcast_dds/roadcast.h"
+#include "runtime/service_counters.h"
 
 namespace roadcast::dds {
 
 // The logs every step counts into. Not movable: the stage's event sink points at it.
 class StepLogs {
  public:
-  explicit StepLogs(core::ServiceCounters& counters) : counters(counters), refusals(counters), events(counters) {}
+  explicit StepLogs(runtime::ServiceCounters& counters) : counters(counters), refusals(counters), events(counters) {}
   StepLogs(const StepLogs&) = delete;
   StepLogs& operator=(const StepLogs&) = delete;
   // A frame's validation (refusals counted and logged) and the frames missed before it.
@@ -32,7 +32,7 @@ class StepLogs {
     if (missed_frames > 0) counters.dropped(missed_frames);
   }
 
-  core::ServiceCounters& counters;
+  runtime::ServiceCounters& counters;
   RefusalLog refusals;
   EventLog events;
 };
@@ -42,7 +42,7 @@ class StepLogs {
 
 class GraphStep {
  public:
-  GraphStep(const config::GraphServiceConfig& config, core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
+  GraphStep(const config::GraphServiceConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrafficGraph& out);
   void housekeeping();
 
@@ -54,7 +54,7 @@ class GraphStep {
 class TrajectoryStep {
  public:
   TrajectoryStep(const config::TrajectoryServiceConfig& config, std::unique_ptr<forecast::TrajectoryPredictor> predictor,
-                 core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
+                 runtime::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrajectoryForecast& out);
   void housekeeping();
   const forecast::TrajectoryStage& stage() const { return stage_; }
@@ -69,7 +69,7 @@ class TrajectoryStep {
 class SpectralStep {
  public:
   SpectralStep(const config::SpectralServiceConfig& config, std::unique_ptr<forecast::SpectrumPredictor> predictor,
-               core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
+               runtime::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::TrafficGraph& sample, ::roadcast_msgs::msg::SpectrumForecast& out);
   void housekeeping();
   const std::string& method() const { return method_; }
@@ -83,7 +83,7 @@ class SpectralStep {
 
 class BehaviorStep {
  public:
-  BehaviorStep(const config::BehaviorServiceConfig& config, core::ServiceCounters& counters,
+  BehaviorStep(const config::BehaviorServiceConfig& config, runtime::ServiceCounters& counters,
                core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out);
   void housekeeping();
@@ -98,7 +98,7 @@ class BehaviorStep {
 class LearnedBehaviorStep {
  public:
   LearnedBehaviorStep(const config::BehaviorServiceConfig& config, behavior::BehaviorClassifierModel model, std::string method,
-                      core::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
+                      runtime::ServiceCounters& counters, core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::BehaviorForecast& out);
   void housekeeping();
   const behavior::LearnedBehaviorStage& stage() const { return stage_; }
@@ -112,7 +112,7 @@ class LearnedBehaviorStep {
 // out when a sample completes its frame.
 class AutowareStep {
  public:
-  AutowareStep(const config::AutowareAdapterConfig& config, core::ServiceCounters& counters,
+  AutowareStep(const config::AutowareAdapterConfig& config, runtime::ServiceCounters& counters,
                core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
   bool process(const ::roadcast_msgs::msg::TrajectoryForecast& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);

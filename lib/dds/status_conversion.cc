@@ -10,7 +10,7 @@ std::string default_instance_name() {
   return std::string(host) + ":" + std::to_string(getpid());
 }
 
-::roadcast_msgs::msg::ServiceStatus to_status_message(const ServiceIdentity& who, std::uint8_t state, const core::CounterSnapshot& c,
+::roadcast_msgs::msg::ServiceStatus to_status_message(const ServiceIdentity& who, std::uint8_t state, const runtime::CounterSnapshot& c,
                                                       std::int64_t stamp_ns) {
   ::roadcast_msgs::msg::ServiceStatus s;
   s.service(who.service);

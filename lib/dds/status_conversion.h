@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "core/service_counters.h"
 #include "roadcast_dds/roadcast.h"
+#include "runtime/service_counters.h"
 
 namespace roadcast::dds {
 
@@ -17,7 +17,7 @@ struct ServiceIdentity {
 // "host:pid" of this process.
 std::string default_instance_name();
 
-::roadcast_msgs::msg::ServiceStatus to_status_message(const ServiceIdentity& who, std::uint8_t state, const core::CounterSnapshot& counters,
-                                                      std::int64_t stamp_ns);
+::roadcast_msgs::msg::ServiceStatus to_status_message(const ServiceIdentity& who, std::uint8_t state,
+                                                      const runtime::CounterSnapshot& counters, std::int64_t stamp_ns);
 
 }  // namespace roadcast::dds

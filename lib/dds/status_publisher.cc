@@ -6,12 +6,12 @@
 
 namespace roadcast::dds {
 
-StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
+StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const runtime::ServiceCounters& counters,
                                  std::chrono::milliseconds period)
-    : writer_(participant, kStatusTopic), identity_(std::move(identity)), counters_(counters), period_(period) {}
+    : writer_(participant, core::kStatusTopic), identity_(std::move(identity)), counters_(counters), period_(period) {}
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
-                                 const std::string& method, const core::ServiceCounters& counters, double period_s)
+                                 const std::string& method, const runtime::ServiceCounters& counters, double period_s)
     : StatusPublisher(participant, {service, instance.empty() ? default_instance_name() : instance, method}, counters,
                       std::chrono::milliseconds(std::llround(period_s * 1000))) {}
 

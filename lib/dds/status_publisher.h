@@ -3,21 +3,21 @@
 
 #include <chrono>
 
-#include "core/service_counters.h"
 #include "dds/participant.h"
 #include "dds/status_conversion.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/service_counters.h"
 
 namespace roadcast::dds {
 
 class StatusPublisher {
  public:
   // Its writer's QoS is rc/status's from the participant's QoS profiles.
-  StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const core::ServiceCounters& counters,
+  StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const runtime::ServiceCounters& counters,
                   std::chrono::milliseconds period);
   // `instance` empty: host:pid. `period_s` as the service configs give it.
   StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance, const std::string& method,
-                  const core::ServiceCounters& counters, double period_s);
+                  const runtime::ServiceCounters& counters, double period_s);
   // Publishes when a period has passed since the last sample.
   void tick();
   void publish(std::uint8_t state);
@@ -25,7 +25,7 @@ class StatusPublisher {
  private:
   Writer<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> writer_;
   ServiceIdentity identity_;
-  const core::ServiceCounters& counters_;
+  const runtime::ServiceCounters& counters_;
   std::chrono::milliseconds period_;
   std::chrono::steady_clock::time_point last_{};
 };

@@ -16,7 +16,7 @@ namespace {
 void append(std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); }
 
 report::DatasetReport summarize_scenes(const std::string& path, const std::string& format, const std::vector<core::Scene>& scenes,
-                                       const std::vector<offline::GraphStageRun>& runs, const data::ReadReport& read,
+                                       const std::vector<offline::GraphStageRun>& runs, const core::ReadReport& read,
                                        const config::InspectConfig& config) {
   report::DatasetReport r;
   r.set_path(path);
@@ -77,7 +77,7 @@ report::DatasetReport summarize_scenes(const std::string& path, const std::strin
 }  // namespace
 
 report::DatasetReport inspect_scenes(const std::string& path, const std::string& format, const std::vector<core::Scene>& scenes,
-                                     const data::ReadReport& read, const config::InspectConfig& config) {
+                                     const core::ReadReport& read, const config::InspectConfig& config) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<offline::GraphStageRun> runs;
   runs.reserve(scenes.size());

@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "core/read_report.h"
 #include "core/scene.h"
-#include "data/read_report.h"
 #include "inspect_config.pb.h"
 #include "inspect_report.pb.h"
 
 namespace roadcast::inspect {
 
 report::DatasetReport inspect_scenes(const std::string& path, const std::string& format, const std::vector<core::Scene>& scenes,
-                                     const data::ReadReport& read, const config::InspectConfig& config);
+                                     const core::ReadReport& read, const config::InspectConfig& config);
 
 // The synthetic scene of config.synthetic(), plus the behavior rule's accuracy against the true
 // styles for both theta' variants, with thresholds calibrated on a second scene (seed +

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/percentile.h"
+#include "util/percentile.h"
 
 namespace roadcast::inspect {
 
@@ -16,7 +16,7 @@ report::Distribution summarize(std::vector<double> v) {
   d.set_max(v.back());
   d.set_mean(std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()));
   d.set_median(v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-  d.set_p99(core::nearest_rank(v, 0.99));  // last: it reorders v
+  d.set_p99(util::nearest_rank(v, 0.99));  // last: it reorders v
   return d;
 }
 

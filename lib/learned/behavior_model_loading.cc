@@ -2,13 +2,13 @@
 
 #include <stdexcept>
 
-#include "core/installed_paths.h"
 #include "learned/model_path.h"
 #include "nn/model_file.h"
+#include "runtime/installed_paths.h"
 
 namespace roadcast::learned {
 
-std::string default_behavior_model_path() { return core::data_file("models/behavior-synthetic.rcmodel"); }
+std::string default_behavior_model_path() { return runtime::data_file("models/behavior-synthetic.rcmodel"); }
 
 LoadedBehaviorModel load_behavior_model(const config::BehaviorServiceConfig& config, const std::string& config_dir) {
   const std::string path = resolve_model_path(config.model_path(), default_behavior_model_path(), config_dir);

@@ -1,13 +1,13 @@
 #include "learned/spectrum_predictor_factory.h"
 
-#include "core/installed_paths.h"
 #include "learned/model_path.h"
 #include "learned/stream2_spectrum_predictor.h"
 #include "nn/model_file.h"
+#include "runtime/installed_paths.h"
 
 namespace roadcast::learned {
 
-std::string default_stream2_model_path() { return core::data_file("models/stream2-synthetic.rcmodel"); }
+std::string default_stream2_model_path() { return runtime::data_file("models/stream2-synthetic.rcmodel"); }
 
 std::unique_ptr<forecast::SpectrumPredictor> make_spectrum_predictor(const config::SpectralServiceConfig& config,
                                                                      const std::string& config_dir) {

@@ -1,15 +1,15 @@
 #include "learned/trajectory_predictor_factory.h"
 
-#include "core/installed_paths.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "learned/fallback_predictor.h"
 #include "learned/model_path.h"
 #include "learned/stream1_predictor.h"
 #include "nn/model_file.h"
+#include "runtime/installed_paths.h"
 
 namespace roadcast::learned {
 
-std::string default_stream1_model_path() { return core::data_file("models/stream1-synthetic.rcmodel"); }
+std::string default_stream1_model_path() { return runtime::data_file("models/stream1-synthetic.rcmodel"); }
 
 std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const config::TrajectoryServiceConfig& config,
                                                                          const std::string& config_dir) {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/percentile.h"
 #include "loadtest/latency_summary.h"
+#include "util/percentile.h"
 
 namespace roadcast::loadtest {
 
@@ -100,11 +100,11 @@ report::TopicLoad FrameArrivals::score(std::uint64_t first, std::uint64_t last, 
   const std::size_t half = latency_ms.size() / 2;
   std::vector<double> first_half(latency_ms.begin(), latency_ms.begin() + static_cast<std::ptrdiff_t>(half));
   std::vector<double> second_half(latency_ms.begin() + static_cast<std::ptrdiff_t>(half), latency_ms.end());
-  t.set_first_half_p50_ms(core::nearest_rank(first_half, 0.5));
-  t.set_second_half_p50_ms(core::nearest_rank(second_half, 0.5));
-  t.set_first_half_p99_ms(core::nearest_rank(first_half, 0.99));
-  t.set_second_half_p99_ms(core::nearest_rank(second_half, 0.99));
-  t.set_payload_bytes_p50(static_cast<std::uint64_t>(core::nearest_rank(bytes, 0.5)));
+  t.set_first_half_p50_ms(util::nearest_rank(first_half, 0.5));
+  t.set_second_half_p50_ms(util::nearest_rank(second_half, 0.5));
+  t.set_first_half_p99_ms(util::nearest_rank(first_half, 0.99));
+  t.set_second_half_p99_ms(util::nearest_rank(second_half, 0.99));
+  t.set_payload_bytes_p50(static_cast<std::uint64_t>(util::nearest_rank(bytes, 0.5)));
   *t.mutable_latency() = summarize_latency(std::move(latency_ms));
   return t;
 }

@@ -1,4 +1,4 @@
-// A set of latencies summarized (core::nearest_rank percentiles: each value one that was measured).
+// A set of latencies summarized (util::nearest_rank percentiles: each value one that was measured).
 #pragma once
 
 #include <vector>

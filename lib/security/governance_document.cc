@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "dds/topic_names.h"
+#include "core/topic_names.h"
 #include "security/security_xml.h"
 
 namespace roadcast::security {
@@ -28,8 +28,8 @@ Governance roadcast_governance(const DomainRange& domains, Protection data_topic
   Governance g;
   g.domains = domains;
   const Protection status = std::min(Protection::kSign, data_topics);
-  g.topics = {{dds::kStatusTopic, status, status},
-              {dds::wire_topic_name(dds::kStatusTopic, dds::TopicNaming::kRos2), status, status},
+  g.topics = {{core::kStatusTopic, status, status},
+              {core::wire_topic_name(core::kStatusTopic, core::TopicNaming::kRos2), status, status},
               {"*", data_topics, data_topics}};
   return g;
 }

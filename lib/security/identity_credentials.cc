@@ -4,7 +4,7 @@
 #include <ctime>
 #include <stdexcept>
 
-#include "core/config_check.h"
+#include "runtime/config_check.h"
 #include "security/keystore_check.h"
 
 namespace roadcast::security {
@@ -26,7 +26,7 @@ const std::string* value_of(const Properties& properties, const std::string& nam
 
 IdentityCredentials checked_credentials(const fs::path& keystore, const std::string& identity) {
   if (!fs::is_regular_file(keystore / "public" / "ca.cert.pem")) {
-    throw core::ConfigError(keystore.string() + ": no keystore here (no public/ca.cert.pem; roadcast-keystore create makes one)");
+    throw runtime::ConfigError(keystore.string() + ": no keystore here (no public/ca.cert.pem; roadcast-keystore create makes one)");
   }
   std::vector<FileCheck> checks = check_domain_files(keystore);
   for (FileCheck& c : check_identity(keystore, identity, static_cast<std::int64_t>(std::time(nullptr)))) checks.push_back(std::move(c));
@@ -34,7 +34,7 @@ IdentityCredentials checked_credentials(const fs::path& keystore, const std::str
   for (const FileCheck& c : checks) {
     if (!c.ok) failed += "\n  " + c.file.string() + ": " + c.detail;
   }
-  if (!failed.empty()) throw core::ConfigError("the credentials of identity \"" + identity + "\" do not hold:" + failed);
+  if (!failed.empty()) throw runtime::ConfigError("the credentials of identity \"" + identity + "\" do not hold:" + failed);
   const fs::path d = keystore / "enclaves" / identity;
   return {keystore / "public" / "ca.cert.pem", keystore / "enclaves" / "governance.p7s", d / "cert.pem", d / "key.pem",
           d / "permissions.p7s"};
@@ -58,14 +58,14 @@ void check_secure_profile(const Properties& properties, const std::string& profi
   for (const auto& [name, value] : plugins) {
     const std::string* v = value_of(properties, name);
     if (v == nullptr || *v != value) {
-      throw core::ConfigError(profile_path +
-                              ": a keystore needs a secure DDS profile, whose secured participant names the plugin (property " + name +
-                              " = " + value + "), as deploy/dds/roadcast-secure-loopback.xml does");
+      throw runtime::ConfigError(profile_path +
+                                 ": a keystore needs a secure DDS profile, whose secured participant names the plugin (property " + name +
+                                 " = " + value + "), as deploy/dds/roadcast-secure-loopback.xml does");
     }
   }
   for (const auto& [name, value] : properties) {
     if (name.rfind(kAuth, 0) == 0 || name.rfind(kAccess, 0) == 0) {
-      throw core::ConfigError(profile_path + ": sets " + name + " itself; with --keystore the keystore gives every credential file");
+      throw runtime::ConfigError(profile_path + ": sets " + name + " itself; with --keystore the keystore gives every credential file");
     }
   }
 }

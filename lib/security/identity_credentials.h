@@ -22,7 +22,7 @@ struct IdentityCredentials {
 using Properties = std::vector<std::pair<std::string, std::string>>;
 
 // Every file of `identity` in `keystore` checked (check_domain_files, check_identity) now; throws
-// core::ConfigError (a program exits 78 on it, which systemd does not restart into) naming each
+// runtime::ConfigError (a program exits 78 on it, which systemd does not restart into) naming each
 // file that fails and why.
 IdentityCredentials checked_credentials(const std::filesystem::path& keystore, const std::string& identity);
 
@@ -31,7 +31,7 @@ Properties credential_properties(const IdentityCredentials& credentials);
 
 // Whether a participant's properties turn DDS Security on (name an authentication plugin).
 bool enables_security(const Properties& profile_properties);
-// Throws core::ConfigError when a profile run with a keystore does not name the builtin
+// Throws runtime::ConfigError when a profile run with a keystore does not name the builtin
 // PKI-DH, Access-Permissions and AES-GCM-GMAC plugins whose files the keystore gives, or already
 // names credential files of its own (the keystore is the one source of them).
 void check_secure_profile(const Properties& profile_properties, const std::string& profile_path);

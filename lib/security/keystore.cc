@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "core/text_file.h"
 #include "security/governance_document.h"
 #include "security/openssl_command.h"
+#include "util/text_file.h"
 
 namespace roadcast::security {
 namespace {
@@ -43,7 +43,7 @@ void create_keystore(const fs::path& dir, const KeystoreOptions& o) {
   openssl_or_throw(ca_cert.string(), {"req", "-new", "-x509", "-sha256", "-key", ca_key.string(), "-subj", ca.openssl_subject(), "-days",
                                       std::to_string(o.validity_days), "-out", ca_cert.string()});
   const fs::path governance = dir / "enclaves" / "governance.xml";
-  core::write_text_file(governance.string(), governance_xml(roadcast_governance(o.domains, o.data_protection)));
+  util::write_text_file(governance.string(), governance_xml(roadcast_governance(o.domains, o.data_protection)));
   sign_document(dir, governance, dir / "enclaves" / "governance.p7s");
   for (const TopicGrant& g : program_grants()) add_identity(dir, g, o);
 }
@@ -64,7 +64,7 @@ void add_identity(const fs::path& dir, const TopicGrant& grant, const KeystoreOp
                                    std::to_string(o.validity_days), "-out", cert.string()});
   fs::remove(csr);
   const fs::path permissions = d / "permissions.xml";
-  core::write_text_file(permissions.string(),
+  util::write_text_file(permissions.string(),
                         permissions_xml(grant, subject.rfc2253(), widened_for_local_time({o.not_before_unix_s, not_after(o)}), o.domains));
   sign_document(dir, permissions, d / "permissions.p7s");
 }

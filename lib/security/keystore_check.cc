@@ -8,10 +8,10 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/text_file.h"
 #include "security/distinguished_name.h"
 #include "security/openssl_command.h"
 #include "security/permissions_document.h"
+#include "util/text_file.h"
 
 namespace roadcast::security {
 namespace {
@@ -65,7 +65,7 @@ FileCheck check_signed(const fs::path& signed_doc, const fs::path& ca, std::stri
   const fs::path out = fs::temp_directory_path() / ("roadcast-keystore-check-" + std::to_string(::getpid()) + ".xml");
   const CommandResult r =
       run_openssl({"smime", "-verify", "-text", "-in", signed_doc.string(), "-CAfile", ca.string(), "-out", out.string()});
-  content = fs::exists(out) ? core::read_text_file(out.string()) : "";
+  content = fs::exists(out) ? util::read_text_file(out.string()) : "";
   fs::remove(out);
   if (r.exit_code != 0) return {signed_doc, false, "not signed by the keystore's CA, or changed since: " + trimmed(r.output)};
   return {signed_doc, true, "signed by the keystore's CA, unchanged"};

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/child_process.h"
-#include "core/text_file.h"
+#include "util/child_process.h"
+#include "util/text_file.h"
 
 namespace roadcast::security {
 
@@ -20,11 +20,11 @@ CommandResult run_openssl(const std::vector<std::string>& args) {
       std::filesystem::temp_directory_path() / ("roadcast-openssl-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".log");
   CommandResult r;
   {
-    core::ChildProcess p(path, args, out.string(), true);
+    util::ChildProcess p(path, args, out.string(), true);
     const auto code = p.wait(std::chrono::minutes(2));
     r.exit_code = code.value_or(-1);
   }
-  r.output = core::read_text_file(out.string());
+  r.output = util::read_text_file(out.string());
   std::filesystem::remove(out);
   return r;
 }

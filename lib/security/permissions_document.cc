@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "dds/topic_names.h"
+#include "core/topic_names.h"
 #include "security/security_xml.h"
 
 namespace roadcast::security {
@@ -20,7 +20,7 @@ std::string topics_rule(const char* element, const std::vector<std::string>& top
   std::string out = fmt::format("        <{}>\n          <topics>\n", element);
   for (const std::string& t : topics) {
     out += fmt::format("            <topic>{}</topic>\n", xml_text(t));
-    if (const std::string ros = dds::wire_topic_name(t, dds::TopicNaming::kRos2); ros != t) {
+    if (const std::string ros = core::wire_topic_name(t, core::TopicNaming::kRos2); ros != t) {
       out += fmt::format("            <topic>{}</topic>\n", xml_text(ros));
     }
   }

@@ -4,12 +4,12 @@
 #include <cctype>
 #include <stdexcept>
 
-#include "dds/topic_names.h"
+#include "core/topic_names.h"
 
 namespace roadcast::security {
 
 const std::vector<TopicGrant>& program_grants() {
-  using namespace dds;  // the topic names
+  using namespace core;  // the topic names
   static const std::vector<TopicGrant> grants = {
       {"roadcast-graph", {kGraphTopic, kStatusTopic}, {kAgentsTopic}},
       {"roadcast-trajectory", {kTrajectoryForecastTopic, kStatusTopic}, {kAgentsTopic}},
@@ -49,7 +49,7 @@ void check_grant(const TopicGrant& grant) {
     for (const std::string& t : *topics) {
       // A grant names a native topic (it holds under either naming), or a ROS 2 topic's DDS name
       // (rt/...), as roadcast-autoware's output is.
-      const std::string_view prefix = t.rfind(dds::kNativeTopicPrefix, 0) == 0 ? dds::kNativeTopicPrefix : std::string_view("rt/");
+      const std::string_view prefix = t.rfind(core::kNativeTopicPrefix, 0) == 0 ? core::kNativeTopicPrefix : std::string_view("rt/");
       const bool topic_ok = t.size() > prefix.size() && t.rfind(prefix, 0) == 0 && t.back() != '/' &&
                             std::all_of(t.begin() + static_cast<std::ptrdiff_t>(prefix.size()), t.end(),
                                         [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '/'; });

@@ -6,14 +6,14 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/config_check.h"
-#include "core/program_setup.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/config_check.h"
+#include "runtime/program_setup.h"
 
 namespace roadcast {
 namespace {
@@ -24,10 +24,10 @@ using Input = std::variant<rc::AgentFrame, rc::TrajectoryForecast>;
 // What check_config cannot say of a string field.
 void check_output_topic(const config::AutowareAdapterConfig& config, const std::string& origin) {
   const std::string& topic = config.output_topic();
-  if (topic.empty() || topic.substr(0, dds::kNativeTopicPrefix.size()) == dds::kNativeTopicPrefix ||
-      topic.substr(0, dds::kRos2TopicPrefix.size()) == dds::kRos2TopicPrefix) {
-    throw core::ConfigError(origin + ": output_topic = \"" + topic + "\": allowed a DDS topic name outside RoadCast's own (" +
-                            std::string(dds::kNativeTopicPrefix) + ", " + std::string(dds::kRos2TopicPrefix) + ")");
+  if (topic.empty() || topic.substr(0, core::kNativeTopicPrefix.size()) == core::kNativeTopicPrefix ||
+      topic.substr(0, core::kRos2TopicPrefix.size()) == core::kRos2TopicPrefix) {
+    throw runtime::ConfigError(origin + ": output_topic = \"" + topic + "\": allowed a DDS topic name outside RoadCast's own (" +
+                               std::string(core::kNativeTopicPrefix) + ", " + std::string(core::kRos2TopicPrefix) + ")");
   }
 }
 
@@ -41,22 +41,22 @@ int run(int argc, char** argv) {
                                                              "AutowareAdapterConfig (idl/autoware_adapter_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     const config::AutowareAdapterConfig config = cli.start();
     check_output_topic(config, cli.config_origin());
     const dds::CommonOptions& common = cli.common();
-    core::ServiceCounters counters;
+    runtime::ServiceCounters counters;
     dds::AutowareStep step(config, counters);
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
-    dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic);
-    dds::Reader<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic);
+    dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, core::kAgentsTopic);
+    dds::Reader<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, core::kTrajectoryForecastTopic);
     dds::Writer<::autoware_perception_msgs::msg::PredictedObjects, ::autoware_perception_msgs::msg::PredictedObjectsPubSubType> output(
         participant, config.output_topic());
     dds::StatusPublisher status(participant, "roadcast-autoware", config.instance(), "autoware-predicted-objects", counters,
                                 config.status_period_s());
-    spdlog::info("roadcast-autoware on domain {} ({}): {} and {} to {} (frame {})", common.domain, common.profile_path(), dds::kAgentsTopic,
-                 dds::kTrajectoryForecastTopic, config.output_topic(), config.frame_id());
+    spdlog::info("roadcast-autoware on domain {} ({}): {} and {} to {} (frame {})", common.domain, common.profile_path(),
+                 core::kAgentsTopic, core::kTrajectoryForecastTopic, config.output_topic(), config.frame_id());
 
     const auto pending = dds::pending_samples<Input>(config.sources());
     dds::queue_arrivals(agents, pending, counters, config.sources());

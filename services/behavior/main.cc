@@ -4,13 +4,13 @@
 // (behavior::label_agents).
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
 #include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/program_setup.h"
 
 namespace roadcast {
 namespace {
@@ -20,7 +20,7 @@ using Output = dds::Writer<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_ms
 // Reads `topic`, labels each sample with `step` and publishes what it gives, until stopped.
 template <typename Sample, typename SampleType, typename Step>
 void serve_with(Step& step, const char* topic, dds::DdsParticipant& participant, Output& output, dds::StatusPublisher& status,
-                core::ServiceCounters& counters, const config::BehaviorServiceConfig& config) {
+                runtime::ServiceCounters& counters, const config::BehaviorServiceConfig& config) {
   dds::Reader<Sample, SampleType> input(participant, topic);
   dds::serve_step(input, output, step, status, counters, config.sources());
 }
@@ -35,10 +35,10 @@ int run(int argc, char** argv) {
                                                              "BehaviorServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     const config::BehaviorServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    core::ServiceCounters counters;
+    runtime::ServiceCounters counters;
     const bool learned = config.method() == config::BehaviorServiceConfig::LEARNED;
     // Loaded before joining the domain: a missing or foreign model stops the service here.
     std::optional<dds::LearnedBehaviorStep> learned_step;
@@ -50,24 +50,24 @@ int run(int argc, char** argv) {
                    loaded.model.step_s());
       learned_step.emplace(config, std::move(loaded.model), loaded.model_id, counters);
       method = learned_step->stage().method();
-      input_topic = dds::kAgentsTopic;
+      input_topic = core::kAgentsTopic;
     } else {
       rule_step.emplace(config, counters);
       method = rule_step->stage().method();
-      input_topic = dds::kSpectrumForecastTopic;
+      input_topic = core::kSpectrumForecastTopic;
       spdlog::info("theta' rule: lambda1 {}, lambda2 {}", rule_step->stage().thresholds().lambda1, rule_step->stage().thresholds().lambda2);
     }
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
-    Output output(participant, dds::kBehaviorTopic);
+    Output output(participant, core::kBehaviorTopic);
     dds::StatusPublisher status(participant, "roadcast-behavior", config.instance(), method, counters, config.status_period_s());
     spdlog::info("roadcast-behavior on domain {} ({}), method {}, reading {}", common.domain, common.profile_path(), method, input_topic);
     if (learned) {
       serve_with<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(
-          *learned_step, dds::kAgentsTopic, participant, output, status, counters, config);
+          *learned_step, core::kAgentsTopic, participant, output, status, counters, config);
     } else {
       serve_with<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>(
-          *rule_step, dds::kSpectrumForecastTopic, participant, output, status, counters, config);
+          *rule_step, core::kSpectrumForecastTopic, participant, output, status, counters, config);
     }
     spdlog::info("roadcast-behavior stopped");
     return 0;

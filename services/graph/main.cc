@@ -2,12 +2,12 @@
 // aligned spectrum, accumulated degrees (graph::GraphStage). rc/status once a period.
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/program_setup.h"
 
 namespace roadcast {
 namespace {
@@ -20,15 +20,15 @@ int run(int argc, char** argv) {
   dds::ServiceCommandLine<config::GraphServiceConfig> cli(app, "roadcast-graph", "GraphServiceConfig (idl/graph_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     const config::GraphServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    core::ServiceCounters counters;
+    runtime::ServiceCounters counters;
     dds::GraphStep step(config, counters);
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
-    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic);
-    dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, dds::kGraphTopic);
+    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, core::kAgentsTopic);
+    dds::Writer<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> output(participant, core::kGraphTopic);
     dds::StatusPublisher status(participant, "roadcast-graph", config.instance(), graph::GraphStage::kMethod, counters,
                                 config.status_period_s());
     spdlog::info("roadcast-graph on domain {} ({}), mu {} m, k {}", common.domain, common.profile_path(), config.graph().mu_m(),

@@ -3,13 +3,13 @@
 // model, or the persistence baseline, named on rc/status).
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/program_setup.h"
 
 namespace roadcast {
 namespace {
@@ -22,16 +22,16 @@ int run(int argc, char** argv) {
                                                              "SpectralServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     const config::SpectralServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    core::ServiceCounters counters;
+    runtime::ServiceCounters counters;
     dds::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
-    dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, dds::kGraphTopic);
+    dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, core::kGraphTopic);
     dds::Writer<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> output(
-        participant, dds::kSpectrumForecastTopic);
+        participant, core::kSpectrumForecastTopic);
     const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-spectral", config.instance(), method, counters, config.status_period_s());
     spdlog::info("roadcast-spectral on domain {} ({}), {} steps, method {}", common.domain, common.profile_path(), config.horizon_steps(),

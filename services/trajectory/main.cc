@@ -4,13 +4,13 @@
 // on every forecast and on rc/status).
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
 #include "dds/service_steps.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/program_setup.h"
 
 namespace roadcast {
 namespace {
@@ -23,17 +23,17 @@ int run(int argc, char** argv) {
                                                                "TrajectoryServiceConfig (idl/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     const config::TrajectoryServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
-    core::ServiceCounters counters;
+    runtime::ServiceCounters counters;
     dds::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
     const forecast::TrajectoryStage& stage = step.stage();
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
-    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, dds::kAgentsTopic);
+    dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, core::kAgentsTopic);
     dds::Writer<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> output(
-        participant, dds::kTrajectoryForecastTopic);
+        participant, core::kTrajectoryForecastTopic);
     const std::string& method = step.method();
     dds::StatusPublisher status(participant, "roadcast-trajectory", config.instance(), method, counters, config.status_period_s());
     spdlog::info("roadcast-trajectory on domain {} ({}), {} steps of {} s, method {}, shard {} of {}", common.domain, common.profile_path(),

@@ -4,7 +4,7 @@
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${ROADCAST_BUILD_BINDIR})
 find_package(benchmark REQUIRED)
 add_library(roadcast_bench_main STATIC bench_main.cc)
-target_link_libraries(roadcast_bench_main PUBLIC roadcast_core benchmark::benchmark)
+target_link_libraries(roadcast_bench_main PUBLIC roadcast_runtime benchmark::benchmark)
 add_executable(bench_graph bench_graph.cc)
 target_link_libraries(bench_graph PRIVATE roadcast_graph roadcast_data roadcast_bench_main)
 target_compile_definitions(bench_graph PRIVATE ROADCAST_SHARED_DATA="${ROADCAST_SHARED_DATA}")

@@ -60,7 +60,7 @@ void BM_GraphStageLyft(benchmark::State& state) {
     return;
   }
   static const core::Scene scene = [] {
-    data::ReadReport r;
+    core::ReadReport r;
     return data::read_scene_file(path, std::nullopt, r);
   }();
   run_scene(state, scene);

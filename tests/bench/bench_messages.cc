@@ -7,13 +7,13 @@
 // and written as JSON text. Run: build/bin/bench_messages
 #include <benchmark/benchmark.h>
 
-#include "core/service_counters.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/forecast_conversion.h"
 #include "dds/predicted_objects_message.h"
 #include "dds/service_steps.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/service_counters.h"
 #include "view/scene_update.h"
 
 namespace {
@@ -98,7 +98,7 @@ BENCHMARK(TrajectoryMessageSerialization)->Arg(270)->Unit(benchmark::kMicrosecon
 void AutowareStepPerFrame(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0));
   ::roadcast_msgs::msg::TrajectoryForecast forecast = trajectory_message(agents);
-  core::ServiceCounters counters;
+  runtime::ServiceCounters counters;
   dds::AutowareStep step(config::AutowareAdapterConfig(), counters);
   ::autoware_perception_msgs::msg::PredictedObjects out;
   std::uint64_t sequence = 2;
@@ -116,7 +116,7 @@ BENCHMARK(AutowareStepPerFrame)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 void AutowareMessageSerialization(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0));
-  core::ServiceCounters counters;
+  runtime::ServiceCounters counters;
   dds::AutowareStep step(config::AutowareAdapterConfig(), counters);
   ::autoware_perception_msgs::msg::PredictedObjects m;
   step.process(agent_frame(agents, 1, 2), m);

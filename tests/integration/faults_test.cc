@@ -15,8 +15,6 @@
 
 #include <gtest/gtest.h>
 
-#include "core/child_process.h"
-#include "core/percentile.h"
 #include "core/wall_clock.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
@@ -24,11 +22,13 @@
 #include "dds/status_publisher.h"
 #include "loadtest/process_usage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "util/child_process.h"
+#include "util/percentile.h"
 
 namespace roadcast {
 namespace {
 
-using core::ChildProcess;
+using util::ChildProcess;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
@@ -91,10 +91,10 @@ std::unique_ptr<dds::Reader<T, PST>> arrivals_of(dds::DdsParticipant& p, const s
 TEST(Faults, AKilledStageRestartsWithin1sAndTheOthersNeverStop) {
   const int domain = 85;
   const std::vector<std::string> stages = {"graph", "trajectory", "spectral", "behavior"};
-  const std::map<std::string, std::string> topic_of = {{"graph", dds::kGraphTopic},
-                                                       {"trajectory", dds::kTrajectoryForecastTopic},
-                                                       {"spectral", dds::kSpectrumForecastTopic},
-                                                       {"behavior", dds::kBehaviorTopic}};
+  const std::map<std::string, std::string> topic_of = {{"graph", core::kGraphTopic},
+                                                       {"trajectory", core::kTrajectoryForecastTopic},
+                                                       {"spectral", core::kSpectrumForecastTopic},
+                                                       {"behavior", core::kBehaviorTopic}};
   // Which outputs go on while a stage is down: those not downstream of it.
   const std::map<std::string, std::vector<std::string>> unaffected = {{"graph", {"trajectory"}},
                                                                       {"trajectory", {"graph", "spectral", "behavior"}},
@@ -106,10 +106,11 @@ TEST(Faults, AKilledStageRestartsWithin1sAndTheOthersNeverStop) {
   for (const auto& s : stages) services[s] = start_service(s, domain);
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   using namespace ::roadcast_msgs::msg;
-  auto graph = arrivals_of<TrafficGraph, TrafficGraphPubSubType>(p, dds::kGraphTopic, arrivals["graph"]);
-  auto trajectory = arrivals_of<TrajectoryForecast, TrajectoryForecastPubSubType>(p, dds::kTrajectoryForecastTopic, arrivals["trajectory"]);
-  auto spectral = arrivals_of<SpectrumForecast, SpectrumForecastPubSubType>(p, dds::kSpectrumForecastTopic, arrivals["spectral"]);
-  auto behavior = arrivals_of<BehaviorForecast, BehaviorForecastPubSubType>(p, dds::kBehaviorTopic, arrivals["behavior"]);
+  auto graph = arrivals_of<TrafficGraph, TrafficGraphPubSubType>(p, core::kGraphTopic, arrivals["graph"]);
+  auto trajectory =
+      arrivals_of<TrajectoryForecast, TrajectoryForecastPubSubType>(p, core::kTrajectoryForecastTopic, arrivals["trajectory"]);
+  auto spectral = arrivals_of<SpectrumForecast, SpectrumForecastPubSubType>(p, core::kSpectrumForecastTopic, arrivals["spectral"]);
+  auto behavior = arrivals_of<BehaviorForecast, BehaviorForecastPubSubType>(p, core::kBehaviorTopic, arrivals["behavior"]);
   ChildProcess replay(ROADCAST_REPLAY_TOOL, {"--domain", std::to_string(domain), "--synthetic", "--agents", "60", "--duration", "60",
                                              "--loop", "--source-prefix", "replay-", "--log-level", "warn"});
   // Everything flowing first.
@@ -148,7 +149,7 @@ TEST(Faults, AKilledStageRestartsWithin1sAndTheOthersNeverStop) {
 // the latency of each forecast of it from that stamp, measured by a prompt consumer (on arrival).
 class PacedSource {
  public:
-  PacedSource(dds::DdsParticipant& p, int agents) : writer_(p, dds::kAgentsTopic) {
+  PacedSource(dds::DdsParticipant& p, int agents) : writer_(p, core::kAgentsTopic) {
     config::SyntheticConfig c;
     c.set_agents(agents);
     c.set_duration_s(20);
@@ -217,7 +218,7 @@ void measure_paced_forecasts(ForecastReader& reader, Latencies& latencies) {
 double percentile_ms(const std::vector<std::pair<Clock::time_point, double>>& s, double fraction) {
   std::vector<double> v;
   for (const auto& x : s) v.push_back(x.second);
-  return v.empty() ? 0.0 : core::nearest_rank(v, fraction);
+  return v.empty() ? 0.0 : util::nearest_rank(v, fraction);
 }
 double p50_ms(const std::vector<std::pair<Clock::time_point, double>>& s) { return percentile_ms(s, 0.5); }
 double p90_ms(const std::vector<std::pair<Clock::time_point, double>>& s) { return percentile_ms(s, 0.9); }
@@ -234,7 +235,7 @@ TEST(Faults, AfterAnOverloadLatencyRecoversWithin2sAndMemoryStaysFlat) {
   for (const char* s : {"graph", "trajectory", "spectral", "behavior"}) services[s] = start_service(s, domain);
   Latencies latencies;  // before the reader: it outlives its callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  ForecastReader reader(p, dds::kTrajectoryForecastTopic);
+  ForecastReader reader(p, core::kTrajectoryForecastTopic);
   measure_paced_forecasts(reader, latencies);
   PacedSource source(p, 270);
   ASSERT_TRUE(source.matched(2));
@@ -286,7 +287,7 @@ TEST(Faults, AConsumerThatNeverReadsSlowsNoService) {
   auto service = start_service("trajectory", domain);
   Latencies latencies;  // before the reader: it outlives its callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  ForecastReader reader(p, dds::kTrajectoryForecastTopic);
+  ForecastReader reader(p, core::kTrajectoryForecastTopic);
   measure_paced_forecasts(reader, latencies);
   PacedSource source(p, 270);
   ASSERT_TRUE(source.matched(1));
@@ -296,7 +297,7 @@ TEST(Faults, AConsumerThatNeverReadsSlowsNoService) {
   const auto alone_to = Clock::now();
   // In another process, as a real consumer would be: the worst kind, reliable and keeping all
   // up to 8 samples, then refusing every further one.
-  ChildProcess never_reads(ROADCAST_LOADTEST_TOOL, {"stall", dds::kTrajectoryForecastTopic, "--domain", std::to_string(domain),
+  ChildProcess never_reads(ROADCAST_LOADTEST_TOOL, {"stall", core::kTrajectoryForecastTopic, "--domain", std::to_string(domain),
                                                     "--keep-all", "8", "--log-level", "warn"});
   std::this_thread::sleep_for(2s);
   const std::size_t before = latencies.count();
@@ -328,8 +329,8 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
   std::map<std::string, std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "trajectory"}) services[s] = start_service(s, domain);
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
-  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic);
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, core::kStatusTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
   auto agent = [](std::uint64_t id) {
     ::roadcast_msgs::msg::Agent a;
@@ -429,7 +430,7 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   const int domain = 86;
   const std::string shm = ROADCAST_SOURCE_DIR "/deploy/dds/roadcast-shm.xml";
   dds::DdsParticipant p(domain, shm);
-  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic);
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, core::kStatusTopic);
   const std::set<std::string> mine = segments_held_by(getpid());
   ASSERT_FALSE(mine.empty()) << "this test's own participant holds a segment";
   std::set<std::string> left_by_the_dead;

@@ -11,17 +11,17 @@
 
 #include <gtest/gtest.h>
 
-#include "core/child_process.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "graph/graph_stage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "util/child_process.h"
 
 namespace roadcast {
 namespace {
 
-using core::ChildProcess;
+using util::ChildProcess;
 using namespace std::chrono_literals;
 using AgentsWriter = dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>;
 using GraphReader = dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>;
@@ -86,7 +86,7 @@ std::uint64_t rejected(const ::roadcast_msgs::msg::ServiceStatus& s, const std::
 // rc/graph and rc/status.
 struct Client {
   explicit Client(int domain)
-      : p(domain, kProfile), writer(p, dds::kAgentsTopic), reader(p, dds::kGraphTopic), status(p, dds::kStatusTopic) {}
+      : p(domain, kProfile), writer(p, core::kAgentsTopic), reader(p, core::kGraphTopic), status(p, core::kStatusTopic) {}
   // The writer and the graph reader matched the service.
   bool matched() { return dds::wait_for_matched(writer, 1, 20s) && dds::wait_for_matched(reader, 1, 20s); }
 
@@ -238,8 +238,8 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
   auto service = start_graph_service(domain);
   Client c(domain);
   dds::DdsParticipant hostile_participant(domain, kProfile);
-  auto* raw_topic = hostile_participant.topic(dds::kAgentsTopic, new RawAgentFrameType());
-  auto* raw_writer = hostile_participant.publisher()->create_datawriter(raw_topic, hostile_participant.writer_qos(dds::kAgentsTopic));
+  auto* raw_topic = hostile_participant.topic(core::kAgentsTopic, new RawAgentFrameType());
+  auto* raw_writer = hostile_participant.publisher()->create_datawriter(raw_topic, hostile_participant.writer_qos(core::kAgentsTopic));
   ASSERT_NE(raw_writer, nullptr);
   const auto until = std::chrono::steady_clock::now() + 20s;
   eprosima::fastdds::dds::PublicationMatchedStatus raw_matched;
@@ -288,10 +288,10 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   std::vector<std::chrono::steady_clock::time_point> status_at;
   ::roadcast_msgs::msg::ServiceStatus last;
   // Two writers, as two sources would be in a vehicle: each with its own history.
-  AgentsWriter writer(p, dds::kAgentsTopic);
-  AgentsWriter flood_writer(p, dds::kAgentsTopic);
-  GraphReader reader(p, dds::kGraphTopic);
-  StatusReader status(p, dds::kStatusTopic);
+  AgentsWriter writer(p, core::kAgentsTopic);
+  AgentsWriter flood_writer(p, core::kAgentsTopic);
+  GraphReader reader(p, core::kGraphTopic);
+  StatusReader status(p, core::kStatusTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 20s));
   ASSERT_TRUE(dds::wait_for_matched(flood_writer, 1, 20s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 1, 20s));
@@ -391,7 +391,7 @@ TEST(GraphService, StopsCleanlyOnSigtermAndSigint) {
   for (const int sig : {SIGTERM, SIGINT}) {
     auto service = start_graph_service(63);
     dds::DdsParticipant p(63, kProfile);
-    StatusReader status(p, dds::kStatusTopic);
+    StatusReader status(p, core::kStatusTopic);
     ASSERT_TRUE(dds::wait_for_matched(status, 1, 20s));
     service->signal(sig);
     const auto start = std::chrono::steady_clock::now();

@@ -18,17 +18,17 @@
 
 #include <gtest/gtest.h>
 
-#include "core/child_process.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/builtin_qos.h"
 #include "dds/participant.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "util/child_process.h"
 
 namespace roadcast {
 namespace {
 
-using core::ChildProcess;
+using util::ChildProcess;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
@@ -87,15 +87,16 @@ TEST(Health, AConsumerLearnsAStageDiedWithinTheLease) {
   const double lease_s = 0.5;
   using namespace ::roadcast_msgs::msg;
   const std::vector<std::pair<std::string, double>> learned = {
-      {"roadcast-graph rc/graph", seconds_to_learn_of_a_kill<TrafficGraph, TrafficGraphPubSubType>("graph", dds::kGraphTopic, 81, lease_s)},
+      {"roadcast-graph rc/graph",
+       seconds_to_learn_of_a_kill<TrafficGraph, TrafficGraphPubSubType>("graph", core::kGraphTopic, 81, lease_s)},
       {"roadcast-trajectory rc/trajectory_forecast", seconds_to_learn_of_a_kill<TrajectoryForecast, TrajectoryForecastPubSubType>(
-                                                         "trajectory", dds::kTrajectoryForecastTopic, 81, lease_s)},
+                                                         "trajectory", core::kTrajectoryForecastTopic, 81, lease_s)},
       {"roadcast-spectral rc/spectrum_forecast",
-       seconds_to_learn_of_a_kill<SpectrumForecast, SpectrumForecastPubSubType>("spectral", dds::kSpectrumForecastTopic, 81, lease_s)},
+       seconds_to_learn_of_a_kill<SpectrumForecast, SpectrumForecastPubSubType>("spectral", core::kSpectrumForecastTopic, 81, lease_s)},
       {"roadcast-behavior rc/behavior",
-       seconds_to_learn_of_a_kill<BehaviorForecast, BehaviorForecastPubSubType>("behavior", dds::kBehaviorTopic, 81, lease_s)},
+       seconds_to_learn_of_a_kill<BehaviorForecast, BehaviorForecastPubSubType>("behavior", core::kBehaviorTopic, 81, lease_s)},
       {"roadcast-behavior rc/status",
-       seconds_to_learn_of_a_kill<ServiceStatus, ServiceStatusPubSubType>("behavior", dds::kStatusTopic, 81, lease_s)},
+       seconds_to_learn_of_a_kill<ServiceStatus, ServiceStatusPubSubType>("behavior", core::kStatusTopic, 81, lease_s)},
   };
   for (const auto& [what, s] : learned) {
     EXPECT_GT(s, 0.0) << what << ": its writer never came alive";
@@ -114,10 +115,10 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
   std::mutex mutex;
   std::optional<Clock::time_point> first_missed;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
   using ForecastReader = dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>;
-  ForecastReader reader(p, dds::kTrajectoryForecastTopic, dds::requesting(p.reader_qos(dds::kTrajectoryForecastTopic), 1.0, 0.0));
-  ForecastReader too_demanding(p, dds::kTrajectoryForecastTopic, dds::requesting(p.reader_qos(dds::kTrajectoryForecastTopic), 0.2, 0.0));
+  ForecastReader reader(p, core::kTrajectoryForecastTopic, dds::requesting(p.reader_qos(core::kTrajectoryForecastTopic), 1.0, 0.0));
+  ForecastReader too_demanding(p, core::kTrajectoryForecastTopic, dds::requesting(p.reader_qos(core::kTrajectoryForecastTopic), 0.2, 0.0));
   reader.listen({[&] {
                    ::roadcast_msgs::msg::TrajectoryForecast f;
                    while (reader.take(f)) ++samples;
@@ -163,7 +164,7 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
 double seconds_to_first_sample(int domain) {
   const auto start = Clock::now();
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> reader(p, dds::kAgentsTopic);
+  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> reader(p, core::kAgentsTopic);
   while (Clock::now() - start < 10s) {
     ::roadcast_msgs::msg::AgentFrame f;
     if (reader.wait(5ms) && reader.take(f)) return std::chrono::duration<double>(Clock::now() - start).count();
@@ -285,7 +286,7 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
   EXPECT_LT(longest_ping_gap(0), 0.2) << "an idle loop feeds the watchdog in time";
 
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
   const std::size_t before = messages.size();
   core::Frame crowd;

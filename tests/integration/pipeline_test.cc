@@ -14,8 +14,6 @@
 
 #include "behavior/behavior_stage.h"
 #include "behavior/learned_behavior_stage.h"
-#include "core/child_process.h"
-#include "core/text_proto.h"
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
 #include "dds/agent_frame_conversion.h"
@@ -31,13 +29,15 @@
 #include "learned/trajectory_predictor_factory.h"
 #include "nn/model_file.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/text_proto.h"
 #include "security/keystore.h"
 #include "train/stream1_sample.h"
+#include "util/child_process.h"
 
 namespace roadcast {
 namespace {
 
-using core::ChildProcess;
+using util::ChildProcess;
 using namespace std::chrono_literals;
 
 // Samples of `source` (and of `method`, when given) by sequence number, until `count` arrived or
@@ -100,7 +100,7 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   const std::string graph_config_path = ::testing::TempDir() + "/pipeline_graph.pbtxt";
   std::ofstream(graph_config_path) << "degree { window_s: 1.0 }\nsources { max_pending_per_source: 256 }\n";
   config::GraphServiceConfig graph_config;
-  core::load_text_proto(graph_config_path, graph_config);
+  runtime::load_text_proto(graph_config_path, graph_config);
 
   // Two behavior services: the learned classifier (the default) on rc/agents and the rule on
   // rc/spectrum_forecast, both publishing rc/behavior, told apart by their method.
@@ -109,16 +109,16 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   for (const char* s : {"trajectory", "spectral", "behavior"}) services.push_back(start_service(s, domain, deep_queue_config(s), keystore));
   services.push_back(start_service("behavior", domain, deep_queue_config("behavior-rule", "method: THETA_RULE\n"), keystore));
   dds::DdsParticipant p(domain, keystore.empty() ? ROADCAST_DEFAULT_DDS_PROFILE : ROADCAST_SECURE_DDS_PROFILE, {keystore, "pipeline-test"});
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
   dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> trajectories(
-      p, dds::kTrajectoryForecastTopic);
+      p, core::kTrajectoryForecastTopic);
   // Each behavior reader hears both services (2 x 25 frames) while the test reads the others:
   // deeper than the default 32.
   using BehaviorReader = dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>;
-  auto deep = p.reader_qos(dds::kBehaviorTopic);
+  auto deep = p.reader_qos(core::kBehaviorTopic);
   deep.history().depth = 256;
-  BehaviorReader rule_behaviors(p, dds::kBehaviorTopic, deep);
-  BehaviorReader learned_behaviors(p, dds::kBehaviorTopic, deep);
+  BehaviorReader rule_behaviors(p, core::kBehaviorTopic, deep);
+  BehaviorReader learned_behaviors(p, core::kBehaviorTopic, deep);
   config::BehaviorServiceConfig bc;
   const std::string rule_method = behavior::behavior_method(bc.behavior());
   const learned::LoadedBehaviorModel behavior_model = learned::load_behavior_model(bc);
@@ -242,7 +242,8 @@ TEST(Pipeline, SecuredFourServicesForecastEveryAgentAsTheLibraryDoes) {
   std::filesystem::remove_all(keystore);
   const security::KeystoreOptions options;
   security::create_keystore(keystore, options);
-  security::add_identity(keystore, {"pipeline-test", {dds::kAgentsTopic}, {dds::kTrajectoryForecastTopic, dds::kBehaviorTopic}}, options);
+  security::add_identity(keystore, {"pipeline-test", {core::kAgentsTopic}, {core::kTrajectoryForecastTopic, core::kBehaviorTopic}},
+                         options);
   four_services_forecast_every_agent_as_the_library_does(90, keystore.string());
   std::filesystem::remove_all(keystore);
 }
@@ -277,9 +278,9 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
   std::size_t twice = 0;
   std::mutex mutex;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
   dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> reader(
-      p, dds::kTrajectoryForecastTopic);
+      p, core::kTrajectoryForecastTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 3, 30s));
   ASSERT_TRUE(dds::wait_for_matched(reader, 3, 30s));
   // Each worker must also have matched this writer: probe frames until all three answer.
@@ -438,11 +439,11 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
   std::vector<std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "trajectory", "spectral"}) services.push_back(start_service(s, domain));
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, dds::kAgentsTopic);
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
   dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType> trajectories(
-      p, dds::kTrajectoryForecastTopic);
+      p, core::kTrajectoryForecastTopic);
   dds::Reader<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType> spectra(
-      p, dds::kSpectrumForecastTopic);
+      p, core::kSpectrumForecastTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 2, 30s));
   ASSERT_TRUE(dds::wait_for_matched(trajectories, 1, 30s));
   ASSERT_TRUE(dds::wait_for_matched(spectra, 1, 30s));
@@ -492,7 +493,7 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
 TEST(Pipeline, EveryServiceRefusesAnInvalidConfigBeforeJoiningTheDomain) {
   const int domain = 74;
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic);
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status(p, core::kStatusTopic);
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"graph", "graph { mu_m: -1 }"},
       {"graph", "spectrum { k: 0 }"},

@@ -14,10 +14,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/child_process.h"
 #include "dds/builtin_qos.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
+#include "util/child_process.h"
 
 namespace roadcast {
 namespace {
@@ -26,8 +26,8 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-const std::vector<std::string> kDataTopics = {dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kBehaviorTopic,
-                                              dds::kLoadProbeTopic};
+const std::vector<std::string> kDataTopics = {core::kAgentsTopic, core::kGraphTopic, core::kSpectrumForecastTopic, core::kBehaviorTopic,
+                                              core::kLoadProbeTopic};
 
 fs::path scratch_root() { return fs::temp_directory_path() / ("roadcast-qos-test-" + std::to_string(::getpid())); }
 
@@ -74,9 +74,9 @@ TEST(QosProfiles, TheShippedFileIsTheBuiltInQos) {
     EXPECT_TRUE(p.writer_qos(topic) == dds::builtin_writer_qos(dds::TopicKind::kData)) << topic;
     EXPECT_TRUE(p.reader_qos(topic) == dds::builtin_reader_qos(dds::TopicKind::kData)) << topic;
   }
-  EXPECT_TRUE(p.writer_qos(dds::kStatusTopic) == dds::builtin_writer_qos(dds::TopicKind::kStatus));
-  EXPECT_TRUE(p.reader_qos(dds::kStatusTopic) == dds::builtin_reader_qos(dds::TopicKind::kStatus));
-  for (const std::string topic : {dds::kTrajectoryForecastTopic, dds::kAutowareObjectsTopic}) {
+  EXPECT_TRUE(p.writer_qos(core::kStatusTopic) == dds::builtin_writer_qos(dds::TopicKind::kStatus));
+  EXPECT_TRUE(p.reader_qos(core::kStatusTopic) == dds::builtin_reader_qos(dds::TopicKind::kStatus));
+  for (const std::string topic : {core::kTrajectoryForecastTopic, core::kAutowareObjectsTopic}) {
     auto expected = dds::builtin_writer_qos(dds::TopicKind::kData);
     expected.history().depth = 2;
     EXPECT_TRUE(p.writer_qos(topic) == expected) << topic << "'s writer";
@@ -141,7 +141,7 @@ TEST(QosProfiles, ADeploymentFileTunesAServiceWithoutARebuild) {
   </profiles>
 </dds>
 )");
-  core::ChildProcess service(ROADCAST_GRAPH_SERVICE,
+  util::ChildProcess service(ROADCAST_GRAPH_SERVICE,
                              {"--domain", std::to_string(domain), "--log-level", "warn", "--qos-profile", qos_file});
   OfferedByTopic discovered;  // before the participant: it outlives the discovery callbacks
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
@@ -150,11 +150,11 @@ TEST(QosProfiles, ADeploymentFileTunesAServiceWithoutARebuild) {
     if (!w.removed) discovered.offered[w.wire_topic] = w.qos;
   });
   const auto until = std::chrono::steady_clock::now() + 30s;
-  while ((!discovered.of(dds::kGraphTopic) || !discovered.of(dds::kStatusTopic)) && std::chrono::steady_clock::now() < until) {
+  while ((!discovered.of(core::kGraphTopic) || !discovered.of(core::kStatusTopic)) && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(10ms);
   }
-  const auto graph = discovered.of(dds::kGraphTopic);
-  const auto status = discovered.of(dds::kStatusTopic);
+  const auto graph = discovered.of(core::kGraphTopic);
+  const auto status = discovered.of(core::kStatusTopic);
   ASSERT_TRUE(graph && status) << "roadcast-graph's writers were not discovered within 30 s";
   EXPECT_DOUBLE_EQ(graph->deadline_s, 2.5) << "rc/graph's own profile";
   EXPECT_DOUBLE_EQ(graph->liveliness_lease_s, 0.8);
@@ -166,7 +166,7 @@ TEST(QosProfiles, ADeploymentFileTunesAServiceWithoutARebuild) {
 
 // The exit code and what the program said, for a start on that QoS file.
 std::pair<int, std::string> graph_service_start(const std::string& qos_file, const fs::path& log) {
-  core::ChildProcess service(ROADCAST_GRAPH_SERVICE, {"--domain", "59", "--qos-profile", qos_file}, log.string(), true);
+  util::ChildProcess service(ROADCAST_GRAPH_SERVICE, {"--domain", "59", "--qos-profile", qos_file}, log.string(), true);
   const std::optional<int> code = service.wait(30s);
   return {code ? *code : service.stop(1s), read_file(log)};
 }

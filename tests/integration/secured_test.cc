@@ -15,19 +15,19 @@
 
 #include <gtest/gtest.h>
 
-#include "core/child_process.h"
-#include "core/text_file.h"
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "security/keystore.h"
+#include "util/child_process.h"
+#include "util/text_file.h"
 
 namespace roadcast {
 namespace {
 
 namespace fs = std::filesystem;
-using core::ChildProcess;
+using util::ChildProcess;
 using namespace std::chrono_literals;
 using AgentsWriter = dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>;
 using GraphReader = dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>;
@@ -64,7 +64,7 @@ struct SecuredGraphPipeline {
   }
   // The echo's exit code: 0 once it had its 20 graphs.
   int echo_result() { return echo->wait(60s).value_or(-1); }
-  std::string echoed() const { return core::read_text_file(echo_out.string()); }
+  std::string echoed() const { return util::read_text_file(echo_out.string()); }
   ~SecuredGraphPipeline() {
     replay->stop(2s);
     graph->stop(2s);
@@ -98,9 +98,9 @@ TEST(Secured, AParticipantWithoutCredentialsDiscoversNothingSecuredAndInjectsNot
   const fs::path keystore = new_keystore(dir);
   SecuredGraphPipeline pipeline(domain, keystore, dir);
   dds::DdsParticipant plain(domain, ROADCAST_DEFAULT_DDS_PROFILE);
-  GraphReader graphs(plain, dds::kGraphTopic);
-  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> agents(plain, dds::kAgentsTopic);
-  AgentsWriter writer(plain, dds::kAgentsTopic);
+  GraphReader graphs(plain, core::kGraphTopic);
+  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> agents(plain, core::kAgentsTopic);
+  AgentsWriter writer(plain, core::kAgentsTopic);
   inject_while_the_pipeline_runs(writer, pipeline, "plain-intruder");
   ASSERT_EQ(pipeline.echo_result(), 0) << "the secured pipeline ran: " << pipeline.echoed();
   // Each plain endpoint matched only its plain sibling in this participant, none of the pipeline's.
@@ -129,7 +129,7 @@ TEST(Secured, AnIdentityOfAnotherCaIsRefusedAndInjectsNothing) {
   security::create_keystore(rogue, {});
   SecuredGraphPipeline pipeline(domain, keystore, dir);
   dds::DdsParticipant p(domain, ROADCAST_SECURE_DDS_PROFILE, {rogue.string(), "roadcast-replay"});
-  AgentsWriter writer(p, dds::kAgentsTopic);
+  AgentsWriter writer(p, core::kAgentsTopic);
   inject_while_the_pipeline_runs(writer, pipeline, "rogue-intruder");
   ASSERT_EQ(pipeline.echo_result(), 0) << "the secured pipeline ran on, unaffected: " << pipeline.echoed();
   EXPECT_EQ(writer.matched(), 0) << "the graph service never matched the rogue writer";
@@ -143,19 +143,19 @@ TEST(Secured, AnIdentityAllowedOnlyBehaviorGetsBehaviorAndCanNeitherWriteNorRead
   const int domain = 93;
   const fs::path dir = work_dir("behavior-only");
   const fs::path keystore = new_keystore(dir);
-  security::add_identity(keystore, {"planner", {}, {dds::kBehaviorTopic}}, {});
+  security::add_identity(keystore, {"planner", {}, {core::kBehaviorTopic}}, {});
   std::vector<std::unique_ptr<ChildProcess>> services;
   for (const char* s : {"graph", "spectral", "behavior"}) {
     services.push_back(std::make_unique<ChildProcess>(ROADCAST_SERVICE_DIR "/roadcast-" + std::string(s), secured(domain, keystore, {}),
                                                       (dir / (std::string(s) + ".log")).string(), true));
   }
   dds::DdsParticipant p(domain, ROADCAST_SECURE_DDS_PROFILE, {keystore.string(), "planner"});
-  EXPECT_THROW(AgentsWriter(p, dds::kAgentsTopic), std::runtime_error) << "no permission to publish rc/agents";
-  EXPECT_THROW(GraphReader(p, dds::kGraphTopic), std::runtime_error) << "no permission to read rc/graph";
+  EXPECT_THROW(AgentsWriter(p, core::kAgentsTopic), std::runtime_error) << "no permission to publish rc/agents";
+  EXPECT_THROW(GraphReader(p, core::kGraphTopic), std::runtime_error) << "no permission to read rc/graph";
   EXPECT_THROW((dds::Reader<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>(
-                   p, dds::kTrajectoryForecastTopic)),
+                   p, core::kTrajectoryForecastTopic)),
                std::runtime_error);
-  dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType> behaviors(p, dds::kBehaviorTopic);
+  dds::Reader<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType> behaviors(p, core::kBehaviorTopic);
   ChildProcess replay(
       ROADCAST_REPLAY_TOOL,
       secured(domain, keystore, {"--synthetic", "--agents", "20", "--duration", "3", "--rate", "2", "--loop", "--wait-subscribers", "2"}),
@@ -178,7 +178,7 @@ std::pair<int, std::string> run_graph_service(const fs::path& dir, const std::st
   const fs::path log = dir / (name + ".log");
   ChildProcess p(ROADCAST_GRAPH_SERVICE, args, log.string(), true);
   const int code = p.wait(30s).value_or(-1);
-  return {code, core::read_text_file(log.string())};
+  return {code, util::read_text_file(log.string())};
 }
 
 std::string replaced_byte(std::string text, const std::string& at, char c) {
@@ -196,14 +196,14 @@ TEST(Secured, AProgramWhoseCredentialsDoNotHoldStopsAtStartNamingTheFileAndWhy) 
   const fs::path enclaves = keystore / "enclaves";
   // Four identities of the graph service's grant, each bad in its own way.
   for (const char* name : {"expired", "wrong-ca", "tampered", "keyless"}) {
-    security::add_identity(keystore, {name, {dds::kGraphTopic, dds::kStatusTopic}, {dds::kAgentsTopic}},
+    security::add_identity(keystore, {name, {core::kGraphTopic, core::kStatusTopic}, {core::kAgentsTopic}},
                            std::string(name) == "expired" ? expired : security::KeystoreOptions());
   }
   fs::copy_file(other / "enclaves" / "roadcast-graph" / "cert.pem", enclaves / "wrong-ca" / "cert.pem",
                 fs::copy_options::overwrite_existing);
   fs::copy_file(other / "enclaves" / "roadcast-graph" / "key.pem", enclaves / "wrong-ca" / "key.pem", fs::copy_options::overwrite_existing);
   const fs::path tampered = enclaves / "tampered" / "permissions.p7s";
-  core::write_text_file(tampered.string(), replaced_byte(core::read_text_file(tampered.string()), "rc/agents", 'A'));
+  util::write_text_file(tampered.string(), replaced_byte(util::read_text_file(tampered.string()), "rc/agents", 'A'));
   fs::remove(enclaves / "keyless" / "key.pem");
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {"expired", {"expired/cert.pem", "certificate has expired"}},
@@ -253,7 +253,7 @@ TEST(Secured, AKeyTheServicesUserCannotReadStopsItAtStart) {
   for (const std::string& a : secured(99, keystore, {})) args.push_back(a);
   ChildProcess p("/usr/bin/setpriv", args, log.string(), true);
   EXPECT_EQ(p.wait(30s).value_or(-1), 78);
-  const std::string out = core::read_text_file(log.string());
+  const std::string out = util::read_text_file(log.string());
   EXPECT_NE(out.find("roadcast-graph/key.pem: cannot be read by this user (uid 65534)"), std::string::npos) << out;
   fs::remove_all(dir);
 }
@@ -268,7 +268,7 @@ TEST(Secured, AFreshKeystoreWorksAtOnceWhereLocalTimeIsNotUtc) {
     ::setenv("TZ", tz, 1);  // the children's local time
     {
       SecuredGraphPipeline pipeline(domain++, keystore, dir);
-      EXPECT_EQ(pipeline.echo_result(), 0) << "TZ=" << tz << ": " << core::read_text_file((dir / "graph.log").string());
+      EXPECT_EQ(pipeline.echo_result(), 0) << "TZ=" << tz << ": " << util::read_text_file((dir / "graph.log").string());
     }
     ::unsetenv("TZ");
   }

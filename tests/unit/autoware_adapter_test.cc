@@ -11,7 +11,7 @@
 #include "autoware/frame_join.h"
 #include "autoware/object_uuid.h"
 #include "autoware/predicted_objects_builder.h"
-#include "dds/topic_names.h"
+#include "core/topic_names.h"
 
 namespace roadcast::autoware {
 namespace {
@@ -284,7 +284,7 @@ TEST(AdapterStage, AModeFarBeyondTheMapIsRefusedAsAbsurdAndTheOthersPublished) {
 }
 
 TEST(AutowareAdapterConfig, TheDefaultOutputIsAutowaresObjectsTopic) {
-  EXPECT_EQ(config::AutowareAdapterConfig().output_topic(), dds::kAutowareObjectsTopic);
+  EXPECT_EQ(config::AutowareAdapterConfig().output_topic(), core::kAutowareObjectsTopic);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// core::check_config over every program's config: the defaults and shipped files pass, and for
+// runtime::check_config over every program's config: the defaults and shipped files pass, and for
 // every bound of every numeric field (found by reflection, so a new field gets its tests by
 // itself) a value just outside is refused, naming the field, while the bound itself passes.
 #include <cmath>
@@ -11,17 +11,17 @@
 #include <gtest/gtest.h>
 
 #include "autoware_adapter_config.pb.h"
-#include "core/config_check.h"
-#include "core/text_proto.h"
 #include "eval_config.pb.h"
 #include "field_bounds.pb.h"
 #include "forecast_service_config.pb.h"
 #include "graph_service_config.pb.h"
 #include "inspect_config.pb.h"
 #include "loadtest_config.pb.h"
+#include "runtime/config_check.h"
+#include "runtime/text_proto.h"
 #include "train_config.pb.h"
 
-namespace roadcast::core {
+namespace roadcast::runtime {
 namespace {
 
 using google::protobuf::FieldDescriptor;
@@ -329,4 +329,4 @@ TEST(ConfigCheck, EveryViolationIsListedAtOnce) {
 }
 
 }  // namespace
-}  // namespace roadcast::core
+}  // namespace roadcast::runtime

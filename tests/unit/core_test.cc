@@ -1,35 +1,13 @@
 #include <cmath>
-#include <fstream>
-#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "core/frame_validator.h"
-#include "core/installed_paths.h"
-#include "core/progress_bar.h"
 #include "core/scene.h"
-#include "core/text_proto.h"
 #include "core/track.h"
-#include "graph_config.pb.h"
 
 namespace roadcast::core {
 namespace {
-
-// The data folder is found beside the program, as installed: this test runs in build/tests, and
-// the build stages share/roadcast beside it, so the shipped profile and models are where the
-// services look; $ROADCAST_DATA_DIR, when set, wins.
-TEST(InstalledPaths, TheDataFolderIsBesideTheProgramUnlessTheEnvironmentNamesOne) {
-  ::unsetenv("ROADCAST_DATA_DIR");
-  EXPECT_EQ(program_dir(), std::filesystem::canonical("/proc/self/exe").parent_path());
-  EXPECT_EQ(data_dir(), (program_dir() / ".." / "share" / "roadcast").lexically_normal());
-  EXPECT_TRUE(std::filesystem::exists(data_file("dds/roadcast-loopback.xml"))) << data_file("dds/roadcast-loopback.xml");
-  EXPECT_TRUE(std::filesystem::exists(data_file("models/stream1-synthetic.rcmodel")));
-  ::setenv("ROADCAST_DATA_DIR", "/opt/elsewhere/data", 1);
-  EXPECT_EQ(data_file("models/x.rcmodel"), "/opt/elsewhere/data/models/x.rcmodel");
-  ::setenv("ROADCAST_DATA_DIR", "", 1);
-  EXPECT_EQ(data_dir(), (program_dir() / ".." / "share" / "roadcast").lexically_normal()) << "empty: not set";
-  ::unsetenv("ROADCAST_DATA_DIR");
-}
 
 Agent car(AgentId id, double x, double y) {
   Agent a;
@@ -139,45 +117,6 @@ TEST(Track, FollowsAgentsAcrossFramesInOrder) {
   EXPECT_DOUBLE_EQ(tracks.at(7).points[2].agent.x_m, 2.0);
   ASSERT_EQ(tracks.at(9).points.size(), 2u);
   EXPECT_EQ(tracks.at(9).points[1].frame_index, 2);
-}
-
-TEST(TextProto, LoadsDefaultsAndOverridesAndNamesTheBadLine) {
-  const std::string path = testing::TempDir() + "/graph.txt";
-  { std::ofstream(path) << "# a comment\nmu_m: 7.5\n"; }
-  config::GraphConfig c;
-  load_text_proto(path, c);
-  EXPECT_DOUBLE_EQ(c.mu_m(), 7.5);
-  config::SpectrumConfig defaults;
-  EXPECT_EQ(defaults.k(), 4);
-  { std::ofstream(path) << "mu_m: 7.5\nradius: 3\n"; }
-  try {
-    load_text_proto(path, c);
-    FAIL() << "an unknown field must be an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":2:"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(load_text_proto(path + ".missing", c), std::runtime_error);
-}
-
-TEST(ProgressBar, PlainLinesOffATerminalAndReadableDurations) {
-  EXPECT_EQ(ProgressBar::format_duration(3725), "1h02m");
-  EXPECT_EQ(ProgressBar::format_duration(245), "4m05s");
-  EXPECT_EQ(ProgressBar::format_duration(12.4), "12s");
-  EXPECT_EQ(ProgressBar::format_duration(std::numeric_limits<double>::quiet_NaN()), "?");
-  std::FILE* f = std::tmpfile();
-  ASSERT_NE(f, nullptr);
-  {
-    ProgressBar bar("work", f);
-    bar.update(1, 4, "loss 2", 30);
-    bar.update(2, 4, "loss 1", 20);  // within the line period: not printed
-    bar.update(4, 4, "done", 0);     // the end always is
-    bar.finish();
-  }
-  std::rewind(f);
-  char buf[256] = {};
-  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
-  std::fclose(f);
-  EXPECT_EQ(std::string(buf, n), "work  25% loss 2, eta 30s\nwork 100% done, eta 0s\n");
 }
 
 }  // namespace

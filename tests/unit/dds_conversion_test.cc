@@ -9,13 +9,13 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 
-#include "core/config_check.h"
 #include "dds/agent_frame_conversion.h"
 #include "dds/dds_profile.h"
 #include "dds/forecast_conversion.h"
 #include "dds/predicted_objects_message.h"
 #include "dds/program_options.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/config_check.h"
 
 namespace roadcast::dds {
 namespace {
@@ -170,21 +170,21 @@ TEST(DdsConversion, EveryTopicTypeHasItsRos2Name) {
 }
 
 TEST(TopicNaming, Ros2NamesAreTheRtTopicsOfRoadcastAndTheSwitchIsChecked) {
-  EXPECT_EQ(wire_topic_name(kTrajectoryForecastTopic, TopicNaming::kRos2), "rt/roadcast/trajectory_forecast");
-  EXPECT_EQ(wire_topic_name(kLoadProbeTopic, TopicNaming::kRos2), "rt/roadcast/loadtest/probe");
-  EXPECT_EQ(wire_topic_name(kAgentsTopic, TopicNaming::kNative), "rc/agents");
-  EXPECT_EQ(wire_topic_name("elsewhere/topic", TopicNaming::kRos2), "elsewhere/topic") << "only RoadCast's own names move";
+  EXPECT_EQ(core::wire_topic_name(core::kTrajectoryForecastTopic, core::TopicNaming::kRos2), "rt/roadcast/trajectory_forecast");
+  EXPECT_EQ(core::wire_topic_name(core::kLoadProbeTopic, core::TopicNaming::kRos2), "rt/roadcast/loadtest/probe");
+  EXPECT_EQ(core::wire_topic_name(core::kAgentsTopic, core::TopicNaming::kNative), "rc/agents");
+  EXPECT_EQ(core::wire_topic_name("elsewhere/topic", core::TopicNaming::kRos2), "elsewhere/topic") << "only RoadCast's own names move";
   ASSERT_EQ(::unsetenv("ROADCAST_TOPIC_NAMING"), 0);
   CommonOptions o;
-  EXPECT_EQ(o.naming(), TopicNaming::kNative);
-  EXPECT_EQ(o.naming(TopicNaming::kRos2), TopicNaming::kRos2) << "neither flag nor environment: the config's";
+  EXPECT_EQ(o.naming(), core::TopicNaming::kNative);
+  EXPECT_EQ(o.naming(core::TopicNaming::kRos2), core::TopicNaming::kRos2) << "neither flag nor environment: the config's";
   ASSERT_EQ(::setenv("ROADCAST_TOPIC_NAMING", "ros2", 1), 0);
-  EXPECT_EQ(o.naming(), TopicNaming::kRos2);
+  EXPECT_EQ(o.naming(), core::TopicNaming::kRos2);
   o.topic_naming = "native";
-  EXPECT_EQ(o.naming(TopicNaming::kRos2), TopicNaming::kNative) << "the flag before the environment and the config";
+  EXPECT_EQ(o.naming(core::TopicNaming::kRos2), core::TopicNaming::kNative) << "the flag before the environment and the config";
   o.topic_naming.clear();
   ASSERT_EQ(::setenv("ROADCAST_TOPIC_NAMING", "ROS2", 1), 0);
-  EXPECT_THROW(o.naming(), core::ConfigError);
+  EXPECT_THROW(o.naming(), runtime::ConfigError);
   ::unsetenv("ROADCAST_TOPIC_NAMING");
 }
 

@@ -1,11 +1,11 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
-#include "core/text_proto.h"
 #include "forecast_service_config.pb.h"
 #include "graph_service_config.pb.h"
+#include "runtime/text_proto.h"
 
-#include "data/read_report.h"
+#include "core/read_report.h"
 #include "data/synthetic_scene.h"
 #include "inspect/dataset_inspector.h"
 #include "inspect/distribution.h"
@@ -63,7 +63,7 @@ TEST(Inspect, SyntheticReportIsConsistent) {
 TEST(Inspect, ScenesReportCountsAndRejections) {
   config::InspectConfig c = small();
   const data::SyntheticScene s = data::generate_synthetic_scene(c.synthetic());
-  data::ReadReport read;
+  core::ReadReport read;
   read.error("f.txt", 3, "bad");
   read.rejected.add(core::RejectReason::kDuplicateId, 2);
   const report::DatasetReport r = inspect_scenes("memory", "synthetic", {s.scene, s.scene}, read, c);
@@ -79,7 +79,7 @@ TEST(Inspect, ScenesReportCountsAndRejections) {
 template <typename Config>
 void expect_shipped_defaults(const std::string& file) {
   Config shipped;
-  core::load_text_proto(std::string(ROADCAST_SOURCE_DIR) + "/deploy/config/" + file, shipped);
+  runtime::load_text_proto(std::string(ROADCAST_SOURCE_DIR) + "/deploy/config/" + file, shipped);
   EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equivalent(shipped, Config()))
       << "deploy/config/" << file << " must list the schema's defaults";
 }
@@ -93,7 +93,7 @@ TEST(ShippedConfigs, ServiceConfigsStateTheDefaults) {
 
 TEST(Inspect, ShippedConfigStatesTheDefaults) {
   config::InspectConfig shipped;
-  core::load_text_proto(std::string(ROADCAST_SOURCE_DIR) + "/deploy/config/inspect.pbtxt", shipped);
+  runtime::load_text_proto(std::string(ROADCAST_SOURCE_DIR) + "/deploy/config/inspect.pbtxt", shipped);
   EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equivalent(shipped, config::InspectConfig()))
       << "deploy/config/inspect.pbtxt must list the schema's defaults";
   EXPECT_TRUE(shipped.has_synthetic()) << "and spell them out";

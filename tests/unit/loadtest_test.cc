@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include "core/percentile.h"
 #include "loadtest/benchmark_results.h"
 #include "loadtest/frame_arrivals.h"
 #include "loadtest/frame_timeline.h"
@@ -12,6 +11,7 @@
 #include "loadtest/load_targets.h"
 #include "loadtest/loadtest_markdown.h"
 #include "loadtest/process_usage.h"
+#include "util/percentile.h"
 
 namespace roadcast::loadtest {
 namespace {
@@ -27,7 +27,7 @@ TEST(LatencySummary, NearestRankPercentiles) {
   EXPECT_EQ(s.max_ms(), 100);
   EXPECT_EQ(summarize_latency({}).p99_ms(), 0);
   std::vector<double> one = {7};
-  EXPECT_EQ(core::nearest_rank(one, 0.01), 7);
+  EXPECT_EQ(util::nearest_rank(one, 0.01), 7);
 }
 
 TEST(FrameArrivals, AFrameIsWholeWhenEveryShardArrivedAndLatencyIsTheLastPart) {

@@ -32,7 +32,7 @@ TEST(Readers, ApolloScape) {
                                          "1 1 2 119.9 64.6 39.4 11.101 3.134 3.276 -3.1\n"
                                          "3 2 4 112.0 83.0 38.785 0.348 0.594 1.168 0.03\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kApolloScape);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_EQ(r.error_count, 0);
   EXPECT_EQ(s.step_ns, 500'000'000);
@@ -56,7 +56,7 @@ TEST(Readers, Argoverse1) {
                                          "315971499.1250085,00000000-0000-0000-0000-000000000000,AV,2662.0,1146.7,PIT\n"
                                          "315971499.1250085,00000000-0000-0000-0000-000000070324,AGENT,2687.0,1170.6,PIT\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kArgoverse1);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_EQ(r.error_count, 0);
   ASSERT_EQ(s.frames.size(), 2u);
@@ -75,7 +75,7 @@ TEST(Readers, Argoverse2) {
                     "0,AV,bus,3,1,-425.2,1413.6,1.49,0.93,10.27\n"
                     "1,138902,vehicle,0,1,-436.1,1311.4,1.9238,-0.7236,2.3575\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kArgoverse2);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_EQ(r.error_count, 0);
   ASSERT_EQ(s.frames.size(), 2u);
@@ -92,7 +92,7 @@ TEST(Readers, Lyft) {
                                          "0,1571846881502692276,2,-678.9785,1084.4475,2.19073,0.5,0.5,1.7,0.3,0.1,PEDESTRIAN,0.9\n"
                                          "1,1571846881602655686,1,-655.1,1059.2,2.26882,4.753,1.904,1.741,-0.5,0.6,CAR,1.000\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kLyft);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_EQ(r.error_count, 0);
   ASSERT_EQ(s.frames.size(), 2u);
@@ -111,7 +111,7 @@ TEST(Readers, Interaction) {
                                          "P1,1,100,pedestrian/bicycle,1005.0,975.0,1.0,0.5,,,\n"
                                          "1,2,200,car,1001.0,980.22,5.1,0.2,0.04,4.6,1.8\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kInteraction);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_EQ(r.error_count, 0) << (r.errors.empty() ? "" : r.errors[0]);
   ASSERT_EQ(s.frames.size(), 2u);
@@ -129,7 +129,7 @@ TEST(Readers, NgsimTxtInFeet) {
                     "   1   13   884 1113433136200  16.938 49.463 6042842.012 2133118.909 14.3 6.4 2 12.50 0.00 2 0 0 0.00 0.00\n"
                     "   2   13   884 1113433136200  30.0 60.0 6042842.012 2133118.909 40.0 8.5 3 12.50 0.00 3 0 0 0.00 0.00\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kNgsimTxt);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_EQ(r.error_count, 0);
   ASSERT_EQ(s.frames.size(), 2u);
@@ -146,7 +146,7 @@ TEST(Readers, NgsimCsvExport) {
                     "Vehicle_ID,Frame_ID,Total_Frames,Global_Time,Local_X,Local_Y,Global_X,Global_Y,v_length,v_Width,v_Class,v_Vel\n"
                     "5,100,300,1118846980200,10.0,100.0,0,0,15.0,6.0,1,20.0\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kNgsimCsv);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   ASSERT_EQ(s.frames.size(), 1u);
   EXPECT_EQ(s.frames[0].agents[0].cls, core::AgentClass::kCyclist);
@@ -158,7 +158,7 @@ TEST(Readers, EthUcy) {
                                          "780.0\t1.0\t8.46\t3.59\n780.0\t2.0\t9.57\t3.79\n790.0\t1.0\t8.80\t3.70\n"
                                          "800.0\t1.0\t9.1\t3.8\n");
   EXPECT_EQ(detect_format(path), DatasetFormat::kEthUcy);
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_EQ(r.error_count, 0);
   EXPECT_EQ(s.step_ns, 400'000'000) << "10 video frames at 25 fps";
@@ -177,7 +177,7 @@ TEST(Readers, MalformedLinesAreSkippedWithFileLineAndReason) {
                                          "0 1 1 14.0 10.0 0 4 2 1.5 0\n"
                                          "1 5 1 nan 10.0 0 4 2 1.5 0\n"
                                          "1 6 1 15.0 10.0 0 4 2 1.5 0\n");
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, DatasetFormat::kApolloScape, r);
   ASSERT_EQ(r.errors.size(), 6u);
   EXPECT_EQ(r.error_count, 6);
@@ -210,14 +210,14 @@ TEST(Readers, StampsBeyondWhatARecordingCanSpanAreMalformedLines) {
                                          "9223372036854775807 2 1 11.0 10.0 0 4 2 1.5 0\n"
                                          "-9223372036854775807 3 1 12.0 10.0 0 4 2 1.5 0\n"
                                          "1 1 1 10.5 10.0 0 4 2 1.5 0\n");
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, DatasetFormat::kApolloScape, r);
   ASSERT_EQ(r.errors.size(), 2u);
   EXPECT_NE(r.errors[0].find(path + ":2: column 1: 9223372036854775807 is beyond the time a recording can span"), std::string::npos)
       << r.errors[0];
   EXPECT_EQ(s.frames.size(), 2u);
   const std::string eth = write_fixture("far_eth.txt", "0 1 1.0 1.0\n1e300 1 2.0 2.0\n-1e17 2 1.0 1.0\n10 1 1.5 1.0\n");
-  ReadReport re;
+  core::ReadReport re;
   const core::Scene se = read_scene_file(eth, DatasetFormat::kEthUcy, re);
   EXPECT_EQ(re.errors.size(), 2u) << "1e300 and -1e17 frames (x 40 ms) are beyond 146 years";
   EXPECT_EQ(se.frames.size(), 2u);
@@ -229,7 +229,7 @@ TEST(Readers, IrregularStampsAreFlaggedAndCollidingFramesReported) {
                                          "TIMESTAMP,TRACK_ID,OBJECT_TYPE,X,Y,CITY_NAME\n"
                                          "0.00,a,AV,0,0,PIT\n0.14,a,AV,1,0,PIT\n0.28,a,AV,2,0,PIT\n"
                                          "0.32,a,AV,2.3,0,PIT\n0.42,a,AV,3,0,PIT\n");
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(path, std::nullopt, r);
   EXPECT_TRUE(s.irregular());
   EXPECT_EQ(s.skipped_frames, 1);
@@ -240,7 +240,7 @@ TEST(Readers, IrregularStampsAreFlaggedAndCollidingFramesReported) {
 
 TEST(Readers, MissingHeaderColumnIsAnErrorNamingIt) {
   const std::string path = write_fixture("nocol.csv", "TIMESTAMP,TRACK_ID,OBJECT_TYPE,X,CITY_NAME\n1,a,AV,1,PIT\n");
-  ReadReport r;
+  core::ReadReport r;
   try {
     read_scene_file(path, std::nullopt, r);
     FAIL();
@@ -257,7 +257,7 @@ TEST(Readers, FolderReadsRecognisedFilesAndListsTheRest) {
   std::ofstream((dir / "9.txt").string()) << "0 1 1 10 10 0 4 2 1.5 0\n";
   std::ofstream((dir / "README.md").string()) << "# notes\n";
   std::ofstream((dir / "ego.csv").string()) << "frame_index,timestamp_ns,x,y,z,yaw\n0,1,2,3,4,5\n";
-  ReadReport r;
+  core::ReadReport r;
   const auto scenes = read_dataset(dir.string(), std::nullopt, r);
   ASSERT_EQ(scenes.size(), 2u);
   EXPECT_EQ(fs::path(scenes[0].name).filename(), "9.txt") << "numeric names in numeric order";
@@ -284,7 +284,7 @@ class SharedData : public testing::Test {
 };
 
 TEST_F(SharedData, ApolloScapeFolder) {
-  ReadReport r;
+  core::ReadReport r;
   const auto scenes = read_dataset(at("apolloscape/prediction_train"), std::nullopt, r);
   EXPECT_EQ(scenes.size(), 43u);
   EXPECT_EQ(r.error_count, 0) << (r.errors.empty() ? "" : r.errors[0]);
@@ -295,7 +295,7 @@ TEST_F(SharedData, ApolloScapeFolder) {
 }
 
 TEST_F(SharedData, Argoverse1Files) {
-  ReadReport r;
+  core::ReadReport r;
   const core::Scene s = read_scene_file(at("argoverse1/data/1.csv"), std::nullopt, r);
   EXPECT_EQ(r.error_count, 0);
   EXPECT_GE(s.frames.size(), 15u);  // about 1 file in 15 is sampled at ~0.28 s, not 0.1 s
@@ -306,7 +306,7 @@ TEST_F(SharedData, Argoverse1Files) {
 }
 
 TEST_F(SharedData, Argoverse2Sample) {
-  ReadReport r;
+  core::ReadReport r;
   const auto scenes = read_dataset(at("argoverse2_sample"), std::nullopt, r);
   ASSERT_EQ(scenes.size(), 1u);
   EXPECT_EQ(r.error_count, 0);
@@ -314,7 +314,7 @@ TEST_F(SharedData, Argoverse2Sample) {
 }
 
 TEST_F(SharedData, LyftScene) {
-  ReadReport r;
+  core::ReadReport r;
   const auto scenes = read_dataset(at("lyft_single_scene"), std::nullopt, r);
   ASSERT_EQ(scenes.size(), 1u) << "the ego file is not an agents file";
   EXPECT_EQ(r.error_count, 0);

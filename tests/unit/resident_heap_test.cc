@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/resident_heap.h"
+#include "runtime/resident_heap.h"
 
-namespace roadcast::core {
+namespace roadcast::runtime {
 namespace {
 
 long minor_faults() {
@@ -57,4 +57,4 @@ TEST(ResidentHeap, TheEnvironmentsThresholdsAreLeftAlone) {
 }
 
 }  // namespace
-}  // namespace roadcast::core
+}  // namespace roadcast::runtime

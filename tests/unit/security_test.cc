@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dds/topic_names.h"
+#include "core/topic_names.h"
 #include "security/distinguished_name.h"
 #include "security/governance_document.h"
 #include "security/permissions_document.h"
@@ -98,8 +98,9 @@ TEST(DistinguishedName, OpensslMakesTheSubjectAndPrintsItBackAsRfc2253) {
 }
 
 TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
-  const std::set<std::string> topics = {dds::kAgentsTopic,   dds::kGraphTopic,  dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,
-                                        dds::kBehaviorTopic, dds::kStatusTopic, dds::kLoadProbeTopic,        dds::kAutowareObjectsTopic};
+  const std::set<std::string> topics = {
+      core::kAgentsTopic,   core::kGraphTopic,  core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic,
+      core::kBehaviorTopic, core::kStatusTopic, core::kLoadProbeTopic,        core::kAutowareObjectsTopic};
   std::set<std::string> names;
   for (const TopicGrant& g : program_grants()) {
     EXPECT_NO_THROW(check_grant(g)) << g.identity;
@@ -112,7 +113,7 @@ TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
     const auto g = program_grant(service);
     ASSERT_TRUE(g) << service;
     EXPECT_EQ(g->publish.size(), 2u) << service << ": its output and rc/status, nothing else";
-    EXPECT_EQ(g->publish.back(), dds::kStatusTopic) << service;
+    EXPECT_EQ(g->publish.back(), core::kStatusTopic) << service;
   }
   const auto graph = program_grant("roadcast-graph");
   EXPECT_EQ(graph->publish, std::vector<std::string>({"rc/graph", "rc/status"}));

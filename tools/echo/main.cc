@@ -9,8 +9,6 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
-#include "core/stop_signal.h"
 #include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
@@ -18,6 +16,8 @@
 #include "dds/status_publisher.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/program_setup.h"
+#include "runtime/stop_signal.h"
 
 namespace roadcast {
 namespace {
@@ -67,7 +67,7 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
   const auto start = std::chrono::steady_clock::now();
   std::uint64_t seen = 0, received = 0;
   T sample;
-  while (!core::stop_requested()) {
+  while (!runtime::stop_requested()) {
     if (o.timeout_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) break;
     reader.wait(std::chrono::milliseconds(100));
     while (reader.take(sample)) {
@@ -99,8 +99,8 @@ int run(int argc, char** argv) {
   dds::add_common_options(app, common, "roadcast-echo");
   app.add_option("topic", topic, "Topic to print")
       ->required()
-      ->check(CLI::IsMember({dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic,
-                             dds::kBehaviorTopic, dds::kStatusTopic, dds::kAutowareObjectsTopic}));
+      ->check(CLI::IsMember({core::kAgentsTopic, core::kGraphTopic, core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic,
+                             core::kBehaviorTopic, core::kStatusTopic, core::kAutowareObjectsTopic}));
   app.add_flag("--json", o.json, "One JSON object per line instead of a summary line");
   app.add_option("--every", o.every, "Print one sample in this many (the others are still received)")->check(CLI::PositiveNumber);
   app.add_option("--count", o.count, "Exit after this many samples (exit code 1 if --timeout passes first)");
@@ -116,29 +116,29 @@ int run(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-echo", common);
-  core::install_stop_signal_handlers();
-  if (o.deadline_s > 0 && topic == dds::kStatusTopic) {
+  runtime::install_stop_signal_handlers();
+  if (o.deadline_s > 0 && topic == core::kStatusTopic) {
     std::cerr << "--deadline is for the data topics (rc/status comes once a period per service)\n";
     return 2;
   }
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     dds::DdsParticipant participant = common.participant();
     const auto qos = dds::requesting(participant.reader_qos(topic), o.deadline_s, o.liveliness_s);
     using namespace ::roadcast_msgs::msg;
-    if (topic == dds::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, qos);
-    if (topic == dds::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, qos);
-    if (topic == dds::kSpectrumForecastTopic) {
+    if (topic == core::kAgentsTopic) return echo<AgentFrame, AgentFramePubSubType>(participant, topic, o, qos);
+    if (topic == core::kGraphTopic) return echo<TrafficGraph, TrafficGraphPubSubType>(participant, topic, o, qos);
+    if (topic == core::kSpectrumForecastTopic) {
       return echo<SpectrumForecast, SpectrumForecastPubSubType>(participant, topic, o, qos);
     }
-    if (topic == dds::kTrajectoryForecastTopic) {
+    if (topic == core::kTrajectoryForecastTopic) {
       return echo<TrajectoryForecast, TrajectoryForecastPubSubType>(participant, topic, o, qos);
     }
-    if (topic == dds::kAutowareObjectsTopic) {
+    if (topic == core::kAutowareObjectsTopic) {
       using ::autoware_perception_msgs::msg::PredictedObjects;
       using ::autoware_perception_msgs::msg::PredictedObjectsPubSubType;
       return echo<PredictedObjects, PredictedObjectsPubSubType>(participant, topic, o, qos);
     }
-    if (topic == dds::kBehaviorTopic) {
+    if (topic == core::kBehaviorTopic) {
       return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, qos);
     }
     return echo<ServiceStatus, ServiceStatusPubSubType>(participant, topic, o, qos);

@@ -12,12 +12,6 @@
 #include <spdlog/spdlog.h>
 
 #include "common/dataset_options.h"
-#include "core/config_check.h"
-#include "core/json_report.h"
-#include "core/program_setup.h"
-#include "core/progress_bar.h"
-#include "core/text_file.h"
-#include "core/text_proto.h"
 #include "data/dataset_selection.h"
 #include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
@@ -27,12 +21,18 @@
 #include "eval_config.pb.h"
 #include "learned/stream1_predictor.h"
 #include "nn/model_file.h"
+#include "runtime/config_check.h"
+#include "runtime/program_setup.h"
+#include "runtime/text_proto.h"
+#include "util/json_report.h"
+#include "util/progress_bar.h"
+#include "util/text_file.h"
 
 namespace roadcast {
 namespace {
 
 void write_file(const std::string& path, const std::string& text) {
-  core::write_text_file(path, text);
+  util::write_text_file(path, text);
   spdlog::info("wrote {}", path);
 }
 
@@ -58,16 +58,16 @@ int run(int argc, char** argv) {
   app.add_option("--plots", plots_dir,
                  "Write SVG plots into this folder: rmse.svg (RMSE against horizon per method), theta.svg (theta' per agent "
                  "coloured by label) and forecasts.svg (forecasts with 2-sigma ellipses over a test scene)");
-  core::add_log_level_option(app, log_level);
+  runtime::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
-  core::setup_logging("eval", log_level);
+  runtime::setup_logging("eval", log_level);
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     config::EvalConfig config;
-    if (!config_path.empty()) core::load_text_proto(config_path, config);
+    if (!config_path.empty()) runtime::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
     dataset_options.apply(data_config);
-    core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
+    runtime::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
     const data::SelectedScenes scenes = data::select_scenes(data_config);
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
@@ -117,7 +117,7 @@ int run(int argc, char** argv) {
 
     const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {{"test", &scenes.test},
                                                                                          {"test-irregular", &scenes.irregular_test}};
-    core::ProgressBar bar("evaluating");
+    util::ProgressBar bar("evaluating");
     std::size_t done = 0;
     const std::size_t total = methods.size() * splits.size();
     for (const auto& [name, split_scenes] : splits) {
@@ -158,7 +158,7 @@ int run(int argc, char** argv) {
     const std::string markdown = eval::format_eval_markdown(report);
     std::cout << markdown;
     if (!markdown_path.empty()) write_file(markdown_path, markdown);
-    if (!json_path.empty()) write_file(json_path, core::to_json(report));
+    if (!json_path.empty()) write_file(json_path, util::to_json(report));
     if (!plots_dir.empty()) {
       std::filesystem::create_directories(plots_dir);
       write_file(plots_dir + "/rmse.svg", eval::rmse_plot(report));

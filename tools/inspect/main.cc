@@ -8,14 +8,14 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "core/config_check.h"
-#include "core/json_report.h"
-#include "core/program_setup.h"
-#include "core/text_proto.h"
 #include "data/dataset_reader.h"
 #include "inspect/dataset_inspector.h"
 #include "inspect/report_table.h"
 #include "inspect_config.pb.h"
+#include "runtime/config_check.h"
+#include "runtime/program_setup.h"
+#include "runtime/text_proto.h"
+#include "util/json_report.h"
 
 int main(int argc, char** argv) {
   using namespace roadcast;
@@ -41,17 +41,17 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Synthetic: seed (overrides the config)");
   app.add_option("--duration", duration_s, "Synthetic: recorded seconds (overrides the config)")->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "Print the report as JSON instead of a table");
-  core::add_log_level_option(app, log_level);
+  runtime::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
-  core::setup_logging("inspect", log_level);
+  runtime::setup_logging("inspect", log_level);
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     config::InspectConfig config;
-    if (!config_path.empty()) core::load_text_proto(config_path, config);
+    if (!config_path.empty()) runtime::load_text_proto(config_path, config);
     if (agents) config.mutable_synthetic()->set_agents(*agents);
     if (seed) config.mutable_synthetic()->set_seed(*seed);
     if (duration_s) config.mutable_synthetic()->set_duration_s(*duration_s);
-    core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
+    runtime::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
     const std::optional<data::DatasetFormat> format = format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
 
     report::InspectReport report;
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     }
     for (const std::string& path : paths) {
       spdlog::info("reading {}", path);
-      data::ReadReport read;
+      core::ReadReport read;
       const std::vector<core::Scene> scenes = data::read_dataset(path, format, read);
       if (read.error_count > 0) spdlog::warn("{}: {} malformed or refused lines skipped", path, read.error_count);
       for (const auto& e : read.errors) spdlog::debug("{}", e);
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
       *report.add_datasets() = inspect::inspect_scenes(path, detected, scenes, read, config);
     }
     if (json) {
-      std::cout << core::to_json(report) << "\n";
+      std::cout << util::to_json(report) << "\n";
     } else {
       std::cout << inspect::format_report_table(report);
     }

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
+#include "runtime/program_setup.h"
 #include "security/keystore.h"
 #include "security/keystore_check.h"
 
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       "permissions that allow exactly its topics."};
   app.require_subcommand(1);
   std::string log_level = "info";
-  core::add_log_level_option(app, log_level);
+  runtime::add_log_level_option(app, log_level);
   std::string dir;
   security::KeystoreOptions options;
   auto add_common = [&](CLI::App* sub) {
@@ -52,8 +52,8 @@ int main(int argc, char** argv) {
   CLI::App* verify = app.add_subcommand("verify", "As list, and exit 1 when any file fails its check");
   verify->add_option("dir", dir, "The keystore folder")->required();
   CLI11_PARSE(app, argc, argv);
-  core::setup_logging("roadcast-keystore", log_level);
-  return core::exit_code_of([&] {
+  runtime::setup_logging("roadcast-keystore", log_level);
+  return runtime::exit_code_of([&] {
     if (*create) {
       options.data_protection = *security::protection_from_name(data_protection);
       security::create_keystore(dir, options);

@@ -5,11 +5,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/stop_signal.h"
 #include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/stop_signal.h"
 
 namespace roadcast::loadtest {
 
@@ -23,7 +23,7 @@ std::size_t probe_payload_bytes(std::uint64_t serialized_bytes) {
 
 int publish_probes(const ProbeOptions& o) {
   dds::DdsParticipant participant = o.common.participant();
-  dds::Writer<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType> writer(participant, dds::kLoadProbeTopic);
+  dds::Writer<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType> writer(participant, core::kLoadProbeTopic);
   if (!dds::wait_for_matched(writer, o.wait_subscribers, std::chrono::seconds(30))) {
     throw std::runtime_error("probe: no subscriber matched within 30 s");
   }
@@ -33,7 +33,7 @@ int publish_probes(const ProbeOptions& o) {
   ::roadcast_msgs::msg::LoadProbe probe;
   for (const std::uint64_t bytes : o.sizes_bytes) {
     probe.payload().assign(probe_payload_bytes(bytes), 0x5a);
-    for (int i = 0; i < o.count && !core::stop_requested(); ++i) {
+    for (int i = 0; i < o.count && !runtime::stop_requested(); ++i) {
       std::this_thread::sleep_until(next);
       next += period;
       probe.stamp_ns(core::wall_clock_ns());

@@ -11,13 +11,13 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "core/stop_signal.h"
 #include "core/wall_clock.h"
 #include "dds/status_publisher.h"
 #include "floor_probe.h"
 #include "loadtest/frame_timeline.h"
 #include "loadtest/latency_summary.h"
 #include "loadtest/process_usage.h"
+#include "runtime/stop_signal.h"
 
 namespace roadcast::loadtest {
 
@@ -28,8 +28,8 @@ struct LoadCaseRunner::Arrivals {
   std::string source;  // the replay's source, locked on its first frame
   std::atomic<std::int64_t> first_received_ns{0};
   std::atomic<std::uint64_t> frames_seen{0}, agents_seen{0}, agents_max{0};  // agents per input frame
-  FrameArrivals agents{dds::kAgentsTopic}, graph{dds::kGraphTopic}, trajectory{dds::kTrajectoryForecastTopic},
-      spectrum{dds::kSpectrumForecastTopic}, behavior{dds::kBehaviorTopic};
+  FrameArrivals agents{core::kAgentsTopic}, graph{core::kGraphTopic}, trajectory{core::kTrajectoryForecastTopic},
+      spectrum{core::kSpectrumForecastTopic}, behavior{core::kBehaviorTopic};
   std::vector<const FrameArrivals*> outputs() const { return {&graph, &trajectory, &spectrum, &behavior}; }
   std::vector<const FrameArrivals*> topics() const { return {&agents, &graph, &trajectory, &spectrum, &behavior}; }
 };
@@ -64,7 +64,7 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
     return current_ && !current_->source.empty() && source == current_->source ? current_ : nullptr;
   };
   agents_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>>(
-      participant_, dds::kAgentsTopic, participant_.reader_qos(dds::kAgentsTopic),
+      participant_, core::kAgentsTopic, participant_.reader_qos(core::kAgentsTopic),
       [this](const ::roadcast_msgs::msg::AgentFrame& s, std::int64_t now, std::uint64_t bytes) {
         std::shared_ptr<Arrivals> a;
         {
@@ -83,36 +83,36 @@ LoadCaseRunner::LoadCaseRunner(const LoadTestEnvironment& env)
         if (n > a->agents_max.load()) a->agents_max = n;
       });
   graph_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>>(
-      participant_, dds::kGraphTopic, participant_.reader_qos(dds::kGraphTopic),
+      participant_, core::kGraphTopic, participant_.reader_qos(core::kGraphTopic),
       [accept](const ::roadcast_msgs::msg::TrafficGraph& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->graph.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
   trajectory_ =
       std::make_unique<TopicRecorder<::roadcast_msgs::msg::TrajectoryForecast, ::roadcast_msgs::msg::TrajectoryForecastPubSubType>>(
-          participant_, dds::kTrajectoryForecastTopic, participant_.reader_qos(dds::kTrajectoryForecastTopic),
+          participant_, core::kTrajectoryForecastTopic, participant_.reader_qos(core::kTrajectoryForecastTopic),
           [accept](const ::roadcast_msgs::msg::TrajectoryForecast& s, std::int64_t now, std::uint64_t bytes) {
             if (auto a = accept(s.source_id())) {
               a->trajectory.record(s.sequence_number(), s.stamp_ns(), now, s.shard_count(), bytes);
             }
           });
   spectrum_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::SpectrumForecast, ::roadcast_msgs::msg::SpectrumForecastPubSubType>>(
-      participant_, dds::kSpectrumForecastTopic, participant_.reader_qos(dds::kSpectrumForecastTopic),
+      participant_, core::kSpectrumForecastTopic, participant_.reader_qos(core::kSpectrumForecastTopic),
       [accept](const ::roadcast_msgs::msg::SpectrumForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->spectrum.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
   behavior_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::BehaviorForecast, ::roadcast_msgs::msg::BehaviorForecastPubSubType>>(
-      participant_, dds::kBehaviorTopic, participant_.reader_qos(dds::kBehaviorTopic),
+      participant_, core::kBehaviorTopic, participant_.reader_qos(core::kBehaviorTopic),
       [accept](const ::roadcast_msgs::msg::BehaviorForecast& s, std::int64_t now, std::uint64_t bytes) {
         if (auto a = accept(s.source_id())) a->behavior.record(s.sequence_number(), s.stamp_ns(), now, 1, bytes);
       });
   status_reader_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType>>(
-      participant_, dds::kStatusTopic, participant_.reader_qos(dds::kStatusTopic),
+      participant_, core::kStatusTopic, participant_.reader_qos(core::kStatusTopic),
       [this](const ::roadcast_msgs::msg::ServiceStatus& s, std::int64_t, std::uint64_t) {
         std::lock_guard<std::mutex> lock(mutex_);
         status_[s.instance()] = s;
       });
   probes_ = std::make_unique<TopicRecorder<::roadcast_msgs::msg::LoadProbe, ::roadcast_msgs::msg::LoadProbePubSubType>>(
-      participant_, dds::kLoadProbeTopic, participant_.reader_qos(dds::kLoadProbeTopic),
+      participant_, core::kLoadProbeTopic, participant_.reader_qos(core::kLoadProbeTopic),
       [this](const ::roadcast_msgs::msg::LoadProbe& s, std::int64_t now, std::uint64_t) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (probing_ && s.stamp_ns() >= probe_start_ns_)
@@ -168,7 +168,7 @@ std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCa
       }
       const std::string name = k == 0 ? "roadcast-" + service : fmt::format("roadcast-{}#{}", service, k + 1);
       const std::string log = fmt::format("{}/case{:02}-{}{}.log", env_.log_dir, index + 1, service, copies > 1 ? std::to_string(k) : "");
-      auto child = std::make_unique<core::ChildProcess>(env_.service_dir + "/roadcast-" + service, args, log, true);
+      auto child = std::make_unique<util::ChildProcess>(env_.service_dir + "/roadcast-" + service, args, log, true);
       const pid_t pid = child->pid();
       out.push_back({name, pid, std::move(child)});
     }
@@ -178,7 +178,7 @@ std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCa
 
 bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t processes, std::string& note) {
   const auto end = std::chrono::steady_clock::now() + 30s;
-  while (std::chrono::steady_clock::now() < end && !core::stop_requested()) {
+  while (std::chrono::steady_clock::now() < end && !runtime::stop_requested()) {
     std::size_t reporting = 0;
     for (const auto& [pid, s] : statuses()) reporting += pid >= 0 && s.state() != ::roadcast_msgs::msg::ServiceStatus_Constants::STOPPING;
     if (trajectory_->matched() >= static_cast<int>(trajectory_workers) && graph_->matched() >= 1 && spectrum_->matched() >= 1 &&
@@ -195,7 +195,7 @@ std::vector<std::string> LoadCaseRunner::child_common_args() const {
   std::vector<std::string> args = {"--domain",       std::to_string(env_.domain),
                                    "--dds-profile",  env_.dds_profile,
                                    "--qos-profile",  env_.qos_profile,
-                                   "--topic-naming", dds::topic_naming_name(env_.naming),
+                                   "--topic-naming", core::topic_naming_name(env_.naming),
                                    "--log-level",    "warn"};
   if (env_.security.enabled()) args.insert(args.end(), {"--keystore", env_.security.keystore});
   return args;
@@ -244,7 +244,7 @@ std::vector<report::FloorHop> LoadCaseRunner::measure_floor(const report::LoadCa
   args.insert(args.end(),
               {"--count", std::to_string(env_.config.floor_samples()), "--rate", fmt::format("{:g}", env_.config.floor_rate_hz())});
   for (const std::uint64_t s : sizes) args.insert(args.end(), {"--size", std::to_string(s)});
-  core::ChildProcess probe(env_.self_path, args, fmt::format("{}/case{:02}-floor.log", env_.log_dir, index + 1), true);
+  util::ChildProcess probe(env_.self_path, args, fmt::format("{}/case{:02}-floor.log", env_.log_dir, index + 1), true);
   const double expected_s = static_cast<double>(sizes.size() * env_.config.floor_samples()) / env_.config.floor_rate_hz();
   const auto code = probe.wait(std::chrono::milliseconds(static_cast<long>((expected_s + 40) * 1000)));
   if (!code) probe.stop(2s);
@@ -263,7 +263,7 @@ std::vector<report::FloorHop> LoadCaseRunner::measure_floor(const report::LoadCa
   return out;
 }
 
-report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index, std::size_t total, core::ProgressBar& progress) {
+report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index, std::size_t total, util::ProgressBar& progress) {
   const config::LoadTestConfig& c = env_.config;
   report::LoadCase out;
   out.set_name(spec.name);
@@ -299,9 +299,9 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
   std::map<pid_t, UsageAt> at_warm, at_end;  // at_end: the last reading while it was alive
   bool warm = false;
   bool completed = up;
-  std::unique_ptr<core::ChildProcess> replay;
+  std::unique_ptr<util::ChildProcess> replay;
   if (up) {
-    replay = std::make_unique<core::ChildProcess>(env_.replay_path, replay_args(spec, workers, arrivals->prefix),
+    replay = std::make_unique<util::ChildProcess>(env_.replay_path, replay_args(spec, workers, arrivals->prefix),
                                                   fmt::format("{}/case{:02}-replay.log", env_.log_dir, index + 1), true);
     processes.push_back({"roadcast-replay", replay->pid(), nullptr});
     auto snapshot = [&](std::map<pid_t, UsageAt>& into) {
@@ -309,7 +309,7 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
         if (auto u = read_process_usage(p.pid)) into[p.pid] = {*u, core::wall_clock_ns()};
       }
     };
-    while (!core::stop_requested()) {
+    while (!runtime::stop_requested()) {
       std::this_thread::sleep_for(100ms);
       const std::int64_t first = arrivals->first_received_ns.load();
       const double since_first = first > 0 ? seconds_between(first, core::wall_clock_ns()) : 0.0;

@@ -11,8 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "core/child_process.h"
-#include "core/progress_bar.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "loadtest/frame_arrivals.h"
@@ -21,16 +19,18 @@
 #include "loadtest_report.pb.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "topic_recorder.h"
+#include "util/child_process.h"
+#include "util/progress_bar.h"
 
 namespace roadcast::loadtest {
 
 struct LoadTestEnvironment {
   int domain = 0;
-  std::string dds_profile;                              // every process's
-  std::string qos_profile;                              // every process's endpoint QoS profiles
-  dds::ParticipantSecurity security;                    // every process's: each its own identity of this keystore
-  dds::TopicNaming naming = dds::TopicNaming::kNative;  // every process's
-  std::string service_dir;                              // where roadcast-graph, ... are
+  std::string dds_profile;                                // every process's
+  std::string qos_profile;                                // every process's endpoint QoS profiles
+  dds::ParticipantSecurity security;                      // every process's: each its own identity of this keystore
+  core::TopicNaming naming = core::TopicNaming::kNative;  // every process's
+  std::string service_dir;                                // where roadcast-graph, ... are
   std::string replay_path;
   std::string self_path;  // this program, for the probe publisher
   std::string log_dir;
@@ -43,7 +43,7 @@ class LoadCaseRunner {
   explicit LoadCaseRunner(const LoadTestEnvironment& env);
   ~LoadCaseRunner();
 
-  report::LoadCase run(const LoadCaseSpec& spec, std::size_t index, std::size_t total, core::ProgressBar& progress);
+  report::LoadCase run(const LoadCaseSpec& spec, std::size_t index, std::size_t total, util::ProgressBar& progress);
   // The methods the services named on rc/status (empty before any case ran).
   std::string method_of(const std::string& service) const;
 
@@ -52,7 +52,7 @@ class LoadCaseRunner {
   struct Process {
     std::string name;  // service name, #k for the k-th worker of a kind
     pid_t pid;
-    std::unique_ptr<core::ChildProcess> child;  // null when it was already running
+    std::unique_ptr<util::ChildProcess> child;  // null when it was already running
   };
 
   std::vector<Process> start_services(const LoadCaseSpec& spec, std::size_t index, std::string& note);

@@ -13,16 +13,6 @@
 #include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 
-#include "core/build_target.h"
-#include "core/child_process.h"
-#include "core/config_check.h"
-#include "core/installed_paths.h"
-#include "core/json_report.h"
-#include "core/program_setup.h"
-#include "core/progress_bar.h"
-#include "core/stop_signal.h"
-#include "core/text_file.h"
-#include "core/text_proto.h"
 #include "dds/program_options.h"
 #include "floor_probe.h"
 #include "learned/trajectory_predictor_factory.h"
@@ -32,9 +22,19 @@
 #include "loadtest/loadtest_markdown.h"
 #include "loadtest/process_usage.h"
 #include "nn/model_file.h"
+#include "runtime/build_target.h"
+#include "runtime/config_check.h"
+#include "runtime/installed_paths.h"
+#include "runtime/program_setup.h"
+#include "runtime/stop_signal.h"
+#include "runtime/text_proto.h"
 #include "security/identity_credentials.h"
 #include "security/keystore.h"
 #include "stalled_consumer.h"
+#include "util/child_process.h"
+#include "util/json_report.h"
+#include "util/progress_bar.h"
+#include "util/text_file.h"
 
 namespace roadcast {
 namespace {
@@ -55,7 +55,7 @@ std::vector<report::BenchmarkFigure> run_benchmark(const std::string& program, c
     return {};
   }
   const std::string out = log_dir + "/" + fs::path(program).filename().string() + ".json";
-  core::ChildProcess p(
+  util::ChildProcess p(
       program,
       {"--benchmark_filter=" + filter, "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true", "--benchmark_format=json"},
       out);
@@ -63,22 +63,22 @@ std::vector<report::BenchmarkFigure> run_benchmark(const std::string& program, c
     spdlog::warn("{} failed or took over 5 minutes: its figures are left out", program);
     return {};
   }
-  return loadtest::benchmark_medians(core::read_text_file(out));
+  return loadtest::benchmark_medians(util::read_text_file(out));
 }
 
 // PyTorch's training figures (tools/train/pytorch_yardstick.py with Debian's python3-torch), or
 // "" with a warning when it cannot run here.
 std::string pytorch_figures(const std::string& log_dir) {
-  const std::string script = core::data_file("train/pytorch_yardstick.py");
+  const std::string script = runtime::data_file("train/pytorch_yardstick.py");
   const std::string out = log_dir + "/pytorch.json";
   fs::remove(out);
   spdlog::info("PyTorch's training speed on the same networks ({})", script);
-  core::ChildProcess p("/usr/bin/python3", {script, "--json", out}, log_dir + "/pytorch.log", true);
+  util::ChildProcess p("/usr/bin/python3", {script, "--json", out}, log_dir + "/pytorch.log", true);
   if (p.wait(std::chrono::minutes(10)).value_or(-1) != 0 || !fs::exists(out)) {
     spdlog::warn("the PyTorch yardstick did not run (is python3-torch installed? see {}/pytorch.log)", log_dir);
     return "";
   }
-  return core::read_text_file(out);
+  return util::read_text_file(out);
 }
 
 // The served stream 1 model's floating-point operations per agent and frame: the encoder's W x
@@ -98,9 +98,9 @@ double stream1_mflop_per_agent() {
 void write_report(report::LoadTestReport& r, const std::string& out_dir) {
   r.clear_targets();
   for (const auto& t : loadtest::check_targets(r)) *r.add_targets() = t;
-  core::write_text_file(out_dir + "/REPORT.md", loadtest::loadtest_markdown(r));
-  core::write_text_file(out_dir + "/report.json", core::to_json(r));
-  core::write_text_file(out_dir + "/latency.svg", loadtest::latency_plot(r, loadtest::kSceneRateHz));
+  util::write_text_file(out_dir + "/REPORT.md", loadtest::loadtest_markdown(r));
+  util::write_text_file(out_dir + "/report.json", util::to_json(r));
+  util::write_text_file(out_dir + "/latency.svg", loadtest::latency_plot(r, loadtest::kSceneRateHz));
   spdlog::info("wrote {0}/REPORT.md, {0}/report.json, {0}/latency.svg", out_dir);
   for (const auto& t : r.targets()) {
     spdlog::info("{}: {} -> {}", t.target(), t.measured(), !t.measured_in_run() ? "not run" : t.met() ? "met" : "NOT met");
@@ -126,7 +126,7 @@ int run(int argc, char** argv) {
   dds::CommonOptions common;
   common.domain = 77;
   // The services, the replay and the benchmarks are this program's siblings (build/bin, or the installed bin/).
-  const std::string siblings = core::program_dir().string();
+  const std::string siblings = runtime::program_dir().string();
   std::string config_path, out_dir = "build/loadtest", lyft_path, bench_dir = siblings;
   std::string service_dir = siblings, replay_path = siblings + "/roadcast-replay";
   bool use_running = false, no_benchmarks = false;
@@ -171,7 +171,7 @@ int run(int argc, char** argv) {
   stall_app->add_option("topic", stall.topic, "The topic")
       ->required()
       ->check(CLI::IsMember(
-          {dds::kAgentsTopic, dds::kGraphTopic, dds::kSpectrumForecastTopic, dds::kTrajectoryForecastTopic, dds::kBehaviorTopic}));
+          {core::kAgentsTopic, core::kGraphTopic, core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic, core::kBehaviorTopic}));
   stall_app
       ->add_option("--keep-all", stall.keep_all,
                    "Keep every sample up to this many, then refuse (never acknowledge) more: the worst reliable reader "
@@ -181,20 +181,20 @@ int run(int argc, char** argv) {
 
   if (*stall_app) {
     dds::setup_logging("roadcast-loadtest-stall", stall.common);
-    core::install_stop_signal_handlers();
-    return core::exit_code_of([&] { return loadtest::stall(stall); });
+    runtime::install_stop_signal_handlers();
+    return runtime::exit_code_of([&] { return loadtest::stall(stall); });
   }
   if (*probe_app) {
     dds::setup_logging("roadcast-loadtest-probe", probe.common);
-    core::install_stop_signal_handlers();
-    return core::exit_code_of([&] { return loadtest::publish_probes(probe); });
+    runtime::install_stop_signal_handlers();
+    return runtime::exit_code_of([&] { return loadtest::publish_probes(probe); });
   }
   dds::setup_logging("roadcast-loadtest", common);
-  core::install_stop_signal_handlers();
-  return core::exit_code_of([&] {
+  runtime::install_stop_signal_handlers();
+  return runtime::exit_code_of([&] {
     if (!from_json.empty()) {
       report::LoadTestReport r;
-      if (!google::protobuf::util::JsonStringToMessage(core::read_text_file(from_json), &r).ok()) {
+      if (!google::protobuf::util::JsonStringToMessage(util::read_text_file(from_json), &r).ok()) {
         throw std::runtime_error(from_json + ": not a load test report (idl/loadtest_report.proto as JSON)");
       }
       if (r.stream1_mflop_per_agent() == 0) r.set_stream1_mflop_per_agent(stream1_mflop_per_agent());
@@ -213,8 +213,8 @@ int run(int argc, char** argv) {
     env.replay_path = replay_path;
     env.self_path = fs::canonical("/proc/self/exe").string();
     env.use_running = use_running;
-    if (!config_path.empty()) core::load_text_proto(config_path, env.config);
-    core::check_config(env.config, config_path.empty() ? "defaults" : config_path);
+    if (!config_path.empty()) runtime::load_text_proto(config_path, env.config);
+    runtime::check_config(env.config, config_path.empty() ? "defaults" : config_path);
     fs::create_directories(out_dir + "/logs");
     env.log_dir = fs::canonical(out_dir + "/logs").string();
     if (lyft_path.empty() && !env.config.lyft_path().empty()) {
@@ -244,7 +244,7 @@ int run(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
     r.set_command(command);
     r.set_machine(loadtest::machine_description());
-    r.set_build_target(core::build_target());
+    r.set_build_target(runtime::build_target());
     r.set_started_utc(utc_now());
     r.set_dds_profile(
         fs::path(env.dds_profile).filename().string() +
@@ -254,13 +254,13 @@ int run(int argc, char** argv) {
     {
       loadtest::LoadCaseRunner runner(env);
       std::unique_ptr<loadtest::LoadCaseRunner> secured_runner;  // its participant joins at the first secured case
-      core::ProgressBar progress("load test");
+      util::ProgressBar progress("load test");
       for (std::size_t i = 0; i < cases.size(); ++i) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (core::stop_requested() || elapsed > env.config.max_total_s()) {
+        if (runtime::stop_requested() || elapsed > env.config.max_total_s()) {
           report::LoadCase& skipped = *r.add_cases();
           skipped.set_name(cases[i].name);
-          skipped.set_note(core::stop_requested() ? "not run: stopped" : "not run: the run's time bound (max_total_s) was reached");
+          skipped.set_note(runtime::stop_requested() ? "not run: stopped" : "not run: the run's time bound (max_total_s) was reached");
           continue;
         }
         if (cases[i].secured && !secured_runner) secured_runner = std::make_unique<loadtest::LoadCaseRunner>(secured_env);
@@ -272,7 +272,7 @@ int run(int argc, char** argv) {
       r.set_trajectory_method(runner.method_of("roadcast-trajectory"));
       r.set_spectral_method(runner.method_of("roadcast-spectral"));
     }
-    if (!no_benchmarks && !core::stop_requested()) {
+    if (!no_benchmarks && !runtime::stop_requested()) {
       spdlog::info("Google Benchmark figures (bench_graph, bench_forecast)");
       for (const auto& b : run_benchmark(bench_dir + "/bench_graph",
                                          "BM_GraphStageSynthetic/agents:(50|145|270|1000)/density:15$|BM_GraphStageLyft", env.log_dir)) {

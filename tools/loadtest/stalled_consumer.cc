@@ -5,9 +5,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/stop_signal.h"
 #include "dds/participant.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/stop_signal.h"
 
 namespace roadcast::loadtest {
 namespace {
@@ -24,7 +24,7 @@ int subscribe_and_never_read(const StallOptions& o) {
   }
   dds::Reader<T, PubSubType> reader(participant, o.topic, qos);
   spdlog::info("subscribed to {} and reading nothing", o.topic);
-  while (!core::stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while (!runtime::stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   return 0;
 }
 
@@ -32,10 +32,10 @@ int subscribe_and_never_read(const StallOptions& o) {
 
 int stall(const StallOptions& o) {
   using namespace ::roadcast_msgs::msg;
-  if (o.topic == dds::kAgentsTopic) return subscribe_and_never_read<AgentFrame, AgentFramePubSubType>(o);
-  if (o.topic == dds::kGraphTopic) return subscribe_and_never_read<TrafficGraph, TrafficGraphPubSubType>(o);
-  if (o.topic == dds::kSpectrumForecastTopic) return subscribe_and_never_read<SpectrumForecast, SpectrumForecastPubSubType>(o);
-  if (o.topic == dds::kTrajectoryForecastTopic) {
+  if (o.topic == core::kAgentsTopic) return subscribe_and_never_read<AgentFrame, AgentFramePubSubType>(o);
+  if (o.topic == core::kGraphTopic) return subscribe_and_never_read<TrafficGraph, TrafficGraphPubSubType>(o);
+  if (o.topic == core::kSpectrumForecastTopic) return subscribe_and_never_read<SpectrumForecast, SpectrumForecastPubSubType>(o);
+  if (o.topic == core::kTrajectoryForecastTopic) {
     return subscribe_and_never_read<TrajectoryForecast, TrajectoryForecastPubSubType>(o);
   }
   return subscribe_and_never_read<BehaviorForecast, BehaviorForecastPubSubType>(o);

@@ -12,8 +12,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
-#include "core/stop_signal.h"
 #include "core/wall_clock.h"
 #include "dds/cdr_bytes.h"
 #include "dds/participant.h"
@@ -23,6 +21,8 @@
 #include "mcap/topic_recording.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/program_setup.h"
+#include "runtime/stop_signal.h"
 #include "schema_texts.h"
 
 namespace roadcast {
@@ -85,14 +85,14 @@ struct TopicType {
   const std::string& (*idl)();  // the IDL file that defines it, whole (schema_texts.h)
 };
 const TopicType kTopicTypes[] = {
-    {dds::kAgentsTopic, "roadcast_msgs", "AgentFrame", schemas::roadcast_idl},
-    {dds::kGraphTopic, "roadcast_msgs", "TrafficGraph", schemas::roadcast_idl},
-    {dds::kSpectrumForecastTopic, "roadcast_msgs", "SpectrumForecast", schemas::roadcast_idl},
-    {dds::kTrajectoryForecastTopic, "roadcast_msgs", "TrajectoryForecast", schemas::roadcast_idl},
-    {dds::kBehaviorTopic, "roadcast_msgs", "BehaviorForecast", schemas::roadcast_idl},
-    {dds::kStatusTopic, "roadcast_msgs", "ServiceStatus", schemas::roadcast_idl},
+    {core::kAgentsTopic, "roadcast_msgs", "AgentFrame", schemas::roadcast_idl},
+    {core::kGraphTopic, "roadcast_msgs", "TrafficGraph", schemas::roadcast_idl},
+    {core::kSpectrumForecastTopic, "roadcast_msgs", "SpectrumForecast", schemas::roadcast_idl},
+    {core::kTrajectoryForecastTopic, "roadcast_msgs", "TrajectoryForecast", schemas::roadcast_idl},
+    {core::kBehaviorTopic, "roadcast_msgs", "BehaviorForecast", schemas::roadcast_idl},
+    {core::kStatusTopic, "roadcast_msgs", "ServiceStatus", schemas::roadcast_idl},
     // roadcast-autoware's default output topic, whatever the naming.
-    {dds::kAutowareObjectsTopic, "autoware_perception_msgs", "PredictedObjects", schemas::autoware_perception_idl},
+    {core::kAutowareObjectsTopic, "autoware_perception_msgs", "PredictedObjects", schemas::autoware_perception_idl},
 };
 
 const TopicType& type_of(const std::string& topic) {
@@ -104,9 +104,9 @@ const TopicType& type_of(const std::string& topic) {
 
 // The schema of a topic's type in the file's form: ros2msg under ROS 2's naming, omgidl (the
 // type's IDL file, whole) otherwise.
-mcap::Schema schema_of(const TopicType& t, dds::TopicNaming naming) {
+mcap::Schema schema_of(const TopicType& t, core::TopicNaming naming) {
   const std::string package = t.package;
-  if (naming == dds::TopicNaming::kRos2) {
+  if (naming == core::TopicNaming::kRos2) {
     const std::string name = package + "/msg/" + t.type;
     return {name, "ros2msg", mcap::ros2msg_schema(name, schemas::ros2_message_definitions())};
   }
@@ -115,11 +115,11 @@ mcap::Schema schema_of(const TopicType& t, dds::TopicNaming naming) {
 
 // The channel's topic: ROS 2's name (/roadcast/agents, /perception/object_recognition/objects) under
 // its naming, the DDS name otherwise.
-std::string channel_topic_of(const std::string& topic, dds::TopicNaming naming) {
-  return naming == dds::TopicNaming::kRos2 ? dds::ros2_topic_name(topic) : topic;
+std::string channel_topic_of(const std::string& topic, core::TopicNaming naming) {
+  return naming == core::TopicNaming::kRos2 ? core::ros2_topic_name(topic) : topic;
 }
 
-std::unique_ptr<RecordedTopic> record_topic(dds::DdsParticipant& participant, const std::string& topic, dds::TopicNaming naming,
+std::unique_ptr<RecordedTopic> record_topic(dds::DdsParticipant& participant, const std::string& topic, core::TopicNaming naming,
                                             mcap::TopicRecording& recording, std::atomic<std::uint64_t>& recorded) {
   using namespace ::roadcast_msgs::msg;
   const TopicType& t = type_of(topic);
@@ -174,13 +174,13 @@ int run(int argc, char** argv) {
   app.add_option("--duration", o.duration_s, "Stop after this many seconds (0: until stopped)")->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-record", common);
-  core::install_stop_signal_handlers();
+  runtime::install_stop_signal_handlers();
   if (o.topics.empty()) o.topics = all;
 
-  return core::exit_code_of([&] {
-    const dds::TopicNaming naming = common.naming();
+  return runtime::exit_code_of([&] {
+    const core::TopicNaming naming = common.naming();
     mcap::WriterOptions writer;
-    writer.profile = naming == dds::TopicNaming::kRos2 ? "ros2" : "";
+    writer.profile = naming == core::TopicNaming::kRos2 ? "ros2" : "";
     writer.library = "roadcast-record";
     writer.chunk_size_bytes = o.chunk_size_bytes;
     writer.compression = mcap::compression_from_name(o.compression);
@@ -189,7 +189,7 @@ int run(int argc, char** argv) {
     mcap::TopicRecording recording(
         o.out, writer, std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.chunk_age_s)));
     std::map<std::string, std::string> channel_of_wire;  // wire topic -> channel topic
-    for (const std::string& topic : o.topics) channel_of_wire[dds::wire_topic_name(topic, naming)] = channel_topic_of(topic, naming);
+    for (const std::string& topic : o.topics) channel_of_wire[core::wire_topic_name(topic, naming)] = channel_topic_of(topic, naming);
 
     dds::DdsParticipant participant = common.participant(naming);
     participant.on_writer_discovery([&](const dds::DiscoveredWriter& w) {
@@ -209,7 +209,7 @@ int run(int argc, char** argv) {
 
     const auto start = std::chrono::steady_clock::now();
     auto last_progress = start;
-    while (!core::stop_requested()) {
+    while (!runtime::stop_requested()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       const auto now = std::chrono::steady_clock::now();
       recording.close_chunk_if_old(now);

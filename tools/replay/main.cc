@@ -9,9 +9,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/config_check.h"
-#include "core/program_setup.h"
-#include "core/stop_signal.h"
 #include "core/wall_clock.h"
 #include "data/dataset_reader.h"
 #include "data/synthetic_scene.h"
@@ -22,6 +19,9 @@
 #include "dds/status_publisher.h"
 #include "mcap/mcap_reader.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/config_check.h"
+#include "runtime/program_setup.h"
+#include "runtime/stop_signal.h"
 
 namespace roadcast {
 namespace {
@@ -83,9 +83,9 @@ int run(int argc, char** argv) {
   app.add_option("--wait-timeout", wait_timeout_s, "Seconds to wait for them")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-replay", common);
-  core::install_stop_signal_handlers();
+  runtime::install_stop_signal_handlers();
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     std::vector<PlayedScene> scenes;
     auto add_dataset_scene = [&](core::Scene s) {
       std::string id = source_prefix + std::filesystem::path(s.name).filename().string();
@@ -95,7 +95,7 @@ int run(int argc, char** argv) {
     if (synthetic || paths.empty()) {
       synthetic_config.set_agents(agents);
       synthetic_config.set_duration_s(duration_s);
-      core::check_config(synthetic_config, "the synthetic flags");
+      runtime::check_config(synthetic_config, "the synthetic flags");
       for (int i = 0; i < synthetic_sources; ++i) {
         synthetic_config.set_seed(seed + static_cast<std::uint64_t>(i));
         add_dataset_scene(data::generate_synthetic_scene(synthetic_config).scene);
@@ -103,7 +103,7 @@ int run(int argc, char** argv) {
     }
     const auto format = format_name.empty() ? std::nullopt : data::dataset_format_from_name(format_name);
     for (const std::string& path : paths) {
-      data::ReadReport report;
+      core::ReadReport report;
       if (!format && mcap::is_mcap_file(path)) {
         std::vector<core::Scene> recorded = dds::read_recorded_agent_frames(path, report);
         std::int64_t origin = std::numeric_limits<std::int64_t>::max();
@@ -131,9 +131,9 @@ int run(int argc, char** argv) {
     for (const PlayedScene& s : scenes) sources.push_back({s.source_id, &s.scene, s.origin_ns});
 
     dds::DdsParticipant participant = common.participant();
-    dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, dds::kAgentsTopic);
+    dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, core::kAgentsTopic);
     if (wait_subscribers > 0) {
-      spdlog::info("waiting for {} subscriber(s) on {}", wait_subscribers, dds::kAgentsTopic);
+      spdlog::info("waiting for {} subscriber(s) on {}", wait_subscribers, core::kAgentsTopic);
       if (!dds::wait_for_matched(writer, wait_subscribers, std::chrono::milliseconds(static_cast<int>(wait_timeout_s * 1000)))) {
         throw std::runtime_error("no subscriber matched within " + std::to_string(wait_timeout_s) + " s");
       }
@@ -146,7 +146,7 @@ int run(int argc, char** argv) {
     auto last_report = start;
     std::int64_t sent = 0, sent_at_report = 0;
     std::int64_t elapsed_ns_base = 0;  // scene time already played in previous loops
-    while (!core::stop_requested() && (max_frames == 0 || sent < max_frames)) {
+    while (!runtime::stop_requested() && (max_frames == 0 || sent < max_frames)) {
       // The source whose next frame is due first.
       Source* next = nullptr;
       std::int64_t due_ns = 0;

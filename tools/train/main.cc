@@ -13,19 +13,19 @@
 #include <spdlog/spdlog.h>
 
 #include "common/dataset_options.h"
-#include "core/config_check.h"
-#include "core/program_setup.h"
-#include "core/progress_bar.h"
-#include "core/resident_heap.h"
-#include "core/text_file.h"
-#include "core/text_proto.h"
 #include "data/dataset_selection.h"
 #include "nn/model_file.h"
+#include "runtime/config_check.h"
+#include "runtime/program_setup.h"
+#include "runtime/resident_heap.h"
+#include "runtime/text_proto.h"
 #include "train/out_of_fold_calibration.h"
 #include "train/trainer.h"
 #include "train/training_curves.h"
 #include "train/training_setup.h"
 #include "train_config.pb.h"
+#include "util/progress_bar.h"
+#include "util/text_file.h"
 
 namespace roadcast {
 namespace {
@@ -66,16 +66,16 @@ int run(int argc, char** argv) {
                  "Write SVG curves into this folder: loss.svg (training and validation loss against the step) and, for "
                  "stream 1, errors.svg (validation ADE, FDE and minFDE in metres); the kept model's step marked");
   app.add_option("--model-id", model_id, "Id stored in the model and named on every forecast (default: the file's stem)");
-  core::add_log_level_option(app, log_level);
+  runtime::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
-  core::setup_logging("train", log_level);
+  runtime::setup_logging("train", log_level);
   if (checkpoint_path.empty()) checkpoint_path = out_path + ".checkpoint";
   if (model_id.empty()) model_id = std::filesystem::path(out_path).stem().string();
 
-  return core::exit_code_of([&] {
-    spdlog::debug("{}", core::keep_heap_resident().describe());  // as the benchmarks of its step run
+  return runtime::exit_code_of([&] {
+    spdlog::debug("{}", runtime::keep_heap_resident().describe());  // as the benchmarks of its step run
     config::TrainConfig config;
-    if (!config_path.empty()) core::load_text_proto(config_path, config);
+    if (!config_path.empty()) runtime::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
     dataset_options.apply(data_config);
     config::TrainingSchedule& schedule = *config.mutable_schedule();
@@ -85,7 +85,7 @@ int run(int argc, char** argv) {
       config.set_stream(*stream == 3   ? config::TrainConfig::BEHAVIOR
                         : *stream == 2 ? config::TrainConfig::STREAM2
                                        : config::TrainConfig::STREAM1);
-    core::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
+    runtime::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
     spdlog::info("reading {}", data_config.path().empty() ? "the synthetic generator" : data_config.path(0));
     const data::SelectedScenes scenes = data::select_scenes(data_config);
@@ -100,14 +100,14 @@ int run(int argc, char** argv) {
       spdlog::info("resumed from {} at step {}", checkpoint_path, checkpoint.training_state().step());
     }
 
-    core::ProgressBar bar("training " + prepared.label);
+    util::ProgressBar bar("training " + prepared.label);
     const std::string loss_name = prepared.validation_loss_name;
     const auto result = trainer.train(
         [&](const train::TrainingProgress& p) {
           bar.update(
               p.step, p.steps,
               fmt::format("step {}/{} {} {:.4f} val {} {:.4f}{} {}", p.step, p.steps, p.warm_up ? "warm-up" : loss_name, p.loss, loss_name,
-                          p.validation.loss, format_errors(p.validation), core::ProgressBar::format_duration(p.elapsed_s)),
+                          p.validation.loss, format_errors(p.validation), util::ProgressBar::format_duration(p.elapsed_s)),
               p.eta_s);
         },
         [&](const model::ModelFile& checkpoint) { nn::write_model_file(checkpoint_path, checkpoint); });
@@ -115,15 +115,15 @@ int run(int argc, char** argv) {
     if (result.stopped_by_time_budget) spdlog::warn("time budget reached after {} steps of {}", result.steps_done, schedule.steps());
 
     model::ModelFile file = result.best;
-    std::unique_ptr<core::ProgressBar> fold_bar;
+    std::unique_ptr<util::ProgressBar> fold_bar;
     int bar_fold = -1;
     const auto notes = train::calibrate(config, scenes, *prepared.task, file, [&](int fold, int folds, const train::TrainingProgress& p) {
       if (fold != bar_fold) {
         if (fold_bar) fold_bar->finish();
-        fold_bar = std::make_unique<core::ProgressBar>(fmt::format("calibration fold {}/{}", fold + 1, folds));
+        fold_bar = std::make_unique<util::ProgressBar>(fmt::format("calibration fold {}/{}", fold + 1, folds));
         bar_fold = fold;
       }
-      fold_bar->update(p.step, p.steps, fmt::format("step {}/{} {}", p.step, p.steps, core::ProgressBar::format_duration(p.elapsed_s)),
+      fold_bar->update(p.step, p.steps, fmt::format("step {}/{} {}", p.step, p.steps, util::ProgressBar::format_duration(p.elapsed_s)),
                        p.eta_s);
     });
     if (fold_bar) fold_bar->finish();
@@ -145,14 +145,14 @@ int run(int argc, char** argv) {
     add_metric("training_sequences_per_s", "train", result.samples_per_s);
     nn::write_model_file(out_path, file);
     spdlog::info("wrote {} ({}): {} steps in {}, {:.0f} sequences/s, kept step {} by {}: validation {} {:.4f}{}", out_path, model_id,
-                 result.steps_done, core::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s, result.best_step,
+                 result.steps_done, util::ProgressBar::format_duration(result.elapsed_s), result.samples_per_s, result.best_step,
                  prepared.task->selected_by().empty() ? loss_name : prepared.task->selected_by(), loss_name, result.best_validation.loss,
                  format_errors(result.best_validation));
     if (!curves_dir.empty()) {
       std::filesystem::create_directories(curves_dir);
-      core::write_text_file(curves_dir + "/loss.svg", train::loss_curve_plot(result.curve, loss_name, result.best_step));
+      util::write_text_file(curves_dir + "/loss.svg", train::loss_curve_plot(result.curve, loss_name, result.best_step));
       const std::string errors = train::error_curve_plot(result.curve, result.best_step);
-      if (!errors.empty()) core::write_text_file(curves_dir + "/errors.svg", errors);
+      if (!errors.empty()) util::write_text_file(curves_dir + "/errors.svg", errors);
       spdlog::info("wrote the training curves into {}", curves_dir);
     }
     return 0;

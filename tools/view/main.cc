@@ -13,8 +13,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/program_setup.h"
-#include "core/stop_signal.h"
 #include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
@@ -22,6 +20,8 @@
 #include "dds/status_publisher.h"
 #include "dds/view_step.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/program_setup.h"
+#include "runtime/stop_signal.h"
 #include "view/wire_json.h"
 #include "view_files.h"
 #include "websocket/foxglove_server.h"
@@ -132,9 +132,9 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-view", common);
-  core::install_stop_signal_handlers();
+  runtime::install_stop_signal_handlers();
 
-  return core::exit_code_of([&] {
+  return runtime::exit_code_of([&] {
     o.server.max_buffered_bytes = static_cast<std::size_t>(o.max_buffered_mb * 1e6);
     o.limits.max_sources = o.max_sources;
     o.limits.max_wait_ns = std::llround(o.max_wait_s * 1e9);
@@ -144,20 +144,21 @@ int run(int argc, char** argv) {
     Viewer viewer(o.limits, server);
 
     dds::DdsParticipant participant = common.participant();
-    ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, dds::kAgentsTopic, [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::TrafficGraph, rc::TrafficGraphPubSubType> graph(participant, dds::kGraphTopic,
+    ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, core::kAgentsTopic,
+                                                                 [&](const auto& s) { viewer.process(s); });
+    ViewedTopic<rc::TrafficGraph, rc::TrafficGraphPubSubType> graph(participant, core::kGraphTopic,
                                                                     [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, dds::kTrajectoryForecastTopic,
+    ViewedTopic<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, core::kTrajectoryForecastTopic,
                                                                                     [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::BehaviorForecast, rc::BehaviorForecastPubSubType> behavior(participant, dds::kBehaviorTopic,
+    ViewedTopic<rc::BehaviorForecast, rc::BehaviorForecastPubSubType> behavior(participant, core::kBehaviorTopic,
                                                                                [&](const auto& s) { viewer.process(s); });
-    ViewedTopic<rc::ServiceStatus, rc::ServiceStatusPubSubType> status(participant, dds::kStatusTopic,
+    ViewedTopic<rc::ServiceStatus, rc::ServiceStatusPubSubType> status(participant, core::kStatusTopic,
                                                                        [&](const auto& s) { viewer.status(s); });
     spdlog::info("roadcast-view on domain {} ({}): http://{}:{}/ and ws://{}:{} (foxglove.websocket.v1)", common.domain,
                  common.profile_path(), o.server.address, server.port(), o.server.address, server.port());
 
     auto last_progress = std::chrono::steady_clock::now();
-    while (!core::stop_requested()) {
+    while (!runtime::stop_requested()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       viewer.expire();
       if (const auto now = std::chrono::steady_clock::now(); now - last_progress >= std::chrono::seconds(10)) {
