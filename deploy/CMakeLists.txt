@@ -67,7 +67,7 @@ install(FILES debian/copyright ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz DESTINAT
 # The configs and the systemd units go where the prefix an install is given says, decided at
 # install time: under /usr (Debian's packages, or `cmake --install --prefix /usr`) Debian's places,
 # /etc/roadcast and /lib/systemd/system; under any other prefix PREFIX/etc/roadcast and
-# PREFIX/share/roadcast/systemd. The unit names the programs and configs where this install puts
+# PREFIX/share/roadcast/systemd. The units name the programs and configs where this install puts
 # them (written under DESTDIR when one is set, as file(INSTALL) does).
 install(CODE "
   if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
@@ -80,7 +80,10 @@ install(CODE "
   file(INSTALL ${configs} DESTINATION \"\${ROADCAST_INSTALL_FULL_SYSCONFDIR}\")
   file(INSTALL \"${CMAKE_CURRENT_SOURCE_DIR}/systemd/roadcast.target\" DESTINATION \"\${unit_dir}\")
   set(CMAKE_INSTALL_FULL_BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
-  set(unit \"\$ENV{DESTDIR}\${unit_dir}/roadcast-service@.service\")
-  message(STATUS \"Installing: \${unit}\")
-  configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/systemd/roadcast-service@.service.in\" \"\${unit}\" @ONLY)
+  set(ROADCAST_INSTALL_FULL_DATADIR \"\${CMAKE_INSTALL_PREFIX}/${ROADCAST_INSTALL_DATADIR}\")
+  foreach(name roadcast-service@.service roadcast-discovery-server.service)
+    set(unit \"\$ENV{DESTDIR}\${unit_dir}/\${name}\")
+    message(STATUS \"Installing: \${unit}\")
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/systemd/\${name}.in\" \"\${unit}\" @ONLY)
+  endforeach()
 ")

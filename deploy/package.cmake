@@ -17,12 +17,16 @@ spectral stream, behavior classification) talking over DDS topics.
 
 The services run as systemd units of the template roadcast-service@.service
 (roadcast.target starts the four), as the system user roadcast, on the
-loopback-only DDS profile unless /etc/roadcast/roadcast.env names another.")
+loopback-only DDS profile unless /etc/roadcast/roadcast.env names another.
+Hosts that meet through a Fast DDS Discovery Server run it as
+roadcast-discovery-server.service (fast-discovery-server, of fastdds-tools).")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser")  # the maintainer scripts' adduser and deluser
+# roadcast-discovery-server.service runs its fast-discovery-server, on the one host that needs it.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "fastdds-tools")
 # Installed with the prefix /usr under a staging DESTDIR, so that /etc and /lib land in the package.
 set(CPACK_INSTALL_PREFIX /usr)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

@@ -20,11 +20,17 @@ for f in bin/roadcast-graph bin/roadcast-trajectory bin/roadcast-spectral bin/ro
          etc/roadcast/trajectory.pbtxt share/roadcast/dds/roadcast-loopback.xml share/roadcast/dds/roadcast-secure-loopback.xml share/roadcast/dds/roadcast-qos.xml \
          share/roadcast/models/stream1-synthetic.rcmodel share/roadcast/models/stream2-synthetic.rcmodel \
          share/roadcast/models/behavior-synthetic.rcmodel share/roadcast/systemd/roadcast-service@.service \
-         share/roadcast/systemd/roadcast.target share/roadcast/train/pytorch_yardstick.py; do
+         share/roadcast/systemd/roadcast.target share/roadcast/systemd/roadcast-discovery-server.service \
+         share/roadcast/train/pytorch_yardstick.py; do
   [ -s "$prefix/$f" ] || { echo "not installed: $f"; fail=1; }
 done
 grep -qx "ExecStart=$prefix/bin/roadcast-%i --domain \${ROADCAST_DOMAIN} --config $prefix/etc/roadcast/%i.pbtxt" \
   "$prefix/share/roadcast/systemd/roadcast-service@.service" || { echo "the unit does not start the installed program:"; grep ExecStart "$prefix/share/roadcast/systemd/roadcast-service@.service"; fail=1; }
+discovery_unit="$prefix/share/roadcast/systemd/roadcast-discovery-server.service"
+grep -qx "EnvironmentFile=-$prefix/etc/roadcast/roadcast.env" "$discovery_unit" &&
+  grep -qx "Environment=ROADCAST_DISCOVERY_PROFILE=$prefix/share/roadcast/dds/roadcast-discovery-server-loopback.xml" "$discovery_unit" &&
+  [ -s "$prefix/share/roadcast/dds/roadcast-discovery-server-loopback.xml" ] ||
+  { echo "the discovery server's unit does not name the installed roadcast.env and loopback profile"; fail=1; }
 # No path into the source or the build tree compiled into, or written in, anything installed.
 for tree in "$source_dir" "$build_dir"; do
   if grep -rlF "$tree/" "$prefix" >/dev/null; then echo "installed files naming $tree:"; grep -rlF "$tree/" "$prefix"; fail=1; fi

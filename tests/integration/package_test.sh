@@ -4,7 +4,8 @@
 # dependencies dpkg-shlibdeps found), then in a clean Debian 12 root made by debootstrap and booted
 # by systemd-nspawn (systemd as its PID 1, a network namespace of its own: nothing it does leaves
 # it): installs the package with apt, starts roadcast.target, sees forecasts from a replay with the
-# package's own roadcast-replay and roadcast-echo, stops the target, purges the package, and finds
+# package's own roadcast-replay and roadcast-echo, stops the target, runs the discovery server's
+# unit (with fastdds-tools, which the package suggests), purges the package, and finds
 # nothing left behind (every file of the root compared before and after; the roadcast user gone).
 # Needs root, debootstrap, systemd-nspawn and Debian's mirror: for the root once (kept in the build
 # tree as a tarball) and for the package's dependencies each run. ROADCAST_KEEP_PACKAGE_TEST=1 keeps
@@ -40,6 +41,11 @@ unit="$work/files/lib/systemd/system/roadcast-service@.service"
 grep -qx 'ExecStart=/usr/bin/roadcast-%i --domain ${ROADCAST_DOMAIN} --config /etc/roadcast/%i.pbtxt' "$unit" || {
   echo "the unit does not start the packaged program:"; grep ExecStart "$unit"; fail=1; }
 [ -f "$work/files/lib/systemd/system/roadcast.target" ] || { echo "no roadcast.target"; fail=1; }
+discovery_unit="$work/files/lib/systemd/system/roadcast-discovery-server.service"
+grep -q '^ExecStart=/usr/bin/fast-discovery-server .* -b -x ${ROADCAST_DISCOVERY_PROFILE}$' "$discovery_unit" &&
+  grep -qx 'Environment=ROADCAST_DISCOVERY_PROFILE=/usr/share/roadcast/dds/roadcast-discovery-server-loopback.xml' "$discovery_unit" ||
+  { echo "no discovery server unit that keeps its backup on the packaged loopback profile"; fail=1; }
+[[ "$(dpkg-deb -f "$deb" Suggests)" == *fastdds-tools* ]] || { echo "the package does not suggest fastdds-tools"; fail=1; }
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
 for d in adduser libfastrtps2.9 libprotobuf32 libc6; do
@@ -61,7 +67,7 @@ mkdir "$root" && tar -C "$root" -xf "$root_tar"
 # so that apt installs it inside the booted root, offline, as on a vehicle with a local mirror.
 cp "$deb" "$root/roadcast.deb"
 chroot "$root" apt-get update -qq >"$work/apt.log" 2>&1 || { cat "$work/apt.log"; exit 1; }
-chroot "$root" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --download-only --no-install-recommends /roadcast.deb \
+chroot "$root" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --download-only --no-install-recommends /roadcast.deb fastdds-tools \
   >>"$work/apt.log" 2>&1 || { cat "$work/apt.log"; exit 1; }
 
 # What the booted root runs: every step's outcome as a line of /result, then power off.
@@ -76,6 +82,10 @@ snapshot() {  # every file and link of the root but the volatile and bookkeeping
     -o \( -type f -o -type l -o -type d \) -print | sort
 }
 step() { if "$@"; then echo "STEP ok: $*"; else echo "STEP FAILED: $*"; fi; }
+# Whether a process whose command line matches the pattern runs (from /proc: the root has no ps).
+# (The loop in a shell of its own, which set -x does not trace.)
+running() { sh -c 'for c in /proc/[0-9]*/cmdline; do tr "\\0" " " <"$c" 2>/dev/null; echo; done' | grep -q -- "$1"; }
+not_running() { ! running "$1"; }
 snapshot >/tmp/before
 # dpkg first, then apt for its dependencies (from the cache, offline), installed as automatic ones
 # that the purge's --autoremove takes away again.
@@ -98,9 +108,23 @@ echo "FORECASTS $(grep -v liveliness /tmp/echo.txt | grep -c rc/trajectory_forec
 step systemctl stop roadcast.target
 for s in graph trajectory spectral behavior; do step sh -c "! systemctl is-active --quiet roadcast-service@$s.service"; done
 journalctl -u 'roadcast-service@*' --no-pager | tail -20
-step env DEBIAN_FRONTEND=noninteractive apt-get purge -y -q --autoremove roadcast
+# The discovery server's unit, with the program it suggests: it runs as roadcast, listens on
+# loopback alone (127.0.0.1:11811 is 0100007F:2E23 in /proc/net/udp; without the packaged
+# profile's whitelist it would be 00000000:2E23, every address) and keeps its backup in its state
+# directory; the purge stops it (prerm) and takes the directory away (postrm).
+step env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends --no-download fastdds-tools
+step systemctl start roadcast-discovery-server
+sleep 2
+step systemctl is-active --quiet roadcast-discovery-server
+step grep -q ' 0100007F:2E23 ' /proc/net/udp
+step sh -c "! grep -q ' 00000000:2E23 ' /proc/net/udp"
+step sh -c "stat -c %U /var/lib/roadcast-discovery/server-*.json | grep -qx roadcast"
+step sh -c "stat -c %U /proc/\$(systemctl show -p MainPID --value roadcast-discovery-server) | grep -qx roadcast"
+step running '^/usr/bin/fast-discovery-server -i 0 -l 127.0.0.1 -p 11811 -b -x /usr/share/roadcast/dds/roadcast-discovery-server-loopback.xml'
+step env DEBIAN_FRONTEND=noninteractive apt-get purge -y -q --autoremove roadcast fastdds-tools
+step not_running '^/usr/bin/fast-discovery-server'
 step sh -c "! getent passwd roadcast"
-step sh -c "! ps -eo args | grep -q '^/usr/bin/roadcast-'"
+step not_running '^/usr/bin/roadcast-'
 snapshot >/tmp/after
 set +x
 echo "LEFT BEHIND:"; comm -13 /tmp/before /tmp/after

@@ -83,9 +83,13 @@ for _ in $(seq 100); do grep -q "listening on" "$work/tcpdump.log" && break; sle
 # The server keeps a backup of what it learnt in its folder, and a restarted server takes it up
 # again: without it the clients, which still hold the server as matched, never tell it again what
 # they had told it, and a newcomer met no one for the minute measured (README, "More than one host").
+# Its transport is the shipped loopback profile with A's address added, as its comment tells a
+# vehicle to do: so the server listens on those two addresses alone.
 mkdir -p "$work/server"
+sed 's|<address>127.0.0.1</address>|&<address>10.77.0.1</address>|' "$source_dir/deploy/dds/roadcast-discovery-server-loopback.xml" \
+  >"$work/server/transport.xml"
 start_server() { # LOG
-  spawn $host_a $1 $1 sh -c 'cd server && exec fast-discovery-server -i 0 -l 10.77.0.1 -p 11811 -b'
+  spawn $host_a $1 $1 sh -c 'cd server && exec fast-discovery-server -i 0 -l 10.77.0.1 -p 11811 -b -x transport.xml'
   server=$started
 }
 [ $mode = discovery-server ] && start_server server.log
@@ -111,6 +115,12 @@ wait_for_samples() { # NAME COUNT SECONDS
 check 'wait_for_samples forecasts_on_a 20 60' "host A's consumer had fewer than 20 trajectory forecasts from host B in 60 s"
 check 'wait_for_samples behavior_on_b 20 30' "host B's consumer had fewer than 20 behavior samples from host A"
 echo "[ measured ] across the link: $(samples forecasts_on_a) trajectory forecasts on A, $(samples behavior_on_b) behavior samples on B"
+if [ $mode = discovery-server ]; then
+  # The server's port (11811 = 2E23) bound on 127.0.0.1 and 10.77.0.1 (0100007F, 01004D0A in A's
+  # /proc/net/udp), never on every address (00000000): the transport profile held.
+  bound=$(on $host_a cat /proc/net/udp | awk '$2 ~ /:2E23$/ {print $2}' | sort | paste -sd' ')
+  check '[ "$bound" = "0100007F:2E23 01004D0A:2E23" ]' "the server's port is bound on ($bound), not on 127.0.0.1 and 10.77.0.1 alone"
+fi
 
 # A consumer's samples: sequence numbers without a gap, some stamped while the server was down
 # and some after its restart.
