@@ -287,7 +287,9 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
 
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
+  dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> graphs(p, core::kGraphTopic);
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
+  ASSERT_TRUE(dds::wait_for_matched(graphs, 1, 30s));
   const std::size_t before = messages.size();
   core::Frame crowd;
   for (int i = 0; i < 1500; ++i) {
@@ -303,7 +305,15 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
     ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("crowd", crowd);
     writer.write(s);
   }
-  listen_for(4s);
+  // Until the service has published the four graphs (how long depends on the machine and its
+  // load, so no fixed wait): then its loop is idle again.
+  int graphs_out = 0;
+  for (const auto end = Clock::now() + 60s; graphs_out < 4 && Clock::now() < end;) {
+    listen_for(50ms);
+    ::roadcast_msgs::msg::TrafficGraph g;
+    while (graphs.take(g)) ++graphs_out;
+  }
+  ASSERT_EQ(graphs_out, 4) << "the service published a graph of each crowded frame";
   const double starved_s = longest_ping_gap(before);
   EXPECT_GT(starved_s, 0.2) << "a loop busy on one sample for longer than the watchdog period stops the pings";
   const std::size_t after = messages.size();
