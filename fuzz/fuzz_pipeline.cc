@@ -165,7 +165,7 @@ Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::Trajector
       behavior_(c.behavior, counters_, [this] { return now_ns_; }),
       learned_behavior_(c.behavior, std::move(behavior.model), behavior.model_id, counters_, [this] { return now_ns_; }),
       autoware_(c.autoware, counters_, [this] { return now_ns_; }),
-      view_(view::AssemblyLimits{}, [this] { return now_ns_; }) {}
+      view_(view::AssemblyLimits{}, config::SourceLimits().max_source_id_length(), [this] { return now_ns_; }) {}
 
 template <typename Sample>
 void Pipeline::to_view(const Sample& sample) {

@@ -18,8 +18,8 @@ find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 find_package(Threads REQUIRED)
 
 # What the programs share that knows nothing of traffic: text files, child processes, progress
-# bars, JSON reports, percentiles.
-roadcast_module(util protobuf::libprotobuf)
+# bars, JSON reports, percentiles, UTF-8 and received strings made printable.
+roadcast_module(util protobuf::libprotobuf fmt::fmt)
 # The domain and its validation: agents, frames, scenes and tracks, stamps and clocks, frames
 # checked and sources admitted, the bounded state kept per source, what reading input found, the
 # topics' names.
@@ -38,7 +38,7 @@ endif()
 
 # The stages the services run.
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
-roadcast_module(forecast roadcast_core Eigen3::Eigen)
+roadcast_module(forecast roadcast_core Eigen3::Eigen fmt::fmt)
 roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto roadcast_nn Eigen3::Eigen)
 # Inference: the learned models read from their files and the predictors the services run. What
 # trains them (samples, tasks, the trainer, calibration, cluster targets) is roadcast_train, and the
@@ -47,7 +47,7 @@ roadcast_module(learned roadcast_nn roadcast_forecast roadcast_behavior roadcast
 # roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects.
 roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
 # roadcast-view's frames and scenes (Foxglove's SceneUpdate as JSON).
-roadcast_module(view roadcast_core roadcast_forecast roadcast_behavior nlohmann_json::nlohmann_json fmt::fmt)
+roadcast_module(view roadcast_core roadcast_util roadcast_forecast roadcast_behavior nlohmann_json::nlohmann_json fmt::fmt)
 
 # Formats and transports.
 # MCAP files, written and read from the specification (mcap.dev/spec); zstd chunks when Debian's
@@ -61,7 +61,7 @@ else()
 endif()
 # A Foxglove WebSocket server on Debian's websocketpp and standalone asio, which build as C++17
 # only (websocketpp 0.8's templates are not C++20); its header keeps them out of its users.
-roadcast_module(websocket nlohmann_json::nlohmann_json Threads::Threads)
+roadcast_module(websocket roadcast_util nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(roadcast_websocket PROPERTIES CXX_STANDARD 17)
 target_include_directories(roadcast_websocket SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE_DIR} ${ASIO_INCLUDE_DIR})
 target_compile_definitions(roadcast_websocket PRIVATE ASIO_STANDALONE)

@@ -48,12 +48,13 @@ roadcast_test(eval_test roadcast_eval)
 roadcast_test(train_test roadcast_train)
 roadcast_test(loadtest_test roadcast_loadtest)
 roadcast_test(dds_conversion_test roadcast_dds)
+roadcast_test(view_step_test roadcast_dds)
 roadcast_test(ros2_messages_test)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback. Each gets the
 # profiles' paths and every program's (ROADCAST_SERVICE_DIR for the four services), links the
 # DDS glue, the data module and ARGN, and is discovered with the test properties given after it.
-set(roadcast_programs roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-echo roadcast-loadtest roadcast-record)
+set(roadcast_programs roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-echo roadcast-loadtest roadcast-record roadcast-view)
 function(roadcast_process_test name libraries)
   add_executable(${name} integration/${name}.cc)
   target_link_libraries(${name} PRIVATE roadcast_dds roadcast_data ${libraries} GTest::gtest_main)
@@ -65,7 +66,8 @@ function(roadcast_process_test name libraries)
     ROADCAST_GRAPH_SERVICE="$<TARGET_FILE:roadcast-graph>"
     ROADCAST_REPLAY_TOOL="$<TARGET_FILE:roadcast-replay>"
     ROADCAST_ECHO_TOOL="$<TARGET_FILE:roadcast-echo>"
-    ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>")
+    ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>"
+    ROADCAST_VIEW_TOOL="$<TARGET_FILE:roadcast-view>")
   add_dependencies(${name} ${roadcast_programs})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
 endfunction()
@@ -186,6 +188,11 @@ add_test(NAME Interop.ViewSeenByFoxglovesClientAndHeadlessChromium
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-view> $<TARGET_FILE:roadcast-echo>
                  ${CMAKE_CURRENT_BINARY_DIR}/view-output)
 set_tests_properties(Interop.ViewSeenByFoxglovesClientAndHeadlessChromium PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# roadcast-view against web pages and hostile clients, with the ws package's WebSocket client.
+add_test(NAME Interop.ViewRefusesOtherSitesAndBoundsWhatAClientCanMakeItHold
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/view_guard_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:roadcast-view>)
+set_tests_properties(Interop.ViewRefusesOtherSitesAndBoundsWhatAClientCanMakeItHold PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
 find_package(CycloneDDS QUIET)

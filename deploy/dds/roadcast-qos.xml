@@ -158,6 +158,80 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
+    <!-- rc/graph and rc/spectrum_forecast keep their last 2 too: a graph of 5,000 agents with k 4 is
+         about 1.5 MB (edges, ids, theta', the n x k embedding), its spectrum forecast up to
+         max_forecast_mb (16 MB by default: the embedding once per horizon step), and a writer keeps
+         each sample of its history for every reader that has not acknowledged it. -->
+    <data_writer profile_name="rc/graph">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>2</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>166666666</nanosec>
+          </announcement_period>
+        </liveliness>
+        <deadline>
+          <period>
+            <sec>1</sec>
+            <nanosec>0</nanosec>
+          </period>
+        </deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_writer profile_name="rc/spectrum_forecast">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>2</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>166666666</nanosec>
+          </announcement_period>
+        </liveliness>
+        <deadline>
+          <period>
+            <sec>1</sec>
+            <nanosec>0</nanosec>
+          </period>
+        </deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
     <!-- rc/status: reliable, transient local; each service instance's writer keeps its last status
          (the topic is keyed by service and instance), so a monitor that starts late sees every
          service's latest status at once; with the data writers' liveliness and no deadline. -->

@@ -23,6 +23,8 @@ bool AdapterStage::source_id_refused(const std::string& source_id, core::Validat
 void AdapterStage::refuse_part(PartRefusal refusal, core::ValidationResult& validation) {
   if (refusal == PartRefusal::kShardCountDiffers) {
     validation.refuse(core::RejectReason::kMalformedSample, "a forecast part whose shard_count differs from its frame's other parts");
+  } else if (refusal == PartRefusal::kStepDiffers) {
+    validation.refuse(core::RejectReason::kMalformedSample, "a forecast part whose step_ns differs from its frame's other parts");
   } else if (refusal == PartRefusal::kDuplicate) {
     validation.refuse(core::RejectReason::kMalformedSample, "a second copy of a part of a frame still waiting");
   }
@@ -33,6 +35,14 @@ void AdapterStage::report_given_up(const std::string& source_id) {
     events_(core::ServiceEvent::kFrameGivenUp, source_id, n);
     given_up_reported_ = join_.gave_up();
   }
+}
+
+bool AdapterStage::stamp_refused(std::int64_t stamp_ns, core::ValidationResult& validation) {
+  if (stamp_ns >= 0 && stamp_ns <= kMaxStampNs) return false;
+  validation.refuse(
+      core::RejectReason::kMalformedSample,
+      fmt::format("stamp {} ns: builtin_interfaces/Time carries 0 to {} s (int32 seconds)", stamp_ns, kMaxStampNs / 1'000'000'000));
+  return true;
 }
 
 bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationResult& validation, PredictedObjects& out) {
@@ -47,6 +57,10 @@ bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationRe
     validation.rejections.push_back({core::RejectReason::kNonFiniteValue, std::nullopt,
                                      fmt::format("{} forecast modes with a non-finite mean or probability", counts.modes_not_finite)});
   }
+  if (counts.modes_improbable > 0) {
+    validation.rejections.push_back({core::RejectReason::kMalformedSample, std::nullopt,
+                                     fmt::format("{} forecast modes with a probability outside [0, 1]", counts.modes_improbable)});
+  }
   if (counts.modes_absurd > 0) {
     validation.rejections.push_back(
         {core::RejectReason::kAbsurdCoordinate, std::nullopt,
@@ -60,7 +74,7 @@ bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationRe
 
 AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core::Frame frame, PredictedObjects& out) {
   Result r;
-  if (source_id_refused(source_id, r.validation)) return r;
+  if (source_id_refused(source_id, r.validation) || stamp_refused(frame.stamp_ns, r.validation)) return r;
   r.validation = validator_.validate(frame);
   if (!r.validation.frame_accepted) return r;
   PartRefusal refusal = PartRefusal::kNone;
@@ -73,7 +87,17 @@ AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core
 
 AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part, PredictedObjects& out) {
   Result r;
-  if (source_id_refused(part.source_id, r.validation)) return r;
+  if (source_id_refused(part.source_id, r.validation) || stamp_refused(part.stamp_ns, r.validation)) return r;
+  if (part.step_ns <= 0 || part.step_ns > kMaxStepNs) {
+    r.validation.refuse(core::RejectReason::kMalformedSample, fmt::format("step_ns {}: a step is over 0 and at most 60 s", part.step_ns));
+    return r;
+  }
+  if (part.shard_count > kMaxShardCount) {
+    r.validation.refuse(
+        core::RejectReason::kMalformedSample,
+        fmt::format("shard_count {}: the trajectory workers split a frame {} ways at most", part.shard_count, kMaxShardCount));
+    return r;
+  }
   if (part.agents.size() > config_.validation().max_agents()) {
     r.validation.refuse(core::RejectReason::kTooManyAgents,
                         fmt::format("{} agents (at most {})", part.agents.size(), config_.validation().max_agents()));

@@ -1,7 +1,10 @@
 // roadcast-autoware's processing, free of DDS: rc/agents frames (checked as the services check
 // them) and rc/trajectory_forecast parts in, joined per frame (autoware::FrameJoin), out as
-// PredictedObjects once a frame is complete. Everything left out is counted: refused agents and
-// samples by reason, frames given up and forecasts cut to Autoware's bounds as events.
+// PredictedObjects once a frame is complete. What Autoware's types cannot carry is refused, not
+// wrapped or passed on: a stamp outside builtin_interfaces/Time's int32 seconds, a step outside
+// (0, 60 s] or unlike its frame's other parts', more shards than the trajectory workers make, a
+// mode probability outside [0, 1]. Everything left out is counted: refused agents and samples by
+// reason, frames given up and forecasts cut to Autoware's bounds as events.
 #pragma once
 
 #include <string>
@@ -33,7 +36,12 @@ class AdapterStage {
   FrameJoin::Held held() const { return join_.held(); }
 
  private:
+  static constexpr std::int64_t kMaxStampNs = std::int64_t{2'147'483'647} * 1'000'000'000 + 999'999'999;
+  static constexpr std::int64_t kMaxStepNs = 60'000'000'000;
+  static constexpr std::uint32_t kMaxShardCount = 1024;  // TrajectoryServiceConfig.shard_count's bound
+
   bool source_id_refused(const std::string& source_id, core::ValidationResult& validation) const;
+  static bool stamp_refused(std::int64_t stamp_ns, core::ValidationResult& validation);
   static void refuse_part(PartRefusal refusal, core::ValidationResult& validation);
   bool publish(std::optional<JoinedFrame> joined, core::ValidationResult& validation, PredictedObjects& out);
   void report_given_up(const std::string& source_id);

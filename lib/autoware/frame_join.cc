@@ -57,6 +57,10 @@ std::optional<JoinedFrame> FrameJoin::add_forecast(forecast::ForecastPart part, 
     refusal = PartRefusal::kShardCountDiffers;
     return std::nullopt;
   }
+  if (p.shard_count != 0 && p.step_ns != part.step_ns) {
+    refusal = PartRefusal::kStepDiffers;
+    return std::nullopt;
+  }
   if (!p.shards.try_emplace(part.shard_index, std::move(part.agents)).second) {
     refusal = PartRefusal::kDuplicate;
     return std::nullopt;

@@ -29,7 +29,7 @@ struct JoinedFrame {
 };
 
 // Why a part was not taken: counted by the adapter (malformed_sample), the frame's other parts kept.
-enum class PartRefusal { kNone, kShardCountDiffers, kDuplicate };
+enum class PartRefusal { kNone, kShardCountDiffers, kStepDiffers, kDuplicate };
 
 class FrameJoin {
  public:

@@ -59,6 +59,10 @@ void PredictedObjectsBuilder::add_path(const forecast::TrajectoryMode& mode, std
     ++(finite ? counts.modes_absurd : counts.modes_not_finite);
     return;
   }
+  if (!(mode.probability >= 0 && mode.probability <= 1)) {
+    ++counts.modes_improbable;
+    return;
+  }
   PredictedPath& path = object.paths.emplace_back();
   path.time_step_ns = step_ns;
   path.confidence = static_cast<float>(mode.probability);

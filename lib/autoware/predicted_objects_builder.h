@@ -27,6 +27,7 @@ struct BuildCounts {
   std::uint64_t paths_cut = 0;                // paths longer than 100 poses, cut to 100
   std::uint64_t modes_not_finite = 0;         // a mode with a non-finite mean or probability: left out
   std::uint64_t modes_absurd = 0;             // a mode with a mean beyond validation.max_abs_coordinate_m: left out
+  std::uint64_t modes_improbable = 0;         // a mode with a probability outside [0, 1]: left out
 };
 
 class PredictedObjectsBuilder {

@@ -22,27 +22,30 @@ class LatestPerSource {
  public:
   LatestPerSource(std::size_t max_sources, std::size_t depth) : max_sources_(max_sources), depth_(depth) {}
 
-  // Returns false when it let go of an older pending sample of the same source.
-  bool offer(const std::string& source_id, T sample) {
-    bool kept_all = true;
+  // Returns how many pending samples it let go of: an older one of the same source, or all of the
+  // source that had waited longest when this one is one more than max_sources.
+  std::size_t offer(const std::string& source_id, T sample) {
+    std::size_t let_go = 0;
     {
       std::lock_guard lock(mutex_);
       auto [it, inserted] = pending_.try_emplace(source_id);
       it->second.push_back(std::move(sample));
       if (it->second.size() > depth_) {
         it->second.pop_front();
-        kept_all = false;
+        let_go = 1;
       }
       if (inserted) {
         turn_.push_back(source_id);
         if (turn_.size() > max_sources_) {
-          pending_.erase(turn_.front());
+          const auto oldest = pending_.find(turn_.front());
+          let_go += oldest->second.size();
+          pending_.erase(oldest);
           turn_.pop_front();
         }
       }
     }
     ready_.notify_one();
-    return kept_all;
+    return let_go;
   }
 
   // The oldest pending sample of the source whose turn it is, waiting up to `timeout` for one.

@@ -14,7 +14,6 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -24,6 +23,7 @@
 #include "dds/dds_profile.h"
 #include "dds/guarded_type_support.h"
 #include "dds/qos_profiles.h"
+#include "dds/reader_listener.h"
 #include "dds/writer_discovery.h"
 
 namespace roadcast::dds {
@@ -101,40 +101,6 @@ class Writer {
   eprosima::fastdds::dds::DataWriter* writer_;
 };
 
-// What a reader can hear besides data, each on Fast DDS's receive thread: its writers' liveliness
-// (how many are alive and not, after a change) and its requested deadline missed (how many times
-// in all). Any of the three may be empty.
-struct ReaderEvents {
-  std::function<void()> data;
-  std::function<void(int alive, int not_alive)> liveliness;
-  std::function<void(std::uint64_t missed_total)> deadline_missed;
-  // A writer on the topic offers less than this reader requests (a longer lease or deadline, ...):
-  // they do not match. The id names the QoS policy (Fast DDS's QosPolicyId_t).
-  std::function<void(int policy_id)> incompatible_qos;
-};
-
-class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
- public:
-  explicit ReaderListener(ReaderEvents events) : events_(std::move(events)) {}
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-    if (events_.data) events_.data();
-  }
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
-    if (events_.liveliness) events_.liveliness(s.alive_count, s.not_alive_count);
-  }
-  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
-                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override {
-    if (events_.deadline_missed) events_.deadline_missed(static_cast<std::uint64_t>(s.total_count));
-  }
-  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
-                                     const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override {
-    if (events_.incompatible_qos) events_.incompatible_qos(static_cast<int>(s.last_policy_id));
-  }
-
- private:
-  ReaderEvents events_;
-};
-
 template <typename T, typename PubSubType>
 class Reader {
  public:
@@ -154,18 +120,20 @@ class Reader {
   Reader& operator=(const Reader&) = delete;
   // From now on the events' callbacks run on Fast DDS's receive thread; `data` whenever samples
   // arrive (and once now, for those already waiting), to take them. Whatever they use must outlive
-  // this reader.
+  // this reader. An exception out of a callback is caught there (ReaderListener).
   // Once per reader: a listener Fast DDS may be calling cannot be replaced safely.
   void listen(ReaderEvents events) {
     using eprosima::fastdds::dds::StatusMask;
     if (listener_) throw std::logic_error("a reader listens once");
-    listener_ = std::make_unique<ReaderListener>(std::move(events));
+    listener_ = std::make_unique<ReaderListener>(reader_->get_topicdescription()->get_name(), std::move(events));
     reader_->set_listener(listener_.get(), StatusMask::data_available()
                                                << StatusMask::liveliness_changed() << StatusMask::requested_deadline_missed()
                                                << StatusMask::requested_incompatible_qos());
     listener_->on_data_available(reader_);
   }
   void on_data(std::function<void()> data) { listen({std::move(data), {}, {}, {}}); }
+  // The callbacks that threw (each counted and logged by the listener, which goes on listening).
+  std::uint64_t callback_failures() const { return listener_ ? listener_->failures() : 0; }
   // True when a sample is waiting; returns after `timeout` otherwise.
   bool wait(std::chrono::milliseconds timeout) {
     return reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) * 1e-3));

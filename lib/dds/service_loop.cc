@@ -1,12 +1,14 @@
 #include "dds/service_loop.h"
 
+#include "util/printable.h"
+
 namespace roadcast::dds {
 
 void RefusalLog::record(const std::string& source_id, std::uint64_t sequence, core::RejectReason reason, const std::string& what) {
   counters_.rejected(reason);
-  if (throttle_.next()) {
-    // A hostile source id could be megabytes long: log its head only.
-    spdlog::warn("source '{}' sample {}: refused {} ({})", source_id.substr(0, 64), sequence, what, core::reject_reason_name(reason));
+  if (auto left_out = log_.admit(core::reject_reason_name(reason))) {
+    spdlog::warn("source '{}' sample {}: refused {} ({}){}", util::printable(source_id), sequence, util::printable(what, 256),
+                 core::reject_reason_name(reason), runtime::LogLimiter::left_out(*left_out));
   }
 }
 
@@ -19,9 +21,9 @@ void RefusalLog::record(const std::string& source_id, std::uint64_t sequence, co
 core::ServiceEventSink EventLog::sink() {
   return [this](core::ServiceEvent event, const std::string& source_id, std::uint64_t count) {
     counters_.event(event, static_cast<std::int64_t>(count));
-    if (throttle_.next()) {
-      spdlog::info("source '{}': {}{}", source_id.substr(0, 64), core::service_event_name(event),
-                   count > 1 ? " x" + std::to_string(count) : std::string());
+    if (auto left_out = log_.admit(core::service_event_name(event))) {
+      spdlog::info("source '{}': {}{}{}", util::printable(source_id), core::service_event_name(event),
+                   count > 1 ? " x" + std::to_string(count) : std::string(), runtime::LogLimiter::left_out(*left_out));
     }
   };
 }

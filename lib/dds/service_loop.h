@@ -16,21 +16,13 @@
 #include "core/service_event.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
+#include "runtime/log_limiter.h"
 #include "runtime/service_counters.h"
 #include "runtime/stop_signal.h"
 #include "runtime/systemd_notifier.h"
 #include "source_limits.pb.h"
 
 namespace roadcast::dds {
-
-// Logs the first ten, then every thousandth: a flood of bad input cannot flood the log.
-class LogThrottle {
- public:
-  bool next() { return logged_++ < 10 || logged_ % 1000 == 1; }
-
- private:
-  std::uint64_t logged_ = 0;
-};
 
 // The parts of serve(), below, which a service with several input topics puts together itself:
 // each reader's samples, as one Item type (a std::variant of the topics' types), wait in one queue
@@ -42,16 +34,22 @@ std::shared_ptr<core::LatestPerSource<Item>> pending_samples(const config::Sourc
   return std::make_shared<core::LatestPerSource<Item>>(limits.max_sources(), limits.max_pending_per_source());
 }
 
+// What becomes of the samples the queue lets go of (core::LatestPerSource::offer): a stage that
+// follows each source's sequence numbers counts them as dropped by the gap; a service that does
+// not (roadcast-autoware, whose two topics share one queue) counts them here.
+enum class LetGo { kCountedBySequenceGap, kCountAsDropped };
+
 template <typename Item, typename T, typename PubSubType>
 void queue_arrivals(Reader<T, PubSubType>& input, std::shared_ptr<core::LatestPerSource<Item>> pending, runtime::ServiceCounters& counters,
-                    const config::SourceLimits& limits) {
+                    const config::SourceLimits& limits, LetGo let_go = LetGo::kCountedBySequenceGap) {
   const std::size_t key_length = limits.max_source_id_length() + 1;  // longer ids share a slot: all are refused
-  input.on_data([pending, &input, &counters, key_length] {
+  input.on_data([pending, &input, &counters, key_length, let_go] {
     T arrived;
     while (input.take(arrived)) {
       counters.frame_in();
       const std::string key = arrived.source_id().substr(0, key_length);
-      pending->offer(key, Item(std::move(arrived)));
+      const std::size_t dropped = pending->offer(key, Item(std::move(arrived)));
+      if (dropped > 0 && let_go == LetGo::kCountAsDropped) counters.dropped(dropped);
       arrived = T();
     }
   });
@@ -70,7 +68,7 @@ void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status
   status.publish(::roadcast_msgs::msg::ServiceStatus_Constants::STARTING);
   runtime::SystemdNotifier systemd;
   systemd.ready("serving");
-  LogThrottle throttle;
+  runtime::LogLimiter log;
   std::uint64_t undecodable_seen = 0;
   while (!runtime::stop_requested()) {
     if (std::optional<Item> sample = pending.take(std::chrono::milliseconds(100))) {
@@ -81,12 +79,17 @@ void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status
         }
       } catch (const std::exception& e) {
         counters.rejected(core::RejectReason::kInternalError);
-        if (throttle.next()) spdlog::error("a sample could not be processed ({}): {}", "internal_error", e.what());
+        if (auto left_out = log.admit("internal_error")) {
+          spdlog::error("a sample could not be processed (internal_error): {}{}", e.what(), runtime::LogLimiter::left_out(*left_out));
+        }
       }
     }
     if (const std::uint64_t n = undecodable(); n > undecodable_seen) {
       counters.rejected(core::RejectReason::kMalformedSample, static_cast<std::int64_t>(n - undecodable_seen));
-      if (throttle.next()) spdlog::warn("{} samples that do not deserialize dropped (malformed_sample)", n - undecodable_seen);
+      if (auto left_out = log.admit("malformed_sample")) {
+        spdlog::warn("{} samples that do not deserialize dropped (malformed_sample){}", n - undecodable_seen,
+                     runtime::LogLimiter::left_out(*left_out));
+      }
       undecodable_seen = n;
     }
     housekeeping();
@@ -133,7 +136,7 @@ void serve_step(Reader<T, PubSubType>& input, Writer<Out, OutPubSubType>& output
       [&] { step.housekeeping(); });
 }
 
-// Counts every refusal and logs the first ten, then every thousandth.
+// Counts every refusal and logs one line per reason a second (runtime::LogLimiter).
 class RefusalLog {
  public:
   explicit RefusalLog(runtime::ServiceCounters& counters) : counters_(counters) {}
@@ -142,10 +145,10 @@ class RefusalLog {
 
  private:
   runtime::ServiceCounters& counters_;
-  LogThrottle throttle_;
+  runtime::LogLimiter log_;
 };
 
-// The stages' event sink: counts every event and logs the first ten, then every thousandth.
+// The stages' event sink: counts every event and logs one line per event a second.
 class EventLog {
  public:
   explicit EventLog(runtime::ServiceCounters& counters) : counters_(counters) {}
@@ -153,7 +156,7 @@ class EventLog {
 
  private:
   runtime::ServiceCounters& counters_;
-  LogThrottle throttle_;
+  runtime::LogLimiter log_;
 };
 
 }  // namespace roadcast::dds

@@ -5,13 +5,19 @@
 #include "dds/agent_frame_conversion.h"
 #include "dds/forecast_conversion.h"
 #include "dds/view_conversion.h"
+#include "util/printable.h"
 
 namespace roadcast::dds {
 
-ViewStep::ViewStep(const view::AssemblyLimits& limits, core::ReceiverClock clock, std::function<bool()> scenes_wanted)
-    : scenes_wanted_(std::move(scenes_wanted)), assembly_(limits, std::move(clock)) {}
+ViewStep::ViewStep(const view::AssemblyLimits& limits, std::size_t max_source_id_length, core::ReceiverClock clock,
+                   std::function<bool()> scenes_wanted)
+    : max_source_id_length_(max_source_id_length),
+      scenes_wanted_(std::move(scenes_wanted)),
+      assembly_(limits, clock),
+      log_(1'000'000'000, clock) {}
 
 std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::AgentFrame& s) {
+  if (oversized(s.source_id(), "agents")) return {};
   core::Frame frame = to_core_frame(s);
   const core::ValidationResult v = validator_.validate(frame);
   if (!v.frame_accepted) {
@@ -23,6 +29,7 @@ std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::AgentFram
 }
 
 std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrafficGraph& s) {
+  if (oversized(s.source_id(), "graph")) return {};
   std::string error;
   auto edges = graph_edges(s, error);
   if (!edges) {
@@ -33,6 +40,7 @@ std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrafficGr
 }
 
 std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
+  if (oversized(s.source_id(), "trajectory forecast")) return {};
   std::string error;
   auto part = to_forecast_part(s, error);
   if (!part) {
@@ -43,6 +51,7 @@ std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::Trajector
 }
 
 std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::BehaviorForecast& s) {
+  if (oversized(s.source_id(), "behavior")) return {};
   return show(assembly_.add_labels(s.source_id(), s.stamp_ns(), s.sequence_number(), behavior_labels(s)));
 }
 
@@ -62,9 +71,18 @@ std::vector<std::string> ViewStep::show(const std::vector<view::ViewFrame>& fram
   return scenes;
 }
 
+bool ViewStep::oversized(const std::string& source_id, const char* what) {
+  if (source_id.size() <= max_source_id_length_) return false;
+  refuse(source_id, what, fmt::format("source id of {} bytes, limit {} (oversized_source_id)", source_id.size(), max_source_id_length_));
+  return true;
+}
+
 void ViewStep::refuse(const std::string& source_id, const char* what, const std::string& why) {
   ++counts_.samples_refused;
-  spdlog::warn("{} of source \"{}\" refused: {}", what, source_id, why);
+  if (auto left_out = log_.admit(what)) {
+    spdlog::warn("{} of source \"{}\" refused: {}{}", what, util::printable(source_id), util::printable(why, 256),
+                 runtime::LogLimiter::left_out(*left_out));
+  }
 }
 
 }  // namespace roadcast::dds

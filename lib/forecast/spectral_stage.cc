@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "core/thinned_history.h"
 
 namespace roadcast::forecast {
@@ -17,22 +19,36 @@ SpectralStage::SpectralStage(const config::SpectralServiceConfig& config, std::u
       sources_(
           config.sources(), [] { return std::deque<SpectrumObservation>(); }, std::move(events), std::move(clock)) {}
 
-SpectralStageResult SpectralStage::process(const std::string& source_id, SpectrumObservation observation) {
+SpectralStageResult SpectralStage::check(const SpectrumObservation& observation) const {
   SpectralStageResult r;
   const std::size_t agents = observation.ids.size();
-  const auto admitted =
-      sources_.admit(source_id, observation.stamp_ns, observation.sequence, [&] { return agents <= config_.max_agents(); });
+  const auto k = static_cast<std::size_t>(observation.embedding.cols());
+  const double forecast_mb = static_cast<double>(agents) * config_.horizon_steps() * static_cast<double>(k + 1) * sizeof(double) * 1e-6;
+  if (agents > config_.max_agents()) {
+    r.refused = core::RejectReason::kTooManyAgents;
+    r.detail = fmt::format("{} agents, limit {}", agents, config_.max_agents());
+  } else if (k != config_.k()) {
+    r.refused = core::RejectReason::kMalformedSample;
+    r.detail = fmt::format("k {}, this service's k {} (the graph service's GraphConfig.k)", k, config_.k());
+  } else if (forecast_mb > config_.max_forecast_mb()) {
+    r.refused = core::RejectReason::kTooManyAgents;
+    r.detail = fmt::format("its forecast of {} agents would be {:.1f} MB, limit {} MB (max_forecast_mb)", agents, forecast_mb,
+                           config_.max_forecast_mb());
+  }
+  return r;
+}
+
+SpectralStageResult SpectralStage::process(const std::string& source_id, SpectrumObservation observation) {
+  SpectralStageResult r = check(observation);
+  const bool legal = !r.refused;
+  const auto admitted = sources_.admit(source_id, observation.stamp_ns, observation.sequence, [&] { return legal; });
   r.missed_frames = admitted.missed_frames;
   if (admitted.refused) {
     r.refused = admitted.refused;
     r.detail = admitted.detail;
     return r;
   }
-  if (admitted.state == nullptr) {
-    r.refused = core::RejectReason::kTooManyAgents;
-    r.detail = std::to_string(agents) + " agents, limit " + std::to_string(config_.max_agents());
-    return r;
-  }
+  if (admitted.state == nullptr) return r;  // refused by check()
   std::deque<SpectrumObservation>& history = *admitted.state;
   const auto error = sources_.run_guarded(source_id, [&] {
     if (!history.empty() && core::stamp_diff_ns(observation.stamp_ns, history.back().stamp_ns) > max_gap_ns_) history.clear();

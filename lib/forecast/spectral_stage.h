@@ -1,8 +1,10 @@
 // The spectral stage as roadcast-spectral runs it: per source (core::SourceTable: order, resets,
 // evictions), the observations of the last history_s (at least step_s / 2 apart, the newest always
 // kept; a gap over max_gap_s starts afresh) and a forecast of the next steps from the configured
-// predictor. A sample of more than max_agents agents is refused (too_many_agents); one
-// whose forecast throws is refused (internal_error) and its source reset.
+// predictor. A sample of more than max_agents agents, or whose forecast would pass
+// max_forecast_mb, is refused (too_many_agents), and so is one of another k than the config's
+// (malformed_sample), before its source's state is touched; one whose forecast throws is refused
+// (internal_error) and its source reset.
 #pragma once
 
 #include <deque>
@@ -37,6 +39,9 @@ class SpectralStage {
   const SpectrumPredictor& predictor() const { return *predictor_; }
 
  private:
+  // The sample's refusal by its size and k, if any.
+  SpectralStageResult check(const SpectrumObservation& observation) const;
+
   config::SpectralServiceConfig config_;
   std::int64_t step_ns_, history_ns_, max_gap_ns_;
   std::unique_ptr<SpectrumPredictor> predictor_;

@@ -19,6 +19,10 @@ std::unique_ptr<forecast::SpectrumPredictor> make_spectrum_predictor(const confi
   Stream2Model model = Stream2Model::from_file(file);
   check_model_fits(path + " (" + file.model_id() + ")", {model.step_s(), model.predicted_steps(), model.observed_steps()},
                    {config.step_s(), config.horizon_steps(), config.history_s(), "history_s"});
+  if (model.k() != static_cast<int>(config.k())) {
+    throw std::runtime_error(path + " (" + file.model_id() + ") predicts spectra of k " + std::to_string(model.k()) +
+                             "; the config's k is " + std::to_string(config.k()));
+  }
   return std::make_unique<Stream2SpectrumPredictor>(std::move(model), file.model_id());
 }
 

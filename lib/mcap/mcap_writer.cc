@@ -5,6 +5,9 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "mcap/crc32.h"
 #include "mcap/opcode.h"
 #include <spdlog/spdlog.h>
@@ -41,15 +44,21 @@ bool operator==(const Schema& a, const Schema& b) { return a.name == b.name && a
 McapWriter::McapWriter(const std::string& path, WriterOptions options) : path_(path), options_(std::move(options)) {
   if (!compression_available(options_.compression)) throw std::invalid_argument("this build cannot compress with zstd");
   if (options_.chunk_size_bytes == 0) throw std::invalid_argument("an MCAP chunk size of 0 bytes");
-  file_ = std::fopen(path.c_str(), "wb");
-  if (file_ == nullptr) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+  const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (options_.replace_existing ? O_TRUNC : O_EXCL);
+  fd_ = ::open(path.c_str(), flags, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
   RecordBuilder head;
   head.raw(kMagic.data(), kMagic.size());
   head.begin_record(static_cast<std::uint8_t>(Opcode::kHeader));
   head.string(options_.profile);
   head.string(options_.library);
   head.end_record();
-  write_file(head.bytes(), true);
+  try {
+    write_whole([&] { write_file(head.bytes(), true); });
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
 }
 
 McapWriter::~McapWriter() {
@@ -58,16 +67,39 @@ McapWriter::~McapWriter() {
   } catch (const std::exception& e) {
     spdlog::error("{}: not finished: {}", path_, e.what());
   }
-  if (file_ != nullptr) std::fclose(file_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void McapWriter::write_file(const std::vector<std::uint8_t>& bytes, bool data_section) {
-  if (bytes.empty()) return;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
-    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
   }
   if (data_section) data_crc_ = crc32_update(data_crc_, bytes.data(), bytes.size());
   stats_.file_bytes += bytes.size();
+}
+
+template <typename Write>
+void McapWriter::write_whole(Write&& write) {
+  try {
+    write();
+    if (::fdatasync(fd_) != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+    on_disk_ = stats_;
+    on_disk_crc_ = data_crc_;
+  } catch (const std::exception& e) {
+    if (!failure_) failure_ = e.what();
+    // Cut back so that the file ends with its last whole write; what it holds is what that left.
+    if (::ftruncate(fd_, static_cast<off_t>(on_disk_.file_bytes)) != 0 ||
+        ::lseek(fd_, static_cast<off_t>(on_disk_.file_bytes), SEEK_SET) < 0) {
+      failure_ = *failure_ + "; and it could not be cut back to its last whole chunk: " + std::strerror(errno);
+    }
+    stats_ = on_disk_;
+    data_crc_ = on_disk_crc_;
+    throw;
+  }
 }
 
 std::uint16_t McapWriter::add_schema(const Schema& schema) {
@@ -95,6 +127,7 @@ std::uint16_t McapWriter::add_channel(const Channel& channel) {
 void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
                                const std::uint8_t* data, std::size_t size) {
   if (closed_) throw std::logic_error(path_ + " is closed");
+  if (failure_) throw std::runtime_error(*failure_);
   if (channel_id == 0 || channel_id > channels_.size()) throw std::invalid_argument("a message on a channel not added");
   chunk_messages_[channel_id].emplace_back(log_time_ns, chunk_.size());
   chunk_.begin_record(static_cast<std::uint8_t>(Opcode::kMessage));
@@ -116,6 +149,7 @@ void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence,
 
 void McapWriter::close_chunk() {
   if (chunk_.empty()) return;
+  if (failure_) throw std::runtime_error(*failure_);
   const bool zstd = options_.compression == Compression::kZstd;
   const std::vector<std::uint8_t> zstd_records = zstd ? zstd_compress(chunk_.bytes()) : std::vector<std::uint8_t>();
   const std::vector<std::uint8_t>& records = zstd ? zstd_records : chunk_.bytes();
@@ -138,8 +172,6 @@ void McapWriter::close_chunk() {
   head.u32(crc32_update(0, chunk_.bytes().data(), chunk_.size()));
   head.string(compression);
   head.u64(records.size());
-  write_file(head.bytes(), true);
-  write_file(records, true);
   index.length = head.size() + records.size();
   // Message indexes in time order (a wall clock can step back between two messages).
   RecordBuilder indexes;
@@ -157,26 +189,41 @@ void McapWriter::close_chunk() {
     indexes.end_record();
   }
   index.index_length = indexes.size();
-  write_file(indexes.bytes(), true);
-  if (std::fflush(file_) != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  // Once tried, the chunk leaves memory whether or not it reached the file.
+  struct Clear {
+    McapWriter& w;
+    ~Clear() {
+      w.chunk_.clear();
+      w.chunk_messages_.clear();
+      w.chunk_has_messages_ = false;
+    }
+  } clear{*this};
+  write_whole([&] {
+    write_file(head.bytes(), true);
+    write_file(records, true);
+    write_file(indexes.bytes(), true);
+    ++stats_.chunk_count;
+  });
   chunk_indexes_.push_back(index);
-  ++stats_.chunk_count;
-  chunk_.clear();
-  chunk_messages_.clear();
-  chunk_has_messages_ = false;
 }
 
 void McapWriter::close() {
   if (closed_) return;
   closed_ = true;
-  close_chunk();
-  RecordBuilder end;
-  end.begin_record(static_cast<std::uint8_t>(Opcode::kDataEnd));
-  end.u32(data_crc_);
-  end.end_record();
-  write_file(end.bytes(), false);
-  write_summary();
-  if (std::fflush(file_) != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  try {
+    close_chunk();
+  } catch (const std::runtime_error&) {
+    // Kept in failure(); the summary still describes the whole chunks before it.
+  }
+  write_whole([&] {
+    RecordBuilder end;
+    end.begin_record(static_cast<std::uint8_t>(Opcode::kDataEnd));
+    end.u32(data_crc_);
+    end.end_record();
+    write_file(end.bytes(), false);
+    write_summary();
+  });
+  finished_ = true;
 }
 
 void McapWriter::write_summary() {

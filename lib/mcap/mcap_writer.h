@@ -4,14 +4,17 @@
 // Chunk Indexes, Statistics), Summary Offsets, the Footer. Every chunk carries the CRC32 of its
 // records, Data End that of the data section, the Footer that of the summary.
 //
-// A chunk goes to the file (flushed to the OS) when it reaches chunk_size_bytes or when the owner
-// closes it (the recorder does so on its own clock): a writer killed at any point leaves every
-// message of its complete chunks readable by a reader that streams the file from its start.
+// A chunk goes to the file, and to the disk (fdatasync), when it reaches chunk_size_bytes or when
+// the owner closes it (the recorder does so on its own clock): a writer killed at any point, or a
+// machine that loses power, leaves every message of its complete chunks readable by a reader that
+// streams the file from its start. A write that fails (a full disk) is undone: the file is cut back
+// to its last whole chunk, nothing more is written to the data section, and close() still tries to
+// finish the file (Data End, summary, Footer) over what it holds.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +41,7 @@ struct WriterOptions {
   std::string library;  // the Header's: who wrote the file
   std::uint64_t chunk_size_bytes = 1u << 20;
   Compression compression = Compression::kNone;
+  bool replace_existing = false;  // an existing file is refused unless set
 };
 
 // What the file holds so far.
@@ -52,7 +56,8 @@ struct WriterStatistics {
 
 class McapWriter {
  public:
-  // Creates (truncates) the file; throws std::runtime_error naming it when it cannot.
+  // Creates the file (replacing one only if options.replace_existing); throws std::runtime_error
+  // naming it when it cannot.
   McapWriter(const std::string& path, WriterOptions options);
   // Finishes the file if close() was not called (errors are logged, not thrown).
   ~McapWriter();
@@ -65,14 +70,20 @@ class McapWriter {
   std::uint16_t add_channel(const Channel& channel);
   void write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
                      const std::uint8_t* data, std::size_t size);
-  // Writes the open chunk, if it holds anything, and its message indexes, and flushes the file.
+  // Writes the open chunk, if it holds anything, and its message indexes, and syncs the file. A
+  // failed write throws std::runtime_error, the chunk lost and the file as it was before it.
   void close_chunk();
   bool chunk_open() const { return !chunk_.empty(); }
-  // Closes the last chunk and writes Data End, the summary and the Footer. Once.
+  // Closes the last chunk and writes Data End, the summary and the Footer. Once. Throws if the
+  // summary cannot be written (the file then ends with its last whole chunk).
   void close();
 
   const WriterStatistics& statistics() const { return stats_; }
   const std::string& path() const { return path_; }
+  // The first write that failed, if one did: the data section ends before it.
+  const std::optional<std::string>& failure() const { return failure_; }
+  // Whether close() wrote the summary and the Footer.
+  bool finished() const { return finished_; }
 
  private:
   struct ChunkIndex {
@@ -80,13 +91,21 @@ class McapWriter {
     std::map<std::uint16_t, std::uint64_t> message_index_offsets;
   };
   void write_file(const std::vector<std::uint8_t>& bytes, bool data_section);
+  // Runs `write` (one chunk, or the summary) whole or not at all: a failure cuts the file back to
+  // where it was, restores the statistics, keeps the first failure and rethrows.
+  template <typename Write>
+  void write_whole(Write&& write);
   void write_summary();
 
   std::string path_;
   WriterOptions options_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
   bool closed_ = false;
+  bool finished_ = false;
+  std::optional<std::string> failure_;
   std::uint32_t data_crc_ = 0;
+  WriterStatistics on_disk_;  // the statistics as of the last whole write
+  std::uint32_t on_disk_crc_ = 0;
   std::vector<Schema> schemas_;    // id = index + 1
   std::vector<Channel> channels_;  // id = index + 1
   RecordBuilder chunk_;            // the open chunk's records, uncompressed

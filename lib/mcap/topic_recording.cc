@@ -36,23 +36,42 @@ std::uint16_t TopicRecording::channel_for(const std::string& topic, const Schema
 void TopicRecording::record(const std::string& topic, const Schema& schema, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
                             const std::uint8_t* data, std::size_t size) {
   std::lock_guard lock(mutex_);
-  if (closed_) return;
+  if (closed_ || writer_.failure()) return;
   if (!writer_.chunk_open()) chunk_opened_ = std::chrono::steady_clock::now();
-  const std::uint16_t channel = channel_for(topic, schema);
-  writer_.write_message(channel, ++sequences_[channel], log_time_ns, publish_time_ns, data, size);
+  guarded([&] {
+    const std::uint16_t channel = channel_for(topic, schema);
+    writer_.write_message(channel, ++sequences_[channel], log_time_ns, publish_time_ns, data, size);
+  });
+}
+
+template <typename Write>
+void TopicRecording::guarded(Write&& write) {
+  try {
+    write();
+  } catch (const std::runtime_error&) {
+    // The writer keeps it (failure()); anything else is a bug and propagates.
+    if (!writer_.failure()) throw;
+  }
 }
 
 void TopicRecording::close_chunk_if_old(std::chrono::steady_clock::time_point now) {
   std::lock_guard lock(mutex_);
-  if (closed_ || !writer_.chunk_open() || !chunk_opened_ || now - *chunk_opened_ < max_chunk_age_) return;
-  writer_.close_chunk();
+  if (closed_ || writer_.failure() || !writer_.chunk_open() || !chunk_opened_ || now - *chunk_opened_ < max_chunk_age_) return;
+  guarded([&] { writer_.close_chunk(); });
 }
 
-void TopicRecording::close() {
+bool TopicRecording::close() {
   std::lock_guard lock(mutex_);
-  if (closed_) return;
-  closed_ = true;
-  writer_.close();
+  if (!closed_) {
+    closed_ = true;
+    guarded([&] { writer_.close(); });
+  }
+  return writer_.finished();
+}
+
+std::optional<std::string> TopicRecording::failure() const {
+  std::lock_guard lock(mutex_);
+  return writer_.failure();
 }
 
 WriterStatistics TopicRecording::statistics() const {

@@ -3,7 +3,8 @@
 // writers offered (offered_qos_profiles); each message numbered per channel and stamped with the
 // time it was received. An open chunk is closed once it reaches the writer's size or once it is
 // older than max_chunk_age on the recorder's own steady clock, so that a recorder killed loses at
-// most that much.
+// most that much. A write that fails (a full disk) ends the recording: nothing is recorded after it,
+// failure() says why, and close() finishes the file over its whole chunks if the disk lets it.
 #pragma once
 
 #include <chrono>
@@ -31,13 +32,20 @@ class TopicRecording {
               const std::uint8_t* data, std::size_t size);
   // Closes the open chunk if it is older than max_chunk_age at `now`; the owner calls it often.
   void close_chunk_if_old(std::chrono::steady_clock::time_point now);
-  // Finishes the file (summary, footer); nothing is recorded after it.
-  void close();
+  // Finishes the file (summary, footer); nothing is recorded after it. Returns whether the summary
+  // was written (false: the file ends with its last whole chunk, for a streaming reader).
+  bool close();
 
   WriterStatistics statistics() const;
+  // The write that failed, if one did; the owner checks it often and stops.
+  std::optional<std::string> failure() const;
 
  private:
   std::uint16_t channel_for(const std::string& topic, const Schema& schema);
+  // Runs a write of the writer's; one that fails is kept in failure(), not thrown (it runs on the
+  // threads that receive the samples).
+  template <typename Write>
+  void guarded(Write&& write);
 
   mutable std::mutex mutex_;
   McapWriter writer_;

@@ -11,6 +11,7 @@
 #include "security/distinguished_name.h"
 #include "security/openssl_command.h"
 #include "security/permissions_document.h"
+#include "util/private_temp_dir.h"
 #include "util/text_file.h"
 
 namespace roadcast::security {
@@ -62,11 +63,11 @@ FileCheck check_key(const fs::path& key, const fs::path& cert) {
 // The signed document's content, when the CA signed it and it is unchanged.
 FileCheck check_signed(const fs::path& signed_doc, const fs::path& ca, std::string& content) {
   if (const std::string why = unreadable(signed_doc); !why.empty()) return {signed_doc, false, why};
-  const fs::path out = fs::temp_directory_path() / ("roadcast-keystore-check-" + std::to_string(::getpid()) + ".xml");
+  const util::PrivateTempDir dir;
+  const fs::path out = dir.path() / "verified.xml";
   const CommandResult r =
       run_openssl({"smime", "-verify", "-text", "-in", signed_doc.string(), "-CAfile", ca.string(), "-out", out.string()});
   content = fs::exists(out) ? util::read_text_file(out.string()) : "";
-  fs::remove(out);
   if (r.exit_code != 0) return {signed_doc, false, "not signed by the keystore's CA, or changed since: " + trimmed(r.output)};
   return {signed_doc, true, "signed by the keystore's CA, unchanged"};
 }

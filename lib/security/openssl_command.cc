@@ -1,13 +1,12 @@
 #include "security/openssl_command.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
 #include "util/child_process.h"
+#include "util/private_temp_dir.h"
 #include "util/text_file.h"
 
 namespace roadcast::security {
@@ -15,9 +14,8 @@ namespace roadcast::security {
 CommandResult run_openssl(const std::vector<std::string>& args) {
   const char* named = std::getenv("ROADCAST_OPENSSL");
   const std::string path = named != nullptr && *named != '\0' ? named : "/usr/bin/openssl";
-  static int calls = 0;
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("roadcast-openssl-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".log");
+  const util::PrivateTempDir dir;
+  const std::filesystem::path out = dir.path() / "openssl.log";
   CommandResult r;
   {
     util::ChildProcess p(path, args, out.string(), true);
@@ -25,7 +23,6 @@ CommandResult run_openssl(const std::vector<std::string>& args) {
     r.exit_code = code.value_or(-1);
   }
   r.output = util::read_text_file(out.string());
-  std::filesystem::remove(out);
   return r;
 }
 

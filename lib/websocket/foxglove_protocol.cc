@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "util/printable.h"
+
 namespace roadcast::websocket {
 namespace {
 
@@ -104,19 +106,22 @@ std::optional<std::string> FoxgloveSession::handle_text(std::string_view text) {
       const auto id = id_of(json{{"id", s}}, "id");
       const auto it = id ? channel_of_subscription_.find(*id) : channel_of_subscription_.end();
       if (it == channel_of_subscription_.end()) {
-        problems.push_back("no subscription " + s.dump());
+        problems.push_back("no subscription " + util::printable(s.dump()));
         continue;
       }
       subscription_of_channel_.erase(it->second);
       channel_of_subscription_.erase(it);
     }
   } else {
-    problems.push_back("op \"" + j["op"].get<std::string>() + "\" is not supported by this server");
+    problems.push_back("op " + util::printable(j["op"].get<std::string>()) + " is not supported by this server");
   }
   if (problems.empty()) return std::nullopt;
   refused_ += problems.size();
+  // One reply per message, of a bounded size however many elements it refuses.
   std::string text_out = problems.front();
-  for (std::size_t i = 1; i < problems.size(); ++i) text_out += "; " + problems[i];
+  const std::size_t listed = std::min(problems.size(), kMaxProblemsListed);
+  for (std::size_t i = 1; i < listed; ++i) text_out += "; " + problems[i];
+  if (problems.size() > listed) text_out += "; and " + std::to_string(problems.size() - listed) + " more";
   return status_message(StatusLevel::kError, text_out);
 }
 

@@ -35,12 +35,15 @@ std::string message_data(std::uint32_t subscription_id, std::uint64_t receive_ns
 // One client's subscriptions to the advertised channels.
 class FoxgloveSession {
  public:
+  static constexpr std::size_t kMaxProblemsListed = 4;
+
   explicit FoxgloveSession(std::vector<std::uint32_t> channel_ids, std::size_t max_subscriptions = 64);
 
   // A text message of the client: subscribe and unsubscribe are applied, each subscription on
   // its own; what is refused (not JSON, an unknown op, a channel not advertised, a subscription id
   // in use, a second subscription of a channel, too many) is answered by the returned status
-  // message and counted, and changes nothing else.
+  // message and counted, and changes nothing else. One reply per message, listing at most
+  // kMaxProblemsListed of its problems, each cut short: well under 1 KB.
   std::optional<std::string> handle_text(std::string_view text);
 
   // The client's subscription to a channel, if it has one.

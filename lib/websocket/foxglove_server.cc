@@ -1,5 +1,6 @@
 #include "websocket/foxglove_server.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -32,6 +33,7 @@ struct FoxgloveServer::Impl {
   std::thread thread;
   // Touched on the server's thread only.
   std::map<Handle, FoxgloveSession, std::owner_less<Handle>> sessions;
+  std::vector<Handle> connections;  // accepted and not yet gone: pending, open or HTTP
   mutable std::mutex stats_mutex;
   ServerStats stats;
   std::map<std::uint32_t, std::size_t> subscribers;  // per channel; under stats_mutex
@@ -56,13 +58,35 @@ struct FoxgloveServer::Impl {
     stats.*field += n;
   }
 
+  // At accept, before any byte is read: a connection over max_clients is shut at once, so that
+  // handshakes left pending cannot hold more than that many sockets.
+  void accepted(Handle h) {
+    connections.erase(std::remove_if(connections.begin(), connections.end(), [](const Handle& c) { return c.expired(); }),
+                      connections.end());
+    if (connections.size() < options.max_clients) {
+      connections.push_back(h);
+      return;
+    }
+    count(&ServerStats::connections_refused);
+    asio::error_code ec;
+    server.get_con_from_hdl(h)->get_raw_socket().shutdown(asio::ip::tcp::socket::shutdown_both, ec);
+  }
+
+  // Why the request is not answered, if a browser's page may not have it.
+  std::optional<std::string> forbidden(const Server::connection_ptr& c) {
+    auto refusal = request_refusal(options.origins, c->get_request_header("Host"), c->get_request_header("Origin"));
+    if (refusal) {
+      count(&ServerStats::connections_forbidden);
+      c->set_status(websocketpp::http::status_code::forbidden);
+      c->append_header("Content-Type", "text/plain");
+      c->set_body(*refusal + "\n");
+    }
+    return refusal;
+  }
+
   bool validate(Handle h) {
     const Server::connection_ptr c = server.get_con_from_hdl(h);
-    if (sessions.size() >= options.max_clients) {
-      count(&ServerStats::connections_refused);
-      c->set_status(websocketpp::http::status_code::service_unavailable);
-      return false;
-    }
+    if (forbidden(c)) return false;
     for (const std::string& p : c->get_requested_subprotocols()) {
       if (p == kFoxgloveSubprotocol) {
         c->select_subprotocol(p);
@@ -75,7 +99,14 @@ struct FoxgloveServer::Impl {
 
   void send_text(Handle h, const std::string& text) {
     websocketpp::lib::error_code ec;
-    server.send(h, text, websocketpp::frame::opcode::text, ec);
+    const Server::connection_ptr c = server.get_con_from_hdl(h, ec);
+    if (ec || c->get_state() != websocketpp::session::state::open) return;
+    if (c->get_buffered_amount() > options.max_buffered_bytes) {
+      count(&ServerStats::clients_closed);
+      c->close(websocketpp::close::status::policy_violation, "not reading what is sent", ec);
+      return;
+    }
+    c->send(text, websocketpp::frame::opcode::text);
   }
 
   void open(Handle h) {
@@ -113,6 +144,7 @@ struct FoxgloveServer::Impl {
   void http(Handle h) {
     const Server::connection_ptr c = server.get_con_from_hdl(h);
     count(&ServerStats::http_requests);
+    if (forbidden(c)) return;
     std::string path = c->get_resource();
     path = path.substr(0, path.find('?'));
     for (const HttpFile& f : files) {
@@ -159,6 +191,7 @@ FoxgloveServer::FoxgloveServer(ServerOptions options, std::vector<Channel> chann
   m.server.set_reuse_addr(true);
   m.server.set_max_message_size(m.options.max_client_message_bytes);
   m.server.set_max_http_body_size(m.options.max_client_message_bytes);
+  m.server.set_tcp_post_init_handler([&m](Handle h) { m.accepted(h); });
   m.server.set_validate_handler([&m](Handle h) { return m.validate(h); });
   m.server.set_open_handler([&m](Handle h) { m.open(h); });
   m.server.set_close_handler([&m](Handle h) { m.close(h); });

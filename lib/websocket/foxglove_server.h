@@ -3,7 +3,10 @@
 // subscriptions (FoxgloveSession) and sends what is published to the clients subscribed; on the
 // same port it answers plain HTTP GETs with a few fixed files (roadcast-view's page). A client too
 // slow to take what is sent is skipped, message by message, while more than max_buffered_bytes
-// wait for it, and counted: a viewer never holds the server's memory or the publishers up.
+// wait for it, and counted; one that does not read the replies to its own messages past that is
+// closed: a viewer never holds the server's memory or the publishers up. Every connection, its
+// handshake pending or not, counts against max_clients from the moment it is accepted, and a
+// browser's request is answered only from the pages OriginPolicy allows.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +15,7 @@
 #include <vector>
 
 #include "websocket/foxglove_protocol.h"
+#include "websocket/request_origin.h"
 
 namespace roadcast::websocket {
 
@@ -19,9 +23,10 @@ struct ServerOptions {
   std::string address = "127.0.0.1";
   std::uint16_t port = 8765;  // 0: any free port (port() tells)
   std::string name = "roadcast-view";
-  std::size_t max_clients = 16;
+  std::size_t max_clients = 16;                // connections at once, handshakes pending and HTTP requests included
   std::size_t max_buffered_bytes = 16u << 20;  // per client
   std::size_t max_client_message_bytes = 64u << 10;
+  OriginPolicy origins;
 };
 
 struct HttpFile {
@@ -31,9 +36,11 @@ struct HttpFile {
 };
 
 struct ServerStats {
-  std::uint64_t clients = 0;              // connected now
-  std::uint64_t connections = 0;          // accepted in all
-  std::uint64_t connections_refused = 0;  // at max_clients, or without the subprotocol
+  std::uint64_t clients = 0;                // connected now
+  std::uint64_t connections = 0;            // accepted in all
+  std::uint64_t connections_refused = 0;    // at max_clients, or without the subprotocol
+  std::uint64_t connections_forbidden = 0;  // a Host or an Origin OriginPolicy refuses
+  std::uint64_t clients_closed = 0;         // not reading the replies to their own messages
   std::uint64_t messages_sent = 0;
   std::uint64_t messages_skipped = 0;  // a slow client's
   std::uint64_t client_messages_refused = 0;

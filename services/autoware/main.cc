@@ -59,8 +59,8 @@ int run(int argc, char** argv) {
                  core::kAgentsTopic, core::kTrajectoryForecastTopic, config.output_topic(), config.frame_id());
 
     const auto pending = dds::pending_samples<Input>(config.sources());
-    dds::queue_arrivals(agents, pending, counters, config.sources());
-    dds::queue_arrivals(forecasts, pending, counters, config.sources());
+    dds::queue_arrivals(agents, pending, counters, config.sources(), dds::LetGo::kCountAsDropped);
+    dds::queue_arrivals(forecasts, pending, counters, config.sources(), dds::LetGo::kCountAsDropped);
     ::autoware_perception_msgs::msg::PredictedObjects message;  // reused frame after frame
     dds::serve_pending<Input>(
         *pending, status, counters,

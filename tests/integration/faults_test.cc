@@ -1,6 +1,7 @@
 // Faults a vehicle stack does to a pipeline, with the services as separate processes: a stage
 // killed with SIGKILL and restarted while a source keeps sending, a 30x overload, a consumer that
-// never reads, twenty kills in a row and what they leave in /dev/shm. Each test on its own domain.
+// never reads, twenty kills in a row and what they leave in /dev/shm, hostile writers against the
+// services' and the live view's memory. Each test on its own domain.
 #include <sys/stat.h>
 
 #include <atomic>
@@ -8,12 +9,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
+#include <regex>
 #include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/wall_clock.h"
 #include "data/synthetic_scene.h"
@@ -215,16 +219,28 @@ void measure_paced_forecasts(ForecastReader& reader, Latencies& latencies) {
   });
 }
 
+// A window without forecasts fails the test: read as 0 ms it would pass every latency bound.
 double percentile_ms(const std::vector<std::pair<Clock::time_point, double>>& s, double fraction) {
+  if (s.empty()) {
+    ADD_FAILURE() << "no forecast in the window measured: the service is gone or never answered";
+    return std::numeric_limits<double>::infinity();
+  }
   std::vector<double> v;
   for (const auto& x : s) v.push_back(x.second);
-  return v.empty() ? 0.0 : util::nearest_rank(v, fraction);
+  return util::nearest_rank(v, fraction);
 }
 double p50_ms(const std::vector<std::pair<Clock::time_point, double>>& s) { return percentile_ms(s, 0.5); }
 double p90_ms(const std::vector<std::pair<Clock::time_point, double>>& s) { return percentile_ms(s, 0.9); }
 double p99_ms(const std::vector<std::pair<Clock::time_point, double>>& s) { return percentile_ms(s, 0.99); }
 
-double rss_mb(const ChildProcess& c) { return loadtest::read_process_usage(c.pid()).value_or(loadtest::ProcessUsage{}).rss_mb; }
+// A process that is gone has no memory: read as 0 MB it would pass every bound, so it fails the test.
+loadtest::ProcessUsage usage_of(ChildProcess& c) {
+  std::optional<loadtest::ProcessUsage> u;
+  if (c.running()) u = loadtest::read_process_usage(c.pid());
+  if (!u) throw std::runtime_error("process " + std::to_string(c.pid()) + " is not running");
+  return *u;
+}
+double rss_mb(ChildProcess& c) { return usage_of(c).rss_mb; }
 
 // Thirty times the rate for 5 s (270 agents at 300 Hz: at 10x, 100 Hz, two cores still keep up),
 // then back to 10 Hz: each stage keeps only its newest few frames, so the forecasts' latency is back at its
@@ -386,8 +402,11 @@ TEST(Faults, AHostileWriterCannotGrowAServicesMemory) {
     }
     if (graph_status.frames_in() >= 101'000) break;
   }
+  ASSERT_EQ(graph_status.service(), "roadcast-graph") << "no status of the graph service came: its counts below would read 0";
+  EXPECT_GE(graph_status.frames_in(), 100'000u);
   EXPECT_LE(graph_status.sources(), 64u);
   EXPECT_LE(graph_status.tracked_agents(), 20'000u + 64u * 2u);
+  for (auto& [name, c] : services) EXPECT_TRUE(c->running()) << "roadcast-" << name << " died under the hostile writer";
   for (const auto& [name, mb] : at_end) {
     EXPECT_LT(after_sources.at(name) - at_start.at(name), 30.0) << "roadcast-" << name << " under 100,000 source ids";
     EXPECT_LT(mb - at_cap.at(name), 5.0) << "roadcast-" << name << " grew past the agent cap";
@@ -473,6 +492,102 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   for (const auto& live : mine) EXPECT_TRUE(std::filesystem::exists("/dev/shm/" + live)) << "a live participant's " << live;
   last->signal(SIGTERM);
   EXPECT_EQ(last->wait(5s), 0);
+}
+
+std::string text_of(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Waits up to `timeout` for `pattern` in the file; returns its first submatch ("" on timeout).
+std::string wait_for_line(const std::filesystem::path& path, const std::regex& pattern, std::chrono::seconds timeout) {
+  const auto until = Clock::now() + timeout;
+  std::smatch m;
+  while (Clock::now() < until) {
+    const std::string text = text_of(path);
+    if (std::regex_search(text, m, pattern)) return m.size() > 1 ? m[1].str() : m[0].str();
+    std::this_thread::sleep_for(50ms);
+  }
+  return "";
+}
+
+// roadcast-view fed 500-agent frames whose source ids are 200 KB long, each frame from a new
+// source, while Foxglove's own client watches the scene: each id would be copied into its pending
+// frame and into every entity of a SceneUpdate (ten such frames held 748 MB before the view refused
+// them). They are refused as the services refuse them, before anything of them is kept; a legal
+// source beside them is shown all along, and the view's peak memory stays near its start.
+TEST(Faults, HostileSourceIdsCannotGrowTheViewsMemory) {
+  if (!std::filesystem::exists(ROADCAST_SOURCE_DIR "/tests/node/node_modules/@foxglove/ws-protocol")) {
+    GTEST_SKIP() << "the npm clients are not installed: tools/setup-deps.sh puts them in tests/node/node_modules";
+  }
+  const int domain = 90;
+  const std::filesystem::path work = std::filesystem::temp_directory_path() / ("roadcast-view-faults-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(work);
+  ChildProcess view(
+      ROADCAST_VIEW_TOOL,
+      {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE, "--port", "0", "--log-level", "info"},
+      work / "view.log", true);
+  const std::string port = wait_for_line(work / "view.log", std::regex(R"(http://127\.0\.0\.1:(\d+)/)"), 20s);
+  ASSERT_FALSE(port.empty()) << text_of(work / "view.log");
+  ChildProcess watcher(
+      "/usr/bin/env",
+      {"node", ROADCAST_SOURCE_DIR "/tests/node/view_watch.js", "ws://127.0.0.1:" + port, "15", (work / "watch.json").string()},
+      work / "watch.log", true);
+  ASSERT_FALSE(wait_for_line(work / "watch.log", std::regex("subscribed"), 20s).empty()) << text_of(work / "watch.log");
+
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
+  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
+  auto frame = [](const std::string& source_id, std::uint64_t sequence, int agents) {
+    ::roadcast_msgs::msg::AgentFrame f;
+    f.source_id(source_id);
+    f.stamp_ns(core::wall_clock_ns());
+    f.sequence_number(sequence);
+    for (int i = 0; i < agents; ++i) {
+      ::roadcast_msgs::msg::Agent a;
+      a.id(static_cast<std::uint64_t>(i) + 1);
+      a.x_m(20.0 * (i % 50));
+      a.y_m(20.0 * (i / 50));
+      a.length_m(4.5);
+      a.width_m(1.8);
+      f.agents().push_back(a);
+    }
+    return f;
+  };
+  const double peak_at_start_mb = usage_of(view).peak_rss_mb;
+  constexpr int kHostileFrames = 20;
+  auto next = Clock::now();
+  for (int k = 0; k < 30; ++k) {  // 10 Hz: a legal frame each time, a hostile one beside the first 20
+    auto legal = frame("legal", static_cast<std::uint64_t>(k), 20);
+    writer.write(legal);
+    if (k < kHostileFrames) {
+      auto hostile = frame(std::string(200'000, static_cast<char>('a' + k % 26)) + std::to_string(k), 0, 500);
+      writer.write(hostile);
+    }
+    next += 100ms;
+    std::this_thread::sleep_until(next);
+  }
+  std::this_thread::sleep_for(1s);
+  const loadtest::ProcessUsage usage = usage_of(view);
+  ASSERT_EQ(watcher.wait(30s), 0) << text_of(work / "watch.log");
+  view.signal(SIGTERM);
+  EXPECT_EQ(view.wait(10s), 0);
+  const nlohmann::json watched = nlohmann::json::parse(text_of(work / "watch.json"));
+  const std::string log = text_of(work / "view.log");
+  std::filesystem::remove_all(work);
+
+  EXPECT_GE(watched["scenes_by_source"].value("legal", 0), 25) << watched.dump();
+  EXPECT_EQ(watched["scenes_by_source"].size(), 1u) << "only the legal source is shown: " << watched.dump().substr(0, 200);
+  EXPECT_LT(watched["largest_message_bytes"].get<double>(), 1e6);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(stopped: \d+ frames shown, (\d+) samples refused)"))) << log.substr(0, 2000);
+  EXPECT_EQ(std::stoi(m[1].str()), kHostileFrames);
+  EXPECT_LT(usage.peak_rss_mb - peak_at_start_mb, 40.0);
+  EXPECT_LT(log.size(), 20'000u) << "refusals are logged with the id's head, one line a second";
+  std::cout << "[ measured ] roadcast-view peak RSS " << peak_at_start_mb << " MB at start, " << usage.peak_rss_mb << " MB after "
+            << kHostileFrames << " frames of 500 agents with 200 KB source ids; log " << log.size() << " bytes\n";
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <csignal>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "data/synthetic_scene.h"
 #include "dds/agent_frame_conversion.h"
@@ -450,6 +451,43 @@ TEST(Tools, ReplayThroughTheServiceToEcho) {
   EXPECT_EQ(first + second, 10);
   EXPECT_GT(first, 0);
   EXPECT_GT(second, 0) << "both sources reach the service";
+}
+
+// A hostile source's strings as roadcast-echo prints them: control bytes escaped in its summary
+// lines (no forged line, no terminal escape), and in --json a byte that is not UTF-8 written as
+// U+FFFD (nlohmann's dump threw on it, ending the program).
+TEST(Tools, EchoEscapesControlBytesAndWritesNonUtf8AsTheReplacementCharacter) {
+  const int domain = 96;
+  const std::string hostile = "evil\x1b[2J\nforged line\xff";
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  AgentsWriter writer(p, core::kAgentsTopic);
+  auto echoed = [&](bool json) {
+    const std::string out = ::testing::TempDir() + (json ? "/echo_hostile.jsonl" : "/echo_hostile.txt");
+    std::vector<std::string> args{"rc/agents", "--domain", std::to_string(domain), "--count", "1", "--timeout", "30", "--liveliness", "0"};
+    if (json) args.push_back("--json");
+    ChildProcess echo(ROADCAST_ECHO_TOOL, args, out);
+    ::roadcast_msgs::msg::AgentFrame f;
+    f.source_id(hostile);
+    for (std::uint64_t k = 0; !echo.wait(50ms); ++k) {
+      f.sequence_number(k);
+      writer.write(f);
+    }
+    EXPECT_EQ(echo.wait(0ms), 0);
+    std::ifstream in(out);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+      if (line.find(json ? "\"event\":" : "rc/agents liveliness:") == std::string::npos) lines.push_back(line);  // the writer's liveliness
+    }
+    return lines;
+  };
+  const std::vector<std::string> text = echoed(false);
+  ASSERT_EQ(text.size(), 1u) << "one sample, one line";
+  EXPECT_EQ(text[0].find('\x1b'), std::string::npos) << text[0];
+  EXPECT_NE(text[0].find("source evil\\x1b[2J\\nforged line\\xff seq"), std::string::npos) << text[0];
+  const std::vector<std::string> json = echoed(true);
+  ASSERT_EQ(json.size(), 1u);
+  const nlohmann::json sample = nlohmann::json::parse(json[0]);
+  EXPECT_EQ(sample.at("source_id"), "evil\x1b[2J\nforged line\xef\xbf\xbd");
 }
 
 TEST(Tools, AnUnloadableProfileIsFatal) {

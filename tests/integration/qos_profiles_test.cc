@@ -26,8 +26,7 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-const std::vector<std::string> kDataTopics = {core::kAgentsTopic, core::kGraphTopic, core::kSpectrumForecastTopic, core::kBehaviorTopic,
-                                              core::kLoadProbeTopic};
+const std::vector<std::string> kDataTopics = {core::kAgentsTopic, core::kBehaviorTopic, core::kLoadProbeTopic};
 
 fs::path scratch_root() { return fs::temp_directory_path() / ("roadcast-qos-test-" + std::to_string(::getpid())); }
 
@@ -68,15 +67,16 @@ TEST(QosProfiles, TheShippedFileIsTheBuiltInQos) {
     EXPECT_TRUE(w == dds::builtin_writer_qos(kind)) << dds::writer_profile(kind) << " differs from the built-in writer QoS";
     EXPECT_TRUE(r == dds::builtin_reader_qos(kind)) << dds::reader_profile(kind) << " differs from the built-in reader QoS";
   }
-  // ... and every topic's endpoints take them, but for the two large forecasts' writers, which
-  // keep their last 2 and are otherwise the data kind's.
+  // ... and every topic's endpoints take them, but for the large samples' writers (the graph, the
+  // two forecasts, Autoware's objects), which keep their last 2 and are otherwise the data kind's.
   for (const auto& topic : kDataTopics) {
     EXPECT_TRUE(p.writer_qos(topic) == dds::builtin_writer_qos(dds::TopicKind::kData)) << topic;
     EXPECT_TRUE(p.reader_qos(topic) == dds::builtin_reader_qos(dds::TopicKind::kData)) << topic;
   }
   EXPECT_TRUE(p.writer_qos(core::kStatusTopic) == dds::builtin_writer_qos(dds::TopicKind::kStatus));
   EXPECT_TRUE(p.reader_qos(core::kStatusTopic) == dds::builtin_reader_qos(dds::TopicKind::kStatus));
-  for (const std::string topic : {core::kTrajectoryForecastTopic, core::kAutowareObjectsTopic}) {
+  for (const std::string topic :
+       {core::kGraphTopic, core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic, core::kAutowareObjectsTopic}) {
     auto expected = dds::builtin_writer_qos(dds::TopicKind::kData);
     expected.history().depth = 2;
     EXPECT_TRUE(p.writer_qos(topic) == expected) << topic << "'s writer";

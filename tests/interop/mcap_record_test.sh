@@ -10,6 +10,9 @@
 # 3. A recorder killed by SIGKILL while recording: every message of the complete chunks is read by
 #    a streaming reader, none missing before the cut; the indexed reader and roadcast-replay refuse
 #    the file.
+# 4. A full disk (a 3 MiB tmpfs; root only): the recorder stops by itself, exit 1, with the error
+#    and what the file holds; the file holds every frame of its whole chunks and nothing else, read
+#    by Foxglove's reader; a second recorder refuses to replace the file without --overwrite.
 set -u
 root=$1 services=$2 replay=$3 record=$4 echo_tool=$5
 needs_npm=@mcap/core
@@ -152,4 +155,40 @@ refusal=$("$replay" "$work/killed.mcap" --domain $domain 2>&1)
 echo "roadcast-replay: $refusal"
 stop TERM $rep
 pids=()
+
+# --- 4. a full disk ------------------------------------------------------------------------------
+domain=71
+disk=$work/disk
+mkdir -p "$disk"
+if ! mount -t tmpfs -o size=3m tmpfs "$disk" 2>"$work/mount.err"; then
+  echo "4. skipped: cannot mount a tmpfs here (it needs root): $(cat "$work/mount.err")"
+  exit $fail
+fi
+"$record" rc/agents --domain $domain --out "$disk/full.mcap" --chunk-age 0.2 --log-level info > "$work/full.log" 2>&1 & rec=$!
+"$replay" --domain $domain --synthetic --agents 2000 --duration 20 --rate 1 --wait-subscribers 1 --log-level warn & rep=$!
+pids+=($rep)
+for _ in $(seq 300); do kill -0 $rec 2>/dev/null || break; sleep 0.1; done
+kill -0 $rec 2>/dev/null && { echo "the recorder did not stop on the full disk in 30 s"; kill -KILL $rec; fail=1; }
+wait $rec; code=$?
+stop TERM $rep
+pids=()
+stopped=$(grep "recording stopped" "$work/full.log")
+echo "full disk: exit $code: $stopped"
+[ $code -eq 1 ] && echo "$stopped" | grep -q "cannot write $disk/full.mcap: No space left on device; $disk/full.mcap: [0-9]* messages" ||
+  { echo "the recorder did not stop with the disk's error: $(tail -c 800 "$work/full.log")"; fail=1; }
+held=$(echo "$stopped" | sed -n 's/.*full.mcap: \([0-9]*\) messages.*/\1/p')
+stream=(); echo "$stopped" | grep -q "finished over its whole chunks" || stream=(--stream)
+node "$check" "$disk/full.mcap" "${stream[@]}" --decode /roadcast/agents > "$work/full.json" || { echo "full.mcap: $(head -c 600 "$work/full.json")"; fail=1; }
+python3 - "$work/full.json" "${held:-0}" <<'PY' || fail=1
+import json, sys
+d = json.load(open(sys.argv[1])); held = int(sys.argv[2]); c = d["channels"].get("/roadcast/agents", {})
+seqs = sorted(int(m["message"]["sequence_number"]) for m in c.get("decoded", []))
+print(f"full.mcap: complete {d.get('complete')}, {len(seqs)} frames readable of the {held} the recorder reported")
+sys.exit(0 if held > 0 and seqs == list(range(held)) else 1)
+PY
+before=$(md5sum < "$disk/full.mcap")
+refusal=$("$record" rc/agents --domain $domain --out "$disk/full.mcap" --duration 1 2>&1); code=$?
+[ $code -eq 78 ] && echo "$refusal" | grep -q "full.mcap exists: roadcast-record replaces a file only with --overwrite" &&
+  [ "$(md5sum < "$disk/full.mcap")" = "$before" ] || { echo "an existing recording was not kept: exit $code: $refusal"; fail=1; }
+umount "$disk"
 exit $fail

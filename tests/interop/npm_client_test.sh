@@ -1,7 +1,8 @@
 # Sourced by the interop tests that check RoadCast's outputs with the npm clients: skips the test
 # (exit 77) when tools/setup-deps.sh has not installed the package $needs_npm into tests/node, and
 # makes the test's work folder, removed at exit (kept with KEEP_WORK=1) once the processes in
-# `pids` are stopped. Needs $root; sets node_dir, work, pids and fail.
+# `pids` are stopped. Needs $root; sets node_dir, work, pids and fail; view_port LOG prints the port a
+# roadcast-view started with --port 0 logged (at most 10 s), or fails saying why.
 node_dir=$root/tests/node
 if [ ! -d "$node_dir/node_modules/$needs_npm" ]; then
   echo "the npm readers are not installed: tools/setup-deps.sh puts them in tests/node/node_modules"
@@ -11,3 +12,14 @@ work=$(mktemp -d)
 pids=()
 trap 'kill -TERM "${pids[@]}" 2>/dev/null; wait 2>/dev/null; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 fail=0
+
+view_port() {
+  local port
+  for _ in $(seq 100); do
+    sleep 0.1
+    port=$(sed -n 's|.*http://127.0.0.1:\([0-9]*\)/.*|\1|p' "$1")
+    [ -n "$port" ] && { echo "$port"; return 0; }
+  done
+  echo "roadcast-view did not start: $(cat "$1")" >&2
+  return 1
+}

@@ -25,13 +25,7 @@ for i in 0 1; do
 done
 "$view" --domain $domain --port 0 --log-level info > "$work/view.log" 2>&1 & pids+=($!)
 "$echo_tool" rc/agents --domain $domain --json --liveliness 0 > "$work/agents.jsonl" & pids+=($!)
-port=
-for _ in $(seq 100); do
-  sleep 0.1
-  port=$(sed -n 's|.*http://127.0.0.1:\([0-9]*\)/.*|\1|p' "$work/view.log")
-  [ -n "$port" ] && break
-done
-[ -n "$port" ] || { echo "roadcast-view did not start: $(cat "$work/view.log")"; exit 1; }
+port=$(view_port "$work/view.log") || exit 1
 # Six readers of rc/agents: graph, the two workers, behavior, the view, echo.
 "$replay" --domain $domain --synthetic --agents 40 --loop --rate 1 --wait-subscribers 6 --log-level warn > "$work/replay.log" 2>&1 & pids+=($!)
 node "$node_dir/view_client.js" "ws://127.0.0.1:$port" 30 "$work/scenes.jsonl" || fail=1

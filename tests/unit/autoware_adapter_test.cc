@@ -283,6 +283,51 @@ TEST(AdapterStage, AModeFarBeyondTheMapIsRefusedAsAbsurdAndTheOthersPublished) {
   EXPECT_EQ(r.validation.rejections[0].reason, core::RejectReason::kAbsurdCoordinate);
 }
 
+// What Autoware's types cannot carry is refused and counted, never wrapped or passed on: a
+// confidence of 1e300, a time_step of 0 or of minus a second, the last shard's step for all, a
+// stamp past int32 seconds, four billion shards.
+TEST(AdapterStage, FieldsAutowaresTypesCannotCarryAreRefusedAndCounted) {
+  AdapterStage stage(config::AutowareAdapterConfig(), [](core::ServiceEvent, const std::string&, std::uint64_t) {});
+  PredictedObjects out;
+  auto refused = [](const AdapterStage::Result& r, const std::string& detail) {
+    return !r.validation.rejections.empty() && r.validation.rejections[0].reason == core::RejectReason::kMalformedSample &&
+           r.validation.rejections[0].detail.find(detail) != std::string::npos;
+  };
+  // A probability outside [0, 1]: that mode left out, the agent's other mode published.
+  stage.add_agents("s", frame(1, 1, {agent(1, 0, 0)}), out);
+  auto r = stage.add_forecast(
+      part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1e300, 0, 0, 1, 0, 30), mode(-0.1, 0, 0, 1, 0, 30), mode(0.4, 0, 0, 1, 0, 30)})}), out);
+  ASSERT_TRUE(r.published);
+  ASSERT_EQ(out.objects.at(0).paths.size(), 1u);
+  EXPECT_FLOAT_EQ(out.objects[0].paths[0].confidence, 0.4f);
+  EXPECT_TRUE(refused(r, "2 forecast modes with a probability outside [0, 1]"));
+  // Steps of 0, below 0 or over 60 s: the part refused whole.
+  for (std::int64_t step_ns : {std::int64_t{0}, std::int64_t{-1'000'000'000}, std::int64_t{60'000'000'001}}) {
+    auto p = part("s", 2, 2, 0, 1, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)})});
+    p.step_ns = step_ns;
+    EXPECT_TRUE(refused(stage.add_forecast(p, out), "step_ns")) << step_ns;
+  }
+  // A frame's shards with different steps: the later one refused, the frame kept for a right one.
+  stage.add_agents("s", frame(3, 3, {agent(1, 0, 0), agent(2, 50, 0)}), out);
+  stage.add_forecast(part("s", 3, 3, 0, 2, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)})}), out);
+  auto other_step = part("s", 3, 3, 1, 2, {forecast_of(2, {mode(1, 50, 0, 1, 0, 30)})});
+  other_step.step_ns = 200 * kMs;
+  EXPECT_TRUE(refused(stage.add_forecast(other_step, out), "step_ns differs"));
+  r = stage.add_forecast(part("s", 3, 3, 1, 2, {forecast_of(2, {mode(1, 50, 0, 1, 0, 30)})}), out);
+  ASSERT_TRUE(r.published);
+  EXPECT_EQ(out.objects.size(), 2u);
+  EXPECT_EQ(out.objects[1].paths.at(0).time_step_ns, 100 * kMs);
+  // A stamp builtin_interfaces/Time's int32 seconds cannot carry, on either topic.
+  const std::int64_t past_2038_ns = std::int64_t{2'147'483'648} * 1'000'000'000;
+  EXPECT_TRUE(refused(stage.add_agents("s", frame(past_2038_ns, 4, {agent(1, 0, 0)}), out), "int32 seconds"));
+  EXPECT_TRUE(refused(stage.add_agents("t", frame(-1, 4, {agent(1, 0, 0)}), out), "int32 seconds"));
+  EXPECT_TRUE(refused(stage.add_forecast(part("s", past_2038_ns, 4, 0, 1, {}), out), "int32 seconds"));
+  // More shards than the trajectory workers can be.
+  EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 4'294'967'295u, {}), out), "shard_count 4294967295"));
+  EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 1025, {}), out), "shard_count 1025"));
+  EXPECT_EQ(stage.pending_frames(), 0u) << "no refused part waits";
+}
+
 TEST(AutowareAdapterConfig, TheDefaultOutputIsAutowaresObjectsTopic) {
   EXPECT_EQ(config::AutowareAdapterConfig().output_topic(), core::kAutowareObjectsTopic);
 }

@@ -42,6 +42,7 @@ SpectrumObservation observation(std::int64_t stamp_ns, std::uint64_t sequence, d
 TEST(SpectralStage, PersistenceHoldsTheLastSpectrumAndRefusesBadOrder) {
   config::SpectralServiceConfig c;
   c.set_horizon_steps(4);
+  c.set_k(3);
   c.mutable_sources()->set_max_sources(1);
   c.set_max_agents(2);
   std::map<core::ServiceEvent, std::uint64_t> events;
@@ -64,6 +65,35 @@ TEST(SpectralStage, PersistenceHoldsTheLastSpectrumAndRefusesBadOrder) {
   EXPECT_EQ(events[core::ServiceEvent::kSourceEvictedLru], 1u);
   EXPECT_EQ(stage.sources(), 1u);
   EXPECT_EQ(stage.predictor().method(), "persistence");
+}
+
+// A graph of another k than the graph service's, or one whose forecast would pass
+// max_forecast_mb, is refused before its source's state is touched: a 2.6 MB rc/graph of k 64
+// became a 77 MB rc/spectrum_forecast under persistence (the embedding once per horizon step).
+TEST(SpectralStage, RefusesAnotherKAndAForecastOverItsSizeBound) {
+  config::SpectralServiceConfig c;
+  c.set_k(3);
+  c.set_horizon_steps(30);
+  SpectralStage stage(c, std::make_unique<PersistenceSpectrumPredictor>());
+  ASSERT_TRUE(stage.process("a", observation(100, 0, 0.5)).forecast);
+  SpectrumObservation wide = observation(200, 1, 0.5);
+  wide.embedding = Eigen::MatrixXd::Constant(2, 64, 0.1);
+  const SpectralStageResult r = stage.process("a", wide);
+  EXPECT_EQ(r.refused, core::RejectReason::kMalformedSample);
+  EXPECT_NE(r.detail.find("k 64, this service's k 3"), std::string::npos) << r.detail;
+  EXPECT_FALSE(r.forecast);
+  EXPECT_EQ(stage.process("a", observation(300, 2, 0.5)).missed_frames, 0u) << "the refused sample is not missed";
+
+  // 2 agents x 30 steps x 4 doubles is 1,920 bytes: a bound of 1 kB refuses it, 2 kB takes it.
+  c.set_max_forecast_mb(0.001);
+  SpectralStage small(c, std::make_unique<PersistenceSpectrumPredictor>());
+  const SpectralStageResult big = small.process("a", observation(100, 0, 0.5));
+  EXPECT_EQ(big.refused, core::RejectReason::kTooManyAgents);
+  EXPECT_NE(big.detail.find("max_forecast_mb"), std::string::npos) << big.detail;
+  EXPECT_EQ(small.sources(), 0u) << "a refused first sample makes no source";
+  c.set_max_forecast_mb(0.002);
+  SpectralStage enough(c, std::make_unique<PersistenceSpectrumPredictor>());
+  EXPECT_TRUE(enough.process("a", observation(100, 0, 0.5)).forecast);
 }
 
 TEST(BehaviorStage, RefusesOversizedSamplesAndKeepsOrderPerSource) {

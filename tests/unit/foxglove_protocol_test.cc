@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "websocket/foxglove_protocol.h"
+#include "websocket/request_origin.h"
 
 namespace roadcast::websocket {
 namespace {
@@ -51,6 +52,50 @@ TEST(FoxgloveProtocol, SubscriptionsApplyEachOnItsOwnAndWhatIsRefusedIsAnsweredA
   EXPECT_FALSE(s.handle_text(R"({"op":"unsubscribe","subscriptionIds":[10]})"));
   EXPECT_FALSE(s.subscription_of(1));
   EXPECT_TRUE(s.handle_text(R"({"op":"unsubscribe","subscriptionIds":[10]})"));  // gone already
+}
+
+TEST(FoxgloveProtocol, OneBoundedReplyHoweverManyElementsAreRefused) {
+  FoxgloveSession s({1}, 1);
+  std::string many = R"({"op":"subscribe","subscriptions":[)";
+  for (int i = 0; i < 10000; ++i) many += i ? ",0" : "0";
+  const auto reply = s.handle_text(many + "]}");
+  ASSERT_TRUE(reply);
+  EXPECT_LT(reply->size(), 1024u);
+  EXPECT_NE(json::parse(*reply)["message"].get<std::string>().find("; and 9996 more"), std::string::npos) << *reply;
+  EXPECT_EQ(s.refused(), 10000u);
+  // What the client wrote comes back cut short and escaped.
+  const auto op = s.handle_text(R"({"op":")" + std::string(100000, 'a') + R"(\u001b[2J"})");
+  ASSERT_TRUE(op);
+  EXPECT_LT(op->size(), 300u);
+  EXPECT_NE(op->find("...(100004 bytes)"), std::string::npos) << *op;
+}
+
+TEST(RequestOrigin, OtherSitesAndReboundNamesAreRefusedTheOwnPageAndProgramsServed) {
+  const OriginPolicy policy;
+  EXPECT_FALSE(request_refusal(policy, "127.0.0.1:8765", ""));  // a program: no Origin
+  EXPECT_FALSE(request_refusal(policy, "127.0.0.1:8765", "http://127.0.0.1:8765"));
+  EXPECT_FALSE(request_refusal(policy, "localhost:8765", "http://localhost:8765"));
+  EXPECT_FALSE(request_refusal(policy, "[::1]:8765", "http://[::1]:8765"));
+  EXPECT_FALSE(request_refusal(policy, "10.0.0.5:8765", "https://app.foxglove.dev"));
+  EXPECT_FALSE(request_refusal(policy, "127.0.0.1:8765", "HTTPS://APP.FOXGLOVE.DEV"));
+  const auto other_site = request_refusal(policy, "127.0.0.1:8765", "http://evil.example");
+  ASSERT_TRUE(other_site);
+  EXPECT_NE(other_site->find("Origin http://evil.example is not"), std::string::npos) << *other_site;
+  EXPECT_TRUE(request_refusal(policy, "127.0.0.1:8765", "http://127.0.0.1:9999"));  // another local page
+  const auto rebound = request_refusal(policy, "evil.example:8765", "http://evil.example:8765");
+  ASSERT_TRUE(rebound);
+  EXPECT_NE(rebound->find("Host evil.example:8765 is not"), std::string::npos) << *rebound;
+  EXPECT_TRUE(request_refusal(policy, "127.0.0.1.evil.example", ""));
+  EXPECT_TRUE(request_refusal(policy, "1.2.3:80", ""));
+  EXPECT_TRUE(request_refusal(policy, "", ""));
+  OriginPolicy named;
+  named.allowed_hosts = {"viewer.vehicle"};
+  named.allowed_origins = {"http://dash.vehicle:3000"};
+  EXPECT_FALSE(request_refusal(named, "Viewer.Vehicle:8765", "http://viewer.vehicle:8765"));
+  EXPECT_FALSE(request_refusal(named, "127.0.0.1:8765", "http://dash.vehicle:3000"));
+  EXPECT_TRUE(request_refusal(named, "127.0.0.1:8765", "https://app.foxglove.dev"));  // replaced, not added to
+  named.allowed_origins = {"*"};
+  EXPECT_FALSE(request_refusal(named, "127.0.0.1:8765", "http://anything.example"));
 }
 
 TEST(FoxgloveProtocol, HostileClientTextChangesNothing) {

@@ -1,9 +1,13 @@
 // lib/mcap: the writer's files read back by the reader (both compressions, across chunks), files
 // cut short or corrupted refused with the byte and the reason, the ros2msg schemas of the message
-// package, rosbag2's QoS YAML, and the recording's channels, sequences and chunks closed by age.
+// package, rosbag2's QoS YAML, the recording's channels, sequences and chunks closed by age, an
+// existing file kept, and a full disk (a small tmpfs) cutting the file back to its whole chunks.
 // Foxglove's own reader checks the same files in tests/interop/mcap_record_test.sh.
+#include <sys/mount.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -28,6 +32,28 @@ std::vector<std::uint8_t> payload(std::size_t n, std::uint8_t seed) {
   for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint8_t>(seed + i * 7);
   return p;
 }
+
+// A tmpfs of `size_kib` mounted on a folder of its own for the test's life (root only).
+class SmallDisk {
+ public:
+  explicit SmallDisk(int size_kib) : dir_(temp_path("disk")) {
+    std::filesystem::create_directories(dir_);
+    const std::string options = "size=" + std::to_string(size_kib) + "k";
+    if (::mount("tmpfs", dir_.c_str(), "tmpfs", 0, options.c_str()) != 0) {
+      error_ = std::strerror(errno);
+    }
+  }
+  ~SmallDisk() {
+    if (error_.empty()) ::umount(dir_.c_str());
+    std::filesystem::remove_all(dir_);
+  }
+  const std::string& error() const { return error_; }
+  std::string file(const std::string& name) const { return dir_ + "/" + name; }
+
+ private:
+  std::string dir_;
+  std::string error_;
+};
 
 struct Written {
   std::uint16_t channel;
@@ -156,6 +182,82 @@ TEST(McapWriter, AClosedChunkIsOnDiskBeforeTheFileIsFinished) {
   EXPECT_EQ(w.statistics().chunk_count, 1u);
   w.close();
   std::filesystem::remove(path);
+}
+
+TEST(McapWriter, AnExistingFileIsKeptUnlessReplacingIsAsked) {
+  const std::string path = temp_path("existing.mcap");
+  std::ofstream(path) << "kept";
+  try {
+    McapWriter w(path, {"", "mcap_test", 1 << 20, Compression::kNone});
+    ADD_FAILURE() << "an existing file was opened for writing";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create " + path + ": File exists"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(std::filesystem::file_size(path), 4u);
+  { McapWriter w(path, {"", "mcap_test", 1 << 20, Compression::kNone, true}); }
+  EXPECT_NO_THROW(McapReader{path});
+  std::filesystem::remove(path);
+}
+
+TEST(McapWriter, AFullDiskCutsTheFileBackToItsWholeChunksAndFinishesItOverThem) {
+  const SmallDisk disk(256);
+  if (!disk.error().empty()) GTEST_SKIP() << "cannot mount a tmpfs here (it needs root): " << disk.error();
+  const std::string path = disk.file("full.mcap");
+  McapWriter w(path, {"", "mcap_test", 32 << 10, Compression::kNone});
+  const std::uint16_t c = w.add_channel({"/t", "cdr", w.add_schema({"pkg/msg/A", "ros2msg", "uint8[] x\n"}), {}});
+  const auto data = payload(1000, 5);
+  std::uint32_t sent = 0;
+  try {
+    while (sent < 1000) {
+      w.write_message(c, sent + 1, 100 + sent, 100 + sent, data.data(), data.size());
+      ++sent;
+    }
+    ADD_FAILURE() << "1 MB went onto a 256 KiB disk";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
+  }
+  ASSERT_TRUE(w.failure());
+  const WriterStatistics on_disk = w.statistics();
+  EXPECT_GE(on_disk.chunk_count, 5u);
+  EXPECT_LE(on_disk.message_count + 30, sent);                      // the ~31 of the chunk cut off are not counted
+  EXPECT_EQ(std::filesystem::file_size(path), on_disk.file_bytes);  // the chunk that failed is cut off
+  EXPECT_THROW(w.write_message(c, sent + 2, 1, 1, data.data(), data.size()), std::runtime_error);
+  w.close();
+  EXPECT_TRUE(w.finished());
+  // The finished file: every message of the whole chunks, in order, and nothing of the one cut.
+  McapReader r(path);
+  McapMessage m;
+  std::uint32_t read = 0;
+  while (r.next(m)) {
+    ++read;
+    EXPECT_EQ(m.sequence, read);
+    EXPECT_EQ(m.data.size(), data.size());
+  }
+  EXPECT_EQ(read, on_disk.message_count);
+}
+
+TEST(TopicRecording, AFullDiskEndsTheRecordingWithoutThrowingAtTheReceiver) {
+  const SmallDisk disk(128);
+  if (!disk.error().empty()) GTEST_SKIP() << "cannot mount a tmpfs here (it needs root): " << disk.error();
+  TopicRecording rec(disk.file("rec.mcap"), {"", "mcap_test", 16 << 10, Compression::kNone}, std::chrono::hours(1));
+  const Schema schema{"pkg/msg/A", "ros2msg", "uint8[] x\n"};
+  const auto data = payload(1000, 9);
+  int tried = 0;
+  while (!rec.failure() && tried < 1000) {
+    EXPECT_NO_THROW(rec.record("/a", schema, 1, 1, data.data(), data.size()));
+    ++tried;
+  }
+  ASSERT_TRUE(rec.failure());
+  EXPECT_LT(tried, 1000);
+  const std::uint64_t held = rec.statistics().message_count;
+  rec.record("/a", schema, 2, 2, data.data(), data.size());  // after the failure: not recorded
+  EXPECT_EQ(rec.statistics().message_count, held);
+  EXPECT_TRUE(rec.close());
+  McapReader r(disk.file("rec.mcap"));
+  McapMessage m;
+  std::uint64_t read = 0;
+  while (r.next(m)) ++read;
+  EXPECT_EQ(read, held);
 }
 
 TEST(Ros2msgSchema, TheTypeFirstThenEveryTypeItUsesOnceEachAfterItsDelimiter) {

@@ -6,10 +6,33 @@
 
 #include "graph_config.pb.h"
 #include "runtime/installed_paths.h"
+#include "runtime/log_limiter.h"
 #include "runtime/text_proto.h"
 
 namespace roadcast::runtime {
 namespace {
+
+// One line per reason per second on the receiver's clock, whatever the rate: a flood of one reason
+// neither floods the log nor hides another reason, and the next line says how many were left out.
+TEST(LogLimiter, OneLinePerReasonPerPeriodAndTheNextSaysHowManyWereLeftOut) {
+  std::int64_t now_ns = 5'000'000'000;
+  LogLimiter log(
+      1'000'000'000, [&] { return now_ns; }, 3);
+  ASSERT_EQ(log.admit("oversized_source_id"), 0u);
+  for (int i = 0; i < 100'000; ++i) EXPECT_FALSE(log.admit("oversized_source_id"));
+  EXPECT_EQ(log.admit("malformed_sample"), 0u) << "another reason has its own line";
+  now_ns += 999'999'999;
+  EXPECT_FALSE(log.admit("oversized_source_id"));
+  now_ns += 1;
+  EXPECT_EQ(log.admit("oversized_source_id"), 100'001u);
+  EXPECT_FALSE(log.admit("oversized_source_id"));
+  EXPECT_EQ(LogLimiter::left_out(0), "");
+  EXPECT_EQ(LogLimiter::left_out(12), ", 12 more like it left out");
+  // Past max_reasons the further reasons share one slot: a flood of made-up reasons is one line.
+  EXPECT_EQ(log.admit("third"), 0u);
+  EXPECT_EQ(log.admit("made-up-1"), 0u);
+  for (int i = 2; i < 1000; ++i) EXPECT_FALSE(log.admit("made-up-" + std::to_string(i)));
+}
 
 // The data folder is found beside the program, as installed: this test runs in build/tests, and
 // the build stages share/roadcast beside it, so the shipped profile and models are where the

@@ -15,8 +15,10 @@
 #include "core/topic_names.h"
 #include "security/distinguished_name.h"
 #include "security/governance_document.h"
+#include "security/openssl_command.h"
 #include "security/permissions_document.h"
 #include "security/topic_grants.h"
+#include "util/private_temp_dir.h"
 
 namespace roadcast::security {
 namespace {
@@ -95,6 +97,42 @@ TEST(DistinguishedName, OpensslMakesTheSubjectAndPrintsItBackAsRfc2253) {
     EXPECT_EQ(subject, "subject=" + dn.rfc2253() + "\n");
   }
   fs::remove_all(dir);
+}
+
+// openssl's output goes to a folder of the process's own (mkdtemp, owner only): links planted in
+// $TMPDIR at the names the output once had (roadcast-openssl-PID-N.log) are never followed, and
+// nothing is left behind.
+TEST(OpensslCommand, ItsOutputNeverGoesThroughALinkPlantedInTheSharedTempFolder) {
+  const fs::path tmp = scratch_dir("planted");
+  const fs::path victim = tmp / "victim.txt";
+  { std::ofstream(victim) << "keep me\n"; }
+  for (int n = 0; n < 64; ++n) {
+    fs::create_symlink(victim, tmp / ("roadcast-openssl-" + std::to_string(::getpid()) + "-" + std::to_string(n) + ".log"));
+  }
+  const char* before = std::getenv("TMPDIR");
+  const std::string kept = before != nullptr ? before : "";
+  ::setenv("TMPDIR", tmp.c_str(), 1);
+  const CommandResult r = run_openssl({"version"});
+  const util::PrivateTempDir dir;
+  const auto mode = fs::status(dir.path()).permissions();
+  const fs::path made = dir.path();
+  if (before != nullptr) {
+    ::setenv("TMPDIR", kept.c_str(), 1);
+  } else {
+    ::unsetenv("TMPDIR");
+  }
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("OpenSSL", 0), 0u) << r.output;
+  std::ifstream in(victim);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "keep me") << "openssl's output went through a planted link";
+  EXPECT_EQ(made.parent_path(), tmp);
+  EXPECT_EQ(mode & fs::perms::all, fs::perms::owner_all) << "the private folder is its owner's alone";
+  std::size_t left = 0;
+  for (const auto& e : fs::directory_iterator(tmp)) left += e.path().filename().string().rfind("roadcast-", 0) == 0 && !e.is_symlink();
+  EXPECT_EQ(left, 1u) << "only the folder still held above";
+  fs::remove_all(tmp);
 }
 
 TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {

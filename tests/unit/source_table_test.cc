@@ -186,10 +186,10 @@ TEST(SourceTable, AFaultResetsItsSourceOnly) {
 
 TEST(LatestPerSource, ABurstOfOneSourceDropsItsOwnOldestAndNeverAnothers) {
   LatestPerSource<int> pending(8, 3);
-  EXPECT_TRUE(pending.offer("calm", 1));
+  EXPECT_EQ(pending.offer("calm", 1), 0u);
   for (int i = 0; i < 100; ++i) pending.offer("burst", 1000 + i);
-  EXPECT_TRUE(pending.offer("calm", 2));
-  EXPECT_FALSE(pending.offer("burst", 2000)) << "beyond its depth: its own oldest goes";
+  EXPECT_EQ(pending.offer("calm", 2), 0u);
+  EXPECT_EQ(pending.offer("burst", 2000), 1u) << "beyond its depth: its own oldest goes";
   // Round robin, in the order the sources first had samples waiting: calm, burst, calm, burst...
   std::vector<int> order;
   while (auto s = pending.take(std::chrono::milliseconds(0))) order.push_back(*s);
@@ -201,7 +201,7 @@ TEST(LatestPerSource, BoundedInSourcesAndFedAcrossThreads) {
   LatestPerSource<int> pending(2, 1);
   pending.offer("a", 1);
   pending.offer("b", 2);
-  pending.offer("c", 3);  // a waited longest: let go
+  EXPECT_EQ(pending.offer("c", 3), 1u) << "a waited longest: its sample let go";
   EXPECT_EQ(pending.sources(), 2u);
   EXPECT_EQ(*pending.take(std::chrono::milliseconds(0)), 2);
   EXPECT_EQ(*pending.take(std::chrono::milliseconds(0)), 3);

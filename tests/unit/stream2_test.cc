@@ -191,6 +191,9 @@ TEST(SpectrumPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRefu
   c.set_step_s(0.1);
   c.set_history_s(0.5);
   EXPECT_THROW(make_spectrum_predictor(c), std::runtime_error) << "too short a history for the model";
+  c.set_history_s(3.0);
+  c.set_k(5);
+  EXPECT_THROW(make_spectrum_predictor(c), std::runtime_error) << "another k than the model's";
   c.set_predictor(config::SpectralServiceConfig::PERSISTENCE);
   EXPECT_EQ(make_spectrum_predictor(c)->method(), "persistence");
 }

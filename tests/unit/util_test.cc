@@ -4,10 +4,34 @@
 
 #include <gtest/gtest.h>
 
+#include "util/printable.h"
 #include "util/progress_bar.h"
+#include "util/utf8.h"
 
 namespace roadcast::util {
 namespace {
+
+TEST(Utf8, TellsWellFormedSequencesFromStrayBytes) {
+  EXPECT_EQ(utf8_sequence_length("\xc3\xa9", 0), 2u);          // é
+  EXPECT_EQ(utf8_sequence_length("\xe2\x82\xac", 0), 3u);      // €
+  EXPECT_EQ(utf8_sequence_length("\xf0\x9f\x9a\x97", 0), 4u);  // a car
+  EXPECT_EQ(utf8_sequence_length("a", 0), 0u);                 // ASCII is no sequence
+  EXPECT_EQ(utf8_sequence_length("\xc0\xaf", 0), 0u);          // overlong
+  EXPECT_EQ(utf8_sequence_length("\xed\xa0\x80", 0), 0u);      // a surrogate
+  EXPECT_EQ(utf8_sequence_length("\xe2\x82", 0), 0u);          // cut short
+  EXPECT_EQ(utf8_sequence_length("\x80", 0), 0u);              // a continuation byte alone
+}
+
+TEST(Printable, EscapesControlBytesAndCutsLongTextWithItsLength) {
+  EXPECT_EQ(printable("replay-0"), "replay-0");
+  EXPECT_EQ(printable("a\nb\tc\\d"), "a\\nb\\tc\\\\d");
+  EXPECT_EQ(printable(std::string("a\0b\x1b[2J\x7f", 8)), "a\\x00b\\x1b[2J\\x7f");
+  EXPECT_EQ(printable("caf\xc3\xa9 \xff"), "caf\xc3\xa9 \\xff");  // UTF-8 kept, a stray byte escaped
+  const std::string long_id(1'000'000, 'x');
+  EXPECT_EQ(printable(long_id, 8), "xxxxxxxx...(1000000 bytes)");
+  EXPECT_EQ(printable("\xc3\xa9\xc3\xa9", 3), "\xc3\xa9...(4 bytes)") << "a sequence is never split";
+  EXPECT_EQ(printable(long_id, std::string::npos).size(), long_id.size());
+}
 
 TEST(ProgressBar, PlainLinesOffATerminalAndReadableDurations) {
   EXPECT_EQ(ProgressBar::format_duration(3725), "1h02m");

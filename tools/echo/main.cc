@@ -18,6 +18,7 @@
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "runtime/stop_signal.h"
+#include "util/printable.h"
 
 namespace roadcast {
 namespace {
@@ -78,9 +79,11 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
         nlohmann::json j = dds::to_json(sample);
         j["topic"] = topic;
         j["age_ms"] = age_ms;
-        print(j.dump());
+        // A string that is not UTF-8 (a hostile source's id) is written with U+FFFD, not refused.
+        print(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
       } else {
-        print(fmt::format("{} {} age {:.2f} ms", topic, dds::summary(sample), age_ms));
+        // Control bytes escaped: a sample's strings must not forge lines or drive the terminal.
+        print(util::printable(fmt::format("{} {} age {:.2f} ms", topic, dds::summary(sample), age_ms), std::string::npos));
       }
       if (o.count > 0 && ++seen >= o.count) return 0;
     }

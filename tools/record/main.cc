@@ -6,6 +6,7 @@
 // IDL as an omgidl schema. Messages are CDR as a Fast DDS writer serializes them.
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "mcap/topic_recording.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/config_check.h"
 #include "runtime/program_setup.h"
 #include "runtime/stop_signal.h"
 #include "schema_texts.h"
@@ -34,6 +36,7 @@ struct RecordOptions {
   std::uint64_t chunk_size_bytes = 1u << 20;
   double chunk_age_s = 1.0;
   std::string compression = "none";
+  bool overwrite = false;
   std::uint64_t count = 0;  // 0: until stopped
   double duration_s = 0;    // 0: until stopped
 };
@@ -162,7 +165,8 @@ int run(int argc, char** argv) {
   app.add_option("topics", o.topics,
                  "Topics to record, by their native names (default: all seven: RoadCast's six and roadcast-autoware's default output)")
       ->check(CLI::IsMember(all));
-  app.add_option("--out", o.out, "The MCAP file to write (replaced if it exists)")->required();
+  app.add_option("--out", o.out, "The MCAP file to write (an existing one is refused unless --overwrite)")->required();
+  app.add_flag("--overwrite", o.overwrite, "Replace the --out file if it exists");
   app.add_option("--chunk-size", o.chunk_size_bytes, "Close a chunk once its records reach this many bytes (uncompressed)")
       ->check(CLI::Range(std::uint64_t{1024}, std::uint64_t{64} << 20));
   app.add_option("--chunk-age", o.chunk_age_s,
@@ -184,6 +188,10 @@ int run(int argc, char** argv) {
     writer.library = "roadcast-record";
     writer.chunk_size_bytes = o.chunk_size_bytes;
     writer.compression = mcap::compression_from_name(o.compression);
+    writer.replace_existing = o.overwrite;
+    if (!o.overwrite && std::filesystem::exists(o.out)) {
+      throw runtime::ConfigError(o.out + " exists: roadcast-record replaces a file only with --overwrite");
+    }
     // Every topic's schema is resolved before anything joins the domain.
     for (const std::string& topic : o.topics) schema_of(type_of(topic), naming);
     mcap::TopicRecording recording(
@@ -209,7 +217,7 @@ int run(int argc, char** argv) {
 
     const auto start = std::chrono::steady_clock::now();
     auto last_progress = start;
-    while (!runtime::stop_requested()) {
+    while (!runtime::stop_requested() && !recording.failure()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       const auto now = std::chrono::steady_clock::now();
       recording.close_chunk_if_old(now);
@@ -222,10 +230,16 @@ int run(int argc, char** argv) {
       }
     }
     readers.clear();  // no callback records after this
-    recording.close();
+    const bool finished = recording.close();
     const auto s = recording.statistics();
-    spdlog::info("{}: {} messages in {} chunks, {:.1f} MB", o.out, s.message_count, s.chunk_count,
-                 static_cast<double>(s.file_bytes) * 1e-6);
+    const std::string holds = fmt::format("{}: {} messages in {} chunks, {:.1f} MB", o.out, s.message_count, s.chunk_count,
+                                          static_cast<double>(s.file_bytes) * 1e-6);
+    if (const auto failure = recording.failure()) {
+      spdlog::error("recording stopped: {}; {} ({})", *failure, holds,
+                    finished ? "finished over its whole chunks" : "its whole chunks, without a summary: a streaming reader reads them");
+      return 1;
+    }
+    spdlog::info("{}", holds);
     return 0;
   });
 }

@@ -22,6 +22,7 @@
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "runtime/stop_signal.h"
+#include "source_limits.pb.h"
 #include "view/wire_json.h"
 #include "view_files.h"
 #include "websocket/foxglove_server.h"
@@ -40,6 +41,7 @@ struct ViewOptions {
   view::AssemblyLimits limits;
   double max_wait_s = 0.5;
   std::size_t max_sources = 64;
+  std::size_t max_source_id_length = config::SourceLimits().max_source_id_length();  // the services' default
 };
 
 std::vector<websocket::Channel> channels() {
@@ -60,8 +62,9 @@ bool is_loopback(const std::string& address) { return address.rfind("127.", 0) =
 // The frames as they are assembled (dds::ViewStep), each sent as a SceneUpdate; statuses as they come.
 class Viewer {
  public:
-  Viewer(const view::AssemblyLimits& limits, websocket::FoxgloveServer& server)
-      : step_(limits, core::steady_now_ns, [&server] { return server.subscribed(kSceneChannel); }), server_(server) {}
+  Viewer(const ViewOptions& o, websocket::FoxgloveServer& server)
+      : step_(o.limits, o.max_source_id_length, core::steady_now_ns, [&server] { return server.subscribed(kSceneChannel); }),
+        server_(server) {}
 
   template <typename Sample>
   void process(const Sample& s) {
@@ -93,6 +96,7 @@ class Viewer {
 template <typename T, typename PubSubType>
 class ViewedTopic {
  public:
+  std::uint64_t callback_failures() const { return reader_.callback_failures(); }
   template <typename Handler>
   ViewedTopic(dds::DdsParticipant& participant, const char* topic, Handler handler) : reader_(participant, topic) {
     reader_.on_data([this, handler] {
@@ -127,9 +131,21 @@ int run(int argc, char** argv) {
   app.add_option("--max-sources", o.max_sources, "Sources shown at once; a further one replaces the least recently heard")
       ->check(CLI::Range(std::size_t{1}, std::size_t{4096}))
       ->capture_default_str();
+  app.add_option("--max-source-id-length", o.max_source_id_length,
+                 "Samples whose source id is longer are refused, as the services' sources.max_source_id_length does")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{4096}))
+      ->capture_default_str();
   app.add_option("--max-wait", o.max_wait_s, "Seconds a frame waits for its graph, forecasts and labels before it is shown without them")
       ->check(CLI::Range(0.01, 10.0))
       ->capture_default_str();
+  app.add_option("--allow-origin", o.server.origins.allowed_origins,
+                 "Web pages whose scripts may connect, as origins (scheme://host[:port]; * for any), in place of the default; the view's "
+                 "own page is "
+                 "always allowed, programs that send no Origin too")
+      ->capture_default_str();
+  app.add_option("--allow-host", o.server.origins.allowed_hosts,
+                 "Host names the view answers to besides IP addresses and localhost (a name it is reached by; others are "
+                 "refused, against DNS rebinding)");
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-view", common);
   runtime::install_stop_signal_handlers();
@@ -141,7 +157,7 @@ int run(int argc, char** argv) {
     if (!is_loopback(o.server.address)) spdlog::warn("serving on {}: reachable from other hosts, without authentication", o.server.address);
     // Listening first: a port in use fails the start before anything joins the domain.
     websocket::FoxgloveServer server(o.server, channels(), page_files());
-    Viewer viewer(o.limits, server);
+    Viewer viewer(o, server);
 
     dds::DdsParticipant participant = common.participant();
     ViewedTopic<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, core::kAgentsTopic,
@@ -171,8 +187,13 @@ int run(int argc, char** argv) {
     }
     const auto c = viewer.counts();
     const auto s = server.stats();
-    spdlog::info("roadcast-view stopped: {} frames shown, {} connections, {} messages sent, {} skipped, {} client messages refused",
-                 c.frames_shown, s.connections, s.messages_sent, s.messages_skipped, s.client_messages_refused);
+    const std::uint64_t failures = agents.callback_failures() + graph.callback_failures() + forecasts.callback_failures() +
+                                   behavior.callback_failures() + status.callback_failures();
+    spdlog::info(
+        "roadcast-view stopped: {} frames shown, {} samples refused, {} samples failed (internal_error), {} connections, {} refused "
+        "(max clients), {} forbidden (host or origin), {} closed (not reading), {} messages sent, {} skipped, {} client messages refused",
+        c.frames_shown, c.samples_refused, failures, s.connections, s.connections_refused, s.connections_forbidden, s.clients_closed,
+        s.messages_sent, s.messages_skipped, s.client_messages_refused);
     return 0;
   });
 }
