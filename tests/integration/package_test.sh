@@ -4,9 +4,12 @@
 # dependencies dpkg-shlibdeps found), then in a clean Debian 12 root made by debootstrap and booted
 # by systemd-nspawn (systemd as its PID 1, a network namespace of its own: nothing it does leaves
 # it): installs the package with apt, starts roadcast.target, sees forecasts from a replay with the
-# package's own roadcast-replay and roadcast-echo, stops the target, runs the discovery server's
+# package's own roadcast-replay and roadcast-echo, scores the unit's sandbox (systemd-analyze
+# security, at most 3.0), kills a service ten times in a row and finds it running, sees forecasts
+# over shared memory in the sandbox, upgrades the package (the running services restarted), stops the target, runs the discovery server's
 # unit (with fastdds-tools, which the package suggests), purges the package, and finds
-# nothing left behind (every file of the root compared before and after; the roadcast user gone).
+# nothing left behind (every file of the root compared before and after; the roadcast user gone,
+# no file its uid owned).
 # Needs root, debootstrap, systemd-nspawn and Debian's mirror: for the root once (kept in the build
 # tree as a tarball) and for the package's dependencies each run. ROADCAST_KEEP_PACKAGE_TEST=1 keeps
 # the work folder (the booted root's /result says every step). Usage: package_test.sh BUILD_DIR
@@ -105,6 +108,47 @@ replay_pid=$!
 step wait $echo_pid
 kill $replay_pid; wait $replay_pid
 echo "FORECASTS $(grep -v liveliness /tmp/echo.txt | grep -c rc/trajectory_forecast)"
+# The sandbox as systemd scores it on the running unit.
+echo "SECURITY $(systemd-analyze security roadcast-service@graph.service 2>&1 | sed -n 's/.*Overall exposure level for [^:]*: //p')"
+# Ten failures in a row (SIGKILL as soon as each start runs): never given up on, running after.
+main_pid() { systemctl show -p MainPID --value roadcast-service@graph.service; }
+kill_ten() {
+  for n in 1 2 3 4 5 6 7 8 9 10; do
+    pid=$(main_pid)
+    [ "$pid" -gt 0 ] || return 1
+    kill -KILL "$pid"
+    for _ in $(seq 100); do p=$(main_pid); [ "$p" -gt 0 ] && [ "$p" != "$pid" ] && break; sleep 0.1; done
+  done
+  for _ in $(seq 100); do systemctl is-active --quiet roadcast-service@graph.service && return 0; sleep 0.1; done
+  return 1
+}
+step kill_ten
+echo "RESTARTS $(systemctl show -p NRestarts --value roadcast-service@graph.service)"
+# Over shared memory (the packaged profile, by a drop-in): /dev/shm works in the sandbox. The echo
+# runs as the services' user (a reader writes into the writers' segments). Fast DDS gives its
+# segments mode 0644 whatever the umask: the modes are printed.
+mkdir -p /run/systemd/system/roadcast-service@.service.d
+printf '[Service]\nEnvironment=ROADCAST_DDS_PROFILE=/usr/share/roadcast/dds/roadcast-shm.xml\n' \
+  >/run/systemd/system/roadcast-service@.service.d/shm.conf
+systemctl daemon-reload
+step systemctl restart roadcast.target
+shm=/usr/share/roadcast/dds/roadcast-shm.xml
+runuser -u roadcast -- /usr/bin/roadcast-echo rc/trajectory_forecast --dds-profile $shm --timeout 60 --count 5 >/tmp/echo-shm.txt &
+echo_pid=$!
+runuser -u roadcast -- /usr/bin/roadcast-replay --dds-profile $shm --synthetic --agents 20 --loop --rate 10 --wait-subscribers 3 --log-level warn &
+replay_pid=$!
+step wait $echo_pid
+kill $replay_pid; wait $replay_pid
+echo "SHM_FORECASTS $(grep -v liveliness /tmp/echo-shm.txt | grep -c rc/trajectory_forecast)"
+step sh -c "find /dev/shm -user roadcast | grep -q ."
+echo "SHM_MODES $(find /dev/shm -user roadcast -printf '%m\n' | sort | uniq -c | tr -s ' ' | paste -sd, -)"
+rm -r /run/systemd/system/roadcast-service@.service.d
+systemctl daemon-reload
+step systemctl restart roadcast.target
+# An upgrade (the same package again: configure with a version replaced) restarts what runs.
+before_upgrade=$(main_pid)
+step dpkg -i /roadcast.deb
+step sh -c "systemctl is-active --quiet roadcast-service@graph.service && [ \$(systemctl show -p MainPID --value roadcast-service@graph.service) != $before_upgrade ]"
 step systemctl stop roadcast.target
 for s in graph trajectory spectral behavior; do step sh -c "! systemctl is-active --quiet roadcast-service@$s.service"; done
 journalctl -u 'roadcast-service@*' --no-pager | tail -20
@@ -121,7 +165,10 @@ step sh -c "! grep -q ' 00000000:2E23 ' /proc/net/udp"
 step sh -c "stat -c %U /var/lib/roadcast-discovery/server-*.json | grep -qx roadcast"
 step sh -c "stat -c %U /proc/\$(systemctl show -p MainPID --value roadcast-discovery-server) | grep -qx roadcast"
 step running '^/usr/bin/fast-discovery-server -i 0 -l 127.0.0.1 -p 11811 -b -x /usr/share/roadcast/dds/roadcast-discovery-server-loopback.xml'
+roadcast_uid=$(id -u roadcast)
 step env DEBIAN_FRONTEND=noninteractive apt-get purge -y -q --autoremove roadcast fastdds-tools
+# Nothing the removed user owned is left for the next user given its uid.
+step sh -c "! find / /dev/shm -xdev -uid $roadcast_uid | grep ."
 step not_running '^/usr/bin/fast-discovery-server'
 step sh -c "! getent passwd roadcast"
 step not_running '^/usr/bin/roadcast-'
@@ -149,13 +196,20 @@ echo "== booted (systemd-nspawn)"
 timeout 300 systemd-nspawn --quiet --boot --register=no --keep-unit --private-network --directory "$root" --machine "roadcast-package-$$" \
   >"$work/boot.log" 2>&1 </dev/null || { echo "the root did not boot and power off in 300 s:"; tail -30 "$work/boot.log"; fail=1; }
 [ -f "$root/result" ] || { echo "no result from the booted root:"; tail -30 "$work/boot.log"; exit 1; }
-grep -E '^(STEP|FORECASTS|INSTALLED)' "$root/result"
+grep -E '^(STEP|FORECASTS|SHM_FORECASTS|SHM_MODES|INSTALLED|SECURITY|RESTARTS)' "$root/result"
 installed=$(sed -n 's/^INSTALLED //p' "$root/result")
 [ "${installed:-0}" -eq 14 ] || { echo "the root's snapshot saw ${installed:-no} of the 14 programs the install added"; fail=1; }
 if grep -q '^STEP FAILED' "$root/result" || ! grep -q '^END' "$root/result"; then cat "$root/result"; fail=1; fi
 forecasts=$(sed -n 's/^FORECASTS //p' "$root/result")
 echo "[ measured ] $forecasts forecasts from the packaged services in the booted root"
 [ "${forecasts:-0}" -ge 5 ] || fail=1
+shm_forecasts=$(sed -n 's/^SHM_FORECASTS //p' "$root/result")
+[ "${shm_forecasts:-0}" -ge 5 ] || { echo "no forecasts over shared memory in the sandbox"; fail=1; }
+security=$(sed -n 's/^SECURITY //p' "$root/result")
+echo "[ measured ] systemd-analyze security roadcast-service@graph.service: $security"
+awk -v s="${security%% *}" 'BEGIN { exit !(s != "" && s + 0 <= 3.0) }' || { echo "the unit's exposure is above 3.0"; fail=1; }
+restarts=$(sed -n 's/^RESTARTS //p' "$root/result")
+[ "${restarts:-0}" -ge 10 ] || { echo "the unit restarted ${restarts:-0} times of the 10 failures"; fail=1; }
 left=$(sed -n '/^LEFT BEHIND:/,/^GONE:/p' "$root/result" | sed '1d;$d')
 gone=$(sed -n '/^GONE:/,/^END/p' "$root/result" | sed '1d;$d')
 [ -z "$left" ] || { echo "left behind after the purge:"; echo "$left"; fail=1; }
