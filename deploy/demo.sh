@@ -44,6 +44,7 @@ if [ $secure -eq 1 ]; then
   "$build/bin/roadcast-keystore" verify "$logs/keystore" >"$logs/keystore-verify.txt"
   # Every program below runs as its own identity of it (their default --identity).
   export ROADCAST_KEYSTORE="$logs/keystore"
+  export ROADCAST_SECURITY_REQUIRED=1  # and none of them may run without it
 fi
 pids=()
 stop_all() {

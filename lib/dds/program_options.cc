@@ -8,9 +8,28 @@
 namespace roadcast::dds {
 
 std::string CommonOptions::keystore_dir() const {
-  if (!keystore.empty()) return keystore;
-  const char* env = std::getenv("ROADCAST_KEYSTORE");
-  return env == nullptr ? "" : env;
+  std::string dir = keystore;
+  if (const char* env = std::getenv("ROADCAST_KEYSTORE"); dir.empty() && env != nullptr) {
+    // Set and empty is a deployment's mistake (a variable expanded from nothing), not a choice.
+    if (*env == '\0')
+      throw runtime::ConfigError("ROADCAST_KEYSTORE is set but empty: name the keystore folder, or unset it to run unsecured");
+    dir = env;
+  }
+  if (dir.empty() && security_required()) {
+    throw runtime::ConfigError(
+        "security is required (--security-required or ROADCAST_SECURITY_REQUIRED=1) and no keystore is given (--keystore DIR or "
+        "ROADCAST_KEYSTORE)");
+  }
+  return dir;
+}
+
+bool CommonOptions::security_required() const {
+  const char* env = std::getenv("ROADCAST_SECURITY_REQUIRED");
+  if (require_security || env == nullptr) return require_security;
+  const std::string value = env;
+  if (value == "1") return true;
+  if (value == "0") return false;
+  throw runtime::ConfigError("ROADCAST_SECURITY_REQUIRED=\"" + value + "\": 1 (a missing credential is fatal) or 0");
 }
 
 std::string CommonOptions::profile_path() const {
@@ -40,6 +59,9 @@ void add_common_options(CLI::App& app, CommonOptions& o, const std::string& prog
   app.add_option("--keystore", o.keystore,
                  "Run under DDS Security as --identity of this roadcast-keystore folder (default: $ROADCAST_KEYSTORE; "
                  "neither: unsecured). Its files are checked at start: a bad one is fatal, naming the file and why");
+  app.add_flag("--security-required", o.require_security,
+               "Refuse to run unsecured: without a keystore (--keystore or ROADCAST_KEYSTORE) the program stops at start "
+               "(default: $ROADCAST_SECURITY_REQUIRED, 1 or 0, else not required)");
   app.add_option("--identity", o.identity, "The keystore identity to run as")->capture_default_str();
   app.add_option("--topic-naming", o.topic_naming,
                  "native: topics rc/<name>; ros2: rt/roadcast/<name>, unkeyed, the DDS topics of the ROS 2 topics "

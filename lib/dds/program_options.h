@@ -1,5 +1,7 @@
 // The flags every RoadCast program shares (--domain, --dds-profile, --qos-profile, --keystore,
-// --identity, --topic-naming, --log-level), and logging.
+// --security-required, --identity, --topic-naming, --log-level), and logging. Security fails
+// closed: ROADCAST_KEYSTORE set but empty, or no keystore where security is required, is a
+// config that cannot run (runtime::ConfigError, exit 78).
 #pragma once
 
 #include <functional>
@@ -16,14 +18,17 @@ namespace roadcast::dds {
 
 struct CommonOptions {
   int domain = 0;
-  std::string dds_profile;   // empty: default_dds_profile_path(secured)
-  std::string qos_profile;   // empty: default_qos_profile_path()
-  std::string keystore;      // empty: $ROADCAST_KEYSTORE, and when that is unset too, unsecured
-  std::string identity;      // the keystore identity; add_common_options sets the program's name
-  std::string topic_naming;  // "native" or "ros2"; empty: $ROADCAST_TOPIC_NAMING, and when that is unset too, native
+  std::string dds_profile;        // empty: default_dds_profile_path(secured)
+  std::string qos_profile;        // empty: default_qos_profile_path()
+  std::string keystore;           // empty: $ROADCAST_KEYSTORE, and when that is unset too, unsecured
+  bool require_security = false;  // or $ROADCAST_SECURITY_REQUIRED=1: no keystore is fatal
+  std::string identity;           // the keystore identity; add_common_options sets the program's name
+  std::string topic_naming;       // "native" or "ros2"; empty: $ROADCAST_TOPIC_NAMING, and when that is unset too, native
   std::string log_level = "info";
 
+  // The keystore folder, "" to run unsecured; throws runtime::ConfigError as said above.
   std::string keystore_dir() const;
+  bool security_required() const;
   std::string profile_path() const;
   std::string qos_profile_path() const { return qos_profile.empty() ? default_qos_profile_path() : qos_profile; }
   ParticipantSecurity security() const { return {keystore_dir(), identity}; }

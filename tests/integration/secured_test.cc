@@ -237,6 +237,37 @@ TEST(Secured, AProgramWhoseCredentialsDoNotHoldStopsAtStartNamingTheFileAndWhy) 
   fs::remove_all(dir);
 }
 
+// Security fails closed: ROADCAST_KEYSTORE set but empty ran the service in plain (measured: it
+// joined the domain unsecured), and so did a misspelled variable; where security is required
+// (--security-required, ROADCAST_SECURITY_REQUIRED=1) a missing credential stops the start.
+TEST(Secured, AMissingCredentialIsFatalWhereSecurityIsAskedFor) {
+  const fs::path dir = work_dir("required");
+  const std::string domain = "70";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"ROADCAST_KEYSTORE="}, "ROADCAST_KEYSTORE is set but empty"},
+      {{"-u", "ROADCAST_KEYSTORE", "ROADCAST_SECURITY_REQUIRED=1", "ROADCAST_KEYSTROE=/etc/roadcast/keystore"}, "security is required"},
+      {{"-u", "ROADCAST_KEYSTORE", "-u", "ROADCAST_SECURITY_REQUIRED", "--security-required"}, "security is required"},
+      {{"-u", "ROADCAST_KEYSTORE", "ROADCAST_SECURITY_REQUIRED=yes"}, "ROADCAST_SECURITY_REQUIRED=\"yes\": 1"},
+  };
+  int n = 0;
+  for (const auto& [env, words] : cases) {
+    std::vector<std::string> args;
+    for (const std::string& e : env) {
+      if (e != "--security-required") args.push_back(e);
+    }
+    args.push_back(ROADCAST_GRAPH_SERVICE);
+    args.insert(args.end(), {"--domain", domain, "--log-level", "warn"});
+    if (env.back() == "--security-required") args.push_back("--security-required");
+    const fs::path log = dir / ("case" + std::to_string(n++) + ".log");
+    ChildProcess p("/usr/bin/env", args, log.string(), true);
+    const int code = p.wait(20s).value_or(-1);
+    const std::string out = util::read_text_file(log.string());
+    EXPECT_EQ(code, 78) << words << ": it ran (unsecured) instead: " << out;
+    EXPECT_NE(out.find(words), std::string::npos) << out;
+  }
+  fs::remove_all(dir);
+}
+
 // A service runs as its own user: a key only root can read stops it at start, by name.
 TEST(Secured, AKeyTheServicesUserCannotReadStopsItAtStart) {
   if (::geteuid() != 0 || !fs::exists("/usr/bin/setpriv")) GTEST_SKIP() << "needs root and setpriv to run a service as another user";
