@@ -91,13 +91,29 @@ FileCheck check_window(const fs::path& file, const std::string& permissions, std
   return {file, true, "signed by the keystore's CA, unchanged, valid until " + to + " UTC"};
 }
 
+// The CA's key where SROS2's layout (and roadcast-keystore before) keeps it, inside the folder the
+// programs read: one compromised program that can read it could issue any identity.
+std::optional<FileCheck> check_no_ca_key_inside(const fs::path& dir) {
+  const fs::path key = dir / "private" / "ca.key.pem";
+  if (!fs::exists(key)) return std::nullopt;
+  if (::access(key.c_str(), R_OK) != 0) {
+    return FileCheck{key, true,
+                     "the CA's key, not readable by this user (uid " + std::to_string(::getuid()) + "): keep it off the vehicle"};
+  }
+  return FileCheck{key, false,
+                   "the CA's private key, readable inside the keystore the programs read: whoever can read it can issue any "
+                   "identity; keep it apart (roadcast-keystore create puts it in DIR-ca) and off the vehicle"};
+}
+
 }  // namespace
 
 std::vector<FileCheck> check_domain_files(const fs::path& dir) {
   const fs::path ca = ca_certificate(dir);
   if (!fs::exists(ca)) throw std::runtime_error(dir.string() + ": no keystore here (no public/ca.cert.pem)");
   std::string governance;
-  return {check_certificate(ca, ca), check_signed(dir / "enclaves" / "governance.p7s", ca, governance)};
+  std::vector<FileCheck> out = {check_certificate(ca, ca), check_signed(dir / "enclaves" / "governance.p7s", ca, governance)};
+  if (auto key = check_no_ca_key_inside(dir)) out.push_back(std::move(*key));
+  return out;
 }
 
 std::vector<FileCheck> check_identity(const fs::path& dir, const std::string& identity, std::int64_t now_unix_s) {

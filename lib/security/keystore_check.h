@@ -19,8 +19,9 @@ struct FileCheck {
   std::string detail;  // what holds ("valid until Dec 18 03:59:00 2027 GMT") or why not
 };
 
-// The CA certificate and the signed governance. Throws std::runtime_error when dir is no
-// keystore (no public/ca.cert.pem).
+// The CA certificate and the signed governance, and the CA's key refused if this user can read it
+// inside the keystore (private/ca.key.pem, where it was kept before). Throws std::runtime_error
+// when dir is no keystore (no public/ca.cert.pem).
 std::vector<FileCheck> check_domain_files(const std::filesystem::path& dir);
 // One identity's certificate, key and signed permissions, checked at `now_unix_s`.
 std::vector<FileCheck> check_identity(const std::filesystem::path& dir, const std::string& identity, std::int64_t now_unix_s);

@@ -19,11 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A keystore's place in a folder of its own, which also holds its CA's folder (DIR-ca).
 fs::path fresh_path(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("roadcast-keystore-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(p);
-  return p;
+  fs::create_directories(p);
+  return p / "keystore";
 }
+void remove_keystore(const fs::path& dir) { fs::remove_all(dir.parent_path()); }
 
 KeystoreOptions two_day_options() {
   KeystoreOptions o;
@@ -45,11 +48,16 @@ TEST(Keystore, CreatesEveryProgramsIdentityAndEveryFilePassesItsCheck) {
   EXPECT_EQ(checks.size(), 2u + 3u * (program_grants().size() + 1)) << "the CA, the governance, three files per identity";
   for (const auto& [file, c] : checks) EXPECT_TRUE(c.ok) << file << ": " << c.detail;
   EXPECT_TRUE(checks.count("enclaves/planner/permissions.p7s"));
-  EXPECT_EQ(fs::status(dir / "private" / "ca.key.pem").permissions() & (fs::perms::group_all | fs::perms::others_all), fs::perms::none);
+  // The CA's key apart, its own and its folder's owner's alone; nothing of it in the keystore.
+  EXPECT_EQ(default_ca_dir(dir), dir.parent_path() / "keystore-ca");
+  EXPECT_EQ(default_ca_dir(dir.string() + "/"), dir.parent_path() / "keystore-ca");
+  EXPECT_EQ(fs::status(default_ca_dir(dir) / "ca.key.pem").permissions() & (fs::perms::group_all | fs::perms::others_all), fs::perms::none);
+  EXPECT_EQ(fs::status(default_ca_dir(dir)).permissions() & (fs::perms::group_all | fs::perms::others_all), fs::perms::none);
+  EXPECT_FALSE(fs::exists(dir / "private"));
   EXPECT_THROW(create_keystore(dir, two_day_options()), std::runtime_error) << "never over an existing keystore";
   EXPECT_THROW(add_identity(dir, {"planner", {}, {}}, two_day_options()), std::runtime_error) << "the identity exists already";
   EXPECT_THROW(add_identity(dir, {"no/such", {}, {}}, two_day_options()), std::invalid_argument);
-  fs::remove_all(dir);
+  remove_keystore(dir);
 }
 
 // Each way a keystore goes bad is named on its own file, and the rest stays good.
@@ -85,9 +93,11 @@ TEST(Keystore, ATamperedDocumentAForeignCertificateAndAMissingOrOpenKeyFailTheir
       EXPECT_NE(c.detail.find(expected->second), std::string::npos) << file << ": " << c.detail;
     }
   }
-  EXPECT_THROW(check_keystore(fresh_path("none")), std::runtime_error);
-  fs::remove_all(dir);
-  fs::remove_all(other);
+  const fs::path none = fresh_path("none");
+  EXPECT_THROW(check_keystore(none), std::runtime_error);
+  remove_keystore(none);
+  remove_keystore(dir);
+  remove_keystore(other);
 }
 
 std::string message_of(const std::function<void()>& f) {
@@ -145,10 +155,16 @@ TEST(Keystore, AProgramsCredentialsAreCheckedWholeAndEachFailureNamesItsFileAndW
     for (const std::string& w : words) EXPECT_NE(m.find(w), std::string::npos) << identity << ": \"" << w << "\" not in: " << m;
   }
   EXPECT_NO_THROW(checked_credentials(dir, "roadcast-trajectory")) << "the others' faults are not its own";
+  // The CA's key put back inside, where the layout kept it: no program starts on it.
+  fs::create_directories(dir / "private");
+  fs::copy_file(default_ca_dir(dir) / "ca.key.pem", dir / "private" / "ca.key.pem");
+  const std::string with_ca_key = message_of([&] { checked_credentials(dir, "roadcast-trajectory"); });
+  EXPECT_NE(with_ca_key.find("private/ca.key.pem: the CA's private key, readable inside the keystore"), std::string::npos) << with_ca_key;
+  fs::remove_all(dir / "private");
   fs::remove(dir / "enclaves" / "governance.p7s");
   EXPECT_NE(message_of([&] { checked_credentials(dir, "roadcast-trajectory"); }).find("governance.p7s: missing"), std::string::npos);
-  fs::remove_all(dir);
-  fs::remove_all(other);
+  remove_keystore(dir);
+  remove_keystore(other);
 }
 
 // Fast DDS reads the permissions' times as local time: they are 14 h wider than the certificate.
@@ -170,7 +186,7 @@ TEST(Keystore, PermissionsWindowsAreTheCertificatesWidenedByFourteenHoursEachSid
   };
   EXPECT_NEAR(static_cast<double>(cert_time("-startdate", "notBefore=") - *not_before), 14 * 3600.0, 5.0);
   EXPECT_NEAR(static_cast<double>(*not_after - cert_time("-enddate", "notAfter=")), 14 * 3600.0, 5.0);
-  fs::remove_all(dir);
+  remove_keystore(dir);
 }
 
 TEST(Keystore, UtcDateTimesParseBackAndNothingElseDoes) {

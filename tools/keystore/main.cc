@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   security::KeystoreOptions options;
   auto add_common = [&](CLI::App* sub) {
     sub->add_option("dir", dir, "The keystore folder")->required();
+    sub->add_option("--ca-dir", options.ca_dir,
+                    "The folder of the CA's private key, kept apart from the keystore the programs read (default: DIR-ca "
+                    "beside DIR); keep it off the vehicle");
     sub->add_option("--organization", options.organization, "The O of every subject")->capture_default_str();
     sub->add_option("--days", options.validity_days, "Validity of certificates and permissions, from now")
         ->check(CLI::Range(1, 36500))
@@ -57,7 +60,8 @@ int main(int argc, char** argv) {
     if (*create) {
       options.data_protection = *security::protection_from_name(data_protection);
       security::create_keystore(dir, options);
-      spdlog::info("keystore {} made: {} program identities", dir, security::program_grants().size());
+      spdlog::info("keystore {} made: {} program identities; the CA's key in {}, to keep off the vehicle", dir,
+                   security::program_grants().size(), (options.ca_dir.empty() ? security::default_ca_dir(dir) : options.ca_dir).string());
     } else if (*add) {
       security::add_identity(dir, grant, options);
       spdlog::info("identity {} added to {}", grant.identity, dir);
