@@ -21,8 +21,9 @@ enum class ServiceEvent : std::uint8_t {
   kWriteFailed,               // a DDS write returned an error
   kFrameGivenUp,              // roadcast-autoware: a frame whose agents or forecasts never all came
   kForecastCut,               // roadcast-autoware: modes or steps beyond Autoware's bounds left out
+  kCertificateExpiring,       // 1 while the identity's certificate expires within 30 days (checked at start)
 };
-inline constexpr int kServiceEventCount = 9;
+inline constexpr int kServiceEventCount = 10;
 
 std::string_view service_event_name(ServiceEvent e);
 

@@ -6,6 +6,7 @@
 
 #include "dds/dds_profile.h"
 #include "security/identity_credentials.h"
+#include "security/keystore_check.h"
 
 namespace roadcast::dds {
 
@@ -19,10 +20,14 @@ DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, c
   auto* factory = DomainParticipantFactory::get_instance();
   if (security.enabled()) {
     // The identity's credentials, checked whole, handed to the profile's security plugins.
-    for (const auto& [name, value] : security::credential_properties(security::checked_credentials(security.keystore, security.identity))) {
-      qos.properties().properties().emplace_back(name, value);
-    }
+    const security::IdentityCredentials credentials = security::checked_credentials(security.keystore, security.identity);
+    for (const auto& [name, value] : security::credential_properties(credentials)) qos.properties().properties().emplace_back(name, value);
     spdlog::info("DDS Security on: identity {} of keystore {}", security.identity, security.keystore);
+    certificate_expiring_ = security::expiring_within(credentials.certificate, kCertificateWarning_s);
+    if (certificate_expiring_) {
+      spdlog::warn("the certificate of identity {} expires on {}, within 30 days: issue a new one (roadcast-keystore)", security.identity,
+                   *certificate_expiring_);
+    }
     participant_ = factory->create_participant(domain_id, qos);
   } else {
     participant_ = factory->create_participant_with_profile(domain_id, kParticipantProfile);

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -54,11 +56,16 @@ class DdsParticipant {
   eprosima::fastdds::dds::DataReaderQos reader_qos(const std::string& topic) const { return dds::reader_qos(*subscriber_, topic); }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  // Secured: when the identity's certificate expires, if within kCertificateWarning_s of the start
+  // (logged then, and counted on rc/status as certificate_expiring).
+  const std::optional<std::string>& certificate_expiring() const { return certificate_expiring_; }
+  static constexpr std::int64_t kCertificateWarning_s = 30 * 86400;
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::optional<std::string> certificate_expiring_;
   core::TopicNaming naming_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::unique_ptr<WriterDiscoveryListener> discovery_;

@@ -8,7 +8,11 @@ namespace roadcast::dds {
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, ServiceIdentity identity, const runtime::ServiceCounters& counters,
                                  std::chrono::milliseconds period)
-    : writer_(participant, core::kStatusTopic), identity_(std::move(identity)), counters_(counters), period_(period) {}
+    : writer_(participant, core::kStatusTopic),
+      identity_(std::move(identity)),
+      counters_(counters),
+      period_(period),
+      certificate_expiring_(participant.certificate_expiring().has_value()) {}
 
 StatusPublisher::StatusPublisher(DdsParticipant& participant, const std::string& service, const std::string& instance,
                                  const std::string& method, const runtime::ServiceCounters& counters, double period_s)
@@ -20,7 +24,9 @@ void StatusPublisher::tick() {
 }
 
 void StatusPublisher::publish(std::uint8_t state) {
-  ::roadcast_msgs::msg::ServiceStatus s = to_status_message(identity_, state, counters_.snapshot(), core::wall_clock_ns());
+  runtime::CounterSnapshot counts = counters_.snapshot();
+  if (certificate_expiring_) counts.events.add(core::ServiceEvent::kCertificateExpiring);
+  ::roadcast_msgs::msg::ServiceStatus s = to_status_message(identity_, state, counts, core::wall_clock_ns());
   writer_.write(s);
   last_ = std::chrono::steady_clock::now();
 }

@@ -27,6 +27,7 @@ class StatusPublisher {
   ServiceIdentity identity_;
   const runtime::ServiceCounters& counters_;
   std::chrono::milliseconds period_;
+  bool certificate_expiring_;  // the participant's, at its start
   std::chrono::steady_clock::time_point last_{};
 };
 

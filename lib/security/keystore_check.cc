@@ -132,6 +132,13 @@ std::vector<FileCheck> check_identity(const fs::path& dir, const std::string& id
   return {c, check_key(d / "key.pem", cert), p};
 }
 
+std::optional<std::string> expiring_within(const fs::path& cert, std::int64_t seconds) {
+  // -checkend exits 1 when the certificate expires within the time given.
+  const CommandResult r = run_openssl({"x509", "-noout", "-enddate", "-checkend", std::to_string(seconds), "-in", cert.string()});
+  if (r.exit_code == 0) return std::nullopt;
+  return trimmed(between(r.output + "\n", "notAfter=", "\n"));
+}
+
 std::vector<FileCheck> check_keystore(const fs::path& dir) {
   std::vector<FileCheck> out = check_domain_files(dir);
   std::vector<std::string> identities;

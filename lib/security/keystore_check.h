@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct FileCheck {
 std::vector<FileCheck> check_domain_files(const std::filesystem::path& dir);
 // One identity's certificate, key and signed permissions, checked at `now_unix_s`.
 std::vector<FileCheck> check_identity(const std::filesystem::path& dir, const std::string& identity, std::int64_t now_unix_s);
+// When `cert` expires (openssl's "Dec 18 03:59:00 2027 GMT") if that is within `seconds` of now.
+std::optional<std::string> expiring_within(const std::filesystem::path& cert, std::int64_t seconds);
 // Both, for every identity of the keystore, at the current time.
 std::vector<FileCheck> check_keystore(const std::filesystem::path& dir);
 

@@ -268,6 +268,27 @@ TEST(Secured, AMissingCredentialIsFatalWhereSecurityIsAskedFor) {
   fs::remove_all(dir);
 }
 
+// A certificate that expires within 30 days is logged at start and counted on rc/status.
+TEST(Secured, ACertificateNearItsExpiryIsLoggedAtStartAndCountedOnTheStatus) {
+  const int domain = 76;
+  const fs::path dir = work_dir("expiring");
+  security::KeystoreOptions ten_days;
+  ten_days.validity_days = 10;
+  const fs::path keystore = dir / "keystore";
+  security::create_keystore(keystore, ten_days);
+  ChildProcess graph(ROADCAST_GRAPH_SERVICE, {"--domain", std::to_string(domain), "--keystore", keystore.string(), "--log-level", "info"},
+                     (dir / "graph.log").string(), true);
+  ChildProcess echo(ROADCAST_ECHO_TOOL, secured(domain, keystore, {"rc/status", "--json", "--count", "1", "--timeout", "30"}),
+                    (dir / "status.jsonl").string());
+  EXPECT_EQ(echo.wait(40s).value_or(-1), 0);
+  graph.stop(2s);
+  const std::string status = util::read_text_file((dir / "status.jsonl").string());
+  const std::string log = util::read_text_file((dir / "graph.log").string());
+  EXPECT_NE(status.find("\"certificate_expiring\":1"), std::string::npos) << status;
+  EXPECT_NE(log.find("the certificate of identity roadcast-graph expires on"), std::string::npos) << log;
+  fs::remove_all(dir);
+}
+
 // A service runs as its own user: a key only root can read stops it at start, by name.
 TEST(Secured, AKeyTheServicesUserCannotReadStopsItAtStart) {
   if (::geteuid() != 0 || !fs::exists("/usr/bin/setpriv")) GTEST_SKIP() << "needs root and setpriv to run a service as another user";

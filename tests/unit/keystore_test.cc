@@ -114,6 +114,19 @@ std::string between(const std::string& s, const std::string& open, const std::st
   return s.substr(a, s.find(close, a) - a);
 }
 
+TEST(Keystore, ACertificateNearItsEndIsToldWithItsDate) {
+  const fs::path dir = fresh_path("expiring");
+  KeystoreOptions ten_days = two_day_options();
+  ten_days.validity_days = 10;
+  create_keystore(dir, ten_days);
+  const fs::path cert = dir / "enclaves" / "roadcast-graph" / "cert.pem";
+  const auto within_30 = expiring_within(cert, 30 * 86400);
+  ASSERT_TRUE(within_30);
+  EXPECT_NE(within_30->find("GMT"), std::string::npos) << *within_30;
+  EXPECT_FALSE(expiring_within(cert, 9 * 86400)) << "ten days left";
+  remove_keystore(dir);
+}
+
 // What a program checks before it joins the domain: its own files, each failure naming the file.
 TEST(Keystore, AProgramsCredentialsAreCheckedWholeAndEachFailureNamesItsFileAndWhy) {
   const fs::path dir = fresh_path("credentials"), other = fresh_path("credentials-other");
