@@ -1,37 +1,10 @@
 #include "dds/reader_listener.h"
 
-#include <spdlog/spdlog.h>
-
-#include "runtime/log_limiter.h"
-#include "util/printable.h"
+#include "dds/guarded_callback.h"
 
 namespace roadcast::dds {
-namespace {
 
-// One for all the process's readers: the reason is the topic's.
-runtime::LogLimiter& failure_log() {
-  static runtime::LogLimiter log;
-  return log;
-}
-
-}  // namespace
-
-void ReaderListener::guarded(const char* event, const std::function<void()>& callback) {
-  std::string what;
-  try {
-    callback();
-    return;
-  } catch (const std::exception& e) {
-    what = e.what();
-  } catch (...) {
-    what = "an exception of unknown type";
-  }
-  ++failures_;
-  if (auto left_out = failure_log().admit(topic_)) {
-    spdlog::error("{} on {} failed (internal_error): {}{}", event, topic_, util::printable(what, 256),
-                  runtime::LogLimiter::left_out(*left_out));
-  }
-}
+void ReaderListener::guarded(const char* event, const std::function<void()>& callback) { run_guarded(topic_, event, failures_, callback); }
 
 void ReaderListener::on_data_available(eprosima::fastdds::dds::DataReader*) {
   if (events_.data) guarded("taking a sample", events_.data);

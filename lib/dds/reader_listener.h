@@ -1,8 +1,6 @@
-// What a reader hears on Fast DDS's receive thread, handed to the program's callbacks. Nothing a
-// callback throws may leave it: an exception there ends the process (std::terminate), so a
-// bad_alloc on one hostile sample would end a program that serves everyone else. The listener
-// catches it, counts it and logs it (one line a second, runtime::LogLimiter), and goes on
-// listening; the samples the callback had not yet taken are taken at the next arrival.
+// What a reader hears on Fast DDS's receive thread, handed to the program's callbacks, each run
+// guarded (dds/guarded_callback.h: what it throws is caught, counted and logged, and the listener
+// goes on; the samples the callback had not yet taken are taken at the next arrival).
 #pragma once
 
 #include <atomic>

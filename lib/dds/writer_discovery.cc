@@ -6,6 +6,8 @@
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
+#include "dds/guarded_callback.h"
+
 namespace roadcast::dds {
 namespace {
 
@@ -18,6 +20,10 @@ double seconds(const eprosima::fastrtps::Duration_t& d) {
 
 void WriterDiscoveryListener::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                                      eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  run_guarded("writer discovery", "a discovered writer", failures_, [&] { report(info); });
+}
+
+void WriterDiscoveryListener::report(const eprosima::fastrtps::rtps::WriterDiscoveryInfo& info) {
   using namespace eprosima::fastdds::dds;
   const auto& data = info.info;
   const auto& q = data.m_qos;

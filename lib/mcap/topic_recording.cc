@@ -9,7 +9,9 @@ TopicRecording::TopicRecording(const std::string& path, WriterOptions options, s
 
 void TopicRecording::offer(const std::string& topic, const std::string& writer_id, const OfferedQos& qos) {
   std::lock_guard lock(mutex_);
-  offered_[topic][writer_id] = qos;
+  auto& writers = offered_[topic];
+  if (writers.size() >= kMaxWritersPerTopic && writers.count(writer_id) == 0) return;
+  writers[writer_id] = qos;
 }
 
 void TopicRecording::forget_writer(const std::string& topic, const std::string& writer_id) {

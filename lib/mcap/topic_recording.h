@@ -21,10 +21,13 @@ namespace roadcast::mcap {
 
 class TopicRecording {
  public:
+  static constexpr std::size_t kMaxWritersPerTopic = 256;
+
   TopicRecording(const std::string& path, WriterOptions options, std::chrono::steady_clock::duration max_chunk_age);
 
   // A writer on `topic` offers `qos` (by writer id; a writer seen again replaces what it offered);
-  // forget_writer when it leaves. A channel lists the writers known when it is made.
+  // forget_writer when it leaves. A channel lists the writers known when it is made. At most
+  // kMaxWritersPerTopic are kept per topic (a participant can announce writers without end).
   void offer(const std::string& topic, const std::string& writer_id, const OfferedQos& qos);
   void forget_writer(const std::string& topic, const std::string& writer_id);
 

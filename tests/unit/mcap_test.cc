@@ -331,6 +331,8 @@ TEST(TopicRecording, AChannelPerTopicWithItsWritersQosNumberedAndChunksClosedByA
     rec.offer("/a", "writer-1", q);
     rec.offer("/a", "writer-2", q);
     rec.forget_writer("/a", "writer-2");
+    // Writers without end on /b: the first kMaxWritersPerTopic are kept, no more.
+    for (int i = 0; i < 1000; ++i) rec.offer("/b", "flood-" + std::to_string(i), OfferedQos{});
     const Schema schema{"pkg/msg/A", "ros2msg", "int32 x\n"};
     const auto data = payload(16, 3);
     for (int i = 0; i < 3; ++i) rec.record("/a", schema, 100u + static_cast<std::uint64_t>(i), 90, data.data(), data.size());
@@ -354,7 +356,10 @@ TEST(TopicRecording, AChannelPerTopicWithItsWritersQosNumberedAndChunksClosedByA
   const std::string& qos = r.channels().at(1).metadata.at("offered_qos_profiles");
   EXPECT_EQ(qos, offered_qos_profiles_yaml({OfferedQos{true, false, false, std::numeric_limits<double>::infinity(),
                                                        std::numeric_limits<double>::infinity(), 0.5}}));
-  EXPECT_EQ(r.channels().at(2).metadata.at("offered_qos_profiles"), "[]");
+  const std::string& flood = r.channels().at(2).metadata.at("offered_qos_profiles");
+  std::size_t listed = 0;
+  for (auto at = flood.find("- history"); at != std::string::npos; at = flood.find("- history", at + 1)) ++listed;
+  EXPECT_EQ(listed, TopicRecording::kMaxWritersPerTopic);
   std::filesystem::remove(path);
 }
 
