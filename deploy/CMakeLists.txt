@@ -85,5 +85,6 @@ install(CODE "
     set(unit \"\$ENV{DESTDIR}\${unit_dir}/\${name}\")
     message(STATUS \"Installing: \${unit}\")
     configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/systemd/\${name}.in\" \"\${unit}\" @ONLY)
+    file(INSTALL \"${CMAKE_CURRENT_SOURCE_DIR}/systemd/roadcast-sandbox.conf\" DESTINATION \"\${unit_dir}/\${name}.d\")
   endforeach()
 ")

@@ -4,8 +4,8 @@
 # dependencies dpkg-shlibdeps found), then in a clean Debian 12 root made by debootstrap and booted
 # by systemd-nspawn (systemd as its PID 1, a network namespace of its own: nothing it does leaves
 # it): installs the package with apt, starts roadcast.target, sees forecasts from a replay with the
-# package's own roadcast-replay and roadcast-echo, scores the unit's sandbox (systemd-analyze
-# security, at most 3.0), kills a service ten times in a row and finds it running, sees forecasts
+# package's own roadcast-replay and roadcast-echo, scores the units' sandbox (systemd-analyze
+# security, at most 3.0 for each), kills a service ten times in a row and finds it running, sees forecasts
 # over shared memory in the sandbox, upgrades the package (the running services restarted), stops the target, runs the discovery server's
 # unit (with fastdds-tools, which the package suggests), purges the package, and finds
 # nothing left behind (every file of the root compared before and after; the roadcast user gone,
@@ -44,6 +44,10 @@ unit="$work/files/lib/systemd/system/roadcast-service@.service"
 grep -qx 'ExecStart=/usr/bin/roadcast-%i --domain ${ROADCAST_DOMAIN} --config /etc/roadcast/%i.pbtxt' "$unit" || {
   echo "the unit does not start the packaged program:"; grep ExecStart "$unit"; fail=1; }
 [ -f "$work/files/lib/systemd/system/roadcast.target" ] || { echo "no roadcast.target"; fail=1; }
+for name in roadcast-service@.service roadcast-discovery-server.service; do
+  cmp -s "$work/files/lib/systemd/system/$name.d/roadcast-sandbox.conf" "$(dirname "$0")/../../deploy/systemd/roadcast-sandbox.conf" ||
+    { echo "$name has no sandbox drop-in"; fail=1; }
+done
 discovery_unit="$work/files/lib/systemd/system/roadcast-discovery-server.service"
 grep -q '^ExecStart=/usr/bin/fast-discovery-server .* -b -x ${ROADCAST_DISCOVERY_PROFILE}$' "$discovery_unit" &&
   grep -qx 'Environment=ROADCAST_DISCOVERY_PROFILE=/usr/share/roadcast/dds/roadcast-discovery-server-loopback.xml' "$discovery_unit" ||
@@ -160,6 +164,7 @@ step env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recom
 step systemctl start roadcast-discovery-server
 sleep 2
 step systemctl is-active --quiet roadcast-discovery-server
+echo "DISCOVERY_SECURITY $(systemd-analyze security roadcast-discovery-server.service 2>&1 | sed -n 's/.*Overall exposure level for [^:]*: //p')"
 step grep -q ' 0100007F:2E23 ' /proc/net/udp
 step sh -c "! grep -q ' 00000000:2E23 ' /proc/net/udp"
 step sh -c "stat -c %U /var/lib/roadcast-discovery/server-*.json | grep -qx roadcast"
@@ -196,7 +201,7 @@ echo "== booted (systemd-nspawn)"
 timeout 300 systemd-nspawn --quiet --boot --register=no --keep-unit --private-network --directory "$root" --machine "roadcast-package-$$" \
   >"$work/boot.log" 2>&1 </dev/null || { echo "the root did not boot and power off in 300 s:"; tail -30 "$work/boot.log"; fail=1; }
 [ -f "$root/result" ] || { echo "no result from the booted root:"; tail -30 "$work/boot.log"; exit 1; }
-grep -E '^(STEP|FORECASTS|SHM_FORECASTS|SHM_MODES|INSTALLED|SECURITY|RESTARTS)' "$root/result"
+grep -E '^(STEP|FORECASTS|SHM_FORECASTS|SHM_MODES|INSTALLED|SECURITY|DISCOVERY_SECURITY|RESTARTS)' "$root/result"
 installed=$(sed -n 's/^INSTALLED //p' "$root/result")
 [ "${installed:-0}" -eq 14 ] || { echo "the root's snapshot saw ${installed:-no} of the 14 programs the install added"; fail=1; }
 if grep -q '^STEP FAILED' "$root/result" || ! grep -q '^END' "$root/result"; then cat "$root/result"; fail=1; fi
@@ -205,9 +210,11 @@ echo "[ measured ] $forecasts forecasts from the packaged services in the booted
 [ "${forecasts:-0}" -ge 5 ] || fail=1
 shm_forecasts=$(sed -n 's/^SHM_FORECASTS //p' "$root/result")
 [ "${shm_forecasts:-0}" -ge 5 ] || { echo "no forecasts over shared memory in the sandbox"; fail=1; }
-security=$(sed -n 's/^SECURITY //p' "$root/result")
-echo "[ measured ] systemd-analyze security roadcast-service@graph.service: $security"
-awk -v s="${security%% *}" 'BEGIN { exit !(s != "" && s + 0 <= 3.0) }' || { echo "the unit's exposure is above 3.0"; fail=1; }
+for unit in SECURITY:roadcast-service@graph DISCOVERY_SECURITY:roadcast-discovery-server; do
+  security=$(sed -n "s/^${unit%%:*} //p" "$root/result")
+  echo "[ measured ] systemd-analyze security ${unit#*:}.service: $security"
+  awk -v s="${security%% *}" 'BEGIN { exit !(s != "" && s + 0 <= 3.0) }' || { echo "${unit#*:}'s exposure is above 3.0"; fail=1; }
+done
 restarts=$(sed -n 's/^RESTARTS //p' "$root/result")
 [ "${restarts:-0}" -ge 10 ] || { echo "the unit restarted ${restarts:-0} times of the 10 failures"; fail=1; }
 left=$(sed -n '/^LEFT BEHIND:/,/^GONE:/p' "$root/result" | sed '1d;$d')
