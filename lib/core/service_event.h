@@ -22,8 +22,9 @@ enum class ServiceEvent : std::uint8_t {
   kFrameGivenUp,              // roadcast-autoware: a frame whose agents or forecasts never all came
   kForecastCut,               // roadcast-autoware: modes or steps beyond Autoware's bounds left out
   kCertificateExpiring,       // 1 while the identity's certificate expires within 30 days (checked at start)
+  kSourceEvictedBudget,       // a least recently heard source let go: the service held more than SourceLimits.max_tracked_agents_total
 };
-inline constexpr int kServiceEventCount = 10;
+inline constexpr int kServiceEventCount = 11;
 
 std::string_view service_event_name(ServiceEvent e);
 

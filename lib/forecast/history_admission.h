@@ -27,6 +27,7 @@ void admit_and_run(core::SourceAdmission<AgentHistory>& sources, const std::stri
     result.validation.refuse(core::RejectReason::kInternalError, *error);
     return;
   }
+  sources.table().enforce_agent_budget(source_id, [](const AgentHistory& h) { return h.agents(); });
   result.accepted = true;
 }
 

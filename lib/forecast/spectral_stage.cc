@@ -38,6 +38,10 @@ SpectralStageResult SpectralStage::check(const SpectrumObservation& observation)
   return r;
 }
 
+std::size_t SpectralStage::agents_of(const std::deque<SpectrumObservation>& history) {
+  return history.empty() ? 0 : history.back().ids.size();
+}
+
 SpectralStageResult SpectralStage::process(const std::string& source_id, SpectrumObservation observation) {
   SpectralStageResult r = check(observation);
   const bool legal = !r.refused;
@@ -60,15 +64,15 @@ SpectralStageResult SpectralStage::process(const std::string& source_id, Spectru
     r.forecast.reset();
     r.refused = core::RejectReason::kInternalError;
     r.detail = *error;
+    return r;
   }
+  sources_.enforce_agent_budget(source_id, agents_of);
   return r;
 }
 
 std::size_t SpectralStage::tracked_agents() const {
   std::size_t n = 0;
-  sources_.for_each([&](const std::string&, const std::deque<SpectrumObservation>& h) {
-    if (!h.empty()) n += h.back().ids.size();
-  });
+  sources_.for_each([&](const std::string&, const std::deque<SpectrumObservation>& h) { n += agents_of(h); });
   return n;
 }
 

@@ -36,6 +36,8 @@ class SpectralStage {
   void evict_idle() { sources_.evict_idle(); }
   std::size_t sources() const { return sources_.size(); }
   std::size_t tracked_agents() const;
+  // The agents a source's state holds: those of its newest spectrum.
+  static std::size_t agents_of(const std::deque<SpectrumObservation>& history);
   const SpectrumPredictor& predictor() const { return *predictor_; }
 
  private:

@@ -33,6 +33,8 @@ GraphStageResult GraphStage::process(const std::string& source_id, core::Frame& 
   if (result.graph->agents_evicted > 0 && events_) {
     events_(core::ServiceEvent::kAgentEvicted, source_id, result.graph->agents_evicted);
   }
+  // Before the result points into the state: the source in hand is never the one let go.
+  sources_.table().enforce_agent_budget(source_id, [](const GraphProcessor& p) { return p.degrees().tracked_agents(); });
   result.degrees = &admitted.state->degrees();
   return result;
 }

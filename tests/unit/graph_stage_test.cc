@@ -34,6 +34,24 @@ TEST(GraphStage, SourcesKeepTheirOwnStateAndGapsCountAsMissed) {
   EXPECT_EQ(stage.tracked_agents(), 5u);
 }
 
+// 64 sources of 30 agents against a process budget of 100: never more than 100 held after a
+// frame (besides the frame's own source), the least recently heard let go and counted.
+TEST(GraphStage, TheProcessBudgetOfAgentsBoundsAllSourcesTogether) {
+  config::GraphServiceConfig config;
+  config.mutable_sources()->set_max_tracked_agents_total(100);
+  std::map<core::ServiceEvent, std::uint64_t> events;
+  GraphStage stage(config, [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events[e] += n; });
+  for (int s = 0; s < 64; ++s) {
+    core::Frame f = frame(100, 0, 30, 20.0);
+    ASSERT_TRUE(stage.process("source-" + std::to_string(s), f).graph);
+    EXPECT_LE(stage.tracked_agents(), 100u);
+  }
+  EXPECT_EQ(stage.sources(), 3u);
+  EXPECT_EQ(events[core::ServiceEvent::kSourceEvictedBudget], 61u);
+  core::Frame again = frame(200, 1, 30, 20.0);
+  EXPECT_EQ(stage.process("source-63", again).missed_frames, 0u) << "the newest source kept its state";
+}
+
 TEST(GraphStage, RefusalsLeaveStateAsItWasAndAreNotCountedAgainAsMissed) {
   config::GraphServiceConfig c;
   c.mutable_sources()->set_max_source_id_length(8);

@@ -154,6 +154,32 @@ TEST(SourceTable, AtTheCapTheLeastRecentlyUsedSourceMakesRoom) {
   EXPECT_EQ(h.table.size(), 3u);
 }
 
+// The state is the source's agents here: past the process's budget the least recently heard
+// sources go whole, never the one whose frame is in hand.
+TEST(SourceTable, PastTheAgentBudgetTheLeastRecentlyHeardOtherSourcesGo) {
+  config::SourceLimits limits;
+  limits.set_max_tracked_agents_total(100);
+  Harness h(limits);
+  const auto agents_of = [](const int& agents) { return static_cast<std::size_t>(agents); };
+  auto frame = [&](const std::string& id, std::int64_t stamp, int agents) {
+    h.last = h.table.admit(id, stamp, static_cast<std::uint64_t>(stamp));
+    *h.last.state = agents;
+    return h.table.enforce_agent_budget(id, agents_of);
+  };
+  EXPECT_EQ(frame("a", 1, 40), 40u);
+  EXPECT_EQ(frame("b", 1, 40), 80u);
+  EXPECT_EQ(frame("c", 1, 40), 80u) << "a, the least recently heard, went";
+  EXPECT_EQ(h.events[ServiceEvent::kSourceEvictedBudget], 1u);
+  EXPECT_EQ(h.last_event_source, "a");
+  EXPECT_EQ(frame("b", 10, 40), 80u);
+  EXPECT_EQ(h.table.size(), 2u);
+  // One source over the budget alone: the others go, it stays (its own cap bounds it).
+  EXPECT_EQ(frame("c", 10, 150), 150u);
+  EXPECT_EQ(h.table.size(), 1u);
+  EXPECT_EQ(h.events[ServiceEvent::kSourceEvictedBudget], 2u);
+  EXPECT_EQ(h.last_event_source, "b");
+}
+
 TEST(SourceTable, OversizedIdsAreRefusedAndContentRefusalsChangeNothing) {
   config::SourceLimits limits;
   limits.set_max_source_id_length(4);
