@@ -1,5 +1,7 @@
 // Graph stage cost per frame: DGG + canonical spectrum + alignment + accumulated degrees, as the
 // roadcast-graph service runs it. Run: build/bin/bench_graph [--benchmark_filter=...]
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -11,6 +13,7 @@
 #include "graph/component_eigensolver.h"
 #include "graph/graph_processor.h"
 #include "graph/graph_stage.h"
+#include "loadtest/process_usage.h"
 
 namespace {
 
@@ -101,6 +104,44 @@ void BM_GraphStageCrowd(benchmark::State& state) {
   state.counters["refused"] = benchmark::Counter(static_cast<double>(refused), benchmark::Counter::kAvgIterations);
   state.counters["edges"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kAvgIterations);
 }
+// The graph service's memory at its process budget (SourceLimits.max_tracked_agents_total,
+// 100,000): 24 sources of 5,000 agents (the frame limit), each frame grouping every agent with two
+// others it has not met, 130 frames a source, so that each agent's neighbour memory fills
+// (max_remembered_neighbours, 256). The budget holds 20 of the 24; without it 64 sources at
+// max_tracked_agents (20,000) would hold 1.28 million. Counters: the resident growth, the agents
+// held and their cost each.
+void BM_GraphStageMemoryAtTheAgentBudget(benchmark::State& state) {
+  constexpr int kSources = 24, kAgents = 5000, kFrames = 130;
+  for (auto _ : state) {
+    graph::GraphStage stage{config::GraphServiceConfig()};
+    const double start_mb = loadtest::read_process_usage(::getpid()).value_or(loadtest::ProcessUsage{}).rss_mb;
+    for (int s = 0; s < kSources; ++s) {
+      std::string id = "source-";
+      id += std::to_string(s);
+      for (int k = 0; k < kFrames; ++k) {
+        core::Frame f;
+        f.stamp_ns = 100'000'000LL * (k + 1);
+        f.sequence = static_cast<std::uint64_t>(k);
+        const long long stride = 1 + (k * 37) % (kAgents - 1);  // a new permutation of the ids each frame
+        for (int g = 0; g < kAgents; ++g) {
+          core::Agent a;
+          a.id = static_cast<core::AgentId>((g * stride) % kAgents + 1);
+          a.x_m = 100.0 * (g / 3);  // groups of three, 100 m apart
+          a.y_m = 2.0 * (g % 3);
+          f.agents.push_back(a);
+        }
+        benchmark::DoNotOptimize(stage.process(id, f).graph);
+      }
+    }
+    const double growth_mb = loadtest::read_process_usage(::getpid()).value_or(loadtest::ProcessUsage{}).rss_mb - start_mb;
+    state.counters["rss_growth_mb"] = growth_mb;
+    state.counters["agents_held"] = static_cast<double>(stage.tracked_agents());
+    state.counters["sources_held"] = static_cast<double>(stage.sources());
+    state.counters["kb_per_agent"] = growth_mb * 1024.0 / static_cast<double>(stage.tracked_agents());
+  }
+}
+BENCHMARK(BM_GraphStageMemoryAtTheAgentBudget)->Iterations(1)->Unit(benchmark::kSecond);
+
 BENCHMARK(BM_GraphStageCrowd)->Args({3000, 8})->Args({500, 45})->ArgNames({"agents", "side_m"})->Unit(benchmark::kMillisecond);
 
 // One connected component (a platoon 4 m apart, three lanes) of n agents, 4 smallest eigenpairs:

@@ -127,6 +127,8 @@ kill_ten() {
   return 1
 }
 step kill_ten
+# The memory bound the unit sets reaches systemd (1 GiB: the kernel kills the service past it).
+step sh -c "[ \$(systemctl show -p MemoryMax --value roadcast-service@graph.service) = 1073741824 ]"
 echo "RESTARTS $(systemctl show -p NRestarts --value roadcast-service@graph.service)"
 # Over shared memory (the packaged profile, by a drop-in): /dev/shm works in the sandbox. The echo
 # runs as the services' user (a reader writes into the writers' segments). Fast DDS gives its
