@@ -137,21 +137,24 @@ class SourceTable {
   }
 
   // After a frame of `keep`: while the states hold more than SourceLimits.max_tracked_agents_total
-  // agents (`agents_of` counts a state's), lets go of the least recently heard source other than
-  // `keep` (source_evicted_budget). Returns the agents held after.
+  // agents (`agents_of` counts a state's), lets go of a source other than `keep`
+  // (source_evicted_budget): the least recently heard of those holding at least the mean share,
+  // so that a small source beside big ones keeps its state; else the least recently heard.
+  // Returns the agents held after.
   template <typename AgentsOf>
   std::size_t enforce_agent_budget(const std::string& keep, AgentsOf&& agents_of) {
     std::size_t total = 0;
     for (const Entry& e : lru_) total += agents_of(e.state);
     const std::size_t budget = limits_.max_tracked_agents_total();
     while (total > budget) {
-      auto victim = lru_.end();
-      for (auto it = lru_.end(); it != lru_.begin();) {
-        if ((--it)->id != keep) {
-          victim = it;
-          break;
-        }
+      const std::size_t mean = total / lru_.size();
+      auto victim = lru_.end(), fallback = lru_.end();
+      for (auto it = lru_.end(); it != lru_.begin() && victim == lru_.end();) {
+        if ((--it)->id == keep) continue;
+        if (fallback == lru_.end()) fallback = it;
+        if (agents_of(it->state) >= mean) victim = it;
       }
+      if (victim == lru_.end()) victim = fallback;
       if (victim == lru_.end()) break;  // `keep` alone: its own cap bounds it
       total -= agents_of(victim->state);
       evict(victim, ServiceEvent::kSourceEvictedBudget);

@@ -494,6 +494,85 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   EXPECT_EQ(last->wait(5s), 0);
 }
 
+// Eight sources of 5,000 agents each (the frame limit), every frame grouping each agent with two it
+// has not met so that their neighbour memories would fill, against a graph service whose process
+// budget is 20,000 agents; a legal source of 20 agents at 10 Hz beside them. Without the budget
+// the service would hold 40,000 agents (120 MB at bench_graph's 3.0 KB an agent); with it, at most
+// the budget (big sources let go, the small legal one never), and the legal source is served all
+// along.
+TEST(Faults, ManyFullSourcesStayWithinTheProcessBudgetOfAgents) {
+  const int domain = 98;
+  const std::filesystem::path work = std::filesystem::temp_directory_path() / ("roadcast-budget-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(work);
+  std::ofstream(work / "graph.pbtxt") << "sources { max_tracked_agents_total: 20000 }\n";
+  ChildProcess graph(ROADCAST_SERVICE_DIR "/roadcast-graph",
+                     {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE, "--config",
+                      (work / "graph.pbtxt").string(), "--log-level", "warn"});
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  using namespace ::roadcast_msgs::msg;
+  dds::Writer<AgentFrame, AgentFramePubSubType> writer(p, core::kAgentsTopic);
+  dds::Reader<TrafficGraph, TrafficGraphPubSubType> graphs(p, core::kGraphTopic);
+  dds::Reader<ServiceStatus, ServiceStatusPubSubType> status(p, core::kStatusTopic);
+  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
+  std::atomic<int> legal_graphs = 0;
+  graphs.on_data([&] {
+    TrafficGraph g;
+    std::int64_t source_ns = 0;
+    while (graphs.take(g, source_ns)) legal_graphs += g.source_id() == "legal";
+  });
+  constexpr int kHostile = 8, kAgents = 5000, kTicks = 140;
+  auto frame = [](const std::string& id, int k, int agents, long long stride) {
+    AgentFrame f;
+    f.source_id(id);
+    f.stamp_ns(100'000'000LL * (k + 1));
+    f.sequence_number(static_cast<std::uint64_t>(k));
+    for (int g = 0; g < agents; ++g) {
+      Agent a;
+      a.id(static_cast<std::uint64_t>((g * stride) % agents + 1));
+      a.x_m(100.0 * (g / 3));
+      a.y_m(2.0 * (g % 3));
+      a.length_m(4.5);
+      a.width_m(1.8);
+      f.agents().push_back(a);
+    }
+    return f;
+  };
+  const double start_mb = rss_mb(graph);
+  auto next = Clock::now();
+  for (int k = 0; k < kTicks; ++k) {
+    AgentFrame legal = frame("legal", k, 20, 1);
+    writer.write(legal);
+    for (int s = 0; s < kHostile; ++s) {
+      AgentFrame f = frame("full-" + std::to_string(s), k, kAgents, 1 + (k * 37) % (kAgents - 1));
+      writer.write(f);
+    }
+    next += 100ms;
+    std::this_thread::sleep_until(next);
+  }
+  std::this_thread::sleep_for(1s);
+  const loadtest::ProcessUsage usage = usage_of(graph);
+  ServiceStatus st, last;
+  for (const auto until = Clock::now() + 5s; Clock::now() < until && last.service().empty();) {
+    status.wait(100ms);
+    while (status.take(st)) {
+      if (st.service() == "roadcast-graph") last = st;
+    }
+  }
+  std::filesystem::remove_all(work);
+  ASSERT_EQ(last.service(), "roadcast-graph") << "no status of the graph service came: its counts below would read 0";
+  EXPECT_TRUE(graph.running());
+  std::uint64_t evicted = 0;
+  for (const auto& e : last.events()) evicted += e.event() == "source_evicted_budget" ? e.count() : 0;
+  EXPECT_LE(last.tracked_agents(), 20'000u);
+  EXPECT_GE(evicted, 1u);
+  EXPECT_GE(legal_graphs.load(), kTicks * 9 / 10) << "the legal source lost its 10 Hz";
+  EXPECT_LT(usage.rss_mb - start_mb, 80.0) << "40,000 agents would be 120 MB";
+  std::cout << "[ measured ] roadcast-graph RSS " << start_mb << " MB at start, " << usage.rss_mb << " MB after " << kTicks << " frames of "
+            << kHostile << " sources of " << kAgents << " agents (peak " << usage.peak_rss_mb << " MB); holds " << last.sources()
+            << " sources, " << last.tracked_agents() << " agents; " << evicted << " sources let go; legal source " << legal_graphs.load()
+            << " of " << kTicks << " graphs\n";
+}
+
 std::string text_of(const std::filesystem::path& path) {
   std::ifstream f(path);
   std::stringstream s;

@@ -155,7 +155,7 @@ TEST(SourceTable, AtTheCapTheLeastRecentlyUsedSourceMakesRoom) {
 }
 
 // The state is the source's agents here: past the process's budget the least recently heard
-// sources go whole, never the one whose frame is in hand.
+// sources holding at least the mean share go whole, never the one whose frame is in hand.
 TEST(SourceTable, PastTheAgentBudgetTheLeastRecentlyHeardOtherSourcesGo) {
   config::SourceLimits limits;
   limits.set_max_tracked_agents_total(100);
@@ -178,6 +178,15 @@ TEST(SourceTable, PastTheAgentBudgetTheLeastRecentlyHeardOtherSourcesGo) {
   EXPECT_EQ(h.table.size(), 1u);
   EXPECT_EQ(h.events[ServiceEvent::kSourceEvictedBudget], 2u);
   EXPECT_EQ(h.last_event_source, "b");
+  // A small source heard longest ago beside big ones: a big one goes, the small one keeps its state.
+  Harness g(limits);
+  for (const auto& [id, agents] : std::vector<std::pair<std::string, int>>{{"small", 5}, {"big1", 50}, {"big2", 50}}) {
+    g.last = g.table.admit(id, 1, 0);
+    *g.last.state = agents;
+    g.table.enforce_agent_budget(id, agents_of);
+  }
+  EXPECT_EQ(g.last_event_source, "big1") << "not small, heard first but holding little";
+  EXPECT_EQ(g.table.size(), 2u);
 }
 
 TEST(SourceTable, OversizedIdsAreRefusedAndContentRefusalsChangeNothing) {
