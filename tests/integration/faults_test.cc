@@ -28,6 +28,7 @@
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "util/child_process.h"
 #include "util/percentile.h"
+#include "util/text_file.h"
 
 namespace roadcast {
 namespace {
@@ -504,7 +505,7 @@ TEST(Faults, ManyFullSourcesStayWithinTheProcessBudgetOfAgents) {
   const int domain = 98;
   const std::filesystem::path work = std::filesystem::temp_directory_path() / ("roadcast-budget-" + std::to_string(::getpid()));
   std::filesystem::create_directories(work);
-  std::ofstream(work / "graph.pbtxt") << "sources { max_tracked_agents_total: 20000 }\n";
+  util::write_text_file((work / "graph.pbtxt").string(), "sources { max_tracked_agents_total: 20000 }\n");
   ChildProcess graph(ROADCAST_SERVICE_DIR "/roadcast-graph",
                      {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE, "--config",
                       (work / "graph.pbtxt").string(), "--log-level", "warn"});
@@ -573,19 +574,12 @@ TEST(Faults, ManyFullSourcesStayWithinTheProcessBudgetOfAgents) {
             << " of " << kTicks << " graphs\n";
 }
 
-std::string text_of(const std::filesystem::path& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 // Waits up to `timeout` for `pattern` in the file; returns its first submatch ("" on timeout).
 std::string wait_for_line(const std::filesystem::path& path, const std::regex& pattern, std::chrono::seconds timeout) {
   const auto until = Clock::now() + timeout;
   std::smatch m;
   while (Clock::now() < until) {
-    const std::string text = text_of(path);
+    const std::string text = util::read_text_file(path.string());
     if (std::regex_search(text, m, pattern)) return m.size() > 1 ? m[1].str() : m[0].str();
     std::this_thread::sleep_for(50ms);
   }
@@ -609,12 +603,13 @@ TEST(Faults, HostileSourceIdsCannotGrowTheViewsMemory) {
       {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE, "--port", "0", "--log-level", "info"},
       work / "view.log", true);
   const std::string port = wait_for_line(work / "view.log", std::regex(R"(http://127\.0\.0\.1:(\d+)/)"), 20s);
-  ASSERT_FALSE(port.empty()) << text_of(work / "view.log");
+  ASSERT_FALSE(port.empty()) << util::read_text_file((work / "view.log").string());
   ChildProcess watcher(
       "/usr/bin/env",
       {"node", ROADCAST_SOURCE_DIR "/tests/node/view_watch.js", "ws://127.0.0.1:" + port, "15", (work / "watch.json").string()},
       work / "watch.log", true);
-  ASSERT_FALSE(wait_for_line(work / "watch.log", std::regex("subscribed"), 20s).empty()) << text_of(work / "watch.log");
+  ASSERT_FALSE(wait_for_line(work / "watch.log", std::regex("subscribed"), 20s).empty())
+      << util::read_text_file((work / "watch.log").string());
 
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
@@ -650,11 +645,11 @@ TEST(Faults, HostileSourceIdsCannotGrowTheViewsMemory) {
   }
   std::this_thread::sleep_for(1s);
   const loadtest::ProcessUsage usage = usage_of(view);
-  ASSERT_EQ(watcher.wait(30s), 0) << text_of(work / "watch.log");
+  ASSERT_EQ(watcher.wait(30s), 0) << util::read_text_file((work / "watch.log").string());
   view.signal(SIGTERM);
   EXPECT_EQ(view.wait(10s), 0);
-  const nlohmann::json watched = nlohmann::json::parse(text_of(work / "watch.json"));
-  const std::string log = text_of(work / "view.log");
+  const nlohmann::json watched = nlohmann::json::parse(util::read_text_file((work / "watch.json").string()));
+  const std::string log = util::read_text_file((work / "view.log").string());
   std::filesystem::remove_all(work);
 
   EXPECT_GE(watched["scenes_by_source"].value("legal", 0), 25) << watched.dump();
