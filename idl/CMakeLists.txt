@@ -30,7 +30,7 @@ set_target_properties(roadcast_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # DDS topic types: fastddsgen writes the C++ at build time, with -typeros2 so that each type is
 # registered under its ROS 2 name (roadcast_msgs::msg::dds_::AgentFrame_). Without -typeobject, on
-# purpose: type information breaks matching with other vendors (../shared/DDS-NOTES.md).
+# purpose: type information breaks matching with other vendors (docs/topics.md).
 # roadcast.idl: RoadCast's topics; autoware_perception.idl: the ROS 2 and Autoware types
 # roadcast-autoware publishes.
 set(dds_out ${CMAKE_CURRENT_BINARY_DIR}/roadcast_dds)

@@ -198,7 +198,7 @@ set_tests_properties(Interop.ViewRefusesOtherSitesAndBoundsWhatAClientCanMakeItH
 find_package(CycloneDDS QUIET)
 if(CycloneDDS_FOUND)
   # fastddsgen -typeros2 names each type as ROS 2 does (roadcast_msgs::msg::dds_::AgentFrame_); Cyclone
-  # takes a type's name from the IDL, so it builds from a copy laid out that way (../shared/DDS-NOTES.md).
+  # takes a type's name from the IDL, so it builds from a copy laid out that way (docs/topics.md, "Subscribing from your own program").
   file(READ ${PROJECT_SOURCE_DIR}/idl/roadcast.idl idl)
   string(REGEX MATCHALL "struct [A-Za-z]+ {" structs "${idl}")
   foreach(s IN LISTS structs)

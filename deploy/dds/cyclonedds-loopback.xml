@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Cyclone DDS on loopback only, for consumers built with Cyclone (CYCLONEDDS_URI=file://...).
-     Cyclone also multicasts out of the network interface by default (../shared/DDS-NOTES.md). -->
+     Cyclone also multicasts out of the network interface by default (docs/topics.md, "DDS profiles"). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>

@@ -2,7 +2,7 @@
 <!-- RoadCast's default DDS profile: loopback only. Every RoadCast program loads it explicitly and
      stops if it cannot (Fast DDS would otherwise fall back to defaults that multicast out of the
      network interface). Transport: UDPv4 bound to 127.0.0.1; discovery by unicast to 127.0.0.1
-     only. Buffers tuned per ../shared/DDS-NOTES.md.
+     only. Buffers tuned as docs/topics.md ("DDS profiles") says.
      No shared memory here, on purpose: a participant restarted after kill -9 reuses its
      predecessor's shared-memory port, and the others took 1.6 to 2.1 s (0.7 to 0.9 s with a
      100 ms port health check) to reach it again, against 0.06 to 0.26 s over UDP (faults_test);

@@ -3,7 +3,7 @@
      to 127.0.0.1, unicast discovery to 127.0.0.1, no shared memory) with DDS Security's builtin
      plugins: PKI-DH authentication, Access-Permissions access control, AES-GCM-GMAC crypto. What
      each topic gets (signed or encrypted) is the keystore's governance, who may do what its
-     permissions (roadcast-keystore, README "Security").
+     permissions (roadcast-keystore, docs/security.md, "Security").
      The files are not named here: a program given a keystore (its keystore flag, or
      ROADCAST_KEYSTORE) checks its identity's certificate, key, governance and permissions and adds
      them to this profile itself; a profile that names them, or a keystore with a profile that lacks

@@ -2,7 +2,7 @@
 <!-- OPT-IN deployment profile for a vehicle network of two computers, filled in for RoadCast's own
      test hosts (tests/integration/two_hosts_test.sh): host A at 10.77.0.1, which also runs the
      Fast DDS Discovery Server (fast-discovery-server -i 0 -l 10.77.0.1 -p 11811 -b: with its
-     backup, a restarted server still knows everyone; README, "More than one host"), and host B at
+     backup, a restarted server still knows everyone; docs/hosts.md, "More than one host"), and host B at
      10.77.0.2, joined by one link. Every program on either host loads this same file (an address
      whitelisted that a host does not have is ignored there).
      On a real vehicle: put each computer's address on the vehicle network in interfaceWhiteList

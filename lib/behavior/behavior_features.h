@@ -9,7 +9,7 @@
 //
 // theta' (either reading) is not among them: beside these it added nothing (synthetic held-out
 // weighted accuracy 0.917 without, 0.914 with, free flow; 0.956 and 0.955 dense) and alone it
-// scored 0.46 / 0.38, as the rule does; README, "Behavior". So the classifier needs rc/agents only.
+// scored 0.46 / 0.38, as the rule does; docs/method.md, "Behavior". So the classifier needs rc/agents only.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Per-source state that follows its sources and stays bounded (SourceLimits, README "Sources and
+// Per-source state that follows its sources and stays bounded (SourceLimits, docs/faults.md, "Sources and
 // their state"): a source whose sequence number goes back or whose stamp jumps by more than
 // max_stamp_jump_s is reset (state dropped, the sample starts it afresh); a stamp not after the
 // last one by less is refused (stamp_not_increasing) and changes nothing; a sequence number

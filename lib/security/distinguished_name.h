@@ -3,7 +3,7 @@
 // argument that makes it, and the RFC 2253 string the Access-Permissions plugin compares with
 // the permissions document's subject_name, character for character. RFC 2253 lists the
 // attributes in reverse ("CN=roadcast-graph,O=RoadCast"); with any other order or escaping the
-// participant is refused with no word of why (../shared/DDS-NOTES.md).
+// participant is refused with no word of why (measured with Fast DDS 2.9).
 #pragma once
 
 #include <string>

@@ -82,7 +82,7 @@ for _ in $(seq 100); do grep -q "listening on" "$work/tcpdump.log" && break; sle
 
 # The server keeps a backup of what it learnt in its folder, and a restarted server takes it up
 # again: without it the clients, which still hold the server as matched, never tell it again what
-# they had told it, and a newcomer met no one for the minute measured (README, "More than one host").
+# they had told it, and a newcomer met no one for the minute measured (docs/hosts.md, "More than one host").
 # Its transport is the shipped loopback profile with A's address added, as its comment tells a
 # vehicle to do: so the server listens on those two addresses alone.
 mkdir -p "$work/server"

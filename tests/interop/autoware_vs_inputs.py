@@ -1,6 +1,6 @@
 """roadcast-autoware's PredictedObjects, decoded from a recording by ROS 2's decoders, against the
 recorded rc/agents frame and rc/trajectory_forecast shards of the same stamp: field for field what
-the adapter is documented to publish (README, "Autoware"). Then the same check on a copy with one
+the adapter is documented to publish (docs/autoware.md, "Autoware"). Then the same check on a copy with one
 path position moved by 1 micrometre must fail. Then every sample roadcast-echo --json printed of
 the topic must be in the recording and equal, field for field (float32 fields as float32). Prints
 the adapter's added latency on the recorder's clock.

@@ -1,5 +1,5 @@
 // roadcast-keystore: makes and checks the DDS Security keystore of a RoadCast deployment (the
-// layout is in lib/security/keystore.h; the README's "Security" says how programs use it).
+// layout is in lib/security/keystore.h; docs/security.md, "Security" says how programs use it).
 #include <iostream>
 #include <string>
 #include <vector>
