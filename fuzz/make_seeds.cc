@@ -65,7 +65,8 @@ void write_recording_seeds(const fs::path& dir, const std::string& name, const c
   for (const bool ros2 : {true, false}) {
     mcap::WriterOptions options{
         ros2 ? "ros2" : "", "roadcast-fuzz-seeds", 4096,
-        !ros2 && mcap::compression_available(mcap::Compression::kZstd) ? mcap::Compression::kZstd : mcap::Compression::kNone};
+        !ros2 && mcap::compression_available(mcap::Compression::kZstd) ? mcap::Compression::kZstd : mcap::Compression::kNone,
+        true};  // seeds are made again on every run
     mcap::McapWriter w((dir / (name + (ros2 ? "-ros2.mcap" : "-native.mcap"))).string(), options);
     const std::uint16_t schema = w.add_schema({"roadcast_msgs/msg/AgentFrame", ros2 ? "ros2msg" : "omgidl", "int64 stamp_ns\n"});
     const std::uint16_t channel = w.add_channel({ros2 ? "/roadcast/agents" : core::kAgentsTopic, "cdr", schema, {}});
