@@ -76,7 +76,7 @@ roadcast_process_test(graph_service_test "" TIMEOUT 120)
 roadcast_process_test(pipeline_test roadcast_train TIMEOUT 120)
 roadcast_process_test(secured_test "" TIMEOUT 180)
 roadcast_process_test(health_test "" TIMEOUT 120)
-roadcast_process_test(qos_profiles_test "" TIMEOUT 120)
+roadcast_process_test(qos_profiles_test roadcast_loadtest TIMEOUT 120)
 # Alone: they compare latencies and gaps, which the other tests beside them on 2 cores would decide.
 roadcast_process_test(faults_test roadcast_loadtest TIMEOUT 180 RUN_SERIAL TRUE)
 

@@ -11,8 +11,8 @@
 
      A profile is whole: what it leaves out is Fast DDS's default, not the kind profile's (a reader's
      reliability is then best effort, and a writer's history keeps 1). Copy a kind profile to start
-     a topic's. Keep historyMemoryPolicy PREALLOCATED_WITH_REALLOC (Fast DDS's default): samples are of
-     unbounded size.
+     a topic's. Writers keep historyMemoryPolicy PREALLOCATED_WITH_REALLOC (Fast DDS's default):
+     samples are of unbounded size; readers are PREALLOCATED at their sample limit (below).
 
      A reader matches a writer only if the writer offers at least what the reader requests: a
      deadline at most as long, a liveliness lease at most as long, reliable for a reliable reader,
@@ -62,13 +62,26 @@
     </data_writer>
 
     <!-- Readers request no deadline and no liveliness (they match every writer); a reader that
-         requests a lease hears within it that a matched writer died (roadcast-echo's liveliness option). -->
+         requests a lease hears within it that a matched writer died (roadcast-echo's liveliness option).
+
+         Each reader drops a sample larger than its profile's roadcast.max_sample_mb (10^6 bytes)
+         before assembling it: Fast DDS refuses it at its first fragment, as its PREALLOCATED history
+         has payloads of that size only, and RoadCast counts it (oversized_sample on rc/status). A
+         data reader allows 64 MB: the largest sample of the defaults is a trajectory forecast or
+         Autoware's objects of 5,000 agents (about 26 and 55 MB); status readers allow 1 MB (a
+         status is about 2 KB). A payload is reserved at that size as a sample comes (allocated_samples
+         1), resident only as far as samples fill it. Without the property a PREALLOCATED history
+         would take fastddsgen's size (each sequence of 100 elements) and drop legal samples, so
+         RoadCast refuses that profile, and the property under any other memory policy. -->
     <data_reader profile_name="roadcast_data_reader">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
           <depth>32</depth>
         </historyQos>
+        <resourceLimitsQos>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability>
@@ -78,7 +91,77 @@
           <kind>VOLATILE</kind>
         </durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+      <propertiesPolicy>
+        <properties>
+          <property>
+            <name>roadcast.max_sample_mb</name>
+            <value>64</value>
+          </property>
+        </properties>
+      </propertiesPolicy>
+    </data_reader>
+
+    <!-- The services' inputs take tighter limits: rc/agents 8 MB (a frame of 5,000 agents, the
+         default ValidationConfig.max_agents, is 0.4 MB: 80 bytes an agent), rc/graph 16 MB (a graph
+         of 5,000 agents with k 64 and max_edges 20,000 is about 3 MB). A deployment that raises
+         max_agents raises these with it. -->
+    <data_reader profile_name="rc/agents">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>32</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+      <propertiesPolicy>
+        <properties>
+          <property>
+            <name>roadcast.max_sample_mb</name>
+            <value>8</value>
+          </property>
+        </properties>
+      </propertiesPolicy>
+    </data_reader>
+
+    <data_reader profile_name="rc/graph">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>32</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+      <propertiesPolicy>
+        <properties>
+          <property>
+            <name>roadcast.max_sample_mb</name>
+            <value>16</value>
+          </property>
+        </properties>
+      </propertiesPolicy>
     </data_reader>
 
     <!-- rc/trajectory_forecast's writer keeps the last 2: a forecast of 270 agents with 6 modes of
@@ -266,13 +349,20 @@
 
     <!-- Status readers keep the last 16 per instance: under ROS 2's naming the topic is unkeyed, one
          instance for all services, and that many keeps the statuses of several services that arrive
-         together (as at a monitor's start) until they are taken. -->
+         together (as at a monitor's start) until they are taken. They keep up to 256 instances
+         (services): Fast DDS's default of 10 left the eleventh service of a stack unheard. -->
     <data_reader profile_name="roadcast_status_reader">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
           <depth>16</depth>
         </historyQos>
+        <resourceLimitsQos>
+          <max_samples>4096</max_samples>
+          <max_instances>256</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability>
@@ -282,7 +372,15 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+      <propertiesPolicy>
+        <properties>
+          <property>
+            <name>roadcast.max_sample_mb</name>
+            <value>1</value>
+          </property>
+        </properties>
+      </propertiesPolicy>
     </data_reader>
   </profiles>
 </dds>

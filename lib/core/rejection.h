@@ -24,8 +24,9 @@ enum class RejectReason : std::uint8_t {
   kMalformedSample,    // a sample that does not convert (e.g. an array of the wrong length)
   kTooManyEdges,       // the frame's graph would pass the cost limit (GraphConfig.max_edges)
   kInternalError,      // processing threw: the sample is dropped and its source reset
+  kOversizedSample,    // over its reader's byte limit: Fast DDS dropped it before assembling it
 };
-inline constexpr int kRejectReasonCount = 13;
+inline constexpr int kRejectReasonCount = 14;
 
 std::string_view reject_reason_name(RejectReason r);
 

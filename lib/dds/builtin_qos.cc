@@ -1,6 +1,7 @@
 #include "dds/builtin_qos.h"
 
 #include "core/topic_names.h"
+#include "dds/reader_sample_limit.h"
 
 namespace roadcast::dds {
 
@@ -11,8 +12,11 @@ namespace {
 
 constexpr int kDataHistoryDepth = 32;
 constexpr int kStatusReaderDepth = 16;
+constexpr int kStatusReaderInstances = 256;
 constexpr double kLivelinessLease_s = 0.5;
 constexpr double kDataDeadline_s = 1.0;
+constexpr double kDataSampleLimit_mb = 64;
+constexpr double kStatusSampleLimit_mb = 1;
 
 template <typename Qos>
 Qos with(DurabilityQosPolicyKind durability, int depth) {
@@ -43,7 +47,14 @@ DataWriterQos builtin_writer_qos(TopicKind kind) {
 }
 
 DataReaderQos builtin_reader_qos(TopicKind kind) {
-  return with<DataReaderQos>(durability_of(kind), kind == TopicKind::kStatus ? kStatusReaderDepth : kDataHistoryDepth);
+  const bool status = kind == TopicKind::kStatus;
+  DataReaderQos qos = with<DataReaderQos>(durability_of(kind), status ? kStatusReaderDepth : kDataHistoryDepth);
+  if (status) {  // keyed by service and instance: Fast DDS's default keeps 10 instances
+    qos.resource_limits().max_instances = kStatusReaderInstances;
+    qos.resource_limits().max_samples_per_instance = kStatusReaderDepth;
+    qos.resource_limits().max_samples = kStatusReaderInstances * kStatusReaderDepth;
+  }
+  return limiting_samples_to(qos, status ? kStatusSampleLimit_mb : kDataSampleLimit_mb);
 }
 
 DataReaderQos requesting(DataReaderQos qos, double deadline_s, double liveliness_lease_s) {

@@ -15,8 +15,9 @@ enum class TopicKind { kData, kStatus };
 TopicKind topic_kind(const std::string& native_topic);
 
 // Data: reliable, volatile, keep last 32; writers offer AUTOMATIC liveliness with a 0.5 s lease
-// (asserted three times a lease) and a 1 s deadline. Status: reliable, transient local, writers
-// keeping their last 1 with the same liveliness and no deadline, readers their last 16.
+// (asserted three times a lease) and a 1 s deadline; readers drop a sample over 64 MB before it is
+// assembled (dds/reader_sample_limit.h). Status: reliable, transient local, writers keeping their
+// last 1 with the same liveliness and no deadline, readers their last 16 of each of up to 256 instances and samples up to 1 MB.
 eprosima::fastdds::dds::DataWriterQos builtin_writer_qos(TopicKind kind);
 eprosima::fastdds::dds::DataReaderQos builtin_reader_qos(TopicKind kind);
 

@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 
 #include "dds/dds_profile.h"
+#include "dds/fastdds_log.h"
+#include "dds/reader_sample_limit.h"
 #include "security/identity_credentials.h"
 #include "security/keystore_check.h"
 
@@ -15,6 +17,7 @@ using namespace eprosima::fastdds::dds;
 DdsParticipant::DdsParticipant(int domain_id, const std::string& profile_path, const ParticipantSecurity& security,
                                core::TopicNaming naming, const std::string& qos_profile_path)
     : naming_(naming) {
+  route_fastdds_log();
   DomainParticipantQos qos = load_dds_profile(profile_path, security.enabled());
   load_qos_profiles(qos_profile_path);
   auto* factory = DomainParticipantFactory::get_instance();
@@ -70,6 +73,22 @@ Topic* DdsParticipant::topic(const std::string& name, TopicDataType* type) {
   if (t == nullptr) throw std::runtime_error("cannot create DDS topic " + wire_name);
   topics_[name] = t;
   return t;
+}
+
+DataReader* DdsParticipant::create_reader(const std::string& name, TopicDataType* type, const DataReaderQos& qos) {
+  Topic* t = topic(name, type);
+  const std::optional<std::uint32_t> limit = max_sample_bytes(qos, "the reader on " + name);
+  TypeSupport registered = participant_->find_type(t->get_type_name());
+  // The reader's history takes its payload size from the type as the reader is made; the type is
+  // put back at once, as it must equal fastddsgen's for the type's other topics to register.
+  std::lock_guard lock(type_size_mutex_);
+  const std::uint32_t type_size = registered->m_typeSize;
+  if (limit) registered->m_typeSize = *limit;
+  DataReader* reader = subscriber_->create_datareader(t, qos);
+  registered->m_typeSize = type_size;
+  if (reader == nullptr) throw std::runtime_error("cannot create a DDS reader on " + name);
+  if (limit) spdlog::debug("{}: samples over {} bytes are dropped before they are assembled", name, *limit);
+  return reader;
 }
 
 }  // namespace roadcast::dds

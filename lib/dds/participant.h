@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,11 @@ class DdsParticipant {
   // registered on first use (without type information, which other vendors' DDS rejects; unkeyed
   // under ROS 2's naming).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TopicDataType* type);
+  // A reader on that topic (native name) with `qos`, its payloads sized by the QoS's sample limit
+  // (dds/reader_sample_limit.h: a sample over it is dropped before it is assembled); throws
+  // runtime::ConfigError when that limit is set wrong, std::runtime_error when Fast DDS refuses.
+  eprosima::fastdds::dds::DataReader* create_reader(const std::string& topic, eprosima::fastdds::dds::TopicDataType* type,
+                                                    const eprosima::fastdds::dds::DataReaderQos& qos);
   // From now on `on_writer` hears of every writer discovered on the domain (and of each leaving),
   // on Fast DDS's discovery thread. Once per participant; whatever it uses must outlive this.
   void on_writer_discovery(std::function<void(const DiscoveredWriter&)> on_writer);
@@ -68,6 +74,7 @@ class DdsParticipant {
   std::optional<std::string> certificate_expiring_;
   core::TopicNaming naming_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::mutex type_size_mutex_;  // a reader's creation sizes its type for a moment
   std::unique_ptr<WriterDiscoveryListener> discovery_;
 };
 
@@ -112,9 +119,7 @@ template <typename T, typename PubSubType>
 class Reader {
  public:
   Reader(DdsParticipant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
-      : subscriber_(p.subscriber()), reader_(subscriber_->create_datareader(p.topic(topic, new GuardedTypeSupport<PubSubType>()), qos)) {
-    if (reader_ == nullptr) throw std::runtime_error("cannot create a DDS reader on " + topic);
-  }
+      : subscriber_(p.subscriber()), reader_(p.create_reader(topic, new GuardedTypeSupport<PubSubType>(), qos)) {}
   // With the topic's QoS from the profiles.
   Reader(DdsParticipant& p, const std::string& topic) : Reader(p, topic, p.reader_qos(topic)) {}
   // Deletes the DataReader before its listener: Fast DDS may be inside a callback as the listener

@@ -5,9 +5,12 @@
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <spdlog/spdlog.h>
 
+#include "core/topic_names.h"
 #include "dds/profile_file_once.h"
+#include "dds/reader_sample_limit.h"
 #include "runtime/installed_paths.h"
 
 namespace roadcast::dds {
@@ -22,12 +25,31 @@ std::string default_qos_profile_path() {
   return runtime::data_file("dds/roadcast-qos.xml");
 }
 
+namespace {
+
+// The sample limits of the reader profiles RoadCast's own topics take, checked as the file is
+// loaded, before the participant joins (a profile for any other topic is checked as its reader is made).
+void check_reader_sample_limits(const std::string& path) {
+  using eprosima::fastrtps::xmlparser::XMLP_ret;
+  using eprosima::fastrtps::xmlparser::XMLProfileManager;
+  for (const char* name : {reader_profile(TopicKind::kData), reader_profile(TopicKind::kStatus), core::kAgentsTopic, core::kGraphTopic,
+                           core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic, core::kBehaviorTopic, core::kStatusTopic,
+                           core::kAutowareObjectsTopic, core::kLoadProbeTopic}) {
+    eprosima::fastrtps::SubscriberAttributes attributes;
+    if (XMLProfileManager::fillSubscriberAttributes(name, attributes, false) != XMLP_ret::XML_OK) continue;
+    max_sample_bytes(attributes.historyMemoryPolicy, attributes.properties, path + ": data_reader profile " + name);
+  }
+}
+
+}  // namespace
+
 void load_qos_profiles(const std::string& path) {
   load_profile_file_once("QoS profiles", path, [&] {
     if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": QoS profile file not found");
     if (eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error(path + ": QoS profile file does not parse (see the XMLPARSER errors above)");
     }
+    check_reader_sample_limits(path);
     spdlog::info("endpoint QoS from {}", path);
   });
 }

@@ -14,6 +14,7 @@
 #include "core/frame_validator.h"
 #include "core/latest_per_source.h"
 #include "core/service_event.h"
+#include "dds/fastdds_log.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
 #include "runtime/log_limiter.h"
@@ -70,6 +71,7 @@ void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status
   systemd.ready("serving");
   runtime::LogLimiter log;
   std::uint64_t undecodable_seen = 0;
+  std::uint64_t oversized_seen = 0;
   while (!runtime::stop_requested()) {
     if (std::optional<Item> sample = pending.take(std::chrono::milliseconds(100))) {
       const auto start = std::chrono::steady_clock::now();
@@ -91,6 +93,10 @@ void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status
                      runtime::LogLimiter::left_out(*left_out));
       }
       undecodable_seen = n;
+    }
+    if (const std::uint64_t n = oversized_samples(); n > oversized_seen) {  // logged as Fast DDS drops them (dds/fastdds_log.h)
+      counters.rejected(core::RejectReason::kOversizedSample, static_cast<std::int64_t>(n - oversized_seen));
+      oversized_seen = n;
     }
     housekeeping();
     status.tick();

@@ -495,6 +495,51 @@ TEST(Faults, KillRestartCyclesLeaveNoSharedMemoryBehind) {
   EXPECT_EQ(last->wait(5s), 0);
 }
 
+// This test's end of a graph service: a writer of rc/agents, the graphs of the source "legal"
+// counted as they come, and the service's statuses.
+class GraphServiceClient {
+ public:
+  explicit GraphServiceClient(int domain) : p_(domain, ROADCAST_DEFAULT_DDS_PROFILE) {
+    graphs_.on_data([this] {
+      ::roadcast_msgs::msg::TrafficGraph g;
+      while (graphs_.take(g)) legal_graphs_ += g.source_id() == "legal";
+    });
+  }
+  // Whether the service's reader matched within 30 s.
+  bool matched() { return dds::wait_for_matched(writer_, 1, 30s); }
+  void write(::roadcast_msgs::msg::AgentFrame& frame) { writer_.write(frame); }
+  int legal_graphs() const { return legal_graphs_.load(); }
+  // The latest status of roadcast-graph to come within 5 s; of no service when none came.
+  ::roadcast_msgs::msg::ServiceStatus last_status() {
+    ::roadcast_msgs::msg::ServiceStatus st, last;
+    for (const auto until = Clock::now() + 5s; Clock::now() < until && last.service().empty();) {
+      status_.wait(100ms);
+      while (status_.take(st)) {
+        if (st.service() == "roadcast-graph") last = st;
+      }
+    }
+    return last;
+  }
+  // The count of that reason (or event) on the status.
+  static std::uint64_t rejected(const ::roadcast_msgs::msg::ServiceStatus& st, const std::string& reason) {
+    std::uint64_t n = 0;
+    for (const auto& r : st.rejected()) n += r.reason() == reason ? r.count() : 0;
+    return n;
+  }
+  static std::uint64_t event(const ::roadcast_msgs::msg::ServiceStatus& st, const std::string& name) {
+    std::uint64_t n = 0;
+    for (const auto& e : st.events()) n += e.event() == name ? e.count() : 0;
+    return n;
+  }
+
+ private:
+  dds::DdsParticipant p_;
+  std::atomic<int> legal_graphs_ = 0;
+  dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> graphs_{p_, core::kGraphTopic};
+  dds::Reader<::roadcast_msgs::msg::ServiceStatus, ::roadcast_msgs::msg::ServiceStatusPubSubType> status_{p_, core::kStatusTopic};
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer_{p_, core::kAgentsTopic};
+};
+
 // Eight sources of 5,000 agents each (the frame limit), every frame grouping each agent with two it
 // has not met so that their neighbour memories would fill, against a graph service whose process
 // budget is 20,000 agents; a legal source of 20 agents at 10 Hz beside them. Without the budget
@@ -509,18 +554,9 @@ TEST(Faults, ManyFullSourcesStayWithinTheProcessBudgetOfAgents) {
   ChildProcess graph(ROADCAST_SERVICE_DIR "/roadcast-graph",
                      {"--domain", std::to_string(domain), "--dds-profile", ROADCAST_DEFAULT_DDS_PROFILE, "--config",
                       (work / "graph.pbtxt").string(), "--log-level", "warn"});
-  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  GraphServiceClient client(domain);
   using namespace ::roadcast_msgs::msg;
-  dds::Writer<AgentFrame, AgentFramePubSubType> writer(p, core::kAgentsTopic);
-  dds::Reader<TrafficGraph, TrafficGraphPubSubType> graphs(p, core::kGraphTopic);
-  dds::Reader<ServiceStatus, ServiceStatusPubSubType> status(p, core::kStatusTopic);
-  ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
-  std::atomic<int> legal_graphs = 0;
-  graphs.on_data([&] {
-    TrafficGraph g;
-    std::int64_t source_ns = 0;
-    while (graphs.take(g, source_ns)) legal_graphs += g.source_id() == "legal";
-  });
+  ASSERT_TRUE(client.matched());
   constexpr int kHostile = 8, kAgents = 5000, kTicks = 140;
   auto frame = [](const std::string& id, int k, int agents, long long stride) {
     AgentFrame f;
@@ -542,36 +578,93 @@ TEST(Faults, ManyFullSourcesStayWithinTheProcessBudgetOfAgents) {
   auto next = Clock::now();
   for (int k = 0; k < kTicks; ++k) {
     AgentFrame legal = frame("legal", k, 20, 1);
-    writer.write(legal);
+    client.write(legal);
     for (int s = 0; s < kHostile; ++s) {
       AgentFrame f = frame("full-" + std::to_string(s), k, kAgents, 1 + (k * 37) % (kAgents - 1));
-      writer.write(f);
+      client.write(f);
     }
     next += 100ms;
     std::this_thread::sleep_until(next);
   }
   std::this_thread::sleep_for(1s);
   const loadtest::ProcessUsage usage = usage_of(graph);
-  ServiceStatus st, last;
-  for (const auto until = Clock::now() + 5s; Clock::now() < until && last.service().empty();) {
-    status.wait(100ms);
-    while (status.take(st)) {
-      if (st.service() == "roadcast-graph") last = st;
-    }
-  }
+  const ServiceStatus last = client.last_status();
   std::filesystem::remove_all(work);
   ASSERT_EQ(last.service(), "roadcast-graph") << "no status of the graph service came: its counts below would read 0";
   EXPECT_TRUE(graph.running());
-  std::uint64_t evicted = 0;
-  for (const auto& e : last.events()) evicted += e.event() == "source_evicted_budget" ? e.count() : 0;
+  const std::uint64_t evicted = GraphServiceClient::event(last, "source_evicted_budget");
   EXPECT_LE(last.tracked_agents(), 20'000u);
   EXPECT_GE(evicted, 1u);
-  EXPECT_GE(legal_graphs.load(), kTicks * 9 / 10) << "the legal source lost its 10 Hz";
+  EXPECT_GE(client.legal_graphs(), kTicks * 9 / 10) << "the legal source lost its 10 Hz";
   EXPECT_LT(usage.rss_mb - start_mb, 80.0) << "40,000 agents would be 120 MB";
   std::cout << "[ measured ] roadcast-graph RSS " << start_mb << " MB at start, " << usage.rss_mb << " MB after " << kTicks << " frames of "
             << kHostile << " sources of " << kAgents << " agents (peak " << usage.peak_rss_mb << " MB); holds " << last.sources()
-            << " sources, " << last.tracked_agents() << " agents; " << evicted << " sources let go; legal source " << legal_graphs.load()
+            << " sources, " << last.tracked_agents() << " agents; " << evicted << " sources let go; legal source " << client.legal_graphs()
             << " of " << kTicks << " graphs\n";
+}
+
+// One rc/agents sample of 2.5 million agents (200 MB) from a raw writer, between legal frames of a
+// source at 10 Hz. Fast DDS assembles a fragmented sample in the reader's history before anything
+// of RoadCast sees it: without a byte limit the graph service's peak memory went from 22 to 594 MB
+// for it (then it was refused, too_many_agents). With the reader's limit (rc/agents: 8 MB in the
+// shipped QoS profiles) Fast DDS drops it at its first fragment: the service never holds it, counts
+// it (oversized_sample) and goes on serving the legal source.
+TEST(Faults, ASampleOverItsTopicsLimitIsDroppedBeforeItIsAssembled) {
+  const int domain = 3;
+  auto graph = start_service("graph", domain);
+  GraphServiceClient client(domain);
+  using namespace ::roadcast_msgs::msg;
+  ASSERT_TRUE(client.matched());
+  auto frame = [](const std::string& id, std::uint64_t k, int agents) {
+    AgentFrame f;
+    f.source_id(id);
+    f.stamp_ns(100'000'000LL * static_cast<long long>(k + 1));
+    f.sequence_number(k);
+    f.agents().resize(static_cast<std::size_t>(agents));
+    for (int g = 0; g < agents; ++g) {
+      Agent& a = f.agents()[static_cast<std::size_t>(g)];
+      a.id(static_cast<std::uint64_t>(g + 1));
+      a.x_m(10.0 * (g % 1000));
+      a.y_m(10.0 * (g / 1000));
+      a.length_m(4.5);
+      a.width_m(1.8);
+    }
+    return f;
+  };
+  constexpr int kLegalFrames = 40;
+  auto next = Clock::now();
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    AgentFrame f = frame("legal", k, 20);
+    client.write(f);
+    next += 100ms;
+    std::this_thread::sleep_until(next);
+  }
+  const double peak_before_mb = usage_of(*graph).peak_rss_mb;
+  {
+    AgentFrame huge = frame("huge", 0, 2'500'000);
+    client.write(huge);
+  }
+  next = Clock::now();
+  for (std::uint64_t k = 10; k < kLegalFrames; ++k) {
+    AgentFrame f = frame("legal", k, 20);
+    client.write(f);
+    next += 100ms;
+    std::this_thread::sleep_until(next);
+  }
+  std::this_thread::sleep_for(1s);
+  const loadtest::ProcessUsage usage = usage_of(*graph);
+  const ServiceStatus last = client.last_status();
+  ASSERT_EQ(last.service(), "roadcast-graph") << "no status of the graph service came: its counts below would read 0";
+  EXPECT_TRUE(graph->running());
+  const std::uint64_t oversized = GraphServiceClient::rejected(last, "oversized_sample");
+  const std::uint64_t too_many = GraphServiceClient::rejected(last, "too_many_agents");
+  EXPECT_EQ(oversized, 1u) << "the 200 MB sample is counted as dropped by the reader's limit";
+  EXPECT_EQ(too_many, 0u) << "the 200 MB sample reached the service whole";
+  EXPECT_LT(usage.peak_rss_mb - peak_before_mb, 50.0) << "the 200 MB sample was assembled in the service's memory";
+  EXPECT_GE(client.legal_graphs(), kLegalFrames * 9 / 10) << "the legal source was not served beside it";
+  std::cout << "[ measured ] roadcast-graph peak RSS " << peak_before_mb << " MB before a 200 MB rc/agents sample, " << usage.peak_rss_mb
+            << " MB after; " << oversized << " counted oversized_sample; legal source " << client.legal_graphs() << " of " << kLegalFrames
+            << " graphs\n";
 }
 
 // Waits up to `timeout` for `pattern` in the file; returns its first submatch ("" on timeout).

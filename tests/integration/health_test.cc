@@ -22,6 +22,7 @@
 #include "dds/agent_frame_conversion.h"
 #include "dds/builtin_qos.h"
 #include "dds/participant.h"
+#include "dds/reader_sample_limit.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "util/child_process.h"
 
@@ -287,7 +288,9 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
 
   dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
   dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(p, core::kAgentsTopic);
-  dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> graphs(p, core::kGraphTopic);
+  // Each graph is of 1.1 million edges, 18 MB: over rc/graph's reader limit, so this reader allows more.
+  dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> graphs(
+      p, core::kGraphTopic, dds::limiting_samples_to(p.reader_qos(core::kGraphTopic), 64));
   ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s));
   ASSERT_TRUE(dds::wait_for_matched(graphs, 1, 30s));
   const std::size_t before = messages.size();

@@ -1,22 +1,30 @@
 // Endpoint QoS from XML profiles: the shipped file is the built-in QoS, a deployment's file tunes a
-// running service's offered QoS without a rebuild, and a file that cannot be loaded stops a
-// program before it joins the domain.
+// running service's offered QoS without a rebuild, a file that cannot be loaded stops a program
+// before it joins the domain, and each reader's sample limit drops larger samples unassembled.
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
 #include "dds/builtin_qos.h"
+#include "dds/fastdds_log.h"
 #include "dds/participant.h"
 #include "dds/qos_profiles.h"
+#include "dds/reader_sample_limit.h"
+#include "loadtest/process_usage.h"
+#include "roadcast_dds/roadcastPubSubTypes.h"
+#include "runtime/config_check.h"
 #include "util/child_process.h"
 
 namespace roadcast {
@@ -26,7 +34,14 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-const std::vector<std::string> kDataTopics = {core::kAgentsTopic, core::kBehaviorTopic, core::kLoadProbeTopic};
+const std::vector<std::string> kDataTopics = {core::kBehaviorTopic, core::kLoadProbeTopic};
+
+// The built-in data reader's QoS with another sample limit (MB), as the services' inputs have.
+eprosima::fastdds::dds::DataReaderQos data_reader_limited_to(const std::string& mb) {
+  auto qos = dds::builtin_reader_qos(dds::TopicKind::kData);
+  *eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(qos.properties(), dds::kMaxSampleMbProperty) = mb;
+  return qos;
+}
 
 fs::path scratch_root() { return fs::temp_directory_path() / ("roadcast-qos-test-" + std::to_string(::getpid())); }
 
@@ -68,7 +83,8 @@ TEST(QosProfiles, TheShippedFileIsTheBuiltInQos) {
     EXPECT_TRUE(r == dds::builtin_reader_qos(kind)) << dds::reader_profile(kind) << " differs from the built-in reader QoS";
   }
   // ... and every topic's endpoints take them, but for the large samples' writers (the graph, the
-  // two forecasts, Autoware's objects), which keep their last 2 and are otherwise the data kind's.
+  // two forecasts, Autoware's objects), which keep their last 2 and are otherwise the data kind's,
+  // and the services' inputs' readers, which allow smaller samples.
   for (const auto& topic : kDataTopics) {
     EXPECT_TRUE(p.writer_qos(topic) == dds::builtin_writer_qos(dds::TopicKind::kData)) << topic;
     EXPECT_TRUE(p.reader_qos(topic) == dds::builtin_reader_qos(dds::TopicKind::kData)) << topic;
@@ -81,8 +97,13 @@ TEST(QosProfiles, TheShippedFileIsTheBuiltInQos) {
     expected.history().depth = 2;
     EXPECT_TRUE(p.writer_qos(topic) == expected) << topic << "'s writer";
     EXPECT_EQ(p.writer_qos(topic).history().depth, 2) << topic << "'s writer";
-    EXPECT_TRUE(p.reader_qos(topic) == dds::builtin_reader_qos(dds::TopicKind::kData)) << topic << "'s reader";
+    if (topic != core::kGraphTopic) {
+      EXPECT_TRUE(p.reader_qos(topic) == dds::builtin_reader_qos(dds::TopicKind::kData)) << topic << "'s reader";
+    }
   }
+  EXPECT_TRUE(p.writer_qos(core::kAgentsTopic) == dds::builtin_writer_qos(dds::TopicKind::kData));
+  EXPECT_TRUE(p.reader_qos(core::kAgentsTopic) == data_reader_limited_to("8"));
+  EXPECT_TRUE(p.reader_qos(core::kGraphTopic) == data_reader_limited_to("16"));
   // The values the README and the health contract promise.
   const auto data = dds::builtin_writer_qos(dds::TopicKind::kData);
   EXPECT_EQ(data.reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
@@ -91,6 +112,124 @@ TEST(QosProfiles, TheShippedFileIsTheBuiltInQos) {
   EXPECT_DOUBLE_EQ(data.deadline().period.to_ns() * 1e-9, 1.0);
   EXPECT_EQ(dds::builtin_writer_qos(dds::TopicKind::kStatus).durability().kind, eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(dds::builtin_reader_qos(dds::TopicKind::kStatus).history().depth, 16);
+  EXPECT_EQ(dds::max_sample_bytes(dds::builtin_reader_qos(dds::TopicKind::kData), "data"), 64'000'000u);
+  EXPECT_EQ(dds::max_sample_bytes(dds::builtin_reader_qos(dds::TopicKind::kStatus), "status"), 1'000'000u);
+  EXPECT_EQ(dds::max_sample_bytes(p.reader_qos(core::kAgentsTopic), "agents"), 8'000'000u);
+  EXPECT_EQ(dds::max_sample_bytes(p.reader_qos(core::kGraphTopic), "graph"), 16'000'000u);
+}
+
+// A writer and a reader of rc/agents in this process, on the shipped profiles, matched.
+class ReaderSampleLimit : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(dds::wait_for_matched(writer, 1, 30s)); }
+  dds::DdsParticipant p{4, ROADCAST_DEFAULT_DDS_PROFILE};
+  dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer{p, core::kAgentsTopic};
+  dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> reader{p, core::kAgentsTopic};
+};
+
+// A sample over its reader's limit never reaches the reader, and is counted; one just under it
+// arrives whole. rc/agents' reader allows 8 MB: 80 bytes an agent, plus the frame's header.
+TEST_F(ReaderSampleLimit, ASampleOverTheLimitIsDroppedAndCountedOneUnderItArrives) {
+  using namespace ::roadcast_msgs::msg;
+  auto frame = [](std::uint64_t sequence, std::size_t agents) {
+    AgentFrame f;
+    f.source_id("limit");
+    f.sequence_number(sequence);
+    f.agents().resize(agents);
+    return f;
+  };
+  const std::uint64_t before = dds::oversized_samples();
+  AgentFrame over = frame(1, 8'000'000 / 80), under = frame(2, 7'900'000 / 80), small = frame(3, 10);
+  for (AgentFrame* f : {&over, &under, &small}) ASSERT_TRUE(writer.write(*f));
+  std::vector<std::pair<std::uint64_t, std::size_t>> taken;  // sequence number, agents
+  for (const auto until = std::chrono::steady_clock::now() + 10s; std::chrono::steady_clock::now() < until && taken.size() < 2;) {
+    AgentFrame f;
+    if (reader.wait(100ms)) {
+      while (reader.take(f)) taken.emplace_back(f.sequence_number(), f.agents().size());
+    }
+  }
+  const std::vector<std::pair<std::uint64_t, std::size_t>> expected = {{2, 7'900'000 / 80}, {3, 10}};
+  EXPECT_EQ(taken, expected);
+  for (const auto until = std::chrono::steady_clock::now() + 5s;
+       dds::oversized_samples() == before && std::chrono::steady_clock::now() < until;) {
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_EQ(dds::oversized_samples() - before, 1u);
+}
+
+// A reader's payloads are of its limit's size (8 MB on rc/agents), but cost only what their samples
+// fill: a history of 32 small frames, left untaken, is a few MB, not 32 x 8 (glibc maps such
+// blocks zeroed or takes them fresh from the top of its heap, and either is resident only as written).
+TEST_F(ReaderSampleLimit, AFullHistoryCostsWhatItsSamplesFillNotItsLimit) {
+  using namespace ::roadcast_msgs::msg;
+  const double before_mb = loadtest::read_process_usage(::getpid())->rss_mb;
+  for (std::uint64_t k = 0; k < 32; ++k) {
+    AgentFrame f;
+    f.source_id("small");
+    f.sequence_number(k);
+    f.agents().resize(10);
+    ASSERT_TRUE(writer.write(f));
+  }
+  ASSERT_TRUE(writer.wait_for_acknowledgments(10s)) << "the reader holds all 32";
+  const double after_mb = loadtest::read_process_usage(::getpid())->rss_mb;
+  EXPECT_LT(after_mb - before_mb, 16.0) << "32 payloads of 8 MB were written through";
+  std::cout << "[ measured ] RSS " << before_mb << " MB before and " << after_mb << " MB after a reader's history of 32 small frames\n";
+  int taken = 0;
+  for (AgentFrame f; reader.take(f);) ++taken;
+  EXPECT_EQ(taken, 32);
+}
+
+TEST(ReaderSampleLimitParts, TheRefusalIsRecognisedInFastDdsLog) {
+  EXPECT_TRUE(dds::is_oversized_sample_refusal(
+      "RTPS_READER_HISTORY",
+      "Change payload size of '200000044' bytes is larger than the history payload size of '8000003' bytes and cannot be resized."));
+  EXPECT_FALSE(dds::is_oversized_sample_refusal("RTPS_READER_HISTORY", "The Writer GUID_t must be defined"));
+  EXPECT_FALSE(dds::is_oversized_sample_refusal("XMLPARSER", "is larger than the history payload size"));
+}
+
+TEST(ReaderSampleLimitParts, ALimitIsANumberOfMbUnderAPreallocatedHistory) {
+  using eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
+  using eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  auto properties = [](const std::string& mb) {
+    eprosima::fastrtps::rtps::PropertyPolicy policy;
+    policy.properties().emplace_back(dds::kMaxSampleMbProperty, mb);
+    return policy;
+  };
+  EXPECT_EQ(dds::max_sample_bytes(PREALLOCATED_MEMORY_MODE, properties("0.5"), "p"), 500'000u);
+  EXPECT_EQ(dds::max_sample_bytes(PREALLOCATED_MEMORY_MODE, properties("4000"), "p"), 4'000'000'000u);
+  EXPECT_EQ(dds::max_sample_bytes(PREALLOCATED_WITH_REALLOC_MEMORY_MODE, {}, "p"), std::nullopt);
+  for (const std::string bad : {"0", "-1", "4000.1", "nan", "inf", "", "8 MB", "8MB"}) {
+    EXPECT_THROW(dds::max_sample_bytes(PREALLOCATED_MEMORY_MODE, properties(bad), "p"), runtime::ConfigError) << bad;
+  }
+  EXPECT_THROW(dds::max_sample_bytes(PREALLOCATED_MEMORY_MODE, {}, "p"), runtime::ConfigError);
+  EXPECT_THROW(dds::max_sample_bytes(PREALLOCATED_WITH_REALLOC_MEMORY_MODE, properties("8"), "p"), runtime::ConfigError);
+}
+
+// rc/status is keyed by service and instance: a monitor's reader keeps up to 256 instances (Fast
+// DDS's default, 10, left the eleventh service of a stack unheard: a sharded deployment has more).
+TEST(QosProfiles, AStatusReaderHearsEveryServiceOfALargeStack) {
+  const int domain = 7;
+  dds::DdsParticipant p(domain, ROADCAST_DEFAULT_DDS_PROFILE);
+  using namespace ::roadcast_msgs::msg;
+  dds::Reader<ServiceStatus, ServiceStatusPubSubType> reader(p, core::kStatusTopic);
+  constexpr int kServices = 40;
+  std::vector<std::unique_ptr<dds::Writer<ServiceStatus, ServiceStatusPubSubType>>> writers;
+  for (int i = 0; i < kServices; ++i) {
+    writers.push_back(std::make_unique<dds::Writer<ServiceStatus, ServiceStatusPubSubType>>(p, core::kStatusTopic));
+    ASSERT_TRUE(dds::wait_for_matched(*writers.back(), 1, 30s));
+    ServiceStatus st;
+    st.service("roadcast-trajectory");
+    st.instance("worker-" + std::to_string(i));
+    ASSERT_TRUE(writers.back()->write(st));
+  }
+  std::set<std::string> heard;
+  for (const auto until = std::chrono::steady_clock::now() + 10s; heard.size() < kServices && std::chrono::steady_clock::now() < until;) {
+    ServiceStatus st;
+    if (reader.wait(100ms)) {
+      while (reader.take(st)) heard.insert(st.instance());
+    }
+  }
+  EXPECT_EQ(heard.size(), static_cast<std::size_t>(kServices));
 }
 
 // Fast DDS keeps the first profile of a name: a process takes one QoS file, and a second is refused.
@@ -184,6 +323,26 @@ TEST(QosProfiles, AFileThatCannotBeLoadedStopsTheProgramBeforeItJoins) {
   EXPECT_NE(broken_code, 0);
   EXPECT_NE(broken_said.find("broken.xml: QoS profile file does not parse"), std::string::npos) << broken_said;
   EXPECT_EQ(broken_said.find("roadcast-graph on domain"), std::string::npos) << "it must not have started serving: " << broken_said;
+
+  // A reader profile whose sample limit cannot apply: refused as a config is, before joining.
+  auto reader_profile = [&](const std::string& name, const std::string& policy, const std::string& property) {
+    return write_file(dir / (name + ".xml"), R"(<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
+    <data_reader profile_name="rc/agents"><historyMemoryPolicy>)" +
+                                                 policy + "</historyMemoryPolicy>" + property + "</data_reader></profiles></dds>");
+  };
+  const std::string limit_of = "<propertiesPolicy><properties><property><name>roadcast.max_sample_mb</name><value>";
+  for (const auto& [name, file, said] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"unlimited", reader_profile("unlimited", "PREALLOCATED", ""), "a PREALLOCATED history needs the property"},
+           {"unapplied",
+            reader_profile("unapplied", "PREALLOCATED_WITH_REALLOC", limit_of + "8</value></property></properties></propertiesPolicy>"),
+            "roadcast.max_sample_mb applies only to a PREALLOCATED historyMemoryPolicy"},
+           {"nonsense", reader_profile("nonsense", "PREALLOCATED", limit_of + "8 MB</value></property></properties></propertiesPolicy>"),
+            "roadcast.max_sample_mb = \"8 MB\": allowed a number of MB in (0, 4000]"}}) {
+    const auto [code, log] = graph_service_start(file, dir / (name + ".log"));
+    EXPECT_EQ(code, 78) << name << ": " << log;
+    EXPECT_NE(log.find(name + ".xml: data_reader profile rc/agents: " + said), std::string::npos) << log;
+    EXPECT_EQ(log.find("roadcast-graph on domain"), std::string::npos) << "it must not have started serving: " << log;
+  }
 }
 
 }  // namespace
