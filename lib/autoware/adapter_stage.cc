@@ -10,7 +10,8 @@ AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::Se
     : config_(config),
       events_(std::move(events)),
       validator_(core::validation_limits(config.validation())),
-      join_(config.max_pending_frames(), static_cast<std::int64_t>(config.max_wait_s() * 1e9), std::move(clock)),
+      join_(config.max_pending_frames(), config.sources().max_tracked_agents_total(), static_cast<std::int64_t>(config.max_wait_s() * 1e9),
+            std::move(clock)),
       builder_(config) {}
 
 bool AdapterStage::source_id_refused(const std::string& source_id, core::ValidationResult& validation) const {

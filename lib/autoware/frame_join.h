@@ -3,8 +3,9 @@
 // part per trajectory worker, shard_index of shard_count). A frame is complete, and handed out
 // once, when its agents and every shard are in. Parts are matched by (source_id, stamp_ns,
 // sequence_number). State is bounded by count (max_pending frames in all: a further one gives up
-// the oldest) and by the adapter's own clock (a frame incomplete max_wait after its first part is
-// given up), never by the stamps a source sends.
+// the oldest; max_agents in all their parts: past it the oldest others are given up, so a few
+// huge frames cannot hold what many small ones would not) and by the adapter's own clock (a frame
+// incomplete max_wait after its first part is given up), never by the stamps a source sends.
 #pragma once
 
 #include <cstdint>
@@ -33,7 +34,7 @@ enum class PartRefusal { kNone, kShardCountDiffers, kStepDiffers, kDuplicate };
 
 class FrameJoin {
  public:
-  FrameJoin(std::size_t max_pending, std::int64_t max_wait_ns, core::ReceiverClock clock = core::steady_now_ns);
+  FrameJoin(std::size_t max_pending, std::size_t max_agents, std::int64_t max_wait_ns, core::ReceiverClock clock = core::steady_now_ns);
 
   // The frame, when this part completes it.
   std::optional<JoinedFrame> add_agents(const std::string& source_id, core::Frame frame, PartRefusal& refusal);
@@ -61,8 +62,16 @@ class FrameJoin {
   };
   Pending& entry(const Key& key);
   std::optional<JoinedFrame> complete_if_ready(std::map<Key, Pending>::iterator it);
+  // The frame that arrived first, but `keep`'s.
+  std::map<Key, Pending>::iterator oldest_other_than(const Key* keep);
+  void erase(std::map<Key, Pending>::iterator it);
+  // Gives up the oldest frames other than `added`'s while the parts hold more than max_agents.
+  void keep_within_agent_budget(const Key& added);
+  static std::size_t agents_of(const Pending& p);
 
   std::size_t max_pending_;
+  std::size_t max_agents_;
+  std::size_t agents_ = 0;  // in every part waiting
   std::int64_t max_wait_ns_;
   core::ReceiverClock clock_;
   std::map<Key, Pending> pending_;

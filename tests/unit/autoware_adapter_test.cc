@@ -74,7 +74,7 @@ TEST(ObjectUuid, StablePerSourceAndAgentAndTheIdReadsBack) {
 }
 
 TEST(FrameJoin, AFrameIsHandedOutOnceItsAgentsAndEveryShardAreInInAnyOrder) {
-  FrameJoin join(8, 1000 * kMs);
+  FrameJoin join(8, 1000, 1000 * kMs);
   PartRefusal refusal;
   EXPECT_FALSE(join.add_forecast(part("s", 100, 1, 1, 2, {forecast_of(2, {})}), refusal));
   EXPECT_FALSE(join.add_agents("s", frame(100, 1, {agent(1, 0, 0), agent(2, 5, 0)}), refusal));
@@ -94,7 +94,7 @@ TEST(FrameJoin, AFrameIsHandedOutOnceItsAgentsAndEveryShardAreInInAnyOrder) {
 }
 
 TEST(FrameJoin, ADuplicatePartOrADisagreeingShardCountIsRefusedAndTheFrameKept) {
-  FrameJoin join(8, 1000 * kMs);
+  FrameJoin join(8, 1000, 1000 * kMs);
   PartRefusal refusal;
   join.add_forecast(part("s", 100, 1, 0, 2, {}), refusal);
   join.add_forecast(part("s", 100, 1, 0, 2, {}), refusal);
@@ -110,7 +110,7 @@ TEST(FrameJoin, ADuplicatePartOrADisagreeingShardCountIsRefusedAndTheFrameKept) 
 
 TEST(FrameJoin, BoundedByCountAndByTheAdaptersClockNotBySourceStamps) {
   std::int64_t now = 0;
-  FrameJoin join(3, 500 * kMs, [&] { return now; });
+  FrameJoin join(3, 1000, 500 * kMs, [&] { return now; });
   PartRefusal refusal;
   for (std::uint64_t i = 0; i < 5; ++i) {
     now = static_cast<std::int64_t>(i) * kMs;
@@ -134,13 +134,50 @@ TEST(FrameJoin, BoundedByCountAndByTheAdaptersClockNotBySourceStamps) {
 }
 
 TEST(FrameJoin, HeldCountsSourcesAndAgents) {
-  FrameJoin join(8, 1000 * kMs);
+  FrameJoin join(8, 1000, 1000 * kMs);
   PartRefusal refusal;
   join.add_agents("a", frame(1, 1, {agent(1, 0, 0), agent(2, 0, 0)}), refusal);
   join.add_agents("a", frame(2, 2, {agent(1, 0, 0)}), refusal);
   join.add_forecast(part("b", 1, 1, 0, 2, {forecast_of(9, {})}), refusal);
   EXPECT_EQ(join.held().sources, 2u);
   EXPECT_EQ(join.held().agents, 4u);
+}
+
+// Past the agent budget the oldest other frames go, whichever part they wait for, so a few huge
+// frames hold no more than many small ones; the frame that crossed it is kept, and completes.
+TEST(FrameJoin, BoundedByTheAgentsItsPartsHold) {
+  std::int64_t now = 0;
+  FrameJoin join(8, 10, 1000 * kMs, [&] { return now; });
+  PartRefusal refusal;
+  auto agents = [](int n) {
+    std::vector<core::Agent> v;
+    for (int i = 0; i < n; ++i) v.push_back(agent(static_cast<core::AgentId>(i + 1), i, 0));
+    return v;
+  };
+  auto forecasts = [](int n) {
+    std::vector<forecast::AgentForecast> v;
+    for (int i = 0; i < n; ++i) v.push_back(forecast_of(static_cast<core::AgentId>(i + 1), {}));
+    return v;
+  };
+  join.add_agents("a", frame(1, 1, agents(4)), refusal);
+  now = 1;
+  join.add_forecast(part("b", 1, 1, 0, 2, forecasts(4)), refusal);
+  EXPECT_EQ(join.held().agents, 8u);
+  EXPECT_EQ(join.gave_up(), 0u);
+  now = 2;
+  join.add_agents("c", frame(1, 1, agents(6)), refusal);  // 14: a's frame, the oldest, goes
+  EXPECT_EQ(join.gave_up(), 1u);
+  EXPECT_EQ(join.pending(), 2u);
+  EXPECT_EQ(join.held().agents, 10u);
+  now = 3;
+  join.add_agents("b", frame(1, 1, agents(12)), refusal);  // 22: c's frame goes, and b's stays over the budget alone
+  EXPECT_EQ(join.gave_up(), 2u);
+  EXPECT_EQ(join.held().agents, 16u);
+  const auto joined = join.add_forecast(part("b", 1, 1, 1, 2, forecasts(8)), refusal);
+  ASSERT_TRUE(joined);
+  EXPECT_EQ(joined->frame.agents.size(), 12u);
+  EXPECT_EQ(join.pending(), 0u);
+  EXPECT_EQ(join.held().agents, 0u);
 }
 
 config::AutowareAdapterConfig adapter_config() { return {}; }
