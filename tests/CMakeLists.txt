@@ -93,6 +93,10 @@ add_test(NAME Format.EverySourceFileFollowsClangFormat COMMAND ${PROJECT_SOURCE_
 # lib/dds includes Fast DDS, and the README's layout lists them in that order.
 add_test(NAME Layout.EveryModuleIncludesOnlyTheModulesBelowIt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/layering_test.sh ${PROJECT_SOURCE_DIR})
 
+# Every relative link of the README and the guides leads somewhere in the repository (none leaves
+# it), and every lib/ file named in them or in a comment exists.
+add_test(NAME Docs.EveryLinkAndNamedFileResolves COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/doc_references_test.py ${PROJECT_SOURCE_DIR})
+
 # Every shipped profile is well-formed XML: Fast DDS's parser forgives what other XML tools refuse
 # (a double hyphen inside a comment, as three of them had).
 add_test(NAME Profiles.EveryShippedXmlFileIsWellFormed COMMAND xmllint --noout ${ROADCAST_DATA_PROFILES})

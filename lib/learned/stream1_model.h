@@ -45,7 +45,7 @@ class Stream1Model {
   // What the inputs and outputs are scaled by (train::fit_normalization fits it to training samples).
   void set_normalization(const Stream1Normalization& normalization);
   void set_normalization_from(const Stream1Model& other);
-  // Per future step, the factor on every mode's sigmas (learned/sigma_calibration.h); 1 until set.
+  // Per future step, the factor on every mode's sigmas (train/sigma_calibration.h); 1 until set.
   void set_sigma_scale(const Eigen::VectorXd& scale);
   Eigen::VectorXd sigma_scale() const { return log_sigma_scale_.array().exp(); }
 

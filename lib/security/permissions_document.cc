@@ -13,7 +13,7 @@
 namespace roadcast::security {
 namespace {
 
-// Each topic under both namings (dds/topic_names.h): a grant of rc/behavior is one of
+// Each topic under both namings (core/topic_names.h): a grant of rc/behavior is one of
 // rt/roadcast/behavior too, so that one keystore serves a pipeline of either.
 std::string topics_rule(const char* element, const std::vector<std::string>& topics) {
   if (topics.empty()) return "";

@@ -5,7 +5,7 @@
 // a model trained by the same recipe (same steps, same validation selection) on the other folds
 // is scored on the fold's windows, so every training window is scored once by a model that never
 // trained on its file; the squared Mahalanobis distances of all folds are pooled into one factor
-// per step (learned/sigma_calibration.h), applied to the model trained on every training scene.
+// per step (train/sigma_calibration.h), applied to the model trained on every training scene.
 // The fold models train on (N - 1) / N of the scenes, so the factor leans a little wide.
 #pragma once
 

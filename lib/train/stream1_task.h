@@ -45,7 +45,7 @@ class Stream1Task : public TrainingTask {
   std::string selected_by() const override { return training_.select_best_by; }
   model::ModelFile to_file() override { return model_.to_file(); }
   void restore(const model::ModelFile& file) override;
-  // With calibrate_sigma: the sigma scale per step (learned/sigma_calibration.h) on the validation samples.
+  // With calibrate_sigma: the sigma scale per step (train/sigma_calibration.h) on the validation samples.
   std::vector<std::string> calibrate(model::ModelFile& best) override;
 
   // The loss of a batch, with the regularizer when enabled (what training minimises after the warm-up).
