@@ -4,8 +4,9 @@
 - each relative link of the README, CHANGELOG.md and docs/*.md leads to a file or folder of the
   repository, and a #fragment to a heading of the Markdown file it names (GitHub's anchors);
 - no link leaves the repository (an address with a scheme is a dead end in a vehicle's clone);
-- each `module/file.h` (or .cc) named in those files, or in a comment of lib/, services/, tools/,
-  tests/ or fuzz/, is a file of lib/ (or of the build's generated headers: roadcast_dds/, *.pb.h).
+- each `module/file.h` (or .cc) named in the README, the guides or a comment of lib/, services/,
+  tools/, tests/ or fuzz/ is a file of lib/ (or of the build's generated headers: roadcast_dds/,
+  *.pb.h); CHANGELOG.md may name files that are gone.
 
     doc_references_test.py SOURCE_DIR
 """
@@ -64,7 +65,8 @@ for doc in docs:
     for lineno, line in enumerate(doc.read_text(encoding="utf-8").splitlines(), 1):
         if line.startswith("```"):
             in_code = not in_code
-        check_lib_names(doc, lineno, line)
+        if doc.name != "CHANGELOG.md":
+            check_lib_names(doc, lineno, line)
         if in_code:
             continue
         for target in LINK.findall(line):
