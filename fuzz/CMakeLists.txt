@@ -11,7 +11,7 @@ target_link_libraries(roadcast-fuzz-seeds PRIVATE roadcast_fuzz_pipeline CLI11::
 set(seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 if(NOT ROADCAST_FUZZ AND ROADCAST_BUILD_TESTS)
   add_test(NAME Fuzz.Seeds COMMAND roadcast-fuzz-seeds ${seeds} --source ${PROJECT_SOURCE_DIR})
-  set_tests_properties(Fuzz.Seeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
+  set_tests_properties(Fuzz.Seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS fuzz)
 endif()
 
 # name: the target (fuzz_<name>); the rest: its sources and compile definitions.
@@ -27,7 +27,7 @@ function(roadcast_fuzz_target name)
     if(ROADCAST_BUILD_TESTS)
       add_test(NAME Fuzz.${name}.RegressionsAndSeeds
                COMMAND fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${seeds}/${name})
-      set_tests_properties(Fuzz.${name}.RegressionsAndSeeds PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300)
+      set_tests_properties(Fuzz.${name}.RegressionsAndSeeds PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300 LABELS fuzz)
     endif()
   endif()
 endfunction()

@@ -8,7 +8,7 @@ function(roadcast_test name)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ROADCAST_SHARED_DATA="${ROADCAST_SHARED_DATA}"
                                              ROADCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
 roadcast_test(core_test roadcast_core)
@@ -69,7 +69,7 @@ function(roadcast_process_test name libraries)
     ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>"
     ROADCAST_VIEW_TOOL="$<TARGET_FILE:roadcast-view>")
   add_dependencies(${name} ${roadcast_programs})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS process ${ARGN})
 endfunction()
 
 roadcast_process_test(graph_service_test "" TIMEOUT 120)
@@ -226,3 +226,9 @@ if(CycloneDDS_FOUND)
 else()
   message(WARNING "Cyclone DDS not found: the interop test is not built (tools/setup-deps.sh installs it)")
 endif()
+
+# Labels, so that a part runs alone: unit (the libraries, in seconds), process (the programs over
+# DDS), system (scripts: the demo, install, package, two hosts, interop, checks of the tree);
+# fuzz (fuzz/CMakeLists.txt): the fuzz targets on their regressions and seeds.
+get_property(roadcast_system_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${roadcast_system_tests} PROPERTIES LABELS system)

@@ -4,18 +4,6 @@
 
 namespace roadcast::data {
 
-std::string_view driver_style_name(DriverStyle s) {
-  switch (s) {
-    case DriverStyle::kAggressive:
-      return "aggressive";
-    case DriverStyle::kNormal:
-      return "normal";
-    case DriverStyle::kConservative:
-      return "conservative";
-  }
-  return "invalid";
-}
-
 config::DriverStyleParameters style_parameters(DriverStyle s, const config::SyntheticConfig& config) {
   // Built-in defaults in text format; the normal style is the schema's own defaults.
   static constexpr const char* kAggressive =

@@ -2,15 +2,12 @@
 #pragma once
 
 #include <cstdint>
-#include <string_view>
 
 #include "synthetic_config.pb.h"
 
 namespace roadcast::data {
 
 enum class DriverStyle : std::uint8_t { kAggressive = 0, kNormal = 1, kConservative = 2 };
-
-std::string_view driver_style_name(DriverStyle s);
 
 // The style's parameters: built-in defaults (below) overridden by whatever fields the config sets.
 //   aggressive:   speed x1.25, headway 0.8 s, accel 2.0, decel 3.0, gap 1.5 m, politeness 0.1, threshold 0.1

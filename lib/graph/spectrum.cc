@@ -112,15 +112,6 @@ Eigen::MatrixXd Spectrum::agent_eigenvalues(int n) const {
   return out;
 }
 
-Eigen::VectorXd Spectrum::agent_fiedler(int n) const {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
-  for (const ComponentSpectrum& c : components) {
-    if (c.eigenvectors.cols() < 2) continue;
-    for (std::size_t r = 0; r < c.rows.size(); ++r) out[c.rows[r]] = c.eigenvectors(static_cast<Eigen::Index>(r), 1);
-  }
-  return out;
-}
-
 Spectrum::Global Spectrum::smallest(int n) const {
   std::vector<std::tuple<double, int, int>> pairs;  // (value, component, index)
   for (std::size_t ci = 0; ci < components.size(); ++ci) {

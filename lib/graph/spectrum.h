@@ -46,9 +46,6 @@ struct Spectrum {
   Eigen::MatrixXd agent_embedding(int n) const;
   // n x k: per agent, its component's eigenvalues, zero-padded likewise.
   Eigen::MatrixXd agent_eigenvalues(int n) const;
-  // Fiedler value of each agent's component in the Fiedler vector of that component (0 for a lone
-  // agent): the 1-D quantity the spectral-cluster regularizer clusters on.
-  Eigen::VectorXd agent_fiedler(int n) const;
 
   // The k smallest eigenpairs of the whole L (what rc/graph carries): the union of the components'
   // pairs, ordered by eigenvalue, ties by component order then index. Exact, since no component

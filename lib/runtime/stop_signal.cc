@@ -22,6 +22,5 @@ void install_stop_signal_handlers() {
 }
 
 bool stop_requested() { return g_stop.load(); }
-void request_stop() { g_stop.store(true); }
 
 }  // namespace roadcast::runtime

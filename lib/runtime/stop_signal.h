@@ -6,6 +6,5 @@ namespace roadcast::runtime {
 // Installs the handlers (idempotent). After it, the signals set the flag instead of killing.
 void install_stop_signal_handlers();
 bool stop_requested();
-void request_stop();
 
 }  // namespace roadcast::runtime

@@ -18,8 +18,6 @@ class SystemdNotifier {
   // From the processing loop: pings the watchdog when half its period has passed.
   void loop_alive();
   void stopping();
-  // The watchdog period systemd asked for; zero when there is none.
-  std::chrono::microseconds watchdog_period() const { return period_; }
 
  private:
   std::chrono::microseconds period_{0};
