@@ -20,6 +20,9 @@ inline constexpr const char* kStatusTopic = "rc/status";
 inline constexpr const char* kAutowareObjectsTopic = "rt/perception/object_recognition/objects";
 // roadcast-loadtest's bare floor (LoadProbe), on the data topics' QoS.
 inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
+// Every topic above, for what must hold of each (their QoS profiles are checked at load).
+inline constexpr const char* kTopics[] = {kAgentsTopic,   kGraphTopic,  kSpectrumForecastTopic, kTrajectoryForecastTopic,
+                                          kBehaviorTopic, kStatusTopic, kAutowareObjectsTopic,  kLoadProbeTopic};
 
 // How the topics are named on the wire. Native: rc/<name>. ROS 2: rt/roadcast/<name>, the DDS
 // topic of the ROS 2 topic /roadcast/<name> (ROS 2 reads only topics under rt/), with every

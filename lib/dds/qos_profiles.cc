@@ -2,7 +2,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <stdexcept>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
@@ -32,9 +34,9 @@ namespace {
 void check_reader_sample_limits(const std::string& path) {
   using eprosima::fastrtps::xmlparser::XMLP_ret;
   using eprosima::fastrtps::xmlparser::XMLProfileManager;
-  for (const char* name : {reader_profile(TopicKind::kData), reader_profile(TopicKind::kStatus), core::kAgentsTopic, core::kGraphTopic,
-                           core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic, core::kBehaviorTopic, core::kStatusTopic,
-                           core::kAutowareObjectsTopic, core::kLoadProbeTopic}) {
+  std::vector<std::string> profiles = {reader_profile(TopicKind::kData), reader_profile(TopicKind::kStatus)};
+  profiles.insert(profiles.end(), std::begin(core::kTopics), std::end(core::kTopics));
+  for (const std::string& name : profiles) {
     eprosima::fastrtps::SubscriberAttributes attributes;
     if (XMLProfileManager::fillSubscriberAttributes(name, attributes, false) != XMLP_ret::XML_OK) continue;
     max_sample_bytes(attributes.historyMemoryPolicy, attributes.properties, path + ": data_reader profile " + name);
