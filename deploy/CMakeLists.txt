@@ -1,6 +1,6 @@
 # What `cmake --install` puts where (GNU's layout under the prefix): the programs in bin/; the
 # services' configs in etc/roadcast/ (/etc/roadcast for the prefix /usr); the DDS profiles,
-# models and the training yardstick in share/roadcast/, the systemd units there too (in
+# models, the topic types' IDL for other vendors and the training yardstick in share/roadcast/, the systemd units there too (in
 # /lib/systemd/system for the prefix /usr); a manual page per program in share/man/man1/; the
 # copyright and the changelog in share/doc/roadcast/.
 # The programs find the share/roadcast/ files relative to themselves (runtime/installed_paths.h).
@@ -45,6 +45,7 @@ file(GLOB configs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/*.pbtxt)
 set(ROADCAST_CONFIGS ${configs} PARENT_SCOPE)  # the package marks them conffiles (package.cmake)
 install(FILES ${ROADCAST_DATA_PROFILES} DESTINATION ${ROADCAST_INSTALL_DATADIR}/dds)
 install(FILES ${ROADCAST_DATA_MODELS} DESTINATION ${ROADCAST_INSTALL_DATADIR}/models)
+install(FILES ${ROADCAST_VENDOR_IDL} DESTINATION ${ROADCAST_INSTALL_DATADIR}/idl)
 # Run by roadcast-loadtest through python3, so not an executable of the package.
 install(FILES ${ROADCAST_DATA_YARDSTICK} DESTINATION ${ROADCAST_INSTALL_DATADIR}/train)
 # Debian's places for a package's documents: its copyright, and its changelog compressed as

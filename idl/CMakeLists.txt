@@ -50,6 +50,18 @@ target_include_directories(roadcast_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(roadcast_idl PUBLIC fastrtps fastcdr)
 target_compile_options(roadcast_idl PRIVATE -w)
 
+# roadcast.idl in ROS 2's DDS layout for other vendors' IDL compilers (vendor_idl.cmake), staged
+# where the build tree keeps the installed data (share/roadcast/idl/) and installed from there.
+set(ROADCAST_VENDOR_IDL ${ROADCAST_BUILD_DATADIR}/idl/roadcast.idl PARENT_SCOPE)
+add_custom_command(
+  OUTPUT ${ROADCAST_BUILD_DATADIR}/idl/roadcast.idl
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl -DOUT=${ROADCAST_BUILD_DATADIR}/idl/roadcast.idl
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/vendor_idl.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/roadcast.idl ${CMAKE_CURRENT_SOURCE_DIR}/vendor_idl.cmake
+  COMMENT "roadcast.idl in ROS 2's DDS layout"
+  VERBATIM)
+add_custom_target(roadcast_vendor_idl ALL DEPENDS ${ROADCAST_BUILD_DATADIR}/idl/roadcast.idl)
+
 # The .msg files (ros2/roadcast_msgs and the packages of ros2/interfaces) and the IDL files as
 # text in the binaries, for the schemas of MCAP recordings.
 file(GLOB msg_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/ros2/roadcast_msgs/msg ${PROJECT_SOURCE_DIR}/ros2/interfaces/*/msg)

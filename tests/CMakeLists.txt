@@ -69,7 +69,7 @@ function(roadcast_process_test name libraries)
     ROADCAST_LOADTEST_TOOL="$<TARGET_FILE:roadcast-loadtest>"
     ROADCAST_VIEW_TOOL="$<TARGET_FILE:roadcast-view>")
   add_dependencies(${name} ${roadcast_programs})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS process ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration ${ARGN})
 endfunction()
 
 roadcast_process_test(graph_service_test "" TIMEOUT 120)
@@ -91,6 +91,7 @@ add_test(NAME Format.EverySourceFileFollowsClangFormat COMMAND ${PROJECT_SOURCE_
 
 # lib/'s layers: each module includes only those lib/CMakeLists.txt defines before it, only
 # lib/dds includes Fast DDS, and the README's layout lists them in that order.
+add_test(NAME Build.SetupInstallsOnlyWhatIsMissingAndNothingWhenTold COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/setup_deps_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME Layout.EveryModuleIncludesOnlyTheModulesBelowIt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/layering_test.sh ${PROJECT_SOURCE_DIR})
 
 # Every relative link of the README and the guides leads somewhere in the repository (none leaves
@@ -198,37 +199,24 @@ add_test(NAME Interop.ViewRefusesOtherSitesAndBoundsWhatAClientCanMakeItHold
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/view_guard_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:roadcast-view>)
 set_tests_properties(Interop.ViewRefusesOtherSitesAndBoundsWhatAClientCanMakeItHold PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
-# Interop with another vendor: a Cyclone DDS consumer built from the same IDL.
+# Interop with another vendor: a Cyclone DDS consumer built, by docs/topics.md's commands, from the
+# IDL RoadCast installs for other vendors.
 find_package(CycloneDDS QUIET)
 if(CycloneDDS_FOUND)
-  # fastddsgen -typeros2 names each type as ROS 2 does (roadcast_msgs::msg::dds_::AgentFrame_); Cyclone
-  # takes a type's name from the IDL, so it builds from a copy laid out that way (docs/topics.md, "Subscribing from your own program").
-  file(READ ${PROJECT_SOURCE_DIR}/idl/roadcast.idl idl)
-  string(REGEX MATCHALL "struct [A-Za-z]+ {" structs "${idl}")
-  foreach(s IN LISTS structs)
-    string(REGEX REPLACE "struct ([A-Za-z]+) {" "\\1" name "${s}")
-    string(REPLACE "struct ${name} {" "struct ${name}_ {" idl "${idl}")
-    string(REPLACE "sequence<${name}>" "sequence<${name}_>" idl "${idl}")
-  endforeach()
-  string(REPLACE "module msg {" "module msg { module dds_ {" idl "${idl}")
-  string(REPLACE "};  // module msg" "}; };  // module msg" idl "${idl}")
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cyclone_idl/roadcast.idl "${idl}")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/idl/roadcast.idl)
-  idlc_generate(TARGET roadcast_cyclone_types FILES ${CMAKE_CURRENT_BINARY_DIR}/cyclone_idl/roadcast.idl WARNINGS no-implicit-extensibility)
-  add_executable(cyclone_subscriber interop/cyclone_subscriber.c)
-  target_link_libraries(cyclone_subscriber PRIVATE roadcast_cyclone_types CycloneDDS::ddsc)
   # Under the packet guard: Cyclone's loopback config must keep it on loopback too.
   add_test(NAME Interop.CycloneConsumerReadsRoadCastTopics
            COMMAND ${guard} 72 ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_interop.sh ${PROJECT_SOURCE_DIR}
-                   $<TARGET_FILE_DIR:roadcast-graph> $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:cyclone_subscriber>
+                   $<TARGET_FILE_DIR:roadcast-graph> $<TARGET_FILE:roadcast-replay> ${ROADCAST_VENDOR_IDL}
                    $<TARGET_FILE:roadcast-echo> $<TARGET_FILE:roadcast-keystore>)
   set_tests_properties(Interop.CycloneConsumerReadsRoadCastTopics PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 else()
   message(WARNING "Cyclone DDS not found: the interop test is not built (tools/setup-deps.sh installs it)")
 endif()
 
-# Labels, so that a part runs alone: unit (the libraries, in seconds), process (the programs over
-# DDS), system (scripts: the demo, install, package, two hosts, interop, checks of the tree);
-# fuzz (fuzz/CMakeLists.txt): the fuzz targets on their regressions and seeds.
+# Labels, so that a part runs alone: unit (the libraries, in seconds), integration (the programs
+# over DDS), system (scripts: the demo, install, two hosts, interop, checks of the tree), package
+# (the Debian package in a booted root, minutes); fuzz (fuzz/CMakeLists.txt): the fuzz targets on
+# their regressions and seeds.
 get_property(roadcast_system_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${roadcast_system_tests} PROPERTIES LABELS system)
+set_tests_properties(Package.TheDebInstallsRunsAndPurgesCleanInABootedDebianRoot PROPERTIES LABELS package)

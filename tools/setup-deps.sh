@@ -3,7 +3,8 @@
 # the Debian packages named as arguments (the load test's PyTorch yardstick, say); then the npm
 # packages the tests check RoadCast's outputs with (tests/node/package-lock.json) into
 # tests/node/node_modules. Idempotent and non-interactive; needs root (or sudo) only when
-# something must be installed.
+# something must be installed. ROADCAST_NO_SETUP=1 installs nothing: what is missing is named and
+# the caller goes on (a machine provisioned otherwise; the build then says what it lacks).
 set -euo pipefail
 node_dir="$(cd "$(dirname "$0")/../tests/node" && pwd)"
 
@@ -39,6 +40,10 @@ for p in "${packages[@]}"; do
 done
 # Node.js and npm from Debian unless a node with npm is there already (another packaging of it).
 command -v node >/dev/null && command -v npm >/dev/null || missing+=(nodejs npm)
+if [ "${ROADCAST_NO_SETUP:-0}" = 1 ]; then
+  [ ${#missing[@]} -eq 0 ] || echo "setup-deps: ROADCAST_NO_SETUP=1, so not installing the missing ${missing[*]}" >&2
+  exit 0
+fi
 if [ ${#missing[@]} -eq 0 ]; then
   install_node_packages
   exit 0

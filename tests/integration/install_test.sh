@@ -21,7 +21,7 @@ for f in bin/roadcast-graph bin/roadcast-trajectory bin/roadcast-spectral bin/ro
          share/roadcast/models/stream1-synthetic.rcmodel share/roadcast/models/stream2-synthetic.rcmodel \
          share/roadcast/models/behavior-synthetic.rcmodel share/roadcast/systemd/roadcast-service@.service \
          share/roadcast/systemd/roadcast.target share/roadcast/systemd/roadcast-discovery-server.service \
-         share/roadcast/train/pytorch_yardstick.py; do
+         share/roadcast/train/pytorch_yardstick.py share/roadcast/idl/roadcast.idl; do
   [ -s "$prefix/$f" ] || { echo "not installed: $f"; fail=1; }
 done
 grep -qx "ExecStart=$prefix/bin/roadcast-%i --domain \${ROADCAST_DOMAIN} --config $prefix/etc/roadcast/%i.pbtxt" \

@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Interop: RoadCast (Fast DDS) publishes, a consumer built with Cyclone DDS from idl/roadcast.idl
-# subscribes, on loopback. rc/agents straight from the replay, rc/behavior from the services.
+# Interop: RoadCast (Fast DDS) publishes, a consumer built with Cyclone DDS subscribes, on loopback.
+# The consumer is built as docs/topics.md tells a user to, from the IDL for other vendors that the
+# build stages in share/roadcast/idl/ and installs. rc/agents straight from the replay, rc/behavior from the services.
 # Then the same pipeline under DDS Security: the Cyclone consumer, without credentials, receives
 # nothing over the whole replay while a secured roadcast-echo gets its samples. Then under ROS 2's
 # topic naming: Cyclone reads rt/roadcast/trajectory_forecast.
 set -u
-root=$1 services=$2 replay=$3 subscriber=$4 echo_tool=$5 keystore_tool=$6
+root=$1 services=$2 replay=$3 vendor_idl=$4 echo_tool=$5 keystore_tool=$6
 domain=72
 export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
 work=$(mktemp -d)
 pids=()
 trap 'kill -TERM "${pids[@]}" 2>/dev/null; wait 2>/dev/null; rm -rf "$work"' EXIT
+cp "$root/tests/interop/cyclone_subscriber.c" "$work/my_reader.c"
+(cd "$work" && idlc -Wno-implicit-extensibility "$vendor_idl" && cc my_reader.c roadcast.c -lddsc -o my_reader) ||
+  { echo "the reader does not build from $vendor_idl by the documented commands"; exit 1; }
+subscriber=$work/my_reader
 for s in graph spectral behavior; do
   "$services/roadcast-$s" --domain $domain --log-level warn & pids+=($!)
 done

@@ -1,5 +1,5 @@
-/* A consumer built with another vendor's DDS (Cyclone DDS, C API) from idl/roadcast.idl (in the layout
- * that gives its types ROS 2's names, tests/CMakeLists.txt): it subscribes to the agents, behavior
+/* A consumer built with another vendor's DDS (Cyclone DDS, C API) from the IDL RoadCast installs for
+ * other vendors (share/roadcast/idl/roadcast.idl, made by idl/vendor_idl.cmake): it subscribes to the agents, behavior
  * or trajectory forecast topic under either naming (rc/agents, rt/roadcast/agents, ...), prints one
  * line per sample and exits 0 after `count` samples, 1 on timeout.
  * Usage: cyclone_subscriber TOPIC DOMAIN COUNT TIMEOUT_S */
