@@ -5,13 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include "data/synthetic_scene.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/cdr_bytes.h"
 #include "fuzz_check.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "steps/agent_frame_conversion.h"
 
 namespace roadcast::fuzz {
 namespace {
@@ -245,7 +245,7 @@ const core::Scene& small_synthetic_scene() {
 void Pipeline::replay(const core::Scene& scene) {
   for (const core::Frame& f : scene.frames) {
     advance(scene.step_ns);
-    agents(dds::to_agent_frame(scene.name, f));
+    agents(steps::to_agent_frame(scene.name, f));
   }
 }
 

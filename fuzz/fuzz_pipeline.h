@@ -1,4 +1,4 @@
-// The services' sample steps (dds/service_steps.h), by default with their default configs and
+// The services' sample steps (steps/graph_step.h and the others), by default with their default configs and
 // shipped models, chained as the topics chain them (roadcast-behavior both ways: the learned
 // classifier on rc/agents, the rule on rc/spectrum_forecast; roadcast-autoware on rc/agents and
 // the trajectory forecasts; roadcast-view on the input samples and the graphs: what it draws of the
@@ -12,11 +12,16 @@
 #include <memory>
 
 #include "core/scene.h"
-#include "dds/service_steps.h"
-#include "dds/view_step.h"
 #include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcast.h"
 #include "runtime/service_counters.h"
+#include "steps/autoware_step.h"
+#include "steps/behavior_step.h"
+#include "steps/graph_step.h"
+#include "steps/learned_behavior_step.h"
+#include "steps/spectral_step.h"
+#include "steps/trajectory_step.h"
+#include "steps/view_step.h"
 
 namespace roadcast::fuzz {
 
@@ -66,13 +71,13 @@ class Pipeline {
   std::int64_t now_ns_ = 1'000'000'000;
   std::uint32_t published_modes_;  // the trajectory config's: 0 publishes every mode
   runtime::ServiceCounters counters_;
-  dds::GraphStep graph_;
-  dds::TrajectoryStep trajectory_;
-  dds::SpectralStep spectral_;
-  dds::BehaviorStep behavior_;
-  dds::LearnedBehaviorStep learned_behavior_;
-  dds::AutowareStep autoware_;
-  dds::ViewStep view_;
+  steps::GraphStep graph_;
+  steps::TrajectoryStep trajectory_;
+  steps::SpectralStep spectral_;
+  steps::BehaviorStep behavior_;
+  steps::LearnedBehaviorStep learned_behavior_;
+  steps::AutowareStep autoware_;
+  steps::ViewStep view_;
 };
 
 }  // namespace roadcast::fuzz

@@ -20,15 +20,14 @@
 #include "core/topic_names.h"
 #include "data/dataset_format.h"
 #include "data/dataset_reader.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/cdr_bytes.h"
-#include "dds/service_steps.h"
 #include "fuzz_pipeline.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "mcap/mcap_writer.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/service_counters.h"
+#include "steps/agent_frame_conversion.h"
 
 namespace roadcast::fuzz {
 namespace {
@@ -74,7 +73,7 @@ void write_recording_seeds(const fs::path& dir, const std::string& name, const c
       core::Frame frame = scene.frames[i];
       if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
       const std::string cdr =
-          dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(dds::to_agent_frame(name, frame));
+          dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(steps::to_agent_frame(name, frame));
       const auto t = static_cast<std::uint64_t>(frame.stamp_ns);
       w.write_message(channel, static_cast<std::uint32_t>(i + 1), t, t, reinterpret_cast<const std::uint8_t*>(cdr.data()), cdr.size());
     }
@@ -86,17 +85,17 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
   runtime::ServiceCounters counters;
   std::int64_t now_ns = 0;
   auto clock = [&now_ns] { return now_ns; };
-  dds::GraphStep graph(config::GraphServiceConfig(), counters, clock);
-  dds::SpectralStep spectral(config::SpectralServiceConfig(), learned::make_spectrum_predictor(config::SpectralServiceConfig()), counters,
-                             clock);
-  dds::TrajectoryStep trajectory(config::TrajectoryServiceConfig(), learned::make_trajectory_predictor(config::TrajectoryServiceConfig()),
-                                 counters, clock);
+  steps::GraphStep graph(config::GraphServiceConfig(), counters, clock);
+  steps::SpectralStep spectral(config::SpectralServiceConfig(), learned::make_spectrum_predictor(config::SpectralServiceConfig()), counters,
+                               clock);
+  steps::TrajectoryStep trajectory(config::TrajectoryServiceConfig(), learned::make_trajectory_predictor(config::TrajectoryServiceConfig()),
+                                   counters, clock);
   std::string agents, graphs, spectra, forecasts;
   for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
     now_ns += kRecordAdvance * 10'000'000LL;
     core::Frame frame = scene.frames[i];
     if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
-    const ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame(name, frame);
+    const ::roadcast_msgs::msg::AgentFrame a = steps::to_agent_frame(name, frame);
     add_record(agents, dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(a));
     ::roadcast_msgs::msg::TrajectoryForecast t;
     if (trajectory.process(a, t)) {

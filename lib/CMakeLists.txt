@@ -7,6 +7,15 @@ function(roadcast_module name)
   target_include_directories(roadcast_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(roadcast_${name} PUBLIC ${ARGN})
 endfunction()
+# A module built as several libraries, roadcast_<module>_<part>, one per call, of the SOURCES of
+# its folder named (each .cc in one part): a program links the parts it runs, none of the others.
+function(roadcast_module_part module part)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LINKS")
+  list(TRANSFORM arg_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${module}/)
+  add_library(roadcast_${module}_${part} STATIC ${arg_SOURCES})
+  target_include_directories(roadcast_${module}_${part} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(roadcast_${module}_${part} PUBLIC ${arg_LINKS})
+endfunction()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
@@ -52,7 +61,7 @@ roadcast_module(view roadcast_core roadcast_util roadcast_forecast roadcast_beha
 # Formats and transports.
 # MCAP files, written and read from the specification (mcap.dev/spec); zstd chunks when Debian's
 # libzstd is there (optional), CRC32 from zlib.
-roadcast_module(mcap ZLIB::ZLIB fmt::fmt spdlog::spdlog)
+roadcast_module(mcap roadcast_core ZLIB::ZLIB fmt::fmt spdlog::spdlog)
 if(ZSTD_FOUND)
   target_link_libraries(roadcast_mcap PUBLIC PkgConfig::ZSTD)
   target_compile_definitions(roadcast_mcap PRIVATE ROADCAST_HAVE_ZSTD)
@@ -67,8 +76,25 @@ target_include_directories(roadcast_websocket SYSTEM PRIVATE ${WEBSOCKETPP_INCLU
 target_compile_definitions(roadcast_websocket PRIVATE ASIO_STANDALONE)
 # DDS Security's documents and keystore, free of DDS: the plugins read what it writes.
 roadcast_module(security roadcast_runtime roadcast_util fmt::fmt)
-# The DDS glue: the only module that includes Fast DDS.
-roadcast_module(dds roadcast_runtime roadcast_autoware roadcast_view roadcast_mcap roadcast_graph roadcast_forecast roadcast_behavior roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+# The transport, the only module that includes Fast DDS: profiles, QoS, participants, typed
+# readers and writers, the guarded type support, rc/status and the service loop.
+roadcast_module(dds roadcast_runtime roadcast_security roadcast_idl CLI11::CLI11 spdlog::spdlog)
+# The programs' glue above the transport, free of Fast DDS but for the types fastddsgen makes:
+# each service's step (its samples converted, admitted into its stage, the output built, every
+# refusal and event counted), roadcast-view's, the samples as JSON, recorded rc/agents frames.
+roadcast_module_part(steps frames SOURCES agent_frame_conversion.cc LINKS roadcast_core roadcast_idl)
+roadcast_module_part(steps graph SOURCES graph_conversion.cc graph_step.cc LINKS roadcast_steps_frames roadcast_graph roadcast_runtime)
+roadcast_module_part(steps trajectory SOURCES trajectory_conversion.cc trajectory_step.cc
+                     LINKS roadcast_steps_frames roadcast_forecast roadcast_runtime)
+roadcast_module_part(steps spectral SOURCES spectrum_conversion.cc spectral_step.cc LINKS roadcast_forecast roadcast_runtime roadcast_idl)
+roadcast_module_part(steps behavior SOURCES behavior_conversion.cc behavior_step.cc learned_behavior_step.cc
+                     LINKS roadcast_steps_frames roadcast_steps_spectral roadcast_behavior roadcast_runtime)
+roadcast_module_part(steps autoware SOURCES predicted_objects_message.cc autoware_step.cc
+                     LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_autoware roadcast_runtime)
+roadcast_module_part(steps view SOURCES view_conversion.cc view_step.cc
+                     LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_view roadcast_behavior roadcast_runtime)
+roadcast_module_part(steps json SOURCES sample_json.cc LINKS roadcast_idl nlohmann_json::nlohmann_json fmt::fmt)
+roadcast_module_part(steps recording SOURCES recorded_agent_frames.cc LINKS roadcast_steps_frames roadcast_dds roadcast_mcap)
 
 # What only the tools link: the readers and the simulator, training, evaluation, the reports.
 roadcast_module(data roadcast_core Eigen3::Eigen)

@@ -18,13 +18,20 @@ function(roadcast_link_closure target out)
   set(${out} ${closure} PARENT_SCOPE)
 endfunction()
 
+# Each service links the transport, its own step and, where it runs a learned model, inference:
+# no stage of another service, nothing of the tools (Build.TheServicesLinkOnlyWhatTheyRun).
+set(graph_links roadcast_steps_graph)
+set(trajectory_links roadcast_steps_trajectory roadcast_learned)
+set(spectral_links roadcast_steps_spectral roadcast_learned)
+set(behavior_links roadcast_steps_behavior roadcast_learned)
+set(autoware_links roadcast_steps_autoware)
 set(closures "")
 foreach(service graph trajectory spectral behavior autoware)
   add_executable(roadcast-${service} ${service}/main.cc)
-  target_link_libraries(roadcast-${service} PRIVATE roadcast_dds roadcast_learned)
+  target_link_libraries(roadcast-${service} PRIVATE roadcast_dds ${${service}_links})
   roadcast_link_closure(roadcast-${service} closure)
   list(JOIN closure " " closure)
   string(APPEND closures "roadcast-${service}: ${closure}\n")
 endforeach()
-# Build.TheServicesLinkInferenceOnly reads it.
+# Build.TheServicesLinkOnlyWhatTheyRun reads it.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/link_closure.txt "${closures}")

@@ -47,17 +47,18 @@ roadcast_test(stream2_test roadcast_train)
 roadcast_test(eval_test roadcast_eval)
 roadcast_test(train_test roadcast_train)
 roadcast_test(loadtest_test roadcast_loadtest)
-roadcast_test(dds_conversion_test roadcast_dds)
-roadcast_test(view_step_test roadcast_dds)
+roadcast_test(dds_transport_test roadcast_dds)
+roadcast_test(dds_conversion_test roadcast_steps_spectral roadcast_steps_trajectory roadcast_steps_autoware)
+roadcast_test(view_step_test roadcast_steps_view)
 roadcast_test(ros2_messages_test)
 
 # Multi-process tests: the built services and tools driven over DDS on loopback. Each gets the
 # profiles' paths and every program's (ROADCAST_SERVICE_DIR for the four services), links the
-# DDS glue, the data module and ARGN, and is discovered with the test properties given after it.
+# transport, the agent frames' conversion, the data module and ARGN, and is discovered with the test properties given after it.
 set(roadcast_programs roadcast-graph roadcast-trajectory roadcast-spectral roadcast-behavior roadcast-replay roadcast-echo roadcast-loadtest roadcast-record roadcast-view)
 function(roadcast_process_test name libraries)
   add_executable(${name} integration/${name}.cc)
-  target_link_libraries(${name} PRIVATE roadcast_dds roadcast_data ${libraries} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE roadcast_dds roadcast_steps_frames roadcast_data ${libraries} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ROADCAST_DEFAULT_DDS_PROFILE="${ROADCAST_DEFAULT_DDS_PROFILE}"
     ROADCAST_SECURE_DDS_PROFILE="${ROADCAST_SECURE_DDS_PROFILE}"
@@ -72,8 +73,8 @@ function(roadcast_process_test name libraries)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration ${ARGN})
 endfunction()
 
-roadcast_process_test(graph_service_test "" TIMEOUT 120)
-roadcast_process_test(pipeline_test roadcast_train TIMEOUT 120)
+roadcast_process_test(graph_service_test roadcast_graph TIMEOUT 120)
+roadcast_process_test(pipeline_test "roadcast_train;roadcast_steps_graph;roadcast_steps_spectral" TIMEOUT 120)
 roadcast_process_test(secured_test "" TIMEOUT 180)
 roadcast_process_test(health_test "" TIMEOUT 120)
 roadcast_process_test(qos_profiles_test roadcast_loadtest TIMEOUT 120)
@@ -92,7 +93,7 @@ add_test(NAME Format.EverySourceFileFollowsClangFormat COMMAND ${PROJECT_SOURCE_
 # lib/'s layers: each module includes only those lib/CMakeLists.txt defines before it, only
 # lib/dds includes Fast DDS, and the README's layout lists them in that order.
 add_test(NAME Build.SetupInstallsOnlyWhatIsMissingAndNothingWhenTold COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/setup_deps_test.sh ${PROJECT_SOURCE_DIR})
-add_test(NAME Layout.EveryModuleIncludesOnlyTheModulesBelowIt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/layering_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME Layout.EveryModuleIncludesOnlyWhatItLinksBelowIt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/layering_test.py ${PROJECT_SOURCE_DIR})
 
 # Every relative link of the README and the guides leads somewhere in the repository (none leaves
 # it), and every lib/ file named in them or in a comment exists.
@@ -145,8 +146,8 @@ set_tests_properties(Build.TheProgramsUseNoInstructionBeyondTheirTarget PROPERTI
 
 # The services link inference only (roadcast_learned): not the training code, the readers and
 # the simulator, the evaluation, the reports or k-means, by their link lines and their symbols.
-add_test(NAME Build.TheServicesLinkInferenceOnly
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/inference_only_test.sh ${PROJECT_BINARY_DIR}/services/link_closure.txt
+add_test(NAME Build.TheServicesLinkOnlyWhatTheyRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/link_closure_test.sh ${PROJECT_BINARY_DIR}/services/link_closure.txt
                  $<TARGET_FILE:roadcast-train>
                  $<TARGET_FILE:roadcast-graph> $<TARGET_FILE:roadcast-trajectory> $<TARGET_FILE:roadcast-spectral>
                  $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware>)
@@ -168,7 +169,7 @@ set_tests_properties(Tools.LoadTestRunsOneCaseAndStopsEverything PROPERTIES TIME
 # ROS 2's decoders (npm, installed by tools/setup-deps.sh) read every topic type as RoadCast's
 # writers serialize it, by the message package's .msg files.
 add_executable(ros2_cdr_samples interop/ros2_cdr_samples.cc)
-target_link_libraries(ros2_cdr_samples PRIVATE roadcast_dds)
+target_link_libraries(ros2_cdr_samples PRIVATE roadcast_dds roadcast_steps_autoware)
 add_test(NAME Interop.Ros2DecodersReadEveryTopicTypeByTheMessagePackage
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/ros2_decode_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ros2_cdr_samples>)
 set_tests_properties(Interop.Ros2DecodersReadEveryTopicTypeByTheMessagePackage PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)

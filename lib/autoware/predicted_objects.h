@@ -1,5 +1,5 @@
 // What roadcast-autoware publishes for one frame, in Autoware's terms
-// (autoware_perception_msgs/msg/PredictedObjects), free of DDS: lib/dds/predicted_objects_message
+// (autoware_perception_msgs/msg/PredictedObjects), free of DDS: steps/predicted_objects_message.h
 // copies it into the message field for field. Positions in the source's world frame (header
 // frame_id), z = 0; headings about z, counter-clockwise from x.
 #pragma once

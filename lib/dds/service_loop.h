@@ -125,7 +125,8 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, runtime::Servi
   serve_pending<T>(*pending, status, counters, on_sample, housekeeping, undecodable_count<PubSubType>);
 }
 
-// serve() for a stage of one input topic and one output topic: `step.process(sample, out)` fills
+// serve() for a stage of one input topic and one output topic (a step of lib/steps):
+// `step.process(sample, out)` fills
 // `out` when the sample makes an output, which is then written (a write that fails is counted,
 // write_failed); `step.housekeeping()` is serve()'s housekeeping.
 template <typename T, typename PubSubType, typename Out, typename OutPubSubType, typename Step>
@@ -141,28 +142,5 @@ void serve_step(Reader<T, PubSubType>& input, Writer<Out, OutPubSubType>& output
       },
       [&] { step.housekeeping(); });
 }
-
-// Counts every refusal and logs one line per reason a second (runtime::LogLimiter).
-class RefusalLog {
- public:
-  explicit RefusalLog(runtime::ServiceCounters& counters) : counters_(counters) {}
-  void record(const std::string& source_id, std::uint64_t sequence, core::RejectReason reason, const std::string& what);
-  void record(const std::string& source_id, std::uint64_t sequence, const core::ValidationResult& validation);
-
- private:
-  runtime::ServiceCounters& counters_;
-  runtime::LogLimiter log_;
-};
-
-// The stages' event sink: counts every event and logs one line per event a second.
-class EventLog {
- public:
-  explicit EventLog(runtime::ServiceCounters& counters) : counters_(counters) {}
-  core::ServiceEventSink sink();
-
- private:
-  runtime::ServiceCounters& counters_;
-  runtime::LogLimiter log_;
-};
 
 }  // namespace roadcast::dds

@@ -9,7 +9,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
-#include "mcap/offered_qos.h"
+#include "core/offered_qos.h"
 
 namespace roadcast::dds {
 
@@ -17,7 +17,7 @@ struct DiscoveredWriter {
   std::string guid;
   std::string wire_topic;  // as on the wire: rc/agents, rt/roadcast/agents, ...
   std::string type_name;
-  mcap::OfferedQos qos;
+  core::OfferedQos qos;
   bool removed = false;  // the writer left (or its participant did)
 };
 

@@ -4,21 +4,14 @@
 // depth are not discovered over DDS: they are written as rmw's "unknown" (3) and 0, as rosbag2 does.
 #pragma once
 
-#include <limits>
 #include <string>
 #include <vector>
 
+#include "core/offered_qos.h"
+
 namespace roadcast::mcap {
 
-struct OfferedQos {
-  bool reliable = true;
-  bool transient_local = false;
-  bool liveliness_manual_by_topic = false;  // false: automatic
-  // Durations in seconds; infinity where the writer offers none.
-  double deadline_s = std::numeric_limits<double>::infinity();
-  double lifespan_s = std::numeric_limits<double>::infinity();
-  double liveliness_lease_s = std::numeric_limits<double>::infinity();
-};
+using core::OfferedQos;
 
 std::string offered_qos_profiles_yaml(const std::vector<OfferedQos>& writers);
 

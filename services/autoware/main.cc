@@ -9,11 +9,11 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "dds/service_steps.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/config_check.h"
 #include "runtime/program_setup.h"
+#include "steps/autoware_step.h"
 
 namespace roadcast {
 namespace {
@@ -46,7 +46,7 @@ int run(int argc, char** argv) {
     check_output_topic(config, cli.config_origin());
     const dds::CommonOptions& common = cli.common();
     runtime::ServiceCounters counters;
-    dds::AutowareStep step(config, counters);
+    steps::AutowareStep step(config, counters);
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, core::kAgentsTopic);

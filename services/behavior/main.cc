@@ -7,10 +7,11 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "dds/service_steps.h"
 #include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
+#include "steps/behavior_step.h"
+#include "steps/learned_behavior_step.h"
 
 namespace roadcast {
 namespace {
@@ -41,8 +42,8 @@ int run(int argc, char** argv) {
     runtime::ServiceCounters counters;
     const bool learned = config.method() == config::BehaviorServiceConfig::LEARNED;
     // Loaded before joining the domain: a missing or foreign model stops the service here.
-    std::optional<dds::LearnedBehaviorStep> learned_step;
-    std::optional<dds::BehaviorStep> rule_step;
+    std::optional<steps::LearnedBehaviorStep> learned_step;
+    std::optional<steps::BehaviorStep> rule_step;
     std::string method, input_topic;
     if (learned) {
       learned::LoadedBehaviorModel loaded = learned::load_behavior_model(config, cli.config_dir());

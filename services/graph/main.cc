@@ -5,9 +5,9 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "dds/service_steps.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
+#include "steps/graph_step.h"
 
 namespace roadcast {
 namespace {
@@ -24,7 +24,7 @@ int run(int argc, char** argv) {
     const config::GraphServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     runtime::ServiceCounters counters;
-    dds::GraphStep step(config, counters);
+    steps::GraphStep step(config, counters);
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> input(participant, core::kAgentsTopic);

@@ -6,10 +6,10 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "dds/service_steps.h"
 #include "learned/spectrum_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
+#include "steps/spectral_step.h"
 
 namespace roadcast {
 namespace {
@@ -26,7 +26,7 @@ int run(int argc, char** argv) {
     const config::SpectralServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     runtime::ServiceCounters counters;
-    dds::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
+    steps::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, core::kGraphTopic);

@@ -7,10 +7,10 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "dds/service_steps.h"
 #include "learned/trajectory_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
+#include "steps/trajectory_step.h"
 
 namespace roadcast {
 namespace {
@@ -27,7 +27,7 @@ int run(int argc, char** argv) {
     const config::TrajectoryServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     runtime::ServiceCounters counters;
-    dds::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
+    steps::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
     const forecast::TrajectoryStage& stage = step.stage();
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));

@@ -13,4 +13,4 @@ target_link_libraries(bench_forecast PRIVATE roadcast_learned roadcast_data road
 add_executable(bench_training bench_training.cc)
 target_link_libraries(bench_training PRIVATE roadcast_nn roadcast_bench_main)
 add_executable(bench_messages bench_messages.cc)
-target_link_libraries(bench_messages PRIVATE roadcast_dds roadcast_view roadcast_bench_main)
+target_link_libraries(bench_messages PRIVATE roadcast_dds roadcast_steps_trajectory roadcast_steps_autoware roadcast_view roadcast_bench_main)

@@ -1,25 +1,24 @@
 // What a forecast costs between the stage and the wire, as roadcast-trajectory publishes it: the
-// stage's forecasts converted to the IDL sample (dds::to_trajectory_message) and that sample
+// stage's forecasts converted to the IDL sample (steps::to_trajectory_message) and that sample
 // serialized to CDR by its type support, for every agent of a frame (6 modes of 30 steps). And
 // what roadcast-autoware adds to such a frame: the forecast sample read into the join, the frame
-// built as Autoware's objects (dds::AutowareStep, both samples), the PredictedObjects message
+// built as Autoware's objects (steps::AutowareStep, both samples), the PredictedObjects message
 // converted and serialized. And what roadcast-view sends for such a frame: its SceneUpdate built
 // and written as JSON text. Run: build/bin/bench_messages
 #include <benchmark/benchmark.h>
 
-#include "dds/agent_frame_conversion.h"
-#include "dds/forecast_conversion.h"
-#include "dds/predicted_objects_message.h"
-#include "dds/service_steps.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/service_counters.h"
+#include "steps/agent_frame_conversion.h"
+#include "steps/autoware_step.h"
+#include "steps/predicted_objects_message.h"
+#include "steps/trajectory_conversion.h"
 #include "view/scene_update.h"
 
 namespace {
 
 using namespace roadcast;
-namespace dds = roadcast::dds;
 
 std::vector<forecast::AgentForecast> forecasts(int agents) {
   std::vector<forecast::AgentForecast> out(static_cast<std::size_t>(agents));
@@ -56,7 +55,7 @@ void TrajectoryMessageConversion(benchmark::State& state) {
   const auto f = forecasts(static_cast<int>(state.range(0)));
   ::roadcast_msgs::msg::TrajectoryForecast m;
   for (auto _ : state) {
-    dds::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), f, m);
+    steps::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), f, m);
     benchmark::DoNotOptimize(m.agents().data());
   }
 }
@@ -65,14 +64,14 @@ BENCHMARK(TrajectoryMessageConversion)->Arg(270)->Unit(benchmark::kMicrosecond);
 void TrajectoryMessageSerialization(benchmark::State& state) {
   const auto f = forecasts(static_cast<int>(state.range(0)));
   ::roadcast_msgs::msg::TrajectoryForecast m;
-  dds::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), f, m);
+  steps::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), f, m);
   serialize_each_iteration<::roadcast_msgs::msg::TrajectoryForecastPubSubType>(state, m);
 }
 BENCHMARK(TrajectoryMessageSerialization)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 ::roadcast_msgs::msg::TrajectoryForecast trajectory_message(int agents) {
   ::roadcast_msgs::msg::TrajectoryForecast m;
-  dds::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), forecasts(agents), m);
+  steps::to_trajectory_message("synthetic", 1, 2, "stream1-synthetic-k6", 100'000'000, core::AgentShard(0, 1), forecasts(agents), m);
   return m;
 }
 
@@ -91,7 +90,7 @@ BENCHMARK(TrajectoryMessageSerialization)->Arg(270)->Unit(benchmark::kMicrosecon
     agent.width_m = 1.8;
     f.agents.push_back(agent);
   }
-  return dds::to_agent_frame("synthetic", f);
+  return steps::to_agent_frame("synthetic", f);
 }
 
 // roadcast-autoware's whole step for one frame: its agents, then its forecast, out as the message.
@@ -99,7 +98,7 @@ void AutowareStepPerFrame(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0));
   ::roadcast_msgs::msg::TrajectoryForecast forecast = trajectory_message(agents);
   runtime::ServiceCounters counters;
-  dds::AutowareStep step(config::AutowareAdapterConfig(), counters);
+  steps::AutowareStep step(config::AutowareAdapterConfig(), counters);
   ::autoware_perception_msgs::msg::PredictedObjects out;
   std::uint64_t sequence = 2;
   for (auto _ : state) {
@@ -117,7 +116,7 @@ BENCHMARK(AutowareStepPerFrame)->Arg(270)->Unit(benchmark::kMicrosecond);
 void AutowareMessageSerialization(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0));
   runtime::ServiceCounters counters;
-  dds::AutowareStep step(config::AutowareAdapterConfig(), counters);
+  steps::AutowareStep step(config::AutowareAdapterConfig(), counters);
   ::autoware_perception_msgs::msg::PredictedObjects m;
   step.process(agent_frame(agents, 1, 2), m);
   step.process(trajectory_message(agents), m);
@@ -131,7 +130,7 @@ void ViewSceneUpdatePerFrame(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0));
   view::ViewFrame f;
   f.source_id = "synthetic";
-  f.frame = dds::to_core_frame(agent_frame(agents, 1, 2));
+  f.frame = steps::to_core_frame(agent_frame(agents, 1, 2));
   f.step_ns = 100'000'000;
   f.forecasts = forecasts(agents);
   // Coordinates as they come, with all their digits (the text of 100.0 is short, of 100.3727... not).

@@ -19,8 +19,9 @@ failures = []
 
 LINK = re.compile(r"(?<!!)\[[^\]]*\]\(([^)\s]+)\)")
 SCHEME = re.compile(r"^[a-z][a-z0-9+.-]*:", re.I)
-# A lib/ header or source named as module/file.ext: lower-case module, then a file name.
-LIB_FILE = re.compile(r"(?<![\w/.-])([a-z][a-z0-9_]*)/([a-z0-9_]+\.(?:h|cc))\b")
+# A lib/ header or source named as module/file.ext or lib/module/file.ext: lower-case module, then
+# a file name.
+LIB_FILE = re.compile(r"(?<![\w/.-])(?:lib/)?([a-z][a-z0-9_]*)/([a-z0-9_]+\.(?:h|cc))\b")
 GENERATED = ("roadcast_dds", "autoware_dds")
 
 

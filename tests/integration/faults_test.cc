@@ -21,11 +21,11 @@
 
 #include "core/wall_clock.h"
 #include "data/synthetic_scene.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "dds/status_publisher.h"
 #include "loadtest/process_usage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "steps/agent_frame_conversion.h"
 #include "util/child_process.h"
 #include "util/percentile.h"
 #include "util/text_file.h"
@@ -168,7 +168,7 @@ class PacedSource {
     const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(seconds);
     auto next = Clock::now();
     while (Clock::now() < end) {
-      ::roadcast_msgs::msg::AgentFrame f = dds::to_agent_frame("replay-paced", scene_.frames[sequence_ % scene_.frames.size()]);
+      ::roadcast_msgs::msg::AgentFrame f = steps::to_agent_frame("replay-paced", scene_.frames[sequence_ % scene_.frames.size()]);
       f.stamp_ns(core::wall_clock_ns());
       f.sequence_number(sequence_++);
       writer_.write(f);

@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 
 #include "data/synthetic_scene.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "graph/graph_stage.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "steps/agent_frame_conversion.h"
 #include "util/child_process.h"
 
 namespace roadcast {
@@ -105,7 +105,7 @@ TEST(GraphService, ForecastsEveryFrameAsTheLibraryDoes) {
 
   const core::Scene scene = small_scene();
   for (const core::Frame& f : scene.frames) {
-    ::roadcast_msgs::msg::AgentFrame sample = dds::to_agent_frame("scene-a", f);
+    ::roadcast_msgs::msg::AgentFrame sample = steps::to_agent_frame("scene-a", f);
     ASSERT_TRUE(c.writer.write(sample));
     std::this_thread::sleep_for(2ms);
   }
@@ -146,7 +146,7 @@ TEST(GraphService, RefusesBadSamplesCountsThemAndForecastsTheValidOnes) {
 
   const core::Scene scene = small_scene();
   std::vector<::roadcast_msgs::msg::AgentFrame> samples;
-  auto valid = [&](std::size_t i) { return dds::to_agent_frame("cam", scene.frames[i]); };
+  auto valid = [&](std::size_t i) { return steps::to_agent_frame("cam", scene.frames[i]); };
   samples.push_back(valid(0));
   ::roadcast_msgs::msg::AgentFrame nan = valid(1);
   nan.agents()[0].x_m(std::nan(""));
@@ -253,7 +253,7 @@ TEST(GraphService, SamplesThatDoNotDeserializeAreCountedAndEndNothing) {
   const core::Scene scene = small_scene();
   constexpr std::size_t kFrames = 20;
   for (std::size_t i = 0; i < kFrames; ++i) {
-    ::roadcast_msgs::msg::AgentFrame valid = dds::to_agent_frame("cam", scene.frames[i]);
+    ::roadcast_msgs::msg::AgentFrame valid = steps::to_agent_frame("cam", scene.frames[i]);
     ASSERT_TRUE(c.writer.write(valid));
     eprosima::fastrtps::rtps::SerializedPayload_t payload(1 << 16);
     ASSERT_TRUE(::roadcast_msgs::msg::AgentFramePubSubType().serialize(&valid, &payload));
@@ -318,7 +318,7 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   const core::Scene scene = data::generate_synthetic_scene(c).scene;
   // The calm source: 10 Hz stamps; its first frames until one comes through (discovery is not
   // what this measures).
-  ::roadcast_msgs::msg::AgentFrame calm = dds::to_agent_frame("calm", scene.frames[0]);
+  ::roadcast_msgs::msg::AgentFrame calm = steps::to_agent_frame("calm", scene.frames[0]);
   std::uint64_t calm_sequence = 0;
   auto send_calm = [&] {
     calm.stamp_ns(static_cast<std::int64_t>(calm_sequence) * 100'000'000);
@@ -339,7 +339,7 @@ TEST(GraphService, UnderAFloodTheStatusKeepsItsPeriodAndOtherSourcesLoseNothing)
   const auto start = std::chrono::steady_clock::now();
   auto next_calm = start, next_flood = start;
   while (std::chrono::steady_clock::now() - start < 6s) {
-    ::roadcast_msgs::msg::AgentFrame f = dds::to_agent_frame("flood", scene.frames[flood_sequence % scene.frames.size()]);
+    ::roadcast_msgs::msg::AgentFrame f = steps::to_agent_frame("flood", scene.frames[flood_sequence % scene.frames.size()]);
     f.stamp_ns(static_cast<std::int64_t>(flood_sequence) * 10'000'000);
     f.sequence_number(flood_sequence++);
     flood_writer.write(f);
@@ -407,13 +407,13 @@ TEST(GraphService, StartedAfterItsPublisherCatchesUp) {
   const core::Scene scene = small_scene();
   // Frames published before the service exists are gone (volatile topic); the ones after are not.
   for (int i = 0; i < 3; ++i) {
-    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
+    ::roadcast_msgs::msg::AgentFrame s = steps::to_agent_frame("late", scene.frames[i]);
     c.writer.write(s);
   }
   auto service = start_graph_service(domain);
   ASSERT_TRUE(c.matched());
   for (std::size_t i = 3; i < 13; ++i) {
-    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("late", scene.frames[i]);
+    ::roadcast_msgs::msg::AgentFrame s = steps::to_agent_frame("late", scene.frames[i]);
     c.writer.write(s);
     std::this_thread::sleep_for(2ms);
   }

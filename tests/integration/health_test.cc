@@ -19,11 +19,11 @@
 #include <gtest/gtest.h>
 
 #include "data/synthetic_scene.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/builtin_qos.h"
 #include "dds/participant.h"
 #include "dds/reader_sample_limit.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "steps/agent_frame_conversion.h"
 #include "util/child_process.h"
 
 namespace roadcast {
@@ -142,7 +142,7 @@ TEST(Health, TheForecastTopicsOfferADeadline) {
     f.stamp_ns = static_cast<std::int64_t>(k) * 100'000'000;
     f.sequence = k;
     for (auto& a : f.agents) a.x_m += 2.0;
-    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("deadline", f);
+    ::roadcast_msgs::msg::AgentFrame s = steps::to_agent_frame("deadline", f);
     writer.write(s);
     last_sent = Clock::now();
     std::this_thread::sleep_for(100ms);
@@ -305,7 +305,7 @@ TEST(Health, SystemdHearsReadyAWatchdogFedByTheLoopAndStopping) {
   for (std::uint64_t k = 0; k < 4; ++k) {
     crowd.stamp_ns = static_cast<std::int64_t>(k + 1) * 100'000'000;
     crowd.sequence = k;
-    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("crowd", crowd);
+    ::roadcast_msgs::msg::AgentFrame s = steps::to_agent_frame("crowd", crowd);
     writer.write(s);
   }
   // Until the service has published the four graphs (how long depends on the machine and its

@@ -16,9 +16,6 @@
 #include "behavior/learned_behavior_stage.h"
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
-#include "dds/agent_frame_conversion.h"
-#include "dds/forecast_conversion.h"
-#include "dds/graph_conversion.h"
 #include "dds/participant.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
@@ -31,6 +28,9 @@
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/text_proto.h"
 #include "security/keystore.h"
+#include "steps/agent_frame_conversion.h"
+#include "steps/graph_conversion.h"
+#include "steps/spectrum_conversion.h"
 #include "train/stream1_sample.h"
 #include "util/child_process.h"
 
@@ -86,7 +86,7 @@ bool probe_comes_through(dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcas
   for (std::uint64_t k = 0; k < 600; ++k) {
     probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
     probe.sequence = k;
-    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("probe", probe);
+    ::roadcast_msgs::msg::AgentFrame s = steps::to_agent_frame("probe", probe);
     writer.write(s);
     if (!collect(output, "probe", 1, 50ms, method).empty()) return true;
   }
@@ -138,7 +138,7 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   sc.set_density_per_km_lane(40);
   const core::Scene scene = data::generate_synthetic_scene(sc).scene;
   for (const core::Frame& f : scene.frames) {
-    ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("pipe", f);
+    ::roadcast_msgs::msg::AgentFrame s = steps::to_agent_frame("pipe", f);
     ASSERT_TRUE(writer.write(s));
     std::this_thread::sleep_for(3ms);
   }
@@ -197,12 +197,12 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
     const auto gr = graph_stage.process("pipe", g);
     ASSERT_TRUE(gr.graph);
     std::string error;
-    auto obs = dds::to_spectrum_observation(dds::to_graph_message("pipe", g, *gr.graph, *gr.degrees), spc.variant(), error);
+    auto obs = steps::to_spectrum_observation(steps::to_graph_message("pipe", g, *gr.graph, *gr.degrees), spc.variant(), error);
     ASSERT_TRUE(obs) << error;
     const auto sr = spectral_stage.process("pipe", std::move(*obs));
     ASSERT_TRUE(sr.forecast);
-    const auto sm = dds::to_spectrum_forecast_message("pipe", "persistence", *sr.forecast);
-    const auto labels = behavior::label_agents(sm.agent_ids(), *dds::forecast_theta_rates(sm, error), thresholds);
+    const auto sm = steps::to_spectrum_forecast_message("pipe", "persistence", *sr.forecast);
+    const auto labels = behavior::label_agents(sm.agent_ids(), *steps::forecast_theta_rates(sm, error), thresholds);
     const auto& b = beh.at(g.sequence);
     EXPECT_EQ(b.stamp_ns(), g.stamp_ns);
     ASSERT_EQ(b.agents().size(), labels.size()) << "every agent gets a label";
@@ -295,7 +295,7 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
     for (std::uint64_t k = 0; std::chrono::steady_clock::now() < deadline && answered.size() < 3; ++k) {
       probe.stamp_ns = static_cast<std::int64_t>(k + 1) * 1'000'000;
       probe.sequence = k;
-      ::roadcast_msgs::msg::AgentFrame s = dds::to_agent_frame("probe", probe);
+      ::roadcast_msgs::msg::AgentFrame s = steps::to_agent_frame("probe", probe);
       writer.write(s);
       reader.wait(50ms);
       while (reader.take(f)) answered.insert({f.shard_count(), f.shard_index()});
@@ -317,7 +317,7 @@ void sharded_workers_forecast_as_one(int domain, const std::string& extra,
     }
   });
   for (const core::Frame& f : scene.frames) {
-    ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame("shards", f);
+    ::roadcast_msgs::msg::AgentFrame a = steps::to_agent_frame("shards", f);
     ASSERT_TRUE(writer.write(a));
     std::this_thread::sleep_for(10ms);
   }
@@ -464,7 +464,7 @@ TEST(Pipeline, SourcesAtAnyRateGetTheLearnedForecasts) {
       for (auto& [seq, f] : collect(spectra, source, 1000, wait)) g[seq] = f;
     };
     for (const core::Frame& f : scene.frames) {
-      ::roadcast_msgs::msg::AgentFrame a = dds::to_agent_frame(source, f);
+      ::roadcast_msgs::msg::AgentFrame a = steps::to_agent_frame(source, f);
       ASSERT_TRUE(writer.write(a));
       take(5ms);  // while sending: the readers keep the last 32 only
     }

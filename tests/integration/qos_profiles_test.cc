@@ -249,8 +249,8 @@ TEST(QosProfiles, ASecondFileInOneProcessIsRefused) {
 // What the running service offers, as discovered: its rc/graph writer's and its rc/status writer's.
 struct OfferedByTopic {
   std::mutex mutex;
-  std::map<std::string, mcap::OfferedQos> offered;
-  std::optional<mcap::OfferedQos> of(const std::string& topic) {
+  std::map<std::string, core::OfferedQos> offered;
+  std::optional<core::OfferedQos> of(const std::string& topic) {
     std::lock_guard lock(mutex);
     const auto it = offered.find(topic);
     return it == offered.end() ? std::nullopt : std::optional(it->second);

@@ -16,10 +16,10 @@
 #include <gtest/gtest.h>
 
 #include "data/synthetic_scene.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "security/keystore.h"
+#include "steps/agent_frame_conversion.h"
 #include "util/child_process.h"
 #include "util/text_file.h"
 
@@ -80,7 +80,7 @@ struct SecuredGraphPipeline {
   f.agents.resize(1);
   f.stamp_ns = static_cast<std::int64_t>(k + 1) * 100'000'000;
   f.sequence = k;
-  return dds::to_agent_frame(source, f);
+  return steps::to_agent_frame(source, f);
 }
 
 // Writes injected frames for as long as the pipeline's echo takes to get its graphs.

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "dds/cdr_bytes.h"
-#include "dds/predicted_objects_message.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "steps/predicted_objects_message.h"
 
 namespace msg = ::roadcast_msgs::msg;
 
@@ -181,7 +181,7 @@ msg::ServiceStatus service_status() {
     }
   }
   ::autoware_perception_msgs::msg::PredictedObjects m;
-  roadcast::dds::to_predicted_objects_message(objects, "map", m);
+  roadcast::steps::to_predicted_objects_message(objects, "map", m);
   return m;
 }
 

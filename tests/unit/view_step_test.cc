@@ -1,18 +1,10 @@
-// roadcast-view's step and the listener every DDS reader runs its callbacks through, without DDS:
-// a hostile source id is refused before any of it is kept (a 1 MB id in a 5,000-agent frame,
-// repeated in every entity of a SceneUpdate, was gigabytes of JSON), and an exception out of a
-// callback on Fast DDS's receive or discovery thread is caught and counted instead of ending the
-// process.
+// roadcast-view's step, without DDS: a hostile source id is refused before any of it is kept (a
+// 1 MB id in a 5,000-agent frame, repeated in every entity of a SceneUpdate, was gigabytes of JSON).
 #include <gtest/gtest.h>
 
-#include <fastdds/rtps/builtin/data/WriterProxyData.h>
-#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+#include "steps/view_step.h"
 
-#include "dds/reader_listener.h"
-#include "dds/view_step.h"
-#include "dds/writer_discovery.h"
-
-namespace roadcast::dds {
+namespace roadcast::steps {
 namespace {
 
 ::roadcast_msgs::msg::AgentFrame frame(const std::string& source_id, std::uint64_t sequence, std::size_t agents) {
@@ -62,38 +54,5 @@ TEST(ViewStep, ASourceIdLongerThanTheServicesTakeIsRefusedOnEveryTopicAndNothing
   EXPECT_EQ(step.counts().samples_refused, 4u);
 }
 
-TEST(ReaderListener, ACallbackThatThrowsIsCountedAndTheNextOneStillRuns) {
-  int calls = 0;
-  ReaderListener listener("rc/agents", {[&] {
-                                          if (++calls == 1) throw std::bad_alloc();
-                                        },
-                                        [](int, int) { throw std::runtime_error("liveliness"); },
-                                        {},
-                                        {}});
-  listener.on_data_available(nullptr);
-  EXPECT_EQ(listener.failures(), 1u);
-  listener.on_data_available(nullptr);
-  EXPECT_EQ(calls, 2);
-  EXPECT_EQ(listener.failures(), 1u);
-  listener.on_liveliness_changed(nullptr, {});
-  EXPECT_EQ(listener.failures(), 2u);
-  listener.on_requested_deadline_missed(nullptr, {});  // no callback: nothing to run
-  EXPECT_EQ(listener.failures(), 2u);
-}
-
-TEST(WriterDiscoveryListener, ACallbackThatThrowsOnTheDiscoveryThreadIsCounted) {
-  int calls = 0;
-  WriterDiscoveryListener listener([&](const DiscoveredWriter& w) {
-    if (++calls == 1) throw std::bad_alloc();
-    EXPECT_FALSE(w.removed);
-  });
-  const eprosima::fastrtps::rtps::WriterProxyData data(4, 1);
-  listener.on_publisher_discovery(nullptr, eprosima::fastrtps::rtps::WriterDiscoveryInfo(data));
-  EXPECT_EQ(listener.failures(), 1u);
-  listener.on_publisher_discovery(nullptr, eprosima::fastrtps::rtps::WriterDiscoveryInfo(data));
-  EXPECT_EQ(calls, 2);
-  EXPECT_EQ(listener.failures(), 1u);
-}
-
 }  // namespace
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

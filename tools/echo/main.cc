@@ -12,12 +12,12 @@
 #include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
-#include "dds/sample_json.h"
 #include "dds/status_publisher.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "runtime/stop_signal.h"
+#include "steps/sample_json.h"
 #include "util/printable.h"
 
 namespace roadcast {
@@ -72,18 +72,18 @@ int echo(dds::DdsParticipant& participant, const std::string& topic, const EchoO
     if (o.timeout_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) break;
     reader.wait(std::chrono::milliseconds(100));
     while (reader.take(sample)) {
-      const double age_ms = static_cast<double>(core::wall_clock_ns() - dds::stamp_ns_of(sample)) * 1e-6;
+      const double age_ms = static_cast<double>(core::wall_clock_ns() - steps::stamp_ns_of(sample)) * 1e-6;
       ++received;
       if ((received - 1) % o.every != 0) continue;
       if (o.json) {
-        nlohmann::json j = dds::to_json(sample);
+        nlohmann::json j = steps::to_json(sample);
         j["topic"] = topic;
         j["age_ms"] = age_ms;
         // A string that is not UTF-8 (a hostile source's id) is written with U+FFFD, not refused.
         print(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
       } else {
         // Control bytes escaped: a sample's strings must not forge lines or drive the terminal.
-        print(util::printable(fmt::format("{} {} age {:.2f} ms", topic, dds::summary(sample), age_ms), std::string::npos));
+        print(util::printable(fmt::format("{} {} age {:.2f} ms", topic, steps::summary(sample), age_ms), std::string::npos));
       }
       if (o.count > 0 && ++seen >= o.count) return 0;
     }

@@ -12,16 +12,16 @@
 #include "core/wall_clock.h"
 #include "data/dataset_reader.h"
 #include "data/synthetic_scene.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
-#include "dds/recorded_agent_frames.h"
 #include "dds/status_publisher.h"
 #include "mcap/mcap_reader.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/config_check.h"
 #include "runtime/program_setup.h"
 #include "runtime/stop_signal.h"
+#include "steps/agent_frame_conversion.h"
+#include "steps/recorded_agent_frames.h"
 
 namespace roadcast {
 namespace {
@@ -105,7 +105,7 @@ int run(int argc, char** argv) {
     for (const std::string& path : paths) {
       core::ReadReport report;
       if (!format && mcap::is_mcap_file(path)) {
-        std::vector<core::Scene> recorded = dds::read_recorded_agent_frames(path, report);
+        std::vector<core::Scene> recorded = steps::read_recorded_agent_frames(path, report);
         std::int64_t origin = std::numeric_limits<std::int64_t>::max();
         for (const core::Scene& s : recorded) origin = std::min(origin, s.frames.front().stamp_ns);
         for (core::Scene& s : recorded) {
@@ -177,7 +177,7 @@ int run(int argc, char** argv) {
       core::Frame frame = next->scene->frames[next->next++];
       frame.stamp_ns = recorded_stamps ? frame.stamp_ns + next->loop_offset_ns : core::wall_clock_ns();
       frame.sequence = next->sequence++;
-      ::roadcast_msgs::msg::AgentFrame sample = dds::to_agent_frame(next->id, frame);
+      ::roadcast_msgs::msg::AgentFrame sample = steps::to_agent_frame(next->id, frame);
       writer.write(sample);
       ++sent;
       const auto now = std::chrono::steady_clock::now();

@@ -11,4 +11,4 @@ add_custom_command(
   VERBATIM)
 add_executable(roadcast-view main.cc ${view_files_cc})
 target_include_directories(roadcast-view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(roadcast-view PRIVATE roadcast_dds roadcast_view roadcast_websocket roadcast_runtime)
+target_link_libraries(roadcast-view PRIVATE roadcast_dds roadcast_steps_view roadcast_steps_json roadcast_websocket roadcast_runtime)

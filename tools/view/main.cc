@@ -16,13 +16,13 @@
 #include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
-#include "dds/sample_json.h"
 #include "dds/status_publisher.h"
-#include "dds/view_step.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "runtime/stop_signal.h"
 #include "source_limits.pb.h"
+#include "steps/sample_json.h"
+#include "steps/view_step.h"
 #include "view/wire_json.h"
 #include "view_files.h"
 #include "websocket/foxglove_server.h"
@@ -59,7 +59,7 @@ std::vector<websocket::HttpFile> page_files() {
 
 bool is_loopback(const std::string& address) { return address.rfind("127.", 0) == 0 || address == "::1"; }
 
-// The frames as they are assembled (dds::ViewStep), each sent as a SceneUpdate; statuses as they come.
+// The frames as they are assembled (steps::ViewStep), each sent as a SceneUpdate; statuses as they come.
 class Viewer {
  public:
   Viewer(const ViewOptions& o, websocket::FoxgloveServer& server)
@@ -72,13 +72,13 @@ class Viewer {
     send(step_.process(s));
   }
   void status(const rc::ServiceStatus& s) {
-    if (server_.subscribed(kStatusChannel)) server_.publish(kStatusChannel, core::wall_clock_ns(), view::wire_json(dds::to_json(s)));
+    if (server_.subscribed(kStatusChannel)) server_.publish(kStatusChannel, core::wall_clock_ns(), view::wire_json(steps::to_json(s)));
   }
   void expire() {
     std::lock_guard lock(mutex_);
     send(step_.expire());
   }
-  dds::ViewStep::Counts counts() {
+  steps::ViewStep::Counts counts() {
     std::lock_guard lock(mutex_);
     return step_.counts();
   }
@@ -89,7 +89,7 @@ class Viewer {
   }
 
   std::mutex mutex_;
-  dds::ViewStep step_;
+  steps::ViewStep step_;
   websocket::FoxgloveServer& server_;
 };
 

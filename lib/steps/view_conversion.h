@@ -11,11 +11,11 @@
 #include "roadcast_dds/roadcast.h"
 #include "view/scene_assembly.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 // nullopt (and `error`) when an edge names a row outside agent_ids.
 std::optional<std::vector<view::Edge>> graph_edges(const ::roadcast_msgs::msg::TrafficGraph& m, std::string& error);
 // A label outside AgentBehavior_Constants reads as UNKNOWN.
 std::unordered_map<core::AgentId, behavior::BehaviorLabel> behavior_labels(const ::roadcast_msgs::msg::BehaviorForecast& m);
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

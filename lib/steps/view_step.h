@@ -18,7 +18,7 @@
 #include "view/scene_assembly.h"
 #include "view/scene_update.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 class ViewStep {
  public:
@@ -59,4 +59,4 @@ class ViewStep {
   runtime::LogLimiter log_;
 };
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,13 +1,13 @@
-#include "dds/view_step.h"
+#include "steps/view_step.h"
 
 #include <spdlog/spdlog.h>
 
-#include "dds/agent_frame_conversion.h"
-#include "dds/forecast_conversion.h"
-#include "dds/view_conversion.h"
+#include "steps/agent_frame_conversion.h"
+#include "steps/trajectory_conversion.h"
+#include "steps/view_conversion.h"
 #include "util/printable.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 ViewStep::ViewStep(const view::AssemblyLimits& limits, std::size_t max_source_id_length, core::ReceiverClock clock,
                    std::function<bool()> scenes_wanted)
@@ -85,4 +85,4 @@ void ViewStep::refuse(const std::string& source_id, const char* what, const std:
   }
 }
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,6 +1,6 @@
-#include "dds/view_conversion.h"
+#include "steps/view_conversion.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 std::optional<std::vector<view::Edge>> graph_edges(const ::roadcast_msgs::msg::TrafficGraph& m, std::string& error) {
   const auto& ids = m.agent_ids();
@@ -27,4 +27,4 @@ std::unordered_map<core::AgentId, behavior::BehaviorLabel> behavior_labels(const
   return labels;
 }
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,8 +1,8 @@
-#include "dds/predicted_objects_message.h"
+#include "steps/predicted_objects_message.h"
 
 #include <cmath>
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 namespace {
 
 namespace gm = ::geometry_msgs::msg;
@@ -88,4 +88,4 @@ void to_predicted_objects_message(const autoware::PredictedObjects& objects, con
   for (std::size_t i = 0; i < objects.objects.size(); ++i) set_object(objects.objects[i], m.objects()[i]);
 }
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

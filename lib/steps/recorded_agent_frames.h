@@ -9,11 +9,11 @@
 #include "core/read_report.h"
 #include "core/scene.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 // Throws mcap::McapError when the file is not a whole MCAP file (cut short, say) or no channel of
 // it carries rc/agents; a message that does not decode is counted in `report` as an error naming
 // the file and the message, and skipped.
 std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, core::ReadReport& report);
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,4 +1,4 @@
-#include "dds/recorded_agent_frames.h"
+#include "steps/recorded_agent_frames.h"
 
 #include <algorithm>
 #include <map>
@@ -6,12 +6,12 @@
 #include <fmt/format.h>
 
 #include "core/topic_names.h"
-#include "dds/agent_frame_conversion.h"
 #include "dds/cdr_bytes.h"
 #include "mcap/mcap_reader.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
+#include "steps/agent_frame_conversion.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 namespace {
 
 bool carries_agents(const mcap::Channel& c) {
@@ -41,7 +41,7 @@ std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, cor
     if (!carries_agents(reader.channels().at(message.channel_id))) continue;
     any_channel = true;
     ++report.lines;
-    const auto sample = from_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(
+    const auto sample = dds::from_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(
         std::string_view(reinterpret_cast<const char*>(message.data.data()), message.data.size()));
     if (!sample) {
       report.error(path, index, fmt::format("message {} of the agents channel does not decode as an AgentFrame", message.sequence));
@@ -61,4 +61,4 @@ std::vector<core::Scene> read_recorded_agent_frames(const std::string& path, cor
   return out;
 }
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,6 +1,6 @@
-#include "dds/agent_frame_conversion.h"
+#include "steps/agent_frame_conversion.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 namespace wire = ::roadcast_msgs::msg::Agent_Constants;
 static_assert(static_cast<std::uint8_t>(core::AgentClass::kCar) == wire::CAR &&
@@ -56,4 +56,4 @@ core::Frame to_core_frame(const ::roadcast_msgs::msg::AgentFrame& sample) {
   return s;
 }
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -10,7 +10,7 @@
 #include "roadcast_dds/autoware_perception.h"
 #include "roadcast_dds/roadcast.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 nlohmann::json to_json(const ::roadcast_msgs::msg::AgentFrame& s);
 nlohmann::json to_json(const ::roadcast_msgs::msg::TrafficGraph& s);
@@ -35,4 +35,4 @@ std::int64_t stamp_ns_of(const T& s) {
 }
 std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::PredictedObjects& s);
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,4 +1,4 @@
-#include "dds/sample_json.h"
+#include "steps/sample_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 namespace {
 
 using nlohmann::json;
@@ -279,4 +279,4 @@ std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::PredictedObjects
   return static_cast<std::int64_t>(s.header().stamp().sec()) * 1'000'000'000 + s.header().stamp().nanosec();
 }
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,8 +1,8 @@
-#include "dds/graph_conversion.h"
+#include "steps/graph_conversion.h"
 
 #include <limits>
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 ::roadcast_msgs::msg::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame, const graph::GraphFrame& g,
                                                     const graph::AccumulatedDegreeTracker& degrees) {
@@ -47,4 +47,4 @@ namespace roadcast::dds {
   return m;
 }
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -8,9 +8,9 @@
 #include "graph/graph_processor.h"
 #include "roadcast_dds/roadcast.h"
 
-namespace roadcast::dds {
+namespace roadcast::steps {
 
 ::roadcast_msgs::msg::TrafficGraph to_graph_message(const std::string& source_id, const core::Frame& frame, const graph::GraphFrame& graph,
                                                     const graph::AccumulatedDegreeTracker& degrees);
 
-}  // namespace roadcast::dds
+}  // namespace roadcast::steps

@@ -1,0 +1,34 @@
+#include "steps/behavior_step.h"
+
+#include "steps/behavior_conversion.h"
+#include "steps/spectrum_conversion.h"
+
+namespace roadcast::steps {
+
+BehaviorStep::BehaviorStep(const config::BehaviorServiceConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
+    : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
+
+bool BehaviorStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
+  std::string error;
+  const auto rates = forecast_theta_rates(sample, error);
+  if (!rates) {
+    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+    stage_.note_refused(sample.source_id(), sample.sequence_number());
+    return false;
+  }
+  const auto r = stage_.process(sample.source_id(), sample.stamp_ns(), sample.sequence_number(), sample.agent_ids(), *rates);
+  if (r.missed_frames > 0) logs_.counters.dropped(r.missed_frames);
+  if (r.refused) {
+    logs_.refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample: " + r.detail);
+    return false;
+  }
+  out = to_behavior_message(sample, stage_.method(), r.labels);
+  return true;
+}
+
+void BehaviorStep::housekeeping() {
+  stage_.evict_idle();
+  logs_.counters.set_state_size(stage_.sources(), 0);
+}
+
+}  // namespace roadcast::steps
