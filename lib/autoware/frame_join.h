@@ -5,19 +5,21 @@
 // sequence_number). State is bounded by count (max_pending frames in all: a further one gives up
 // the oldest; max_agents in all their parts: past it the oldest others are given up, so a few
 // huge frames cannot hold what many small ones would not) and by the adapter's own clock (a frame
-// incomplete max_wait after its first part is given up), never by the stamps a source sends.
+// incomplete max_wait after its first part is given up), never by the stamps a source sends: the
+// frames wait in core::PendingFrames, the shards in forecast::ShardSet.
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "core/frame.h"
+#include "core/pending_frames.h"
 #include "core/receiver_clock.h"
 #include "forecast/forecast_part.h"
+#include "forecast/shard_set.h"
 #include "forecast/trajectory_stage.h"
 
 namespace roadcast::autoware {
@@ -30,7 +32,7 @@ struct JoinedFrame {
 };
 
 // Why a part was not taken: counted by the adapter (malformed_sample), the frame's other parts kept.
-enum class PartRefusal { kNone, kShardCountDiffers, kStepDiffers, kDuplicate };
+using forecast::PartRefusal;
 
 class FrameJoin {
  public:
@@ -53,28 +55,23 @@ class FrameJoin {
 
  private:
   using Key = std::tuple<std::string, std::int64_t, std::uint64_t>;
-  struct Pending {
-    std::int64_t first_arrival_ns = 0;
+  struct Parts {
     std::optional<core::Frame> frame;
-    std::int64_t step_ns = 0;
-    std::uint32_t shard_count = 0;  // 0: no shard in yet
-    std::map<std::uint32_t, std::vector<forecast::AgentForecast>> shards;
+    forecast::ShardSet shards;
   };
-  Pending& entry(const Key& key);
-  std::optional<JoinedFrame> complete_if_ready(std::map<Key, Pending>::iterator it);
-  // The frame that arrived first, but `keep`'s.
-  std::map<Key, Pending>::iterator oldest_other_than(const Key* keep);
-  void erase(std::map<Key, Pending>::iterator it);
+  using Pending = core::PendingFrames<Key, Parts>;
+
+  Pending::iterator entry(const Key& key);
+  std::optional<JoinedFrame> complete_if_ready(Pending::iterator it);
+  void give_up(Pending::iterator it);
   // Gives up the oldest frames other than `added`'s while the parts hold more than max_agents.
   void keep_within_agent_budget(const Key& added);
-  static std::size_t agents_of(const Pending& p);
+  static std::size_t agents_of(const Parts& p);
 
-  std::size_t max_pending_;
   std::size_t max_agents_;
   std::size_t agents_ = 0;  // in every part waiting
-  std::int64_t max_wait_ns_;
   core::ReceiverClock clock_;
-  std::map<Key, Pending> pending_;
+  Pending pending_;
   std::uint64_t gave_up_ = 0;
 };
 

@@ -10,14 +10,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <list>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/receiver_clock.h"
+#include "core/recency_map.h"
 #include "core/rejection.h"
 #include "core/service_event.h"
 #include "core/stamp.h"
@@ -61,9 +60,9 @@ class SourceTable {
           "source id of " + std::to_string(source_id.size()) + " characters, limit " + std::to_string(limits_.max_source_id_length());
       return a;
     }
-    auto found = index_.find(source_id);
-    if (found != index_.end()) {
-      Entry& e = *found->second;
+    auto found = sources_.find(source_id);
+    if (found != sources_.end()) {
+      Entry& e = found->value;
       std::optional<ServiceEvent> reset;
       if (sequence < e.last_sequence || sequence - e.last_sequence > kMaxSequenceGap) {
         reset = ServiceEvent::kSourceResetSequence;
@@ -87,14 +86,13 @@ class SourceTable {
         for (const std::uint64_t r : e.refused_since_accepted) gap -= (r < sequence && gap > 0) ? 1 : 0;
         a.missed_frames = gap;
       }
-      lru_.splice(lru_.begin(), lru_, found->second);
+      sources_.touch(found);
     } else {
       if (!content_ok()) return a;
-      if (lru_.size() >= limits_.max_sources()) evict(std::prev(lru_.end()), ServiceEvent::kSourceEvictedLru);
-      lru_.push_front(Entry{source_id, make_state_(), 0, 0, 0, {}});
-      index_.emplace(source_id, lru_.begin());
+      if (sources_.size() >= limits_.max_sources()) evict(sources_.begin(), ServiceEvent::kSourceEvictedLru);
+      found = sources_.emplace_newest(source_id, Entry{make_state_(), 0, 0, 0, {}});
     }
-    Entry& e = lru_.front();
+    Entry& e = found->value;
     e.last_stamp_ns = stamp_ns;
     e.last_sequence = sequence;
     e.last_accepted_ns = now;
@@ -110,16 +108,16 @@ class SourceTable {
   // Drops the source's state (after processing one of its samples threw); its next sample starts
   // it afresh.
   void reset(const std::string& source_id, ServiceEvent why) {
-    const auto found = index_.find(source_id);
-    if (found == index_.end()) return;
-    evict(found->second, why);
+    const auto found = sources_.find(source_id);
+    if (found == sources_.end()) return;
+    evict(found, why);
   }
 
   // A sample of a known source refused before admission (it did not even convert): the next gap
   // in its sequence numbers does not count it as missed, since it was seen and counted as refused.
   void note_refused(const std::string& source_id, std::uint64_t sequence) {
-    const auto found = index_.find(source_id);
-    if (found != index_.end()) found->second->note_refused(sequence);
+    const auto found = sources_.find(source_id);
+    if (found != sources_.end()) found->value.note_refused(sequence);
   }
 
   // Runs `work` on a sample of `source_id` already admitted. If it throws, the source is reset
@@ -144,34 +142,33 @@ class SourceTable {
   template <typename AgentsOf>
   std::size_t enforce_agent_budget(const std::string& keep, AgentsOf&& agents_of) {
     std::size_t total = 0;
-    for (const Entry& e : lru_) total += agents_of(e.state);
+    for (const auto& e : sources_) total += agents_of(e.value.state);
     const std::size_t budget = limits_.max_tracked_agents_total();
     while (total > budget) {
-      const std::size_t mean = total / lru_.size();
-      auto victim = lru_.end(), fallback = lru_.end();
-      for (auto it = lru_.end(); it != lru_.begin() && victim == lru_.end();) {
-        if ((--it)->id == keep) continue;
-        if (fallback == lru_.end()) fallback = it;
-        if (agents_of(it->state) >= mean) victim = it;
+      const std::size_t mean = total / sources_.size();
+      auto victim = sources_.end(), fallback = sources_.end();
+      for (auto it = sources_.begin(); it != sources_.end() && victim == sources_.end(); ++it) {
+        if (it->key == keep) continue;
+        if (fallback == sources_.end()) fallback = it;
+        if (agents_of(it->value.state) >= mean) victim = it;
       }
-      if (victim == lru_.end()) victim = fallback;
-      if (victim == lru_.end()) break;  // `keep` alone: its own cap bounds it
-      total -= agents_of(victim->state);
+      if (victim == sources_.end()) victim = fallback;
+      if (victim == sources_.end()) break;  // `keep` alone: its own cap bounds it
+      total -= agents_of(victim->value.state);
       evict(victim, ServiceEvent::kSourceEvictedBudget);
     }
     return total;
   }
 
   void evict_idle() { evict_idle(clock_()); }
-  std::size_t size() const { return lru_.size(); }
+  std::size_t size() const { return sources_.size(); }
   template <typename F>
   void for_each(F&& f) const {
-    for (const Entry& e : lru_) f(e.id, e.state);
+    for (const auto& e : sources_) f(e.key, e.value.state);
   }
 
  private:
   struct Entry {
-    std::string id;
     State state;
     std::int64_t last_stamp_ns = 0;
     std::uint64_t last_sequence = 0;
@@ -187,17 +184,16 @@ class SourceTable {
     }
   };
   static constexpr std::size_t kRefusalsRemembered = 64;
-  using Iterator = typename std::list<Entry>::iterator;
+  using Sources = RecencyMap<std::string, Entry>;  // least recently accepted first
 
-  void evict(Iterator it, ServiceEvent why) {
-    const std::string id = it->id;
-    index_.erase(id);
-    lru_.erase(it);
+  void evict(typename Sources::iterator it, ServiceEvent why) {
+    const std::string id = it->key;
+    sources_.erase(it);
     if (sink_) sink_(why, id, 1);
   }
   void evict_idle(std::int64_t now) {
-    while (!lru_.empty() && stamp_diff_ns(now, lru_.back().last_accepted_ns) > idle_ns_) {
-      evict(std::prev(lru_.end()), ServiceEvent::kSourceEvictedIdle);
+    while (!sources_.empty() && stamp_diff_ns(now, sources_.begin()->value.last_accepted_ns) > idle_ns_) {
+      evict(sources_.begin(), ServiceEvent::kSourceEvictedIdle);
     }
   }
 
@@ -207,8 +203,7 @@ class SourceTable {
   std::function<State()> make_state_;
   ServiceEventSink sink_;
   ReceiverClock clock_;
-  std::list<Entry> lru_;  // most recently accepted first
-  std::unordered_map<std::string, Iterator> index_;
+  Sources sources_;
 };
 
 }  // namespace roadcast::core

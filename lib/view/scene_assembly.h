@@ -8,22 +8,24 @@
 // agents came; whatever is in by then is shown. State is bounded by count (max_sources, the least
 // recently heard one evicted; max_pending frames per source, the oldest handed out or dropped) and
 // by the receiver's clock (sources silent for idle_timeout forgotten; parts without agents dropped
-// after max_wait), never by the stamps a source sends.
+// after max_wait), never by the stamps a source sends. Each source's frames wait in
+// core::PendingFrames, their forecasts' shards in forecast::ShardSet, as roadcast-autoware's do.
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "behavior/behavior_label.h"
 #include "core/frame.h"
+#include "core/pending_frames.h"
 #include "core/receiver_clock.h"
+#include "core/recency_map.h"
 #include "forecast/forecast_part.h"
+#include "forecast/shard_set.h"
 #include "forecast/trajectory_stage.h"
 
 namespace roadcast::view {
@@ -71,7 +73,7 @@ class SceneAssembly {
   // What was left out, for the view's counters.
   struct Counts {
     std::uint64_t parts_dropped = 0;    // parts whose frame never got its agents, or came after it was shown
-    std::uint64_t parts_refused = 0;    // a duplicate part, or shard counts that disagree
+    std::uint64_t parts_refused = 0;    // a duplicate part, or shard counts or steps that disagree
     std::uint64_t sources_evicted = 0;  // at max_sources, or idle
   };
   const Counts& counts() const { return counts_; }
@@ -79,37 +81,40 @@ class SceneAssembly {
   std::size_t pending_frames() const;
 
  private:
-  using Key = std::pair<std::int64_t, std::uint64_t>;  // stamp_ns, sequence
-  struct Pending {
-    std::int64_t first_arrival_ns = 0;
-    std::uint64_t arrival_order = 0;
+  using Key = std::pair<std::int64_t, std::uint64_t>;  // stamp_ns, sequence: a source's own frames
+  struct Parts {
     std::optional<core::Frame> frame;
-    ViewFrame view;  // the parts in so far
-    std::map<std::uint32_t, std::vector<forecast::AgentForecast>> shards;
+    ViewFrame view;  // the graph and the labels in so far
+    forecast::ShardSet shards;
   };
+  // A source's frames in the order their agents came (or their first part, while they have none).
+  using Pending = core::PendingFrames<Key, Parts>;
   enum Kind { kGraph, kForecast, kLabels, kKinds };
   struct Source {
+    explicit Source(const AssemblyLimits& limits) : pending(limits.max_pending, limits.max_wait_ns) {}
     std::int64_t last_arrival_ns = 0;
     std::int64_t last_part_ns[kKinds] = {};  // 0: never
-    std::map<Key, Pending> pending;
+    Pending pending;
     std::vector<core::AgentId> last_shown;  // ids of the last frame shown
     std::optional<Key> last_shown_key;
   };
+  using Sources = core::RecencyMap<std::string, Source>;  // least recently heard first
 
   // A part of a kind other than agents: `take` stores it in its frame, or returns false to refuse it.
   template <typename Take>
   std::vector<ViewFrame> add_part(const std::string& source_id, const Key& key, Kind kind, Take&& take);
-  Source* source_for(const std::string& source_id, std::int64_t now);
-  Pending* pending_for(Source& s, const std::string& source_id, const Key& key, std::int64_t now, std::vector<ViewFrame>& out);
-  void note_part(Source& s, Kind kind, std::int64_t now);
-  bool complete(const Source& s, const Pending& p, std::int64_t now) const;
-  void hand_out(Source& s, std::map<Key, Pending>::iterator it, std::vector<ViewFrame>& out);
-  void hand_out_if_complete(Source& s, const Key& key, std::int64_t now, std::vector<ViewFrame>& out);
+  Source& source_for(const std::string& source_id, std::int64_t now);
+  // The frame of `key`, or end() when its frame is shown already (the part is dropped).
+  Pending::iterator pending_for(Source& s, const std::string& source_id, const Key& key, std::int64_t now, std::vector<ViewFrame>& out);
+  bool complete(const Source& s, const Parts& p, std::int64_t now) const;
+  void hand_out(Source& s, Pending::Entry frame, std::vector<ViewFrame>& out);
+  // A frame let go of without being complete: shown with what it has if its agents are in, else dropped.
+  void let_go(Source& s, Pending::Entry frame, std::vector<ViewFrame>& out);
+  void hand_out_if_complete(Source& s, Pending::iterator it, std::int64_t now, std::vector<ViewFrame>& out);
 
   AssemblyLimits limits_;
   core::ReceiverClock clock_;
-  std::map<std::string, Source> sources_;
-  std::uint64_t arrivals_ = 0;
+  Sources sources_;
   Counts counts_;
 };
 

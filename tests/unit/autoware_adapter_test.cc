@@ -123,10 +123,12 @@ TEST(FrameJoin, BoundedByCountAndByTheAdaptersClockNotBySourceStamps) {
   // waiting (arrived at 2 ms) makes room.
   EXPECT_FALSE(join.add_forecast(part("s", 1'000'000, 0, 0, 1, {}), refusal));
   EXPECT_EQ(join.gave_up(), 3u);
-  now = 504 * kMs;
-  EXPECT_EQ(join.expire(), 1u);  // arrived at 3 ms; those of 4 ms are not past 500 ms yet
+  now = 503 * kMs;
+  EXPECT_EQ(join.expire(), 1u);  // arrived at 3 ms, 500 ms ago; those of 4 ms have waited less
   EXPECT_EQ(join.pending(), 2u);
-  now = 504 * kMs + 1;
+  now = 504 * kMs - 1;
+  EXPECT_EQ(join.expire(), 0u);
+  now = 504 * kMs;
   EXPECT_EQ(join.expire(), 2u);
   EXPECT_EQ(join.gave_up(), 6u);
   const auto held = join.held();

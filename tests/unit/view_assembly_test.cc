@@ -73,16 +73,19 @@ TEST(SceneAssembly, ALaterFramesAgentsShowTheEarlierAsTheyAreAndAgentsGoneAreNam
   EXPECT_EQ(expired[0].vanished, std::vector<core::AgentId>{1});
 }
 
-TEST(SceneAssembly, DuplicatesAndDisagreeingShardCountsAreRefusedAndTheFrameKept) {
+TEST(SceneAssembly, DuplicatesAndDisagreeingShardCountsOrStepsAreRefusedAndTheFrameKept) {
   Clock clock;
   SceneAssembly a({}, clock.fn());
   a.add_forecast(shard(50, 1, 0, 2));
   EXPECT_TRUE(a.add_forecast(shard(100, 2, 0, 2)).empty());
   EXPECT_TRUE(a.add_forecast(shard(100, 2, 0, 2)).empty());  // duplicate
   EXPECT_TRUE(a.add_forecast(shard(100, 2, 1, 3)).empty());  // another count
+  auto other_step = shard(100, 2, 1, 2);
+  other_step.step_ns *= 2;
+  EXPECT_TRUE(a.add_forecast(other_step).empty());  // another step
   EXPECT_TRUE(a.add_agents("s", 2, frame_at(100, {1})).empty());
   EXPECT_TRUE(a.add_agents("s", 2, frame_at(100, {1})).empty());  // duplicate
-  EXPECT_EQ(a.counts().parts_refused, 3u);
+  EXPECT_EQ(a.counts().parts_refused, 4u);
   const auto shown = a.add_forecast(shard(100, 2, 1, 2));
   ASSERT_EQ(shown.size(), 1u);
   EXPECT_EQ(shown[0].forecasts.size(), 2u);
