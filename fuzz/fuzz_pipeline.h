@@ -16,10 +16,10 @@
 #include "roadcast_dds/roadcast.h"
 #include "runtime/service_counters.h"
 #include "steps/autoware_step.h"
-#include "steps/behavior_step.h"
 #include "steps/graph_step.h"
 #include "steps/learned_behavior_step.h"
 #include "steps/spectral_step.h"
+#include "steps/theta_rule_step.h"
 #include "steps/trajectory_step.h"
 #include "steps/view_step.h"
 
@@ -74,7 +74,7 @@ class Pipeline {
   steps::GraphStep graph_;
   steps::TrajectoryStep trajectory_;
   steps::SpectralStep spectral_;
-  steps::BehaviorStep behavior_;
+  steps::ThetaRuleStep behavior_;
   steps::LearnedBehaviorStep learned_behavior_;
   steps::AutowareStep autoware_;
   steps::ViewStep view_;

@@ -87,7 +87,7 @@ roadcast_module_part(steps graph SOURCES graph_conversion.cc graph_step.cc LINKS
 roadcast_module_part(steps trajectory SOURCES trajectory_conversion.cc trajectory_step.cc
                      LINKS roadcast_steps_frames roadcast_forecast roadcast_runtime)
 roadcast_module_part(steps spectral SOURCES spectrum_conversion.cc spectral_step.cc LINKS roadcast_forecast roadcast_runtime roadcast_idl)
-roadcast_module_part(steps behavior SOURCES behavior_conversion.cc behavior_step.cc learned_behavior_step.cc
+roadcast_module_part(steps behavior SOURCES behavior_conversion.cc theta_rule_step.cc learned_behavior_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_spectral roadcast_behavior roadcast_runtime)
 roadcast_module_part(steps autoware SOURCES predicted_objects_message.cc autoware_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_autoware roadcast_runtime)

@@ -17,4 +17,11 @@ inline constexpr int kBehaviorClassCount = 3;  // the three real classes, withou
 
 std::string_view behavior_label_name(BehaviorLabel label);
 
+// One agent's label, as either classifier gives it.
+struct AgentLabel {
+  std::uint64_t agent_id = 0;
+  BehaviorLabel label = BehaviorLabel::kUnknown;
+  double theta_rate = 0.0;  // the rule's averaged forecast theta' (NaN when UNKNOWN); 0 from the learned classifier
+};
+
 }  // namespace roadcast::behavior

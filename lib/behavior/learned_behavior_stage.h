@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "behavior/behavior_classifier_model.h"
-#include "behavior/behavior_stage.h"
+#include "behavior/behavior_label.h"
 #include "core/source_admission.h"
 #include "forecast/agent_history.h"
 #include "forecast_service_config.pb.h"

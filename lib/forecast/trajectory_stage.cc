@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include "core/neighbor_grid.h"
+#include "core/neighbour_grid.h"
 #include "forecast/history_admission.h"
 
 namespace roadcast::forecast {
@@ -27,7 +27,7 @@ NeighbourTracks neighbours_within(const AgentHistory& history, const core::Frame
     auto farthest = std::max_element(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (distance_m < farthest->first) *farthest = {distance_m, track};
   };
-  core::NeighborGrid(positions, reach.radius_m).for_each_pair_within(reach.radius_m, [&](int i, int j, double distance_m) {
+  core::NeighbourGrid(positions, reach.radius_m).for_each_pair_within(reach.radius_m, [&](int i, int j, double distance_m) {
     const auto* ti = history.track(frame.agents[static_cast<std::size_t>(i)].id);
     const auto* tj = history.track(frame.agents[static_cast<std::size_t>(j)].id);
     if (ti != nullptr && tj != nullptr) {

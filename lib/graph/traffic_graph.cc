@@ -5,7 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "core/neighbor_grid.h"
+#include "core/neighbour_grid.h"
 
 namespace roadcast::graph {
 namespace {
@@ -53,7 +53,7 @@ TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eig
   g.positions_m = std::move(positions_m);
   g.mu_m = config.mu_m();
   g.degree = Eigen::VectorXd::Zero(g.size());
-  core::NeighborGrid grid(g.positions_m, g.mu_m);
+  core::NeighbourGrid grid(g.positions_m, g.mu_m);
   const std::size_t max_edges = config.max_edges();
   auto too_many = [&](const std::string& found) {
     return EdgeLimitExceeded(found + " edges among " + std::to_string(g.size()) + " agents within " + std::to_string(g.mu_m) +

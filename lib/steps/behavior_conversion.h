@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "behavior/behavior_stage.h"
+#include "behavior/behavior_label.h"
 #include "roadcast_dds/roadcast.h"
 
 namespace roadcast::steps {

@@ -10,8 +10,8 @@
 #include "learned/behavior_model_loading.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
-#include "steps/behavior_step.h"
 #include "steps/learned_behavior_step.h"
+#include "steps/theta_rule_step.h"
 
 namespace roadcast {
 namespace {
@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
     const bool learned = config.method() == config::BehaviorServiceConfig::LEARNED;
     // Loaded before joining the domain: a missing or foreign model stops the service here.
     std::optional<steps::LearnedBehaviorStep> learned_step;
-    std::optional<steps::BehaviorStep> rule_step;
+    std::optional<steps::ThetaRuleStep> rule_step;
     std::string method, input_topic;
     if (learned) {
       learned::LoadedBehaviorModel loaded = learned::load_behavior_model(config, cli.config_dir());

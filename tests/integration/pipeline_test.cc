@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "behavior/behavior_stage.h"
 #include "behavior/learned_behavior_stage.h"
+#include "behavior/theta_rule_stage.h"
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
 #include "dds/participant.h"

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "behavior/behavior_stage.h"
+#include "behavior/theta_rule_stage.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
@@ -96,10 +96,10 @@ TEST(SpectralStage, RefusesAnotherKAndAForecastOverItsSizeBound) {
   EXPECT_TRUE(enough.process("a", observation(100, 0, 0.5)).forecast);
 }
 
-TEST(BehaviorStage, RefusesOversizedSamplesAndKeepsOrderPerSource) {
+TEST(ThetaRuleStage, RefusesOversizedSamplesAndKeepsOrderPerSource) {
   config::BehaviorServiceConfig c;
   c.set_max_agents(1);
-  behavior::BehaviorStage stage(c);
+  behavior::ThetaRuleStage stage(c);
   EXPECT_EQ(stage.process("a", 100, 0, {1, 2}, {{0.1, 0.1}}).refused, core::RejectReason::kTooManyAgents);
   EXPECT_EQ(stage.sources(), 0u) << "a refused first sample makes no source";
   EXPECT_FALSE(stage.process("a", 100, 0, {1}, {{0.1}}).refused);
@@ -154,7 +154,7 @@ TEST(TrajectoryStage, AFaultInOneFrameResetsItsSourceAndTheStageGoesOn) {
   EXPECT_EQ(results[4].forecasts.size(), 1u);
 }
 
-TEST(BehaviorStage, RuleOnTheMeanForecastRate) {
+TEST(ThetaRuleStage, RuleOnTheMeanForecastRate) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto labels = behavior::label_agents({1, 2, 3, 4}, {{0.5, 0.0, nan, 0.03}, {0.3, nan, nan, 0.07}}, behavior::Thresholds{0.2, 0.05});
   ASSERT_EQ(labels.size(), 4u);

@@ -5,7 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include "core/neighbor_grid.h"
+#include "core/neighbour_grid.h"
 #include "graph/traffic_graph.h"
 
 namespace roadcast::graph {
@@ -78,10 +78,10 @@ TEST(TrafficGraph, LaplacianPropertiesOnRandomTraffic) {
   }
 }
 
-TEST(NeighborGrid, FindsExactlyThePairsOfABruteForceSearch) {
+TEST(NeighbourGrid, FindsExactlyThePairsOfABruteForceSearch) {
   const auto p = random_points(400, 200, 7);
   std::set<std::pair<int, int>> grid_pairs, brute;
-  core::NeighborGrid grid(p, 10.0);
+  core::NeighbourGrid grid(p, 10.0);
   grid.for_each_pair_within(10.0, [&](int i, int j, double d) {
     EXPECT_LT(i, j);
     EXPECT_NEAR(d, (p[i] - p[j]).norm(), 1e-12);
@@ -97,10 +97,10 @@ TEST(NeighborGrid, FindsExactlyThePairsOfABruteForceSearch) {
   EXPECT_EQ(grid_pairs, brute);
 }
 
-TEST(NeighborGrid, NegativeCoordinatesAndCellBorders) {
+TEST(NeighbourGrid, NegativeCoordinatesAndCellBorders) {
   const std::vector<Eigen::Vector2d> p = {{-0.5, -0.5}, {0.5, 0.5}, {-10.2, 0}, {-19.9, 0}};
   std::set<std::pair<int, int>> pairs;
-  core::NeighborGrid(p, 10.0).for_each_pair_within(10.0, [&](int i, int j, double) { return pairs.insert({i, j}).second; });
+  core::NeighbourGrid(p, 10.0).for_each_pair_within(10.0, [&](int i, int j, double) { return pairs.insert({i, j}).second; });
   EXPECT_EQ(pairs, (std::set<std::pair<int, int>>{{0, 1}, {0, 2}, {2, 3}}));
 }
 

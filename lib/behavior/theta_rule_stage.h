@@ -1,5 +1,5 @@
-// The behavior stage as roadcast-behavior runs it: the paper's rule applied to the forecast
-// theta' of each agent, averaged over the forecast horizon (undefined steps skipped; none defined:
+// The paper's rule as roadcast-behavior runs it on rc/spectrum_forecast: the rule applied to the
+// forecast theta' of each agent, averaged over the forecast horizon (undefined steps skipped; none defined:
 // UNKNOWN).
 #pragma once
 
@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "behavior/behavior_label.h"
 #include "behavior/behavior_rule.h"
 #include "behavior_config.pb.h"
 
@@ -16,12 +17,6 @@
 #include "forecast_service_config.pb.h"
 
 namespace roadcast::behavior {
-
-struct AgentLabel {
-  std::uint64_t agent_id = 0;
-  BehaviorLabel label = BehaviorLabel::kUnknown;
-  double theta_rate = 0.0;  // the averaged forecast theta'; NaN when UNKNOWN
-};
 
 // theta_rate: per forecast step, per agent (as SpectrumForecast carries it).
 std::vector<AgentLabel> label_agents(const std::vector<std::uint64_t>& agent_ids, const std::vector<std::vector<double>>& theta_rate,
@@ -32,10 +27,10 @@ std::string behavior_method(const config::BehaviorConfig& config);
 // The stage as roadcast-behavior runs it: per-source order, resets and evictions
 // (core::SourceTable; it keeps no other state per source), a bound on the agents per sample
 // (too_many_agents), then the rule.
-class BehaviorStage {
+class ThetaRuleStage {
  public:
-  BehaviorStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events = {},
-                core::ReceiverClock clock = core::steady_now_ns);
+  ThetaRuleStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events = {},
+                 core::ReceiverClock clock = core::steady_now_ns);
 
   struct Result {
     std::optional<core::RejectReason> refused;

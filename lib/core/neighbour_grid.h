@@ -11,9 +11,9 @@
 
 namespace roadcast::core {
 
-class NeighborGrid {
+class NeighbourGrid {
  public:
-  NeighborGrid(const std::vector<Eigen::Vector2d>& points, double cell_m);
+  NeighbourGrid(const std::vector<Eigen::Vector2d>& points, double cell_m);
 
   // Calls f(i, j, distance_m) once for every unordered pair i < j closer than radius_m
   // (radius_m must not exceed the cell size), until f returns false; returns false then. It tests
@@ -38,7 +38,7 @@ class NeighborGrid {
 };
 
 template <typename F>
-bool NeighborGrid::for_each_pair_within(double radius_m, F&& f) const {
+bool NeighbourGrid::for_each_pair_within(double radius_m, F&& f) const {
   const double r2 = radius_m * radius_m;
   for (const auto& [k, members] : cells_) {
     const std::int64_t cx = cell_of(points_[members.front()].x());

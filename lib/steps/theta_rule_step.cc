@@ -1,14 +1,14 @@
-#include "steps/behavior_step.h"
+#include "steps/theta_rule_step.h"
 
 #include "steps/behavior_conversion.h"
 #include "steps/spectrum_conversion.h"
 
 namespace roadcast::steps {
 
-BehaviorStep::BehaviorStep(const config::BehaviorServiceConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
+ThetaRuleStep::ThetaRuleStep(const config::BehaviorServiceConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
 
-bool BehaviorStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
+bool ThetaRuleStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
   std::string error;
   const auto rates = forecast_theta_rates(sample, error);
   if (!rates) {
@@ -26,7 +26,7 @@ bool BehaviorStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample,
   return true;
 }
 
-void BehaviorStep::housekeeping() {
+void ThetaRuleStep::housekeeping() {
   stage_.evict_idle();
   logs_.counters.set_state_size(stage_.sources(), 0);
 }

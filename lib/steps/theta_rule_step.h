@@ -1,9 +1,9 @@
 // roadcast-behavior's step for the paper's rule: an rc/spectrum_forecast sample's theta' labelled
-// (behavior::BehaviorStage), the labels as an rc/behavior sample.
+// (behavior::ThetaRuleStage), the labels as an rc/behavior sample.
 // process() and housekeeping() are as dds::serve_step runs them (dds/service_loop.h).
 #pragma once
 
-#include "behavior/behavior_stage.h"
+#include "behavior/theta_rule_stage.h"
 #include "core/receiver_clock.h"
 #include "roadcast_dds/roadcast.h"
 #include "runtime/service_counters.h"
@@ -11,17 +11,17 @@
 
 namespace roadcast::steps {
 
-class BehaviorStep {
+class ThetaRuleStep {
  public:
-  BehaviorStep(const config::BehaviorServiceConfig& config, runtime::ServiceCounters& counters,
-               core::ReceiverClock clock = core::steady_now_ns);
+  ThetaRuleStep(const config::BehaviorServiceConfig& config, runtime::ServiceCounters& counters,
+                core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out);
   void housekeeping();
-  const behavior::BehaviorStage& stage() const { return stage_; }
+  const behavior::ThetaRuleStage& stage() const { return stage_; }
 
  private:
   runtime::StageLogs logs_;
-  behavior::BehaviorStage stage_;
+  behavior::ThetaRuleStage stage_;
 };
 
 }  // namespace roadcast::steps

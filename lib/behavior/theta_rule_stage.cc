@@ -1,4 +1,4 @@
-#include "behavior/behavior_stage.h"
+#include "behavior/theta_rule_stage.h"
 
 #include <cmath>
 #include <limits>
@@ -28,16 +28,16 @@ std::string behavior_method(const config::BehaviorConfig& config) {
   return "theta-rule-" + config::BehaviorConfig::ThetaVariant_Name(config.variant());
 }
 
-BehaviorStage::BehaviorStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
+ThetaRuleStage::ThetaRuleStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
     : thresholds_{config.behavior().lambda1(), config.behavior().lambda2()},
       method_(behavior_method(config.behavior())),
       max_agents_(config.max_agents()),
       sources_(
           config.sources(), [] { return std::monostate(); }, std::move(events), std::move(clock)) {}
 
-BehaviorStage::Result BehaviorStage::process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
-                                             const std::vector<std::uint64_t>& agent_ids,
-                                             const std::vector<std::vector<double>>& theta_rate) {
+ThetaRuleStage::Result ThetaRuleStage::process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
+                                               const std::vector<std::uint64_t>& agent_ids,
+                                               const std::vector<std::vector<double>>& theta_rate) {
   Result r;
   const auto admitted = sources_.admit(source_id, stamp_ns, sequence, [&] { return agent_ids.size() <= max_agents_; });
   r.missed_frames = admitted.missed_frames;
