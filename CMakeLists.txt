@@ -80,6 +80,7 @@ include(deploy/data.cmake)
 set(ROADCAST_DEFAULT_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-loopback.xml")
 set(ROADCAST_SECURE_DDS_PROFILE "${PROJECT_SOURCE_DIR}/deploy/dds/roadcast-secure-loopback.xml")
 
+add_subdirectory(proto)
 add_subdirectory(idl)
 add_subdirectory(lib)
 if(ROADCAST_FUZZ)

@@ -4,7 +4,7 @@
 add_library(roadcast_fuzz_pipeline STATIC fuzz_pipeline.cc)
 target_include_directories(roadcast_fuzz_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(roadcast_fuzz_pipeline PUBLIC roadcast_dds roadcast_steps_graph roadcast_steps_trajectory roadcast_steps_spectral
-                      roadcast_steps_behavior roadcast_steps_autoware roadcast_steps_view roadcast_steps_recording roadcast_learned roadcast_data)
+                      roadcast_steps_behavior roadcast_steps_autoware roadcast_steps_view roadcast_steps_recording roadcast_inference roadcast_data)
 
 add_executable(roadcast-fuzz-seeds make_seeds.cc)
 target_link_libraries(roadcast-fuzz-seeds PRIVATE roadcast_fuzz_pipeline CLI11::CLI11)

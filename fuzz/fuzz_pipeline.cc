@@ -7,8 +7,8 @@
 #include "data/synthetic_scene.h"
 #include "dds/cdr_bytes.h"
 #include "fuzz_check.h"
-#include "learned/spectrum_predictor_factory.h"
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/spectrum_predictor_factory.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "steps/agent_frame_conversion.h"
@@ -144,20 +144,20 @@ void check_scenes(const std::vector<std::string>& scenes) {
 }  // namespace
 
 Pipeline::Pipeline(const PipelineConfigs& c)
-    : Pipeline(c, learned::make_trajectory_predictor(c.trajectory), learned::make_spectrum_predictor(c.spectral),
-               learned::load_behavior_model(c.behavior)) {}
+    : Pipeline(c, inference::make_trajectory_predictor(c.trajectory), inference::make_spectrum_predictor(c.spectral),
+               inference::load_behavior_model(c.behavior)) {}
 
 std::unique_ptr<Pipeline> Pipeline::with_shared_models() {
   static const PipelineConfigs defaults;
-  static const std::shared_ptr<forecast::TrajectoryPredictor> trajectory = learned::make_trajectory_predictor(defaults.trajectory);
-  static const std::shared_ptr<forecast::SpectrumPredictor> spectral = learned::make_spectrum_predictor(defaults.spectral);
-  static const learned::LoadedBehaviorModel behavior = learned::load_behavior_model(defaults.behavior);
+  static const std::shared_ptr<forecast::TrajectoryPredictor> trajectory = inference::make_trajectory_predictor(defaults.trajectory);
+  static const std::shared_ptr<forecast::SpectrumPredictor> spectral = inference::make_spectrum_predictor(defaults.spectral);
+  static const inference::LoadedBehaviorModel behavior = inference::load_behavior_model(defaults.behavior);
   return std::unique_ptr<Pipeline>(new Pipeline(defaults, std::make_unique<SharedTrajectoryPredictor>(trajectory),
                                                 std::make_unique<SharedSpectrumPredictor>(spectral), behavior));
 }
 
 Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
-                   std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior)
+                   std::unique_ptr<forecast::SpectrumPredictor> spectral, inference::LoadedBehaviorModel behavior)
     : published_modes_(c.trajectory.published_modes()),
       graph_(c.graph, counters_, [this] { return now_ns_; }),
       trajectory_(c.trajectory, std::move(trajectory), counters_, [this] { return now_ns_; }),

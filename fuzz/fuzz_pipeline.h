@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "core/scene.h"
-#include "learned/behavior_model_loading.h"
+#include "inference/behavior_model_loading.h"
 #include "roadcast_dds/roadcast.h"
 #include "runtime/service_counters.h"
 #include "steps/autoware_step.h"
@@ -66,7 +66,7 @@ class Pipeline {
   void to_view(const Sample& sample);
 
   Pipeline(const PipelineConfigs& configs, std::unique_ptr<forecast::TrajectoryPredictor> trajectory,
-           std::unique_ptr<forecast::SpectrumPredictor> spectral, learned::LoadedBehaviorModel behavior);
+           std::unique_ptr<forecast::SpectrumPredictor> spectral, inference::LoadedBehaviorModel behavior);
 
   std::int64_t now_ns_ = 1'000'000'000;
   std::uint32_t published_modes_;  // the trajectory config's: 0 publishes every mode

@@ -22,8 +22,8 @@
 #include "data/dataset_reader.h"
 #include "dds/cdr_bytes.h"
 #include "fuzz_pipeline.h"
-#include "learned/spectrum_predictor_factory.h"
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/spectrum_predictor_factory.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "mcap/mcap_writer.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/service_counters.h"
@@ -86,10 +86,10 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
   std::int64_t now_ns = 0;
   auto clock = [&now_ns] { return now_ns; };
   steps::GraphStep graph(config::GraphServiceConfig(), counters, clock);
-  steps::SpectralStep spectral(config::SpectralServiceConfig(), learned::make_spectrum_predictor(config::SpectralServiceConfig()), counters,
-                               clock);
-  steps::TrajectoryStep trajectory(config::TrajectoryServiceConfig(), learned::make_trajectory_predictor(config::TrajectoryServiceConfig()),
-                                   counters, clock);
+  steps::SpectralStep spectral(config::SpectralServiceConfig(), inference::make_spectrum_predictor(config::SpectralServiceConfig()),
+                               counters, clock);
+  steps::TrajectoryStep trajectory(config::TrajectoryServiceConfig(),
+                                   inference::make_trajectory_predictor(config::TrajectoryServiceConfig()), counters, clock);
   std::string agents, graphs, spectra, forecasts;
   for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
     now_ns += kRecordAdvance * 10'000'000LL;

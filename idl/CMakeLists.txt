@@ -1,33 +1,3 @@
-# Protobuf schemas of the configs (text format) and reports. Generated code lives in the build tree.
-add_library(roadcast_proto
-  field_bounds.proto
-  topic_naming.proto
-  source_limits.proto
-  graph_config.proto
-  behavior_config.proto
-  synthetic_config.proto
-  inspect_config.proto
-  inspect_report.proto
-  validation_config.proto
-  graph_service_config.proto
-  forecast_service_config.proto
-  autoware_adapter_config.proto
-  model.proto
-  dataset_selection.proto
-  train_config.proto
-  eval_config.proto
-  eval_report.proto
-  loadtest_config.proto
-  loadtest_report.proto)
-protobuf_generate(TARGET roadcast_proto LANGUAGE cpp
-  IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
-  PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
-target_include_directories(roadcast_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(roadcast_proto PUBLIC protobuf::libprotobuf)
-# Generated code is not ours to lint.
-target_compile_options(roadcast_proto PRIVATE -w)
-set_target_properties(roadcast_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
 # DDS topic types: fastddsgen writes the C++ at build time, with -typeros2 so that each type is
 # registered under its ROS 2 name (roadcast_msgs::msg::dds_::AgentFrame_). Without -typeobject, on
 # purpose: type information breaks matching with other vendors (docs/topics.md).

@@ -48,11 +48,12 @@ endif()
 # The stages the services run.
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
 roadcast_module(forecast roadcast_core Eigen3::Eigen fmt::fmt)
-roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto roadcast_nn Eigen3::Eigen)
-# Inference: the learned models read from their files and the predictors the services run. What
+roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto Eigen3::Eigen)
+# Inference: the learned models read from their files (both streams' and the behavior classifier)
+# and the predictors and the learned behavior stage the services run. What
 # trains them (samples, tasks, the trainer, calibration, cluster targets) is roadcast_train, and the
 # dataset readers and the simulator roadcast_data: neither is linked into a service.
-roadcast_module(learned roadcast_nn roadcast_forecast roadcast_behavior roadcast_runtime fmt::fmt)
+roadcast_module(inference roadcast_nn roadcast_forecast roadcast_behavior roadcast_runtime fmt::fmt)
 # roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects.
 roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
 # roadcast-view's frames and scenes (Foxglove's SceneUpdate as JSON).
@@ -88,7 +89,7 @@ roadcast_module_part(steps trajectory SOURCES trajectory_conversion.cc trajector
                      LINKS roadcast_steps_frames roadcast_forecast roadcast_runtime)
 roadcast_module_part(steps spectral SOURCES spectrum_conversion.cc spectral_step.cc LINKS roadcast_forecast roadcast_runtime roadcast_idl)
 roadcast_module_part(steps behavior SOURCES behavior_conversion.cc theta_rule_step.cc learned_behavior_step.cc
-                     LINKS roadcast_steps_frames roadcast_steps_spectral roadcast_behavior roadcast_runtime)
+                     LINKS roadcast_steps_frames roadcast_steps_spectral roadcast_inference roadcast_runtime)
 roadcast_module_part(steps autoware SOURCES predicted_objects_message.cc autoware_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_autoware roadcast_runtime)
 roadcast_module_part(steps view SOURCES view_conversion.cc view_step.cc
@@ -103,6 +104,6 @@ roadcast_module(cluster Eigen3::Eigen)
 # offline: what roadcast-inspect's and roadcast-eval's reports share.
 roadcast_module(offline roadcast_data roadcast_graph roadcast_behavior)
 roadcast_module(inspect roadcast_offline roadcast_data roadcast_graph roadcast_behavior roadcast_util)
-roadcast_module(eval roadcast_learned roadcast_data roadcast_offline fmt::fmt)
-roadcast_module(train roadcast_eval roadcast_learned roadcast_data roadcast_graph roadcast_cluster roadcast_offline fmt::fmt)
+roadcast_module(eval roadcast_inference roadcast_data roadcast_offline fmt::fmt)
+roadcast_module(train roadcast_eval roadcast_inference roadcast_data roadcast_graph roadcast_cluster roadcast_offline fmt::fmt)
 roadcast_module(loadtest roadcast_eval roadcast_util roadcast_proto fmt::fmt nlohmann_json::nlohmann_json)

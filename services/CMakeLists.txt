@@ -21,9 +21,9 @@ endfunction()
 # Each service links the transport, its own step and, where it runs a learned model, inference:
 # no stage of another service, nothing of the tools (Build.TheServicesLinkOnlyWhatTheyRun).
 set(graph_links roadcast_steps_graph)
-set(trajectory_links roadcast_steps_trajectory roadcast_learned)
-set(spectral_links roadcast_steps_spectral roadcast_learned)
-set(behavior_links roadcast_steps_behavior roadcast_learned)
+set(trajectory_links roadcast_steps_trajectory roadcast_inference)
+set(spectral_links roadcast_steps_spectral roadcast_inference)
+set(behavior_links roadcast_steps_behavior roadcast_inference)
 set(autoware_links roadcast_steps_autoware)
 set(closures "")
 foreach(service graph trajectory spectral behavior autoware)

@@ -22,8 +22,8 @@ roadcast_test(traffic_graph_test roadcast_graph)
 roadcast_test(spectrum_test roadcast_graph)
 roadcast_test(accumulated_degree_test roadcast_graph)
 roadcast_test(behavior_test roadcast_behavior)
-roadcast_test(behavior_classifier_test roadcast_behavior)
-roadcast_test(learned_behavior_stage_test roadcast_learned roadcast_offline)
+roadcast_test(behavior_classifier_test roadcast_inference)
+roadcast_test(learned_behavior_stage_test roadcast_inference roadcast_offline)
 roadcast_test(cluster_test roadcast_cluster)
 roadcast_test(security_test roadcast_security)
 roadcast_test(mcap_test roadcast_mcap roadcast_schemas)
@@ -36,6 +36,7 @@ roadcast_test(keystore_test roadcast_security)
 roadcast_test(readers_test roadcast_data)
 roadcast_test(synthetic_test roadcast_data)
 roadcast_test(windows_test roadcast_data)
+roadcast_test(replay_schedule_test roadcast_data)
 roadcast_test(inspect_test roadcast_inspect roadcast_runtime)
 roadcast_test(graph_stage_test roadcast_graph)
 roadcast_test(nn_test roadcast_nn)
@@ -145,7 +146,7 @@ add_test(NAME Build.TheProgramsUseNoInstructionBeyondTheirTarget
                  $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware> $<TARGET_FILE:roadcast-replay>)
 set_tests_properties(Build.TheProgramsUseNoInstructionBeyondTheirTarget PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
-# The services link inference only (roadcast_learned): not the training code, the readers and
+# The services link inference only (roadcast_inference): not the training code, the readers and
 # the simulator, the evaluation, the reports or k-means, by their link lines and their symbols.
 add_test(NAME Build.TheServicesLinkOnlyWhatTheyRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/link_closure_test.sh ${PROJECT_BINARY_DIR}/services/link_closure.txt

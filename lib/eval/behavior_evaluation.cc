@@ -82,7 +82,7 @@ report::BehaviorScore score(const std::string& method, const std::vector<Behavio
   return s;
 }
 
-report::BehaviorScore score_classifier(const behavior::BehaviorClassifierModel& classifier, const std::string& model_id,
+report::BehaviorScore score_classifier(const inference::BehaviorClassifierModel& classifier, const std::string& model_id,
                                        const std::vector<BehaviorWindow>& test, const behavior::Thresholds& future_rule) {
   report::BehaviorScore s;
   s.set_method("learned: " + model_id);
@@ -100,7 +100,7 @@ report::BehaviorScore score_classifier(const behavior::BehaviorClassifierModel& 
   for (std::size_t k = 0; k < scored.size(); ++k) features.col(static_cast<Eigen::Index>(k)) = *scored[k]->features;
   const Eigen::MatrixXd p = classifier.probabilities(features);
   for (std::size_t k = 0; k < scored.size(); ++k) {
-    m.add(truth_of(*scored[k], future_rule), behavior::most_likely(p.col(static_cast<Eigen::Index>(k))));
+    m.add(truth_of(*scored[k], future_rule), inference::most_likely(p.col(static_cast<Eigen::Index>(k))));
   }
   fill_confusion(m, s);
   return s;
@@ -171,7 +171,7 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
 }
 
 report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& train, const std::vector<BehaviorWindow>& test,
-                                         const behavior::BehaviorClassifierModel* classifier, const std::string& model_id) {
+                                         const inference::BehaviorClassifierModel* classifier, const std::string& model_id) {
   report::BehaviorReport r;
   const bool styles = std::any_of(test.begin(), test.end(), [](const BehaviorWindow& w) { return w.style.has_value(); });
   // Tertiles of the training windows' future theta': the truth's thresholds on recordings.

@@ -13,11 +13,11 @@
 #include <optional>
 #include <vector>
 
-#include "behavior/behavior_classifier_model.h"
 #include "behavior/behavior_rule.h"
 #include "data/dataset_selection.h"
 #include "data/trajectory_window.h"
 #include "eval_report.pb.h"
+#include "inference/behavior_classifier_model.h"
 #include "inspect_config.pb.h"
 
 namespace roadcast::eval {
@@ -39,6 +39,6 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
 // With a classifier (named model_id), it is scored on the same windows; a window without features
 // counts as UNKNOWN, i.e. wrong.
 report::BehaviorReport evaluate_behavior(const std::vector<BehaviorWindow>& train, const std::vector<BehaviorWindow>& test,
-                                         const behavior::BehaviorClassifierModel* classifier = nullptr, const std::string& model_id = "");
+                                         const inference::BehaviorClassifierModel* classifier = nullptr, const std::string& model_id = "");
 
 }  // namespace roadcast::eval

@@ -1,5 +1,5 @@
 // Stream 2 behind an interface: from a source's recent spectra, the spectra (and theta') of the
-// next steps. The persistence forecast below is the baseline; learned::Stream2SpectrumPredictor
+// next steps. The persistence forecast below is the baseline; inference::Stream2SpectrumPredictor
 // is stream 2's model.
 #pragma once
 

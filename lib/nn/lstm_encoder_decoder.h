@@ -5,7 +5,7 @@
 //   - direct: one linear head from h to every future step's outputs at once (MTP-style), which costs
 //     one product instead of a recurrence over the horizon (both streams' default).
 // An optional summary head maps h to outputs that are not per step (stream 1's mode logits).
-// What the inputs and outputs mean is the caller's (learned::Stream1Model, ...).
+// What the inputs and outputs mean is the caller's (inference::Stream1Model, ...).
 #pragma once
 
 #include <optional>

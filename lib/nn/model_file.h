@@ -1,4 +1,4 @@
-// Reading and writing model files (idl/model.proto) and moving parameters in and out of them.
+// Reading and writing model files (proto/model.proto) and moving parameters in and out of them.
 // Every way a file can be wrong is an exception that says which: unreadable, not a RoadCast model,
 // another format version, corrupt or truncated weights, or weights that do not fit the model.
 #pragma once

@@ -1,5 +1,5 @@
 // Checks a whole config against the bounds its schema states beside each field
-// (idl/field_bounds.proto), recursing into every sub-message, set or not (an unset one is its
+// (proto/field_bounds.proto), recursing into every sub-message, set or not (an unset one is its
 // defaults, which are checked too): every program runs this at start, before it joins the DDS
 // domain, so a bad value stops it with a message instead of failing on the first frame.
 #pragma once

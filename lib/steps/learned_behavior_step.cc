@@ -5,13 +5,13 @@
 
 namespace roadcast::steps {
 
-LearnedBehaviorStep::LearnedBehaviorStep(const config::BehaviorServiceConfig& config, behavior::BehaviorClassifierModel model,
+LearnedBehaviorStep::LearnedBehaviorStep(const config::BehaviorServiceConfig& config, inference::BehaviorClassifierModel model,
                                          std::string method, runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, std::move(model), std::move(method), logs_.events.sink(), std::move(clock)) {}
 
 bool LearnedBehaviorStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
   core::Frame frame = to_core_frame(sample);
-  const behavior::LearnedBehaviorStage::Result r = stage_.process(sample.source_id(), frame);
+  const inference::LearnedBehaviorStage::Result r = stage_.process(sample.source_id(), frame);
   logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);
   if (!r.accepted) return false;
   out = to_behavior_message(sample.source_id(), frame.stamp_ns, frame.sequence, stage_.method(), 0.0, r.labels);

@@ -19,13 +19,13 @@ Eigen::MatrixXd feature_matrix(const std::vector<const BehaviorSample*>& batch) 
 
 }  // namespace
 
-behavior::FeatureScaling feature_scaling(const std::vector<BehaviorSample>& samples) {
+inference::FeatureScaling feature_scaling(const std::vector<BehaviorSample>& samples) {
   if (samples.empty()) throw std::invalid_argument("behavior features: no samples to scale by");
   const auto n = static_cast<Eigen::Index>(behavior::kBehaviorFeatureCount);
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(n), square = Eigen::VectorXd::Zero(n);
   for (const BehaviorSample& s : samples) sum += s.features, square += s.features.cwiseAbs2();
   const double count = static_cast<double>(samples.size());
-  behavior::FeatureScaling scaling{sum / count, {}};
+  inference::FeatureScaling scaling{sum / count, {}};
   scaling.std = (square / count - scaling.mean.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!(scaling.std(i) > 1e-9)) scaling.std(i) = 1.0;
@@ -33,7 +33,7 @@ behavior::FeatureScaling feature_scaling(const std::vector<BehaviorSample>& samp
   return scaling;
 }
 
-BehaviorTask::BehaviorTask(behavior::BehaviorClassifierModel model, std::vector<BehaviorSample> train,
+BehaviorTask::BehaviorTask(inference::BehaviorClassifierModel model, std::vector<BehaviorSample> train,
                            std::vector<BehaviorSample> validation)
     : model_(std::move(model)),
       train_(std::move(train)),
@@ -83,7 +83,7 @@ ValidationScore BehaviorTask::validate() {
     const Eigen::MatrixXd logits = model_.forward(feature_matrix(batch));
     total += loss_of(logits, batch, false) * static_cast<double>(batch.size());
     const Eigen::MatrixXd p = nn::softmax(logits);
-    for (std::size_t j = 0; j < batch.size(); ++j) m.add(batch[j]->truth, behavior::most_likely(p.col(static_cast<Eigen::Index>(j))));
+    for (std::size_t j = 0; j < batch.size(); ++j) m.add(batch[j]->truth, inference::most_likely(p.col(static_cast<Eigen::Index>(j))));
   });
   score.loss = total / static_cast<double>(validation_.size());
   score.errors["weighted_error"] = 1.0 - m.weighted_accuracy();
@@ -91,7 +91,7 @@ ValidationScore BehaviorTask::validate() {
 }
 
 void BehaviorTask::restore(const model::ModelFile& file) {
-  const behavior::BehaviorClassifierModel restored = behavior::BehaviorClassifierModel::from_file(file);
+  const inference::BehaviorClassifierModel restored = inference::BehaviorClassifierModel::from_file(file);
   if (restored.hidden_size() != model_.hidden_size() || restored.observed_steps() != model_.observed_steps()) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
   }

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "behavior/behavior_classifier_model.h"
+#include "inference/behavior_classifier_model.h"
 #include "train/training_task.h"
 
 namespace roadcast::train {
@@ -20,12 +20,12 @@ struct BehaviorSample {
 
 // The mean and spread of each feature over the samples; a constant feature gets spread 1.
 // Throws on no samples.
-behavior::FeatureScaling feature_scaling(const std::vector<BehaviorSample>& samples);
+inference::FeatureScaling feature_scaling(const std::vector<BehaviorSample>& samples);
 
 class BehaviorTask : public TrainingTask {
  public:
   // Throws std::invalid_argument on no training samples.
-  BehaviorTask(behavior::BehaviorClassifierModel model, std::vector<BehaviorSample> train, std::vector<BehaviorSample> validation);
+  BehaviorTask(inference::BehaviorClassifierModel model, std::vector<BehaviorSample> train, std::vector<BehaviorSample> validation);
 
   std::size_t train_size() const override { return train_.size(); }
   std::vector<nn::Parameter*> parameters() override { return model_.parameters(); }
@@ -43,7 +43,7 @@ class BehaviorTask : public TrainingTask {
   // The batch's class-weighted cross-entropy from its logits (the forward pass already made).
   double loss_of(const Eigen::MatrixXd& logits, const std::vector<const BehaviorSample*>& batch, bool backward);
 
-  behavior::BehaviorClassifierModel model_;
+  inference::BehaviorClassifierModel model_;
   std::vector<BehaviorSample> train_;
   std::vector<BehaviorSample> validation_;
   std::vector<double> class_weights_;  // per BehaviorLabel, mean 1 over the training samples

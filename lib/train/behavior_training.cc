@@ -73,8 +73,8 @@ PreparedTraining prepare_behavior_training(const config::TrainConfig& config, co
     validation.insert(validation.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
   }
   if (train.empty()) throw std::runtime_error("behavior training: no agent is seen for data.observed_steps frames");
-  behavior::BehaviorClassifierModel model(b.hidden_size(), data.observed_steps(), scenes.step_s(), train::feature_scaling(train),
-                                          config.schedule().seed());
+  inference::BehaviorClassifierModel model(b.hidden_size(), data.observed_steps(), scenes.step_s(), train::feature_scaling(train),
+                                           config.schedule().seed());
   out.task = std::make_unique<train::BehaviorTask>(std::move(model), std::move(train), std::move(validation));
   out.label = "behavior";
   out.validation_loss_name = "cross_entropy";

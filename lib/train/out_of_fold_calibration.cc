@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "eval/trajectory_evaluation.h"
-#include "learned/stream1_model.h"
+#include "inference/stream1_model.h"
 #include "train/sigma_calibration.h"
 #include "train/training_setup.h"
 
@@ -27,7 +27,7 @@ std::vector<std::vector<std::size_t>> calibration_folds(const std::vector<core::
 }
 
 OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& config, const data::SelectedScenes& scenes,
-                                                 const learned::Stream1Geometry& geometry, const FoldProgress& progress) {
+                                                 const inference::Stream1Geometry& geometry, const FoldProgress& progress) {
   const int folds = config.stream1().calibration_folds();
   // The fold models are the final model's recipe to the letter, its constant-velocity reference too.
   config::TrainConfig fold_config = config;
@@ -49,7 +49,7 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
     train::Trainer trainer(fold_config.schedule(), *prepared.task);
     const train::TrainingResult result =
         trainer.train([&](const train::TrainingProgress& p) { progress(static_cast<int>(f), folds, p); }, [](const model::ModelFile&) {});
-    learned::Stream1Model fold_model = learned::Stream1Model::from_file(result.best);
+    inference::Stream1Model fold_model = inference::Stream1Model::from_file(result.best);
     pool.add(fold_model, train::make_stream1_samples(eval::windows_of(held_out, options), geometry));
   }
   return {pool.correction(), pool.windows()};
@@ -59,7 +59,7 @@ std::vector<std::string> calibrate(const config::TrainConfig& config, const data
                                    model::ModelFile& best, const FoldProgress& progress) {
   const int folds = config.stream1().calibration_folds();
   if (config.stream() != config::TrainConfig::STREAM1 || !config.stream1().calibrate_sigma() || folds == 0) return task.calibrate(best);
-  const OutOfFoldCorrection c = out_of_fold_sigma_correction(config, scenes, learned::Stream1Model::from_file(best).geometry(), progress);
+  const OutOfFoldCorrection c = out_of_fold_sigma_correction(config, scenes, inference::Stream1Model::from_file(best).geometry(), progress);
   const Eigen::VectorXd scale = train::apply_sigma_correction(best, c.factor);
   return {fmt::format(
       "sigma calibrated out of fold ({} folds of the {} training scenes, {} windows): x{:.2f} at the first step, x{:.2f} at the last",

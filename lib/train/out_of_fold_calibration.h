@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 
 #include "data/dataset_selection.h"
-#include "learned/stream1_features.h"
+#include "inference/stream1_features.h"
 #include "train/trainer.h"
 #include "train/training_task.h"
 #include "train_config.pb.h"
@@ -39,7 +39,7 @@ struct OutOfFoldCorrection {
 // The out-of-fold factor for `config`'s recipe (stream1.calibration_folds folds) on a model of
 // `geometry` (the final model's: its constant-velocity reference is reused).
 OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& config, const data::SelectedScenes& scenes,
-                                                 const learned::Stream1Geometry& geometry, const FoldProgress& progress);
+                                                 const inference::Stream1Geometry& geometry, const FoldProgress& progress);
 
 // What is fitted after training into the best model's file: for stream 1 with calibrate_sigma, the
 // sigma scale, out of fold when stream1.calibration_folds is 2 or more (above), otherwise on the

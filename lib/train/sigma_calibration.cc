@@ -10,12 +10,12 @@ namespace roadcast::train {
 
 MahalanobisPool::MahalanobisPool(int predicted_steps) : m2_(static_cast<std::size_t>(std::max(predicted_steps, 1))) {}
 
-void MahalanobisPool::add(learned::Stream1Model& model, const std::vector<Stream1Sample>& samples) {
+void MahalanobisPool::add(inference::Stream1Model& model, const std::vector<Stream1Sample>& samples) {
   const int steps = model.geometry().predicted_steps;
   if (static_cast<std::size_t>(steps) != m2_.size())
     throw std::invalid_argument("MahalanobisPool: the model predicts another number of steps");
   for_each_batch(samples, [&](const std::vector<const Stream1Sample*>& batch) {
-    std::vector<const learned::Stream1Observation*> observations;
+    std::vector<const inference::Stream1Observation*> observations;
     for (const Stream1Sample* sample : batch) observations.push_back(&sample->observation);
     const std::vector<Eigen::MatrixXd> out = model.forward(observations);
     const Eigen::MatrixXd& logits = model.mode_logits();
@@ -25,7 +25,7 @@ void MahalanobisPool::add(learned::Stream1Model& model, const std::vector<Stream
       logits.col(col).maxCoeff(&best);
       for (int s = 0; s < steps; ++s) {
         const nn::Gaussian2 g = nn::gaussian_from_raw(
-            out[static_cast<std::size_t>(s)].col(col).segment<learned::kGaussianOutputs>(learned::kGaussianOutputs * best));
+            out[static_cast<std::size_t>(s)].col(col).segment<inference::kGaussianOutputs>(inference::kGaussianOutputs * best));
         const Eigen::Vector2d truth = batch[j]->target_m.col(s);
         m2_[static_cast<std::size_t>(s)].push_back(nn::mahalanobis2(g, truth.x(), truth.y()));
       }
@@ -47,7 +47,7 @@ Eigen::VectorXd MahalanobisPool::correction(double coverage) const {
 }
 
 Eigen::VectorXd apply_sigma_correction(model::ModelFile& file, const Eigen::VectorXd& correction) {
-  learned::Stream1Model m = learned::Stream1Model::from_file(file);
+  inference::Stream1Model m = inference::Stream1Model::from_file(file);
   const Eigen::VectorXd scale = m.sigma_scale().cwiseProduct(correction);
   m.set_sigma_scale(scale);
   *file.mutable_normalization() = m.to_file().normalization();

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "learned/stream1_model.h"
+#include "inference/stream1_model.h"
 #include "train/stream1_sample.h"
 #include "train/training_task.h"
 
@@ -26,7 +26,7 @@ class MahalanobisPool {
   explicit MahalanobisPool(int predicted_steps);
   // Each sample's true position at every step against the model's most likely mode, as the model
   // stands (its current sigma scale included). The model's steps must be the pool's.
-  void add(learned::Stream1Model& model, const std::vector<Stream1Sample>& samples);
+  void add(inference::Stream1Model& model, const std::vector<Stream1Sample>& samples);
   std::size_t windows() const { return m2_.front().size(); }
   // The factor per step on the sigmas of the models added that puts `coverage` of the pooled true
   // positions inside the 2-sigma ellipse. Throws std::invalid_argument when the pool is empty.

@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "data/trajectory_window.h"
-#include "learned/stream1_features.h"
-#include "learned/stream1_model.h"
+#include "inference/stream1_features.h"
+#include "inference/stream1_model.h"
 
 namespace roadcast::train {
 
 struct Stream1Sample {
-  learned::Stream1Observation observation;
+  inference::Stream1Observation observation;
   Eigen::Matrix2Xd target_m;  // 2 x predicted_steps, agent frame
   // Spectral-cluster regularization targets (cluster_targets.h), agent frame; empty without.
   Eigen::Matrix2Xd cluster_centre_m{};
@@ -23,19 +23,19 @@ struct Stream1Sample {
 // Windows must have the geometry's observed and predicted widths (std::invalid_argument if not);
 // their neighbours give the graph context of a geometry with neighbour slots.
 std::vector<Stream1Sample> make_stream1_samples(const std::vector<data::TrajectoryWindow>& windows,
-                                                const learned::Stream1Geometry& geometry);
+                                                const inference::Stream1Geometry& geometry);
 
 // Stream 1's normalization fitted to the training samples: each input feature's mean and spread (a
 // constant feature keeps spread 1), and the output scale, the RMS of the targets' offsets from
 // the constant-velocity reference. Throws std::invalid_argument on no samples.
-learned::Stream1Normalization fit_normalization(const std::vector<Stream1Sample>& samples, const learned::Stream1Geometry& geometry);
+inference::Stream1Normalization fit_normalization(const std::vector<Stream1Sample>& samples, const inference::Stream1Geometry& geometry);
 
 // The sample with every neighbour slot empty, as if the agent had been alone.
-Stream1Sample without_neighbours(const Stream1Sample& sample, const learned::Stream1Geometry& geometry);
+Stream1Sample without_neighbours(const Stream1Sample& sample, const inference::Stream1Geometry& geometry);
 
 // The sample of the window mirrored across the agent's heading (left and right swapped: every
 // agent-frame y negated), which is what observing the mirrored track gives. Training data only:
 // its frame stays the original's, so it maps nothing back to a world.
-Stream1Sample mirrored(const Stream1Sample& sample, const learned::Stream1Geometry& geometry);
+Stream1Sample mirrored(const Stream1Sample& sample, const inference::Stream1Geometry& geometry);
 
 }  // namespace roadcast::train

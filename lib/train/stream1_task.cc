@@ -13,7 +13,7 @@
 
 namespace roadcast::train {
 
-Stream1Task::Stream1Task(learned::Stream1Model model, std::vector<Stream1Sample> train, std::vector<Stream1Sample> validation,
+Stream1Task::Stream1Task(inference::Stream1Model model, std::vector<Stream1Sample> train, std::vector<Stream1Sample> validation,
                          config::SpectralRegularizationConfig regularization, ModeTraining training)
     : model_(std::move(model)),
       train_(std::move(train)),
@@ -29,9 +29,9 @@ double Stream1Task::train_loss(const std::vector<std::size_t>& batch, bool warm_
 }
 
 void Stream1Task::restore(const model::ModelFile& file) {
-  const learned::Stream1Model restored = learned::Stream1Model::from_file(file);
-  const learned::Stream1Geometry& a = restored.geometry();
-  const learned::Stream1Geometry& b = model_.geometry();
+  const inference::Stream1Model restored = inference::Stream1Model::from_file(file);
+  const inference::Stream1Geometry& a = restored.geometry();
+  const inference::Stream1Geometry& b = model_.geometry();
   if (restored.hidden_size() != model_.hidden_size() || restored.modes() != model_.modes() ||
       restored.network_shape().decoder != model_.network_shape().decoder || a.predicted_steps != b.predicted_steps ||
       a.observed_steps != b.observed_steps) {
@@ -51,7 +51,7 @@ std::vector<int> Stream1Task::winners(const std::vector<const Stream1Sample*>& b
       double displacement = 0;
       for (std::size_t s = 0; s < out.size(); ++s) {
         displacement +=
-            (out[s].col(col).segment<2>(learned::kGaussianOutputs * m) - batch[j]->target_m.col(static_cast<Eigen::Index>(s))).norm();
+            (out[s].col(col).segment<2>(inference::kGaussianOutputs * m) - batch[j]->target_m.col(static_cast<Eigen::Index>(s))).norm();
       }
       // The anchor keeps a sample unless another mode is closer by the margin.
       if (m == 0 && training_.anchored) displacement *= 1.0 - training_.anchor_margin;
@@ -75,18 +75,18 @@ double Stream1Task::assigned_loss(const std::vector<const Stream1Sample*>& batch
   std::vector<const Stream1Sample*> samples;
   for (Eigen::Index c : columns) samples.push_back(batch[static_cast<std::size_t>(c)]);
   double total = 0;
-  Eigen::MatrixXd target(2, n), raw(learned::kGaussianOutputs, n), d;
+  Eigen::MatrixXd target(2, n), raw(inference::kGaussianOutputs, n), d;
   for (int s = 0; s < steps; ++s) {
     const Eigen::MatrixXd& o = out[static_cast<std::size_t>(s)];
     for (Eigen::Index i = 0; i < n; ++i) {
       target.col(i) = samples[static_cast<std::size_t>(i)]->target_m.col(s);
       raw.col(i) = o.col(columns[static_cast<std::size_t>(i)])
-                       .segment<learned::kGaussianOutputs>(learned::kGaussianOutputs * modes[static_cast<std::size_t>(i)]);
+                       .segment<inference::kGaussianOutputs>(inference::kGaussianOutputs * modes[static_cast<std::size_t>(i)]);
     }
     if (warm_up) {
       Eigen::MatrixXd d_mean;
       total += weight * nn::mse(raw.topRows(2), target, d_mean);
-      d = Eigen::MatrixXd::Zero(learned::kGaussianOutputs, n);
+      d = Eigen::MatrixXd::Zero(inference::kGaussianOutputs, n);
       d.topRows(2) = d_mean;
     } else {
       total += weight * nn::gaussian_nll(raw, target, d);
@@ -95,7 +95,7 @@ double Stream1Task::assigned_loss(const std::vector<const Stream1Sample*>& batch
     Eigen::MatrixXd& d_step = d_out[static_cast<std::size_t>(s)];
     for (Eigen::Index i = 0; i < n; ++i) {
       d_step.col(columns[static_cast<std::size_t>(i)])
-          .segment<learned::kGaussianOutputs>(learned::kGaussianOutputs * modes[static_cast<std::size_t>(i)]) += weight * d.col(i);
+          .segment<inference::kGaussianOutputs>(inference::kGaussianOutputs * modes[static_cast<std::size_t>(i)]) += weight * d.col(i);
     }
   }
   return total;
@@ -103,7 +103,7 @@ double Stream1Task::assigned_loss(const std::vector<const Stream1Sample*>& batch
 
 std::vector<std::string> Stream1Task::calibrate(model::ModelFile& best) {
   if (!training_.calibrate_sigma || validation_.empty()) return {};
-  learned::Stream1Model m = learned::Stream1Model::from_file(best);
+  inference::Stream1Model m = inference::Stream1Model::from_file(best);
   MahalanobisPool pool(m.geometry().predicted_steps);
   pool.add(m, validation_);
   const Eigen::VectorXd scale = apply_sigma_correction(best, pool.correction());
@@ -112,7 +112,7 @@ std::vector<std::string> Stream1Task::calibrate(model::ModelFile& best) {
 }
 
 std::vector<Eigen::MatrixXd> Stream1Task::forward(const std::vector<const Stream1Sample*>& batch) {
-  std::vector<const learned::Stream1Observation*> observations;
+  std::vector<const inference::Stream1Observation*> observations;
   observations.reserve(batch.size());
   for (const Stream1Sample* s : batch) observations.push_back(&s->observation);
   return model_.forward(observations);
@@ -126,7 +126,7 @@ double Stream1Task::loss_of(const std::vector<const Stream1Sample*>& batch, cons
                             bool regularize, bool backward) {
   const Eigen::Index B = static_cast<Eigen::Index>(batch.size());
   const std::vector<int> winner = winners(batch, out);
-  std::vector<Eigen::MatrixXd> d_out(out.size(), Eigen::MatrixXd::Zero(learned::kGaussianOutputs * model_.modes(), B));
+  std::vector<Eigen::MatrixXd> d_out(out.size(), Eigen::MatrixXd::Zero(inference::kGaussianOutputs * model_.modes(), B));
   std::vector<Eigen::Index> all(static_cast<std::size_t>(B)), won_elsewhere;
   std::vector<int> anchor(static_cast<std::size_t>(B), 0), elsewhere;
   for (Eigen::Index j = 0; j < B; ++j) {
@@ -184,7 +184,7 @@ ValidationScore Stream1Task::validate() {
       const Eigen::Index col = static_cast<Eigen::Index>(j);
       const Eigen::Matrix2Xd& truth = batch[j]->target_m;
       const auto error_m = [&](int mode, int step) {
-        return (out[static_cast<std::size_t>(step)].col(col).segment<2>(learned::kGaussianOutputs * mode) - truth.col(step)).norm();
+        return (out[static_cast<std::size_t>(step)].col(col).segment<2>(inference::kGaussianOutputs * mode) - truth.col(step)).norm();
       };
       Eigen::Index best = 0;
       model_.mode_logits().col(col).maxCoeff(&best);

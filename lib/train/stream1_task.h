@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "learned/stream1_model.h"
+#include "inference/stream1_model.h"
 #include "train/stream1_sample.h"
 #include "train/training_task.h"
 #include "train_config.pb.h"
@@ -33,7 +33,7 @@ struct ModeTraining {
 
 class Stream1Task : public TrainingTask {
  public:
-  Stream1Task(learned::Stream1Model model, std::vector<Stream1Sample> train, std::vector<Stream1Sample> validation,
+  Stream1Task(inference::Stream1Model model, std::vector<Stream1Sample> train, std::vector<Stream1Sample> validation,
               config::SpectralRegularizationConfig regularization = {}, ModeTraining training = {});
 
   std::size_t train_size() const override { return train_.size(); }
@@ -50,7 +50,7 @@ class Stream1Task : public TrainingTask {
 
   // The loss of a batch, with the regularizer when enabled (what training minimises after the warm-up).
   double loss(const std::vector<const Stream1Sample*>& batch, bool warm_up, bool regularize, bool backward);
-  learned::Stream1Model& model() { return model_; }
+  inference::Stream1Model& model() { return model_; }
 
  private:
   std::vector<Eigen::MatrixXd> forward(const std::vector<const Stream1Sample*>& batch);
@@ -69,7 +69,7 @@ class Stream1Task : public TrainingTask {
   // Per sample, the mode of least summed displacement from its truth.
   std::vector<int> winners(const std::vector<const Stream1Sample*>& batch, const std::vector<Eigen::MatrixXd>& out) const;
 
-  learned::Stream1Model model_;
+  inference::Stream1Model model_;
   std::vector<Stream1Sample> train_;
   std::vector<Stream1Sample> validation_;
   config::SpectralRegularizationConfig regularization_;

@@ -8,15 +8,15 @@
 
 namespace roadcast::train {
 
-std::vector<learned::Stream2Sample> make_stream2_samples(const std::vector<data::TrajectoryWindow>& windows,
-                                                         const std::map<std::string, SceneEmbeddings>& embeddings_by_scene) {
-  std::vector<learned::Stream2Sample> out;
+std::vector<inference::Stream2Sample> make_stream2_samples(const std::vector<data::TrajectoryWindow>& windows,
+                                                           const std::map<std::string, SceneEmbeddings>& embeddings_by_scene) {
+  std::vector<inference::Stream2Sample> out;
   out.reserve(windows.size());
   for (const data::TrajectoryWindow& w : windows) {
     const auto scene = embeddings_by_scene.find(w.scene);
     if (scene == embeddings_by_scene.end()) throw std::invalid_argument("stream 2 sample: no embeddings of scene " + w.scene);
     const Eigen::Index obs = w.observed_m.cols(), pred = w.future_m.cols();
-    learned::Stream2Sample s;
+    inference::Stream2Sample s;
     for (Eigen::Index t = 0; t < obs + pred; ++t) {
       const Eigen::VectorXd& e = scene->second.at(w.first_index + t).at(w.agent);
       if (t == 0) {
@@ -30,18 +30,18 @@ std::vector<learned::Stream2Sample> make_stream2_samples(const std::vector<data:
   return out;
 }
 
-Stream2Task::Stream2Task(learned::Stream2Model model, std::vector<learned::Stream2Sample> train,
-                         std::vector<learned::Stream2Sample> validation)
+Stream2Task::Stream2Task(inference::Stream2Model model, std::vector<inference::Stream2Sample> train,
+                         std::vector<inference::Stream2Sample> validation)
     : model_(std::move(model)), train_(std::move(train)), validation_(std::move(validation)) {}
 
 double Stream2Task::train_loss(const std::vector<std::size_t>& batch, bool, bool backward) {
-  std::vector<const learned::Stream2Sample*> samples;
+  std::vector<const inference::Stream2Sample*> samples;
   for (std::size_t k : batch) samples.push_back(&train_[k]);
   return loss(samples, backward);
 }
 
 void Stream2Task::restore(const model::ModelFile& file) {
-  const learned::Stream2Model restored = learned::Stream2Model::from_file(file);
+  const inference::Stream2Model restored = inference::Stream2Model::from_file(file);
   if (restored.k() != model_.k() || restored.hidden_size() != model_.hidden_size() ||
       restored.predicted_steps() != model_.predicted_steps() || restored.observed_steps() != model_.observed_steps()) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
@@ -50,9 +50,9 @@ void Stream2Task::restore(const model::ModelFile& file) {
   nn::restore_parameters(file, model_.parameters());
 }
 
-double Stream2Task::loss(const std::vector<const learned::Stream2Sample*>& batch, bool backward) {
+double Stream2Task::loss(const std::vector<const inference::Stream2Sample*>& batch, bool backward) {
   std::vector<const Eigen::MatrixXd*> observed;
-  for (const learned::Stream2Sample* s : batch) observed.push_back(&s->observed);
+  for (const inference::Stream2Sample* s : batch) observed.push_back(&s->observed);
   const std::vector<Eigen::MatrixXd> out = model_.forward(observed);
   const int steps = model_.predicted_steps();
   std::vector<Eigen::MatrixXd> d_out(out.size());
@@ -67,14 +67,14 @@ double Stream2Task::loss(const std::vector<const learned::Stream2Sample*>& batch
   return total;
 }
 
-double Stream2Task::mean_squared_error(const std::vector<learned::Stream2Sample>& samples) {
-  return batched_mean(samples, [this](const std::vector<const learned::Stream2Sample*>& b) { return loss(b, false); });
+double Stream2Task::mean_squared_error(const std::vector<inference::Stream2Sample>& samples) {
+  return batched_mean(samples, [this](const std::vector<const inference::Stream2Sample*>& b) { return loss(b, false); });
 }
 
-double Stream2Task::persistence_squared_error(const std::vector<learned::Stream2Sample>& samples) {
+double Stream2Task::persistence_squared_error(const std::vector<inference::Stream2Sample>& samples) {
   if (samples.empty()) return std::numeric_limits<double>::quiet_NaN();
   double total = 0, count = 0;
-  for (const learned::Stream2Sample& s : samples) {
+  for (const inference::Stream2Sample& s : samples) {
     const Eigen::VectorXd last = s.observed.col(s.observed.cols() - 1);
     total += (s.future.colwise() - last).squaredNorm();
     count += static_cast<double>(s.future.size());

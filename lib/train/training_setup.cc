@@ -30,7 +30,7 @@ std::map<std::string, train::SceneEmbeddings> embeddings_of(const std::vector<co
 train::SpectralForecast learned_spectral_forecast(const std::string& path, const std::vector<data::TrajectoryWindow>& windows,
                                                   const std::vector<core::Scene>& scenes, const config::SpectralRegularizationConfig& r) {
   const model::ModelFile file = nn::read_model_file(path);
-  auto model = std::make_shared<learned::Stream2Model>(learned::Stream2Model::from_file(file));
+  auto model = std::make_shared<inference::Stream2Model>(inference::Stream2Model::from_file(file));
   if (model->k() != static_cast<int>(r.spectrum().k()) || model->k() < 2) {
     throw std::runtime_error(fmt::format("{}: stream 2 of k = {} does not fit the regularization's spectrum k = {} (needs 2 or more)", path,
                                          model->k(), r.spectrum().k()));
@@ -107,8 +107,8 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     out.notes.push_back(
         fmt::format("stream 2 on k = {} spectral coordinates; persistence's validation MSE {:.5f}", s2.spectrum().k(), persistence));
     out.validation_metrics.emplace_back("persistence_mse", persistence);
-    learned::Stream2Model model(static_cast<int>(s2.spectrum().k()), data.observed_steps(), data.predicted_steps(), step_s,
-                                s2.hidden_size(), decoder_kind(s2.decoder()), config.schedule().seed());
+    inference::Stream2Model model(static_cast<int>(s2.spectrum().k()), data.observed_steps(), data.predicted_steps(), step_s,
+                                  s2.hidden_size(), decoder_kind(s2.decoder()), config.schedule().seed());
     out.task = std::make_unique<train::Stream2Task>(std::move(model), std::move(train), std::move(validation));
     out.label = "stream 2";
     out.validation_loss_name = "mse";
@@ -121,9 +121,9 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     throw std::runtime_error(
         fmt::format("stream1.calibration_folds {}: 0, or 2 up to the {} training scenes", s1.calibration_folds(), scenes.train.size()));
   }
-  learned::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s,
-                                    s1.heading_steps(),    s1.velocity_steps(),    s1.residual_over_constant_velocity(),
-                                    s1.steps_per_input(),  s1.neighbours(),        s1.neighbour_radius_m()};
+  inference::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s,
+                                      s1.heading_steps(),    s1.velocity_steps(),    s1.residual_over_constant_velocity(),
+                                      s1.steps_per_input(),  s1.neighbours(),        s1.neighbour_radius_m()};
   if (geometry.velocity_steps == 0) {
     const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
     geometry.velocity_steps = fit.best.velocity_steps;
@@ -144,7 +144,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
                     learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
                     stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
   }
-  const learned::Stream1Network network{s1.hidden_size(), s1.modes(), decoder_kind(s1.decoder())};
+  const inference::Stream1Network network{s1.hidden_size(), s1.modes(), decoder_kind(s1.decoder())};
   if (s1.mirror()) {
     const std::size_t recorded = train.size();
     train.reserve(2 * recorded);
@@ -162,7 +162,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     }
     out.notes.push_back(fmt::format("neighbour dropout: {} of {} training samples without their neighbours", dropped, train.size()));
   }
-  learned::Stream1Model model(geometry, network, config.schedule().seed());
+  inference::Stream1Model model(geometry, network, config.schedule().seed());
   model.set_normalization(train::fit_normalization(train, model.geometry()));
   out.task =
       std::make_unique<train::Stream1Task>(std::move(model), std::move(train), train::make_stream1_samples(validation_windows, geometry), r,

@@ -38,7 +38,7 @@ int run(int argc, char** argv) {
       "/perception/object_recognition/objects): every agent of a frame of rc/agents with one predicted path per mode "
       "of its rc/trajectory_forecast, once the frame's agents and all its forecast shards are in."};
   dds::ServiceCommandLine<config::AutowareAdapterConfig> cli(app, "roadcast-autoware",
-                                                             "AutowareAdapterConfig (idl/autoware_adapter_config.proto)");
+                                                             "AutowareAdapterConfig (proto/autoware_adapter_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return runtime::exit_code_of([&] {

@@ -1,5 +1,5 @@
 // roadcast-behavior: rc/behavior out, every agent labelled OVERSPEEDING, NEUTRAL or UNDERSPEEDING
-// by the config's method: the learned classifier on rc/agents (behavior::LearnedBehaviorStage,
+// by the config's method: the learned classifier on rc/agents (inference::LearnedBehaviorStage,
 // the default), or the paper's rule on each agent's forecast theta' of rc/spectrum_forecast
 // (behavior::label_agents).
 #include <spdlog/spdlog.h>
@@ -7,7 +7,7 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "learned/behavior_model_loading.h"
+#include "inference/behavior_model_loading.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "steps/learned_behavior_step.h"
@@ -33,7 +33,7 @@ int run(int argc, char** argv) {
       "the traffic around it), or with method THETA_RULE by the paper's rule on the forecast theta' of "
       "rc/spectrum_forecast."};
   dds::ServiceCommandLine<config::BehaviorServiceConfig> cli(app, "roadcast-behavior",
-                                                             "BehaviorServiceConfig (idl/forecast_service_config.proto)");
+                                                             "BehaviorServiceConfig (proto/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return runtime::exit_code_of([&] {
@@ -46,7 +46,7 @@ int run(int argc, char** argv) {
     std::optional<steps::ThetaRuleStep> rule_step;
     std::string method, input_topic;
     if (learned) {
-      learned::LoadedBehaviorModel loaded = learned::load_behavior_model(config, cli.config_dir());
+      inference::LoadedBehaviorModel loaded = inference::load_behavior_model(config, cli.config_dir());
       spdlog::info("behavior model {} ({}): {} observed steps of {} s", loaded.path, loaded.model_id, loaded.model.observed_steps(),
                    loaded.model.step_s());
       learned_step.emplace(config, std::move(loaded.model), loaded.model_id, counters);

@@ -17,7 +17,7 @@ int run(int argc, char** argv) {
       "roadcast-graph: builds the traffic graph (DGG), its spectrum and the accumulated degrees of "
       "every frame on rc/agents, per source, and publishes them on rc/graph. Invalid input is "
       "refused, counted on rc/status and logged; the service goes on."};
-  dds::ServiceCommandLine<config::GraphServiceConfig> cli(app, "roadcast-graph", "GraphServiceConfig (idl/graph_service_config.proto)");
+  dds::ServiceCommandLine<config::GraphServiceConfig> cli(app, "roadcast-graph", "GraphServiceConfig (proto/graph_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return runtime::exit_code_of([&] {

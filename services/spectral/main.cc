@@ -6,7 +6,7 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "learned/spectrum_predictor_factory.h"
+#include "inference/spectrum_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "steps/spectral_step.h"
@@ -19,14 +19,14 @@ int run(int argc, char** argv) {
       "roadcast-spectral: forecasts each source's graph spectra and theta' over the next steps from "
       "rc/graph and publishes rc/spectrum_forecast."};
   dds::ServiceCommandLine<config::SpectralServiceConfig> cli(app, "roadcast-spectral",
-                                                             "SpectralServiceConfig (idl/forecast_service_config.proto)");
+                                                             "SpectralServiceConfig (proto/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return runtime::exit_code_of([&] {
     const config::SpectralServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     runtime::ServiceCounters counters;
-    steps::SpectralStep step(config, learned::make_spectrum_predictor(config, cli.config_dir()), counters);
+    steps::SpectralStep step(config, inference::make_spectrum_predictor(config, cli.config_dir()), counters);
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType> input(participant, core::kGraphTopic);

@@ -7,7 +7,7 @@
 #include "dds/program_options.h"
 #include "dds/service_command_line.h"
 #include "dds/service_loop.h"
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "steps/trajectory_step.h"
@@ -20,14 +20,14 @@ int run(int argc, char** argv) {
       "roadcast-trajectory: forecasts every agent's trajectory (modes with probabilities, each a bivariate "
       "Gaussian per future step) from rc/agents and publishes rc/trajectory_forecast."};
   dds::ServiceCommandLine<config::TrajectoryServiceConfig> cli(app, "roadcast-trajectory",
-                                                               "TrajectoryServiceConfig (idl/forecast_service_config.proto)");
+                                                               "TrajectoryServiceConfig (proto/forecast_service_config.proto)");
   CLI11_PARSE(app, argc, argv);
 
   return runtime::exit_code_of([&] {
     const config::TrajectoryServiceConfig config = cli.start();
     const dds::CommonOptions& common = cli.common();
     runtime::ServiceCounters counters;
-    steps::TrajectoryStep step(config, learned::make_trajectory_predictor(config, cli.config_dir()), counters);
+    steps::TrajectoryStep step(config, inference::make_trajectory_predictor(config, cli.config_dir()), counters);
     const forecast::TrajectoryStage& stage = step.stage();
 
     dds::DdsParticipant participant = common.participant(cli.naming(config));

@@ -7,14 +7,14 @@
 
 #include <benchmark/benchmark.h>
 
-#include "behavior/learned_behavior_stage.h"
 #include "data/synthetic_scene.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "forecast/spectrum_predictor.h"
 #include "forecast/trajectory_stage.h"
-#include "learned/behavior_model_loading.h"
-#include "learned/spectrum_predictor_factory.h"
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/behavior_model_loading.h"
+#include "inference/learned_behavior_stage.h"
+#include "inference/spectrum_predictor_factory.h"
+#include "inference/trajectory_predictor_factory.h"
 
 namespace {
 
@@ -55,7 +55,7 @@ void run_trajectory(benchmark::State& state, forecast::TrajectoryPredictor& pred
 void Stream1PerFrame(benchmark::State& state) {
   config::TrajectoryServiceConfig c;
   c.set_short_track_fallback(false);
-  auto p = learned::make_trajectory_predictor(c);
+  auto p = inference::make_trajectory_predictor(c);
   run_trajectory(state, *p);
 }
 BENCHMARK(Stream1PerFrame)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicrosecond);
@@ -67,7 +67,7 @@ void ConstantVelocityPerFrame(benchmark::State& state) {
 BENCHMARK(ConstantVelocityPerFrame)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 void Stream2PerFrame(benchmark::State& state) {
-  auto p = learned::make_spectrum_predictor(config::SpectralServiceConfig());
+  auto p = inference::make_spectrum_predictor(config::SpectralServiceConfig());
   const int n = static_cast<int>(state.range(0));
   std::deque<forecast::SpectrumObservation> history;
   for (int t = 0; t < 20; ++t) {
@@ -103,7 +103,7 @@ void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, bool after_overl
     state.PauseTiming();
     std::int64_t now_ns = 0;
     std::uint64_t sequence = 0;
-    forecast::TrajectoryStage stage(c, learned::make_trajectory_predictor(c), {}, [&] { return now_ns; });
+    forecast::TrajectoryStage stage(c, inference::make_trajectory_predictor(c), {}, [&] { return now_ns; });
     const auto send = [&](int frames, std::int64_t period_ns) {
       for (int i = 0; i < frames; ++i, now_ns += period_ns) {
         core::Frame f = scene.frames[sequence % scene.frames.size()];
@@ -130,10 +130,10 @@ void LearnedBehaviorStageOnSyntheticTraffic(benchmark::State& state) {
   synthetic.set_duration_s(10);
   const core::Scene scene = data::generate_synthetic_scene(synthetic).scene;
   const config::BehaviorServiceConfig c;
-  const learned::LoadedBehaviorModel loaded = learned::load_behavior_model(c);
+  const inference::LoadedBehaviorModel loaded = inference::load_behavior_model(c);
   std::int64_t now_ns = 0;
   std::uint64_t sequence = 0;
-  behavior::LearnedBehaviorStage stage(c, loaded.model, loaded.model_id, {}, [&] { return now_ns; });
+  inference::LearnedBehaviorStage stage(c, loaded.model, loaded.model_id, {}, [&] { return now_ns; });
   const auto send = [&] {
     core::Frame f = scene.frames[sequence % scene.frames.size()];
     f.stamp_ns = now_ns;

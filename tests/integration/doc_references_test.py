@@ -5,7 +5,7 @@
   repository, and a #fragment to a heading of the Markdown file it names (GitHub's anchors);
 - no link leaves the repository (an address with a scheme is a dead end in a vehicle's clone);
 - each `module/file.h` (or .cc) named in the README, the guides or a comment of lib/, services/,
-  tools/, tests/ or fuzz/ is a file of lib/ (or of the build's generated headers: roadcast_dds/,
+  tools/, tests/, fuzz/, proto/ or idl/ is a file of lib/ (or of the build's generated headers: roadcast_dds/,
   *.pb.h); CHANGELOG.md may name files that are gone.
 
     doc_references_test.py SOURCE_DIR
@@ -90,7 +90,7 @@ for doc in docs:
                     failures.append(f"{where}: {target}: {dest.relative_to(root)} has no heading #{fragment}")
 
 COMMENT = re.compile(r"//(.*)$|^\s*#\s(.*)$")
-for folder in ("lib", "services", "tools", "tests", "fuzz"):
+for folder in ("lib", "services", "tools", "tests", "fuzz", "proto", "idl"):
     for source in sorted((root / folder).rglob("*")):
         if source.suffix not in (".h", ".cc", ".proto", ".sh", ".py", ".cmake") or "node_modules" in source.parts:
             continue

@@ -15,11 +15,11 @@ fail=0
 tools_only='train|data|eval|offline|inspect|cluster|loadtest|mcap|schemas|view|websocket|steps_view|steps_json|steps_recording'
 # What each service does not run, beside the tools' libraries.
 declare -A not_run=(
-  [roadcast-graph:]='forecast|behavior|learned|nn|autoware|steps_(trajectory|spectral|behavior|autoware)'
+  [roadcast-graph:]='forecast|behavior|inference|nn|autoware|steps_(trajectory|spectral|behavior|autoware)'
   [roadcast-trajectory:]='graph|autoware|steps_(graph|spectral|behavior|autoware)'
   [roadcast-spectral:]='graph|autoware|steps_(graph|trajectory|behavior|autoware)'
   [roadcast-behavior:]='graph|autoware|steps_(graph|trajectory|autoware)'
-  [roadcast-autoware:]='graph|behavior|learned|nn|steps_(graph|spectral|behavior)')
+  [roadcast-autoware:]='graph|behavior|inference|nn|steps_(graph|spectral|behavior)')
 while read -r service libraries; do
   [ -n "${not_run[$service]+set}" ] || { echo "FAILED: $closure names $service, which this test does not know"; fail=1; continue; }
   forbidden="^roadcast_($tools_only|${not_run[$service]})\$"

@@ -12,7 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include "behavior/learned_behavior_stage.h"
 #include "behavior/theta_rule_stage.h"
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
@@ -20,10 +19,11 @@
 #include "forecast/spectral_stage.h"
 #include "forecast/trajectory_stage.h"
 #include "graph/graph_stage.h"
-#include "learned/behavior_model_loading.h"
-#include "learned/spectrum_predictor_factory.h"
-#include "learned/stream1_model.h"
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/behavior_model_loading.h"
+#include "inference/learned_behavior_stage.h"
+#include "inference/spectrum_predictor_factory.h"
+#include "inference/stream1_model.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "nn/model_file.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/text_proto.h"
@@ -121,7 +121,7 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   BehaviorReader learned_behaviors(p, core::kBehaviorTopic, deep);
   config::BehaviorServiceConfig bc;
   const std::string rule_method = behavior::behavior_method(bc.behavior());
-  const learned::LoadedBehaviorModel behavior_model = learned::load_behavior_model(bc);
+  const inference::LoadedBehaviorModel behavior_model = inference::load_behavior_model(bc);
   ASSERT_TRUE(dds::wait_for_matched(writer, 3, 30s)) << "graph, trajectory and the learned behavior service subscribe to rc/agents";
   ASSERT_TRUE(dds::wait_for_matched(trajectories, 1, 30s));
   ASSERT_TRUE(dds::wait_for_matched(rule_behaviors, 2, 30s));
@@ -153,12 +153,12 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
   // The same frames through the lib/ stages, in process.
   graph::GraphStage graph_stage(graph_config);
   config::TrajectoryServiceConfig tc;
-  forecast::TrajectoryStage trajectory_stage(tc, learned::make_trajectory_predictor(tc));
+  forecast::TrajectoryStage trajectory_stage(tc, inference::make_trajectory_predictor(tc));
   ASSERT_EQ(trajectory_stage.predictor().method().rfind("stream1-synthetic", 0), 0u);
   config::SpectralServiceConfig spc;
-  forecast::SpectralStage spectral_stage(spc, learned::make_spectrum_predictor(spc));
+  forecast::SpectralStage spectral_stage(spc, inference::make_spectrum_predictor(spc));
   const behavior::Thresholds thresholds{bc.behavior().lambda1(), bc.behavior().lambda2()};
-  behavior::LearnedBehaviorStage learned_stage(bc, behavior_model.model, behavior_model.model_id);
+  inference::LearnedBehaviorStage learned_stage(bc, behavior_model.model, behavior_model.model_id);
   std::map<core::AgentId, int> seen;
   std::size_t labelled = 0, by_model = 0, learned_labelled = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -392,11 +392,11 @@ TEST(Pipeline, ShardedWorkersWithGraphContextForecastAsOne) {
   sc.set_duration_s(8);  // windows of 5 s
   sc.set_warmup_s(5);
   sc.set_seed(7);
-  learned::Stream1Geometry g{20, 30, 0.1, 5, 5, true, 3};
+  inference::Stream1Geometry g{20, 30, 0.1, 5, 5, true, 3};
   g.neighbours = 4;
   g.neighbour_radius_m = 30.0;
   const auto windows = data::make_windows(data::generate_synthetic_scene(sc).scene, {20, 30, 5, g.neighbour_radius_m});
-  learned::Stream1Model model(g, {16, 6, nn::DecoderKind::kDirect}, 3);
+  inference::Stream1Model model(g, {16, 6, nn::DecoderKind::kDirect}, 3);
   model.set_normalization(train::fit_normalization(train::make_stream1_samples(windows, g), model.geometry()));
   model::ModelFile file = model.to_file();
   file.set_model_id("stream1-context-untrained");
@@ -408,8 +408,8 @@ TEST(Pipeline, ShardedWorkersWithGraphContextForecastAsOne) {
 
   config::TrajectoryServiceConfig c;
   c.set_model_path(path);
-  forecast::TrajectoryStage with(c, learned::make_trajectory_predictor(c));
-  forecast::TrajectoryStage without(c, std::make_unique<WithoutNeighbours>(learned::make_trajectory_predictor(c)));
+  forecast::TrajectoryStage with(c, inference::make_trajectory_predictor(c));
+  forecast::TrajectoryStage without(c, std::make_unique<WithoutNeighbours>(inference::make_trajectory_predictor(c)));
   std::size_t compared = 0, moved = 0;
   for (const core::Frame& recorded : sharded_scene().frames) {
     core::Frame f = recorded, g = recorded;

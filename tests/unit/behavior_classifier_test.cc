@@ -3,14 +3,17 @@
 
 #include <gtest/gtest.h>
 
-#include "behavior/behavior_classifier_model.h"
 #include "behavior/behavior_features.h"
 #include "gradient_check.h"
+#include "inference/behavior_classifier_model.h"
 #include "nn/model_file.h"
 #include "nn/softmax.h"
 
 namespace roadcast::behavior {
 namespace {
+using inference::BehaviorClassifierModel;
+using inference::FeatureScaling;
+using inference::most_likely;
 
 constexpr double kStepS = 0.1;
 constexpr int kSteps = 20;

@@ -246,7 +246,7 @@ TEST(BehaviorEvaluation, RelativeSpeedThetaAndStylesPerWindow) {
     EXPECT_NEAR((*w.features)(0), *w.relative_speed, 1e-9) << "the same speeds, the same neighbours";
   }
   const auto n = static_cast<Eigen::Index>(behavior::kBehaviorFeatureCount);
-  behavior::BehaviorClassifierModel classifier(1, 10, 0.1, {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)}, 1);
+  inference::BehaviorClassifierModel classifier(1, 10, 0.1, {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)}, 1);
   for (nn::Parameter* p : classifier.parameters()) p->value.setZero();
   classifier.parameters()[0]->value(0, 0) = 10.0;              // hidden = tanh(10 speed_vs_neighbours)
   classifier.parameters()[2]->value.col(0) << 5.0, -5.0, 0.0;  // over, neutral, under

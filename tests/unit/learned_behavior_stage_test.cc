@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 
 #include "behavior/confusion_matrix.h"
-#include "behavior/learned_behavior_stage.h"
 #include "data/synthetic_scene.h"
-#include "learned/behavior_model_loading.h"
+#include "inference/behavior_model_loading.h"
+#include "inference/learned_behavior_stage.h"
 #include "offline/style_accuracy.h"
 
 namespace roadcast::behavior {
 namespace {
+using inference::BehaviorClassifierModel;
+using inference::FeatureScaling;
+using inference::LearnedBehaviorStage;
 
 struct StageRun {
   ConfusionMatrix matrix;
@@ -22,7 +25,7 @@ struct StageRun {
 // The shipped model on a seed none of its training or validation scenes used, frame by frame as
 // the service receives them.
 TEST(LearnedBehaviorStage, TheShippedModelTellsHeldOutStylesApart) {
-  const learned::LoadedBehaviorModel loaded = learned::load_behavior_model(config::BehaviorServiceConfig());
+  const inference::LoadedBehaviorModel loaded = inference::load_behavior_model(config::BehaviorServiceConfig());
   const int observed = loaded.model.observed_steps();
   for (double density : {15.0, 40.0}) {
     config::SyntheticConfig sc;
@@ -59,7 +62,7 @@ TEST(LearnedBehaviorStage, TheShippedModelTellsHeldOutStylesApart) {
 
 // A bad agent is dropped and counted; the others' labels are those of the run without it.
 TEST(LearnedBehaviorStage, ABadAgentLeavesTheOthersLabelsAsTheyWere) {
-  const learned::LoadedBehaviorModel loaded = learned::load_behavior_model(config::BehaviorServiceConfig());
+  const inference::LoadedBehaviorModel loaded = inference::load_behavior_model(config::BehaviorServiceConfig());
   config::SyntheticConfig sc;
   sc.set_agents(30);
   sc.set_duration_s(4);

@@ -10,10 +10,10 @@
 #include "eval/trajectory_evaluation.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "gradient_check.h"
-#include "learned/fallback_predictor.h"
-#include "learned/stream1_inference.h"
-#include "learned/stream1_predictor.h"
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/fallback_predictor.h"
+#include "inference/stream1_inference.h"
+#include "inference/stream1_predictor.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "nn/gaussian_head.h"
 #include "nn/model_file.h"
 #include "nn/optimizer.h"
@@ -23,7 +23,7 @@
 #include "train/stream1_task.h"
 #include "train/trainer.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 namespace {
 
 // A straight track at `speed` m/s heading `heading` rad from `start`, one position per step.
@@ -746,4 +746,4 @@ TEST(TrajectoryPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRe
 }
 
 }  // namespace
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

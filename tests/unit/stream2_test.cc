@@ -5,14 +5,14 @@
 #include "data/synthetic_scene.h"
 #include "data/trajectory_window.h"
 #include "gradient_check.h"
-#include "learned/spectrum_predictor_factory.h"
-#include "learned/stream2_spectrum_predictor.h"
+#include "inference/spectrum_predictor_factory.h"
+#include "inference/stream2_spectrum_predictor.h"
 #include "nn/model_file.h"
 #include "train/scene_embeddings.h"
 #include "train/stream2_task.h"
 #include "train/trainer.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 namespace {
 
 struct Data {
@@ -199,4 +199,4 @@ TEST(SpectrumPredictorFactory, ShippedModelFitsTheDefaultConfigAndMisfitsAreRefu
 }
 
 }  // namespace
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "behavior/behavior_classifier_model.h"
 #include "data/dataset_selection.h"
 #include "eval/trajectory_evaluation.h"
-#include "learned/stream1_model.h"
+#include "inference/behavior_classifier_model.h"
+#include "inference/stream1_model.h"
 #include "nn/model_file.h"
 #include "train/out_of_fold_calibration.h"
 #include "train/sigma_calibration.h"
@@ -112,7 +112,7 @@ TEST(OutOfFoldCalibration, ScoresEveryTrainingWindowOnceWithAModelPerFold) {
     folds_seen.insert(fold);
     last_step = p.step;
   };
-  const learned::Stream1Geometry geometry = learned::Stream1Model::from_file(result.best).geometry();
+  const inference::Stream1Geometry geometry = inference::Stream1Model::from_file(result.best).geometry();
   const OutOfFoldCorrection c = out_of_fold_sigma_correction(config, scenes, geometry, progress);
   EXPECT_EQ(folds_seen, (std::set<int>{0, 1}));
   EXPECT_EQ(last_step, 30) << "each fold model trains the recipe's steps";
@@ -126,9 +126,9 @@ TEST(OutOfFoldCalibration, ScoresEveryTrainingWindowOnceWithAModelPerFold) {
   on_validation.mutable_stream1()->set_calibration_folds(0);
   calibrate(on_validation, scenes, *prepared.task, validation_calibrated, progress);
   calibrate(config, scenes, *prepared.task, out_of_fold, progress);
-  const Eigen::VectorXd scale = learned::Stream1Model::from_file(out_of_fold).sigma_scale();
+  const Eigen::VectorXd scale = inference::Stream1Model::from_file(out_of_fold).sigma_scale();
   EXPECT_LT((scale - c.factor).cwiseAbs().maxCoeff(), 1e-12) << "the same folds, the same factor on an uncalibrated model";
-  EXPECT_GT((scale - learned::Stream1Model::from_file(validation_calibrated).sigma_scale()).cwiseAbs().maxCoeff(), 1e-6)
+  EXPECT_GT((scale - inference::Stream1Model::from_file(validation_calibrated).sigma_scale()).cwiseAbs().maxCoeff(), 1e-6)
       << "out of fold is not the validation windows' factor";
 
   config.mutable_stream1()->set_calibration_folds(1);
@@ -165,7 +165,7 @@ TEST(BehaviorTraining, FreeFlowAndDenseScenesOfKnownStylesLowerTheLoss) {
   EXPECT_LT(prepared.task->train_loss(all, false, false), 0.8 * before);
   EXPECT_EQ(prepared.task->selected_by(), "weighted_error");
   ASSERT_TRUE(result.best_validation.errors.count("weighted_error"));
-  const behavior::BehaviorClassifierModel model = behavior::BehaviorClassifierModel::from_file(result.best);
+  const inference::BehaviorClassifierModel model = inference::BehaviorClassifierModel::from_file(result.best);
   EXPECT_EQ(model.observed_steps(), 6);
   EXPECT_EQ(model.hidden_size(), 8);
 

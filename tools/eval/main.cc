@@ -19,7 +19,7 @@
 #include "eval/eval_plots.h"
 #include "eval/trajectory_evaluation.h"
 #include "eval_config.pb.h"
-#include "learned/stream1_predictor.h"
+#include "inference/stream1_predictor.h"
 #include "nn/model_file.h"
 #include "runtime/config_check.h"
 #include "runtime/program_setup.h"
@@ -46,7 +46,7 @@ int run(int argc, char** argv) {
   std::vector<std::string> model_paths;
   std::string behavior_model_path;
   tools::DatasetOptions dataset_options;
-  app.add_option("--config", config_path, "EvalConfig in protobuf text format (idl/eval_config.proto)")->check(CLI::ExistingFile);
+  app.add_option("--config", config_path, "EvalConfig in protobuf text format (proto/eval_config.proto)")->check(CLI::ExistingFile);
   dataset_options.add_to(app);
   app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")
       ->check(CLI::ExistingFile);
@@ -103,12 +103,12 @@ int run(int argc, char** argv) {
     const std::size_t baseline_to_beat = methods.size() - 1;  // the averaged-velocity one when k > 1
     for (const std::string& path : model_paths) {
       const model::ModelFile file = nn::read_model_file(path);
-      learned::Stream1Model model = learned::Stream1Model::from_file(file);
+      inference::Stream1Model model = inference::Stream1Model::from_file(file);
       if (std::llround(model.geometry().step_s * 1e9) != step_ns) {
         throw std::runtime_error(
             fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
       }
-      methods.emplace_back(std::make_unique<learned::Stream1Predictor>(std::move(model), file.model_id()), "learned");
+      methods.emplace_back(std::make_unique<inference::Stream1Predictor>(std::move(model), file.model_id()), "learned");
       // The test windows hold the neighbours that any model reads.
       const forecast::NeighbourReach reach = methods.back().first->neighbour_reach();
       options.neighbour_radius_m = std::max(options.neighbour_radius_m, reach.radius_m);
@@ -134,11 +134,11 @@ int run(int argc, char** argv) {
     }
     bar.finish();
 
-    std::optional<behavior::BehaviorClassifierModel> classifier;
+    std::optional<inference::BehaviorClassifierModel> classifier;
     std::string classifier_id;
     if (!behavior_model_path.empty()) {
       const model::ModelFile file = nn::read_model_file(behavior_model_path);
-      classifier = behavior::BehaviorClassifierModel::from_file(file);
+      classifier = inference::BehaviorClassifierModel::from_file(file);
       classifier_id = file.model_id();
       if (classifier->observed_steps() != options.observed || std::llround(classifier->step_s() * 1e9) != step_ns) {
         throw std::runtime_error(fmt::format("{}: the classifier observes {} steps of {} s, the windows {} of {} s", behavior_model_path,

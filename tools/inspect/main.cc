@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("paths", paths, "Dataset files or folders (each folder is read recursively)");
   app.add_flag("--synthetic", synthetic, "Inspect the synthetic default scene (the default without paths)");
   app.add_option("--format", format_name, "Dataset format instead of detection")->check(CLI::IsMember(data::dataset_format_names()));
-  app.add_option("--config", config_path, "InspectConfig in protobuf text format (idl/inspect_config.proto)")->check(CLI::ExistingFile);
+  app.add_option("--config", config_path, "InspectConfig in protobuf text format (proto/inspect_config.proto)")->check(CLI::ExistingFile);
   app.add_option("--agents", agents, "Synthetic: number of agents (overrides the config)")->check(CLI::Range(1, 100000));
   app.add_option("--seed", seed, "Synthetic: seed (overrides the config)");
   app.add_option("--duration", duration_s, "Synthetic: recorded seconds (overrides the config)")->check(CLI::PositiveNumber);

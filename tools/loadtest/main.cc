@@ -15,7 +15,7 @@
 
 #include "dds/program_options.h"
 #include "floor_probe.h"
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "load_case_runner.h"
 #include "loadtest/benchmark_results.h"
 #include "loadtest/load_targets.h"
@@ -85,7 +85,7 @@ std::string pytorch_figures(const std::string& log_dir) {
 // and U h over the observed steps; the recurrent decoder's W once and U h per future step with its
 // head per step, or the direct head's one product; the mode logits.
 double stream1_mflop_per_agent() {
-  const model::Architecture a = nn::read_model_file(learned::default_stream1_model_path()).architecture();
+  const model::Architecture a = nn::read_model_file(inference::default_stream1_model_path()).architecture();
   const double gates = 4.0 * a.hidden_size(), outputs = 5.0 * a.modes();
   const double steps_in = std::floor((a.observed_steps() - 1.0) / std::max(a.steps_per_input(), 1u));
   const double encoder = steps_in * 2 * gates * (a.input_size() + a.hidden_size());
@@ -137,7 +137,7 @@ int run(int argc, char** argv) {
           "The keystore of the secured cases (the config's secured_agent_counts and secured_lyft_rates_hz; default: "
           "$ROADCAST_KEYSTORE, else a throwaway one made in the logs folder). The other cases run unsecured");
   app.add_option("--config", config_path,
-                 "LoadTestConfig (idl/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
+                 "LoadTestConfig (proto/loadtest_config.proto) in protobuf text format; absent fields keep their defaults")
       ->check(CLI::ExistingFile);
   app.add_option(
       "--out", out_dir,
@@ -195,7 +195,7 @@ int run(int argc, char** argv) {
     if (!from_json.empty()) {
       report::LoadTestReport r;
       if (!google::protobuf::util::JsonStringToMessage(util::read_text_file(from_json), &r).ok()) {
-        throw std::runtime_error(from_json + ": not a load test report (idl/loadtest_report.proto as JSON)");
+        throw std::runtime_error(from_json + ": not a load test report (proto/loadtest_report.proto as JSON)");
       }
       if (r.stream1_mflop_per_agent() == 0) r.set_stream1_mflop_per_agent(stream1_mflop_per_agent());
       fs::create_directories(out_dir);

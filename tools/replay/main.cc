@@ -11,6 +11,7 @@
 
 #include "core/wall_clock.h"
 #include "data/dataset_reader.h"
+#include "data/replay_schedule.h"
 #include "data/synthetic_scene.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
@@ -34,14 +35,10 @@ struct PlayedScene {
   std::int64_t origin_ns;
 };
 
-struct Source {
-  std::string id;
-  const core::Scene* scene;
-  std::int64_t origin_ns = 0;
-  std::size_t next = 0;  // next frame to send
-  std::uint64_t sequence = 0;
-  std::int64_t loop_offset_ns = 0;  // added to recorded stamps on later loops, so they keep rising
-};
+// The progress line's period.
+constexpr auto kProgressPeriod = std::chrono::seconds(1);
+// How long the last frames may take to be acknowledged before the participant goes away.
+constexpr auto kAcknowledgmentWait = std::chrono::seconds(5);
 
 int run(int argc, char** argv) {
   CLI::App app{
@@ -127,8 +124,10 @@ int run(int argc, char** argv) {
     }
     if (scenes.empty()) throw std::runtime_error("nothing to replay");
 
-    std::vector<Source> sources;
-    for (const PlayedScene& s : scenes) sources.push_back({s.source_id, &s.scene, s.origin_ns});
+    std::vector<data::ReplaySchedule::Source> sources;
+    for (const PlayedScene& s : scenes) sources.push_back({&s.scene, s.origin_ns});
+    data::ReplaySchedule schedule(std::move(sources), loop);
+    std::vector<std::uint64_t> sequences(scenes.size(), 0);
 
     dds::DdsParticipant participant = common.participant();
     dds::Writer<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType> writer(participant, core::kAgentsTopic);
@@ -138,50 +137,25 @@ int run(int argc, char** argv) {
         throw std::runtime_error("no subscriber matched within " + std::to_string(wait_timeout_s) + " s");
       }
     }
-    spdlog::info("replaying {} source(s) at {} on domain {}", sources.size(),
+    spdlog::info("replaying {} source(s) at {} on domain {}", scenes.size(),
                  rate > 0 ? fmt::format("{}x recorded pace", rate) : std::string("full speed"), common.domain);
 
-    // Every source starts at t = 0; a frame is due at (its stamp - its scene's first stamp) / rate.
+    // A frame is due at its time in the schedule (data/replay_schedule.h) over the rate.
     const auto start = std::chrono::steady_clock::now();
     auto last_report = start;
     std::int64_t sent = 0, sent_at_report = 0;
-    std::int64_t elapsed_ns_base = 0;  // scene time already played in previous loops
     while (!runtime::stop_requested() && (max_frames == 0 || sent < max_frames)) {
-      // The source whose next frame is due first.
-      Source* next = nullptr;
-      std::int64_t due_ns = 0;
-      for (Source& s : sources) {
-        if (s.next >= s.scene->frames.size()) continue;
-        const std::int64_t t = s.scene->frames[s.next].stamp_ns - s.origin_ns;
-        if (next == nullptr || t < due_ns) {
-          next = &s;
-          due_ns = t;
-        }
-      }
-      if (next == nullptr) {
-        if (!loop) break;
-        std::int64_t longest = 0;
-        for (Source& s : sources) {
-          const std::int64_t span = s.scene->frames.back().stamp_ns - s.origin_ns + s.scene->step_ns;
-          longest = std::max(longest, span);
-          s.loop_offset_ns += span;
-          s.next = 0;
-        }
-        elapsed_ns_base += longest;
-        continue;
-      }
-      if (rate > 0) {
-        const auto due = start + std::chrono::nanoseconds(static_cast<std::int64_t>((elapsed_ns_base + due_ns) / rate));
-        std::this_thread::sleep_until(due);
-      }
-      core::Frame frame = next->scene->frames[next->next++];
-      frame.stamp_ns = recorded_stamps ? frame.stamp_ns + next->loop_offset_ns : core::wall_clock_ns();
-      frame.sequence = next->sequence++;
-      ::roadcast_msgs::msg::AgentFrame sample = steps::to_agent_frame(next->id, frame);
+      const std::optional<data::ReplaySchedule::Due> due = schedule.next();
+      if (!due) break;
+      if (rate > 0) std::this_thread::sleep_until(start + std::chrono::nanoseconds(static_cast<std::int64_t>(due->at_ns / rate)));
+      core::Frame frame = *due->frame;
+      frame.stamp_ns = recorded_stamps ? frame.stamp_ns + due->loop_offset_ns : core::wall_clock_ns();
+      frame.sequence = sequences[due->source]++;
+      ::roadcast_msgs::msg::AgentFrame sample = steps::to_agent_frame(scenes[due->source].source_id, frame);
       writer.write(sample);
       ++sent;
       const auto now = std::chrono::steady_clock::now();
-      if (now - last_report >= std::chrono::seconds(1)) {
+      if (now - last_report >= kProgressPeriod) {
         const double dt = std::chrono::duration<double>(now - last_report).count();
         spdlog::info("sent {} frames ({:.1f} frames/s), {} subscriber(s)", sent, (sent - sent_at_report) / dt, writer.matched());
         last_report = now;
@@ -191,7 +165,7 @@ int run(int argc, char** argv) {
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     spdlog::info("done: {} frames in {:.2f} s ({:.1f} frames/s)", sent, total_s, total_s > 0 ? sent / total_s : 0.0);
     // Let reliable delivery finish before the participant goes away.
-    if (!writer.wait_for_acknowledgments(std::chrono::seconds(5))) spdlog::warn("not every subscriber acknowledged the last frames");
+    if (!writer.wait_for_acknowledgments(kAcknowledgmentWait)) spdlog::warn("not every subscriber acknowledged the last frames");
     return 0;
   });
 }

@@ -52,7 +52,7 @@ int run(int argc, char** argv) {
   std::optional<int> steps, stream;
   std::optional<double> time_budget_s;
   bool resume = false;
-  app.add_option("--config", config_path, "TrainConfig in protobuf text format (idl/train_config.proto)")->check(CLI::ExistingFile);
+  app.add_option("--config", config_path, "TrainConfig in protobuf text format (proto/train_config.proto)")->check(CLI::ExistingFile);
   dataset_options.add_to(app);
   app.add_option("--stream", stream,
                  "1: stream 1 (trajectories), 2: stream 2 (spectra), 3: the behavior classifier (synthetic only); overrides the config")

@@ -1,13 +1,13 @@
-#include "learned/trajectory_predictor_factory.h"
+#include "inference/trajectory_predictor_factory.h"
 
 #include "forecast/constant_velocity_predictor.h"
-#include "learned/fallback_predictor.h"
-#include "learned/model_path.h"
-#include "learned/stream1_predictor.h"
+#include "inference/fallback_predictor.h"
+#include "inference/model_path.h"
+#include "inference/stream1_predictor.h"
 #include "nn/model_file.h"
 #include "runtime/installed_paths.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 std::string default_stream1_model_path() { return runtime::data_file("models/stream1-synthetic.rcmodel"); }
 
@@ -29,4 +29,4 @@ std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const c
   return std::make_unique<FallbackPredictor>(std::move(stream1), std::move(baseline));
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

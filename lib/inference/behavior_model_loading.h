@@ -4,16 +4,16 @@
 
 #include <string>
 
-#include "behavior/behavior_classifier_model.h"
 #include "forecast_service_config.pb.h"
+#include "inference/behavior_classifier_model.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 // The model shipped in deploy/models (installed as share/roadcast/models), used when the config names none.
 std::string default_behavior_model_path();
 
 struct LoadedBehaviorModel {
-  behavior::BehaviorClassifierModel model;
+  inference::BehaviorClassifierModel model;
   std::string model_id;
   std::string path;
 };
@@ -22,4 +22,4 @@ struct LoadedBehaviorModel {
 // of the features this build computes.
 LoadedBehaviorModel load_behavior_model(const config::BehaviorServiceConfig& config, const std::string& config_dir = ".");
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

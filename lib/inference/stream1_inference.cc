@@ -1,10 +1,10 @@
-#include "learned/stream1_inference.h"
+#include "inference/stream1_inference.h"
 
 #include <utility>
 
 #include "nn/gaussian_head.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 namespace {
 
 // Row q * K * S + m * S + s of the reordered head is the network's output s * 5 K + 5 m + q:
@@ -77,4 +77,4 @@ Stream1Inference::Gaussians Stream1Inference::gaussians(Eigen::Index j) {
   return Gaussians(column, reference_time_s_.size(), kGaussianOutputs);
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -1,12 +1,12 @@
-#include "learned/behavior_model_loading.h"
+#include "inference/behavior_model_loading.h"
 
 #include <stdexcept>
 
-#include "learned/model_path.h"
+#include "inference/model_path.h"
 #include "nn/model_file.h"
 #include "runtime/installed_paths.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 std::string default_behavior_model_path() { return runtime::data_file("models/behavior-synthetic.rcmodel"); }
 
@@ -14,10 +14,10 @@ LoadedBehaviorModel load_behavior_model(const config::BehaviorServiceConfig& con
   const std::string path = resolve_model_path(config.model_path(), default_behavior_model_path(), config_dir);
   const model::ModelFile file = nn::read_model_file(path);
   try {
-    return {behavior::BehaviorClassifierModel::from_file(file), file.model_id(), path};
+    return {inference::BehaviorClassifierModel::from_file(file), file.model_id(), path};
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

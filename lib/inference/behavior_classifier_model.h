@@ -1,6 +1,6 @@
 // The learned behavior classifier: a one-hidden-layer perceptron (tanh) from an agent's behavior
-// features (behavior_features.h), standardised by the training set's mean and spread, to the
-// logits of overspeeding, neutral and underspeeding (BehaviorLabel order). Small on purpose:
+// features (behavior/behavior_features.h), standardised by the training set's mean and spread, to the
+// logits of overspeeding, neutral and underspeeding (behavior::BehaviorLabel order). Small on purpose:
 // 21 features, a few thousand weights, microseconds per agent. Model files of kind
 // "behavior-mlp"; the file names its inputs, and a file of other features is refused.
 #pragma once
@@ -15,7 +15,7 @@
 #include "model.pb.h"
 #include "nn/linear_layer.h"
 
-namespace roadcast::behavior {
+namespace roadcast::inference {
 
 inline constexpr const char* kBehaviorModelKind = "behavior-mlp";
 
@@ -31,8 +31,8 @@ class BehaviorClassifierModel {
   static BehaviorClassifierModel from_file(const model::ModelFile& file);
   model::ModelFile to_file();
 
-  // features: kBehaviorFeatureCount x batch, as behavior_features() computes them. Returns the
-  // logits (kBehaviorClassCount x batch) and keeps what backward() needs.
+  // features: behavior::kBehaviorFeatureCount x batch, as behavior::behavior_features() computes them. Returns the
+  // logits (behavior::kBehaviorClassCount x batch) and keeps what backward() needs.
   Eigen::MatrixXd forward(const Eigen::MatrixXd& features);
   void backward(const Eigen::MatrixXd& d_logits);
   // Per class (rows) and agent (columns); no state kept.
@@ -56,6 +56,6 @@ class BehaviorClassifierModel {
 };
 
 // The most likely label of each column of probabilities.
-BehaviorLabel most_likely(const Eigen::VectorXd& probabilities);
+behavior::BehaviorLabel most_likely(const Eigen::VectorXd& probabilities);
 
-}  // namespace roadcast::behavior
+}  // namespace roadcast::inference

@@ -8,7 +8,7 @@
 #include "forecast/spectrum_predictor.h"
 #include "forecast_service_config.pb.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 std::string default_stream2_model_path();
 
@@ -17,4 +17,4 @@ std::string default_stream2_model_path();
 std::unique_ptr<forecast::SpectrumPredictor> make_spectrum_predictor(const config::SpectralServiceConfig& config,
                                                                      const std::string& config_dir = ".");
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 std::string resolve_model_path(const std::string& configured, const std::string& shipped, const std::string& config_dir);
 
@@ -25,4 +25,4 @@ struct ServiceShape {
 // Throws std::runtime_error naming the model (`name`) and what does not fit.
 void check_model_fits(const std::string& name, const ModelShape& model, const ServiceShape& service);
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

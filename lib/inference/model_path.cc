@@ -1,10 +1,10 @@
-#include "learned/model_path.h"
+#include "inference/model_path.h"
 
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 std::string resolve_model_path(const std::string& configured, const std::string& shipped, const std::string& config_dir) {
   if (configured.empty()) return shipped;
@@ -28,4 +28,4 @@ void check_model_fits(const std::string& name, const ModelShape& model, const Se
   }
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

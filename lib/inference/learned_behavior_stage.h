@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "behavior/behavior_classifier_model.h"
 #include "behavior/behavior_label.h"
 #include "core/source_admission.h"
 #include "forecast/agent_history.h"
 #include "forecast_service_config.pb.h"
+#include "inference/behavior_classifier_model.h"
 
-namespace roadcast::behavior {
+namespace roadcast::inference {
 
 class LearnedBehaviorStage {
  public:
@@ -27,7 +27,7 @@ class LearnedBehaviorStage {
     core::ValidationResult validation;
     bool accepted = false;
     std::uint64_t missed_frames = 0;
-    std::vector<AgentLabel> labels;  // in the frame's agent order (after validation)
+    std::vector<behavior::AgentLabel> labels;  // in the frame's agent order (after validation)
   };
   Result process(const std::string& source_id, core::Frame& frame);
   void evict_idle() { sources_.table().evict_idle(); }
@@ -36,7 +36,7 @@ class LearnedBehaviorStage {
   const std::string& method() const { return method_; }
 
  private:
-  std::vector<AgentLabel> label(const core::Frame& frame, const forecast::AgentHistory& history) const;
+  std::vector<behavior::AgentLabel> label(const core::Frame& frame, const forecast::AgentHistory& history) const;
 
   BehaviorClassifierModel model_;
   std::string method_;
@@ -45,4 +45,4 @@ class LearnedBehaviorStage {
   core::ServiceEventSink events_;
 };
 
-}  // namespace roadcast::behavior
+}  // namespace roadcast::inference

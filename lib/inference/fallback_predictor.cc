@@ -1,6 +1,6 @@
-#include "learned/fallback_predictor.h"
+#include "inference/fallback_predictor.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 FallbackPredictor::FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredictor> primary,
                                      std::unique_ptr<forecast::TrajectoryPredictor> fallback)
@@ -28,4 +28,4 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> FallbackPredictor::pr
   return out;
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -1,4 +1,4 @@
-#include "learned/stream1_predictor.h"
+#include "inference/stream1_predictor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "nn/gaussian_head.h"
 #include "nn/softmax.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id)
     : model_(std::move(model)), model_id_(std::move(model_id)), inference_(model_) {}
@@ -109,4 +109,4 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
   return out;
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "forecast/trajectory_predictor.h"
-#include "learned/stream1_inference.h"
-#include "learned/stream1_model.h"
+#include "inference/stream1_inference.h"
+#include "inference/stream1_model.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 class Stream1Predictor : public forecast::TrajectoryPredictor {
  public:
@@ -38,4 +38,4 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   Stream1Inference inference_;  // of model_
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

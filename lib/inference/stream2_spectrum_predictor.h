@@ -9,10 +9,10 @@
 #include <string>
 
 #include "forecast/spectrum_predictor.h"
-#include "learned/stream2_model.h"
+#include "inference/stream2_model.h"
 #include "nn/encoder_decoder_inference.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 class Stream2SpectrumPredictor : public forecast::SpectrumPredictor {
  public:
@@ -31,4 +31,4 @@ class Stream2SpectrumPredictor : public forecast::SpectrumPredictor {
   forecast::PersistenceSpectrumPredictor persistence_;
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -7,7 +7,7 @@
 
 #include "forecast/trajectory_predictor.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 class FallbackPredictor : public forecast::TrajectoryPredictor {
  public:
@@ -22,4 +22,4 @@ class FallbackPredictor : public forecast::TrajectoryPredictor {
   std::unique_ptr<forecast::TrajectoryPredictor> primary_, fallback_;
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -10,7 +10,7 @@
 #include "forecast/trajectory_predictor.h"
 #include "forecast_service_config.pb.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 // The model shipped in deploy/models (installed as share/roadcast/models), used when the config names none.
 std::string default_stream1_model_path();
@@ -20,4 +20,4 @@ std::string default_stream1_model_path();
 std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const config::TrajectoryServiceConfig& config,
                                                                          const std::string& config_dir = ".");
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

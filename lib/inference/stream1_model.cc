@@ -1,4 +1,4 @@
-#include "learned/stream1_model.h"
+#include "inference/stream1_model.h"
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,7 @@
 
 #include "nn/model_file.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 namespace {
 
@@ -192,4 +192,4 @@ void Stream1Model::backward(const std::vector<Eigen::MatrixXd>& d_output, const 
   network_->backward(d_raw, d_logits);
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

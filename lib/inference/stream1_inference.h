@@ -9,10 +9,10 @@
 
 #include <vector>
 
-#include "learned/stream1_model.h"
+#include "inference/stream1_model.h"
 #include "nn/encoder_decoder_inference.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 class Stream1Inference {
  public:
@@ -48,4 +48,4 @@ class Stream1Inference {
   Eigen::ArrayXf reference_time_s_, log_sigma_offset_;
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -1,4 +1,4 @@
-#include "behavior/learned_behavior_stage.h"
+#include "inference/learned_behavior_stage.h"
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,7 @@
 #include "forecast/history_admission.h"
 #include "forecast/track_sampling.h"
 
-namespace roadcast::behavior {
+namespace roadcast::inference {
 
 LearnedBehaviorStage::LearnedBehaviorStage(const config::BehaviorServiceConfig& config, BehaviorClassifierModel model, std::string method,
                                            core::ServiceEventSink events, core::ReceiverClock clock)
@@ -24,8 +24,8 @@ LearnedBehaviorStage::LearnedBehaviorStage(const config::BehaviorServiceConfig& 
           events, std::move(clock)),
       events_(std::move(events)) {}
 
-std::vector<AgentLabel> LearnedBehaviorStage::label(const core::Frame& frame, const forecast::AgentHistory& history) const {
-  std::vector<ObservedTrack> tracks;
+std::vector<behavior::AgentLabel> LearnedBehaviorStage::label(const core::Frame& frame, const forecast::AgentHistory& history) const {
+  std::vector<behavior::ObservedTrack> tracks;
   std::vector<std::size_t> agent_of_track;
   for (std::size_t a = 0; a < frame.agents.size(); ++a) {
     const core::Agent& agent = frame.agents[a];
@@ -36,14 +36,14 @@ std::vector<AgentLabel> LearnedBehaviorStage::label(const core::Frame& frame, co
       agent_of_track.push_back(a);
     }
   }
-  std::vector<AgentLabel> labels;
+  std::vector<behavior::AgentLabel> labels;
   labels.reserve(frame.agents.size());
   for (const core::Agent& agent : frame.agents)
-    labels.push_back({agent.id, BehaviorLabel::kUnknown, std::numeric_limits<double>::quiet_NaN()});
+    labels.push_back({agent.id, behavior::BehaviorLabel::kUnknown, std::numeric_limits<double>::quiet_NaN()});
   if (tracks.empty()) return labels;
-  FeatureGeometry geometry;
+  behavior::FeatureGeometry geometry;
   geometry.step_s = model_.step_s();
-  const Eigen::MatrixXd p = model_.probabilities(behavior_features(tracks, geometry));
+  const Eigen::MatrixXd p = model_.probabilities(behavior::behavior_features(tracks, geometry));
   for (std::size_t t = 0; t < tracks.size(); ++t) labels[agent_of_track[t]].label = most_likely(p.col(static_cast<Eigen::Index>(t)));
   return labels;
 }
@@ -58,4 +58,4 @@ LearnedBehaviorStage::Result LearnedBehaviorStage::process(const std::string& so
   return r;
 }
 
-}  // namespace roadcast::behavior
+}  // namespace roadcast::inference

@@ -1,4 +1,4 @@
-#include "learned/stream1_features.h"
+#include "inference/stream1_features.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 const Stream1Geometry& checked_geometry(const Stream1Geometry& g) {
   if (g.observed_steps < 2) throw std::invalid_argument("stream 1 needs at least 2 observed steps");
@@ -110,4 +110,4 @@ Eigen::Vector2d reference_m(const Stream1Observation& o, const Stream1Geometry& 
   return o.velocity_mps * reference_time_s(g, step);
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -1,11 +1,11 @@
-#include "learned/spectrum_predictor_factory.h"
+#include "inference/spectrum_predictor_factory.h"
 
-#include "learned/model_path.h"
-#include "learned/stream2_spectrum_predictor.h"
+#include "inference/model_path.h"
+#include "inference/stream2_spectrum_predictor.h"
 #include "nn/model_file.h"
 #include "runtime/installed_paths.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 std::string default_stream2_model_path() { return runtime::data_file("models/stream2-synthetic.rcmodel"); }
 
@@ -26,4 +26,4 @@ std::unique_ptr<forecast::SpectrumPredictor> make_spectrum_predictor(const confi
   return std::make_unique<Stream2SpectrumPredictor>(std::move(model), file.model_id());
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -1,11 +1,11 @@
-#include "learned/stream2_model.h"
+#include "inference/stream2_model.h"
 
 #include <stdexcept>
 #include <string>
 
 #include "nn/model_file.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 Stream2Model::Stream2Model(int k, int observed_steps, int predicted_steps, double step_s, int hidden_size, nn::DecoderKind decoder,
                            std::uint64_t seed)
@@ -62,4 +62,4 @@ std::vector<Eigen::MatrixXd> Stream2Model::forward(const std::vector<const Eigen
 
 void Stream2Model::backward(const std::vector<Eigen::MatrixXd>& d_output) { network_->backward(d_output); }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -12,11 +12,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "learned/stream1_features.h"
+#include "inference/stream1_features.h"
 #include "model.pb.h"
 #include "nn/lstm_encoder_decoder.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 inline constexpr const char* kStream1Kind = "stream1-lstm-encoder-decoder";
 inline constexpr int kGaussianOutputs = 5;  // per mode and step: mu_x, mu_y, log sigma_x, log sigma_y, raw rho
@@ -89,4 +89,4 @@ class Stream1Model {
   std::unique_ptr<nn::LstmEncoderDecoder> network_;
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

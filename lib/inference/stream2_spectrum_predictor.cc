@@ -1,4 +1,4 @@
-#include "learned/stream2_spectrum_predictor.h"
+#include "inference/stream2_spectrum_predictor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "forecast/step_sources.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 Stream2SpectrumPredictor::Stream2SpectrumPredictor(Stream2Model model, std::string model_id)
     : model_(std::move(model)), model_id_(std::move(model_id)), network_(model_.network()) {}
@@ -78,4 +78,4 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
   return f;
 }
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

@@ -1,4 +1,4 @@
-#include "behavior/behavior_classifier_model.h"
+#include "inference/behavior_classifier_model.h"
 
 #include <stdexcept>
 #include <string>
@@ -7,10 +7,10 @@
 #include "nn/model_file.h"
 #include "nn/softmax.h"
 
-namespace roadcast::behavior {
+namespace roadcast::inference {
 namespace {
 
-constexpr int kFeatures = static_cast<int>(kBehaviorFeatureCount);
+constexpr int kFeatures = static_cast<int>(behavior::kBehaviorFeatureCount);
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
@@ -23,7 +23,7 @@ BehaviorClassifierModel::BehaviorClassifierModel(int hidden_size, int observed_s
       scaling_(std::move(scaling)),
       rng_(seed),
       hidden_(kFeatures, hidden_size, rng_, "behavior.hidden"),
-      output_(hidden_size, kBehaviorClassCount, rng_, "behavior.output") {
+      output_(hidden_size, behavior::kBehaviorClassCount, rng_, "behavior.output") {
   if (observed_steps < 4 || !(step_s > 0))
     throw std::invalid_argument("behavior model: needs 4 observed steps at least and a positive step");
   if (scaling_.mean.size() != kFeatures || scaling_.std.size() != kFeatures || !(scaling_.std.array() > 0).all() ||
@@ -36,7 +36,7 @@ BehaviorClassifierModel BehaviorClassifierModel::from_file(const model::ModelFil
   const model::Architecture& a = file.architecture();
   const std::string name = "model '" + file.model_id() + "'";
   if (a.kind() != kBehaviorModelKind) throw std::runtime_error(name + " is a '" + a.kind() + "', not a " + kBehaviorModelKind);
-  const auto& names = behavior_feature_names();
+  const auto& names = behavior::behavior_feature_names();
   if (a.input_names_size() != kFeatures) {
     throw std::runtime_error(name + ": " + std::to_string(a.input_names_size()) + " inputs, this build computes " +
                              std::to_string(kFeatures) + " behavior features");
@@ -69,7 +69,7 @@ model::ModelFile BehaviorClassifierModel::to_file() {
   a.set_hidden_size(static_cast<std::uint32_t>(hidden_size()));
   a.set_observed_steps(static_cast<std::uint32_t>(observed_steps_));
   a.set_step_s(step_s_);
-  for (std::string_view n : behavior_feature_names()) a.add_input_names(std::string(n));
+  for (std::string_view n : behavior::behavior_feature_names()) a.add_input_names(std::string(n));
   for (double v : to_vector(scaling_.mean)) f.mutable_normalization()->add_input_mean(v);
   for (double v : to_vector(scaling_.std)) f.mutable_normalization()->add_input_std(v);
   nn::store_parameters(parameters(), f);
@@ -104,10 +104,10 @@ std::vector<nn::Parameter*> BehaviorClassifierModel::parameters() {
   return p;
 }
 
-BehaviorLabel most_likely(const Eigen::VectorXd& probabilities) {
+behavior::BehaviorLabel most_likely(const Eigen::VectorXd& probabilities) {
   Eigen::Index best = 0;
   probabilities.maxCoeff(&best);
-  return static_cast<BehaviorLabel>(best);
+  return static_cast<behavior::BehaviorLabel>(best);
 }
 
-}  // namespace roadcast::behavior
+}  // namespace roadcast::inference

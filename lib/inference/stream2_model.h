@@ -14,7 +14,7 @@
 #include "model.pb.h"
 #include "nn/lstm_encoder_decoder.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 inline constexpr const char* kStream2Kind = "stream2-lstm-encoder-decoder";
 
@@ -50,4 +50,4 @@ class Stream2Model {
   std::unique_ptr<nn::LstmEncoderDecoder> network_;
 };
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference

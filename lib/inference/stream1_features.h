@@ -24,7 +24,7 @@
 
 #include "forecast/agent_frame.h"
 
-namespace roadcast::learned {
+namespace roadcast::inference {
 
 inline constexpr int kStream1StepFeatures = 4;       // x, y, dx, dy
 inline constexpr int kStream1NeighbourFeatures = 5;  // relative x, y, dx, dy; seen
@@ -70,4 +70,4 @@ Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geom
 double reference_time_s(const Stream1Geometry& geometry, int step);
 Eigen::Vector2d reference_m(const Stream1Observation& observation, const Stream1Geometry& geometry, int step);
 
-}  // namespace roadcast::learned
+}  // namespace roadcast::inference
