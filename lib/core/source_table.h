@@ -40,8 +40,8 @@ class SourceTable {
   SourceTable(const config::SourceLimits& limits, std::function<State()> make_state, ServiceEventSink sink,
               ReceiverClock clock = steady_now_ns)
       : limits_(limits),
-        max_jump_ns_(std::llround(limits.max_stamp_jump_s() * 1e9)),
-        idle_ns_(std::llround(limits.idle_timeout_s() * 1e9)),
+        max_jump_ns_(core::seconds_to_ns(limits.max_stamp_jump_s())),
+        idle_ns_(core::seconds_to_ns(limits.idle_timeout_s())),
         make_state_(std::move(make_state)),
         sink_(std::move(sink)),
         clock_(std::move(clock)) {}

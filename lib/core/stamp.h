@@ -3,6 +3,7 @@
 // INT64_MIN, so its absolute value is defined too).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -24,5 +25,9 @@ constexpr std::int64_t stamp_distance_ns(std::int64_t a, std::int64_t b) {
   const std::int64_t d = stamp_diff_ns(a, b);
   return d < 0 ? -d : d;
 }
+
+// A duration in seconds, as a config gives it, in ns (rounded to the nearest): the one place a
+// config's seconds become the ns the stages count in.
+inline std::int64_t seconds_to_ns(double seconds) { return std::llround(seconds * 1e9); }
 
 }  // namespace roadcast::core

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/stamp.h"
 #include "data/traffic_simulator.h"
 
 namespace roadcast::data {
@@ -9,7 +10,7 @@ namespace roadcast::data {
 SyntheticScene generate_synthetic_scene(const config::SyntheticConfig& config) {
   TrafficSimulator sim(config);
   SyntheticScene out;
-  const auto step_ns = static_cast<std::int64_t>(std::llround(config.step_s() * 1e9));
+  const auto step_ns = core::seconds_to_ns(config.step_s());
   out.scene.name = "synthetic-" + std::string(config.road() == config::SyntheticConfig::RING ? "ring" : "straight") + "-seed" +
                    std::to_string(config.seed());
   out.scene.step_ns = step_ns;

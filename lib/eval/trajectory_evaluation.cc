@@ -12,19 +12,19 @@ constexpr std::size_t kBatch = 1024;
 
 }  // namespace
 
-std::deque<forecast::TrackSample> observed_track(const data::TrajectoryWindow& w, std::int64_t step_ns) {
-  std::deque<forecast::TrackSample> track;
+forecast::Track observed_track(const data::TrajectoryWindow& w, std::int64_t step_ns) {
+  forecast::Track track;
   for (Eigen::Index t = 0; t < w.observed_m.cols(); ++t) {
     track.push_back({(w.first_index + t) * step_ns, w.observed_m(0, t), w.observed_m(1, t)});
   }
   return track;
 }
 
-std::vector<std::deque<forecast::TrackSample>> neighbour_tracks(const data::TrajectoryWindow& w, std::int64_t step_ns) {
-  std::vector<std::deque<forecast::TrackSample>> out;
+std::vector<forecast::Track> neighbour_tracks(const data::TrajectoryWindow& w, std::int64_t step_ns) {
+  std::vector<forecast::Track> out;
   const Eigen::Index last = w.neighbours_m.cols() - 1;
   for (Eigen::Index r = 0; r + 1 < w.neighbours_m.rows(); r += 2) {
-    std::deque<forecast::TrackSample> track;
+    forecast::Track track;
     for (Eigen::Index t = last; t >= 0 && w.neighbours_m.block<2, 1>(r, t).allFinite(); --t) {
       track.push_front({(w.first_index + t) * step_ns, w.neighbours_m(r, t), w.neighbours_m(r + 1, t)});
     }

@@ -16,16 +16,16 @@
 namespace roadcast::eval {
 
 // The observed part only: the future never reaches the predictor.
-std::deque<forecast::TrackSample> observed_track(const data::TrajectoryWindow& window, std::int64_t step_ns);
+forecast::Track observed_track(const data::TrajectoryWindow& window, std::int64_t step_ns);
 // The window's neighbours as a service holds them: each its latest unbroken run of sightings up
 // to the last observed frame, on the same stamps.
-std::vector<std::deque<forecast::TrackSample>> neighbour_tracks(const data::TrajectoryWindow& window, std::int64_t step_ns);
+std::vector<forecast::Track> neighbour_tracks(const data::TrajectoryWindow& window, std::int64_t step_ns);
 // What predict() takes of windows' tracks and neighbours (kept alive by the caller); no
 // neighbour lists for a predictor that reads none.
 struct WindowTracks {
-  std::vector<std::deque<forecast::TrackSample>> tracks;
-  std::vector<std::vector<std::deque<forecast::TrackSample>>> neighbours;
-  std::vector<const std::deque<forecast::TrackSample>*> track_pointers;
+  std::vector<forecast::Track> tracks;
+  std::vector<std::vector<forecast::Track>> neighbours;
+  std::vector<const forecast::Track*> track_pointers;
   forecast::NeighbourTracks neighbour_pointers;
 };
 WindowTracks window_tracks(const std::vector<const data::TrajectoryWindow*>& windows, std::int64_t step_ns, bool with_neighbours);

@@ -13,7 +13,7 @@ AgentHistory::AgentHistory(AgentHistoryLimits limits) : limits_(limits) {}
 std::size_t AgentHistory::update(const core::Frame& frame) {
   const auto stamp_of = [](const TrackSample& s) { return s.stamp_ns; };
   for (const core::Agent& a : frame.agents) {
-    std::deque<TrackSample>& t = tracks_[a.id];
+    Track& t = tracks_[a.id];
     // A sighting after a long gap (occlusion) would fake a velocity: start afresh.
     if (!t.empty() && core::stamp_diff_ns(frame.stamp_ns, t.back().stamp_ns) > limits_.max_gap_ns) t.clear();
     core::append_thinned(t, TrackSample{frame.stamp_ns, a.x_m, a.y_m}, limits_.history_ns, limits_.min_spacing_ns, stamp_of);
@@ -21,11 +21,10 @@ std::size_t AgentHistory::update(const core::Frame& frame) {
   for (auto it = tracks_.begin(); it != tracks_.end();) {
     it = core::stamp_diff_ns(frame.stamp_ns, it->second.back().stamp_ns) > limits_.forget_after_ns ? tracks_.erase(it) : std::next(it);
   }
-  return core::evict_least_recent(tracks_, limits_.max_agents, frame.stamp_ns,
-                                  [](const std::deque<TrackSample>& t) { return t.back().stamp_ns; });
+  return core::evict_least_recent(tracks_, limits_.max_agents, frame.stamp_ns, [](const Track& t) { return t.back().stamp_ns; });
 }
 
-const std::deque<TrackSample>* AgentHistory::track(core::AgentId id) const {
+const Track* AgentHistory::track(core::AgentId id) const {
   const auto it = tracks_.find(id);
   return it == tracks_.end() ? nullptr : &it->second;
 }

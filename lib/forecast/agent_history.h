@@ -20,6 +20,9 @@ struct TrackSample {
   double x_m = 0.0;
   double y_m = 0.0;
 };
+// One agent's observed positions, oldest first: what the predictors read. Its container is the
+// history's business; the rest of lib/ names it Track.
+using Track = std::deque<TrackSample>;
 
 struct AgentHistoryLimits {
   std::int64_t history_ns = 3'000'000'000;
@@ -36,12 +39,12 @@ class AgentHistory {
   // Returns how many agents were forgotten at the max_agents cap (not those forgotten by time).
   std::size_t update(const core::Frame& frame);
   // The agent's samples, oldest first, no gap in them longer than max_gap_ns. Null when unknown.
-  const std::deque<TrackSample>* track(core::AgentId id) const;
+  const Track* track(core::AgentId id) const;
   std::size_t agents() const { return tracks_.size(); }
 
  private:
   AgentHistoryLimits limits_;
-  std::unordered_map<core::AgentId, std::deque<TrackSample>> tracks_;
+  std::unordered_map<core::AgentId, Track> tracks_;
 };
 
 // The agents held by every source's history of a table.

@@ -12,8 +12,9 @@ ConstantVelocityPredictor::ConstantVelocityPredictor(ConstantVelocityParameters 
 
 std::string ConstantVelocityPredictor::method() const { return "constant-velocity-k" + std::to_string(p_.velocity_steps); }
 
-std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::predict(
-    const std::vector<const std::deque<TrackSample>*>& tracks, const TrajectoryRequest& request, const NeighbourTracks& /*unread*/) {
+std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::predict(const std::vector<const Track*>& tracks,
+                                                                                    const TrajectoryRequest& request,
+                                                                                    const NeighbourTracks& /*unread*/) {
   const std::string name = method();
   std::vector<std::optional<TrajectoryPrediction>> out;
   out.reserve(tracks.size());
@@ -24,8 +25,7 @@ std::vector<std::optional<TrajectoryPrediction>> ConstantVelocityPredictor::pred
   return out;
 }
 
-std::optional<GaussianSteps> ConstantVelocityPredictor::predict_one(const std::deque<TrackSample>& track,
-                                                                    const TrajectoryRequest& r) const {
+std::optional<GaussianSteps> ConstantVelocityPredictor::predict_one(const Track& track, const TrajectoryRequest& r) const {
   if (track.size() < static_cast<std::size_t>(p_.velocity_steps) + 1) return std::nullopt;
   const TrackSample& last = track.back();
   const TrackSample& first = track[track.size() - 1 - static_cast<std::size_t>(p_.velocity_steps)];

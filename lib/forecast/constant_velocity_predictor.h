@@ -18,9 +18,9 @@ class ConstantVelocityPredictor : public TrajectoryPredictor {
  public:
   explicit ConstantVelocityPredictor(ConstantVelocityParameters p);
   std::string method() const override;
-  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                           const TrajectoryRequest& request, const NeighbourTracks& neighbours) override;
-  std::optional<GaussianSteps> predict_one(const std::deque<TrackSample>& track, const TrajectoryRequest& request) const;
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const Track*>& tracks, const TrajectoryRequest& request,
+                                                           const NeighbourTracks& neighbours) override;
+  std::optional<GaussianSteps> predict_one(const Track& track, const TrajectoryRequest& request) const;
 
  private:
   ConstantVelocityParameters p_;

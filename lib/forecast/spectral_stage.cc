@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/stamp.h"
 #include "core/thinned_history.h"
 
 namespace roadcast::forecast {
@@ -12,9 +13,9 @@ namespace roadcast::forecast {
 SpectralStage::SpectralStage(const config::SpectralServiceConfig& config, std::unique_ptr<SpectrumPredictor> predictor,
                              core::ServiceEventSink events, core::ReceiverClock clock)
     : config_(config),
-      step_ns_(std::llround(config.step_s() * 1e9)),
-      history_ns_(std::llround(config.history_s() * 1e9)),
-      max_gap_ns_(std::llround(config.max_gap_s() * 1e9)),
+      step_ns_(core::seconds_to_ns(config.step_s())),
+      history_ns_(core::seconds_to_ns(config.history_s())),
+      max_gap_ns_(core::seconds_to_ns(config.max_gap_s())),
       predictor_(std::move(predictor)),
       sources_(
           config.sources(), [] { return std::deque<SpectrumObservation>(); }, std::move(events), std::move(clock)) {}

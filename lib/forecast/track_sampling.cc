@@ -7,7 +7,7 @@
 
 namespace roadcast::forecast {
 
-std::optional<Eigen::Matrix2Xd> positions_on_step(const std::deque<TrackSample>& track, int steps, std::int64_t step_ns) {
+std::optional<Eigen::Matrix2Xd> positions_on_step(const Track& track, int steps, std::int64_t step_ns) {
   const auto sources = step_sources(
       track.size(), [&](std::size_t i) { return track[i].stamp_ns; }, steps, step_ns);
   if (!sources) return std::nullopt;
@@ -21,7 +21,7 @@ std::optional<Eigen::Matrix2Xd> positions_on_step(const std::deque<TrackSample>&
   return out;
 }
 
-Eigen::Matrix2Xd reached_positions_on_step(const std::deque<TrackSample>& track, int steps, std::int64_t step_ns) {
+Eigen::Matrix2Xd reached_positions_on_step(const Track& track, int steps, std::int64_t step_ns) {
   Eigen::Matrix2Xd out = Eigen::Matrix2Xd::Constant(2, std::max(steps, 0), std::numeric_limits<double>::quiet_NaN());
   if (track.empty() || steps < 1 || step_ns <= 0) return out;
   const __int128 span_ns = static_cast<__int128>(track.back().stamp_ns) - track.front().stamp_ns + step_ns / 4;

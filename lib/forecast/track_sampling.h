@@ -16,9 +16,9 @@ namespace roadcast::forecast {
 // as forecast::step_sources places them: the nearest sample within a quarter step, else linear
 // between the samples around the time (a source at another rate, or a lost frame). nullopt when
 // the track does not reach back that far.
-std::optional<Eigen::Matrix2Xd> positions_on_step(const std::deque<TrackSample>& track, int steps, std::int64_t step_ns);
+std::optional<Eigen::Matrix2Xd> positions_on_step(const Track& track, int steps, std::int64_t step_ns);
 // The same over as many of the steps as the track reaches back to, the older ones NaN (a
 // neighbour seen for less time than the agent observed).
-Eigen::Matrix2Xd reached_positions_on_step(const std::deque<TrackSample>& track, int steps, std::int64_t step_ns);
+Eigen::Matrix2Xd reached_positions_on_step(const Track& track, int steps, std::int64_t step_ns);
 
 }  // namespace roadcast::forecast

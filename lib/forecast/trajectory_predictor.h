@@ -48,7 +48,7 @@ struct NeighbourReach {
 // Per track of a predict() call, the tracks of the agents around it (at least the predictor's
 // neighbour_reach() of it, in any order), each ending at that track's last stamp; empty: no
 // neighbours given, as for a predictor that reads none.
-using NeighbourTracks = std::vector<std::vector<const std::deque<TrackSample>*>>;
+using NeighbourTracks = std::vector<std::vector<const Track*>>;
 
 class TrajectoryPredictor {
  public:
@@ -60,7 +60,7 @@ class TrajectoryPredictor {
   // For each track its forecast, or nullopt when the track does not suffice. All agents of a frame
   // come in one call, so a learned model runs them through its network in one batched pass.
   // neighbours: empty, or one list per track.
-  virtual std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
+  virtual std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const Track*>& tracks,
                                                                    const TrajectoryRequest& request, const NeighbourTracks& neighbours) = 0;
 };
 

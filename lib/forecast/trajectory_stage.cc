@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/neighbour_grid.h"
+#include "core/stamp.h"
 #include "forecast/history_admission.h"
 
 namespace roadcast::forecast {
@@ -17,8 +18,8 @@ NeighbourTracks neighbours_within(const AgentHistory& history, const core::Frame
   std::vector<Eigen::Vector2d> positions;
   positions.reserve(frame.agents.size());
   for (const core::Agent& a : frame.agents) positions.emplace_back(a.x_m, a.y_m);
-  std::vector<std::vector<std::pair<double, const std::deque<TrackSample>*>>> nearest(frame.agents.size());
-  auto offer = [&](std::size_t agent, double distance_m, const std::deque<TrackSample>* track) {
+  std::vector<std::vector<std::pair<double, const Track*>>> nearest(frame.agents.size());
+  auto offer = [&](std::size_t agent, double distance_m, const Track* track) {
     auto& kept = nearest[agent];
     if (kept.size() < reach.count) {
       kept.emplace_back(distance_m, track);
@@ -50,14 +51,14 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
     : sources_(
           config.validation(), config.sources(),
           [config] {
-            return AgentHistory({std::llround(config.history_s() * 1e9), std::llround(config.step_s() * 0.5e9),
-                                 std::llround(config.max_gap_s() * 1e9), std::llround(config.forget_after_s() * 1e9),
+            return AgentHistory({core::seconds_to_ns(config.history_s()), core::seconds_to_ns(config.step_s() * 0.5),
+                                 core::seconds_to_ns(config.max_gap_s()), core::seconds_to_ns(config.forget_after_s()),
                                  config.sources().max_tracked_agents()});
           },
           events, std::move(clock)),
       events_(std::move(events)),
       predictor_(std::move(predictor)),
-      request_{std::llround(config.step_s() * 1e9), config.horizon_steps(), static_cast<int>(config.published_modes())},
+      request_{core::seconds_to_ns(config.step_s()), config.horizon_steps(), static_cast<int>(config.published_modes())},
       shard_(config.shard_index(), config.shard_count()) {}
 
 TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, core::Frame& frame) {
@@ -68,7 +69,7 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
     if (shard_.count() > 1 && !reach.reads()) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
     update_history(history, frame, events_, source_id);
     NeighbourTracks around = reach.reads() ? neighbours_within(history, frame, reach) : NeighbourTracks{};
-    std::vector<const std::deque<TrackSample>*> tracks;
+    std::vector<const Track*> tracks;
     std::vector<core::AgentId> ids;
     NeighbourTracks neighbours;
     for (std::size_t k = 0; k < frame.agents.size(); ++k) {

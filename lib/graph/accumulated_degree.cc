@@ -14,8 +14,8 @@ namespace roadcast::graph {
 
 AccumulatedDegreeTracker::AccumulatedDegreeTracker(const config::DegreeConfig& config, std::size_t max_agents)
     : config_(config),
-      window_ns_(static_cast<std::int64_t>(std::llround(config.window_s() * 1e9))),
-      forget_ns_(static_cast<std::int64_t>(std::llround(config.forget_after_s() * 1e9))),
+      window_ns_(core::seconds_to_ns(config.window_s())),
+      forget_ns_(core::seconds_to_ns(config.forget_after_s())),
       max_agents_(max_agents),
       max_neighbours_(static_cast<std::size_t>(config.max_remembered_neighbours())) {
   if (window_ns_ <= 0) throw std::invalid_argument("degree window_s must be positive");

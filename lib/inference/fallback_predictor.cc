@@ -8,11 +8,11 @@ FallbackPredictor::FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredict
 
 std::string FallbackPredictor::method() const { return primary_->method() + " (" + fallback_->method() + " for short tracks)"; }
 
-std::vector<std::optional<forecast::TrajectoryPrediction>> FallbackPredictor::predict(
-    const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
-    const forecast::NeighbourTracks& neighbours) {
+std::vector<std::optional<forecast::TrajectoryPrediction>> FallbackPredictor::predict(const std::vector<const forecast::Track*>& tracks,
+                                                                                      const forecast::TrajectoryRequest& request,
+                                                                                      const forecast::NeighbourTracks& neighbours) {
   auto out = primary_->predict(tracks, request, neighbours);
-  std::vector<const std::deque<forecast::TrackSample>*> rest;
+  std::vector<const forecast::Track*> rest;
   forecast::NeighbourTracks rest_neighbours;
   std::vector<std::size_t> rows;
   for (std::size_t k = 0; k < out.size(); ++k) {

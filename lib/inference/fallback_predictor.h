@@ -13,7 +13,7 @@ class FallbackPredictor : public forecast::TrajectoryPredictor {
  public:
   FallbackPredictor(std::unique_ptr<forecast::TrajectoryPredictor> primary, std::unique_ptr<forecast::TrajectoryPredictor> fallback);
   std::string method() const override;
-  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const forecast::Track*>& tracks,
                                                                      const forecast::TrajectoryRequest& request,
                                                                      const forecast::NeighbourTracks& neighbours) override;
   forecast::NeighbourReach neighbour_reach() const override { return primary_->neighbour_reach(); }

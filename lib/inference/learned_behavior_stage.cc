@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "behavior/behavior_features.h"
+#include "core/stamp.h"
 #include "forecast/history_admission.h"
 #include "forecast/track_sampling.h"
 
@@ -13,13 +14,13 @@ LearnedBehaviorStage::LearnedBehaviorStage(const config::BehaviorServiceConfig& 
                                            core::ServiceEventSink events, core::ReceiverClock clock)
     : model_(std::move(model)),
       method_(std::move(method)),
-      step_ns_(std::llround(model_.step_s() * 1e9)),
+      step_ns_(core::seconds_to_ns(model_.step_s())),
       sources_(
           config.validation(), config.sources(),
           [config, window_ns = (model_.observed_steps() - 1) * step_ns_, step_ns = step_ns_] {
             // One step more than the window: positions_on_step reads back to its start exactly.
-            return forecast::AgentHistory({window_ns + step_ns, step_ns / 2, std::llround(config.max_gap_s() * 1e9),
-                                           std::llround(config.forget_after_s() * 1e9), config.sources().max_tracked_agents()});
+            return forecast::AgentHistory({window_ns + step_ns, step_ns / 2, core::seconds_to_ns(config.max_gap_s()),
+                                           core::seconds_to_ns(config.forget_after_s()), config.sources().max_tracked_agents()});
           },
           events, std::move(clock)),
       events_(std::move(events)) {}

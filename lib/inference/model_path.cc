@@ -1,4 +1,5 @@
 #include "inference/model_path.h"
+#include "core/stamp.h"
 
 #include <cmath>
 #include <filesystem>
@@ -13,7 +14,7 @@ std::string resolve_model_path(const std::string& configured, const std::string&
 }
 
 void check_model_fits(const std::string& name, const ModelShape& model, const ServiceShape& service) {
-  if (std::llround(model.step_s * 1e9) != std::llround(service.step_s * 1e9)) {
+  if (core::seconds_to_ns(model.step_s) != core::seconds_to_ns(service.step_s)) {
     throw std::runtime_error(name + " forecasts steps of " + std::to_string(model.step_s) + " s; the config asks for " +
                              std::to_string(service.step_s) + " s");
   }

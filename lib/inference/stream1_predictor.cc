@@ -25,7 +25,7 @@ forecast::NeighbourReach Stream1Predictor::neighbour_reach() const {
 
 namespace {
 
-using Track = std::deque<forecast::TrackSample>;
+using Track = forecast::Track;
 
 // The neighbours' positions on the agent's steps (two rows each, NaN where unseen); a neighbour
 // whose track ends at another time than the agent's (to within a quarter step) is passed over.
@@ -47,15 +47,15 @@ Eigen::MatrixXd neighbour_positions(const Track& track, const std::vector<const 
 
 }  // namespace
 
-std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::predict(
-    const std::vector<const std::deque<forecast::TrackSample>*>& tracks, const forecast::TrajectoryRequest& request,
-    const forecast::NeighbourTracks& neighbours) {
+std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::predict(const std::vector<const forecast::Track*>& tracks,
+                                                                                     const forecast::TrajectoryRequest& request,
+                                                                                     const forecast::NeighbourTracks& neighbours) {
   if (!neighbours.empty() && neighbours.size() != tracks.size()) {
     throw std::invalid_argument("stream 1: " + std::to_string(neighbours.size()) + " neighbour lists for " + std::to_string(tracks.size()) +
                                 " tracks");
   }
   const Stream1Geometry& g = model_.geometry();
-  const std::int64_t step_ns = std::llround(g.step_s * 1e9);
+  const std::int64_t step_ns = core::seconds_to_ns(g.step_s);
   const bool context = g.neighbours > 0 && !neighbours.empty();
   std::vector<std::optional<forecast::TrajectoryPrediction>> out(tracks.size());
   std::vector<Stream1Observation> observations;

@@ -27,7 +27,7 @@ class Stream1Predictor : public forecast::TrajectoryPredictor {
   // (all with 0); request.step_ns must be the model's
   // step (the factory checks the service config against the model at start).
   // A track forecast must reach back observed_steps - 1 model steps (forecast::positions_on_step).
-  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const forecast::Track*>& tracks,
                                                                      const forecast::TrajectoryRequest& request,
                                                                      const forecast::NeighbourTracks& neighbours) override;
   forecast::NeighbourReach neighbour_reach() const override;

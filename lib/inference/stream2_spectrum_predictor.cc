@@ -5,6 +5,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "core/stamp.h"
 #include "forecast/step_sources.h"
 
 namespace roadcast::inference {
@@ -16,7 +17,7 @@ forecast::SpectrumForecast Stream2SpectrumPredictor::predict(const std::deque<fo
                                                              std::int64_t step_ns) {
   forecast::SpectrumForecast f = persistence_.predict(history, steps, step_ns);
   const int observed = model_.observed_steps();
-  const std::int64_t model_step_ns = std::llround(model_.step_s() * 1e9);
+  const std::int64_t model_step_ns = core::seconds_to_ns(model_.step_s());
   const auto sources = forecast::step_sources(
       history.size(), [&](std::size_t i) { return history[i].stamp_ns; }, observed, model_step_ns);
   if (!sources) return f;

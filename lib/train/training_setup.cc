@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/stamp.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/trajectory_evaluation.h"
 #include "nn/model_file.h"
@@ -88,7 +89,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   if (config.stream() == config::TrainConfig::BEHAVIOR) return prepare_behavior_training(config, scenes);
   const config::DatasetSelection& data = config.data();
   const double step_s = scenes.step_s();
-  const std::int64_t step_ns = std::llround(step_s * 1e9);
+  const std::int64_t step_ns = core::seconds_to_ns(step_s);
   const data::WindowOptions options = training_window_options(config);
   const auto train_windows = eval::windows_of(scenes.train, options);
   const auto validation_windows =

@@ -21,8 +21,8 @@ namespace {
 using namespace roadcast;
 
 // n agents on parallel lanes at 25 m/s, 20 samples each at 0.1 s.
-std::vector<std::deque<forecast::TrackSample>> tracks(int n) {
-  std::vector<std::deque<forecast::TrackSample>> out(static_cast<std::size_t>(n));
+std::vector<forecast::Track> tracks(int n) {
+  std::vector<forecast::Track> out(static_cast<std::size_t>(n));
   for (int a = 0; a < n; ++a) {
     for (int t = 0; t < 20; ++t) out[static_cast<std::size_t>(a)].push_back({t * 100'000'000LL, 20.0 * a + 2.5 * t, 3.5 * (a % 3)});
   }
@@ -31,7 +31,7 @@ std::vector<std::deque<forecast::TrackSample>> tracks(int n) {
 
 void run_trajectory(benchmark::State& state, forecast::TrajectoryPredictor& predictor) {
   const auto all = tracks(static_cast<int>(state.range(0)));
-  std::vector<const std::deque<forecast::TrackSample>*> pointers;
+  std::vector<const forecast::Track*> pointers;
   for (const auto& t : all) pointers.push_back(&t);
   // For a model with graph context, each agent's neighbours as the stage finds them (that search
   // is the stage benchmarks' cost); reading them is this one's.

@@ -372,7 +372,7 @@ class WithoutNeighbours : public forecast::TrajectoryPredictor {
  public:
   explicit WithoutNeighbours(std::unique_ptr<forecast::TrajectoryPredictor> p) : p_(std::move(p)) {}
   std::string method() const override { return p_->method(); }
-  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const forecast::Track*>& tracks,
                                                                      const forecast::TrajectoryRequest& request,
                                                                      const forecast::NeighbourTracks&) override {
     return p_->predict(tracks, request, {});

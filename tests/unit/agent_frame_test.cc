@@ -95,21 +95,21 @@ TEST(AgentFrame, FromPositionsUsesTheRecentDisplacement) {
 }
 
 TEST(TrackSampling, PositionsOnTheModelStepFromAnyRate) {
-  std::deque<TrackSample> track;
+  Track track;
   for (int k = 0; k <= 20; ++k) track.push_back({k * 50'000'000LL + (k % 2) * 3'000'000LL, 1.0 * k, 0.0});  // 20 Hz, jittered
   const auto p = positions_on_step(track, 5, 100'000'000);
   ASSERT_TRUE(p);
   for (int j = 0; j < 5; ++j) EXPECT_DOUBLE_EQ((*p)(0, j), 12.0 + 2.0 * j) << "every second sample, newest last";
   EXPECT_FALSE(positions_on_step(track, 12, 100'000'000)) << "reaches back before the track";
   // Two lost frames: the times without a sample within a quarter step are interpolated.
-  std::deque<TrackSample> gap = {{0, 0, 0}, {100'000'000, 1, 0}, {400'000'000, 4, 0}, {500'000'000, 5, 0}};
+  Track gap = {{0, 0, 0}, {100'000'000, 1, 0}, {400'000'000, 4, 0}, {500'000'000, 5, 0}};
   const auto bridged = positions_on_step(gap, 4, 100'000'000);
   ASSERT_TRUE(bridged);
   EXPECT_DOUBLE_EQ((*bridged)(0, 0), 2.0);
   EXPECT_DOUBLE_EQ((*bridged)(0, 1), 3.0);
   EXPECT_DOUBLE_EQ((*bridged)(0, 3), 5.0);
   // 5 Hz: every other time lies between two samples.
-  std::deque<TrackSample> slow;
+  Track slow;
   for (int k = 0; k <= 10; ++k) slow.push_back({k * 200'000'000LL, 3.0 * k, -1.0 * k});
   const auto p5 = positions_on_step(slow, 20, 100'000'000);
   ASSERT_TRUE(p5);
@@ -118,8 +118,7 @@ TEST(TrackSampling, PositionsOnTheModelStepFromAnyRate) {
     EXPECT_NEAR((*p5)(1, j), -0.5 * (j + 1), 1e-12);
   }
   // Stamps at the int64 extremes: no overflow, and a track that cannot reach back says so.
-  std::deque<TrackSample> extreme = {{std::numeric_limits<std::int64_t>::min(), 0, 0},
-                                     {std::numeric_limits<std::int64_t>::min() + 1, 1, 0}};
+  Track extreme = {{std::numeric_limits<std::int64_t>::min(), 0, 0}, {std::numeric_limits<std::int64_t>::min() + 1, 1, 0}};
   EXPECT_FALSE(positions_on_step(extreme, 3, 100'000'000));
 }
 
@@ -156,7 +155,7 @@ TEST(AgentHistory, SizedInTimeAtAnyRateAndALostFrameKeepsTheTrack) {
 
 TEST(ConstantVelocity, ExtrapolatesWithGrowingUncertainty) {
   const ConstantVelocityPredictor cv({2, 0.3, 0.5});
-  std::deque<TrackSample> track = {{0, 0, 0}, {100'000'000, 1, 0}, {200'000'000, 2, 0}};
+  Track track = {{0, 0, 0}, {100'000'000, 1, 0}, {200'000'000, 2, 0}};
   const auto steps = cv.predict_one(track, {100'000'000, 3});
   ASSERT_TRUE(steps);
   ASSERT_EQ(steps->size(), 3u);

@@ -105,7 +105,7 @@ TEST(TrajectoryScorer, ModesScoredAsArgoverseDefinesThem) {
 class Spy : public forecast::TrajectoryPredictor {
  public:
   std::string method() const override { return "spy"; }
-  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const std::deque<forecast::TrackSample>*>& tracks,
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const forecast::Track*>& tracks,
                                                                      const forecast::TrajectoryRequest& r,
                                                                      const forecast::NeighbourTracks&) override {
     std::vector<std::optional<forecast::TrajectoryPrediction>> out;

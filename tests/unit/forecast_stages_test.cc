@@ -112,8 +112,8 @@ TEST(ThetaRuleStage, RefusesOversizedSamplesAndKeepsOrderPerSource) {
 class ThrowingPredictor : public TrajectoryPredictor {
  public:
   std::string method() const override { return "throws-on-frame-3"; }
-  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                           const TrajectoryRequest& request, const NeighbourTracks& neighbours) override {
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const Track*>& tracks, const TrajectoryRequest& request,
+                                                           const NeighbourTracks& neighbours) override {
     if (++calls_ == 3) throw std::runtime_error("injected fault");
     return cv_.predict(tracks, request, neighbours);
   }
@@ -202,8 +202,8 @@ class RequestRecorder : public TrajectoryPredictor {
  public:
   explicit RequestRecorder(TrajectoryRequest& seen) : seen_(seen) {}
   std::string method() const override { return "records"; }
-  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                           const TrajectoryRequest& request, const NeighbourTracks&) override {
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const Track*>& tracks, const TrajectoryRequest& request,
+                                                           const NeighbourTracks&) override {
     seen_ = request;
     return std::vector<std::optional<TrajectoryPrediction>>(tracks.size());
   }
@@ -316,8 +316,8 @@ class NeighbourRecorder : public TrajectoryPredictor {
       : seen_(seen), asked_(asked), reach_count_(count) {}
   std::string method() const override { return "records neighbours"; }
   NeighbourReach neighbour_reach() const override { return {10.0, reach_count_}; }
-  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const std::deque<TrackSample>*>& tracks,
-                                                           const TrajectoryRequest&, const NeighbourTracks& neighbours) override {
+  std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const Track*>& tracks, const TrajectoryRequest&,
+                                                           const NeighbourTracks& neighbours) override {
     EXPECT_EQ(neighbours.size(), tracks.size());
     for (std::size_t k = 0; k < tracks.size() && k < neighbours.size(); ++k) {
       asked_.push_back(tracks[k]->back().x_m);

@@ -33,8 +33,8 @@ Eigen::Matrix2Xd straight(int n, double speed, double heading, Eigen::Vector2d s
   return m;
 }
 
-std::deque<forecast::TrackSample> as_track(const Eigen::Matrix2Xd& m, std::int64_t step_ns = 100'000'000) {
-  std::deque<forecast::TrackSample> t;
+forecast::Track as_track(const Eigen::Matrix2Xd& m, std::int64_t step_ns = 100'000'000) {
+  forecast::Track t;
   for (Eigen::Index k = 0; k < m.cols(); ++k) t.push_back({k * step_ns, m(0, k), m(1, k)});
   return t;
 }
@@ -452,7 +452,7 @@ TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {
   const Eigen::Vector2d shift(250, -40);
   const Eigen::Matrix2Xd moved = (r * track).colwise() + shift;
   const auto t1 = as_track(track), t2 = as_track(moved);
-  const std::deque<forecast::TrackSample> short_track = as_track(straight(3, 1, 0));
+  const forecast::Track short_track = as_track(straight(3, 1, 0));
   const auto f = predictor.predict({&t1, &t2, &short_track}, {100'000'000, 3}, {});
   ASSERT_TRUE(f[0] && f[1]);
   EXPECT_FALSE(f[2]) << "3 samples are too few for 6 observed steps";
@@ -565,9 +565,9 @@ TEST(Trainer, KeepsTheModelOfTheLeastChosenErrorWithItsCurve) {
   const train::ValidationScore score = kept.validate();
   EXPECT_NEAR(score.errors.at("fde_m"), least, 1e-12) << "the file written is the model scored";
   Stream1Predictor served(Stream1Model::from_file(r.best), "kept");
-  std::vector<std::deque<forecast::TrackSample>> tracks;
+  std::vector<forecast::Track> tracks;
   for (const auto& w : validation_windows) tracks.push_back(as_track(w.observed_m));
-  std::vector<const std::deque<forecast::TrackSample>*> pointers;
+  std::vector<const forecast::Track*> pointers;
   for (const auto& t : tracks) pointers.push_back(&t);
   const auto predictions = served.predict(pointers, {100'000'000, 6}, {});
   double ade = 0, fde = 0;

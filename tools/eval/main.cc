@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/dataset_options.h"
+#include "core/stamp.h"
 #include "data/dataset_selection.h"
 #include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
@@ -72,7 +73,7 @@ int run(int argc, char** argv) {
     const data::SelectedScenes scenes = data::select_scenes(data_config);
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
     const double step_s = scenes.step_s();
-    const std::int64_t step_ns = std::llround(step_s * 1e9);
+    const std::int64_t step_ns = core::seconds_to_ns(step_s);
     data::WindowOptions options{data_config.observed_steps(), data_config.predicted_steps(), data_config.window_stride()};
     const auto calibration =
         eval::spread_sample(eval::windows_of(scenes.train, options), static_cast<std::size_t>(config.max_calibration_windows()));
@@ -104,7 +105,7 @@ int run(int argc, char** argv) {
     for (const std::string& path : model_paths) {
       const model::ModelFile file = nn::read_model_file(path);
       inference::Stream1Model model = inference::Stream1Model::from_file(file);
-      if (std::llround(model.geometry().step_s * 1e9) != step_ns) {
+      if (core::seconds_to_ns(model.geometry().step_s) != step_ns) {
         throw std::runtime_error(
             fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
       }
@@ -140,7 +141,7 @@ int run(int argc, char** argv) {
       const model::ModelFile file = nn::read_model_file(behavior_model_path);
       classifier = inference::BehaviorClassifierModel::from_file(file);
       classifier_id = file.model_id();
-      if (classifier->observed_steps() != options.observed || std::llround(classifier->step_s() * 1e9) != step_ns) {
+      if (classifier->observed_steps() != options.observed || core::seconds_to_ns(classifier->step_s()) != step_ns) {
         throw std::runtime_error(fmt::format("{}: the classifier observes {} steps of {} s, the windows {} of {} s", behavior_model_path,
                                              classifier->observed_steps(), classifier->step_s(), options.observed, step_s));
       }

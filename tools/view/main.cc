@@ -13,6 +13,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/stamp.h"
 #include "core/wall_clock.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
@@ -153,7 +154,7 @@ int run(int argc, char** argv) {
   return runtime::exit_code_of([&] {
     o.server.max_buffered_bytes = static_cast<std::size_t>(o.max_buffered_mb * 1e6);
     o.limits.max_sources = o.max_sources;
-    o.limits.max_wait_ns = std::llround(o.max_wait_s * 1e9);
+    o.limits.max_wait_ns = core::seconds_to_ns(o.max_wait_s);
     if (!is_loopback(o.server.address)) spdlog::warn("serving on {}: reachable from other hosts, without authentication", o.server.address);
     // Listening first: a port in use fails the start before anything joins the domain.
     websocket::FoxgloveServer server(o.server, channels(), page_files());
