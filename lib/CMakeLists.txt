@@ -1,6 +1,7 @@
 # One static library per module; a module's sources are the .cc files of its folder. The modules
-# are defined bottom up: each includes only those defined before it (ctest
-# Layout.EveryModuleIncludesOnlyTheModulesBelowIt), and the README's layout lists them so.
+# are defined bottom up: each file includes only modules defined before its own, and only what its
+# library links (ctest Layout.EveryModuleIncludesOnlyWhatItLinksBelowIt), and the README's layout
+# lists them so.
 function(roadcast_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
   add_library(roadcast_${name} STATIC ${sources})
