@@ -1,8 +1,5 @@
 #include "autoware/frame_join.h"
 
-#include <set>
-#include <string_view>
-
 namespace roadcast::autoware {
 
 FrameJoin::FrameJoin(std::size_t max_pending, std::size_t max_agents, std::int64_t max_wait_ns, core::ReceiverClock clock)
@@ -10,8 +7,14 @@ FrameJoin::FrameJoin(std::size_t max_pending, std::size_t max_agents, std::int64
 
 std::size_t FrameJoin::agents_of(const Parts& p) { return (p.frame ? p.frame->agents.size() : 0) + p.shards.agents(); }
 
+void FrameJoin::forget(const Key& key, const Parts& parts) {
+  agents_ -= agents_of(parts);
+  const auto source = frames_of_source_.find(std::get<0>(key));
+  if (--source->second == 0) frames_of_source_.erase(source);
+}
+
 void FrameJoin::give_up(Pending::iterator it) {
-  agents_ -= agents_of(it->value.parts);
+  forget(it->key, it->value.parts);
   pending_.take(it);
   ++gave_up_;
 }
@@ -26,19 +29,21 @@ void FrameJoin::keep_within_agent_budget(const Key& added) {
 }
 
 FrameJoin::Pending::iterator FrameJoin::entry(const Key& key) {
+  if (const auto it = pending_.find(key); it != pending_.end()) return it;
   std::optional<Pending::Entry> let_go;
   const auto it = pending_.entry(key, clock_(), let_go);
   if (let_go) {
-    agents_ -= agents_of(let_go->value.parts);
+    forget(let_go->key, let_go->value.parts);
     ++gave_up_;
   }
+  ++frames_of_source_[std::get<0>(key)];
   return it;
 }
 
 std::optional<JoinedFrame> FrameJoin::complete_if_ready(Pending::iterator it) {
   Parts& p = it->value.parts;
   if (!p.frame || !p.shards.complete()) return std::nullopt;
-  agents_ -= agents_of(p);
+  forget(it->key, p);
   JoinedFrame joined;
   joined.source_id = std::get<0>(it->key);
   joined.frame = std::move(*p.frame);
@@ -75,15 +80,9 @@ std::optional<JoinedFrame> FrameJoin::add_forecast(forecast::ForecastPart part, 
   return complete_if_ready(it);
 }
 
-FrameJoin::Held FrameJoin::held() const {
-  std::set<std::string_view> sources;
-  for (const auto& e : pending_) sources.insert(std::get<0>(e.key));
-  return {sources.size(), agents_};
-}
-
 std::size_t FrameJoin::expire() {
   const auto due = pending_.take_due(clock_());
-  for (const auto& e : due) agents_ -= agents_of(e.value.parts);
+  for (const auto& e : due) forget(e.key, e.value.parts);
   gave_up_ += due.size();
   return due.size();
 }

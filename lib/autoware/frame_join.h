@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "core/frame.h"
@@ -51,7 +52,7 @@ class FrameJoin {
     std::size_t sources = 0;
     std::size_t agents = 0;
   };
-  Held held() const;
+  Held held() const { return {frames_of_source_.size(), agents_}; }
 
  private:
   using Key = std::tuple<std::string, std::int64_t, std::uint64_t>;
@@ -62,6 +63,8 @@ class FrameJoin {
   using Pending = core::PendingFrames<Key, Parts>;
 
   Pending::iterator entry(const Key& key);
+  // Counts a frame's parts out of agents_ and its source's frames: every way a frame leaves.
+  void forget(const Key& key, const Parts& parts);
   std::optional<JoinedFrame> complete_if_ready(Pending::iterator it);
   void give_up(Pending::iterator it);
   // Gives up the oldest frames other than `added`'s while the parts hold more than max_agents.
@@ -69,7 +72,8 @@ class FrameJoin {
   static std::size_t agents_of(const Parts& p);
 
   std::size_t max_agents_;
-  std::size_t agents_ = 0;  // in every part waiting
+  std::size_t agents_ = 0;                                         // in every part waiting
+  std::unordered_map<std::string, std::size_t> frames_of_source_;  // of the frames waiting; no source at 0
   core::ReceiverClock clock_;
   Pending pending_;
   std::uint64_t gave_up_ = 0;

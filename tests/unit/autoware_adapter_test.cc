@@ -171,15 +171,18 @@ TEST(FrameJoin, BoundedByTheAgentsItsPartsHold) {
   EXPECT_EQ(join.gave_up(), 1u);
   EXPECT_EQ(join.pending(), 2u);
   EXPECT_EQ(join.held().agents, 10u);
+  EXPECT_EQ(join.held().sources, 2u);  // b and c; a's one frame went
   now = 3;
   join.add_agents("b", frame(1, 1, agents(12)), refusal);  // 22: c's frame goes, and b's stays over the budget alone
   EXPECT_EQ(join.gave_up(), 2u);
   EXPECT_EQ(join.held().agents, 16u);
+  EXPECT_EQ(join.held().sources, 1u);
   const auto joined = join.add_forecast(part("b", 1, 1, 1, 2, forecasts(8)), refusal);
   ASSERT_TRUE(joined);
   EXPECT_EQ(joined->frame.agents.size(), 12u);
   EXPECT_EQ(join.pending(), 0u);
   EXPECT_EQ(join.held().agents, 0u);
+  EXPECT_EQ(join.held().sources, 0u);
 }
 
 config::AutowareAdapterConfig adapter_config() { return {}; }
