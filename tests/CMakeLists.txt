@@ -13,6 +13,7 @@ endfunction()
 
 roadcast_test(core_test roadcast_core)
 roadcast_test(source_table_test roadcast_core)
+roadcast_test(stage_result_test roadcast_core)
 roadcast_test(frame_join_test roadcast_forecast)
 roadcast_test(runtime_test roadcast_runtime)
 roadcast_test(resident_heap_test roadcast_runtime)

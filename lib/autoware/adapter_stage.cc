@@ -7,7 +7,7 @@
 namespace roadcast::autoware {
 
 AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
-    : config_(config),
+    : limits_{config.sources().max_source_id_length(), config.validation().max_agents(), config.validation().max_abs_coordinate_m()},
       events_(std::move(events)),
       validator_(core::validation_limits(config.validation())),
       join_(config.max_pending_frames(), config.sources().max_tracked_agents_total(), static_cast<std::int64_t>(config.max_wait_s() * 1e9),
@@ -15,9 +15,9 @@ AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::Se
       builder_(config) {}
 
 bool AdapterStage::source_id_refused(const std::string& source_id, core::ValidationResult& validation) const {
-  if (source_id.size() <= config_.sources().max_source_id_length()) return false;
+  if (source_id.size() <= limits_.max_source_id_length) return false;
   validation.refuse(core::RejectReason::kOversizedSourceId,
-                    fmt::format("source_id of {} bytes (at most {})", source_id.size(), config_.sources().max_source_id_length()));
+                    fmt::format("source_id of {} bytes (at most {})", source_id.size(), limits_.max_source_id_length));
   return true;
 }
 
@@ -46,10 +46,11 @@ bool AdapterStage::stamp_refused(std::int64_t stamp_ns, core::ValidationResult& 
   return true;
 }
 
-bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationResult& validation, PredictedObjects& out) {
-  if (!joined) return false;
+void AdapterStage::publish(std::optional<JoinedFrame> joined, Result& r) {
+  if (!joined) return;
   BuildCounts counts;
-  builder_.build(*joined, out, counts);
+  builder_.build(*joined, r.output.emplace(), counts);
+  core::ValidationResult& validation = r.validation;
   if (counts.forecasts_without_agent > 0) {
     validation.rejections.push_back({core::RejectReason::kMalformedSample, std::nullopt,
                                      fmt::format("{} forecasts for agents the frame does not hold", counts.forecasts_without_agent)});
@@ -65,15 +66,14 @@ bool AdapterStage::publish(std::optional<JoinedFrame> joined, core::ValidationRe
   if (counts.modes_absurd > 0) {
     validation.rejections.push_back(
         {core::RejectReason::kAbsurdCoordinate, std::nullopt,
-         fmt::format("{} forecast modes with a mean beyond {} m", counts.modes_absurd, config_.validation().max_abs_coordinate_m())});
+         fmt::format("{} forecast modes with a mean beyond {} m", counts.modes_absurd, limits_.max_abs_coordinate_m)});
   }
   if (const std::uint64_t cut = counts.modes_beyond_bound + counts.paths_cut; cut > 0) {
     events_(core::ServiceEvent::kForecastCut, joined->source_id, cut);
   }
-  return true;
 }
 
-AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core::Frame frame, PredictedObjects& out) {
+AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core::Frame frame) {
   Result r;
   if (source_id_refused(source_id, r.validation) || stamp_refused(frame.stamp_ns, r.validation)) return r;
   r.validation = validator_.validate(frame);
@@ -82,11 +82,11 @@ AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core
   std::optional<JoinedFrame> joined = join_.add_agents(source_id, std::move(frame), refusal);
   refuse_part(refusal, r.validation);
   report_given_up(source_id);  // a new frame may have pushed out the oldest waiting
-  r.published = publish(std::move(joined), r.validation, out);
+  publish(std::move(joined), r);
   return r;
 }
 
-AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part, PredictedObjects& out) {
+AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part) {
   Result r;
   if (source_id_refused(part.source_id, r.validation) || stamp_refused(part.stamp_ns, r.validation)) return r;
   if (part.step_ns <= 0 || part.step_ns > kMaxStepNs) {
@@ -99,9 +99,8 @@ AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part, Pre
         fmt::format("shard_count {}: the trajectory workers split a frame {} ways at most", part.shard_count, kMaxShardCount));
     return r;
   }
-  if (part.agents.size() > config_.validation().max_agents()) {
-    r.validation.refuse(core::RejectReason::kTooManyAgents,
-                        fmt::format("{} agents (at most {})", part.agents.size(), config_.validation().max_agents()));
+  if (part.agents.size() > limits_.max_agents) {
+    r.validation.refuse(core::RejectReason::kTooManyAgents, fmt::format("{} agents (at most {})", part.agents.size(), limits_.max_agents));
     return r;
   }
   const std::string source_id = part.source_id;
@@ -109,7 +108,7 @@ AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part, Pre
   std::optional<JoinedFrame> joined = join_.add_forecast(std::move(part), refusal);
   refuse_part(refusal, r.validation);
   report_given_up(source_id);
-  r.published = publish(std::move(joined), r.validation, out);
+  publish(std::move(joined), r);
   return r;
 }
 

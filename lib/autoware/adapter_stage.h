@@ -16,6 +16,7 @@
 #include "core/frame_validator.h"
 #include "core/receiver_clock.h"
 #include "core/service_event.h"
+#include "core/stage_result.h"
 
 namespace roadcast::autoware {
 
@@ -23,13 +24,11 @@ class AdapterStage {
  public:
   AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock = core::steady_now_ns);
 
-  // Each returns what was refused and whether `out` now holds a completed frame's objects.
-  struct Result {
-    core::ValidationResult validation;
-    bool published = false;
-  };
-  Result add_agents(const std::string& source_id, core::Frame frame, PredictedObjects& out);
-  Result add_forecast(forecast::ForecastPart part, PredictedObjects& out);
+  // Each returns what was refused and, when the part completed its frame, the frame's objects.
+  // The adapter keeps no order per source: missed_frames stays 0.
+  using Result = core::StageResult<PredictedObjects>;
+  Result add_agents(const std::string& source_id, core::Frame frame);
+  Result add_forecast(forecast::ForecastPart part);
   // Gives up the frames that waited too long.
   void expire();
   std::size_t pending_frames() const { return join_.pending(); }
@@ -43,10 +42,17 @@ class AdapterStage {
   bool source_id_refused(const std::string& source_id, core::ValidationResult& validation) const;
   static bool stamp_refused(std::int64_t stamp_ns, core::ValidationResult& validation);
   static void refuse_part(PartRefusal refusal, core::ValidationResult& validation);
-  bool publish(std::optional<JoinedFrame> joined, core::ValidationResult& validation, PredictedObjects& out);
+  // The joined frame's objects as r.output, what the build left out counted in r.validation.
+  void publish(std::optional<JoinedFrame> joined, Result& r);
   void report_given_up(const std::string& source_id);
 
-  config::AutowareAdapterConfig config_;
+  // What it checks a part against, read from the config at construction.
+  struct Limits {
+    std::size_t max_source_id_length = 0;
+    std::size_t max_agents = 0;
+    double max_abs_coordinate_m = 0.0;
+  };
+  Limits limits_;
   core::ServiceEventSink events_;
   core::FrameValidator validator_;
   FrameJoin join_;

@@ -23,10 +23,15 @@ ObjectLabel object_label(core::AgentClass cls) {
   return ObjectLabel::kUnknown;
 }
 
-PredictedObjectsBuilder::PredictedObjectsBuilder(const config::AutowareAdapterConfig& config) : config_(config) {}
+PredictedObjectsBuilder::PredictedObjectsBuilder(const config::AutowareAdapterConfig& config)
+    : height_(config.height()),
+      max_abs_coordinate_m_(config.validation().max_abs_coordinate_m()),
+      min_heading_step_m_(config.min_heading_step_m()),
+      unmeasured_speed_variance_(config.unmeasured_speed_sigma_mps() * config.unmeasured_speed_sigma_mps()),
+      existence_probability_(config.existence_probability()) {}
 
 double PredictedObjectsBuilder::height_of(core::AgentClass cls) const {
-  const auto& h = config_.height();
+  const auto& h = height_;
   switch (cls) {
     case core::AgentClass::kCar:
       return h.car_m();
@@ -50,7 +55,7 @@ void PredictedObjectsBuilder::add_path(const forecast::TrajectoryMode& mode, std
   bool finite = std::isfinite(mode.probability);
   bool plausible = true;
   // Means as far out as the agents may be: beyond, a step's length would overflow to infinity.
-  const double max_abs = config_.validation().max_abs_coordinate_m();
+  const double max_abs = max_abs_coordinate_m_;
   for (std::size_t s = 0; finite && plausible && s < steps.size(); ++s) {
     finite = std::isfinite(xs[s]) && std::isfinite(ys[s]);
     plausible = std::abs(xs[s]) <= max_abs && std::abs(ys[s]) <= max_abs;
@@ -70,7 +75,7 @@ void PredictedObjectsBuilder::add_path(const forecast::TrajectoryMode& mode, std
   if (steps.size() + 1 > kMaxPathPoses) ++counts.paths_cut;
   path.poses.resize(poses);
   path.poses[0] = object.pose;
-  const double min_step = config_.min_heading_step_m();
+  const double min_step = min_heading_step_m_;
   for (std::size_t i = 1; i < poses; ++i) {
     const PlanarPose& before = path.poses[i - 1];
     PlanarPose& p = path.poses[i];
@@ -94,14 +99,14 @@ void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects&
   out.objects.resize(joined.frame.agents.size());
   std::unordered_map<core::AgentId, std::size_t> row_of;
   row_of.reserve(joined.frame.agents.size());
-  const double unknown_variance = config_.unmeasured_speed_sigma_mps() * config_.unmeasured_speed_sigma_mps();
+  const double unknown_variance = unmeasured_speed_variance_;
   for (std::size_t i = 0; i < joined.frame.agents.size(); ++i) {
     const core::Agent& a = joined.frame.agents[i];
     row_of[a.id] = i;
     PredictedObject& o = out.objects[i];
     o.uuid = object_uuid(joined.source_id, a.id);
     o.label = object_label(a.cls);
-    o.existence_probability = config_.existence_probability();
+    o.existence_probability = existence_probability_;
     o.pose = planar_pose(a.x_m, a.y_m, a.heading_rad);
     o.pose_covariance.fill(0.0);
     o.twist_covariance.fill(0.0);

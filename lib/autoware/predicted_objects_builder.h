@@ -40,7 +40,12 @@ class PredictedObjectsBuilder {
   double height_of(core::AgentClass cls) const;
   void add_path(const forecast::TrajectoryMode& mode, std::int64_t step_ns, PredictedObject& object, BuildCounts& counts) const;
 
-  config::AutowareAdapterConfig config_;
+  // What it reads of the adapter's config, at construction.
+  config::AutowareAdapterConfig::ClassHeights height_;
+  double max_abs_coordinate_m_;
+  double min_heading_step_m_;
+  double unmeasured_speed_variance_;  // (unmeasured_speed_sigma_mps)^2
+  double existence_probability_;
 };
 
 ObjectLabel object_label(core::AgentClass cls);

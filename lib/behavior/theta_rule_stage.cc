@@ -38,21 +38,16 @@ ThetaRuleStage::ThetaRuleStage(const config::BehaviorServiceConfig& config, core
 ThetaRuleStage::Result ThetaRuleStage::process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence,
                                                const std::vector<std::uint64_t>& agent_ids,
                                                const std::vector<std::vector<double>>& theta_rate) {
-  Result r;
-  const auto admitted = sources_.admit(source_id, stamp_ns, sequence, [&] { return agent_ids.size() <= max_agents_; });
-  r.missed_frames = admitted.missed_frames;
-  if (admitted.refused) {
-    r.refused = admitted.refused;
-    r.detail = admitted.detail;
-  } else if (admitted.state == nullptr) {
-    r.refused = core::RejectReason::kTooManyAgents;
-    r.detail = std::to_string(agent_ids.size()) + " agents, limit " + std::to_string(max_agents_);
-  } else if (const auto error = sources_.run_guarded(source_id, [&] { r.labels = label_agents(agent_ids, theta_rate, thresholds_); })) {
-    r.labels.clear();
-    r.refused = core::RejectReason::kInternalError;
-    r.detail = *error;
-  }
-  return r;
+  return sources_.run<std::vector<AgentLabel>>(
+      source_id, stamp_ns, sequence,
+      [&](core::ValidationResult& validation) {
+        if (agent_ids.size() <= max_agents_) return true;
+        validation.refuse(core::RejectReason::kTooManyAgents,
+                          std::to_string(agent_ids.size()) + " agents, limit " + std::to_string(max_agents_));
+        return false;
+      },
+      [&](std::monostate&, Result& r) { r.output = label_agents(agent_ids, theta_rate, thresholds_); },
+      [](const std::monostate&) { return std::size_t{0}; });  // it keeps no agents
 }
 
 }  // namespace roadcast::behavior

@@ -14,6 +14,7 @@
 #include "behavior_config.pb.h"
 
 #include "core/source_table.h"
+#include "core/stage_result.h"
 #include "forecast_service_config.pb.h"
 
 namespace roadcast::behavior {
@@ -32,12 +33,8 @@ class ThetaRuleStage {
   ThetaRuleStage(const config::BehaviorServiceConfig& config, core::ServiceEventSink events = {},
                  core::ReceiverClock clock = core::steady_now_ns);
 
-  struct Result {
-    std::optional<core::RejectReason> refused;
-    std::string detail;  // why, when refused
-    std::uint64_t missed_frames = 0;
-    std::vector<AgentLabel> labels;
-  };
+  // The output: a label per agent, in the sample's order.
+  using Result = core::StageResult<std::vector<AgentLabel>>;
   Result process(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, const std::vector<std::uint64_t>& agent_ids,
                  const std::vector<std::vector<double>>& theta_rate);
   // A sample that did not convert (malformed_sample): not counted again as missed.

@@ -10,6 +10,7 @@
 
 #include "core/frame.h"
 #include "core/rejection.h"
+#include "core/validation_result.h"
 
 namespace roadcast::core {
 
@@ -20,22 +21,6 @@ struct ValidationLimits {
   double max_speed_mps = 100.0;
   std::size_t max_agents = 5000;
   bool reject_empty_frames = false;  // an empty road is valid in a recording; a service may refuse it
-};
-
-struct Rejection {
-  RejectReason reason;
-  std::optional<AgentId> agent;  // unset for a frame-level rejection
-  std::string detail;
-};
-
-struct ValidationResult {
-  bool frame_accepted = true;
-  std::vector<Rejection> rejections;
-  // The frame as a whole refused, for `reason`.
-  void refuse(RejectReason reason, std::string detail) {
-    frame_accepted = false;
-    rejections.push_back({reason, std::nullopt, std::move(detail)});
-  }
 };
 
 class FrameValidator {

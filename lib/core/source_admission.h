@@ -2,7 +2,8 @@
 // checked and its source's state found, made, reset or evicted (core::SourceTable), and its
 // content validated (core::FrameValidator: bad agents removed, bad frames refused). A refused
 // frame leaves every state as it was, and is not counted again as missed by the next frame's
-// sequence gap.
+// sequence gap. run() is SourceTable::run, the one admission, for frames: what the graph,
+// trajectory and learned behavior stages do with each.
 #pragma once
 
 #include <functional>
@@ -10,6 +11,7 @@
 
 #include "core/frame_validator.h"
 #include "core/source_table.h"
+#include "core/stage_result.h"
 #include "core/validation_limits.h"
 #include "source_limits.pb.h"
 #include "validation_config.pb.h"
@@ -19,30 +21,29 @@ namespace roadcast::core {
 template <typename State>
 class SourceAdmission {
  public:
-  struct Admitted {
-    ValidationResult validation;
-    State* state = nullptr;           // null when the frame as a whole was refused
-    std::uint64_t missed_frames = 0;  // sequence numbers never seen since the source's last frame
-  };
-
+  // agents_of counts the agents a state holds, for SourceLimits.max_tracked_agents_total.
   SourceAdmission(const config::ValidationConfig& validation, const config::SourceLimits& sources, std::function<State()> make_state,
-                  ServiceEventSink sink, ReceiverClock clock = steady_now_ns)
-      : validator_(validation_limits(validation)), table_(sources, std::move(make_state), std::move(sink), std::move(clock)) {}
+                  std::function<std::size_t(const State&)> agents_of, ServiceEventSink sink, ReceiverClock clock = steady_now_ns)
+      : validator_(validation_limits(validation)),
+        table_(sources, std::move(make_state), std::move(sink), std::move(clock)),
+        agents_of_(std::move(agents_of)) {}
 
-  // Validates `frame` in place (bad agents removed) once its order is found good.
-  Admitted admit(const std::string& source_id, Frame& frame) {
-    Admitted a;
-    auto t = table_.admit(source_id, frame.stamp_ns, frame.sequence, [&] {
-      a.validation = validator_.validate(frame);
-      return a.validation.frame_accepted;
-    });
-    if (t.refused) {
-      a.validation.frame_accepted = false;
-      a.validation.rejections.push_back({*t.refused, std::nullopt, std::move(t.detail)});
-    }
-    a.state = t.state;
-    a.missed_frames = t.missed_frames;
-    return a;
+  // SourceTable::run for a frame, its content checked by the validator (bad agents removed).
+  template <typename Output, typename Work>
+  StageResult<Output> run(const std::string& source_id, Frame& frame, Work&& work) {
+    return table_.template run<Output>(
+        source_id, frame.stamp_ns, frame.sequence,
+        [&](ValidationResult& validation) {
+          validation = validator_.validate(frame);
+          return validation.frame_accepted;
+        },
+        std::forward<Work>(work), agents_of_);
+  }
+  // The agents every source's state holds.
+  std::size_t tracked_agents() const {
+    std::size_t n = 0;
+    table_.for_each([&](const std::string&, const State& s) { n += agents_of_(s); });
+    return n;
   }
 
   SourceTable<State>& table() { return table_; }
@@ -51,6 +52,7 @@ class SourceAdmission {
  private:
   FrameValidator validator_;
   SourceTable<State> table_;
+  std::function<std::size_t(const State&)> agents_of_;
 };
 
 }  // namespace roadcast::core

@@ -19,6 +19,7 @@
 #include "core/recency_map.h"
 #include "core/rejection.h"
 #include "core/service_event.h"
+#include "core/stage_result.h"
 #include "core/stamp.h"
 #include "source_limits.pb.h"
 
@@ -103,6 +104,28 @@ class SourceTable {
 
   Admitted admit(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence) {
     return admit(source_id, stamp_ns, sequence, [] { return true; });
+  }
+
+  // The one admission of every stage that keeps per-source state: admits a sample (check(validation)
+  // judges its content once its order is good: false refuses it, with the reason put in
+  // `validation`), then runs work(state, result) on its source's state, which sets result.output
+  // or refuses the sample itself, leaving the state as it was. A throw refuses the sample
+  // (internal_error) and resets the source; the stage goes on. After an output, sources beyond the
+  // agent budget are let go (agents_of counts a state's), never this one.
+  template <typename Output, typename Check, typename Work, typename AgentsOf>
+  StageResult<Output> run(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, Check&& check, Work&& work,
+                          AgentsOf&& agents_of) {
+    StageResult<Output> result;
+    Admitted admitted = admit(source_id, stamp_ns, sequence, [&] { return check(result.validation); });
+    result.missed_frames = admitted.missed_frames;
+    if (admitted.refused) result.validation.refuse(*admitted.refused, std::move(admitted.detail));
+    if (admitted.state == nullptr) return result;
+    if (const auto error = run_guarded(source_id, [&] { work(*admitted.state, result); })) {
+      result.refuse(RejectReason::kInternalError, *error);
+      return result;
+    }
+    if (result.output) enforce_agent_budget(source_id, agents_of);
+    return result;
   }
 
   // Drops the source's state (after processing one of its samples threw); its next sample starts

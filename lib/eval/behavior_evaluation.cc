@@ -151,7 +151,7 @@ std::vector<BehaviorWindow> behavior_windows(const std::vector<core::Scene>& sce
       const double own = (w.observed_m.col(observed - 1) - w.observed_m.col(0)).norm() / ((observed - 1) * scene.step_s());
       auto cached = graphs.find({w.scene, last});
       if (cached == graphs.end())
-        cached = graphs.emplace(std::make_pair(w.scene, last), graph::build_traffic_graph(*frame, config.graph())).first;
+        cached = graphs.emplace(std::make_pair(w.scene, last), graph::build_traffic_graph(*frame, config.graph()).value()).first;
       const graph::TrafficGraph& g = cached->second;
       int row = -1;
       for (int r = 0; r < g.size(); ++r)

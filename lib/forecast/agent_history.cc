@@ -29,10 +29,10 @@ const Track* AgentHistory::track(core::AgentId id) const {
   return it == tracks_.end() ? nullptr : &it->second;
 }
 
-std::size_t tracked_agents(const core::SourceTable<AgentHistory>& sources) {
-  std::size_t n = 0;
-  sources.for_each([&](const std::string&, const AgentHistory& h) { n += h.agents(); });
-  return n;
+void update_history(AgentHistory& history, const core::Frame& frame, const core::ServiceEventSink& events, const std::string& source_id) {
+  if (const std::size_t evicted = history.update(frame); evicted > 0 && events) {
+    events(core::ServiceEvent::kAgentEvicted, source_id, evicted);
+  }
 }
 
 }  // namespace roadcast::forecast

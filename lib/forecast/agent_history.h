@@ -8,10 +8,11 @@
 
 #include <cstdint>
 #include <deque>
+#include <string>
 #include <unordered_map>
 
 #include "core/frame.h"
-#include "core/source_table.h"
+#include "core/service_event.h"
 
 namespace roadcast::forecast {
 
@@ -47,7 +48,7 @@ class AgentHistory {
   std::unordered_map<core::AgentId, Track> tracks_;
 };
 
-// The agents held by every source's history of a table.
-std::size_t tracked_agents(const core::SourceTable<AgentHistory>& sources);
+// history.update(frame), the agents it forgot at its cap told to `events` as kAgentEvicted.
+void update_history(AgentHistory& history, const core::Frame& frame, const core::ServiceEventSink& events, const std::string& source_id);
 
 }  // namespace roadcast::forecast

@@ -12,31 +12,32 @@ namespace roadcast::forecast {
 
 SpectralStage::SpectralStage(const config::SpectralServiceConfig& config, std::unique_ptr<SpectrumPredictor> predictor,
                              core::ServiceEventSink events, core::ReceiverClock clock)
-    : config_(config),
-      step_ns_(core::seconds_to_ns(config.step_s())),
-      history_ns_(core::seconds_to_ns(config.history_s())),
-      max_gap_ns_(core::seconds_to_ns(config.max_gap_s())),
+    : limits_{config.max_agents(),
+              config.k(),
+              config.max_forecast_mb(),
+              config.horizon_steps(),
+              core::seconds_to_ns(config.step_s()),
+              core::seconds_to_ns(config.history_s()),
+              core::seconds_to_ns(config.max_gap_s())},
       predictor_(std::move(predictor)),
       sources_(
           config.sources(), [] { return std::deque<SpectrumObservation>(); }, std::move(events), std::move(clock)) {}
 
-SpectralStageResult SpectralStage::check(const SpectrumObservation& observation) const {
-  SpectralStageResult r;
+bool SpectralStage::check(const SpectrumObservation& observation, core::ValidationResult& validation) const {
   const std::size_t agents = observation.ids.size();
   const auto k = static_cast<std::size_t>(observation.embedding.cols());
-  const double forecast_mb = static_cast<double>(agents) * config_.horizon_steps() * static_cast<double>(k + 1) * sizeof(double) * 1e-6;
-  if (agents > config_.max_agents()) {
-    r.refused = core::RejectReason::kTooManyAgents;
-    r.detail = fmt::format("{} agents, limit {}", agents, config_.max_agents());
-  } else if (k != config_.k()) {
-    r.refused = core::RejectReason::kMalformedSample;
-    r.detail = fmt::format("k {}, this service's k {} (the graph service's GraphConfig.k)", k, config_.k());
-  } else if (forecast_mb > config_.max_forecast_mb()) {
-    r.refused = core::RejectReason::kTooManyAgents;
-    r.detail = fmt::format("its forecast of {} agents would be {:.1f} MB, limit {} MB (max_forecast_mb)", agents, forecast_mb,
-                           config_.max_forecast_mb());
+  const double forecast_mb = static_cast<double>(agents) * limits_.horizon_steps * static_cast<double>(k + 1) * sizeof(double) * 1e-6;
+  if (agents > limits_.max_agents) {
+    validation.refuse(core::RejectReason::kTooManyAgents, fmt::format("{} agents, limit {}", agents, limits_.max_agents));
+  } else if (k != limits_.k) {
+    validation.refuse(core::RejectReason::kMalformedSample,
+                      fmt::format("k {}, this service's k {} (the graph service's GraphConfig.k)", k, limits_.k));
+  } else if (forecast_mb > limits_.max_forecast_mb) {
+    validation.refuse(core::RejectReason::kTooManyAgents,
+                      fmt::format("its forecast of {} agents would be {:.1f} MB, limit {} MB (max_forecast_mb)", agents, forecast_mb,
+                                  limits_.max_forecast_mb));
   }
-  return r;
+  return validation.frame_accepted;
 }
 
 std::size_t SpectralStage::agents_of(const std::deque<SpectrumObservation>& history) {
@@ -44,31 +45,16 @@ std::size_t SpectralStage::agents_of(const std::deque<SpectrumObservation>& hist
 }
 
 SpectralStageResult SpectralStage::process(const std::string& source_id, SpectrumObservation observation) {
-  SpectralStageResult r = check(observation);
-  const bool legal = !r.refused;
-  const auto admitted = sources_.admit(source_id, observation.stamp_ns, observation.sequence, [&] { return legal; });
-  r.missed_frames = admitted.missed_frames;
-  if (admitted.refused) {
-    r.refused = admitted.refused;
-    r.detail = admitted.detail;
-    return r;
-  }
-  if (admitted.state == nullptr) return r;  // refused by check()
-  std::deque<SpectrumObservation>& history = *admitted.state;
-  const auto error = sources_.run_guarded(source_id, [&] {
-    if (!history.empty() && core::stamp_diff_ns(observation.stamp_ns, history.back().stamp_ns) > max_gap_ns_) history.clear();
-    core::append_thinned(history, std::move(observation), history_ns_, step_ns_ / 2,
-                         [](const SpectrumObservation& o) { return o.stamp_ns; });
-    r.forecast = predictor_->predict(history, config_.horizon_steps(), step_ns_);
-  });
-  if (error) {
-    r.forecast.reset();
-    r.refused = core::RejectReason::kInternalError;
-    r.detail = *error;
-    return r;
-  }
-  sources_.enforce_agent_budget(source_id, agents_of);
-  return r;
+  return sources_.run<SpectrumForecast>(
+      source_id, observation.stamp_ns, observation.sequence,
+      [&](core::ValidationResult& validation) { return check(observation, validation); },
+      [&](std::deque<SpectrumObservation>& history, SpectralStageResult& r) {
+        if (!history.empty() && core::stamp_diff_ns(observation.stamp_ns, history.back().stamp_ns) > limits_.max_gap_ns) history.clear();
+        core::append_thinned(history, std::move(observation), limits_.history_ns, limits_.step_ns / 2,
+                             [](const SpectrumObservation& o) { return o.stamp_ns; });
+        r.output = predictor_->predict(history, limits_.horizon_steps, limits_.step_ns);
+      },
+      agents_of);
 }
 
 std::size_t SpectralStage::tracked_agents() const {

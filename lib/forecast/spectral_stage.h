@@ -12,19 +12,14 @@
 #include <optional>
 #include <string>
 
-#include "core/rejection.h"
 #include "core/source_table.h"
+#include "core/stage_result.h"
 #include "forecast/spectrum_predictor.h"
 #include "forecast_service_config.pb.h"
 
 namespace roadcast::forecast {
 
-struct SpectralStageResult {
-  std::optional<core::RejectReason> refused;
-  std::string detail;  // why, when refused
-  std::uint64_t missed_frames = 0;
-  std::optional<SpectrumForecast> forecast;
-};
+using SpectralStageResult = core::StageResult<SpectrumForecast>;
 
 class SpectralStage {
  public:
@@ -41,11 +36,18 @@ class SpectralStage {
   const SpectrumPredictor& predictor() const { return *predictor_; }
 
  private:
-  // The sample's refusal by its size and k, if any.
-  SpectralStageResult check(const SpectrumObservation& observation) const;
+  // What a sample is checked against, and the forecast asked of the predictor.
+  struct Limits {
+    std::size_t max_agents = 0;
+    std::size_t k = 0;
+    double max_forecast_mb = 0.0;
+    int horizon_steps = 0;
+    std::int64_t step_ns = 0, history_ns = 0, max_gap_ns = 0;
+  };
+  // False, with the refusal in `validation`, for a sample over its size limits or of another k.
+  bool check(const SpectrumObservation& observation, core::ValidationResult& validation) const;
 
-  config::SpectralServiceConfig config_;
-  std::int64_t step_ns_, history_ns_, max_gap_ns_;
+  Limits limits_;
   std::unique_ptr<SpectrumPredictor> predictor_;
   core::SourceTable<std::deque<SpectrumObservation>> sources_;
 };

@@ -6,7 +6,6 @@
 
 #include "core/neighbour_grid.h"
 #include "core/stamp.h"
-#include "forecast/history_admission.h"
 
 namespace roadcast::forecast {
 namespace {
@@ -50,20 +49,17 @@ TrajectoryStage::TrajectoryStage(const config::TrajectoryServiceConfig& config, 
                                  core::ServiceEventSink events, core::ReceiverClock clock)
     : sources_(
           config.validation(), config.sources(),
-          [config] {
-            return AgentHistory({core::seconds_to_ns(config.history_s()), core::seconds_to_ns(config.step_s() * 0.5),
-                                 core::seconds_to_ns(config.max_gap_s()), core::seconds_to_ns(config.forget_after_s()),
-                                 config.sources().max_tracked_agents()});
-          },
-          events, std::move(clock)),
+          [limits = AgentHistoryLimits{core::seconds_to_ns(config.history_s()), core::seconds_to_ns(config.step_s() * 0.5),
+                                       core::seconds_to_ns(config.max_gap_s()), core::seconds_to_ns(config.forget_after_s()),
+                                       config.sources().max_tracked_agents()}] { return AgentHistory(limits); },
+          [](const AgentHistory& h) { return h.agents(); }, events, std::move(clock)),
       events_(std::move(events)),
       predictor_(std::move(predictor)),
       request_{core::seconds_to_ns(config.step_s()), config.horizon_steps(), static_cast<int>(config.published_modes())},
       shard_(config.shard_index(), config.shard_count()) {}
 
 TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, core::Frame& frame) {
-  TrajectoryStageResult r;
-  admit_and_run(sources_, source_id, frame, r, [&](AgentHistory& history) {
+  return sources_.run<std::vector<AgentForecast>>(source_id, frame, [&](AgentHistory& history, TrajectoryStageResult& r) {
     const NeighbourReach reach = predictor_->neighbour_reach();
     // Only this worker's agents are kept, unless the predictor reads the neighbours of each.
     if (shard_.count() > 1 && !reach.reads()) std::erase_if(frame.agents, [&](const core::Agent& a) { return !shard_.owns(a.id); });
@@ -81,12 +77,11 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
       if (!around.empty()) neighbours.push_back(std::move(around[k]));
     }
     auto predicted = predictor_->predict(tracks, request_, neighbours);
+    std::vector<AgentForecast>& forecasts = r.output.emplace();
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      if (predicted[k]) r.forecasts.push_back({ids[k], std::move(predicted[k]->modes), std::move(predicted[k]->method)});
+      if (predicted[k]) forecasts.push_back({ids[k], std::move(predicted[k]->modes), std::move(predicted[k]->method)});
     }
   });
-  if (!r.accepted) r.forecasts.clear();
-  return r;
 }
 
 }  // namespace roadcast::forecast

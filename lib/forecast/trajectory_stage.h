@@ -14,6 +14,7 @@
 
 #include "core/agent_shard.h"
 #include "core/source_admission.h"
+#include "core/stage_result.h"
 #include "forecast/agent_history.h"
 #include "forecast/trajectory_predictor.h"
 #include "forecast_service_config.pb.h"
@@ -26,12 +27,8 @@ struct AgentForecast {
   std::string method;                 // the model, or the baseline that stood in for it
 };
 
-struct TrajectoryStageResult {
-  core::ValidationResult validation;
-  bool accepted = false;
-  std::uint64_t missed_frames = 0;
-  std::vector<AgentForecast> forecasts;  // in the frame's agent order
-};
+// The output: the frame's forecasts, in its agent order.
+using TrajectoryStageResult = core::StageResult<std::vector<AgentForecast>>;
 
 class TrajectoryStage {
  public:
@@ -42,7 +39,7 @@ class TrajectoryStage {
   // Evicts sources idle on the receiver's clock; the service calls it between samples too.
   void evict_idle() { sources_.table().evict_idle(); }
   std::size_t sources() const { return sources_.table().size(); }
-  std::size_t tracked_agents() const { return forecast::tracked_agents(sources_.table()); }
+  std::size_t tracked_agents() const { return sources_.tracked_agents(); }
   const TrajectoryPredictor& predictor() const { return *predictor_; }
   std::int64_t step_ns() const { return request_.step_ns; }
   const core::AgentShard& shard() const { return shard_; }

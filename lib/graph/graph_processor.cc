@@ -6,8 +6,10 @@ GraphProcessor::GraphProcessor(config::GraphConfig graph, config::SpectrumConfig
                                std::size_t max_tracked_agents)
     : graph_config_(std::move(graph)), spectrum_config_(std::move(spectrum)), degrees_(degree, max_tracked_agents) {}
 
-GraphFrame GraphProcessor::process(const core::Frame& frame) {
-  GraphFrame out{build_traffic_graph(frame, graph_config_), {}};
+core::Expected<GraphFrame> GraphProcessor::process(const core::Frame& frame) {
+  core::Expected<TrafficGraph> graph = build_traffic_graph(frame, graph_config_);
+  if (!graph) return core::Unexpected{graph.error()};
+  GraphFrame out{std::move(*graph), {}};
   out.spectrum = compute_spectrum(out.graph, spectrum_config_);
   if (spectrum_config_.align_to_previous()) aligner_.align(out.graph, out.spectrum);
   out.agents_evicted = degrees_.update(frame, out.graph);

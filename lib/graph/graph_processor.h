@@ -27,8 +27,9 @@ class GraphProcessor {
   GraphProcessor(config::GraphConfig graph, config::SpectrumConfig spectrum, config::DegreeConfig degree,
                  std::size_t max_tracked_agents = std::numeric_limits<std::size_t>::max());
 
-  // Throws EdgeLimitExceeded, before any state changes, for a frame over the cost limit.
-  GraphFrame process(const core::Frame& frame);
+  // The frame's graph and spectrum, or why not (over GraphConfig.max_edges), found before any
+  // state changes.
+  core::Expected<GraphFrame> process(const core::Frame& frame);
   const AccumulatedDegreeTracker& degrees() const { return degrees_; }
 
  private:

@@ -1,25 +1,24 @@
 // The graph stage as a service runs it: frames from any number of sources, each admitted
 // (core::SourceAdmission: order, state, content) and processed with its own GraphProcessor. A
-// frame over the cost limit is refused (too_many_edges); one whose processing throws is refused
-// (internal_error) and its source reset; the stage goes on either way.
+// frame over the cost limit is refused (too_many_edges), its source unchanged; one whose
+// processing throws is refused (internal_error) and its source reset; the stage goes on either way.
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "core/source_admission.h"
+#include "core/stage_result.h"
 #include "graph/graph_processor.h"
 #include "graph_service_config.pb.h"
 
 namespace roadcast::graph {
 
-struct GraphStageResult {
-  core::ValidationResult validation;                  // what was refused in this frame, and why
-  std::optional<GraphFrame> graph;                    // unset when the frame as a whole was refused
+struct GraphStageOutput {
+  GraphFrame frame;
   const AccumulatedDegreeTracker* degrees = nullptr;  // the source's, after this frame
-  // Frames of this source that never arrived: the gap in sequence numbers since its last frame.
-  std::uint64_t missed_frames = 0;
 };
+using GraphStageResult = core::StageResult<GraphStageOutput>;
 
 class GraphStage {
  public:
@@ -30,7 +29,7 @@ class GraphStage {
   // Evicts sources idle on the receiver's clock; the service calls it between samples too.
   void evict_idle() { sources_.table().evict_idle(); }
   std::size_t sources() const { return sources_.table().size(); }
-  std::size_t tracked_agents() const;
+  std::size_t tracked_agents() const { return sources_.tracked_agents(); }
   static constexpr const char* kMethod = "dgg-spectrum";
 
  private:

@@ -44,8 +44,8 @@ void label_components(TrafficGraph& g) {
 
 }  // namespace
 
-TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eigen::Vector2d> positions_m,
-                                 const config::GraphConfig& config) {
+core::Expected<TrafficGraph> build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eigen::Vector2d> positions_m,
+                                                 const config::GraphConfig& config) {
   if (ids.size() != positions_m.size()) throw std::invalid_argument("build_traffic_graph: ids and positions differ in size");
   if (!(config.mu_m() > 0)) throw std::invalid_argument("build_traffic_graph: mu_m must be positive");
   TrafficGraph g;
@@ -56,11 +56,11 @@ TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eig
   core::NeighbourGrid grid(g.positions_m, g.mu_m);
   const std::size_t max_edges = config.max_edges();
   auto too_many = [&](const std::string& found) {
-    return EdgeLimitExceeded(found + " edges among " + std::to_string(g.size()) + " agents within " + std::to_string(g.mu_m) +
-                             " m, limit " + std::to_string(max_edges) + " (GraphConfig.max_edges)");
+    return core::Unexpected{found + " edges among " + std::to_string(g.size()) + " agents within " + std::to_string(g.mu_m) + " m, limit " +
+                            std::to_string(max_edges) + " (GraphConfig.max_edges)"};
   };
   if (const std::size_t at_least = grid.min_pairs_within_cell(); at_least > max_edges) {
-    throw too_many("at least " + std::to_string(at_least));
+    return too_many("at least " + std::to_string(at_least));
   }
   const bool within_limit = grid.for_each_pair_within(g.mu_m, [&](int i, int j, double d) {
     if (g.edges.size() >= max_edges) return false;
@@ -70,14 +70,14 @@ TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eig
     g.degree[j] += w;
     return true;
   });
-  if (!within_limit) throw too_many("more than " + std::to_string(max_edges));
+  if (!within_limit) return too_many("more than " + std::to_string(max_edges));
   // Grid order is hash order; sort so the edge list is reproducible.
   std::sort(g.edges.begin(), g.edges.end(), [](const Edge& a, const Edge& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   label_components(g);
   return g;
 }
 
-TrafficGraph build_traffic_graph(const core::Frame& frame, const config::GraphConfig& config) {
+core::Expected<TrafficGraph> build_traffic_graph(const core::Frame& frame, const config::GraphConfig& config) {
   std::vector<core::AgentId> ids;
   std::vector<Eigen::Vector2d> positions;
   ids.reserve(frame.agents.size());

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "core/expected.h"
 #include "core/frame.h"
 #include "graph_config.pb.h"
 
@@ -38,15 +39,11 @@ struct TrafficGraph {
   std::vector<Eigen::SparseMatrix<double>> component_laplacians() const;
 };
 
-// The frame's DGG would have more edges than GraphConfig.max_edges: refused before it is built.
-class EdgeLimitExceeded : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Throws EdgeLimitExceeded after at most max_edges + 1 edges were found.
-TrafficGraph build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eigen::Vector2d> positions_m,
-                                 const config::GraphConfig& config);
-TrafficGraph build_traffic_graph(const core::Frame& frame, const config::GraphConfig& config);
+// The frame's DGG, or why not: it would have more edges than GraphConfig.max_edges (found after at
+// most max_edges + 1 of them; a refusal, not a fault). Throws std::invalid_argument for ids and
+// positions of different counts or a mu_m not positive: a caller's bug.
+core::Expected<TrafficGraph> build_traffic_graph(std::vector<core::AgentId> ids, std::vector<Eigen::Vector2d> positions_m,
+                                                 const config::GraphConfig& config);
+core::Expected<TrafficGraph> build_traffic_graph(const core::Frame& frame, const config::GraphConfig& config);
 
 }  // namespace roadcast::graph

@@ -5,7 +5,6 @@
 
 #include "behavior/behavior_features.h"
 #include "core/stamp.h"
-#include "forecast/history_admission.h"
 #include "forecast/track_sampling.h"
 
 namespace roadcast::inference {
@@ -17,12 +16,12 @@ LearnedBehaviorStage::LearnedBehaviorStage(const config::BehaviorServiceConfig& 
       step_ns_(core::seconds_to_ns(model_.step_s())),
       sources_(
           config.validation(), config.sources(),
-          [config, window_ns = (model_.observed_steps() - 1) * step_ns_, step_ns = step_ns_] {
-            // One step more than the window: positions_on_step reads back to its start exactly.
-            return forecast::AgentHistory({window_ns + step_ns, step_ns / 2, core::seconds_to_ns(config.max_gap_s()),
-                                           core::seconds_to_ns(config.forget_after_s()), config.sources().max_tracked_agents()});
+          // The window spans observed_steps - 1 steps; one more lets positions_on_step read back to its start.
+          [limits = forecast::AgentHistoryLimits{model_.observed_steps() * step_ns_, step_ns_ / 2, core::seconds_to_ns(config.max_gap_s()),
+                                                 core::seconds_to_ns(config.forget_after_s()), config.sources().max_tracked_agents()}] {
+            return forecast::AgentHistory(limits);
           },
-          events, std::move(clock)),
+          [](const forecast::AgentHistory& h) { return h.agents(); }, events, std::move(clock)),
       events_(std::move(events)) {}
 
 std::vector<behavior::AgentLabel> LearnedBehaviorStage::label(const core::Frame& frame, const forecast::AgentHistory& history) const {
@@ -50,13 +49,10 @@ std::vector<behavior::AgentLabel> LearnedBehaviorStage::label(const core::Frame&
 }
 
 LearnedBehaviorStage::Result LearnedBehaviorStage::process(const std::string& source_id, core::Frame& frame) {
-  Result r;
-  forecast::admit_and_run(sources_, source_id, frame, r, [&](forecast::AgentHistory& history) {
+  return sources_.run<std::vector<behavior::AgentLabel>>(source_id, frame, [&](forecast::AgentHistory& history, Result& r) {
     forecast::update_history(history, frame, events_, source_id);
-    r.labels = label(frame, history);
+    r.output = label(frame, history);
   });
-  if (!r.accepted) r.labels.clear();
-  return r;
 }
 
 }  // namespace roadcast::inference

@@ -11,6 +11,7 @@
 
 #include "behavior/behavior_label.h"
 #include "core/source_admission.h"
+#include "core/stage_result.h"
 #include "forecast/agent_history.h"
 #include "forecast_service_config.pb.h"
 #include "inference/behavior_classifier_model.h"
@@ -23,16 +24,12 @@ class LearnedBehaviorStage {
   LearnedBehaviorStage(const config::BehaviorServiceConfig& config, BehaviorClassifierModel model, std::string method,
                        core::ServiceEventSink events = {}, core::ReceiverClock clock = core::steady_now_ns);
 
-  struct Result {
-    core::ValidationResult validation;
-    bool accepted = false;
-    std::uint64_t missed_frames = 0;
-    std::vector<behavior::AgentLabel> labels;  // in the frame's agent order (after validation)
-  };
+  // The output: the frame's labels, in its agent order (after validation).
+  using Result = core::StageResult<std::vector<behavior::AgentLabel>>;
   Result process(const std::string& source_id, core::Frame& frame);
   void evict_idle() { sources_.table().evict_idle(); }
   std::size_t sources() const { return sources_.table().size(); }
-  std::size_t tracked_agents() const { return forecast::tracked_agents(sources_.table()); }
+  std::size_t tracked_agents() const { return sources_.tracked_agents(); }
   const std::string& method() const { return method_; }
 
  private:

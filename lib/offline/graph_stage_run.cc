@@ -12,13 +12,12 @@ GraphStageRun run_graph_stage(const core::Scene& scene, const config::InspectCon
   GraphStageRun run;
   for (const core::Frame& frame : scene.frames) {
     const auto start = std::chrono::steady_clock::now();
-    graph::GraphFrame g;
-    try {
-      g = processor.process(frame);
-    } catch (const graph::EdgeLimitExceeded&) {
+    const core::Expected<graph::GraphFrame> processed = processor.process(frame);
+    if (!processed) {
       ++run.frames_over_edge_limit;
       continue;
     }
+    const graph::GraphFrame& g = *processed;
     const auto stop = std::chrono::steady_clock::now();
     run.process_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
     run.edges.push_back(static_cast<double>(g.graph.edges.size()));

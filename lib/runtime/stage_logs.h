@@ -5,8 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/frame_validator.h"
 #include "core/service_event.h"
+#include "core/stage_result.h"
+#include "core/validation_result.h"
 #include "runtime/log_limiter.h"
 #include "runtime/service_counters.h"
 
@@ -41,10 +42,12 @@ class StageLogs {
   explicit StageLogs(ServiceCounters& counters) : counters(counters), refusals(counters), events(counters) {}
   StageLogs(const StageLogs&) = delete;
   StageLogs& operator=(const StageLogs&) = delete;
-  // A frame's validation (refusals counted and logged) and the frames missed before it.
-  void record(const std::string& source_id, std::uint64_t sequence, const core::ValidationResult& validation, std::uint64_t missed_frames) {
-    refusals.record(source_id, sequence, validation);
-    if (missed_frames > 0) counters.dropped(missed_frames);
+  // A stage's result for a sample: its refusals counted and logged, the frames missed before it
+  // counted as dropped.
+  template <typename Output>
+  void record(const std::string& source_id, std::uint64_t sequence, const core::StageResult<Output>& result) {
+    refusals.record(source_id, sequence, result.validation);
+    if (result.missed_frames > 0) counters.dropped(result.missed_frames);
   }
 
   ServiceCounters& counters;

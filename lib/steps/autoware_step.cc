@@ -9,26 +9,25 @@ namespace roadcast::steps {
 AutowareStep::AutowareStep(const config::AutowareAdapterConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)), frame_id_(config.frame_id()) {}
 
-bool AutowareStep::finish(const std::string& source_id, std::uint64_t sequence, const autoware::AdapterStage::Result& r,
+bool AutowareStep::finish(const std::string& source_id, std::uint64_t sequence, autoware::AdapterStage::Result r,
                           ::autoware_perception_msgs::msg::PredictedObjects& out) {
-  logs_.refusals.record(source_id, sequence, r.validation);
-  if (!r.published) return false;
-  to_predicted_objects_message(objects_, frame_id_, out);
+  logs_.record(source_id, sequence, r);
+  if (!r.output) return false;
+  to_predicted_objects_message(*r.output, frame_id_, out);
   return true;
 }
 
 bool AutowareStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::autoware_perception_msgs::msg::PredictedObjects& out) {
-  return finish(sample.source_id(), sample.sequence_number(), stage_.add_agents(sample.source_id(), to_core_frame(sample), objects_), out);
+  return finish(sample.source_id(), sample.sequence_number(), stage_.add_agents(sample.source_id(), to_core_frame(sample)), out);
 }
 
 bool AutowareStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& sample, ::autoware_perception_msgs::msg::PredictedObjects& out) {
-  std::string error;
-  std::optional<forecast::ForecastPart> part = to_forecast_part(sample, error);
+  core::Expected<forecast::ForecastPart> part = to_forecast_part(sample);
   if (!part) {
-    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, part.error());
     return false;
   }
-  return finish(sample.source_id(), sample.sequence_number(), stage_.add_forecast(std::move(*part), objects_), out);
+  return finish(sample.source_id(), sample.sequence_number(), stage_.add_forecast(std::move(*part)), out);
 }
 
 void AutowareStep::housekeeping() {

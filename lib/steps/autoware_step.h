@@ -24,13 +24,12 @@ class AutowareStep {
   void housekeeping();
 
  private:
-  bool finish(const std::string& source_id, std::uint64_t sequence, const autoware::AdapterStage::Result& r,
+  bool finish(const std::string& source_id, std::uint64_t sequence, autoware::AdapterStage::Result r,
               ::autoware_perception_msgs::msg::PredictedObjects& out);
 
   runtime::StageLogs logs_;
   autoware::AdapterStage stage_;
   std::string frame_id_;
-  autoware::PredictedObjects objects_;  // kept: its storage is reused frame after frame
 };
 
 }  // namespace roadcast::steps

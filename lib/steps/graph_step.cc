@@ -11,9 +11,9 @@ GraphStep::GraphStep(const config::GraphServiceConfig& config, runtime::ServiceC
 bool GraphStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrafficGraph& out) {
   core::Frame frame = to_core_frame(sample);
   const graph::GraphStageResult r = stage_.process(sample.source_id(), frame);
-  logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);
-  if (!r.graph) return false;
-  out = to_graph_message(sample.source_id(), frame, *r.graph, *r.degrees);
+  logs_.record(sample.source_id(), sample.sequence_number(), r);
+  if (!r.output) return false;
+  out = to_graph_message(sample.source_id(), frame, r.output->frame, *r.output->degrees);
   return true;
 }
 

@@ -12,9 +12,9 @@ LearnedBehaviorStep::LearnedBehaviorStep(const config::BehaviorServiceConfig& co
 bool LearnedBehaviorStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
   core::Frame frame = to_core_frame(sample);
   const inference::LearnedBehaviorStage::Result r = stage_.process(sample.source_id(), frame);
-  logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);
-  if (!r.accepted) return false;
-  out = to_behavior_message(sample.source_id(), frame.stamp_ns, frame.sequence, stage_.method(), 0.0, r.labels);
+  logs_.record(sample.source_id(), sample.sequence_number(), r);
+  if (!r.output) return false;
+  out = to_behavior_message(sample.source_id(), frame.stamp_ns, frame.sequence, stage_.method(), 0.0, *r.output);
   return true;
 }
 

@@ -12,20 +12,16 @@ SpectralStep::SpectralStep(const config::SpectralServiceConfig& config, std::uni
       method_(stage_.predictor().method()) {}
 
 bool SpectralStep::process(const ::roadcast_msgs::msg::TrafficGraph& sample, ::roadcast_msgs::msg::SpectrumForecast& out) {
-  std::string error;
-  auto observation = to_spectrum_observation(sample, variant_, error);
+  auto observation = to_spectrum_observation(sample, variant_);
   if (!observation) {
-    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, observation.error());
     stage_.note_refused(sample.source_id(), sample.sequence_number());
     return false;
   }
   const forecast::SpectralStageResult r = stage_.process(sample.source_id(), std::move(*observation));
-  if (r.missed_frames > 0) logs_.counters.dropped(r.missed_frames);
-  if (r.refused) {
-    logs_.refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample: " + r.detail);
-    return false;
-  }
-  out = to_spectrum_forecast_message(sample.source_id(), method_, *r.forecast);
+  logs_.record(sample.source_id(), sample.sequence_number(), r);
+  if (!r.output) return false;
+  out = to_spectrum_forecast_message(sample.source_id(), method_, *r.output);
   return true;
 }
 

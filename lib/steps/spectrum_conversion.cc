@@ -10,32 +10,28 @@ constexpr std::size_t kMaxSpectrumK = 64;  // GraphConfig.spectrum.k's bound
 constexpr double kMaxEmbeddingEntry = 1.0 + 1e-9;
 }  // namespace
 
-std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast_msgs::msg::TrafficGraph& m,
-                                                                     config::BehaviorConfig::ThetaVariant variant, std::string& error) {
+core::Expected<forecast::SpectrumObservation> to_spectrum_observation(const ::roadcast_msgs::msg::TrafficGraph& m,
+                                                                      config::BehaviorConfig::ThetaVariant variant) {
   const std::size_t n = m.agent_ids().size(), k = m.k();
   const auto& rates = variant == config::BehaviorConfig::WEIGHTED_DEGREE ? m.theta_rate_weighted() : m.theta_rate_distinct();
   if (k == 0 || m.embedding().size() != n * k || rates.size() != n) {
-    error = "graph of " + std::to_string(n) + " agents, k " + std::to_string(k) + " with an embedding of " +
-            std::to_string(m.embedding().size()) + " and " + std::to_string(rates.size()) + " theta' values";
-    return std::nullopt;
+    return core::Unexpected{"graph of " + std::to_string(n) + " agents, k " + std::to_string(k) + " with an embedding of " +
+                            std::to_string(m.embedding().size()) + " and " + std::to_string(rates.size()) + " theta' values"};
   }
   if (k > kMaxSpectrumK) {
-    error = "k " + std::to_string(k) + ", limit " + std::to_string(kMaxSpectrumK);
-    return std::nullopt;
+    return core::Unexpected{"k " + std::to_string(k) + ", limit " + std::to_string(kMaxSpectrumK)};
   }
   // Found by fuzz_traffic_graph: a huge or non-finite entry went through stream 2 into a forecast
   // that was not finite.
   for (std::size_t i = 0; i < m.embedding().size(); ++i) {
     if (!(std::abs(m.embedding()[i]) <= kMaxEmbeddingEntry)) {
-      error = "embedding entry " + std::to_string(m.embedding()[i]) + " (agent row " + std::to_string(i / k) +
-              ") is not an entry of a unit eigenvector";
-      return std::nullopt;
+      return core::Unexpected{"embedding entry " + std::to_string(m.embedding()[i]) + " (agent row " + std::to_string(i / k) +
+                              ") is not an entry of a unit eigenvector"};
     }
   }
   for (double r : rates) {
     if (std::isinf(r)) {  // NaN is theta' not yet defined
-      error = "an infinite theta'";
-      return std::nullopt;
+      return core::Unexpected{"an infinite theta'"};
     }
   }
   forecast::SpectrumObservation o;
@@ -74,17 +70,15 @@ std::optional<forecast::SpectrumObservation> to_spectrum_observation(const ::roa
   return m;
 }
 
-std::optional<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast_msgs::msg::SpectrumForecast& m, std::string& error) {
+core::Expected<std::vector<std::vector<double>>> forecast_theta_rates(const ::roadcast_msgs::msg::SpectrumForecast& m) {
   const std::size_t n = m.agent_ids().size(), steps = m.steps();
   // More steps than any config allows (horizon_steps <= 1000): refused before anything is sized by it.
   if (steps > kMaxForecastSteps) {
-    error = std::to_string(steps) + " forecast steps, limit " + std::to_string(kMaxForecastSteps);
-    return std::nullopt;
+    return core::Unexpected{std::to_string(steps) + " forecast steps, limit " + std::to_string(kMaxForecastSteps)};
   }
   if (m.theta_rate().size() != n * steps) {
-    error = std::to_string(m.theta_rate().size()) + " theta' values for " + std::to_string(steps) + " steps of " + std::to_string(n) +
-            " agents";
-    return std::nullopt;
+    return core::Unexpected{std::to_string(m.theta_rate().size()) + " theta' values for " + std::to_string(steps) + " steps of " +
+                            std::to_string(n) + " agents"};
   }
   std::vector<std::vector<double>> out(steps);
   for (std::size_t s = 0; s < steps; ++s) out[s].assign(m.theta_rate().begin() + s * n, m.theta_rate().begin() + (s + 1) * n);

@@ -9,20 +9,16 @@ ThetaRuleStep::ThetaRuleStep(const config::BehaviorServiceConfig& config, runtim
     : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)) {}
 
 bool ThetaRuleStep::process(const ::roadcast_msgs::msg::SpectrumForecast& sample, ::roadcast_msgs::msg::BehaviorForecast& out) {
-  std::string error;
-  const auto rates = forecast_theta_rates(sample, error);
+  const auto rates = forecast_theta_rates(sample);
   if (!rates) {
-    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, error);
+    logs_.refusals.record(sample.source_id(), sample.sequence_number(), core::RejectReason::kMalformedSample, rates.error());
     stage_.note_refused(sample.source_id(), sample.sequence_number());
     return false;
   }
   const auto r = stage_.process(sample.source_id(), sample.stamp_ns(), sample.sequence_number(), sample.agent_ids(), *rates);
-  if (r.missed_frames > 0) logs_.counters.dropped(r.missed_frames);
-  if (r.refused) {
-    logs_.refusals.record(sample.source_id(), sample.sequence_number(), *r.refused, "the sample: " + r.detail);
-    return false;
-  }
-  out = to_behavior_message(sample, stage_.method(), r.labels);
+  logs_.record(sample.source_id(), sample.sequence_number(), r);
+  if (!r.output) return false;
+  out = to_behavior_message(sample, stage_.method(), *r.output);
   return true;
 }
 

@@ -46,10 +46,9 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
   }
 }
 
-std::optional<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m, std::string& error) {
+core::Expected<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m) {
   if (m.shard_count() == 0 || m.shard_index() >= m.shard_count()) {
-    error = "shard_index " + std::to_string(m.shard_index()) + " of shard_count " + std::to_string(m.shard_count());
-    return std::nullopt;
+    return core::Unexpected{"shard_index " + std::to_string(m.shard_index()) + " of shard_count " + std::to_string(m.shard_count())};
   }
   forecast::ForecastPart part;
   part.source_id = m.source_id();
@@ -69,8 +68,8 @@ std::optional<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::ms
       const ::roadcast_msgs::msg::TrajectoryMode& from = a.modes()[k_mode];
       const std::size_t n = from.mean_x_m().size();
       if (from.mean_y_m().size() != n || from.sigma_x_m().size() != n || from.sigma_y_m().size() != n || from.rho().size() != n) {
-        error = "agent " + std::to_string(a.agent_id()) + ", mode " + std::to_string(k_mode) + ": its five sequences differ in length";
-        return std::nullopt;
+        return core::Unexpected{"agent " + std::to_string(a.agent_id()) + ", mode " + std::to_string(k_mode) +
+                                ": its five sequences differ in length"};
       }
       forecast::TrajectoryMode& mode = f.modes[k_mode];
       mode.probability = from.probability();

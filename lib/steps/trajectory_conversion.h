@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/agent_shard.h"
+#include "core/expected.h"
 #include "forecast/forecast_part.h"
 #include "forecast/trajectory_stage.h"
 #include "roadcast_dds/roadcast.h"
@@ -18,8 +19,8 @@ namespace roadcast::steps {
 void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, std::uint64_t sequence, const std::string& method,
                            std::int64_t step_ns, const core::AgentShard& shard, const std::vector<forecast::AgentForecast>& forecasts,
                            ::roadcast_msgs::msg::TrajectoryForecast& m);
-// An rc/trajectory_forecast sample as roadcast-autoware and roadcast-view join it; nullopt (and `error`) when
-// malformed: a mode whose sequences differ in length, a shard index not below its count.
-std::optional<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m, std::string& error);
+// An rc/trajectory_forecast sample as roadcast-autoware and roadcast-view join it, or the
+// error when malformed: a mode whose sequences differ in length, a shard index not below its count.
+core::Expected<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::msg::TrajectoryForecast& m);
 
 }  // namespace roadcast::steps

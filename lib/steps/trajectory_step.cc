@@ -12,9 +12,9 @@ TrajectoryStep::TrajectoryStep(const config::TrajectoryServiceConfig& config, st
 bool TrajectoryStep::process(const ::roadcast_msgs::msg::AgentFrame& sample, ::roadcast_msgs::msg::TrajectoryForecast& out) {
   core::Frame frame = to_core_frame(sample);
   const forecast::TrajectoryStageResult r = stage_.process(sample.source_id(), frame);
-  logs_.record(sample.source_id(), sample.sequence_number(), r.validation, r.missed_frames);
-  if (!r.accepted) return false;
-  to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence, method_, stage_.step_ns(), stage_.shard(), r.forecasts, out);
+  logs_.record(sample.source_id(), sample.sequence_number(), r);
+  if (!r.output) return false;
+  to_trajectory_message(sample.source_id(), frame.stamp_ns, frame.sequence, method_, stage_.step_ns(), stage_.shard(), *r.output, out);
   return true;
 }
 

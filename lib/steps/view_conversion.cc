@@ -2,15 +2,14 @@
 
 namespace roadcast::steps {
 
-std::optional<std::vector<view::Edge>> graph_edges(const ::roadcast_msgs::msg::TrafficGraph& m, std::string& error) {
+core::Expected<std::vector<view::Edge>> graph_edges(const ::roadcast_msgs::msg::TrafficGraph& m) {
   const auto& ids = m.agent_ids();
   std::vector<view::Edge> edges;
   edges.reserve(m.edges().size());
   for (const auto& e : m.edges()) {
     if (e.row_i() >= ids.size() || e.row_j() >= ids.size()) {
-      error = "edge (" + std::to_string(e.row_i()) + ", " + std::to_string(e.row_j()) + ") outside the " + std::to_string(ids.size()) +
-              " rows of agent_ids";
-      return std::nullopt;
+      return core::Unexpected{"edge (" + std::to_string(e.row_i()) + ", " + std::to_string(e.row_j()) + ") outside the " +
+                              std::to_string(ids.size()) + " rows of agent_ids"};
     }
     edges.emplace_back(ids[e.row_i()], ids[e.row_j()]);
   }

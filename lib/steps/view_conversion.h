@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "behavior/behavior_label.h"
+#include "core/expected.h"
 #include "roadcast_dds/roadcast.h"
 #include "view/scene_assembly.h"
 
 namespace roadcast::steps {
 
-// nullopt (and `error`) when an edge names a row outside agent_ids.
-std::optional<std::vector<view::Edge>> graph_edges(const ::roadcast_msgs::msg::TrafficGraph& m, std::string& error);
+// The edges, or the error when one names a row outside agent_ids.
+core::Expected<std::vector<view::Edge>> graph_edges(const ::roadcast_msgs::msg::TrafficGraph& m);
 // A label outside AgentBehavior_Constants reads as UNKNOWN.
 std::unordered_map<core::AgentId, behavior::BehaviorLabel> behavior_labels(const ::roadcast_msgs::msg::BehaviorForecast& m);
 

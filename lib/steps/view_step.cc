@@ -30,10 +30,9 @@ std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::AgentFram
 
 std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrafficGraph& s) {
   if (oversized(s.source_id(), "graph")) return {};
-  std::string error;
-  auto edges = graph_edges(s, error);
+  auto edges = graph_edges(s);
   if (!edges) {
-    refuse(s.source_id(), "graph", error);
+    refuse(s.source_id(), "graph", edges.error());
     return {};
   }
   return show(assembly_.add_graph(s.source_id(), s.stamp_ns(), s.sequence_number(), std::move(*edges)));
@@ -41,10 +40,9 @@ std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrafficGr
 
 std::vector<std::string> ViewStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
   if (oversized(s.source_id(), "trajectory forecast")) return {};
-  std::string error;
-  auto part = to_forecast_part(s, error);
+  auto part = to_forecast_part(s);
   if (!part) {
-    refuse(s.source_id(), "trajectory forecast", error);
+    refuse(s.source_id(), "trajectory forecast", part.error());
     return {};
   }
   return show(assembly_.add_forecast(std::move(*part)));

@@ -76,7 +76,7 @@ ClusterTargetStats attach_cluster_targets(std::vector<Stream1Sample>& samples, c
     if (scene == scene_of.end()) throw std::invalid_argument("attach_cluster_targets: window of unknown scene " + key.first);
     const core::Frame* last = scene->second->frame_at(key.second + observed - 1);
     if (last == nullptr) continue;
-    const graph::TrafficGraph g = graph::build_traffic_graph(*last, graph_config);
+    const graph::TrafficGraph g = graph::build_traffic_graph(*last, graph_config).value();
     const graph::Spectrum spectrum = graph::compute_spectrum(g, spectrum_config);
     const Eigen::MatrixXd embedding = spectrum.agent_embedding(g.size());
     if (embedding.cols() < 2) throw std::invalid_argument("attach_cluster_targets: clustering needs spectrum k of 2 or more");

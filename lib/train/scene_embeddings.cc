@@ -8,7 +8,7 @@ SceneEmbeddings scene_embeddings(const core::Scene& scene, const config::GraphCo
   graph::GraphProcessor processor(graph, spectrum, config::DegreeConfig());
   SceneEmbeddings out;
   for (const core::Frame& f : scene.frames) {
-    const graph::GraphFrame g = processor.process(f);
+    const graph::GraphFrame g = processor.process(f).value();
     const Eigen::MatrixXd e = g.spectrum.agent_embedding(g.graph.size());
     auto& frame = out[f.index];
     for (int r = 0; r < g.graph.size(); ++r) frame[g.graph.ids[static_cast<std::size_t>(r)]] = e.row(r).transpose();

@@ -109,7 +109,7 @@ void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, bool after_overl
         core::Frame f = scene.frames[sequence % scene.frames.size()];
         f.stamp_ns = now_ns;
         f.sequence = sequence++;
-        benchmark::DoNotOptimize(stage.process("bench", f).forecasts.data());
+        benchmark::DoNotOptimize(stage.process("bench", f).output->data());
       }
     };
     send(30, 100'000'000);
@@ -139,7 +139,7 @@ void LearnedBehaviorStageOnSyntheticTraffic(benchmark::State& state) {
     f.stamp_ns = now_ns;
     f.sequence = sequence++;
     now_ns += 100'000'000;
-    return stage.process("bench", f).labels.size();
+    return stage.process("bench", f).output->size();
   };
   for (int i = 0; i < 30; ++i) send();
   for (auto _ : state) benchmark::DoNotOptimize(send());

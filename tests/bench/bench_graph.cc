@@ -37,7 +37,7 @@ void run_scene(benchmark::State& state, const core::Scene& scene) {
   graph::GraphProcessor processor({}, {}, {});
   std::size_t frame = 0, edges = 0, agents = 0;
   for (auto _ : state) {
-    const graph::GraphFrame g = processor.process(scene.frames[frame]);
+    const graph::GraphFrame g = processor.process(scene.frames[frame]).value();
     edges += g.graph.edges.size();
     agents += g.graph.ids.size();
     benchmark::DoNotOptimize(g.spectrum.components.data());
@@ -98,8 +98,8 @@ void BM_GraphStageCrowd(benchmark::State& state) {
     f.stamp_ns = frame.stamp_ns;
     f.sequence = frame.sequence;
     const graph::GraphStageResult r = stage.process("crowd", frame);
-    refused += !r.graph;
-    if (r.graph) edges += r.graph->graph.edges.size();
+    refused += !r.output;
+    if (r.output) edges += r.output->frame.graph.edges.size();
   }
   state.counters["refused"] = benchmark::Counter(static_cast<double>(refused), benchmark::Counter::kAvgIterations);
   state.counters["edges"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kAvgIterations);
@@ -130,7 +130,7 @@ void BM_GraphStageMemoryAtTheAgentBudget(benchmark::State& state) {
           a.y_m = 2.0 * (g % 3);
           f.agents.push_back(a);
         }
-        benchmark::DoNotOptimize(stage.process(id, f).graph);
+        benchmark::DoNotOptimize(stage.process(id, f).output);
       }
     }
     const double growth_mb = loadtest::read_process_usage(::getpid()).value_or(loadtest::ProcessUsage{}).rss_mb - start_mb;
@@ -153,7 +153,7 @@ Eigen::SparseMatrix<double> platoon_laplacian(int n) {
     ids.push_back(i + 1);
     p.emplace_back(4.0 * (i / 3), 3.5 * (i % 3));
   }
-  return graph::build_traffic_graph(ids, p, {}).component_laplacians().at(0);
+  return graph::build_traffic_graph(ids, p, {}).value().component_laplacians().at(0);
 }
 
 void BM_ComponentDense(benchmark::State& state) {

@@ -116,20 +116,20 @@ TEST(GraphService, ForecastsEveryFrameAsTheLibraryDoes) {
   for (std::size_t i = 0; i < scene.frames.size(); ++i) {
     core::Frame f = scene.frames[i];
     const graph::GraphStageResult r = expected.process("scene-a", f);
-    ASSERT_TRUE(r.graph);
+    ASSERT_TRUE(r.output);
     const ::roadcast_msgs::msg::TrafficGraph& g = got[i];
     EXPECT_EQ(g.source_id(), "scene-a");
     EXPECT_EQ(g.stamp_ns(), f.stamp_ns);
     EXPECT_EQ(g.sequence_number(), f.sequence);
-    ASSERT_EQ(g.agent_ids(), r.graph->graph.ids);
-    ASSERT_EQ(g.edges().size(), r.graph->graph.edges.size());
-    EXPECT_EQ(g.component_count(), r.graph->graph.components.size());
-    const Eigen::MatrixXd e = r.graph->spectrum.agent_embedding(r.graph->graph.size());
+    ASSERT_EQ(g.agent_ids(), r.output->frame.graph.ids);
+    ASSERT_EQ(g.edges().size(), r.output->frame.graph.edges.size());
+    EXPECT_EQ(g.component_count(), r.output->frame.graph.components.size());
+    const Eigen::MatrixXd e = r.output->frame.spectrum.agent_embedding(r.output->frame.graph.size());
     for (int a = 0; a < e.rows(); ++a) {
       for (int k = 0; k < e.cols(); ++k) ASSERT_NEAR(g.embedding()[a * e.cols() + k], e(a, k), 1e-12);
     }
     for (std::size_t a = 0; a < g.agent_ids().size(); ++a) {
-      const auto theta = r.degrees->theta(g.agent_ids()[a]);
+      const auto theta = r.output->degrees->theta(g.agent_ids()[a]);
       ASSERT_TRUE(theta);
       EXPECT_EQ(g.theta()[a], *theta);
     }

@@ -168,41 +168,42 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
     EXPECT_EQ(t.stamp_ns(), f.stamp_ns);
     EXPECT_EQ(t.method(), trajectory_stage.predictor().method()) << "the shipped stream 1 model, baseline for short tracks";
     const auto expected_t = trajectory_stage.process("pipe", f);
-    ASSERT_EQ(t.agents().size(), expected_t.forecasts.size());
+    ASSERT_TRUE(expected_t.output);
+    const std::vector<forecast::AgentForecast>& expected_forecasts = *expected_t.output;
+    ASSERT_EQ(t.agents().size(), expected_forecasts.size());
     std::size_t old_enough = 0;
     for (const auto& [id, count] : seen) old_enough += count >= 2;
     EXPECT_EQ(t.agents().size(), i == 0 ? 0u : old_enough) << "every agent seen twice is forecast";
     for (std::size_t a = 0; a < t.agents().size(); ++a) {
-      EXPECT_EQ(t.agents()[a].agent_id(), expected_t.forecasts[a].id);
-      EXPECT_EQ(t.agents()[a].method(), expected_t.forecasts[a].method);
+      EXPECT_EQ(t.agents()[a].agent_id(), expected_forecasts[a].id);
+      EXPECT_EQ(t.agents()[a].method(), expected_forecasts[a].method);
       by_model += t.agents()[a].method().rfind("stream1-synthetic", 0) == 0;
-      ASSERT_EQ(t.agents()[a].modes().size(), expected_t.forecasts[a].modes.size());
-      for (std::size_t m = 0; m < expected_t.forecasts[a].modes.size(); ++m) {
+      ASSERT_EQ(t.agents()[a].modes().size(), expected_forecasts[a].modes.size());
+      for (std::size_t m = 0; m < expected_forecasts[a].modes.size(); ++m) {
         const auto& got = t.agents()[a].modes()[m];
-        const auto& want = expected_t.forecasts[a].modes[m];
+        const auto& want = expected_forecasts[a].modes[m];
         EXPECT_EQ(got.probability(), want.probability);
         ASSERT_EQ(got.mean_x_m().size(), want.steps.size());
         for (std::size_t s = 0; s < want.steps.size(); ++s) {
           const forecast::GaussianStep& g = want.steps[s];
           EXPECT_EQ(std::vector<double>({got.mean_x_m()[s], got.mean_y_m().at(s)}), std::vector<double>({g.mean_x_m, g.mean_y_m}))
-              << "agent " << expected_t.forecasts[a].id << " mode " << m << " step " << s;
+              << "agent " << expected_forecasts[a].id << " mode " << m << " step " << s;
           EXPECT_EQ(std::vector<float>({got.sigma_x_m().at(s), got.sigma_y_m().at(s), got.rho().at(s)}),
                     std::vector<float>({static_cast<float>(g.sigma_x_m), static_cast<float>(g.sigma_y_m), static_cast<float>(g.rho)}))
-              << "agent " << expected_t.forecasts[a].id << " mode " << m << " step " << s;
+              << "agent " << expected_forecasts[a].id << " mode " << m << " step " << s;
         }
       }
     }
 
     core::Frame g = scene.frames[i];
     const auto gr = graph_stage.process("pipe", g);
-    ASSERT_TRUE(gr.graph);
-    std::string error;
-    auto obs = steps::to_spectrum_observation(steps::to_graph_message("pipe", g, *gr.graph, *gr.degrees), spc.variant(), error);
-    ASSERT_TRUE(obs) << error;
+    ASSERT_TRUE(gr.output);
+    auto obs = steps::to_spectrum_observation(steps::to_graph_message("pipe", g, gr.output->frame, *gr.output->degrees), spc.variant());
+    ASSERT_TRUE(obs) << obs.error();
     const auto sr = spectral_stage.process("pipe", std::move(*obs));
-    ASSERT_TRUE(sr.forecast);
-    const auto sm = steps::to_spectrum_forecast_message("pipe", "persistence", *sr.forecast);
-    const auto labels = behavior::label_agents(sm.agent_ids(), *steps::forecast_theta_rates(sm, error), thresholds);
+    ASSERT_TRUE(sr.output);
+    const auto sm = steps::to_spectrum_forecast_message("pipe", "persistence", *sr.output);
+    const auto labels = behavior::label_agents(sm.agent_ids(), steps::forecast_theta_rates(sm).value(), thresholds);
     const auto& b = beh.at(g.sequence);
     EXPECT_EQ(b.stamp_ns(), g.stamp_ns);
     ASSERT_EQ(b.agents().size(), labels.size()) << "every agent gets a label";
@@ -214,14 +215,15 @@ void four_services_forecast_every_agent_as_the_library_does(int domain, const st
 
     core::Frame l = scene.frames[i];
     const auto lr = learned_stage.process("pipe", l);
-    ASSERT_TRUE(lr.accepted);
+    ASSERT_TRUE(lr.output);
+    const std::vector<behavior::AgentLabel>& learned_labels = *lr.output;
     const auto& lb = learned_beh.at(l.sequence);
     EXPECT_EQ(lb.stamp_ns(), l.stamp_ns);
-    ASSERT_EQ(lb.agents().size(), lr.labels.size()) << "every agent gets a label";
-    for (std::size_t a = 0; a < lr.labels.size(); ++a) {
-      EXPECT_EQ(lb.agents()[a].agent_id(), lr.labels[a].agent_id);
-      EXPECT_EQ(static_cast<int>(lb.agents()[a].label()), static_cast<int>(lr.labels[a].label));
-      learned_labelled += lr.labels[a].label != behavior::BehaviorLabel::kUnknown;
+    ASSERT_EQ(lb.agents().size(), learned_labels.size()) << "every agent gets a label";
+    for (std::size_t a = 0; a < learned_labels.size(); ++a) {
+      EXPECT_EQ(lb.agents()[a].agent_id(), learned_labels[a].agent_id);
+      EXPECT_EQ(static_cast<int>(lb.agents()[a].label()), static_cast<int>(learned_labels[a].label));
+      learned_labelled += learned_labels[a].label != behavior::BehaviorLabel::kUnknown;
     }
   }
   EXPECT_GT(labelled, 0u) << "after the 1 s window, agents carry real labels";
@@ -415,16 +417,17 @@ TEST(Pipeline, ShardedWorkersWithGraphContextForecastAsOne) {
     core::Frame f = recorded, g = recorded;
     const auto r = with.process("shards", f);
     const auto alone = without.process("shards", g);
+    ASSERT_TRUE(r.output && alone.output) << "frame " << f.sequence;
     ASSERT_TRUE(served.count(f.sequence)) << "frame " << f.sequence;
     const auto& out = served.at(f.sequence).agents();
-    ASSERT_EQ(out.size(), r.forecasts.size()) << "frame " << f.sequence;
-    ASSERT_EQ(alone.forecasts.size(), r.forecasts.size());
+    ASSERT_EQ(out.size(), r.output->size()) << "frame " << f.sequence;
+    ASSERT_EQ(alone.output->size(), r.output->size());
     for (std::size_t k = 0; k < out.size(); ++k) {
-      ASSERT_EQ(out[k].agent_id(), r.forecasts[k].id);
+      ASSERT_EQ(out[k].agent_id(), (*r.output)[k].id);
       const double x = out[k].modes().at(0).mean_x_m().back();
-      EXPECT_NEAR(x, r.forecasts[k].modes.at(0).steps.back().mean_x_m, 1e-3) << "agent " << out[k].agent_id();
+      EXPECT_NEAR(x, (*r.output)[k].modes.at(0).steps.back().mean_x_m, 1e-3) << "agent " << out[k].agent_id();
       ++compared;
-      if (std::abs(x - alone.forecasts[k].modes.at(0).steps.back().mean_x_m) > 1e-2) ++moved;
+      if (std::abs(x - (*alone.output)[k].modes.at(0).steps.back().mean_x_m) > 1e-2) ++moved;
     }
   }
   EXPECT_GT(compared, 1000u);

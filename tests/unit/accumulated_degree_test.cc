@@ -39,7 +39,7 @@ TEST(AccumulatedDegree, CountsDistinctNeighboursOnceAndTheirRate) {
   config::GraphConfig gc;
   for (int k = 0; k <= 100; ++k) {  // 10 s: x from 0 to 100 m
     const core::Frame f = overtaking_frame(k);
-    t.update(f, build_traffic_graph(f, gc));
+    t.update(f, build_traffic_graph(f, gc).value());
     if (k == 50) {
       // At x = 50 m it has passed within 10 m of the cars at 20 and 50 m.
       EXPECT_DOUBLE_EQ(*t.theta(1), 2.0);
@@ -61,7 +61,7 @@ TEST(AccumulatedDegree, WithoutTheSlowerRuleEveryoneCountsEachOther) {
   config::GraphConfig gc;
   for (int k = 0; k <= 100; ++k) {
     const core::Frame f = overtaking_frame(k);
-    t.update(f, build_traffic_graph(f, gc));
+    t.update(f, build_traffic_graph(f, gc).value());
   }
   EXPECT_DOUBLE_EQ(*t.theta(1), 3.0);
   EXPECT_DOUBLE_EQ(*t.theta(2), 1.0);
@@ -74,7 +74,7 @@ TEST(AccumulatedDegree, SpeedsFromTheTrackWhenTheSourceHasNoVelocity) {
   for (int k = 0; k <= 100; ++k) {
     core::Frame f = overtaking_frame(k);
     for (auto& a : f.agents) a.has_velocity = false;
-    t.update(f, build_traffic_graph(f, gc));
+    t.update(f, build_traffic_graph(f, gc).value());
   }
   EXPECT_DOUBLE_EQ(*t.theta(1), 3.0);
   EXPECT_DOUBLE_EQ(*t.theta(2), 0.0);
@@ -87,11 +87,11 @@ TEST(AccumulatedDegree, RateUndefinedUntilAWholeWindowWasSeen) {
   config::GraphConfig gc;
   for (int k = 0; k < 27; ++k) {  // 2.6 s seen
     const core::Frame f = overtaking_frame(k);
-    t.update(f, build_traffic_graph(f, gc));
+    t.update(f, build_traffic_graph(f, gc).value());
   }
   EXPECT_FALSE(t.theta_rate(1, config::BehaviorConfig::DISTINCT_NEIGHBOURS));
   const core::Frame f = overtaking_frame(30);
-  t.update(f, build_traffic_graph(f, gc));
+  t.update(f, build_traffic_graph(f, gc).value());
   EXPECT_TRUE(t.theta_rate(1, config::BehaviorConfig::DISTINCT_NEIGHBOURS));
   EXPECT_FALSE(t.theta(99));
 }
@@ -106,7 +106,7 @@ TEST(AccumulatedDegree, WeightedDegreeVariantIsTheChangeOfD) {
     core::Frame f;
     f.stamp_ns = k * kStepNs;
     f.agents = {agent(1, 0.5 * k, 0, 5.0), agent(2, 9.0, 0, 0.0)};
-    t.update(f, build_traffic_graph(f, gc));
+    t.update(f, build_traffic_graph(f, gc).value());
   }
   const auto rate = t.theta_rate(1, config::BehaviorConfig::WEIGHTED_DEGREE);
   ASSERT_TRUE(rate);
@@ -119,14 +119,14 @@ TEST(AccumulatedDegree, ForgetsAgentsGoneForLong) {
   AccumulatedDegreeTracker t(c, kNoCap);
   config::GraphConfig gc;
   core::Frame f = overtaking_frame(0);
-  t.update(f, build_traffic_graph(f, gc));
+  t.update(f, build_traffic_graph(f, gc).value());
   EXPECT_EQ(t.tracked_agents(), 4u);
   core::Frame later;
   later.stamp_ns = 50 * kStepNs;
   later.agents = {agent(9, 0, 0, 1.0)};
-  t.update(later, build_traffic_graph(later, gc));
+  t.update(later, build_traffic_graph(later, gc).value());
   EXPECT_EQ(t.tracked_agents(), 1u);
-  EXPECT_THROW(t.update(f, build_traffic_graph(later, gc)), std::invalid_argument);
+  EXPECT_THROW(t.update(f, build_traffic_graph(later, gc).value()), std::invalid_argument);
 }
 
 // A source that sends new ids every frame, its stamps creeping so that nothing is old enough to be
@@ -139,7 +139,7 @@ TEST(AccumulatedDegree, CapsTrackedAgentsForgettingTheLeastRecentlySeen) {
     core::Frame f;
     f.stamp_ns = k;  // 1 ns apart: nothing is forgotten by time
     for (int j = 0; j < 20; ++j) f.agents.push_back(agent(static_cast<core::AgentId>(k * 20 + j), 100.0 * j, 0, 1.0));
-    evicted += t.update(f, build_traffic_graph(f, gc));
+    evicted += t.update(f, build_traffic_graph(f, gc).value());
     ASSERT_LE(t.tracked_agents(), 50u);
     for (const core::Agent& a : f.agents) ASSERT_TRUE(t.theta(a.id)) << "an agent of the frame in hand is kept";
   }
@@ -150,7 +150,7 @@ TEST(AccumulatedDegree, CapsTrackedAgentsForgettingTheLeastRecentlySeen) {
   core::Frame big;
   big.stamp_ns = 1000;
   for (int j = 0; j < 80; ++j) big.agents.push_back(agent(static_cast<core::AgentId>(100000 + j), 100.0 * j, 0, 1.0));
-  t.update(big, build_traffic_graph(big, gc));
+  t.update(big, build_traffic_graph(big, gc).value());
   EXPECT_EQ(t.tracked_agents(), 80u) << "a frame larger than the cap is kept whole, its predecessors forgotten";
 }
 
@@ -173,14 +173,14 @@ TEST(AccumulatedDegree, RemembersAtMostItsCapOfNeighboursYetCountsEachNewOneOnce
     }
     return f;
   };
-  for (int k = 0; k < 100; ++k) t.update(ring(k, 1000 + 50 * k, 50), build_traffic_graph(ring(k, 1000 + 50 * k, 50), gc));
+  for (int k = 0; k < 100; ++k) t.update(ring(k, 1000 + 50 * k, 50), build_traffic_graph(ring(k, 1000 + 50 * k, 50), gc).value());
   EXPECT_EQ(*t.theta(1), 5000.0);
   EXPECT_EQ(t.remembered_neighbours(1), 256u);
   const core::Frame again = ring(100, 1000 + 50 * 99, 50);  // the last frame's neighbours: remembered
-  t.update(again, build_traffic_graph(again, gc));
+  t.update(again, build_traffic_graph(again, gc).value());
   EXPECT_EQ(*t.theta(1), 5000.0);
   const core::Frame old = ring(101, 1000, 50);  // the first frame's: long forgotten by agent 1
-  t.update(old, build_traffic_graph(old, gc));
+  t.update(old, build_traffic_graph(old, gc).value());
   EXPECT_EQ(*t.theta(1), 5050.0);
   EXPECT_EQ(t.remembered_neighbours(1), 256u);
 }

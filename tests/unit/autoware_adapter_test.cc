@@ -279,29 +279,27 @@ TEST(AdapterStage, BadInputIsRefusedAndCountedAndTheRestPublished) {
   config.mutable_validation()->set_max_agents(3);
   AdapterStage stage(
       config, [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events.emplace_back(e, n); }, [&] { return now; });
-  PredictedObjects out;
   // A source id beyond the limit: refused whole.
-  auto r = stage.add_agents(std::string(65, 'x'), frame(1, 1, {agent(1, 0, 0)}), out);
+  auto r = stage.add_agents(std::string(65, 'x'), frame(1, 1, {agent(1, 0, 0)}));
   EXPECT_FALSE(r.validation.frame_accepted);
   EXPECT_EQ(r.validation.rejections.at(0).reason, core::RejectReason::kOversizedSourceId);
   // A forecast of more agents than validation.max_agents: refused whole.
-  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {}), forecast_of(2, {}), forecast_of(3, {}), forecast_of(4, {})}), out);
+  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {}), forecast_of(2, {}), forecast_of(3, {}), forecast_of(4, {})}));
   EXPECT_EQ(r.validation.rejections.at(0).reason, core::RejectReason::kTooManyAgents);
   // An agent with a NaN position is dropped by the validator; its neighbour is published.
-  r = stage.add_agents("s", frame(1, 1, {agent(1, 0, 0), agent(2, std::nan(""), 0)}), out);
+  r = stage.add_agents("s", frame(1, 1, {agent(1, 0, 0), agent(2, std::nan(""), 0)}));
   EXPECT_TRUE(r.validation.frame_accepted);
   EXPECT_EQ(r.validation.rejections.at(0).reason, core::RejectReason::kNonFiniteValue);
-  EXPECT_FALSE(r.published);
-  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)}), forecast_of(2, {mode(1, 0, 0, 1, 0, 30)})}),
-                         out);
-  EXPECT_TRUE(r.published);
-  ASSERT_EQ(out.objects.size(), 1u);
-  EXPECT_EQ(out.objects[0].paths.size(), 1u);
+  EXPECT_FALSE(r.output);
+  r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)}), forecast_of(2, {mode(1, 0, 0, 1, 0, 30)})}));
+  ASSERT_TRUE(r.output);
+  ASSERT_EQ(r.output->objects.size(), 1u);
+  EXPECT_EQ(r.output->objects[0].paths.size(), 1u);
   // The forecast of the dropped agent has no object to go to: counted as malformed.
   ASSERT_EQ(r.validation.rejections.size(), 1u);
   EXPECT_EQ(r.validation.rejections[0].reason, core::RejectReason::kMalformedSample);
   // A frame whose forecast never comes is given up after max_wait on the adapter's clock.
-  stage.add_agents("s", frame(2, 2, {agent(1, 0, 0)}), out);
+  stage.add_agents("s", frame(2, 2, {agent(1, 0, 0)}));
   EXPECT_EQ(stage.pending_frames(), 1u);
   now = 400 * kMs;
   stage.expire();
@@ -316,11 +314,10 @@ TEST(AdapterStage, BadInputIsRefusedAndCountedAndTheRestPublished) {
 
 TEST(AdapterStage, AModeFarBeyondTheMapIsRefusedAsAbsurdAndTheOthersPublished) {
   AdapterStage stage(config::AutowareAdapterConfig(), [](core::ServiceEvent, const std::string&, std::uint64_t) {});
-  PredictedObjects out;
-  stage.add_agents("s", frame(1, 1, {agent(1, 0, 0)}), out);
-  const auto r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(0.5, 0, 0, 1, 0, 30), mode(0.5, 0, 0, 1e9, 0, 30)})}), out);
-  ASSERT_TRUE(r.published);
-  EXPECT_EQ(out.objects.at(0).paths.size(), 1u);
+  stage.add_agents("s", frame(1, 1, {agent(1, 0, 0)}));
+  const auto r = stage.add_forecast(part("s", 1, 1, 0, 1, {forecast_of(1, {mode(0.5, 0, 0, 1, 0, 30), mode(0.5, 0, 0, 1e9, 0, 30)})}));
+  ASSERT_TRUE(r.output);
+  EXPECT_EQ(r.output->objects.at(0).paths.size(), 1u);
   ASSERT_EQ(r.validation.rejections.size(), 1u);
   EXPECT_EQ(r.validation.rejections[0].reason, core::RejectReason::kAbsurdCoordinate);
 }
@@ -330,43 +327,42 @@ TEST(AdapterStage, AModeFarBeyondTheMapIsRefusedAsAbsurdAndTheOthersPublished) {
 // stamp past int32 seconds, four billion shards.
 TEST(AdapterStage, FieldsAutowaresTypesCannotCarryAreRefusedAndCounted) {
   AdapterStage stage(config::AutowareAdapterConfig(), [](core::ServiceEvent, const std::string&, std::uint64_t) {});
-  PredictedObjects out;
   auto refused = [](const AdapterStage::Result& r, const std::string& detail) {
     return !r.validation.rejections.empty() && r.validation.rejections[0].reason == core::RejectReason::kMalformedSample &&
            r.validation.rejections[0].detail.find(detail) != std::string::npos;
   };
   // A probability outside [0, 1]: that mode left out, the agent's other mode published.
-  stage.add_agents("s", frame(1, 1, {agent(1, 0, 0)}), out);
+  stage.add_agents("s", frame(1, 1, {agent(1, 0, 0)}));
   auto r = stage.add_forecast(
-      part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1e300, 0, 0, 1, 0, 30), mode(-0.1, 0, 0, 1, 0, 30), mode(0.4, 0, 0, 1, 0, 30)})}), out);
-  ASSERT_TRUE(r.published);
-  ASSERT_EQ(out.objects.at(0).paths.size(), 1u);
-  EXPECT_FLOAT_EQ(out.objects[0].paths[0].confidence, 0.4f);
+      part("s", 1, 1, 0, 1, {forecast_of(1, {mode(1e300, 0, 0, 1, 0, 30), mode(-0.1, 0, 0, 1, 0, 30), mode(0.4, 0, 0, 1, 0, 30)})}));
+  ASSERT_TRUE(r.output);
+  ASSERT_EQ(r.output->objects.at(0).paths.size(), 1u);
+  EXPECT_FLOAT_EQ(r.output->objects[0].paths[0].confidence, 0.4f);
   EXPECT_TRUE(refused(r, "2 forecast modes with a probability outside [0, 1]"));
   // Steps of 0, below 0 or over 60 s: the part refused whole.
   for (std::int64_t step_ns : {std::int64_t{0}, std::int64_t{-1'000'000'000}, std::int64_t{60'000'000'001}}) {
     auto p = part("s", 2, 2, 0, 1, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)})});
     p.step_ns = step_ns;
-    EXPECT_TRUE(refused(stage.add_forecast(p, out), "step_ns")) << step_ns;
+    EXPECT_TRUE(refused(stage.add_forecast(p), "step_ns")) << step_ns;
   }
   // A frame's shards with different steps: the later one refused, the frame kept for a right one.
-  stage.add_agents("s", frame(3, 3, {agent(1, 0, 0), agent(2, 50, 0)}), out);
-  stage.add_forecast(part("s", 3, 3, 0, 2, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)})}), out);
+  stage.add_agents("s", frame(3, 3, {agent(1, 0, 0), agent(2, 50, 0)}));
+  stage.add_forecast(part("s", 3, 3, 0, 2, {forecast_of(1, {mode(1, 0, 0, 1, 0, 30)})}));
   auto other_step = part("s", 3, 3, 1, 2, {forecast_of(2, {mode(1, 50, 0, 1, 0, 30)})});
   other_step.step_ns = 200 * kMs;
-  EXPECT_TRUE(refused(stage.add_forecast(other_step, out), "step_ns differs"));
-  r = stage.add_forecast(part("s", 3, 3, 1, 2, {forecast_of(2, {mode(1, 50, 0, 1, 0, 30)})}), out);
-  ASSERT_TRUE(r.published);
-  EXPECT_EQ(out.objects.size(), 2u);
-  EXPECT_EQ(out.objects[1].paths.at(0).time_step_ns, 100 * kMs);
+  EXPECT_TRUE(refused(stage.add_forecast(other_step), "step_ns differs"));
+  r = stage.add_forecast(part("s", 3, 3, 1, 2, {forecast_of(2, {mode(1, 50, 0, 1, 0, 30)})}));
+  ASSERT_TRUE(r.output);
+  EXPECT_EQ(r.output->objects.size(), 2u);
+  EXPECT_EQ(r.output->objects[1].paths.at(0).time_step_ns, 100 * kMs);
   // A stamp builtin_interfaces/Time's int32 seconds cannot carry, on either topic.
   const std::int64_t past_2038_ns = std::int64_t{2'147'483'648} * 1'000'000'000;
-  EXPECT_TRUE(refused(stage.add_agents("s", frame(past_2038_ns, 4, {agent(1, 0, 0)}), out), "int32 seconds"));
-  EXPECT_TRUE(refused(stage.add_agents("t", frame(-1, 4, {agent(1, 0, 0)}), out), "int32 seconds"));
-  EXPECT_TRUE(refused(stage.add_forecast(part("s", past_2038_ns, 4, 0, 1, {}), out), "int32 seconds"));
+  EXPECT_TRUE(refused(stage.add_agents("s", frame(past_2038_ns, 4, {agent(1, 0, 0)})), "int32 seconds"));
+  EXPECT_TRUE(refused(stage.add_agents("t", frame(-1, 4, {agent(1, 0, 0)})), "int32 seconds"));
+  EXPECT_TRUE(refused(stage.add_forecast(part("s", past_2038_ns, 4, 0, 1, {})), "int32 seconds"));
   // More shards than the trajectory workers can be.
-  EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 4'294'967'295u, {}), out), "shard_count 4294967295"));
-  EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 1025, {}), out), "shard_count 1025"));
+  EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 4'294'967'295u, {})), "shard_count 4294967295"));
+  EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 1025, {})), "shard_count 1025"));
   EXPECT_EQ(stage.pending_frames(), 0u) << "no refused part waits";
 }
 

@@ -15,6 +15,12 @@
 namespace roadcast::steps {
 namespace {
 
+// Why the conversion refused, or "" when it converted.
+template <typename T>
+std::string refusal(const core::Expected<T>& converted) {
+  return converted ? std::string() : converted.error();
+}
+
 ::roadcast_msgs::msg::TrafficGraph graph(std::size_t agents, std::uint32_t k) {
   ::roadcast_msgs::msg::TrafficGraph g;
   g.source_id("s");
@@ -27,40 +33,37 @@ namespace {
 }
 
 TEST(DdsConversion, AGraphWhoseArraysDisagreeIsRefusedWithAReason) {
-  std::string error;
-  EXPECT_TRUE(to_spectrum_observation(graph(3, 4), config::BehaviorConfig::DISTINCT_NEIGHBOURS, error));
+  EXPECT_TRUE(to_spectrum_observation(graph(3, 4), config::BehaviorConfig::DISTINCT_NEIGHBOURS));
   auto short_embedding = graph(3, 4);
   short_embedding.embedding().pop_back();
-  EXPECT_FALSE(to_spectrum_observation(short_embedding, config::BehaviorConfig::DISTINCT_NEIGHBOURS, error));
-  EXPECT_NE(error.find("embedding of 11"), std::string::npos) << error;
+  EXPECT_NE(refusal(to_spectrum_observation(short_embedding, config::BehaviorConfig::DISTINCT_NEIGHBOURS)).find("embedding of 11"),
+            std::string::npos);
   auto no_k = graph(3, 0);
-  EXPECT_FALSE(to_spectrum_observation(no_k, config::BehaviorConfig::DISTINCT_NEIGHBOURS, error));
+  EXPECT_FALSE(to_spectrum_observation(no_k, config::BehaviorConfig::DISTINCT_NEIGHBOURS));
   auto few_rates = graph(3, 4);
   few_rates.theta_rate_weighted().resize(1);
-  EXPECT_TRUE(to_spectrum_observation(few_rates, config::BehaviorConfig::DISTINCT_NEIGHBOURS, error)) << "the other reading";
-  EXPECT_FALSE(to_spectrum_observation(few_rates, config::BehaviorConfig::WEIGHTED_DEGREE, error));
+  EXPECT_TRUE(to_spectrum_observation(few_rates, config::BehaviorConfig::DISTINCT_NEIGHBOURS)) << "the other reading";
+  EXPECT_FALSE(to_spectrum_observation(few_rates, config::BehaviorConfig::WEIGHTED_DEGREE));
 }
 
 // Found by fuzz_traffic_graph: entries no unit eigenvector has reached stream 2.
 TEST(DdsConversion, AGraphWhoseEmbeddingIsNoUnitEigenvectorIsRefused) {
-  std::string error;
   const auto variant = config::BehaviorConfig::DISTINCT_NEIGHBOURS;
   for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), 1e300, -1.5}) {
     auto g = graph(3, 4);
     g.embedding()[5] = bad;
-    EXPECT_FALSE(to_spectrum_observation(g, variant, error)) << bad;
-    EXPECT_NE(error.find("agent row 1"), std::string::npos) << error;
+    EXPECT_NE(refusal(to_spectrum_observation(g, variant)).find("agent row 1"), std::string::npos) << bad;
   }
   auto edge = graph(3, 4);
   edge.embedding()[0] = -1.0;
-  EXPECT_TRUE(to_spectrum_observation(edge, variant, error)) << "an eigenvector of one agent is all +-1";
+  EXPECT_TRUE(to_spectrum_observation(edge, variant)) << "an eigenvector of one agent is all +-1";
   auto infinite_rate = graph(3, 4);
   infinite_rate.theta_rate_distinct()[2] = -std::numeric_limits<double>::infinity();
-  EXPECT_FALSE(to_spectrum_observation(infinite_rate, variant, error));
+  EXPECT_FALSE(to_spectrum_observation(infinite_rate, variant));
   auto undefined_rate = graph(3, 4);
   undefined_rate.theta_rate_distinct()[2] = std::nan("");
-  EXPECT_TRUE(to_spectrum_observation(undefined_rate, variant, error)) << "NaN: theta' not yet defined";
-  EXPECT_FALSE(to_spectrum_observation(graph(0, 100000), variant, error)) << "k beyond 64, even with no agents";
+  EXPECT_TRUE(to_spectrum_observation(undefined_rate, variant)) << "NaN: theta' not yet defined";
+  EXPECT_FALSE(to_spectrum_observation(graph(0, 100000), variant)) << "k beyond 64, even with no agents";
 }
 
 TEST(DdsConversion, ASpectrumForecastWhoseRatesDisagreeIsRefused) {
@@ -68,18 +71,15 @@ TEST(DdsConversion, ASpectrumForecastWhoseRatesDisagreeIsRefused) {
   f.agent_ids({1, 2});
   f.steps(3);
   f.theta_rate().assign(6, 0.1);
-  std::string error;
-  const auto ok = forecast_theta_rates(f, error);
+  const auto ok = forecast_theta_rates(f);
   ASSERT_TRUE(ok);
   EXPECT_EQ(ok->size(), 3u);
   f.theta_rate().resize(5);
-  EXPECT_FALSE(forecast_theta_rates(f, error));
-  EXPECT_NE(error.find("5 theta' values for 3 steps of 2 agents"), std::string::npos) << error;
+  EXPECT_NE(refusal(forecast_theta_rates(f)).find("5 theta' values for 3 steps of 2 agents"), std::string::npos);
   f.agent_ids().clear();
   f.theta_rate().clear();
   f.steps(4'000'000'000u);  // no agents, so no rates are missing: refused for the step count alone
-  EXPECT_FALSE(forecast_theta_rates(f, error)) << "nothing is sized by a foreign writer's step count";
-  EXPECT_NE(error.find("limit"), std::string::npos) << error;
+  EXPECT_NE(refusal(forecast_theta_rates(f)).find("limit"), std::string::npos) << "nothing is sized by a foreign writer's step count";
 }
 
 TEST(DdsConversion, AnUnknownClassCodeReachesTheValidator) {
@@ -130,9 +130,7 @@ TEST(DdsConversion, AForecastPartThatDoesNotConvertIsRefusedWithAReason) {
   ::roadcast_msgs::msg::TrajectoryForecast t;
   t.shard_index(2);
   t.shard_count(2);
-  std::string error;
-  EXPECT_FALSE(to_forecast_part(t, error));
-  EXPECT_NE(error.find("shard_index 2 of shard_count 2"), std::string::npos) << error;
+  EXPECT_NE(refusal(to_forecast_part(t)).find("shard_index 2 of shard_count 2"), std::string::npos);
   t.shard_index(0);
   ::roadcast_msgs::msg::AgentTrajectory a;
   a.agent_id(5);
@@ -144,10 +142,9 @@ TEST(DdsConversion, AForecastPartThatDoesNotConvertIsRefusedWithAReason) {
   mode.rho({0, 0});
   a.modes().push_back(mode);
   t.agents().push_back(a);
-  EXPECT_FALSE(to_forecast_part(t, error));
-  EXPECT_NE(error.find("agent 5, mode 0"), std::string::npos) << error;
+  EXPECT_NE(refusal(to_forecast_part(t)).find("agent 5, mode 0"), std::string::npos);
   t.agents()[0].modes()[0].sigma_y_m({1, 2});
-  const auto part = to_forecast_part(t, error);
+  const auto part = to_forecast_part(t);
   ASSERT_TRUE(part);
   EXPECT_EQ(part->agents.at(0).modes.at(0).steps[1].mean_x_m, 2.0);
 }

@@ -48,20 +48,20 @@ TEST(SpectralStage, PersistenceHoldsTheLastSpectrumAndRefusesBadOrder) {
   std::map<core::ServiceEvent, std::uint64_t> events;
   SpectralStage stage(c, std::make_unique<PersistenceSpectrumPredictor>(),
                       [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { events[e] += n; });
-  EXPECT_TRUE(stage.process("a", observation(100, 0, 0.5)).forecast);
+  EXPECT_TRUE(stage.process("a", observation(100, 0, 0.5)).output);
   const SpectralStageResult r = stage.process("a", observation(200, 3, 0.7));
-  ASSERT_TRUE(r.forecast);
+  ASSERT_TRUE(r.output);
   EXPECT_EQ(r.missed_frames, 2u);
-  ASSERT_EQ(r.forecast->embedding.size(), 4u);
-  EXPECT_EQ(r.forecast->embedding[3](1, 2), 0.7);
-  EXPECT_EQ(r.forecast->theta_rate[2][0], 0.7);
-  EXPECT_EQ(r.forecast->step_ns, 100'000'000);
-  EXPECT_EQ(stage.process("a", observation(200, 4, 0.1)).refused, core::RejectReason::kStampNotIncreasing);
+  ASSERT_EQ(r.output->embedding.size(), 4u);
+  EXPECT_EQ(r.output->embedding[3](1, 2), 0.7);
+  EXPECT_EQ(r.output->theta_rate[2][0], 0.7);
+  EXPECT_EQ(r.output->step_ns, 100'000'000);
+  EXPECT_EQ(stage.process("a", observation(200, 4, 0.1)).refused(), core::RejectReason::kStampNotIncreasing);
   SpectrumObservation crowded = observation(300, 5, 0.1);
   crowded.ids.push_back(11);
-  EXPECT_EQ(stage.process("a", crowded).refused, core::RejectReason::kTooManyAgents);
+  EXPECT_EQ(stage.process("a", crowded).refused(), core::RejectReason::kTooManyAgents);
   EXPECT_EQ(stage.process("a", observation(400, 6, 0.1)).missed_frames, 0u) << "refused samples are not missed ones";
-  EXPECT_TRUE(stage.process("b", observation(300, 0, 0.1)).forecast) << "a new source at the cap evicts the least recent";
+  EXPECT_TRUE(stage.process("b", observation(300, 0, 0.1)).output) << "a new source at the cap evicts the least recent";
   EXPECT_EQ(events[core::ServiceEvent::kSourceEvictedLru], 1u);
   EXPECT_EQ(stage.sources(), 1u);
   EXPECT_EQ(stage.predictor().method(), "persistence");
@@ -75,36 +75,38 @@ TEST(SpectralStage, RefusesAnotherKAndAForecastOverItsSizeBound) {
   c.set_k(3);
   c.set_horizon_steps(30);
   SpectralStage stage(c, std::make_unique<PersistenceSpectrumPredictor>());
-  ASSERT_TRUE(stage.process("a", observation(100, 0, 0.5)).forecast);
+  ASSERT_TRUE(stage.process("a", observation(100, 0, 0.5)).output);
   SpectrumObservation wide = observation(200, 1, 0.5);
   wide.embedding = Eigen::MatrixXd::Constant(2, 64, 0.1);
   const SpectralStageResult r = stage.process("a", wide);
-  EXPECT_EQ(r.refused, core::RejectReason::kMalformedSample);
-  EXPECT_NE(r.detail.find("k 64, this service's k 3"), std::string::npos) << r.detail;
-  EXPECT_FALSE(r.forecast);
+  EXPECT_EQ(r.refused(), core::RejectReason::kMalformedSample);
+  const std::string& why = r.validation.frame_refusal()->detail;
+  EXPECT_NE(why.find("k 64, this service's k 3"), std::string::npos) << why;
+  EXPECT_FALSE(r.output);
   EXPECT_EQ(stage.process("a", observation(300, 2, 0.5)).missed_frames, 0u) << "the refused sample is not missed";
 
   // 2 agents x 30 steps x 4 doubles is 1,920 bytes: a bound of 1 kB refuses it, 2 kB takes it.
   c.set_max_forecast_mb(0.001);
   SpectralStage small(c, std::make_unique<PersistenceSpectrumPredictor>());
   const SpectralStageResult big = small.process("a", observation(100, 0, 0.5));
-  EXPECT_EQ(big.refused, core::RejectReason::kTooManyAgents);
-  EXPECT_NE(big.detail.find("max_forecast_mb"), std::string::npos) << big.detail;
+  EXPECT_EQ(big.refused(), core::RejectReason::kTooManyAgents);
+  const std::string& big_why = big.validation.frame_refusal()->detail;
+  EXPECT_NE(big_why.find("max_forecast_mb"), std::string::npos) << big_why;
   EXPECT_EQ(small.sources(), 0u) << "a refused first sample makes no source";
   c.set_max_forecast_mb(0.002);
   SpectralStage enough(c, std::make_unique<PersistenceSpectrumPredictor>());
-  EXPECT_TRUE(enough.process("a", observation(100, 0, 0.5)).forecast);
+  EXPECT_TRUE(enough.process("a", observation(100, 0, 0.5)).output);
 }
 
 TEST(ThetaRuleStage, RefusesOversizedSamplesAndKeepsOrderPerSource) {
   config::BehaviorServiceConfig c;
   c.set_max_agents(1);
   behavior::ThetaRuleStage stage(c);
-  EXPECT_EQ(stage.process("a", 100, 0, {1, 2}, {{0.1, 0.1}}).refused, core::RejectReason::kTooManyAgents);
+  EXPECT_EQ(stage.process("a", 100, 0, {1, 2}, {{0.1, 0.1}}).refused(), core::RejectReason::kTooManyAgents);
   EXPECT_EQ(stage.sources(), 0u) << "a refused first sample makes no source";
-  EXPECT_FALSE(stage.process("a", 100, 0, {1}, {{0.1}}).refused);
-  EXPECT_EQ(stage.process("a", 90, 1, {1}, {{0.1}}).refused, core::RejectReason::kStampNotIncreasing);
-  EXPECT_FALSE(stage.process("a", 200, 2, {1}, {{0.1}}).refused);
+  EXPECT_FALSE(stage.process("a", 100, 0, {1}, {{0.1}}).refused());
+  EXPECT_EQ(stage.process("a", 90, 1, {1}, {{0.1}}).refused(), core::RejectReason::kStampNotIncreasing);
+  EXPECT_FALSE(stage.process("a", 200, 2, {1}, {{0.1}}).refused());
 }
 
 // A predictor that fails on one frame: the frame is refused as internal_error, its source reset,
@@ -142,16 +144,16 @@ TEST(TrajectoryStage, AFaultInOneFrameResetsItsSourceAndTheStageGoesOn) {
     core::Frame f = frame(k);
     results.push_back(stage.process("s", f));
   }
-  EXPECT_TRUE(results[1].accepted);
-  EXPECT_EQ(results[1].forecasts.size(), 1u);
-  EXPECT_FALSE(results[2].accepted);
+  EXPECT_TRUE(results[1].output);
+  EXPECT_EQ(results[1].output->size(), 1u);
+  EXPECT_FALSE(results[2].output);
   ASSERT_EQ(results[2].validation.rejections.size(), 1u);
   EXPECT_EQ(results[2].validation.rejections[0].reason, core::RejectReason::kInternalError);
   EXPECT_EQ(results[2].validation.rejections[0].detail, "injected fault");
   EXPECT_EQ(events[core::ServiceEvent::kSourceResetInternalError], 1u);
-  EXPECT_TRUE(results[3].accepted) << "the source starts afresh";
-  EXPECT_TRUE(results[3].forecasts.empty()) << "its track was dropped with it: one sample again";
-  EXPECT_EQ(results[4].forecasts.size(), 1u);
+  EXPECT_TRUE(results[3].output) << "the source starts afresh";
+  EXPECT_TRUE(results[3].output->empty()) << "its track was dropped with it: one sample again";
+  EXPECT_EQ(results[4].output->size(), 1u);
 }
 
 TEST(ThetaRuleStage, RuleOnTheMeanForecastRate) {
@@ -186,15 +188,15 @@ TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
     return f;
   };
   core::Frame f0 = frame(0, true), f1 = frame(1, false), f2 = frame(2, true);
-  EXPECT_TRUE(stage.process("s", f0).forecasts.empty()) << "one sample is not enough";
+  EXPECT_TRUE(stage.process("s", f0).output->empty()) << "one sample is not enough";
   const auto r1 = stage.process("s", f1);
-  ASSERT_EQ(r1.forecasts.size(), 1u);
-  EXPECT_NEAR(r1.forecasts[0].modes.at(0).steps[4].mean_x_m, 2.0 + 20.0 * 0.5, 1e-9) << "20 m/s for 0.5 s";
+  ASSERT_EQ(r1.output->size(), 1u);
+  EXPECT_NEAR((*r1.output)[0].modes.at(0).steps[4].mean_x_m, 2.0 + 20.0 * 0.5, 1e-9) << "20 m/s for 0.5 s";
   const auto r2 = stage.process("s", f2);
-  ASSERT_EQ(r2.forecasts.size(), 2u);
-  EXPECT_EQ(r2.forecasts[1].id, 2u);
+  ASSERT_EQ(r2.output->size(), 2u);
+  EXPECT_EQ((*r2.output)[1].id, 2u);
   // Agent 2 missed a frame: its velocity comes from the stamps, 2 m over 0.2 s.
-  EXPECT_NEAR(r2.forecasts[1].modes.at(0).steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
+  EXPECT_NEAR((*r2.output)[1].modes.at(0).steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
 }
 
 // The config's horizon, step and published modes reach the predictor as its request.
@@ -246,7 +248,7 @@ TEST(TrajectoryStage, TrackedAgentsStayAtTheCapUnderAWriterOfEndlessNewIds) {
       a.x_m = j;
       f.agents.push_back(a);
     }
-    ASSERT_TRUE(stage.process("creep", f).accepted);
+    ASSERT_TRUE(stage.process("creep", f).output);
     ASSERT_LE(stage.tracked_agents(), 2000u);
   }
   EXPECT_EQ(evicted, 50u * 1000u - 2000u);
@@ -285,19 +287,19 @@ TEST(TrajectoryStage, ShardsSplitTheAgentsExactlyOnce) {
     for (auto& stage : shards) {
       core::Frame g = frame(k);
       const auto r = stage->process("s", g);
-      ASSERT_TRUE(r.accepted);
-      parts += r.forecasts.size();
-      for (const auto& a : r.forecasts) {
+      ASSERT_TRUE(r.output);
+      parts += r.output->size();
+      for (const auto& a : *r.output) {
         EXPECT_TRUE(got.emplace(a.id, a.modes.at(0).steps).second) << "agent " << a.id << " forecast by both shards";
         EXPECT_TRUE(stage->shard().owns(a.id));
       }
       if (k > 0) {
-        EXPECT_GT(r.forecasts.size(), 70u) << "shard " << stage->shard().index() << " holds about half of 200";
-        EXPECT_LT(r.forecasts.size(), 130u) << "shard " << stage->shard().index() << " holds about half of 200";
+        EXPECT_GT(r.output->size(), 70u) << "shard " << stage->shard().index() << " holds about half of 200";
+        EXPECT_LT(r.output->size(), 130u) << "shard " << stage->shard().index() << " holds about half of 200";
       }
     }
-    ASSERT_EQ(parts, expected.forecasts.size()) << "frame " << k;
-    for (const auto& a : expected.forecasts) {
+    ASSERT_EQ(parts, expected.output->size()) << "frame " << k;
+    for (const auto& a : (*expected.output)) {
       ASSERT_TRUE(got.count(a.id)) << "agent " << a.id << " forecast by neither shard";
       EXPECT_EQ(got.at(a.id).back().mean_x_m, a.modes.at(0).steps.back().mean_x_m);
     }
@@ -352,7 +354,7 @@ TEST(TrajectoryStage, GivesEachAgentItsNeighboursAcrossShards) {
     std::vector<double> asked;
     TrajectoryStage stage(c, std::make_unique<NeighbourRecorder>(seen, asked));
     core::Frame g = f;
-    ASSERT_TRUE(stage.process("s", g).accepted);
+    ASSERT_TRUE(stage.process("s", g).output);
     forecast += asked.size();
     for (const double x : asked) EXPECT_TRUE(stage.shard().owns(static_cast<core::AgentId>(x / 2.0))) << "only its own agents are forecast";
     EXPECT_EQ(stage.tracked_agents(), 20u) << "every agent's track kept, for the neighbours";
@@ -371,7 +373,7 @@ TEST(TrajectoryStage, GivesEachAgentItsNeighboursAcrossShards) {
   std::vector<double> asked;
   TrajectoryStage nearest(config::TrajectoryServiceConfig(), std::make_unique<NeighbourRecorder>(seen, asked, 2));
   core::Frame g = f;
-  ASSERT_TRUE(nearest.process("s", g).accepted);
+  ASSERT_TRUE(nearest.process("s", g).output);
   EXPECT_EQ(seen.at(40.0), (std::set<double>{36.0, 44.0}));
   EXPECT_EQ(seen.at(0.0), (std::set<double>{4.0, 8.0}));
 }
@@ -389,7 +391,7 @@ TEST(TrajectoryStage, NeighbourListsStayWithinTheReachInACrowd) {
   std::map<double, std::set<double>> seen;
   std::vector<double> asked;
   TrajectoryStage stage(config::TrajectoryServiceConfig(), std::make_unique<NeighbourRecorder>(seen, asked, 4));
-  ASSERT_TRUE(stage.process("s", f).accepted);
+  ASSERT_TRUE(stage.process("s", f).output);
   ASSERT_EQ(asked.size(), 2000u);
   for (const auto& [x, around] : seen) EXPECT_EQ(around.size(), 4u) << "agent at x " << x;
 }

@@ -39,9 +39,9 @@ TEST(LearnedBehaviorStage, TheShippedModelTellsHeldOutStylesApart) {
       core::Frame frame = scene.scene.frames[k];
       frame.stamp_ns += 1'000'000'000;  // stamps start at 0 in the generator; the service needs none in particular
       const auto r = stage.process("synthetic", frame);
-      ASSERT_TRUE(r.accepted) << "frame " << k;
-      ASSERT_EQ(r.labels.size(), frame.agents.size());
-      for (const AgentLabel& l : r.labels) {
+      ASSERT_TRUE(r.output) << "frame " << k;
+      ASSERT_EQ(r.output->size(), frame.agents.size());
+      for (const AgentLabel& l : (*r.output)) {
         const bool window_full = static_cast<int>(k) >= observed - 1;
         if (!window_full) {
           run.known_before_window += l.label != BehaviorLabel::kUnknown;
@@ -78,19 +78,19 @@ TEST(LearnedBehaviorStage, ABadAgentLeavesTheOthersLabelsAsTheyWere) {
     bad.x_m = std::numeric_limits<double>::quiet_NaN();
     b.agents.push_back(bad);
     const auto ra = clean.process("s", a), rb = hit.process("s", b);
-    ASSERT_TRUE(rb.accepted);
+    ASSERT_TRUE(rb.output);
     EXPECT_FALSE(rb.validation.rejections.empty()) << "the NaN agent is refused and said so";
-    ASSERT_EQ(ra.labels.size(), rb.labels.size());
-    for (std::size_t i = 0; i < ra.labels.size(); ++i) {
-      EXPECT_EQ(ra.labels[i].agent_id, rb.labels[i].agent_id);
-      EXPECT_EQ(ra.labels[i].label, rb.labels[i].label);
+    ASSERT_EQ(ra.output->size(), rb.output->size());
+    for (std::size_t i = 0; i < ra.output->size(); ++i) {
+      EXPECT_EQ((*ra.output)[i].agent_id, (*rb.output)[i].agent_id);
+      EXPECT_EQ((*ra.output)[i].label, (*rb.output)[i].label);
     }
   }
   // The source restarts (its sequence goes back): its tracks start afresh, no label from before.
   core::Frame restarted = scene.scene.frames.front();
   const auto r = hit.process("s", restarted);
-  ASSERT_TRUE(r.accepted);
-  for (const AgentLabel& l : r.labels) EXPECT_EQ(l.label, BehaviorLabel::kUnknown);
+  ASSERT_TRUE(r.output);
+  for (const AgentLabel& l : (*r.output)) EXPECT_EQ(l.label, BehaviorLabel::kUnknown);
   EXPECT_EQ(hit.method(), "behavior-synthetic");
 }
 

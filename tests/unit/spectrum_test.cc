@@ -50,7 +50,7 @@ std::map<core::AgentId, Eigen::VectorXd> embedding_by_id(const TrafficGraph& g, 
 
 TEST(Spectrum, TwoAgentsHandComputed) {
   config::GraphConfig gc;
-  const TrafficGraph g = build_traffic_graph({5, 3}, {{0, 0}, {2, 0}}, gc);
+  const TrafficGraph g = build_traffic_graph({5, 3}, {{0, 0}, {2, 0}}, gc).value();
   const Spectrum s = compute_spectrum(g, spectrum_config(4));
   ASSERT_EQ(s.components.size(), 1u);
   const ComponentSpectrum& c = s.components[0];
@@ -71,7 +71,7 @@ TEST(Spectrum, TwoAgentsHandComputed) {
 TEST(Spectrum, EigenpairsAreEigenpairsAndOrthonormal) {
   const Scene2D t = traffic(240, 3);
   config::GraphConfig gc;
-  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc);
+  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc).value();
   const auto laplacians = g.component_laplacians();
   const Spectrum s = compute_spectrum(g, spectrum_config(5));
   for (std::size_t c = 0; c < s.components.size(); ++c) {
@@ -87,7 +87,7 @@ TEST(Spectrum, EigenpairsAreEigenpairsAndOrthonormal) {
 TEST(Spectrum, GlobalZeroEigenvaluesCountComponents) {
   const Scene2D t = traffic(90, 5, 12.0);
   config::GraphConfig gc;
-  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc);
+  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc).value();
   const int k = static_cast<int>(g.components.size()) + 5;
   const Spectrum s = compute_spectrum(g, spectrum_config(k));
   const Spectrum::Global global = s.smallest(g.size());
@@ -104,7 +104,7 @@ TEST(Spectrum, SparseAndDenseSolversAgree) {
   // One long component (spacing below mu): Spectra's shift-invert against Eigen's dense solve.
   const Scene2D t = traffic(300, 11, 4.0);
   config::GraphConfig gc;
-  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc);
+  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc).value();
   ASSERT_EQ(g.components.size(), 1u);
   const auto L = g.component_laplacians()[0];
   const EigenPairs dense = smallest_eigenpairs_dense(L, 6);
@@ -126,7 +126,7 @@ TEST(Spectrum, SparseAndDenseSolversAgree) {
 TEST(Spectrum, CanonicalUnderAnyPermutationOfTheAgents) {
   const Scene2D t = traffic(120, 17);
   config::GraphConfig gc;
-  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc);
+  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc).value();
   const auto reference = embedding_by_id(g, compute_spectrum(g, spectrum_config(4)));
   std::mt19937_64 rng(99);
   for (int trial = 0; trial < 5; ++trial) {
@@ -138,7 +138,7 @@ TEST(Spectrum, CanonicalUnderAnyPermutationOfTheAgents) {
       permuted.ids.push_back(t.ids[i]);
       permuted.p.push_back(t.p[i]);
     }
-    const TrafficGraph pg = build_traffic_graph(permuted.ids, permuted.p, gc);
+    const TrafficGraph pg = build_traffic_graph(permuted.ids, permuted.p, gc).value();
     const auto got = embedding_by_id(pg, compute_spectrum(pg, spectrum_config(4)));
     for (const auto& [id, row] : reference) EXPECT_LT((row - got.at(id)).cwiseAbs().maxCoeff(), 1e-9) << "agent " << id;
   }
@@ -149,7 +149,7 @@ TEST(Spectrum, RepeatedEigenvalueGetsACanonicalBasis) {
   config::GraphConfig gc;
   const double r = 9.0;
   const std::vector<Eigen::Vector2d> p = {{0, 0}, {r, 0}, {-r / 2, r * std::sqrt(3.0) / 2}, {-r / 2, -r * std::sqrt(3.0) / 2}};
-  const TrafficGraph g = build_traffic_graph({1, 2, 3, 4}, p, gc);
+  const TrafficGraph g = build_traffic_graph({1, 2, 3, 4}, p, gc).value();
   const Spectrum s = compute_spectrum(g, spectrum_config(4));
   const ComponentSpectrum& c = s.components[0];
   const double w = std::exp(-r);
@@ -159,7 +159,7 @@ TEST(Spectrum, RepeatedEigenvalueGetsACanonicalBasis) {
   EXPECT_EQ(c.group_starts, (std::vector<int>{0, 1, 3, 4}));
   // Same star, rows listed in another order and the leaves relabelled among themselves by
   // position: the basis is a function of ids only.
-  const TrafficGraph g2 = build_traffic_graph({3, 1, 4, 2}, {p[2], p[0], p[3], p[1]}, gc);
+  const TrafficGraph g2 = build_traffic_graph({3, 1, 4, 2}, {p[2], p[0], p[3], p[1]}, gc).value();
   const auto a = embedding_by_id(g, s);
   const auto b = embedding_by_id(g2, compute_spectrum(g2, spectrum_config(4)));
   for (const auto& [id, row] : a) EXPECT_LT((row - b.at(id)).cwiseAbs().maxCoeff(), 1e-9);
@@ -186,7 +186,7 @@ TEST(CanonicalSubspaceBasis, IndependentOfTheInputRotation) {
 TEST(SpectrumAligner, UndoesSignFlipsAgainstThePreviousFrame) {
   const Scene2D t = traffic(60, 23);
   config::GraphConfig gc;
-  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc);
+  const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc).value();
   SpectrumAligner aligner;
   Spectrum first = compute_spectrum(g, spectrum_config(4));
   aligner.align(g, first);
@@ -210,7 +210,7 @@ TEST(SpectrumAligner, KeepsCoordinatesSmoothAsTrafficMoves) {
   double worst = 0;
   for (int frame = 0; frame < 30; ++frame) {
     for (auto& p : t.p) p += Eigen::Vector2d(1.0 + jitter(rng), jitter(rng));
-    const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc);
+    const TrafficGraph g = build_traffic_graph(t.ids, t.p, gc).value();
     Spectrum s = compute_spectrum(g, spectrum_config(3));
     aligner.align(g, s);
     const auto now = embedding_by_id(g, s);
@@ -224,7 +224,7 @@ TEST(SpectrumAligner, KeepsCoordinatesSmoothAsTrafficMoves) {
 
 TEST(Spectrum, RejectsNonPositiveK) {
   config::GraphConfig gc;
-  const TrafficGraph g = build_traffic_graph({1}, {{0, 0}}, gc);
+  const TrafficGraph g = build_traffic_graph({1}, {{0, 0}}, gc).value();
   EXPECT_THROW(compute_spectrum(g, spectrum_config(0)), std::invalid_argument);
 }
 

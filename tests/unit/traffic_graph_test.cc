@@ -16,7 +16,7 @@ TrafficGraph graph_of(const std::vector<Eigen::Vector2d>& p, double mu = 10.0) {
   for (std::size_t i = 0; i < p.size(); ++i) ids.push_back(100 + i);
   config::GraphConfig c;
   c.set_mu_m(mu);
-  return build_traffic_graph(ids, p, c);
+  return build_traffic_graph(ids, p, c).value();
 }
 
 std::vector<Eigen::Vector2d> random_points(int n, double extent_m, std::uint64_t seed) {
@@ -106,11 +106,24 @@ TEST(NeighbourGrid, NegativeCoordinatesAndCellBorders) {
 
 TEST(TrafficGraph, ComponentsFollowIdsNotRowOrder) {
   config::GraphConfig c;
-  const TrafficGraph g = build_traffic_graph({30, 10, 20}, {{100, 0}, {0, 0}, {3, 0}}, c);
+  const TrafficGraph g = build_traffic_graph({30, 10, 20}, {{100, 0}, {0, 0}, {3, 0}}, c).value();
   ASSERT_EQ(g.components.size(), 2u);
   EXPECT_EQ(g.components[0], (std::vector<int>{1, 2})) << "component with id 10 first, rows in id order";
   EXPECT_EQ(g.components[1], (std::vector<int>{0}));
   EXPECT_EQ(g.component_of[0], 1);
+}
+
+// Too many edges is the frame's refusal (the service counts it as too_many_edges), not a fault.
+TEST(TrafficGraph, AFrameOverTheEdgeLimitGivesItsReasonInsteadOfAGraph) {
+  config::GraphConfig c;
+  c.set_max_edges(2);
+  const auto over = build_traffic_graph({1, 2, 3}, {{0, 0}, {1, 0}, {2, 0}}, c);  // three pairs within mu_m
+  ASSERT_FALSE(over);
+  EXPECT_NE(over.error().find("limit 2 (GraphConfig.max_edges)"), std::string::npos) << over.error();
+  c.set_max_edges(3);
+  const auto within = build_traffic_graph({1, 2, 3}, {{0, 0}, {1, 0}, {2, 0}}, c);
+  ASSERT_TRUE(within);
+  EXPECT_EQ(within->edges.size(), 3u);
 }
 
 TEST(TrafficGraph, RejectsMismatchedInput) {
