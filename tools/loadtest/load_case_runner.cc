@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/stamp.h"
 #include "core/wall_clock.h"
 #include "dds/status_publisher.h"
 #include "floor_probe.h"
@@ -37,6 +38,17 @@ struct LoadCaseRunner::Arrivals {
 namespace {
 
 const std::vector<std::string> kServices = {"graph", "trajectory", "spectral", "behavior"};
+
+constexpr auto kPollPeriod = 100ms;      // a case's progress and its processes' /proc, while it runs
+constexpr auto kDrainPoll = 50ms;        // whether the outputs are in, or the endpoints gone
+constexpr auto kStatusPeriod = 1200ms;   // rc/status's period (1 s) and a margin
+constexpr double kScoredTail_s = 0.5;    // the replay runs this long past the scored window
+constexpr double kCaseOverhead_s = 8.0;  // a case's start, drain and stop, for the time-left estimate
+constexpr auto kReplayStop = 2s;         // for roadcast-replay to stop on SIGTERM
+constexpr auto kServiceStop = 3s;        // for a service to stop on SIGTERM
+constexpr auto kEndpointsGone = 5s;      // for the stopped services' endpoints to be unmatched
+constexpr auto kServicesUp = 30s;        // for the services started to match and report
+constexpr auto kRunningStatuses = 3s;    // for running services' transient-local statuses to arrive
 
 // "host:pid" (the services' default instance name) -> pid; -1 otherwise.
 pid_t pid_of_instance(const std::string& instance) {
@@ -142,7 +154,7 @@ std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCa
   if (env_.use_running) {
     // Their statuses are transient local: wait a moment for every running service's to arrive.
     std::map<std::string, int> seen;
-    const auto end = std::chrono::steady_clock::now() + 3s;
+    const auto end = std::chrono::steady_clock::now() + kRunningStatuses;
     while (std::chrono::steady_clock::now() < end && (seen.size() < kServices.size())) {
       seen.clear();
       out.clear();
@@ -151,7 +163,7 @@ std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCa
         const int k = ++seen[s.service()];
         out.push_back({k == 1 ? s.service() : fmt::format("{}#{}", s.service(), k), pid, nullptr});
       }
-      std::this_thread::sleep_for(100ms);
+      std::this_thread::sleep_for(kPollPeriod);
     }
     if (seen.size() < kServices.size()) note = fmt::format("{} of the {} services report on rc/status", seen.size(), kServices.size());
     return out;
@@ -177,7 +189,7 @@ std::vector<LoadCaseRunner::Process> LoadCaseRunner::start_services(const LoadCa
 }
 
 bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t processes, std::string& note) {
-  const auto end = std::chrono::steady_clock::now() + 30s;
+  const auto end = std::chrono::steady_clock::now() + kServicesUp;
   while (std::chrono::steady_clock::now() < end && !runtime::stop_requested()) {
     std::size_t reporting = 0;
     for (const auto& [pid, s] : statuses()) reporting += pid >= 0 && s.state() != ::roadcast_msgs::msg::ServiceStatus_Constants::STOPPING;
@@ -185,9 +197,9 @@ bool LoadCaseRunner::wait_for_services(unsigned trajectory_workers, std::size_t 
         behavior_->matched() >= 1 && reporting >= processes) {
       return true;
     }
-    std::this_thread::sleep_for(50ms);
+    std::this_thread::sleep_for(kDrainPoll);
   }
-  note = "the services did not all come up within 30 s";
+  note = fmt::format("the services did not all come up within {} s", kServicesUp.count());
   return false;
 }
 
@@ -264,126 +276,151 @@ std::vector<report::FloorHop> LoadCaseRunner::measure_floor(const report::LoadCa
 }
 
 report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index, std::size_t total, util::ProgressBar& progress) {
-  const config::LoadTestConfig& c = env_.config;
   report::LoadCase out;
   out.set_name(spec.name);
   out.set_scene(spec.synthetic ? "synthetic" : spec.path);
   out.set_rate_hz(spec.rate_hz);
   out.set_trajectory_workers(spec.trajectory_workers);
   out.set_secured(spec.secured);
-  auto arrivals = std::make_shared<Arrivals>();
-  arrivals->prefix = fmt::format("loadtest{:02}-", index + 1);
   const bool from_stamp = spec.rate_hz == kSceneRateHz;
   out.set_latency_from(from_stamp ? "source stamp" : "input arrival");
+  CaseRun run = begin_case(spec, index, out);
+  if (run.completed) {
+    replay_and_watch(run, spec, index, total, progress);
+    drain(*run.arrivals);
+  }
+  score_topics(run, from_stamp, index, out);
+  score_services(run, out);
+  end_case(run);
+  out.set_completed(run.completed);
+  out.set_note(run.note);
+  if (from_stamp && out.topics_size() > 0) {
+    for (const report::FloorHop& f : measure_floor(out, index)) *out.add_floor() = f;
+  }
+  return out;
+}
+
+LoadCaseRunner::CaseRun LoadCaseRunner::begin_case(const LoadCaseSpec& spec, std::size_t index, report::LoadCase& out) {
+  CaseRun run;
+  run.arrivals = std::make_shared<Arrivals>();
+  run.arrivals->prefix = fmt::format("loadtest{:02}-", index + 1);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    current_ = arrivals;
+    current_ = run.arrivals;
     if (!env_.use_running) status_.clear();
   }
-  std::string note;
-  std::vector<Process> processes = start_services(spec, index, note);
+  run.processes = start_services(spec, index, run.note);
   // Running services are taken as they are: as many trajectory workers as report.
-  unsigned workers = spec.trajectory_workers;
+  run.workers = spec.trajectory_workers;
   if (env_.use_running) {
-    workers = static_cast<unsigned>(
-        std::count_if(processes.begin(), processes.end(), [](const Process& p) { return p.name.rfind("roadcast-trajectory", 0) == 0; }));
-    out.set_trajectory_workers(workers);
+    run.workers = static_cast<unsigned>(std::count_if(run.processes.begin(), run.processes.end(),
+                                                      [](const Process& p) { return p.name.rfind("roadcast-trajectory", 0) == 0; }));
+    out.set_trajectory_workers(run.workers);
   }
-  const bool up = workers > 0 && wait_for_services(workers, processes.size(), note);
+  run.completed = run.workers > 0 && wait_for_services(run.workers, run.processes.size(), run.note);
+  return run;
+}
+
+void LoadCaseRunner::replay_and_watch(CaseRun& run, const LoadCaseSpec& spec, std::size_t index, std::size_t total,
+                                      util::ProgressBar& progress) {
+  const config::LoadTestConfig& c = env_.config;
+  const Arrivals& arrivals = *run.arrivals;
   const auto case_start = std::chrono::steady_clock::now();
   const double scored_s = c.warmup_s() + spec.duration_s;
-  struct UsageAt {
-    ProcessUsage usage;
-    std::int64_t at_ns;
+  run.replay = std::make_unique<util::ChildProcess>(env_.replay_path, replay_args(spec, run.workers, arrivals.prefix),
+                                                    fmt::format("{}/case{:02}-replay.log", env_.log_dir, index + 1), true);
+  run.processes.push_back({"roadcast-replay", run.replay->pid(), nullptr});
+  auto snapshot = [&](std::map<pid_t, UsageAt>& into) {
+    for (const Process& p : run.processes) {
+      if (auto u = read_process_usage(p.pid)) into[p.pid] = {*u, core::wall_clock_ns()};
+    }
   };
-  std::map<pid_t, UsageAt> at_warm, at_end;  // at_end: the last reading while it was alive
   bool warm = false;
-  bool completed = up;
-  std::unique_ptr<util::ChildProcess> replay;
-  if (up) {
-    replay = std::make_unique<util::ChildProcess>(env_.replay_path, replay_args(spec, workers, arrivals->prefix),
-                                                  fmt::format("{}/case{:02}-replay.log", env_.log_dir, index + 1), true);
-    processes.push_back({"roadcast-replay", replay->pid(), nullptr});
-    auto snapshot = [&](std::map<pid_t, UsageAt>& into) {
-      for (const Process& p : processes) {
-        if (auto u = read_process_usage(p.pid)) into[p.pid] = {*u, core::wall_clock_ns()};
-      }
-    };
-    while (!runtime::stop_requested()) {
-      std::this_thread::sleep_for(100ms);
-      const std::int64_t first = arrivals->first_received_ns.load();
-      const double since_first = first > 0 ? seconds_between(first, core::wall_clock_ns()) : 0.0;
-      if (!warm && first > 0 && since_first >= c.warmup_s()) {
-        snapshot(at_warm);
-        warm = true;
-      }
-      if (warm) snapshot(at_end);
-      const bool replay_done = !replay->running();
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - case_start).count();
-      if (replay_done || (first > 0 && since_first >= scored_s + 0.5) || elapsed > c.case_timeout_s()) {
-        if (warm) snapshot(at_end);
-        if (!replay_done) replay->stop(2s);
-        if (replay_done && replay->wait(0ms).value_or(0) != 0) {
-          completed = false;
-          note = fmt::format("roadcast-replay exited with {}", *replay->wait(0ms));
-        }
-        if (elapsed > c.case_timeout_s()) {
-          completed = false;
-          note = fmt::format("stopped at the case timeout ({:g} s)", c.case_timeout_s());
-        }
-        break;
-      }
-      const auto last = arrivals->agents.last();
-      progress.update(static_cast<double>(index) + std::min(since_first / scored_s, 1.0), static_cast<double>(total),
-                      fmt::format("case {}/{} {}: {} frames sent", index + 1, total, spec.name, last ? *last + 1 : 0),
-                      (static_cast<double>(total - index) - std::min(since_first / scored_s, 1.0)) * (scored_s + 8));
+  while (!runtime::stop_requested()) {
+    std::this_thread::sleep_for(kPollPeriod);
+    const std::int64_t first = arrivals.first_received_ns.load();
+    const double since_first = first > 0 ? seconds_between(first, core::wall_clock_ns()) : 0.0;
+    if (!warm && first > 0 && since_first >= c.warmup_s()) {
+      snapshot(run.at_warm);
+      warm = true;
     }
-    // Outputs still in flight: until every stage has the last frame whole, or drain_s.
-    const auto drain_end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(c.drain_s() * 1000));
-    while (std::chrono::steady_clock::now() < drain_end) {
-      const auto last = arrivals->agents.last();
-      bool all = last.has_value();
-      for (const FrameArrivals* f : arrivals->outputs()) all = all && f->whole(*last);
-      if (all) break;
-      std::this_thread::sleep_for(50ms);
+    if (warm) snapshot(run.at_end);
+    const bool replay_done = !run.replay->running();
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - case_start).count();
+    if (replay_done || (first > 0 && since_first >= scored_s + kScoredTail_s) || elapsed_s > c.case_timeout_s()) {
+      if (warm) snapshot(run.at_end);
+      if (!replay_done) run.replay->stop(kReplayStop);
+      if (replay_done && run.replay->wait(0ms).value_or(0) != 0) {
+        run.completed = false;
+        run.note = fmt::format("roadcast-replay exited with {}", *run.replay->wait(0ms));
+      }
+      if (elapsed_s > c.case_timeout_s()) {
+        run.completed = false;
+        run.note = fmt::format("stopped at the case timeout ({:g} s)", c.case_timeout_s());
+      }
+      return;
     }
-    std::this_thread::sleep_for(c.drain_s() > 1.2 ? 1200ms : 0ms);  // one status period more, so counters are current
+    const double done = std::min(since_first / scored_s, 1.0);
+    const auto last = arrivals.agents.last();
+    progress.update(static_cast<double>(index) + done, static_cast<double>(total),
+                    fmt::format("case {}/{} {}: {} frames sent", index + 1, total, spec.name, last ? *last + 1 : 0),
+                    (static_cast<double>(total - index) - done) * (scored_s + kCaseOverhead_s));
   }
+}
 
-  // Score the window: the source frames received from the end of the warm-up to the last one.
-  const std::int64_t first_received = arrivals->first_received_ns.load();
-  const auto first = arrivals->agents.first_received_from(first_received + static_cast<std::int64_t>(c.warmup_s() * 1e9));
-  const auto last = arrivals->agents.last();
+void LoadCaseRunner::drain(const Arrivals& arrivals) const {
+  // Outputs still in flight: until every stage has the last frame whole, or drain_s.
+  const double drain_s = env_.config.drain_s();
+  const auto drain_end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(drain_s * 1000));
+  while (std::chrono::steady_clock::now() < drain_end) {
+    const auto last = arrivals.agents.last();
+    bool all = last.has_value();
+    for (const FrameArrivals* f : arrivals.outputs()) all = all && f->whole(*last);
+    if (all) break;
+    std::this_thread::sleep_for(kDrainPoll);
+  }
+  // One status period more, so that the services' counters include the last frames.
+  if (std::chrono::duration<double>(kStatusPeriod).count() < drain_s) std::this_thread::sleep_for(kStatusPeriod);
+}
+
+void LoadCaseRunner::score_topics(CaseRun& run, bool from_stamp, std::size_t index, report::LoadCase& out) const {
+  // The scored window: the source frames received from the end of the warm-up to the last one.
+  const Arrivals& arrivals = *run.arrivals;
+  const std::int64_t first_received = arrivals.first_received_ns.load();
+  const auto first = arrivals.agents.first_received_from(first_received + core::seconds_to_ns(env_.config.warmup_s()));
+  const auto last = arrivals.agents.last();
   if (first_received > 0 && first && last && *last > *first) {
-    const double span_s = seconds_between(*arrivals->agents.received_of(*first), *arrivals->agents.received_of(*last));
+    const double span_s = seconds_between(*arrivals.agents.received_of(*first), *arrivals.agents.received_of(*last));
     // One frame period more than first-to-last, so that a perfect run shows the rate it was sent at.
     const double window_s = span_s * static_cast<double>(*last - *first + 1) / static_cast<double>(*last - *first);
     out.set_frames_sent(*last + 1);
     out.set_send_rate_hz(static_cast<double>(*last - *first + 1) / window_s);
-    report::TopicLoad& input = *out.add_topics() = arrivals->agents.score(*first, *last, window_s);
+    report::TopicLoad& input = *out.add_topics() = arrivals.agents.score(*first, *last, window_s);
     if (!from_stamp) input.clear_latency();  // recorded stamps: the input's own latency is unknown
-    for (const FrameArrivals* f : arrivals->outputs()) {
-      *out.add_topics() = f->score(*first, *last, window_s, from_stamp ? nullptr : &arrivals->agents);
+    for (const FrameArrivals* f : arrivals.outputs()) {
+      *out.add_topics() = f->score(*first, *last, window_s, from_stamp ? nullptr : &arrivals.agents);
     }
     const std::string timeline = fmt::format("{}/case{:02}-frames.csv", env_.log_dir, index + 1);
-    std::ofstream(timeline) << frame_timeline_csv(arrivals->topics(), *first, *last);
-    if (arrivals->trajectory.duplicates() > 0) {
-      note += fmt::format(" {} trajectory parts arrived twice.", arrivals->trajectory.duplicates());
+    std::ofstream(timeline) << frame_timeline_csv(arrivals.topics(), *first, *last);
+    if (arrivals.trajectory.duplicates() > 0) {
+      run.note += fmt::format(" {} trajectory parts arrived twice.", arrivals.trajectory.duplicates());
     }
-  } else if (up) {
-    completed = false;
-    if (note.empty()) note = "too few frames arrived to score";
+  } else if (run.completed) {
+    run.completed = false;
+    if (run.note.empty()) run.note = "too few frames arrived to score";
   }
-  const std::uint64_t frames_seen = arrivals->frames_seen.load();
-  if (frames_seen > 0) out.set_agents_mean(static_cast<double>(arrivals->agents_seen.load()) / static_cast<double>(frames_seen));
-  out.set_agents_max(static_cast<std::uint32_t>(arrivals->agents_max.load()));
+  const std::uint64_t frames_seen = arrivals.frames_seen.load();
+  if (frames_seen > 0) out.set_agents_mean(static_cast<double>(arrivals.agents_seen.load()) / static_cast<double>(frames_seen));
+  out.set_agents_max(static_cast<std::uint32_t>(arrivals.agents_max.load()));
+}
 
+void LoadCaseRunner::score_services(const CaseRun& run, report::LoadCase& out) const {
   const auto status = statuses();
-  for (const Process& p : processes) {
+  for (const Process& p : run.processes) {
     report::ServiceLoad& s = *out.add_services();
     s.set_service(p.name);
-    const auto w = at_warm.find(p.pid), e = at_end.find(p.pid);
-    if (w != at_warm.end() && e != at_end.end() && e->second.at_ns > w->second.at_ns) {
+    const auto w = run.at_warm.find(p.pid), e = run.at_end.find(p.pid);
+    if (w != run.at_warm.end() && e != run.at_end.end() && e->second.at_ns > w->second.at_ns) {
       const double window_s = seconds_between(w->second.at_ns, e->second.at_ns);
       s.set_cpu_percent(100.0 * (e->second.usage.cpu_s - w->second.usage.cpu_s) / window_s);
       s.set_peak_rss_mb(e->second.usage.peak_rss_mb);
@@ -401,32 +438,27 @@ report::LoadCase LoadCaseRunner::run(const LoadCaseSpec& spec, std::size_t index
     s.set_processing_p50_ms(st->second.processing_p50_us() * 1e-3);
     s.set_processing_p99_ms(st->second.processing_p99_us() * 1e-3);
   }
+}
 
+void LoadCaseRunner::end_case(CaseRun& run) {
   // Stop what this case started; wait until their endpoints are gone before the next case looks.
-  if (replay) replay->stop(2s);
-  for (Process& p : processes) {
+  if (run.replay) run.replay->stop(kReplayStop);
+  for (Process& p : run.processes) {
     if (p.child) {
-      const int code = p.child->stop(3s);
-      if (code != 0) note += fmt::format(" {} exited with {}.", p.name, code);
+      const int code = p.child->stop(kServiceStop);
+      if (code != 0) run.note += fmt::format(" {} exited with {}.", p.name, code);
     }
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     current_.reset();
   }
-  if (!env_.use_running) {
-    const auto end = std::chrono::steady_clock::now() + 5s;
-    while (std::chrono::steady_clock::now() < end &&
-           trajectory_->matched() + graph_->matched() + spectrum_->matched() + behavior_->matched() > 0) {
-      std::this_thread::sleep_for(50ms);
-    }
+  if (env_.use_running) return;
+  const auto end = std::chrono::steady_clock::now() + kEndpointsGone;
+  while (std::chrono::steady_clock::now() < end &&
+         trajectory_->matched() + graph_->matched() + spectrum_->matched() + behavior_->matched() > 0) {
+    std::this_thread::sleep_for(kDrainPoll);
   }
-  out.set_completed(completed);
-  out.set_note(note);
-  if (spec.rate_hz == kSceneRateHz && out.topics_size() > 0) {
-    for (const report::FloorHop& f : measure_floor(out, index)) *out.add_floor() = f;
-  }
-  return out;
 }
 
 }  // namespace roadcast::loadtest

@@ -15,6 +15,7 @@
 #include "dds/program_options.h"
 #include "loadtest/frame_arrivals.h"
 #include "loadtest/load_matrix.h"
+#include "loadtest/process_usage.h"
 #include "loadtest_config.pb.h"
 #include "loadtest_report.pb.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
@@ -54,6 +55,29 @@ class LoadCaseRunner {
     pid_t pid;
     std::unique_ptr<util::ChildProcess> child;  // null when it was already running
   };
+
+  struct UsageAt {
+    ProcessUsage usage;
+    std::int64_t at_ns = 0;
+  };
+  // One case as it runs: what it started, what it read of them, and how it went.
+  struct CaseRun {
+    std::shared_ptr<Arrivals> arrivals;
+    std::vector<Process> processes;
+    std::unique_ptr<util::ChildProcess> replay;
+    unsigned workers = 0;                      // trajectory processes
+    std::map<pid_t, UsageAt> at_warm, at_end;  // at_end: the last reading while it was alive
+    bool completed = false;                    // up, replayed and scored
+    std::string note;                          // why not, and anything odd
+  };
+
+  // The steps of run(), in order.
+  CaseRun begin_case(const LoadCaseSpec& spec, std::size_t index, report::LoadCase& out);
+  void replay_and_watch(CaseRun& run, const LoadCaseSpec& spec, std::size_t index, std::size_t total, util::ProgressBar& progress);
+  void drain(const Arrivals& arrivals) const;
+  void score_topics(CaseRun& run, bool from_stamp, std::size_t index, report::LoadCase& out) const;
+  void score_services(const CaseRun& run, report::LoadCase& out) const;
+  void end_case(CaseRun& run);
 
   std::vector<Process> start_services(const LoadCaseSpec& spec, std::size_t index, std::string& note);
   bool wait_for_services(unsigned trajectory_workers, std::size_t processes, std::string& note);
