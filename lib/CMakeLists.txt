@@ -55,7 +55,8 @@ roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto Eigen3::
 # trains them (samples, tasks, the trainer, calibration, cluster targets) is roadcast_train, and the
 # dataset readers and the simulator roadcast_data: neither is linked into a service.
 roadcast_module(inference roadcast_nn roadcast_forecast roadcast_behavior roadcast_runtime fmt::fmt)
-# roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects.
+# roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects;
+# Autoware's tracked objects as frames.
 roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
 # roadcast-view's frames and scenes (Foxglove's SceneUpdate as JSON).
 roadcast_module(view roadcast_core roadcast_util roadcast_forecast roadcast_behavior nlohmann_json::nlohmann_json fmt::fmt)
@@ -91,7 +92,7 @@ roadcast_module_part(steps trajectory SOURCES trajectory_conversion.cc trajector
 roadcast_module_part(steps spectral SOURCES spectrum_conversion.cc spectral_step.cc LINKS roadcast_forecast roadcast_runtime roadcast_idl)
 roadcast_module_part(steps behavior SOURCES behavior_conversion.cc theta_rule_step.cc learned_behavior_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_spectral roadcast_inference roadcast_runtime)
-roadcast_module_part(steps autoware SOURCES predicted_objects_message.cc autoware_step.cc
+roadcast_module_part(steps autoware SOURCES predicted_objects_message.cc tracked_objects_message.cc autoware_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_autoware roadcast_runtime)
 roadcast_module_part(steps view SOURCES view_conversion.cc view_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_view roadcast_behavior roadcast_runtime)

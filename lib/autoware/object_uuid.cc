@@ -2,12 +2,22 @@
 
 namespace roadcast::autoware {
 
-std::array<std::uint8_t, 16> object_uuid(std::string_view source_id, core::AgentId agent_id) {
+namespace {
+
+template <typename Bytes>
+std::uint64_t fnv1a(const Bytes& bytes) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a offset basis and prime
-  for (const char c : source_id) {
-    hash ^= static_cast<std::uint8_t>(c);
+  for (const auto b : bytes) {
+    hash ^= static_cast<std::uint8_t>(b);
     hash *= 0x100000001b3ULL;
   }
+  return hash;
+}
+
+}  // namespace
+
+std::array<std::uint8_t, 16> object_uuid(std::string_view source_id, core::AgentId agent_id) {
+  const std::uint64_t hash = fnv1a(source_id);
   std::array<std::uint8_t, 16> uuid{};
   for (int i = 0; i < 8; ++i) {
     uuid[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(hash >> (56 - 8 * i));
@@ -15,5 +25,7 @@ std::array<std::uint8_t, 16> object_uuid(std::string_view source_id, core::Agent
   }
   return uuid;
 }
+
+core::AgentId agent_id_of(const std::array<std::uint8_t, 16>& uuid) { return fnv1a(uuid); }
 
 }  // namespace roadcast::autoware

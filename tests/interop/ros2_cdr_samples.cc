@@ -1,7 +1,8 @@
 // Writes one sample of every RoadCast topic type, serialized exactly as its writer puts it on the
 // wire (CDR with its encapsulation header), into DIR/<Type>.cdr, for ros2_decode.js to read with
 // ROS 2's own decoders against ros2/roadcast_msgs; and roadcast-autoware's PredictedObjects, made
-// by the adapter's own conversion, against the Autoware and ROS 2 definitions of ros2/interfaces.
+// by the adapter's own conversion, and a TrackedObjects as Autoware's tracker sends it (what
+// RoadCast reads), against the Autoware and ROS 2 definitions of ros2/interfaces.
 // Every field holds a value of its own, so a field read from the wrong place shows.
 // Usage: ros2_cdr_samples DIR
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../unit/tracked_objects_sample.h"
 #include "dds/cdr_bytes.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
@@ -203,12 +205,14 @@ int main(int argc, char** argv) {
   p.stamp_ns(15);
   p.sequence_number(16);
   p.payload({1, 2, 3, 250});
-  const bool ok = write<msg::AgentFramePubSubType>(dir, "AgentFrame", a) && write<msg::TrafficGraphPubSubType>(dir, "TrafficGraph", g) &&
-                  write<msg::SpectrumForecastPubSubType>(dir, "SpectrumForecast", s) &&
-                  write<msg::TrajectoryForecastPubSubType>(dir, "TrajectoryForecast", t) &&
-                  write<msg::BehaviorForecastPubSubType>(dir, "BehaviorForecast", b) &&
-                  write<msg::ServiceStatusPubSubType>(dir, "ServiceStatus", st) && write<msg::LoadProbePubSubType>(dir, "LoadProbe", p) &&
-                  write<::autoware_perception_msgs::msg::PredictedObjectsPubSubType>(dir, "PredictedObjects", predicted_objects());
+  const bool ok =
+      write<msg::AgentFramePubSubType>(dir, "AgentFrame", a) && write<msg::TrafficGraphPubSubType>(dir, "TrafficGraph", g) &&
+      write<msg::SpectrumForecastPubSubType>(dir, "SpectrumForecast", s) &&
+      write<msg::TrajectoryForecastPubSubType>(dir, "TrajectoryForecast", t) &&
+      write<msg::BehaviorForecastPubSubType>(dir, "BehaviorForecast", b) && write<msg::ServiceStatusPubSubType>(dir, "ServiceStatus", st) &&
+      write<msg::LoadProbePubSubType>(dir, "LoadProbe", p) &&
+      write<::autoware_perception_msgs::msg::PredictedObjectsPubSubType>(dir, "PredictedObjects", predicted_objects()) &&
+      write<::autoware_perception_msgs::msg::TrackedObjectsPubSubType>(dir, "TrackedObjects", roadcast::testing::tracked_objects_sample());
   if (!ok) std::fprintf(stderr, "a sample could not be serialized or written into %s\n", dir.c_str());
   return ok ? 0 : 1;
 }

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # ROS 2's own decoders from npm (tests/node/ros2_decode.js) read a sample of every RoadCast topic
 # type, serialized as RoadCast's writers serialize it (ros2_cdr_samples), by the message package's
-# .msg files, and roadcast-autoware's PredictedObjects by Autoware's and ROS 2's definitions
-# (ros2/interfaces): each decodes to its end, writes back to the same bytes, and holds the values
+# .msg files, and roadcast-autoware's PredictedObjects and the TrackedObjects RoadCast reads by
+# Autoware's and ROS 2's definitions (ros2/interfaces): each decodes to its end, writes back to the same bytes, and holds the values
 # written.
 set -u
 root=$1 samples=$2
@@ -18,7 +18,7 @@ out=$(node "$node_dir/ros2_decode.js" "$work" "$root/ros2/roadcast_msgs/msg" "$r
 rc=$?
 echo "$out" | cut -c1-240
 [ $rc -eq 0 ] || { echo "a sample did not decode, or did not write back to its own bytes"; exit 1; }
-[ "$(echo "$out" | grep -c '"same":true')" -eq 8 ] || { echo "not every topic type was read"; exit 1; }
+[ "$(echo "$out" | grep -c '"same":true')" -eq 9 ] || { echo "not every topic type was read"; exit 1; }
 fail=0
 check() { echo "$out" | grep "\"type\":\"$1\"" | grep -qF "$2" || { echo "$1 decoded without $2"; fail=1; }; }
 check AgentFrame '"source_id":"ros2-check","stamp_ns":"1700000000123456789","sequence_number":"42"'
@@ -39,4 +39,10 @@ check PredictedObjects '"covariance":[900,0,0,0,0,0,0,400,0'
 check PredictedObjects '"time_step":{"sec":0,"nanosec":100000000},"confidence":0.25}'
 check PredictedObjects '"shape":{"type":0,"footprint":{"points":[]},"dimensions":{"x":9.5,"y":2.5,"z":3.5}}'
 check PredictedObjects '"label":7'
+check TrackedObjects '"header":{"stamp":{"sec":1700000001,"nanosec":250000000},"frame_id":"map"}'
+check TrackedObjects '"existence_probability":0.625,"classification":[{"label":3,"probability":0.75}]'
+check TrackedObjects '"twist":{"linear":{"x":6.5,"y":0.25,"z":0}'
+check TrackedObjects '"accel":{"linear":{"x":-0.5,"y":0,"z":0}'
+check TrackedObjects '"orientation_availability":1,"is_stationary":true'
+check TrackedObjects '"shape":{"type":2,"footprint":{"points":[{"x":2.25,"y":-1,"z":0}]},"dimensions":{"x":0,"y":0,"z":3.25}}'
 exit $fail

@@ -10,7 +10,9 @@
 #include "steps/agent_frame_conversion.h"
 #include "steps/predicted_objects_message.h"
 #include "steps/spectrum_conversion.h"
+#include "steps/tracked_objects_message.h"
 #include "steps/trajectory_conversion.h"
+#include "tracked_objects_sample.h"
 
 namespace roadcast::steps {
 namespace {
@@ -148,5 +150,36 @@ TEST(DdsConversion, AForecastPartThatDoesNotConvertIsRefusedWithAReason) {
   ASSERT_TRUE(part);
   EXPECT_EQ(part->agents.at(0).modes.at(0).steps[1].mean_x_m, 2.0);
 }
+TEST(DdsConversion, TrackedObjectsArriveFieldForField) {
+  namespace ap = ::autoware_perception_msgs::msg;
+  const autoware::TrackedObjects t = to_tracked_objects(testing::tracked_objects_sample());
+  EXPECT_EQ(t.stamp_ns, 1'700'000'001'250'000'000);
+  EXPECT_EQ(t.frame_id, "map");
+  ASSERT_EQ(t.objects.size(), 2u);
+  const autoware::TrackedObject& got = t.objects[1];
+  EXPECT_EQ(got.uuid[0], 116);
+  EXPECT_EQ(got.uuid[15], 131);
+  EXPECT_FLOAT_EQ(got.existence_probability, 0.625F);
+  ASSERT_EQ(got.classification.size(), 1u);
+  EXPECT_EQ(got.classification[0].label, ap::ObjectClassification_Constants::BUS);
+  EXPECT_FLOAT_EQ(got.classification[0].probability, 0.75F);
+  EXPECT_DOUBLE_EQ(got.x_m, 31.5);
+  EXPECT_DOUBLE_EQ(got.y_m, -8.25);
+  EXPECT_DOUBLE_EQ(got.orientation_xyzw[2], 0.5);
+  EXPECT_DOUBLE_EQ(got.orientation_xyzw[3], 0.8660254037844386);
+  EXPECT_DOUBLE_EQ(got.pose_covariance[0], 0.04);
+  EXPECT_DOUBLE_EQ(got.longitudinal_mps, 6.5);
+  EXPECT_DOUBLE_EQ(got.lateral_mps, 0.25);
+  EXPECT_DOUBLE_EQ(got.twist_covariance[7], 0.09);
+  EXPECT_EQ(got.orientation_availability, ap::TrackedObjectKinematics_Constants::SIGN_UNKNOWN);
+  EXPECT_TRUE(got.is_stationary);
+  EXPECT_FALSE(t.objects[0].is_stationary);
+  EXPECT_EQ(got.shape.type, autoware::ObjectShape::kPolygon);
+  ASSERT_EQ(got.shape.footprint_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(got.shape.footprint_m[0][0], 2.25);
+  EXPECT_DOUBLE_EQ(got.shape.footprint_m[0][1], -1.0);
+  EXPECT_DOUBLE_EQ(got.shape.z_m, 3.25);
+}
+
 }  // namespace
 }  // namespace roadcast::steps

@@ -284,7 +284,7 @@ TEST(Ros2msgSchema, TheTypeFirstThenEveryTypeItUsesOnceEachAfterItsDelimiter) {
 
 TEST(Ros2msgSchema, EveryTopicTypeOfTheMessagePackageResolves) {
   const auto& defs = schemas::ros2_message_definitions();
-  EXPECT_EQ(defs.size(), 14u + 21u);  // roadcast_msgs, and ros2/interfaces for PredictedObjects
+  EXPECT_EQ(defs.size(), 14u + 24u);  // roadcast_msgs, and ros2/interfaces for PredictedObjects and TrackedObjects
   const std::string forecast = ros2msg_schema("roadcast_msgs/msg/TrajectoryForecast", defs);
   EXPECT_NE(forecast.find("MSG: roadcast_msgs/AgentTrajectory\n"), std::string::npos);
   EXPECT_NE(forecast.find("MSG: roadcast_msgs/TrajectoryMode\n"), std::string::npos);
