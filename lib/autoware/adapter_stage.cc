@@ -71,6 +71,9 @@ void AdapterStage::publish(std::optional<JoinedFrame> joined, Result& r) {
   if (const std::uint64_t cut = counts.modes_beyond_bound + counts.paths_cut; cut > 0) {
     events_(core::ServiceEvent::kForecastCut, joined->source_id, cut);
   }
+  if (counts.paths_constant_velocity > 0) {
+    events_(core::ServiceEvent::kPathConstantVelocity, joined->source_id, counts.paths_constant_velocity);
+  }
 }
 
 AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core::Frame frame) {

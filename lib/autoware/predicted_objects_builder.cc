@@ -28,7 +28,8 @@ PredictedObjectsBuilder::PredictedObjectsBuilder(const config::AutowareAdapterCo
       max_abs_coordinate_m_(config.validation().max_abs_coordinate_m()),
       min_heading_step_m_(config.min_heading_step_m()),
       unmeasured_speed_variance_(config.unmeasured_speed_sigma_mps() * config.unmeasured_speed_sigma_mps()),
-      existence_probability_(config.existence_probability()) {}
+      existence_probability_(config.existence_probability()),
+      constant_velocity_horizon_s_(config.constant_velocity_horizon_s()) {}
 
 double PredictedObjectsBuilder::height_of(core::AgentClass cls) const {
   const auto& h = height_;
@@ -94,6 +95,22 @@ void PredictedObjectsBuilder::add_path(const forecast::TrajectoryMode& mode, std
   }
 }
 
+void PredictedObjectsBuilder::add_constant_velocity_path(const core::Agent& agent, std::int64_t step_ns, PredictedObject& object) const {
+  PredictedPath& path = object.paths.emplace_back();
+  path.time_step_ns = step_ns;
+  path.confidence = 1.0F;
+  const double step_s = static_cast<double>(step_ns) * 1e-9;
+  const auto steps = static_cast<std::size_t>(std::llround(constant_velocity_horizon_s_ / step_s));
+  const std::size_t poses = std::min(steps + 1, kMaxPathPoses);
+  const double vx = agent.has_velocity ? agent.vx_mps : 0.0, vy = agent.has_velocity ? agent.vy_mps : 0.0;
+  path.poses.resize(poses, object.pose);
+  for (std::size_t i = 1; i < poses; ++i) {
+    const double t_s = static_cast<double>(i) * step_s;
+    path.poses[i].x_m = object.pose.x_m + vx * t_s;
+    path.poses[i].y_m = object.pose.y_m + vy * t_s;
+  }
+}
+
 void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts) const {
   out.stamp_ns = joined.frame.stamp_ns;
   out.objects.resize(joined.frame.agents.size());
@@ -139,6 +156,11 @@ void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects&
       }
       add_path(mode, joined.step_ns, o, counts);
     }
+  }
+  for (std::size_t i = 0; i < out.objects.size(); ++i) {
+    if (!out.objects[i].paths.empty()) continue;
+    add_constant_velocity_path(joined.frame.agents[i], joined.step_ns, out.objects[i]);
+    ++counts.paths_constant_velocity;
   }
 }
 

@@ -3,8 +3,10 @@
 // its pose (heading as yaw), its velocity in its own frame, a bounding box from its length and
 // width (height by class), and one PredictedPath per mode, most likely first: the agent's pose at
 // the frame's stamp, then the mode's mean position at each step, each pose turned to the path's
-// direction of travel, time_step the forecast's step, confidence the mode's probability. The
-// forecast's spread has no field in PredictedPath and is not carried (rc/trajectory_forecast has it).
+// direction of travel, time_step the forecast's step, confidence the mode's probability. An agent
+// without a forecast gets one constant-velocity path, as Autoware's prediction never leaves an
+// object without one. The forecast's spread has no field in PredictedPath and is not carried
+// (rc/trajectory_forecast has it).
 #pragma once
 
 #include <cstddef>
@@ -28,6 +30,7 @@ struct BuildCounts {
   std::uint64_t modes_not_finite = 0;         // a mode with a non-finite mean or probability: left out
   std::uint64_t modes_absurd = 0;             // a mode with a mean beyond validation.max_abs_coordinate_m: left out
   std::uint64_t modes_improbable = 0;         // a mode with a probability outside [0, 1]: left out
+  std::uint64_t paths_constant_velocity = 0;  // objects without a forecast, given a constant-velocity path
 };
 
 class PredictedObjectsBuilder {
@@ -39,6 +42,8 @@ class PredictedObjectsBuilder {
  private:
   double height_of(core::AgentClass cls) const;
   void add_path(const forecast::TrajectoryMode& mode, std::int64_t step_ns, PredictedObject& object, BuildCounts& counts) const;
+  // The one path of an object without a forecast: on at its velocity (standing when unmeasured).
+  void add_constant_velocity_path(const core::Agent& agent, std::int64_t step_ns, PredictedObject& object) const;
 
   // What it reads of the adapter's config, at construction.
   config::AutowareAdapterConfig::ClassHeights height_;
@@ -46,6 +51,7 @@ class PredictedObjectsBuilder {
   double min_heading_step_m_;
   double unmeasured_speed_variance_;  // (unmeasured_speed_sigma_mps)^2
   double existence_probability_;
+  double constant_velocity_horizon_s_;
 };
 
 ObjectLabel object_label(core::AgentClass cls);

@@ -23,8 +23,9 @@ enum class ServiceEvent : std::uint8_t {
   kForecastCut,               // roadcast-autoware: modes or steps beyond Autoware's bounds left out
   kCertificateExpiring,       // 1 while the identity's certificate expires within 30 days (checked at start)
   kSourceEvictedBudget,       // a least recently heard source let go: the service held more than SourceLimits.max_tracked_agents_total
+  kPathConstantVelocity,      // roadcast-autoware: an object without a forecast given a constant-velocity path
 };
-inline constexpr int kServiceEventCount = 11;
+inline constexpr int kServiceEventCount = 12;
 
 std::string_view service_event_name(ServiceEvent e);
 

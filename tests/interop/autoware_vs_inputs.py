@@ -14,6 +14,7 @@ import sys
 OBJECTS = "/perception/object_recognition/objects"
 LABELS = {0: 1, 1: 2, 2: 6, 3: 7, 4: 0}  # roadcast Agent class -> Autoware ObjectClassification label
 HEIGHTS = {0: 1.5, 1: 3.5, 2: 1.7, 3: 1.7, 4: 1.5}
+CONSTANT_VELOCITY_HORIZON_S = 3.0  # AutowareAdapterConfig.constant_velocity_horizon_s's default
 
 
 def f32(x):
@@ -72,6 +73,9 @@ def check(objects_msgs, frames, forecasts):
                 problems.append(f"{where}: shape {o['shape']}")
             want = modes.get(a["id"], [])[:10]
             paths = k["predicted_paths"]
+            if not want:
+                problems += constant_velocity_problems(where, paths, a, step_ns)
+                continue
             if len(paths) != len(want):
                 problems.append(f"{where}: {len(paths)} paths for {len(want)} modes")
                 continue
@@ -93,6 +97,24 @@ def check(objects_msgs, frames, forecasts):
                         problems.append(f"{where}: path pose {i} turned to {yaw(pts[i]['orientation'])}, its direction {heading}")
                         break
     return problems
+
+
+def constant_velocity_problems(where, paths, a, step_ns):
+    """An agent without a forecast has one path: on from its pose at its measured velocity (standing
+    when unmeasured), at the frame's step, over the default horizon, turned to its heading."""
+    if len(paths) != 1:
+        return [f"{where}: {len(paths)} paths for an agent without a forecast, not one constant-velocity path"]
+    p = paths[0]
+    step_s = step_ns * 1e-9
+    poses = min(round(CONSTANT_VELOCITY_HORIZON_S / step_s) + 1, 100)
+    if p["confidence"] != 1.0 or ns(p["time_step"]) != step_ns or len(p["path"]) != poses:
+        return [f"{where}: a constant-velocity path of {len(p['path'])} poses, confidence {p['confidence']}, step {p['time_step']}"]
+    vx, vy = (a["vx_mps"], a["vy_mps"]) if a["has_velocity"] else (0.0, 0.0)
+    for i, q in enumerate(p["path"]):
+        x, y = a["x_m"] + vx * (i * step_s), a["y_m"] + vy * (i * step_s)
+        if abs(q["position"]["x"] - x) > 1e-9 or abs(q["position"]["y"] - y) > 1e-9 or not angle_close(yaw(q["orientation"]), a["heading_rad"]):
+            return [f"{where}: constant-velocity pose {i} at {q['position']}, not ({x}, {y}) heading {a['heading_rad']}"]
+    return []
 
 
 FLOAT32_FIELDS = {"existence_probability", "probability", "confidence"}

@@ -239,9 +239,41 @@ TEST(PredictedObjectsBuilder, EachAgentAnObjectInAutowaresTerms) {
   EXPECT_EQ(w.paths[0].poses[10].yaw_rad(), 0.0);
   const PredictedObject& other = out.objects[2];
   EXPECT_EQ(other.label, ObjectLabel::kUnknown);
-  EXPECT_TRUE(other.paths.empty());  // no forecast: an object without paths
+  // No forecast: one path all the same, as Autoware gives every object one; standing, unmeasured.
+  ASSERT_EQ(other.paths.size(), 1u);
+  EXPECT_FLOAT_EQ(other.paths[0].confidence, 1.0F);
+  ASSERT_EQ(other.paths[0].poses.size(), 31u) << "constant_velocity_horizon_s, 3 s, at the forecast's step";
+  EXPECT_DOUBLE_EQ(other.paths[0].poses[30].x_m, 0.0);
+  EXPECT_EQ(counts.paths_constant_velocity, 1u);
   EXPECT_EQ(counts.forecasts_without_agent + counts.modes_beyond_bound + counts.paths_cut + counts.modes_not_finite + counts.modes_absurd,
             0u);
+}
+
+// An agent's first frame has no forecast yet (stream 1 needs two samples): its object still has a
+// path, on at its measured velocity, over the configured horizon.
+TEST(PredictedObjectsBuilder, AnAgentWithoutAForecastGetsAConstantVelocityPath) {
+  JoinedFrame j;
+  j.source_id = "s";
+  core::Agent moving = agent(1, 10, 20);
+  moving.has_velocity = true;
+  moving.vx_mps = 2.0;
+  moving.vy_mps = -1.0;
+  j.frame = frame(0, 0, {moving});
+  j.step_ns = 200 * kMs;
+  config::AutowareAdapterConfig c;
+  c.set_constant_velocity_horizon_s(2.0);
+  PredictedObjects out;
+  BuildCounts counts;
+  PredictedObjectsBuilder(c).build(j, out, counts);
+  ASSERT_EQ(out.objects.size(), 1u);
+  ASSERT_EQ(out.objects[0].paths.size(), 1u);
+  const PredictedPath& path = out.objects[0].paths[0];
+  EXPECT_EQ(path.time_step_ns, 200 * kMs);
+  ASSERT_EQ(path.poses.size(), 11u);  // now, then 10 steps of 0.2 s
+  EXPECT_DOUBLE_EQ(path.poses[0].x_m, 10.0);
+  EXPECT_NEAR(path.poses[10].x_m, 14.0, 1e-12);
+  EXPECT_NEAR(path.poses[10].y_m, 18.0, 1e-12);
+  EXPECT_EQ(counts.paths_constant_velocity, 1u);
 }
 
 TEST(PredictedObjectsBuilder, WhatAutowaresBoundsOrNonFiniteValuesLeaveOutIsCounted) {
