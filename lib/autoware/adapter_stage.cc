@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/stamp.h"
 #include "core/validation_limits.h"
 
 namespace roadcast::autoware {
@@ -10,8 +11,9 @@ AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::Se
     : limits_{config.sources().max_source_id_length(), config.validation().max_agents(), config.validation().max_abs_coordinate_m()},
       events_(std::move(events)),
       validator_(core::validation_limits(config.validation())),
-      join_(config.max_pending_frames(), config.sources().max_tracked_agents_total(), static_cast<std::int64_t>(config.max_wait_s() * 1e9),
-            std::move(clock)),
+      map_frame_(config.frame_id()),
+      join_(config.max_pending_frames(), config.sources().max_tracked_agents_total(), core::seconds_to_ns(config.max_wait_s()), clock),
+      tracker_(config.max_pending_frames(), core::seconds_to_ns(config.max_wait_s()), std::move(clock)),
       builder_(config) {}
 
 bool AdapterStage::source_id_refused(const std::string& source_id, core::ValidationResult& validation) const {
@@ -49,7 +51,7 @@ bool AdapterStage::stamp_refused(std::int64_t stamp_ns, core::ValidationResult& 
 void AdapterStage::publish(std::optional<JoinedFrame> joined, Result& r) {
   if (!joined) return;
   BuildCounts counts;
-  builder_.build(*joined, r.output.emplace(), counts);
+  builder_.build(*joined, r.output.emplace(), counts, tracker_.take(joined->source_id, joined->frame.stamp_ns));
   core::ValidationResult& validation = r.validation;
   if (counts.forecasts_without_agent > 0) {
     validation.rejections.push_back({core::RejectReason::kMalformedSample, std::nullopt,
@@ -115,7 +117,20 @@ AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part) {
   return r;
 }
 
+AdapterStage::Result AdapterStage::add_tracked(const std::string& source_id, const TrackedObjects& objects) {
+  Result r;
+  if (source_id_refused(source_id, r.validation)) return r;
+  const core::Expected<TrackedFrame> tracked = to_tracked_frame(objects, map_frame_, 0);
+  if (!tracked) {
+    r.validation.refuse(core::RejectReason::kMalformedSample, tracked.error());
+    return r;
+  }
+  tracker_.add(source_id, *tracked);
+  return r;
+}
+
 void AdapterStage::expire() {
+  tracker_.expire();
   join_.expire();
   report_given_up("");
 }

@@ -12,6 +12,8 @@
 #include "autoware/frame_join.h"
 #include "autoware/predicted_objects.h"
 #include "autoware/predicted_objects_builder.h"
+#include "autoware/tracked_objects.h"
+#include "autoware/tracker_identities.h"
 #include "autoware_adapter_config.pb.h"
 #include "core/frame_validator.h"
 #include "core/receiver_clock.h"
@@ -29,7 +31,11 @@ class AdapterStage {
   using Result = core::StageResult<PredictedObjects>;
   Result add_agents(const std::string& source_id, core::Frame frame);
   Result add_forecast(forecast::ForecastPart part);
-  // Gives up the frames that waited too long.
+  // Autoware's tracker's message of which `source_id`'s frame of the same stamp was made: its
+  // objects' UUIDs, classifications, shapes and existence probabilities go out with that frame's
+  // objects. Refused whole (malformed_sample) in another frame than the config's frame_id.
+  Result add_tracked(const std::string& source_id, const TrackedObjects& objects);
+  // Gives up the frames, and lets go of the tracker's messages, that waited too long.
   void expire();
   std::size_t pending_frames() const { return join_.pending(); }
   FrameJoin::Held held() const { return join_.held(); }
@@ -55,7 +61,9 @@ class AdapterStage {
   Limits limits_;
   core::ServiceEventSink events_;
   core::FrameValidator validator_;
+  std::string map_frame_;
   FrameJoin join_;
+  TrackerIdentities tracker_;
   PredictedObjectsBuilder builder_;
   std::uint64_t given_up_reported_ = 0;
 };

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace roadcast::autoware {
@@ -26,6 +27,20 @@ struct PlanarPose {
 };
 PlanarPose planar_pose(double x_m, double y_m, double yaw_rad);
 
+// autoware_perception_msgs/msg/ObjectClassification: any label code can arrive.
+struct Classification {
+  std::uint8_t label = 0;  // ObjectClassification's constants, UNKNOWN = 0 to UNDER_DRIVABLE = 11
+  float probability = 0.0F;
+};
+
+// autoware_perception_msgs/msg/Shape.
+struct ObjectShape {
+  enum Type : std::uint8_t { kBoundingBox = 0, kCylinder = 1, kPolygon = 2 };
+  std::uint8_t type = kBoundingBox;
+  std::vector<std::array<double, 2>> footprint_m;  // polygon points in the object's frame
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;          // box length, width, height; a cylinder's diameter, -, height
+};
+
 // Row-major 6 x 6 over (x, y, z, rotation about x, y, z), as geometry_msgs' *WithCovariance.
 using Covariance6 = std::array<double, 36>;
 
@@ -39,7 +54,7 @@ struct PredictedPath {
 
 struct PredictedObject {
   std::array<std::uint8_t, 16> uuid{};
-  ObjectLabel label = ObjectLabel::kUnknown;
+  std::vector<Classification> classification;  // RoadCast's class with probability 1, or the tracker's own
   float existence_probability = 1.0F;
   PlanarPose pose;
   Covariance6 pose_covariance{};
@@ -48,9 +63,7 @@ struct PredictedObject {
   double longitudinal_mps = 0.0;
   double lateral_mps = 0.0;
   Covariance6 twist_covariance{};
-  double length_m = 0.0;
-  double width_m = 0.0;
-  double height_m = 0.0;
+  ObjectShape shape;                 // a box of the agent's length and width, or the tracker's own
   std::vector<PredictedPath> paths;  // most likely first
 };
 

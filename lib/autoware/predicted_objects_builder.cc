@@ -111,7 +111,8 @@ void PredictedObjectsBuilder::add_constant_velocity_path(const core::Agent& agen
   }
 }
 
-void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts) const {
+void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts,
+                                    const TrackerIdentities::ByAgent& tracker) const {
   out.stamp_ns = joined.frame.stamp_ns;
   out.objects.resize(joined.frame.agents.size());
   std::unordered_map<core::AgentId, std::size_t> row_of;
@@ -122,7 +123,7 @@ void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects&
     row_of[a.id] = i;
     PredictedObject& o = out.objects[i];
     o.uuid = object_uuid(joined.source_id, a.id);
-    o.label = object_label(a.cls);
+    o.classification.assign(1, {static_cast<std::uint8_t>(object_label(a.cls)), 1.0F});
     o.existence_probability = existence_probability_;
     o.pose = planar_pose(a.x_m, a.y_m, a.heading_rad);
     o.pose_covariance.fill(0.0);
@@ -137,9 +138,13 @@ void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects&
       o.twist_covariance[0] = unknown_variance;      // (x, x)
       o.twist_covariance[6 + 1] = unknown_variance;  // (y, y)
     }
-    o.length_m = a.length_m;
-    o.width_m = a.width_m;
-    o.height_m = height_of(a.cls);
+    o.shape = {ObjectShape::kBoundingBox, {}, a.length_m, a.width_m, height_of(a.cls)};
+    if (const auto t = tracker.find(a.id); t != tracker.end()) {
+      o.uuid = t->second.uuid;
+      o.classification = t->second.classification;
+      o.shape = t->second.shape;
+      o.existence_probability = t->second.existence_probability;
+    }
     o.paths.clear();
   }
   for (const forecast::AgentForecast& f : joined.forecasts) {

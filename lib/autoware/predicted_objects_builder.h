@@ -14,6 +14,7 @@
 
 #include "autoware/frame_join.h"
 #include "autoware/predicted_objects.h"
+#include "autoware/tracker_identities.h"
 #include "autoware_adapter_config.pb.h"
 
 namespace roadcast::autoware {
@@ -36,8 +37,9 @@ struct BuildCounts {
 class PredictedObjectsBuilder {
  public:
   explicit PredictedObjectsBuilder(const config::AutowareAdapterConfig& config);
-  // Into `out`, reusing its storage.
-  void build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts) const;
+  // Into `out`, reusing its storage. An agent found in `tracker` carries the tracker's UUID,
+  // classification, shape and existence probability instead of RoadCast's.
+  void build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts, const TrackerIdentities::ByAgent& tracker = {}) const;
 
  private:
   double height_of(core::AgentClass cls) const;

@@ -13,20 +13,6 @@
 
 namespace roadcast::autoware {
 
-// autoware_perception_msgs/msg/ObjectClassification: any label code can arrive.
-struct Classification {
-  std::uint8_t label = 0;  // ObjectClassification's constants, UNKNOWN = 0 to UNDER_DRIVABLE = 11
-  float probability = 0.0F;
-};
-
-// autoware_perception_msgs/msg/Shape.
-struct ObjectShape {
-  enum Type : std::uint8_t { kBoundingBox = 0, kCylinder = 1, kPolygon = 2 };
-  std::uint8_t type = kBoundingBox;
-  std::vector<std::array<double, 2>> footprint_m;  // polygon points in the object's frame
-  double x_m = 0.0, y_m = 0.0, z_m = 0.0;          // box length, width, height; a cylinder's diameter, -, height
-};
-
 // TrackedObjectKinematics.orientation_availability.
 enum class OrientationAvailability : std::uint8_t { kUnavailable = 0, kSignUnknown = 1, kAvailable = 2 };
 

@@ -45,9 +45,11 @@ void set_pose(const autoware::PlanarPose& p, gm::Pose& pose) {
 void set_object(const autoware::PredictedObject& o, ::autoware_perception_msgs::msg::PredictedObject& m) {
   m.object_id().uuid(o.uuid);
   m.existence_probability(o.existence_probability);
-  m.classification().resize(1);
-  m.classification()[0].label(static_cast<std::uint8_t>(o.label));
-  m.classification()[0].probability(1.0F);
+  m.classification().resize(o.classification.size());
+  for (std::size_t c = 0; c < o.classification.size(); ++c) {
+    m.classification()[c].label(o.classification[c].label);
+    m.classification()[c].probability(o.classification[c].probability);
+  }
   auto& k = m.kinematics();
   set_pose(o.pose, k.initial_pose_with_covariance().pose());
   k.initial_pose_with_covariance().covariance(o.pose_covariance);
@@ -71,11 +73,16 @@ void set_object(const autoware::PredictedObject& o, ::autoware_perception_msgs::
     path.confidence(from.confidence);
   }
   auto& shape = m.shape();
-  shape.type(::autoware_perception_msgs::msg::Shape_Constants::BOUNDING_BOX);
-  shape.footprint().points().clear();
-  shape.dimensions().x(o.length_m);
-  shape.dimensions().y(o.width_m);
-  shape.dimensions().z(o.height_m);
+  shape.type(o.shape.type);
+  shape.footprint().points().resize(o.shape.footprint_m.size());
+  for (std::size_t i = 0; i < o.shape.footprint_m.size(); ++i) {
+    shape.footprint().points()[i].x(static_cast<float>(o.shape.footprint_m[i][0]));
+    shape.footprint().points()[i].y(static_cast<float>(o.shape.footprint_m[i][1]));
+    shape.footprint().points()[i].z(0.0F);
+  }
+  shape.dimensions().x(o.shape.x_m);
+  shape.dimensions().y(o.shape.y_m);
+  shape.dimensions().z(o.shape.z_m);
 }
 
 }  // namespace

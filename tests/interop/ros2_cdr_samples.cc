@@ -164,7 +164,8 @@ msg::ServiceStatus service_status() {
   for (int i = 0; i < 2; ++i) {
     roadcast::autoware::PredictedObject& o = objects.objects.emplace_back();
     for (std::size_t b = 0; b < o.uuid.size(); ++b) o.uuid[b] = static_cast<std::uint8_t>(16 * i + b);
-    o.label = i == 0 ? roadcast::autoware::ObjectLabel::kTruck : roadcast::autoware::ObjectLabel::kPedestrian;
+    o.classification = {
+        {static_cast<std::uint8_t>(i == 0 ? roadcast::autoware::ObjectLabel::kTruck : roadcast::autoware::ObjectLabel::kPedestrian), 1.0F}};
     o.existence_probability = 0.875F;
     o.pose = roadcast::autoware::planar_pose(12.5 + i, -3.25, 0.5);
     for (std::size_t c = 0; c < o.pose_covariance.size(); ++c) o.pose_covariance[c] = 0.01 * static_cast<double>(c);
@@ -172,9 +173,7 @@ msg::ServiceStatus service_status() {
     o.lateral_mps = -0.5;
     o.twist_covariance[0] = 900.0;
     o.twist_covariance[7] = 400.0;
-    o.length_m = 9.5;
-    o.width_m = 2.5;
-    o.height_m = 3.5;
+    o.shape = {roadcast::autoware::ObjectShape::kBoundingBox, {}, 9.5, 2.5, 3.5};
     for (int p = 0; i == 0 && p < 2; ++p) {
       roadcast::autoware::PredictedPath& path = o.paths.emplace_back();
       path.time_step_ns = 100'000'000;

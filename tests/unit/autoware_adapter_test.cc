@@ -11,6 +11,8 @@
 #include "autoware/frame_join.h"
 #include "autoware/object_uuid.h"
 #include "autoware/predicted_objects_builder.h"
+#include "autoware/tracked_frame.h"
+#include "autoware/tracker_identities.h"
 #include "core/topic_names.h"
 
 namespace roadcast::autoware {
@@ -207,7 +209,9 @@ TEST(PredictedObjectsBuilder, EachAgentAnObjectInAutowaresTerms) {
   ASSERT_EQ(out.objects.size(), 3u);
   const PredictedObject& c = out.objects[0];
   EXPECT_EQ(c.uuid, object_uuid("s", 7));
-  EXPECT_EQ(c.label, ObjectLabel::kCar);
+  ASSERT_EQ(c.classification.size(), 1u);
+  EXPECT_EQ(c.classification[0].label, static_cast<std::uint8_t>(ObjectLabel::kCar));
+  EXPECT_FLOAT_EQ(c.classification[0].probability, 1.0F);
   EXPECT_FLOAT_EQ(c.existence_probability, 1.0F);
   EXPECT_DOUBLE_EQ(c.pose.x_m, 10);
   EXPECT_DOUBLE_EQ(c.pose.yaw_rad(), std::numbers::pi / 2);
@@ -215,8 +219,9 @@ TEST(PredictedObjectsBuilder, EachAgentAnObjectInAutowaresTerms) {
   EXPECT_NEAR(c.longitudinal_mps, 5.0, 1e-12);
   EXPECT_NEAR(c.lateral_mps, -0.5, 1e-12);
   EXPECT_EQ(c.twist_covariance[0], 0.0);
-  EXPECT_DOUBLE_EQ(c.length_m, 4.5);
-  EXPECT_DOUBLE_EQ(c.height_m, 1.5);
+  EXPECT_EQ(c.shape.type, ObjectShape::kBoundingBox);
+  EXPECT_DOUBLE_EQ(c.shape.x_m, 4.5);
+  EXPECT_DOUBLE_EQ(c.shape.z_m, 1.5);
   ASSERT_EQ(c.paths.size(), 2u);
   const PredictedPath& p = c.paths[0];
   EXPECT_FLOAT_EQ(p.confidence, 0.75F);
@@ -228,8 +233,8 @@ TEST(PredictedObjectsBuilder, EachAgentAnObjectInAutowaresTerms) {
   EXPECT_NEAR(p.poses[5].yaw_rad(), std::numbers::pi / 2, 1e-12);
   EXPECT_NEAR(std::abs(c.paths[1].poses[5].yaw_rad()), std::numbers::pi, 1e-12);  // the second mode turns west
   const PredictedObject& w = out.objects[1];
-  EXPECT_EQ(w.label, ObjectLabel::kPedestrian);
-  EXPECT_DOUBLE_EQ(w.height_m, 1.7);
+  EXPECT_EQ(w.classification.at(0).label, static_cast<std::uint8_t>(ObjectLabel::kPedestrian));
+  EXPECT_DOUBLE_EQ(w.shape.z_m, 1.7);
   // Not measured: zero, with a variance that says unknown.
   EXPECT_EQ(w.longitudinal_mps, 0.0);
   EXPECT_DOUBLE_EQ(w.twist_covariance[0], 900.0);
@@ -238,7 +243,7 @@ TEST(PredictedObjectsBuilder, EachAgentAnObjectInAutowaresTerms) {
   ASSERT_EQ(w.paths.size(), 1u);
   EXPECT_EQ(w.paths[0].poses[10].yaw_rad(), 0.0);
   const PredictedObject& other = out.objects[2];
-  EXPECT_EQ(other.label, ObjectLabel::kUnknown);
+  EXPECT_EQ(other.classification.at(0).label, static_cast<std::uint8_t>(ObjectLabel::kUnknown));
   // No forecast: one path all the same, as Autoware gives every object one; standing, unmeasured.
   ASSERT_EQ(other.paths.size(), 1u);
   EXPECT_FLOAT_EQ(other.paths[0].confidence, 1.0F);
@@ -396,6 +401,70 @@ TEST(AdapterStage, FieldsAutowaresTypesCannotCarryAreRefusedAndCounted) {
   EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 4'294'967'295u, {})), "shard_count 4294967295"));
   EXPECT_TRUE(refused(stage.add_forecast(part("s", 5, 5, 0, 1025, {})), "shard_count 1025"));
   EXPECT_EQ(stage.pending_frames(), 0u) << "no refused part waits";
+}
+
+TrackedObject tracked_object(std::uint8_t uuid_byte, double x_m) {
+  TrackedObject o;
+  o.uuid.fill(uuid_byte);
+  o.existence_probability = 0.625F;
+  o.classification = {{3, 0.5F}, {2, 0.25F}};  // BUS, TRUCK
+  o.x_m = x_m;
+  o.orientation_availability = static_cast<std::uint8_t>(OrientationAvailability::kAvailable);
+  o.shape = {ObjectShape::kPolygon, {{-1.0, -1.0}, {3.0, -1.0}, {3.0, 1.0}}, 0.0, 0.0, 3.25};
+  return o;
+}
+
+TEST(TrackerIdentities, KeptUntilTakenAndBoundedByCountAndByTheReceiversClock) {
+  std::int64_t now = 0;
+  TrackerIdentities kept(2, 500 * kMs, [&] { return now; });
+  auto frame_of = [](std::int64_t stamp_ns) {
+    TrackedObjects m;
+    m.stamp_ns = stamp_ns;
+    m.frame_id = "map";
+    m.objects = {tracked_object(7, 1.0)};
+    return to_tracked_frame(m, "map", 0).value();
+  };
+  kept.add("tracker", frame_of(100));
+  kept.add("tracker", frame_of(200));
+  const auto identities = kept.take("tracker", 100);
+  ASSERT_EQ(identities.size(), 1u);
+  EXPECT_EQ(identities.begin()->first, agent_id_of(tracked_object(7, 0).uuid));
+  EXPECT_TRUE(kept.take("tracker", 100).empty()) << "taken once";
+  EXPECT_TRUE(kept.take("other", 200).empty()) << "another source's frame of that stamp";
+  kept.add("tracker", frame_of(300));
+  kept.add("tracker", frame_of(400));  // a third: the oldest (200) goes
+  EXPECT_EQ(kept.frames(), 2u);
+  EXPECT_TRUE(kept.take("tracker", 200).empty());
+  now = 500 * kMs;
+  EXPECT_EQ(kept.expire(), 2u) << "kept for max_wait on the adapter's clock";
+}
+
+// Planning follows an object by the tracker's UUID: what the tracker said of an object goes out
+// with the frame made of the same message; an agent the message does not hold keeps RoadCast's.
+TEST(AdapterStage, ObjectsCarryTheTrackersIdentityOfTheirFrame) {
+  AdapterStage stage(config::AutowareAdapterConfig(), [](core::ServiceEvent, const std::string&, std::uint64_t) {});
+  TrackedObjects m;
+  m.stamp_ns = 5 * kMs;
+  m.frame_id = "map";
+  m.objects = {tracked_object(7, 1.0)};
+  EXPECT_TRUE(stage.add_tracked("tracker", m).validation.rejections.empty());
+  const core::AgentId tracked_id = agent_id_of(tracked_object(7, 0).uuid);
+  stage.add_agents("tracker", frame(5 * kMs, 3, {agent(tracked_id, 1, 0), agent(99, 5, 0)}));
+  const auto r = stage.add_forecast(part("tracker", 5 * kMs, 3, 0, 1, {}));
+  ASSERT_TRUE(r.output);
+  ASSERT_EQ(r.output->objects.size(), 2u);
+  const PredictedObject& o = r.output->objects[0];
+  EXPECT_EQ(o.uuid, tracked_object(7, 0).uuid);
+  ASSERT_EQ(o.classification.size(), 2u) << "every classification, as the tracker gave them";
+  EXPECT_EQ(o.classification[0].label, 3);
+  EXPECT_FLOAT_EQ(o.classification[1].probability, 0.25F);
+  EXPECT_EQ(o.shape.type, ObjectShape::kPolygon);
+  EXPECT_EQ(o.shape.footprint_m.size(), 3u);
+  EXPECT_FLOAT_EQ(o.existence_probability, 0.625F);
+  EXPECT_EQ(r.output->objects[1].uuid, object_uuid("tracker", 99)) << "not in the tracker's message: RoadCast's own";
+  m.frame_id = "base_link";
+  const auto refused = stage.add_tracked("tracker", m);
+  EXPECT_EQ(refused.refused(), core::RejectReason::kMalformedSample) << "RoadCast runs no TF";
 }
 
 TEST(AutowareAdapterConfig, TheDefaultOutputIsAutowaresObjectsTopic) {
