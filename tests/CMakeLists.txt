@@ -52,7 +52,7 @@ roadcast_test(eval_test roadcast_eval)
 roadcast_test(train_test roadcast_train)
 roadcast_test(loadtest_test roadcast_loadtest)
 roadcast_test(dds_transport_test roadcast_dds)
-roadcast_test(dds_conversion_test roadcast_steps_spectral roadcast_steps_trajectory roadcast_steps_autoware)
+roadcast_test(dds_conversion_test roadcast_steps_spectral roadcast_steps_trajectory roadcast_steps_autoware roadcast_steps_autoware_input)
 roadcast_test(view_step_test roadcast_steps_view)
 roadcast_test(ros2_messages_test)
 

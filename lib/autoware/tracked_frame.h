@@ -2,7 +2,7 @@
 // message, and what of the tracker's own it must hand back unchanged in the PredictedObjects made
 // from the frame (Autoware's planning follows an object by its UUID).
 //
-// Each object becomes an agent: its id folded from its UUID (autoware::agent_id_of: stateless,
+// Each object becomes an agent: its id hashed from its UUID (autoware::agent_id_of: stateless,
 // so the same in every process and stable for as long as the tracker keeps the UUID); its class
 // from its most probable classification; its position from the pose, its heading from the pose's
 // orientation (the yaw of the quaternion), its velocity the twist turned from the object's frame

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "autoware_adapter_config.pb.h"
+#include "autoware_input_config.pb.h"
 #include "eval_config.pb.h"
 #include "field_bounds.pb.h"
 #include "forecast_service_config.pb.h"
@@ -36,7 +37,8 @@ std::vector<std::function<std::unique_ptr<Message>()>> all_configs() {
           [] { return std::make_unique<config::TrainConfig>(); },
           [] { return std::make_unique<config::EvalConfig>(); },
           [] { return std::make_unique<config::LoadTestConfig>(); },
-          [] { return std::make_unique<config::AutowareAdapterConfig>(); }};
+          [] { return std::make_unique<config::AutowareAdapterConfig>(); },
+          [] { return std::make_unique<config::AutowareInputConfig>(); }};
 }
 
 // One probe of one bound of one field: in a fresh config of `top`, the field at `path` set just

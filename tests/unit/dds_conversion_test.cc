@@ -11,6 +11,7 @@
 #include "steps/predicted_objects_message.h"
 #include "steps/spectrum_conversion.h"
 #include "steps/tracked_objects_message.h"
+#include "steps/tracker_input_step.h"
 #include "steps/trajectory_conversion.h"
 #include "tracked_objects_sample.h"
 
@@ -179,6 +180,27 @@ TEST(DdsConversion, TrackedObjectsArriveFieldForField) {
   EXPECT_DOUBLE_EQ(got.shape.footprint_m[0][0], 2.25);
   EXPECT_DOUBLE_EQ(got.shape.footprint_m[0][1], -1.0);
   EXPECT_DOUBLE_EQ(got.shape.z_m, 3.25);
+}
+
+TEST(TrackerInputStep, ATrackersMessageGoesOutAsTheSourcesNextAgentFrame) {
+  runtime::ServiceCounters counters;
+  config::AutowareInputConfig config;
+  config.set_source_id("tracker-front");
+  TrackerInputStep step(config, counters);
+  ::roadcast_msgs::msg::AgentFrame out;
+  ASSERT_TRUE(step.process(testing::tracked_objects_sample(), out));
+  EXPECT_EQ(out.source_id(), "tracker-front");
+  EXPECT_EQ(out.stamp_ns(), 1'700'000'001'250'000'000);
+  EXPECT_EQ(out.sequence_number(), 0u);
+  ASSERT_EQ(out.agents().size(), 2u);
+  EXPECT_EQ(out.agents()[1].agent_class(), ::roadcast_msgs::msg::Agent_Constants::TRUCK) << "a bus";
+  EXPECT_DOUBLE_EQ(out.agents()[1].x_m(), 31.5);
+  auto elsewhere = testing::tracked_objects_sample();
+  elsewhere.header().frame_id("base_link");
+  EXPECT_FALSE(step.process(elsewhere, out));
+  EXPECT_EQ(counters.snapshot().rejected.count(core::RejectReason::kMalformedSample), 1);
+  ASSERT_TRUE(step.process(testing::tracked_objects_sample(), out));
+  EXPECT_EQ(out.sequence_number(), 1u);
 }
 
 }  // namespace

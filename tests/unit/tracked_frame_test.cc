@@ -9,6 +9,7 @@
 
 #include "autoware/object_uuid.h"
 #include "autoware/tracked_frame.h"
+#include "autoware/tracker_input.h"
 #include "core/frame_validator.h"
 
 namespace roadcast::autoware {
@@ -136,6 +137,31 @@ TEST(TrackedFrame, SizesComeFromEveryKindOfShape) {
   EXPECT_DOUBLE_EQ(tracked->frame.agents[0].width_m, 0.6) << "a cylinder's diameter both ways";
   EXPECT_DOUBLE_EQ(tracked->frame.agents[1].length_m, 4.5);
   EXPECT_DOUBLE_EQ(tracked->frame.agents[1].width_m, 1.9) << "the footprint's extent";
+}
+
+// Each message the next frame of one source: a refused message takes no number (the stages count
+// no gap for it), a bad object is dropped with its identity, the rest kept in step.
+TEST(TrackerInput, NumbersTheFramesItPublishesAndChecksTheirAgents) {
+  TrackerInput input{config::AutowareInputConfig()};
+  EXPECT_EQ(input.source_id(), "autoware");
+  const auto first = input.process(message({object(0, 0.0, 1.0, 0.0)}));
+  ASSERT_TRUE(first.output);
+  EXPECT_EQ(first.output->frame.sequence, 0u);
+  auto elsewhere = message({object(0, 0.0, 1.0, 0.0)});
+  elsewhere.frame_id = "base_link";
+  EXPECT_EQ(input.process(elsewhere).refused(), core::RejectReason::kMalformedSample);
+  auto bad = object(16, 0.0, 1.0, 0.0);
+  bad.x_m = std::nan("");
+  const auto second = input.process(message({bad, object(32, 0.0, 1.0, 0.0)}));
+  ASSERT_TRUE(second.output);
+  EXPECT_EQ(second.output->frame.sequence, 1u) << "the refused message took no number";
+  ASSERT_EQ(second.validation.rejections.size(), 1u);
+  EXPECT_EQ(second.validation.rejections[0].reason, core::RejectReason::kNonFiniteValue);
+  ASSERT_EQ(second.output->frame.agents.size(), 1u);
+  ASSERT_EQ(second.output->identity.size(), 1u) << "the dropped object's identity went with it";
+  EXPECT_EQ(second.output->identity[0].uuid, object(32, 0, 0, 0).uuid);
+  EXPECT_EQ(second.output->frame.agents[0].id, agent_id_of(object(32, 0, 0, 0).uuid));
+  EXPECT_EQ(input.next_sequence(), 2u);
 }
 
 }  // namespace
