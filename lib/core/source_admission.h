@@ -40,11 +40,7 @@ class SourceAdmission {
         std::forward<Work>(work), agents_of_);
   }
   // The agents every source's state holds.
-  std::size_t tracked_agents() const {
-    std::size_t n = 0;
-    table_.for_each([&](const std::string&, const State& s) { n += agents_of_(s); });
-    return n;
-  }
+  std::size_t tracked_agents() const { return table_.agents(agents_of_); }
 
   SourceTable<State>& table() { return table_; }
   const SourceTable<State>& table() const { return table_; }

@@ -164,8 +164,7 @@ class SourceTable {
   // Returns the agents held after.
   template <typename AgentsOf>
   std::size_t enforce_agent_budget(const std::string& keep, AgentsOf&& agents_of) {
-    std::size_t total = 0;
-    for (const auto& e : sources_) total += agents_of(e.value.state);
+    std::size_t total = agents(agents_of);
     const std::size_t budget = limits_.max_tracked_agents_total();
     while (total > budget) {
       const std::size_t mean = total / sources_.size();
@@ -183,12 +182,16 @@ class SourceTable {
     return total;
   }
 
+  // The agents every source's state holds (`agents_of` counts a state's).
+  template <typename AgentsOf>
+  std::size_t agents(AgentsOf&& agents_of) const {
+    std::size_t total = 0;
+    for (const auto& e : sources_) total += agents_of(e.value.state);
+    return total;
+  }
+
   void evict_idle() { evict_idle(clock_()); }
   std::size_t size() const { return sources_.size(); }
-  template <typename F>
-  void for_each(F&& f) const {
-    for (const auto& e : sources_) f(e.key, e.value.state);
-  }
 
  private:
   struct Entry {

@@ -57,10 +57,6 @@ SpectralStageResult SpectralStage::process(const std::string& source_id, Spectru
       agents_of);
 }
 
-std::size_t SpectralStage::tracked_agents() const {
-  std::size_t n = 0;
-  sources_.for_each([&](const std::string&, const std::deque<SpectrumObservation>& h) { n += agents_of(h); });
-  return n;
-}
+std::size_t SpectralStage::tracked_agents() const { return sources_.agents(agents_of); }
 
 }  // namespace roadcast::forecast
