@@ -11,6 +11,7 @@ set(programs
   "roadcast-spectral:forecasts each source's graph spectra from rc/graph"
   "roadcast-behavior:labels every agent overspeeding, neutral or underspeeding"
   "roadcast-autoware:publishes RoadCast's forecasts as Autoware's PredictedObjects"
+  "roadcast-autoware-input:publishes Autoware's tracked objects as frames of rc/agents"
   "roadcast-replay:publishes rc/agents from datasets, recordings or synthetic traffic"
   "roadcast-echo:prints the samples of a RoadCast topic"
   "roadcast-inspect:reports on trajectory datasets and their traffic graphs"

@@ -4,7 +4,7 @@
 add_library(roadcast_fuzz_pipeline STATIC fuzz_pipeline.cc)
 target_include_directories(roadcast_fuzz_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(roadcast_fuzz_pipeline PUBLIC roadcast_dds roadcast_steps_graph roadcast_steps_trajectory roadcast_steps_spectral
-                      roadcast_steps_behavior roadcast_steps_autoware roadcast_steps_view roadcast_steps_recording roadcast_inference roadcast_data)
+                      roadcast_steps_behavior roadcast_steps_autoware roadcast_steps_autoware_input roadcast_steps_view roadcast_steps_recording roadcast_inference roadcast_data)
 
 add_executable(roadcast-fuzz-seeds make_seeds.cc)
 target_link_libraries(roadcast-fuzz-seeds PRIVATE roadcast_fuzz_pipeline CLI11::CLI11)
@@ -44,3 +44,5 @@ roadcast_fuzz_target(trajectory_forecast SOURCES fuzz_samples.cc
                      DEFINITIONS ROADCAST_FUZZ_SAMPLE=TrajectoryForecast ROADCAST_FUZZ_ENTRY=trajectory_forecast)
 roadcast_fuzz_target(spectrum_forecast SOURCES fuzz_samples.cc
                      DEFINITIONS ROADCAST_FUZZ_SAMPLE=SpectrumForecast ROADCAST_FUZZ_ENTRY=spectrum)
+roadcast_fuzz_target(tracked_objects SOURCES fuzz_samples.cc
+                     DEFINITIONS ROADCAST_FUZZ_SAMPLE=TrackedObjects ROADCAST_FUZZ_PACKAGE=autoware_perception_msgs ROADCAST_FUZZ_ENTRY=tracked)

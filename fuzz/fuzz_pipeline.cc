@@ -165,6 +165,7 @@ Pipeline::Pipeline(const PipelineConfigs& c, std::unique_ptr<forecast::Trajector
       behavior_(c.behavior, counters_, [this] { return now_ns_; }),
       learned_behavior_(c.behavior, std::move(behavior.model), behavior.model_id, counters_, [this] { return now_ns_; }),
       autoware_(c.autoware, counters_, [this] { return now_ns_; }),
+      tracker_input_(c.tracker_input, counters_),
       view_(view::AssemblyLimits{}, config::SourceLimits().max_source_id_length(), [this] { return now_ns_; }) {}
 
 template <typename Sample>
@@ -214,6 +215,15 @@ void Pipeline::agents(const ::roadcast_msgs::msg::AgentFrame& sample) {
   if (!graph_.process(sample, out)) return;
   check_reads_back<::roadcast_msgs::msg::TrafficGraph, ::roadcast_msgs::msg::TrafficGraphPubSubType>(out);
   graph(out);
+}
+
+void Pipeline::tracked(const ::autoware_perception_msgs::msg::TrackedObjects& sample) {
+  ::autoware_perception_msgs::msg::PredictedObjects none;
+  autoware_.process(sample, none);
+  ::roadcast_msgs::msg::AgentFrame frame;
+  if (!tracker_input_.process(sample, frame)) return;
+  check_reads_back<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(frame);
+  agents(frame);
 }
 
 void Pipeline::graph(const ::roadcast_msgs::msg::TrafficGraph& sample) {

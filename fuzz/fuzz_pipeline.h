@@ -1,11 +1,10 @@
 // The services' sample steps (steps/graph_step.h and the others), by default with their default configs and
 // shipped models, chained as the topics chain them (roadcast-behavior both ways: the learned
 // classifier on rc/agents, the rule on rc/spectrum_forecast; roadcast-autoware on rc/agents and
-// the trajectory forecasts; roadcast-view on the input samples and the graphs: what it draws of the
-// services' own forecasts is what check_finite checks, and drawing them under ASan would cost
-// the target two thirds of its runs), on a clock the input drives. Every message a step publishes
-// must serialize and read back, every forecast must be finite with positive sigmas, and every
-// scene the view shows must be JSON without a null.
+// the trajectory forecasts and the tracker's messages; roadcast-autoware-input before them all; roadcast-view on the input samples and the
+// graphs: what it draws of the services' own forecasts is what check_finite checks, and drawing them under ASan would cost the target two
+// thirds of its runs), on a clock the input drives. Every message a step publishes must serialize and read back, every forecast must be
+// finite with positive sigmas, and every scene the view shows must be JSON without a null.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +19,7 @@
 #include "steps/learned_behavior_step.h"
 #include "steps/spectral_step.h"
 #include "steps/theta_rule_step.h"
+#include "steps/tracker_input_step.h"
 #include "steps/trajectory_step.h"
 #include "steps/view_step.h"
 
@@ -30,7 +30,9 @@ struct PipelineConfigs {
   config::TrajectoryServiceConfig trajectory;
   config::SpectralServiceConfig spectral;
   config::BehaviorServiceConfig behavior;
-  config::AutowareAdapterConfig autoware;
+  config::AutowareAdapterConfig autoware;  // reading the tracker (tracker {}): its messages reach it too
+  config::AutowareInputConfig tracker_input;
+  PipelineConfigs() { autoware.mutable_tracker(); }
 };
 
 // 2.5 s of 20 synthetic agents at 10 Hz: the models' histories (2 s) fill, and they forecast.
@@ -53,6 +55,9 @@ class Pipeline {
   // One sample into roadcast-autoware and roadcast-view, after a frame of its key (source, stamp, sequence) holding
   // an agent for each id it forecasts, so that a whole sample completes its frame.
   void trajectory_forecast(const ::roadcast_msgs::msg::TrajectoryForecast& sample);
+  // One message of Autoware's tracker into roadcast-autoware (its identities kept) and
+  // roadcast-autoware-input; the frame published goes on into agents().
+  void tracked(const ::autoware_perception_msgs::msg::TrackedObjects& sample);
   // The receiver's clock moves on, and every step does its housekeeping.
   void advance(std::int64_t ns);
   // Every frame of `scene` into agents(), a step apart.
@@ -77,6 +82,7 @@ class Pipeline {
   steps::ThetaRuleStep behavior_;
   steps::LearnedBehaviorStep learned_behavior_;
   steps::AutowareStep autoware_;
+  steps::TrackerInputStep tracker_input_;
   steps::ViewStep view_;
 };
 

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "autoware/tracked_objects_of_frame.h"
 #include "core/topic_names.h"
 #include "data/dataset_format.h"
 #include "data/dataset_reader.h"
@@ -25,9 +26,11 @@
 #include "inference/spectrum_predictor_factory.h"
 #include "inference/trajectory_predictor_factory.h"
 #include "mcap/mcap_writer.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/service_counters.h"
 #include "steps/agent_frame_conversion.h"
+#include "steps/tracked_objects_message.h"
 
 namespace roadcast::fuzz {
 namespace {
@@ -80,7 +83,8 @@ void write_recording_seeds(const fs::path& dir, const std::string& name, const c
   }
 }
 
-// rc/agents, and what roadcast-graph, roadcast-spectral and roadcast-trajectory publish from them.
+// rc/agents, the same frames as Autoware's tracker sends them, and what roadcast-graph,
+// roadcast-spectral and roadcast-trajectory publish from them.
 void write_sample_seeds(const fs::path& out, const std::string& name, const core::Scene& scene) {
   runtime::ServiceCounters counters;
   std::int64_t now_ns = 0;
@@ -90,13 +94,17 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
                                counters, clock);
   steps::TrajectoryStep trajectory(config::TrajectoryServiceConfig(),
                                    inference::make_trajectory_predictor(config::TrajectoryServiceConfig()), counters, clock);
-  std::string agents, graphs, spectra, forecasts;
+  std::string agents, graphs, spectra, forecasts, tracked;
   for (std::size_t i = 0; i < scene.frames.size() && i < kSeedFrames; ++i) {
     now_ns += kRecordAdvance * 10'000'000LL;
     core::Frame frame = scene.frames[i];
     if (frame.agents.size() > kSeedAgents) frame.agents.resize(kSeedAgents);
     const ::roadcast_msgs::msg::AgentFrame a = steps::to_agent_frame(name, frame);
     add_record(agents, dds::to_cdr<::roadcast_msgs::msg::AgentFrame, ::roadcast_msgs::msg::AgentFramePubSubType>(a));
+    ::autoware_perception_msgs::msg::TrackedObjects o;
+    steps::to_tracked_objects_message(autoware::tracked_objects_of(frame, name, "map"), o);
+    add_record(tracked,
+               dds::to_cdr<::autoware_perception_msgs::msg::TrackedObjects, ::autoware_perception_msgs::msg::TrackedObjectsPubSubType>(o));
     ::roadcast_msgs::msg::TrajectoryForecast t;
     if (trajectory.process(a, t)) {
       // A record holds 64 KB: six modes of 30 steps for 8 agents are 40 KB.
@@ -114,6 +122,7 @@ void write_sample_seeds(const fs::path& out, const std::string& name, const core
   write_seed(out / "traffic_graph", name, graphs);
   write_seed(out / "spectrum_forecast", name, spectra);
   write_seed(out / "trajectory_forecast", name, forecasts);
+  write_seed(out / "tracked_objects", name, tracked);
   write_recording_seeds(out / "mcap_recording", name, scene);
 }
 

@@ -92,10 +92,11 @@ roadcast_module_part(steps trajectory SOURCES trajectory_conversion.cc trajector
 roadcast_module_part(steps spectral SOURCES spectrum_conversion.cc spectral_step.cc LINKS roadcast_forecast roadcast_runtime roadcast_idl)
 roadcast_module_part(steps behavior SOURCES behavior_conversion.cc theta_rule_step.cc learned_behavior_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_spectral roadcast_inference roadcast_runtime)
+roadcast_module_part(steps autoware_messages SOURCES autoware_message_fields.cc tracked_objects_message.cc LINKS roadcast_autoware roadcast_idl)
 roadcast_module_part(steps autoware SOURCES predicted_objects_message.cc autoware_step.cc
-                     LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_autoware roadcast_runtime)
-roadcast_module_part(steps autoware_input SOURCES tracked_objects_message.cc tracker_input_step.cc
-                     LINKS roadcast_steps_frames roadcast_autoware roadcast_runtime)
+                     LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_steps_autoware_messages roadcast_autoware roadcast_runtime)
+roadcast_module_part(steps autoware_input SOURCES tracker_input_step.cc
+                     LINKS roadcast_steps_frames roadcast_steps_autoware_messages roadcast_autoware roadcast_runtime)
 roadcast_module_part(steps view SOURCES view_conversion.cc view_step.cc
                      LINKS roadcast_steps_frames roadcast_steps_trajectory roadcast_view roadcast_behavior roadcast_runtime)
 roadcast_module_part(steps json SOURCES sample_json.cc LINKS roadcast_idl nlohmann_json::nlohmann_json fmt::fmt)

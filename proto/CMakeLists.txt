@@ -12,6 +12,7 @@ add_library(roadcast_proto
   graph_service_config.proto
   forecast_service_config.proto
   autoware_adapter_config.proto
+  tracker_source.proto
   autoware_input_config.proto
   model.proto
   dataset_selection.proto

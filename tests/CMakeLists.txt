@@ -154,7 +154,7 @@ add_test(NAME Build.TheServicesLinkOnlyWhatTheyRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/link_closure_test.sh ${PROJECT_BINARY_DIR}/services/link_closure.txt
                  $<TARGET_FILE:roadcast-train>
                  $<TARGET_FILE:roadcast-graph> $<TARGET_FILE:roadcast-trajectory> $<TARGET_FILE:roadcast-spectral>
-                 $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware>)
+                 $<TARGET_FILE:roadcast-behavior> $<TARGET_FILE:roadcast-autoware> $<TARGET_FILE:roadcast-autoware-input>)
 
 # The Debian package: lintian, then installed, started, fed, stopped and purged in a clean root
 # booted by systemd-nspawn (root, which CI has; skipped without it).
@@ -190,6 +190,14 @@ add_test(NAME Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/autoware_adapter_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record> $<TARGET_FILE:roadcast-echo>)
 set_tests_properties(Interop.AutowarePredictedObjectsDecodedAndCheckedAgainstTheirInputs PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# RoadCast in place of Autoware's prediction: a synthetic recording played as Autoware's tracker,
+# through roadcast-autoware-input, the trajectory service and roadcast-autoware, recorded and read
+# by ROS 2's decoders (npm); every PredictedObject is the tracker's object.
+add_test(NAME Interop.TrackerToPredictedObjectsKeepsTheTrackersObjects
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/tracker_chain_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record>)
+set_tests_properties(Interop.TrackerToPredictedObjectsKeepsTheTrackersObjects PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # roadcast-view through Foxglove's WebSocket client and headless Chromium on a live pipeline; the
 # page's screenshot is kept in the build's tests/view-output.

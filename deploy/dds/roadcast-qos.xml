@@ -164,6 +164,40 @@
       </propertiesPolicy>
     </data_reader>
 
+    <!-- Autoware's tracker's output (roadcast-autoware-input's and roadcast-autoware's
+         tracker.topic; this is the default), under the QoS Autoware's tracker publishes it with:
+         reliable, volatile, keep last 1 (the services take each sample as it arrives, so depth 1
+         loses nothing a deeper history would keep). 8 MB: a message of 5,000 objects is about 5 MB
+         (three 6 x 6 covariances an object). -->
+    <data_reader profile_name="rt/perception/object_recognition/tracking/objects">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+      <propertiesPolicy>
+        <properties>
+          <property>
+            <name>roadcast.max_sample_mb</name>
+            <value>8</value>
+          </property>
+        </properties>
+      </propertiesPolicy>
+    </data_reader>
+
     <!-- rc/trajectory_forecast's writer keeps the last 2: a forecast of 270 agents with 6 modes of
          30 steps is about 1.4 MB, and a reader that stops reading has the writer resend its whole
          history to it, over and over (measured beside one: p50 latency to a prompt reader 6.4 ms

@@ -31,8 +31,7 @@ PredictedObjectsBuilder::PredictedObjectsBuilder(const config::AutowareAdapterCo
       existence_probability_(config.existence_probability()),
       constant_velocity_horizon_s_(config.constant_velocity_horizon_s()) {}
 
-double PredictedObjectsBuilder::height_of(core::AgentClass cls) const {
-  const auto& h = height_;
+double class_height_m(const config::AutowareAdapterConfig::ClassHeights& h, core::AgentClass cls) {
   switch (cls) {
     case core::AgentClass::kCar:
       return h.car_m();
@@ -138,7 +137,7 @@ void PredictedObjectsBuilder::build(const JoinedFrame& joined, PredictedObjects&
       o.twist_covariance[0] = unknown_variance;      // (x, x)
       o.twist_covariance[6 + 1] = unknown_variance;  // (y, y)
     }
-    o.shape = {ObjectShape::kBoundingBox, {}, a.length_m, a.width_m, height_of(a.cls)};
+    o.shape = {ObjectShape::kBoundingBox, {}, a.length_m, a.width_m, class_height_m(height_, a.cls)};
     if (const auto t = tracker.find(a.id); t != tracker.end()) {
       o.uuid = t->second.uuid;
       o.classification = t->second.classification;

@@ -42,7 +42,6 @@ class PredictedObjectsBuilder {
   void build(const JoinedFrame& joined, PredictedObjects& out, BuildCounts& counts, const TrackerIdentities::ByAgent& tracker = {}) const;
 
  private:
-  double height_of(core::AgentClass cls) const;
   void add_path(const forecast::TrajectoryMode& mode, std::int64_t step_ns, PredictedObject& object, BuildCounts& counts) const;
   // The one path of an object without a forecast: on at its velocity (standing when unmeasured).
   void add_constant_velocity_path(const core::Agent& agent, std::int64_t step_ns, PredictedObject& object) const;
@@ -57,5 +56,7 @@ class PredictedObjectsBuilder {
 };
 
 ObjectLabel object_label(core::AgentClass cls);
+// shape.dimensions.z of an object of the class: rc/agents carries length and width, not height.
+double class_height_m(const config::AutowareAdapterConfig::ClassHeights& heights, core::AgentClass cls);
 
 }  // namespace roadcast::autoware

@@ -9,7 +9,7 @@
 namespace roadcast::autoware {
 
 TrackerInput::TrackerInput(const config::AutowareInputConfig& config)
-    : map_frame_(config.map_frame()), source_id_(config.source_id()), validator_(core::validation_limits(config.validation())) {}
+    : map_frame_(config.map_frame()), source_id_(config.tracker().source_id()), validator_(core::validation_limits(config.validation())) {}
 
 core::StageResult<TrackedFrame> TrackerInput::process(const TrackedObjects& objects) {
   core::StageResult<TrackedFrame> r;

@@ -1,5 +1,5 @@
 // RoadCast's input from Autoware's tracker, free of DDS: each TrackedObjects message as the next
-// rc/agents frame of one source (AutowareInputConfig.source_id). The message becomes a frame by
+// rc/agents frame of one source (AutowareInputConfig.tracker.source_id). The message becomes a frame by
 // autoware::to_tracked_frame (refused whole in another frame than map_frame) and its agents are
 // checked as the services check them. Frames are numbered on from the last one published: a
 // refused message takes no number, so the stages count no gap for what was counted here already.

@@ -18,11 +18,15 @@ inline constexpr const char* kStatusTopic = "rc/status";
 // roadcast-autoware's default output: the DDS topic of Autoware's ROS 2 topic
 // /perception/object_recognition/objects, under either naming (AutowareAdapterConfig.output_topic).
 inline constexpr const char* kAutowareObjectsTopic = "rt/perception/object_recognition/objects";
+// Autoware's tracker's output, the DDS topic of /perception/object_recognition/tracking/objects:
+// what roadcast-autoware-input reads by default (TrackerSource.topic).
+inline constexpr const char* kAutowareTrackedObjectsTopic = "rt/perception/object_recognition/tracking/objects";
 // roadcast-loadtest's bare floor (LoadProbe), on the data topics' QoS.
 inline constexpr const char* kLoadProbeTopic = "rc/loadtest/probe";
 // Every topic above, for what must hold of each (their QoS profiles are checked at load).
 inline constexpr const char* kTopics[] = {kAgentsTopic,   kGraphTopic,  kSpectrumForecastTopic, kTrajectoryForecastTopic,
-                                          kBehaviorTopic, kStatusTopic, kAutowareObjectsTopic,  kLoadProbeTopic};
+                                          kBehaviorTopic, kStatusTopic, kAutowareObjectsTopic,  kAutowareTrackedObjectsTopic,
+                                          kLoadProbeTopic};
 
 // How the topics are named on the wire. Native: rc/<name>. ROS 2: rt/roadcast/<name>, the DDS
 // topic of the ROS 2 topic /roadcast/<name> (ROS 2 reads only topics under rt/), with every

@@ -37,18 +37,31 @@ std::shared_ptr<core::LatestPerSource<Item>> pending_samples(const config::Sourc
 
 // What becomes of the samples the queue lets go of (core::LatestPerSource::offer): a stage that
 // follows each source's sequence numbers counts them as dropped by the gap; a service that does
-// not (roadcast-autoware, whose two topics share one queue) counts them here.
+// not (roadcast-autoware, whose topics share one queue; roadcast-autoware-input, whose tracker
+// numbers no message) counts them here.
 enum class LetGo { kCountedBySequenceGap, kCountAsDropped };
+
+// The queue's key of a sample: its source_id (cut past the longest legal one: all longer are
+// refused alike), or "" for a type without one (Autoware's tracker's TrackedObjects: one topic,
+// one source).
+template <typename T>
+std::string source_key(const T& sample, std::size_t key_length) {
+  if constexpr (requires { sample.source_id(); }) {
+    return sample.source_id().substr(0, key_length);
+  } else {
+    return {};
+  }
+}
 
 template <typename Item, typename T, typename PubSubType>
 void queue_arrivals(Reader<T, PubSubType>& input, std::shared_ptr<core::LatestPerSource<Item>> pending, runtime::ServiceCounters& counters,
                     const config::SourceLimits& limits, LetGo let_go = LetGo::kCountedBySequenceGap) {
-  const std::size_t key_length = limits.max_source_id_length() + 1;  // longer ids share a slot: all are refused
+  const std::size_t key_length = limits.max_source_id_length() + 1;
   input.on_data([pending, &input, &counters, key_length, let_go] {
     T arrived;
     while (input.take(arrived)) {
       counters.frame_in();
-      const std::string key = arrived.source_id().substr(0, key_length);
+      const std::string key = source_key(arrived, key_length);
       const std::size_t dropped = pending->offer(key, Item(std::move(arrived)));
       if (dropped > 0 && let_go == LetGo::kCountAsDropped) counters.dropped(dropped);
       arrived = T();
@@ -119,9 +132,10 @@ void serve_pending(core::LatestPerSource<Item>& pending, StatusPublisher& status
 // itself, so a loop stuck on one sample starves it.
 template <typename T, typename PubSubType>
 void serve(Reader<T, PubSubType>& input, StatusPublisher& status, runtime::ServiceCounters& counters, const config::SourceLimits& limits,
-           const std::function<bool(T&)>& on_sample, const std::function<void()>& housekeeping) {
+           const std::function<bool(T&)>& on_sample, const std::function<void()>& housekeeping,
+           LetGo let_go = LetGo::kCountedBySequenceGap) {
   const auto pending = pending_samples<T>(limits);
-  queue_arrivals(input, pending, counters, limits);
+  queue_arrivals(input, pending, counters, limits, let_go);
   serve_pending<T>(*pending, status, counters, on_sample, housekeeping, undecodable_count<PubSubType>);
 }
 
@@ -131,7 +145,7 @@ void serve(Reader<T, PubSubType>& input, StatusPublisher& status, runtime::Servi
 // write_failed); `step.housekeeping()` is serve()'s housekeeping.
 template <typename T, typename PubSubType, typename Out, typename OutPubSubType, typename Step>
 void serve_step(Reader<T, PubSubType>& input, Writer<Out, OutPubSubType>& output, Step& step, StatusPublisher& status,
-                runtime::ServiceCounters& counters, const config::SourceLimits& limits) {
+                runtime::ServiceCounters& counters, const config::SourceLimits& limits, LetGo let_go = LetGo::kCountedBySequenceGap) {
   Out out;  // reused sample after sample
   serve<T, PubSubType>(
       input, status, counters, limits,
@@ -140,7 +154,7 @@ void serve_step(Reader<T, PubSubType>& input, Writer<Out, OutPubSubType>& output
         if (!output.write(out)) counters.event(core::ServiceEvent::kWriteFailed);
         return true;
       },
-      [&] { step.housekeeping(); });
+      [&] { step.housekeeping(); }, let_go);
 }
 
 }  // namespace roadcast::dds

@@ -16,9 +16,13 @@ const std::vector<TopicGrant>& program_grants() {
       {"roadcast-spectral", {kSpectrumForecastTopic, kStatusTopic}, {kGraphTopic}},
       // The learned classifier reads the agents, the theta' rule stream 2's forecast.
       {"roadcast-behavior", {kBehaviorTopic, kStatusTopic}, {kAgentsTopic, kSpectrumForecastTopic}},
-      // Autoware's topic is the adapter's default output; a deployment that renames it grants its own.
-      {"roadcast-autoware", {kAutowareObjectsTopic, kStatusTopic}, {kAgentsTopic, kTrajectoryForecastTopic}},
-      {"roadcast-replay", {kAgentsTopic}, {}},
+      // Autoware's topics are the adapter's default output and the tracker's default topic; a
+      // deployment that renames them grants its own.
+      {"roadcast-autoware", {kAutowareObjectsTopic, kStatusTopic}, {kAgentsTopic, kTrajectoryForecastTopic, kAutowareTrackedObjectsTopic}},
+      // The input side: the tracker's objects in, RoadCast's frames out.
+      {"roadcast-autoware-input", {kAgentsTopic, kStatusTopic}, {kAutowareTrackedObjectsTopic}},
+      // It plays a recording as frames or as Autoware's tracker (--as tracked-objects).
+      {"roadcast-replay", {kAgentsTopic, kAutowareTrackedObjectsTopic}, {}},
       // The live view only reads: each frame's parts and every stage's status.
       {"roadcast-view", {}, {kAgentsTopic, kGraphTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},
       {"roadcast-echo", {}, {kAgentsTopic, kGraphTopic, kSpectrumForecastTopic, kTrajectoryForecastTopic, kBehaviorTopic, kStatusTopic}},

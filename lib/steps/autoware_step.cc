@@ -2,12 +2,16 @@
 
 #include "steps/agent_frame_conversion.h"
 #include "steps/predicted_objects_message.h"
+#include "steps/tracked_objects_message.h"
 #include "steps/trajectory_conversion.h"
 
 namespace roadcast::steps {
 
 AutowareStep::AutowareStep(const config::AutowareAdapterConfig& config, runtime::ServiceCounters& counters, core::ReceiverClock clock)
-    : logs_(counters), stage_(config, logs_.events.sink(), std::move(clock)), frame_id_(config.frame_id()) {}
+    : logs_(counters),
+      stage_(config, logs_.events.sink(), std::move(clock)),
+      frame_id_(config.frame_id()),
+      tracker_source_id_(config.tracker().source_id()) {}
 
 bool AutowareStep::finish(const std::string& source_id, std::uint64_t sequence, autoware::AdapterStage::Result r,
                           ::autoware_perception_msgs::msg::PredictedObjects& out) {
@@ -28,6 +32,12 @@ bool AutowareStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& sampl
     return false;
   }
   return finish(sample.source_id(), sample.sequence_number(), stage_.add_forecast(std::move(*part)), out);
+}
+
+bool AutowareStep::process(const ::autoware_perception_msgs::msg::TrackedObjects& sample,
+                           ::autoware_perception_msgs::msg::PredictedObjects&) {
+  logs_.record(tracker_source_id_, tracked_received_++, stage_.add_tracked(tracker_source_id_, to_tracked_objects(sample)));
+  return false;
 }
 
 void AutowareStep::housekeeping() {

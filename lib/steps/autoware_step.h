@@ -1,5 +1,7 @@
 // roadcast-autoware's step: rc/agents and rc/trajectory_forecast samples joined by frame
-// (autoware::AdapterStage), Autoware's PredictedObjects out when a sample completes its frame.
+// (autoware::AdapterStage), Autoware's PredictedObjects out when a sample completes its frame;
+// with a tracker configured, its TrackedObjects too, whose identities the frames of its source
+// carry out.
 // process() and housekeeping() are as dds::serve_step runs them (dds/service_loop.h).
 #pragma once
 
@@ -21,6 +23,8 @@ class AutowareStep {
                core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
   bool process(const ::roadcast_msgs::msg::TrajectoryForecast& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
+  // Kept for the frame of the same stamp of config.tracker.source_id: makes no output.
+  bool process(const ::autoware_perception_msgs::msg::TrackedObjects& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
   void housekeeping();
 
  private:
@@ -30,6 +34,8 @@ class AutowareStep {
   runtime::StageLogs logs_;
   autoware::AdapterStage stage_;
   std::string frame_id_;
+  std::string tracker_source_id_;
+  std::uint64_t tracked_received_ = 0;  // the tracker's messages carry no sequence number: logged by this
 };
 
 }  // namespace roadcast::steps

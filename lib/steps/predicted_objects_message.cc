@@ -2,23 +2,12 @@
 
 #include <cmath>
 
+#include "steps/autoware_message_fields.h"
+
 namespace roadcast::steps {
 namespace {
 
 namespace gm = ::geometry_msgs::msg;
-
-// (seconds, nanoseconds in [0, 1e9)) of a count of ns.
-template <typename Stamp>
-void set_stamp(std::int64_t ns, Stamp& s) {
-  std::int64_t sec = ns / 1'000'000'000;
-  std::int64_t rem = ns % 1'000'000'000;
-  if (rem < 0) {
-    rem += 1'000'000'000;
-    sec -= 1;
-  }
-  s.sec(static_cast<std::int32_t>(sec));
-  s.nanosec(static_cast<std::uint32_t>(rem));
-}
 
 // A turn by the heading about z, (0, 0, sin(yaw/2), cos(yaw/2)), from its cosine and sine by the
 // half-angle formulas, each branch where its square root is away from 0.
@@ -45,11 +34,7 @@ void set_pose(const autoware::PlanarPose& p, gm::Pose& pose) {
 void set_object(const autoware::PredictedObject& o, ::autoware_perception_msgs::msg::PredictedObject& m) {
   m.object_id().uuid(o.uuid);
   m.existence_probability(o.existence_probability);
-  m.classification().resize(o.classification.size());
-  for (std::size_t c = 0; c < o.classification.size(); ++c) {
-    m.classification()[c].label(o.classification[c].label);
-    m.classification()[c].probability(o.classification[c].probability);
-  }
+  set_classification(o.classification, m.classification());
   auto& k = m.kinematics();
   set_pose(o.pose, k.initial_pose_with_covariance().pose());
   k.initial_pose_with_covariance().covariance(o.pose_covariance);
@@ -72,17 +57,7 @@ void set_object(const autoware::PredictedObject& o, ::autoware_perception_msgs::
     set_stamp(from.time_step_ns, path.time_step());
     path.confidence(from.confidence);
   }
-  auto& shape = m.shape();
-  shape.type(o.shape.type);
-  shape.footprint().points().resize(o.shape.footprint_m.size());
-  for (std::size_t i = 0; i < o.shape.footprint_m.size(); ++i) {
-    shape.footprint().points()[i].x(static_cast<float>(o.shape.footprint_m[i][0]));
-    shape.footprint().points()[i].y(static_cast<float>(o.shape.footprint_m[i][1]));
-    shape.footprint().points()[i].z(0.0F);
-  }
-  shape.dimensions().x(o.shape.x_m);
-  shape.dimensions().y(o.shape.y_m);
-  shape.dimensions().z(o.shape.z_m);
+  set_shape(o.shape, m.shape());
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // roadcast-autoware: rc/agents and rc/trajectory_forecast in, Autoware's
 // autoware_perception_msgs/msg/PredictedObjects out (default topic
 // rt/perception/object_recognition/objects): each frame once its agents and every shard of its
-// forecasts are in (autoware::AdapterStage), as Autoware's planning reads predicted objects.
+// forecasts are in (autoware::AdapterStage), as Autoware's planning reads predicted objects. With a
+// tracker configured, its TrackedObjects too: the frames of its source go out with its identities.
+#include <memory>
 #include <variant>
 
 #include <spdlog/spdlog.h>
@@ -11,7 +13,7 @@
 #include "dds/service_loop.h"
 #include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
-#include "runtime/config_check.h"
+#include "runtime/config_string_checks.h"
 #include "runtime/program_setup.h"
 #include "steps/autoware_step.h"
 
@@ -19,17 +21,8 @@ namespace roadcast {
 namespace {
 
 namespace rc = ::roadcast_msgs::msg;
-using Input = std::variant<rc::AgentFrame, rc::TrajectoryForecast>;
-
-// What check_config cannot say of a string field.
-void check_output_topic(const config::AutowareAdapterConfig& config, const std::string& origin) {
-  const std::string& topic = config.output_topic();
-  if (topic.empty() || topic.substr(0, core::kNativeTopicPrefix.size()) == core::kNativeTopicPrefix ||
-      topic.substr(0, core::kRos2TopicPrefix.size()) == core::kRos2TopicPrefix) {
-    throw runtime::ConfigError(origin + ": output_topic = \"" + topic + "\": allowed a DDS topic name outside RoadCast's own (" +
-                               std::string(core::kNativeTopicPrefix) + ", " + std::string(core::kRos2TopicPrefix) + ")");
-  }
-}
+namespace ap = ::autoware_perception_msgs::msg;
+using Input = std::variant<rc::AgentFrame, rc::TrajectoryForecast, ap::TrackedObjects>;
 
 int run(int argc, char** argv) {
   CLI::App app{
@@ -43,7 +36,12 @@ int run(int argc, char** argv) {
 
   return runtime::exit_code_of([&] {
     const config::AutowareAdapterConfig config = cli.start();
-    check_output_topic(config, cli.config_origin());
+    runtime::check_foreign_topic(config.output_topic(), "output_topic", cli.config_origin());
+    if (config.has_tracker()) {
+      runtime::check_foreign_topic(config.tracker().topic(), "tracker.topic", cli.config_origin());
+      runtime::check_source_id(config.tracker().source_id(), config.sources().max_source_id_length(), "tracker.source_id",
+                               cli.config_origin());
+    }
     const dds::CommonOptions& common = cli.common();
     runtime::ServiceCounters counters;
     steps::AutowareStep step(config, counters);
@@ -51,8 +49,11 @@ int run(int argc, char** argv) {
     dds::DdsParticipant participant = common.participant(cli.naming(config));
     dds::Reader<rc::AgentFrame, rc::AgentFramePubSubType> agents(participant, core::kAgentsTopic);
     dds::Reader<rc::TrajectoryForecast, rc::TrajectoryForecastPubSubType> forecasts(participant, core::kTrajectoryForecastTopic);
-    dds::Writer<::autoware_perception_msgs::msg::PredictedObjects, ::autoware_perception_msgs::msg::PredictedObjectsPubSubType> output(
-        participant, config.output_topic());
+    std::unique_ptr<dds::Reader<ap::TrackedObjects, ap::TrackedObjectsPubSubType>> tracked;
+    if (config.has_tracker()) {
+      tracked = std::make_unique<dds::Reader<ap::TrackedObjects, ap::TrackedObjectsPubSubType>>(participant, config.tracker().topic());
+    }
+    dds::Writer<ap::PredictedObjects, ap::PredictedObjectsPubSubType> output(participant, config.output_topic());
     dds::StatusPublisher status(participant, "roadcast-autoware", config.instance(), "autoware-predicted-objects", counters,
                                 config.status_period_s());
     spdlog::info("roadcast-autoware on domain {} ({}): {} and {} to {} (frame {})", common.domain, common.profile_path(),
@@ -61,7 +62,12 @@ int run(int argc, char** argv) {
     const auto pending = dds::pending_samples<Input>(config.sources());
     dds::queue_arrivals(agents, pending, counters, config.sources(), dds::LetGo::kCountAsDropped);
     dds::queue_arrivals(forecasts, pending, counters, config.sources(), dds::LetGo::kCountAsDropped);
-    ::autoware_perception_msgs::msg::PredictedObjects message;  // reused frame after frame
+    if (tracked) {
+      spdlog::info("the tracker's identities from {} for the frames of source '{}'", config.tracker().topic(),
+                   config.tracker().source_id());
+      dds::queue_arrivals(*tracked, pending, counters, config.sources(), dds::LetGo::kCountAsDropped);
+    }
+    ap::PredictedObjects message;  // reused frame after frame
     dds::serve_pending<Input>(
         *pending, status, counters,
         [&](Input& sample) {
@@ -70,7 +76,10 @@ int run(int argc, char** argv) {
           return true;
         },
         [&] { step.housekeeping(); },
-        [] { return dds::undecodable_count<rc::AgentFramePubSubType>() + dds::undecodable_count<rc::TrajectoryForecastPubSubType>(); });
+        [] {
+          return dds::undecodable_count<rc::AgentFramePubSubType>() + dds::undecodable_count<rc::TrajectoryForecastPubSubType>() +
+                 dds::undecodable_count<ap::TrackedObjectsPubSubType>();
+        });
     spdlog::info("roadcast-autoware stopped");
     return 0;
   });

@@ -15,9 +15,9 @@ trap 'rm -rf "$prefix"' EXIT
 fail=0
 cmake --install "$build_dir" --prefix "$prefix" >"$prefix.log" 2>&1 || { echo "cmake --install failed"; cat "$prefix.log"; exit 1; }
 rm -f "$prefix.log"
-for f in bin/roadcast-graph bin/roadcast-trajectory bin/roadcast-spectral bin/roadcast-behavior bin/roadcast-autoware \
+for f in bin/roadcast-graph bin/roadcast-trajectory bin/roadcast-spectral bin/roadcast-behavior bin/roadcast-autoware bin/roadcast-autoware-input \
          bin/roadcast-replay bin/roadcast-echo bin/roadcast-record bin/roadcast-view bin/roadcast-keystore bin/roadcast-loadtest \
-         etc/roadcast/trajectory.pbtxt share/roadcast/dds/roadcast-loopback.xml share/roadcast/dds/roadcast-secure-loopback.xml share/roadcast/dds/roadcast-qos.xml \
+         etc/roadcast/trajectory.pbtxt etc/roadcast/autoware-input.pbtxt share/roadcast/dds/roadcast-loopback.xml share/roadcast/dds/roadcast-secure-loopback.xml share/roadcast/dds/roadcast-qos.xml \
          share/roadcast/models/stream1-synthetic.rcmodel share/roadcast/models/stream2-synthetic.rcmodel \
          share/roadcast/models/behavior-synthetic.rcmodel share/roadcast/systemd/roadcast-service@.service \
          share/roadcast/systemd/roadcast.target share/roadcast/systemd/roadcast-discovery-server.service \

@@ -19,7 +19,8 @@ declare -A not_run=(
   [roadcast-trajectory:]='graph|autoware|steps_(graph|spectral|behavior|autoware)'
   [roadcast-spectral:]='graph|autoware|steps_(graph|trajectory|behavior|autoware)'
   [roadcast-behavior:]='graph|autoware|steps_(graph|trajectory|autoware)'
-  [roadcast-autoware:]='graph|behavior|inference|nn|steps_(graph|spectral|behavior)')
+  [roadcast-autoware:]='graph|behavior|inference|nn|steps_(graph|spectral|behavior|autoware_input)'
+  [roadcast-autoware-input:]='graph|behavior|inference|nn|steps_(graph|trajectory|spectral|behavior|autoware)')
 while read -r service libraries; do
   [ -n "${not_run[$service]+set}" ] || { echo "FAILED: $closure names $service, which this test does not know"; fail=1; continue; }
   forbidden="^roadcast_($tools_only|${not_run[$service]})\$"

@@ -116,6 +116,12 @@ TEST(QosProfiles, TheShippedFileIsTheBuiltInQos) {
   EXPECT_EQ(dds::max_sample_bytes(dds::builtin_reader_qos(dds::TopicKind::kStatus), "status"), 1'000'000u);
   EXPECT_EQ(dds::max_sample_bytes(p.reader_qos(core::kAgentsTopic), "agents"), 8'000'000u);
   EXPECT_EQ(dds::max_sample_bytes(p.reader_qos(core::kGraphTopic), "graph"), 16'000'000u);
+  // Autoware's tracker's topic is read as Autoware's tracker publishes it: reliable, volatile, depth 1.
+  auto tracker = data_reader_limited_to("8");
+  tracker.history().depth = 1;
+  EXPECT_TRUE(p.reader_qos(core::kAutowareTrackedObjectsTopic) == tracker);
+  EXPECT_EQ(p.reader_qos(core::kAutowareTrackedObjectsTopic).durability().kind, eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(p.reader_qos(core::kAutowareTrackedObjectsTopic).reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
 }
 
 // A writer and a reader of rc/agents in this process, on the shipped profiles, matched.

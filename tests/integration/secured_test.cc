@@ -17,6 +17,7 @@
 
 #include "data/synthetic_scene.h"
 #include "dds/participant.h"
+#include "roadcast_dds/autoware_perceptionPubSubTypes.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "security/keystore.h"
 #include "steps/agent_frame_conversion.h"
@@ -170,6 +171,34 @@ TEST(Secured, AnIdentityAllowedOnlyBehaviorGetsBehaviorAndCanNeitherWriteNorRead
   EXPECT_GE(received, 5u) << "labelled frames on rc/behavior";
   replay.stop(2s);
   for (auto& s : services) EXPECT_EQ(s->stop(2s), 0) << "every service ran on and stopped cleanly";
+  fs::remove_all(dir);
+}
+
+// In place of Autoware's prediction under DDS Security: the replay plays Autoware's tracker as its
+// own identity, the input side turns each message into an rc/agents frame as its own, and an echo
+// reads the frames; an identity that may not publish the tracker's topic cannot.
+TEST(Secured, TheInputSideRunsAsItsOwnIdentityFromTheTrackerToTheFrames) {
+  const int domain = 11;
+  const fs::path dir = work_dir("tracker-input");
+  const fs::path keystore = new_keystore(dir);
+  ChildProcess input(ROADCAST_SERVICE_DIR "/roadcast-autoware-input", secured(domain, keystore, {}), (dir / "input.log").string(), true);
+  const fs::path echo_out = dir / "agents.jsonl";
+  ChildProcess echo(ROADCAST_ECHO_TOOL, secured(domain, keystore, {"rc/agents", "--json", "--count", "10", "--timeout", "60"}),
+                    echo_out.string());
+  ChildProcess replay(ROADCAST_REPLAY_TOOL,
+                      secured(domain, keystore,
+                              {"--as", "tracked-objects", "--synthetic", "--agents", "10", "--duration", "3", "--rate", "2", "--loop",
+                               "--wait-subscribers", "1"}),
+                      (dir / "replay.log").string(), true);
+  EXPECT_EQ(echo.wait(60s).value_or(-1), 0) << "10 frames on rc/agents: " << util::read_text_file((dir / "input.log").string());
+  EXPECT_NE(util::read_text_file(echo_out.string()).find("\"source_id\":\"autoware\""), std::string::npos)
+      << util::read_text_file(echo_out.string()).substr(0, 400);
+  dds::DdsParticipant graph(domain, ROADCAST_SECURE_DDS_PROFILE, {keystore.string(), "roadcast-graph"});
+  using TrackedWriter =
+      dds::Writer<::autoware_perception_msgs::msg::TrackedObjects, ::autoware_perception_msgs::msg::TrackedObjectsPubSubType>;
+  EXPECT_THROW(TrackedWriter(graph, core::kAutowareTrackedObjectsTopic), std::runtime_error) << "roadcast-graph may not play the tracker";
+  replay.stop(2s);
+  EXPECT_EQ(input.stop(2s), 0) << "the input side ran on and stopped cleanly";
   fs::remove_all(dir);
 }
 

@@ -19,6 +19,7 @@
 #include "inspect_config.pb.h"
 #include "loadtest_config.pb.h"
 #include "runtime/config_check.h"
+#include "runtime/config_string_checks.h"
 #include "runtime/text_proto.h"
 #include "train_config.pb.h"
 
@@ -298,6 +299,7 @@ TEST(ConfigCheck, EveryShippedConfigAndRecipePasses) {
   expect_valid<config::BehaviorServiceConfig>(root / "deploy/config/behavior.pbtxt");
   expect_valid<config::InspectConfig>(root / "deploy/config/inspect.pbtxt");
   expect_valid<config::AutowareAdapterConfig>(root / "deploy/config/autoware.pbtxt");
+  expect_valid<config::AutowareInputConfig>(root / "deploy/config/autoware-input.pbtxt");
   expect_valid<config::LoadTestConfig>(root / "tools/loadtest/loadtest.pbtxt");
   expect_valid<config::EvalConfig>(root / "tools/eval/argoverse1.pbtxt");
   int recipes = 0;
@@ -328,6 +330,23 @@ TEST(ConfigCheck, EveryViolationIsListedAtOnce) {
   EXPECT_EQ(v[3].field, "sources.idle_timeout_s");
   EXPECT_EQ(v[3].allowed, "finite");
   EXPECT_THROW(check_config(c, "x"), ConfigError);
+}
+
+// What the bounds cannot say of a topic or a source id, said with the file and the field.
+TEST(ConfigStringChecks, ForeignTopicsAndSourceIdsAreCheckedNamingTheFileAndField) {
+  EXPECT_NO_THROW(check_foreign_topic("rt/perception/object_recognition/tracking/objects", "tracker.topic", "in.pbtxt"));
+  for (const char* own : {"", "rc/agents", "rt/roadcast/agents"}) {
+    try {
+      check_foreign_topic(own, "tracker.topic", "in.pbtxt");
+      ADD_FAILURE() << "\"" << own << "\" passed";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("in.pbtxt: tracker.topic = \"" + std::string(own) + "\": allowed", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(check_source_id("autoware", 64, "tracker.source_id", "in.pbtxt"));
+  EXPECT_NO_THROW(check_source_id(std::string(64, 'a'), 64, "tracker.source_id", "in.pbtxt"));
+  EXPECT_THROW(check_source_id(std::string(65, 'a'), 64, "tracker.source_id", "in.pbtxt"), ConfigError);
+  EXPECT_THROW(check_source_id("", 64, "tracker.source_id", "in.pbtxt"), ConfigError);
 }
 
 }  // namespace

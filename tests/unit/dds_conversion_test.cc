@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
 #include "steps/agent_frame_conversion.h"
+#include "steps/autoware_step.h"
 #include "steps/predicted_objects_message.h"
 #include "steps/spectrum_conversion.h"
 #include "steps/tracked_objects_message.h"
@@ -182,10 +184,52 @@ TEST(DdsConversion, TrackedObjectsArriveFieldForField) {
   EXPECT_DOUBLE_EQ(got.shape.z_m, 3.25);
 }
 
+// What roadcast-replay --as tracked-objects writes is what the input side reads, field for field.
+TEST(DdsConversion, TrackedObjectsWrittenReadBackFieldForField) {
+  const autoware::TrackedObjects t = to_tracked_objects(testing::tracked_objects_sample());
+  ::autoware_perception_msgs::msg::TrackedObjects m;
+  to_tracked_objects_message(t, m);
+  const autoware::TrackedObjects back = to_tracked_objects(m);
+  EXPECT_EQ(back.stamp_ns, t.stamp_ns);
+  EXPECT_EQ(back.frame_id, t.frame_id);
+  ASSERT_EQ(back.objects.size(), t.objects.size());
+  for (std::size_t i = 0; i < t.objects.size(); ++i) {
+    const autoware::TrackedObject &a = t.objects[i], &b = back.objects[i];
+    EXPECT_EQ(b.uuid, a.uuid);
+    EXPECT_EQ(b.existence_probability, a.existence_probability);
+    ASSERT_EQ(b.classification.size(), a.classification.size());
+    EXPECT_EQ(b.classification[0].label, a.classification[0].label);
+    EXPECT_EQ(b.classification[0].probability, a.classification[0].probability);
+    EXPECT_EQ(std::tie(b.x_m, b.y_m, b.orientation_xyzw, b.pose_covariance), std::tie(a.x_m, a.y_m, a.orientation_xyzw, a.pose_covariance));
+    EXPECT_EQ(std::tie(b.longitudinal_mps, b.lateral_mps, b.twist_covariance),
+              std::tie(a.longitudinal_mps, a.lateral_mps, a.twist_covariance));
+    EXPECT_EQ(std::tie(b.orientation_availability, b.is_stationary), std::tie(a.orientation_availability, a.is_stationary));
+    EXPECT_EQ(std::tie(b.shape.type, b.shape.footprint_m, b.shape.x_m, b.shape.y_m, b.shape.z_m),
+              std::tie(a.shape.type, a.shape.footprint_m, a.shape.x_m, a.shape.y_m, a.shape.z_m));
+  }
+  EXPECT_EQ(m.objects()[0].kinematics().acceleration_with_covariance().accel().linear().x(), 0.0) << "lib/ keeps no acceleration";
+}
+
+// roadcast-autoware with a tracker: the tracker's message is kept, makes no output, and a refused
+// one is counted.
+TEST(AutowareStep, KeepsTheTrackersMessagesAndCountsARefusedOne) {
+  runtime::ServiceCounters counters;
+  config::AutowareAdapterConfig config;
+  config.mutable_tracker();
+  AutowareStep step(config, counters);
+  ::autoware_perception_msgs::msg::PredictedObjects out;
+  EXPECT_FALSE(step.process(testing::tracked_objects_sample(), out));
+  EXPECT_EQ(counters.snapshot().rejected.count(core::RejectReason::kMalformedSample), 0);
+  auto elsewhere = testing::tracked_objects_sample();
+  elsewhere.header().frame_id("base_link");
+  EXPECT_FALSE(step.process(elsewhere, out));
+  EXPECT_EQ(counters.snapshot().rejected.count(core::RejectReason::kMalformedSample), 1) << "RoadCast runs no TF";
+}
+
 TEST(TrackerInputStep, ATrackersMessageGoesOutAsTheSourcesNextAgentFrame) {
   runtime::ServiceCounters counters;
   config::AutowareInputConfig config;
-  config.set_source_id("tracker-front");
+  config.mutable_tracker()->set_source_id("tracker-front");
   TrackerInputStep step(config, counters);
   ::roadcast_msgs::msg::AgentFrame out;
   ASSERT_TRUE(step.process(testing::tracked_objects_sample(), out));

@@ -136,9 +136,7 @@ TEST(OpensslCommand, ItsOutputNeverGoesThroughALinkPlantedInTheSharedTempFolder)
 }
 
 TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
-  const std::set<std::string> topics = {
-      core::kAgentsTopic,   core::kGraphTopic,  core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic,
-      core::kBehaviorTopic, core::kStatusTopic, core::kLoadProbeTopic,        core::kAutowareObjectsTopic};
+  const std::set<std::string> topics(std::begin(core::kTopics), std::end(core::kTopics));
   std::set<std::string> names;
   for (const TopicGrant& g : program_grants()) {
     EXPECT_NO_THROW(check_grant(g)) << g.identity;
@@ -147,7 +145,8 @@ TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
       for (const std::string& t : *list) EXPECT_TRUE(topics.count(t)) << g.identity << ": " << t;
     }
   }
-  for (const char* service : {"roadcast-graph", "roadcast-trajectory", "roadcast-spectral", "roadcast-behavior", "roadcast-autoware"}) {
+  for (const char* service : {"roadcast-graph", "roadcast-trajectory", "roadcast-spectral", "roadcast-behavior", "roadcast-autoware",
+                              "roadcast-autoware-input"}) {
     const auto g = program_grant(service);
     ASSERT_TRUE(g) << service;
     EXPECT_EQ(g->publish.size(), 2u) << service << ": its output and rc/status, nothing else";
@@ -156,7 +155,11 @@ TEST(TopicGrants, EachProgramGetsExactlyItsTopicsAndEveryServiceItsStatus) {
   const auto graph = program_grant("roadcast-graph");
   EXPECT_EQ(graph->publish, std::vector<std::string>({"rc/graph", "rc/status"}));
   EXPECT_EQ(graph->subscribe, std::vector<std::string>({"rc/agents"}));
-  EXPECT_EQ(program_grant("roadcast-replay")->publish, std::vector<std::string>({"rc/agents"}));
+  EXPECT_EQ(program_grant("roadcast-replay")->publish,
+            std::vector<std::string>({"rc/agents", "rt/perception/object_recognition/tracking/objects"}));
+  const auto input = program_grant("roadcast-autoware-input");
+  EXPECT_EQ(input->publish, std::vector<std::string>({"rc/agents", "rc/status"}));
+  EXPECT_EQ(input->subscribe, std::vector<std::string>({"rt/perception/object_recognition/tracking/objects"}));
   EXPECT_TRUE(program_grant("roadcast-echo")->publish.empty()) << "the echo tool only reads";
   EXPECT_FALSE(program_grant("planner"));
 }

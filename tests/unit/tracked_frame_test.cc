@@ -1,7 +1,8 @@
 // Autoware's tracked objects as RoadCast frames (autoware::to_tracked_frame): ids from the UUIDs,
 // the class of the most probable label, the twist turned into the map's frame, sizes from each
 // kind of shape, the heading by what the tracker knows of the orientation, and a message in
-// another frame refused.
+// another frame refused. And a frame as the tracker's message (autoware::tracked_objects_of),
+// which reads back as the same agents.
 #include <cmath>
 #include <set>
 
@@ -9,6 +10,7 @@
 
 #include "autoware/object_uuid.h"
 #include "autoware/tracked_frame.h"
+#include "autoware/tracked_objects_of_frame.h"
 #include "autoware/tracker_input.h"
 #include "core/frame_validator.h"
 
@@ -141,6 +143,52 @@ TEST(TrackedFrame, SizesComeFromEveryKindOfShape) {
 
 // Each message the next frame of one source: a refused message takes no number (the stages count
 // no gap for it), a bad object is dropped with its identity, the rest kept in step.
+// What roadcast-replay --as tracked-objects sends reads back, through the input side's conversion,
+// as the frame it was made of: motion, heading, class and size; only the ids are the UUIDs' hashes.
+TEST(TrackedObjectsOfFrame, ReadsBackAsTheFrameItWasMadeOf) {
+  core::Frame frame;
+  frame.stamp_ns = 1'700'000'000'500'000'000;
+  const auto agent = [](core::AgentId id, core::AgentClass cls, double heading_rad, bool has_velocity) {
+    core::Agent a;
+    a.id = id;
+    a.cls = cls;
+    a.x_m = 10.0 * static_cast<double>(id);
+    a.y_m = -3.5;
+    a.heading_rad = heading_rad;
+    a.has_velocity = has_velocity;
+    a.vx_mps = has_velocity ? 4.0 : 0.0;
+    a.vy_mps = has_velocity ? -1.5 : 0.0;
+    a.length_m = 4.25;
+    a.width_m = 1.75;
+    return a;
+  };
+  frame.agents = {agent(1, core::AgentClass::kCar, 2.5, true), agent(2, core::AgentClass::kPedestrian, -0.75, true),
+                  agent(3, core::AgentClass::kTruck, 0.25, false)};
+  const TrackedObjects sent = tracked_objects_of(frame, "scene-7", "map");
+  EXPECT_EQ(sent.stamp_ns, frame.stamp_ns);
+  EXPECT_EQ(sent.frame_id, "map");
+  ASSERT_EQ(sent.objects.size(), 3u);
+  EXPECT_EQ(sent.objects[0].uuid, object_uuid("scene-7", 1)) << "a track keeps its UUID";
+  EXPECT_EQ(sent.objects[1].classification[0].label, static_cast<std::uint8_t>(ObjectLabel::kPedestrian));
+  EXPECT_DOUBLE_EQ(sent.objects[1].shape.z_m, 1.7) << "the class's default height";
+  EXPECT_EQ(sent.objects[2].twist_covariance[0], 900.0) << "an unmeasured velocity is unknown, not zero";
+  const TrackedFrame back = to_tracked_frame(sent, "map", 4).value();
+  ASSERT_EQ(back.frame.agents.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const core::Agent& a = frame.agents[i];
+    const core::Agent& b = back.frame.agents[i];
+    EXPECT_EQ(b.id, agent_id_of(object_uuid("scene-7", a.id)));
+    EXPECT_EQ(b.cls, a.cls);
+    EXPECT_DOUBLE_EQ(b.x_m, a.x_m);
+    EXPECT_DOUBLE_EQ(b.y_m, a.y_m);
+    EXPECT_NEAR(b.heading_rad, a.heading_rad, 1e-12);
+    EXPECT_NEAR(b.vx_mps, a.vx_mps, 1e-12) << i;
+    EXPECT_NEAR(b.vy_mps, a.vy_mps, 1e-12) << i;
+    EXPECT_DOUBLE_EQ(b.length_m, a.length_m);
+    EXPECT_DOUBLE_EQ(b.width_m, a.width_m);
+  }
+}
+
 TEST(TrackerInput, NumbersTheFramesItPublishesAndChecksTheirAgents) {
   TrackerInput input{config::AutowareInputConfig()};
   EXPECT_EQ(input.source_id(), "autoware");

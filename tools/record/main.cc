@@ -96,6 +96,8 @@ const TopicType kTopicTypes[] = {
     {core::kStatusTopic, "roadcast_msgs", "ServiceStatus", schemas::roadcast_idl},
     // roadcast-autoware's default output topic, whatever the naming.
     {core::kAutowareObjectsTopic, "autoware_perception_msgs", "PredictedObjects", schemas::autoware_perception_idl},
+    // Autoware's tracker's default topic: what roadcast-autoware-input reads.
+    {core::kAutowareTrackedObjectsTopic, "autoware_perception_msgs", "TrackedObjects", schemas::autoware_perception_idl},
 };
 
 const TopicType& type_of(const std::string& topic) {
@@ -145,6 +147,11 @@ std::unique_ptr<RecordedTopic> record_topic(dds::DdsParticipant& participant, co
     return std::make_unique<TypedRecordedTopic<PredictedObjects, PredictedObjectsPubSubType>>(participant, topic, channel, schema,
                                                                                               recording, recorded);
   }
+  if (type == "TrackedObjects") {
+    using namespace ::autoware_perception_msgs::msg;
+    return std::make_unique<TypedRecordedTopic<TrackedObjects, TrackedObjectsPubSubType>>(participant, topic, channel, schema, recording,
+                                                                                          recorded);
+  }
   if (type == "BehaviorForecast")
     return std::make_unique<TypedRecordedTopic<BehaviorForecast, BehaviorForecastPubSubType>>(participant, topic, channel, schema,
                                                                                               recording, recorded);
@@ -163,7 +170,8 @@ int run(int argc, char** argv) {
   for (const TopicType& t : kTopicTypes) all.push_back(t.topic);
   dds::add_common_options(app, common, "roadcast-record");
   app.add_option("topics", o.topics,
-                 "Topics to record, by their native names (default: all seven: RoadCast's six and roadcast-autoware's default output)")
+                 "Topics to record, by their native names (default: all eight: RoadCast's six, roadcast-autoware's default output "
+                 "and Autoware's tracker's default topic)")
       ->check(CLI::IsMember(all));
   app.add_option("--out", o.out, "The MCAP file to write (an existing one is refused unless --overwrite)")->required();
   app.add_flag("--overwrite", o.overwrite, "Replace the --out file if it exists");

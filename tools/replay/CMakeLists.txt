@@ -1,2 +1,2 @@
 add_executable(roadcast-replay main.cc)
-target_link_libraries(roadcast-replay PRIVATE roadcast_dds roadcast_steps_recording roadcast_data roadcast_runtime)
+target_link_libraries(roadcast-replay PRIVATE roadcast_dds roadcast_steps_recording roadcast_steps_autoware_messages roadcast_data roadcast_runtime)
