@@ -4,7 +4,7 @@
 add_library(roadcast_fuzz_pipeline STATIC fuzz_pipeline.cc)
 target_include_directories(roadcast_fuzz_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(roadcast_fuzz_pipeline PUBLIC roadcast_dds roadcast_steps_graph roadcast_steps_trajectory roadcast_steps_spectral
-                      roadcast_steps_behavior roadcast_steps_autoware roadcast_steps_autoware_input roadcast_steps_view roadcast_steps_recording roadcast_inference roadcast_data)
+                      roadcast_steps_behavior roadcast_steps_autoware roadcast_steps_autoware_input roadcast_steps_view roadcast_steps_recording roadcast_inference roadcast_data roadcast_map)
 
 add_executable(roadcast-fuzz-seeds make_seeds.cc)
 target_link_libraries(roadcast-fuzz-seeds PRIVATE roadcast_fuzz_pipeline CLI11::CLI11)
@@ -38,6 +38,7 @@ roadcast_fuzz_target(text_config SOURCES fuzz_text_config.cc)
 roadcast_fuzz_target(model_file SOURCES fuzz_model_file.cc)
 roadcast_fuzz_target(dds_profile SOURCES fuzz_dds_profile.cc)
 roadcast_fuzz_target(mcap_recording SOURCES fuzz_mcap_recording.cc)
+roadcast_fuzz_target(map_file SOURCES fuzz_map_file.cc)
 roadcast_fuzz_target(agent_frame SOURCES fuzz_samples.cc DEFINITIONS ROADCAST_FUZZ_SAMPLE=AgentFrame ROADCAST_FUZZ_ENTRY=agents)
 roadcast_fuzz_target(traffic_graph SOURCES fuzz_samples.cc DEFINITIONS ROADCAST_FUZZ_SAMPLE=TrafficGraph ROADCAST_FUZZ_ENTRY=graph)
 roadcast_fuzz_target(trajectory_forecast SOURCES fuzz_samples.cc

@@ -145,8 +145,10 @@ void write_source_seeds(const fs::path& out, const fs::path& source) {
   for (const auto& e : fs::directory_iterator(source / "deploy/dds")) {
     write_seed(out / "dds_profile", e.path().filename().string(), read_bytes(e.path()));
   }
-  for (const auto& e : fs::directory_iterator(source / "fuzz/seeds/dataset_reader")) {
-    write_seed(out / "dataset_reader", e.path().filename().string(), read_bytes(e.path()));
+  for (const char* target : {"dataset_reader", "map_file"}) {
+    for (const auto& e : fs::directory_iterator(source / "fuzz/seeds" / target)) {
+      write_seed(out / target, e.path().filename().string(), read_bytes(e.path()));
+    }
   }
 }
 
@@ -166,6 +168,11 @@ int write_recording_seeds(const fs::path& out, const fs::path& data) {
     if (e.is_regular_file() && (ext == ".csv" || ext == ".txt")) files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
+  // The lanelet2 maps (INTERACTION's, UTM at 0, 0: selector '0').
+  for (const auto& e : fs::recursive_directory_iterator(data)) {
+    if (e.is_regular_file() && e.path().extension() == ".osm")
+      write_seed(out / "map_file", e.path().stem().string(), "0" + read_bytes(e.path()));
+  }
   std::map<data::DatasetFormat, int> taken;
   int written = 0;
   for (const fs::path& f : files) {

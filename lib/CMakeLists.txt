@@ -22,6 +22,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(pugixml REQUIRED)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+find_package(Boost REQUIRED)
 pkg_check_modules(ZSTD IMPORTED_TARGET libzstd)
 find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
@@ -48,6 +51,9 @@ endif()
 
 # The stages the services run.
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
+# The lanelet2 map: the OSM file (pugixml), its projection (GeographicLib), the lane graph, the
+# spatial index (Boost.Geometry).
+roadcast_module(map roadcast_core roadcast_proto pugixml::pugixml PkgConfig::GEOGRAPHICLIB Boost::headers)
 roadcast_module(forecast roadcast_core Eigen3::Eigen fmt::fmt)
 roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto Eigen3::Eigen)
 # Inference: the learned models read from their files (both streams' and the behavior classifier)

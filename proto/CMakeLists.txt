@@ -13,6 +13,7 @@ add_library(roadcast_proto
   forecast_service_config.proto
   autoware_adapter_config.proto
   tracker_source.proto
+  map_config.proto
   autoware_input_config.proto
   model.proto
   dataset_selection.proto

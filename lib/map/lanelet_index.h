@@ -1,0 +1,35 @@
+// Which lanelets are near a point: an R-tree (Boost.Geometry's, as lanelet2 keeps one) of the
+// lanelets' bounding boxes, then each candidate's distance to its outline (its left bound, then its
+// right bound back), 0 inside.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "map/lanelet_map.h"
+
+namespace roadcast::map {
+
+struct NearLanelet {
+  std::size_t lanelet = 0;  // index in LaneletMap::lanelets
+  double distance_m = 0.0;  // to its outline; 0 inside
+};
+
+class LaneletIndex {
+ public:
+  // Keeps no reference to the map.
+  explicit LaneletIndex(const LaneletMap& map);
+  ~LaneletIndex();
+  LaneletIndex(LaneletIndex&&) noexcept;
+  LaneletIndex& operator=(LaneletIndex&&) noexcept;
+
+  // The lanelets within radius_m of p, nearest first.
+  std::vector<NearLanelet> near(const Point2& p, double radius_m) const;
+
+ private:
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace roadcast::map
