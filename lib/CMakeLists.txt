@@ -55,12 +55,15 @@ roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
 # spatial index (Boost.Geometry).
 roadcast_module(map roadcast_core roadcast_proto pugixml::pugixml PkgConfig::GEOGRAPHICLIB Boost::headers)
 roadcast_module(forecast roadcast_core Eigen3::Eigen fmt::fmt)
+# Autoware's map-based prediction, as built by RoadCast: reference paths along the lane graph and
+# each agent's modes on them.
+roadcast_module(lanes roadcast_map roadcast_forecast)
 roadcast_module(behavior roadcast_core roadcast_forecast roadcast_proto Eigen3::Eigen)
 # Inference: the learned models read from their files (both streams' and the behavior classifier)
 # and the predictors and the learned behavior stage the services run. What
 # trains them (samples, tasks, the trainer, calibration, cluster targets) is roadcast_train, and the
 # dataset readers and the simulator roadcast_data: neither is linked into a service.
-roadcast_module(inference roadcast_nn roadcast_forecast roadcast_behavior roadcast_runtime fmt::fmt)
+roadcast_module(inference roadcast_nn roadcast_forecast roadcast_lanes roadcast_behavior roadcast_runtime fmt::fmt)
 # roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects;
 # Autoware's tracked objects as frames.
 roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)

@@ -14,6 +14,7 @@ add_library(roadcast_proto
   autoware_adapter_config.proto
   tracker_source.proto
   map_config.proto
+  map_based_config.proto
   autoware_input_config.proto
   model.proto
   dataset_selection.proto

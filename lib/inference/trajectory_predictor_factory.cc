@@ -4,12 +4,42 @@
 #include "inference/fallback_predictor.h"
 #include "inference/model_path.h"
 #include "inference/stream1_predictor.h"
+#include "map/map_error.h"
 #include "nn/model_file.h"
+#include "runtime/config_check.h"
 #include "runtime/installed_paths.h"
 
 namespace roadcast::inference {
 
 std::string default_stream1_model_path() { return runtime::data_file("models/stream1-synthetic.rcmodel"); }
+
+lanes::MapBasedParameters map_based_parameters(const config::MapBasedConfig& c) {
+  return {c.velocity_steps(),
+          c.min_moving_speed_mps(),
+          c.search_radius_m(),
+          c.max_heading_difference_rad(),
+          c.lateral_sigma_m(),
+          c.heading_sigma_rad(),
+          c.reach_margin_m(),
+          c.lane_follow_join_s(),
+          c.lane_change_s(),
+          c.lane_change_detection_s(),
+          c.min_lateral_speed_mps(),
+          c.detected_lane_change_weight(),
+          c.undetected_lane_change_weight(),
+          c.max_modes(),
+          c.sigma0_m(),
+          c.sigma_growth_mps()};
+}
+
+std::shared_ptr<const lanes::MapLanes> load_map_lanes(const config::MapConfig& map, const std::string& config_dir) {
+  if (map.path().empty()) throw runtime::ConfigError("map.path: empty, and the map-based method needs a map");
+  try {
+    return std::make_shared<const lanes::MapLanes>(map::load_lanelet_map(map, config_dir));
+  } catch (const map::MapError& e) {
+    throw runtime::ConfigError(std::string("map: ") + e.what());
+  }
+}
 
 std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const config::TrajectoryServiceConfig& config,
                                                                          const std::string& config_dir) {
@@ -17,6 +47,9 @@ std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const c
   auto baseline = std::make_unique<forecast::ConstantVelocityPredictor>(
       forecast::ConstantVelocityParameters{cv.velocity_steps(), cv.sigma0_m(), cv.sigma_growth_mps()});
   if (config.predictor() == config::TrajectoryServiceConfig::CONSTANT_VELOCITY) return baseline;
+  if (config.predictor() == config::TrajectoryServiceConfig::MAP_BASED) {
+    return std::make_unique<lanes::MapBasedPredictor>(load_map_lanes(config.map(), config_dir), map_based_parameters(config.map_based()));
+  }
 
   const std::string path = resolve_model_path(config.model_path(), default_stream1_model_path(), config_dir);
   const model::ModelFile file = nn::read_model_file(path);

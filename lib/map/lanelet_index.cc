@@ -41,14 +41,22 @@ LaneletIndex::~LaneletIndex() = default;
 LaneletIndex::LaneletIndex(LaneletIndex&&) noexcept = default;
 LaneletIndex& LaneletIndex::operator=(LaneletIndex&&) noexcept = default;
 
-std::vector<NearLanelet> LaneletIndex::near(const Point2& p, double radius_m) const {
-  const Tree::Point at(p[0], p[1]);
+std::vector<std::size_t> LaneletIndex::boxes_near(const Point2& p, double radius_m) const {
   const Tree::Box around(Tree::Point(p[0] - radius_m, p[1] - radius_m), Tree::Point(p[0] + radius_m, p[1] + radius_m));
+  std::vector<std::size_t> out;
+  for (auto it = tree_->boxes.qbegin(bgi::intersects(around)); it != tree_->boxes.qend(); ++it) out.push_back(it->second);
+  return out;
+}
+
+double LaneletIndex::distance_m(std::size_t lanelet, const Point2& p) const {
+  return bg::distance(Tree::Point(p[0], p[1]), tree_->outlines[lanelet]);  // 0 inside: an outline is areal
+}
+
+std::vector<NearLanelet> LaneletIndex::near(const Point2& p, double radius_m) const {
   std::vector<NearLanelet> out;
-  for (auto it = tree_->boxes.qbegin(bgi::intersects(around)); it != tree_->boxes.qend(); ++it) {
-    const Tree::Outline& outline = tree_->outlines[it->second];
-    const double d = bg::within(at, outline) ? 0.0 : bg::distance(at, outline);
-    if (d <= radius_m) out.push_back({it->second, d});
+  for (const std::size_t i : boxes_near(p, radius_m)) {
+    const double d = distance_m(i, p);
+    if (d <= radius_m) out.push_back({i, d});
   }
   std::sort(out.begin(), out.end(), [](const NearLanelet& a, const NearLanelet& b) {
     return a.distance_m < b.distance_m || (a.distance_m == b.distance_m && a.lanelet < b.lanelet);

@@ -26,6 +26,10 @@ class LaneletIndex {
 
   // The lanelets within radius_m of p, nearest first.
   std::vector<NearLanelet> near(const Point2& p, double radius_m) const;
+  // The parts of near(), for a caller that filters before it measures: the lanelets whose bounding
+  // box comes within radius_m of p (in the tree's order), and a lanelet's distance to p.
+  std::vector<std::size_t> boxes_near(const Point2& p, double radius_m) const;
+  double distance_m(std::size_t lanelet, const Point2& p) const;
 
  private:
   struct Tree;

@@ -10,7 +10,12 @@ namespace roadcast::map {
 using Point2 = std::array<double, 2>;  // x, y in metres
 using Polyline = std::vector<Point2>;
 
-inline double distance_m(const Point2& a, const Point2& b) { return std::hypot(b[0] - a[0], b[1] - a[1]); }
+// Not std::hypot: its care for overflow costs a third of the map-based method's time, and map
+// coordinates are bounded far below where squares overflow (MapConfig.max_coordinate_m).
+inline double distance_m(const Point2& a, const Point2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 inline double length_m(const Polyline& line) {
   double total = 0.0;

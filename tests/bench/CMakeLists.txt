@@ -10,6 +10,7 @@ target_link_libraries(bench_graph PRIVATE roadcast_graph roadcast_data roadcast_
 target_compile_definitions(bench_graph PRIVATE ROADCAST_SHARED_DATA="${ROADCAST_SHARED_DATA}")
 add_executable(bench_forecast bench_forecast.cc)
 target_link_libraries(bench_forecast PRIVATE roadcast_inference roadcast_data roadcast_bench_main)
+target_compile_definitions(bench_forecast PRIVATE ROADCAST_SHARED_DATA="${ROADCAST_SHARED_DATA}")
 add_executable(bench_training bench_training.cc)
 target_link_libraries(bench_training PRIVATE roadcast_nn roadcast_bench_main)
 add_executable(bench_messages bench_messages.cc)

@@ -1,9 +1,13 @@
 // Forecast cost per frame as roadcast-trajectory, roadcast-spectral and roadcast-behavior run it:
 // every agent of a frame through the shipped stream 1 model (one batched pass) or the
 // constant-velocity baseline, and the shipped stream 2 model; the trajectory stage on synthetic
-// traffic, ordinary and after an overload; and the learned behavior stage on the same traffic. Run: build/bin/bench_forecast
+// traffic, ordinary and after an overload; the learned behavior stage on the same traffic; and the
+// map-based method beside constant velocity on agents driving the lanes of the largest shared
+// lanelet2 map (../shared/data/interaction; skipped without it). Run: build/bin/bench_forecast
 // [--benchmark_filter=...]
 #include <cmath>
+#include <filesystem>
+#include <memory>
 
 #include <benchmark/benchmark.h>
 
@@ -15,6 +19,7 @@
 #include "inference/learned_behavior_stage.h"
 #include "inference/spectrum_predictor_factory.h"
 #include "inference/trajectory_predictor_factory.h"
+#include "lanes/map_based_predictor.h"
 
 namespace {
 
@@ -65,6 +70,77 @@ void ConstantVelocityPerFrame(benchmark::State& state) {
   run_trajectory(state, p);
 }
 BENCHMARK(ConstantVelocityPerFrame)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicrosecond);
+
+// The shared lanelet2 map with the most lanelets, loaded once; null without the shared data.
+std::shared_ptr<const lanes::MapLanes> largest_shared_map() {
+  static const std::shared_ptr<const lanes::MapLanes> lanes = []() -> std::shared_ptr<const lanes::MapLanes> {
+    const std::filesystem::path maps = std::filesystem::path(ROADCAST_SHARED_DATA) / "interaction" / "maps";
+    if (!std::filesystem::exists(maps)) return nullptr;
+    std::shared_ptr<const lanes::MapLanes> best;
+    for (const auto& e : std::filesystem::directory_iterator(maps)) {
+      config::MapConfig c;
+      c.set_path(e.path().string());
+      auto m = inference::load_map_lanes(c, ".");
+      if (!best || m->map.lanelets.size() > best->map.lanelets.size()) best = std::move(m);
+    }
+    return best;
+  }();
+  return lanes;
+}
+
+// n agents on the map's road lanelets in turn, each part way along its lane at 8 m/s with 20
+// samples at 0.1 s behind it along the lane's direction there.
+std::vector<forecast::Track> tracks_on(const lanes::MapLanes& lanes, int n) {
+  std::vector<std::size_t> roads;
+  for (std::size_t i = 0; i < lanes.map.lanelets.size(); ++i) {
+    if (lanes.map.lanelets[i].kind == map::LaneletKind::kRoad && !lanes.centerlines[i].empty()) roads.push_back(i);
+  }
+  std::vector<forecast::Track> out(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a) {
+    const lanes::ArcPath& center = lanes.centerlines[roads[static_cast<std::size_t>(a) % roads.size()]];
+    const double s = center.length_m() * (0.2 + 0.6 * static_cast<double>(a % 7) / 7.0);
+    const map::Point2 p = center.point_at(s, 0.0);
+    const double h = center.heading_at(s);
+    for (int t = 0; t < 20; ++t) {
+      const double back_m = 8.0 * 0.1 * (19 - t);
+      out[static_cast<std::size_t>(a)].push_back({t * 100'000'000LL, p[0] - back_m * std::cos(h), p[1] - back_m * std::sin(h)});
+    }
+  }
+  return out;
+}
+
+void run_on_map(benchmark::State& state, forecast::TrajectoryPredictor& predictor, const lanes::MapLanes& lanes) {
+  const auto all = tracks_on(lanes, static_cast<int>(state.range(0)));
+  std::vector<const forecast::Track*> pointers;
+  for (const auto& t : all) pointers.push_back(&t);
+  std::size_t modes = 0;
+  for (auto _ : state) {
+    auto f = predictor.predict(pointers, {100'000'000, 30}, {});
+    modes = 0;
+    for (const auto& p : f) modes += p ? p->modes.size() : 0;
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.counters["agents"] = static_cast<double>(state.range(0));
+  state.counters["modes"] = static_cast<double>(modes);
+  state.counters["lanelets"] = static_cast<double>(lanes.map.lanelets.size());
+}
+
+void MapBasedPerFrame(benchmark::State& state) {
+  const auto lanes = largest_shared_map();
+  if (!lanes) return state.SkipWithError("no ../shared/data/interaction/maps on this machine");
+  lanes::MapBasedPredictor p(lanes, {});
+  run_on_map(state, p, *lanes);
+}
+BENCHMARK(MapBasedPerFrame)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicrosecond);
+
+// The same agents on the same map through the baseline: the ratio in one run.
+void ConstantVelocityOnMapPerFrame(benchmark::State& state) {
+  const auto lanes = largest_shared_map();
+  if (!lanes) return state.SkipWithError("no ../shared/data/interaction/maps on this machine");
+  forecast::ConstantVelocityPredictor p({5, 0.3, 0.5});
+  run_on_map(state, p, *lanes);
+}
+BENCHMARK(ConstantVelocityOnMapPerFrame)->Arg(270)->Unit(benchmark::kMicrosecond);
 
 void Stream2PerFrame(benchmark::State& state) {
   auto p = inference::make_spectrum_predictor(config::SpectralServiceConfig());

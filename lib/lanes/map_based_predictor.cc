@@ -1,0 +1,190 @@
+#include "lanes/map_based_predictor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/stamp.h"
+#include "lanes/lane_sequences.h"
+#include "lanes/lateral_quintic.h"
+
+namespace roadcast::lanes {
+
+namespace {
+
+// How far before its start or past its end a lanelet still counts as under the agent.
+constexpr double kLaneletEndSlackM = 1.0;
+// The sequences kept per reference path's start: enough for every exit of a roundabout.
+constexpr std::size_t kMaxSequencesPerStart = 16;
+
+double wrapped(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+struct Motion {
+  double x_m, y_m, vx_mps, vy_mps, speed_mps, heading_rad;
+};
+
+// A path a mode follows, before its steps are laid out.
+struct Candidate {
+  std::vector<std::size_t> lanelets;
+  ArcPath::Frenet at;  // the agent on the first lanelet's centerline
+  double join_s;       // the time the quintic takes onto the centerline
+  double weight;
+};
+
+struct Match {
+  std::size_t lanelet;
+  ArcPath::Frenet at;
+  double likelihood;
+  double distance_m;  // to the lanelet's outline, 0 inside
+};
+
+}  // namespace
+
+MapBasedPredictor::MapBasedPredictor(std::shared_ptr<const MapLanes> lanes, MapBasedParameters p)
+    : lanes_(std::move(lanes)), p_(p), off_map_({p.velocity_steps, p.sigma0_m, p.sigma_growth_mps}) {}
+
+std::vector<std::optional<forecast::TrajectoryPrediction>> MapBasedPredictor::predict(const std::vector<const forecast::Track*>& tracks,
+                                                                                      const forecast::TrajectoryRequest& request,
+                                                                                      const forecast::NeighbourTracks& /*unread*/) {
+  std::vector<std::optional<forecast::TrajectoryPrediction>> out;
+  out.reserve(tracks.size());
+  for (const forecast::Track* t : tracks) out.push_back(predict_one(*t, request));
+  return out;
+}
+
+std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(const forecast::Track& track,
+                                                                             const forecast::TrajectoryRequest& request) const {
+  const std::size_t k = static_cast<std::size_t>(std::max(p_.velocity_steps, 1));
+  if (track.size() < k + 1) return std::nullopt;
+  const forecast::TrackSample& last = track.back();
+  const forecast::TrackSample& first = track[track.size() - 1 - k];
+  const double dt_s = static_cast<double>(core::stamp_diff_ns(last.stamp_ns, first.stamp_ns)) * 1e-9;
+  if (!(dt_s > 0)) return std::nullopt;
+  Motion m{last.x_m, last.y_m, (last.x_m - first.x_m) / dt_s, (last.y_m - first.y_m) / dt_s, 0.0, 0.0};
+  m.speed_mps = std::hypot(m.vx_mps, m.vy_mps);
+  m.heading_rad = std::atan2(m.vy_mps, m.vx_mps);
+  const double step_s = static_cast<double>(request.step_ns) * 1e-9;
+  const auto steps = static_cast<std::size_t>(std::max(request.steps, 0));
+  const auto sigma_at = [&](std::size_t s) { return p_.sigma0_m + p_.sigma_growth_mps * static_cast<double>(s + 1) * step_s; };
+
+  if (m.speed_mps < p_.min_moving_speed_mps) {
+    forecast::GaussianSteps standing(steps);
+    for (std::size_t s = 0; s < steps; ++s) standing.set(s, {m.x_m, m.y_m, sigma_at(s), sigma_at(s), 0.0});
+    return forecast::TrajectoryPrediction{{forecast::TrajectoryMode{1.0, std::move(standing)}}, kMethod};
+  }
+
+  // The lanelets under the agent, going its way.
+  std::vector<Match> matches;
+  // Measured against the outline last: most lanes near an intersection run another way.
+  for (const std::size_t i : lanes_->index.boxes_near({m.x_m, m.y_m}, p_.search_radius_m)) {
+    const map::Lanelet& l = lanes_->map.lanelets[i];
+    const ArcPath& center = lanes_->centerlines[i];
+    if (l.kind != map::LaneletKind::kRoad || center.empty()) continue;
+    const ArcPath::Frenet at = center.project({m.x_m, m.y_m});
+    if (at.s_m < -kLaneletEndSlackM || at.s_m > center.length_m() + kLaneletEndSlackM) continue;
+    const double heading_difference = wrapped(m.heading_rad - center.heading_at(at.s_m));
+    if (std::abs(heading_difference) > p_.max_heading_difference_rad) continue;
+    const double distance_m = lanes_->index.distance_m(i, {m.x_m, m.y_m});
+    if (distance_m > p_.search_radius_m) continue;
+    const double zd = at.d_m / p_.lateral_sigma_m, zh = heading_difference / p_.heading_sigma_rad;
+    matches.push_back({i, at, std::exp(-0.5 * (zd * zd + zh * zh)), distance_m});
+  }
+  // Inside a lanelet, the lanes beside it are not under the agent (Autoware's node likewise).
+  if (std::any_of(matches.begin(), matches.end(), [](const Match& x) { return x.distance_m == 0.0; })) {
+    matches.erase(std::remove_if(matches.begin(), matches.end(), [](const Match& x) { return x.distance_m > 0.0; }), matches.end());
+  }
+  // Off the map: constant velocity, named as such.
+  const auto off_map = [&]() -> std::optional<forecast::TrajectoryPrediction> {
+    std::optional<forecast::GaussianSteps> cv = off_map_.predict_one(track, request);
+    if (!cv) return std::nullopt;
+    return forecast::TrajectoryPrediction{{forecast::TrajectoryMode{1.0, std::move(*cv)}}, off_map_.method()};
+  };
+  if (matches.empty()) return off_map();
+
+  const double reach_m = m.speed_mps * static_cast<double>(steps) * step_s + p_.reach_margin_m;
+  std::vector<Candidate> candidates;
+  const auto add_sequences = [&](std::size_t start, const ArcPath::Frenet& at, double join_s, double weight) {
+    const double remaining = lanes_->centerlines[start].length_m() - at.s_m;
+    for (LaneSequence& seq : lane_sequences(lanes_->map, start, remaining, reach_m, kMaxSequencesPerStart)) {
+      // A degenerate lanelet (its centerline one point) ends the path before it.
+      const auto degenerate =
+          std::find_if(seq.lanelets.begin(), seq.lanelets.end(), [&](std::size_t i) { return lanes_->centerlines[i].empty(); });
+      seq.lanelets.erase(degenerate, seq.lanelets.end());
+      candidates.push_back({std::move(seq.lanelets), at, join_s, weight * seq.share});
+    }
+  };
+  for (const Match& match : matches) {
+    const map::Lanelet& l = lanes_->map.lanelets[match.lanelet];
+    // Where the lateral speed off this centerline takes the agent, and how soon.
+    const ArcPath& center = lanes_->centerlines[match.lanelet];
+    const double lane_heading = center.heading_at(match.at.s_m);
+    const double lateral_mps = -std::sin(lane_heading) * m.vx_mps + std::cos(lane_heading) * m.vy_mps;
+    // The bound's distance is looked up only for an agent moving sideways at all.
+    const map::Point2 on_center = center.point_at(match.at.s_m, 0.0);
+    const auto half_width_m = [&](const std::vector<ArcPath>& bounds) { return std::abs(bounds[match.lanelet].project(on_center).d_m); };
+    const bool toward_left = lateral_mps > p_.min_lateral_speed_mps &&
+                             (half_width_m(lanes_->left_bounds) - match.at.d_m) / lateral_mps < p_.lane_change_detection_s;
+    const bool toward_right = lateral_mps < -p_.min_lateral_speed_mps &&
+                              (half_width_m(lanes_->right_bounds) + match.at.d_m) / -lateral_mps < p_.lane_change_detection_s;
+
+    add_sequences(match.lanelet, match.at, p_.lane_follow_join_s, match.likelihood);
+    const auto change = [&](const std::optional<map::Neighbour>& n, bool detected) {
+      if (!n || !n->lane_change_allowed) return;
+      const ArcPath& target = lanes_->centerlines[n->lanelet];
+      if (target.empty()) return;
+      const double weight = detected ? p_.detected_lane_change_weight : p_.undetected_lane_change_weight;
+      add_sequences(n->lanelet, target.project({m.x_m, m.y_m}), p_.lane_change_s, match.likelihood * weight);
+    };
+    change(l.left_neighbour, toward_left);
+    change(l.right_neighbour, toward_right);
+  }
+
+  // A sequence that ends another (the agent matched a lanelet and its successor) is the same path.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.weight > b.weight; });
+  std::vector<Candidate> kept;
+  for (Candidate& c : candidates) {
+    const auto same = std::find_if(kept.begin(), kept.end(), [&](const Candidate& k) {
+      const auto& longer = k.lanelets.size() >= c.lanelets.size() ? k.lanelets : c.lanelets;
+      const auto& shorter = k.lanelets.size() >= c.lanelets.size() ? c.lanelets : k.lanelets;
+      return std::equal(shorter.rbegin(), shorter.rend(), longer.rbegin());
+    });
+    if (same == kept.end()) kept.push_back(std::move(c));
+    if (kept.size() == p_.max_modes) break;
+  }
+  double total = 0.0;
+  for (const Candidate& c : kept) total += c.weight;
+
+  forecast::TrajectoryPrediction prediction;
+  prediction.method = kMethod;
+  for (const Candidate& c : kept) {
+    // Along the sequence's centerlines, one after the other, from the agent's place on the first;
+    // its offset and lateral speed taken on the first.
+    const ArcPath& first = lanes_->centerlines[c.lanelets.front()];
+    const ArcPath::Frenet& at = c.at;
+    const double heading = first.heading_at(at.s_m);
+    const double lateral_mps = -std::sin(heading) * m.vx_mps + std::cos(heading) * m.vy_mps;
+    const LateralQuintic lateral(at.d_m, lateral_mps, c.join_s);
+    forecast::GaussianSteps mode(steps);
+    std::size_t k = 0, segment = 0;  // lanelet k of the sequence, its centerline's segment
+    double start_s = 0.0;            // of lanelet k, along the path
+    for (std::size_t s = 0; s < steps; ++s) {
+      const double t = static_cast<double>(s + 1) * step_s;
+      const double along = at.s_m + m.speed_mps * t;
+      while (k + 1 < c.lanelets.size() && along - start_s > lanes_->centerlines[c.lanelets[k]].length_m()) {
+        start_s += lanes_->centerlines[c.lanelets[k]].length_m();
+        ++k;
+        segment = 0;
+      }
+      const map::Point2 p = lanes_->centerlines[c.lanelets[k]].point_at(along - start_s, lateral.offset_m(t), segment);
+      mode.set(s, {p[0], p[1], sigma_at(s), sigma_at(s), 0.0});
+    }
+    prediction.modes.push_back({total > 0 ? c.weight / total : 1.0 / static_cast<double>(kept.size()), std::move(mode)});
+  }
+  if (prediction.modes.empty()) return off_map();
+  if (request.modes > 0 && prediction.modes.size() > static_cast<std::size_t>(request.modes)) {
+    prediction.modes.resize(static_cast<std::size_t>(request.modes));
+  }
+  return prediction;
+}
+
+}  // namespace roadcast::lanes

@@ -1,0 +1,68 @@
+// Autoware's map-based prediction, as built by RoadCast: each agent's paths follow the lanes of the
+// map.
+//
+// 1. Motion: velocity and heading from the last velocity_steps of the track; below
+//    min_moving_speed_mps the agent stays where it stands (one mode).
+// 2. Current lanelets: the road lanelets within search_radius_m whose direction at the agent is
+//    within max_heading_difference_rad of its heading, and that it has not passed; each with the
+//    likelihood exp(-(d / lateral_sigma_m)^2 / 2 - (heading difference / heading_sigma_rad)^2 / 2),
+//    d its offset from the centerline; only those it is inside, when it is inside any. None:
+//    constant velocity (off the map).
+// 3. Reference paths: the lanelet sequences along successors within the reach (speed times the
+//    horizon, plus reach_margin_m) from each current lanelet (lane follow), and from its left or
+//    right neighbour where the bound between may be crossed (lane change).
+// 4. Manoeuvre: the lateral speed off the current lanelet's centerline says a lane change is under
+//    way when it would reach that side's bound within lane_change_detection_s.
+// 5. Each path's mode: constant speed along it, the lateral offset brought onto its centerline by a
+//    quintic (lanes/lateral_quintic.h) within lane_follow_join_s (lane follow) or lane_change_s;
+//    probability the lanelet's likelihood times its sequence's share of the forks times the
+//    manoeuvre's weight (lane follow 1; a lane change detected_lane_change_weight when detected on
+//    its side, else undetected_lane_change_weight), normalized over the max_modes most likely; the
+//    spread isotropic, sigma0_m + sigma_growth_mps x t.
+#pragma once
+
+#include <memory>
+
+#include "forecast/constant_velocity_predictor.h"
+#include "forecast/trajectory_predictor.h"
+#include "lanes/map_lanes.h"
+
+namespace roadcast::lanes {
+
+struct MapBasedParameters {
+  int velocity_steps = 5;
+  double min_moving_speed_mps = 0.5;
+  double search_radius_m = 3.0;
+  double max_heading_difference_rad = 0.785398;  // 45 degrees
+  double lateral_sigma_m = 1.0;
+  double heading_sigma_rad = 0.35;
+  double reach_margin_m = 10.0;
+  double lane_follow_join_s = 2.0;
+  double lane_change_s = 3.0;
+  double lane_change_detection_s = 2.0;
+  double min_lateral_speed_mps = 0.2;
+  double detected_lane_change_weight = 4.0;
+  double undetected_lane_change_weight = 0.1;
+  std::size_t max_modes = 6;
+  double sigma0_m = 0.3;
+  double sigma_growth_mps = 0.5;
+};
+
+class MapBasedPredictor : public forecast::TrajectoryPredictor {
+ public:
+  MapBasedPredictor(std::shared_ptr<const MapLanes> lanes, MapBasedParameters p);
+  // Each forecast names the method that made it: map-based, or the constant-velocity baseline off the map.
+  static constexpr const char* kMethod = "map-based";
+  std::string method() const override { return std::string(kMethod) + " (" + off_map_.method() + " off the map)"; }
+  std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const forecast::Track*>& tracks,
+                                                                     const forecast::TrajectoryRequest& request,
+                                                                     const forecast::NeighbourTracks& neighbours) override;
+  std::optional<forecast::TrajectoryPrediction> predict_one(const forecast::Track& track, const forecast::TrajectoryRequest& request) const;
+
+ private:
+  std::shared_ptr<const MapLanes> lanes_;
+  MapBasedParameters p_;
+  forecast::ConstantVelocityPredictor off_map_;
+};
+
+}  // namespace roadcast::lanes

@@ -1,0 +1,191 @@
+// The map-based method (lanes/): arc-length paths, the lateral quintic, the lanelet sequences and
+// their shares at forks, and the predictor's modes: along the lane, into a neighbour where the line
+// may be crossed (most likely once the agent drifts toward it), never across a solid line, split
+// at a fork; standing agents standing, agents off the map or against the lane on constant velocity.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "inference/trajectory_predictor_factory.h"
+#include "lanes/arc_path.h"
+#include "lanes/lane_sequences.h"
+#include "lanes/lateral_quintic.h"
+#include "lanes/map_based_predictor.h"
+#include "map/lanelet_map.h"
+#include "osm_text.h"
+#include "runtime/config_check.h"
+
+namespace roadcast::lanes {
+namespace {
+
+using map::OsmText;
+
+TEST(ArcPath, PlacesPointsBySAndDAndProjectsThemBack) {
+  const ArcPath path({{0, 0}, {10, 0}, {10, 0}, {10, 10}});
+  EXPECT_DOUBLE_EQ(path.length_m(), 20.0) << "the repeated point dropped";
+  const map::Point2 p = path.point_at(15.0, 2.0);  // 5 m up the second leg, 2 m to its left
+  EXPECT_NEAR(p[0], 8.0, 1e-12);
+  EXPECT_NEAR(p[1], 5.0, 1e-12);
+  const ArcPath::Frenet back = path.project(p);
+  EXPECT_NEAR(back.s_m, 15.0, 1e-12);
+  EXPECT_NEAR(back.d_m, 2.0, 1e-12);
+  const map::Point2 beyond = path.point_at(25.0, 0.0);
+  EXPECT_NEAR(beyond[1], 15.0, 1e-12) << "straight on past the end";
+  EXPECT_NEAR(path.project({-3.0, -1.0}).s_m, -3.0, 1e-12) << "and before the start";
+  EXPECT_NEAR(path.heading_at(12.0), M_PI / 2, 1e-12);
+  EXPECT_TRUE(ArcPath({{1, 1}, {1, 1}}).empty());
+}
+
+TEST(LateralQuintic, JoinsTheCenterlineSmoothlyByItsTime) {
+  const LateralQuintic q(1.5, 0.4, 2.0);
+  EXPECT_DOUBLE_EQ(q.offset_m(0.0), 1.5);
+  EXPECT_NEAR(q.offset_m(2.0), 0.0, 1e-12);
+  EXPECT_EQ(q.offset_m(3.0), 0.0);
+  const double h = 1e-5;
+  EXPECT_NEAR((q.offset_m(h) - q.offset_m(0.0)) / h, 0.4, 1e-3) << "leaves at its lateral speed";
+  EXPECT_NEAR((q.offset_m(2.0) - q.offset_m(2.0 - h)) / h, 0.0, 1e-3) << "arrives without one";
+  for (double t = 0; t <= 2.0; t += 0.1) EXPECT_LE(std::abs(q.offset_m(t)), 1.7) << t;
+}
+
+// Lanes of 50 m along x, 3.5 m wide: A (y 0 to 3.5) then B; C left of A across a dashed line; D
+// right of A across a solid one. From B the road forks into B1 (on along x) and B2 (turning up).
+OsmText road_with_fork_text() {
+  OsmText t;
+  for (int i = 0; i < 3; ++i)
+    t.node(1 + i, 50.0 * i, 7.0).node(11 + i, 50.0 * i, 3.5).node(21 + i, 50.0 * i, 0.0).node(31 + i, 50.0 * i, -3.5);
+  t.node(14, 150, 3.5).node(24, 150, 0.0).node(15, 120, 40).node(25, 124, 40);
+  t.way(100, {1, 2}).way(101, {11, 12}, "line_thin", "dashed").way(102, {21, 22}).way(103, {12, 13}).way(104, {22, 23}).way(105, {31, 32});
+  t.way(106, {13, 14}).way(107, {23, 24}).way(108, {13, 15}).way(109, {23, 25});
+  t.lanelet(200, 101, 102).lanelet(201, 103, 104).lanelet(202, 100, 101).lanelet(203, 102, 105);
+  t.lanelet(204, 106, 107).lanelet(205, 108, 109);
+  return t;
+}
+
+config::MapProjector local_projector() {
+  config::MapProjector local;
+  local.set_type(config::MapProjector::LOCAL);
+  return local;
+}
+
+map::LaneletMap road_with_fork() {
+  return map::build_lanelet_map(map::parse_osm(road_with_fork_text().str(), "fork.osm"), map::MapProjector(local_projector()), 1e5);
+}
+
+TEST(LaneSequences, SplitTheirShareAtEveryForkAndStopAtTheReach) {
+  const map::LaneletMap m = road_with_fork();
+  const auto short_reach = lane_sequences(m, 0, 50.0, 30.0, 16);
+  ASSERT_EQ(short_reach.size(), 1u) << "A alone reaches 30 m";
+  EXPECT_EQ(short_reach[0].lanelets, std::vector<std::size_t>{0});
+  const auto long_reach = lane_sequences(m, 0, 50.0, 120.0, 16);
+  ASSERT_EQ(long_reach.size(), 2u) << "A, B, then either branch";
+  double total = 0;
+  for (const LaneSequence& s : long_reach) {
+    EXPECT_EQ(s.lanelets.size(), 3u);
+    EXPECT_DOUBLE_EQ(s.share, 0.5);
+    total += s.share;
+  }
+  EXPECT_DOUBLE_EQ(total, 1.0);
+}
+
+forecast::Track track_of(double x0, double y0, double vx, double vy, int samples = 11) {
+  forecast::Track t;
+  for (int i = 0; i < samples; ++i) t.push_back({i * 100'000'000LL, x0 + vx * 0.1 * i, y0 + vy * 0.1 * i});
+  return t;
+}
+
+class MapBased : public ::testing::Test {
+ protected:
+  MapBasedPredictor predictor{std::make_shared<const MapLanes>(road_with_fork()), MapBasedParameters{}};
+  forecast::TrajectoryRequest request;  // 30 steps of 0.1 s
+};
+
+TEST_F(MapBased, AnAgentInItsLaneFollowsItAndMayChangeOnlyWhereTheLineAllows) {
+  const auto p = predictor.predict_one(track_of(0, 1.75, 10, 0), request);  // at x 10, mid-lane, 10 m/s
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->method, "map-based");
+  ASSERT_EQ(p->modes.size(), 2u) << "lane follow, and a change to C across the dashed line; none to D across the solid one";
+  double total = 0;
+  for (const auto& m : p->modes) total += m.probability;
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  const auto& follow = p->modes[0].steps;
+  EXPECT_GT(p->modes[0].probability, 0.8);
+  for (std::size_t s = 0; s < follow.size(); ++s) {
+    EXPECT_NEAR(follow[s].mean_y_m, 1.75, 1e-9) << s;
+    EXPECT_NEAR(follow[s].mean_x_m, 10.0 + 10.0 * 0.1 * static_cast<double>(s + 1), 1e-9) << s;
+  }
+  EXPECT_NEAR(p->modes[1].steps.back().mean_y_m, 5.25, 1e-9) << "the change ends on C's centerline";
+  EXPECT_GT(follow[0].sigma_x_m, 0.0);
+  EXPECT_GT(follow.back().sigma_x_m, follow[0].sigma_x_m) << "the spread grows along the path";
+}
+
+TEST_F(MapBased, ADriftTowardALineThatMayBeCrossedMakesTheChangeMostLikely) {
+  const auto p = predictor.predict_one(track_of(0, 1.75, 10, 1.0), request);  // 1 m/s to the left
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->modes.size(), 2u);
+  EXPECT_GT(p->modes[0].steps.back().mean_y_m, 4.0) << "the most likely mode ends in C";
+  const auto toward_solid = predictor.predict_one(track_of(0, 1.75, 10, -1.0), request);  // toward D, across a solid line
+  ASSERT_TRUE(toward_solid);
+  EXPECT_NEAR(toward_solid->modes[0].steps.back().mean_y_m, 1.75, 1e-9) << "no change across a solid line: back onto A";
+}
+
+TEST_F(MapBased, AForkSplitsTheModesAndEachFollowsItsBranch) {
+  const auto p = predictor.predict_one(track_of(60, 1.75, 15, 0), request);  // on B, 40 m before the fork, 15 m/s
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->modes.size(), 2u) << "B1 and B2; B has no neighbours";
+  EXPECT_NEAR(p->modes[0].probability, 0.5, 1e-9);
+  const double y0 = p->modes[0].steps.back().mean_y_m, y1 = p->modes[1].steps.back().mean_y_m;
+  EXPECT_GT(std::max(y0, y1), 10.0) << "one branch turns up";
+  EXPECT_NEAR(std::min(y0, y1), 1.75, 1e-9) << "the other goes on";
+}
+
+TEST_F(MapBased, StandingAgentsStandAndAgentsOffTheMapOrAgainstTheLaneGoOnConstantVelocity) {
+  const auto standing = predictor.predict_one(track_of(20, 1.75, 0.1, 0), request);
+  ASSERT_TRUE(standing);
+  ASSERT_EQ(standing->modes.size(), 1u);
+  EXPECT_NEAR(standing->modes[0].steps.back().mean_x_m, 20.1, 1e-9) << "where it stands";
+  const auto off = predictor.predict_one(track_of(0, 60, 10, 0), request);
+  ASSERT_TRUE(off);
+  EXPECT_EQ(off->method, "constant-velocity-k5");
+  EXPECT_NEAR(off->modes[0].steps.back().mean_x_m, 10.0 + 30.0, 1e-9);
+  const auto against = predictor.predict_one(track_of(40, 1.75, -10, 0), request);
+  ASSERT_TRUE(against);
+  EXPECT_EQ(against->method, "constant-velocity-k5") << "no lanelet runs its way";
+  EXPECT_FALSE(predictor.predict_one(track_of(0, 1.75, 10, 0, 3), request)) << "too short a track";
+}
+
+// The trajectory service's config: MAP_BASED loads its map, relative to the config's folder; a map
+// that cannot be used, or none, stops the service as a config error naming the file and element.
+TEST(TrajectoryPredictorFactory, MapBasedLoadsTheConfigsMapAndABadOneIsAConfigError) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("map-based-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "fork.osm") << road_with_fork_text().str();
+  OsmText broken = road_with_fork_text();
+  broken.way(110, {1, 999}).lanelet(206, 110, 100);
+  std::ofstream(dir / "broken.osm") << broken.str();
+  config::TrajectoryServiceConfig c;
+  c.set_predictor(config::TrajectoryServiceConfig::MAP_BASED);
+  *c.mutable_map()->mutable_projector() = local_projector();
+  EXPECT_THROW(inference::make_trajectory_predictor(c, dir.string()), runtime::ConfigError) << "no map";
+  c.mutable_map()->set_path("fork.osm");
+  const auto p = inference::make_trajectory_predictor(c, dir.string());
+  EXPECT_EQ(p->method(), "map-based (constant-velocity-k5 off the map)");
+  const forecast::Track t = track_of(0, 1.75, 10, 0);
+  EXPECT_EQ(p->predict({&t}, {}, {}).at(0).value().method, "map-based");
+  c.mutable_map()->set_path("broken.osm");
+  try {
+    inference::make_trajectory_predictor(c, dir.string());
+    ADD_FAILURE() << "a broken map was taken";
+  } catch (const runtime::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.osm:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("way 110: node 999 is not in the map"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace roadcast::lanes
