@@ -7,10 +7,21 @@
 
 namespace roadcast::autoware {
 
+namespace {
+
+// An empty frame is a clear road: planning must hear of it, as an empty PredictedObjects.
+core::ValidationLimits adapter_limits(const config::ValidationConfig& config) {
+  core::ValidationLimits limits = core::validation_limits(config);
+  limits.reject_empty_frames = false;
+  return limits;
+}
+
+}  // namespace
+
 AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
     : limits_{config.sources().max_source_id_length(), config.validation().max_agents(), config.validation().max_abs_coordinate_m()},
       events_(std::move(events)),
-      validator_(core::validation_limits(config.validation())),
+      validator_(adapter_limits(config.validation())),
       map_frame_(config.frame_id()),
       join_(config.max_pending_frames(), config.sources().max_tracked_agents_total(), core::seconds_to_ns(config.max_wait_s()), clock),
       tracker_(config.max_pending_frames(), core::seconds_to_ns(config.max_wait_s()), std::move(clock)),
@@ -81,8 +92,13 @@ void AdapterStage::publish(std::optional<JoinedFrame> joined, Result& r) {
 AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core::Frame frame) {
   Result r;
   if (source_id_refused(source_id, r.validation) || stamp_refused(frame.stamp_ns, r.validation)) return r;
+  const bool clear_road = frame.agents.empty();  // as sent: not a frame whose agents were all refused
   r.validation = validator_.validate(frame);
   if (!r.validation.frame_accepted) return r;
+  if (clear_road) {  // no forecast to wait for: out at once
+    publish(JoinedFrame{source_id, std::move(frame), 0, {}}, r);
+    return r;
+  }
   PartRefusal refusal = PartRefusal::kNone;
   std::optional<JoinedFrame> joined = join_.add_agents(source_id, std::move(frame), refusal);
   refuse_part(refusal, r.validation);

@@ -27,7 +27,9 @@ class AdapterStage {
   AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock = core::steady_now_ns);
 
   // Each returns what was refused and, when the part completed its frame, the frame's objects.
-  // The adapter keeps no order per source: missed_frames stays 0.
+  // The adapter keeps no order per source: missed_frames stays 0. A frame without agents (a clear
+  // road) goes out at once as PredictedObjects without objects, whatever
+  // validation.reject_empty_frames says: planning keeps the last objects it heard of.
   using Result = core::StageResult<PredictedObjects>;
   Result add_agents(const std::string& source_id, core::Frame frame);
   Result add_forecast(forecast::ForecastPart part);

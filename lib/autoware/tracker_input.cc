@@ -8,8 +8,20 @@
 
 namespace roadcast::autoware {
 
+namespace {
+
+// A message without objects is a clear road, not a fault: it goes out as an empty frame, so that
+// what is downstream hears the objects are gone (Autoware's planning keeps the last objects it got).
+core::ValidationLimits tracker_limits(const config::ValidationConfig& config) {
+  core::ValidationLimits limits = core::validation_limits(config);
+  limits.reject_empty_frames = false;
+  return limits;
+}
+
+}  // namespace
+
 TrackerInput::TrackerInput(const config::AutowareInputConfig& config)
-    : map_frame_(config.map_frame()), source_id_(config.tracker().source_id()), validator_(core::validation_limits(config.validation())) {}
+    : map_frame_(config.map_frame()), source_id_(config.tracker().source_id()), validator_(tracker_limits(config.validation())) {}
 
 core::StageResult<TrackedFrame> TrackerInput::process(const TrackedObjects& objects) {
   core::StageResult<TrackedFrame> r;
@@ -19,6 +31,8 @@ core::StageResult<TrackedFrame> TrackerInput::process(const TrackedObjects& obje
     return r;
   }
   r.validation = validator_.validate(tracked->frame);
+  // A clear road is published; a road whose every object was refused is not claimed clear.
+  if (tracked->frame.agents.empty() && !objects.objects.empty()) r.validation.frame_accepted = false;
   if (!r.validation.frame_accepted) return r;
   // The identities of the agents the validator kept, in their order.
   std::unordered_set<core::AgentId> kept;

@@ -1,8 +1,10 @@
 // RoadCast's input from Autoware's tracker, free of DDS: each TrackedObjects message as the next
 // rc/agents frame of one source (AutowareInputConfig.tracker.source_id). The message becomes a frame by
 // autoware::to_tracked_frame (refused whole in another frame than map_frame) and its agents are
-// checked as the services check them. Frames are numbered on from the last one published: a
-// refused message takes no number, so the stages count no gap for what was counted here already.
+// checked as the services check them. A message without objects is a clear road and goes out as
+// an empty frame; one whose every object was refused goes out as none. Frames are numbered on
+// from the last one published: a refused message takes no number, so the stages count no gap for
+// what was counted here already.
 #pragma once
 
 #include <cstdint>

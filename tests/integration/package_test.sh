@@ -205,7 +205,9 @@ timeout 300 systemd-nspawn --quiet --boot --register=no --keep-unit --private-ne
 [ -f "$root/result" ] || { echo "no result from the booted root:"; tail -30 "$work/boot.log"; exit 1; }
 grep -E '^(STEP|FORECASTS|SHM_FORECASTS|SHM_MODES|INSTALLED|SECURITY|DISCOVERY_SECURITY|RESTARTS)' "$root/result"
 installed=$(sed -n 's/^INSTALLED //p' "$root/result")
-[ "${installed:-0}" -eq 14 ] || { echo "the root's snapshot saw ${installed:-no} of the 14 programs the install added"; fail=1; }
+# Every program deploy/CMakeLists.txt installs (its `programs` list).
+programs=$(sed -n '/^set(programs/,/)$/p' "$(dirname "$0")/../../deploy/CMakeLists.txt" | grep -c '"roadcast-')
+[ "${installed:-0}" -eq "$programs" ] || { echo "the root's snapshot saw ${installed:-no} of the $programs programs the install added"; fail=1; }
 if grep -q '^STEP FAILED' "$root/result" || ! grep -q '^END' "$root/result"; then cat "$root/result"; fail=1; fi
 forecasts=$(sed -n 's/^FORECASTS //p' "$root/result")
 echo "[ measured ] $forecasts forecasts from the packaged services in the booted root"

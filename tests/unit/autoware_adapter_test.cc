@@ -467,6 +467,23 @@ TEST(AdapterStage, ObjectsCarryTheTrackersIdentityOfTheirFrame) {
   EXPECT_EQ(refused.refused(), core::RejectReason::kMalformedSample) << "RoadCast runs no TF";
 }
 
+// Planning keeps the last objects it heard of: a clear road (a frame sent without agents) goes out
+// at once as PredictedObjects without objects; a frame whose agents were all refused does not.
+TEST(AdapterStage, AClearRoadGoesOutAtOnceAsNoObjects) {
+  const config::AutowareAdapterConfig config;
+  ASSERT_TRUE(config.validation().reject_empty_frames());
+  AdapterStage stage(config, [](core::ServiceEvent, const std::string&, std::uint64_t) {});
+  const auto clear = stage.add_agents("tracker", frame(7 * kMs, 4, {}));
+  ASSERT_TRUE(clear.output);
+  EXPECT_EQ(clear.output->stamp_ns, 7 * kMs);
+  EXPECT_TRUE(clear.output->objects.empty());
+  EXPECT_EQ(stage.pending_frames(), 0u) << "nothing waits for a forecast";
+  core::Agent bad = agent(3, 1, 0);
+  bad.x_m = std::nan("");
+  const auto refused = stage.add_agents("tracker", frame(8 * kMs, 5, {bad}));
+  EXPECT_FALSE(refused.output) << "not claimed clear";
+}
+
 TEST(AutowareAdapterConfig, TheDefaultOutputIsAutowaresObjectsTopic) {
   EXPECT_EQ(config::AutowareAdapterConfig().output_topic(), core::kAutowareObjectsTopic);
 }

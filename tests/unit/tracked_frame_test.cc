@@ -210,6 +210,13 @@ TEST(TrackerInput, NumbersTheFramesItPublishesAndChecksTheirAgents) {
   EXPECT_EQ(second.output->identity[0].uuid, object(32, 0, 0, 0).uuid);
   EXPECT_EQ(second.output->frame.agents[0].id, agent_id_of(object(32, 0, 0, 0).uuid));
   EXPECT_EQ(input.next_sequence(), 2u);
+  const auto clear = input.process(message({}));
+  ASSERT_TRUE(clear.output) << "a clear road goes out, whatever validation.reject_empty_frames says";
+  EXPECT_TRUE(clear.output->frame.agents.empty());
+  EXPECT_EQ(clear.output->frame.sequence, 2u);
+  const auto all_bad = input.process(message({bad}));
+  EXPECT_FALSE(all_bad.output) << "a road whose only object was refused is not claimed clear";
+  EXPECT_EQ(all_bad.validation.rejections.at(0).reason, core::RejectReason::kNonFiniteValue);
 }
 
 }  // namespace
