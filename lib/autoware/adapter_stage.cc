@@ -7,21 +7,10 @@
 
 namespace roadcast::autoware {
 
-namespace {
-
-// An empty frame is a clear road: planning must hear of it, as an empty PredictedObjects.
-core::ValidationLimits adapter_limits(const config::ValidationConfig& config) {
-  core::ValidationLimits limits = core::validation_limits(config);
-  limits.reject_empty_frames = false;
-  return limits;
-}
-
-}  // namespace
-
 AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::ServiceEventSink events, core::ReceiverClock clock)
     : limits_{config.sources().max_source_id_length(), config.validation().max_agents(), config.validation().max_abs_coordinate_m()},
       events_(std::move(events)),
-      validator_(adapter_limits(config.validation())),
+      validator_(core::clear_road_limits(config.validation())),
       map_frame_(config.frame_id()),
       join_(config.max_pending_frames(), config.sources().max_tracked_agents_total(), core::seconds_to_ns(config.max_wait_s()), clock),
       tracker_(config.max_pending_frames(), core::seconds_to_ns(config.max_wait_s()), std::move(clock)),

@@ -8,20 +8,8 @@
 
 namespace roadcast::autoware {
 
-namespace {
-
-// A message without objects is a clear road, not a fault: it goes out as an empty frame, so that
-// what is downstream hears the objects are gone (Autoware's planning keeps the last objects it got).
-core::ValidationLimits tracker_limits(const config::ValidationConfig& config) {
-  core::ValidationLimits limits = core::validation_limits(config);
-  limits.reject_empty_frames = false;
-  return limits;
-}
-
-}  // namespace
-
 TrackerInput::TrackerInput(const config::AutowareInputConfig& config)
-    : map_frame_(config.map_frame()), source_id_(config.tracker().source_id()), validator_(tracker_limits(config.validation())) {}
+    : map_frame_(config.map_frame()), source_id_(config.tracker().source_id()), validator_(core::clear_road_limits(config.validation())) {}
 
 core::StageResult<TrackedFrame> TrackerInput::process(const TrackedObjects& objects) {
   core::StageResult<TrackedFrame> r;

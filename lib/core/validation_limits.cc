@@ -12,4 +12,10 @@ ValidationLimits validation_limits(const config::ValidationConfig& c) {
   return l;
 }
 
+ValidationLimits clear_road_limits(const config::ValidationConfig& config) {
+  ValidationLimits limits = validation_limits(config);
+  limits.reject_empty_frames = false;
+  return limits;
+}
+
 }  // namespace roadcast::core
