@@ -29,7 +29,11 @@ lanes::MapBasedParameters map_based_parameters(const config::MapBasedConfig& c) 
           c.undetected_lane_change_weight(),
           c.max_modes(),
           c.sigma0_m(),
-          c.sigma_growth_mps()};
+          c.sigma_growth_mps(),
+          c.motion_consistency_s(),
+          c.motion_consistency_sigma_m(),
+          c.merge_distance_m(),
+          c.lane_half_width_m()};
 }
 
 std::shared_ptr<const lanes::MapLanes> load_map_lanes(const config::MapConfig& map, const std::string& config_dir) {

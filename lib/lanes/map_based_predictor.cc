@@ -27,7 +27,8 @@ struct Motion {
 struct Candidate {
   std::vector<std::size_t> lanelets;
   ArcPath::Frenet at;  // the agent on the first lanelet's centerline
-  double join_s;       // the time the quintic takes onto the centerline
+  double target_d_m;   // the offset from that centerline the path settles on
+  double join_s;       // the time the quintic takes there
   double weight;
 };
 
@@ -103,14 +104,25 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
 
   const double reach_m = m.speed_mps * static_cast<double>(steps) * step_s + p_.reach_margin_m;
   std::vector<Candidate> candidates;
+  // The offset a path settles on: the centerline of a lane, and in a lanelet wider than one lane
+  // (some maps draw a two-lane road as one lanelet) the agent's own offset, kept a lane's half
+  // width inside the bounds.
+  const auto settled_offset_m = [&](std::size_t lanelet, const ArcPath::Frenet& at) {
+    if (lanes_->max_half_width_m[lanelet] <= p_.lane_half_width_m) return 0.0;
+    const map::Point2 on_center = lanes_->centerlines[lanelet].point_at(at.s_m, 0.0);
+    const double left_room = std::abs(lanes_->left_bounds[lanelet].project(on_center).d_m) - p_.lane_half_width_m;
+    const double right_room = std::abs(lanes_->right_bounds[lanelet].project(on_center).d_m) - p_.lane_half_width_m;
+    return std::clamp(at.d_m, -std::max(right_room, 0.0), std::max(left_room, 0.0));
+  };
   const auto add_sequences = [&](std::size_t start, const ArcPath::Frenet& at, double join_s, double weight) {
     const double remaining = lanes_->centerlines[start].length_m() - at.s_m;
+    const double target_d_m = settled_offset_m(start, at);
     for (LaneSequence& seq : lane_sequences(lanes_->map, start, remaining, reach_m, kMaxSequencesPerStart)) {
       // A degenerate lanelet (its centerline one point) ends the path before it.
       const auto degenerate =
           std::find_if(seq.lanelets.begin(), seq.lanelets.end(), [&](std::size_t i) { return lanes_->centerlines[i].empty(); });
       seq.lanelets.erase(degenerate, seq.lanelets.end());
-      candidates.push_back({std::move(seq.lanelets), at, join_s, weight * seq.share});
+      candidates.push_back({std::move(seq.lanelets), at, target_d_m, join_s, weight * seq.share});
     }
   };
   for (const Match& match : matches) {
@@ -149,13 +161,36 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
       return std::equal(shorter.rbegin(), shorter.rend(), longer.rbegin());
     });
     if (same == kept.end()) kept.push_back(std::move(c));
-    if (kept.size() == p_.max_modes) break;
+    // Enough to choose max_modes from once the agent's motion has weighed them.
+    if (kept.size() == 2 * p_.max_modes) break;
   }
-  double total = 0.0;
-  for (const Candidate& c : kept) total += c.weight;
 
-  forecast::TrajectoryPrediction prediction;
-  prediction.method = kMethod;
+  // Where the agent's own motion takes it by motion_consistency_s: on at its speed, turning at the
+  // rate its heading turned over the track (the earlier half of its last 2 x velocity_steps
+  // steps against the later half).
+  const std::size_t span = std::min(2 * k, track.size() - 1), half = span / 2;
+  const forecast::TrackSample& from = track[track.size() - 1 - span];
+  const forecast::TrackSample& middle = track[track.size() - 1 - span + half];
+  const double half_s = static_cast<double>(core::stamp_diff_ns(middle.stamp_ns, from.stamp_ns)) * 1e-9;
+  const double turn_rate =
+      half > 0 && half_s > 0
+          ? wrapped(std::atan2(last.y_m - middle.y_m, last.x_m - middle.x_m) - std::atan2(middle.y_m - from.y_m, middle.x_m - from.x_m)) /
+                half_s
+          : 0.0;
+  const std::size_t check_step = std::min(steps, static_cast<std::size_t>(std::max(1.0, std::round(p_.motion_consistency_s / step_s)))) - 1;
+  const double check_t = static_cast<double>(check_step + 1) * step_s;
+  map::Point2 expected{m.x_m + m.vx_mps * check_t, m.y_m + m.vy_mps * check_t};
+  if (std::abs(turn_rate) > 1e-3) {
+    // The velocity's heading is the chord's over the last velocity_steps, half of them ago.
+    const double h0 = m.heading_rad + turn_rate * dt_s / 2.0, h1 = h0 + turn_rate * check_t, r = m.speed_mps / turn_rate;
+    expected = {m.x_m + r * (std::sin(h1) - std::sin(h0)), m.y_m - r * (std::cos(h1) - std::cos(h0))};
+  }
+
+  struct Laid {
+    forecast::GaussianSteps steps;
+    double weight;
+  };
+  std::vector<Laid> laid;
   for (const Candidate& c : kept) {
     // Along the sequence's centerlines, one after the other, from the agent's place on the first;
     // its offset and lateral speed taken on the first.
@@ -163,22 +198,52 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     const ArcPath::Frenet& at = c.at;
     const double heading = first.heading_at(at.s_m);
     const double lateral_mps = -std::sin(heading) * m.vx_mps + std::cos(heading) * m.vy_mps;
-    const LateralQuintic lateral(at.d_m, lateral_mps, c.join_s);
+    const LateralQuintic lateral(at.d_m - c.target_d_m, lateral_mps, c.join_s);
     forecast::GaussianSteps mode(steps);
-    std::size_t k = 0, segment = 0;  // lanelet k of the sequence, its centerline's segment
-    double start_s = 0.0;            // of lanelet k, along the path
+    std::size_t lane = 0, segment = 0;  // which lanelet of the sequence, its centerline's segment
+    double start_s = 0.0;               // of that lanelet, along the path
     for (std::size_t s = 0; s < steps; ++s) {
       const double t = static_cast<double>(s + 1) * step_s;
       const double along = at.s_m + m.speed_mps * t;
-      while (k + 1 < c.lanelets.size() && along - start_s > lanes_->centerlines[c.lanelets[k]].length_m()) {
-        start_s += lanes_->centerlines[c.lanelets[k]].length_m();
-        ++k;
+      while (lane + 1 < c.lanelets.size() && along - start_s > lanes_->centerlines[c.lanelets[lane]].length_m()) {
+        start_s += lanes_->centerlines[c.lanelets[lane]].length_m();
+        ++lane;
         segment = 0;
       }
-      const map::Point2 p = lanes_->centerlines[c.lanelets[k]].point_at(along - start_s, lateral.offset_m(t), segment);
+      const map::Point2 p = lanes_->centerlines[c.lanelets[lane]].point_at(along - start_s, c.target_d_m + lateral.offset_m(t), segment);
       mode.set(s, {p[0], p[1], sigma_at(s), sigma_at(s), 0.0});
     }
-    prediction.modes.push_back({total > 0 ? c.weight / total : 1.0 / static_cast<double>(kept.size()), std::move(mode)});
+    const forecast::GaussianStep at_check = mode[check_step];
+    const double ex = at_check.mean_x_m - expected[0], ey = at_check.mean_y_m - expected[1];
+    const double sigma2 = p_.motion_consistency_sigma_m * p_.motion_consistency_sigma_m;
+    const double weight = c.weight * std::exp(-0.5 * (ex * ex + ey * ey) / sigma2);
+    // A path that runs where a likelier one does, to the horizon, is that one.
+    const auto near_to = [&](const forecast::GaussianSteps& other) {
+      for (const std::size_t s : {steps / 2, steps - 1}) {
+        const double dx = mode[s].mean_x_m - other[s].mean_x_m, dy = mode[s].mean_y_m - other[s].mean_y_m;
+        if (dx * dx + dy * dy > p_.merge_distance_m * p_.merge_distance_m) return false;
+      }
+      return true;
+    };
+    const auto same = std::find_if(laid.begin(), laid.end(), [&](const Laid& l) { return near_to(l.steps); });
+    if (same == laid.end()) {
+      laid.push_back({std::move(mode), weight});
+    } else if (weight > same->weight) {
+      same->steps = std::move(mode);
+      same->weight += weight;
+    } else {
+      same->weight += weight;
+    }
+  }
+  std::sort(laid.begin(), laid.end(), [](const Laid& a, const Laid& b) { return a.weight > b.weight; });
+  if (laid.size() > p_.max_modes) laid.resize(p_.max_modes);
+  double total = 0.0;
+  for (const Laid& l : laid) total += l.weight;
+
+  forecast::TrajectoryPrediction prediction;
+  prediction.method = kMethod;
+  for (Laid& l : laid) {
+    prediction.modes.push_back({total > 0 ? l.weight / total : 1.0 / static_cast<double>(laid.size()), std::move(l.steps)});
   }
   if (prediction.modes.empty()) return off_map();
   if (request.modes > 0 && prediction.modes.size() > static_cast<std::size_t>(request.modes)) {

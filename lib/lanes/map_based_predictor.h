@@ -14,10 +14,15 @@
 // 4. Manoeuvre: the lateral speed off the current lanelet's centerline says a lane change is under
 //    way when it would reach that side's bound within lane_change_detection_s.
 // 5. Each path's mode: constant speed along it, the lateral offset brought onto its centerline by a
-//    quintic (lanes/lateral_quintic.h) within lane_follow_join_s (lane follow) or lane_change_s;
+//    quintic (lanes/lateral_quintic.h) within lane_follow_join_s (lane follow) or lane_change_s (in
+//    a lanelet wider than a lane, 2 x lane_half_width_m, onto the agent's own offset kept
+//    lane_half_width_m inside its bounds);
 //    probability the lanelet's likelihood times its sequence's share of the forks times the
 //    manoeuvre's weight (lane follow 1; a lane change detected_lane_change_weight when detected on
-//    its side, else undetected_lane_change_weight), normalized over the max_modes most likely; the
+//    its side, else undetected_lane_change_weight) times its agreement with the agent's own motion
+//    (exp(-(e / motion_consistency_sigma_m)^2 / 2), e the distance at motion_consistency_s from
+//    where its speed and turn rate take it), normalized over the max_modes most likely; a path
+//    within merge_distance_m of a likelier one halfway and at the horizon is merged into it; the
 //    spread isotropic, sigma0_m + sigma_growth_mps x t.
 #pragma once
 
@@ -44,6 +49,10 @@ struct MapBasedParameters {
   double detected_lane_change_weight = 4.0;
   double undetected_lane_change_weight = 0.1;
   std::size_t max_modes = 6;
+  double motion_consistency_s = 1.0;
+  double motion_consistency_sigma_m = 2.0;
+  double merge_distance_m = 1.0;
+  double lane_half_width_m = 1.75;
   double sigma0_m = 0.3;
   double sigma_growth_mps = 0.5;
 };

@@ -1,5 +1,7 @@
 #include "lanes/map_lanes.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace roadcast::lanes {
@@ -9,6 +11,12 @@ MapLanes::MapLanes(map::LaneletMap lanelet_map) : map(std::move(lanelet_map)), i
     centerlines.emplace_back(l.centerline);
     left_bounds.emplace_back(l.left);
     right_bounds.emplace_back(l.right);
+    double widest = 0.0;
+    for (const map::Point2& p : l.centerline) {
+      if (!left_bounds.back().empty()) widest = std::max(widest, std::abs(left_bounds.back().project(p).d_m));
+      if (!right_bounds.back().empty()) widest = std::max(widest, std::abs(right_bounds.back().project(p).d_m));
+    }
+    max_half_width_m.push_back(widest);
   }
 }
 

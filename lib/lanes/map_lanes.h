@@ -17,6 +17,9 @@ struct MapLanes {
   map::LaneletMap map;
   map::LaneletIndex index;
   std::vector<ArcPath> centerlines, left_bounds, right_bounds;  // one per lanelet of map, in its order
+  // Per lanelet, the widest its bounds are from its centerline (at the centerline's points): a
+  // lane's path need look up the bounds where it is only when this is wider than a lane.
+  std::vector<double> max_half_width_m;
 };
 
 }  // namespace roadcast::lanes

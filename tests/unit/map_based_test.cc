@@ -143,6 +143,22 @@ TEST_F(MapBased, AForkSplitsTheModesAndEachFollowsItsBranch) {
   EXPECT_NEAR(std::min(y0, y1), 1.75, 1e-9) << "the other goes on";
 }
 
+// At the fork an agent already turning up takes the branch that turns up: its own motion weighs
+// the branches.
+TEST_F(MapBased, AnAgentsOwnTurnTellsTheBranchesOfAForkApart) {
+  forecast::Track turning;
+  const double turn_rate = 1.0, speed = 10.0;  // rad/s to the left, m/s
+  for (int i = 0; i < 11; ++i) {
+    const double t = -0.1 * (10 - i), h = turn_rate * t;  // heading 0 now, turning left
+    turning.push_back({i * 100'000'000LL, 98.0 + speed / turn_rate * std::sin(h), 1.75 + speed / turn_rate * (1 - std::cos(h))});
+  }
+  const auto p = predictor.predict_one(turning, request);
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->modes.size(), 2u);
+  EXPECT_GT(p->modes[0].probability, 0.6);
+  EXPECT_GT(p->modes[0].steps.back().mean_y_m, 10.0) << "the most likely mode turns up with it";
+}
+
 TEST_F(MapBased, StandingAgentsStandAndAgentsOffTheMapOrAgainstTheLaneGoOnConstantVelocity) {
   const auto standing = predictor.predict_one(track_of(20, 1.75, 0.1, 0), request);
   ASSERT_TRUE(standing);

@@ -1,7 +1,8 @@
 // roadcast-eval: scores trajectory forecasts on the test split, in metres against the recorded
 // future: constant velocity from the last two positions, constant velocity averaged over k steps
-// (k and both baselines' sigmas fitted on the training split), and each stream 1 model given, all
-// on the same windows in the same run. Markdown on stdout; JSON, Markdown and SVG files on request.
+// (k and both baselines' sigmas fitted on the training split), the map-based method on a map
+// given, and each stream 1 model given, all on the same windows in the same run. Markdown on stdout; JSON, Markdown and SVG files on
+// request.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,7 @@
 #include "eval/trajectory_evaluation.h"
 #include "eval_config.pb.h"
 #include "inference/stream1_predictor.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "nn/model_file.h"
 #include "runtime/config_check.h"
 #include "runtime/program_setup.h"
@@ -43,13 +45,17 @@ int run(int argc, char** argv) {
       "likely mode ADE, FDE, RMSE and 2-sigma coverage per horizon step and miss rate; minADE_K, minFDE_K, miss rate "
       "and Brier-minFDE over the K most likely modes; the mixture's NLL; in metres against the recorded future, for "
       "the constant-velocity baselines and every --model, on the same windows."};
-  std::string config_path, json_path, markdown_path, plots_dir, log_level = "info";
+  std::string config_path, json_path, markdown_path, plots_dir, map_path, log_level = "info";
   std::vector<std::string> model_paths;
   std::string behavior_model_path;
   tools::DatasetOptions dataset_options;
   app.add_option("--config", config_path, "EvalConfig in protobuf text format (proto/eval_config.proto)")->check(CLI::ExistingFile);
   dataset_options.add_to(app);
   app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")
+      ->check(CLI::ExistingFile);
+  app.add_option("--map", map_path,
+                 "A lanelet2 map of the recordings' place (overrides the config's map.path; its projector from the config, "
+                 "UTM at 0, 0 by default, as INTERACTION's maps): the map-based method is scored beside the baselines")
       ->check(CLI::ExistingFile);
   app.add_option("--behavior-model", behavior_model_path,
                  "Behavior classifier model file (roadcast-train --stream 3) to score beside the rule and the speed baseline")
@@ -68,6 +74,7 @@ int run(int argc, char** argv) {
     if (!config_path.empty()) runtime::load_text_proto(config_path, config);
     config::DatasetSelection& data_config = *config.mutable_data();
     dataset_options.apply(data_config);
+    if (!map_path.empty()) config.mutable_map()->set_path(map_path);
     runtime::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
     const data::SelectedScenes scenes = data::select_scenes(data_config);
@@ -102,6 +109,13 @@ int run(int argc, char** argv) {
     methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(last_two), "baseline");
     if (fit.best.velocity_steps != 1) methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(fit.best), "baseline");
     const std::size_t baseline_to_beat = methods.size() - 1;  // the averaged-velocity one when k > 1
+    if (!config.map().path().empty()) {
+      const std::string config_dir = config_path.empty() ? "." : std::filesystem::path(config_path).parent_path().string();
+      methods.emplace_back(
+          std::make_unique<lanes::MapBasedPredictor>(inference::load_map_lanes(config.map(), config_dir.empty() ? "." : config_dir),
+                                                     inference::map_based_parameters(config.map_based())),
+          "baseline");
+    }
     for (const std::string& path : model_paths) {
       const model::ModelFile file = nn::read_model_file(path);
       inference::Stream1Model model = inference::Stream1Model::from_file(file);
