@@ -109,10 +109,8 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   // width inside the bounds.
   const auto settled_offset_m = [&](std::size_t lanelet, const ArcPath::Frenet& at) {
     if (lanes_->max_half_width_m[lanelet] <= p_.lane_half_width_m) return 0.0;
-    const map::Point2 on_center = lanes_->centerlines[lanelet].point_at(at.s_m, 0.0);
-    const double left_room = std::abs(lanes_->left_bounds[lanelet].project(on_center).d_m) - p_.lane_half_width_m;
-    const double right_room = std::abs(lanes_->right_bounds[lanelet].project(on_center).d_m) - p_.lane_half_width_m;
-    return std::clamp(at.d_m, -std::max(right_room, 0.0), std::max(left_room, 0.0));
+    const MapLanes::HalfWidths half = lanes_->half_widths_m(lanelet, at.s_m);
+    return std::clamp(at.d_m, -std::max(half.right_m - p_.lane_half_width_m, 0.0), std::max(half.left_m - p_.lane_half_width_m, 0.0));
   };
   const auto add_sequences = [&](std::size_t start, const ArcPath::Frenet& at, double join_s, double weight) {
     const double remaining = lanes_->centerlines[start].length_m() - at.s_m;
@@ -132,12 +130,12 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     const double lane_heading = center.heading_at(match.at.s_m);
     const double lateral_mps = -std::sin(lane_heading) * m.vx_mps + std::cos(lane_heading) * m.vy_mps;
     // The bound's distance is looked up only for an agent moving sideways at all.
-    const map::Point2 on_center = center.point_at(match.at.s_m, 0.0);
-    const auto half_width_m = [&](const std::vector<ArcPath>& bounds) { return std::abs(bounds[match.lanelet].project(on_center).d_m); };
-    const bool toward_left = lateral_mps > p_.min_lateral_speed_mps &&
-                             (half_width_m(lanes_->left_bounds) - match.at.d_m) / lateral_mps < p_.lane_change_detection_s;
-    const bool toward_right = lateral_mps < -p_.min_lateral_speed_mps &&
-                              (half_width_m(lanes_->right_bounds) + match.at.d_m) / -lateral_mps < p_.lane_change_detection_s;
+    const bool toward_left =
+        lateral_mps > p_.min_lateral_speed_mps &&
+        (lanes_->half_widths_m(match.lanelet, match.at.s_m).left_m - match.at.d_m) / lateral_mps < p_.lane_change_detection_s;
+    const bool toward_right =
+        lateral_mps < -p_.min_lateral_speed_mps &&
+        (lanes_->half_widths_m(match.lanelet, match.at.s_m).right_m + match.at.d_m) / -lateral_mps < p_.lane_change_detection_s;
 
     add_sequences(match.lanelet, match.at, p_.lane_follow_join_s, match.likelihood);
     const auto change = [&](const std::optional<map::Neighbour>& n, bool detected) {

@@ -20,4 +20,9 @@ MapLanes::MapLanes(map::LaneletMap lanelet_map) : map(std::move(lanelet_map)), i
   }
 }
 
+MapLanes::HalfWidths MapLanes::half_widths_m(std::size_t lanelet, double s_m) const {
+  const map::Point2 on_center = centerlines[lanelet].point_at(s_m, 0.0);
+  return {std::abs(left_bounds[lanelet].project(on_center).d_m), std::abs(right_bounds[lanelet].project(on_center).d_m)};
+}
+
 }  // namespace roadcast::lanes

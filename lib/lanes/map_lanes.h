@@ -14,6 +14,12 @@ namespace roadcast::lanes {
 struct MapLanes {
   explicit MapLanes(map::LaneletMap lanelet_map);
 
+  // How far the lanelet's left and right bounds lie from its centerline at s along it.
+  struct HalfWidths {
+    double left_m = 0.0, right_m = 0.0;
+  };
+  HalfWidths half_widths_m(std::size_t lanelet, double s_m) const;
+
   map::LaneletMap map;
   map::LaneletIndex index;
   std::vector<ArcPath> centerlines, left_bounds, right_bounds;  // one per lanelet of map, in its order
