@@ -14,26 +14,26 @@ namespace roadcast::inference {
 std::string default_stream1_model_path() { return runtime::data_file("models/stream1-synthetic.rcmodel"); }
 
 lanes::MapBasedParameters map_based_parameters(const config::MapBasedConfig& c) {
-  return {c.velocity_steps(),
-          c.min_moving_speed_mps(),
-          c.search_radius_m(),
-          c.max_heading_difference_rad(),
-          c.lateral_sigma_m(),
-          c.heading_sigma_rad(),
-          c.reach_margin_m(),
-          c.lane_follow_join_s(),
-          c.lane_change_s(),
-          c.lane_change_detection_s(),
-          c.min_lateral_speed_mps(),
-          c.detected_lane_change_weight(),
-          c.undetected_lane_change_weight(),
-          c.max_modes(),
-          c.sigma0_m(),
-          c.sigma_growth_mps(),
-          c.motion_consistency_s(),
-          c.motion_consistency_sigma_m(),
-          c.merge_distance_m(),
-          c.lane_half_width_m()};
+  return {.velocity_steps = c.velocity_steps(),
+          .min_moving_speed_mps = c.min_moving_speed_mps(),
+          .search_radius_m = c.search_radius_m(),
+          .max_heading_difference_rad = c.max_heading_difference_rad(),
+          .lateral_sigma_m = c.lateral_sigma_m(),
+          .heading_sigma_rad = c.heading_sigma_rad(),
+          .reach_margin_m = c.reach_margin_m(),
+          .lane_follow_join_s = c.lane_follow_join_s(),
+          .lane_change_s = c.lane_change_s(),
+          .lane_change_detection_s = c.lane_change_detection_s(),
+          .min_lateral_speed_mps = c.min_lateral_speed_mps(),
+          .detected_lane_change_weight = c.detected_lane_change_weight(),
+          .undetected_lane_change_weight = c.undetected_lane_change_weight(),
+          .max_modes = c.max_modes(),
+          .motion_consistency_s = c.motion_consistency_s(),
+          .motion_consistency_sigma_m = c.motion_consistency_sigma_m(),
+          .merge_distance_m = c.merge_distance_m(),
+          .lane_half_width_m = c.lane_half_width_m(),
+          .sigma0_m = c.sigma0_m(),
+          .sigma_growth_mps = c.sigma_growth_mps()};
 }
 
 std::shared_ptr<const lanes::MapLanes> load_map_lanes(const config::MapConfig& map, const std::string& config_dir) {

@@ -174,6 +174,33 @@ TEST_F(MapBased, StandingAgentsStandAndAgentsOffTheMapOrAgainstTheLaneGoOnConsta
   EXPECT_FALSE(predictor.predict_one(track_of(0, 1.75, 10, 0, 3), request)) << "too short a track";
 }
 
+// Every parameter of the config reaches the method by its own name: the config's defaults are the
+// method's.
+TEST(TrajectoryPredictorFactory, MapBasedConfigDefaultsAreTheMethodsParameterByParameter) {
+  const MapBasedParameters got = inference::map_based_parameters(config::MapBasedConfig()), want;
+  EXPECT_EQ(got.velocity_steps, want.velocity_steps);
+  const std::vector<std::pair<double, double>> pairs = {{got.min_moving_speed_mps, want.min_moving_speed_mps},
+                                                        {got.search_radius_m, want.search_radius_m},
+                                                        {got.max_heading_difference_rad, want.max_heading_difference_rad},
+                                                        {got.lateral_sigma_m, want.lateral_sigma_m},
+                                                        {got.heading_sigma_rad, want.heading_sigma_rad},
+                                                        {got.reach_margin_m, want.reach_margin_m},
+                                                        {got.lane_follow_join_s, want.lane_follow_join_s},
+                                                        {got.lane_change_s, want.lane_change_s},
+                                                        {got.lane_change_detection_s, want.lane_change_detection_s},
+                                                        {got.min_lateral_speed_mps, want.min_lateral_speed_mps},
+                                                        {got.detected_lane_change_weight, want.detected_lane_change_weight},
+                                                        {got.undetected_lane_change_weight, want.undetected_lane_change_weight},
+                                                        {got.motion_consistency_s, want.motion_consistency_s},
+                                                        {got.motion_consistency_sigma_m, want.motion_consistency_sigma_m},
+                                                        {got.merge_distance_m, want.merge_distance_m},
+                                                        {got.lane_half_width_m, want.lane_half_width_m},
+                                                        {got.sigma0_m, want.sigma0_m},
+                                                        {got.sigma_growth_mps, want.sigma_growth_mps}};
+  for (std::size_t i = 0; i < pairs.size(); ++i) EXPECT_EQ(pairs[i].first, pairs[i].second) << "parameter " << i;
+  EXPECT_EQ(got.max_modes, want.max_modes);
+}
+
 // The trajectory service's config: MAP_BASED loads its map, relative to the config's folder; a map
 // that cannot be used, or none, stops the service as a config error naming the file and element.
 TEST(TrajectoryPredictorFactory, MapBasedLoadsTheConfigsMapAndABadOneIsAConfigError) {
