@@ -12,6 +12,7 @@ AdapterStage::AdapterStage(const config::AutowareAdapterConfig& config, core::Se
       events_(std::move(events)),
       validator_(core::clear_road_limits(config.validation())),
       map_frame_(config.frame_id()),
+      tracker_source_id_(config.has_tracker() ? std::optional<std::string>(config.tracker().source_id()) : std::nullopt),
       join_(config.max_pending_frames(), config.sources().max_tracked_agents_total(), core::seconds_to_ns(config.max_wait_s()), clock),
       tracker_(config.max_pending_frames(), core::seconds_to_ns(config.max_wait_s()), std::move(clock)),
       builder_(config) {}
@@ -34,9 +35,10 @@ void AdapterStage::refuse_part(PartRefusal refusal, core::ValidationResult& vali
 }
 
 void AdapterStage::report_given_up(const std::string& source_id) {
-  if (const std::uint64_t n = join_.gave_up() - given_up_reported_; n > 0) {
+  const std::uint64_t given_up = join_.gave_up() + tracker_.frames_given_up();
+  if (const std::uint64_t n = given_up - given_up_reported_; n > 0) {
     events_(core::ServiceEvent::kFrameGivenUp, source_id, n);
-    given_up_reported_ = join_.gave_up();
+    given_up_reported_ = given_up;
   }
 }
 
@@ -50,8 +52,13 @@ bool AdapterStage::stamp_refused(std::int64_t stamp_ns, core::ValidationResult& 
 
 void AdapterStage::publish(std::optional<JoinedFrame> joined, Result& r) {
   if (!joined) return;
+  if (joined->source_id != tracker_source_id_ || joined->frame.agents.empty()) return build(*joined, {}, r);
+  if (std::optional<TrackerIdentities::Met> met = tracker_.meet(std::move(*joined))) build(met->joined, met->identities, r);
+}
+
+void AdapterStage::build(const JoinedFrame& joined, const TrackerIdentities::ByAgent& identities, Result& r) {
   BuildCounts counts;
-  builder_.build(*joined, r.output.emplace(), counts, tracker_.take(joined->source_id, joined->frame.stamp_ns));
+  builder_.build(joined, r.output.emplace(), counts, identities);
   core::ValidationResult& validation = r.validation;
   if (counts.forecasts_without_agent > 0) {
     validation.rejections.push_back({core::RejectReason::kMalformedSample, std::nullopt,
@@ -71,10 +78,10 @@ void AdapterStage::publish(std::optional<JoinedFrame> joined, Result& r) {
          fmt::format("{} forecast modes with a mean beyond {} m", counts.modes_absurd, limits_.max_abs_coordinate_m)});
   }
   if (const std::uint64_t cut = counts.modes_beyond_bound + counts.paths_cut; cut > 0) {
-    events_(core::ServiceEvent::kForecastCut, joined->source_id, cut);
+    events_(core::ServiceEvent::kForecastCut, joined.source_id, cut);
   }
   if (counts.paths_constant_velocity > 0) {
-    events_(core::ServiceEvent::kPathConstantVelocity, joined->source_id, counts.paths_constant_velocity);
+    events_(core::ServiceEvent::kPathConstantVelocity, joined.source_id, counts.paths_constant_velocity);
   }
 }
 
@@ -91,8 +98,8 @@ AdapterStage::Result AdapterStage::add_agents(const std::string& source_id, core
   PartRefusal refusal = PartRefusal::kNone;
   std::optional<JoinedFrame> joined = join_.add_agents(source_id, std::move(frame), refusal);
   refuse_part(refusal, r.validation);
-  report_given_up(source_id);  // a new frame may have pushed out the oldest waiting
   publish(std::move(joined), r);
+  report_given_up(source_id);  // a new frame may have pushed out the oldest waiting
   return r;
 }
 
@@ -117,8 +124,8 @@ AdapterStage::Result AdapterStage::add_forecast(forecast::ForecastPart part) {
   PartRefusal refusal = PartRefusal::kNone;
   std::optional<JoinedFrame> joined = join_.add_forecast(std::move(part), refusal);
   refuse_part(refusal, r.validation);
-  report_given_up(source_id);
   publish(std::move(joined), r);
+  report_given_up(source_id);
   return r;
 }
 
@@ -130,7 +137,8 @@ AdapterStage::Result AdapterStage::add_tracked(const std::string& source_id, con
     r.validation.refuse(core::RejectReason::kMalformedSample, tracked.error());
     return r;
   }
-  tracker_.add(source_id, *tracked);
+  if (std::optional<TrackerIdentities::Met> met = tracker_.add(source_id, *tracked)) build(met->joined, met->identities, r);
+  report_given_up(source_id);
   return r;
 }
 

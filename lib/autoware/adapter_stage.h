@@ -35,7 +35,9 @@ class AdapterStage {
   Result add_forecast(forecast::ForecastPart part);
   // Autoware's tracker's message of which `source_id`'s frame of the same stamp was made: its
   // objects' UUIDs, classifications, shapes and existence probabilities go out with that frame's
-  // objects. Refused whole (malformed_sample) in another frame than the config's frame_id.
+  // objects. With config.tracker set, a frame of tracker.source_id with agents goes out only with
+  // its message (autoware::TrackerIdentities), and is given up without it. Refused whole
+  // (malformed_sample) in another frame than the config's frame_id.
   Result add_tracked(const std::string& source_id, const TrackedObjects& objects);
   // Gives up the frames, and lets go of the tracker's messages, that waited too long.
   void expire();
@@ -50,8 +52,10 @@ class AdapterStage {
   bool source_id_refused(const std::string& source_id, core::ValidationResult& validation) const;
   static bool stamp_refused(std::int64_t stamp_ns, core::ValidationResult& validation);
   static void refuse_part(PartRefusal refusal, core::ValidationResult& validation);
-  // The joined frame's objects as r.output, what the build left out counted in r.validation.
+  // The joined frame's objects as r.output once it has its tracker's identities (at once for a
+  // source the tracker does not feed), what the build left out counted in r.validation.
   void publish(std::optional<JoinedFrame> joined, Result& r);
+  void build(const JoinedFrame& joined, const TrackerIdentities::ByAgent& identities, Result& r);
   void report_given_up(const std::string& source_id);
 
   // What it checks a part against, read from the config at construction.
@@ -64,6 +68,7 @@ class AdapterStage {
   core::ServiceEventSink events_;
   core::FrameValidator validator_;
   std::string map_frame_;
+  std::optional<std::string> tracker_source_id_;  // whose frames wait for the tracker's message
   FrameJoin join_;
   TrackerIdentities tracker_;
   PredictedObjectsBuilder builder_;

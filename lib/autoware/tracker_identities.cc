@@ -2,22 +2,47 @@
 
 namespace roadcast::autoware {
 
-TrackerIdentities::TrackerIdentities(std::size_t max_frames, std::int64_t max_wait_ns, core::ReceiverClock clock)
-    : clock_(std::move(clock)), frames_(max_frames, max_wait_ns) {}
+TrackerIdentities::TrackerIdentities(std::size_t max_waiting, std::int64_t max_wait_ns, core::ReceiverClock clock)
+    : clock_(std::move(clock)), waiting_(max_waiting, max_wait_ns) {}
 
-void TrackerIdentities::add(const std::string& source_id, const TrackedFrame& tracked) {
-  std::optional<core::PendingFrames<Key, ByAgent>::Entry> let_go;
-  ByAgent& by_agent = frames_.entry({source_id, tracked.frame.stamp_ns}, clock_(), let_go)->value.parts;
-  by_agent.clear();  // a second message of one stamp replaces the first
+TrackerIdentities::Pending::iterator TrackerIdentities::entry(const Key& key) {
+  std::optional<Pending::Entry> let_go;
+  const auto it = waiting_.entry(key, clock_(), let_go);
+  if (let_go) count_let_go(let_go->value.parts);
+  return it;
+}
+
+std::optional<TrackerIdentities::Met> TrackerIdentities::add(const std::string& source_id, const TrackedFrame& tracked) {
+  ByAgent by_agent;
   for (std::size_t i = 0; i < tracked.frame.agents.size(); ++i) by_agent[tracked.frame.agents[i].id] = tracked.identity[i];
+  const auto it = entry({source_id, tracked.frame.stamp_ns});
+  Waiting& w = it->value.parts;
+  if (!w.frame) {
+    w.identities = std::move(by_agent);  // a second message of one stamp replaces the first
+    return std::nullopt;
+  }
+  Met met{std::move(*w.frame), std::move(by_agent)};
+  waiting_.take(it);
+  return met;
 }
 
-TrackerIdentities::ByAgent TrackerIdentities::take(const std::string& source_id, std::int64_t stamp_ns) {
-  const auto it = frames_.find({source_id, stamp_ns});
-  if (it == frames_.end()) return {};
-  return std::move(frames_.take(it).value.parts);
+std::optional<TrackerIdentities::Met> TrackerIdentities::meet(JoinedFrame joined) {
+  const auto it = entry({joined.source_id, joined.frame.stamp_ns});
+  Waiting& w = it->value.parts;
+  if (!w.identities) {
+    if (w.frame) ++frames_given_up_;  // a second frame of one stamp: the later waits
+    w.frame = std::move(joined);
+    return std::nullopt;
+  }
+  Met met{std::move(joined), std::move(*w.identities)};
+  waiting_.take(it);
+  return met;
 }
 
-std::size_t TrackerIdentities::expire() { return frames_.take_due(clock_()).size(); }
+std::size_t TrackerIdentities::expire() {
+  const auto due = waiting_.take_due(clock_());
+  for (const auto& e : due) count_let_go(e.value.parts);
+  return due.size();
+}
 
 }  // namespace roadcast::autoware

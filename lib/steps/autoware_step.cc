@@ -35,9 +35,9 @@ bool AutowareStep::process(const ::roadcast_msgs::msg::TrajectoryForecast& sampl
 }
 
 bool AutowareStep::process(const ::autoware_perception_msgs::msg::TrackedObjects& sample,
-                           ::autoware_perception_msgs::msg::PredictedObjects&) {
-  logs_.record(tracker_source_id_, tracked_received_++, stage_.add_tracked(tracker_source_id_, to_tracked_objects(sample)));
-  return false;
+                           ::autoware_perception_msgs::msg::PredictedObjects& out) {
+  // The frame of this message, when it came first and waited for it.
+  return finish(tracker_source_id_, tracked_received_++, stage_.add_tracked(tracker_source_id_, to_tracked_objects(sample)), out);
 }
 
 void AutowareStep::housekeeping() {

@@ -23,7 +23,8 @@ class AutowareStep {
                core::ReceiverClock clock = core::steady_now_ns);
   bool process(const ::roadcast_msgs::msg::AgentFrame& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
   bool process(const ::roadcast_msgs::msg::TrajectoryForecast& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
-  // Kept for the frame of the same stamp of config.tracker.source_id: makes no output.
+  // Met with the frame of the same stamp of config.tracker.source_id: makes that frame's output
+  // when the frame came first and waited for it.
   bool process(const ::autoware_perception_msgs::msg::TrackedObjects& sample, ::autoware_perception_msgs::msg::PredictedObjects& out);
   void housekeeping();
 

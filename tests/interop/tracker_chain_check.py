@@ -2,7 +2,14 @@
 decoders: every TrackedObjects message sent has its rc/agents frame and its PredictedObjects of the
 same stamp, and each predicted object is the tracker's object: its UUID, classification, shape and
 existence probability as the tracker gave them, its pose where the tracker saw it, at least one
-path. Then the same check on a copy with one UUID byte changed must fail.
+path. Then the same check must fail on a copy with one UUID byte changed, and on one without a
+PredictedObjects of the middle.
+
+Discovery is not symmetric: a reader may match the tracker's writer after the writer has matched it
+and sent its first messages, which the reader then never sees (volatile, as Autoware's tracker
+is). So the first STARTUP messages sent may be missing from the recording, and a frame whose
+message the adapter missed is given up, never published under RoadCast's own ids: from the first
+PredictedObjects on, every message has its PredictedObjects.
 Usage: tracker_chain_check.py RECORDING.json FRAMES"""
 import copy
 import json
@@ -11,20 +18,28 @@ import sys
 TRACKED = "/perception/object_recognition/tracking/objects"
 AGENTS = "/roadcast/agents"
 OBJECTS = "/perception/object_recognition/objects"
+STARTUP = 3
 
 
 def ns(t):
     return int(t["sec"]) * 1_000_000_000 + int(t["nanosec"])
 
 
-def check(tracked, frames, objects):
-    """Returns the problems found."""
+def check(tracked, frames, objects, unrecorded):
+    """Returns the problems found; `unrecorded` messages were sent before the first recorded."""
     problems = []
     predicted = {ns(m["header"]["stamp"]): m for m in objects}
-    for stamp, t in tracked.items():
+    for stamp in predicted.keys() - tracked.keys():
+        problems.append(f"{stamp}: PredictedObjects for no recorded message of the tracker")
+    started = False
+    for index, stamp in enumerate(sorted(tracked), start=unrecorded):
+        t = tracked[stamp]
+        p = predicted.get(stamp)
+        if p is None and not started and index < STARTUP:
+            continue
+        started = True
         if stamp not in frames:
             problems.append(f"{stamp}: no rc/agents frame for the tracker's message")
-        p = predicted.get(stamp)
         if p is None:
             problems.append(f"{stamp}: no PredictedObjects for the tracker's message")
             continue
@@ -64,9 +79,11 @@ def main():
     n_objects = sum(len(m["objects"]) for m in objects)
     print(f"{len(tracked)} TrackedObjects of {frames_sent} sent, {len(frames)} frames, {len(objects)} PredictedObjects "
           f"({n_objects} objects, {c[TRACKED]['schema_name']})")
-    problems = check(tracked, frames, objects)
-    if frames_sent == 0 or len(tracked) != frames_sent or len(objects) != frames_sent:
-        problems.append(f"{len(tracked)} TrackedObjects and {len(objects)} PredictedObjects recorded for {frames_sent} sent")
+    unrecorded = frames_sent - len(tracked)
+    problems = check(tracked, frames, objects, unrecorded)
+    if frames_sent <= STARTUP or not 0 <= unrecorded <= STARTUP or len(objects) < frames_sent - STARTUP:
+        problems.append(f"{len(tracked)} TrackedObjects and {len(objects)} PredictedObjects recorded for {frames_sent} sent "
+                        f"(only the first {STARTUP} may be lost in discovery)")
     if c[TRACKED]["schema_name"] != "autoware_perception_msgs/msg/TrackedObjects" or c[TRACKED]["schema_encoding"] != "ros2msg":
         problems.append("the recording does not name Autoware's TrackedObjects in ros2msg")
     tampered = copy.deepcopy(objects)
@@ -74,8 +91,11 @@ def main():
         if m["objects"]:
             m["objects"][0]["object_id"]["uuid"][15] ^= 1
             break
-    if not check(tracked, frames, tampered):
+    if not check(tracked, frames, tampered, unrecorded):
         problems.append("a UUID with one bit changed passed the check")
+    middle = len(objects) // 2
+    if objects and not check(tracked, frames, objects[:middle] + objects[middle + 1:], unrecorded):
+        problems.append("a PredictedObjects lost after the first passed the check")
     for p in problems[:20]:
         print("FAILED:", p)
     sys.exit(1 if problems else 0)

@@ -414,35 +414,54 @@ TrackedObject tracked_object(std::uint8_t uuid_byte, double x_m) {
   return o;
 }
 
-TEST(TrackerIdentities, KeptUntilTakenAndBoundedByCountAndByTheReceiversClock) {
+TEST(TrackerIdentities, AMessageAndItsFrameMeetInEitherOrderBoundedByCountAndByTheReceiversClock) {
   std::int64_t now = 0;
-  TrackerIdentities kept(2, 500 * kMs, [&] { return now; });
-  auto frame_of = [](std::int64_t stamp_ns) {
+  TrackerIdentities meeting(2, 500 * kMs, [&] { return now; });
+  auto message_of = [](std::int64_t stamp_ns) {
     TrackedObjects m;
     m.stamp_ns = stamp_ns;
     m.frame_id = "map";
     m.objects = {tracked_object(7, 1.0)};
     return to_tracked_frame(m, "map", 0).value();
   };
-  kept.add("tracker", frame_of(100));
-  kept.add("tracker", frame_of(200));
-  const auto identities = kept.take("tracker", 100);
-  ASSERT_EQ(identities.size(), 1u);
-  EXPECT_EQ(identities.begin()->first, agent_id_of(tracked_object(7, 0).uuid));
-  EXPECT_TRUE(kept.take("tracker", 100).empty()) << "taken once";
-  EXPECT_TRUE(kept.take("other", 200).empty()) << "another source's frame of that stamp";
-  kept.add("tracker", frame_of(300));
-  kept.add("tracker", frame_of(400));  // a third: the oldest (200) goes
-  EXPECT_EQ(kept.frames(), 2u);
-  EXPECT_TRUE(kept.take("tracker", 200).empty());
+  auto joined_of = [](const std::string& source, std::int64_t stamp_ns) {
+    return JoinedFrame{source, frame(stamp_ns, 0, {agent(1, 0, 0)}), 100 * kMs, {}};
+  };
+  const core::AgentId tracked_id = agent_id_of(tracked_object(7, 0).uuid);
+  EXPECT_FALSE(meeting.add("tracker", message_of(100)));
+  auto met = meeting.meet(joined_of("tracker", 100));
+  ASSERT_TRUE(met) << "the message came first";
+  ASSERT_EQ(met->identities.size(), 1u);
+  EXPECT_EQ(met->identities.begin()->first, tracked_id);
+  EXPECT_EQ(met->joined.frame.stamp_ns, 100);
+  EXPECT_EQ(meeting.waiting(), 0u) << "met once, then gone";
+  EXPECT_FALSE(meeting.meet(joined_of("tracker", 200))) << "the frame waits for its message";
+  EXPECT_FALSE(meeting.add("other", message_of(200))) << "another source's message of that stamp";
+  met = meeting.add("tracker", message_of(200));
+  ASSERT_TRUE(met) << "the frame came first";
+  EXPECT_EQ(met->joined.source_id, "tracker");
+  EXPECT_EQ(met->identities.count(tracked_id), 1u);
+  EXPECT_EQ(meeting.frames_given_up(), 0u);
+  // Bounded by count: a third wait lets go of the oldest, a frame given up, a message not counted.
+  EXPECT_FALSE(meeting.meet(joined_of("tracker", 300)));
+  EXPECT_FALSE(meeting.meet(joined_of("tracker", 400)));  // with other's message of 200: the oldest goes
+  EXPECT_EQ(meeting.frames_given_up(), 0u);
+  EXPECT_FALSE(meeting.add("tracker", message_of(500)));  // frame 300 goes
+  EXPECT_EQ(meeting.frames_given_up(), 1u);
+  EXPECT_FALSE(meeting.add("tracker", message_of(300))) << "its frame was given up: the message waits";
+  EXPECT_EQ(meeting.frames_given_up(), 2u) << "and frame 400 goes";
   now = 500 * kMs;
-  EXPECT_EQ(kept.expire(), 2u) << "kept for max_wait on the adapter's clock";
+  EXPECT_EQ(meeting.expire(), 2u) << "waited for max_wait on the receiver's clock";
+  EXPECT_EQ(meeting.frames_given_up(), 2u) << "messages let go are no frames given up";
+  EXPECT_EQ(meeting.waiting(), 0u);
 }
 
 // Planning follows an object by the tracker's UUID: what the tracker said of an object goes out
 // with the frame made of the same message; an agent the message does not hold keeps RoadCast's.
 TEST(AdapterStage, ObjectsCarryTheTrackersIdentityOfTheirFrame) {
-  AdapterStage stage(config::AutowareAdapterConfig(), [](core::ServiceEvent, const std::string&, std::uint64_t) {});
+  config::AutowareAdapterConfig config;
+  config.mutable_tracker()->set_source_id("tracker");
+  AdapterStage stage(config, [](core::ServiceEvent, const std::string&, std::uint64_t) {});
   TrackedObjects m;
   m.stamp_ns = 5 * kMs;
   m.frame_id = "map";
@@ -465,6 +484,44 @@ TEST(AdapterStage, ObjectsCarryTheTrackersIdentityOfTheirFrame) {
   m.frame_id = "base_link";
   const auto refused = stage.add_tracked("tracker", m);
   EXPECT_EQ(refused.refused(), core::RejectReason::kMalformedSample) << "RoadCast runs no TF";
+}
+
+// Planning follows an object by the tracker's UUID, so a frame of the tracker's source never goes
+// out under RoadCast's ids: it waits for its message (which may come after the forecasts), and is
+// given up and counted when the message never comes. Other sources do not wait.
+TEST(AdapterStage, AFrameOfTheTrackersSourceGoesOutOnlyWithItsMessage) {
+  std::int64_t now = 0;
+  config::AutowareAdapterConfig config;
+  config.mutable_tracker()->set_source_id("tracker");
+  std::uint64_t given_up = 0;
+  AdapterStage stage(
+      config,
+      [&](core::ServiceEvent e, const std::string&, std::uint64_t n) { given_up += e == core::ServiceEvent::kFrameGivenUp ? n : 0; },
+      [&] { return now; });
+  TrackedObjects m;
+  m.stamp_ns = 5 * kMs;
+  m.frame_id = "map";
+  m.objects = {tracked_object(7, 1.0)};
+  const core::AgentId tracked_id = agent_id_of(tracked_object(7, 0).uuid);
+  stage.add_agents("tracker", frame(5 * kMs, 3, {agent(tracked_id, 1, 0)}));
+  EXPECT_FALSE(stage.add_forecast(part("tracker", 5 * kMs, 3, 0, 1, {})).output) << "complete, but its message is not in";
+  const auto r = stage.add_tracked("tracker", m);
+  ASSERT_TRUE(r.output) << "the message completes the frame that waited";
+  ASSERT_EQ(r.output->objects.size(), 1u);
+  EXPECT_EQ(r.output->objects[0].uuid, tracked_object(7, 0).uuid);
+  // A frame whose message was lost: given up on the adapter's clock, never out under RoadCast's ids.
+  stage.add_agents("tracker", frame(6 * kMs, 4, {agent(tracked_id, 1, 0)}));
+  EXPECT_FALSE(stage.add_forecast(part("tracker", 6 * kMs, 4, 0, 1, {})).output);
+  now = 2'000 * kMs;
+  stage.expire();
+  EXPECT_EQ(given_up, 1u);
+  m.stamp_ns = 6 * kMs;
+  EXPECT_FALSE(stage.add_tracked("tracker", m).output) << "given up: nothing waits for the message";
+  // Another source's frame goes out at once.
+  stage.add_agents("lidar", frame(7 * kMs, 0, {agent(1, 1, 0)}));
+  const auto other = stage.add_forecast(part("lidar", 7 * kMs, 0, 0, 1, {}));
+  ASSERT_TRUE(other.output);
+  EXPECT_EQ(other.output->objects[0].uuid, object_uuid("lidar", 1));
 }
 
 // Planning keeps the last objects it heard of: a clear road (a frame sent without agents) goes out
