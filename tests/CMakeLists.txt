@@ -168,6 +168,10 @@ set_tests_properties(Package.TheDebInstallsRunsAndPurgesCleanInABootedDebianRoot
 add_test(NAME Tools.TrainResumeEvaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/train_eval_test.sh $<TARGET_FILE:roadcast-train> $<TARGET_FILE:roadcast-eval>)
 set_tests_properties(Tools.TrainResumeEvaluate PROPERTIES TIMEOUT 120)
+add_test(NAME Tools.EvalScoresRoadUsersApartAndEachPlaceWithItsMap
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/eval_places_test.sh $<TARGET_FILE:roadcast-eval>
+                 ${PROJECT_SOURCE_DIR}/fuzz/seeds/map_file/two_lanes_local.osm)
+set_tests_properties(Tools.EvalScoresRoadUsersApartAndEachPlaceWithItsMap PROPERTIES TIMEOUT 120)
 add_test(NAME Tools.LoadTestRunsOneCaseAndStopsEverything
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/loadtest_run_test.sh $<TARGET_FILE:roadcast-loadtest> 79)
 set_tests_properties(Tools.LoadTestRunsOneCaseAndStopsEverything PROPERTIES TIMEOUT 180)

@@ -11,7 +11,14 @@
 namespace roadcast::core {
 
 struct Scene {
-  std::string name;  // the file or generator it came from; splits are made on it
+  std::string name;  // the file or generator it came from
+  // The recording it is of, the key splits are made on: its file's name, or the location and
+  // number of a recording whose agents come in several files (INTERACTION's vehicle and pedestrian
+  // files of one recording), so that they fall on one side and equal names of other places do not.
+  std::string recording;
+  // Where it was recorded, when the dataset names the place (INTERACTION's location folder, whose
+  // map is maps/<place>.osm); empty when it does not. Evaluations report each place apart.
+  std::string place;
   std::int64_t step_ns = 0;
   // Frames in increasing index (and stamp) order; an index missing here is a gap.
   std::vector<Frame> frames;

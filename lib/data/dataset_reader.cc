@@ -46,7 +46,11 @@ core::Scene read_scene_stream(std::istream& in, const std::string& path, Dataset
       if (e.reason()) report.rejected.add(*e.reason());
     }
   }
-  return builder.build(report);
+  core::Scene scene = builder.build(report);
+  RowFormat::Origin origin = rows->origin_of(path);
+  scene.recording = std::move(origin.recording);
+  scene.place = std::move(origin.place);
+  return scene;
 }
 
 std::vector<core::Scene> read_dataset(const std::string& path, std::optional<DatasetFormat> format, core::ReadReport& report) {

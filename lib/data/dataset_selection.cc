@@ -56,7 +56,7 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
     for (const std::string& path : selection.path()) {
       out.dataset += (out.dataset.empty() ? "" : " ") + path;
       for (core::Scene& s : read_dataset(path, format, out.read)) {
-        const bool test = is_test_scene(s.name, selection.test_fraction(), selection.split_seed());
+        const bool test = is_test_recording(s.recording, selection.test_fraction(), selection.split_seed());
         if (selection.exclude_irregular() && s.irregular()) {
           if (test) {
             out.irregular_test.push_back(std::move(s));
@@ -66,14 +66,15 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
         } else if (test) {
           out.test.push_back(std::move(s));
         } else {
-          const bool validation = is_test_scene(s.name, selection.validation_fraction(), selection.split_seed() + 1);
+          const bool validation = is_test_recording(s.recording, selection.validation_fraction(), selection.split_seed() + 1);
           (validation ? out.validation : out.train).push_back(std::move(s));
         }
       }
     }
     std::ostringstream rule;
-    rule << "files by name hash: test fraction " << selection.test_fraction() << " (seed " << selection.split_seed() << "), validation "
-         << selection.validation_fraction() << " of the rest" << (selection.exclude_irregular() ? ", irregularly sampled files apart" : "");
+    rule << "recordings by key hash (file name; INTERACTION: location/number): test fraction " << selection.test_fraction() << " (seed "
+         << selection.split_seed() << "), validation " << selection.validation_fraction() << " of the rest"
+         << (selection.exclude_irregular() ? ", irregularly sampled files apart" : "");
     out.split_rule = rule.str();
   }
   if (out.train.empty()) throw std::runtime_error(out.dataset + ": no training scenes in this selection");

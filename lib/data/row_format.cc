@@ -1,6 +1,10 @@
 #include "data/row_format.h"
 
+#include <filesystem>
+
 namespace roadcast::data {
+
+RowFormat::Origin RowFormat::origin_of(const std::string& path) const { return {std::filesystem::path(path).filename().string(), {}}; }
 
 core::AgentClass class_from_vocabulary(std::string_view value, std::initializer_list<ClassName> vocabulary) {
   for (const ClassName& c : vocabulary) {

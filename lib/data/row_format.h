@@ -28,6 +28,13 @@ class RowFormat {
   virtual void read_header(const LineFields& header) { (void)header; }
   // Throws FieldError for a malformed row.
   virtual ParsedRow parse(const LineFields& fields) const = 0;
+  // The recording and the place a file at `path` is of (core::Scene::recording, ::place): by
+  // default its file name and no place.
+  struct Origin {
+    std::string recording;
+    std::string place;
+  };
+  virtual Origin origin_of(const std::string& path) const;
 };
 
 std::unique_ptr<RowFormat> make_apolloscape_format();

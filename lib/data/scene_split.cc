@@ -1,7 +1,5 @@
 #include "data/scene_split.h"
 
-#include <filesystem>
-
 namespace roadcast::data {
 namespace {
 
@@ -20,10 +18,8 @@ std::uint64_t stable_hash(const std::string& s, std::uint64_t seed) {
 
 }  // namespace
 
-bool is_test_scene(const std::string& name, double test_fraction, std::uint64_t seed) {
-  // By file name, so the same file lands on the same side wherever the dataset is mounted.
-  const std::string key = std::filesystem::path(name).filename().string();
-  return static_cast<double>(stable_hash(key, seed) >> 11) * 0x1.0p-53 < test_fraction;
+bool is_test_recording(const std::string& recording, double test_fraction, std::uint64_t seed) {
+  return static_cast<double>(stable_hash(recording, seed) >> 11) * 0x1.0p-53 < test_fraction;
 }
 
 }  // namespace roadcast::data

@@ -32,16 +32,17 @@ std::string format_eval_markdown(const report::EvalReport& r) {
     // The modes: top-K scores, and the most likely mode's 2-sigma coverage at each whole second.
     out += "\n| method | modes |";
     for (const report::TopKScore& k : split.methods(0).top_k()) {
-      out += fmt::format(" minADE_{0} | minFDE_{0} | miss_{0} | Brier-minFDE_{0} |", k.k());
+      out += fmt::format(" minADE_{0} | minFDE_{0} | miss_{0} | MR_{0} (INTERACTION) | Brier-minFDE_{0} |", k.k());
     }
     for (int s : columns) out += fmt::format(" in 2σ {:g} s |", s * r.step_s());
     out += "\n|---|---|";
-    for (int k = 0; k < split.methods(0).top_k_size() * 4 + static_cast<int>(columns.size()); ++k) out += "---|";
+    for (int k = 0; k < split.methods(0).top_k_size() * 5 + static_cast<int>(columns.size()); ++k) out += "---|";
     out += "\n";
     for (const report::MethodScore& m : split.methods()) {
       out += fmt::format("| {} | {} |", m.method(), m.modes());
       for (const report::TopKScore& k : m.top_k()) {
-        out += fmt::format(" {:.3f} | {:.3f} | {:.3f} | {:.3f} |", k.min_ade_m(), k.min_fde_m(), k.miss_rate(), k.brier_min_fde_m());
+        out += fmt::format(" {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |", k.min_ade_m(), k.min_fde_m(), k.miss_rate(),
+                           k.challenge_miss_rate(), k.brier_min_fde_m());
       }
       for (int s : columns)
         out += fmt::format(" {:.3f} |", s <= m.coverage_2sigma_per_step_size() ? m.coverage_2sigma_per_step(s - 1) : NAN);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "eval/trajectory_scorer.h"
-
 namespace roadcast::eval {
 namespace {
 
@@ -48,12 +46,11 @@ WindowTracks window_tracks(const std::vector<const data::TrajectoryWindow*>& win
   return out;
 }
 
-report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor, const std::vector<data::TrajectoryWindow>& windows,
-                                       std::int64_t step_ns, double miss_threshold_m, const std::string& kind,
-                                       const std::vector<int>& top_k) {
-  if (windows.empty()) return report::MethodScore();
+TrajectoryScorer score_predictor(forecast::TrajectoryPredictor& predictor, const std::vector<data::TrajectoryWindow>& windows,
+                                 std::int64_t step_ns, double miss_threshold_m, const std::vector<int>& top_k) {
+  if (windows.empty()) throw std::invalid_argument("score_predictor: no windows");
   const int steps = static_cast<int>(windows.front().future_m.cols());
-  TrajectoryScorer scorer(steps, miss_threshold_m, top_k);
+  TrajectoryScorer scorer(steps, static_cast<double>(step_ns) * 1e-9, miss_threshold_m, top_k);
   const forecast::TrajectoryRequest request{step_ns, steps};
   for (std::size_t start = 0; start < windows.size(); start += kBatch) {
     const std::size_t end = std::min(windows.size(), start + kBatch);
@@ -70,7 +67,7 @@ report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor,
       scorer.add(f->modes, windows[k].future_m);
     }
   }
-  return scorer.score(predictor.method(), kind);
+  return scorer;
 }
 
 std::vector<data::TrajectoryWindow> windows_of(const std::vector<core::Scene>& scenes, const data::WindowOptions& options) {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "data/trajectory_window.h"
-#include "eval_report.pb.h"
+#include "eval/trajectory_scorer.h"
 #include "forecast/trajectory_predictor.h"
 
 namespace roadcast::eval {
@@ -30,11 +30,11 @@ struct WindowTracks {
 };
 WindowTracks window_tracks(const std::vector<const data::TrajectoryWindow*>& windows, std::int64_t step_ns, bool with_neighbours);
 
-// Throws std::runtime_error when the predictor leaves a full window without a forecast. top_k: the
-// K of minADE_K and its kin (TrajectoryScorer).
-report::MethodScore evaluate_predictor(forecast::TrajectoryPredictor& predictor, const std::vector<data::TrajectoryWindow>& windows,
-                                       std::int64_t step_ns, double miss_threshold_m, const std::string& kind,
-                                       const std::vector<int>& top_k = {1, 6});
+// The predictor's forecasts of the windows, scored. Throws std::runtime_error when the predictor
+// leaves a full window without a forecast. top_k: the K of minADE_K and its kin. The windows are
+// of one horizon, at least one.
+TrajectoryScorer score_predictor(forecast::TrajectoryPredictor& predictor, const std::vector<data::TrajectoryWindow>& windows,
+                                 std::int64_t step_ns, double miss_threshold_m, const std::vector<int>& top_k = {1, 6});
 
 // Windows of all scenes, with the selection's observed, predicted and stride (and the neighbours
 // within the largest radius any evaluated predictor reads).

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "eval/challenge_miss.h"
 #include "nn/gaussian_head.h"
 
 namespace roadcast::eval {
@@ -30,8 +31,9 @@ double mixture_nll(const std::vector<forecast::TrajectoryMode>& modes, std::size
   return -(top + std::log(sum));
 }
 
-TrajectoryScorer::TrajectoryScorer(int predicted_steps, double miss_threshold_m, std::vector<int> top_k)
+TrajectoryScorer::TrajectoryScorer(int predicted_steps, double step_s, double miss_threshold_m, std::vector<int> top_k)
     : steps_(predicted_steps),
+      step_s_(step_s),
       miss_threshold_m_(miss_threshold_m),
       squared_error_sum_m2_(static_cast<std::size_t>(predicted_steps), 0.0),
       inside_2sigma_(static_cast<std::size_t>(predicted_steps), 0) {
@@ -51,13 +53,18 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   modes_ = std::max(modes_, modes.size());
   // Per mode: its ADE and FDE against the truth; per step, the most likely mode's squared error.
   std::vector<double> ade_m(modes.size(), 0.0), fde_m(modes.size(), 0.0);
+  std::vector<bool> challenge_miss(modes.size(), false);
+  const ChallengeMiss challenge(future_m, step_s_);
   for (std::size_t k = 0; k < modes.size(); ++k) {
     for (int s = 0; s < steps_; ++s) {
       const forecast::GaussianStep g = modes[k].steps[static_cast<std::size_t>(s)];
       const double e = std::hypot(g.mean_x_m - future_m(0, s), g.mean_y_m - future_m(1, s));
       if (k == 0) squared_error_sum_m2_[static_cast<std::size_t>(s)] += e * e;
       ade_m[k] += e / steps_;
-      if (s == steps_ - 1) fde_m[k] = e;
+      if (s == steps_ - 1) {
+        fde_m[k] = e;
+        challenge_miss[k] = challenge.misses({g.mean_x_m - future_m(0, s), g.mean_y_m - future_m(1, s)});
+      }
     }
   }
   const forecast::TrajectoryMode& best = modes.front();
@@ -79,6 +86,33 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
     t.fde_sum_m += fde_m[k];
     t.brier_fde_sum_m += fde_m[k] + (1.0 - modes[k].probability) * (1.0 - modes[k].probability);
     if (fde_m[k] > miss_threshold_m_) ++t.misses;
+    if (std::all_of(challenge_miss.begin(), challenge_miss.begin() + static_cast<std::ptrdiff_t>(n), [](bool m) { return m; }))
+      ++t.challenge_misses;
+  }
+}
+
+void TrajectoryScorer::merge(const TrajectoryScorer& other) {
+  if (other.steps_ != steps_ || other.top_k_.size() != top_k_.size())
+    throw std::invalid_argument("TrajectoryScorer: merging scores of another horizon or K");
+  windows_ += other.windows_;
+  misses_ += other.misses_;
+  modes_ = std::max(modes_, other.modes_);
+  displacement_sum_m_ += other.displacement_sum_m_;
+  final_displacement_sum_m_ += other.final_displacement_sum_m_;
+  nll_sum_ += other.nll_sum_;
+  for (std::size_t s = 0; s < squared_error_sum_m2_.size(); ++s) {
+    squared_error_sum_m2_[s] += other.squared_error_sum_m2_[s];
+    inside_2sigma_[s] += other.inside_2sigma_[s];
+  }
+  for (std::size_t i = 0; i < top_k_.size(); ++i) {
+    TopK& t = top_k_[i];
+    const TopK& o = other.top_k_[i];
+    if (o.k != t.k) throw std::invalid_argument("TrajectoryScorer: merging scores of another K");
+    t.ade_sum_m += o.ade_sum_m;
+    t.fde_sum_m += o.fde_sum_m;
+    t.brier_fde_sum_m += o.brier_fde_sum_m;
+    t.misses += o.misses;
+    t.challenge_misses += o.challenge_misses;
   }
 }
 
@@ -107,6 +141,7 @@ report::MethodScore TrajectoryScorer::score(const std::string& method, const std
     s.set_min_ade_m(t.ade_sum_m / n);
     s.set_min_fde_m(t.fde_sum_m / n);
     s.set_miss_rate(static_cast<double>(t.misses) / n);
+    s.set_challenge_miss_rate(static_cast<double>(t.challenge_misses) / n);
     s.set_brier_min_fde_m(t.brier_fde_sum_m / n);
   }
   return m;

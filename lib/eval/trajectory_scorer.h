@@ -1,7 +1,7 @@
 // Scores of one method over evaluation windows, in metres against the future positions exactly as
 // recorded. Of the most likely mode: ADE, FDE, RMSE and 2-sigma coverage per horizon step, miss
-// rate. Of the K most likely modes: minADE_K, minFDE_K, their miss rate and Brier-minFDE. Of the
-// whole mixture: NLL.
+// rate. Of the K most likely modes: minADE_K, minFDE_K, their miss rate, INTERACTION's challenge
+// miss rate (eval::ChallengeMiss) and Brier-minFDE. Of the whole mixture: NLL.
 #pragma once
 
 #include <string>
@@ -16,11 +16,13 @@ namespace roadcast::eval {
 
 class TrajectoryScorer {
  public:
-  TrajectoryScorer(int predicted_steps, double miss_threshold_m, std::vector<int> top_k = {1, 6});
+  TrajectoryScorer(int predicted_steps, double step_s, double miss_threshold_m, std::vector<int> top_k = {1, 6});
   // One window's forecast (modes most likely first, each at least predicted_steps steps) against
   // its ground truth (2 x steps).
   void add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m);
   report::MethodScore score(const std::string& method, const std::string& kind) const;
+  // Adds another scorer's windows, of the same horizon and K: one place's to the pooled score.
+  void merge(const TrajectoryScorer& other);
   std::size_t windows() const { return windows_; }
 
  private:
@@ -28,9 +30,11 @@ class TrajectoryScorer {
     int k;
     double ade_sum_m = 0, fde_sum_m = 0, brier_fde_sum_m = 0;
     std::size_t misses = 0;
+    std::size_t challenge_misses = 0;
   };
 
   int steps_;
+  double step_s_;
   double miss_threshold_m_;
   std::vector<TopK> top_k_;
   std::size_t windows_ = 0;

@@ -7,11 +7,13 @@
 #include "behavior/behavior_features.h"
 #include "data/dataset_selection.h"
 #include "eval/behavior_evaluation.h"
+#include "eval/challenge_miss.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
 #include "eval/svg_line_plot.h"
 #include "eval/trajectory_evaluation.h"
 #include "eval/trajectory_scorer.h"
+#include "eval/window_groups.h"
 #include "forecast/constant_velocity_predictor.h"
 
 namespace roadcast::eval {
@@ -41,7 +43,7 @@ core::Scene moving_agent(int frames, double vx, double noise_m, std::uint64_t se
 }
 
 TEST(TrajectoryScorer, MetresAgainstTheTruthAsRecorded) {
-  TrajectoryScorer scorer(2, 2.0);
+  TrajectoryScorer scorer(2, 0.1, 2.0);
   Eigen::Matrix2Xd truth(2, 2);
   truth << 0, 0, 0, 0;
   // Step 1 off by 1.9 sigma (inside 2 sigma), step 2 off by 3 m with sigma 1 (outside, a miss).
@@ -72,7 +74,7 @@ TEST(TrajectoryScorer, MetresAgainstTheTruthAsRecorded) {
 // Two modes: the most likely one is scored for ADE, FDE and coverage; the K best decide minADE_K,
 // minFDE_K and their miss rate, and the mixture the NLL.
 TEST(TrajectoryScorer, ModesScoredAsArgoverseDefinesThem) {
-  TrajectoryScorer scorer(2, 2.0, {1, 2});
+  TrajectoryScorer scorer(2, 0.1, 2.0, {1, 2});
   Eigen::Matrix2Xd truth(2, 2);
   truth << 1, 2, 0, 0;
   const forecast::TrajectoryMode likely{0.7, {{1, 3, 1, 1, 0}, {2, 3, 1, 1, 0}}};      // 3 m off at both steps
@@ -101,6 +103,82 @@ TEST(TrajectoryScorer, ModesScoredAsArgoverseDefinesThem) {
   EXPECT_TRUE(std::isfinite(mixture_nll({likely, unlikely}, 0, 1e6, 0))) << "log-sum-exp: finite however far the truth";
 }
 
+// INTERACTION's challenge miss, in the frame of the true final heading: lateral over 1 m, or
+// longitudinal over 1 m below 1.4 m/s rising linearly to 2 m at 11 m/s.
+TEST(ChallengeMiss, LateralAndLongitudinalBoundsInTheTruthsFinalHeading) {
+  EXPECT_DOUBLE_EQ(ChallengeMiss::longitudinal_bound_m(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(ChallengeMiss::longitudinal_bound_m(1.4), 1.0);
+  EXPECT_NEAR(ChallengeMiss::longitudinal_bound_m(6.2), 1.5, 1e-12);
+  EXPECT_DOUBLE_EQ(ChallengeMiss::longitudinal_bound_m(11.0), 2.0);
+  EXPECT_DOUBLE_EQ(ChallengeMiss::longitudinal_bound_m(30.0), 2.0);
+  // Heading north-east at 11 m/s (1.1 m per 0.1 s step): 2 m along, 1 m across.
+  Eigen::Matrix2Xd truth(2, 2);
+  const double d = 1.1 / std::sqrt(2.0);
+  truth << 0, d, 0, d;
+  const ChallengeMiss fast(truth, 0.1);
+  EXPECT_NEAR(fast.longitudinal_bound_m(), 2.0, 1e-12);
+  const Eigen::Vector2d along(1 / std::sqrt(2.0), 1 / std::sqrt(2.0)), across(-1 / std::sqrt(2.0), 1 / std::sqrt(2.0));
+  EXPECT_FALSE(fast.misses(1.9 * along));
+  EXPECT_TRUE(fast.misses(2.1 * along));
+  EXPECT_FALSE(fast.misses(-1.9 * along)) << "behind as ahead";
+  EXPECT_FALSE(fast.misses(0.9 * across));
+  EXPECT_TRUE(fast.misses(1.1 * across));
+  EXPECT_TRUE(fast.misses(Eigen::Vector2d(1.5, 0.0))) << "1.06 m along and across: in the world frame's axes it would not";
+  // Standing: both bounds 1 m, no heading: outside the 1 m circle.
+  truth << 5, 5, 5, 5;
+  const ChallengeMiss standing(truth, 0.1);
+  EXPECT_FALSE(standing.misses({0.7, 0.7}));
+  EXPECT_TRUE(standing.misses({0.8, 0.8}));
+  EXPECT_THROW(ChallengeMiss(Eigen::Matrix2Xd(2, 1), 0.1), std::invalid_argument);
+}
+
+// A window misses the challenge only when each of its K modes does; pooling two scorers gives the
+// scores of all their windows at once.
+TEST(TrajectoryScorer, ChallengeMissOfEveryModeAndPooledByMerge) {
+  Eigen::Matrix2Xd truth(2, 2);
+  truth << 0, 1, 0, 0;  // east at 10 m/s: 1.9 m along, 1 m across
+  const auto mode = [](double p, double x, double y) { return forecast::TrajectoryMode{p, {{0, 0, 1, 1, 0}, {x, y, 1, 1, 0}}}; };
+  TrajectoryScorer one(2, 0.1, 2.0, {1, 2}), other(2, 0.1, 2.0, {1, 2}), both(2, 0.1, 2.0, {1, 2});
+  const std::vector<forecast::TrajectoryMode> first_misses = {mode(0.6, 1.0, 1.5), mode(0.4, 2.5, 0.0)};  // lateral, then near
+  const std::vector<forecast::TrajectoryMode> both_miss = {mode(0.6, 1.0, 1.5), mode(0.4, 3.5, 0.0)};
+  one.add(first_misses, truth);
+  other.add(both_miss, truth);
+  both.add(first_misses, truth);
+  both.add(both_miss, truth);
+  const report::MethodScore single = one.score("m", "baseline");
+  EXPECT_DOUBLE_EQ(single.top_k(0).challenge_miss_rate(), 1.0) << "the most likely mode is 1.5 m across";
+  EXPECT_DOUBLE_EQ(single.top_k(1).challenge_miss_rate(), 0.0) << "the second is 1.5 m along, within 1.9 m";
+  one.merge(other);
+  const report::MethodScore merged = one.score("m", "baseline"), direct = both.score("m", "baseline");
+  EXPECT_EQ(merged.windows(), 2u);
+  EXPECT_DOUBLE_EQ(merged.top_k(1).challenge_miss_rate(), 0.5);
+  EXPECT_EQ(merged.SerializeAsString(), direct.SerializeAsString()) << "merged as if scored at once";
+  EXPECT_THROW(one.merge(TrajectoryScorer(3, 0.1, 2.0, {1, 2})), std::invalid_argument);
+}
+
+// Vehicles apart from pedestrians and cyclists, each place apart, ordered by kind then place.
+TEST(WindowGroups, ByKindOfRoadUserAndByPlace) {
+  auto scene_at = [](const std::string& place, std::uint64_t seed, core::AgentClass cls) {
+    core::Scene s = moving_agent(30, 5, 0.0, seed);
+    s.place = place;
+    for (core::Frame& f : s.frames) f.agents.front().cls = cls;
+    return s;
+  };
+  const std::vector<core::Scene> scenes = {scene_at("B", 1, core::AgentClass::kCar), scene_at("A", 2, core::AgentClass::kTruck),
+                                           scene_at("A", 3, core::AgentClass::kPedestrian), scene_at("A", 4, core::AgentClass::kCar)};
+  const data::WindowOptions options{10, 10, 5};
+  const auto groups = window_groups(scenes, options);
+  ASSERT_EQ(groups.size(), 3u);
+  EXPECT_EQ(groups[0].users, RoadUsers::kVehicles);
+  EXPECT_EQ(groups[0].place, "A");
+  EXPECT_EQ(groups[0].scenes, 2u) << "the truck's and the car's";
+  EXPECT_EQ(groups[1].place, "B");
+  EXPECT_EQ(groups[2].users, RoadUsers::kPedestriansAndCyclists);
+  EXPECT_EQ(groups[2].windows.size(), data::make_windows(scenes[2], options).size());
+  EXPECT_EQ(road_users_name(road_users_of(core::AgentClass::kCyclist)), "pedestrians and cyclists");
+  EXPECT_EQ(road_users_of(core::AgentClass::kOther), RoadUsers::kOthers);
+}
+
 // A predictor that records what it was shown.
 class Spy : public forecast::TrajectoryPredictor {
  public:
@@ -126,13 +204,13 @@ TEST(Evaluation, NoFutureReachesThePredictorAndTheTruthStaysUntouched) {
   ASSERT_FALSE(windows.empty());
   const auto copy = windows;
   Spy spy;
-  evaluate_predictor(spy, windows, kStep, 2.0, "learned");
+  score_predictor(spy, windows, kStep, 2.0);
   EXPECT_EQ(spy.sizes, std::set<std::size_t>{10}) << "exactly the observed steps";
   EXPECT_EQ(spy.latest_ns, (windows.back().first_index + 9) * kStep) << "nothing after the last observed frame";
   for (std::size_t k = 0; k < windows.size(); ++k) EXPECT_EQ(windows[k].future_m, copy[k].future_m);
 
   forecast::ConstantVelocityPredictor cv({1, 0.3, 0.5});
-  const report::MethodScore exact = evaluate_predictor(cv, windows, kStep, 2.0, "baseline");
+  const report::MethodScore exact = score_predictor(cv, windows, kStep, 2.0).score(cv.method(), "baseline");
   EXPECT_NEAR(exact.ade_m(), 0.0, 1e-9) << "constant velocity is exact on a constant-velocity track";
   EXPECT_EQ(exact.method(), "constant-velocity-k1");
 }

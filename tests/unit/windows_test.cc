@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "data/dataset_format.h"
+#include "data/row_format.h"
 #include "data/scene_split.h"
 #include "data/trajectory_window.h"
 
@@ -93,12 +95,13 @@ TEST(Windows, RecordTheNeighboursOfTheLastObservedFrameNearestFirst) {
   EXPECT_THROW(make_windows(s, o), std::invalid_argument);
 }
 
-TEST(SceneSplit, ByFileNameStableAndNearTheFraction) {
-  auto test_side = [](const std::string& folder, double fraction, std::uint64_t seed) {
+TEST(SceneSplit, ByRecordingStableAndNearTheFraction) {
+  const auto argoverse = make_row_format(DatasetFormat::kArgoverse1);
+  auto test_side = [&](const std::string& folder, double fraction, std::uint64_t seed) {
     std::set<std::string> test;
     for (int i = 0; i < 1000; ++i) {
       const std::string file = std::to_string(i) + ".csv";
-      if (is_test_scene(folder + file, fraction, seed)) test.insert(file);
+      if (is_test_recording(argoverse->origin_of(folder + file).recording, fraction, seed)) test.insert(file);
     }
     return test;
   };
@@ -107,6 +110,29 @@ TEST(SceneSplit, ByFileNameStableAndNearTheFraction) {
   EXPECT_EQ(a, test_side("/elsewhere/", 0.2, 7)) << "the side depends on the file name only, not the folder";
   EXPECT_NE(a, test_side("/data/argoverse/", 0.2, 8)) << "another seed, another split";
   EXPECT_TRUE(test_side("/d/", 0.0, 7).empty());
+  EXPECT_EQ(argoverse->origin_of("/data/argoverse/12.csv").place, "") << "Argoverse names no place";
+}
+
+// Every INTERACTION location numbers its recordings from 000, and a recording's vehicles and
+// pedestrians are two files: the key is the location and the number.
+TEST(SceneSplit, InteractionsRecordingIsItsLocationAndNumber) {
+  const auto interaction = make_row_format(DatasetFormat::kInteraction);
+  const auto vehicles = interaction->origin_of("/d/recorded_trackfiles/DR_USA_Roundabout_FT/vehicle_tracks_007.csv");
+  EXPECT_EQ(vehicles.recording, "DR_USA_Roundabout_FT/007");
+  EXPECT_EQ(vehicles.place, "DR_USA_Roundabout_FT");
+  EXPECT_EQ(interaction->origin_of("/elsewhere/DR_USA_Roundabout_FT/pedestrian_tracks_007.csv").recording, vehicles.recording)
+      << "one recording's two files: one side";
+  EXPECT_NE(interaction->origin_of("/d/DR_CHN_Roundabout_LN/vehicle_tracks_007.csv").recording, vehicles.recording);
+  EXPECT_EQ(interaction->origin_of("/d/DR_X/tracks.csv").recording, "tracks.csv") << "not numbered: its file name";
+  // Across the locations' vehicle_tracks_000 .. 009, both sides are taken.
+  std::set<bool> sides;
+  for (const char* place : {"DR_USA_Roundabout_FT", "DR_USA_Intersection_GL", "DR_CHN_Roundabout_LN", "DR_DEU_Merging_MT"}) {
+    for (int i = 0; i < 10; ++i) {
+      const auto o = interaction->origin_of(std::string("/d/") + place + "/vehicle_tracks_00" + std::to_string(i) + ".csv");
+      sides.insert(is_test_recording(o.recording, 0.2, 7));
+    }
+  }
+  EXPECT_EQ(sides.size(), 2u);
 }
 
 }  // namespace

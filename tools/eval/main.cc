@@ -1,12 +1,14 @@
 // roadcast-eval: scores trajectory forecasts on the test split, in metres against the recorded
 // future: constant velocity from the last two positions, constant velocity averaged over k steps
-// (k and both baselines' sigmas fitted on the training split), the map-based method on a map
-// given, and each stream 1 model given, all on the same windows in the same run. Markdown on stdout; JSON, Markdown and SVG files on
-// request.
+// (k and both baselines' sigmas fitted on the training split), the map-based method on a map (or
+// each place's map) given, and each stream 1 model given, all on the same windows in the same run;
+// vehicles apart from pedestrians and cyclists, pooled and by place (eval/window_groups.h).
+// Markdown on stdout; JSON, Markdown and SVG files on request.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -19,6 +21,7 @@
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
 #include "eval/eval_plots.h"
+#include "eval/grouped_evaluation.h"
 #include "eval/trajectory_evaluation.h"
 #include "eval_config.pb.h"
 #include "inference/stream1_predictor.h"
@@ -39,6 +42,33 @@ void write_file(const std::string& path, const std::string& text) {
   spdlog::info("wrote {}", path);
 }
 
+// The map-based method: with map.path a file, that map everywhere; with a folder, each place's
+// map `<folder>/<place>.osm` (INTERACTION's maps/ folder), every place of the test scenes needing one.
+eval::ScoredMethod map_based_method(const config::EvalConfig& config, const std::string& config_dir,
+                                    const std::vector<const std::vector<core::Scene>*>& test_sides) {
+  eval::ScoredMethod m{"baseline", nullptr, {}, true};
+  const lanes::MapBasedParameters parameters = inference::map_based_parameters(config.map_based());
+  const std::filesystem::path folder = std::filesystem::path(config_dir) / config.map().path();
+  if (!std::filesystem::is_directory(folder)) {
+    m.everywhere = std::make_unique<lanes::MapBasedPredictor>(inference::load_map_lanes(config.map(), config_dir), parameters);
+    return m;
+  }
+  for (const auto* side : test_sides) {
+    for (const core::Scene& s : *side) {
+      if (s.place.empty()) throw std::runtime_error(fmt::format("{}: a folder of maps, but {} names no place", folder.string(), s.name));
+      if (m.at_place.count(s.place) > 0) continue;
+      config::MapConfig place_map = config.map();
+      place_map.set_path((folder / (s.place + ".osm")).string());
+      if (!std::filesystem::exists(place_map.path())) {
+        throw std::runtime_error(fmt::format("{}: no map of place {} ({})", place_map.path(), s.place, s.name));
+      }
+      spdlog::info("map of {}: {}", s.place, place_map.path());
+      m.at_place[s.place] = std::make_unique<lanes::MapBasedPredictor>(inference::load_map_lanes(place_map, "."), parameters);
+    }
+  }
+  return m;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{
       "Evaluates trajectory forecasts on the test split of a dataset (the synthetic generator by default): of the most "
@@ -54,9 +84,10 @@ int run(int argc, char** argv) {
   app.add_option("--model", model_paths, "Stream 1 model files (roadcast-train) to evaluate beside the baselines")
       ->check(CLI::ExistingFile);
   app.add_option("--map", map_path,
-                 "A lanelet2 map of the recordings' place (overrides the config's map.path; its projector from the config, "
-                 "UTM at 0, 0 by default, as INTERACTION's maps): the map-based method is scored beside the baselines")
-      ->check(CLI::ExistingFile);
+                 "A lanelet2 map of the recordings' place, or a folder of maps named after the places (<place>.osm, as "
+                 "INTERACTION's maps/ for its location folders); overrides the config's map.path. Projector from the config, "
+                 "UTM at 0, 0 by default, as INTERACTION's maps. The map-based method is scored beside the baselines")
+      ->check(CLI::ExistingPath);
   app.add_option("--behavior-model", behavior_model_path,
                  "Behavior classifier model file (roadcast-train --stream 3) to score beside the rule and the speed baseline")
       ->check(CLI::ExistingFile);
@@ -105,16 +136,14 @@ int run(int argc, char** argv) {
                     fit.best.velocity_steps, fit.train_ade_m.size(), ades, calibration.size(), fit.best.velocity_steps, fit.best.sigma0_m,
                     fit.best.sigma_growth_mps, last_two.sigma0_m, last_two.sigma_growth_mps));
 
-    std::vector<std::pair<std::unique_ptr<forecast::TrajectoryPredictor>, std::string>> methods;
-    methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(last_two), "baseline");
-    if (fit.best.velocity_steps != 1) methods.emplace_back(std::make_unique<forecast::ConstantVelocityPredictor>(fit.best), "baseline");
+    std::vector<eval::ScoredMethod> methods;
+    methods.push_back({"baseline", std::make_unique<forecast::ConstantVelocityPredictor>(last_two), {}, false});
+    if (fit.best.velocity_steps != 1)
+      methods.push_back({"baseline", std::make_unique<forecast::ConstantVelocityPredictor>(fit.best), {}, false});
     const std::size_t baseline_to_beat = methods.size() - 1;  // the averaged-velocity one when k > 1
     if (!config.map().path().empty()) {
       const std::string config_dir = config_path.empty() ? "." : std::filesystem::path(config_path).parent_path().string();
-      methods.emplace_back(
-          std::make_unique<lanes::MapBasedPredictor>(inference::load_map_lanes(config.map(), config_dir.empty() ? "." : config_dir),
-                                                     inference::map_based_parameters(config.map_based())),
-          "baseline");
+      methods.push_back(map_based_method(config, config_dir.empty() ? "." : config_dir, {&scenes.test, &scenes.irregular_test}));
     }
     for (const std::string& path : model_paths) {
       const model::ModelFile file = nn::read_model_file(path);
@@ -123,29 +152,25 @@ int run(int argc, char** argv) {
         throw std::runtime_error(
             fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
       }
-      methods.emplace_back(std::make_unique<inference::Stream1Predictor>(std::move(model), file.model_id()), "learned");
+      methods.push_back({"learned", std::make_unique<inference::Stream1Predictor>(std::move(model), file.model_id()), {}, false});
       // The test windows hold the neighbours that any model reads.
-      const forecast::NeighbourReach reach = methods.back().first->neighbour_reach();
+      const forecast::NeighbourReach reach = methods.back().everywhere->neighbour_reach();
       options.neighbour_radius_m = std::max(options.neighbour_radius_m, reach.radius_m);
       options.max_neighbours = std::max(options.max_neighbours, reach.count);
     }
 
     const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {{"test", &scenes.test},
                                                                                          {"test-irregular", &scenes.irregular_test}};
-    util::ProgressBar bar("evaluating");
-    std::size_t done = 0;
-    const std::size_t total = methods.size() * splits.size();
+    std::vector<std::pair<std::string, std::vector<eval::WindowGroup>>> grouped;
+    std::size_t total = 0, done = 0;
     for (const auto& [name, split_scenes] : splits) {
-      if (split_scenes->empty()) continue;
-      const auto windows = eval::windows_of(*split_scenes, options);
-      report::SplitScore& split = *report.add_splits();
-      split.set_split(name);
-      split.set_scenes(split_scenes->size());
-      split.set_windows(windows.size());
-      for (auto& [predictor, kind] : methods) {
-        *split.add_methods() = eval::evaluate_predictor(*predictor, windows, step_ns, config.miss_threshold_m(), kind, top_k);
-        bar.update(static_cast<double>(++done), static_cast<double>(total), fmt::format("{} on {}", predictor->method(), name), NAN);
-      }
+      grouped.emplace_back(name, eval::window_groups(*split_scenes, options));
+      total += grouped.back().second.size() * methods.size();
+    }
+    util::ProgressBar bar("evaluating");
+    for (const auto& [name, groups] : grouped) {
+      eval::score_groups(name, groups, methods, step_ns, config.miss_threshold_m(), top_k, report,
+                         [&](const std::string& what) { bar.update(static_cast<double>(++done), static_cast<double>(total), what, NAN); });
     }
     bar.finish();
 
@@ -178,9 +203,9 @@ int run(int argc, char** argv) {
       std::filesystem::create_directories(plots_dir);
       write_file(plots_dir + "/rmse.svg", eval::rmse_plot(report));
       write_file(plots_dir + "/theta.svg", eval::theta_plot(scenes.test.front(), scenes, config.graph_stage(), report.behavior()));
-      std::vector<forecast::TrajectoryPredictor*> drawn = {methods[baseline_to_beat].first.get()};
-      for (auto& [predictor, kind] : methods) {
-        if (kind == "learned") drawn.push_back(predictor.get());
+      std::vector<forecast::TrajectoryPredictor*> drawn = {methods[baseline_to_beat].everywhere.get()};
+      for (const eval::ScoredMethod& m : methods) {
+        if (m.kind == "learned") drawn.push_back(m.everywhere.get());
       }
       write_file(plots_dir + "/forecasts.svg", eval::forecast_plot(scenes.test.front(), options, drawn));
     }
