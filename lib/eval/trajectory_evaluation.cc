@@ -51,12 +51,16 @@ TrajectoryScorer score_predictor(forecast::TrajectoryPredictor& predictor, const
   if (windows.empty()) throw std::invalid_argument("score_predictor: no windows");
   const int steps = static_cast<int>(windows.front().future_m.cols());
   TrajectoryScorer scorer(steps, static_cast<double>(step_ns) * 1e-9, miss_threshold_m, top_k);
-  const forecast::TrajectoryRequest request{step_ns, steps};
   for (std::size_t start = 0; start < windows.size(); start += kBatch) {
     const std::size_t end = std::min(windows.size(), start + kBatch);
     std::vector<const data::TrajectoryWindow*> batch;
-    for (std::size_t k = start; k < end; ++k) batch.push_back(&windows[k]);
+    std::vector<core::AgentClass> classes;
+    for (std::size_t k = start; k < end; ++k) {
+      batch.push_back(&windows[k]);
+      classes.push_back(windows[k].cls);
+    }
     const WindowTracks t = window_tracks(batch, step_ns, predictor.neighbour_reach().reads());
+    const forecast::TrajectoryRequest request{step_ns, steps, 0, classes};
     const auto forecasts = predictor.predict(t.track_pointers, request, t.neighbour_pointers);
     for (std::size_t k = start; k < end; ++k) {
       const auto& f = forecasts[k - start];

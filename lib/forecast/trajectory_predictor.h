@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/agent.h"
 #include "forecast/agent_history.h"
 #include "forecast/gaussian_steps.h"
 
@@ -20,6 +22,10 @@ struct TrajectoryRequest {
   std::int64_t step_ns = 100'000'000;  // forecast step length
   int steps = 30;                      // horizon in steps
   int modes = 0;                       // the most likely modes wanted at most; 0: all there are
+  // Per track of the call, its agent's class, when the caller knows it (the trajectory stage from
+  // its frame, the evaluation from its windows); empty: not known. A method for some classes only
+  // reads it: the map-based method gives lane paths to vehicles alone.
+  std::span<const core::AgentClass> classes = {};
 };
 
 struct TrajectoryMode {

@@ -67,6 +67,7 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
     NeighbourTracks around = reach.reads() ? neighbours_within(history, frame, reach) : NeighbourTracks{};
     std::vector<const Track*> tracks;
     std::vector<core::AgentId> ids;
+    std::vector<core::AgentClass> classes;
     NeighbourTracks neighbours;
     for (std::size_t k = 0; k < frame.agents.size(); ++k) {
       const core::AgentId id = frame.agents[k].id;
@@ -74,9 +75,12 @@ TrajectoryStageResult TrajectoryStage::process(const std::string& source_id, cor
       if (track == nullptr || !shard_.owns(id)) continue;
       tracks.push_back(track);
       ids.push_back(id);
+      classes.push_back(frame.agents[k].cls);
       if (!around.empty()) neighbours.push_back(std::move(around[k]));
     }
-    auto predicted = predictor_->predict(tracks, request_, neighbours);
+    TrajectoryRequest request = request_;
+    request.classes = classes;
+    auto predicted = predictor_->predict(tracks, request, neighbours);
     std::vector<AgentForecast>& forecasts = r.output.emplace();
     for (std::size_t k = 0; k < ids.size(); ++k) {
       if (predicted[k]) forecasts.push_back({ids[k], std::move(predicted[k]->modes), std::move(predicted[k]->method)});

@@ -49,12 +49,18 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> MapBasedPredictor::pr
                                                                                       const forecast::NeighbourTracks& /*unread*/) {
   std::vector<std::optional<forecast::TrajectoryPrediction>> out;
   out.reserve(tracks.size());
-  for (const forecast::Track* t : tracks) out.push_back(predict_one(*t, request));
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const bool vehicle = request.classes.empty() || follows_lanes(request.classes[k]);
+    out.push_back(predict_one(*tracks[k], request, vehicle));
+  }
   return out;
 }
 
+bool MapBasedPredictor::follows_lanes(core::AgentClass cls) { return cls == core::AgentClass::kCar || cls == core::AgentClass::kTruck; }
+
 std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(const forecast::Track& track,
-                                                                             const forecast::TrajectoryRequest& request) const {
+                                                                             const forecast::TrajectoryRequest& request,
+                                                                             bool vehicle) const {
   const std::size_t k = static_cast<std::size_t>(std::max(p_.velocity_steps, 1));
   if (track.size() < k + 1) return std::nullopt;
   const forecast::TrackSample& last = track.back();
@@ -77,7 +83,8 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   // The lanelets under the agent, going its way.
   std::vector<Match> matches;
   // Measured against the outline last: most lanes near an intersection run another way.
-  for (const std::size_t i : lanes_->index.boxes_near({m.x_m, m.y_m}, p_.search_radius_m)) {
+  const std::vector<std::size_t> near = vehicle ? lanes_->index.boxes_near({m.x_m, m.y_m}, p_.search_radius_m) : std::vector<std::size_t>{};
+  for (const std::size_t i : near) {
     const map::Lanelet& l = lanes_->map.lanelets[i];
     const ArcPath& center = lanes_->centerlines[i];
     if (l.kind != map::LaneletKind::kRoad || center.empty()) continue;
@@ -94,7 +101,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   if (std::any_of(matches.begin(), matches.end(), [](const Match& x) { return x.distance_m == 0.0; })) {
     matches.erase(std::remove_if(matches.begin(), matches.end(), [](const Match& x) { return x.distance_m > 0.0; }), matches.end());
   }
-  // Off the map: constant velocity, named as such.
+  // Off the map, or no vehicle: constant velocity, named as such.
   const auto off_map = [&]() -> std::optional<forecast::TrajectoryPrediction> {
     std::optional<forecast::GaussianSteps> cv = off_map_.predict_one(track, request);
     if (!cv) return std::nullopt;

@@ -66,7 +66,12 @@ class MapBasedPredictor : public forecast::TrajectoryPredictor {
   std::vector<std::optional<forecast::TrajectoryPrediction>> predict(const std::vector<const forecast::Track*>& tracks,
                                                                      const forecast::TrajectoryRequest& request,
                                                                      const forecast::NeighbourTracks& neighbours) override;
-  std::optional<forecast::TrajectoryPrediction> predict_one(const forecast::Track& track, const forecast::TrajectoryRequest& request) const;
+  // A vehicle's forecast follows the lanes; any other agent's is constant velocity (pedestrians
+  // and cyclists move off the lanes and across them).
+  std::optional<forecast::TrajectoryPrediction> predict_one(const forecast::Track& track, const forecast::TrajectoryRequest& request,
+                                                            bool vehicle = true) const;
+  // Cars and trucks: the agents whose paths follow the lanes.
+  static bool follows_lanes(core::AgentClass cls);
 
  private:
   std::shared_ptr<const MapLanes> lanes_;

@@ -199,19 +199,22 @@ TEST(TrajectoryStage, ForecastsAgentsOnceTheyHaveEnoughSamples) {
   EXPECT_NEAR((*r2.output)[1].modes.at(0).steps[4].mean_y_m, 2.0 + 10.0 * 0.5, 1e-9);
 }
 
-// The config's horizon, step and published modes reach the predictor as its request.
+// The config's horizon, step and published modes reach the predictor as its request, with each
+// track's class from the frame.
 class RequestRecorder : public TrajectoryPredictor {
  public:
-  explicit RequestRecorder(TrajectoryRequest& seen) : seen_(seen) {}
+  RequestRecorder(TrajectoryRequest& seen, std::vector<core::AgentClass>& classes) : seen_(seen), classes_(classes) {}
   std::string method() const override { return "records"; }
   std::vector<std::optional<TrajectoryPrediction>> predict(const std::vector<const Track*>& tracks, const TrajectoryRequest& request,
                                                            const NeighbourTracks&) override {
     seen_ = request;
+    classes_.assign(request.classes.begin(), request.classes.end());  // the span outlives no call
     return std::vector<std::optional<TrajectoryPrediction>>(tracks.size());
   }
 
  private:
   TrajectoryRequest& seen_;
+  std::vector<core::AgentClass>& classes_;
 };
 
 TEST(TrajectoryStage, AsksThePredictorForTheConfiguredHorizonAndModes) {
@@ -219,13 +222,20 @@ TEST(TrajectoryStage, AsksThePredictorForTheConfiguredHorizonAndModes) {
   c.set_horizon_steps(12);
   c.set_published_modes(2);
   TrajectoryRequest seen{0, 0, 0};
-  TrajectoryStage stage(c, std::make_unique<RequestRecorder>(seen));
+  std::vector<core::AgentClass> classes;
+  TrajectoryStage stage(c, std::make_unique<RequestRecorder>(seen, classes));
   core::Frame f;
   f.agents.push_back(core::Agent{});
+  core::Agent walker;
+  walker.id = 2;
+  walker.x_m = 10.0;
+  walker.cls = core::AgentClass::kPedestrian;
+  f.agents.push_back(walker);
   stage.process("s", f);
   EXPECT_EQ(seen.step_ns, 100'000'000);
   EXPECT_EQ(seen.steps, 12);
   EXPECT_EQ(seen.modes, 2);
+  EXPECT_EQ(classes, (std::vector<core::AgentClass>{core::AgentClass::kCar, core::AgentClass::kPedestrian}));
 }
 
 // A writer that creeps its stamps (1 us a frame: nothing is ever old enough to forget by time) and

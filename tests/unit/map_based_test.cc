@@ -104,6 +104,24 @@ class MapBased : public ::testing::Test {
   forecast::TrajectoryRequest request;  // 30 steps of 0.1 s
 };
 
+// Lane paths are for vehicles: a pedestrian or cyclist on the same lane, at the same speed, gets
+// constant velocity, named as such; a car or truck, or an agent of no known class, the lanes.
+TEST_F(MapBased, OnlyVehiclesFollowTheLanes) {
+  const forecast::Track on_lane = track_of(0, 1.75, 10, 0);
+  const std::vector<core::AgentClass> classes = {core::AgentClass::kCar, core::AgentClass::kPedestrian, core::AgentClass::kCyclist,
+                                                 core::AgentClass::kTruck};
+  forecast::TrajectoryRequest with_classes = request;
+  with_classes.classes = classes;
+  const auto p = predictor.predict({&on_lane, &on_lane, &on_lane, &on_lane}, with_classes, {});
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0]->method, "map-based");
+  EXPECT_EQ(p[1]->method.rfind("constant-velocity", 0), 0u) << p[1]->method;
+  EXPECT_EQ(p[1]->modes.size(), 1u);
+  EXPECT_EQ(p[2]->method.rfind("constant-velocity", 0), 0u) << p[2]->method;
+  EXPECT_EQ(p[3]->method, "map-based");
+  EXPECT_EQ(predictor.predict({&on_lane}, request, {})[0]->method, "map-based") << "no class known: the lanes";
+}
+
 TEST_F(MapBased, AnAgentInItsLaneFollowsItAndMayChangeOnlyWhereTheLineAllows) {
   const auto p = predictor.predict_one(track_of(0, 1.75, 10, 0), request);  // at x 10, mid-lane, 10 m/s
   ASSERT_TRUE(p);
