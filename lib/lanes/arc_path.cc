@@ -15,7 +15,12 @@ ArcPath::ArcPath(const map::Polyline& points) {
     return;
   }
   s_.assign(points_.size(), 0.0);
-  for (std::size_t i = 1; i < points_.size(); ++i) s_[i] = s_[i - 1] + map::distance_m(points_[i - 1], points_[i]);
+  for (std::size_t i = 1; i < points_.size(); ++i) {
+    const double len = map::distance_m(points_[i - 1], points_[i]);
+    s_[i] = s_[i - 1] + len;
+    direction_.push_back({(points_[i][0] - points_[i - 1][0]) / len, (points_[i][1] - points_[i - 1][1]) / len});
+    heading_rad_.push_back(std::atan2(direction_.back()[1], direction_.back()[0]));
+  }
 }
 
 std::size_t ArcPath::segment_at(double s_m) const {
@@ -53,16 +58,10 @@ map::Point2 ArcPath::point_at(double s_m, double d_m) const {
 
 map::Point2 ArcPath::point_at(double s_m, double d_m, std::size_t& i) const {
   while (i + 2 < points_.size() && s_m > s_[i + 1]) ++i;
-  const map::Point2 &a = points_[i], &b = points_[i + 1];
-  const double len = s_[i + 1] - s_[i];
-  const double ux = (b[0] - a[0]) / len, uy = (b[1] - a[1]) / len;
+  const map::Point2& a = points_[i];
+  const double ux = direction_[i][0], uy = direction_[i][1];
   const double along = s_m - s_[i];
   return {a[0] + ux * along - uy * d_m, a[1] + uy * along + ux * d_m};
-}
-
-double ArcPath::heading_at(double s_m) const {
-  const std::size_t i = segment_at(s_m);
-  return std::atan2(points_[i + 1][1] - points_[i][1], points_[i + 1][0] - points_[i][0]);
 }
 
 }  // namespace roadcast::lanes

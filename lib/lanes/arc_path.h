@@ -29,14 +29,18 @@ class ArcPath {
   // The same, for points laid out at growing s: `segment` is where the last one was (0 to start
   // with) and moves on with them, in place of a search per point.
   map::Point2 point_at(double s_m, double d_m, std::size_t& segment) const;
-  // The path's direction at s, radians counter-clockwise from x.
-  double heading_at(double s_m) const;
+  // The path's direction at s, radians counter-clockwise from x, and as a unit vector.
+  double heading_at(double s_m) const { return heading_rad_[segment_at(s_m)]; }
+  map::Point2 direction_at(double s_m) const { return direction_[segment_at(s_m)]; }
 
  private:
   std::size_t segment_at(double s_m) const;
 
   map::Polyline points_;
   std::vector<double> s_;  // arc length at each point
+  // Per segment, worked out once: the method asks them of every lanelet near every agent.
+  std::vector<map::Point2> direction_;
+  std::vector<double> heading_rad_;
 };
 
 }  // namespace roadcast::lanes

@@ -134,8 +134,8 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     const map::Lanelet& l = lanes_->map.lanelets[match.lanelet];
     // Where the lateral speed off this centerline takes the agent, and how soon.
     const ArcPath& center = lanes_->centerlines[match.lanelet];
-    const double lane_heading = center.heading_at(match.at.s_m);
-    const double lateral_mps = -std::sin(lane_heading) * m.vx_mps + std::cos(lane_heading) * m.vy_mps;
+    const map::Point2 lane_direction = center.direction_at(match.at.s_m);
+    const double lateral_mps = lane_direction[0] * m.vy_mps - lane_direction[1] * m.vx_mps;
     // The bound's distance is looked up only for an agent moving sideways at all.
     const bool toward_left =
         lateral_mps > p_.min_lateral_speed_mps &&
@@ -191,64 +191,83 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     expected = {m.x_m + r * (std::sin(h1) - std::sin(h0)), m.y_m - r * (std::cos(h1) - std::cos(h0))};
   }
 
-  struct Laid {
-    forecast::GaussianSteps steps;
-    double weight;
-  };
-  std::vector<Laid> laid;
-  for (const Candidate& c : kept) {
-    // Along the sequence's centerlines, one after the other, from the agent's place on the first;
-    // its offset and lateral speed taken on the first.
-    const ArcPath& first = lanes_->centerlines[c.lanelets.front()];
-    const ArcPath::Frenet& at = c.at;
-    const double heading = first.heading_at(at.s_m);
-    const double lateral_mps = -std::sin(heading) * m.vx_mps + std::cos(heading) * m.vy_mps;
-    const LateralQuintic lateral(at.d_m - c.target_d_m, lateral_mps, c.join_s);
-    forecast::GaussianSteps mode(steps);
+  // Where a candidate's path puts the agent at step s: constant speed along its centerlines, one
+  // after the other, from the agent's place on the first, its offset and lateral speed (taken on
+  // the first) brought onto the settled offset by a quintic. `cursor` walks on with growing s.
+  struct Cursor {
     std::size_t lane = 0, segment = 0;  // which lanelet of the sequence, its centerline's segment
     double start_s = 0.0;               // of that lanelet, along the path
-    for (std::size_t s = 0; s < steps; ++s) {
-      const double t = static_cast<double>(s + 1) * step_s;
-      const double along = at.s_m + m.speed_mps * t;
-      while (lane + 1 < c.lanelets.size() && along - start_s > lanes_->centerlines[c.lanelets[lane]].length_m()) {
-        start_s += lanes_->centerlines[c.lanelets[lane]].length_m();
-        ++lane;
-        segment = 0;
-      }
-      const map::Point2 p = lanes_->centerlines[c.lanelets[lane]].point_at(along - start_s, c.target_d_m + lateral.offset_m(t), segment);
-      mode.set(s, {p[0], p[1], sigma_at(s), sigma_at(s), 0.0});
+  };
+  const auto lateral_of = [&](const Candidate& c) {
+    const map::Point2 direction = lanes_->centerlines[c.lanelets.front()].direction_at(c.at.s_m);
+    return LateralQuintic(c.at.d_m - c.target_d_m, direction[0] * m.vy_mps - direction[1] * m.vx_mps, c.join_s);
+  };
+  const auto point_of = [&](const Candidate& c, const LateralQuintic& lateral, std::size_t s, Cursor& cursor) {
+    const double t = static_cast<double>(s + 1) * step_s;
+    const double along = c.at.s_m + m.speed_mps * t;
+    while (cursor.lane + 1 < c.lanelets.size() && along - cursor.start_s > lanes_->centerlines[c.lanelets[cursor.lane]].length_m()) {
+      cursor.start_s += lanes_->centerlines[c.lanelets[cursor.lane]].length_m();
+      ++cursor.lane;
+      cursor.segment = 0;
     }
-    const forecast::GaussianStep at_check = mode[check_step];
-    const double ex = at_check.mean_x_m - expected[0], ey = at_check.mean_y_m - expected[1];
+    return lanes_->centerlines[c.lanelets[cursor.lane]].point_at(along - cursor.start_s, c.target_d_m + lateral.offset_m(t),
+                                                                 cursor.segment);
+  };
+
+  // Each candidate weighed by where it is at the motion check, and merged with a likelier one it
+  // runs beside to the horizon, on three points each: only the modes kept are laid out whole.
+  struct Weighed {
+    const Candidate* candidate;
+    map::Point2 middle, end;  // at steps / 2 and at the last step
+    double weight;
+  };
+  std::vector<Weighed> weighed;
+  const std::size_t middle_step = steps / 2, last_step = steps - 1;
+  for (const Candidate& c : kept) {
+    const LateralQuintic lateral = lateral_of(c);
+    Cursor check_cursor, cursor;
+    const map::Point2 at_check = point_of(c, lateral, check_step, check_cursor);
+    const map::Point2 middle = point_of(c, lateral, middle_step, cursor), end = point_of(c, lateral, last_step, cursor);
+    const double ex = at_check[0] - expected[0], ey = at_check[1] - expected[1];
     const double sigma2 = p_.motion_consistency_sigma_m * p_.motion_consistency_sigma_m;
     const double weight = c.weight * std::exp(-0.5 * (ex * ex + ey * ey) / sigma2);
-    // A path that runs where a likelier one does, to the horizon, is that one.
-    const auto near_to = [&](const forecast::GaussianSteps& other) {
-      for (const std::size_t s : {steps / 2, steps - 1}) {
-        const double dx = mode[s].mean_x_m - other[s].mean_x_m, dy = mode[s].mean_y_m - other[s].mean_y_m;
-        if (dx * dx + dy * dy > p_.merge_distance_m * p_.merge_distance_m) return false;
-      }
-      return true;
+    const auto near_to = [&](const Weighed& other) {
+      const double limit2 = p_.merge_distance_m * p_.merge_distance_m;
+      const auto apart2 = [](const map::Point2& a, const map::Point2& b) {
+        return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
+      };
+      return apart2(middle, other.middle) <= limit2 && apart2(end, other.end) <= limit2;
     };
-    const auto same = std::find_if(laid.begin(), laid.end(), [&](const Laid& l) { return near_to(l.steps); });
-    if (same == laid.end()) {
-      laid.push_back({std::move(mode), weight});
-    } else if (weight > same->weight) {
-      same->steps = std::move(mode);
-      same->weight += weight;
+    const auto same = std::find_if(weighed.begin(), weighed.end(), near_to);
+    if (same == weighed.end()) {
+      weighed.push_back({&c, middle, end, weight});
     } else {
+      if (weight > same->weight) *same = {&c, middle, end, same->weight};  // the likelier one's path
       same->weight += weight;
     }
   }
-  std::sort(laid.begin(), laid.end(), [](const Laid& a, const Laid& b) { return a.weight > b.weight; });
-  if (laid.size() > p_.max_modes) laid.resize(p_.max_modes);
+  std::sort(weighed.begin(), weighed.end(), [](const Weighed& a, const Weighed& b) { return a.weight > b.weight; });
+  if (weighed.size() > p_.max_modes) weighed.resize(p_.max_modes);
   double total = 0.0;
-  for (const Laid& l : laid) total += l.weight;
+  for (const Weighed& w : weighed) total += w.weight;
 
   forecast::TrajectoryPrediction prediction;
   prediction.method = kMethod;
-  for (Laid& l : laid) {
-    prediction.modes.push_back({total > 0 ? l.weight / total : 1.0 / static_cast<double>(laid.size()), std::move(l.steps)});
+  for (const Weighed& w : weighed) {
+    const LateralQuintic lateral = lateral_of(*w.candidate);
+    forecast::GaussianSteps mode(steps);  // its columns written in place: the loop runs 30 times a mode
+    double *x = mode.column(forecast::GaussianSteps::kMeanX), *y = mode.column(forecast::GaussianSteps::kMeanY);
+    double *sx = mode.column(forecast::GaussianSteps::kSigmaX), *sy = mode.column(forecast::GaussianSteps::kSigmaY);
+    double* rho = mode.column(forecast::GaussianSteps::kRho);
+    Cursor cursor;
+    for (std::size_t s = 0; s < steps; ++s) {
+      const map::Point2 p = point_of(*w.candidate, lateral, s, cursor);
+      x[s] = p[0];
+      y[s] = p[1];
+      sx[s] = sy[s] = sigma_at(s);
+      rho[s] = 0.0;
+    }
+    prediction.modes.push_back({total > 0 ? w.weight / total : 1.0 / static_cast<double>(weighed.size()), std::move(mode)});
   }
   if (prediction.modes.empty()) return off_map();
   if (request.modes > 0 && prediction.modes.size() > static_cast<std::size_t>(request.modes)) {
