@@ -4,8 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/QR>
-
+#include "eval/spread_fit.h"
 #include "eval/trajectory_evaluation.h"
 
 namespace roadcast::eval {
@@ -36,17 +35,10 @@ Errors errors_of(const std::vector<data::TrajectoryWindow>& windows, std::int64_
 }
 
 forecast::ConstantVelocityParameters sigma_line(const Errors& e, double windows, double step_s, int k) {
-  // Isotropic ML sigma per step: E|e|^2 = 2 sigma^2.
-  const std::size_t n = e.squared_m2.size();
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(n), 2);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
-  for (std::size_t s = 0; s < n; ++s) {
-    a.row(static_cast<Eigen::Index>(s)) << 1.0, static_cast<double>(s + 1) * step_s;
-    b(static_cast<Eigen::Index>(s)) = std::sqrt(e.squared_m2[s] / (2.0 * windows));
-  }
-  const Eigen::Vector2d line = a.colPivHouseholderQr().solve(b);
-  // A floor keeps the density finite on perfectly predictable (synthetic) windows.
-  return {k, std::max(line(0), 0.01), std::max(line(1), 0.0)};
+  std::vector<double> rmse_m;
+  for (double sq : e.squared_m2) rmse_m.push_back(std::sqrt(sq / windows));
+  const SpreadLine line = fit_spread_line(rmse_m, step_s);
+  return {k, line.sigma0_m, line.growth_mps};
 }
 
 }  // namespace

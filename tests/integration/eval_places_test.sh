@@ -2,8 +2,8 @@
 # roadcast-eval on recordings laid out as INTERACTION's: two locations, each with vehicle and
 # pedestrian files of its recordings, and a folder of maps named after the locations. Vehicles are
 # scored apart from pedestrians, pooled and at each location; the map-based method on vehicles only,
-# each location with its own map; INTERACTION's challenge miss rate beside the others; a location
-# without its map refused with its name.
+# each location with its own map and its spread fitted on the training vehicles; INTERACTION's
+# challenge miss rate beside the others; a test location without its map refused with its name.
 set -u
 eval=$1 map=$2
 dir=$(mktemp -d)
@@ -41,6 +41,7 @@ for heading in "test · vehicles (" "test · vehicles · LOC_A" "test · vehicle
 done
 grep -q "map of LOC_A: .*maps/LOC_A.osm" "$dir/eval.log" || { echo "LOC_A's map not loaded"; fail=1; }
 grep -qF "MR_6 (INTERACTION)" "$dir/r.md" || { echo "no challenge miss rate"; fail=1; }
+grep -q "Map-based spread fitted on [0-9]* training windows of vehicles" "$dir/r.md" || { echo "the map-based spread was not fitted"; fail=1; }
 python3 - "$dir/r.json" <<'PY' || fail=1
 import json, sys
 splits = {s["split"]: s for s in json.load(open(sys.argv[1]))["splits"]}

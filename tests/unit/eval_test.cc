@@ -10,6 +10,7 @@
 #include "eval/challenge_miss.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
+#include "eval/spread_fit.h"
 #include "eval/svg_line_plot.h"
 #include "eval/trajectory_evaluation.h"
 #include "eval/trajectory_scorer.h"
@@ -154,6 +155,19 @@ TEST(TrajectoryScorer, ChallengeMissOfEveryModeAndPooledByMerge) {
   EXPECT_DOUBLE_EQ(merged.top_k(1).challenge_miss_rate(), 0.5);
   EXPECT_EQ(merged.SerializeAsString(), direct.SerializeAsString()) << "merged as if scored at once";
   EXPECT_THROW(one.merge(TrajectoryScorer(3, 0.1, 2.0, {1, 2})), std::invalid_argument);
+}
+
+// The spread of errors whose RMSE grows as sqrt 2 (0.5 + 2 t): that line; floored where negative.
+TEST(SpreadFit, TheLineThroughEachStepsMaximumLikelihoodSigma) {
+  std::vector<double> rmse_m;
+  for (int s = 1; s <= 30; ++s) rmse_m.push_back(std::sqrt(2.0) * (0.5 + 2.0 * 0.1 * s));
+  const SpreadLine line = fit_spread_line(rmse_m, 0.1);
+  EXPECT_NEAR(line.sigma0_m, 0.5, 1e-9);
+  EXPECT_NEAR(line.growth_mps, 2.0, 1e-9);
+  const SpreadLine exact = fit_spread_line(std::vector<double>(30, 0.0), 0.1);
+  EXPECT_DOUBLE_EQ(exact.sigma0_m, 0.01) << "floored: a density stays finite";
+  EXPECT_DOUBLE_EQ(exact.growth_mps, 0.0);
+  EXPECT_THROW(fit_spread_line({}, 0.1), std::invalid_argument);
 }
 
 // Vehicles apart from pedestrians and cyclists, each place apart, ordered by kind then place.

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 
 #include <CLI/CLI.hpp>
@@ -22,6 +23,7 @@
 #include "eval/eval_markdown.h"
 #include "eval/eval_plots.h"
 #include "eval/grouped_evaluation.h"
+#include "eval/spread_fit.h"
 #include "eval/trajectory_evaluation.h"
 #include "eval_config.pb.h"
 #include "inference/stream1_predictor.h"
@@ -43,30 +45,80 @@ void write_file(const std::string& path, const std::string& text) {
 }
 
 // The map-based method: with map.path a file, that map everywhere; with a folder, each place's
-// map `<folder>/<place>.osm` (INTERACTION's maps/ folder), every place of the test scenes needing one.
-eval::ScoredMethod map_based_method(const config::EvalConfig& config, const std::string& config_dir,
-                                    const std::vector<const std::vector<core::Scene>*>& test_sides) {
-  eval::ScoredMethod m{"baseline", nullptr, {}, true};
-  const lanes::MapBasedParameters parameters = inference::map_based_parameters(config.map_based());
+// map `<folder>/<place>.osm` (INTERACTION's maps/ folder). Every place of the test recordings needs
+// its map; training places without one are left out of the fit. Its spread is fitted on the
+// training recordings' vehicles (eval/spread_fit.h), as the constant-velocity baselines' is, and
+// `note` says how.
+eval::ScoredMethod map_based_method(const config::EvalConfig& config, const std::string& config_dir, const data::SelectedScenes& scenes,
+                                    const data::WindowOptions& options, std::int64_t step_ns, std::string& note) {
+  std::map<std::string, std::shared_ptr<const lanes::MapLanes>> lanes_at;  // "" for one map everywhere
   const std::filesystem::path folder = std::filesystem::path(config_dir) / config.map().path();
-  if (!std::filesystem::is_directory(folder)) {
-    m.everywhere = std::make_unique<lanes::MapBasedPredictor>(inference::load_map_lanes(config.map(), config_dir), parameters);
-    return m;
+  const bool one_map = !std::filesystem::is_directory(folder);
+  if (one_map) lanes_at[""] = inference::load_map_lanes(config.map(), config_dir);
+  const auto load = [&](const core::Scene& s, bool needed) {
+    if (one_map || lanes_at.count(s.place) > 0) return;
+    if (s.place.empty()) throw std::runtime_error(fmt::format("{}: a folder of maps, but {} names no place", folder.string(), s.name));
+    config::MapConfig place_map = config.map();
+    place_map.set_path((folder / (s.place + ".osm")).string());
+    if (!std::filesystem::exists(place_map.path())) {
+      if (needed) throw std::runtime_error(fmt::format("{}: no map of place {} ({})", place_map.path(), s.place, s.name));
+      return;
+    }
+    spdlog::info("map of {}: {}", s.place, place_map.path());
+    lanes_at[s.place] = inference::load_map_lanes(place_map, ".");
+  };
+  for (const auto* side : {&scenes.test, &scenes.irregular_test}) {
+    for (const core::Scene& s : *side) load(s, true);
   }
-  for (const auto* side : test_sides) {
-    for (const core::Scene& s : *side) {
-      if (s.place.empty()) throw std::runtime_error(fmt::format("{}: a folder of maps, but {} names no place", folder.string(), s.name));
-      if (m.at_place.count(s.place) > 0) continue;
-      config::MapConfig place_map = config.map();
-      place_map.set_path((folder / (s.place + ".osm")).string());
-      if (!std::filesystem::exists(place_map.path())) {
-        throw std::runtime_error(fmt::format("{}: no map of place {} ({})", place_map.path(), s.place, s.name));
+  for (const core::Scene& s : scenes.train) load(s, false);
+  const auto method_with = [&](const lanes::MapBasedParameters& parameters) {
+    eval::ScoredMethod m{"baseline", nullptr, {}, true};
+    for (const auto& [place, lanes] : lanes_at) {
+      auto predictor = std::make_unique<lanes::MapBasedPredictor>(lanes, parameters);
+      if (one_map) {
+        m.everywhere = std::move(predictor);
+      } else {
+        m.at_place[place] = std::move(predictor);
       }
-      spdlog::info("map of {}: {}", s.place, place_map.path());
-      m.at_place[s.place] = std::make_unique<lanes::MapBasedPredictor>(inference::load_map_lanes(place_map, "."), parameters);
+    }
+    return m;
+  };
+
+  lanes::MapBasedParameters parameters = inference::map_based_parameters(config.map_based());
+  const eval::ScoredMethod configured = method_with(parameters);
+  std::vector<eval::WindowGroup> train = eval::window_groups(scenes.train, options);
+  std::erase_if(train, [&](const eval::WindowGroup& g) { return configured.for_group(g) == nullptr; });
+  std::size_t vehicle_windows = 0;
+  for (const eval::WindowGroup& g : train) vehicle_windows += g.windows.size();
+  if (vehicle_windows == 0) {
+    note = " Map-based spread: as configured (no training vehicles at a place with a map).";
+    return method_with(parameters);
+  }
+  // Each place's share of the fit is its share of the training vehicles.
+  const auto at_most = static_cast<std::size_t>(config.max_calibration_windows());
+  std::optional<eval::TrajectoryScorer> pooled;
+  std::size_t fitted_on = 0;
+  for (const eval::WindowGroup& g : train) {
+    const std::size_t share = at_most == 0 ? 0 : std::max<std::size_t>(1, at_most * g.windows.size() / vehicle_windows);
+    const auto sample = eval::spread_sample(g.windows, share);
+    fitted_on += sample.size();
+    eval::TrajectoryScorer scored = eval::score_predictor(*configured.for_group(g), sample, step_ns, config.miss_threshold_m());
+    if (pooled) {
+      pooled->merge(scored);
+    } else {
+      pooled.emplace(std::move(scored));
     }
   }
-  return m;
+  const report::MethodScore fit_score = pooled->score("map-based", "baseline");
+  const eval::SpreadLine line =
+      eval::fit_spread_line({fit_score.rmse_m().begin(), fit_score.rmse_m().end()}, static_cast<double>(step_ns) * 1e-9);
+  note = fmt::format(
+      " Map-based spread fitted on {} training windows of vehicles: {:.2f} + {:.2f} t m (serve it with map_based {{ sigma0_m: {:.2f} "
+      "sigma_growth_mps: {:.2f} }}; configured {:.2f} + {:.2f} t).",
+      fitted_on, line.sigma0_m, line.growth_mps, line.sigma0_m, line.growth_mps, parameters.sigma0_m, parameters.sigma_growth_mps);
+  parameters.sigma0_m = line.sigma0_m;
+  parameters.sigma_growth_mps = line.growth_mps;
+  return method_with(parameters);
 }
 
 int run(int argc, char** argv) {
@@ -143,7 +195,9 @@ int run(int argc, char** argv) {
     const std::size_t baseline_to_beat = methods.size() - 1;  // the averaged-velocity one when k > 1
     if (!config.map().path().empty()) {
       const std::string config_dir = config_path.empty() ? "." : std::filesystem::path(config_path).parent_path().string();
-      methods.push_back(map_based_method(config, config_dir.empty() ? "." : config_dir, {&scenes.test, &scenes.irregular_test}));
+      std::string note;
+      methods.push_back(map_based_method(config, config_dir.empty() ? "." : config_dir, scenes, options, step_ns, note));
+      report.set_baseline_choice(report.baseline_choice() + note);
     }
     for (const std::string& path : model_paths) {
       const model::ModelFile file = nn::read_model_file(path);
