@@ -170,7 +170,7 @@ add_test(NAME Tools.TrainResumeEvaluate
 set_tests_properties(Tools.TrainResumeEvaluate PROPERTIES TIMEOUT 120)
 add_test(NAME Tools.EvalScoresRoadUsersApartAndEachPlaceWithItsMap
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/eval_places_test.sh $<TARGET_FILE:roadcast-eval>
-                 ${PROJECT_SOURCE_DIR}/fuzz/seeds/map_file/two_lanes_local.osm)
+                 ${PROJECT_SOURCE_DIR}/tests/maps/two_lanes_local.osm)
 set_tests_properties(Tools.EvalScoresRoadUsersApartAndEachPlaceWithItsMap PROPERTIES TIMEOUT 120)
 add_test(NAME Tools.LoadTestRunsOneCaseAndStopsEverything
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/loadtest_run_test.sh $<TARGET_FILE:roadcast-loadtest> 79)
@@ -204,6 +204,12 @@ add_test(NAME Interop.TrackerToPredictedObjectsKeepsTheTrackersObjects
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/tracker_chain_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record>)
 set_tests_properties(Interop.TrackerToPredictedObjectsKeepsTheTrackersObjects PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# The same chain as RoadCast in place of Autoware's map_based_prediction: the worker on MAP_BASED.
+add_test(NAME Interop.TrackerToMapBasedPredictedObjectsWithinTheLanelets
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/tracker_chain_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record>
+                 ${PROJECT_SOURCE_DIR}/tests/maps/two_lanes_local.osm 12)
+set_tests_properties(Interop.TrackerToMapBasedPredictedObjectsWithinTheLanelets PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # roadcast-view through Foxglove's WebSocket client and headless Chromium on a live pipeline; the
 # page's screenshot is kept in the build's tests/view-output.

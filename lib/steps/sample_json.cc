@@ -231,11 +231,47 @@ json covariance(const std::array<double, 36>& c) { return json(std::vector<doubl
 
 }  // namespace
 
+namespace {
+
+// The parts an Autoware object carries whether tracked or predicted, with its .msg files' names.
+template <typename Object>
+json object_json(const Object& o, json kinematics) {
+  json classification = json::array();
+  for (const auto& c : o.classification()) classification.push_back({{"label", c.label()}, {"probability", number(c.probability())}});
+  json footprint = json::array();
+  for (const auto& pt : o.shape().footprint().points())
+    footprint.push_back({{"x", number(pt.x())}, {"y", number(pt.y())}, {"z", number(pt.z())}});
+  return {{"object_id", {{"uuid", std::vector<int>(o.object_id().uuid().begin(), o.object_id().uuid().end())}}},
+          {"existence_probability", number(o.existence_probability())},
+          {"classification", classification},
+          {"kinematics", std::move(kinematics)},
+          {"shape", {{"type", o.shape().type()}, {"footprint", {{"points", footprint}}}, {"dimensions", vector3(o.shape().dimensions())}}}};
+}
+
+json twist_json(const ::geometry_msgs::msg::TwistWithCovariance& t) {
+  return {{"twist", {{"linear", vector3(t.twist().linear())}, {"angular", vector3(t.twist().angular())}}},
+          {"covariance", covariance(t.covariance())}};
+}
+
+json accel_json(const ::geometry_msgs::msg::AccelWithCovariance& a) {
+  return {{"accel", {{"linear", vector3(a.accel().linear())}, {"angular", vector3(a.accel().angular())}}},
+          {"covariance", covariance(a.covariance())}};
+}
+
+json pose_with_covariance_json(const ::geometry_msgs::msg::PoseWithCovariance& p) {
+  return {{"pose", pose_json(p.pose())}, {"covariance", covariance(p.covariance())}};
+}
+
+template <typename Message>
+json header_json(const Message& s) {
+  return {{"stamp", time_json(s.header().stamp())}, {"frame_id", s.header().frame_id()}};
+}
+
+}  // namespace
+
 json to_json(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
   json objects = json::array();
   for (const auto& o : s.objects()) {
-    json classification = json::array();
-    for (const auto& c : o.classification()) classification.push_back({{"label", c.label()}, {"probability", number(c.probability())}});
     const auto& k = o.kinematics();
     json paths = json::array();
     for (const auto& p : k.predicted_paths()) {
@@ -243,29 +279,25 @@ json to_json(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
       for (const auto& pose : p.path()) poses.push_back(pose_json(pose));
       paths.push_back({{"path", poses}, {"time_step", time_json(p.time_step())}, {"confidence", number(p.confidence())}});
     }
-    json footprint = json::array();
-    for (const auto& pt : o.shape().footprint().points())
-      footprint.push_back({{"x", number(pt.x())}, {"y", number(pt.y())}, {"z", number(pt.z())}});
-    const auto& twist = k.initial_twist_with_covariance();
-    const auto& accel = k.initial_acceleration_with_covariance();
-    objects.push_back(
-        {{"object_id", {{"uuid", std::vector<int>(o.object_id().uuid().begin(), o.object_id().uuid().end())}}},
-         {"existence_probability", number(o.existence_probability())},
-         {"classification", classification},
-         {"kinematics",
-          {{"initial_pose_with_covariance",
-            {{"pose", pose_json(k.initial_pose_with_covariance().pose())},
-             {"covariance", covariance(k.initial_pose_with_covariance().covariance())}}},
-           {"initial_twist_with_covariance",
-            {{"twist", {{"linear", vector3(twist.twist().linear())}, {"angular", vector3(twist.twist().angular())}}},
-             {"covariance", covariance(twist.covariance())}}},
-           {"initial_acceleration_with_covariance",
-            {{"accel", {{"linear", vector3(accel.accel().linear())}, {"angular", vector3(accel.accel().angular())}}},
-             {"covariance", covariance(accel.covariance())}}},
-           {"predicted_paths", paths}}},
-         {"shape", {{"type", o.shape().type()}, {"footprint", {{"points", footprint}}}, {"dimensions", vector3(o.shape().dimensions())}}}});
+    objects.push_back(object_json(o, {{"initial_pose_with_covariance", pose_with_covariance_json(k.initial_pose_with_covariance())},
+                                      {"initial_twist_with_covariance", twist_json(k.initial_twist_with_covariance())},
+                                      {"initial_acceleration_with_covariance", accel_json(k.initial_acceleration_with_covariance())},
+                                      {"predicted_paths", paths}}));
   }
-  return {{"header", {{"stamp", time_json(s.header().stamp())}, {"frame_id", s.header().frame_id()}}}, {"objects", objects}};
+  return {{"header", header_json(s)}, {"objects", objects}};
+}
+
+json to_json(const ::autoware_perception_msgs::msg::TrackedObjects& s) {
+  json objects = json::array();
+  for (const auto& o : s.objects()) {
+    const auto& k = o.kinematics();
+    objects.push_back(object_json(o, {{"pose_with_covariance", pose_with_covariance_json(k.pose_with_covariance())},
+                                      {"twist_with_covariance", twist_json(k.twist_with_covariance())},
+                                      {"acceleration_with_covariance", accel_json(k.acceleration_with_covariance())},
+                                      {"orientation_availability", k.orientation_availability()},
+                                      {"is_stationary", k.is_stationary()}}));
+  }
+  return {{"header", header_json(s)}, {"objects", objects}};
 }
 
 std::string summary(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
@@ -275,8 +307,15 @@ std::string summary(const ::autoware_perception_msgs::msg::PredictedObjects& s) 
                      s.header().stamp().nanosec(), s.objects().size(), paths);
 }
 
-std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::PredictedObjects& s) {
-  return static_cast<std::int64_t>(s.header().stamp().sec()) * 1'000'000'000 + s.header().stamp().nanosec();
+std::string summary(const ::autoware_perception_msgs::msg::TrackedObjects& s) {
+  std::size_t stationary = 0;
+  for (const auto& o : s.objects()) stationary += o.kinematics().is_stationary() ? 1 : 0;
+  return fmt::format("frame {} stamp {}.{:09} objects {} stationary {}", s.header().frame_id(), s.header().stamp().sec(),
+                     s.header().stamp().nanosec(), s.objects().size(), stationary);
 }
+
+std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::PredictedObjects& s) { return header_stamp_ns(s); }
+
+std::int64_t stamp_ns_of(const ::autoware_perception_msgs::msg::TrackedObjects& s) { return header_stamp_ns(s); }
 
 }  // namespace roadcast::steps

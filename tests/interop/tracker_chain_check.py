@@ -10,15 +10,80 @@ and sent its first messages, which the reader then never sees (volatile, as Auto
 is). So the first STARTUP messages sent may be missing from the recording, and a frame whose
 message the adapter missed is given up, never published under RoadCast's own ids: from the first
 PredictedObjects on, every message has its PredictedObjects.
-Usage: tracker_chain_check.py RECORDING.json FRAMES"""
+
+With --map MAP.osm (a lanelet2 map with local_x / local_y tags): every forecast of the trajectory
+worker is the map-based method's, and every point of every predicted path lies within one of the
+map's lanelets (a polygon of its two bounds).
+With --echo FILE (roadcast-echo --json on the tracker's topic): it printed the messages the
+recording holds, each with the same objects.
+Usage: tracker_chain_check.py RECORDING.json FRAMES [--map MAP.osm] [--echo FILE]"""
+import argparse
 import copy
 import json
+import math
 import sys
+import xml.etree.ElementTree as ET
 
 TRACKED = "/perception/object_recognition/tracking/objects"
 AGENTS = "/roadcast/agents"
 OBJECTS = "/perception/object_recognition/objects"
+FORECASTS = "/roadcast/trajectory_forecast"
 STARTUP = 3
+
+
+def lanelet_polygons(path):
+    """Each lanelet's outline: its left bound, then its right bound back (either way it is drawn)."""
+    root = ET.parse(path).getroot()
+    nodes = {}
+    for n in root.iter("node"):
+        tags = {t.get("k"): t.get("v") for t in n.iter("tag")}
+        nodes[n.get("id")] = (float(tags["local_x"]), float(tags["local_y"]))
+    ways = {w.get("id"): [nodes[nd.get("ref")] for nd in w.iter("nd")] for w in root.iter("way")}
+    polygons = []
+    for r in root.iter("relation"):
+        if {t.get("k"): t.get("v") for t in r.iter("tag")}.get("type") != "lanelet":
+            continue
+        bounds = {m.get("role"): ways[m.get("ref")] for m in r.iter("member") if m.get("type") == "way"}
+        left, right = bounds["left"], bounds["right"]
+        aligned = math.dist(left[-1], right[-1]) < math.dist(left[-1], right[0])
+        polygons.append(left + (right[::-1] if aligned else right))
+    return polygons
+
+
+def inside(point, polygon, slack_m=1e-6):
+    """Even-odd rule, with points on an edge counted in."""
+    x, y = point
+    crossings = False
+    for (x1, y1), (x2, y2) in zip(polygon, polygon[1:] + polygon[:1]):
+        seg = math.dist((x1, y1), (x2, y2))
+        if seg > 0 and abs((x2 - x1) * (y - y1) - (y2 - y1) * (x - x1)) / seg < slack_m and \
+                min(x1, x2) - slack_m <= x <= max(x1, x2) + slack_m and min(y1, y2) - slack_m <= y <= max(y1, y2) + slack_m:
+            return True
+        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+            crossings = not crossings
+    return crossings
+
+
+def check_on_map(objects, forecasts, polygons):
+    """Every forecast the map-based method's; every path point within a lanelet."""
+    problems = []
+    methods = {a["method"] for f in forecasts for a in f["agents"]}
+    if not forecasts or methods != {"map-based"}:
+        problems.append(f"{len(forecasts)} forecasts by {sorted(methods)}, not the map-based method alone")
+    points = outside = 0
+    for m in objects:
+        for o in m["objects"]:
+            for path in o["kinematics"]["predicted_paths"]:
+                for pose in path["path"]:
+                    p = (pose["position"]["x"], pose["position"]["y"])
+                    points += 1
+                    if not any(inside(p, poly) for poly in polygons):
+                        outside += 1
+                        if outside <= 3:
+                            problems.append(f"{m['header']['stamp']}: path point {p} outside every lanelet")
+    if points == 0 or outside:
+        problems.append(f"{outside} of {points} path points outside the map's lanelets")
+    return problems
 
 
 def ns(t):
@@ -70,8 +135,15 @@ def check(tracked, frames, objects, unrecorded):
 
 
 def main():
-    d = json.load(open(sys.argv[1]))
-    frames_sent = int(sys.argv[2])
+    parser = argparse.ArgumentParser()
+    parser.add_argument("recording")
+    parser.add_argument("frames", type=int)
+    parser.add_argument("--map")
+    parser.add_argument("--echo", help="roadcast-echo --json's lines of the tracker's topic")
+    args = parser.parse_args()
+    d = json.load(open(args.recording))
+    frames_sent = args.frames
+    map_path = args.map
     c = d["channels"]
     tracked = {ns(e["message"]["header"]["stamp"]): e["message"] for e in c[TRACKED]["decoded"]}
     frames = {int(e["message"]["stamp_ns"]) for e in c[AGENTS]["decoded"]}
@@ -93,6 +165,24 @@ def main():
             break
     if not check(tracked, frames, tampered, unrecorded):
         problems.append("a UUID with one bit changed passed the check")
+    if args.echo:
+        echoed = [json.loads(line) for line in open(args.echo) if line.startswith("{")]
+        by_stamp = {ns(e["header"]["stamp"]): e for e in echoed if "header" in e}
+        same = sum(1 for stamp, t in tracked.items() if stamp in by_stamp and
+                   [o["object_id"]["uuid"] for o in by_stamp[stamp]["objects"]] == [o["object_id"]["uuid"] for o in t["objects"]])
+        if same < len(tracked) - STARTUP:
+            problems.append(f"roadcast-echo printed {same} of the {len(tracked)} recorded TrackedObjects as ROS 2's decoders read them")
+    if map_path:
+        polygons = lanelet_polygons(map_path)
+        forecasts = [e["message"] for e in c[FORECASTS]["decoded"]]
+        problems += check_on_map(objects, forecasts, polygons)
+        shifted = copy.deepcopy(objects)
+        for m in shifted:
+            for o in m["objects"]:
+                for path in o["kinematics"]["predicted_paths"]:
+                    path["path"][-1]["position"]["y"] += 8.0  # past the test map's left edge at 7 m
+        if not any("outside" in p for p in check_on_map(shifted, forecasts, polygons)):
+            problems.append("paths moved off the road passed the lanelet check")
     middle = len(objects) // 2
     if objects and not check(tracked, frames, objects[:middle] + objects[middle + 1:], unrecorded):
         problems.append("a PredictedObjects lost after the first passed the check")

@@ -103,7 +103,7 @@ int run(int argc, char** argv) {
   app.add_option("topic", topic, "Topic to print")
       ->required()
       ->check(CLI::IsMember({core::kAgentsTopic, core::kGraphTopic, core::kSpectrumForecastTopic, core::kTrajectoryForecastTopic,
-                             core::kBehaviorTopic, core::kStatusTopic, core::kAutowareObjectsTopic}));
+                             core::kBehaviorTopic, core::kStatusTopic, core::kAutowareObjectsTopic, core::kAutowareTrackedObjectsTopic}));
   app.add_flag("--json", o.json, "One JSON object per line instead of a summary line");
   app.add_option("--every", o.every, "Print one sample in this many (the others are still received)")->check(CLI::PositiveNumber);
   app.add_option("--count", o.count, "Exit after this many samples (exit code 1 if --timeout passes first)");
@@ -140,6 +140,11 @@ int run(int argc, char** argv) {
       using ::autoware_perception_msgs::msg::PredictedObjects;
       using ::autoware_perception_msgs::msg::PredictedObjectsPubSubType;
       return echo<PredictedObjects, PredictedObjectsPubSubType>(participant, topic, o, qos);
+    }
+    if (topic == core::kAutowareTrackedObjectsTopic) {
+      using ::autoware_perception_msgs::msg::TrackedObjects;
+      using ::autoware_perception_msgs::msg::TrackedObjectsPubSubType;
+      return echo<TrackedObjects, TrackedObjectsPubSubType>(participant, topic, o, qos);
     }
     if (topic == core::kBehaviorTopic) {
       return echo<BehaviorForecast, BehaviorForecastPubSubType>(participant, topic, o, qos);
