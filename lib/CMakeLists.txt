@@ -23,6 +23,7 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(pugixml REQUIRED)
+find_package(yaml-cpp REQUIRED)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Boost REQUIRED)
 pkg_check_modules(ZSTD IMPORTED_TARGET libzstd)
@@ -53,7 +54,7 @@ endif()
 roadcast_module(graph roadcast_core Eigen3::Eigen Spectra::Spectra)
 # The lanelet2 map: the OSM file (pugixml), its projection (GeographicLib), the lane graph, the
 # spatial index (Boost.Geometry).
-roadcast_module(map roadcast_core roadcast_proto pugixml::pugixml PkgConfig::GEOGRAPHICLIB Boost::headers)
+roadcast_module(map roadcast_core roadcast_proto pugixml::pugixml PkgConfig::GEOGRAPHICLIB Boost::headers yaml-cpp fmt::fmt)
 roadcast_module(forecast roadcast_core Eigen3::Eigen fmt::fmt)
 # Autoware's map-based prediction, as built by RoadCast: reference paths along the lane graph and
 # each agent's modes on them.

@@ -26,7 +26,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
   libsystemd-dev zlib1g-dev libzstd-dev
-  libpugixml-dev libgeographiclib-dev libboost-dev
+  libpugixml-dev libgeographiclib-dev libboost-dev libyaml-cpp-dev
   libwebsocketpp-dev libasio-dev chromium fonts-liberation
   clang-14 libclang-rt-14-dev clang-format-14
   tcpdump iproute2 procps python3

@@ -9,6 +9,7 @@
 
 #include "map/centerline.h"
 #include "map/map_error.h"
+#include "map/projector_info.h"
 
 namespace roadcast::map {
 
@@ -262,10 +263,16 @@ LaneletMap build_lanelet_map(const OsmDocument& doc, const MapProjector& project
 }
 
 LaneletMap load_lanelet_map(const config::MapConfig& config, const std::string& base_dir) {
-  std::filesystem::path path = config.path();
-  if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
-  const MapProjector projector(config.projector());
-  return build_lanelet_map(read_osm_file(path.string()), projector, config.max_coordinate_m());
+  const auto from_base = [&](const std::string& p) {
+    const std::filesystem::path path(p);
+    return (path.is_relative() ? std::filesystem::path(base_dir) / path : path).string();
+  };
+  if (!config.projector_info().empty() && config.has_projector()) {
+    throw MapError(config.projector_info() + ": map.projector_info and map.projector both given: one says how to project the map");
+  }
+  const MapProjector projector(config.projector_info().empty() ? config.projector()
+                                                               : read_projector_info(from_base(config.projector_info())));
+  return build_lanelet_map(read_osm_file(from_base(config.path())), projector, config.max_coordinate_m());
 }
 
 }  // namespace roadcast::map

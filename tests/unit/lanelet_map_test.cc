@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <GeographicLib/MGRS.hpp>
 #include <GeographicLib/UTMUPS.hpp>
 #include <gtest/gtest.h>
@@ -17,6 +19,7 @@
 #include "map/lanelet_index.h"
 #include "map/lanelet_map.h"
 #include "map/map_error.h"
+#include "map/projector_info.h"
 #include "osm_text.h"
 
 namespace roadcast::map {
@@ -208,6 +211,70 @@ TEST(MapProjector, UtmFromTheOriginAndMgrsWithinItsGridSquare) {
   OsmNode nowhere;
   nowhere.lat_deg = std::nan("");
   EXPECT_FALSE(utm.project(nowhere));
+}
+
+// Autoware's map_projector_info.yaml, each projector type it names; what does not fit is refused
+// with the file, the line and why.
+TEST(ProjectorInfo, AutowaresFourProjectorTypesAndTheirRefusals) {
+  const fs::path dir = fs::temp_directory_path() / ("projector-info-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto read = [&](const std::string& text) {
+    const fs::path p = dir / "map_projector_info.yaml";
+    std::ofstream(p) << text;
+    return read_projector_info(p.string());
+  };
+  const auto refusal = [&](const std::string& text) {
+    try {
+      read(text);
+    } catch (const MapError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const config::MapProjector mgrs = read("projector_type: MGRS\nvertical_datum: WGS84\nmgrs_grid: 54SUE\n");
+  EXPECT_EQ(mgrs.type(), config::MapProjector::MGRS);
+  EXPECT_EQ(mgrs.mgrs_grid(), "54SUE");
+  const config::MapProjector utm = read(
+      "projector_type: LocalCartesianUTM\nvertical_datum: WGS84\nmap_origin:\n  latitude: 35.6762\n  longitude: 139.6503\n  altitude: "
+      "0.0\n");
+  EXPECT_EQ(utm.type(), config::MapProjector::UTM);
+  EXPECT_DOUBLE_EQ(utm.origin_latitude_deg(), 35.6762);
+  EXPECT_DOUBLE_EQ(utm.origin_longitude_deg(), 139.6503);
+  const config::MapProjector tm = read("projector_type: TransverseMercator\nmap_origin: {latitude: -33.9, longitude: 18.4}\n");
+  EXPECT_EQ(tm.type(), config::MapProjector::TRANSVERSE_MERCATOR);
+  EXPECT_DOUBLE_EQ(tm.origin_longitude_deg(), 18.4);
+  EXPECT_EQ(read("projector_type: Local\n").type(), config::MapProjector::LOCAL);
+  EXPECT_EQ(read("projector_type: local\n").type(), config::MapProjector::LOCAL) << "as the loader's own example writes it";
+  EXPECT_NE(refusal("projector_type: LocalCartesian\n").find("not supported"), std::string::npos);
+
+  EXPECT_NE(refusal("projector_type: Mercator\n").find("map_projector_info.yaml:1: projector_type 'Mercator' is none of"),
+            std::string::npos);
+  EXPECT_NE(refusal("projector_type: MGRS\n").find("needs mgrs_grid"), std::string::npos);
+  EXPECT_NE(refusal("projector_type: LocalCartesianUTM\n").find("needs map_origin"), std::string::npos);
+  EXPECT_NE(refusal("projector_type: TransverseMercator\nmap_origin:\n  latitude: north\n  longitude: 1\n")
+                .find("map_projector_info.yaml:3: map_origin.latitude 'north' is not a number"),
+            std::string::npos);
+  EXPECT_NE(refusal("vertical_datum: WGS84\n").find("no projector_type"), std::string::npos);
+  EXPECT_NE(refusal("projector_type: [MGRS\n").find("not YAML"), std::string::npos);
+  EXPECT_NE(refusal("- MGRS\n").find("not a mapping"), std::string::npos);
+  EXPECT_THROW(read_projector_info((dir / "absent.yaml").string()), MapError);
+
+  // A map read through its projector info, as through the same projector in the config.
+  const fs::path osm = dir / "map.osm";
+  std::ofstream(osm) << two_lane_road().str();
+  std::ofstream(dir / "map_projector_info.yaml") << "projector_type: Local\n";
+  config::MapConfig by_info;
+  by_info.set_path("map.osm");
+  by_info.set_projector_info("map_projector_info.yaml");
+  config::MapConfig by_config;
+  by_config.set_path("map.osm");
+  by_config.mutable_projector()->set_type(config::MapProjector::LOCAL);
+  const LaneletMap a = load_lanelet_map(by_info, dir.string()), b = load_lanelet_map(by_config, dir.string());
+  ASSERT_EQ(a.lanelets.size(), b.lanelets.size());
+  EXPECT_EQ(a.lanelets.front().centerline, b.lanelets.front().centerline);
+  by_info.mutable_projector()->set_type(config::MapProjector::UTM);
+  EXPECT_THROW(load_lanelet_map(by_info, dir.string()), MapError) << "one of the two, not both";
+  fs::remove_all(dir);
 }
 
 TEST(LaneletIndex, FindsTheLaneletsNearAPointNearestFirst) {
