@@ -39,6 +39,7 @@ roadcast_fuzz_target(model_file SOURCES fuzz_model_file.cc)
 roadcast_fuzz_target(dds_profile SOURCES fuzz_dds_profile.cc)
 roadcast_fuzz_target(mcap_recording SOURCES fuzz_mcap_recording.cc)
 roadcast_fuzz_target(map_file SOURCES fuzz_map_file.cc)
+roadcast_fuzz_target(projector_info SOURCES fuzz_projector_info.cc)
 roadcast_fuzz_target(agent_frame SOURCES fuzz_samples.cc DEFINITIONS ROADCAST_FUZZ_SAMPLE=AgentFrame ROADCAST_FUZZ_ENTRY=agents)
 roadcast_fuzz_target(traffic_graph SOURCES fuzz_samples.cc DEFINITIONS ROADCAST_FUZZ_SAMPLE=TrafficGraph ROADCAST_FUZZ_ENTRY=graph)
 roadcast_fuzz_target(trajectory_forecast SOURCES fuzz_samples.cc

@@ -145,7 +145,7 @@ void write_source_seeds(const fs::path& out, const fs::path& source) {
   for (const auto& e : fs::directory_iterator(source / "deploy/dds")) {
     write_seed(out / "dds_profile", e.path().filename().string(), read_bytes(e.path()));
   }
-  for (const char* target : {"dataset_reader", "map_file"}) {
+  for (const char* target : {"dataset_reader", "map_file", "projector_info"}) {
     for (const auto& e : fs::directory_iterator(source / "fuzz/seeds" / target)) {
       write_seed(out / target, e.path().filename().string(), read_bytes(e.path()));
     }

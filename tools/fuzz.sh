@@ -22,7 +22,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(dataset_reader text_config model_file dds_profile mcap_recording map_file agent_frame traffic_graph trajectory_forecast spectrum_forecast tracked_objects)
+all=(dataset_reader text_config model_file dds_profile mcap_recording map_file projector_info agent_frame traffic_graph trajectory_forecast spectrum_forecast tracked_objects)
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
 "$root/tools/setup-deps.sh"

@@ -1,0 +1,3 @@
+projector_type: MGRS
+vertical_datum: WGS84
+mgrs_grid: 54SUE
