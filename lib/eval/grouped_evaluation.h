@@ -8,9 +8,11 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "eval/trajectory_scorer.h"
 #include "eval/window_groups.h"
 #include "eval_report.pb.h"
 #include "forecast/trajectory_predictor.h"
@@ -26,7 +28,16 @@ struct ScoredMethod {
 
   // Null where it has no predictor (a place without a map, road users it does not serve).
   forecast::TrajectoryPredictor* for_group(const WindowGroup& g) const;
+  // The method its predictors name (every place's predictor names the same one).
+  std::string name() const;
 };
+
+// The method's scores of the groups it serves, each by that group's predictor, summed (a pool of
+// every window, not a mean of means); nullopt when it serves none of them. `each` is told every
+// group's own score by its index in `groups`.
+std::optional<TrajectoryScorer> pooled_score(const ScoredMethod& method, const std::vector<const WindowGroup*>& groups,
+                                             std::int64_t step_ns, double miss_threshold_m, const std::vector<int>& top_k,
+                                             const std::function<void(std::size_t, const TrajectoryScorer&)>& each = {});
 
 // The SplitScores of one split's groups, added to `report`; `progress` is told each step.
 void score_groups(const std::string& split_name, const std::vector<WindowGroup>& groups, const std::vector<ScoredMethod>& methods,

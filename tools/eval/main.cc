@@ -96,19 +96,15 @@ eval::ScoredMethod map_based_method(const config::EvalConfig& config, const std:
   }
   // Each place's share of the fit is its share of the training vehicles.
   const auto at_most = static_cast<std::size_t>(config.max_calibration_windows());
-  std::optional<eval::TrajectoryScorer> pooled;
   std::size_t fitted_on = 0;
-  for (const eval::WindowGroup& g : train) {
+  std::vector<const eval::WindowGroup*> samples;
+  for (eval::WindowGroup& g : train) {
     const std::size_t share = at_most == 0 ? 0 : std::max<std::size_t>(1, at_most * g.windows.size() / vehicle_windows);
-    const auto sample = eval::spread_sample(g.windows, share);
-    fitted_on += sample.size();
-    eval::TrajectoryScorer scored = eval::score_predictor(*configured.for_group(g), sample, step_ns, config.miss_threshold_m());
-    if (pooled) {
-      pooled->merge(scored);
-    } else {
-      pooled.emplace(std::move(scored));
-    }
+    g.windows = eval::spread_sample(g.windows, share);
+    fitted_on += g.windows.size();
+    samples.push_back(&g);
   }
+  const std::optional<eval::TrajectoryScorer> pooled = eval::pooled_score(configured, samples, step_ns, config.miss_threshold_m(), {1, 6});
   const report::MethodScore fit_score = pooled->score("map-based", "baseline");
   const eval::SpreadLine line =
       eval::fit_spread_line({fit_score.rmse_m().begin(), fit_score.rmse_m().end()}, static_cast<double>(step_ns) * 1e-9);
