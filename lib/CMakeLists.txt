@@ -68,8 +68,8 @@ roadcast_module(inference roadcast_nn roadcast_forecast roadcast_lanes roadcast_
 # roadcast-autoware's join of frames and forecasts and their form as Autoware's PredictedObjects;
 # Autoware's tracked objects as frames.
 roadcast_module(autoware roadcast_core roadcast_forecast roadcast_proto fmt::fmt)
-# roadcast-view's frames and scenes (Foxglove's SceneUpdate as JSON).
-roadcast_module(view roadcast_core roadcast_util roadcast_forecast roadcast_behavior nlohmann_json::nlohmann_json fmt::fmt)
+# roadcast-view's frames, scenes and map (Foxglove's SceneUpdate as JSON).
+roadcast_module(view roadcast_core roadcast_util roadcast_forecast roadcast_behavior roadcast_map nlohmann_json::nlohmann_json fmt::fmt)
 
 # Formats and transports.
 # MCAP files, written and read from the specification (mcap.dev/spec); zstd chunks when Debian's

@@ -5,14 +5,10 @@
 #include <numbers>
 #include <unordered_map>
 
-#include "view/json_writer.h"
+#include "view/scene_primitives.h"
 
 namespace roadcast::view {
 namespace {
-
-struct Color {
-  double r, g, b, a;
-};
 
 Color color_of(behavior::BehaviorLabel label) {
   switch (label) {
@@ -31,87 +27,7 @@ constexpr Color kModeColor{0.1, 0.7, 0.3, 1.0};  // alpha by the mode's probabil
 constexpr Color kEllipseColor{0.1, 0.7, 0.3, 0.6};
 constexpr Color kEdgeColor{0.9, 0.8, 0.2, 0.5};
 
-// Foxglove's line types.
-enum LineType { kLineStrip = 0, kLineLoop = 1, kLineList = 2 };
-
-void time_of(JsonWriter& w, std::int64_t ns) {
-  if (ns < 0) ns = 0;  // Foxglove's time is unsigned: a stamp before 1970 shows as 0
-  w.begin_object().key("sec").value(ns / 1'000'000'000).key("nsec").value(ns % 1'000'000'000).end_object();
-}
-
-void color(JsonWriter& w, const Color& c) {
-  w.begin_object().key("r").value(c.r).key("g").value(c.g).key("b").value(c.b).key("a").value(c.a).end_object();
-}
-
-void point(JsonWriter& w, double x, double y, double z = 0.0) {
-  w.begin_object().key("x").value(x).key("y").value(y).key("z").value(z).end_object();
-}
-
-// A point of a line (a path, an ellipse, an edge) to the millimetre: a 270-agent frame's text is
-// 4.4 MB with every digit and 2.8 MB so; the agents' own poses stay exact.
-void line_point(JsonWriter& w, double x, double y, double z = 0.0) {
-  w.begin_object().key("x").value_mm(x).key("y").value_mm(y).key("z").value_mm(z).end_object();
-}
-
-void pose(JsonWriter& w, double x, double y, double z, double yaw) {
-  w.begin_object().key("position");
-  point(w, x, y, z);
-  w.key("orientation")
-      .begin_object()
-      .key("x")
-      .value(0.0)
-      .key("y")
-      .value(0.0)
-      .key("z")
-      .value(std::sin(yaw / 2))
-      .key("w")
-      .value(std::cos(yaw / 2))
-      .end_object();
-  w.end_object();
-}
-
-// A line's members up to its points, which the caller writes; end_line closes it.
-void begin_line(JsonWriter& w, LineType type, double thickness_m) {
-  w.begin_object().key("type").value(static_cast<int>(type)).key("pose");
-  pose(w, 0, 0, 0, 0);
-  w.key("thickness").value(thickness_m).key("scale_invariant").value(false).key("points").begin_array();
-}
-void end_line(JsonWriter& w, const Color& c) {
-  w.end_array().key("color");
-  color(w, c);
-  w.key("colors").empty_array().key("indices").empty_array().end_object();
-}
-
-void key_value(JsonWriter& w, std::string_view key, std::string_view value) {
-  w.begin_object().key("key").value(key).key("value").value(value).end_object();
-}
-
 std::string agent_entity_id(const std::string& source_id, core::AgentId id) { return source_id + "/agent/" + std::to_string(id); }
-
-// An entity's members up to its metadata, which the caller writes; then its primitives:
-// begin_primitives leaves "cubes" to fill, lines follow by lines_key.
-void begin_entity(JsonWriter& w, const std::string& id, std::int64_t stamp_ns, const std::string& frame_id) {
-  w.begin_object().key("timestamp");
-  time_of(w, stamp_ns);
-  // lifetime 0: until replaced or deleted.
-  w.key("frame_id")
-      .value(frame_id)
-      .key("id")
-      .value(id)
-      .key("lifetime")
-      .begin_object()
-      .key("sec")
-      .value(0)
-      .key("nsec")
-      .value(0)
-      .end_object();
-  w.key("frame_locked").value(false).key("metadata").begin_array();
-}
-void end_metadata(JsonWriter& w) { w.end_array().key("arrows").empty_array().key("cubes").begin_array(); }
-void cubes_to_lines(JsonWriter& w) { w.end_array().key("spheres").empty_array().key("cylinders").empty_array().key("lines").begin_array(); }
-void end_entity(JsonWriter& w) {
-  w.end_array().key("triangles").empty_array().key("texts").empty_array().key("models").empty_array().end_object();
-}
 
 // Beyond it a forecast's coordinate or spread is garbage (core::ValidationLimits's bound on
 // agents'), and its ellipse's points could overflow.
@@ -139,7 +55,7 @@ void ellipse(JsonWriter& w, const forecast::GaussianStep& g, int n) {
   for (int i = 0; i < n; ++i) {
     const double t = 2 * std::numbers::pi * i / n;
     const double u = std::cos(t), v = std::sin(t);
-    line_point(w, g.mean_x_m + sx * u, g.mean_y_m + sy * (r * u + q * v));
+    write_line_point(w, g.mean_x_m + sx * u, g.mean_y_m + sy * (r * u + q * v));
   }
   end_line(w, kEllipseColor);
 }
@@ -148,23 +64,23 @@ void agent_entity(JsonWriter& w, const ViewFrame& f, const core::Agent& a, const
   const auto found = f.labels.find(a.id);
   const behavior::BehaviorLabel label = found == f.labels.end() ? behavior::BehaviorLabel::kUnknown : found->second;
   begin_entity(w, agent_entity_id(f.source_id, a.id), f.frame.stamp_ns, o.frame_id);
-  key_value(w, "class", core::agent_class_name(a.cls));
-  key_value(w, "behavior", behavior::behavior_label_name(label));
+  write_key_value(w, "class", core::agent_class_name(a.cls));
+  write_key_value(w, "behavior", behavior::behavior_label_name(label));
   end_metadata(w);
   w.begin_object().key("pose");
-  pose(w, a.x_m, a.y_m, o.box_height_m / 2, a.heading_rad);
+  write_pose(w, a.x_m, a.y_m, o.box_height_m / 2, a.heading_rad);
   w.key("size");
-  point(w, a.length_m, a.width_m, o.box_height_m);
+  write_point(w, a.length_m, a.width_m, o.box_height_m);
   w.key("color");
-  color(w, color_of(label));
+  write_color(w, color_of(label));
   w.end_object();
   cubes_to_lines(w);
   if (forecast != nullptr) {
     for (const forecast::TrajectoryMode& m : forecast->modes) {
       if (!drawable(m)) continue;
       begin_line(w, kLineStrip, 0.08);
-      line_point(w, a.x_m, a.y_m);
-      for (std::size_t s = 0; s < m.steps.size(); ++s) line_point(w, m.steps[s].mean_x_m, m.steps[s].mean_y_m);
+      write_line_point(w, a.x_m, a.y_m);
+      for (std::size_t s = 0; s < m.steps.size(); ++s) write_line_point(w, m.steps[s].mean_x_m, m.steps[s].mean_y_m);
       Color c = kModeColor;
       c.a = 0.2 + 0.8 * std::clamp(m.probability, 0.0, 1.0);
       end_line(w, c);
@@ -187,22 +103,23 @@ void frame_entity(JsonWriter& w, const ViewFrame& f, const SceneOptions& o) {
   std::unordered_map<core::AgentId, const core::Agent*> agent_of;
   for (const core::Agent& a : f.frame.agents) agent_of[a.id] = &a;
   begin_entity(w, f.source_id + "/frame", f.frame.stamp_ns, o.frame_id);
-  key_value(w, "source_id", f.source_id);
-  key_value(w, "sequence", std::to_string(f.sequence));
-  key_value(w, "stamp_ns", std::to_string(f.frame.stamp_ns));
-  key_value(w, "agents", std::to_string(f.frame.agents.size()));
-  key_value(w, "graph", f.has_graph ? std::to_string(f.edges.size()) + " edges" : "none");
-  key_value(w, "forecast_shards",
-            f.forecast_shard_count == 0 ? "none" : std::to_string(f.forecast_shards_in) + "/" + std::to_string(f.forecast_shard_count));
-  key_value(w, "labels", f.has_labels ? "yes" : "none");
+  write_key_value(w, "source_id", f.source_id);
+  write_key_value(w, "sequence", std::to_string(f.sequence));
+  write_key_value(w, "stamp_ns", std::to_string(f.frame.stamp_ns));
+  write_key_value(w, "agents", std::to_string(f.frame.agents.size()));
+  write_key_value(w, "graph", f.has_graph ? std::to_string(f.edges.size()) + " edges" : "none");
+  write_key_value(
+      w, "forecast_shards",
+      f.forecast_shard_count == 0 ? "none" : std::to_string(f.forecast_shards_in) + "/" + std::to_string(f.forecast_shard_count));
+  write_key_value(w, "labels", f.has_labels ? "yes" : "none");
   end_metadata(w);
   cubes_to_lines(w);
   begin_line(w, kLineList, 0.03);
   for (const auto& [i, j] : f.edges) {
     const auto a = agent_of.find(i), b = agent_of.find(j);
     if (a == agent_of.end() || b == agent_of.end()) continue;  // an edge to an agent not in the frame
-    line_point(w, a->second->x_m, a->second->y_m, 0.05);
-    line_point(w, b->second->x_m, b->second->y_m, 0.05);
+    write_line_point(w, a->second->x_m, a->second->y_m, 0.05);
+    write_line_point(w, b->second->x_m, b->second->y_m, 0.05);
   }
   end_line(w, kEdgeColor);
   end_entity(w);
@@ -218,7 +135,7 @@ std::string scene_update(const ViewFrame& f, const SceneOptions& o) {
   w.begin_object().key("deletions").begin_array();
   for (const core::AgentId id : f.vanished) {
     w.begin_object().key("timestamp");
-    time_of(w, f.frame.stamp_ns);
+    write_time(w, f.frame.stamp_ns);
     w.key("type").value(0).key("id").value(agent_entity_id(f.source_id, id)).end_object();  // 0: by id
   }
   w.end_array().key("entities").begin_array();

@@ -37,6 +37,11 @@ struct FoxgloveServer::Impl {
   mutable std::mutex stats_mutex;
   ServerStats stats;
   std::map<std::uint32_t, std::size_t> subscribers;  // per channel; under stats_mutex
+  struct Latched {
+    std::uint64_t receive_ns = 0;
+    std::string payload;
+  };
+  std::map<std::uint32_t, Latched> latched;  // per channel; on the server's thread
 
   // After a client's subscriptions change: the clients subscribed to each channel.
   void count_subscribers() {
@@ -136,9 +141,15 @@ struct FoxgloveServer::Impl {
       return;
     }
     const std::uint64_t before = it->second.refused();
+    std::map<std::uint32_t, std::optional<std::uint32_t>> latched_before;
+    for (const auto& [channel, l] : latched) latched_before[channel] = it->second.subscription_of(channel);
     if (const auto reply = it->second.handle_text(m->get_payload())) send_text(h, *reply);
     count_subscribers();
     count(&ServerStats::client_messages_refused, it->second.refused() - before);
+    for (const auto& [channel, l] : latched) {
+      const auto now = it->second.subscription_of(channel);
+      if (now && now != latched_before[channel]) send_data(h, *now, l.receive_ns, l.payload);
+    }
   }
 
   void http(Handle h) {
@@ -161,19 +172,22 @@ struct FoxgloveServer::Impl {
     c->set_body("not found: " + path + "\n");
   }
 
+  // A message to one subscription; skipped, and counted, while the client has too much unsent.
+  void send_data(Handle h, std::uint32_t subscription, std::uint64_t receive_ns, const std::string& payload) {
+    websocketpp::lib::error_code ec;
+    const Server::connection_ptr c = server.get_con_from_hdl(h, ec);
+    if (ec) return;
+    if (c->get_buffered_amount() > options.max_buffered_bytes) {
+      count(&ServerStats::messages_skipped);
+      return;
+    }
+    c->send(message_data(subscription, receive_ns, payload), websocketpp::frame::opcode::binary);
+    count(&ServerStats::messages_sent);
+  }
+
   void send_to_subscribers(std::uint32_t channel_id, std::uint64_t receive_ns, const std::string& payload) {
     for (auto& [h, session] : sessions) {
-      const auto subscription = session.subscription_of(channel_id);
-      if (!subscription) continue;
-      websocketpp::lib::error_code ec;
-      const Server::connection_ptr c = server.get_con_from_hdl(h, ec);
-      if (ec) continue;
-      if (c->get_buffered_amount() > options.max_buffered_bytes) {
-        count(&ServerStats::messages_skipped);
-        continue;
-      }
-      c->send(message_data(*subscription, receive_ns, payload), websocketpp::frame::opcode::binary);
-      count(&ServerStats::messages_sent);
+      if (const auto subscription = session.subscription_of(channel_id)) send_data(h, *subscription, receive_ns, payload);
     }
   }
 };
@@ -233,6 +247,14 @@ void FoxgloveServer::publish(std::uint32_t channel_id, std::uint64_t receive_ns,
   asio::post(m.server.get_io_service(), [&m, channel_id, receive_ns, payload = std::move(payload)] {
     m.send_to_subscribers(channel_id, receive_ns, payload);
     m.queued.fetch_sub(1);
+  });
+}
+
+void FoxgloveServer::latch(std::uint32_t channel_id, std::uint64_t receive_ns, std::string payload) {
+  Impl& m = *impl_;
+  asio::post(m.server.get_io_service(), [&m, channel_id, receive_ns, payload = std::move(payload)] {
+    m.latched[channel_id] = {receive_ns, payload};
+    m.send_to_subscribers(channel_id, receive_ns, payload);
   });
 }
 

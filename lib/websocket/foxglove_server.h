@@ -6,7 +6,8 @@
 // wait for it, and counted; one that does not read the replies to its own messages past that is
 // closed: a viewer never holds the server's memory or the publishers up. Every connection, its
 // handshake pending or not, counts against max_clients from the moment it is accepted, and a
-// browser's request is answered only from the pages OriginPolicy allows.
+// browser's request is answered only from the pages OriginPolicy allows. A channel may hold one
+// latched message that each client gets as it subscribes.
 #pragma once
 
 #include <cstdint>
@@ -58,6 +59,10 @@ class FoxgloveServer {
   std::uint16_t port() const;
   // Thread-safe: sends the payload on the channel to every client subscribed to it.
   void publish(std::uint32_t channel_id, std::uint64_t receive_ns, std::string payload);
+  // Thread-safe: the channel's one message (roadcast-view's map), sent to the clients subscribed
+  // now and then to each client as it subscribes, as a transient-local topic's last sample is.
+  // It replaces the one latched before.
+  void latch(std::uint32_t channel_id, std::uint64_t receive_ns, std::string payload);
   // Thread-safe: whether any client is subscribed to the channel now (a payload nobody takes
   // need not be made).
   bool subscribed(std::uint32_t channel_id) const;

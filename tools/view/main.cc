@@ -5,7 +5,9 @@
 // /roadcast/status, every stage's rc/status; and (b) on the same port, over HTTP, a page of its
 // own that draws the same stream as a bird's-eye view with every stage's health and a pause/step
 // control. Frames are assembled from rc/agents, rc/graph, rc/trajectory_forecast and rc/behavior
-// (view::SceneAssembly) and shown once, in the order their agents came.
+// (view::SceneAssembly) and shown once, in the order their agents came. With --map, a third channel,
+// /roadcast/map, holds the lanelet2 map as one SceneUpdate, latched: each client gets it as it
+// subscribes, and the page draws it under the agents.
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -18,12 +20,14 @@
 #include "dds/participant.h"
 #include "dds/program_options.h"
 #include "dds/status_publisher.h"
+#include "map/lanelet_map.h"
 #include "roadcast_dds/roadcastPubSubTypes.h"
 #include "runtime/program_setup.h"
 #include "runtime/stop_signal.h"
 #include "source_limits.pb.h"
 #include "steps/sample_json.h"
 #include "steps/view_step.h"
+#include "view/map_scene.h"
 #include "view/wire_json.h"
 #include "view_files.h"
 #include "websocket/foxglove_server.h"
@@ -35,6 +39,7 @@ namespace rc = ::roadcast_msgs::msg;
 
 constexpr std::uint32_t kSceneChannel = 1;
 constexpr std::uint32_t kStatusChannel = 2;
+constexpr std::uint32_t kMapChannel = 3;
 
 struct ViewOptions {
   websocket::ServerOptions server;
@@ -43,13 +48,30 @@ struct ViewOptions {
   double max_wait_s = 0.5;
   std::size_t max_sources = 64;
   std::size_t max_source_id_length = config::SourceLimits().max_source_id_length();  // the services' default
+  std::string map_path;                                                              // the lanelet2 .osm file; empty: no map
+  std::string projector_info_path;  // Autoware's map_projector_info.yaml; empty: UTM at 0, 0 (INTERACTION's)
 };
 
-std::vector<websocket::Channel> channels() {
-  return {{kSceneChannel, "/roadcast/scene", "json", "foxglove.SceneUpdate", view_files::text("schemas/scene_update.schema.json"),
-           "jsonschema"},
-          {kStatusChannel, "/roadcast/status", "json", "roadcast_msgs/msg/ServiceStatus",
-           view_files::text("schemas/service_status.schema.json"), "jsonschema"}};
+std::vector<websocket::Channel> channels(bool with_map) {
+  const std::string scene_schema = view_files::text("schemas/scene_update.schema.json");
+  std::vector<websocket::Channel> c = {{kSceneChannel, "/roadcast/scene", "json", "foxglove.SceneUpdate", scene_schema, "jsonschema"},
+                                       {kStatusChannel, "/roadcast/status", "json", "roadcast_msgs/msg/ServiceStatus",
+                                        view_files::text("schemas/service_status.schema.json"), "jsonschema"}};
+  if (with_map) c.push_back({kMapChannel, "/roadcast/map", "json", "foxglove.SceneUpdate", scene_schema, "jsonschema"});
+  return c;
+}
+
+// The map as Autoware's map loader reads it: the .osm file and the projector its
+// map_projector_info.yaml names. Loaded and checked whole: a map that does not parse or does not
+// fit its projector stops the view with the file, element and reason.
+std::optional<map::LaneletMap> load_map(const ViewOptions& o) {
+  if (o.map_path.empty()) return std::nullopt;
+  config::MapConfig c;
+  c.set_path(o.map_path);
+  c.set_projector_info(o.projector_info_path);
+  map::LaneletMap m = map::load_lanelet_map(c, ".");
+  spdlog::info("map {}: {} lanelets ({} roads)", o.map_path, m.lanelets.size(), m.road_lanelets());
+  return m;
 }
 
 std::vector<websocket::HttpFile> page_files() {
@@ -147,6 +169,11 @@ int run(int argc, char** argv) {
   app.add_option("--allow-host", o.server.origins.allowed_hosts,
                  "Host names the view answers to besides IP addresses and localhost (a name it is reached by; others are "
                  "refused, against DNS rebinding)");
+  app.add_option("--map", o.map_path, "A lanelet2 map (.osm) to draw under the agents, sent on /roadcast/map")->check(CLI::ExistingFile);
+  app.add_option("--projector-info", o.projector_info_path,
+                 "The map's projector as Autoware's map_projector_info.yaml names it (MGRS, LocalCartesianUTM, TransverseMercator, "
+                 "Local); without it UTM about latitude and longitude 0 (INTERACTION's maps)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   dds::setup_logging("roadcast-view", common);
   runtime::install_stop_signal_handlers();
@@ -156,8 +183,11 @@ int run(int argc, char** argv) {
     o.limits.max_sources = o.max_sources;
     o.limits.max_wait_ns = core::seconds_to_ns(o.max_wait_s);
     if (!is_loopback(o.server.address)) spdlog::warn("serving on {}: reachable from other hosts, without authentication", o.server.address);
-    // Listening first: a port in use fails the start before anything joins the domain.
-    websocket::FoxgloveServer server(o.server, channels(), page_files());
+    // The map and listening first: a bad map or a port in use fails the start before anything
+    // joins the domain.
+    const std::optional<map::LaneletMap> lanelets = load_map(o);
+    websocket::FoxgloveServer server(o.server, channels(lanelets.has_value()), page_files());
+    if (lanelets) server.latch(kMapChannel, core::wall_clock_ns(), view::map_scene_update(*lanelets));
     Viewer viewer(o, server);
 
     dds::DdsParticipant participant = common.participant();
