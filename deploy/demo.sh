@@ -5,7 +5,8 @@
 #
 #   ./deploy/demo.sh [--duration S] [--rate R] [--secure] [--view] [DATASET_PATH ...]
 #
-# --view also starts roadcast-view: the live page at http://127.0.0.1:8765/ (opened in a browser
+# --view also starts roadcast-view (with the synthetic road as a lanelet2 map, on the synthetic
+# default): the live page at http://127.0.0.1:8765/ (opened in a browser
 # when the desktop has one) and the same stream for Foxglove (a Foxglove WebSocket connection to
 # ws://127.0.0.1:8765); ROADCAST_VIEW_PORT picks the port (0: any free one).
 # DDS stays on loopback (deploy/dds/roadcast-loopback.xml). --secure makes a throwaway keystore
@@ -72,7 +73,13 @@ for s in graph trajectory spectral behavior; do
 done
 readers=3  # of rc/agents: graph, trajectory, behavior
 if [ $view -eq 1 ]; then
-  "$build/bin/roadcast-view" --domain "$domain" --port "$view_port" >"$logs/view.log" 2>&1 &
+  view_args=(--domain "$domain" --port "$view_port")
+  if [ ${#paths[@]} -eq 0 ]; then
+    # The synthetic road as a lanelet2 map, drawn under its agents.
+    "$build/bin/roadcast-replay" --synthetic --write-map "$logs/synthetic_road.osm" --log-level warn
+    view_args+=(--map "$logs/synthetic_road.osm" --projector-info "$logs/map_projector_info.yaml")
+  fi
+  "$build/bin/roadcast-view" "${view_args[@]}" >"$logs/view.log" 2>&1 &
   pids+=($!)
   readers=4
   url=

@@ -113,7 +113,7 @@ roadcast_module_part(steps json SOURCES sample_json.cc LINKS roadcast_idl nlohma
 roadcast_module_part(steps recording SOURCES recorded_agent_frames.cc LINKS roadcast_steps_frames roadcast_dds roadcast_mcap)
 
 # What only the tools link: the readers and the simulator, training, evaluation, the reports.
-roadcast_module(data roadcast_core Eigen3::Eigen)
+roadcast_module(data roadcast_core Eigen3::Eigen pugixml::pugixml)
 roadcast_module(cluster Eigen3::Eigen)
 # The graph stage run over a whole scene and the behavior labels' accuracy against true styles,
 # offline: what roadcast-inspect's and roadcast-eval's reports share.

@@ -14,6 +14,7 @@
 #include "core/wall_clock.h"
 #include "data/dataset_reader.h"
 #include "data/replay_schedule.h"
+#include "data/synthetic_road_map.h"
 #include "data/synthetic_scene.h"
 #include "dds/participant.h"
 #include "dds/program_options.h"
@@ -27,6 +28,7 @@
 #include "steps/agent_frame_conversion.h"
 #include "steps/recorded_agent_frames.h"
 #include "steps/tracked_objects_message.h"
+#include "util/text_file.h"
 
 namespace roadcast {
 namespace {
@@ -110,6 +112,7 @@ int run(int argc, char** argv) {
   int agents = synthetic_config.agents();
   std::uint64_t seed = synthetic_config.seed();
   double duration_s = synthetic_config.duration_s();
+  std::string write_map;
   dds::add_common_options(app, common, "roadcast-replay");
   app.add_option("paths", paths,
                  "Dataset files or folders, or MCAP recordings (roadcast-record's; their rc/agents, either naming, each "
@@ -120,6 +123,9 @@ int run(int argc, char** argv) {
   app.add_option("--agents", agents, "Synthetic: agents per scene")->check(CLI::Range(1, 100000));
   app.add_option("--seed", seed, "Synthetic: seed");
   app.add_option("--duration", duration_s, "Synthetic: seconds per scene")->check(CLI::PositiveNumber);
+  app.add_option("--write-map", write_map,
+                 "Synthetic: write the synthetic road as a lanelet2 map to this .osm file (LOCAL projector: local_x, local_y), "
+                 "and map_projector_info.yaml beside it, then exit without publishing");
   app.add_option("--format", format_name, "Dataset format instead of detection")->check(CLI::IsMember(data::dataset_format_names()));
   app.add_option("--as", as,
                  "agents: rc/agents frames, each scene its own source. tracked-objects: one scene as Autoware's tracker "
@@ -151,10 +157,18 @@ int run(int argc, char** argv) {
       const std::int64_t origin = s.frames.empty() ? 0 : s.frames.front().stamp_ns;
       scenes.push_back({std::move(s), std::move(id), origin});
     };
+    if (!write_map.empty() && !paths.empty()) throw std::runtime_error("--write-map writes the synthetic road's map: give it no paths");
     if (synthetic || paths.empty()) {
       synthetic_config.set_agents(agents);
       synthetic_config.set_duration_s(duration_s);
       runtime::check_config(synthetic_config, "the synthetic flags");
+      if (!write_map.empty()) {
+        const std::filesystem::path map_path(write_map);
+        util::write_text_file(map_path.string(), data::synthetic_road_map_osm(synthetic_config));
+        util::write_text_file((map_path.parent_path() / "map_projector_info.yaml").string(), data::kSyntheticRoadProjectorInfo);
+        spdlog::info("wrote the synthetic road's map to {} (and map_projector_info.yaml beside it)", write_map);
+        return 0;
+      }
       for (int i = 0; i < synthetic_sources; ++i) {
         synthetic_config.set_seed(seed + static_cast<std::uint64_t>(i));
         add_dataset_scene(data::generate_synthetic_scene(synthetic_config).scene);
