@@ -33,9 +33,15 @@ class ArcPath {
   double heading_at(double s_m) const { return heading_rad_[segment_at(s_m)]; }
   map::Point2 direction_at(double s_m) const { return direction_[segment_at(s_m)]; }
 
- private:
+  // The segment s lies on (the first or last one beyond the ends): found, or walked on to from
+  // `segment` as point_at does; and how far along that segment s is, 0 to 1.
   std::size_t segment_at(double s_m) const;
+  void walk_to(double s_m, std::size_t& segment) const {
+    while (segment + 2 < points_.size() && s_m > s_[segment + 1]) ++segment;
+  }
+  double fraction_on(std::size_t segment, double s_m) const;
 
+ private:
   map::Polyline points_;
   std::vector<double> s_;  // arc length at each point
   // Per segment, worked out once: the method asks them of every lanelet near every agent.

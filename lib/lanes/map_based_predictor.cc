@@ -113,11 +113,15 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   std::vector<Candidate> candidates;
   // The offset a path settles on: the centerline of a lane, and in a lanelet wider than one lane
   // (some maps draw a two-lane road as one lanelet) the agent's own offset, kept a lane's half
-  // width inside the bounds.
+  // width inside the bounds, here and in every lanelet the path goes on to (a roundabout's wide
+  // entry narrows into the ring): an offset carried on unchanged leaves the road.
+  const auto within_lane_m = [&](double d_m, std::size_t lanelet, std::size_t segment, double s_m) {
+    const MapLanes::HalfWidths half = lanes_->half_widths_on_m(lanelet, segment, lanes_->centerlines[lanelet].fraction_on(segment, s_m));
+    return std::clamp(d_m, -std::max(half.right_m - p_.lane_half_width_m, 0.0), std::max(half.left_m - p_.lane_half_width_m, 0.0));
+  };
   const auto settled_offset_m = [&](std::size_t lanelet, const ArcPath::Frenet& at) {
     if (lanes_->max_half_width_m[lanelet] <= p_.lane_half_width_m) return 0.0;
-    const MapLanes::HalfWidths half = lanes_->half_widths_m(lanelet, at.s_m);
-    return std::clamp(at.d_m, -std::max(half.right_m - p_.lane_half_width_m, 0.0), std::max(half.left_m - p_.lane_half_width_m, 0.0));
+    return within_lane_m(at.d_m, lanelet, lanes_->centerlines[lanelet].segment_at(at.s_m), at.s_m);
   };
   const auto add_sequences = [&](std::size_t start, const ArcPath::Frenet& at, double join_s, double weight) {
     const double remaining = lanes_->centerlines[start].length_m() - at.s_m;
@@ -210,8 +214,12 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
       ++cursor.lane;
       cursor.segment = 0;
     }
-    return lanes_->centerlines[c.lanelets[cursor.lane]].point_at(along - cursor.start_s, c.target_d_m + lateral.offset_m(t),
-                                                                 cursor.segment);
+    const std::size_t lanelet = c.lanelets[cursor.lane];
+    const ArcPath& line = lanes_->centerlines[lanelet];
+    const double s_m = along - cursor.start_s;
+    line.walk_to(s_m, cursor.segment);
+    const double settled_m = c.target_d_m == 0.0 ? 0.0 : within_lane_m(c.target_d_m, lanelet, cursor.segment, s_m);
+    return line.point_at(s_m, settled_m + lateral.offset_m(t), cursor.segment);
   };
 
   // Each candidate weighed by where it is at the motion check, and merged with a likelier one it

@@ -4,11 +4,15 @@
 #include <cmath>
 #include <utility>
 
+#include "lanes/fine_centerline.h"
+
 namespace roadcast::lanes {
 
 MapLanes::MapLanes(map::LaneletMap lanelet_map) : map(std::move(lanelet_map)), index(map) {
   for (const map::Lanelet& l : map.lanelets) {
-    centerlines.emplace_back(l.centerline);
+    // The map's centerline where it gives one, else Autoware's fine one (lanes/fine_centerline.h).
+    map::Polyline fine = l.centerline_tagged ? map::Polyline{} : fine_centerline(l.left, l.right);
+    centerlines.emplace_back(fine.empty() ? l.centerline : fine);
     left_bounds.emplace_back(l.left);
     right_bounds.emplace_back(l.right);
     double widest = 0.0;
@@ -17,6 +21,15 @@ MapLanes::MapLanes(map::LaneletMap lanelet_map) : map(std::move(lanelet_map)), i
       if (!right_bounds.back().empty()) widest = std::max(widest, std::abs(right_bounds.back().project(p).d_m));
     }
     max_half_width_m.push_back(widest);
+    std::vector<HalfWidths> widths;
+    if (!left_bounds.back().empty() && !right_bounds.back().empty()) {
+      for (const map::Point2& p : centerlines.back().points()) {
+        widths.push_back({std::abs(left_bounds.back().project(p).d_m), std::abs(right_bounds.back().project(p).d_m)});
+      }
+    } else {
+      widths.resize(centerlines.back().points().size());
+    }
+    point_half_widths_m.push_back(std::move(widths));
   }
 }
 

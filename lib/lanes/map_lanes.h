@@ -19,6 +19,14 @@ struct MapLanes {
     double left_m = 0.0, right_m = 0.0;
   };
   HalfWidths half_widths_m(std::size_t lanelet, double s_m) const;
+  // The same at a point of the centerline's segment, `fraction` of the way along it: between
+  // the half widths at its two ends, worked out when the map is loaded, so cheap enough for every
+  // step of a path, and continuous from a lanelet into its successor, whose bounds start where
+  // its own end.
+  HalfWidths half_widths_on_m(std::size_t lanelet, std::size_t segment, double fraction) const {
+    const HalfWidths &a = point_half_widths_m[lanelet][segment], &b = point_half_widths_m[lanelet][segment + 1];
+    return {a.left_m + fraction * (b.left_m - a.left_m), a.right_m + fraction * (b.right_m - a.right_m)};
+  }
 
   map::LaneletMap map;
   map::LaneletIndex index;
@@ -26,6 +34,7 @@ struct MapLanes {
   // Per lanelet, the widest its bounds are from its centerline (at the centerline's points): a
   // lane's path need look up the bounds where it is only when this is wider than a lane.
   std::vector<double> max_half_width_m;
+  std::vector<std::vector<HalfWidths>> point_half_widths_m;  // per lanelet, at each point of its centerline path
 };
 
 }  // namespace roadcast::lanes

@@ -199,6 +199,7 @@ class Builder {
         invert(c);
       }
       l.centerline = std::move(c.points);
+      l.centerline_tagged = true;
     } else {
       l.centerline = centerline_of(left.points, right.points);
     }

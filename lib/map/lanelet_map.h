@@ -36,6 +36,7 @@ struct Lanelet {
   LaneletKind kind = LaneletKind::kRoad;
   std::string subtype;
   Polyline left, right, centerline;  // in the lanelet's direction
+  bool centerline_tagged = false;    // the map's own centerline, not the rule's
   double length_m = 0.0;             // of the centerline
   std::optional<double> speed_limit_mps;
   std::vector<std::size_t> successors;  // indices, in the map's order

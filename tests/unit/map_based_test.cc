@@ -1,7 +1,8 @@
-// The map-based method (lanes/): arc-length paths, the lateral quintic, the lanelet sequences and
+// The map-based method (lanes/): arc-length paths, the fine centerline, the lateral quintic, the lanelet sequences and
 // their shares at forks, and the predictor's modes: along the lane, into a neighbour where the line
 // may be crossed (most likely once the agent drifts toward it), never across a solid line, split
-// at a fork; standing agents standing, agents off the map or against the lane on constant velocity.
+// at a fork, narrowing with the road; standing agents standing, agents off the map or against the
+// lane on constant velocity.
 #include <unistd.h>
 
 #include <cmath>
@@ -13,9 +14,11 @@
 
 #include "inference/trajectory_predictor_factory.h"
 #include "lanes/arc_path.h"
+#include "lanes/fine_centerline.h"
 #include "lanes/lane_sequences.h"
 #include "lanes/lateral_quintic.h"
 #include "lanes/map_based_predictor.h"
+#include "map/centerline.h"
 #include "map/lanelet_map.h"
 #include "osm_text.h"
 #include "runtime/config_check.h"
@@ -39,6 +42,27 @@ TEST(ArcPath, PlacesPointsBySAndDAndProjectsThemBack) {
   EXPECT_NEAR(path.project({-3.0, -1.0}).s_m, -3.0, 1e-12) << "and before the start";
   EXPECT_NEAR(path.heading_at(12.0), M_PI / 2, 1e-12);
   EXPECT_TRUE(ArcPath({{1, 1}, {1, 1}}).empty());
+}
+
+// Autoware's fine centerline: both bounds resampled at the same fractions of their lengths, every
+// 5 m or closer, and the midpoints; lanelet2's rule zig-zags where a lanelet narrows.
+TEST(FineCenterline, MidpointsOfBothBoundsResampledAlike) {
+  // Narrowing symmetrically about y 6 over 10 m, the bounds of different point counts.
+  const map::Polyline left = {{0, 12}, {10, 7.75}, {40, 7.75}}, right = {{0, 0}, {5, 2.125}, {10, 4.25}, {25, 4.25}, {40, 4.25}};
+  const map::Polyline c = fine_centerline(left, right);
+  ASSERT_GE(c.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.front()[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.back()[0], 40.0);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_NEAR(c[i][1], 6.0, 1e-9) << i;
+    if (i > 0) {
+      EXPECT_LE(map::distance_m(c[i - 1], c[i]), 5.0 + 1e-9) << i;
+    }
+  }
+  double zig_zag_m = 0;
+  for (const map::Point2& p : map::centerline_of(left, right)) zig_zag_m = std::max(zig_zag_m, std::abs(p[1] - 6.0));
+  EXPECT_GT(zig_zag_m, 1.0) << "lanelet2's rule pairs points across the narrowing";
+  EXPECT_TRUE(fine_centerline({{0, 0}}, right).empty());
 }
 
 TEST(LateralQuintic, JoinsTheCenterlineSmoothlyByItsTime) {
@@ -175,6 +199,33 @@ TEST_F(MapBased, AnAgentsOwnTurnTellsTheBranchesOfAForkApart) {
   ASSERT_EQ(p->modes.size(), 2u);
   EXPECT_GT(p->modes[0].probability, 0.6);
   EXPECT_GT(p->modes[0].steps.back().mean_y_m, 10.0) << "the most likely mode turns up with it";
+}
+
+// A lanelet 12 m wide (a two-lane road drawn as one, or a roundabout's entry) narrowing to one
+// lane of 3.5 m: an agent 4 m left of the wide one's centerline keeps its offset there, and its
+// path narrows with the road into the lane, never outside the bounds.
+TEST(MapBasedNarrowing, AnOffsetKeptInAWideLaneletNarrowsWithTheRoad) {
+  OsmText t;
+  t.node(1, 0, 12).node(2, 40, 12).node(3, 0, 0).node(4, 40, 0);
+  t.node(5, 50, 7.75).node(6, 50, 4.25).node(7, 80, 7.75).node(8, 80, 4.25);
+  t.way(10, {1, 2}).way(11, {3, 4}).way(12, {2, 5, 7}).way(13, {4, 6, 8});
+  t.lanelet(20, 10, 11).lanelet(21, 12, 13);
+  const auto lanes = std::make_shared<const MapLanes>(
+      map::build_lanelet_map(map::parse_osm(t.str(), "narrowing.osm"), map::MapProjector(local_projector()), 1e5));
+  const MapBasedPredictor predictor(lanes, MapBasedParameters{});
+  const auto p = predictor.predict_one(track_of(0, 10, 15, 0), forecast::TrajectoryRequest{});  // at x 15, y 10, 15 m/s
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->method, "map-based");
+  const auto& steps = p->modes[0].steps;
+  EXPECT_NEAR(steps[0].mean_y_m, 10.0, 0.05) << "the offset kept in the wide lanelet";
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const double x = steps[s].mean_x_m, y = steps[s].mean_y_m;
+    // The bounds: y 0 to 12 up to x 40, then straight to 4.25 and 7.75 at x 50, and on.
+    const double f = std::clamp((x - 40.0) / 10.0, 0.0, 1.0);
+    EXPECT_LE(y, 12.0 - f * (12.0 - 7.75) + 1e-9) << "step " << s << " at x " << x;
+    EXPECT_GE(y, 0.0 + f * 4.25 - 1e-9) << "step " << s << " at x " << x;
+  }
+  EXPECT_GT(steps.back().mean_x_m, 55.0) << "the path reaches well into the narrow lanelet";
 }
 
 TEST_F(MapBased, StandingAgentsStandAndAgentsOffTheMapOrAgainstTheLaneGoOnConstantVelocity) {
