@@ -56,10 +56,6 @@ map::Point2 ArcPath::point_at(double s_m, double d_m) const {
   return point_at(s_m, d_m, i);
 }
 
-double ArcPath::fraction_on(std::size_t segment, double s_m) const {
-  return std::clamp((s_m - s_[segment]) / (s_[segment + 1] - s_[segment]), 0.0, 1.0);
-}
-
 map::Point2 ArcPath::point_at(double s_m, double d_m, std::size_t& i) const {
   walk_to(s_m, i);
   const map::Point2& a = points_[i];

@@ -3,6 +3,7 @@
 // segment, so a path a little short of the horizon still places every step.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -39,7 +40,9 @@ class ArcPath {
   void walk_to(double s_m, std::size_t& segment) const {
     while (segment + 2 < points_.size() && s_m > s_[segment + 1]) ++segment;
   }
-  double fraction_on(std::size_t segment, double s_m) const;
+  double fraction_on(std::size_t segment, double s_m) const {
+    return std::clamp((s_m - s_[segment]) / (s_[segment + 1] - s_[segment]), 0.0, 1.0);
+  }
 
  private:
   map::Polyline points_;

@@ -131,7 +131,20 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
       const auto degenerate =
           std::find_if(seq.lanelets.begin(), seq.lanelets.end(), [&](std::size_t i) { return lanes_->centerlines[i].empty(); });
       seq.lanelets.erase(degenerate, seq.lanelets.end());
-      candidates.push_back({std::move(seq.lanelets), at, target_d_m, join_s, weight * seq.share});
+      // Settled where the path is when the quintic has joined it: a road that narrows by then
+      // is met by the quintic smoothly, not by a sideways step where it narrows.
+      double settled_m = target_d_m;
+      if (settled_m != 0.0 && !seq.lanelets.empty()) {
+        double s_m = at.s_m + m.speed_mps * join_s;
+        std::size_t i = 0;
+        while (i + 1 < seq.lanelets.size() && s_m > lanes_->centerlines[seq.lanelets[i]].length_m()) {
+          s_m -= lanes_->centerlines[seq.lanelets[i]].length_m();
+          ++i;
+        }
+        const ArcPath& line = lanes_->centerlines[seq.lanelets[i]];
+        settled_m = within_lane_m(settled_m, seq.lanelets[i], line.segment_at(s_m), s_m);
+      }
+      candidates.push_back({std::move(seq.lanelets), at, settled_m, join_s, weight * seq.share});
     }
   };
   for (const Match& match : matches) {
@@ -218,7 +231,9 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     const ArcPath& line = lanes_->centerlines[lanelet];
     const double s_m = along - cursor.start_s;
     line.walk_to(s_m, cursor.segment);
-    const double settled_m = c.target_d_m == 0.0 ? 0.0 : within_lane_m(c.target_d_m, lanelet, cursor.segment, s_m);
+    // Clamped only where the lanelet is narrow enough for the offset to reach a bound.
+    const bool may_bind = std::abs(c.target_d_m) > lanes_->min_half_width_m[lanelet] - p_.lane_half_width_m;
+    const double settled_m = c.target_d_m != 0.0 && may_bind ? within_lane_m(c.target_d_m, lanelet, cursor.segment, s_m) : c.target_d_m;
     return line.point_at(s_m, settled_m + lateral.offset_m(t), cursor.segment);
   };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "lanes/fine_centerline.h"
@@ -29,6 +30,9 @@ MapLanes::MapLanes(map::LaneletMap lanelet_map) : map(std::move(lanelet_map)), i
     } else {
       widths.resize(centerlines.back().points().size());
     }
+    double narrowest = widths.empty() ? 0.0 : std::numeric_limits<double>::infinity();
+    for (const HalfWidths& w : widths) narrowest = std::min({narrowest, w.left_m, w.right_m});
+    min_half_width_m.push_back(narrowest);
     point_half_widths_m.push_back(std::move(widths));
   }
 }

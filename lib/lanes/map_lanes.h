@@ -34,6 +34,7 @@ struct MapLanes {
   // Per lanelet, the widest its bounds are from its centerline (at the centerline's points): a
   // lane's path need look up the bounds where it is only when this is wider than a lane.
   std::vector<double> max_half_width_m;
+  std::vector<double> min_half_width_m;                      // the narrowest either bound comes, at the centerline's points
   std::vector<std::vector<HalfWidths>> point_half_widths_m;  // per lanelet, at each point of its centerline path
 };
 

@@ -203,7 +203,7 @@ TEST_F(MapBased, AnAgentsOwnTurnTellsTheBranchesOfAForkApart) {
 
 // A lanelet 12 m wide (a two-lane road drawn as one, or a roundabout's entry) narrowing to one
 // lane of 3.5 m: an agent 4 m left of the wide one's centerline keeps its offset there, and its
-// path narrows with the road into the lane, never outside the bounds.
+// path narrows with the road into the lane, smoothly, never outside the bounds.
 TEST(MapBasedNarrowing, AnOffsetKeptInAWideLaneletNarrowsWithTheRoad) {
   OsmText t;
   t.node(1, 0, 12).node(2, 40, 12).node(3, 0, 0).node(4, 40, 0);
@@ -226,6 +226,11 @@ TEST(MapBasedNarrowing, AnOffsetKeptInAWideLaneletNarrowsWithTheRoad) {
     EXPECT_GE(y, 0.0 + f * 4.25 - 1e-9) << "step " << s << " at x " << x;
   }
   EXPECT_GT(steps.back().mean_x_m, 55.0) << "the path reaches well into the narrow lanelet";
+  // The offset settles where the path is when the quintic has joined it (x 45, in the taper): so
+  // the path moves toward the lane before the road narrows, not only where it does.
+  double y_before_m = 0;
+  for (std::size_t s = 0; s < steps.size() && steps[s].mean_x_m < 40.0; ++s) y_before_m = steps[s].mean_y_m;
+  EXPECT_LT(y_before_m, 9.0) << "at the start of the taper";
 }
 
 TEST_F(MapBased, StandingAgentsStandAndAgentsOffTheMapOrAgainstTheLaneGoOnConstantVelocity) {
