@@ -30,6 +30,7 @@ struct Agent {
   double x_m = 0.0;  // world frame of the source
   double y_m = 0.0;
   double heading_rad = 0.0;
+  bool has_heading = false;  // the source recorded it (a dataset's heading column); else derived or unknown
   // Velocity in the world frame when the source measures it; otherwise derived from the track.
   bool has_velocity = false;
   double vx_mps = 0.0;

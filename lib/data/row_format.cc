@@ -18,6 +18,7 @@ void read_agent_columns(const LineFields& f, const ColumnIndex& columns, const A
   agent.y_m = f.number(columns[names.y]);
   const auto optional_number = [&](std::string_view name) { return name.empty() ? 0.0 : f.number_or(columns[name], 0.0); };
   agent.heading_rad = optional_number(names.heading);
+  agent.has_heading = !names.heading.empty() && !f.text(columns[names.heading]).empty();
   agent.length_m = optional_number(names.length);
   agent.width_m = optional_number(names.width);
   if (!names.vx.empty() && !names.vy.empty()) {

@@ -70,6 +70,9 @@ std::vector<TrajectoryWindow> make_windows(const core::Scene& scene, const Windo
           const core::Agent& a = p[s + k].agent;
           (k < options.observed ? w.observed_m.col(k) : w.future_m.col(k - options.observed)) << a.x_m, a.y_m;
         }
+        const core::Agent& last = p[s + length - 1].agent;
+        if (last.has_heading) w.final_heading_rad = last.heading_rad;
+        if (last.has_velocity) w.final_speed_mps = std::hypot(last.vx_mps, last.vy_mps);
         if (options.neighbour_radius_m > 0.0) {
           const core::TrackPoint& last = p[s + options.observed - 1];
           w.neighbours_m = neighbours_of(scene, tracks, id, last.agent, last.frame_index, options.observed, options);

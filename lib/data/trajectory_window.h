@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct TrajectoryWindow {
   std::int64_t first_index = 0;  // grid index of the first observed frame
   Eigen::Matrix2Xd observed_m;   // 2 x observed, world frame, as recorded
   Eigen::Matrix2Xd future_m;     // 2 x predicted: ground truth, never modified
+  // The truth's heading and speed at the last predicted step, as recorded; NaN where the source
+  // records none (INTERACTION's vehicles record both: psi_rad, vx and vy).
+  double final_heading_rad = std::numeric_limits<double>::quiet_NaN();
+  double final_speed_mps = std::numeric_limits<double>::quiet_NaN();
   // The other agents closer than WindowOptions::neighbour_radius_m to the agent in its last
   // observed frame (the max_neighbours nearest of them), nearest first: rows 2j and 2j + 1 are neighbour j's world positions in each
   // observed frame (columns as observed_m), NaN in a frame without it. No rows without a radius.

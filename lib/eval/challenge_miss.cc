@@ -11,12 +11,18 @@ double ChallengeMiss::longitudinal_bound_m(double speed_mps) {
   return kLateralBoundM + share * (2.0 - kLateralBoundM);
 }
 
-ChallengeMiss::ChallengeMiss(const Eigen::Matrix2Xd& future_m, double step_s) : heading_(Eigen::Vector2d::Zero()) {
+ChallengeMiss::ChallengeMiss(const Eigen::Matrix2Xd& future_m, double step_s, double final_heading_rad, double final_speed_mps)
+    : heading_(Eigen::Vector2d::Zero()) {
   if (future_m.cols() < 2 || !(step_s > 0)) throw std::invalid_argument("ChallengeMiss: two true positions and a step are needed");
   const Eigen::Vector2d last_step_m = future_m.col(future_m.cols() - 1) - future_m.col(future_m.cols() - 2);
-  const double speed_mps = last_step_m.norm() / step_s;
+  const double speed_mps = std::isfinite(final_speed_mps) ? final_speed_mps : last_step_m.norm() / step_s;
   longitudinal_bound_m_ = longitudinal_bound_m(speed_mps);
-  if (speed_mps >= kSlowMps) heading_ = last_step_m.normalized();
+  if (speed_mps < kSlowMps) return;
+  if (std::isfinite(final_heading_rad)) {
+    heading_ = {std::cos(final_heading_rad), std::sin(final_heading_rad)};
+  } else if (last_step_m.norm() > 0.0) {
+    heading_ = last_step_m.normalized();
+  }
 }
 
 bool ChallengeMiss::misses(const Eigen::Vector2d& error_m) const {

@@ -3,12 +3,15 @@
 // a bound that grows with the true final speed (1 m below 1.4 m/s, linearly to 2 m at 11 m/s, 2 m
 // above). A window misses when every one of its K modes does.
 //
-// The truth's final heading and speed are read from its last two recorded positions (the windows
-// carry positions only; at 1.4 m/s and more a step moves 0.14 m, so the direction is defined).
-// Below 1.4 m/s both bounds are 1 m and no heading is needed: the mode misses outside the 1 m
-// circle, the square's inscribed one, which counts a miss wherever the square would in any
-// heading.
+// The truth's final heading and speed are the recorded ones where the recording has them
+// (INTERACTION's vehicles: psi_rad, vx and vy), as the challenge's own scoring takes them; else
+// they are read from its last two recorded positions (at 1.4 m/s and more a step moves 0.14 m, so
+// the direction is defined). Below 1.4 m/s both bounds are 1 m and no heading is needed: the mode
+// misses outside the 1 m circle, the square's inscribed one, which counts a miss wherever the
+// square would in any heading.
 #pragma once
+
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -16,8 +19,10 @@ namespace roadcast::eval {
 
 class ChallengeMiss {
  public:
-  // The truth's last two positions, `step_s` apart.
-  ChallengeMiss(const Eigen::Matrix2Xd& future_m, double step_s);
+  // The truth's positions, `step_s` apart, and its final heading and speed where recorded (NaN
+  // where not: then from the last two positions).
+  ChallengeMiss(const Eigen::Matrix2Xd& future_m, double step_s, double final_heading_rad = std::numeric_limits<double>::quiet_NaN(),
+                double final_speed_mps = std::numeric_limits<double>::quiet_NaN());
   // Whether a final position `error` (predicted minus true, world frame) away misses.
   bool misses(const Eigen::Vector2d& error_m) const;
   double longitudinal_bound_m() const { return longitudinal_bound_m_; }

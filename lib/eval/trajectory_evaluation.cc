@@ -68,7 +68,7 @@ TrajectoryScorer score_predictor(forecast::TrajectoryPredictor& predictor, const
         throw std::runtime_error(predictor.method() + " gave no forecast for " + windows[k].scene + " agent " +
                                  std::to_string(windows[k].agent) + " at frame " + std::to_string(windows[k].first_index));
       }
-      scorer.add(f->modes, windows[k].future_m);
+      scorer.add(f->modes, windows[k].future_m, windows[k].final_heading_rad, windows[k].final_speed_mps);
     }
   }
   return scorer;

@@ -43,7 +43,8 @@ TrajectoryScorer::TrajectoryScorer(int predicted_steps, double step_s, double mi
   }
 }
 
-void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m) {
+void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m, double final_heading_rad,
+                           double final_speed_mps) {
   if (modes.empty() || future_m.cols() != steps_)
     throw std::invalid_argument("TrajectoryScorer: no modes, or ground truth not of the horizon");
   for (const forecast::TrajectoryMode& m : modes) {
@@ -54,7 +55,7 @@ void TrajectoryScorer::add(const std::vector<forecast::TrajectoryMode>& modes, c
   // Per mode: its ADE and FDE against the truth; per step, the most likely mode's squared error.
   std::vector<double> ade_m(modes.size(), 0.0), fde_m(modes.size(), 0.0);
   std::vector<bool> challenge_miss(modes.size(), false);
-  const ChallengeMiss challenge(future_m, step_s_);
+  const ChallengeMiss challenge(future_m, step_s_, final_heading_rad, final_speed_mps);
   for (std::size_t k = 0; k < modes.size(); ++k) {
     for (int s = 0; s < steps_; ++s) {
       const forecast::GaussianStep g = modes[k].steps[static_cast<std::size_t>(s)];

@@ -4,6 +4,7 @@
 // miss rate (eval::ChallengeMiss) and Brier-minFDE. Of the whole mixture: NLL.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,11 @@ class TrajectoryScorer {
  public:
   TrajectoryScorer(int predicted_steps, double step_s, double miss_threshold_m, std::vector<int> top_k = {1, 6});
   // One window's forecast (modes most likely first, each at least predicted_steps steps) against
-  // its ground truth (2 x steps).
-  void add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m);
+  // its ground truth (2 x steps), and the truth's final heading and speed where recorded
+  // (data::TrajectoryWindow's; NaN where not) for the challenge's miss.
+  void add(const std::vector<forecast::TrajectoryMode>& modes, const Eigen::Matrix2Xd& future_m,
+           double final_heading_rad = std::numeric_limits<double>::quiet_NaN(),
+           double final_speed_mps = std::numeric_limits<double>::quiet_NaN());
   report::MethodScore score(const std::string& method, const std::string& kind) const;
   // Adds another scorer's windows, of the same horizon and K: one place's to the pooled score.
   void merge(const TrajectoryScorer& other);

@@ -128,6 +128,13 @@ TEST(ChallengeMiss, LateralAndLongitudinalBoundsInTheTruthsFinalHeading) {
   // Standing: both bounds 1 m, no heading: outside the 1 m circle.
   truth << 5, 5, 5, 5;
   const ChallengeMiss standing(truth, 0.1);
+  // Where the recording has the final heading and speed, they count, not the last two positions:
+  // recorded north at 11 m/s, the bounds are 2 m along y and 1 m across.
+  const ChallengeMiss recorded(truth, 0.1, M_PI / 2, 11.0);
+  EXPECT_NEAR(recorded.longitudinal_bound_m(), 2.0, 1e-12);
+  EXPECT_FALSE(recorded.misses({0.9, 1.9})) << "0.9 m across and 1.9 m along the recorded heading";
+  EXPECT_TRUE(standing.misses({0.9, 1.9})) << "standing by its positions: outside the 1 m circle";
+  EXPECT_TRUE(recorded.misses({1.1, 0.0})) << "1.1 m across the recorded heading";
   EXPECT_FALSE(standing.misses({0.7, 0.7}));
   EXPECT_TRUE(standing.misses({0.8, 0.8}));
   EXPECT_THROW(ChallengeMiss(Eigen::Matrix2Xd(2, 1), 0.1), std::invalid_argument);

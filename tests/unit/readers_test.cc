@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "data/dataset_reader.h"
+#include "data/trajectory_window.h"
 
 namespace roadcast::data {
 namespace {
@@ -119,7 +120,17 @@ TEST(Readers, Interaction) {
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->cls, core::AgentClass::kPedestrian);
   EXPECT_EQ(p->length_m, 0.0) << "empty size fields read as 0";
+  EXPECT_FALSE(p->has_heading) << "an empty psi_rad records no heading";
+  const core::Agent* car = find_agent(s.frames[1], s, "1");
+  ASSERT_NE(car, nullptr);
+  EXPECT_TRUE(car->has_heading);
+  EXPECT_DOUBLE_EQ(car->heading_rad, 0.04);
   EXPECT_EQ(s.frames[1].stamp_ns, 200'000'000);
+  // A window's truth ends with the heading and speed recorded there, for the challenge's miss.
+  const auto windows = make_windows(s, {.observed = 1, .predicted = 1});
+  ASSERT_EQ(windows.size(), 1u);
+  EXPECT_DOUBLE_EQ(windows[0].final_heading_rad, 0.04);
+  EXPECT_DOUBLE_EQ(windows[0].final_speed_mps, std::hypot(5.1, 0.2));
 }
 
 TEST(Readers, NgsimTxtInFeet) {
