@@ -35,7 +35,7 @@
 namespace roadcast::lanes {
 
 struct MapBasedParameters {
-  int velocity_steps = 5;
+  int velocity_steps = 2;
   double min_moving_speed_mps = 0.5;
   double search_radius_m = 3.0;
   double max_heading_difference_rad = 0.785398;  // 45 degrees

@@ -240,12 +240,12 @@ TEST_F(MapBased, StandingAgentsStandAndAgentsOffTheMapOrAgainstTheLaneGoOnConsta
   EXPECT_NEAR(standing->modes[0].steps.back().mean_x_m, 20.1, 1e-9) << "where it stands";
   const auto off = predictor.predict_one(track_of(0, 60, 10, 0), request);
   ASSERT_TRUE(off);
-  EXPECT_EQ(off->method, "constant-velocity-k5");
+  EXPECT_EQ(off->method, "constant-velocity-k2");
   EXPECT_NEAR(off->modes[0].steps.back().mean_x_m, 10.0 + 30.0, 1e-9);
   const auto against = predictor.predict_one(track_of(40, 1.75, -10, 0), request);
   ASSERT_TRUE(against);
-  EXPECT_EQ(against->method, "constant-velocity-k5") << "no lanelet runs its way";
-  EXPECT_FALSE(predictor.predict_one(track_of(0, 1.75, 10, 0, 3), request)) << "too short a track";
+  EXPECT_EQ(against->method, "constant-velocity-k2") << "no lanelet runs its way";
+  EXPECT_FALSE(predictor.predict_one(track_of(0, 1.75, 10, 0, 2), request)) << "too short a track";
 }
 
 // Every parameter of the config reaches the method by its own name: the config's defaults are the
@@ -290,7 +290,7 @@ TEST(TrajectoryPredictorFactory, MapBasedLoadsTheConfigsMapAndABadOneIsAConfigEr
   EXPECT_THROW(inference::make_trajectory_predictor(c, dir.string()), runtime::ConfigError) << "no map";
   c.mutable_map()->set_path("fork.osm");
   const auto p = inference::make_trajectory_predictor(c, dir.string());
-  EXPECT_EQ(p->method(), "map-based (constant-velocity-k5 off the map)");
+  EXPECT_EQ(p->method(), "map-based (constant-velocity-k2 off the map)");
   const forecast::Track t = track_of(0, 1.75, 10, 0);
   EXPECT_EQ(p->predict({&t}, {}, {}).at(0).value().method, "map-based");
   c.mutable_map()->set_path("broken.osm");
