@@ -123,6 +123,23 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     if (lanes_->max_half_width_m[lanelet] <= p_.lane_half_width_m) return 0.0;
     return within_lane_m(at.d_m, lanelet, lanes_->centerlines[lanelet].segment_at(at.s_m), at.s_m);
   };
+  // Where along a sequence of lanelets a path is: which lanelet, its centerline's segment, and
+  // where that lanelet starts along the path. walk_on moves it on to `along` (never back) and
+  // returns how far into its lanelet that is.
+  struct Cursor {
+    std::size_t lane = 0, segment = 0;  // which lanelet of the sequence, its centerline's segment
+    double start_s = 0.0;               // of that lanelet, along the path
+  };
+  const auto walk_on = [&](const std::vector<std::size_t>& lanelets, double along, Cursor& cursor) {
+    while (cursor.lane + 1 < lanelets.size() && along - cursor.start_s > lanes_->centerlines[lanelets[cursor.lane]].length_m()) {
+      cursor.start_s += lanes_->centerlines[lanelets[cursor.lane]].length_m();
+      ++cursor.lane;
+      cursor.segment = 0;
+    }
+    const double s_m = along - cursor.start_s;
+    lanes_->centerlines[lanelets[cursor.lane]].walk_to(s_m, cursor.segment);
+    return s_m;
+  };
   const auto add_sequences = [&](std::size_t start, const ArcPath::Frenet& at, double join_s, double weight) {
     const double remaining = lanes_->centerlines[start].length_m() - at.s_m;
     const double target_d_m = settled_offset_m(start, at);
@@ -135,14 +152,9 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
       // is met by the quintic smoothly, not by a sideways step where it narrows.
       double settled_m = target_d_m;
       if (settled_m != 0.0 && !seq.lanelets.empty()) {
-        double s_m = at.s_m + m.speed_mps * join_s;
-        std::size_t i = 0;
-        while (i + 1 < seq.lanelets.size() && s_m > lanes_->centerlines[seq.lanelets[i]].length_m()) {
-          s_m -= lanes_->centerlines[seq.lanelets[i]].length_m();
-          ++i;
-        }
-        const ArcPath& line = lanes_->centerlines[seq.lanelets[i]];
-        settled_m = within_lane_m(settled_m, seq.lanelets[i], line.segment_at(s_m), s_m);
+        Cursor joined;
+        const double s_m = walk_on(seq.lanelets, at.s_m + m.speed_mps * join_s, joined);
+        settled_m = within_lane_m(settled_m, seq.lanelets[joined.lane], joined.segment, s_m);
       }
       candidates.push_back({std::move(seq.lanelets), at, settled_m, join_s, weight * seq.share});
     }
@@ -211,26 +223,15 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   // Where a candidate's path puts the agent at step s: constant speed along its centerlines, one
   // after the other, from the agent's place on the first, its offset and lateral speed (taken on
   // the first) brought onto the settled offset by a quintic. `cursor` walks on with growing s.
-  struct Cursor {
-    std::size_t lane = 0, segment = 0;  // which lanelet of the sequence, its centerline's segment
-    double start_s = 0.0;               // of that lanelet, along the path
-  };
   const auto lateral_of = [&](const Candidate& c) {
     const map::Point2 direction = lanes_->centerlines[c.lanelets.front()].direction_at(c.at.s_m);
     return LateralQuintic(c.at.d_m - c.target_d_m, direction[0] * m.vy_mps - direction[1] * m.vx_mps, c.join_s);
   };
   const auto point_of = [&](const Candidate& c, const LateralQuintic& lateral, std::size_t s, Cursor& cursor) {
     const double t = static_cast<double>(s + 1) * step_s;
-    const double along = c.at.s_m + m.speed_mps * t;
-    while (cursor.lane + 1 < c.lanelets.size() && along - cursor.start_s > lanes_->centerlines[c.lanelets[cursor.lane]].length_m()) {
-      cursor.start_s += lanes_->centerlines[c.lanelets[cursor.lane]].length_m();
-      ++cursor.lane;
-      cursor.segment = 0;
-    }
+    const double s_m = walk_on(c.lanelets, c.at.s_m + m.speed_mps * t, cursor);
     const std::size_t lanelet = c.lanelets[cursor.lane];
     const ArcPath& line = lanes_->centerlines[lanelet];
-    const double s_m = along - cursor.start_s;
-    line.walk_to(s_m, cursor.segment);
     // Clamped only where the lanelet is narrow enough for the offset to reach a bound.
     const bool may_bind = std::abs(c.target_d_m) > lanes_->min_half_width_m[lanelet] - p_.lane_half_width_m;
     const double settled_m = c.target_d_m != 0.0 && may_bind ? within_lane_m(c.target_d_m, lanelet, cursor.segment, s_m) : c.target_d_m;

@@ -16,12 +16,6 @@ MapLanes::MapLanes(map::LaneletMap lanelet_map) : map(std::move(lanelet_map)), i
     centerlines.emplace_back(fine.empty() ? l.centerline : fine);
     left_bounds.emplace_back(l.left);
     right_bounds.emplace_back(l.right);
-    double widest = 0.0;
-    for (const map::Point2& p : l.centerline) {
-      if (!left_bounds.back().empty()) widest = std::max(widest, std::abs(left_bounds.back().project(p).d_m));
-      if (!right_bounds.back().empty()) widest = std::max(widest, std::abs(right_bounds.back().project(p).d_m));
-    }
-    max_half_width_m.push_back(widest);
     std::vector<HalfWidths> widths;
     if (!left_bounds.back().empty() && !right_bounds.back().empty()) {
       for (const map::Point2& p : centerlines.back().points()) {
@@ -30,9 +24,14 @@ MapLanes::MapLanes(map::LaneletMap lanelet_map) : map(std::move(lanelet_map)), i
     } else {
       widths.resize(centerlines.back().points().size());
     }
-    double narrowest = widths.empty() ? 0.0 : std::numeric_limits<double>::infinity();
-    for (const HalfWidths& w : widths) narrowest = std::min({narrowest, w.left_m, w.right_m});
+    // The widest and narrowest either bound comes, from the same points the paths follow.
+    double narrowest = widths.empty() ? 0.0 : std::numeric_limits<double>::infinity(), widest = 0.0;
+    for (const HalfWidths& w : widths) {
+      narrowest = std::min({narrowest, w.left_m, w.right_m});
+      widest = std::max({widest, w.left_m, w.right_m});
+    }
     min_half_width_m.push_back(narrowest);
+    max_half_width_m.push_back(widest);
     point_half_widths_m.push_back(std::move(widths));
   }
 }

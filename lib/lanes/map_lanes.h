@@ -31,10 +31,11 @@ struct MapLanes {
   map::LaneletMap map;
   map::LaneletIndex index;
   std::vector<ArcPath> centerlines, left_bounds, right_bounds;  // one per lanelet of map, in its order
-  // Per lanelet, the widest its bounds are from its centerline (at the centerline's points): a
-  // lane's path need look up the bounds where it is only when this is wider than a lane.
+  // Per lanelet, the widest and the narrowest its bounds are from its centerline (at the
+  // centerline's points): a path keeps the agent's offset only in a lanelet wider than a lane, and
+  // is held inside the bounds only where they come near enough to reach it.
   std::vector<double> max_half_width_m;
-  std::vector<double> min_half_width_m;                      // the narrowest either bound comes, at the centerline's points
+  std::vector<double> min_half_width_m;
   std::vector<std::vector<HalfWidths>> point_half_widths_m;  // per lanelet, at each point of its centerline path
 };
 

@@ -252,9 +252,9 @@ void FoxgloveServer::publish(std::uint32_t channel_id, std::uint64_t receive_ns,
 
 void FoxgloveServer::latch(std::uint32_t channel_id, std::uint64_t receive_ns, std::string payload) {
   Impl& m = *impl_;
-  asio::post(m.server.get_io_service(), [&m, channel_id, receive_ns, payload = std::move(payload)] {
-    m.latched[channel_id] = {receive_ns, payload};
-    m.send_to_subscribers(channel_id, receive_ns, payload);
+  asio::post(m.server.get_io_service(), [&m, channel_id, receive_ns, payload = std::move(payload)]() mutable {
+    const Impl::Latched& l = m.latched[channel_id] = {receive_ns, std::move(payload)};
+    m.send_to_subscribers(channel_id, l.receive_ns, l.payload);
   });
 }
 

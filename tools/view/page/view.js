@@ -69,9 +69,12 @@ function toMap(px, py) {
 
 const rgba = (c) => `rgba(${Math.round(c.r * 255)},${Math.round(c.g * 255)},${Math.round(c.b * 255)},${c.a})`;
 
+// "<source>/agent/", the prefix of the ids of the shown frame's agents.
+const agentPrefix = () => state.frameEntityId.slice(0, -"frame".length) + "agent/";
+
 function agentsOfFrame() {
   if (!state.frameEntityId) return [];
-  const prefix = state.frameEntityId.slice(0, -"frame".length) + "agent/";
+  const prefix = agentPrefix();
   const agents = [];
   for (const [id, e] of state.entities) if (id.startsWith(prefix)) agents.push(e);
   return agents;
@@ -175,7 +178,7 @@ function draw() {
   drawMap(ctx);
   if (!frame) return;
   const meta = metadataOf(frame);
-  const prefix = state.frameEntityId.slice(0, -"frame".length) + "agent/";
+  const prefix = agentPrefix();
   const scale = state.view.scale;
 
   for (const line of frame.lines) strokeLine(ctx, line);
