@@ -41,6 +41,7 @@ void check_finite(const ::roadcast_msgs::msg::TrajectoryForecast& f, std::uint32
       ROADCAST_FUZZ_CHECK(mode.mean_y_m().size() == steps && mode.sigma_x_m().size() == steps && mode.sigma_y_m().size() == steps &&
                               mode.rho().size() == steps,
                           "a mode's step sequences of different lengths");
+      ROADCAST_FUZZ_CHECK(mode.steps_past_lanes() <= steps, "a mode's steps_past_lanes beyond its steps");
       for (std::size_t s = 0; s < steps; ++s) {
         ROADCAST_FUZZ_CHECK(std::isfinite(mode.mean_x_m()[s]) && std::isfinite(mode.mean_y_m()[s]), "a forecast mean not finite");
         ROADCAST_FUZZ_CHECK(

@@ -212,6 +212,14 @@ add_test(NAME Interop.TrackerToMapBasedPredictedObjectsWithinTheLanelets
                  $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record>
                  ${PROJECT_SOURCE_DIR}/tests/maps/two_lanes_local.osm 12)
 set_tests_properties(Interop.TrackerToMapBasedPredictedObjectsWithinTheLanelets PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# The same on a real recording with its own map: INTERACTION's FT roundabout, from the shared data
+# (skipped without it).
+add_test(NAME Interop.InteractionRoundaboutThroughTheTrackerChainOnItsMap
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interop/tracker_chain_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:roadcast-graph>
+                 $<TARGET_FILE:roadcast-replay> $<TARGET_FILE:roadcast-record>
+                 ${ROADCAST_SHARED_DATA}/interaction/maps/DR_USA_Roundabout_FT.osm 13
+                 ${ROADCAST_SHARED_DATA}/interaction/recorded_trackfiles/DR_USA_Roundabout_FT/vehicle_tracks_000.csv)
+set_tests_properties(Interop.InteractionRoundaboutThroughTheTrackerChainOnItsMap PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 
 # roadcast-view through Foxglove's WebSocket client and headless Chromium on a live pipeline; the
 # page's screenshot is kept in the build's tests/view-output.

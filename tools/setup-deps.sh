@@ -29,7 +29,7 @@ packages=(
   libpugixml-dev libgeographiclib-dev libboost-dev libyaml-cpp-dev
   libwebsocketpp-dev libasio-dev chromium fonts-liberation
   clang-14 libclang-rt-14-dev clang-format-14
-  tcpdump iproute2 procps python3
+  tcpdump iproute2 procps python3 python3-pyproj
   openssl libxml2-utils
   lintian debootstrap systemd-container help2man
   "$@"

@@ -71,8 +71,11 @@ void PredictedObjectsBuilder::add_path(const forecast::TrajectoryMode& mode, std
   PredictedPath& path = object.paths.emplace_back();
   path.time_step_ns = step_ns;
   path.confidence = static_cast<float>(mode.probability);
-  const std::size_t poses = std::min(steps.size() + 1, kMaxPathPoses);
-  if (steps.size() + 1 > kMaxPathPoses) ++counts.paths_cut;
+  // A path ends where the map's lanes end, as Autoware's node ends it at its reference path's end
+  // (at least one step on).
+  const std::size_t on_lanes = steps.size() - std::min(mode.steps_past_lanes, steps.size() > 0 ? steps.size() - 1 : 0);
+  const std::size_t poses = std::min(on_lanes + 1, kMaxPathPoses);
+  if (on_lanes + 1 > kMaxPathPoses) ++counts.paths_cut;
   path.poses.resize(poses);
   path.poses[0] = object.pose;
   const double min_step = min_heading_step_m_;

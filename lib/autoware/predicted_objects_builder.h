@@ -3,7 +3,8 @@
 // its pose (heading as yaw), its velocity in its own frame, a bounding box from its length and
 // width (height by class), and one PredictedPath per mode, most likely first: the agent's pose at
 // the frame's stamp, then the mode's mean position at each step, each pose turned to the path's
-// direction of travel, time_step the forecast's step, confidence the mode's probability. An agent
+// direction of travel, time_step the forecast's step, confidence the mode's probability; a mode
+// that goes on past the end of the map's lanes ends where they do (its first step at least). An agent
 // without a forecast gets one constant-velocity path, as Autoware's prediction never leaves an
 // object without one. The forecast's spread has no field in PredictedPath and is not carried
 // (rc/trajectory_forecast has it).

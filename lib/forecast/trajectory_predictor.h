@@ -31,6 +31,10 @@ struct TrajectoryRequest {
 struct TrajectoryMode {
   double probability = 1.0;
   GaussianSteps steps;
+  // The last steps_past_lanes steps go on past the end of the map's lanes (the map-based method's
+  // path where the lane graph ends before the horizon: straight on, at the same speed); the steps
+  // before them follow the lanes. 0 for a mode that follows no map.
+  std::size_t steps_past_lanes = 0;
 };
 
 // One agent's forecast, and the method that made it: the model's id, or the baseline that stood

@@ -32,6 +32,8 @@ lanes::MapBasedParameters map_based_parameters(const config::MapBasedConfig& c) 
           .motion_consistency_sigma_m = c.motion_consistency_sigma_m(),
           .merge_distance_m = c.merge_distance_m(),
           .lane_half_width_m = c.lane_half_width_m(),
+          .bound_margin_m = c.bound_margin_m(),
+          .min_mode_probability = c.min_mode_probability(),
           .sigma0_m = c.sigma0_m(),
           .sigma_growth_mps = c.sigma_growth_mps()};
 }

@@ -33,6 +33,7 @@ class ArcPath {
   // The path's direction at s, radians counter-clockwise from x, and as a unit vector.
   double heading_at(double s_m) const { return heading_rad_[segment_at(s_m)]; }
   map::Point2 direction_at(double s_m) const { return direction_[segment_at(s_m)]; }
+  const map::Point2& segment_direction(std::size_t segment) const { return direction_[segment]; }
 
   // The segment s lies on (the first or last one beyond the ends): found, or walked on to from
   // `segment` as point_at does; and how far along that segment s is, 0 to 1.

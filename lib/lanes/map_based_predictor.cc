@@ -223,19 +223,42 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   // Where a candidate's path puts the agent at step s: constant speed along its centerlines, one
   // after the other, from the agent's place on the first, its offset and lateral speed (taken on
   // the first) brought onto the settled offset by a quintic. `cursor` walks on with growing s.
+  // What is left of the quintic's offset keeps the direction it had at the agent: turned with each
+  // lanelet's centerline, a large one would jump where two of them meet at an angle (backwards on
+  // the inside of the turn).
+  struct Lateral {
+    LateralQuintic quintic;
+    map::Point2 normal;  // the first centerline's left normal at the agent
+  };
   const auto lateral_of = [&](const Candidate& c) {
     const map::Point2 direction = lanes_->centerlines[c.lanelets.front()].direction_at(c.at.s_m);
-    return LateralQuintic(c.at.d_m - c.target_d_m, direction[0] * m.vy_mps - direction[1] * m.vx_mps, c.join_s);
+    return Lateral{LateralQuintic(c.at.d_m - c.target_d_m, direction[0] * m.vy_mps - direction[1] * m.vx_mps, c.join_s),
+                   {-direction[1], direction[0]}};
   };
-  const auto point_of = [&](const Candidate& c, const LateralQuintic& lateral, std::size_t s, Cursor& cursor) {
+  // The quintic carries an agent's lateral speed on before it turns back: near a bound, moving
+  // toward it, that would leave the road. So the offset is held bound_margin_m inside the lanelet's
+  // bounds, or no further out than the agent started (a lane change starts in the lanelet beside).
+  const auto point_of = [&](const Candidate& c, const Lateral& lateral, std::size_t s, Cursor& cursor) {
     const double t = static_cast<double>(s + 1) * step_s;
     const double s_m = walk_on(c.lanelets, c.at.s_m + m.speed_mps * t, cursor);
     const std::size_t lanelet = c.lanelets[cursor.lane];
     const ArcPath& line = lanes_->centerlines[lanelet];
     // Clamped only where the lanelet is narrow enough for the offset to reach a bound.
-    const bool may_bind = std::abs(c.target_d_m) > lanes_->min_half_width_m[lanelet] - p_.lane_half_width_m;
+    const double min_half_m = lanes_->min_half_width_m[lanelet];
+    const bool may_bind = std::abs(c.target_d_m) > min_half_m - p_.lane_half_width_m;
     const double settled_m = c.target_d_m != 0.0 && may_bind ? within_lane_m(c.target_d_m, lanelet, cursor.segment, s_m) : c.target_d_m;
-    return line.point_at(s_m, settled_m + lateral.offset_m(t), cursor.segment);
+    const double residual_m = lateral.quintic.offset_m(t);
+    double d_m = settled_m, along_m = s_m;
+    if (residual_m != 0.0) {  // in this segment's frame (walk_on has walked the cursor to it)
+      const map::Point2 u = line.segment_direction(cursor.segment);
+      d_m += residual_m * (lateral.normal[1] * u[0] - lateral.normal[0] * u[1]);
+      along_m += residual_m * (lateral.normal[0] * u[0] + lateral.normal[1] * u[1]);
+    }
+    if (std::abs(d_m) > min_half_m - p_.bound_margin_m) {
+      const MapLanes::HalfWidths half = lanes_->half_widths_on_m(lanelet, cursor.segment, line.fraction_on(cursor.segment, s_m));
+      d_m = std::clamp(d_m, std::min(-half.right_m + p_.bound_margin_m, c.at.d_m), std::max(half.left_m - p_.bound_margin_m, c.at.d_m));
+    }
+    return line.point_at(along_m, d_m, cursor.segment);
   };
 
   // Each candidate weighed by where it is at the motion check, and merged with a likelier one it
@@ -248,7 +271,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   std::vector<Weighed> weighed;
   const std::size_t middle_step = steps / 2, last_step = steps - 1;
   for (const Candidate& c : kept) {
-    const LateralQuintic lateral = lateral_of(c);
+    const Lateral lateral = lateral_of(c);
     Cursor check_cursor, cursor;
     const map::Point2 at_check = point_of(c, lateral, check_step, check_cursor);
     const map::Point2 middle = point_of(c, lateral, middle_step, cursor), end = point_of(c, lateral, last_step, cursor);
@@ -274,11 +297,15 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   if (weighed.size() > p_.max_modes) weighed.resize(p_.max_modes);
   double total = 0.0;
   for (const Weighed& w : weighed) total += w.weight;
+  const auto improbable = std::find_if(weighed.begin() + std::min<std::size_t>(1, weighed.size()), weighed.end(),
+                                       [&](const Weighed& w) { return w.weight < p_.min_mode_probability * total; });
+  for (auto w = improbable; w != weighed.end(); ++w) total -= w->weight;
+  weighed.erase(improbable, weighed.end());
 
   forecast::TrajectoryPrediction prediction;
   prediction.method = kMethod;
   for (const Weighed& w : weighed) {
-    const LateralQuintic lateral = lateral_of(*w.candidate);
+    const Lateral lateral = lateral_of(*w.candidate);
     forecast::GaussianSteps mode(steps);  // its columns written in place: the loop runs 30 times a mode
     double *x = mode.column(forecast::GaussianSteps::kMeanX), *y = mode.column(forecast::GaussianSteps::kMeanY);
     double *sx = mode.column(forecast::GaussianSteps::kSigmaX), *sy = mode.column(forecast::GaussianSteps::kSigmaY);
@@ -291,7 +318,13 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
       sx[s] = sy[s] = sigma_at(s);
       rho[s] = 0.0;
     }
-    prediction.modes.push_back({total > 0 ? w.weight / total : 1.0 / static_cast<double>(weighed.size()), std::move(mode)});
+    // Where the lane graph ends before the horizon (a map's exit), the path goes on straight.
+    double lanes_m = -w.candidate->at.s_m;
+    for (const std::size_t l : w.candidate->lanelets) lanes_m += lanes_->centerlines[l].length_m();
+    const std::size_t on_lanes =
+        std::min(steps, static_cast<std::size_t>(std::max(0.0, std::floor(lanes_m / std::max(m.speed_mps * step_s, 1e-9)))));
+    prediction.modes.push_back(
+        {total > 0 ? w.weight / total : 1.0 / static_cast<double>(weighed.size()), std::move(mode), steps - on_lanes});
   }
   if (prediction.modes.empty()) return off_map();
   if (request.modes > 0 && prediction.modes.size() > static_cast<std::size_t>(request.modes)) {

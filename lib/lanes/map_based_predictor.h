@@ -21,9 +21,12 @@
 //    manoeuvre's weight (lane follow 1; a lane change detected_lane_change_weight when detected on
 //    its side, else undetected_lane_change_weight) times its agreement with the agent's own motion
 //    (exp(-(e / motion_consistency_sigma_m)^2 / 2), e the distance at motion_consistency_s from
-//    where its speed and turn rate take it), normalized over the max_modes most likely; a path
-//    within merge_distance_m of a likelier one halfway and at the horizon is merged into it; the
-//    spread isotropic, sigma0_m + sigma_growth_mps x t.
+//    where its speed and turn rate take it), normalized over the max_modes most likely, of which
+//    those below min_mode_probability are left out; a path within merge_distance_m of a likelier
+//    one halfway and at the horizon is merged into it; the offset held bound_margin_m inside the
+//    lanelets' bounds (or no nearer to them than the agent is); the spread isotropic,
+//    sigma0_m + sigma_growth_mps x t. Where the lane graph ends before the horizon, a path goes on
+//    straight, and its mode's steps_past_lanes says from where.
 #pragma once
 
 #include <memory>
@@ -53,6 +56,8 @@ struct MapBasedParameters {
   double motion_consistency_sigma_m = 2.0;
   double merge_distance_m = 1.0;
   double lane_half_width_m = 1.75;
+  double bound_margin_m = 0.5;
+  double min_mode_probability = 0.001;
   double sigma0_m = 0.3;
   double sigma_growth_mps = 0.5;
 };

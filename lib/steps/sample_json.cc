@@ -121,7 +121,8 @@ json to_json(const ::roadcast_msgs::msg::TrajectoryForecast& s) {
                        {"mean_y_m", numbers(m.mean_y_m())},
                        {"sigma_x_m", numbers(m.sigma_x_m())},
                        {"sigma_y_m", numbers(m.sigma_y_m())},
-                       {"rho", numbers(m.rho())}});
+                       {"rho", numbers(m.rho())},
+                       {"steps_past_lanes", m.steps_past_lanes()}});
     }
     j["agents"].push_back({{"agent_id", a.agent_id()}, {"method", a.method()}, {"modes", modes}});
   }

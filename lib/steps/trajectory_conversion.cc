@@ -1,6 +1,7 @@
 #include "steps/trajectory_conversion.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace roadcast::steps {
 namespace {
@@ -42,6 +43,7 @@ void to_trajectory_message(const std::string& source_id, std::int64_t stamp_ns, 
       std::copy_n(g.column(forecast::GaussianSteps::kSigmaX), n, resized(mode.sigma_x_m(), n));
       std::copy_n(g.column(forecast::GaussianSteps::kSigmaY), n, resized(mode.sigma_y_m(), n));
       std::copy_n(g.column(forecast::GaussianSteps::kRho), n, resized(mode.rho(), n));
+      mode.steps_past_lanes(static_cast<std::uint32_t>(from.steps_past_lanes));
     }
   }
 }
@@ -71,6 +73,10 @@ core::Expected<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::m
         return core::Unexpected{"agent " + std::to_string(a.agent_id()) + ", mode " + std::to_string(k_mode) +
                                 ": its five sequences differ in length"};
       }
+      if (from.steps_past_lanes() > n) {
+        return core::Unexpected{"agent " + std::to_string(a.agent_id()) + ", mode " + std::to_string(k_mode) + ": steps_past_lanes " +
+                                std::to_string(from.steps_past_lanes()) + " of " + std::to_string(n) + " steps"};
+      }
       forecast::TrajectoryMode& mode = f.modes[k_mode];
       mode.probability = from.probability();
       mode.steps = forecast::GaussianSteps(n);
@@ -79,6 +85,7 @@ core::Expected<forecast::ForecastPart> to_forecast_part(const ::roadcast_msgs::m
       std::copy_n(from.sigma_x_m().data(), n, mode.steps.column(forecast::GaussianSteps::kSigmaX));
       std::copy_n(from.sigma_y_m().data(), n, mode.steps.column(forecast::GaussianSteps::kSigmaY));
       std::copy_n(from.rho().data(), n, mode.steps.column(forecast::GaussianSteps::kRho));
+      mode.steps_past_lanes = from.steps_past_lanes();
     }
   }
   return part;

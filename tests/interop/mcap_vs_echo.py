@@ -66,7 +66,8 @@ def trajectory_forecast(m):
     out["agents"] = [{"agent_id": int(a["agent_id"]), "method": a["method"],
                       "modes": [{"probability": md["probability"], "mean_x_m": nums(md["mean_x_m"]), "mean_y_m": nums(md["mean_y_m"]),
                                  "sigma_x_m": [F32(v) for v in md["sigma_x_m"]], "sigma_y_m": [F32(v) for v in md["sigma_y_m"]],
-                                 "rho": [F32(v) for v in md["rho"]]} for md in a["modes"]]} for a in m["agents"]]
+                                 "rho": [F32(v) for v in md["rho"]], "steps_past_lanes": md["steps_past_lanes"]}
+                                for md in a["modes"]]} for a in m["agents"]]
     return out
 
 

@@ -7,16 +7,22 @@ PredictedObjects of the middle.
 
 Discovery is not symmetric: a reader may match the tracker's writer after the writer has matched it
 and sent its first messages, which the reader then never sees (volatile, as Autoware's tracker
-is). So the first STARTUP messages sent may be missing from the recording, and a frame whose
-message the adapter missed is given up, never published under RoadCast's own ids: from the first
+is). So the first STARTUP messages sent may be missing from the recording (while their
+PredictedObjects are recorded), and a frame whose message the adapter missed is given up, never published under RoadCast's own ids: from the first
 PredictedObjects on, every message has its PredictedObjects.
 
-With --map MAP.osm (a lanelet2 map with local_x / local_y tags): every forecast of the trajectory
-worker is the map-based method's, and every point of every predicted path lies within one of the
-map's lanelets (a polygon of its two bounds).
+With --map MAP.osm (a lanelet2 map): every forecast of the trajectory worker is the map-based
+method's, and every point of every predicted path lies within one of the map's lanelets (a polygon
+of its two bounds). The map's nodes are placed by their local_x / local_y tags, or else, as
+INTERACTION's maps, by UTM about latitude and longitude 0 (PROJ's, through Debian's pyproj).
+With --recorded as well (a real recording, whose agents may be off the map, or not vehicles):
+forecasts may also be constant velocity (the method's off the map), at least half of them
+map-based. The paths held to the lanelets are those of the agents within a lanelet whose forecast
+was the map-based method's (matched to the frame's agent by position), and a real map's lanelets
+need not cover its whole road: NEAR_M and OUTSIDE_SHARE below say how far they may stray.
 With --echo FILE (roadcast-echo --json on the tracker's topic): it printed the messages the
 recording holds, each with the same objects.
-Usage: tracker_chain_check.py RECORDING.json FRAMES [--map MAP.osm] [--echo FILE]"""
+Usage: tracker_chain_check.py RECORDING.json FRAMES [--map MAP.osm [--recorded]] [--echo FILE]"""
 import argparse
 import copy
 import json
@@ -35,9 +41,18 @@ def lanelet_polygons(path):
     """Each lanelet's outline: its left bound, then its right bound back (either way it is drawn)."""
     root = ET.parse(path).getroot()
     nodes = {}
+    utm = None
     for n in root.iter("node"):
         tags = {t.get("k"): t.get("v") for t in n.iter("tag")}
-        nodes[n.get("id")] = (float(tags["local_x"]), float(tags["local_y"]))
+        if "local_x" in tags:
+            nodes[n.get("id")] = (float(tags["local_x"]), float(tags["local_y"]))
+            continue
+        if utm is None:
+            import pyproj  # only for a map in latitude and longitude
+            projection = pyproj.Proj(proj="utm", zone=31, ellps="WGS84")  # the zone of longitude 0
+            origin = projection(0.0, 0.0)
+            utm = lambda lon, lat: tuple(a - b for a, b in zip(projection(lon, lat), origin))
+        nodes[n.get("id")] = utm(float(n.get("lon")), float(n.get("lat")))
     ways = {w.get("id"): [nodes[nd.get("ref")] for nd in w.iter("nd")] for w in root.iter("way")}
     polygons = []
     for r in root.iter("relation"):
@@ -64,25 +79,67 @@ def inside(point, polygon, slack_m=1e-6):
     return crossings
 
 
-def check_on_map(objects, forecasts, polygons):
-    """Every forecast the map-based method's; every path point within a lanelet."""
+def distance_to(point, polygon):
+    """From a point outside to the polygon's nearest edge."""
+    best = math.inf
+    for (x1, y1), (x2, y2) in zip(polygon, polygon[1:] + polygon[:1]):
+        dx, dy = x2 - x1, y2 - y1
+        length2 = dx * dx + dy * dy
+        t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((point[0] - x1) * dx + (point[1] - y1) * dy) / length2))
+        best = min(best, math.dist(point, (x1 + t * dx, y1 + t * dy)))
+    return best
+
+
+def map_based_poses(frames, forecasts, polygons):
+    """(stamp_ns, x, y) of each agent on the map (within a lanelet) whose forecast was the
+    map-based method's."""
+    method = {(int(f["stamp_ns"]), int(a["agent_id"])): a["method"] for f in forecasts for a in f["agents"]}
+    return {(int(fr["stamp_ns"]), a["x_m"], a["y_m"]) for fr in frames for a in fr["agents"]
+            if method.get((int(fr["stamp_ns"]), int(a["id"]))) == "map-based" and
+            any(inside((a["x_m"], a["y_m"]), poly) for poly in polygons)}
+
+
+# A real map's lanelets need not cover its road: INTERACTION's FT leaves slivers between its ring
+# and its entries that cars drive across (docs/map-based.md). On a recording, a path point may
+# lie outside them, no further than NEAR_M, and at most OUTSIDE_SHARE of them.
+NEAR_M = 3.0
+OUTSIDE_SHARE = 0.03
+
+
+def check_on_map(objects, forecasts, polygons, held=None):
+    """Every forecast the map-based method's, and every path point within a lanelet. With `held`
+    (a recording: the poses of the agents on the map whose forecast was the map-based method's),
+    only those agents' paths, held to the lanelets as NEAR_M and OUTSIDE_SHARE say."""
     problems = []
-    methods = {a["method"] for f in forecasts for a in f["agents"]}
-    if not forecasts or methods != {"map-based"}:
-        problems.append(f"{len(forecasts)} forecasts by {sorted(methods)}, not the map-based method alone")
+    methods = [a["method"] for f in forecasts for a in f["agents"]]
+    map_based = methods.count("map-based")
+    if held is None and (not forecasts or set(methods) != {"map-based"}):
+        problems.append(f"{len(forecasts)} forecasts by {sorted(set(methods))}, not the map-based method alone")
+    if held is not None and (map_based < len(methods) / 2 or any(m != "map-based" and not m.startswith("constant-velocity")
+                                                                 for m in methods)):
+        problems.append(f"{map_based} of {len(methods)} agents' forecasts map-based, the others by {sorted(set(methods))}")
     points = outside = 0
+    farthest_m = 0.0
     for m in objects:
+        stamp = ns(m["header"]["stamp"])
         for o in m["objects"]:
+            position = o["kinematics"]["initial_pose_with_covariance"]["pose"]["position"]
+            if held is not None and (stamp, position["x"], position["y"]) not in held:
+                continue
             for path in o["kinematics"]["predicted_paths"]:
                 for pose in path["path"]:
                     p = (pose["position"]["x"], pose["position"]["y"])
                     points += 1
                     if not any(inside(p, poly) for poly in polygons):
                         outside += 1
-                        if outside <= 3:
-                            problems.append(f"{m['header']['stamp']}: path point {p} outside every lanelet")
-    if points == 0 or outside:
-        problems.append(f"{outside} of {points} path points outside the map's lanelets")
+                        off_m = min(distance_to(p, poly) for poly in polygons)
+                        farthest_m = max(farthest_m, off_m)
+                        if (held is None or off_m > NEAR_M) and len(problems) < 3:
+                            problems.append(f"{m['header']['stamp']}: path point {p} {off_m:.2f} m outside every lanelet")
+    if points == 0 or (held is None and outside) or outside > OUTSIDE_SHARE * points or farthest_m > NEAR_M:
+        problems.append(f"{outside} of {points} path points outside the map's lanelets, the farthest {farthest_m:.2f} m")
+    print(f"map: {map_based} of {len(methods)} agents' forecasts map-based; {points} path points held to the lanelets, "
+          f"{outside} outside, the farthest {farthest_m:.2f} m")
     return problems
 
 
@@ -95,6 +152,8 @@ def check(tracked, frames, objects, unrecorded):
     problems = []
     predicted = {ns(m["header"]["stamp"]): m for m in objects}
     for stamp in predicted.keys() - tracked.keys():
+        if unrecorded > 0 and tracked and stamp < min(tracked):
+            continue  # of a message the recorder had not yet discovered
         problems.append(f"{stamp}: PredictedObjects for no recorded message of the tracker")
     started = False
     for index, stamp in enumerate(sorted(tracked), start=unrecorded):
@@ -139,6 +198,7 @@ def main():
     parser.add_argument("recording")
     parser.add_argument("frames", type=int)
     parser.add_argument("--map")
+    parser.add_argument("--recorded", action="store_true", help="a real recording: agents may be off the map")
     parser.add_argument("--echo", help="roadcast-echo --json's lines of the tracker's topic")
     args = parser.parse_args()
     d = json.load(open(args.recording))
@@ -175,13 +235,14 @@ def main():
     if map_path:
         polygons = lanelet_polygons(map_path)
         forecasts = [e["message"] for e in c[FORECASTS]["decoded"]]
-        problems += check_on_map(objects, forecasts, polygons)
+        held = map_based_poses([e["message"] for e in c[AGENTS]["decoded"]], forecasts, polygons) if args.recorded else None
+        problems += check_on_map(objects, forecasts, polygons, held)
         shifted = copy.deepcopy(objects)
         for m in shifted:
             for o in m["objects"]:
                 for path in o["kinematics"]["predicted_paths"]:
-                    path["path"][-1]["position"]["y"] += 8.0  # past the test map's left edge at 7 m
-        if not any("outside" in p for p in check_on_map(shifted, forecasts, polygons)):
+                    path["path"][-1]["position"]["y"] += 8.0 if held is None else 50.0  # past the test map's left edge at 7 m; off a road
+        if not any("outside" in p for p in check_on_map(shifted, forecasts, polygons, held)):
             problems.append("paths moved off the road passed the lanelet check")
     middle = len(objects) // 2
     if objects and not check(tracked, frames, objects[:middle] + objects[middle + 1:], unrecorded):

@@ -12,8 +12,17 @@
 # RoadCast in place of Autoware's map_based_prediction: the trajectory worker runs MAP_BASED on it,
 # the replay plays cars driving that map's two lanes (an INTERACTION track file written here), and
 # the check also holds every forecast to the method and every path point to the map's lanelets.
+#
+# With a recording as well (RECORDING after DOMAIN: an INTERACTION vehicle file of ../shared/data,
+# its map in latitude and longitude, UTM about 0, 0), the replay plays the first RECORDED_FRAMES
+# (100) of it, and the check holds to the lanelets the paths of the agents the method had on the
+# map. Skipped when the recording is absent.
 set -u
-root=$1 services=$2 replay=$3 record=$4 map=${5:-} domain=${6:-66}
+root=$1 services=$2 replay=$3 record=$4 map=${5:-} domain=${6:-66} recording=${7:-}
+if [ -n "$recording" ] && [ ! -f "$recording" ]; then
+  echo "no recording at $recording (the shared INTERACTION data): skipped"
+  exit 77
+fi
 needs_npm=@mcap/core
 . "$root/tests/interop/npm_client_test.sh"
 export ROADCAST_TOPIC_NAMING=ros2
@@ -37,6 +46,13 @@ with open(sys.argv[1], "w") as f:
 PY
   scene=("$work/vehicle_tracks_000.csv")
   map_check=(--map "$map")
+fi
+check_python=python3
+if [ -n "$recording" ]; then
+  printf 'predictor: MAP_BASED\nmap { path: "%s" projector { type: UTM } }\n' "$map" > "$work/trajectory.pbtxt"
+  scene=("$recording" --max-frames "${RECORDED_FRAMES:-100}")
+  map_check=(--map "$map" --recorded)
+  check_python=/usr/bin/python3  # Debian's, with Debian's python3-pyproj to place the map's nodes
 fi
 "$services/roadcast-autoware-input" --domain $domain --log-level info > "$work/input.log" 2>&1 & pids+=($!)
 "$services/roadcast-trajectory" "${trajectory_config[@]}" --domain $domain --log-level warn & pids+=($!)
@@ -62,7 +78,7 @@ pids=()
 node "$node_dir/mcap_check.js" "$work/chain.mcap" --decode /perception/object_recognition/tracking/objects --decode /roadcast/agents \
   --decode /roadcast/trajectory_forecast --decode /perception/object_recognition/objects > "$work/chain.json" ||
   { echo "chain.mcap: $(head -c 600 "$work/chain.json")"; fail=1; }
-python3 "$root/tests/interop/tracker_chain_check.py" "$work/chain.json" "${frames:-0}" "${map_check[@]}" --echo "$work/echo.jsonl" || fail=1
+"$check_python" "$root/tests/interop/tracker_chain_check.py" "$work/chain.json" "${frames:-0}" "${map_check[@]}" --echo "$work/echo.jsonl" || fail=1
 if [ $fail -ne 0 ]; then
   for log in input autoware record echo; do echo "--- $log.log"; tail -5 "$work/$log.log"; done
 fi

@@ -281,6 +281,30 @@ TEST(PredictedObjectsBuilder, AnAgentWithoutAForecastGetsAConstantVelocityPath) 
   EXPECT_EQ(counts.paths_constant_velocity, 1u);
 }
 
+// A map-based path ends where the map's lanes end, as Autoware's node ends it with its reference
+// path; one already at their end keeps its first step.
+TEST(PredictedObjectsBuilder, APathEndsWhereTheLanesEnd) {
+  JoinedFrame j;
+  j.source_id = "s";
+  j.frame = frame(0, 0, {agent(1, 0, 0)});
+  j.step_ns = 100 * kMs;
+  forecast::TrajectoryMode past_end = mode(0.5, 0, 0, 1, 0, 30), at_end = mode(0.3, 0, 0, 0, 1, 30), on = mode(0.2, 0, 0, -1, 0, 30);
+  past_end.steps_past_lanes = 12;
+  at_end.steps_past_lanes = 30;
+  j.forecasts = {forecast_of(1, {past_end, at_end, on})};
+  PredictedObjects out;
+  BuildCounts counts;
+  PredictedObjectsBuilder(adapter_config()).build(j, out, counts);
+  ASSERT_EQ(out.objects.size(), 1u);
+  const std::vector<PredictedPath>& paths = out.objects[0].paths;
+  ASSERT_EQ(paths.size(), 3u);
+  ASSERT_EQ(paths[0].poses.size(), 19u);  // now, then the 18 steps on the lanes
+  EXPECT_DOUBLE_EQ(paths[0].poses[18].x_m, 18.0);
+  ASSERT_EQ(paths[1].poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(paths[1].poses[1].y_m, 1.0);
+  EXPECT_EQ(paths[2].poses.size(), 31u);
+}
+
 TEST(PredictedObjectsBuilder, WhatAutowaresBoundsOrNonFiniteValuesLeaveOutIsCounted) {
   JoinedFrame j;
   j.source_id = "s";

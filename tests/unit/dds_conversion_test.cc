@@ -149,9 +149,13 @@ TEST(DdsConversion, AForecastPartThatDoesNotConvertIsRefusedWithAReason) {
   t.agents().push_back(a);
   EXPECT_NE(refusal(to_forecast_part(t)).find("agent 5, mode 0"), std::string::npos);
   t.agents()[0].modes()[0].sigma_y_m({1, 2});
+  t.agents()[0].modes()[0].steps_past_lanes(3);
+  EXPECT_NE(refusal(to_forecast_part(t)).find("agent 5, mode 0: steps_past_lanes 3 of 2 steps"), std::string::npos);
+  t.agents()[0].modes()[0].steps_past_lanes(1);
   const auto part = to_forecast_part(t);
   ASSERT_TRUE(part);
   EXPECT_EQ(part->agents.at(0).modes.at(0).steps[1].mean_x_m, 2.0);
+  EXPECT_EQ(part->agents.at(0).modes.at(0).steps_past_lanes, 1u);
 }
 TEST(DdsConversion, TrackedObjectsArriveFieldForField) {
   namespace ap = ::autoware_perception_msgs::msg;

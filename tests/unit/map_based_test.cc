@@ -185,6 +185,36 @@ TEST_F(MapBased, AForkSplitsTheModesAndEachFollowsItsBranch) {
   EXPECT_NEAR(std::min(y0, y1), 1.75, 1e-9) << "the other goes on";
 }
 
+// C ends at x 50 with no successor: a path along it says which steps go on past the lane graph's
+// end, and one that changes into A, which goes on, has none.
+TEST_F(MapBased, APathSaysWhereTheLanesEnd) {
+  const auto p = predictor.predict_one(track_of(20, 5.25, 10, 0), request);  // at x 30 on C, 10 m/s: 20 m of lane ahead
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->modes.size(), 2u) << "along C, and a change into A";
+  const forecast::TrajectoryMode& along_c = p->modes[0];
+  EXPECT_NEAR(along_c.steps.back().mean_y_m, 5.25, 1e-9);
+  EXPECT_EQ(along_c.steps_past_lanes, 10u);
+  EXPECT_NEAR(along_c.steps[19].mean_x_m, 50.0, 1e-9) << "the last step on the lanes is at C's end";
+  EXPECT_EQ(p->modes[1].steps_past_lanes, 0u);
+  EXPECT_EQ(predictor.predict_one(track_of(0, 1.75, 10, 0), request)->modes[0].steps_past_lanes, 0u);
+}
+
+// An agent 0.5 m inside C's left edge (y 7), drifting toward it at 0.5 m/s: the lateral quintic
+// would carry it on toward the edge before bringing it back; the path stays no nearer to the edge
+// than the agent is.
+TEST_F(MapBased, APathNearABoundGoesNoNearerToIt) {
+  const auto p = predictor.predict_one(track_of(0, 6.0, 10, 0.5), request);  // at x 10, y 6.5
+  ASSERT_TRUE(p);
+  bool along_c = false;
+  for (const forecast::TrajectoryMode& mode : p->modes) {
+    double highest_m = 0.0;
+    for (std::size_t s = 0; s < mode.steps.size(); ++s) highest_m = std::max(highest_m, mode.steps[s].mean_y_m);
+    EXPECT_LE(highest_m, 6.5 + 1e-9);
+    along_c = along_c || mode.steps.back().mean_y_m > 4.0;
+  }
+  EXPECT_TRUE(along_c) << "a mode follows C";
+}
+
 // At the fork an agent already turning up takes the branch that turns up: its own motion weighs
 // the branches.
 TEST_F(MapBased, AnAgentsOwnTurnTellsTheBranchesOfAForkApart) {
@@ -269,6 +299,8 @@ TEST(TrajectoryPredictorFactory, MapBasedConfigDefaultsAreTheMethodsParameterByP
                                                         {got.motion_consistency_sigma_m, want.motion_consistency_sigma_m},
                                                         {got.merge_distance_m, want.merge_distance_m},
                                                         {got.lane_half_width_m, want.lane_half_width_m},
+                                                        {got.bound_margin_m, want.bound_margin_m},
+                                                        {got.min_mode_probability, want.min_mode_probability},
                                                         {got.sigma0_m, want.sigma0_m},
                                                         {got.sigma_growth_mps, want.sigma_growth_mps}};
   for (std::size_t i = 0; i < pairs.size(); ++i) EXPECT_EQ(pairs[i].first, pairs[i].second) << "parameter " << i;
