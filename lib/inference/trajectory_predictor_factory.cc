@@ -34,6 +34,10 @@ lanes::MapBasedParameters map_based_parameters(const config::MapBasedConfig& c) 
           .lane_half_width_m = c.lane_half_width_m(),
           .bound_margin_m = c.bound_margin_m(),
           .min_mode_probability = c.min_mode_probability(),
+          .acceleration_steps = c.acceleration_steps(),
+          .acceleration_s = c.acceleration_s(),
+          .max_acceleration_mps2 = c.max_acceleration_mps2(),
+          .acceleration_sigma_mps2 = c.acceleration_sigma_mps2(),
           .sigma0_m = c.sigma0_m(),
           .sigma_growth_mps = c.sigma_growth_mps()};
 }

@@ -1,5 +1,7 @@
 #include "lanes/lane_sequences.h"
 
+#include <algorithm>
+
 namespace roadcast::lanes {
 
 namespace {
@@ -30,7 +32,10 @@ struct Search {
 std::vector<LaneSequence> lane_sequences(const map::LaneletMap& map, std::size_t start, double remaining_on_start_m, double reach_m,
                                          std::size_t max_sequences, std::size_t max_lanelets) {
   Search search{map, reach_m, max_sequences, max_lanelets, {}};
-  std::vector<std::size_t> sequence{start};
+  search.found.reserve(std::min<std::size_t>(max_sequences, 4));
+  std::vector<std::size_t> sequence;
+  sequence.reserve(8);
+  sequence.push_back(start);
   search.extend(sequence, remaining_on_start_m, 1.0);
   return search.found;
 }

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/stamp.h"
+#include "lanes/acceleration_fit.h"
 #include "lanes/lane_sequences.h"
 #include "lanes/lateral_quintic.h"
 
@@ -70,6 +71,19 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   Motion m{last.x_m, last.y_m, (last.x_m - first.x_m) / dt_s, (last.y_m - first.y_m) / dt_s, 0.0, 0.0};
   m.speed_mps = std::hypot(m.vx_mps, m.vy_mps);
   m.heading_rad = std::atan2(m.vy_mps, m.vx_mps);
+  // Its acceleration along its heading (lanes/acceleration_fit.h), at most max_acceleration_mps2.
+  const double accel_mps2 = p_.acceleration_s > 0
+                                ? std::clamp(fitted_acceleration_mps2(track, static_cast<std::size_t>(std::max(p_.acceleration_steps, 0)),
+                                                                      {m.vx_mps, m.vy_mps}, p_.acceleration_sigma_mps2),
+                                             -p_.max_acceleration_mps2, p_.max_acceleration_mps2)
+                                : 0.0;
+  // How far along its paths the agent is at t: that acceleration for acceleration_s (never
+  // backwards), then the speed it reached.
+  const auto travelled_m = [&](double t_s) {
+    const double ta = std::min(t_s, p_.acceleration_s), reached = m.speed_mps + accel_mps2 * ta;
+    if (reached < 0) return m.speed_mps * m.speed_mps / (-2.0 * accel_mps2);
+    return m.speed_mps * ta + 0.5 * accel_mps2 * ta * ta + reached * (t_s - ta);
+  };
   const double step_s = static_cast<double>(request.step_ns) * 1e-9;
   const auto steps = static_cast<std::size_t>(std::max(request.steps, 0));
   const auto sigma_at = [&](std::size_t s) { return p_.sigma0_m + p_.sigma_growth_mps * static_cast<double>(s + 1) * step_s; };
@@ -81,9 +95,13 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   }
 
   // The lanelets under the agent, going its way.
-  std::vector<Match> matches;
+  // Scratch kept from agent to agent (the method runs for every agent of every frame).
+  thread_local std::vector<Match> matches;
+  matches.clear();
   // Measured against the outline last: most lanes near an intersection run another way.
-  const std::vector<std::size_t> near = vehicle ? lanes_->index.boxes_near({m.x_m, m.y_m}, p_.search_radius_m) : std::vector<std::size_t>{};
+  thread_local std::vector<std::size_t> near;
+  near.clear();
+  if (vehicle) lanes_->index.boxes_near({m.x_m, m.y_m}, p_.search_radius_m, near);
   for (const std::size_t i : near) {
     const map::Lanelet& l = lanes_->map.lanelets[i];
     const ArcPath& center = lanes_->centerlines[i];
@@ -109,8 +127,13 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   };
   if (matches.empty()) return off_map();
 
-  const double reach_m = m.speed_mps * static_cast<double>(steps) * step_s + p_.reach_margin_m;
+  // Where it is along every path at each step: the same for all of them.
+  thread_local std::vector<double> along_at_m;
+  along_at_m.resize(steps);
+  for (std::size_t s = 0; s < steps; ++s) along_at_m[s] = travelled_m(static_cast<double>(s + 1) * step_s);
+  const double reach_m = (steps > 0 ? along_at_m.back() : 0.0) + p_.reach_margin_m;
   std::vector<Candidate> candidates;
+  candidates.reserve(4 * kMaxSequencesPerStart);
   // The offset a path settles on: the centerline of a lane, and in a lanelet wider than one lane
   // (some maps draw a two-lane road as one lanelet) the agent's own offset, kept a lane's half
   // width inside the bounds, here and in every lanelet the path goes on to (a roundabout's wide
@@ -153,7 +176,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
       double settled_m = target_d_m;
       if (settled_m != 0.0 && !seq.lanelets.empty()) {
         Cursor joined;
-        const double s_m = walk_on(seq.lanelets, at.s_m + m.speed_mps * join_s, joined);
+        const double s_m = walk_on(seq.lanelets, at.s_m + travelled_m(join_s), joined);
         settled_m = within_lane_m(settled_m, seq.lanelets[joined.lane], joined.segment, s_m);
       }
       candidates.push_back({std::move(seq.lanelets), at, settled_m, join_s, weight * seq.share});
@@ -188,6 +211,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   // A sequence that ends another (the agent matched a lanelet and its successor) is the same path.
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.weight > b.weight; });
   std::vector<Candidate> kept;
+  kept.reserve(std::min(candidates.size(), 2 * p_.max_modes));
   for (Candidate& c : candidates) {
     const auto same = std::find_if(kept.begin(), kept.end(), [&](const Candidate& k) {
       const auto& longer = k.lanelets.size() >= c.lanelets.size() ? k.lanelets : c.lanelets;
@@ -240,7 +264,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   // bounds, or no further out than the agent started (a lane change starts in the lanelet beside).
   const auto point_of = [&](const Candidate& c, const Lateral& lateral, std::size_t s, Cursor& cursor) {
     const double t = static_cast<double>(s + 1) * step_s;
-    const double s_m = walk_on(c.lanelets, c.at.s_m + m.speed_mps * t, cursor);
+    const double s_m = walk_on(c.lanelets, c.at.s_m + along_at_m[s], cursor);
     const std::size_t lanelet = c.lanelets[cursor.lane];
     const ArcPath& line = lanes_->centerlines[lanelet];
     // Clamped only where the lanelet is narrow enough for the offset to reach a bound.
@@ -269,6 +293,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     double weight;
   };
   std::vector<Weighed> weighed;
+  weighed.reserve(kept.size());
   const std::size_t middle_step = steps / 2, last_step = steps - 1;
   for (const Candidate& c : kept) {
     const Lateral lateral = lateral_of(c);
@@ -303,6 +328,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   weighed.erase(improbable, weighed.end());
 
   forecast::TrajectoryPrediction prediction;
+  prediction.modes.reserve(weighed.size());
   prediction.method = kMethod;
   for (const Weighed& w : weighed) {
     const Lateral lateral = lateral_of(*w.candidate);
@@ -321,8 +347,7 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     // Where the lane graph ends before the horizon (a map's exit), the path goes on straight.
     double lanes_m = -w.candidate->at.s_m;
     for (const std::size_t l : w.candidate->lanelets) lanes_m += lanes_->centerlines[l].length_m();
-    const std::size_t on_lanes =
-        std::min(steps, static_cast<std::size_t>(std::max(0.0, std::floor(lanes_m / std::max(m.speed_mps * step_s, 1e-9)))));
+    const auto on_lanes = static_cast<std::size_t>(std::upper_bound(along_at_m.begin(), along_at_m.end(), lanes_m) - along_at_m.begin());
     prediction.modes.push_back(
         {total > 0 ? w.weight / total : 1.0 / static_cast<double>(weighed.size()), std::move(mode), steps - on_lanes});
   }

@@ -1,8 +1,10 @@
 // Autoware's map-based prediction, as built by RoadCast: each agent's paths follow the lanes of the
 // map.
 //
-// 1. Motion: velocity and heading from the last velocity_steps of the track; below
-//    min_moving_speed_mps the agent stays where it stands (one mode).
+// 1. Motion: velocity and heading from the last velocity_steps of the track; the acceleration
+//    along the heading from a least-squares parabola through the last acceleration_steps + 1
+//    positions, shrunk by its uncertainty against a prior of acceleration_sigma_mps2, at most
+//    max_acceleration_mps2; below min_moving_speed_mps the agent stays where it stands (one mode).
 // 2. Current lanelets: the road lanelets within search_radius_m whose direction at the agent is
 //    within max_heading_difference_rad of its heading, and that it has not passed; each with the
 //    likelihood exp(-(d / lateral_sigma_m)^2 / 2 - (heading difference / heading_sigma_rad)^2 / 2),
@@ -13,7 +15,8 @@
 //    right neighbour where the bound between may be crossed (lane change).
 // 4. Manoeuvre: the lateral speed off the current lanelet's centerline says a lane change is under
 //    way when it would reach that side's bound within lane_change_detection_s.
-// 5. Each path's mode: constant speed along it, the lateral offset brought onto its centerline by a
+// 5. Each path's mode: along it, the acceleration kept for acceleration_s and then the speed
+//    reached (never backwards), the lateral offset brought onto its centerline by a
 //    quintic (lanes/lateral_quintic.h) within lane_follow_join_s (lane follow) or lane_change_s (in
 //    a lanelet wider than a lane, 2 x lane_half_width_m, onto the agent's own offset kept
 //    lane_half_width_m inside its bounds);
@@ -58,6 +61,10 @@ struct MapBasedParameters {
   double lane_half_width_m = 1.75;
   double bound_margin_m = 0.5;
   double min_mode_probability = 0.001;
+  int acceleration_steps = 5;
+  double acceleration_s = 2.0;
+  double max_acceleration_mps2 = 3.0;
+  double acceleration_sigma_mps2 = 0.5;
   double sigma0_m = 0.3;
   double sigma_growth_mps = 0.5;
 };

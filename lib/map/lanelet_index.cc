@@ -41,11 +41,10 @@ LaneletIndex::~LaneletIndex() = default;
 LaneletIndex::LaneletIndex(LaneletIndex&&) noexcept = default;
 LaneletIndex& LaneletIndex::operator=(LaneletIndex&&) noexcept = default;
 
-std::vector<std::size_t> LaneletIndex::boxes_near(const Point2& p, double radius_m) const {
+void LaneletIndex::boxes_near(const Point2& p, double radius_m, std::vector<std::size_t>& out) const {
   const Tree::Box around(Tree::Point(p[0] - radius_m, p[1] - radius_m), Tree::Point(p[0] + radius_m, p[1] + radius_m));
-  std::vector<std::size_t> out;
+  out.clear();
   for (auto it = tree_->boxes.qbegin(bgi::intersects(around)); it != tree_->boxes.qend(); ++it) out.push_back(it->second);
-  return out;
 }
 
 double LaneletIndex::distance_m(std::size_t lanelet, const Point2& p) const {
@@ -54,7 +53,9 @@ double LaneletIndex::distance_m(std::size_t lanelet, const Point2& p) const {
 
 std::vector<NearLanelet> LaneletIndex::near(const Point2& p, double radius_m) const {
   std::vector<NearLanelet> out;
-  for (const std::size_t i : boxes_near(p, radius_m)) {
+  std::vector<std::size_t> boxes;
+  boxes_near(p, radius_m, boxes);
+  for (const std::size_t i : boxes) {
     const double d = distance_m(i, p);
     if (d <= radius_m) out.push_back({i, d});
   }

@@ -27,8 +27,9 @@ class LaneletIndex {
   // The lanelets within radius_m of p, nearest first.
   std::vector<NearLanelet> near(const Point2& p, double radius_m) const;
   // The parts of near(), for a caller that filters before it measures: the lanelets whose bounding
-  // box comes within radius_m of p (in the tree's order), and a lanelet's distance to p.
-  std::vector<std::size_t> boxes_near(const Point2& p, double radius_m) const;
+  // box comes within radius_m of p (in the tree's order; into `out`, whose storage it reuses),
+  // and a lanelet's distance to p.
+  void boxes_near(const Point2& p, double radius_m, std::vector<std::size_t>& out) const;
   double distance_m(std::size_t lanelet, const Point2& p) const;
 
  private:

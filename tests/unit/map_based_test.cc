@@ -9,10 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "inference/trajectory_predictor_factory.h"
+#include "lanes/acceleration_fit.h"
 #include "lanes/arc_path.h"
 #include "lanes/fine_centerline.h"
 #include "lanes/lane_sequences.h"
@@ -88,6 +90,31 @@ OsmText road_with_fork_text() {
   t.lanelet(200, 101, 102).lanelet(201, 103, 104).lanelet(202, 100, 101).lanelet(203, 102, 105);
   t.lanelet(204, 106, 107).lanelet(205, 108, 109);
   return t;
+}
+
+// A parabola through the track is its acceleration exactly, along the heading given; too few
+// steps give none; on noise alone the estimate shrinks with a tighter prior.
+TEST(AccelerationFit, AParabolaIsFittedExactlyAndNoiseIsShrunk) {
+  forecast::Track t;
+  for (int i = 0; i < 6; ++i) {
+    const double s = 0.1 * (i - 5);
+    t.push_back({i * 100'000'000LL, 3.0 + 0.6 * (8.0 * s + 0.75 * s * s), -1.0 + 0.8 * (8.0 * s + 0.75 * s * s)});
+  }
+  EXPECT_NEAR(fitted_acceleration_mps2(t, 5, {4.8, 6.4}, 0.5), 1.5, 1e-9) << "along (0.6, 0.8), 1.5 m/s^2";
+  EXPECT_NEAR(fitted_acceleration_mps2(t, 5, {-4.8, -6.4}, 0.5), -1.5, 1e-9) << "against the heading";
+  EXPECT_EQ(fitted_acceleration_mps2(t, 2, {4.8, 6.4}, 0.5), 0.0);
+  EXPECT_EQ(fitted_acceleration_mps2(t, 6, {4.8, 6.4}, 0.5), 0.0) << "a track one sample short";
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  double wide = 0, tight = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    forecast::Track noisy;
+    for (int i = 0; i < 6; ++i) noisy.push_back({i * 100'000'000LL, 10.0 * 0.1 * i + noise(rng), noise(rng)});
+    wide += std::abs(fitted_acceleration_mps2(noisy, 5, {10, 0}, 1e6));
+    tight += std::abs(fitted_acceleration_mps2(noisy, 5, {10, 0}, 0.5));
+  }
+  EXPECT_GT(wide / 200, 2.0) << "10 cm of noise over 0.5 s: its parabola's acceleration is metres a second squared";
+  EXPECT_LT(tight, 0.2 * wide);
 }
 
 config::MapProjector local_projector() {
@@ -188,13 +215,13 @@ TEST_F(MapBased, AForkSplitsTheModesAndEachFollowsItsBranch) {
 // C ends at x 50 with no successor: a path along it says which steps go on past the lane graph's
 // end, and one that changes into A, which goes on, has none.
 TEST_F(MapBased, APathSaysWhereTheLanesEnd) {
-  const auto p = predictor.predict_one(track_of(20, 5.25, 10, 0), request);  // at x 30 on C, 10 m/s: 20 m of lane ahead
+  const auto p = predictor.predict_one(track_of(19.95, 5.25, 10, 0), request);  // at x 29.95 on C, 10 m/s: 20.05 m of lane ahead
   ASSERT_TRUE(p);
   ASSERT_EQ(p->modes.size(), 2u) << "along C, and a change into A";
   const forecast::TrajectoryMode& along_c = p->modes[0];
   EXPECT_NEAR(along_c.steps.back().mean_y_m, 5.25, 1e-9);
   EXPECT_EQ(along_c.steps_past_lanes, 10u);
-  EXPECT_NEAR(along_c.steps[19].mean_x_m, 50.0, 1e-9) << "the last step on the lanes is at C's end";
+  EXPECT_NEAR(along_c.steps[19].mean_x_m, 49.95, 1e-6) << "the last step on the lanes, 5 cm before C's end";
   EXPECT_EQ(p->modes[1].steps_past_lanes, 0u);
   EXPECT_EQ(predictor.predict_one(track_of(0, 1.75, 10, 0), request)->modes[0].steps_past_lanes, 0u);
 }
@@ -213,6 +240,40 @@ TEST_F(MapBased, APathNearABoundGoesNoNearerToIt) {
     along_c = along_c || mode.steps.back().mean_y_m > 4.0;
   }
   EXPECT_TRUE(along_c) << "a mode follows C";
+}
+
+// An agent speeding up at 1 m/s^2 keeps its acceleration along the lane for acceleration_s (2 s),
+// then the speed it reached; one slowing down stops and stays stopped; a track's noise is not
+// taken for acceleration.
+TEST_F(MapBased, AlongItsLaneAnAgentKeepsItsAccelerationForAWhile) {
+  const auto track_of_speed = [](double speed_mps, double a_mps2, double noise_m = 0.0) {
+    forecast::Track t;  // at its last sample at x 10 and speed_mps
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (int i = 0; i < 11; ++i) {
+      const double s = 0.1 * (i - 10);
+      t.push_back({i * 100'000'000LL, 10.0 + speed_mps * s + 0.5 * a_mps2 * s * s + noise_m * noise(rng), 1.75});
+    }
+    return t;
+  };
+  const auto faster = predictor.predict_one(track_of_speed(10.0, 1.0), request);
+  ASSERT_TRUE(faster);
+  // 9.9 m/s over the last two steps; 1 m/s^2 for 2 s, then 11.9 m/s.
+  EXPECT_NEAR(faster->modes[0].steps.back().mean_x_m - 10.0, 9.9 * 2 + 0.5 * 1.0 * 4 + 11.9 * 1, 1e-6);
+  const auto slower = predictor.predict_one(track_of_speed(5.0, -3.0), request);
+  ASSERT_TRUE(slower);
+  const double speed = 5.0 + 3.0 * 0.1;  // 5.3 m/s over the last two steps: stopped after 1.77 s
+  EXPECT_NEAR(slower->modes[0].steps.back().mean_x_m - 10.0, speed * speed / (2 * 3.0), 1e-6) << "stopped, not backwards";
+  // 10 cm of noise on a track at constant speed: taken as it is, the parabola's acceleration.
+  MapBasedParameters trusting;
+  trusting.acceleration_sigma_mps2 = 1e6;
+  const MapBasedPredictor believes_it(std::make_shared<const MapLanes>(road_with_fork()), trusting);
+  const forecast::Track noisy = track_of_speed(10.0, 0.0, 0.1);
+  const double chord_mps = (noisy.back().x_m - noisy[8].x_m) / 0.2, constant_m = noisy.back().x_m + chord_mps * 3.0;
+  const double shrunk_m = predictor.predict_one(noisy, request)->modes[0].steps.back().mean_x_m;
+  const double believed_m = believes_it.predict_one(noisy, request)->modes[0].steps.back().mean_x_m;
+  EXPECT_GT(std::abs(believed_m - constant_m), 1.0);
+  EXPECT_LT(std::abs(shrunk_m - constant_m), 0.5 * std::abs(believed_m - constant_m));
 }
 
 // At the fork an agent already turning up takes the branch that turns up: its own motion weighs
@@ -301,10 +362,14 @@ TEST(TrajectoryPredictorFactory, MapBasedConfigDefaultsAreTheMethodsParameterByP
                                                         {got.lane_half_width_m, want.lane_half_width_m},
                                                         {got.bound_margin_m, want.bound_margin_m},
                                                         {got.min_mode_probability, want.min_mode_probability},
+                                                        {got.acceleration_s, want.acceleration_s},
+                                                        {got.max_acceleration_mps2, want.max_acceleration_mps2},
+                                                        {got.acceleration_sigma_mps2, want.acceleration_sigma_mps2},
                                                         {got.sigma0_m, want.sigma0_m},
                                                         {got.sigma_growth_mps, want.sigma_growth_mps}};
   for (std::size_t i = 0; i < pairs.size(); ++i) EXPECT_EQ(pairs[i].first, pairs[i].second) << "parameter " << i;
   EXPECT_EQ(got.max_modes, want.max_modes);
+  EXPECT_EQ(got.acceleration_steps, want.acceleration_steps);
 }
 
 // The trajectory service's config: MAP_BASED loads its map, relative to the config's folder; a map
