@@ -7,10 +7,12 @@
 // [--benchmark_filter=...]
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include <benchmark/benchmark.h>
 
+#include "data/synthetic_road_map.h"
 #include "data/synthetic_scene.h"
 #include "forecast/constant_velocity_predictor.h"
 #include "forecast/spectrum_predictor.h"
@@ -168,13 +170,24 @@ BENCHMARK(Stream2PerFrame)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicros
 // apart). Frames that fast leave tracks the model has never seen, and before subnormal floats
 // were flushed (nn/flush_subnormals.h) its saturated gates made the frames after them cost 1.45
 // times an ordinary one here (7.2 against 4.95 ms), and up to 2.6 times after faults_test's 5 s.
-void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, bool after_overload) {
+// On its map: the same stage with MAP_BASED on the synthetic road's lanelet2 map
+// (data/synthetic_road_map.h), against the ordinary stage without a map.
+enum class StageRun { kOrdinary, kAfterOverload, kOnItsMap };
+void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, StageRun run) {
+  const bool after_overload = run == StageRun::kAfterOverload;
   config::SyntheticConfig synthetic;
   synthetic.set_agents(270);
   synthetic.set_duration_s(20);
   synthetic.set_warmup_s(5);
   const core::Scene scene = data::generate_synthetic_scene(synthetic).scene;
-  const config::TrajectoryServiceConfig c;
+  config::TrajectoryServiceConfig c;
+  const std::filesystem::path map_file = std::filesystem::temp_directory_path() / "roadcast-bench-synthetic-road.osm";
+  if (run == StageRun::kOnItsMap) {
+    std::ofstream(map_file) << data::synthetic_road_map_osm(synthetic);
+    c.set_predictor(config::TrajectoryServiceConfig::MAP_BASED);
+    c.mutable_map()->set_path(map_file.string());
+    c.mutable_map()->mutable_projector()->set_type(config::MapProjector::LOCAL);
+  }
   for (auto _ : state) {
     state.PauseTiming();
     std::int64_t now_ns = 0;
@@ -195,8 +208,11 @@ void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, bool after_overl
   }
   state.counters["s_per_frame"] = benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, ordinary, false)->Iterations(5)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, after_overload, true)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, ordinary, StageRun::kOrdinary)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, after_overload, StageRun::kAfterOverload)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, on_its_map, StageRun::kOnItsMap)->Iterations(5)->Unit(benchmark::kMillisecond);
 
 // The learned behavior stage (tracks, features of every agent against the others, the classifier)
 // per frame of n synthetic agents at 10 Hz, after 3 s of frames have filled the tracks.
