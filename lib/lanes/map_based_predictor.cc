@@ -71,19 +71,6 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   Motion m{last.x_m, last.y_m, (last.x_m - first.x_m) / dt_s, (last.y_m - first.y_m) / dt_s, 0.0, 0.0};
   m.speed_mps = std::hypot(m.vx_mps, m.vy_mps);
   m.heading_rad = std::atan2(m.vy_mps, m.vx_mps);
-  // Its acceleration along its heading (lanes/acceleration_fit.h), at most max_acceleration_mps2.
-  const double accel_mps2 = p_.acceleration_s > 0
-                                ? std::clamp(fitted_acceleration_mps2(track, static_cast<std::size_t>(std::max(p_.acceleration_steps, 0)),
-                                                                      {m.vx_mps, m.vy_mps}, p_.acceleration_sigma_mps2),
-                                             -p_.max_acceleration_mps2, p_.max_acceleration_mps2)
-                                : 0.0;
-  // How far along its paths the agent is at t: that acceleration for acceleration_s (never
-  // backwards), then the speed it reached.
-  const auto travelled_m = [&](double t_s) {
-    const double ta = std::min(t_s, p_.acceleration_s), reached = m.speed_mps + accel_mps2 * ta;
-    if (reached < 0) return m.speed_mps * m.speed_mps / (-2.0 * accel_mps2);
-    return m.speed_mps * ta + 0.5 * accel_mps2 * ta * ta + reached * (t_s - ta);
-  };
   const double step_s = static_cast<double>(request.step_ns) * 1e-9;
   const auto steps = static_cast<std::size_t>(std::max(request.steps, 0));
   const auto sigma_at = [&](std::size_t s) { return p_.sigma0_m + p_.sigma_growth_mps * static_cast<double>(s + 1) * step_s; };
@@ -126,6 +113,20 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
     return forecast::TrajectoryPrediction{{forecast::TrajectoryMode{1.0, std::move(*cv)}}, off_map_.method()};
   };
   if (matches.empty()) return off_map();
+
+  // Its acceleration along its heading, fitted only for an agent on the lanes (lanes/acceleration_fit.h), at most max_acceleration_mps2.
+  const double accel_mps2 = p_.acceleration_s > 0
+                                ? std::clamp(fitted_acceleration_mps2(track, static_cast<std::size_t>(std::max(p_.acceleration_steps, 0)),
+                                                                      {m.vx_mps, m.vy_mps}, p_.acceleration_sigma_mps2),
+                                             -p_.max_acceleration_mps2, p_.max_acceleration_mps2)
+                                : 0.0;
+  // How far along its paths the agent is at t: that acceleration for acceleration_s (never
+  // backwards), then the speed it reached.
+  const auto travelled_m = [&](double t_s) {
+    const double ta = std::min(t_s, p_.acceleration_s), reached = m.speed_mps + accel_mps2 * ta;
+    if (reached < 0) return m.speed_mps * m.speed_mps / (-2.0 * accel_mps2);
+    return m.speed_mps * ta + 0.5 * accel_mps2 * ta * ta + reached * (t_s - ta);
+  };
 
   // Where it is along every path at each step: the same for all of them.
   thread_local std::vector<double> along_at_m;
