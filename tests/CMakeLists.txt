@@ -60,6 +60,12 @@ roadcast_test(dds_conversion_test roadcast_steps_spectral roadcast_steps_traject
 roadcast_test(view_step_test roadcast_steps_view)
 roadcast_test(ros2_messages_test)
 
+# PyTorch's stream 1 (tools/train/stream1_yardstick.py) against RoadCast's: no DDS, one Python child.
+add_executable(yardstick_test integration/yardstick_test.cc)
+target_link_libraries(yardstick_test PRIVATE roadcast_train roadcast_util GTest::gtest_main)
+target_compile_definitions(yardstick_test PRIVATE ROADCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(yardstick_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 180)
+
 # Multi-process tests: the built services and tools driven over DDS on loopback. Each gets the
 # profiles' paths and every program's (ROADCAST_SERVICE_DIR for the four services), links the
 # transport, the agent frames' conversion, the data module and ARGN, and is discovered with the test properties given after it.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs RoadCast's build and test dependencies from Debian's packages, if any is missing, and
-# the Debian packages named as arguments (the load test's PyTorch yardstick, say); then the npm
+# the Debian packages named as arguments (the load test's OpenBLAS for PyTorch, say); then the npm
 # packages the tests check RoadCast's outputs with (tests/node/package-lock.json) into
 # tests/node/node_modules. Idempotent and non-interactive; needs root (or sudo) only when
 # something must be installed. ROADCAST_NO_SETUP=1 installs nothing: what is missing is named and
@@ -29,7 +29,7 @@ packages=(
   libpugixml-dev libgeographiclib-dev libboost-dev libyaml-cpp-dev
   libwebsocketpp-dev libasio-dev chromium fonts-liberation
   clang-14 libclang-rt-14-dev clang-format-14
-  tcpdump iproute2 procps python3 python3-pyproj
+  tcpdump iproute2 procps python3 python3-pyproj python3-torch python3-protobuf
   openssl libxml2-utils
   lintian debootstrap systemd-container help2man
   "$@"

@@ -51,6 +51,9 @@ class Stream1Task : public TrainingTask {
   // The loss of a batch, with the regularizer when enabled (what training minimises after the warm-up).
   double loss(const std::vector<const Stream1Sample*>& batch, bool warm_up, bool regularize, bool backward);
   inference::Stream1Model& model() { return model_; }
+  const inference::Stream1Model& model() const { return model_; }
+  const std::vector<Stream1Sample>& train_samples() const { return train_; }
+  const std::vector<Stream1Sample>& validation_samples() const { return validation_; }
 
  private:
   std::vector<Eigen::MatrixXd> forward(const std::vector<const Stream1Sample*>& batch);

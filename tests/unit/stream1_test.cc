@@ -20,6 +20,7 @@
 #include "nn/softmax.h"
 #include "train/cluster_targets.h"
 #include "train/sigma_calibration.h"
+#include "train/stream1_sample_export.h"
 #include "train/stream1_task.h"
 #include "train/trainer.h"
 
@@ -310,6 +311,31 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
 // Served with the tracks of the agents around each (as the stage and the evaluation give them), a
 // model with graph context forecasts what it gives on the training samples of the same windows;
 // the context changes the forecasts, and none given reads as empty slots.
+TEST(Stream1SampleExport, WritesEverySamplesInputsVelocityAndTargetsAndTheUntrainedModel) {
+  const Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  const auto samples = train::make_stream1_samples(synthetic_windows(1, 6, 4), g);
+  ASSERT_GE(samples.size(), 3u);
+  const std::vector<train::Stream1Sample> train(samples.begin(), samples.end() - 1), validation(samples.end() - 1, samples.end());
+  Stream1Model model(g, net(5), 2);
+  model.set_normalization(train::fit_normalization(train, model.geometry()));
+  const std::string folder = ::testing::TempDir() + "/stream1_export";
+  std::filesystem::remove_all(folder);
+  const auto n = train::export_stream1_samples(train, validation, g, model.to_file(), folder);
+  EXPECT_EQ(n.train, train.size());
+  EXPECT_EQ(n.validation, 1u);
+  // The arrays' sizes: numpy's header (128 bytes for these shapes) and float32 values.
+  const auto values = [&](const std::string& name) { return (std::filesystem::file_size(folder + "/" + name) - 128) / sizeof(float); };
+  const auto width = static_cast<std::size_t>(stream1_input_size(g)), steps_in = static_cast<std::size_t>(encoder_steps(g));
+  EXPECT_EQ(values("train_inputs.npy"), train.size() * steps_in * width);
+  EXPECT_EQ(values("train_velocity.npy"), train.size() * 2);
+  EXPECT_EQ(values("train_targets.npy"), train.size() * 4 * 2);
+  EXPECT_EQ(values("validation_targets.npy"), 4u * 2);
+  // The model is the one given, normalization and all: it forecasts as that one does.
+  Stream1Model written = Stream1Model::from_file(nn::read_model_file(folder + "/model.rcmodel"));
+  const std::vector<const Stream1Observation*> batch = {&validation[0].observation};
+  EXPECT_EQ(written.forward(batch), model.forward(batch));
+}
+
 TEST(Stream1Predictor, ServesGraphContextAsTrainedOnIt) {
   config::SyntheticConfig c;
   c.set_agents(30);

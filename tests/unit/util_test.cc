@@ -1,15 +1,43 @@
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "util/npy_file.h"
 #include "util/printable.h"
 #include "util/progress_bar.h"
 #include "util/utf8.h"
 
 namespace roadcast::util {
 namespace {
+
+TEST(NpyFile, WritesNumpysFormatWithItsPaddedHeaderAndRefusesAShortArray) {
+  // numpy.lib.format: the preamble and the header a multiple of 64 bytes, the header's last byte a newline.
+  for (const std::vector<std::size_t>& shape : {std::vector<std::size_t>{3}, {2, 3}, {4, 1, 2}}) {
+    const std::string header = npy_header(shape);
+    EXPECT_EQ((10 + header.size()) % 64, 0u);
+    EXPECT_EQ(header.back(), '\n');
+  }
+  EXPECT_EQ(npy_header({3}).substr(0, 61), "{'descr': '<f4', 'fortran_order': False, 'shape': (3,), }    ");
+  EXPECT_NE(npy_header({2, 3}).find("'shape': (2, 3), }"), std::string::npos);
+
+  const std::string path = ::testing::TempDir() + "/npy_file_test.npy";
+  write_npy_f32(path, {2, 2}, {1.0f, 2.0f, 3.0f, -0.5f});
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 128u + 4 * sizeof(float));
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+  EXPECT_EQ(static_cast<unsigned char>(bytes[8]) + 256 * static_cast<unsigned char>(bytes[9]), 118);
+  float last = 0;
+  std::memcpy(&last, bytes.data() + 128 + 3 * sizeof(float), sizeof(float));
+  EXPECT_EQ(last, -0.5f);
+  EXPECT_THROW(write_npy_f32(path, {2, 3}, {1.0f}), std::invalid_argument);
+  EXPECT_THROW(write_npy_f32(::testing::TempDir() + "/no/such/folder/a.npy", {1}, {1.0f}), std::runtime_error);
+}
 
 TEST(Utf8, TellsWellFormedSequencesFromStrayBytes) {
   EXPECT_EQ(utf8_sequence_length("\xc3\xa9", 0), 2u);          // é

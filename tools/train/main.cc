@@ -20,6 +20,8 @@
 #include "runtime/resident_heap.h"
 #include "runtime/text_proto.h"
 #include "train/out_of_fold_calibration.h"
+#include "train/stream1_sample_export.h"
+#include "train/stream1_task.h"
 #include "train/trainer.h"
 #include "train/training_curves.h"
 #include "train/training_setup.h"
@@ -47,7 +49,7 @@ int run(int argc, char** argv) {
       "free flow and dense. Writes the model of the lowest validation score (stream1.select_best_by: the NLL or an error "
       "in metres; stream 2: its MSE; behavior: 1 - weighted accuracy); checkpoints "
       "periodically; --resume continues from the checkpoint."};
-  std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, curves_dir, log_level = "info";
+  std::string config_path, out_path = "stream1.rcmodel", checkpoint_path, model_id, curves_dir, export_folder, log_level = "info";
   tools::DatasetOptions dataset_options;
   std::optional<int> steps, stream;
   std::optional<double> time_budget_s;
@@ -65,6 +67,10 @@ int run(int argc, char** argv) {
   app.add_option("--curves", curves_dir,
                  "Write SVG curves into this folder: loss.svg (training and validation loss against the step) and, for "
                  "stream 1, errors.svg (validation ADE, FDE and minFDE in metres); the kept model's step marked");
+  app.add_option("--export-samples", export_folder,
+                 "Stream 1 only: write the training and validation samples as .npy arrays and the untrained model (its "
+                 "normalization fitted) into this folder, and train nothing; for another trainer of the same network "
+                 "(tools/train/stream1_yardstick.py)");
   app.add_option("--model-id", model_id, "Id stored in the model and named on every forecast (default: the file's stem)");
   runtime::add_log_level_option(app, log_level);
   CLI11_PARSE(app, argc, argv);
@@ -92,6 +98,19 @@ int run(int argc, char** argv) {
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
     train::PreparedTraining prepared = train::prepare_training(config, scenes);
     for (const std::string& note : prepared.notes) spdlog::info("{}", note);
+    if (!export_folder.empty()) {
+      const auto* task = dynamic_cast<const train::Stream1Task*>(prepared.task.get());
+      if (task == nullptr) throw std::runtime_error("--export-samples: stream 1 only");
+      model::ModelFile untrained = prepared.task->to_file();
+      untrained.set_model_id(model_id);
+      google::protobuf::TextFormat::PrintToString(config, untrained.mutable_training_config());
+      untrained.set_dataset(scenes.dataset);
+      untrained.set_split(scenes.split_rule);
+      const auto n = train::export_stream1_samples(task->train_samples(), task->validation_samples(), task->model().geometry(), untrained,
+                                                   export_folder);
+      spdlog::info("wrote {} training and {} validation samples and the untrained model into {}", n.train, n.validation, export_folder);
+      return 0;
+    }
     train::Trainer trainer(schedule, *prepared.task);
     if (resume) {
       if (!std::filesystem::exists(checkpoint_path)) throw std::runtime_error(checkpoint_path + ": no checkpoint to resume");
