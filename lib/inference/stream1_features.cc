@@ -19,7 +19,24 @@ const Stream1Geometry& checked_geometry(const Stream1Geometry& g) {
                                 std::to_string(g.neighbour_radius_m) + " m: wants 0 to " + std::to_string(kMaxStream1Neighbours) +
                                 " slots and a positive radius");
   }
+  if (g.lane_paths < 0 || g.lane_paths > kMaxStream1LanePaths ||
+      (g.lane_paths > 0 && (g.lane_points < 1 || g.lane_points > g.predicted_steps))) {
+    throw std::invalid_argument("stream 1: " + std::to_string(g.lane_paths) + " lane paths of " + std::to_string(g.lane_points) +
+                                " points: wants 0 to " + std::to_string(kMaxStream1LanePaths) + " paths of 1 to predicted_steps points");
+  }
   return g;
+}
+
+int lane_input_size(const Stream1Geometry& g) { return g.lane_paths * (kStream1LanePathHeader + 2 * g.lane_points); }
+
+bool lateral_lane_input(const Stream1Geometry& g, int row) {
+  const int within = row % (kStream1LanePathHeader + 2 * g.lane_points) - kStream1LanePathHeader;
+  return within >= 0 && within % 2 == 1;
+}
+
+int lane_point_step(const Stream1Geometry& g, int q) {
+  // Evenly over the horizon, the last point at its last step (30 steps, 10 points: 2, 5, ..., 29).
+  return ((q + 1) * g.predicted_steps + g.lane_points - 1) / g.lane_points - 1;
 }
 
 int encoder_steps(const Stream1Geometry& g) { return (g.observed_steps - 1) / std::max(g.steps_per_input, 1); }
@@ -101,6 +118,7 @@ Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geom
   }
   const Eigen::Index k = std::min<Eigen::Index>(std::max(g.velocity_steps, 1), n - 1);
   o.velocity_mps = (local.col(n - 1) - local.col(n - 1 - k)) / (static_cast<double>(k) * g.step_s);
+  o.lanes = Eigen::VectorXd::Zero(lane_input_size(g));  // stream1_lanes.h fills them from a map
   return o;
 }
 
@@ -108,6 +126,27 @@ double reference_time_s(const Stream1Geometry& g, int step) { return g.residual 
 
 Eigen::Vector2d reference_m(const Stream1Observation& o, const Stream1Geometry& g, int step) {
   return o.velocity_mps * reference_time_s(g, step);
+}
+
+bool lane_reference_m(const Stream1Observation& o, const Stream1Geometry& g, int mode, Eigen::Matrix2Xd& path_m) {
+  const Eigen::Index slot_rows = kStream1LanePathHeader + 2 * g.lane_points, first = mode * slot_rows;
+  if (!g.lane_modes || mode < 0 || mode >= g.lane_paths || o.lanes.size() < first + slot_rows || !(o.lanes(first) > 0.5)) return false;
+  path_m.resize(2, g.predicted_steps);
+  // From the agent (step -1, the origin) to each point in turn, linear in the steps between.
+  int from_step = -1, q = 0;
+  Eigen::Vector2d from_m = Eigen::Vector2d::Zero();
+  for (int s = 0; s < g.predicted_steps; ++s) {
+    while (lane_point_step(g, q) < s) {
+      from_step = lane_point_step(g, q);
+      from_m = o.lanes.segment<2>(first + kStream1LanePathHeader + 2 * q);
+      ++q;
+    }
+    const int to_step = lane_point_step(g, q);
+    const Eigen::Vector2d to_m = o.lanes.segment<2>(first + kStream1LanePathHeader + 2 * q);
+    const double f = static_cast<double>(s - from_step) / static_cast<double>(to_step - from_step);
+    path_m.col(s) = from_m + f * (to_m - from_m);
+  }
+  return true;
 }
 
 }  // namespace roadcast::inference

@@ -18,6 +18,9 @@
 // the slot is empty or the neighbour was not seen at that step and the one before. A neighbour
 // counts from the most recent of its sightings that run unbroken to the last step, as a live
 // track does.
+//
+// Lanes (with lane_paths > 0): what the map says of where the agent can go, outside the encoder's
+// sequence (inference/stream1_lanes.h makes them); without a map they are zeros.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,6 +42,11 @@ struct Stream1Geometry {
   int steps_per_input = 1;
   int neighbours = 0;  // context slots; 0: no graph context
   double neighbour_radius_m = 10.0;
+  int lane_paths = 0;    // the map's candidate paths read as lanes; 0: no lanes
+  int lane_points = 10;  // points of each path, spread over the horizon
+  // Modes 0 to lane_paths - 1 measured from the lanes' paths (lane_reference_m) rather than from
+  // the constant-velocity reference, where the slot holds a path: a mode per path, the rest free.
+  bool lane_modes = false;
 };
 
 // Returns geometry; throws std::invalid_argument unless it observes at least 2 steps, reads
@@ -51,11 +59,20 @@ int encoder_steps(const Stream1Geometry& geometry);
 int stream1_input_size(const Stream1Geometry& geometry);
 // Whether an input row is lateral (an agent-frame y), which mirroring across the heading negates.
 bool lateral_input(const Stream1Geometry& geometry, int row);
+// Lanes: per path slot, whether it holds a path (1 or 0), its probability, then x, y of each of
+// its lane_points points (agent frame, metres); lane_input_size rows in all, 0 without lanes.
+inline constexpr int kMaxStream1LanePaths = 16;
+inline constexpr int kStream1LanePathHeader = 2;  // present, probability
+int lane_input_size(const Stream1Geometry& geometry);
+bool lateral_lane_input(const Stream1Geometry& geometry, int row);
+// The future step (0-based) of a path's point q.
+int lane_point_step(const Stream1Geometry& geometry, int q);
 
 struct Stream1Observation {
   forecast::AgentFrameTransform frame;
   Eigen::MatrixXd inputs;        // stream1_input_size x encoder_steps, not normalized
   Eigen::Vector2d velocity_mps;  // agent frame, averaged over velocity_steps
+  Eigen::VectorXd lanes{};       // lane_input_size, not normalized; zeros without a map
 };
 
 // observed_m: 2 x observed_steps world positions, oldest first. neighbours_m: the candidate
@@ -69,5 +86,9 @@ Stream1Observation observe(const Eigen::Matrix2Xd& observed_m, const Stream1Geom
 // observation's velocity times reference_time_s.
 double reference_time_s(const Stream1Geometry& geometry, int step);
 Eigen::Vector2d reference_m(const Stream1Observation& observation, const Stream1Geometry& geometry, int step);
+// With lane_modes, where lane slot `mode` holds a path: that path at every future step (2 x
+// predicted_steps, agent frame), its points joined by straight lines from the agent's position,
+// into `path_m`, and true. False (path_m untouched) for any other mode, or an empty slot.
+bool lane_reference_m(const Stream1Observation& observation, const Stream1Geometry& geometry, int mode, Eigen::Matrix2Xd& path_m);
 
 }  // namespace roadcast::inference

@@ -50,6 +50,10 @@ void Stream1Inference::run(const std::vector<const Stream1Observation*>& batch) 
   for (Eigen::Index j = 0; j < b; ++j) {
     for (int t = 0; t < steps_in; ++t) model_.normalized_input(*batch[static_cast<std::size_t>(j)], t, x.col(t * b + j));
   }
+  if (model_.reads_lanes()) {
+    Eigen::Ref<Eigen::MatrixXf> lanes = network_.context();
+    for (Eigen::Index j = 0; j < b; ++j) model_.normalized_lanes(*batch[static_cast<std::size_t>(j)], lanes.col(j));
+  }
   network_.run();
   if (!order_.empty()) {
     // The recurrent decoder gives its outputs step by step: gathered into the same layout.
@@ -61,13 +65,21 @@ void Stream1Inference::run(const std::vector<const Stream1Observation*>& batch) 
   }
   const auto scale = static_cast<float>(model_.output_scale_m());
   const auto rho_limit = static_cast<float>(nn::kRhoLimit);
+  const auto log_sigma_limit = static_cast<float>(nn::kLogSigmaLimit);
   for (Eigen::Index j = 0; j < b; ++j) {
     Gaussians g = gaussians(j);
     const Eigen::Vector2f velocity = batch[static_cast<std::size_t>(j)]->velocity_mps.cast<float>();
     g.col(0) = g.col(0) * scale + velocity.x() * reference_time_s_;
     g.col(1) = g.col(1) * scale + velocity.y() * reference_time_s_;
-    g.col(2) = (g.col(2) + log_sigma_offset_).exp();
-    g.col(3) = (g.col(3) + log_sigma_offset_).exp();
+    // A mode on a lane's path is measured from the path instead.
+    for (int m = 0; m < model_.modes(); ++m) {
+      if (!lane_reference_m(*batch[static_cast<std::size_t>(j)], model_.geometry(), m, path_m_)) continue;
+      const Eigen::Index S = model_.geometry().predicted_steps;
+      g.col(0).segment(m * S, S) += path_m_.row(0).transpose().cast<float>().array() - velocity.x() * reference_time_s_.segment(m * S, S);
+      g.col(1).segment(m * S, S) += path_m_.row(1).transpose().cast<float>().array() - velocity.y() * reference_time_s_.segment(m * S, S);
+    }
+    g.col(2) = (g.col(2) + log_sigma_offset_).max(-log_sigma_limit).min(log_sigma_limit).exp();
+    g.col(3) = (g.col(3) + log_sigma_offset_).max(-log_sigma_limit).min(log_sigma_limit).exp();
     g.col(4) = g.col(4).tanh().max(-rho_limit).min(rho_limit);
   }
 }

@@ -26,7 +26,7 @@ class Stream1Inference {
   Stream1Inference& operator=(const Stream1Inference&) = delete;
   void run(const std::vector<const Stream1Observation*>& batch);
   // After run(): batch entry j's Gaussians, as forward() gives them through nn::gaussian_from_raw
-  // (sigma = exp of the log sigma, rho = tanh of the raw rho within nn::kRhoLimit), and the modes'
+  // (sigma = exp of the log sigma within nn::kLogSigmaLimit, rho = tanh of the raw rho within nn::kRhoLimit), and the modes'
   // logits (K x batch). Valid until the next call.
   Gaussians gaussians(Eigen::Index j);
   Block mode_logits() { return network_.summary(); }
@@ -46,6 +46,7 @@ class Stream1Inference {
   // Per row of Gaussians: the time of its step (for the constant-velocity reference; 0 without
   // the residual option) and what its log sigmas gain (Stream1Model::log_sigma_offset).
   Eigen::ArrayXf reference_time_s_, log_sigma_offset_;
+  Eigen::Matrix2Xd path_m_;  // a mode's lane path (lane_reference_m), kept from call to call
 };
 
 }  // namespace roadcast::inference

@@ -10,13 +10,16 @@
 #include "core/stamp.h"
 #include "forecast/agent_frame.h"
 #include "forecast/track_sampling.h"
+#include "inference/trajectory_predictor_factory.h"
 #include "nn/gaussian_head.h"
 #include "nn/softmax.h"
 
 namespace roadcast::inference {
 
-Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id)
-    : model_(std::move(model)), model_id_(std::move(model_id)), inference_(model_) {}
+Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id, std::shared_ptr<const lanes::MapLanes> map)
+    : model_(std::move(model)), model_id_(std::move(model_id)), inference_(model_) {
+  if (map && model_.reads_lanes()) lanes_.emplace(std::move(map), map_based_parameters(model_.lane_map_based()));
+}
 
 forecast::NeighbourReach Stream1Predictor::neighbour_reach() const {
   const Stream1Geometry& g = model_.geometry();
@@ -66,6 +69,10 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> Stream1Predictor::pre
     if (auto positions = forecast::positions_on_step(*tracks[k], g.observed_steps, step_ns)) {
       observations.push_back(observe(
           *positions, g, context ? neighbour_positions(*tracks[k], neighbours[k], g.observed_steps, step_ns, sampled) : Eigen::MatrixXd()));
+      if (lanes_) {
+        const bool vehicle = request.classes.empty() || lanes::MapBasedPredictor::follows_lanes(request.classes[k]);
+        lanes_->add_to(observations.back(), *positions, g, vehicle);
+      }
       rows.push_back(k);
     }
   }

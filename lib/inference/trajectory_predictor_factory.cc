@@ -61,13 +61,26 @@ std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const c
     return std::make_unique<lanes::MapBasedPredictor>(load_map_lanes(config.map(), config_dir), map_based_parameters(config.map_based()));
   }
 
-  const std::string path = resolve_model_path(config.model_path(), default_stream1_model_path(), config_dir);
+  const bool with_map = !config.map().path().empty();
+  const bool lanes_model = with_map && !config.lanes_model_path().empty();
+  const std::string path = lanes_model ? resolve_model_path(config.lanes_model_path(), "", config_dir)
+                                       : resolve_model_path(config.model_path(), default_stream1_model_path(), config_dir);
   const model::ModelFile file = nn::read_model_file(path);
   Stream1Model model = Stream1Model::from_file(file);
+  if (lanes_model && !model.reads_lanes()) {
+    throw runtime::ConfigError("lanes_model_path: " + path + " (" + file.model_id() + ") reads no lanes: give it as model_path");
+  }
+  if (model.reads_lanes() && !with_map) {
+    throw runtime::ConfigError("model_path: " + path + " (" + file.model_id() +
+                               ") reads lanes and the config has no map.path: give a map, or a map-free model_path");
+  }
   const Stream1Geometry& g = model.geometry();
   check_model_fits(path + " (" + file.model_id() + ")", {g.step_s, g.predicted_steps, g.observed_steps},
                    {config.step_s(), config.horizon_steps(), config.history_s(), "history_s"});
-  auto stream1 = std::make_unique<Stream1Predictor>(std::move(model), file.model_id());
+  // A model that reads lanes reads them from the service's map; without one, it sees none.
+  std::shared_ptr<const lanes::MapLanes> map;
+  if (model.reads_lanes() && !config.map().path().empty()) map = load_map_lanes(config.map(), config_dir);
+  auto stream1 = std::make_unique<Stream1Predictor>(std::move(model), file.model_id(), std::move(map));
   if (!config.short_track_fallback()) return stream1;
   return std::make_unique<FallbackPredictor>(std::move(stream1), std::move(baseline));
 }

@@ -53,6 +53,9 @@ EncoderDecoderInference<Scalar>::EncoderDecoderInference(const LstmEncoderDecode
       decoder_(network.decoder() ? stacked_layer(*network.decoder()).template cast<Scalar>() : Matrix()),
       head_(stacked_head_in_order(network, direct_output_order).template cast<Scalar>()),
       summary_head_(network.summary_head() ? stacked_head(*network.summary_head()).template cast<Scalar>() : Matrix()),
+      context_a_(network.context_encoder() ? network.context_encoder()->a().template cast<Scalar>() : Matrix()),
+      context_b_(network.context_encoder() ? network.context_encoder()->b().col(0).template cast<Scalar>()
+                                           : Eigen::Matrix<Scalar, Eigen::Dynamic, 1>()),
       reordered_(!direct_output_order.empty()) {}
 
 template <typename Scalar>
@@ -68,6 +71,14 @@ Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInfer
   batch_ = batch;
   reserve(x_, input_size(), observed_steps * batch);
   return x_.leftCols(observed_steps * batch);
+}
+
+template <typename Scalar>
+Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInference<Scalar>::context() {
+  if (shape_.context_size < 1) throw std::logic_error("EncoderDecoderInference: the network reads no context");
+  if (batch_ < 1) throw std::logic_error("EncoderDecoderInference: context() before inputs()");
+  reserve(head_operand_, 1 + hidden_ + shape_.context_hidden_size + shape_.context_size, batch_);
+  return head_operand_.bottomRows(shape_.context_size).leftCols(batch_);
 }
 
 template <typename Scalar>
@@ -103,7 +114,19 @@ void EncoderDecoderInference<Scalar>::run() {
     encoder_stacked_.topRows(I).leftCols(B) = x_.middleCols(t * B, B);
     step(encoder_, encoder_stacked_, B);
   }
-  const auto one_and_h = encoder_stacked_.bottomRows(H + 1).leftCols(B);
+  // What the heads read: [1; h], or with a context [1; h; relu(C x + c); x].
+  const bool with_context = shape_.context_size > 0;
+  if (with_context) {
+    if (head_operand_.cols() < B) throw std::logic_error("EncoderDecoderInference: run() without its context");
+    const Eigen::Index E = shape_.context_hidden_size;
+    head_operand_.row(0).head(B).setOnes();
+    head_operand_.middleRows(1, H).leftCols(B) = encoder_stacked_.bottomRows(H).leftCols(B);
+    head_operand_.middleRows(1 + H, E).leftCols(B).noalias() = context_a_ * head_operand_.bottomRows(shape_.context_size).leftCols(B);
+    head_operand_.middleRows(1 + H, E).leftCols(B) =
+        (head_operand_.middleRows(1 + H, E).leftCols(B).colwise() + context_b_).cwiseMax(Scalar(0));
+  }
+  using Operand = Eigen::Ref<const Matrix, 0, Eigen::OuterStride<>>;
+  const Operand one_and_h = with_context ? Operand(head_operand_.leftCols(B)) : Operand(encoder_stacked_.bottomRows(H + 1).leftCols(B));
 
   if (shape_.summary_size > 0) {
     reserve(summary_, shape_.summary_size, B);

@@ -40,7 +40,10 @@ class EncoderDecoderInference {
   // The caller writes the observed inputs here, step-major: column t * batch + j is step t of
   // sequence j (input_size x observed_steps * batch). Valid until the next call.
   Eigen::Ref<Matrix> inputs(int observed_steps, Eigen::Index batch);
-  // Runs the network on what inputs() holds.
+  // With a context (LstmEncoderDecoder's): the caller writes each sequence's context here,
+  // column j for sequence j (context_size x batch), after inputs() and before run().
+  Eigen::Ref<Matrix> context();
+  // Runs the network on what inputs() (and context()) hold.
   void run();
   // After run(): future step s's outputs (output_size x batch, column j is sequence j) and the
   // summary head's (summary_size x batch); the caller may change them in place. Valid until the
@@ -59,13 +62,16 @@ class EncoderDecoderInference {
 
   EncoderDecoderShape shape_;
   int input_size_, hidden_;
-  // [W b U] of the encoder and the recurrent decoder; [b A] of the heads.
-  Matrix encoder_, decoder_, head_, summary_head_;
+  // [W b U] of the encoder and the recurrent decoder; [b A] of the heads; the context's ReLU
+  // layer's A and b.
+  Matrix encoder_, decoder_, head_, summary_head_, context_a_;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> context_b_;
   bool reordered_;
   // Work buffers, kept at the largest size seen: the inputs; the encoder's [x_t; 1; h]; the
   // decoder's [h_encoder; 1; h] and its states [1; h] of every step; gates, cell, new state,
   // outputs.
-  Matrix x_, encoder_stacked_, decoder_stacked_, decoded_, z_, c_, h_, out_, summary_;
+  // With a context, the heads' operand [1; h; relu(C x + c); x], the context x written by the caller.
+  Matrix x_, encoder_stacked_, decoder_stacked_, decoded_, z_, c_, h_, out_, summary_, head_operand_;
   int observed_steps_ = 0;
   Eigen::Index batch_ = 0;
 };

@@ -11,7 +11,8 @@ constexpr double kLog2Pi = 1.8378770664093453;
 }  // namespace
 
 Gaussian2 gaussian_from_raw(const Eigen::Ref<const Eigen::VectorXd>& raw) {
-  return {raw[0], raw[1], std::exp(raw[2]), std::exp(raw[3]), std::clamp(std::tanh(raw[4]), -kRhoLimit, kRhoLimit)};
+  return {raw[0], raw[1], std::exp(std::clamp(raw[2], -kLogSigmaLimit, kLogSigmaLimit)),
+          std::exp(std::clamp(raw[3], -kLogSigmaLimit, kLogSigmaLimit)), std::clamp(std::tanh(raw[4]), -kRhoLimit, kRhoLimit)};
 }
 
 double mahalanobis2(const Gaussian2& g, double x, double y) {

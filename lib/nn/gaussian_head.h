@@ -12,11 +12,16 @@
 namespace roadcast::nn {
 
 inline constexpr double kRhoLimit = 1.0 - 1e-6;  // |rho| at most this: the NLL stays finite
+// A forecast's log sigma (log metres) within this of 0: sigmas from 1 micrometre to 1,000 km. A
+// mode that never wins a sample is never trained and its sigma can run off; past these, float
+// would make it 0 or infinite, and the mixture's density NaN.
+inline constexpr double kLogSigmaLimit = 13.8155;  // log(1e6)
 
 struct Gaussian2 {
   double mu_x, mu_y, sigma_x, sigma_y, rho;
 };
 
+// Its log sigmas within kLogSigmaLimit.
 Gaussian2 gaussian_from_raw(const Eigen::Ref<const Eigen::VectorXd>& raw);
 
 // The squared Mahalanobis distance of (x, y) from g: 4 or less is inside its 2-sigma ellipse.

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "eval/trajectory_evaluation.h"
 #include "inference/stream1_model.h"
+#include "train/scene_lanes.h"
 #include "train/sigma_calibration.h"
 #include "train/training_setup.h"
 
@@ -37,6 +39,8 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
 
   train::MahalanobisPool pool(geometry.predicted_steps);
   const auto dealt = calibration_folds(scenes.train, folds);
+  std::optional<SceneLanes> lanes;
+  if (geometry.lane_paths > 0) lanes.emplace(config.stream1().lanes(), std::vector<const std::vector<core::Scene>*>{&scenes.train});
   for (std::size_t f = 0; f < dealt.size(); ++f) {
     data::SelectedScenes fold_scenes;
     fold_scenes.dataset = scenes.dataset;
@@ -50,7 +54,8 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
     const train::TrainingResult result =
         trainer.train([&](const train::TrainingProgress& p) { progress(static_cast<int>(f), folds, p); }, [](const model::ModelFile&) {});
     inference::Stream1Model fold_model = inference::Stream1Model::from_file(result.best);
-    pool.add(fold_model, train::make_stream1_samples(eval::windows_of(held_out, options), geometry));
+    pool.add(fold_model,
+             train::make_stream1_samples(eval::windows_of(held_out, options), geometry, lanes ? lanes->by_window() : WindowLanes()));
   }
   return {pool.correction(), pool.windows()};
 }

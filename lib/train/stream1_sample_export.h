@@ -4,6 +4,7 @@
 //   <split>_inputs.npy    N x encoder_steps x input_size: the network's inputs, not normalized
 //   <split>_velocity.npy  N x 2: the constant-velocity reference's velocity, agent frame, m/s
 //   <split>_targets.npy   N x predicted_steps x 2: the future positions, agent frame, metres
+//   <split>_lanes.npy     N x lane_input_size: the lanes, not normalized (a model with lanes only)
 // and model.rcmodel: the untrained model of the task, with its architecture and the normalization
 // fitted to the training samples, which the other trainer fills with its weights. The training
 // split holds its mirrored samples as the task does.

@@ -34,7 +34,7 @@ void Stream1Task::restore(const model::ModelFile& file) {
   const inference::Stream1Geometry& b = model_.geometry();
   if (restored.hidden_size() != model_.hidden_size() || restored.modes() != model_.modes() ||
       restored.network_shape().decoder != model_.network_shape().decoder || a.predicted_steps != b.predicted_steps ||
-      a.observed_steps != b.observed_steps) {
+      a.observed_steps != b.observed_steps || a.lane_paths != b.lane_paths || a.lane_points != b.lane_points) {
     throw std::runtime_error("resume: the checkpoint is of another architecture than this training config");
   }
   // Into the parameters in place: the optimizer holds their addresses.

@@ -95,7 +95,10 @@ TrainingResult Trainer::train(const ProgressCallback& progress, const Checkpoint
     std::mt19937_64 rng(schedule_.seed() * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(step_));
     std::uniform_int_distribution<std::size_t> pick(0, task_.train_size() - 1);
     for (auto& b : batch) b = pick(rng);
-    const double share = static_cast<double>(step_) / steps;
+    // Down over the steps, or over the time budget when that ends training first: a run stopped
+    // by its budget ends at the final rate too, as a recipe of fixed steps does.
+    double share = static_cast<double>(step_) / steps;
+    if (schedule_.time_budget_s() > 0) share = std::min(1.0, std::max(share, elapsed_s() / schedule_.time_budget_s()));
     optimizer_->set_learning_rate(schedule_.learning_rate() * (1.0 - (1.0 - schedule_.final_learning_rate_share()) * share));
     const bool warm_up = step_ < schedule_.warm_up_steps();
     const double loss = task_.train_loss(batch, warm_up, true);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -14,6 +15,7 @@
 #include "train/behavior_training.h"
 #include "train/cluster_targets.h"
 #include "train/scene_embeddings.h"
+#include "train/scene_lanes.h"
 #include "train/stream1_task.h"
 #include "train/stream2_task.h"
 
@@ -77,6 +79,15 @@ nn::DecoderKind decoder_kind(config::Decoder d) { return d == config::DIRECT ? n
 
 }  // namespace
 
+inference::Stream1Geometry stream1_geometry(const config::TrainConfig& config, double step_s) {
+  const config::DatasetSelection& data = config.data();
+  const auto& s1 = config.stream1();
+  return {data.observed_steps(), data.predicted_steps(), step_s,
+          s1.heading_steps(),    s1.velocity_steps(),    s1.residual_over_constant_velocity(),
+          s1.steps_per_input(),  s1.neighbours(),        s1.neighbour_radius_m(),
+          s1.lanes().paths(),    s1.lanes().points(),    s1.lanes().modes_on_paths()};
+}
+
 data::WindowOptions training_window_options(const config::TrainConfig& config) {
   const config::DatasetSelection& data = config.data();
   const auto& s1 = config.stream1();
@@ -122,16 +133,22 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     throw std::runtime_error(
         fmt::format("stream1.calibration_folds {}: 0, or 2 up to the {} training scenes", s1.calibration_folds(), scenes.train.size()));
   }
-  inference::Stream1Geometry geometry{data.observed_steps(), data.predicted_steps(), step_s,
-                                      s1.heading_steps(),    s1.velocity_steps(),    s1.residual_over_constant_velocity(),
-                                      s1.steps_per_input(),  s1.neighbours(),        s1.neighbour_radius_m()};
+  const inference::Stream1Geometry geometry_asked = stream1_geometry(config, step_s);
+  inference::Stream1Geometry geometry = geometry_asked;
   if (geometry.velocity_steps == 0) {
     const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
     geometry.velocity_steps = fit.best.velocity_steps;
     out.notes.push_back(fmt::format("constant-velocity reference: k = {} (lowest training ADE, {:.3f} m)", geometry.velocity_steps,
                                     fit.train_ade_m[static_cast<std::size_t>(geometry.velocity_steps - 1)]));
   }
-  auto train = train::make_stream1_samples(train_windows, geometry);
+  std::optional<SceneLanes> lanes;
+  if (geometry.lane_paths > 0) {
+    lanes.emplace(s1.lanes(), std::vector<const std::vector<core::Scene>*>{&scenes.train, &scenes.validation});
+    out.notes.push_back(fmt::format("lanes: the map-based method's {} most likely paths, {} points each; {}", geometry.lane_paths,
+                                    geometry.lane_points, lanes->summary()));
+  }
+  const WindowLanes lanes_of = lanes ? lanes->by_window() : WindowLanes();
+  auto train = train::make_stream1_samples(train_windows, geometry, lanes_of);
   const auto& r = s1.regularization();
   if (r.enabled()) {
     const bool learned_s2 = r.stream2() == config::SpectralRegularizationConfig::LEARNED;
@@ -145,7 +162,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
                     learned_s2 ? r.stream2_model() : "persistence", stats.steps_with_target,
                     stats.samples * static_cast<std::size_t>(geometry.predicted_steps), stats.mean_cluster_size));
   }
-  const inference::Stream1Network network{s1.hidden_size(), s1.modes(), decoder_kind(s1.decoder())};
+  const inference::Stream1Network network{s1.hidden_size(), s1.modes(), decoder_kind(s1.decoder()), s1.lanes().hidden_size()};
   if (s1.mirror()) {
     const std::size_t recorded = train.size();
     train.reserve(2 * recorded);
@@ -163,12 +180,12 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     }
     out.notes.push_back(fmt::format("neighbour dropout: {} of {} training samples without their neighbours", dropped, train.size()));
   }
-  inference::Stream1Model model(geometry, network, config.schedule().seed());
+  inference::Stream1Model model(geometry, network, config.schedule().seed(), s1.lanes().map_based());
   model.set_normalization(train::fit_normalization(train, model.geometry()));
-  out.task =
-      std::make_unique<train::Stream1Task>(std::move(model), std::move(train), train::make_stream1_samples(validation_windows, geometry), r,
-                                           train::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(),
-                                                               s1.calibrate_sigma(), selection_error(s1.select_best_by())});
+  out.task = std::make_unique<train::Stream1Task>(std::move(model), std::move(train),
+                                                  train::make_stream1_samples(validation_windows, geometry, lanes_of), r,
+                                                  train::ModeTraining{s1.mode_loss_weight(), s1.anchored_first_mode(), s1.anchor_margin(),
+                                                                      s1.calibrate_sigma(), selection_error(s1.select_best_by())});
   out.label = "stream 1";
   out.validation_loss_name = "nll";
   return out;

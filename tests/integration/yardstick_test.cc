@@ -26,19 +26,43 @@ std::vector<double> numbers(const std::string& line) {
   return out;
 }
 
-TEST(Stream1Yardstick, ItsModelForecastsInRoadCastWhatItForecastInPyTorch) {
+// Map-free, and with lanes whose first slot's path is a mode's reference (modes on paths).
+class Stream1Yardstick : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Stream1Yardstick, ItsModelForecastsInRoadCastWhatItForecastInPyTorch) {
+  const bool lanes = GetParam();
   config::SyntheticConfig c;
   c.set_agents(30);
   c.set_duration_s(8);
   c.set_warmup_s(10);
   const auto windows = data::make_windows(data::generate_synthetic_scene(c).scene, {8, 6, 3});
-  const inference::Stream1Geometry g{8, 6, 0.1, 3, 2, true};
-  const auto samples = train::make_stream1_samples(windows, g);
+  inference::Stream1Geometry g{8, 6, 0.1, 3, 2, true};
+  if (lanes) {
+    g.lane_paths = 2;
+    g.lane_points = 3;
+    g.lane_modes = true;
+  }
+  auto samples = train::make_stream1_samples(windows, g);
   ASSERT_GE(samples.size(), 20u);
+  // Lanes as a map would give them: a path ahead bending by the sample's own amount, and in
+  // every other sample a second one; their content is the test's, their arithmetic the point.
+  for (std::size_t k = 0; lanes && k < samples.size(); ++k) {
+    Eigen::VectorXd& l = samples[k].observation.lanes;
+    const double bend = 0.1 * static_cast<double>(k % 5), speed = samples[k].observation.velocity_mps.x();
+    for (int p = 0; p < (k % 2 == 0 ? 2 : 1); ++p) {
+      l(p * 8) = 1.0;
+      l(p * 8 + 1) = p == 0 ? 0.8 : 0.2;
+      for (int q = 0; q < 3; ++q) {
+        const double t_s = 0.1 * (inference::lane_point_step(g, q) + 1);
+        l(p * 8 + 2 + 2 * q) = speed * t_s;
+        l(p * 8 + 3 + 2 * q) = (p == 0 ? bend : -bend) * t_s * t_s;
+      }
+    }
+  }
   const std::vector<train::Stream1Sample> train(samples.begin() + 10, samples.end()), validation(samples.begin(), samples.begin() + 10);
-  inference::Stream1Model untrained(g, {12, 3, nn::DecoderKind::kDirect}, 1);
+  inference::Stream1Model untrained(g, {12, 3, nn::DecoderKind::kDirect, 5}, 1);
   untrained.set_normalization(train::fit_normalization(train, untrained.geometry()));
-  const std::string work = ::testing::TempDir() + "/yardstick_test";
+  const std::string work = ::testing::TempDir() + "/yardstick_test" + (lanes ? "_lanes" : "");
   std::filesystem::remove_all(work);
   train::export_stream1_samples(train, validation, g, untrained.to_file(), work + "/samples");
 
@@ -84,6 +108,9 @@ TEST(Stream1Yardstick, ItsModelForecastsInRoadCastWhatItForecastInPyTorch) {
   }
   EXPECT_EQ(compared, 8 * 3 * 6 * 2);
 }
+
+INSTANTIATE_TEST_SUITE_P(Lanes, Stream1Yardstick, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "WithLanesAndModesOnPaths" : "MapFree"; });
 
 }  // namespace
 }  // namespace roadcast

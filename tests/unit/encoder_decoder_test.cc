@@ -25,6 +25,14 @@ double mean_nll(const std::vector<Eigen::MatrixXd>& raw, const std::vector<Eigen
   return total;
 }
 
+// `count` matrices of rows x cols standard normal draws.
+std::vector<Eigen::MatrixXd> standard_normal(int count, Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+  std::normal_distribution<double> n;
+  std::vector<Eigen::MatrixXd> out;
+  for (int k = 0; k < count; ++k) out.push_back(Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return n(rng); }));
+  return out;
+}
+
 // Both decoders, with a summary head whose outputs enter the loss too (a weighted sum), so every
 // path back into the encoder is checked.
 class BothDecoders : public ::testing::TestWithParam<DecoderKind> {};
@@ -32,12 +40,7 @@ class BothDecoders : public ::testing::TestWithParam<DecoderKind> {};
 TEST_P(BothDecoders, GradientCheckThroughEncoderDecoderHeadAndSummary) {
   std::mt19937_64 rng(5);
   LstmEncoderDecoder model({2, 3, 4, 5, GetParam(), 2}, rng);
-  std::normal_distribution<double> n;
-  std::vector<Eigen::MatrixXd> obs(3, Eigen::MatrixXd(2, 2)), target(4, Eigen::MatrixXd(2, 2));
-  for (auto& m : obs)
-    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
-  for (auto& m : target)
-    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = n(rng);
+  const std::vector<Eigen::MatrixXd> obs = standard_normal(3, 2, 2, rng), target = standard_normal(4, 2, 2, rng);
   const Eigen::MatrixXd summary_weight = Eigen::MatrixXd::Random(2, 2);
   const auto loss = [&] {
     const double nll = mean_nll(model.forward(obs), target, nullptr);
@@ -115,6 +118,73 @@ TEST(EncoderDecoderInference, ReordersTheDirectHeadsOutputs) {
   EXPECT_THROW(EncoderDecoderInference<double>(network, std::vector<int>(19, 0)), std::invalid_argument);
   LstmEncoderDecoder recurrent({3, 6, 4, 5, DecoderKind::kRecurrent, 0}, rng);
   EXPECT_THROW(EncoderDecoderInference<double>(recurrent, reversed), std::invalid_argument);
+}
+
+// A context beside the sequence (stream 1's lanes): its ReLU layer and the heads' reading of it
+// are checked by central differences, and served the same in double and float.
+TEST(LstmEncoderDecoder, GradientCheckThroughAContext) {
+  std::mt19937_64 rng(6);
+  EncoderDecoderShape shape{2, 3, 4, 5, DecoderKind::kDirect, 2};
+  shape.context_size = 4;
+  shape.context_hidden_size = 3;
+  LstmEncoderDecoder model(shape, rng);
+  ASSERT_NE(model.context_encoder(), nullptr);
+  EXPECT_EQ(model.head_input_size(), 3 + 3 + 4);
+  EXPECT_TRUE(model.head().a().rightCols(7).isZero()) << "the heads start blind to the context";
+  ASSERT_NE(model.summary_head(), nullptr);
+  EXPECT_TRUE(model.summary_head()->a().rightCols(7).isZero());
+  EXPECT_FALSE(model.head().a().leftCols(3).isZero());
+  // Weights as training makes them, so that every path through the context is checked.
+  for (Parameter* p : model.parameters()) {
+    if (p->name.find("head.") != std::string::npos) p->value = 0.3 * Eigen::MatrixXd::Random(p->value.rows(), p->value.cols());
+  }
+  std::normal_distribution<double> n;
+  const std::vector<Eigen::MatrixXd> obs = standard_normal(3, 2, 5, rng), target = standard_normal(4, 2, 5, rng);
+  const Eigen::MatrixXd context = Eigen::MatrixXd::NullaryExpr(4, 5, [&] { return 2 * n(rng); });
+  const Eigen::MatrixXd summary_weight = Eigen::MatrixXd::Random(2, 5);
+  const auto loss = [&] {
+    const double nll = mean_nll(model.forward(obs, context), target, nullptr);
+    return nll + model.summary().cwiseProduct(summary_weight).sum();
+  };
+  std::vector<Eigen::MatrixXd> draw;
+  mean_nll(model.forward(obs, context), target, &draw);
+  model.backward(draw, summary_weight);
+  bool context_checked = false;
+  for (Parameter* p : model.parameters()) {
+    context_checked = context_checked || p->name.rfind("context_encoder.", 0) == 0;
+    EXPECT_GT(p->grad.cwiseAbs().maxCoeff(), 0.0) << p->name << " gets no gradient";
+    EXPECT_LT(worst_relative_error(p->value, Eigen::MatrixXd(p->grad), loss), 1e-3) << p->name;
+  }
+  EXPECT_TRUE(context_checked);
+  EXPECT_THROW(model.forward(obs), std::invalid_argument) << "a network with a context needs one";
+  shape.decoder = DecoderKind::kRecurrent;
+  EXPECT_THROW(LstmEncoderDecoder(shape, rng), std::invalid_argument) << "only the direct head reads a context";
+
+  EncoderDecoderInference<double> in_double(model);
+  EncoderDecoderInference<float> in_float(model);
+  for (const Eigen::Index batch : {5, 2}) {
+    const std::vector<Eigen::MatrixXd> o(obs.begin(), obs.end());
+    std::vector<Eigen::MatrixXd> cut(3);
+    for (int t = 0; t < 3; ++t) cut[static_cast<std::size_t>(t)] = o[static_cast<std::size_t>(t)].leftCols(batch);
+    const std::vector<Eigen::MatrixXd> expected = model.forward(cut, context.leftCols(batch));
+    auto xd = in_double.inputs(3, batch);
+    auto xf = in_float.inputs(3, batch);
+    for (Eigen::Index t = 0; t < 3; ++t) {
+      xd.middleCols(t * batch, batch) = cut[static_cast<std::size_t>(t)];
+      xf.middleCols(t * batch, batch) = cut[static_cast<std::size_t>(t)].cast<float>();
+    }
+    in_double.context() = context.leftCols(batch);
+    in_float.context() = context.leftCols(batch).cast<float>();
+    in_double.run();
+    in_float.run();
+    for (int s = 0; s < 4; ++s) {
+      const Eigen::MatrixXd got_double = in_double.step_outputs(s), got_float = in_float.step_outputs(s).cast<double>();
+      EXPECT_LT((got_double - expected[static_cast<std::size_t>(s)]).cwiseAbs().maxCoeff(), 1e-12) << "batch " << batch;
+      EXPECT_LT((got_float - expected[static_cast<std::size_t>(s)]).cwiseAbs().maxCoeff(), 1e-4) << "batch " << batch;
+    }
+    const Eigen::MatrixXd summary_double = in_double.summary();
+    EXPECT_LT((summary_double - model.summary()).cwiseAbs().maxCoeff(), 1e-12);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Decoders, BothDecoders, ::testing::Values(DecoderKind::kRecurrent, DecoderKind::kDirect),

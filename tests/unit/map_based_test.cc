@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "inference/stream1_lanes.h"
+#include "inference/stream1_predictor.h"
 #include "inference/trajectory_predictor_factory.h"
 #include "lanes/acceleration_fit.h"
 #include "lanes/arc_path.h"
@@ -22,8 +24,10 @@
 #include "lanes/map_based_predictor.h"
 #include "map/centerline.h"
 #include "map/lanelet_map.h"
+#include "nn/model_file.h"
 #include "osm_text.h"
 #include "runtime/config_check.h"
+#include "train/stream1_sample.h"
 
 namespace roadcast::lanes {
 namespace {
@@ -399,6 +403,146 @@ TEST(TrajectoryPredictorFactory, MapBasedLoadsTheConfigsMapAndABadOneIsAConfigEr
     EXPECT_NE(std::string(e.what()).find("way 110: node 999 is not in the map"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+// A stream 1 model that reads lanes is served with the config's map, in place of the map-free
+// model_path, and says so in its method; without a map the map-free model is served; a lanes model
+// as model_path without a map, or a map-free one as lanes_model_path, stops the service at start.
+TEST(TrajectoryPredictorFactory, ALanesModelRunsWithTheMapAndTheMapFreeOneWithout) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("lanes-model-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "fork.osm") << road_with_fork_text().str();
+  inference::Stream1Geometry g;
+  g.lane_paths = 2;
+  inference::Stream1Model lanes_model(g, {8, 2, nn::DecoderKind::kDirect, 4}, 1);
+  model::ModelFile file = lanes_model.to_file();
+  file.set_model_id("with-lanes");
+  nn::write_model_file((dir / "lanes.rcmodel").string(), file);
+  config::TrajectoryServiceConfig c;
+  c.set_lanes_model_path("lanes.rcmodel");
+  EXPECT_EQ(inference::make_trajectory_predictor(c, dir.string())->method().find("with-lanes"), std::string::npos)
+      << "no map: the map-free model_path (the shipped one)";
+  c.mutable_map()->set_path("fork.osm");
+  *c.mutable_map()->mutable_projector() = local_projector();
+  const auto on_map = inference::make_trajectory_predictor(c, dir.string());
+  EXPECT_NE(on_map->method().find("with-lanes on the map's lanes"), std::string::npos) << on_map->method();
+  const forecast::Track t = track_of(0, 1.75, 10, 0, 31);
+  EXPECT_EQ(on_map->predict({&t}, {}, {}).at(0).value().modes.size(), 2u);
+  config::TrajectoryServiceConfig lanes_as_model;
+  lanes_as_model.set_model_path("lanes.rcmodel");
+  EXPECT_THROW(inference::make_trajectory_predictor(lanes_as_model, dir.string()), runtime::ConfigError) << "it needs a map";
+  config::TrajectoryServiceConfig map_free_as_lanes = c;
+  map_free_as_lanes.set_lanes_model_path(inference::default_stream1_model_path());
+  EXPECT_THROW(inference::make_trajectory_predictor(map_free_as_lanes, dir.string()), runtime::ConfigError) << "it reads no lanes";
+  std::filesystem::remove_all(dir);
+}
+
+// Stream 1's lanes are the map-based method's paths in the agent's frame, most likely first, each
+// with a 1 and its probability; the slots beyond them, and every slot of a pedestrian or of an
+// agent off the map, are zeros; mirroring a sample negates their y.
+// 1 s observed, as INTERACTION's windows, and `paths` lane paths of `points` points.
+inference::Stream1Geometry lanes_geometry(int paths, int points) {
+  inference::Stream1Geometry g;
+  g.observed_steps = 10;
+  g.velocity_steps = 2;
+  g.lane_paths = paths;
+  g.lane_points = points;
+  return g;
+}
+
+TEST(Stream1Lanes, AreTheMethodsPathsInTheAgentsFrame) {
+  const inference::Stream1Geometry g = lanes_geometry(3, 10);
+  const inference::Stream1Lanes lanes(std::make_shared<const MapLanes>(road_with_fork()), MapBasedParameters{});
+  const auto observed_at = [&](double x0, double y0) {
+    Eigen::Matrix2Xd m(2, g.observed_steps);
+    for (int t = 0; t < g.observed_steps; ++t) m.col(t) << x0 + 1.0 * t, y0;  // 10 m/s along x
+    return m;
+  };
+  const Eigen::Matrix2Xd on_a = observed_at(1, 1.75);
+  inference::Stream1Observation o = inference::observe(on_a, g);
+  ASSERT_EQ(o.lanes.size(), 3 * (2 + 20));
+  EXPECT_TRUE(o.lanes.isZero()) << "zeros until a map fills them";
+  lanes.add_to(o, on_a, g, true);
+  const int slot = 2 + 2 * g.lane_points;
+  EXPECT_EQ(o.lanes(0), 1.0);
+  EXPECT_GT(o.lanes(1), 0.8) << "lane follow is the most likely";
+  for (int q = 0; q < g.lane_points; ++q) {
+    const double t_s = 0.1 * (inference::lane_point_step(g, q) + 1);
+    EXPECT_NEAR(o.lanes(2 + 2 * q), 10.0 * t_s, 1e-6) << "point " << q << " ahead along the lane";
+    EXPECT_NEAR(o.lanes(3 + 2 * q), 0.0, 1e-6) << "point " << q << " on the lane's centerline, where the agent is";
+  }
+  EXPECT_EQ(inference::lane_point_step(g, 9), 29);
+  EXPECT_EQ(o.lanes(slot), 1.0) << "the change into C";
+  EXPECT_NEAR(o.lanes(slot + 1) + o.lanes(1), 1.0, 1e-9);
+  EXPECT_NEAR(o.lanes(2 * slot - 1), 3.5, 1e-6) << "it ends on C's centerline, 3.5 m to the left";
+  EXPECT_TRUE(o.lanes.segment(2 * slot, slot).isZero()) << "two paths: the third slot stays empty";
+
+  train::Stream1Sample sample{o, Eigen::Matrix2Xd::Zero(2, g.predicted_steps)};
+  const train::Stream1Sample m = train::mirrored(sample, g);
+  EXPECT_NEAR(m.observation.lanes(2 * slot - 1), -3.5, 1e-6) << "mirrored, C lies to the right";
+  EXPECT_EQ(m.observation.lanes(slot + 1), o.lanes(slot + 1)) << "probabilities are not lateral";
+  // The lanes' scale: per point, one RMS over both axes and every path there is, no offset.
+  const inference::Stream1Normalization n = train::fit_normalization({sample, m}, g);
+  EXPECT_TRUE(n.lane_mean.isZero()) << "an empty slot's zeros stay zeros";
+  EXPECT_EQ(n.lane_std(0), 1.0);
+  EXPECT_EQ(n.lane_std(1), 1.0) << "presence and probability as they are";
+  const double last_rms = std::sqrt((o.lanes.segment<2>(slot - 2).squaredNorm() + o.lanes.segment<2>(2 * slot - 2).squaredNorm()) /
+                                    4);  // two paths, each twice
+  EXPECT_NEAR(n.lane_std(slot - 2), last_rms, 1e-9);
+  EXPECT_EQ(n.lane_std(slot - 1), n.lane_std(slot - 2)) << "x and y alike";
+  EXPECT_EQ(n.lane_std(2 * slot - 1), n.lane_std(slot - 1)) << "every slot alike";
+
+  inference::Stream1Observation pedestrian = inference::observe(on_a, g);
+  lanes.add_to(pedestrian, on_a, g, false);
+  EXPECT_TRUE(pedestrian.lanes.isZero()) << "a pedestrian follows no lane";
+  const Eigen::Matrix2Xd off = observed_at(1, 100);
+  inference::Stream1Observation off_map = inference::observe(off, g);
+  lanes.add_to(off_map, off, g, true);
+  EXPECT_TRUE(off_map.lanes.isZero()) << "off the map: no lane";
+}
+
+// A model that reads lanes, served with the map, reads them as the training samples made them:
+// its forecast equals the training forward's on the same observation; without the map it sees
+// zeros, and forecasts otherwise.
+TEST(Stream1Lanes, ServedFromTheMapAsTrained) {
+  const inference::Stream1Geometry g = lanes_geometry(2, 5);
+  auto map = std::make_shared<const MapLanes>(road_with_fork());
+  const inference::Stream1Lanes lanes(map, MapBasedParameters{});
+  inference::Stream1Model model(g, {16, 3, nn::DecoderKind::kDirect, 8}, 3);
+  for (nn::Parameter* p : model.parameters()) {
+    if (p->name.find("head.") != std::string::npos) p->value.setRandom();  // the heads start blind to the lanes
+  }
+  forecast::Track track;
+  Eigen::Matrix2Xd observed(2, g.observed_steps);
+  for (int t = 0; t < g.observed_steps; ++t) {
+    observed.col(t) << 1.0 + 1.0 * t, 1.75 + 0.05 * t;
+    track.push_back({t * 100'000'000LL, observed(0, t), observed(1, t)});
+  }
+  data::TrajectoryWindow w;
+  w.observed_m = observed;
+  w.future_m = Eigen::Matrix2Xd::Zero(2, g.predicted_steps);
+  const auto samples = train::make_stream1_samples({w}, g, [&](const data::TrajectoryWindow&) { return &lanes; });
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_FALSE(samples[0].observation.lanes.isZero());
+  const auto expected = model.forward({&samples[0].observation});
+  const Eigen::VectorXd logits = model.mode_logits().col(0);
+  const model::ModelFile file = model.to_file();
+  inference::Stream1Predictor with_map(inference::Stream1Model::from_file(file), "lanes", map);
+  inference::Stream1Predictor without_map(inference::Stream1Model::from_file(file), "lanes");
+  const forecast::TrajectoryRequest request;
+  const auto served = with_map.predict({&track}, request, {}).at(0).value();
+  Eigen::Index best = 0;
+  logits.maxCoeff(&best);
+  const auto agent_frame_mean = [&](int step) {
+    return samples[0].observation.frame.to_world(expected[static_cast<std::size_t>(step)].col(0).segment<2>(5 * best));
+  };
+  EXPECT_NEAR(served.modes[0].steps[29].mean_x_m, agent_frame_mean(29).x(), 1e-3);
+  EXPECT_NEAR(served.modes[0].steps[29].mean_y_m, agent_frame_mean(29).y(), 1e-3);
+  const auto blind = without_map.predict({&track}, request, {}).at(0).value();
+  double apart = 0;
+  for (std::size_t m = 0; m < blind.modes.size(); ++m)
+    apart += std::abs(blind.modes[m].steps[29].mean_x_m - served.modes[m].steps[29].mean_x_m);
+  EXPECT_GT(apart, 1e-4) << "without the map it reads no lanes";
 }
 
 }  // namespace

@@ -298,6 +298,39 @@ TEST(Stream1Model, FileRoundTripForecastsIdenticallyAndRefusesMisfits) {
   EXPECT_TRUE(refused(context_file, [](auto& a) { a.set_neighbours(3); })) << "three slots are 19 inputs, the file has 14";
   EXPECT_TRUE(refused(context_file, [](auto& a) { a.set_neighbours(4'000'000'000u); })) << "beyond the slots a model may have";
   EXPECT_TRUE(refused(context_file, [](auto& a) { a.set_neighbour_radius_m(0.0); })) << "slots without a radius";
+  Stream1Geometry with_lanes = g;
+  with_lanes.lane_paths = 2;
+  with_lanes.lane_points = 3;
+  config::MapBasedConfig lane_source;
+  lane_source.set_velocity_steps(3);
+  Stream1Model lanes_model(with_lanes, {5, 3, nn::DecoderKind::kDirect, 7}, 3, lane_source);
+  for (nn::Parameter* p : lanes_model.parameters()) {
+    if (p->name.find("head.") != std::string::npos) p->value.setRandom();  // the heads start blind to the lanes
+  }
+  auto lane_samples = train::make_stream1_samples(windows, with_lanes);
+  for (std::size_t k = 0; k < lane_samples.size(); ++k) lane_samples[k].observation.lanes.setConstant(0.1 * static_cast<double>(k % 7));
+  lanes_model.set_normalization(train::fit_normalization(lane_samples, lanes_model.geometry()));
+  const model::ModelFile lanes_file = lanes_model.to_file();
+  Stream1Model lanes_loaded = Stream1Model::from_file(lanes_file);
+  EXPECT_EQ(lanes_loaded.geometry().lane_paths, 2);
+  EXPECT_EQ(lanes_loaded.geometry().lane_points, 3);
+  EXPECT_EQ(lanes_loaded.network_shape().lane_hidden_size, 7);
+  EXPECT_EQ(lanes_loaded.lane_map_based().velocity_steps(), 3) << "served lanes are made as trained";
+  ASSERT_NE(lanes_loaded.network().context_encoder(), nullptr);
+  EXPECT_EQ(lanes_loaded.network().context_encoder()->input_size(), 2 * (2 + 6));
+  const std::vector<const Stream1Observation*> lane_batch = {&lane_samples[1].observation, &lane_samples[2].observation};
+  const auto la = lanes_model.forward(lane_batch), lb = lanes_loaded.forward(lane_batch);
+  for (std::size_t s = 0; s < la.size(); ++s) EXPECT_EQ(la[s], lb[s]) << "step " << s;
+  Stream1Observation blind = lane_samples[1].observation;
+  blind.lanes.setZero();
+  const auto lc = lanes_loaded.forward({&blind, &lane_samples[2].observation});
+  EXPECT_GT((lc[3].col(0) - lb[3].col(0)).cwiseAbs().maxCoeff(), 1e-6) << "the lanes change the forecast";
+  EXPECT_TRUE(refused(lanes_file, [](auto& a) { a.set_lane_paths(3); })) << "three paths' normalization is not in the file";
+  EXPECT_TRUE(refused(lanes_file, [](auto& a) { a.set_lane_points(5); })) << "more points than the horizon's 4 steps";
+  EXPECT_TRUE(refused(lanes_file, [](auto& a) { a.set_lane_hidden_size(0); })) << "lanes without their layer";
+  model::ModelFile lanes_recurrent = lanes_file;
+  lanes_recurrent.mutable_architecture()->set_decoder("recurrent");
+  EXPECT_THROW(Stream1Model::from_file(lanes_recurrent), std::runtime_error) << "only the direct head reads lanes";
   model::ModelFile wider = file;
   wider.mutable_architecture()->set_hidden_size(6);
   try {
@@ -462,6 +495,55 @@ TEST_P(Stream1Decoders, InferenceGivesWhatTheModelsForwardGivesToFloatPrecision)
     }
     EXPECT_LT((inference.mode_logits().cast<double>() - model.mode_logits()).cwiseAbs().maxCoeff(), 1e-5) << n << " agents";
   }
+}
+
+// With modes on paths, a mode whose lane slot holds a path is measured from it (its points joined
+// by straight lines from the agent), the others from constant velocity; the served arithmetic
+// gives the same.
+TEST(Stream1Model, ModesOnPathsAreMeasuredFromTheirPaths) {
+  Stream1Geometry g{6, 4, 0.1, 3, 2, true};
+  g.lane_paths = 2;
+  g.lane_points = 2;  // at steps 1 and 3
+  g.lane_modes = true;
+  EXPECT_EQ(lane_point_step(g, 0), 1);
+  EXPECT_EQ(lane_point_step(g, 1), 3);
+  Stream1Model model(g, {5, 3, nn::DecoderKind::kDirect, 4}, 2);
+  auto samples = train::make_stream1_samples(synthetic_windows(1, 6, 4), g);
+  ASSERT_GE(samples.size(), 2u);
+  Stream1Observation& on_path = samples[0].observation;
+  on_path.lanes << 1.0, 0.7, 2.0, 1.0, 6.0, -1.0,  // slot 0: a path through (2, 1) at step 1 and (6, -1) at step 3
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0;                // slot 1: none
+  Eigen::Matrix2Xd path;
+  ASSERT_TRUE(lane_reference_m(on_path, g, 0, path));
+  EXPECT_FALSE(lane_reference_m(on_path, g, 1, path)) << "an empty slot";
+  EXPECT_FALSE(lane_reference_m(on_path, g, 2, path)) << "a free mode";
+  ASSERT_TRUE(lane_reference_m(on_path, g, 0, path));
+  const Eigen::Matrix2Xd want = (Eigen::Matrix2Xd(2, 4) << 1.0, 2.0, 4.0, 6.0, 0.5, 1.0, 0.0, -1.0).finished();
+  EXPECT_LT((path - want).cwiseAbs().maxCoeff(), 1e-12) << path;
+  for (nn::Parameter* p : model.parameters()) {
+    if (p->name.rfind("direct_head.", 0) == 0) p->value.setZero();  // raw outputs 0: every mean is its reference
+  }
+  const std::vector<const Stream1Observation*> batch = {&on_path, &samples[1].observation};
+  const auto out = model.forward(batch);
+  for (int s = 0; s < 4; ++s) {
+    const Eigen::VectorXd o = out[static_cast<std::size_t>(s)].col(0);
+    EXPECT_LT((o.segment<2>(0) - want.col(s)).norm(), 1e-12) << "mode 0 on its path, step " << s;
+    EXPECT_LT((o.segment<2>(5) - reference_m(on_path, g, s)).norm(), 1e-12) << "mode 1: its slot is empty";
+    EXPECT_LT((o.segment<2>(10) - reference_m(on_path, g, s)).norm(), 1e-12) << "mode 2 is free";
+  }
+  Stream1Inference inference(model);
+  inference.run(batch);
+  for (Eigen::Index j = 0; j < 2; ++j) {
+    const Stream1Inference::Gaussians got = inference.gaussians(j);
+    for (int m = 0; m < 3; ++m) {
+      for (int s = 0; s < 4; ++s) {
+        const Eigen::Vector2d mean = out[static_cast<std::size_t>(s)].col(j).segment<2>(5 * m);
+        EXPECT_NEAR(got(m * 4 + s, 0), mean.x(), 1e-5) << "agent " << j << " mode " << m << " step " << s;
+        EXPECT_NEAR(got(m * 4 + s, 1), mean.y(), 1e-5) << "agent " << j << " mode " << m << " step " << s;
+      }
+    }
+  }
+  EXPECT_TRUE(Stream1Model::from_file(model.to_file()).geometry().lane_modes);
 }
 
 TEST(Stream1Predictor, ForecastsRotateAndMoveWithTheWorld) {

@@ -26,6 +26,7 @@
 #include "eval/spread_fit.h"
 #include "eval/trajectory_evaluation.h"
 #include "eval_config.pb.h"
+#include "inference/place_maps.h"
 #include "inference/stream1_predictor.h"
 #include "inference/trajectory_predictor_factory.h"
 #include "nn/model_file.h"
@@ -49,33 +50,13 @@ void write_file(const std::string& path, const std::string& text) {
 // its map; training places without one are left out of the fit. Its spread is fitted on the
 // training recordings' vehicles (eval/spread_fit.h), as the constant-velocity baselines' is, and
 // `note` says how.
-eval::ScoredMethod map_based_method(const config::EvalConfig& config, const std::string& config_dir, const data::SelectedScenes& scenes,
+eval::ScoredMethod map_based_method(const config::EvalConfig& config, const inference::PlaceMaps& maps, const data::SelectedScenes& scenes,
                                     const data::WindowOptions& options, std::int64_t step_ns, std::string& note) {
-  std::map<std::string, std::shared_ptr<const lanes::MapLanes>> lanes_at;  // "" for one map everywhere
-  const std::filesystem::path folder = std::filesystem::path(config_dir) / config.map().path();
-  const bool one_map = !std::filesystem::is_directory(folder);
-  if (one_map) lanes_at[""] = inference::load_map_lanes(config.map(), config_dir);
-  const auto load = [&](const core::Scene& s, bool needed) {
-    if (one_map || lanes_at.count(s.place) > 0) return;
-    if (s.place.empty()) throw std::runtime_error(fmt::format("{}: a folder of maps, but {} names no place", folder.string(), s.name));
-    config::MapConfig place_map = config.map();
-    place_map.set_path((folder / (s.place + ".osm")).string());
-    if (!std::filesystem::exists(place_map.path())) {
-      if (needed) throw std::runtime_error(fmt::format("{}: no map of place {} ({})", place_map.path(), s.place, s.name));
-      return;
-    }
-    spdlog::info("map of {}: {}", s.place, place_map.path());
-    lanes_at[s.place] = inference::load_map_lanes(place_map, ".");
-  };
-  for (const auto* side : {&scenes.test, &scenes.irregular_test}) {
-    for (const core::Scene& s : *side) load(s, true);
-  }
-  for (const core::Scene& s : scenes.train) load(s, false);
   const auto method_with = [&](const lanes::MapBasedParameters& parameters) {
     eval::ScoredMethod m{"baseline", nullptr, {}, true};
-    for (const auto& [place, lanes] : lanes_at) {
+    for (const auto& [place, lanes] : maps.all()) {
       auto predictor = std::make_unique<lanes::MapBasedPredictor>(lanes, parameters);
-      if (one_map) {
+      if (maps.one_map()) {
         m.everywhere = std::move(predictor);
       } else {
         m.at_place[place] = std::move(predictor);
@@ -189,10 +170,15 @@ int run(int argc, char** argv) {
     if (fit.best.velocity_steps != 1)
       methods.push_back({"baseline", std::make_unique<forecast::ConstantVelocityPredictor>(fit.best), {}, false});
     const std::size_t baseline_to_beat = methods.size() - 1;  // the averaged-velocity one when k > 1
+    std::optional<inference::PlaceMaps> maps;
     if (!config.map().path().empty()) {
       const std::string config_dir = config_path.empty() ? "." : std::filesystem::path(config_path).parent_path().string();
+      maps.emplace(config.map(), config_dir.empty() ? "." : config_dir);
+      maps->load_for(scenes.test, true);
+      maps->load_for(scenes.irregular_test, true);
+      maps->load_for(scenes.train, false);
       std::string note;
-      methods.push_back(map_based_method(config, config_dir.empty() ? "." : config_dir, scenes, options, step_ns, note));
+      methods.push_back(map_based_method(config, *maps, scenes, options, step_ns, note));
       report.set_baseline_choice(report.baseline_choice() + note);
     }
     for (const std::string& path : model_paths) {
@@ -202,11 +188,26 @@ int run(int argc, char** argv) {
         throw std::runtime_error(
             fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
       }
-      methods.push_back({"learned", std::make_unique<inference::Stream1Predictor>(std::move(model), file.model_id()), {}, false});
       // The test windows hold the neighbours that any model reads.
-      const forecast::NeighbourReach reach = methods.back().everywhere->neighbour_reach();
-      options.neighbour_radius_m = std::max(options.neighbour_radius_m, reach.radius_m);
-      options.max_neighbours = std::max(options.max_neighbours, reach.count);
+      const inference::Stream1Geometry& g = model.geometry();
+      options.neighbour_radius_m = std::max(options.neighbour_radius_m, g.neighbours > 0 ? g.neighbour_radius_m : 0.0);
+      options.max_neighbours = std::max(options.max_neighbours, static_cast<std::size_t>(g.neighbours));
+      if (model.reads_lanes() && maps) {
+        // Its lanes from each place's map: one predictor a place.
+        eval::ScoredMethod learned{"learned", nullptr, {}, false};
+        for (const auto& [place, lanes] : maps->all()) {
+          auto predictor = std::make_unique<inference::Stream1Predictor>(inference::Stream1Model::from_file(file), file.model_id(), lanes);
+          if (maps->one_map()) {
+            learned.everywhere = std::move(predictor);
+          } else {
+            learned.at_place[place] = std::move(predictor);
+          }
+        }
+        methods.push_back(std::move(learned));
+      } else {
+        if (model.reads_lanes()) spdlog::warn("{} reads lanes, and no map is given: it sees none", path);
+        methods.push_back({"learned", std::make_unique<inference::Stream1Predictor>(std::move(model), file.model_id()), {}, false});
+      }
     }
 
     const std::vector<std::pair<std::string, const std::vector<core::Scene>*>> splits = {{"test", &scenes.test},

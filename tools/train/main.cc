@@ -92,6 +92,12 @@ int run(int argc, char** argv) {
                         : *stream == 2 ? config::TrainConfig::STREAM2
                                        : config::TrainConfig::STREAM1);
     runtime::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
+    // A lanes map is taken from the config file's folder, as every config's map is (proto/map_config.proto).
+    config::MapConfig& lanes_map = *config.mutable_stream1()->mutable_lanes()->mutable_map();
+    if (!config_path.empty() && !lanes_map.path().empty()) {
+      lanes_map.set_path((std::filesystem::path(config_path).parent_path() / lanes_map.path()).lexically_normal().string());
+    }
+    if (config.stream1().lanes().paths() > 0 && lanes_map.path().empty()) throw std::runtime_error("stream1.lanes: paths, and no map");
 
     spdlog::info("reading {}", data_config.path().empty() ? "the synthetic generator" : data_config.path(0));
     const data::SelectedScenes scenes = data::select_scenes(data_config);

@@ -3,7 +3,8 @@
 
 The same network as RoadCast's stream 1 with its direct head (an LSTM encoder over the observed
 steps, a linear head from its final hidden state to every future step's bivariate Gaussian of
-every mode, another to the modes' logits), on the same inputs and windows: those that
+every mode, another to the modes' logits; with lanes, both heads also read a ReLU layer over the
+lanes and the lanes themselves beside the hidden state), on the same inputs and windows: those that
 `roadcast-train --export-samples DIR` wrote, with the model file it wrote there, whose
 architecture and normalization this keeps. Trained for a wall time, it writes its weights into a
 RoadCast model file, which `roadcast-eval` scores and the services serve like any other.
@@ -41,7 +42,8 @@ RHO_LIMIT = 1.0 - 1e-6
 def model_pb2():
     """RoadCast's model.proto compiled for Python here (generated code is never committed)."""
     out = tempfile.mkdtemp(prefix="roadcast-yardstick-")
-    subprocess.run(["protoc", f"--proto_path={ROOT}/proto", f"--python_out={out}", f"{ROOT}/proto/model.proto"], check=True)
+    protos = [f"{ROOT}/proto/{name}.proto" for name in ("model", "map_based_config", "field_bounds")]
+    subprocess.run(["protoc", f"--proto_path={ROOT}/proto", f"--python_out={out}", *protos], check=True)
     sys.path.insert(0, out)
     import model_pb2 as generated  # noqa: E402
 
@@ -65,16 +67,25 @@ def weights_checksum(file):
 
 
 class Stream1(torch.nn.Module):
-    def __init__(self, inputs, hidden, steps, modes):
+    def __init__(self, inputs, hidden, steps, modes, lanes=0, lane_hidden=0):
         super().__init__()
         self.steps, self.modes = steps, modes
         self.encoder = torch.nn.LSTM(inputs, hidden)
-        self.head = torch.nn.Linear(hidden, steps * modes * GAUSSIAN)
-        self.logits = torch.nn.Linear(hidden, modes)
+        # nn::LstmEncoderDecoder's context: the heads read [h; relu(C lanes + c); lanes].
+        self.lanes = torch.nn.Linear(lanes, lane_hidden) if lanes > 0 else None
+        context = hidden + (lane_hidden + lanes if lanes > 0 else 0)
+        self.head = torch.nn.Linear(context, steps * modes * GAUSSIAN)
+        self.logits = torch.nn.Linear(context, modes)
+        if lanes > 0:  # the heads start blind to the lanes, as RoadCast's (nn/lstm_encoder_decoder.h)
+            with torch.no_grad():
+                self.head.weight[:, hidden:] = 0
+                self.logits.weight[:, hidden:] = 0
 
-    def forward(self, x):  # x: batch x steps x inputs, normalized
+    def forward(self, x, lanes=None):  # x: batch x steps x inputs, lanes: batch x lane inputs, normalized
         _, (h, _) = self.encoder(x.transpose(0, 1))
         h = h[0]
+        if self.lanes is not None:
+            h = torch.cat([h, torch.relu(self.lanes(lanes)), lanes], 1)
         # RoadCast's head lays its rows out step-major, then mode, then the five outputs.
         return self.head(h).view(-1, self.steps, self.modes, GAUSSIAN), self.logits(h)
 
@@ -93,6 +104,44 @@ class Split:
         reference = velocity[:, None, :] * times[None, :, None] if arch.residual_over_constant_velocity else 0 * velocity[:, None, :]
         self.reference = torch.from_numpy(np.broadcast_to(reference, (len(velocity), arch.predicted_steps, 2)).astype(np.float32).copy())
         self.target = torch.from_numpy(np.asarray(np.load(f"{folder}/{name}_targets.npy", mmap_mode="r")[pick]).astype(np.float32))
+        self.lanes = None
+        if arch.lane_paths > 0:
+            lanes = np.asarray(np.load(f"{folder}/{name}_lanes.npy", mmap_mode="r")[pick])
+            lane_mean = np.asarray(norm.lane_mean, dtype=np.float32)
+            lane_std = np.asarray(norm.lane_std, dtype=np.float32)
+            self.lanes = torch.from_numpy(((lanes - lane_mean) / lane_std).astype(np.float32))
+
+        # Modes on paths (lane_modes): each path at every future step, its points joined by straight
+        # lines from the agent, as inference::lane_reference_m makes it.
+        self.paths = None
+        if arch.lane_paths > 0 and arch.lane_modes:
+            paths, points, steps = arch.lane_paths, arch.lane_points, arch.predicted_steps
+            raw = lanes.reshape(len(lanes), paths, 2 + 2 * points).astype(np.float32)
+            at = [((q + 1) * steps + points - 1) // points - 1 for q in range(points)]
+            join = np.zeros((steps, points + 1), dtype=np.float32)  # column 0: the agent at step -1
+            for step in range(steps):
+                q = next(q for q in range(points) if at[q] >= step)
+                before = at[q - 1] if q > 0 else -1
+                f = (step - before) / (at[q] - before)
+                join[step, q] += 1 - f
+                join[step, q + 1] += f
+            corners = np.concatenate([np.zeros((len(raw), paths, 1, 2), np.float32), raw[:, :, 2:].reshape(len(raw), paths, points, 2)], 2)
+            self.paths = torch.from_numpy(np.einsum("sq,npqd->npsd", join, corners).astype(np.float32))  # N x P x S x 2
+            self.present = torch.from_numpy(raw[:, :, 0] > 0.5)
+
+    def lanes_of(self, index):
+        return None if self.lanes is None else self.lanes[index]
+
+    def reference_of(self, index, modes):
+        """Per sample, step and mode, what the mode's means are measured from (batch x steps x modes x 2)."""
+        reference = self.reference[index][:, :, None, :].expand(-1, -1, modes, -1)
+        if self.paths is None:
+            return reference
+        reference = reference.clone()
+        for m in range(min(modes, self.paths.shape[1])):
+            on_path = self.present[index, m][:, None, None]
+            reference[:, :, m] = torch.where(on_path, self.paths[index, m], reference[:, :, m])
+        return reference
 
     def __len__(self):
         return self.x.shape[0]
@@ -100,7 +149,7 @@ class Split:
 
 def gaussians(raw, reference, scale):
     """Means (m, agent frame), log sigmas (log m) and rho of the raw outputs, as Stream1Model maps them."""
-    mu = raw[..., :2] * scale + reference[:, :, None, :]
+    mu = raw[..., :2] * scale + reference
     log_sigma = raw[..., 2:4] + math.log(scale)
     rho = torch.tanh(raw[..., 4]).clamp(-RHO_LIMIT, RHO_LIMIT)
     return mu, log_sigma, rho
@@ -114,8 +163,8 @@ def nll(mu, log_sigma, rho, target):
 
 
 def loss_of(net, split, index, scale, warm_up, anchor_margin):
-    raw, logits = net(split.x[index])
-    mu, log_sigma, rho = gaussians(raw, split.reference[index], scale)
+    raw, logits = net(split.x[index], split.lanes_of(index))
+    mu, log_sigma, rho = gaussians(raw, split.reference_of(index, net.modes), scale)
     target = split.target[index]
     displacement = (mu - target[:, :, None, :]).norm(dim=-1).sum(1)  # batch x modes
     anchored = anchor_margin is not None
@@ -142,8 +191,8 @@ def validation_errors(net, split, scale):
     ade = fde = min_fde = 0.0
     for start in range(0, len(split), 1024):
         index = torch.arange(start, min(start + 1024, len(split)))
-        raw, logits = net(split.x[index])
-        mu, _, _ = gaussians(raw, split.reference[index], scale)
+        raw, logits = net(split.x[index], split.lanes_of(index))
+        mu, _, _ = gaussians(raw, split.reference_of(index, net.modes), scale)
         error = (mu - split.target[index][:, :, None, :]).norm(dim=-1)  # batch x steps x modes
         best = logits.argmax(1)
         rows = torch.arange(len(index))
@@ -171,6 +220,8 @@ def store(net, file, pb):
             value = net.head.weight if what == "A" else net.head.bias[:, None]
         elif prefix.startswith("summary_head"):
             value = net.logits.weight if what == "A" else net.logits.bias[:, None]
+        elif prefix.startswith("context_encoder") and net.lanes is not None:
+            value = net.lanes.weight if what == "A" else net.lanes.bias[:, None]
         else:
             raise SystemExit(f"the model file holds a tensor this network has not: {t.name}")
         value = value.detach().double().numpy()
@@ -214,9 +265,11 @@ def main():
     scale = file.normalization.output_scale_m
     train = Split(args.samples, "train", file)
     validation = Split(args.samples, "validation", file, args.validation_windows)
-    net = Stream1(train.x.shape[2], arch.hidden_size, arch.predicted_steps, arch.modes)
+    lane_inputs = 0 if train.lanes is None else train.lanes.shape[1]
+    net = Stream1(train.x.shape[2], arch.hidden_size, arch.predicted_steps, arch.modes, lane_inputs, arch.lane_hidden_size)
     optimizer = torch.optim.Adam(net.parameters(), lr=args.learning_rate)
     print(f"{len(train)} training samples, {len(validation)} validation; hidden {arch.hidden_size}, {arch.modes} modes, "
+          f"{arch.lane_paths} lane paths, "
           f"{args.seconds:.0f} s on {args.threads} thread(s)", flush=True)
 
     generator = torch.Generator().manual_seed(args.seed)
@@ -255,8 +308,8 @@ def main():
         first = Split(args.samples, "validation", file)
         with torch.no_grad():
             index = torch.arange(min(8, len(first)))
-            raw, logits = net(first.x[index])
-            mu, _, _ = gaussians(raw, first.reference[index], scale)
+            raw, logits = net(first.x[index], first.lanes_of(index))
+            mu, _, _ = gaussians(raw, first.reference_of(index, net.modes), scale)
         with open(args.golden, "w") as f:
             f.write("# per validation sample: its modes' logits, then per mode and step the mean x y (m, agent frame)\n")
             for j in index.tolist():

@@ -1,0 +1,36 @@
+#include "inference/stream1_lanes.h"
+
+#include <utility>
+
+#include "core/stamp.h"
+
+namespace roadcast::inference {
+
+Stream1Lanes::Stream1Lanes(std::shared_ptr<const lanes::MapLanes> map, const lanes::MapBasedParameters& parameters)
+    : paths_(std::move(map), parameters) {}
+
+void Stream1Lanes::add_to(Stream1Observation& o, const Eigen::Matrix2Xd& observed_m, const Stream1Geometry& g, bool vehicle) const {
+  o.lanes.setZero(lane_input_size(g));
+  if (g.lane_paths < 1) return;
+  // The observed positions as a track on the model's step: what serving and training both see.
+  const std::int64_t step_ns = core::seconds_to_ns(g.step_s);
+  forecast::Track track;
+  for (Eigen::Index t = 0; t < observed_m.cols(); ++t) track.push_back({t * step_ns, observed_m(0, t), observed_m(1, t)});
+  const forecast::TrajectoryRequest request{step_ns, g.predicted_steps, g.lane_paths};
+  const std::optional<forecast::TrajectoryPrediction> paths = paths_.predict_one(track, request, vehicle);
+  // Constant velocity off the map is no lane.
+  if (!paths || paths->method != lanes::MapBasedPredictor::kMethod) return;
+  const int slot_rows = kStream1LanePathHeader + 2 * g.lane_points;
+  for (std::size_t p = 0; p < paths->modes.size() && static_cast<int>(p) < g.lane_paths; ++p) {
+    const forecast::TrajectoryMode& mode = paths->modes[p];
+    auto slot = o.lanes.segment(static_cast<Eigen::Index>(p) * slot_rows, slot_rows);
+    slot(0) = 1.0;
+    slot(1) = mode.probability;
+    for (int q = 0; q < g.lane_points; ++q) {
+      const forecast::GaussianStep at = mode.steps[static_cast<std::size_t>(lane_point_step(g, q))];
+      slot.segment<2>(kStream1LanePathHeader + 2 * q) = o.frame.to_agent({at.mean_x_m, at.mean_y_m});
+    }
+  }
+}
+
+}  // namespace roadcast::inference
