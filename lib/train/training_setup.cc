@@ -77,8 +77,7 @@ std::string selection_error(config::Stream1TrainConfig::Selection s) {
 
 nn::DecoderKind decoder_kind(config::Decoder d) { return d == config::DIRECT ? nn::DecoderKind::kDirect : nn::DecoderKind::kRecurrent; }
 
-}  // namespace
-
+// Stream 1's geometry as the config asks it (velocity_steps 0: to be chosen on the training windows).
 inference::Stream1Geometry stream1_geometry(const config::TrainConfig& config, double step_s) {
   const config::DatasetSelection& data = config.data();
   const auto& s1 = config.stream1();
@@ -87,6 +86,8 @@ inference::Stream1Geometry stream1_geometry(const config::TrainConfig& config, d
           s1.steps_per_input(),  s1.neighbours(),        s1.neighbour_radius_m(),
           s1.lanes().paths(),    s1.lanes().points(),    s1.lanes().modes_on_paths()};
 }
+
+}  // namespace
 
 data::WindowOptions training_window_options(const config::TrainConfig& config) {
   const config::DatasetSelection& data = config.data();
@@ -133,8 +134,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
     throw std::runtime_error(
         fmt::format("stream1.calibration_folds {}: 0, or 2 up to the {} training scenes", s1.calibration_folds(), scenes.train.size()));
   }
-  const inference::Stream1Geometry geometry_asked = stream1_geometry(config, step_s);
-  inference::Stream1Geometry geometry = geometry_asked;
+  inference::Stream1Geometry geometry = stream1_geometry(config, step_s);
   if (geometry.velocity_steps == 0) {
     const auto fit = eval::fit_constant_velocity(eval::spread_sample(train_windows, 20000), step_ns, 10);
     geometry.velocity_steps = fit.best.velocity_steps;

@@ -12,7 +12,6 @@
 
 #include "data/dataset_selection.h"
 #include "data/trajectory_window.h"
-#include "inference/stream1_features.h"
 #include "train/training_task.h"
 #include "train_config.pb.h"
 
@@ -25,9 +24,6 @@ struct PreparedTraining {
   std::vector<std::string> notes;                                  // for the log
   std::vector<std::pair<std::string, double>> validation_metrics;  // e.g. the persistence baseline's MSE
 };
-
-// Stream 1's geometry as the config asks it (velocity_steps 0: to be chosen on the training windows).
-inference::Stream1Geometry stream1_geometry(const config::TrainConfig& config, double step_s);
 
 // The windows the config's stream trains on: the data's widths and stride, and stream 1's
 // neighbours when it reads graph context.
