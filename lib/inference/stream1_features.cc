@@ -27,10 +27,18 @@ const Stream1Geometry& checked_geometry(const Stream1Geometry& g) {
   return g;
 }
 
-int lane_input_size(const Stream1Geometry& g) { return g.lane_paths * (kStream1LanePathHeader + 2 * g.lane_points); }
+namespace {
+
+int lane_slot_size(const Stream1Geometry& g) { return kStream1LanePathHeader + 2 * g.lane_points; }
+
+}  // namespace
+
+int lane_input_size(const Stream1Geometry& g) { return g.lane_paths * lane_slot_size(g); }
+int lane_slot_row(const Stream1Geometry& g, int path) { return path * lane_slot_size(g); }
+int lane_point_row(const Stream1Geometry& g, int path, int q) { return lane_slot_row(g, path) + kStream1LanePathHeader + 2 * q; }
 
 bool lateral_lane_input(const Stream1Geometry& g, int row) {
-  const int within = row % (kStream1LanePathHeader + 2 * g.lane_points) - kStream1LanePathHeader;
+  const int within = row % lane_slot_size(g) - kStream1LanePathHeader;
   return within >= 0 && within % 2 == 1;
 }
 
@@ -129,8 +137,10 @@ Eigen::Vector2d reference_m(const Stream1Observation& o, const Stream1Geometry& 
 }
 
 bool lane_reference_m(const Stream1Observation& o, const Stream1Geometry& g, int mode, Eigen::Matrix2Xd& path_m) {
-  const Eigen::Index slot_rows = kStream1LanePathHeader + 2 * g.lane_points, first = mode * slot_rows;
-  if (!g.lane_modes || mode < 0 || mode >= g.lane_paths || o.lanes.size() < first + slot_rows || !(o.lanes(first) > 0.5)) return false;
+  if (!g.lane_modes || mode < 0 || mode >= g.lane_paths || o.lanes.size() != lane_input_size(g) ||
+      !(o.lanes(lane_slot_row(g, mode)) > 0.5)) {
+    return false;
+  }
   path_m.resize(2, g.predicted_steps);
   // From the agent (step -1, the origin) to each point in turn, linear in the steps between.
   int from_step = -1, q = 0;
@@ -138,11 +148,11 @@ bool lane_reference_m(const Stream1Observation& o, const Stream1Geometry& g, int
   for (int s = 0; s < g.predicted_steps; ++s) {
     while (lane_point_step(g, q) < s) {
       from_step = lane_point_step(g, q);
-      from_m = o.lanes.segment<2>(first + kStream1LanePathHeader + 2 * q);
+      from_m = o.lanes.segment<2>(lane_point_row(g, mode, q));
       ++q;
     }
     const int to_step = lane_point_step(g, q);
-    const Eigen::Vector2d to_m = o.lanes.segment<2>(first + kStream1LanePathHeader + 2 * q);
+    const Eigen::Vector2d to_m = o.lanes.segment<2>(lane_point_row(g, mode, q));
     const double f = static_cast<double>(s - from_step) / static_cast<double>(to_step - from_step);
     path_m.col(s) = from_m + f * (to_m - from_m);
   }

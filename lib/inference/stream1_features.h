@@ -64,6 +64,10 @@ bool lateral_input(const Stream1Geometry& geometry, int row);
 inline constexpr int kMaxStream1LanePaths = 16;
 inline constexpr int kStream1LanePathHeader = 2;  // present, probability
 int lane_input_size(const Stream1Geometry& geometry);
+// Where path slot p lies in the lanes: its first row (presence, then probability), and the row
+// of its point q's x (y the row after).
+int lane_slot_row(const Stream1Geometry& geometry, int path);
+int lane_point_row(const Stream1Geometry& geometry, int path, int q);
 bool lateral_lane_input(const Stream1Geometry& geometry, int row);
 // The future step (0-based) of a path's point q.
 int lane_point_step(const Stream1Geometry& geometry, int q);

@@ -20,15 +20,13 @@ void Stream1Lanes::add_to(Stream1Observation& o, const Eigen::Matrix2Xd& observe
   const std::optional<forecast::TrajectoryPrediction> paths = paths_.predict_one(track, request, vehicle);
   // Constant velocity off the map is no lane.
   if (!paths || paths->method != lanes::MapBasedPredictor::kMethod) return;
-  const int slot_rows = kStream1LanePathHeader + 2 * g.lane_points;
-  for (std::size_t p = 0; p < paths->modes.size() && static_cast<int>(p) < g.lane_paths; ++p) {
-    const forecast::TrajectoryMode& mode = paths->modes[p];
-    auto slot = o.lanes.segment(static_cast<Eigen::Index>(p) * slot_rows, slot_rows);
-    slot(0) = 1.0;
-    slot(1) = mode.probability;
+  for (int p = 0; p < static_cast<int>(paths->modes.size()) && p < g.lane_paths; ++p) {
+    const forecast::TrajectoryMode& mode = paths->modes[static_cast<std::size_t>(p)];
+    o.lanes(lane_slot_row(g, p)) = 1.0;
+    o.lanes(lane_slot_row(g, p) + 1) = mode.probability;
     for (int q = 0; q < g.lane_points; ++q) {
       const forecast::GaussianStep at = mode.steps[static_cast<std::size_t>(lane_point_step(g, q))];
-      slot.segment<2>(kStream1LanePathHeader + 2 * q) = o.frame.to_agent({at.mean_x_m, at.mean_y_m});
+      o.lanes.segment<2>(lane_point_row(g, p, q)) = o.frame.to_agent({at.mean_x_m, at.mean_y_m});
     }
   }
 }

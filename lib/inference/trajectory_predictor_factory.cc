@@ -77,9 +77,9 @@ std::unique_ptr<forecast::TrajectoryPredictor> make_trajectory_predictor(const c
   const Stream1Geometry& g = model.geometry();
   check_model_fits(path + " (" + file.model_id() + ")", {g.step_s, g.predicted_steps, g.observed_steps},
                    {config.step_s(), config.horizon_steps(), config.history_s(), "history_s"});
-  // A model that reads lanes reads them from the service's map; without one, it sees none.
+  // A model that reads lanes reads them from the service's map (refused above without one).
   std::shared_ptr<const lanes::MapLanes> map;
-  if (model.reads_lanes() && !config.map().path().empty()) map = load_map_lanes(config.map(), config_dir);
+  if (model.reads_lanes()) map = load_map_lanes(config.map(), config_dir);
   auto stream1 = std::make_unique<Stream1Predictor>(std::move(model), file.model_id(), std::move(map));
   if (!config.short_track_fallback()) return stream1;
   return std::make_unique<FallbackPredictor>(std::move(stream1), std::move(baseline));

@@ -52,7 +52,7 @@ namespace {
 // sigmas of lane follow's near-zero ones), and mirroring still negates y alone.
 void lane_normalization(const std::vector<Stream1Sample>& samples, const inference::Stream1Geometry& g,
                         inference::Stream1Normalization& n) {
-  const int rows = inference::lane_input_size(g), slot = inference::kStream1LanePathHeader + 2 * g.lane_points;
+  const int rows = inference::lane_input_size(g);
   n.lane_mean = Eigen::VectorXd::Zero(rows);
   n.lane_std = Eigen::VectorXd::Ones(rows);
   Eigen::VectorXd sq = Eigen::VectorXd::Zero(g.lane_points);
@@ -60,15 +60,15 @@ void lane_normalization(const std::vector<Stream1Sample>& samples, const inferen
   for (const Stream1Sample& sample : samples) {
     const Eigen::VectorXd& l = sample.observation.lanes;
     for (int p = 0; p < g.lane_paths; ++p) {
-      if (!(l(p * slot) > 0.5)) continue;
+      if (!(l(inference::lane_slot_row(g, p)) > 0.5)) continue;
       paths += 1;
-      for (int q = 0; q < g.lane_points; ++q) sq(q) += l.segment<2>(p * slot + inference::kStream1LanePathHeader + 2 * q).squaredNorm() / 2;
+      for (int q = 0; q < g.lane_points; ++q) sq(q) += l.segment<2>(inference::lane_point_row(g, p, q)).squaredNorm() / 2;
     }
   }
   if (paths == 0) return;
   for (int p = 0; p < g.lane_paths; ++p) {
     for (int q = 0; q < g.lane_points; ++q) {
-      n.lane_std.segment<2>(p * slot + inference::kStream1LanePathHeader + 2 * q).setConstant(std::max(std::sqrt(sq(q) / paths), 1e-3));
+      n.lane_std.segment<2>(inference::lane_point_row(g, p, q)).setConstant(std::max(std::sqrt(sq(q) / paths), 1e-3));
     }
   }
 }
