@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's main command: builds if needed, starts the four RoadCast services and a replay of
 # the synthetic default (or of the dataset paths given), shows live forecasts and every stage's
-# status, and after --duration seconds (default 20) or Ctrl-C stops everything it started.
+# status, and after --duration seconds (default 20) or Ctrl-C stops everything it started. On the
+# synthetic default its trajectory stage reads the lanes of the synthetic road's lanelet2 map.
 #
 #   ./deploy/demo.sh [--duration S] [--rate R] [--secure] [--view] [DATASET_PATH ...]
 #
@@ -29,7 +30,7 @@ while [ $# -gt 0 ]; do
     --rate) rate=$2; shift 2 ;;
     --secure) secure=1; shift ;;
     --view) view=1; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) paths+=("$1"); shift ;;
   esac
 done
@@ -67,16 +68,27 @@ trap stop_all EXIT
 trap 'exit 0' INT TERM
 
 echo "demo: domain $domain, four services, replay of ${paths[*]:-the synthetic default} for ${duration} s$([ $secure -eq 1 ] && echo ", under DDS Security (keystore $logs/keystore)")"
+trajectory_args=()
+if [ ${#paths[@]} -eq 0 ]; then
+  # The synthetic road as a lanelet2 map: the trajectory stage serves the shipped stream 1 model
+  # that reads its lanes (rc/status says "... on the map's lanes"), and the view draws it.
+  "$build/bin/roadcast-replay" --synthetic --write-map "$logs/synthetic_road.osm" --log-level warn
+  cat >"$logs/trajectory.pbtxt" <<EOF
+map { path: "synthetic_road.osm" projector_info: "map_projector_info.yaml" }
+lanes_model_path: "$build/share/roadcast/models/stream1-lanes-synthetic.rcmodel"
+EOF
+  trajectory_args=(--config "$logs/trajectory.pbtxt")
+fi
 for s in graph trajectory spectral behavior; do
-  "$build/bin/roadcast-$s" --domain "$domain" >"$logs/$s.log" 2>&1 &
+  args=()
+  [ $s = trajectory ] && args=("${trajectory_args[@]}")
+  "$build/bin/roadcast-$s" --domain "$domain" "${args[@]}" >"$logs/$s.log" 2>&1 &
   pids+=($!)
 done
 readers=3  # of rc/agents: graph, trajectory, behavior
 if [ $view -eq 1 ]; then
   view_args=(--domain "$domain" --port "$view_port")
   if [ ${#paths[@]} -eq 0 ]; then
-    # The synthetic road as a lanelet2 map, drawn under its agents.
-    "$build/bin/roadcast-replay" --synthetic --write-map "$logs/synthetic_road.osm" --log-level warn
     view_args+=(--map "$logs/synthetic_road.osm" --projector-info "$logs/map_projector_info.yaml")
   fi
   "$build/bin/roadcast-view" "${view_args[@]}" >"$logs/view.log" 2>&1 &

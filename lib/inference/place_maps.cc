@@ -15,6 +15,8 @@ PlaceMaps::PlaceMaps(const config::MapConfig& map, const std::string& config_dir
   if (one_map_) at_[""] = load_map_lanes(map_, config_dir);
 }
 
+PlaceMaps::PlaceMaps(std::shared_ptr<const lanes::MapLanes> everywhere) : one_map_(true) { at_[""] = std::move(everywhere); }
+
 void PlaceMaps::load_for(const std::vector<core::Scene>& scenes, bool needed) {
   if (one_map_) return;
   for (const core::Scene& s : scenes) {

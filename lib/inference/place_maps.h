@@ -20,6 +20,8 @@ class PlaceMaps {
   // config_dir: what a relative map.path is taken from (the config file's folder). A file is
   // loaded here (runtime::ConfigError naming the file, element and why when it cannot be).
   PlaceMaps(const config::MapConfig& map, const std::string& config_dir);
+  // One map everywhere, already loaded.
+  explicit PlaceMaps(std::shared_ptr<const lanes::MapLanes> everywhere);
   // Loads the map of every scene's place not yet loaded. A place without a map file throws
   // std::runtime_error when `needed`, and is left out otherwise; so does a scene without a place
   // under a folder of maps.

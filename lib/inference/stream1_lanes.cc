@@ -17,7 +17,9 @@ void Stream1Lanes::add_to(Stream1Observation& o, const Eigen::Matrix2Xd& observe
   forecast::Track track;
   for (Eigen::Index t = 0; t < observed_m.cols(); ++t) track.push_back({t * step_ns, observed_m(0, t), observed_m(1, t)});
   const forecast::TrajectoryRequest request{step_ns, g.predicted_steps, g.lane_paths};
-  const std::optional<forecast::TrajectoryPrediction> paths = paths_.predict_one(track, request, vehicle);
+  std::vector<std::size_t> points(static_cast<std::size_t>(g.lane_points));
+  for (int q = 0; q < g.lane_points; ++q) points[static_cast<std::size_t>(q)] = static_cast<std::size_t>(lane_point_step(g, q));
+  const std::optional<forecast::TrajectoryPrediction> paths = paths_.predict_one(track, request, vehicle, points);
   // Constant velocity off the map is no lane.
   if (!paths || paths->method != lanes::MapBasedPredictor::kMethod) return;
   for (int p = 0; p < static_cast<int>(paths->modes.size()) && p < g.lane_paths; ++p) {
@@ -25,7 +27,7 @@ void Stream1Lanes::add_to(Stream1Observation& o, const Eigen::Matrix2Xd& observe
     o.lanes(lane_slot_row(g, p)) = 1.0;
     o.lanes(lane_slot_row(g, p) + 1) = mode.probability;
     for (int q = 0; q < g.lane_points; ++q) {
-      const forecast::GaussianStep at = mode.steps[static_cast<std::size_t>(lane_point_step(g, q))];
+      const forecast::GaussianStep at = mode.steps[static_cast<std::size_t>(q)];
       o.lanes.segment<2>(lane_point_row(g, p, q)) = o.frame.to_agent({at.mean_x_m, at.mean_y_m});
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "core/stamp.h"
@@ -60,8 +61,8 @@ std::vector<std::optional<forecast::TrajectoryPrediction>> MapBasedPredictor::pr
 bool MapBasedPredictor::follows_lanes(core::AgentClass cls) { return cls == core::AgentClass::kCar || cls == core::AgentClass::kTruck; }
 
 std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(const forecast::Track& track,
-                                                                             const forecast::TrajectoryRequest& request,
-                                                                             bool vehicle) const {
+                                                                             const forecast::TrajectoryRequest& request, bool vehicle,
+                                                                             const std::vector<std::size_t>& only_steps) const {
   const std::size_t k = static_cast<std::size_t>(std::max(p_.velocity_steps, 1));
   if (track.size() < k + 1) return std::nullopt;
   const forecast::TrackSample& last = track.back();
@@ -74,10 +75,16 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   const double step_s = static_cast<double>(request.step_ns) * 1e-9;
   const auto steps = static_cast<std::size_t>(std::max(request.steps, 0));
   const auto sigma_at = [&](std::size_t s) { return p_.sigma0_m + p_.sigma_growth_mps * static_cast<double>(s + 1) * step_s; };
+  // The steps the modes hold: out[i] is step step_of(i).
+  if (!only_steps.empty() && (!std::is_sorted(only_steps.begin(), only_steps.end()) || only_steps.back() >= steps)) {
+    throw std::invalid_argument("MapBasedPredictor: only_steps not ascending, or beyond the request's steps");
+  }
+  const std::size_t out_steps = only_steps.empty() ? steps : only_steps.size();
+  const auto step_of = [&](std::size_t i) { return only_steps.empty() ? i : only_steps[i]; };
 
   if (m.speed_mps < p_.min_moving_speed_mps) {
-    forecast::GaussianSteps standing(steps);
-    for (std::size_t s = 0; s < steps; ++s) standing.set(s, {m.x_m, m.y_m, sigma_at(s), sigma_at(s), 0.0});
+    forecast::GaussianSteps standing(out_steps);
+    for (std::size_t i = 0; i < out_steps; ++i) standing.set(i, {m.x_m, m.y_m, sigma_at(step_of(i)), sigma_at(step_of(i)), 0.0});
     return forecast::TrajectoryPrediction{{forecast::TrajectoryMode{1.0, std::move(standing)}}, kMethod};
   }
 
@@ -328,22 +335,26 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
   for (auto w = improbable; w != weighed.end(); ++w) total -= w->weight;
   weighed.erase(improbable, weighed.end());
 
+  // Only the modes asked for are laid out, their probabilities still shares of every mode kept.
+  const std::size_t laid_out = request.modes > 0 ? std::min(weighed.size(), static_cast<std::size_t>(request.modes)) : weighed.size();
   forecast::TrajectoryPrediction prediction;
-  prediction.modes.reserve(weighed.size());
+  prediction.modes.reserve(laid_out);
   prediction.method = kMethod;
-  for (const Weighed& w : weighed) {
+  for (std::size_t i = 0; i < laid_out; ++i) {
+    const Weighed& w = weighed[i];
     const Lateral lateral = lateral_of(*w.candidate);
-    forecast::GaussianSteps mode(steps);  // its columns written in place: the loop runs 30 times a mode
+    forecast::GaussianSteps mode(out_steps);  // its columns written in place: the loop runs 30 times a mode
     double *x = mode.column(forecast::GaussianSteps::kMeanX), *y = mode.column(forecast::GaussianSteps::kMeanY);
     double *sx = mode.column(forecast::GaussianSteps::kSigmaX), *sy = mode.column(forecast::GaussianSteps::kSigmaY);
     double* rho = mode.column(forecast::GaussianSteps::kRho);
     Cursor cursor;
-    for (std::size_t s = 0; s < steps; ++s) {
+    for (std::size_t i = 0; i < out_steps; ++i) {
+      const std::size_t s = step_of(i);
       const map::Point2 p = point_of(*w.candidate, lateral, s, cursor);
-      x[s] = p[0];
-      y[s] = p[1];
-      sx[s] = sy[s] = sigma_at(s);
-      rho[s] = 0.0;
+      x[i] = p[0];
+      y[i] = p[1];
+      sx[i] = sy[i] = sigma_at(s);
+      rho[i] = 0.0;
     }
     // Where the lane graph ends before the horizon (a map's exit), the path goes on straight.
     double lanes_m = -w.candidate->at.s_m;
@@ -353,9 +364,6 @@ std::optional<forecast::TrajectoryPrediction> MapBasedPredictor::predict_one(con
         {total > 0 ? w.weight / total : 1.0 / static_cast<double>(weighed.size()), std::move(mode), steps - on_lanes});
   }
   if (prediction.modes.empty()) return off_map();
-  if (request.modes > 0 && prediction.modes.size() > static_cast<std::size_t>(request.modes)) {
-    prediction.modes.resize(static_cast<std::size_t>(request.modes));
-  }
   return prediction;
 }
 

@@ -79,9 +79,12 @@ class MapBasedPredictor : public forecast::TrajectoryPredictor {
                                                                      const forecast::TrajectoryRequest& request,
                                                                      const forecast::NeighbourTracks& neighbours) override;
   // A vehicle's forecast follows the lanes; any other agent's is constant velocity (pedestrians
-  // and cyclists move off the lanes and across them).
+  // and cyclists move off the lanes and across them). only_steps (ascending, below request.steps):
+  // the method's modes hold just those of the request's steps, in that order, and the rest are not
+  // worked out (stream 1's lanes read 10 of 30); empty: all of them. Off the map, every step.
+  // steps_past_lanes counts the request's steps either way.
   std::optional<forecast::TrajectoryPrediction> predict_one(const forecast::Track& track, const forecast::TrajectoryRequest& request,
-                                                            bool vehicle = true) const;
+                                                            bool vehicle = true, const std::vector<std::size_t>& only_steps = {}) const;
   // Cars and trucks: the agents whose paths follow the lanes.
   static bool follows_lanes(core::AgentClass cls);
 

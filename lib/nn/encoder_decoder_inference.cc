@@ -77,8 +77,8 @@ template <typename Scalar>
 Eigen::Ref<typename EncoderDecoderInference<Scalar>::Matrix> EncoderDecoderInference<Scalar>::context() {
   if (shape_.context_size < 1) throw std::logic_error("EncoderDecoderInference: the network reads no context");
   if (batch_ < 1) throw std::logic_error("EncoderDecoderInference: context() before inputs()");
-  reserve(head_operand_, 1 + hidden_ + shape_.context_hidden_size + shape_.context_size, batch_);
-  return head_operand_.bottomRows(shape_.context_size).leftCols(batch_);
+  reserve(context_in_, shape_.context_size, batch_);
+  return context_in_.leftCols(batch_);
 }
 
 template <typename Scalar>
@@ -114,16 +114,16 @@ void EncoderDecoderInference<Scalar>::run() {
     encoder_stacked_.topRows(I).leftCols(B) = x_.middleCols(t * B, B);
     step(encoder_, encoder_stacked_, B);
   }
-  // What the heads read: [1; h], or with a context [1; h; relu(C x + c); x].
+  // What the heads read: [1; h], or with a context [1; h; relu(C x + c)].
   const bool with_context = shape_.context_size > 0;
   if (with_context) {
-    if (head_operand_.cols() < B) throw std::logic_error("EncoderDecoderInference: run() without its context");
+    if (context_in_.cols() < B) throw std::logic_error("EncoderDecoderInference: run() without its context");
     const Eigen::Index E = shape_.context_hidden_size;
+    reserve(head_operand_, 1 + H + E, B);
     head_operand_.row(0).head(B).setOnes();
     head_operand_.middleRows(1, H).leftCols(B) = encoder_stacked_.bottomRows(H).leftCols(B);
-    head_operand_.middleRows(1 + H, E).leftCols(B).noalias() = context_a_ * head_operand_.bottomRows(shape_.context_size).leftCols(B);
-    head_operand_.middleRows(1 + H, E).leftCols(B) =
-        (head_operand_.middleRows(1 + H, E).leftCols(B).colwise() + context_b_).cwiseMax(Scalar(0));
+    head_operand_.bottomRows(E).leftCols(B).noalias() = context_a_ * context_in_.leftCols(B);
+    head_operand_.bottomRows(E).leftCols(B) = (head_operand_.bottomRows(E).leftCols(B).colwise() + context_b_).cwiseMax(Scalar(0));
   }
   using Operand = Eigen::Ref<const Matrix, 0, Eigen::OuterStride<>>;
   const Operand one_and_h = with_context ? Operand(head_operand_.leftCols(B)) : Operand(encoder_stacked_.bottomRows(H + 1).leftCols(B));

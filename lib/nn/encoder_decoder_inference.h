@@ -70,8 +70,8 @@ class EncoderDecoderInference {
   // Work buffers, kept at the largest size seen: the inputs; the encoder's [x_t; 1; h]; the
   // decoder's [h_encoder; 1; h] and its states [1; h] of every step; gates, cell, new state,
   // outputs.
-  // With a context, the heads' operand [1; h; relu(C x + c); x], the context x written by the caller.
-  Matrix x_, encoder_stacked_, decoder_stacked_, decoded_, z_, c_, h_, out_, summary_, head_operand_;
+  // With a context, the context x the caller writes and the heads' operand [1; h; relu(C x + c)].
+  Matrix x_, encoder_stacked_, decoder_stacked_, decoded_, z_, c_, h_, out_, summary_, context_in_, head_operand_;
   int observed_steps_ = 0;
   Eigen::Index batch_ = 0;
 };

@@ -14,7 +14,7 @@ std::optional<DecoderKind> decoder_of_name(const std::string& name) {
 }
 namespace {
 
-int head_inputs(const EncoderDecoderShape& s) { return s.hidden_size + (s.context_size > 0 ? s.context_hidden_size + s.context_size : 0); }
+int head_inputs(const EncoderDecoderShape& s) { return s.hidden_size + (s.context_size > 0 ? s.context_hidden_size : 0); }
 
 int head_outputs(const EncoderDecoderShape& s) {
   return s.decoder == DecoderKind::kDirect ? s.predicted_steps * s.output_size : s.output_size;
@@ -41,7 +41,7 @@ LstmEncoderDecoder::LstmEncoderDecoder(const EncoderDecoderShape& shape, std::mt
     // The heads start blind to the context: every output is first what h alone gives, as without
     // one. Drawn at random, the context's weights move some of the modes far from the others at
     // the start, which then never win a sample and never learn (stream 1's winner takes all).
-    const Eigen::Index from = shape.hidden_size, width = shape.context_hidden_size + shape.context_size;
+    const Eigen::Index from = shape.hidden_size, width = shape.context_hidden_size;
     head_.parameters()[0]->value.middleCols(from, width).setZero();
     if (summary_head_) summary_head_->parameters()[0]->value.middleCols(from, width).setZero();
   }
@@ -61,8 +61,7 @@ std::vector<Eigen::MatrixXd> LstmEncoderDecoder::forward(const std::vector<Eigen
     side_ = context;
     context_.resize(head_input_size(), batch_);
     context_.topRows(H) = encoder_.final_state().h;
-    context_.middleRows(H, E) = context_encoder_->forward(context).cwiseMax(0.0);
-    context_.bottomRows(shape_.context_size) = context;
+    context_.bottomRows(E) = context_encoder_->forward(context).cwiseMax(0.0);
   } else {
     context_ = encoder_.final_state().h;
   }
@@ -100,7 +99,7 @@ void LstmEncoderDecoder::backward(const std::vector<Eigen::MatrixXd>& draw, cons
     if (context_encoder_) {
       // Through the ReLU: its gradient passes where its output is positive. The context itself
       // is an input, not a parameter: its own gradient goes nowhere.
-      const Eigen::MatrixXd drelu = (context_.middleRows(H, E).array() > 0.0).select(dheads.middleRows(H, E), 0.0);
+      const Eigen::MatrixXd drelu = (context_.bottomRows(E).array() > 0.0).select(dheads.bottomRows(E), 0.0);
       context_encoder_->backward(side_, drelu);
     }
   }

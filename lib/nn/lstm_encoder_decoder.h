@@ -6,9 +6,9 @@
 //     one product instead of a recurrence over the horizon (both streams' default).
 // An optional summary head maps h to outputs that are not per step (stream 1's mode logits).
 // With a context (direct decoder only): inputs that are not a sequence (stream 1's lanes) enter
-// beside h: the heads read [h; relu(C x + c); x], a ReLU layer over the context x and x itself,
-// so a head can copy a context's geometry linearly and also combine it. The heads' weights on the
-// context start at zero.
+// beside h: the heads read [h; relu(C x + c)], a ReLU layer over the context x. (The heads once
+// read x itself too: three times the heads' arithmetic at stream 1's 66 lane inputs, for no
+// better forecasts; docs/lanes-in-stream1.md.) The heads' weights on the context start at zero.
 // What the inputs and outputs mean is the caller's (inference::Stream1Model, ...).
 #pragma once
 
@@ -65,7 +65,7 @@ class LstmEncoderDecoder {
   const LinearLayer* summary_head() const { return summary_head_ ? &*summary_head_ : nullptr; }
   // The ReLU layer over the context; nullptr without one.
   const LinearLayer* context_encoder() const { return context_encoder_ ? &*context_encoder_ : nullptr; }
-  // What the heads read: hidden_size, plus context_hidden_size + context_size with a context.
+  // What the heads read: hidden_size, plus context_hidden_size with a context.
   int head_input_size() const;
 
  private:

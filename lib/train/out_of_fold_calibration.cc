@@ -40,7 +40,7 @@ OutOfFoldCorrection out_of_fold_sigma_correction(const config::TrainConfig& conf
   train::MahalanobisPool pool(geometry.predicted_steps);
   const auto dealt = calibration_folds(scenes.train, folds);
   std::optional<SceneLanes> lanes;
-  if (geometry.lane_paths > 0) lanes.emplace(config.stream1().lanes(), std::vector<const std::vector<core::Scene>*>{&scenes.train});
+  if (geometry.lane_paths > 0) lanes.emplace(config, std::vector<const std::vector<core::Scene>*>{&scenes.train});
   for (std::size_t f = 0; f < dealt.size(); ++f) {
     data::SelectedScenes fold_scenes;
     fold_scenes.dataset = scenes.dataset;

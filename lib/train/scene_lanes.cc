@@ -2,13 +2,29 @@
 
 #include <fmt/format.h>
 
+#include "data/synthetic_road_map.h"
 #include "inference/trajectory_predictor_factory.h"
+#include "map/lanelet_map.h"
 
 namespace roadcast::train {
+namespace {
 
-SceneLanes::SceneLanes(const config::Stream1LanesConfig& lanes, const std::vector<const std::vector<core::Scene>*>& scenes)
-    : maps_(lanes.map(), ".") {
-  const lanes::MapBasedParameters parameters = inference::map_based_parameters(lanes.map_based());
+inference::PlaceMaps maps_of(const config::TrainConfig& config) {
+  const config::Stream1LanesConfig& lanes = config.stream1().lanes();
+  if (!lanes.synthetic_road_map()) return inference::PlaceMaps(lanes.map(), ".");
+  config::MapProjector local;
+  local.set_type(config::MapProjector::LOCAL);
+  const config::SyntheticConfig& synthetic = config.data().synthetic();
+  return inference::PlaceMaps(std::make_shared<const lanes::MapLanes>(
+      map::build_lanelet_map(map::parse_osm(data::synthetic_road_map_osm(synthetic), "the synthetic road"), map::MapProjector(local),
+                             config::MapConfig().max_coordinate_m())));
+}
+
+}  // namespace
+
+SceneLanes::SceneLanes(const config::TrainConfig& config, const std::vector<const std::vector<core::Scene>*>& scenes)
+    : maps_(maps_of(config)) {
+  const lanes::MapBasedParameters parameters = inference::map_based_parameters(config.stream1().lanes().map_based());
   for (const std::vector<core::Scene>* set : scenes) {
     maps_.load_for(*set, false);
     for (const core::Scene& s : *set) {

@@ -17,9 +17,10 @@ namespace roadcast::train {
 
 class SceneLanes {
  public:
-  // Loads the map of every scene's place (lanes.map: a file, or a folder of <place>.osm, relative
-  // to where the program runs); a place without one trains with empty lanes.
-  SceneLanes(const config::Stream1LanesConfig& lanes, const std::vector<const std::vector<core::Scene>*>& scenes);
+  // Loads the map of every scene's place (stream1.lanes.map: a file, or a folder of <place>.osm,
+  // relative to where the program runs; or the synthetic road's, from data.synthetic); a place
+  // without one trains with empty lanes.
+  SceneLanes(const config::TrainConfig& config, const std::vector<const std::vector<core::Scene>*>& scenes);
   // The lanes of a window, by its scene; null where its place has no map.
   const inference::Stream1Lanes* of(const data::TrajectoryWindow& window) const;
   WindowLanes by_window() const {

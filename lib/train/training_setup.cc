@@ -143,7 +143,7 @@ PreparedTraining prepare_training(const config::TrainConfig& config, const data:
   }
   std::optional<SceneLanes> lanes;
   if (geometry.lane_paths > 0) {
-    lanes.emplace(s1.lanes(), std::vector<const std::vector<core::Scene>*>{&scenes.train, &scenes.validation});
+    lanes.emplace(config, std::vector<const std::vector<core::Scene>*>{&scenes.train, &scenes.validation});
     out.notes.push_back(fmt::format("lanes: the map-based method's {} most likely paths, {} points each; {}", geometry.lane_paths,
                                     geometry.lane_points, lanes->summary()));
   }

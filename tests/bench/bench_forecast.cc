@@ -22,6 +22,7 @@
 #include "inference/spectrum_predictor_factory.h"
 #include "inference/trajectory_predictor_factory.h"
 #include "lanes/map_based_predictor.h"
+#include "runtime/installed_paths.h"
 
 namespace {
 
@@ -171,8 +172,9 @@ BENCHMARK(Stream2PerFrame)->Arg(50)->Arg(145)->Arg(270)->Unit(benchmark::kMicros
 // were flushed (nn/flush_subnormals.h) its saturated gates made the frames after them cost 1.45
 // times an ordinary one here (7.2 against 4.95 ms), and up to 2.6 times after faults_test's 5 s.
 // On its map: the same stage with MAP_BASED on the synthetic road's lanelet2 map
-// (data/synthetic_road_map.h), against the ordinary stage without a map.
-enum class StageRun { kOrdinary, kAfterOverload, kOnItsMap };
+// (data/synthetic_road_map.h), against the ordinary stage without a map. With lanes: stream 1
+// reading that map's lanes (the shipped stream1-lanes-synthetic model, as the demo serves it).
+enum class StageRun { kOrdinary, kAfterOverload, kOnItsMap, kLanesModelOnItsMap };
 void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, StageRun run) {
   const bool after_overload = run == StageRun::kAfterOverload;
   config::SyntheticConfig synthetic;
@@ -182,12 +184,13 @@ void TrajectoryStageOnSyntheticTraffic(benchmark::State& state, StageRun run) {
   const core::Scene scene = data::generate_synthetic_scene(synthetic).scene;
   config::TrajectoryServiceConfig c;
   const std::filesystem::path map_file = std::filesystem::temp_directory_path() / "roadcast-bench-synthetic-road.osm";
-  if (run == StageRun::kOnItsMap) {
+  if (run == StageRun::kOnItsMap || run == StageRun::kLanesModelOnItsMap) {
     std::ofstream(map_file) << data::synthetic_road_map_osm(synthetic);
-    c.set_predictor(config::TrajectoryServiceConfig::MAP_BASED);
     c.mutable_map()->set_path(map_file.string());
     c.mutable_map()->mutable_projector()->set_type(config::MapProjector::LOCAL);
   }
+  if (run == StageRun::kOnItsMap) c.set_predictor(config::TrajectoryServiceConfig::MAP_BASED);
+  if (run == StageRun::kLanesModelOnItsMap) c.set_lanes_model_path(runtime::data_file("models/stream1-lanes-synthetic.rcmodel"));
   for (auto _ : state) {
     state.PauseTiming();
     std::int64_t now_ns = 0;
@@ -213,6 +216,9 @@ BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, after_overload, StageRun::k
     ->Iterations(5)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, on_its_map, StageRun::kOnItsMap)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TrajectoryStageOnSyntheticTraffic, lanes_model_on_its_map, StageRun::kLanesModelOnItsMap)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 
 // The learned behavior stage (tracks, features of every agent against the others, the classifier)
 // per frame of n synthetic agents at 10 Hz, after 3 s of frames have filled the tracks.

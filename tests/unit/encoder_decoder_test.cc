@@ -129,10 +129,10 @@ TEST(LstmEncoderDecoder, GradientCheckThroughAContext) {
   shape.context_hidden_size = 3;
   LstmEncoderDecoder model(shape, rng);
   ASSERT_NE(model.context_encoder(), nullptr);
-  EXPECT_EQ(model.head_input_size(), 3 + 3 + 4);
-  EXPECT_TRUE(model.head().a().rightCols(7).isZero()) << "the heads start blind to the context";
+  EXPECT_EQ(model.head_input_size(), 3 + 3);
+  EXPECT_TRUE(model.head().a().rightCols(3).isZero()) << "the heads start blind to the context";
   ASSERT_NE(model.summary_head(), nullptr);
-  EXPECT_TRUE(model.summary_head()->a().rightCols(7).isZero());
+  EXPECT_TRUE(model.summary_head()->a().rightCols(3).isZero());
   EXPECT_FALSE(model.head().a().leftCols(3).isZero());
   // Weights as training makes them, so that every path through the context is checked.
   for (Parameter* p : model.parameters()) {

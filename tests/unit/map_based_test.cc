@@ -214,6 +214,29 @@ TEST_F(MapBased, AForkSplitsTheModesAndEachFollowsItsBranch) {
   const double y0 = p->modes[0].steps.back().mean_y_m, y1 = p->modes[1].steps.back().mean_y_m;
   EXPECT_GT(std::max(y0, y1), 10.0) << "one branch turns up";
   EXPECT_NEAR(std::min(y0, y1), 1.75, 1e-9) << "the other goes on";
+  // Asked for one mode, it lays out only the likelier, whose share is still of both.
+  forecast::TrajectoryRequest one = request;
+  one.modes = 1;
+  const auto first = predictor.predict_one(track_of(60, 1.75, 15, 0), one);
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->modes.size(), 1u);
+  EXPECT_EQ(first->modes[0].probability, p->modes[0].probability);
+  EXPECT_EQ(first->modes[0].steps.back().mean_y_m, y0);
+  // Asked for some steps only (as stream 1's lanes), its modes hold those, as the whole forecast has them.
+  const std::vector<std::size_t> some{2, 17, 29};
+  const auto sampled = predictor.predict_one(track_of(60, 1.75, 15, 0), request, true, some);
+  ASSERT_TRUE(sampled);
+  ASSERT_EQ(sampled->modes.size(), 2u);
+  for (std::size_t m = 0; m < 2; ++m) {
+    ASSERT_EQ(sampled->modes[m].steps.size(), some.size());
+    for (std::size_t i = 0; i < some.size(); ++i) {
+      EXPECT_EQ(sampled->modes[m].steps[i].mean_x_m, p->modes[m].steps[some[i]].mean_x_m);
+      EXPECT_EQ(sampled->modes[m].steps[i].mean_y_m, p->modes[m].steps[some[i]].mean_y_m);
+      EXPECT_EQ(sampled->modes[m].steps[i].sigma_x_m, p->modes[m].steps[some[i]].sigma_x_m);
+    }
+  }
+  EXPECT_THROW(predictor.predict_one(track_of(60, 1.75, 15, 0), request, true, {17, 2}), std::invalid_argument);
+  EXPECT_THROW(predictor.predict_one(track_of(60, 1.75, 15, 0), request, true, {30}), std::invalid_argument);
 }
 
 // C ends at x 50 with no successor: a path along it says which steps go on past the lane graph's

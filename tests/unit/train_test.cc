@@ -9,9 +9,11 @@
 #include "data/dataset_selection.h"
 #include "eval/trajectory_evaluation.h"
 #include "inference/behavior_classifier_model.h"
+#include "inference/stream1_features.h"
 #include "inference/stream1_model.h"
 #include "nn/model_file.h"
 #include "train/out_of_fold_calibration.h"
+#include "train/scene_lanes.h"
 #include "train/sigma_calibration.h"
 #include "train/training_curves.h"
 #include "train/training_setup.h"
@@ -92,6 +94,42 @@ config::TrainConfig small_synthetic_recipe() {
   c.mutable_schedule()->set_steps(30);
   c.mutable_schedule()->set_time_budget_s(0);
   return c;
+}
+
+// On synthetic data, stream 1's lanes can come from the synthetic road's own map, made in memory:
+// every vehicle moving along the ring reads a path, every other agent none.
+TEST(SceneLanes, TheSyntheticRoadsOwnMapGivesEveryMovingVehicleAPath) {
+  config::TrainConfig config = small_synthetic_recipe();
+  config::Stream1LanesConfig& lanes = *config.mutable_stream1()->mutable_lanes();
+  lanes.set_paths(2);
+  lanes.set_points(2);
+  lanes.set_synthetic_road_map(true);
+  const data::SelectedScenes scenes = data::select_scenes(config.data());
+  const SceneLanes scene_lanes(config, {&scenes.train});
+  EXPECT_NE(scene_lanes.summary().find("maps of 1 places (one map); 0 scenes without one"), std::string::npos) << scene_lanes.summary();
+  inference::Stream1Geometry g;
+  g.observed_steps = 6;
+  g.predicted_steps = 4;
+  g.lane_paths = 2;
+  g.lane_points = 2;
+  std::size_t vehicles = 0, with_a_path = 0, others_with_one = 0;
+  for (const data::TrajectoryWindow& w : eval::windows_of(scenes.train, {6, 4, 3})) {
+    const inference::Stream1Lanes* at = scene_lanes.of(w);
+    ASSERT_NE(at, nullptr) << w.scene;
+    inference::Stream1Observation o = inference::observe(w.observed_m, g);
+    const bool vehicle = lanes::MapBasedPredictor::follows_lanes(w.cls);
+    at->add_to(o, w.observed_m, g, vehicle);
+    const bool present = o.lanes(inference::lane_slot_row(g, 0)) == 1.0;
+    const double moved_m = (w.observed_m.col(w.observed_m.cols() - 1) - w.observed_m.col(0)).norm();
+    if (vehicle && moved_m > 1.0) {
+      ++vehicles;
+      with_a_path += present;
+    }
+    if (!vehicle) others_with_one += present;
+  }
+  ASSERT_GT(vehicles, 100u);
+  EXPECT_EQ(with_a_path, vehicles);
+  EXPECT_EQ(others_with_one, 0u);
 }
 
 // Out of fold: one model per fold, each trained by the recipe on the other folds' scenes, so

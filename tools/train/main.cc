@@ -97,7 +97,13 @@ int run(int argc, char** argv) {
     if (!config_path.empty() && !lanes_map.path().empty()) {
       lanes_map.set_path((std::filesystem::path(config_path).parent_path() / lanes_map.path()).lexically_normal().string());
     }
-    if (config.stream1().lanes().paths() > 0 && lanes_map.path().empty()) throw std::runtime_error("stream1.lanes: paths, and no map");
+    const config::Stream1LanesConfig& lanes = config.stream1().lanes();
+    if (lanes.synthetic_road_map() && (!lanes_map.path().empty() || data_config.path_size() > 0)) {
+      throw std::runtime_error("stream1.lanes.synthetic_road_map: for the synthetic generator (no data.path), and no lanes.map beside it");
+    }
+    if (lanes.paths() > 0 && lanes_map.path().empty() && !lanes.synthetic_road_map()) {
+      throw std::runtime_error("stream1.lanes: paths, and neither a map nor synthetic_road_map");
+    }
 
     spdlog::info("reading {}", data_config.path().empty() ? "the synthetic generator" : data_config.path(0));
     const data::SelectedScenes scenes = data::select_scenes(data_config);

@@ -4,7 +4,7 @@
 The same network as RoadCast's stream 1 with its direct head (an LSTM encoder over the observed
 steps, a linear head from its final hidden state to every future step's bivariate Gaussian of
 every mode, another to the modes' logits; with lanes, both heads also read a ReLU layer over the
-lanes and the lanes themselves beside the hidden state), on the same inputs and windows: those that
+lanes beside the hidden state), on the same inputs and windows: those that
 `roadcast-train --export-samples DIR` wrote, with the model file it wrote there, whose
 architecture and normalization this keeps. Trained for a wall time, it writes its weights into a
 RoadCast model file, which `roadcast-eval` scores and the services serve like any other.
@@ -71,9 +71,9 @@ class Stream1(torch.nn.Module):
         super().__init__()
         self.steps, self.modes = steps, modes
         self.encoder = torch.nn.LSTM(inputs, hidden)
-        # nn::LstmEncoderDecoder's context: the heads read [h; relu(C lanes + c); lanes].
+        # nn::LstmEncoderDecoder's context: the heads read [h; relu(C lanes + c)].
         self.lanes = torch.nn.Linear(lanes, lane_hidden) if lanes > 0 else None
-        context = hidden + (lane_hidden + lanes if lanes > 0 else 0)
+        context = hidden + (lane_hidden if lanes > 0 else 0)
         self.head = torch.nn.Linear(context, steps * modes * GAUSSIAN)
         self.logits = torch.nn.Linear(context, modes)
         if lanes > 0:  # the heads start blind to the lanes, as RoadCast's (nn/lstm_encoder_decoder.h)
@@ -85,7 +85,7 @@ class Stream1(torch.nn.Module):
         _, (h, _) = self.encoder(x.transpose(0, 1))
         h = h[0]
         if self.lanes is not None:
-            h = torch.cat([h, torch.relu(self.lanes(lanes)), lanes], 1)
+            h = torch.cat([h, torch.relu(self.lanes(lanes))], 1)
         # RoadCast's head lays its rows out step-major, then mode, then the five outputs.
         return self.head(h).view(-1, self.steps, self.modes, GAUSSIAN), self.logits(h)
 
