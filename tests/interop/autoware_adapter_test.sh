@@ -31,7 +31,13 @@ for _ in $(seq 200); do
 done
 "$replay" --domain $domain --synthetic --agents 20 --duration 4 --rate 2 --wait-subscribers 4 --log-level info > "$work/replay.log" 2>&1 || fail=1
 frames=$(sed -n 's/.*done: \([0-9]*\) frames.*/\1/p' "$work/replay.log")
-sleep 1.5
+# Under load the last frames' forecasts come late: wait (up to 15 s) until roadcast-echo has
+# printed as many PredictedObjects as frames were sent, then a moment for the recorder too.
+for _ in $(seq 150); do
+  [ "$(wc -l < "$work/echo.jsonl")" -ge "${frames:-0}" ] && break
+  sleep 0.1
+done
+sleep 0.5
 kill -INT $rec $echo_pid; wait $rec $echo_pid
 kill -TERM "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
 pids=()
