@@ -1,6 +1,7 @@
 #include "inference/stream1_lanes.h"
 
 #include <utility>
+#include <vector>
 
 #include "core/stamp.h"
 
@@ -17,7 +18,9 @@ void Stream1Lanes::add_to(Stream1Observation& o, const Eigen::Matrix2Xd& observe
   forecast::Track track;
   for (Eigen::Index t = 0; t < observed_m.cols(); ++t) track.push_back({t * step_ns, observed_m(0, t), observed_m(1, t)});
   const forecast::TrajectoryRequest request{step_ns, g.predicted_steps, g.lane_paths};
-  std::vector<std::size_t> points(static_cast<std::size_t>(g.lane_points));
+  // The steps the lanes read; scratch kept from agent to agent (this runs for every vehicle of every frame).
+  thread_local std::vector<std::size_t> points;
+  points.resize(static_cast<std::size_t>(g.lane_points));
   for (int q = 0; q < g.lane_points; ++q) points[static_cast<std::size_t>(q)] = static_cast<std::size_t>(lane_point_step(g, q));
   const std::optional<forecast::TrajectoryPrediction> paths = paths_.predict_one(track, request, vehicle, points);
   // Constant velocity off the map is no lane.

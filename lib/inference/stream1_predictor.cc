@@ -21,10 +21,11 @@ Stream1Predictor::Stream1Predictor(Stream1Model model, std::string model_id, std
   if (map && model_.reads_lanes()) lanes_.emplace(std::move(map), map_based_parameters(model_.lane_map_based()));
 }
 
-forecast::NeighbourReach Stream1Predictor::neighbour_reach() const {
-  const Stream1Geometry& g = model_.geometry();
+forecast::NeighbourReach stream1_neighbour_reach(const Stream1Geometry& g) {
   return {g.neighbours > 0 ? g.neighbour_radius_m : 0.0, static_cast<std::size_t>(g.neighbours)};
 }
+
+forecast::NeighbourReach Stream1Predictor::neighbour_reach() const { return stream1_neighbour_reach(model_.geometry()); }
 
 namespace {
 

@@ -16,6 +16,9 @@
 
 namespace roadcast::inference {
 
+// The neighbours a model of this geometry reads: none without graph context.
+forecast::NeighbourReach stream1_neighbour_reach(const Stream1Geometry& geometry);
+
 class Stream1Predictor : public forecast::TrajectoryPredictor {
  public:
   // Agents per batched pass: a pass's work buffers (the direct head's outputs are 3.6 kB an agent

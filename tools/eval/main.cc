@@ -189,9 +189,9 @@ int run(int argc, char** argv) {
             fmt::format("{}: the model forecasts steps of {} s, the data has {} s", path, model.geometry().step_s, step_s));
       }
       // The test windows hold the neighbours that any model reads.
-      const inference::Stream1Geometry& g = model.geometry();
-      options.neighbour_radius_m = std::max(options.neighbour_radius_m, g.neighbours > 0 ? g.neighbour_radius_m : 0.0);
-      options.max_neighbours = std::max(options.max_neighbours, static_cast<std::size_t>(g.neighbours));
+      const forecast::NeighbourReach reach = inference::stream1_neighbour_reach(model.geometry());
+      options.neighbour_radius_m = std::max(options.neighbour_radius_m, reach.radius_m);
+      options.max_neighbours = std::max(options.max_neighbours, reach.count);
       if (model.reads_lanes() && maps) {
         // Its lanes from each place's map: one predictor a place.
         eval::ScoredMethod learned{"learned", nullptr, {}, false};
