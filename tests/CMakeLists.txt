@@ -180,6 +180,9 @@ add_test(NAME Tools.EvalScoresRoadUsersApartAndEachPlaceWithItsMap
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/eval_places_test.sh $<TARGET_FILE:roadcast-eval>
                  ${PROJECT_SOURCE_DIR}/tests/maps/two_lanes_local.osm)
 set_tests_properties(Tools.EvalScoresRoadUsersApartAndEachPlaceWithItsMap PROPERTIES TIMEOUT 120)
+add_test(NAME Tools.LeaveOnePlaceOutTrainsAndScoresEachPlace
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/leave_one_place_out_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(Tools.LeaveOnePlaceOutTrainsAndScoresEachPlace PROPERTIES TIMEOUT 180)
 add_test(NAME Tools.LoadTestRunsOneCaseAndStopsEverything
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/loadtest_run_test.sh $<TARGET_FILE:roadcast-loadtest> 79)
 set_tests_properties(Tools.LoadTestRunsOneCaseAndStopsEverything PROPERTIES TIMEOUT 180)

@@ -1,5 +1,6 @@
 #include "data/dataset_selection.h"
 
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,6 +27,8 @@ double SelectedScenes::step_s() const {
 SelectedScenes select_scenes(const config::DatasetSelection& selection) {
   SelectedScenes out;
   if (selection.path().empty()) {
+    if (!selection.held_out_place().empty())
+      throw std::runtime_error("data.held_out_place: for recordings (data.path), not the synthetic generator");
     const auto& synthetic = selection.synthetic();
     auto generate = [&](std::uint64_t seed, std::vector<core::Scene>& side) {
       config::SyntheticConfig c = synthetic;
@@ -53,10 +56,15 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
       format = dataset_format_from_name(selection.format());
       if (!format) throw std::runtime_error("unknown dataset format '" + selection.format() + "'");
     }
+    const std::string& held_out = selection.held_out_place();
+    std::set<std::string> places;
     for (const std::string& path : selection.path()) {
       out.dataset += (out.dataset.empty() ? "" : " ") + path;
       for (core::Scene& s : read_dataset(path, format, out.read)) {
-        const bool test = is_test_recording(s.recording, selection.test_fraction(), selection.split_seed());
+        places.insert(s.place);
+        const bool split_test = is_test_recording(s.recording, selection.test_fraction(), selection.split_seed());
+        if (!held_out.empty() && split_test && s.place != held_out) continue;  // the split's test side: never trained on
+        const bool test = held_out.empty() ? split_test : s.place == held_out;
         if (selection.exclude_irregular() && s.irregular()) {
           if (test) {
             out.irregular_test.push_back(std::move(s));
@@ -71,10 +79,18 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
         }
       }
     }
+    if (!held_out.empty() && places.count(held_out) == 0) {
+      std::string named;
+      for (const std::string& p : places) named += (named.empty() ? "" : ", ") + (p.empty() ? "(none)" : p);
+      throw std::runtime_error("data.held_out_place '" + held_out + "': no recording of " + out.dataset +
+                               " is of it; its places: " + named);
+    }
     std::ostringstream rule;
     rule << "recordings by key hash (file name; INTERACTION: location/number): test fraction " << selection.test_fraction() << " (seed "
          << selection.split_seed() << "), validation " << selection.validation_fraction() << " of the rest"
          << (selection.exclude_irregular() ? ", irregularly sampled files apart" : "");
+    if (!held_out.empty())
+      rule << "; place " << held_out << " held out: every recording of it is the test side, the other places' test recordings left out";
     out.split_rule = rule.str();
   }
   if (out.train.empty()) throw std::runtime_error(out.dataset + ": no training scenes in this selection");

@@ -1,6 +1,11 @@
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <set>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -292,6 +297,54 @@ TEST(DatasetSelection, SyntheticSidesNeverShareAScene) {
   EXPECT_DOUBLE_EQ(scenes.step_s(), 0.1);
   s.add_path("/no/such/dataset");
   EXPECT_THROW(data::select_scenes(s), std::runtime_error);
+}
+
+TEST(DatasetSelection, AHeldOutPlaceIsTheWholeTestSideAndNeverTrains) {
+  // Two INTERACTION locations of 12 recordings each, one car per recording.
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("held-out-" + std::to_string(::getpid()));
+  for (const char* place : {"DR_A", "DR_B"}) {
+    std::filesystem::create_directories(dir / place);
+    for (int r = 0; r < 12; ++r) {
+      std::ofstream csv(dir / place / ("vehicle_tracks_0" + std::to_string(10 + r) + ".csv"));
+      csv << "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n";
+      for (int f = 1; f <= 30; ++f) csv << "1," << f << "," << 100 * f << ",car," << f << ",0,10,0,0,4.5,1.8\n";
+    }
+  }
+  config::DatasetSelection s;
+  s.add_path(dir.string());
+  s.set_test_fraction(0.3);
+  const data::SelectedScenes split = data::select_scenes(s);
+  std::set<std::string> split_test;
+  for (const auto& scene : split.test) split_test.insert(scene.recording);
+  ASSERT_FALSE(split_test.empty());
+
+  s.set_held_out_place("DR_B");
+  const data::SelectedScenes held = data::select_scenes(s);
+  EXPECT_EQ(held.test.size(), 12u) << "every recording of the place";
+  for (const auto& scene : held.test) EXPECT_EQ(scene.place, "DR_B");
+  for (const auto* side : {&held.train, &held.validation}) {
+    for (const auto& scene : *side) {
+      EXPECT_EQ(scene.place, "DR_A") << scene.recording;
+      EXPECT_EQ(split_test.count(scene.recording), 0u) << scene.recording << " is on the split's test side";
+    }
+  }
+  std::size_t a_trained = 0;
+  for (const auto* side : {&split.train, &split.validation}) {
+    a_trained += std::count_if(side->begin(), side->end(), [](const core::Scene& scene) { return scene.place == "DR_A"; });
+  }
+  EXPECT_EQ(held.train.size() + held.validation.size(), a_trained) << "the other place keeps its training and validation recordings";
+  EXPECT_NE(held.split_rule.find("DR_B held out"), std::string::npos) << held.split_rule;
+
+  s.set_held_out_place("DR_C");
+  try {
+    data::select_scenes(s);
+    ADD_FAILURE() << "an unknown place was taken";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("DR_A, DR_B"), std::string::npos) << e.what();
+  }
+  s.clear_path();
+  EXPECT_THROW(data::select_scenes(s), std::runtime_error) << "synthetic scenes have no place";
+  std::filesystem::remove_all(dir);
 }
 
 TEST(BehaviorEvaluation, RelativeSpeedThetaAndStylesPerWindow) {

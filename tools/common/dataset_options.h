@@ -1,5 +1,5 @@
 // The command-line flags with which roadcast-train and roadcast-eval override the DatasetSelection
-// of their config: which recordings, their format and the window shape.
+// of their config: which recordings, their format, the window shape and a place left out.
 #pragma once
 
 #include <optional>
@@ -15,7 +15,7 @@ namespace roadcast::tools {
 
 struct DatasetOptions {
   std::vector<std::string> paths;
-  std::string format;
+  std::string format, held_out_place;
   std::optional<int> observed, predicted, stride;
 
   void add_to(CLI::App& app) {
@@ -23,6 +23,9 @@ struct DatasetOptions {
     app.add_option("--format", format, "Dataset format instead of detection")->check(CLI::IsMember(data::dataset_format_names()));
     app.add_option("--observed", observed, "Observed steps per window (overrides the config)")->check(CLI::Range(2, 1000));
     app.add_option("--predicted", predicted, "Predicted steps per window (overrides the config)")->check(CLI::Range(1, 1000));
+    app.add_option("--held-out-place", held_out_place,
+                   "Leave this place out (INTERACTION's location folder): train on the other places' training side, test on "
+                   "every recording of it (overrides the config's data.held_out_place)");
     app.add_option("--stride", stride, "Frames between an agent's successive windows (overrides the config)")->check(CLI::PositiveNumber);
   }
 
@@ -35,6 +38,7 @@ struct DatasetOptions {
     if (observed) selection.set_observed_steps(*observed);
     if (predicted) selection.set_predicted_steps(*predicted);
     if (stride) selection.set_window_stride(*stride);
+    if (!held_out_place.empty()) selection.set_held_out_place(held_out_place);
   }
 };
 
