@@ -59,8 +59,8 @@ for place in ("LOC_A", "LOC_B"):
         problems.append(f"{place}: {tested[0]['windows'] if tested else 0} windows held out, not every recording's")
     if not split or int(split[0]["windows"]) >= 10 * 3 * 9:
         problems.append(f"{place}: the split's test side is not a part of the place")
-    elif {m["method"] for m in split[0]["methods"]} < {"whole", f"held-out-{place}", "constant-velocity-k1"}:
-        problems.append(f"{place}: methods {[m['method'] for m in split[0]['methods']]}")
+    elif [m["method"] for m in split[0]["methods"] if m["kind"] == "learned"] != ["whole", f"held-out-{place}"]:
+        problems.append(f"{place}: methods {[m['method'] for m in split[0]['methods']]}, the table reads them in --model's order")
 for p in problems:
     print("FAILED:", p)
 sys.exit(1 if problems else 0)

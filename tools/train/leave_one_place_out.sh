@@ -85,20 +85,23 @@ for place in places:
     ms = {m["method"]: m for m in every["methods"]} if every else {}
     cv = next((m for n, m in ms.items() if n.startswith("constant-velocity")), None)
     mb = next((m for n, m in ms.items() if n.startswith("map-based")), None)
-    held = ms.get(f"held-out-{place}")
+    held = next((m for m in every["methods"] if m.get("kind") == "learned"), None) if every else None
     print(f"| {place} | {every['windows'] if every else 0} | " + " | ".join(cell(m) if m else "none" for m in (cv, mb, held)) + " |")
 
 print("\nThe split's test recordings of the place: the model trained on every place and the held-out one, on the same windows:\n")
 print("| place | windows | trained on every place | held-out model | minFDE_6 ratio |")
 print("|---|---|---|---|---|")
 for place in places:
-    held = f"held-out-{place}"
     split = vehicles_at(f"{out}/{place}.split.json", place)
     if split is None or split.get("place") != place:
         print(f"| {place} | 0 | no test recordings in the split | | |")
         continue
-    ms = {m["method"]: m for m in split["methods"]}
-    whole = next((m for m in split["methods"] if m.get("kind") == "learned" and m["method"] != held), None)
-    ratio = min_fde(ms[held]) / min_fde(whole) if whole and held in ms and min_fde(whole) > 0 else float("nan")
-    print(f"| {place} | {split['windows']} | {cell(whole) if whole else 'none'} | {cell(ms[held]) if held in ms else 'none'} | {ratio:.2f} |")
+    # The learned methods in the order of --model: the whole split's model, then the held-out one.
+    learned = [m for m in split["methods"] if m.get("kind") == "learned"]
+    if len(learned) != 2:
+        print(f"| {place} | {split['windows']} | {len(learned)} learned methods scored, not 2 | | |")
+        continue
+    whole, held = learned
+    ratio = min_fde(held) / min_fde(whole) if min_fde(whole) > 0 else float("nan")
+    print(f"| {place} | {split['windows']} | {cell(whole)} | {cell(held)} | {ratio:.2f} |")
 EOF
