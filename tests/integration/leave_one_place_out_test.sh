@@ -53,13 +53,13 @@ for place in ("LOC_A", "LOC_B"):
     if "held out" not in every["splitRule"]:
         problems.append(f"{place}: the split rule does not say so: {every['splitRule']}")
     tested = [s for s in every["splits"] if s["split"] == "test"]
-    split = [s for s in json.load(open(f"{out}/{place}.split.json"))["splits"] if s.get("place") == place]
+    split = [s for s in json.load(open(f"{out}/split.json"))["splits"] if s.get("place") == place]
     # Every recording of the place against the split's share of them: 10 recordings of 3 cars, 9 windows each (every 5th of 41).
     if not tested or int(tested[0]["windows"]) != 10 * 3 * 9:
         problems.append(f"{place}: {tested[0]['windows'] if tested else 0} windows held out, not every recording's")
     if not split or int(split[0]["windows"]) >= 10 * 3 * 9:
         problems.append(f"{place}: the split's test side is not a part of the place")
-    elif [m["method"] for m in split[0]["methods"] if m["kind"] == "learned"] != ["whole", f"held-out-{place}"]:
+    elif [m["method"] for m in split[0]["methods"] if m["kind"] == "learned"] != ["whole", "held-out-LOC_A", "held-out-LOC_B"]:
         problems.append(f"{place}: methods {[m['method'] for m in split[0]['methods']]}, the table reads them in --model's order")
 for p in problems:
     print("FAILED:", p)

@@ -1,9 +1,9 @@
 #!/bin/bash
 # Leave one place out: for each place, trains a stream 1 model on the other places (data.held_out_place,
-# proto/dataset_selection.proto) and scores it twice with roadcast-eval:
-#   - on every recording of the place it never saw (the held-out test side);
-#   - on the split's test side beside a model trained on every place (--in-split), so that the two
-#     are compared on the very same windows of the place.
+# proto/dataset_selection.proto) and scores it with roadcast-eval on every recording of the place it
+# never saw (the held-out test side). Then scores every held-out model once more, all in one run, on
+# the split's test side beside a model trained on every place (--in-split), so that each is compared
+# with it on the very same windows of its place.
 # Then prints two Markdown tables: every recording of each place, the baselines beside; and the
 # split's test recordings of each place, both models and the ratio of their minFDE_6. Progress on stderr.
 #
@@ -52,9 +52,13 @@ for place in "${places[@]}"; do
   echo "== $place: scoring" >&2
   "$build/bin/roadcast-eval" --config "$eval_config" --held-out-place "$place" --model "$model" --json "$out/$place.all.json" \
     >"$out/$place.all.log" 2>&1 || { tail -n 5 "$out/$place.all.log" >&2; exit 1; }
-  "$build/bin/roadcast-eval" --config "$eval_config" --model "$in_split" --model "$model" --json "$out/$place.split.json" \
-    >"$out/$place.split.log" 2>&1 || { tail -n 5 "$out/$place.split.log" >&2; exit 1; }
 done
+
+echo "== every held-out model on the split's test side" >&2
+models=(--model "$in_split")
+for place in "${places[@]}"; do models+=(--model "$out/$place.rcmodel"); done
+"$build/bin/roadcast-eval" --config "$eval_config" "${models[@]}" --json "$out/split.json" \
+  >"$out/split.log" 2>&1 || { tail -n 5 "$out/split.log" >&2; exit 1; }
 
 python3 - "$out" "${places[@]}" <<'EOF'
 import json, sys
@@ -68,13 +72,12 @@ def vehicles_at(path, place):
     at = [s for s in splits if s.get("place") == place] or [s for s in splits if not s.get("place")]
     return at[0] if at else None
 
-def cell(m):
-    k6 = next((t for t in m.get("topK", []) if t.get("k") == 6), {})
-    return "{:.2f} / {:.2f}; {:.2f} / {:.2f}; {:.3f}".format(m.get("adeM", 0), m.get("fdeM", 0), k6.get("minAdeM", 0),
-                                                           k6.get("minFdeM", 0), k6.get("challengeMissRate", 0))
+def k6(m):
+    return next((t for t in m.get("topK", []) if t.get("k") == 6), {})
 
-def min_fde(m):
-    return next((t.get("minFdeM", 0) for t in m.get("topK", []) if t.get("k") == 6), 0)
+def cell(m):
+    return "{:.2f} / {:.2f}; {:.2f} / {:.2f}; {:.3f}".format(m.get("adeM", 0), m.get("fdeM", 0), k6(m).get("minAdeM", 0),
+                                                           k6(m).get("minFdeM", 0), k6(m).get("challengeMissRate", 0))
 
 print("Cells: ADE / FDE (most likely mode); minADE_6 / minFDE_6; challenge miss rate MR_6; vehicles, metres.\n")
 print("Every recording of the place, which the held-out model never saw, and the baselines on the same windows:\n")
@@ -91,17 +94,18 @@ for place in places:
 print("\nThe split's test recordings of the place: the model trained on every place and the held-out one, on the same windows:\n")
 print("| place | windows | trained on every place | held-out model | minFDE_6 ratio |")
 print("|---|---|---|---|---|")
-for place in places:
-    split = vehicles_at(f"{out}/{place}.split.json", place)
+for i, place in enumerate(places):
+    split = vehicles_at(f"{out}/split.json", place)
     if split is None or split.get("place") != place:
         print(f"| {place} | 0 | no test recordings in the split | | |")
         continue
-    # The learned methods in the order of --model: the whole split's model, then the held-out one.
+    # The learned methods in the order of --model: the whole split's model, then each place's held-out one.
     learned = [m for m in split["methods"] if m.get("kind") == "learned"]
-    if len(learned) != 2:
-        print(f"| {place} | {split['windows']} | {len(learned)} learned methods scored, not 2 | | |")
+    if len(learned) != 1 + len(places):
+        print(f"| {place} | {split['windows']} | {len(learned)} learned methods scored, not {1 + len(places)} | | |")
         continue
-    whole, held = learned
-    ratio = min_fde(held) / min_fde(whole) if min_fde(whole) > 0 else float("nan")
+    whole, held = learned[0], learned[1 + i]
+    whole_fde, held_fde = k6(whole).get("minFdeM", 0), k6(held).get("minFdeM", 0)
+    ratio = held_fde / whole_fde if whole_fde > 0 else float("nan")
     print(f"| {place} | {split['windows']} | {cell(whole)} | {cell(held)} | {ratio:.2f} |")
 EOF
