@@ -28,6 +28,7 @@
 #include "dds/qos_profiles.h"
 #include "dds/reader_listener.h"
 #include "dds/writer_discovery.h"
+#include "dds/writer_match_log.h"
 
 namespace roadcast::dds {
 
@@ -90,15 +91,26 @@ bool wait_for_matched(const Endpoint& e, int count, std::chrono::milliseconds ti
   return true;
 }
 
+// A writer whose readers matching and leaving are logged (dds/writer_match_log.h).
 template <typename T, typename PubSubType>
 class Writer {
  public:
   Writer(DdsParticipant& p, const std::string& topic, const eprosima::fastdds::dds::DataWriterQos& qos)
-      : writer_(p.publisher()->create_datawriter(p.topic(topic, new GuardedTypeSupport<PubSubType>()), qos)) {
+      : publisher_(p.publisher()),
+        match_log_(std::make_unique<WriterMatchLog>(topic)),
+        writer_(publisher_->create_datawriter(p.topic(topic, new GuardedTypeSupport<PubSubType>()), qos, match_log_.get(),
+                                              eprosima::fastdds::dds::StatusMask::publication_matched())) {
     if (writer_ == nullptr) throw std::runtime_error("cannot create a DDS writer on " + topic);
   }
   // With the topic's QoS from the profiles.
   Writer(DdsParticipant& p, const std::string& topic) : Writer(p, topic, p.writer_qos(topic)) {}
+  // Deletes the DataWriter before its listener, as ~Reader does.
+  ~Writer() {
+    writer_->set_listener(nullptr);
+    publisher_->delete_datawriter(writer_);
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
   bool write(T& sample) { return writer_->write(&sample); }
   // Blocks until every matched reader acknowledged what was written, or the timeout.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
@@ -112,6 +124,8 @@ class Writer {
   }
 
  private:
+  eprosima::fastdds::dds::Publisher* publisher_;
+  std::unique_ptr<WriterMatchLog> match_log_;
   eprosima::fastdds::dds::DataWriter* writer_;
 };
 

@@ -16,19 +16,23 @@ export ROADCAST_TOPIC_NAMING=ros2
 domain=77
 for i in 0 1; do
   printf 'shard_count: 2\nshard_index: %d\n' $i > "$work/shard$i.pbtxt"
-  "$services/roadcast-trajectory" --domain $domain --config "$work/shard$i.pbtxt" --log-level warn & pids+=($!)
+  "$services/roadcast-trajectory" --domain $domain --config "$work/shard$i.pbtxt" --log-level info > "$work/trajectory$i.log" 2>&1 & pids+=($!)
 done
 "$services/roadcast-autoware" --domain $domain --log-level info > "$work/autoware.log" 2>&1 & pids+=($!)
 "$record" rc/agents rc/trajectory_forecast rt/perception/object_recognition/objects --domain $domain --out "$work/aw.mcap" \
   --chunk-age 0.2 --log-level info > "$work/record.log" 2>&1 & rec=$!
 "$echo_tool" rt/perception/object_recognition/objects --domain $domain --json > "$work/echo.jsonl" & echo_pid=$!
-# The replay starts once the recorder has discovered both trajectory writers and the adapter's, and
-# four subscribers are on rc/agents (two workers, the adapter, the recorder).
+# The replay starts once the recorder has discovered both trajectory writers and the adapter's,
+# those writers have matched their readers (the adapter and the recorder on each worker's, the
+# recorder and the echo on the adapter's), and four subscribers are on rc/agents (two workers, the
+# adapter, the recorder).
 for _ in $(seq 200); do
   sleep 0.1
   [ "$(grep -c '/roadcast/trajectory_forecast: writer .* discovered' "$work/record.log")" -ge 2 ] &&
     grep -q '/perception/object_recognition/objects: writer .* discovered' "$work/record.log" && break
 done
+wait_matched "$work/trajectory0.log" rc/trajectory_forecast 2 && wait_matched "$work/trajectory1.log" rc/trajectory_forecast 2 &&
+  wait_matched "$work/autoware.log" rt/perception/object_recognition/objects 2 || fail=1
 "$replay" --domain $domain --synthetic --agents 20 --duration 4 --rate 2 --wait-subscribers 4 --log-level info > "$work/replay.log" 2>&1 || fail=1
 frames=$(sed -n 's/.*done: \([0-9]*\) frames.*/\1/p' "$work/replay.log")
 # Under load the last frames' forecasts come late: wait (up to 15 s) until roadcast-echo has

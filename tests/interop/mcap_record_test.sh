@@ -45,9 +45,10 @@ wait_discovered() {
   echo "the recorder did not discover writers on all of: $*"
 }
 
+# Starts the services on domain $1, each logging to $work/<service>-$2.log.
 start_services() {
   for s in graph trajectory spectral behavior; do
-    "$services/roadcast-$s" --domain "$1" --log-level warn & pids+=($!)
+    "$services/roadcast-$s" --domain "$1" --log-level info > "$work/$s-$2.log" 2>&1 & pids+=($!)
   done
 }
 
@@ -56,7 +57,7 @@ stop() { kill -"$1" "${@:2}" 2>/dev/null; wait "${@:2}" 2>/dev/null; }
 # --- 1. live pipeline, ROS 2 naming -----------------------------------------------------------
 export ROADCAST_TOPIC_NAMING=ros2
 domain=69
-start_services $domain
+start_services $domain live
 service_pids=("${pids[@]}")
 "$record" --domain $domain --out "$work/live.mcap" --chunk-age 0.2 --log-level info > "$work/live.log" 2>&1 & rec=$!
 echo_pids=()
@@ -65,9 +66,13 @@ for t in "${topics[@]}"; do
   lease=(); [ $t = agents ] && lease=(--liveliness 0)
   "$echo_tool" "rc/$t" --domain $domain --json "${lease[@]}" > "$work/echo-$t.jsonl" & echo_pids+=($!)
 done
-# The replay starts once the recorder has discovered every service's writers (it logs each) and
-# five subscribers are on rc/agents: the graph, trajectory and behavior services, the recorder, the echo.
+# The replay starts once the recorder has discovered every service's writers (it logs each), those
+# writers have matched their readers (the recorder and an echo each, and the spectral service on
+# rc/graph), and five subscribers are on rc/agents: the graph, trajectory and behavior services,
+# the recorder, the echo.
 wait_discovered "$work/live.log" graph trajectory_forecast spectrum_forecast behavior status
+wait_matched "$work/graph-live.log" rc/graph 3 && wait_matched "$work/trajectory-live.log" rc/trajectory_forecast 2 &&
+  wait_matched "$work/spectral-live.log" rc/spectrum_forecast 2 && wait_matched "$work/behavior-live.log" rc/behavior 2 || fail=1
 "$replay" --domain $domain --synthetic --agents 20 --duration 3 --rate 2 --wait-subscribers 5 --log-level info > "$work/replay.log" 2>&1
 frames=$(sed -n 's/.*done: \([0-9]*\) frames.*/\1/p' "$work/replay.log")
 wait_settled "$work/echo-behavior.jsonl" && wait_settled "$work/echo-trajectory_forecast.jsonl" || fail=1
@@ -95,11 +100,12 @@ PY
 python3 "$root/tests/interop/mcap_vs_echo.py" "$work/live.json" "$work"/echo-*.jsonl || fail=1
 
 # The recording replayed with its stamps through fresh services, their output recorded again.
-start_services $domain
+start_services $domain again
 service_pids=("${pids[@]}")
 "$record" rc/trajectory_forecast rc/behavior --domain $domain --out "$work/again.mcap" --log-level info > "$work/again.log" 2>&1 & rec=$!
 "$echo_tool" rc/behavior --domain $domain --json > "$work/again-behavior.jsonl" & again_echo=$!
 wait_discovered "$work/again.log" trajectory_forecast behavior
+wait_matched "$work/trajectory-again.log" rc/trajectory_forecast 1 && wait_matched "$work/behavior-again.log" rc/behavior 2 || fail=1
 "$replay" "$work/live.mcap" --recorded-stamps --domain $domain --rate 2 --wait-subscribers 3 --log-level warn || fail=1
 wait_settled "$work/again-behavior.jsonl" || fail=1
 stop INT $rec $again_echo

@@ -23,8 +23,10 @@ def main():
         a, b = by_key(first["channels"][topic]), by_key(second["channels"][topic])
         common = set(a) & set(b)
         unequal = [k for k in common if a[k] != b[k]]
+        missing, extra = sorted(set(a) - set(b)), sorted(set(b) - set(a))
         print(f"{topic}: {len(a)} forecasts recorded live, {len(b)} from the replayed recording, {len(common)} of the same frames, "
-              f"{len(unequal)} different" + (f" (first: {sorted(unequal)[0]})" if unequal else ""))
+              f"{len(unequal)} different" + (f" (first: {sorted(unequal)[0]})" if unequal else "")
+              + (f"; not replayed: {missing[:3]}" if missing else "") + (f"; only replayed: {extra[:3]}" if extra else ""))
         failed |= len(a) == 0 or set(a) != set(b) or bool(unequal)
     sys.exit(1 if failed else 0)
 

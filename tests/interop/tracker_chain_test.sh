@@ -55,19 +55,24 @@ if [ -n "$recording" ]; then
   check_python=/usr/bin/python3  # Debian's, with Debian's python3-pyproj to place the map's nodes
 fi
 "$services/roadcast-autoware-input" --domain $domain --log-level info > "$work/input.log" 2>&1 & pids+=($!)
-"$services/roadcast-trajectory" "${trajectory_config[@]}" --domain $domain --log-level warn & pids+=($!)
+"$services/roadcast-trajectory" "${trajectory_config[@]}" --domain $domain --log-level info > "$work/trajectory.log" 2>&1 & pids+=($!)
 "$services/roadcast-autoware" --domain $domain --config "$work/autoware.pbtxt" --log-level info > "$work/autoware.log" 2>&1 & pids+=($!)
 "$services/roadcast-echo" rt/perception/object_recognition/tracking/objects --json --domain $domain --timeout 60 \
   > "$work/echo.jsonl" 2> "$work/echo.log" & pids+=($!)
 "$record" rt/perception/object_recognition/tracking/objects rc/agents rc/trajectory_forecast rt/perception/object_recognition/objects --domain $domain \
   --out "$work/chain.mcap" --chunk-age 0.2 --log-level info > "$work/record.log" 2>&1 & rec=$!
-# The replay starts once the recorder has discovered the input's and the adapter's writers, and
-# four subscribers are on the tracker's topic (the input, the adapter, roadcast-echo, the recorder).
+# The replay starts once the recorder has discovered the input's and the adapter's writers, the
+# writers between the programs have matched their readers (the trajectory worker, the adapter and
+# the recorder on rc/agents, the adapter and the recorder on the forecasts, the recorder on the
+# adapter's), and four subscribers are on the tracker's topic (the input, the adapter,
+# roadcast-echo, the recorder).
 for _ in $(seq 200); do
   sleep 0.1
   grep -q '/roadcast/agents: writer .* discovered' "$work/record.log" &&
     grep -q '/perception/object_recognition/objects: writer .* discovered' "$work/record.log" && break
 done
+wait_matched "$work/input.log" rc/agents 3 && wait_matched "$work/trajectory.log" rc/trajectory_forecast 2 &&
+  wait_matched "$work/autoware.log" rt/perception/object_recognition/objects 1 || fail=1
 "$replay" --as tracked-objects --domain $domain "${scene[@]}" --rate 2 --wait-subscribers 4 \
   --log-level info > "$work/replay.log" 2>&1 || { echo "replay: $(tail -3 "$work/replay.log")"; fail=1; }
 frames=$(sed -n 's/.*done: \([0-9]*\) frames.*/\1/p' "$work/replay.log")
@@ -80,7 +85,7 @@ node "$node_dir/mcap_check.js" "$work/chain.mcap" --decode /perception/object_re
   { echo "chain.mcap: $(head -c 600 "$work/chain.json")"; fail=1; }
 "$check_python" "$root/tests/interop/tracker_chain_check.py" "$work/chain.json" "${frames:-0}" "${map_check[@]}" --echo "$work/echo.jsonl" || fail=1
 if [ $fail -ne 0 ]; then
-  for log in input autoware record echo; do echo "--- $log.log"; tail -5 "$work/$log.log"; done
+  for log in input trajectory autoware record echo; do echo "--- $log.log"; tail -5 "$work/$log.log"; done
 fi
 [ -n "${KEEP_WORK:-}" ] && echo "work: $work"
 exit $fail
