@@ -57,26 +57,35 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
       if (!format) throw std::runtime_error("unknown dataset format '" + selection.format() + "'");
     }
     const std::string& held_out = selection.held_out_place();
-    std::set<std::string> places;
+    std::vector<core::Scene> read;
     for (const std::string& path : selection.path()) {
       out.dataset += (out.dataset.empty() ? "" : " ") + path;
-      for (core::Scene& s : read_dataset(path, format, out.read)) {
-        places.insert(s.place);
-        const bool split_test = is_test_recording(s.recording, selection.test_fraction(), selection.split_seed());
-        if (!held_out.empty() && split_test && s.place != held_out) continue;  // the split's test side: never trained on
-        const bool test = held_out.empty() ? split_test : s.place == held_out;
-        if (selection.exclude_irregular() && s.irregular()) {
-          if (test) {
-            out.irregular_test.push_back(std::move(s));
-          } else {
-            ++out.irregular_train;
-          }
-        } else if (test) {
-          out.test.push_back(std::move(s));
+      for (core::Scene& s : read_dataset(path, format, out.read)) read.push_back(std::move(s));
+    }
+    std::set<std::string> places, test_by_place;
+    if (selection.test_per_place()) {
+      std::vector<std::pair<std::string, std::string>> place_recordings;
+      for (const core::Scene& s : read) place_recordings.emplace_back(s.place, s.recording);
+      test_by_place = test_recordings_by_place(place_recordings, selection.test_fraction(), selection.split_seed());
+    }
+    for (core::Scene& s : read) {
+      places.insert(s.place);
+      const bool split_test = selection.test_per_place()
+                                  ? test_by_place.count(s.recording) > 0
+                                  : is_test_recording(s.recording, selection.test_fraction(), selection.split_seed());
+      if (!held_out.empty() && split_test && s.place != held_out) continue;  // the split's test side: never trained on
+      const bool test = held_out.empty() ? split_test : s.place == held_out;
+      if (selection.exclude_irregular() && s.irregular()) {
+        if (test) {
+          out.irregular_test.push_back(std::move(s));
         } else {
-          const bool validation = is_test_recording(s.recording, selection.validation_fraction(), selection.split_seed() + 1);
-          (validation ? out.validation : out.train).push_back(std::move(s));
+          ++out.irregular_train;
         }
+      } else if (test) {
+        out.test.push_back(std::move(s));
+      } else {
+        const bool validation = is_test_recording(s.recording, selection.validation_fraction(), selection.split_seed() + 1);
+        (validation ? out.validation : out.train).push_back(std::move(s));
       }
     }
     if (!held_out.empty() && places.count(held_out) == 0) {
@@ -86,8 +95,9 @@ SelectedScenes select_scenes(const config::DatasetSelection& selection) {
                                " is of it; its places: " + named);
     }
     std::ostringstream rule;
-    rule << "recordings by key hash (file name; INTERACTION: location/number): test fraction " << selection.test_fraction() << " (seed "
-         << selection.split_seed() << "), validation " << selection.validation_fraction() << " of the rest"
+    rule << "recordings by key hash (file name; INTERACTION: location/number): test fraction " << selection.test_fraction()
+         << (selection.test_per_place() ? " of each place's recordings, at least one" : "") << " (seed " << selection.split_seed()
+         << "), validation " << selection.validation_fraction() << " of the rest"
          << (selection.exclude_irregular() ? ", irregularly sampled files apart" : "");
     if (!held_out.empty())
       rule << "; place " << held_out << " held out: every recording of it is the test side, the other places' test recordings left out";

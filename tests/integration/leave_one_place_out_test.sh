@@ -3,7 +3,7 @@
 # locations of ten recordings each): a tiny stream 1 trained on the whole split, then one per
 # location trained on the other; each held-out model scored on every recording of its location and
 # beside the whole split's model on the split's test windows, and the table printed with a ratio
-# for each location.
+# for each location. Then roadcast-eval refusing the whole split's model where it may have trained.
 set -u
 source_dir=$1 build=$2
 dir=$(mktemp -d)
@@ -74,4 +74,15 @@ if tools/train/leave_one_place_out.sh --recipe "$dir/recipe.pbtxt" --eval "$dir/
   echo "an unknown place was accepted"; fail=1
 fi
 grep -q "LOC_A, LOC_B" "$dir/unknown.log" || { echo "the refusal does not list the places: $(tail -2 "$dir/unknown.log")"; fail=1; }
+# roadcast-eval refuses to score a model where it may have trained: the whole split's model on
+# every recording of a place, or on another split's test side.
+sed 's/test_fraction: 0.3/test_fraction: 0.3 test_per_place: true/' "$dir/eval.pbtxt" > "$dir/per-place.pbtxt"
+for refused in "--config $dir/eval.pbtxt --held-out-place LOC_A|this evaluation scores every recording of LOC_A, and it trained on that place's training recordings" \
+               "--config $dir/per-place.pbtxt|it was trained beside the test side of test fraction 0.3 by recording (seed 1), and this evaluation's is test fraction 0.3 of each place"; do
+  read -ra flags <<< "${refused%%|*}"
+  if "$build/bin/roadcast-eval" "${flags[@]}" --model "$dir/whole.rcmodel" >/dev/null 2>"$dir/leak.log"; then
+    echo "roadcast-eval scored the whole split's model with ${refused%%|*}"; fail=1
+  fi
+  grep -qF "whole.rcmodel: ${refused#*|}" "$dir/leak.log" || { echo "not the refusal expected: $(tail -1 "$dir/leak.log")"; fail=1; }
+done
 exit $fail

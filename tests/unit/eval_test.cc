@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <set>
 
@@ -11,6 +12,7 @@
 
 #include "behavior/behavior_features.h"
 #include "data/dataset_selection.h"
+#include "data/split_overlap.h"
 #include "eval/behavior_evaluation.h"
 #include "eval/challenge_miss.h"
 #include "eval/constant_velocity_fit.h"
@@ -299,17 +301,22 @@ TEST(DatasetSelection, SyntheticSidesNeverShareAScene) {
   EXPECT_THROW(data::select_scenes(s), std::runtime_error);
 }
 
-TEST(DatasetSelection, AHeldOutPlaceIsTheWholeTestSideAndNeverTrains) {
-  // Two INTERACTION locations of 12 recordings each, one car per recording.
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("held-out-" + std::to_string(::getpid()));
-  for (const char* place : {"DR_A", "DR_B"}) {
+// INTERACTION locations of that many recordings each, one car per recording, in a new folder.
+std::filesystem::path write_places(const std::string& name, const std::map<std::string, int>& recordings) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / (name + "-" + std::to_string(::getpid()));
+  for (const auto& [place, count] : recordings) {
     std::filesystem::create_directories(dir / place);
-    for (int r = 0; r < 12; ++r) {
+    for (int r = 0; r < count; ++r) {
       std::ofstream csv(dir / place / ("vehicle_tracks_0" + std::to_string(10 + r) + ".csv"));
       csv << "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n";
       for (int f = 1; f <= 30; ++f) csv << "1," << f << "," << 100 * f << ",car," << f << ",0,10,0,0,4.5,1.8\n";
     }
   }
+  return dir;
+}
+
+TEST(DatasetSelection, AHeldOutPlaceIsTheWholeTestSideAndNeverTrains) {
+  const std::filesystem::path dir = write_places("held-out", {{"DR_A", 12}, {"DR_B", 12}});
   config::DatasetSelection s;
   s.add_path(dir.string());
   s.set_test_fraction(0.3);
@@ -344,6 +351,68 @@ TEST(DatasetSelection, AHeldOutPlaceIsTheWholeTestSideAndNeverTrains) {
   }
   s.clear_path();
   EXPECT_THROW(data::select_scenes(s), std::runtime_error) << "synthetic scenes have no place";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DatasetSelection, AModelIsNeverScoredOnATestSideItMayHaveTrainedOn) {
+  config::DatasetSelection trained;
+  trained.add_path("../data/interaction");
+  config::DatasetSelection scored = trained;
+  EXPECT_FALSE(data::trained_on_test_side(trained, scored)) << "the same split";
+  scored.set_test_per_place(true);
+  const auto why = data::trained_on_test_side(trained, scored);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("by recording (seed 1), and this evaluation's is test fraction 0.2 of each place"), std::string::npos) << *why;
+  scored = trained;
+  scored.set_split_seed(2);
+  EXPECT_TRUE(data::trained_on_test_side(trained, scored)) << "another seed";
+  scored = trained;
+  scored.set_test_fraction(0.3);
+  EXPECT_TRUE(data::trained_on_test_side(trained, scored)) << "another fraction";
+  // Held out: scored whole only by the model that left the place out.
+  scored = trained;
+  scored.set_held_out_place("DR_B");
+  EXPECT_NE(data::trained_on_test_side(trained, scored).value_or("").find("trained on that place's training recordings"),
+            std::string::npos);
+  trained.set_held_out_place("DR_A");
+  EXPECT_NE(data::trained_on_test_side(trained, scored).value_or("").find("left out DR_A, not that place"), std::string::npos);
+  trained.set_held_out_place("DR_B");
+  EXPECT_FALSE(data::trained_on_test_side(trained, scored));
+  scored.clear_held_out_place();
+  EXPECT_FALSE(data::trained_on_test_side(trained, scored)) << "a held-out model beside the split it was trained in";
+  // Other data, and the synthetic generator, are not checked.
+  scored.set_test_per_place(true);
+  scored.set_path(0, "../data/argoverse");
+  EXPECT_FALSE(data::trained_on_test_side(trained, scored));
+  EXPECT_FALSE(data::trained_on_test_side(config::DatasetSelection(), config::DatasetSelection()));
+}
+
+TEST(DatasetSelection, TestPerPlaceScoresEveryPlaceAtItsShare) {
+  // A place of 3 recordings beside one of 20: 20 % of each on the test side, at least one.
+  const std::filesystem::path dir = write_places("per-place", {{"DR_A", 20}, {"DR_B", 3}});
+  config::DatasetSelection s;
+  s.add_path(dir.string());
+  s.set_test_per_place(true);
+  const data::SelectedScenes split = data::select_scenes(s);
+  std::map<std::string, int> tested;
+  for (const auto& scene : split.test) ++tested[scene.place];
+  EXPECT_EQ(tested["DR_A"], 4);
+  EXPECT_EQ(tested["DR_B"], 1);
+  std::set<std::string> test_recordings;
+  for (const auto& scene : split.test) test_recordings.insert(scene.recording);
+  for (const auto* side : {&split.train, &split.validation}) {
+    for (const auto& scene : *side) EXPECT_EQ(test_recordings.count(scene.recording), 0u) << scene.recording << " on both sides";
+  }
+  EXPECT_EQ(split.train.size() + split.validation.size() + split.test.size(), 23u) << "every recording on one side";
+  EXPECT_NE(split.split_rule.find("of each place's recordings"), std::string::npos) << split.split_rule;
+  // Held out with it: the other place's test recordings by place are still never trained on.
+  s.set_held_out_place("DR_B");
+  const data::SelectedScenes held = data::select_scenes(s);
+  EXPECT_EQ(held.test.size(), 3u);
+  for (const auto* side : {&held.train, &held.validation}) {
+    for (const auto& scene : *side) EXPECT_EQ(test_recordings.count(scene.recording), 0u) << scene.recording;
+  }
+  EXPECT_EQ(held.train.size() + held.validation.size(), 16u);
   std::filesystem::remove_all(dir);
 }
 

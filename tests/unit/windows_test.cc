@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -133,6 +134,36 @@ TEST(SceneSplit, InteractionsRecordingIsItsLocationAndNumber) {
     }
   }
   EXPECT_EQ(sides.size(), 2u);
+}
+
+TEST(SceneSplit, ByPlaceEveryPlaceOfTwoOrMoreRecordingsIsTestedAtItsShare) {
+  // Places of 1, 2, 4, 18 and 50 recordings, each recording as two files (vehicles, pedestrians).
+  std::vector<std::pair<std::string, std::string>> pairs;
+  const std::map<std::string, int> sizes = {{"ONE", 1}, {"TWO", 2}, {"LN", 4}, {"MA", 18}, {"FT", 50}};
+  for (const auto& [place, n] : sizes) {
+    for (int r = 0; r < n; ++r) {
+      for (int file = 0; file < 2; ++file) pairs.emplace_back(place, place + "/" + std::to_string(r));
+    }
+  }
+  const std::set<std::string> test = test_recordings_by_place(pairs, 0.2, 1);
+  const auto tested_at = [&](const std::string& place) {
+    return std::count_if(test.begin(), test.end(), [&](const std::string& r) { return r.rfind(place + "/", 0) == 0; });
+  };
+  EXPECT_EQ(tested_at("ONE"), 0) << "a single recording trains";
+  EXPECT_EQ(tested_at("TWO"), 1) << "at least one, never all";
+  EXPECT_EQ(tested_at("LN"), 1);
+  EXPECT_EQ(tested_at("MA"), 4) << "round(0.2 x 18)";
+  EXPECT_EQ(tested_at("FT"), 10);
+  EXPECT_EQ(test, test_recordings_by_place(std::vector(pairs.rbegin(), pairs.rend()), 0.2, 1)) << "the order read does not matter";
+  EXPECT_NE(test, test_recordings_by_place(pairs, 0.2, 2)) << "another seed, another split";
+  // Within a place, the recordings of lowest hash: those the hash rule takes at a fraction that
+  // takes that many are among them.
+  std::set<std::string> by_hash;
+  for (int r = 0; r < 50; ++r) {
+    if (is_test_recording("FT/" + std::to_string(r), 0.05, 1)) by_hash.insert("FT/" + std::to_string(r));
+  }
+  ASSERT_LE(by_hash.size(), 10u);
+  for (const std::string& r : by_hash) EXPECT_EQ(test.count(r), 1u) << r;
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "common/dataset_options.h"
 #include "core/stamp.h"
 #include "data/dataset_selection.h"
+#include "data/split_overlap.h"
 #include "eval/behavior_evaluation.h"
 #include "eval/constant_velocity_fit.h"
 #include "eval/eval_markdown.h"
@@ -33,6 +34,7 @@
 #include "runtime/config_check.h"
 #include "runtime/program_setup.h"
 #include "runtime/text_proto.h"
+#include "train_config.pb.h"
 #include "util/json_report.h"
 #include "util/progress_bar.h"
 #include "util/text_file.h"
@@ -137,6 +139,13 @@ int run(int argc, char** argv) {
     if (!map_path.empty()) config.mutable_map()->set_path(map_path);
     runtime::check_config(config, config_path.empty() ? "defaults with flags" : config_path + " with flags");
 
+    // No model is scored on what it trained on (data/split_overlap.h), by the selection its file
+    // carries: refused before the data is read.
+    for (const std::string& path : model_paths) {
+      config::TrainConfig trained;
+      runtime::parse_text_proto(nn::read_model_file(path).training_config(), path + ": its training config", trained);
+      if (const auto why = data::trained_on_test_side(trained.data(), data_config)) throw std::runtime_error(path + ": " + *why);
+    }
     const data::SelectedScenes scenes = data::select_scenes(data_config);
     if (scenes.read.error_count > 0) spdlog::warn("{} malformed or refused lines skipped", scenes.read.error_count);
     const double step_s = scenes.step_s();
