@@ -1,6 +1,6 @@
 // The scenes a DatasetSelection names, split into train and test the same way for roadcast-train
-// and roadcast-eval: recordings by key hash (data/scene_split.h), synthetic scenes by seed. Irregularly sampled
-// recordings are set apart (never resampled), not mixed into either side.
+// and roadcast-eval: recordings by key hash (data/scene_split.h), synthetic scenes by seed.
+// Irregularly sampled recordings are set apart (never resampled), not mixed into either side.
 #pragma once
 
 #include <map>

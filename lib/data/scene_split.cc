@@ -39,7 +39,7 @@ std::set<std::string> test_recordings_by_place(const std::vector<std::pair<std::
     const auto n = ranked.size();
     std::size_t k = static_cast<std::size_t>(std::lround(test_fraction * static_cast<double>(n)));
     if (n >= 2) k = std::clamp<std::size_t>(k, 1, n - 1);
-    for (std::size_t i = 0; i < std::min(k, n); ++i) test.insert(ranked[i].second);
+    for (std::size_t i = 0; i < k; ++i) test.insert(ranked[i].second);
   }
   return test;
 }

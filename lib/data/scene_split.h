@@ -15,10 +15,11 @@ namespace roadcast::data {
 bool is_test_recording(const std::string& recording, double test_fraction, std::uint64_t seed);
 
 // The test side taken place by place (core::Scene::place: INTERACTION's location), so that every
-// place is scored: of each place's distinct recordings, the round(test_fraction x n) whose keys hash
-// lowest (seeded), at least one of a place with two or more and never all of them. Its recordings' sides still depend
-// only on their keys and the seed, but a recording added to a place may move another across.
-// place_recordings: (place, recording) pairs, repeats allowed. Returns the test side's recordings.
+// place is scored: of each place's distinct recordings, the round(test_fraction x n) whose keys
+// hash lowest (seeded), at least one of a place with two or more and never all of them. The sides
+// still depend only on the keys and the seed, but a recording added to a place may move another
+// across. place_recordings: (place, recording) pairs, repeats allowed. Returns the test side's
+// recordings.
 std::set<std::string> test_recordings_by_place(const std::vector<std::pair<std::string, std::string>>& place_recordings,
                                                double test_fraction, std::uint64_t seed);
 
