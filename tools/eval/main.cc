@@ -141,9 +141,11 @@ int run(int argc, char** argv) {
 
     // No model is scored on what it trained on (data/split_overlap.h), by the selection its file
     // carries: refused before the data is read.
+    std::vector<model::ModelFile> model_files;
     for (const std::string& path : model_paths) {
+      model_files.push_back(nn::read_model_file(path));
       config::TrainConfig trained;
-      runtime::parse_text_proto(nn::read_model_file(path).training_config(), path + ": its training config", trained);
+      runtime::parse_text_proto(model_files.back().training_config(), path + ": its training config", trained);
       if (const auto why = data::trained_on_test_side(trained.data(), data_config)) throw std::runtime_error(path + ": " + *why);
     }
     const data::SelectedScenes scenes = data::select_scenes(data_config);
@@ -190,8 +192,9 @@ int run(int argc, char** argv) {
       methods.push_back(map_based_method(config, *maps, scenes, options, step_ns, note));
       report.set_baseline_choice(report.baseline_choice() + note);
     }
-    for (const std::string& path : model_paths) {
-      const model::ModelFile file = nn::read_model_file(path);
+    for (std::size_t m = 0; m < model_paths.size(); ++m) {
+      const std::string& path = model_paths[m];
+      const model::ModelFile& file = model_files[m];
       inference::Stream1Model model = inference::Stream1Model::from_file(file);
       if (core::seconds_to_ns(model.geometry().step_s) != step_ns) {
         throw std::runtime_error(
